@@ -1,0 +1,138 @@
+//! Inertia tensors: from shapes with the textbook formulas, and their physical checks.
+
+use nalgebra::{Matrix3, SymmetricEigen};
+
+/// An axis of the link frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Axis {
+    /// x
+    X,
+    /// y
+    Y,
+    /// z
+    Z,
+}
+
+impl Axis {
+    /// 0, 1 or 2.
+    pub fn index(self) -> usize {
+        match self {
+            Axis::X => 0,
+            Axis::Y => 1,
+            Axis::Z => 2,
+        }
+    }
+}
+
+/// A solid whose inertia about its centre of mass is known in closed form.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Shape {
+    /// A slender rod of the given length along `axis`.
+    Rod {
+        /// The rod's direction.
+        axis: Axis,
+        /// Its length.
+        length: f64,
+    },
+    /// A rectangular box: `length` along `axis`, `width` along the next axis (x->y->z->x),
+    /// `height` along the one after.
+    Box {
+        /// The length direction.
+        axis: Axis,
+        /// Extent along `axis`.
+        length: f64,
+        /// Extent along the next axis.
+        width: f64,
+        /// Extent along the axis after that.
+        height: f64,
+    },
+    /// A solid cylinder along `axis`.
+    Cylinder {
+        /// The cylinder's axis.
+        axis: Axis,
+        /// Radius.
+        radius: f64,
+        /// Length.
+        length: f64,
+    },
+}
+
+impl Shape {
+    /// The inertia tensor about the centre of mass, in link-frame axes.
+    pub fn inertia(&self, mass: f64) -> [[f64; 3]; 3] {
+        // Principal moments about (axis, next, after).
+        let (axis, moments) = match *self {
+            Shape::Rod { axis, length } => {
+                let perp = mass * length * length / 12.0;
+                (axis, [0.0, perp, perp])
+            }
+            Shape::Box { axis, length, width, height } => {
+                let (l2, a2, b2) = (length * length, width * width, height * height);
+                (axis, [mass * (a2 + b2) / 12.0, mass * (b2 + l2) / 12.0, mass * (a2 + l2) / 12.0])
+            }
+            Shape::Cylinder { axis, radius, length } => {
+                let perp = mass * (3.0 * radius * radius + length * length) / 12.0;
+                (axis, [mass * radius * radius / 2.0, perp, perp])
+            }
+        };
+        let mut out = [[0.0; 3]; 3];
+        for (k, m) in moments.iter().enumerate() {
+            let i = (axis.index() + k) % 3;
+            out[i][i] = *m;
+        }
+        out
+    }
+}
+
+/// Principal moments of a symmetric inertia tensor, ascending.
+pub fn principal_moments(inertia: &[[f64; 3]; 3]) -> [f64; 3] {
+    let m = Matrix3::from_fn(|i, j| inertia[i][j]);
+    let mut ev: Vec<f64> = SymmetricEigen::new(m).eigenvalues.iter().copied().collect();
+    ev.sort_by(f64::total_cmp);
+    [ev[0], ev[1], ev[2]]
+}
+
+/// The tolerance for "negative" moments and triangle violations, relative to the largest moment.
+const REL_TOL: f64 = 1e-9;
+
+/// Whether the tensor is positive semi-definite (up to rounding).
+pub fn is_positive_semidefinite(moments: &[f64; 3]) -> bool {
+    let scale = moments.iter().fold(0.0_f64, |a, m| a.max(m.abs()));
+    moments[0] >= -REL_TOL * scale
+}
+
+/// The first triangle inequality the principal moments violate, as text.
+pub fn triangle_violation(moments: &[f64; 3]) -> Option<String> {
+    let scale = moments.iter().fold(0.0_f64, |a, m| a.max(m.abs()));
+    let [a, b, c] = *moments;
+    // Sorted ascending, so only the largest can exceed the sum of the other two.
+    (c > a + b + REL_TOL * scale).then(|| {
+        format!("its principal moments ({a}, {b}, {c}) violate the triangle inequality: {c} > {a} + {b}, which no real body has")
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn textbook_shapes() {
+        let rod = Shape::Rod { axis: Axis::X, length: 2.0 }.inertia(3.0);
+        assert_eq!(rod, [[0.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+        let cyl = Shape::Cylinder { axis: Axis::Z, radius: 1.0, length: 2.0 }.inertia(12.0);
+        assert_eq!(cyl, [[7.0, 0.0, 0.0], [0.0, 7.0, 0.0], [0.0, 0.0, 6.0]]);
+        // Box 1 (along y) x 2 (along z) x 3 (along x): Ixx = m(b^2 + c^2)/12 with b, c the other sides.
+        let b = Shape::Box { axis: Axis::Y, length: 1.0, width: 2.0, height: 3.0 }.inertia(12.0);
+        assert_eq!(b, [[5.0, 0.0, 0.0], [0.0, 13.0, 0.0], [0.0, 0.0, 10.0]]);
+    }
+
+    #[test]
+    fn checks() {
+        let m = principal_moments(&[[1.0, 0.5, 0.0], [0.5, 1.0, 0.0], [0.0, 0.0, 1.5]]);
+        assert!((m[0] - 0.5).abs() < 1e-12 && (m[2] - 1.5).abs() < 1e-12);
+        assert!(is_positive_semidefinite(&m));
+        assert!(triangle_violation(&m).is_none());
+        assert!(!is_positive_semidefinite(&principal_moments(&[[1.0, 2.0, 0.0], [2.0, 1.0, 0.0], [0.0, 0.0, 1.0]])));
+        assert!(triangle_violation(&[0.0, 0.0, 0.35]).is_some());
+    }
+}

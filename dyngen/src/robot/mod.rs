@@ -1,0 +1,205 @@
+//! The robot description: a serial chain of joints, each with the fixed transforms around
+//! its motion and the inertial data of the link it moves.
+//!
+//! Every joint is written in one general form, `A_i = P_i * M_i(q_i) * S_i`, where `M_i` is a
+//! rotation about, or a translation along, the local z axis, and `P_i`, `S_i` are fixed
+//! homogeneous transforms. Standard and modified DH are two ways to fill it in.
+
+mod angle;
+mod inertia;
+mod toml;
+
+pub use angle::Angle;
+pub use inertia::{Axis, Shape};
+pub use toml::parse_toml;
+
+use crate::error::Diagnostic;
+
+/// A 4x4 homogeneous transform, row-major.
+pub type Frame = [[f64; 4]; 4];
+
+/// Revolute or prismatic.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum JointKind {
+    /// Rotation about the joint's z axis.
+    Revolute,
+    /// Translation along the joint's z axis.
+    Prismatic,
+}
+
+/// Which Denavit-Hartenberg convention a file uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DhConvention {
+    /// `A_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i)`.
+    Standard,
+    /// Craig's: `A_i = Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i) Tz(d_i)`.
+    Modified,
+}
+
+/// One row of a DH table, as written in the file. For a revolute joint `theta` is the offset
+/// added to q; for a prismatic joint `d` is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Dh {
+    /// Link length.
+    pub a: f64,
+    /// Link twist.
+    pub alpha: Angle,
+    /// Link offset.
+    pub d: f64,
+    /// Joint angle (offset for revolute joints).
+    pub theta: Angle,
+}
+
+/// Mass, centre of mass and inertia of one link, in its link frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inertial {
+    /// Mass in kg.
+    pub mass: f64,
+    /// Centre of mass in the link frame.
+    pub com: [f64; 3],
+    /// Inertia tensor about the centre of mass, link-frame axes (tensor elements, so the
+    /// off-diagonal entries are minus the products of inertia).
+    pub inertia: [[f64; 3]; 3],
+}
+
+/// The motor and gear behind a joint, motor-side values (Robotics Toolbox convention).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Actuator {
+    /// Rotor inertia J_m.
+    pub rotor_inertia: f64,
+    /// Gear ratio N, with q_motor = N q. May be negative.
+    pub gear_ratio: f64,
+    /// Viscous friction B_m.
+    pub viscous: f64,
+    /// Coulomb friction for qd > 0 and for qd < 0.
+    pub coulomb: [f64; 2],
+}
+
+impl Default for Actuator {
+    fn default() -> Self {
+        Actuator { rotor_inertia: 0.0, gear_ratio: 1.0, viscous: 0.0, coulomb: [0.0, 0.0] }
+    }
+}
+
+impl Actuator {
+    /// N^2 J_m, added to d_ii.
+    pub fn reflected_inertia(&self) -> f64 {
+        self.gear_ratio * self.gear_ratio * self.rotor_inertia
+    }
+    /// N^2 B_m, the joint-side viscous coefficient.
+    pub fn joint_viscous(&self) -> f64 {
+        self.gear_ratio * self.gear_ratio * self.viscous
+    }
+    /// |N| c, the joint-side Coulomb levels for qd > 0 and qd < 0.
+    pub fn joint_coulomb(&self) -> [f64; 2] {
+        let n = self.gear_ratio.abs();
+        [n * self.coulomb[0], n * self.coulomb[1]]
+    }
+    /// Whether this actuator adds any friction.
+    pub fn has_friction(&self) -> bool {
+        self.viscous != 0.0 || self.coulomb != [0.0, 0.0]
+    }
+}
+
+/// One joint of the chain and the link it moves.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Joint {
+    /// The name in `JOINT_NAMES`.
+    pub name: String,
+    /// Revolute or prismatic.
+    pub kind: JointKind,
+    /// `P_i`: the fixed transform before the joint motion.
+    pub before: Frame,
+    /// For revolute joints, a constant added to q inside sin and cos (quarter turns are
+    /// folded exactly into `before` instead).
+    pub angle_offset: f64,
+    /// `S_i`: the fixed transform after the joint motion, ending in the link frame.
+    pub after: Frame,
+    /// The DH row this joint came from.
+    pub dh: Dh,
+    /// Joint limits (rad or m), documentation only: the functions are pure.
+    pub limits: Option<[f64; 2]>,
+    /// The link moved by this joint, in the link frame.
+    pub inertial: Inertial,
+    /// Motor, gear and friction.
+    pub actuator: Actuator,
+}
+
+/// A validated serial robot.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Robot {
+    /// The robot's name.
+    pub name: String,
+    /// The file it came from, as the user named it.
+    pub source: String,
+    /// The DH convention of the file.
+    pub convention: DhConvention,
+    /// Gravitational acceleration in the base frame.
+    pub gravity: [f64; 3],
+    /// The joints from base to tip.
+    pub joints: Vec<Joint>,
+    /// Warnings found while loading (relaxed checks, for example).
+    pub warnings: Vec<Diagnostic>,
+}
+
+impl Robot {
+    /// Number of joints.
+    pub fn dof(&self) -> usize {
+        self.joints.len()
+    }
+}
+
+/// Identity transform.
+pub const IDENTITY: Frame = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
+
+/// Product of two transforms.
+pub fn frame_mul(a: &Frame, b: &Frame) -> Frame {
+    let mut out = [[0.0; 4]; 4];
+    for (i, row) in out.iter_mut().enumerate() {
+        for (j, v) in row.iter_mut().enumerate() {
+            // Skip exact zeros so that exact entries stay exact (0 * inf never arises: inputs are finite).
+            *v = (0..4).filter(|&k| a[i][k] != 0.0 && b[k][j] != 0.0).map(|k| a[i][k] * b[k][j]).sum();
+        }
+    }
+    out
+}
+
+/// Rotation about z by an angle given as (cos, sin).
+pub fn rot_z((c, s): (f64, f64)) -> Frame {
+    [[c, -s, 0.0, 0.0], [s, c, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]]
+}
+
+/// Rotation about x by an angle given as (cos, sin).
+pub fn rot_x((c, s): (f64, f64)) -> Frame {
+    [[1.0, 0.0, 0.0, 0.0], [0.0, c, -s, 0.0], [0.0, s, c, 0.0], [0.0, 0.0, 0.0, 1.0]]
+}
+
+/// Translation.
+pub fn translate(x: f64, y: f64, z: f64) -> Frame {
+    [[1.0, 0.0, 0.0, x], [0.0, 1.0, 0.0, y], [0.0, 0.0, 1.0, z], [0.0, 0.0, 0.0, 1.0]]
+}
+
+impl Joint {
+    /// Builds `P`, the angle offset and `S` of a joint from its DH row.
+    ///
+    /// In modified DH a row holds `alpha_{i-1}`, `a_{i-1}`, `theta_i`, `d_i` (Craig's table).
+    pub fn dh_frames(convention: DhConvention, kind: JointKind, dh: &Dh) -> (Frame, f64, Frame) {
+        // Tx(a) and Rx(alpha) commute, so one product serves both conventions.
+        let link = frame_mul(&translate(dh.a, 0.0, 0.0), &rot_x(dh.alpha.cos_sin()));
+        let (motion_before, offset, motion_after) = match kind {
+            // Rz(theta + q) = Rz(k pi/2) Rz(q + rest): the exact quarter turns go into P.
+            JointKind::Revolute => {
+                let (quarters, rest) = dh.theta.split_quarters();
+                (rot_z(Angle::quarters(quarters).cos_sin()), rest, translate(0.0, 0.0, dh.d))
+            }
+            // Rz(theta) Tz(d + q) = Rz(theta) Tz(d) Tz(q).
+            JointKind::Prismatic => {
+                (frame_mul(&rot_z(dh.theta.cos_sin()), &translate(0.0, 0.0, dh.d)), 0.0, IDENTITY)
+            }
+        };
+        match convention {
+            DhConvention::Standard => (motion_before, offset, frame_mul(&motion_after, &link)),
+            DhConvention::Modified => (frame_mul(&link, &motion_before), offset, motion_after),
+        }
+    }
+}

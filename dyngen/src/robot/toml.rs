@@ -1,0 +1,484 @@
+//! The TOML robot format, read through serde with spans so that every error has a location.
+
+use std::ops::Range;
+
+use serde::Deserialize;
+use toml::Spanned;
+
+use super::inertia::{is_positive_semidefinite, principal_moments, triangle_violation};
+use super::{Actuator, Angle, Axis, DhConvention, Dh, Inertial, Joint, JointKind, Robot, Shape};
+use crate::error::{Diagnostic, Error};
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawRobot {
+    name: Spanned<String>,
+    dh: Spanned<String>,
+    gravity: Option<Spanned<Vec<f64>>>,
+    physical_consistency: Option<Spanned<String>>,
+    joints: Spanned<Vec<RawJoint>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawJoint {
+    #[serde(rename = "type")]
+    kind: Spanned<String>,
+    name: Option<Spanned<String>>,
+    a: Spanned<f64>,
+    alpha: Spanned<RawAngle>,
+    d: Spanned<f64>,
+    theta: Option<Spanned<RawAngle>>,
+    limits: Option<Spanned<Vec<RawAngle>>>,
+    mass: Spanned<f64>,
+    com: Spanned<Vec<f64>>,
+    inertia: Option<Spanned<RawInertia>>,
+    shape: Option<Spanned<RawShape>>,
+    actuator: Option<Spanned<RawActuator>>,
+}
+
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum RawAngle {
+    Number(f64),
+    Text(String),
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawInertia {
+    xx: f64,
+    yy: f64,
+    zz: f64,
+    #[serde(default)]
+    xy: f64,
+    #[serde(default)]
+    xz: f64,
+    #[serde(default)]
+    yz: f64,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawShape {
+    #[serde(rename = "type")]
+    kind: String,
+    axis: String,
+    length: Option<f64>,
+    width: Option<f64>,
+    height: Option<f64>,
+    radius: Option<f64>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawActuator {
+    rotor_inertia: Option<Spanned<f64>>,
+    gear_ratio: Option<Spanned<f64>>,
+    viscous: Option<Spanned<f64>>,
+    coulomb: Option<Spanned<Vec<f64>>>,
+}
+
+/// Collects diagnostics against one source text.
+struct Ctxt<'a> {
+    file: &'a str,
+    src: &'a str,
+    errors: Vec<Diagnostic>,
+    warnings: Vec<Diagnostic>,
+}
+
+impl Ctxt<'_> {
+    fn error(&mut self, span: &Range<usize>, message: impl Into<String>) {
+        self.errors.push(Diagnostic::at(self.file, self.src, span.start, message));
+    }
+
+    fn finite(&mut self, v: &Spanned<f64>, what: &str) -> f64 {
+        let x = *v.get_ref();
+        if !x.is_finite() {
+            self.error(&v.span(), format!("{what} must be a finite number, found {x}"));
+            return 0.0;
+        }
+        x
+    }
+
+    fn vec3(&mut self, v: &Spanned<Vec<f64>>, what: &str) -> [f64; 3] {
+        match v.get_ref().as_slice() {
+            [x, y, z] if x.is_finite() && y.is_finite() && z.is_finite() => [*x, *y, *z],
+            [_, _, _] => {
+                self.error(&v.span(), format!("{what} must hold finite numbers"));
+                [0.0; 3]
+            }
+            other => {
+                self.error(&v.span(), format!("{what} must have 3 entries [x, y, z], found {}", other.len()));
+                [0.0; 3]
+            }
+        }
+    }
+
+    fn angle(&mut self, raw: &RawAngle, span: &Range<usize>, what: &str) -> Angle {
+        match raw {
+            RawAngle::Number(x) if x.is_finite() => Angle::from_radians(*x),
+            RawAngle::Number(x) => {
+                self.error(span, format!("{what} must be a finite angle, found {x}"));
+                Angle::ZERO
+            }
+            RawAngle::Text(t) => Angle::parse(t).unwrap_or_else(|e| {
+                self.error(span, format!("{what}: {e}"));
+                Angle::ZERO
+            }),
+        }
+    }
+}
+
+/// Reads a robot from TOML text. `file` names the source in diagnostics.
+pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
+    let raw: RawRobot = toml::from_str(src).map_err(|e| serde_error(&e, src, file))?;
+    let mut cx = Ctxt { file, src, errors: Vec::new(), warnings: Vec::new() };
+
+    let name = raw.name.get_ref().trim().to_string();
+    if name.is_empty() {
+        cx.error(&raw.name.span(), "`name` must not be empty");
+    }
+    let convention = match raw.dh.get_ref().as_str() {
+        "standard" => DhConvention::Standard,
+        "modified" => DhConvention::Modified,
+        other => {
+            let hint = did_you_mean(other, &["standard", "modified"]);
+            cx.error(&raw.dh.span(), format!("unknown DH convention `{other}`: expected \"standard\" or \"modified\"{hint}"));
+            DhConvention::Standard
+        }
+    };
+    let gravity = raw.gravity.as_ref().map_or([0.0, 0.0, -9.81], |g| cx.vec3(g, "`gravity`"));
+    let strict = match raw.physical_consistency.as_ref().map(|s| (s.get_ref().as_str(), s.span())) {
+        None | Some(("error", _)) => true,
+        Some(("warn", _)) => false,
+        Some((other, span)) => {
+            cx.error(&span, format!("`physical_consistency` must be \"error\" or \"warn\", found \"{other}\""));
+            true
+        }
+    };
+    if raw.joints.get_ref().is_empty() {
+        cx.error(&raw.joints.span(), "the robot needs at least one `[[joints]]` entry");
+    }
+    if raw.joints.get_ref().len() > 64 {
+        cx.error(&raw.joints.span(), "at most 64 joints are supported");
+    }
+
+    let mut joints = Vec::new();
+    for (index, rj) in raw.joints.get_ref().iter().enumerate() {
+        joints.push(joint(&mut cx, convention, strict, index, rj));
+    }
+    for (i, j) in joints.iter().enumerate() {
+        if let Some(first) = joints[..i].iter().position(|k| k.name == j.name) {
+            let span = raw.joints.get_ref()[i].name.as_ref().map_or(raw.joints.get_ref()[i].kind.span(), |n| n.span());
+            cx.error(&span, format!("joint name `{}` is used twice (joints {} and {})", j.name, first + 1, i + 1));
+        }
+    }
+
+    if !cx.errors.is_empty() {
+        return Err(Error::new(cx.errors));
+    }
+    Ok(Robot { name, source: file.to_string(), convention, gravity, joints, warnings: cx.warnings })
+}
+
+fn joint(cx: &mut Ctxt<'_>, convention: DhConvention, strict: bool, index: usize, rj: &RawJoint) -> Joint {
+    let label = format!("joint {}", index + 1);
+    let kind = match rj.kind.get_ref().as_str() {
+        "revolute" => JointKind::Revolute,
+        "prismatic" => JointKind::Prismatic,
+        other => {
+            let hint = did_you_mean(other, &["revolute", "prismatic"]);
+            cx.error(&rj.kind.span(), format!("{label}: unknown joint type `{other}`: expected \"revolute\" or \"prismatic\"{hint}"));
+            JointKind::Revolute
+        }
+    };
+    let name = match &rj.name {
+        Some(n) if n.get_ref().trim().is_empty() => {
+            cx.error(&n.span(), format!("{label}: the joint name must not be empty"));
+            String::new()
+        }
+        Some(n) => n.get_ref().clone(),
+        None => format!("q{}", index + 1),
+    };
+    let a = cx.finite(&rj.a, &format!("{label}: `a`"));
+    let d = cx.finite(&rj.d, &format!("{label}: `d`"));
+    let alpha = cx.angle(rj.alpha.get_ref(), &rj.alpha.span(), &format!("{label}: `alpha`"));
+    let theta = rj.theta.as_ref().map_or(Angle::ZERO, |t| cx.angle(t.get_ref(), &t.span(), &format!("{label}: `theta`")));
+    let dh = Dh { a, alpha, d, theta };
+
+    let limits = rj.limits.as_ref().and_then(|l| {
+        let span = l.span();
+        let values: Vec<f64> = l
+            .get_ref()
+            .iter()
+            .map(|v| match (kind, v) {
+                (JointKind::Prismatic, RawAngle::Text(_)) => {
+                    cx.error(&span, format!("{label}: prismatic limits are lengths in metres, not angles"));
+                    0.0
+                }
+                _ => cx.angle(v, &span, &format!("{label}: `limits`")).radians,
+            })
+            .collect();
+        match values.as_slice() {
+            [lo, hi] if lo < hi => Some([*lo, *hi]),
+            [_, _] => {
+                cx.error(&span, format!("{label}: `limits` must be [lower, upper] with lower < upper"));
+                None
+            }
+            _ => {
+                cx.error(&span, format!("{label}: `limits` must have two entries [lower, upper]"));
+                None
+            }
+        }
+    });
+
+    let mass = cx.finite(&rj.mass, &format!("{label}: `mass`"));
+    if mass < 0.0 {
+        cx.error(&rj.mass.span(), format!("{label}: `mass` must not be negative, found {mass}"));
+    }
+    let com = cx.vec3(&rj.com, &format!("{label}: `com`"));
+    let inertia = match (&rj.inertia, &rj.shape) {
+        (Some(i), None) => inertia_tensor(cx, &label, i),
+        (None, Some(s)) => shape(cx, &label, s).map_or([[0.0; 3]; 3], |s| s.inertia(mass)),
+        (Some(_), Some(s)) => {
+            cx.error(&s.span(), format!("{label}: give either `inertia` or `shape`, not both"));
+            [[0.0; 3]; 3]
+        }
+        (None, None) if mass == 0.0 => [[0.0; 3]; 3],
+        (None, None) => {
+            cx.error(
+                &rj.mass.span(),
+                format!("{label}: a link with mass needs `inertia` or `shape` (for a point mass write inertia = {{ xx = 0, yy = 0, zz = 0 }})"),
+            );
+            [[0.0; 3]; 3]
+        }
+    };
+    let span = rj.inertia.as_ref().map_or(rj.mass.span(), |i| i.span());
+    let moments = principal_moments(&inertia);
+    if !is_positive_semidefinite(&moments) {
+        cx.error(&span, format!("{label}: the inertia tensor is not positive semi-definite (principal moments {moments:?})"));
+    } else if let Some(why) = triangle_violation(&moments) {
+        let msg = format!("{label}: the inertia tensor is not physically consistent: {why}");
+        if strict {
+            cx.error(&span, format!("{msg} (set physical_consistency = \"warn\" at the top of the file to accept it)"));
+        } else {
+            cx.warnings.push(Diagnostic::at(cx.file, cx.src, span.start, msg).warning());
+        }
+    }
+
+    let actuator = rj.actuator.as_ref().map_or_else(Actuator::default, |a| actuator(cx, &label, a.get_ref()));
+    let (before, angle_offset, after) = Joint::dh_frames(convention, kind, &dh);
+    Joint { name, kind, before, angle_offset, after, dh, limits, inertial: Inertial { mass, com, inertia }, actuator }
+}
+
+fn inertia_tensor(cx: &mut Ctxt<'_>, label: &str, i: &Spanned<RawInertia>) -> [[f64; 3]; 3] {
+    let r = i.get_ref();
+    let values = [r.xx, r.yy, r.zz, r.xy, r.xz, r.yz];
+    if values.iter().any(|v| !v.is_finite()) {
+        cx.error(&i.span(), format!("{label}: `inertia` must hold finite numbers"));
+        return [[0.0; 3]; 3];
+    }
+    [[r.xx, r.xy, r.xz], [r.xy, r.yy, r.yz], [r.xz, r.yz, r.zz]]
+}
+
+fn shape(cx: &mut Ctxt<'_>, label: &str, s: &Spanned<RawShape>) -> Option<Shape> {
+    let r = s.get_ref();
+    let span = s.span();
+    let axis = match r.axis.as_str() {
+        "x" => Axis::X,
+        "y" => Axis::Y,
+        "z" => Axis::Z,
+        other => {
+            cx.error(&span, format!("{label}: shape axis must be \"x\", \"y\" or \"z\", found \"{other}\""));
+            return None;
+        }
+    };
+    let fields = [("length", r.length), ("width", r.width), ("height", r.height), ("radius", r.radius)];
+    let (needed, shape): (&[&str], fn(Axis, [f64; 4]) -> Shape) = match r.kind.as_str() {
+        "rod" => (&["length"], |axis, v| Shape::Rod { axis, length: v[0] }),
+        "box" => (&["length", "width", "height"], |axis, v| Shape::Box { axis, length: v[0], width: v[1], height: v[2] }),
+        "cylinder" => (&["radius", "length"], |axis, v| Shape::Cylinder { axis, length: v[0], radius: v[3] }),
+        other => {
+            let hint = did_you_mean(other, &["rod", "box", "cylinder"]);
+            cx.error(&span, format!("{label}: unknown shape `{other}`: expected \"rod\", \"box\" or \"cylinder\"{hint}"));
+            return None;
+        }
+    };
+    let mut ok = true;
+    for (field, value) in fields {
+        match (needed.contains(&field), value) {
+            (true, None) => {
+                cx.error(&span, format!("{label}: a {} shape needs `{field}`", r.kind));
+                ok = false;
+            }
+            (true, Some(v)) if !(v.is_finite() && v > 0.0) => {
+                cx.error(&span, format!("{label}: shape `{field}` must be a positive finite number, found {v}"));
+                ok = false;
+            }
+            (false, Some(_)) => {
+                cx.error(&span, format!("{label}: a {} shape has no `{field}` (it takes {})", r.kind, needed.join(", ")));
+                ok = false;
+            }
+            _ => {}
+        }
+    }
+    let v = fields.map(|(_, v)| v.unwrap_or(0.0));
+    ok.then(|| shape(axis, v))
+}
+
+fn actuator(cx: &mut Ctxt<'_>, label: &str, a: &RawActuator) -> Actuator {
+    let mut out = Actuator::default();
+    let mut nonneg = |cx: &mut Ctxt<'_>, v: &Option<Spanned<f64>>, what: &str, default: f64| -> f64 {
+        v.as_ref().map_or(default, |v| {
+            let x = cx.finite(v, &format!("{label}: actuator `{what}`"));
+            if x < 0.0 {
+                cx.error(&v.span(), format!("{label}: actuator `{what}` must not be negative, found {x}"));
+            }
+            x
+        })
+    };
+    out.rotor_inertia = nonneg(cx, &a.rotor_inertia, "rotor_inertia", 0.0);
+    out.viscous = nonneg(cx, &a.viscous, "viscous", 0.0);
+    if let Some(n) = &a.gear_ratio {
+        out.gear_ratio = cx.finite(n, &format!("{label}: actuator `gear_ratio`"));
+        if out.gear_ratio == 0.0 {
+            cx.error(&n.span(), format!("{label}: actuator `gear_ratio` must not be zero"));
+        }
+    }
+    if let Some(c) = &a.coulomb {
+        match c.get_ref().as_slice() {
+            [p, m] if p.is_finite() && m.is_finite() && *p >= 0.0 && *m <= 0.0 => out.coulomb = [*p, *m],
+            [_, _] => cx.error(
+                &c.span(),
+                format!("{label}: actuator `coulomb` = [c_plus, c_minus] must be finite with c_plus >= 0 and c_minus <= 0 (friction opposes motion)"),
+            ),
+            _ => cx.error(&c.span(), format!("{label}: actuator `coulomb` must have two entries [c_plus, c_minus]")),
+        }
+    }
+    out
+}
+
+/// Turns a serde/TOML error into a located diagnostic, with a hint for misspelt keys.
+fn serde_error(e: &toml::de::Error, src: &str, file: &str) -> Error {
+    let offset = e.span().map_or(0, |s| s.start);
+    let mut message = e.message().trim().to_string();
+    if let Some(rest) = message.strip_prefix("unknown field `") {
+        if let Some((field, expected)) = rest.split_once("`, expected") {
+            let candidates: Vec<&str> = expected.split('`').skip(1).step_by(2).collect();
+            message.push_str(&did_you_mean(field, &candidates));
+        }
+    }
+    let mut d = Diagnostic::at(file, src, offset, message);
+    if e.span().is_none() {
+        d.location = None;
+    }
+    Error::from(d)
+}
+
+/// ", did you mean `x`?" for the closest candidate within a small edit distance.
+pub(crate) fn did_you_mean(word: &str, candidates: &[&str]) -> String {
+    candidates
+        .iter()
+        .map(|c| (edit_distance(word, c), *c))
+        .filter(|(d, c)| *d <= 2.max(c.len() / 3))
+        .min()
+        .map_or(String::new(), |(_, c)| format!(", did you mean `{c}`?"))
+}
+
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for (j, cb) in b.iter().enumerate() {
+            let cur = row[j + 1];
+            row[j + 1] = (prev + usize::from(ca != *cb)).min(row[j] + 1).min(cur + 1);
+            prev = cur;
+        }
+    }
+    row[b.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const PENDULUM: &str = r#"
+name = "pendulum"
+dh = "standard"
+gravity = [0, -9.81, 0]
+
+[[joints]]
+type = "revolute"
+a = 1.0
+alpha = 0
+d = 0
+mass = 2.0
+com = [0, 0, 0]
+inertia = { xx = 0, yy = 0, zz = 0 }
+"#;
+
+    fn err(src: &str) -> String {
+        parse_toml(src, "r.toml").unwrap_err().to_string()
+    }
+
+    #[test]
+    fn reads_a_pendulum() {
+        let r = parse_toml(PENDULUM, "p.toml").unwrap();
+        assert_eq!(r.dof(), 1);
+        assert_eq!(r.gravity, [0.0, -9.81, 0.0]);
+        assert_eq!(r.joints[0].name, "q1");
+        assert_eq!(r.joints[0].after[0][3], 1.0);
+    }
+
+    #[test]
+    fn typos_are_located_and_hinted() {
+        let e = err(&PENDULUM.replace("alpha = 0", "alhpa = 0"));
+        assert!(e.starts_with("r.toml:9:1: error: unknown field `alhpa`"), "{e}");
+        assert!(e.contains("did you mean `alpha`?"), "{e}");
+        let e = err(&PENDULUM.replace("\"revolute\"", "\"revolut\""));
+        assert!(e.starts_with("r.toml:7:8: error: joint 1: unknown joint type `revolut`"), "{e}");
+        assert!(e.contains("did you mean `revolute`?"), "{e}");
+    }
+
+    #[test]
+    fn errors_are_collected() {
+        let src = PENDULUM.replace("mass = 2.0", "mass = -2.0").replace("com = [0, 0, 0]", "com = [0, 0]");
+        let e = parse_toml(&src, "r.toml").unwrap_err();
+        assert_eq!(e.diagnostics.len(), 2, "{e}");
+        assert!(e.diagnostics[0].message.contains("must not be negative"));
+        assert_eq!(e.diagnostics[0].location, Some((11, 8)));
+        assert!(e.diagnostics[1].message.contains("3 entries"));
+    }
+
+    #[test]
+    fn physical_consistency_is_an_error_unless_relaxed() {
+        let bad = PENDULUM.replace("zz = 0 }", "zz = 1 }");
+        assert!(err(&bad).contains("triangle inequality"));
+        let relaxed = bad.replace("dh = \"standard\"", "dh = \"standard\"\nphysical_consistency = \"warn\"");
+        let r = parse_toml(&relaxed, "r.toml").unwrap();
+        assert_eq!(r.warnings.len(), 1);
+        let not_psd = PENDULUM.replace("xx = 0, yy = 0, zz = 0", "xx = 1, yy = 1, zz = 1, xy = 2");
+        assert!(err(&not_psd).contains("not positive semi-definite"));
+    }
+
+    #[test]
+    fn bad_values() {
+        assert!(err(&PENDULUM.replace("alpha = 0", "alpha = \"ninety\"")).contains("cannot read angle"));
+        assert!(err(&PENDULUM.replace("a = 1.0", "a = nan")).contains("finite"));
+        assert!(err(&PENDULUM.replace("dh = \"standard\"", "dh = \"standart\"")).contains("did you mean `standard`?"));
+        assert!(err(&PENDULUM.replace("inertia = { xx = 0, yy = 0, zz = 0 }", "")).contains("needs `inertia` or `shape`"));
+        let coul = format!("{PENDULUM}actuator = {{ coulomb = [-0.1, 0.1] }}\n");
+        assert!(err(&coul).contains("friction opposes motion"));
+        let shape = PENDULUM.replace("inertia = { xx = 0, yy = 0, zz = 0 }", "shape = { type = \"rod\", axis = \"x\" }");
+        assert!(err(&shape).contains("a rod shape needs `length`"));
+    }
+
+    #[test]
+    fn edit_distance_works() {
+        assert_eq!(edit_distance("kitten", "sitting"), 3);
+        assert_eq!(did_you_mean("prismatik", &["revolute", "prismatic"]), ", did you mean `prismatic`?");
+        assert_eq!(did_you_mean("spherical", &["revolute", "prismatic"]), "");
+    }
+}
