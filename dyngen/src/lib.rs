@@ -3,6 +3,7 @@
 
 pub mod error;
 pub mod robot;
+pub mod sym;
 
 pub use error::{Diagnostic, Error, Severity};
 pub use robot::Robot;

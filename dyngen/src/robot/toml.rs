@@ -328,7 +328,7 @@ fn shape(cx: &mut Ctxt<'_>, label: &str, s: &Spanned<RawShape>) -> Option<Shape>
 
 fn actuator(cx: &mut Ctxt<'_>, label: &str, a: &RawActuator) -> Actuator {
     let mut out = Actuator::default();
-    let mut nonneg = |cx: &mut Ctxt<'_>, v: &Option<Spanned<f64>>, what: &str, default: f64| -> f64 {
+    let nonneg = |cx: &mut Ctxt<'_>, v: &Option<Spanned<f64>>, what: &str, default: f64| -> f64 {
         v.as_ref().map_or(default, |v| {
             let x = cx.finite(v, &format!("{label}: actuator `{what}`"));
             if x < 0.0 {

@@ -1,0 +1,113 @@
+//! Memoised differentiation with respect to a joint position q_j.
+
+use super::{Graph, Id, Node, Var};
+
+impl Graph {
+    /// `d expr / d q_j`, memoised per (node, joint). Nodes that do not depend on q_j
+    /// are never visited.
+    pub fn diff(&mut self, root: Id, joint: u8) -> Id {
+        let bit = 1u64 << joint;
+        if self.deps(root) & bit == 0 {
+            return self.zero();
+        }
+        if let Some(&d) = self.diff_memo.get(&(root, joint)) {
+            return d;
+        }
+        // The sub-graph that depends on q_j and is not yet differentiated, children first.
+        let mut todo = Vec::new();
+        let mut seen = std::collections::HashSet::new();
+        let mut stack = vec![root];
+        while let Some(id) = stack.pop() {
+            if self.deps(id) & bit == 0 || self.diff_memo.contains_key(&(id, joint)) || !seen.insert(id) {
+                continue;
+            }
+            todo.push(id);
+            stack.extend(super::children(self.node(id)));
+        }
+        todo.sort();
+        for id in todo {
+            let d = self.diff_node(id, joint);
+            self.diff_memo.insert((id, joint), d);
+        }
+        self.diff_memo[&(root, joint)]
+    }
+
+    fn d_of(&self, id: Id, joint: u8) -> Id {
+        if self.deps(id) & (1u64 << joint) == 0 { self.zero() } else { self.diff_memo[&(id, joint)] }
+    }
+
+    fn diff_node(&mut self, id: Id, joint: u8) -> Id {
+        match self.node(id).clone() {
+            Node::Const(_) | Node::Coulomb(..) => self.zero(),
+            Node::Var(v) => match v {
+                Var::Q(j) if j == joint => self.one(),
+                Var::Sin(j) if j == joint => self.var(Var::Cos(j)),
+                Var::Cos(j) if j == joint => {
+                    let s = self.var(Var::Sin(j));
+                    self.neg(s)
+                }
+                _ => self.zero(),
+            },
+            Node::Add(terms, _) => {
+                let parts: Vec<(Id, f64)> = terms.iter().map(|(t, c)| (self.d_of(*t, joint), c.get())).collect();
+                self.linear(parts, 0.0)
+            }
+            Node::Mul(factors, coef) => {
+                let mut parts = Vec::new();
+                for (k, &(f, p)) in factors.iter().enumerate() {
+                    let df = self.d_of(f, joint);
+                    if df == self.zero() {
+                        continue;
+                    }
+                    // p f^(p-1) df times the other factors.
+                    let mut items = vec![df];
+                    for (l, &(g, q)) in factors.iter().enumerate() {
+                        let q = if l == k { q - 1 } else { q };
+                        items.extend(std::iter::repeat_n(g, q as usize));
+                    }
+                    let term = self.product(items);
+                    parts.push((term, coef.get() * f64::from(p)));
+                }
+                self.linear(parts, 0.0)
+            }
+            Node::Inv(x) => {
+                let dx = self.d_of(x, joint);
+                let sq = self.product([id, id, dx]);
+                self.neg(sq)
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::{Env, Evaluator};
+    use super::*;
+
+    #[test]
+    fn derivatives_match_finite_differences() {
+        let mut g = Graph::new(vec![0.3, 0.0]);
+        let s0 = g.var(Var::Sin(0));
+        let c0 = g.var(Var::Cos(0));
+        let q1 = g.var(Var::Q(1));
+        let s0c0 = g.product([s0, c0, q1, q1]);
+        let sum = g.linear([(s0c0, 2.0), (c0, -1.5)], 0.5);
+        let inv = g.inv(sum);
+        let e = g.product([inv, s0, q1]);
+        let d0 = g.diff(e, 0);
+        let d1 = g.diff(e, 1);
+        assert_eq!(g.diff(e, 0), d0, "memoised");
+        let ev = Evaluator::new(&g, &[e, d0, d1]);
+        let at = |q: [f64; 2]| ev.eval(&g, &Env::positions(&q))[0];
+        let q = [0.7, -1.3];
+        let v = ev.eval(&g, &Env::positions(&q));
+        let h = 1e-6;
+        let fd0 = (at([q[0] + h, q[1]]) - at([q[0] - h, q[1]])) / (2.0 * h);
+        let fd1 = (at([q[0], q[1] + h]) - at([q[0], q[1] - h])) / (2.0 * h);
+        assert!((v[1] - fd0).abs() < 1e-6, "{} vs {}", v[1], fd0);
+        assert!((v[2] - fd1).abs() < 1e-6, "{} vs {}", v[2], fd1);
+        assert_eq!(g.diff(d1, 1) == g.zero(), false);
+        let c = g.constant(4.0);
+        assert_eq!(g.diff(c, 0), g.zero());
+    }
+}

@@ -1,0 +1,515 @@
+//! The expression graph: a hash-consed arena of canonical nodes.
+//!
+//! Nodes live in one `Vec`, children before parents, and equal nodes are stored once, so
+//! equality is an id comparison and common subexpressions are shared from the start (the
+//! egg `RecExpr` idea). Every constructor canonicalises: constants fold, exact zeros and
+//! ones vanish, sums collect like terms with sorted operands, products merge powers, and
+//! `X cos^2 q + X sin^2 q` collapses to `X`. Products of small sums are distributed when the
+//! result stays below [`Graph::expand_limit`] terms, which is where trigonometric identities
+//! show up; larger products are kept factored, so nothing is ever expanded as a tree.
+
+mod diff;
+mod eval;
+
+pub use eval::{Env, Evaluator};
+
+use std::collections::{BTreeMap, HashMap};
+
+/// A node's index in its graph.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Id(u32);
+
+impl Id {
+    /// The index into the node arena.
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+/// An f64 that can be hashed: its bits, with -0.0 stored as 0.0.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Coef(u64);
+
+impl Coef {
+    /// Wraps a finite value.
+    pub fn new(v: f64) -> Coef {
+        debug_assert!(v.is_finite(), "non-finite constant {v}");
+        Coef(if v == 0.0 { 0 } else { v.to_bits() })
+    }
+    /// The value.
+    pub fn get(self) -> f64 {
+        f64::from_bits(self.0)
+    }
+}
+
+/// The inputs an expression can depend on. Joints are 0-based here.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Var {
+    /// Joint position q_j.
+    Q(u8),
+    /// Joint velocity.
+    Qd(u8),
+    /// Joint acceleration.
+    Qdd(u8),
+    /// Joint torque or force.
+    Tau(u8),
+    /// sin(q_j + offset_j), one atom per revolute joint.
+    Sin(u8),
+    /// cos(q_j + offset_j).
+    Cos(u8),
+}
+
+/// One canonical node.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum Node {
+    /// A constant.
+    Const(Coef),
+    /// An input.
+    Var(Var),
+    /// `constant + sum coef_k * term_k`: at least two parts, terms sorted by id and distinct,
+    /// no term is a constant, a sum or a product with a coefficient other than 1.
+    Add(Box<[(Id, Coef)]>, Coef),
+    /// `coef * prod factor_k ^ power_k`: factors sorted and distinct, none a constant or a product.
+    Mul(Box<[(Id, u32)]>, Coef),
+    /// `1 / x`, kept opaque.
+    Inv(Id),
+    /// Coulomb friction of a velocity: `plus` if x > 0, `minus` if x < 0, else 0.
+    Coulomb(Id, Coef, Coef),
+}
+
+/// The arena. See the module documentation.
+#[derive(Clone, Debug)]
+pub struct Graph {
+    nodes: Vec<Node>,
+    memo: HashMap<Node, Id>,
+    /// Bit j set when a node depends on q_j.
+    deps: Vec<u64>,
+    diff_memo: HashMap<(Id, u8), Id>,
+    angle_offsets: Vec<f64>,
+    /// Products of sums are distributed when they give at most this many terms.
+    pub expand_limit: usize,
+}
+
+/// The default of [`Graph::expand_limit`].
+pub const DEFAULT_EXPAND_LIMIT: usize = 12;
+
+impl Graph {
+    /// An empty graph for a robot whose revolute atoms are sin(q_j + offsets[j]).
+    pub fn new(angle_offsets: Vec<f64>) -> Graph {
+        let mut g = Graph {
+            nodes: Vec::new(),
+            memo: HashMap::new(),
+            deps: Vec::new(),
+            diff_memo: HashMap::new(),
+            angle_offsets,
+            expand_limit: DEFAULT_EXPAND_LIMIT,
+        };
+        g.constant(0.0);
+        g.constant(1.0);
+        g
+    }
+
+    /// Number of nodes.
+    pub fn len(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// Whether the graph has no nodes (never true: 0 and 1 are always there).
+    pub fn is_empty(&self) -> bool {
+        self.nodes.is_empty()
+    }
+
+    /// The node behind an id.
+    pub fn node(&self, id: Id) -> &Node {
+        &self.nodes[id.index()]
+    }
+
+    /// The offset inside sin/cos of joint j.
+    pub fn angle_offset(&self, joint: u8) -> f64 {
+        self.angle_offsets.get(joint as usize).copied().unwrap_or(0.0)
+    }
+
+    /// The joints (bit j for q_j) an expression depends on.
+    pub fn deps(&self, id: Id) -> u64 {
+        self.deps[id.index()]
+    }
+
+    /// The value of a constant node.
+    pub fn as_const(&self, id: Id) -> Option<f64> {
+        match self.node(id) {
+            Node::Const(c) => Some(c.get()),
+            _ => None,
+        }
+    }
+
+    fn intern(&mut self, node: Node) -> Id {
+        if let Some(&id) = self.memo.get(&node) {
+            return id;
+        }
+        let deps = match &node {
+            Node::Const(_) => 0,
+            Node::Var(Var::Q(j) | Var::Sin(j) | Var::Cos(j)) => 1u64 << j,
+            Node::Var(_) => 0,
+            Node::Add(terms, _) => terms.iter().fold(0, |m, (t, _)| m | self.deps[t.index()]),
+            Node::Mul(factors, _) => factors.iter().fold(0, |m, (f, _)| m | self.deps[f.index()]),
+            Node::Inv(x) | Node::Coulomb(x, ..) => self.deps[x.index()],
+        };
+        let id = Id(u32::try_from(self.nodes.len()).expect("expression graph exceeds 2^32 nodes"));
+        debug_assert!(children(&node).all(|c| c < id), "children must precede parents");
+        self.nodes.push(node.clone());
+        self.deps.push(deps);
+        self.memo.insert(node, id);
+        id
+    }
+
+    /// A constant.
+    pub fn constant(&mut self, v: f64) -> Id {
+        self.intern(Node::Const(Coef::new(v)))
+    }
+
+    /// 0.
+    pub fn zero(&self) -> Id {
+        Id(0)
+    }
+
+    /// 1.
+    pub fn one(&self) -> Id {
+        Id(1)
+    }
+
+    /// An input.
+    pub fn var(&mut self, v: Var) -> Id {
+        self.intern(Node::Var(v))
+    }
+
+    /// `a + b`.
+    pub fn add(&mut self, a: Id, b: Id) -> Id {
+        self.linear([(a, 1.0), (b, 1.0)], 0.0)
+    }
+
+    /// `a - b`.
+    pub fn sub(&mut self, a: Id, b: Id) -> Id {
+        self.linear([(a, 1.0), (b, -1.0)], 0.0)
+    }
+
+    /// `-a`.
+    pub fn neg(&mut self, a: Id) -> Id {
+        self.scale(a, -1.0)
+    }
+
+    /// `c * a`.
+    pub fn scale(&mut self, a: Id, c: f64) -> Id {
+        self.linear([(a, c)], 0.0)
+    }
+
+    /// The sum of many expressions.
+    pub fn sum(&mut self, items: impl IntoIterator<Item = Id>) -> Id {
+        self.linear(items.into_iter().map(|i| (i, 1.0)), 0.0)
+    }
+
+    /// `constant + sum c_k x_k`, canonicalised.
+    pub fn linear(&mut self, items: impl IntoIterator<Item = (Id, f64)>, constant: f64) -> Id {
+        let mut constant = constant;
+        let mut terms: BTreeMap<Id, f64> = BTreeMap::new();
+        for (id, c) in items {
+            if c == 0.0 {
+                continue;
+            }
+            match self.node(id).clone() {
+                Node::Const(v) => constant += c * v.get(),
+                Node::Add(ts, k) => {
+                    constant += c * k.get();
+                    for (t, ct) in ts.iter() {
+                        *terms.entry(*t).or_insert(0.0) += c * ct.get();
+                    }
+                }
+                Node::Mul(fs, k) if k.get() != 1.0 => {
+                    let unit = self.monomial(fs.to_vec(), 1.0);
+                    *terms.entry(unit).or_insert(0.0) += c * k.get();
+                }
+                _ => *terms.entry(id).or_insert(0.0) += c,
+            }
+        }
+        terms.retain(|_, c| *c != 0.0);
+        constant += self.pythagoras(&mut terms);
+        match (terms.len(), constant) {
+            (0, _) => self.constant(constant),
+            (1, 0.0) => {
+                let (&t, &c) = terms.iter().next().expect("one term");
+                self.scaled_term(t, c)
+            }
+            _ => {
+                let terms: Box<[(Id, Coef)]> = terms.into_iter().map(|(t, c)| (t, Coef::new(c))).collect();
+                self.intern(Node::Add(terms, Coef::new(constant)))
+            }
+        }
+    }
+
+    /// `c * t` for a term of a sum (never a constant, a sum or a scaled product).
+    fn scaled_term(&mut self, t: Id, c: f64) -> Id {
+        if c == 1.0 {
+            return t;
+        }
+        match self.node(t).clone() {
+            Node::Mul(fs, _) => self.monomial(fs.to_vec(), c),
+            _ => self.intern(Node::Mul(Box::new([(t, 1)]), Coef::new(c))),
+        }
+    }
+
+    /// Applies `a X cos^2 + b X sin^2 = a X + (b - a) X sin^2` wherever both terms are present.
+    /// Returns the constant that appears when X = 1.
+    fn pythagoras(&mut self, terms: &mut BTreeMap<Id, f64>) -> f64 {
+        let mut constant = 0.0;
+        loop {
+            let mut rewrite = None;
+            'search: for (&t, &a) in terms.iter() {
+                let Node::Mul(fs, _) = self.node(t) else { continue };
+                for (k, &(f, p)) in fs.iter().enumerate() {
+                    let Node::Var(Var::Cos(j)) = *self.node(f) else { continue };
+                    if p < 2 {
+                        continue;
+                    }
+                    let Some(&sin) = self.memo.get(&Node::Var(Var::Sin(j))) else { continue };
+                    let mut rest = fs.to_vec();
+                    rest[k].1 -= 2;
+                    let mut partner = rest.clone();
+                    match partner.iter_mut().find(|(g, _)| *g == sin) {
+                        Some(entry) => entry.1 += 2,
+                        None => partner.push((sin, 2)),
+                    }
+                    let Some(partner) = self.lookup_monomial(partner) else { continue };
+                    if let Some(&b) = terms.get(&partner) {
+                        rewrite = Some((t, a, rest, partner, b));
+                        break 'search;
+                    }
+                }
+            }
+            let Some((t, a, rest, partner, b)) = rewrite else { return constant };
+            terms.remove(&t);
+            *terms.get_mut(&partner).expect("partner present") = b - a;
+            let x = self.monomial(rest, 1.0);
+            if x == self.one() {
+                constant += a;
+            } else {
+                *terms.entry(x).or_insert(0.0) += a;
+            }
+            terms.retain(|_, c| *c != 0.0);
+        }
+    }
+
+    fn lookup_monomial(&self, mut factors: Vec<(Id, u32)>) -> Option<Id> {
+        factors.retain(|(_, p)| *p > 0);
+        factors.sort();
+        match factors.as_slice() {
+            [] => Some(self.one()),
+            [(f, 1)] => Some(*f),
+            _ => self.memo.get(&Node::Mul(factors.into_boxed_slice(), Coef::new(1.0))).copied(),
+        }
+    }
+
+    /// `coef * prod f^p` for factors that are neither constants nor products.
+    fn monomial(&mut self, mut factors: Vec<(Id, u32)>, coef: f64) -> Id {
+        factors.retain(|(_, p)| *p > 0);
+        factors.sort();
+        debug_assert!(factors.windows(2).all(|w| w[0].0 != w[1].0));
+        match (factors.as_slice(), coef) {
+            (_, 0.0) => self.zero(),
+            ([], _) => self.constant(coef),
+            ([(f, 1)], 1.0) => *f,
+            _ => self.intern(Node::Mul(factors.into_boxed_slice(), Coef::new(coef))),
+        }
+    }
+
+    /// `a * b`.
+    pub fn mul(&mut self, a: Id, b: Id) -> Id {
+        self.product([a, b])
+    }
+
+    /// The product of many expressions, canonicalised, with small sums distributed.
+    pub fn product(&mut self, items: impl IntoIterator<Item = Id>) -> Id {
+        let (coef, factors) = self.collect_factors(items);
+        if coef == 0.0 {
+            return self.zero();
+        }
+        // Sizes of the sums among the factors, counting a constant as a term.
+        let mut combos = 1usize;
+        let mut has_sum = false;
+        for (f, p) in &factors {
+            if let Node::Add(ts, k) = self.node(*f) {
+                has_sum = true;
+                let n = ts.len() + usize::from(k.get() != 0.0);
+                for _ in 0..*p {
+                    combos = combos.saturating_mul(n);
+                }
+            }
+        }
+        if !has_sum || combos > self.expand_limit {
+            return self.monomial(factors, coef);
+        }
+        // Distribute: start from the monomial part, multiply in each sum term by term.
+        let mut partial: Vec<(Vec<(Id, u32)>, f64)> = vec![(Vec::new(), coef)];
+        for (f, p) in factors {
+            let node = self.node(f).clone();
+            match node {
+                Node::Add(ts, k) => {
+                    for _ in 0..p {
+                        let mut next = Vec::with_capacity(partial.len() * (ts.len() + 1));
+                        for (fs, c) in &partial {
+                            if k.get() != 0.0 {
+                                next.push((fs.clone(), c * k.get()));
+                            }
+                            for (t, ct) in ts.iter() {
+                                let mut g = fs.clone();
+                                self.push_factor(&mut g, *t, 1);
+                                next.push((g, c * ct.get()));
+                            }
+                        }
+                        partial = next;
+                    }
+                }
+                _ => {
+                    for (fs, _) in &mut partial {
+                        self.push_factor(fs, f, p);
+                    }
+                }
+            }
+        }
+        let terms: Vec<(Id, f64)> = partial.into_iter().map(|(fs, c)| (self.monomial(fs, 1.0), c)).collect();
+        self.linear(terms, 0.0)
+    }
+
+    /// Adds `f^p` to a factor list, opening up products (terms of sums are unit products or atoms).
+    fn push_factor(&self, fs: &mut Vec<(Id, u32)>, f: Id, p: u32) {
+        let put = |fs: &mut Vec<(Id, u32)>, f: Id, p: u32| match fs.iter_mut().find(|(g, _)| *g == f) {
+            Some(e) => e.1 += p,
+            None => fs.push((f, p)),
+        };
+        match self.node(f) {
+            Node::Mul(inner, k) => {
+                debug_assert_eq!(k.get(), 1.0);
+                for (g, q) in inner.iter() {
+                    put(fs, *g, q * p);
+                }
+            }
+            _ => put(fs, f, p),
+        }
+    }
+
+    fn collect_factors(&mut self, items: impl IntoIterator<Item = Id>) -> (f64, Vec<(Id, u32)>) {
+        let mut coef = 1.0;
+        let mut factors: Vec<(Id, u32)> = Vec::new();
+        for id in items {
+            match self.node(id) {
+                Node::Const(v) => coef *= v.get(),
+                Node::Mul(fs, k) => {
+                    coef *= k.get();
+                    let fs = fs.clone();
+                    for (f, p) in fs.iter() {
+                        self.push_factor(&mut factors, *f, *p);
+                    }
+                }
+                _ => self.push_factor(&mut factors, id, 1),
+            }
+        }
+        (coef, factors)
+    }
+
+    /// `1 / x`.
+    pub fn inv(&mut self, x: Id) -> Id {
+        match self.node(x) {
+            Node::Const(v) => {
+                let v = v.get();
+                self.constant(1.0 / v)
+            }
+            _ => self.intern(Node::Inv(x)),
+        }
+    }
+
+    /// Coulomb friction levels of a velocity: `plus` for x > 0, `minus` for x < 0, 0 at 0.
+    pub fn coulomb(&mut self, x: Id, plus: f64, minus: f64) -> Id {
+        if plus == 0.0 && minus == 0.0 {
+            return self.zero();
+        }
+        self.intern(Node::Coulomb(x, Coef::new(plus), Coef::new(minus)))
+    }
+
+    /// Every node reachable from `roots`, in ascending id order (children first).
+    pub fn reachable(&self, roots: &[Id]) -> Vec<Id> {
+        let mut seen = vec![false; self.nodes.len()];
+        let mut stack: Vec<Id> = roots.to_vec();
+        while let Some(id) = stack.pop() {
+            if std::mem::replace(&mut seen[id.index()], true) {
+                continue;
+            }
+            stack.extend(children(self.node(id)));
+        }
+        seen.iter().enumerate().filter(|(_, s)| **s).map(|(i, _)| Id(i as u32)).collect()
+    }
+}
+
+/// The children of a node.
+pub fn children(node: &Node) -> impl Iterator<Item = Id> + '_ {
+    let (a, b): (&[(Id, Coef)], &[(Id, u32)]) = match node {
+        Node::Add(ts, _) => (ts, &[]),
+        Node::Mul(fs, _) => (&[], fs),
+        _ => (&[], &[]),
+    };
+    let single = match node {
+        Node::Inv(x) | Node::Coulomb(x, ..) => Some(*x),
+        _ => None,
+    };
+    a.iter().map(|(t, _)| *t).chain(b.iter().map(|(f, _)| *f)).chain(single)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hash_consing_and_folding() {
+        let mut g = Graph::new(vec![0.0; 2]);
+        let x = g.var(Var::Q(0));
+        let y = g.var(Var::Q(1));
+        let a = g.add(x, y);
+        let b = g.add(y, x);
+        assert_eq!(a, b, "commutative operands are sorted");
+        let two = g.constant(2.0);
+        let three = g.constant(3.0);
+        let six = g.mul(two, three);
+        assert_eq!(g.as_const(six), Some(6.0));
+        let z = g.sub(a, b);
+        assert_eq!(z, g.zero());
+        let x2 = g.add(x, x);
+        assert_eq!(x2, g.scale(x, 2.0));
+        let one = g.one();
+        assert_eq!(g.mul(x, one), x);
+        let zero = g.zero();
+        assert_eq!(g.mul(x, zero), zero);
+        let sq = g.product([x, x]);
+        assert_eq!(g.mul(x, x), sq);
+    }
+
+    #[test]
+    fn pythagoras_applies() {
+        let mut g = Graph::new(vec![0.0; 2]);
+        let s = g.var(Var::Sin(0));
+        let c = g.var(Var::Cos(0));
+        let x = g.var(Var::Q(1));
+        let s2 = g.product([s, s]);
+        let c2 = g.product([c, c]);
+        let sum = g.add(s2, c2);
+        assert_eq!(g.as_const(sum), Some(1.0));
+        // 3 x c^2 + 3 x s^2 = 3 x
+        let t1 = g.product([x, c, c]);
+        let t2 = g.product([x, s, s]);
+        let e = g.linear([(t1, 3.0), (t2, 3.0)], 0.0);
+        let x3 = g.scale(x, 3.0);
+        assert_eq!(e, x3);
+        // (c x + s)(c x - s) ... expands and stays correct; (c + s)^2 = 1 + 2 s c
+        let cs = g.add(c, s);
+        let sq = g.mul(cs, cs);
+        let sc = g.mul(s, c);
+        let expect = g.linear([(sc, 2.0)], 1.0);
+        assert_eq!(sq, expect);
+    }
+}
