@@ -59,7 +59,11 @@ impl fmt::Display for Diagnostic {
             Severity::Warning => "warning",
         };
         match self.location {
-            Some((line, col)) => write!(f, "{}:{}:{}: {}: {}", self.file, line, col, kind, self.message),
+            Some((line, col)) => write!(
+                f,
+                "{}:{}:{}: {}: {}",
+                self.file, line, col, kind, self.message
+            ),
             None => write!(f, "{}: {}: {}", self.file, kind, self.message),
         }
     }
@@ -95,7 +99,9 @@ impl Error {
 
 impl From<Diagnostic> for Error {
     fn from(d: Diagnostic) -> Self {
-        Error { diagnostics: vec![d] }
+        Error {
+            diagnostics: vec![d],
+        }
     }
 }
 

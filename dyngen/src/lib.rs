@@ -1,9 +1,63 @@
 //! dyngen: closed-form Lagrange-Euler dynamics of serial robots, generated at build time.
+//!
+//! The pipeline runs one way: [`robot`] reads and validates a description, [`lagrange`]
+//! derives D, c_kij, C, G, b and the energies in one hash-consed expression graph ([`sym`]),
+//! and [`emit`] writes straight-line Rust. Use it through `dyngen_macros::dynamics!` or
+//! through [`Builder`] in a build script.
 #![warn(missing_docs)]
 
+mod builder;
+pub mod emit;
 pub mod error;
+pub mod lagrange;
+pub mod macro_support;
 pub mod robot;
 pub mod sym;
 
+pub use builder::{Builder, compile};
+pub use emit::Options;
 pub use error::{Diagnostic, Error, Severity};
+pub use lagrange::Model;
 pub use robot::Robot;
+
+use std::path::Path;
+
+/// Reads and validates a robot file. `display` is the name used in messages and in the
+/// generated header (the path as the user wrote it).
+pub fn load(path: &Path, display: &str) -> Result<Robot, Error> {
+    let src = std::fs::read_to_string(path).map_err(|e| {
+        Diagnostic::file(
+            display,
+            format!("cannot read robot file `{}`: {e}", path.display()),
+        )
+    })?;
+    parse(&src, display)
+}
+
+/// Reads a robot from its text; the format follows the file extension of `display`.
+pub fn parse(src: &str, display: &str) -> Result<Robot, Error> {
+    match Path::new(display).extension().and_then(|e| e.to_str()) {
+        Some("toml") => robot::parse_toml(src, display),
+        Some("urdf") => Err(Diagnostic::file(
+            display,
+            "URDF import is not available yet; describe the robot in dyngen's TOML format",
+        )
+        .into()),
+        _ => Err(
+            Diagnostic::file(display, "unknown robot file type: expected a `.toml` file").into(),
+        ),
+    }
+}
+
+/// The module items (no header) for a robot: what the macro expands to, less its
+/// `include_bytes!` line.
+pub fn generate(robot: &Robot, options: &Options) -> emit::Module {
+    let model = Model::new(robot);
+    emit::module(robot, &model, options)
+}
+
+/// The formatted module text with its `@generated` header, byte for byte what
+/// [`Builder`] writes.
+pub fn generate_file(robot: &Robot, options: &Options) -> String {
+    emit::format_file(&robot.source, &generate(robot, options).tokens)
+}

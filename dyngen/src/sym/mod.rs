@@ -126,7 +126,10 @@ impl Graph {
 
     /// The offset inside sin/cos of joint j.
     pub fn angle_offset(&self, joint: u8) -> f64 {
-        self.angle_offsets.get(joint as usize).copied().unwrap_or(0.0)
+        self.angle_offsets
+            .get(joint as usize)
+            .copied()
+            .unwrap_or(0.0)
     }
 
     /// The joints (bit j for q_j) an expression depends on.
@@ -155,7 +158,10 @@ impl Graph {
             Node::Inv(x) | Node::Coulomb(x, ..) => self.deps[x.index()],
         };
         let id = Id(u32::try_from(self.nodes.len()).expect("expression graph exceeds 2^32 nodes"));
-        debug_assert!(children(&node).all(|c| c < id), "children must precede parents");
+        debug_assert!(
+            children(&node).all(|c| c < id),
+            "children must precede parents"
+        );
         self.nodes.push(node.clone());
         self.deps.push(deps);
         self.memo.insert(node, id);
@@ -211,11 +217,12 @@ impl Graph {
     pub fn linear(&mut self, items: impl IntoIterator<Item = (Id, f64)>, constant: f64) -> Id {
         let mut constant = constant;
         let mut terms: BTreeMap<Id, f64> = BTreeMap::new();
-        for (id, c) in items {
+        let mut work: Vec<(Id, f64)> = items.into_iter().collect();
+        while let Some((id, c)) = work.pop() {
             if c == 0.0 {
                 continue;
             }
-            match self.node(id).clone() {
+            match self.node(id) {
                 Node::Const(v) => constant += c * v.get(),
                 Node::Add(ts, k) => {
                     constant += c * k.get();
@@ -224,8 +231,10 @@ impl Graph {
                     }
                 }
                 Node::Mul(fs, k) if k.get() != 1.0 => {
+                    let k = k.get();
                     let unit = self.monomial(fs.to_vec(), 1.0);
-                    *terms.entry(unit).or_insert(0.0) += c * k.get();
+                    // The unit part may itself be a sum (k * (a + b)): open it on the next round.
+                    work.push((unit, c * k));
                 }
                 _ => *terms.entry(id).or_insert(0.0) += c,
             }
@@ -239,7 +248,8 @@ impl Graph {
                 self.scaled_term(t, c)
             }
             _ => {
-                let terms: Box<[(Id, Coef)]> = terms.into_iter().map(|(t, c)| (t, Coef::new(c))).collect();
+                let terms: Box<[(Id, Coef)]> =
+                    terms.into_iter().map(|(t, c)| (t, Coef::new(c))).collect();
                 self.intern(Node::Add(terms, Coef::new(constant)))
             }
         }
@@ -263,13 +273,19 @@ impl Graph {
         loop {
             let mut rewrite = None;
             'search: for (&t, &a) in terms.iter() {
-                let Node::Mul(fs, _) = self.node(t) else { continue };
+                let Node::Mul(fs, _) = self.node(t) else {
+                    continue;
+                };
                 for (k, &(f, p)) in fs.iter().enumerate() {
-                    let Node::Var(Var::Cos(j)) = *self.node(f) else { continue };
+                    let Node::Var(Var::Cos(j)) = *self.node(f) else {
+                        continue;
+                    };
                     if p < 2 {
                         continue;
                     }
-                    let Some(&sin) = self.memo.get(&Node::Var(Var::Sin(j))) else { continue };
+                    let Some(&sin) = self.memo.get(&Node::Var(Var::Sin(j))) else {
+                        continue;
+                    };
                     let mut rest = fs.to_vec();
                     rest[k].1 -= 2;
                     let mut partner = rest.clone();
@@ -277,14 +293,18 @@ impl Graph {
                         Some(entry) => entry.1 += 2,
                         None => partner.push((sin, 2)),
                     }
-                    let Some(partner) = self.lookup_monomial(partner) else { continue };
+                    let Some(partner) = self.lookup_monomial(partner) else {
+                        continue;
+                    };
                     if let Some(&b) = terms.get(&partner) {
                         rewrite = Some((t, a, rest, partner, b));
                         break 'search;
                     }
                 }
             }
-            let Some((t, a, rest, partner, b)) = rewrite else { return constant };
+            let Some((t, a, rest, partner, b)) = rewrite else {
+                return constant;
+            };
             terms.remove(&t);
             *terms.get_mut(&partner).expect("partner present") = b - a;
             let x = self.monomial(rest, 1.0);
@@ -303,7 +323,10 @@ impl Graph {
         match factors.as_slice() {
             [] => Some(self.one()),
             [(f, 1)] => Some(*f),
-            _ => self.memo.get(&Node::Mul(factors.into_boxed_slice(), Coef::new(1.0))).copied(),
+            _ => self
+                .memo
+                .get(&Node::Mul(factors.into_boxed_slice(), Coef::new(1.0)))
+                .copied(),
         }
     }
 
@@ -331,6 +354,12 @@ impl Graph {
         if coef == 0.0 {
             return self.zero();
         }
+        // c * (a + b) is the sum c a + c b: one canonical form for scaled sums.
+        if let [(f, 1)] = factors.as_slice() {
+            if matches!(self.node(*f), Node::Add(..)) {
+                return self.linear([(*f, coef)], 0.0);
+            }
+        }
         // Sizes of the sums among the factors, counting a constant as a term.
         let mut combos = 1usize;
         let mut has_sum = false;
@@ -343,7 +372,15 @@ impl Graph {
                 }
             }
         }
-        if !has_sum || combos > self.expand_limit {
+        // Distributing only pays when factors share a joint: then sin^2 + cos^2 can meet.
+        let mut shared = false;
+        let mut seen = 0u64;
+        for (f, p) in &factors {
+            let d = self.deps(*f);
+            shared |= seen & d != 0 || (*p > 1 && d != 0);
+            seen |= d;
+        }
+        if !has_sum || !shared || combos > self.expand_limit {
             return self.monomial(factors, coef);
         }
         // Distribute: start from the monomial part, multiply in each sum term by term.
@@ -374,16 +411,20 @@ impl Graph {
                 }
             }
         }
-        let terms: Vec<(Id, f64)> = partial.into_iter().map(|(fs, c)| (self.monomial(fs, 1.0), c)).collect();
+        let terms: Vec<(Id, f64)> = partial
+            .into_iter()
+            .map(|(fs, c)| (self.monomial(fs, 1.0), c))
+            .collect();
         self.linear(terms, 0.0)
     }
 
     /// Adds `f^p` to a factor list, opening up products (terms of sums are unit products or atoms).
     fn push_factor(&self, fs: &mut Vec<(Id, u32)>, f: Id, p: u32) {
-        let put = |fs: &mut Vec<(Id, u32)>, f: Id, p: u32| match fs.iter_mut().find(|(g, _)| *g == f) {
-            Some(e) => e.1 += p,
-            None => fs.push((f, p)),
-        };
+        let put =
+            |fs: &mut Vec<(Id, u32)>, f: Id, p: u32| match fs.iter_mut().find(|(g, _)| *g == f) {
+                Some(e) => e.1 += p,
+                None => fs.push((f, p)),
+            };
         match self.node(f) {
             Node::Mul(inner, k) => {
                 debug_assert_eq!(k.get(), 1.0);
@@ -443,7 +484,11 @@ impl Graph {
             }
             stack.extend(children(self.node(id)));
         }
-        seen.iter().enumerate().filter(|(_, s)| **s).map(|(i, _)| Id(i as u32)).collect()
+        seen.iter()
+            .enumerate()
+            .filter(|(_, s)| **s)
+            .map(|(i, _)| Id(i as u32))
+            .collect()
     }
 }
 
@@ -458,7 +503,10 @@ pub fn children(node: &Node) -> impl Iterator<Item = Id> + '_ {
         Node::Inv(x) | Node::Coulomb(x, ..) => Some(*x),
         _ => None,
     };
-    a.iter().map(|(t, _)| *t).chain(b.iter().map(|(f, _)| *f)).chain(single)
+    a.iter()
+        .map(|(t, _)| *t)
+        .chain(b.iter().map(|(f, _)| *f))
+        .chain(single)
 }
 
 #[cfg(test)]

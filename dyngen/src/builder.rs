@@ -1,0 +1,114 @@
+//! The build.rs API, in prost-build style.
+
+use std::path::{Path, PathBuf};
+
+use crate::emit::Options;
+use crate::error::{Diagnostic, Error};
+
+/// Generates dynamics modules into `OUT_DIR` from a build script.
+///
+/// ```no_run
+/// // build.rs
+/// fn main() {
+///     if let Err(e) = dyngen::Builder::new().robot("robots/stanford.toml").compile() {
+///         eprintln!("{e}");
+///         std::process::exit(1);
+///     }
+/// }
+/// ```
+/// and in the crate: `mod stanford { include!(concat!(env!("OUT_DIR"), "/stanford.rs")); }`.
+#[derive(Clone, Debug, Default)]
+pub struct Builder {
+    robots: Vec<PathBuf>,
+    out_dir: Option<PathBuf>,
+    options: Options,
+    emit_rerun: bool,
+}
+
+impl Builder {
+    /// A builder with no robots, writing to `OUT_DIR`.
+    pub fn new() -> Builder {
+        Builder {
+            emit_rerun: true,
+            ..Builder::default()
+        }
+    }
+
+    /// Adds a robot file, relative to the crate's manifest folder (the build script's working
+    /// directory). The output is named after the file stem: `stanford.toml` gives `stanford.rs`.
+    pub fn robot(&mut self, path: impl AsRef<Path>) -> &mut Self {
+        self.robots.push(path.as_ref().to_path_buf());
+        self
+    }
+
+    /// Writes into this folder instead of `OUT_DIR`.
+    pub fn out_dir(&mut self, dir: impl AsRef<Path>) -> &mut Self {
+        self.out_dir = Some(dir.as_ref().to_path_buf());
+        self
+    }
+
+    /// Also emits the nalgebra-typed `na` submodule.
+    pub fn nalgebra(&mut self, yes: bool) -> &mut Self {
+        self.options.nalgebra = yes;
+        self
+    }
+
+    /// Whether to print `cargo:rerun-if-changed` lines (on by default).
+    pub fn emit_rerun_if_changed(&mut self, yes: bool) -> &mut Self {
+        self.emit_rerun = yes;
+        self
+    }
+
+    /// Generates every robot; all errors of all files are collected.
+    pub fn compile(&self) -> Result<(), Error> {
+        let out_dir = match &self.out_dir {
+            Some(d) => d.clone(),
+            None => PathBuf::from(std::env::var_os("OUT_DIR").ok_or_else(|| {
+                Diagnostic::file(
+                    "dyngen::Builder",
+                    "OUT_DIR is not set: call compile() from a build script or set out_dir()",
+                )
+            })?),
+        };
+        let mut errors = Vec::new();
+        for path in &self.robots {
+            let display = path.to_string_lossy().replace('\\', "/");
+            if self.emit_rerun {
+                println!("cargo:rerun-if-changed={}", path.display());
+            }
+            let result = crate::load(path, &display).and_then(|robot| {
+                let text = crate::generate_file(&robot, &self.options);
+                let stem = path
+                    .file_stem()
+                    .map_or_else(|| "robot".into(), |s| s.to_string_lossy().into_owned());
+                let out = out_dir.join(format!("{stem}.rs"));
+                write_if_changed(&out, &text).map_err(|e| {
+                    Error::from(Diagnostic::file(
+                        &display,
+                        format!("cannot write `{}`: {e}", out.display()),
+                    ))
+                })
+            });
+            if let Err(e) = result {
+                errors.extend(e.diagnostics);
+            }
+        }
+        if errors.is_empty() {
+            Ok(())
+        } else {
+            Err(Error::new(errors))
+        }
+    }
+}
+
+/// `Builder::new().robot(path).compile()`.
+pub fn compile(path: impl AsRef<Path>) -> Result<(), Error> {
+    Builder::new().robot(path).compile()
+}
+
+fn write_if_changed(path: &Path, text: &str) -> std::io::Result<()> {
+    if std::fs::read_to_string(path).is_ok_and(|old| old == text) {
+        return Ok(());
+    }
+    std::fs::write(path, text)
+}

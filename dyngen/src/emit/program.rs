@@ -1,0 +1,119 @@
+//! Scheduling a function's expressions as straight-line code: which nodes get a `let`,
+//! which are written inline, and which sin/cos pairs are needed.
+
+use crate::sym::{Graph, Id, Node, Var, children};
+
+/// A node shared by two or more parents, or nested deeper than this, gets its own `let`.
+const MAX_INLINE_DEPTH: u32 = 10;
+
+/// The plan for one function body.
+#[derive(Clone, Debug)]
+pub struct Schedule {
+    /// Nodes bound by `let`, children first.
+    pub bound: Vec<Id>,
+    /// Whether a node is bound, indexed by node id.
+    pub is_bound: Vec<bool>,
+    /// Joints whose sin/cos atoms are used, ascending.
+    pub atoms: Vec<u8>,
+    /// Positions, velocities, accelerations, torques read (bit j for joint j).
+    pub reads: [u64; 4],
+}
+
+/// Plans the evaluation of `roots`.
+pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
+    let order = g.reachable(roots);
+    let mut uses = vec![0u32; g.len()];
+    for &id in &order {
+        for c in children(g.node(id)) {
+            uses[c.index()] += 1;
+        }
+    }
+    for r in roots {
+        uses[r.index()] += 1;
+    }
+    let mut is_bound = vec![false; g.len()];
+    let mut depth = vec![0u32; g.len()];
+    let mut bound = Vec::new();
+    let mut atoms = Vec::new();
+    let mut reads = [0u64; 4];
+    for &id in &order {
+        match g.node(id) {
+            Node::Const(_) => {}
+            Node::Var(v) => match *v {
+                Var::Sin(j) | Var::Cos(j) => {
+                    if !atoms.contains(&j) {
+                        atoms.push(j);
+                    }
+                    reads[0] |= 1 << j;
+                }
+                Var::Q(j) => reads[0] |= 1 << j,
+                Var::Qd(j) => reads[1] |= 1 << j,
+                Var::Qdd(j) => reads[2] |= 1 << j,
+                Var::Tau(j) => reads[3] |= 1 << j,
+            },
+            node => {
+                let d = 1 + children(node)
+                    .map(|c| {
+                        if is_bound[c.index()] {
+                            0
+                        } else {
+                            depth[c.index()]
+                        }
+                    })
+                    .max()
+                    .unwrap_or(0);
+                if uses[id.index()] > 1 || d > MAX_INLINE_DEPTH {
+                    is_bound[id.index()] = true;
+                    bound.push(id);
+                } else {
+                    depth[id.index()] = d;
+                }
+            }
+        }
+    }
+    atoms.sort_unstable();
+    Schedule {
+        bound,
+        is_bound,
+        atoms,
+        reads,
+    }
+}
+
+/// Operation counts of emitted code.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Ops {
+    /// Additions.
+    pub add: u32,
+    /// Subtractions.
+    pub sub: u32,
+    /// Multiplications.
+    pub mul: u32,
+    /// Divisions.
+    pub div: u32,
+    /// Negations.
+    pub neg: u32,
+    /// Sines.
+    pub sin: u32,
+    /// Cosines.
+    pub cos: u32,
+    /// Square roots.
+    pub sqrt: u32,
+}
+
+impl Ops {
+    /// All arithmetic operations together.
+    pub fn total(&self) -> u32 {
+        self.add + self.sub + self.mul + self.div + self.neg + self.sin + self.cos + self.sqrt
+    }
+}
+
+impl std::fmt::Display for Ops {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{} add, {} sub, {} mul, {} div, {} neg, {} sin, {} cos, {} sqrt",
+            self.add, self.sub, self.mul, self.div, self.neg, self.sin, self.cos, self.sqrt
+        )
+    }
+}

@@ -1,0 +1,386 @@
+//! The Lagrange-Euler model, as the lecture notes write it.
+//!
+//! With `A_i = P_i M_i(q_i) S_i`, let `F_i` be the frame right after joint i's motion and
+//! `Fr[m][k]` the transform from `F_m` to `F_k`. Because `Q_i` commutes with `M_i` and the
+//! trace is invariant under rotation, every term of `d_ik` (i <= k) can be computed in `F_i`:
+//!
+//! ```text
+//! U_ji = Q_i Fr[i][j],   U_jk = Fr[i][k] Q_k Fr[k][j],
+//! d_ik = sum_{j >= k} Trace(U_jk J'_j U_ji^T) + [i = k] N_i^2 J_m,i
+//! ```
+//!
+//! where `J'_j = S_j J_j S_j^T` is the pseudo-inertia of link j in `F_j`. `Fr[i][*]` depends on
+//! `q_{i+1}..q_N` only, so the dependency rule `d_ik = f(q_{min(i,k)+1} .. q_N)` holds by
+//! construction. The Christoffel symbols, Coriolis terms, gravity and energies follow.
+
+mod kinematics;
+
+use crate::robot::{Frame, JointKind, Robot, frame_mul};
+use crate::sym::{Graph, Id, Var};
+use kinematics::SMat;
+
+/// The symbolic model of a robot: one graph, many outputs. Indices are 0-based.
+#[derive(Clone, Debug)]
+pub struct Model {
+    /// The expression graph holding every output.
+    pub graph: Graph,
+    /// Number of joints.
+    pub dof: usize,
+    /// D(q), full and symmetric (entry [i][k] and [k][i] share one id).
+    pub mass_matrix: Vec<Vec<Id>>,
+    /// c_kij, indexed [k][i][j].
+    pub christoffel: Vec<Vec<Vec<Id>>>,
+    /// C(q, qd) with C_kj = sum_i c_kij qd_i.
+    pub coriolis_matrix: Vec<Vec<Id>>,
+    /// C(q, qd) qd.
+    pub coriolis: Vec<Id>,
+    /// G(q).
+    pub gravity: Vec<Id>,
+    /// b(qd).
+    pub friction: Vec<Id>,
+    /// D qdd + C qd + G + b.
+    pub inverse_dynamics: Vec<Id>,
+    /// D^-1 (tau - C qd - G - b), through an unrolled LDL^T.
+    pub forward_dynamics: Vec<Id>,
+    /// 1/2 qd^T D qd.
+    pub kinetic_energy: Id,
+    /// -sum m_j g^T T_j r_j, zero at the base origin.
+    pub potential_energy: Id,
+}
+
+/// The pseudo-inertia `J = [[Sigma, m c], [m c^T, m]]` of a link about its frame origin,
+/// with `Sigma = integral r r^T dm = (tr(I)/2) 1 - I + m c c^T` for the COM tensor I.
+pub fn pseudo_inertia(mass: f64, com: &[f64; 3], inertia: &[[f64; 3]; 3]) -> [[f64; 4]; 4] {
+    let half_trace = 0.5 * (inertia[0][0] + inertia[1][1] + inertia[2][2]);
+    let mut j = [[0.0; 4]; 4];
+    for a in 0..3 {
+        for b in 0..3 {
+            let diag = if a == b { half_trace } else { 0.0 };
+            j[a][b] = diag - inertia[a][b] + mass * com[a] * com[b];
+        }
+        j[a][3] = mass * com[a];
+        j[3][a] = mass * com[a];
+    }
+    j[3][3] = mass;
+    j
+}
+
+/// `S J S^T` for a homogeneous transform S: the pseudo-inertia expressed in another frame.
+fn transform_pseudo_inertia(s: &Frame, j: &[[f64; 4]; 4]) -> [[f64; 4]; 4] {
+    let sj = frame_mul(s, j);
+    let mut st = [[0.0; 4]; 4];
+    for a in 0..4 {
+        for b in 0..4 {
+            st[a][b] = s[b][a];
+        }
+    }
+    let mut out = frame_mul(&sj, &st);
+    // Exactly symmetric, whatever the rounding.
+    for a in 0..4 {
+        for b in 0..a {
+            let v = 0.5 * (out[a][b] + out[b][a]);
+            out[a][b] = v;
+            out[b][a] = v;
+        }
+    }
+    out
+}
+
+impl Model {
+    /// Derives the whole model of a robot.
+    pub fn new(robot: &Robot) -> Model {
+        let n = robot.dof();
+        let offsets = robot.joints.iter().map(|j| j.angle_offset).collect();
+        let mut g = Graph::new(offsets);
+        let kinds: Vec<JointKind> = robot.joints.iter().map(|j| j.kind).collect();
+
+        // Constant links between consecutive motions: C_0 = P_0, C_k = S_{k-1} P_k.
+        let steps: Vec<SMat> = (0..n)
+            .map(|k| {
+                let c = if k == 0 {
+                    robot.joints[0].before
+                } else {
+                    frame_mul(&robot.joints[k - 1].after, &robot.joints[k].before)
+                };
+                let c = kinematics::constant(&mut g, &c);
+                let m = kinematics::motion(&mut g, kinds[k], k as u8);
+                kinematics::mul(&mut g, &c, &m)
+            })
+            .collect();
+        // Base to F_k, and F_m to F_k for m <= k.
+        let mut base: Vec<SMat> = Vec::with_capacity(n);
+        for k in 0..n {
+            let b = if k == 0 {
+                steps[0]
+            } else {
+                kinematics::mul(&mut g, &base[k - 1], &steps[k])
+            };
+            base.push(b);
+        }
+        let mut rel: Vec<Vec<SMat>> = Vec::with_capacity(n);
+        for m in 0..n {
+            let mut row = vec![kinematics::identity(&g)];
+            for k in m + 1..n {
+                let next = kinematics::mul(&mut g, &row[k - m - 1], &steps[k]);
+                row.push(next);
+            }
+            rel.push(row);
+        }
+        let fr = |m: usize, k: usize| -> &SMat { &rel[m][k - m] };
+
+        // Inertial data of link j in F_j.
+        let pseudo: Vec<[[f64; 4]; 4]> = robot
+            .joints
+            .iter()
+            .map(|j| {
+                let p = pseudo_inertia(j.inertial.mass, &j.inertial.com, &j.inertial.inertia);
+                transform_pseudo_inertia(&j.after, &p)
+            })
+            .collect();
+
+        // D, upper triangle, in F_i coordinates.
+        let zero = g.zero();
+        let mut d = vec![vec![zero; n]; n];
+        for i in 0..n {
+            let u_i: Vec<SMat> = (i..n)
+                .map(|j| kinematics::apply_q(&mut g, kinds[i], fr(i, j)))
+                .collect();
+            for k in i..n {
+                let mut terms = Vec::new();
+                for j in k..n {
+                    let qk = kinematics::apply_q(&mut g, kinds[k], fr(k, j));
+                    let u_k = if k == i {
+                        qk
+                    } else {
+                        kinematics::mul(&mut g, fr(i, k), &qk)
+                    };
+                    terms.push(kinematics::trace_ajbt(
+                        &mut g,
+                        &u_k,
+                        &pseudo[j],
+                        &u_i[j - i],
+                    ));
+                }
+                let mut entry = g.sum(terms);
+                if i == k {
+                    let rotor = robot.joints[i].actuator.reflected_inertia();
+                    entry = g.linear([(entry, 1.0)], rotor);
+                }
+                d[i][k] = entry;
+                d[k][i] = entry;
+            }
+        }
+
+        // Christoffel symbols c_kij = (dd_kj/dq_i + dd_ki/dq_j - dd_ij/dq_k) / 2, with the
+        // dependency rule: dd_ab/dq_c = 0 for c <= min(a, b), never formed.
+        let dd = |g: &mut Graph, a: usize, b: usize, c: usize| -> Id {
+            if c <= a.min(b) {
+                g.zero()
+            } else {
+                g.diff(d[a][b], c as u8)
+            }
+        };
+        let mut christoffel = vec![vec![vec![zero; n]; n]; n];
+        for k in 0..n {
+            for i in 0..n {
+                for j in i..n {
+                    let t1 = dd(&mut g, k, j, i);
+                    let t2 = dd(&mut g, k, i, j);
+                    let t3 = dd(&mut g, i, j, k);
+                    let c = g.linear([(t1, 0.5), (t2, 0.5), (t3, -0.5)], 0.0);
+                    christoffel[k][i][j] = c;
+                    christoffel[k][j][i] = c;
+                }
+            }
+        }
+        let qd: Vec<Id> = (0..n).map(|j| g.var(Var::Qd(j as u8))).collect();
+        let qdd: Vec<Id> = (0..n).map(|j| g.var(Var::Qdd(j as u8))).collect();
+        let mut coriolis_matrix = vec![vec![zero; n]; n];
+        for k in 0..n {
+            for j in 0..n {
+                let terms: Vec<Id> = (0..n).map(|i| g.mul(christoffel[k][i][j], qd[i])).collect();
+                coriolis_matrix[k][j] = g.sum(terms);
+            }
+        }
+        // (C qd)_k = sum_ij c_kij qd_i qd_j, pairing (i, j) and (j, i).
+        let coriolis: Vec<Id> = (0..n)
+            .map(|k| {
+                let mut terms = Vec::new();
+                for i in 0..n {
+                    for j in i..n {
+                        let w = if i == j { 1.0 } else { 2.0 };
+                        let t = g.product([christoffel[k][i][j], qd[i], qd[j]]);
+                        terms.push((t, w));
+                    }
+                }
+                g.linear(terms, 0.0)
+            })
+            .collect();
+
+        // G_i = -g^T R(F_i) Q_i sum_{j >= i} m_j Fr[i][j] p_j, p_j the COM in F_j.
+        let grav = robot.gravity;
+        let com_in_f: Vec<[f64; 4]> = robot
+            .joints
+            .iter()
+            .map(|j| {
+                let c = j.inertial.com;
+                let s = &j.after;
+                let mut p = [0.0, 0.0, 0.0, 1.0];
+                for (a, pa) in p.iter_mut().enumerate().take(3) {
+                    *pa = s[a][3] + (0..3).map(|b| s[a][b] * c[b]).sum::<f64>();
+                }
+                p
+            })
+            .collect();
+        let mut gravity = Vec::with_capacity(n);
+        for i in 0..n {
+            let mut moment = [zero; 4];
+            for j in i..n {
+                let m = robot.joints[j].inertial.mass;
+                if m == 0.0 {
+                    continue;
+                }
+                let p = com_in_f[j].map(|v| g.constant(m * v));
+                let h = kinematics::mul_vec(&mut g, fr(i, j), &p);
+                for a in 0..4 {
+                    moment[a] = g.add(moment[a], h[a]);
+                }
+            }
+            // Q_i applied to the moment, then rotated to the base.
+            let qm = match kinds[i] {
+                JointKind::Revolute => [g.neg(moment[1]), moment[0], zero],
+                JointKind::Prismatic => [zero, zero, moment[3]],
+            };
+            let mut terms = Vec::new();
+            for (a, &ga) in grav.iter().enumerate() {
+                for (b, &qb) in qm.iter().enumerate() {
+                    if ga != 0.0 {
+                        let t = g.mul(base[i][a][b], qb);
+                        terms.push((t, -ga));
+                    }
+                }
+            }
+            gravity.push(g.linear(terms, 0.0));
+        }
+
+        // P = -sum m_j g^T (T_j r_j).
+        let mut pe_terms = Vec::new();
+        for j in 0..n {
+            let m = robot.joints[j].inertial.mass;
+            if m == 0.0 {
+                continue;
+            }
+            let p = com_in_f[j].map(|v| g.constant(v));
+            let pos = kinematics::mul_vec(&mut g, &base[j], &p);
+            for a in 0..3 {
+                if grav[a] != 0.0 {
+                    pe_terms.push((pos[a], -m * grav[a]));
+                }
+            }
+        }
+        let potential_energy = g.linear(pe_terms, 0.0);
+
+        // K = 1/2 qd^T D qd.
+        let mut ke_terms = Vec::new();
+        for i in 0..n {
+            for k in i..n {
+                let t = g.product([d[i][k], qd[i], qd[k]]);
+                ke_terms.push((t, if i == k { 0.5 } else { 1.0 }));
+            }
+        }
+        let kinetic_energy = g.linear(ke_terms, 0.0);
+
+        // b_i = N^2 B_m qd_i + |N| c(sign qd_i).
+        let friction: Vec<Id> = robot
+            .joints
+            .iter()
+            .enumerate()
+            .map(|(i, j)| {
+                let [plus, minus] = j.actuator.joint_coulomb();
+                let coulomb = g.coulomb(qd[i], plus, minus);
+                g.linear([(qd[i], j.actuator.joint_viscous()), (coulomb, 1.0)], 0.0)
+            })
+            .collect();
+
+        // Nonlinear terms h = C qd + G + b, shared by both dynamics directions.
+        let h: Vec<Id> = (0..n)
+            .map(|i| g.sum([coriolis[i], gravity[i], friction[i]]))
+            .collect();
+        let inverse_dynamics: Vec<Id> = (0..n)
+            .map(|i| {
+                let mut terms: Vec<Id> = (0..n).map(|k| g.mul(d[i][k], qdd[k])).collect();
+                terms.push(h[i]);
+                g.sum(terms)
+            })
+            .collect();
+
+        // Forward dynamics through an unrolled LDL^T of D, without distributing products.
+        let saved = g.expand_limit;
+        g.expand_limit = 0;
+        let tau: Vec<Id> = (0..n).map(|j| g.var(Var::Tau(j as u8))).collect();
+        let rhs: Vec<Id> = (0..n).map(|i| g.sub(tau[i], h[i])).collect();
+        let forward_dynamics = ldlt_solve(&mut g, &d, &rhs);
+        g.expand_limit = saved;
+
+        Model {
+            graph: g,
+            dof: n,
+            mass_matrix: d,
+            christoffel,
+            coriolis_matrix,
+            coriolis,
+            gravity,
+            friction,
+            inverse_dynamics,
+            forward_dynamics,
+            kinetic_energy,
+            potential_energy,
+        }
+    }
+}
+
+/// Solves `a x = b` symbolically for a symmetric positive-definite `a` by LDL^T:
+/// `e_ij = a_ij - sum_{k<j} l_ik e_jk` (= l_ij d_j), `l_ij = e_ij / d_j`, `d_j = a_jj - sum l_jk e_jk`.
+fn ldlt_solve(g: &mut Graph, a: &[Vec<Id>], b: &[Id]) -> Vec<Id> {
+    let n = b.len();
+    let zero = g.zero();
+    let mut l = vec![vec![zero; n]; n];
+    let mut e = vec![vec![zero; n]; n];
+    let mut inv_d = vec![zero; n];
+    for j in 0..n {
+        for i in j..n {
+            let mut terms = vec![(a[i][j], 1.0)];
+            for k in 0..j {
+                let t = g.mul(l[i][k], e[j][k]);
+                terms.push((t, -1.0));
+            }
+            e[i][j] = g.linear(terms, 0.0);
+        }
+        inv_d[j] = g.inv(e[j][j]);
+        for i in j + 1..n {
+            l[i][j] = g.mul(e[i][j], inv_d[j]);
+        }
+    }
+    // L z = b, then x = L^-T D^-1 z.
+    let mut z = vec![zero; n];
+    for i in 0..n {
+        let mut terms = vec![(b[i], 1.0)];
+        for k in 0..i {
+            let t = g.mul(l[i][k], z[k]);
+            terms.push((t, -1.0));
+        }
+        z[i] = g.linear(terms, 0.0);
+    }
+    let mut x = vec![zero; n];
+    for i in (0..n).rev() {
+        let mut terms = vec![];
+        let w = g.mul(z[i], inv_d[i]);
+        terms.push((w, 1.0));
+        for k in i + 1..n {
+            let t = g.mul(l[k][i], x[k]);
+            terms.push((t, -1.0));
+        }
+        x[i] = g.linear(terms, 0.0);
+    }
+    x
+}

@@ -1,0 +1,88 @@
+//! The expansion of `dyngen_macros::dynamics!`, as an ordinary function that tests can call.
+//!
+//! `dynamics!("robots/puma560.toml")` or `dynamics!("robots/puma560.toml", nalgebra = true)`.
+//! The path is relative to the calling crate's `CARGO_MANIFEST_DIR`.
+
+use std::path::{Path, PathBuf};
+
+use proc_macro2::TokenStream;
+use quote::quote;
+use syn::parse::{Parse, ParseStream};
+use syn::{LitBool, LitStr, Token};
+
+use crate::emit::{self, Options};
+
+/// The macro's arguments.
+pub struct Args {
+    /// The robot file as written.
+    pub path: LitStr,
+    /// Options given after the path.
+    pub options: Options,
+}
+
+impl Parse for Args {
+    fn parse(input: ParseStream<'_>) -> syn::Result<Self> {
+        let path: LitStr = input.parse()?;
+        let mut options = Options::default();
+        while !input.is_empty() {
+            input.parse::<Token![,]>()?;
+            if input.is_empty() {
+                break;
+            }
+            let key: syn::Ident = input.parse()?;
+            input.parse::<Token![=]>()?;
+            match key.to_string().as_str() {
+                "nalgebra" => options.nalgebra = input.parse::<LitBool>()?.value,
+                other => {
+                    return Err(syn::Error::new(
+                        key.span(),
+                        format!(
+                            "unknown option `{other}`: the only option is `nalgebra = true|false`"
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(Args { path, options })
+    }
+}
+
+/// Expands the macro: parse the arguments, generate, or report errors at the literal.
+pub fn expand(input: TokenStream) -> TokenStream {
+    let args: Args = match syn::parse2(input) {
+        Ok(a) => a,
+        Err(e) => return e.into_compile_error(),
+    };
+    let manifest = std::env::var_os("CARGO_MANIFEST_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_default();
+    expand_with(&args, &manifest)
+}
+
+/// Expands with an explicit manifest folder.
+pub fn expand_with(args: &Args, manifest_dir: &Path) -> TokenStream {
+    let display = args.path.value();
+    let full = manifest_dir.join(&display);
+    match crate::load(&full, &display) {
+        Ok(robot) => {
+            let module = crate::generate(&robot, &args.options);
+            let tokens = module.tokens;
+            let tracked = full.to_string_lossy().into_owned();
+            // Makes cargo rebuild the calling crate when the robot file changes.
+            quote! {
+                const _: &[u8] = include_bytes!(#tracked);
+                #tokens
+            }
+        }
+        Err(e) => {
+            let message = e.to_string();
+            let span = args.path.span();
+            let error = syn::Error::new(span, message).into_compile_error();
+            let dof = std::fs::read_to_string(&full).map_or(0, |s| {
+                s.lines().filter(|l| l.trim() == "[[joints]]").count()
+            });
+            let stub = emit::stub(dof);
+            quote!(#error #stub)
+        }
+    }
+}

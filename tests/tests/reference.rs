@@ -1,0 +1,192 @@
+//! Every robot in robots/: the generated functions against the independent Newton-Euler
+//! reference of the test crate, on random states. Relative error <= 1e-10.
+
+use dyngen_tests::{Rng, rel_err, robot};
+
+const TOL: f64 = 1e-10;
+const STATES: usize = 100;
+/// Norms below this count as this, so that exact zeros compare against rounding noise.
+const FLOOR: f64 = 1e-3;
+
+mod pendulum {
+    dyngen_macros::dynamics!("../robots/pendulum.toml");
+}
+mod planar2 {
+    dyngen_macros::dynamics!("../robots/planar2.toml");
+}
+mod puma560 {
+    dyngen_macros::dynamics!("../robots/puma560.toml", nalgebra = true);
+}
+mod stanford {
+    dyngen_macros::dynamics!("../robots/stanford.toml");
+}
+
+/// The robot files these tests cover; a file added to robots/ must be added here.
+const COVERED: [&str; 4] = [
+    "pendulum.toml",
+    "planar2.toml",
+    "puma560.toml",
+    "stanford.toml",
+];
+
+#[test]
+fn every_robot_file_is_covered() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots");
+    let mut files: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".toml") || n.ends_with(".urdf"))
+        .collect();
+    files.sort();
+    assert_eq!(
+        files, COVERED,
+        "add a module and a `check!` line for each robot file"
+    );
+}
+
+macro_rules! check {
+    ($test:ident, $m:ident, $file:expr) => {
+        #[test]
+        fn $test() {
+            let r = robot($file);
+            assert_eq!($m::DOF, r.dof());
+            let names: Vec<&str> = r.joints.iter().map(|j| j.name.as_str()).collect();
+            assert_eq!($m::JOINT_NAMES.to_vec(), names);
+            let mut rng = Rng::new(0x5eed ^ $m::DOF as u64);
+            let n = $m::DOF;
+            for _ in 0..STATES {
+                let q: [f64; $m::DOF] = rng.positions(&r).try_into().unwrap();
+                let qd: [f64; $m::DOF] = rng.vec(n, -2.0, 2.0).try_into().unwrap();
+                let qdd: [f64; $m::DOF] = rng.vec(n, -3.0, 3.0).try_into().unwrap();
+                let tau: [f64; $m::DOF] = rng.vec(n, -20.0, 20.0).try_into().unwrap();
+
+                let d = $m::mass_matrix(&q);
+                let d_ref = dyngen_tests::mass_matrix(&r, &q);
+                let flat: Vec<f64> = d.iter().flatten().copied().collect();
+                let flat_ref: Vec<f64> = d_ref.transpose().iter().copied().collect();
+                assert!(
+                    rel_err(&flat, &flat_ref, FLOOR) < TOL,
+                    "D at {q:?}: {d:?} vs {d_ref}"
+                );
+
+                let g = $m::gravity(&q);
+                let g_ref = dyngen_tests::gravity(&r, &q);
+                assert!(
+                    rel_err(&g, g_ref.as_slice(), FLOOR) < TOL,
+                    "G at {q:?}: {g:?} vs {g_ref}"
+                );
+
+                let c = $m::coriolis(&q, &qd);
+                let c_ref = dyngen_tests::coriolis(&r, &q, &qd);
+                assert!(
+                    rel_err(&c, c_ref.as_slice(), FLOOR) < TOL,
+                    "C qd at {q:?}, {qd:?}: {c:?} vs {c_ref}"
+                );
+
+                let b = $m::friction(&qd);
+                let b_ref = dyngen_tests::friction(&r, &qd);
+                assert!(
+                    rel_err(&b, b_ref.as_slice(), FLOOR) < TOL,
+                    "b: {b:?} vs {b_ref}"
+                );
+
+                let t = $m::inverse_dynamics(&q, &qd, &qdd);
+                let t_ref = dyngen_tests::inverse_dynamics(&r, &q, &qd, &qdd);
+                assert!(
+                    rel_err(&t, t_ref.as_slice(), FLOOR) < TOL,
+                    "tau: {t:?} vs {t_ref}"
+                );
+
+                let a = $m::forward_dynamics(&q, &qd, &tau);
+                let a_ref = dyngen_tests::forward_dynamics(&r, &q, &qd, &tau);
+                // The solve amplifies rounding by cond(D); compare through the residual too.
+                assert!(
+                    rel_err(&a, a_ref.as_slice(), FLOOR) < 1e3 * TOL,
+                    "qdd: {a:?} vs {a_ref}"
+                );
+                let back = $m::inverse_dynamics(&q, &qd, &a);
+                assert!(
+                    rel_err(&back, &tau, FLOOR) < TOL,
+                    "D qdd + h = tau: {back:?} vs {tau:?}"
+                );
+
+                let k = $m::kinetic_energy(&q, &qd);
+                let k_ref = dyngen_tests::kinetic_energy(&r, &q, &qd);
+                assert!(rel_err(&[k], &[k_ref], FLOOR) < TOL, "K: {k} vs {k_ref}");
+
+                let p = $m::potential_energy(&q);
+                let p_ref = dyngen_tests::potential_energy(&r, &q);
+                assert!(rel_err(&[p], &[p_ref], FLOOR) < TOL, "P: {p} vs {p_ref}");
+            }
+        }
+    };
+}
+
+check!(pendulum_matches_newton_euler, pendulum, "pendulum.toml");
+check!(planar2_matches_newton_euler, planar2, "planar2.toml");
+check!(puma560_matches_newton_euler, puma560, "puma560.toml");
+check!(stanford_matches_newton_euler, stanford, "stanford.toml");
+
+/// The symbolic model itself, evaluated in the graph, for every file found in robots/:
+/// catches a robot file that has no compiled module yet.
+#[test]
+fn every_file_in_robots_matches_newton_euler_through_the_graph() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots");
+    let mut files: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    files.sort();
+    for path in files
+        .iter()
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+    {
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        let r = robot(&name);
+        let model = dyngen::Model::new(&r);
+        let n = r.dof();
+        let mut roots: Vec<dyngen::sym::Id> = model.mass_matrix.iter().flatten().copied().collect();
+        roots.extend(&model.inverse_dynamics);
+        let ev = dyngen::sym::Evaluator::new(&model.graph, &roots);
+        let mut rng = Rng::new(7);
+        for _ in 0..20 {
+            let q = rng.positions(&r);
+            let qd = rng.vec(n, -2.0, 2.0);
+            let qdd = rng.vec(n, -3.0, 3.0);
+            let env = dyngen::sym::Env {
+                q: &q,
+                qd: &qd,
+                qdd: &qdd,
+                tau: &[],
+            };
+            let v = ev.eval(&model.graph, &env);
+            let d_ref = dyngen_tests::mass_matrix(&r, &q);
+            let flat_ref: Vec<f64> = d_ref.transpose().iter().copied().collect();
+            assert!(rel_err(&v[..n * n], &flat_ref, FLOOR) < TOL, "{name}: D");
+            let t_ref = dyngen_tests::inverse_dynamics(&r, &q, &qd, &qdd);
+            assert!(
+                rel_err(&v[n * n..], t_ref.as_slice(), FLOOR) < TOL,
+                "{name}: tau"
+            );
+        }
+    }
+}
+
+#[test]
+fn nalgebra_variants_agree_with_arrays() {
+    use nalgebra::SVector;
+    let q = [0.1, 0.7, -0.4, 0.3, 1.1, -0.2];
+    let qd = [0.5, -0.3, 0.2, 0.9, -1.0, 0.4];
+    let d = puma560::mass_matrix(&q);
+    let dn = puma560::na::mass_matrix(&SVector::from(q));
+    let c = puma560::coriolis_matrix(&q, &qd);
+    let cn = puma560::na::coriolis_matrix(&SVector::from(q), &SVector::from(qd));
+    for i in 0..6 {
+        for j in 0..6 {
+            assert_eq!(dn[(i, j)], d[i][j]);
+            assert_eq!(cn[(i, j)], c[i][j]);
+        }
+    }
+    let g = puma560::na::gravity(&SVector::from(q));
+    assert_eq!(g.as_slice(), puma560::gravity(&q));
+}
