@@ -28,10 +28,7 @@ pub struct Builder {
 impl Builder {
     /// A builder with no robots, writing to `OUT_DIR`.
     pub fn new() -> Builder {
-        Builder {
-            emit_rerun: true,
-            ..Builder::default()
-        }
+        Builder { emit_rerun: true, ..Builder::default() }
     }
 
     /// Adds a robot file, relative to the crate's manifest folder (the build script's working
@@ -78,26 +75,17 @@ impl Builder {
             }
             let result = crate::load(path, &display).and_then(|robot| {
                 let text = crate::generate_file(&robot, &self.options);
-                let stem = path
-                    .file_stem()
-                    .map_or_else(|| "robot".into(), |s| s.to_string_lossy().into_owned());
+                let stem = path.file_stem().map_or_else(|| "robot".into(), |s| s.to_string_lossy().into_owned());
                 let out = out_dir.join(format!("{stem}.rs"));
                 write_if_changed(&out, &text).map_err(|e| {
-                    Error::from(Diagnostic::file(
-                        &display,
-                        format!("cannot write `{}`: {e}", out.display()),
-                    ))
+                    Error::from(Diagnostic::file(&display, format!("cannot write `{}`: {e}", out.display())))
                 })
             });
             if let Err(e) = result {
                 errors.extend(e.diagnostics);
             }
         }
-        if errors.is_empty() {
-            Ok(())
-        } else {
-            Err(Error::new(errors))
-        }
+        if errors.is_empty() { Ok(()) } else { Err(Error::new(errors)) }
     }
 }
 

@@ -37,12 +37,7 @@ impl Diagnostic {
 
     /// An error about the whole file (for example, it cannot be read).
     pub fn file(file: &str, message: impl Into<String>) -> Self {
-        Diagnostic {
-            severity: Severity::Error,
-            file: file.to_string(),
-            location: None,
-            message: message.into(),
-        }
+        Diagnostic { severity: Severity::Error, file: file.to_string(), location: None, message: message.into() }
     }
 
     /// The same diagnostic as a warning.
@@ -59,11 +54,7 @@ impl fmt::Display for Diagnostic {
             Severity::Warning => "warning",
         };
         match self.location {
-            Some((line, col)) => write!(
-                f,
-                "{}:{}:{}: {}: {}",
-                self.file, line, col, kind, self.message
-            ),
+            Some((line, col)) => write!(f, "{}:{}:{}: {}: {}", self.file, line, col, kind, self.message),
             None => write!(f, "{}: {}: {}", self.file, kind, self.message),
         }
     }
@@ -99,9 +90,7 @@ impl Error {
 
 impl From<Diagnostic> for Error {
     fn from(d: Diagnostic) -> Self {
-        Error {
-            diagnostics: vec![d],
-        }
+        Error { diagnostics: vec![d] }
     }
 }
 

@@ -25,12 +25,8 @@ use std::path::Path;
 /// Reads and validates a robot file. `display` is the name used in messages and in the
 /// generated header (the path as the user wrote it).
 pub fn load(path: &Path, display: &str) -> Result<Robot, Error> {
-    let src = std::fs::read_to_string(path).map_err(|e| {
-        Diagnostic::file(
-            display,
-            format!("cannot read robot file `{}`: {e}", path.display()),
-        )
-    })?;
+    let src = std::fs::read_to_string(path)
+        .map_err(|e| Diagnostic::file(display, format!("cannot read robot file `{}`: {e}", path.display())))?;
     parse(&src, display)
 }
 
@@ -43,9 +39,7 @@ pub fn parse(src: &str, display: &str) -> Result<Robot, Error> {
             "URDF import is not available yet; describe the robot in dyngen's TOML format",
         )
         .into()),
-        _ => Err(
-            Diagnostic::file(display, "unknown robot file type: expected a `.toml` file").into(),
-        ),
+        _ => Err(Diagnostic::file(display, "unknown robot file type: expected a `.toml` file").into()),
     }
 }
 

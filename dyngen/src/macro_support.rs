@@ -36,9 +36,7 @@ impl Parse for Args {
                 other => {
                     return Err(syn::Error::new(
                         key.span(),
-                        format!(
-                            "unknown option `{other}`: the only option is `nalgebra = true|false`"
-                        ),
+                        format!("unknown option `{other}`: the only option is `nalgebra = true|false`"),
                     ));
                 }
             }
@@ -53,9 +51,7 @@ pub fn expand(input: TokenStream) -> TokenStream {
         Ok(a) => a,
         Err(e) => return e.into_compile_error(),
     };
-    let manifest = std::env::var_os("CARGO_MANIFEST_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_default();
+    let manifest = std::env::var_os("CARGO_MANIFEST_DIR").map(PathBuf::from).unwrap_or_default();
     expand_with(&args, &manifest)
 }
 
@@ -78,9 +74,8 @@ pub fn expand_with(args: &Args, manifest_dir: &Path) -> TokenStream {
             let message = e.to_string();
             let span = args.path.span();
             let error = syn::Error::new(span, message).into_compile_error();
-            let dof = std::fs::read_to_string(&full).map_or(0, |s| {
-                s.lines().filter(|l| l.trim() == "[[joints]]").count()
-            });
+            let dof =
+                std::fs::read_to_string(&full).map_or(0, |s| s.lines().filter(|l| l.trim() == "[[joints]]").count());
             let stub = emit::stub(dof);
             quote!(#error #stub)
         }

@@ -25,8 +25,7 @@ pub fn dh_transform(robot: &Robot, i: usize, q: f64) -> Matrix4<f64> {
 }
 
 fn rot(axis: Vector3<f64>, angle: f64) -> Matrix4<f64> {
-    nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(axis), angle)
-        .to_homogeneous()
+    nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(axis), angle).to_homogeneous()
 }
 
 fn trans(v: Vector3<f64>) -> Matrix4<f64> {
@@ -60,10 +59,7 @@ fn kinematics(robot: &Robot, q: &[f64]) -> Kinematics {
             DhConvention::Standard => t,
             DhConvention::Modified => next,
         };
-        axes.push((
-            rotation(&axis_frame).column(2).into_owned(),
-            origin(&axis_frame),
-        ));
+        axes.push((rotation(&axis_frame).column(2).into_owned(), origin(&axis_frame)));
         frames.push(next);
         t = next;
     }
@@ -116,9 +112,7 @@ pub fn rne(robot: &Robot, q: &[f64], qd: &[f64], qdd: &[f64], terms: Terms) -> D
         };
         let link = &robot.joints[i].inertial;
         let rot = rotation(&k.frames[i]);
-        let c = k.frames[i]
-            .transform_point(&nalgebra::Point3::from(Vector3::from(link.com)))
-            .coords;
+        let c = k.frames[i].transform_point(&nalgebra::Point3::from(Vector3::from(link.com))).coords;
         let rc = c - e;
         let a_c = a_i + dw_i.cross(&rc) + w_i.cross(&w_i.cross(&rc));
         let inertia = rot * Matrix3::from_fn(|a, b| link.inertia[a][b]) * rot.transpose();
@@ -131,8 +125,7 @@ pub fn rne(robot: &Robot, q: &[f64], qd: &[f64], qdd: &[f64], terms: Terms) -> D
         o_prev = e;
     }
     let mut tau = DVector::zeros(n);
-    let (mut f_next, mut n_next, mut e_next) =
-        (Vector3::zeros(), Vector3::zeros(), Vector3::zeros());
+    let (mut f_next, mut n_next, mut e_next) = (Vector3::zeros(), Vector3::zeros(), Vector3::zeros());
     for i in (0..n).rev() {
         let (e, rc, force, torque, z) = bodies[i];
         let f = force + f_next;
@@ -152,10 +145,7 @@ pub fn rne(robot: &Robot, q: &[f64], qd: &[f64], qdd: &[f64], terms: Terms) -> D
     tau
 }
 
-const BARE: Terms = Terms {
-    gravity: false,
-    friction: false,
-};
+const BARE: Terms = Terms { gravity: false, friction: false };
 
 /// D(q), column by column from RNE with unit accelerations.
 pub fn mass_matrix(robot: &Robot, q: &[f64]) -> DMatrix<f64> {
@@ -173,16 +163,7 @@ pub fn mass_matrix(robot: &Robot, q: &[f64]) -> DMatrix<f64> {
 /// G(q).
 pub fn gravity(robot: &Robot, q: &[f64]) -> DVector<f64> {
     let zero = vec![0.0; robot.dof()];
-    rne(
-        robot,
-        q,
-        &zero,
-        &zero,
-        Terms {
-            gravity: true,
-            friction: false,
-        },
-    )
+    rne(robot, q, &zero, &zero, Terms { gravity: true, friction: false })
 }
 
 /// C(q, qd) qd.
@@ -193,16 +174,7 @@ pub fn coriolis(robot: &Robot, q: &[f64], qd: &[f64]) -> DVector<f64> {
 
 /// tau with every term.
 pub fn inverse_dynamics(robot: &Robot, q: &[f64], qd: &[f64], qdd: &[f64]) -> DVector<f64> {
-    rne(
-        robot,
-        q,
-        qd,
-        qdd,
-        Terms {
-            gravity: true,
-            friction: true,
-        },
-    )
+    rne(robot, q, qd, qdd, Terms { gravity: true, friction: true })
 }
 
 /// qdd = D^-1 (tau - C qd - G - b), solved with nalgebra.
@@ -210,10 +182,7 @@ pub fn forward_dynamics(robot: &Robot, q: &[f64], qd: &[f64], tau: &[f64]) -> DV
     let zero = vec![0.0; robot.dof()];
     let h = inverse_dynamics(robot, q, qd, &zero);
     let rhs = DVector::from_column_slice(tau) - h;
-    mass_matrix(robot, q)
-        .cholesky()
-        .expect("D is positive definite")
-        .solve(&rhs)
+    mass_matrix(robot, q).cholesky().expect("D is positive definite").solve(&rhs)
 }
 
 /// Kinetic energy from the link velocities (translation, rotation and rotors).
@@ -230,9 +199,7 @@ pub fn kinetic_energy(robot: &Robot, q: &[f64], qd: &[f64]) -> f64 {
         };
         let link = &robot.joints[i].inertial;
         let rot = rotation(&k.frames[i]);
-        let c = k.frames[i]
-            .transform_point(&nalgebra::Point3::from(Vector3::from(link.com)))
-            .coords;
+        let c = k.frames[i].transform_point(&nalgebra::Point3::from(Vector3::from(link.com))).coords;
         let v_c = v_i + w_i.cross(&(c - e));
         let inertia = rot * Matrix3::from_fn(|a, b| link.inertia[a][b]) * rot.transpose();
         energy += 0.5 * link.mass * v_c.norm_squared() + 0.5 * w_i.dot(&(inertia * w_i));
@@ -251,9 +218,7 @@ pub fn potential_energy(robot: &Robot, q: &[f64]) -> f64 {
     (0..robot.dof())
         .map(|i| {
             let link = &robot.joints[i].inertial;
-            let c = k.frames[i]
-                .transform_point(&nalgebra::Point3::from(Vector3::from(link.com)))
-                .coords;
+            let c = k.frames[i].transform_point(&nalgebra::Point3::from(Vector3::from(link.com))).coords;
             -link.mass * g.dot(&c)
         })
         .sum()
@@ -288,9 +253,7 @@ impl Rng {
             .map(|j| match j.limits {
                 Some([lo, hi]) => self.uniform(lo, hi),
                 None => match j.kind {
-                    JointKind::Revolute => {
-                        self.uniform(-std::f64::consts::PI, std::f64::consts::PI)
-                    }
+                    JointKind::Revolute => self.uniform(-std::f64::consts::PI, std::f64::consts::PI),
                     JointKind::Prismatic => self.uniform(0.1, 1.0),
                 },
             })
@@ -301,20 +264,13 @@ impl Rng {
 /// The relative error ||a - b|| / max(||b||, floor).
 pub fn rel_err(a: &[f64], b: &[f64], floor: f64) -> f64 {
     assert_eq!(a.len(), b.len());
-    let diff: f64 = a
-        .iter()
-        .zip(b)
-        .map(|(x, y)| (x - y) * (x - y))
-        .sum::<f64>()
-        .sqrt();
+    let diff: f64 = a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum::<f64>().sqrt();
     let norm: f64 = b.iter().map(|y| y * y).sum::<f64>().sqrt();
     diff / norm.max(floor)
 }
 
 /// Loads a robot from the workspace's `robots/` folder.
 pub fn robot(file: &str) -> Robot {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../robots")
-        .join(file);
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots").join(file);
     dyngen::load(&path, file).unwrap_or_else(|e| panic!("{e}"))
 }

@@ -22,12 +22,7 @@ mod stanford {
 }
 
 /// The robot files these tests cover; a file added to robots/ must be added here.
-const COVERED: [&str; 4] = [
-    "pendulum.toml",
-    "planar2.toml",
-    "puma560.toml",
-    "stanford.toml",
-];
+const COVERED: [&str; 4] = ["pendulum.toml", "planar2.toml", "puma560.toml", "stanford.toml"];
 
 #[test]
 fn every_robot_file_is_covered() {
@@ -38,10 +33,7 @@ fn every_robot_file_is_covered() {
         .filter(|n| n.ends_with(".toml") || n.ends_with(".urdf"))
         .collect();
     files.sort();
-    assert_eq!(
-        files, COVERED,
-        "add a module and a `check!` line for each robot file"
-    );
+    assert_eq!(files, COVERED, "add a module and a `check!` line for each robot file");
 }
 
 macro_rules! check {
@@ -64,51 +56,30 @@ macro_rules! check {
                 let d_ref = dyngen_tests::mass_matrix(&r, &q);
                 let flat: Vec<f64> = d.iter().flatten().copied().collect();
                 let flat_ref: Vec<f64> = d_ref.transpose().iter().copied().collect();
-                assert!(
-                    rel_err(&flat, &flat_ref, FLOOR) < TOL,
-                    "D at {q:?}: {d:?} vs {d_ref}"
-                );
+                assert!(rel_err(&flat, &flat_ref, FLOOR) < TOL, "D at {q:?}: {d:?} vs {d_ref}");
 
                 let g = $m::gravity(&q);
                 let g_ref = dyngen_tests::gravity(&r, &q);
-                assert!(
-                    rel_err(&g, g_ref.as_slice(), FLOOR) < TOL,
-                    "G at {q:?}: {g:?} vs {g_ref}"
-                );
+                assert!(rel_err(&g, g_ref.as_slice(), FLOOR) < TOL, "G at {q:?}: {g:?} vs {g_ref}");
 
                 let c = $m::coriolis(&q, &qd);
                 let c_ref = dyngen_tests::coriolis(&r, &q, &qd);
-                assert!(
-                    rel_err(&c, c_ref.as_slice(), FLOOR) < TOL,
-                    "C qd at {q:?}, {qd:?}: {c:?} vs {c_ref}"
-                );
+                assert!(rel_err(&c, c_ref.as_slice(), FLOOR) < TOL, "C qd at {q:?}, {qd:?}: {c:?} vs {c_ref}");
 
                 let b = $m::friction(&qd);
                 let b_ref = dyngen_tests::friction(&r, &qd);
-                assert!(
-                    rel_err(&b, b_ref.as_slice(), FLOOR) < TOL,
-                    "b: {b:?} vs {b_ref}"
-                );
+                assert!(rel_err(&b, b_ref.as_slice(), FLOOR) < TOL, "b: {b:?} vs {b_ref}");
 
                 let t = $m::inverse_dynamics(&q, &qd, &qdd);
                 let t_ref = dyngen_tests::inverse_dynamics(&r, &q, &qd, &qdd);
-                assert!(
-                    rel_err(&t, t_ref.as_slice(), FLOOR) < TOL,
-                    "tau: {t:?} vs {t_ref}"
-                );
+                assert!(rel_err(&t, t_ref.as_slice(), FLOOR) < TOL, "tau: {t:?} vs {t_ref}");
 
                 let a = $m::forward_dynamics(&q, &qd, &tau);
                 let a_ref = dyngen_tests::forward_dynamics(&r, &q, &qd, &tau);
                 // The solve amplifies rounding by cond(D); compare through the residual too.
-                assert!(
-                    rel_err(&a, a_ref.as_slice(), FLOOR) < 1e3 * TOL,
-                    "qdd: {a:?} vs {a_ref}"
-                );
+                assert!(rel_err(&a, a_ref.as_slice(), FLOOR) < 1e3 * TOL, "qdd: {a:?} vs {a_ref}");
                 let back = $m::inverse_dynamics(&q, &qd, &a);
-                assert!(
-                    rel_err(&back, &tau, FLOOR) < TOL,
-                    "D qdd + h = tau: {back:?} vs {tau:?}"
-                );
+                assert!(rel_err(&back, &tau, FLOOR) < TOL, "D qdd + h = tau: {back:?} vs {tau:?}");
 
                 let k = $m::kinetic_energy(&q, &qd);
                 let k_ref = dyngen_tests::kinetic_energy(&r, &q, &qd);
@@ -132,15 +103,9 @@ check!(stanford_matches_newton_euler, stanford, "stanford.toml");
 #[test]
 fn every_file_in_robots_matches_newton_euler_through_the_graph() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots");
-    let mut files: Vec<_> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .collect();
+    let mut files: Vec<_> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().path()).collect();
     files.sort();
-    for path in files
-        .iter()
-        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
-    {
+    for path in files.iter().filter(|p| p.extension().is_some_and(|e| e == "toml")) {
         let name = path.file_name().unwrap().to_string_lossy().into_owned();
         let r = robot(&name);
         let model = dyngen::Model::new(&r);
@@ -153,21 +118,13 @@ fn every_file_in_robots_matches_newton_euler_through_the_graph() {
             let q = rng.positions(&r);
             let qd = rng.vec(n, -2.0, 2.0);
             let qdd = rng.vec(n, -3.0, 3.0);
-            let env = dyngen::sym::Env {
-                q: &q,
-                qd: &qd,
-                qdd: &qdd,
-                tau: &[],
-            };
+            let env = dyngen::sym::Env { q: &q, qd: &qd, qdd: &qdd, tau: &[] };
             let v = ev.eval(&model.graph, &env);
             let d_ref = dyngen_tests::mass_matrix(&r, &q);
             let flat_ref: Vec<f64> = d_ref.transpose().iter().copied().collect();
             assert!(rel_err(&v[..n * n], &flat_ref, FLOOR) < TOL, "{name}: D");
             let t_ref = dyngen_tests::inverse_dynamics(&r, &q, &qd, &qdd);
-            assert!(
-                rel_err(&v[n * n..], t_ref.as_slice(), FLOOR) < TOL,
-                "{name}: tau"
-            );
+            assert!(rel_err(&v[n * n..], t_ref.as_slice(), FLOOR) < TOL, "{name}: tau");
         }
     }
 }

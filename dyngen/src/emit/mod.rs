@@ -132,13 +132,7 @@ fn roots(model: &Model, name: &str) -> Vec<Id> {
     let flat = |m: &Vec<Vec<Id>>| m.iter().flatten().copied().collect::<Vec<Id>>();
     match name {
         "mass_matrix" => flat(&model.mass_matrix),
-        "christoffel" => model
-            .christoffel
-            .iter()
-            .flatten()
-            .flatten()
-            .copied()
-            .collect(),
+        "christoffel" => model.christoffel.iter().flatten().flatten().copied().collect(),
         "coriolis_matrix" => flat(&model.coriolis_matrix),
         "coriolis" => model.coriolis.clone(),
         "gravity" => model.gravity.clone(),
@@ -206,10 +200,7 @@ pub fn module(robot: &Robot, model: &Model, options: &Options) -> Module {
                 #result
             }
         });
-        stats.push(FnStats {
-            name: spec.name,
-            ops: body.ops,
-        });
+        stats.push(FnStats { name: spec.name, ops: body.ops });
     }
     if options.nalgebra {
         tokens.extend(nalgebra_items());

@@ -13,8 +13,8 @@ pub struct Schedule {
     pub bound: Vec<Id>,
     /// Whether a node is bound, indexed by node id.
     pub is_bound: Vec<bool>,
-    /// Joints whose sin/cos atoms are used, ascending.
-    pub atoms: Vec<u8>,
+    /// Joints whose atoms are used, ascending, with whether sin and cos are each used.
+    pub atoms: Vec<(u8, bool, bool)>,
     /// Positions, velocities, accelerations, torques read (bit j for joint j).
     pub reads: [u64; 4],
 }
@@ -41,8 +41,13 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
             Node::Const(_) => {}
             Node::Var(v) => match *v {
                 Var::Sin(j) | Var::Cos(j) => {
-                    if !atoms.contains(&j) {
-                        atoms.push(j);
+                    let is_sin = matches!(v, Var::Sin(_));
+                    match atoms.iter_mut().find(|(k, _, _)| *k == j) {
+                        Some(entry) => {
+                            entry.1 |= is_sin;
+                            entry.2 |= !is_sin;
+                        }
+                        None => atoms.push((j, is_sin, !is_sin)),
                     }
                     reads[0] |= 1 << j;
                 }
@@ -53,13 +58,7 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
             },
             node => {
                 let d = 1 + children(node)
-                    .map(|c| {
-                        if is_bound[c.index()] {
-                            0
-                        } else {
-                            depth[c.index()]
-                        }
-                    })
+                    .map(|c| if is_bound[c.index()] { 0 } else { depth[c.index()] })
                     .max()
                     .unwrap_or(0);
                 if uses[id.index()] > 1 || d > MAX_INLINE_DEPTH {
@@ -72,12 +71,7 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
         }
     }
     atoms.sort_unstable();
-    Schedule {
-        bound,
-        is_bound,
-        atoms,
-        reads,
-    }
+    Schedule { bound, is_bound, atoms, reads }
 }
 
 /// Operation counts of emitted code.

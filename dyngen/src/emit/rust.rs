@@ -55,14 +55,9 @@ struct Writer<'g> {
 /// Writes the body that evaluates `roots`.
 pub fn body(g: &Graph, roots: &[Id]) -> Body {
     let plan = schedule(g, roots);
-    let mut w = Writer {
-        g,
-        names: vec![None; g.len()],
-        ops: Ops::default(),
-        plan,
-    };
+    let mut w = Writer { g, names: vec![None; g.len()], ops: Ops::default(), plan };
     let mut stmts = Vec::new();
-    for &j in &w.plan.atoms.clone() {
+    for &(j, sin, cos) in &w.plan.atoms.clone() {
         let (s, c) = (format_ident!("s{}", j + 1), format_ident!("c{}", j + 1));
         let idx = Literal::usize_unsuffixed(j as usize);
         let offset = g.angle_offset(j);
@@ -71,15 +66,15 @@ pub fn body(g: &Graph, roots: &[Id]) -> Body {
         } else {
             w.ops.add += 1;
             let lit = float(offset.abs());
-            if offset > 0.0 {
-                quote!((q[#idx] + #lit))
-            } else {
-                quote!((q[#idx] - #lit))
-            }
+            if offset > 0.0 { quote!((q[#idx] + #lit)) } else { quote!((q[#idx] - #lit)) }
         };
-        w.ops.sin += 1;
-        w.ops.cos += 1;
-        stmts.push(quote!(let (#s, #c) = #arg.sin_cos();));
+        w.ops.sin += u32::from(sin);
+        w.ops.cos += u32::from(cos);
+        stmts.push(match (sin, cos) {
+            (true, true) => quote!(let (#s, #c) = #arg.sin_cos();),
+            (true, false) => quote!(let #s = #arg.sin();),
+            _ => quote!(let #c = #arg.cos();),
+        });
     }
     for (n, &id) in w.plan.bound.clone().iter().enumerate() {
         let name = format_ident!("t{}", n + 1);
@@ -89,12 +84,7 @@ pub fn body(g: &Graph, roots: &[Id]) -> Body {
     }
     let results = roots.iter().map(|&r| w.operand(r)).collect();
     let reads = w.plan.reads.map(|m| m != 0);
-    Body {
-        stmts,
-        results,
-        ops: w.ops,
-        reads,
-    }
+    Body { stmts, results, ops: w.ops, reads }
 }
 
 /// A float literal that reads back to the same f64 (shortest round-trip form).
@@ -115,10 +105,7 @@ impl Writer<'_> {
             Node::Const(c) => signed(c.get()),
             Node::Var(v) => var(*v),
             _ => {
-                debug_assert!(
-                    !self.plan.is_bound[id.index()],
-                    "bound nodes are named before use"
-                );
+                debug_assert!(!self.plan.is_bound[id.index()], "bound nodes are named before use");
                 self.expr(id)
             }
         }
@@ -140,8 +127,7 @@ impl Writer<'_> {
             Node::Const(_) | Node::Var(_) => self.operand(id),
             Node::Add(terms, k) => {
                 // Positive terms first, then negative ones, the constant last.
-                let mut ordered: Vec<(Id, f64)> =
-                    terms.iter().map(|(t, c)| (*t, c.get())).collect();
+                let mut ordered: Vec<(Id, f64)> = terms.iter().map(|(t, c)| (*t, c.get())).collect();
                 ordered.sort_by_key(|(_, c)| *c < 0.0);
                 let mut out = TokenStream::new();
                 for (n, (t, c)) in ordered.into_iter().enumerate() {
@@ -287,11 +273,7 @@ fn var(v: Var) -> TokenStream {
 /// The parameter list: `q: &[f64; DOF]` and so on, with an underscore for unread ones.
 pub fn params(params: &[Param], reads: &[bool; 4]) -> TokenStream {
     let list = params.iter().map(|p| {
-        let name = if reads[p.slot()] {
-            format_ident!("{}", p.name())
-        } else {
-            format_ident!("_{}", p.name())
-        };
+        let name = if reads[p.slot()] { format_ident!("{}", p.name()) } else { format_ident!("_{}", p.name()) };
         quote!(#name: &[f64; DOF])
     });
     quote!(#(#list),*)

@@ -41,10 +41,8 @@ pub fn mul(g: &mut Graph, a: &SMat, b: &SMat) -> SMat {
     let mut out = [[zero; 4]; 4];
     for i in 0..4 {
         for j in 0..4 {
-            let terms: Vec<Id> = (0..4)
-                .filter(|&k| a[i][k] != zero && b[k][j] != zero)
-                .map(|k| g.mul(a[i][k], b[k][j]))
-                .collect();
+            let terms: Vec<Id> =
+                (0..4).filter(|&k| a[i][k] != zero && b[k][j] != zero).map(|k| g.mul(a[i][k], b[k][j])).collect();
             out[i][j] = g.sum(terms);
         }
     }
@@ -71,10 +69,8 @@ pub fn mul_vec(g: &mut Graph, m: &SMat, v: &[Id; 4]) -> [Id; 4] {
     let zero = g.zero();
     let mut out = [zero; 4];
     for (i, o) in out.iter_mut().enumerate() {
-        let terms: Vec<Id> = (0..4)
-            .filter(|&k| m[i][k] != zero && v[k] != zero)
-            .map(|k| g.mul(m[i][k], v[k]))
-            .collect();
+        let terms: Vec<Id> =
+            (0..4).filter(|&k| m[i][k] != zero && v[k] != zero).map(|k| g.mul(m[i][k], v[k])).collect();
         *o = g.sum(terms);
     }
     out

@@ -110,11 +110,7 @@ impl Model {
         // Base to F_k, and F_m to F_k for m <= k.
         let mut base: Vec<SMat> = Vec::with_capacity(n);
         for k in 0..n {
-            let b = if k == 0 {
-                steps[0]
-            } else {
-                kinematics::mul(&mut g, &base[k - 1], &steps[k])
-            };
+            let b = if k == 0 { steps[0] } else { kinematics::mul(&mut g, &base[k - 1], &steps[k]) };
             base.push(b);
         }
         let mut rel: Vec<Vec<SMat>> = Vec::with_capacity(n);
@@ -142,24 +138,13 @@ impl Model {
         let zero = g.zero();
         let mut d = vec![vec![zero; n]; n];
         for i in 0..n {
-            let u_i: Vec<SMat> = (i..n)
-                .map(|j| kinematics::apply_q(&mut g, kinds[i], fr(i, j)))
-                .collect();
+            let u_i: Vec<SMat> = (i..n).map(|j| kinematics::apply_q(&mut g, kinds[i], fr(i, j))).collect();
             for k in i..n {
                 let mut terms = Vec::new();
                 for j in k..n {
                     let qk = kinematics::apply_q(&mut g, kinds[k], fr(k, j));
-                    let u_k = if k == i {
-                        qk
-                    } else {
-                        kinematics::mul(&mut g, fr(i, k), &qk)
-                    };
-                    terms.push(kinematics::trace_ajbt(
-                        &mut g,
-                        &u_k,
-                        &pseudo[j],
-                        &u_i[j - i],
-                    ));
+                    let u_k = if k == i { qk } else { kinematics::mul(&mut g, fr(i, k), &qk) };
+                    terms.push(kinematics::trace_ajbt(&mut g, &u_k, &pseudo[j], &u_i[j - i]));
                 }
                 let mut entry = g.sum(terms);
                 if i == k {
@@ -174,11 +159,7 @@ impl Model {
         // Christoffel symbols c_kij = (dd_kj/dq_i + dd_ki/dq_j - dd_ij/dq_k) / 2, with the
         // dependency rule: dd_ab/dq_c = 0 for c <= min(a, b), never formed.
         let dd = |g: &mut Graph, a: usize, b: usize, c: usize| -> Id {
-            if c <= a.min(b) {
-                g.zero()
-            } else {
-                g.diff(d[a][b], c as u8)
-            }
+            if c <= a.min(b) { g.zero() } else { g.diff(d[a][b], c as u8) }
         };
         let mut christoffel = vec![vec![vec![zero; n]; n]; n];
         for k in 0..n {
@@ -303,9 +284,7 @@ impl Model {
             .collect();
 
         // Nonlinear terms h = C qd + G + b, shared by both dynamics directions.
-        let h: Vec<Id> = (0..n)
-            .map(|i| g.sum([coriolis[i], gravity[i], friction[i]]))
-            .collect();
+        let h: Vec<Id> = (0..n).map(|i| g.sum([coriolis[i], gravity[i], friction[i]])).collect();
         let inverse_dynamics: Vec<Id> = (0..n)
             .map(|i| {
                 let mut terms: Vec<Id> = (0..n).map(|k| g.mul(d[i][k], qdd[k])).collect();

@@ -19,10 +19,7 @@ const SNAP: f64 = 1e-12;
 
 impl Angle {
     /// Zero, exactly.
-    pub const ZERO: Angle = Angle {
-        radians: 0.0,
-        quarter_turns: Some(0),
-    };
+    pub const ZERO: Angle = Angle { radians: 0.0, quarter_turns: Some(0) };
 
     /// An angle given in radians as a number.
     pub fn from_radians(x: f64) -> Angle {
@@ -30,19 +27,13 @@ impl Angle {
         if (x - k * FRAC_PI_2).abs() <= SNAP * x.abs().max(1.0) && k.abs() < 1e9 {
             Angle::quarters(k as i64)
         } else {
-            Angle {
-                radians: x,
-                quarter_turns: None,
-            }
+            Angle { radians: x, quarter_turns: None }
         }
     }
 
     /// Exactly k*pi/2.
     pub fn quarters(k: i64) -> Angle {
-        Angle {
-            radians: k as f64 * FRAC_PI_2,
-            quarter_turns: Some(k),
-        }
+        Angle { radians: k as f64 * FRAC_PI_2, quarter_turns: Some(k) }
     }
 
     /// (cos, sin), exact for multiples of pi/2.
@@ -95,10 +86,7 @@ impl Angle {
             if quarters.fract() == 0.0 && quarters.abs() < 1e9 {
                 Angle::quarters(quarters as i64)
             } else {
-                Angle {
-                    radians: v.to_radians(),
-                    quarter_turns: None,
-                }
+                Angle { radians: v.to_radians(), quarter_turns: None }
             }
         } else if let Some(rad) = body.strip_suffix("rad") {
             Angle::from_radians(number(rad)?)
@@ -119,10 +107,7 @@ impl Angle {
             if halves.fract() == 0.0 && halves.abs() < 1e9 && (2.0 * mult) % den == 0.0 {
                 Angle::quarters(halves as i64)
             } else {
-                Angle {
-                    radians: mult * PI / den,
-                    quarter_turns: None,
-                }
+                Angle { radians: mult * PI / den, quarter_turns: None }
             }
         } else {
             Angle::from_radians(number(body)?)
@@ -131,10 +116,7 @@ impl Angle {
     }
 
     fn neg(self) -> Angle {
-        Angle {
-            radians: -self.radians,
-            quarter_turns: self.quarter_turns.map(|k| -k),
-        }
+        Angle { radians: -self.radians, quarter_turns: self.quarter_turns.map(|k| -k) }
     }
 }
 
@@ -144,14 +126,7 @@ mod tests {
 
     #[test]
     fn quarter_turns_are_exact() {
-        for (s, k) in [
-            ("90deg", 1),
-            ("-90deg", -1),
-            ("pi", 2),
-            ("-pi/2", -1),
-            ("3*pi/2", 3),
-            ("180 deg", 2),
-        ] {
+        for (s, k) in [("90deg", 1), ("-90deg", -1), ("pi", 2), ("-pi/2", -1), ("3*pi/2", 3), ("180 deg", 2)] {
             let a = Angle::parse(s).unwrap();
             assert_eq!(a.quarter_turns, Some(k), "{s}");
         }

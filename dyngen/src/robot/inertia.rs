@@ -66,27 +66,11 @@ impl Shape {
                 let perp = mass * length * length / 12.0;
                 (axis, [0.0, perp, perp])
             }
-            Shape::Box {
-                axis,
-                length,
-                width,
-                height,
-            } => {
+            Shape::Box { axis, length, width, height } => {
                 let (l2, a2, b2) = (length * length, width * width, height * height);
-                (
-                    axis,
-                    [
-                        mass * (a2 + b2) / 12.0,
-                        mass * (b2 + l2) / 12.0,
-                        mass * (a2 + l2) / 12.0,
-                    ],
-                )
+                (axis, [mass * (a2 + b2) / 12.0, mass * (b2 + l2) / 12.0, mass * (a2 + l2) / 12.0])
             }
-            Shape::Cylinder {
-                axis,
-                radius,
-                length,
-            } => {
+            Shape::Cylinder { axis, radius, length } => {
                 let perp = mass * (3.0 * radius * radius + length * length) / 12.0;
                 (axis, [mass * radius * radius / 2.0, perp, perp])
             }
@@ -133,27 +117,12 @@ mod tests {
 
     #[test]
     fn textbook_shapes() {
-        let rod = Shape::Rod {
-            axis: Axis::X,
-            length: 2.0,
-        }
-        .inertia(3.0);
+        let rod = Shape::Rod { axis: Axis::X, length: 2.0 }.inertia(3.0);
         assert_eq!(rod, [[0.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
-        let cyl = Shape::Cylinder {
-            axis: Axis::Z,
-            radius: 1.0,
-            length: 2.0,
-        }
-        .inertia(12.0);
+        let cyl = Shape::Cylinder { axis: Axis::Z, radius: 1.0, length: 2.0 }.inertia(12.0);
         assert_eq!(cyl, [[7.0, 0.0, 0.0], [0.0, 7.0, 0.0], [0.0, 0.0, 6.0]]);
         // Box 1 (along y) x 2 (along z) x 3 (along x): Ixx = m(b^2 + c^2)/12 with b, c the other sides.
-        let b = Shape::Box {
-            axis: Axis::Y,
-            length: 1.0,
-            width: 2.0,
-            height: 3.0,
-        }
-        .inertia(12.0);
+        let b = Shape::Box { axis: Axis::Y, length: 1.0, width: 2.0, height: 3.0 }.inertia(12.0);
         assert_eq!(b, [[5.0, 0.0, 0.0], [0.0, 13.0, 0.0], [0.0, 0.0, 10.0]]);
     }
 
@@ -163,11 +132,7 @@ mod tests {
         assert!((m[0] - 0.5).abs() < 1e-12 && (m[2] - 1.5).abs() < 1e-12);
         assert!(is_positive_semidefinite(&m));
         assert!(triangle_violation(&m).is_none());
-        assert!(!is_positive_semidefinite(&principal_moments(&[
-            [1.0, 2.0, 0.0],
-            [2.0, 1.0, 0.0],
-            [0.0, 0.0, 1.0]
-        ])));
+        assert!(!is_positive_semidefinite(&principal_moments(&[[1.0, 2.0, 0.0], [2.0, 1.0, 0.0], [0.0, 0.0, 1.0]])));
         assert!(triangle_violation(&[0.0, 0.0, 0.35]).is_some());
     }
 }

@@ -77,12 +77,7 @@ pub struct Actuator {
 
 impl Default for Actuator {
     fn default() -> Self {
-        Actuator {
-            rotor_inertia: 0.0,
-            gear_ratio: 1.0,
-            viscous: 0.0,
-            coulomb: [0.0, 0.0],
-        }
+        Actuator { rotor_inertia: 0.0, gear_ratio: 1.0, viscous: 0.0, coulomb: [0.0, 0.0] }
     }
 }
 
@@ -155,12 +150,7 @@ impl Robot {
 }
 
 /// Identity transform.
-pub const IDENTITY: Frame = [
-    [1.0, 0.0, 0.0, 0.0],
-    [0.0, 1.0, 0.0, 0.0],
-    [0.0, 0.0, 1.0, 0.0],
-    [0.0, 0.0, 0.0, 1.0],
-];
+pub const IDENTITY: Frame = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
 
 /// Product of two transforms.
 pub fn frame_mul(a: &Frame, b: &Frame) -> Frame {
@@ -168,10 +158,7 @@ pub fn frame_mul(a: &Frame, b: &Frame) -> Frame {
     for (i, row) in out.iter_mut().enumerate() {
         for (j, v) in row.iter_mut().enumerate() {
             // Skip exact zeros so that exact entries stay exact (0 * inf never arises: inputs are finite).
-            *v = (0..4)
-                .filter(|&k| a[i][k] != 0.0 && b[k][j] != 0.0)
-                .map(|k| a[i][k] * b[k][j])
-                .sum();
+            *v = (0..4).filter(|&k| a[i][k] != 0.0 && b[k][j] != 0.0).map(|k| a[i][k] * b[k][j]).sum();
         }
     }
     out
@@ -179,32 +166,17 @@ pub fn frame_mul(a: &Frame, b: &Frame) -> Frame {
 
 /// Rotation about z by an angle given as (cos, sin).
 pub fn rot_z((c, s): (f64, f64)) -> Frame {
-    [
-        [c, -s, 0.0, 0.0],
-        [s, c, 0.0, 0.0],
-        [0.0, 0.0, 1.0, 0.0],
-        [0.0, 0.0, 0.0, 1.0],
-    ]
+    [[c, -s, 0.0, 0.0], [s, c, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]]
 }
 
 /// Rotation about x by an angle given as (cos, sin).
 pub fn rot_x((c, s): (f64, f64)) -> Frame {
-    [
-        [1.0, 0.0, 0.0, 0.0],
-        [0.0, c, -s, 0.0],
-        [0.0, s, c, 0.0],
-        [0.0, 0.0, 0.0, 1.0],
-    ]
+    [[1.0, 0.0, 0.0, 0.0], [0.0, c, -s, 0.0], [0.0, s, c, 0.0], [0.0, 0.0, 0.0, 1.0]]
 }
 
 /// Translation.
 pub fn translate(x: f64, y: f64, z: f64) -> Frame {
-    [
-        [1.0, 0.0, 0.0, x],
-        [0.0, 1.0, 0.0, y],
-        [0.0, 0.0, 1.0, z],
-        [0.0, 0.0, 0.0, 1.0],
-    ]
+    [[1.0, 0.0, 0.0, x], [0.0, 1.0, 0.0, y], [0.0, 0.0, 1.0, z], [0.0, 0.0, 0.0, 1.0]]
 }
 
 impl Joint {
@@ -218,18 +190,10 @@ impl Joint {
             // Rz(theta + q) = Rz(k pi/2) Rz(q + rest): the exact quarter turns go into P.
             JointKind::Revolute => {
                 let (quarters, rest) = dh.theta.split_quarters();
-                (
-                    rot_z(Angle::quarters(quarters).cos_sin()),
-                    rest,
-                    translate(0.0, 0.0, dh.d),
-                )
+                (rot_z(Angle::quarters(quarters).cos_sin()), rest, translate(0.0, 0.0, dh.d))
             }
             // Rz(theta) Tz(d + q) = Rz(theta) Tz(d) Tz(q).
-            JointKind::Prismatic => (
-                frame_mul(&rot_z(dh.theta.cos_sin()), &translate(0.0, 0.0, dh.d)),
-                0.0,
-                IDENTITY,
-            ),
+            JointKind::Prismatic => (frame_mul(&rot_z(dh.theta.cos_sin()), &translate(0.0, 0.0, dh.d)), 0.0, IDENTITY),
         };
         match convention {
             DhConvention::Standard => (motion_before, offset, frame_mul(&motion_after, &link)),

@@ -89,17 +89,13 @@ struct Ctxt<'a> {
 
 impl Ctxt<'_> {
     fn error(&mut self, span: &Range<usize>, message: impl Into<String>) {
-        self.errors
-            .push(Diagnostic::at(self.file, self.src, span.start, message));
+        self.errors.push(Diagnostic::at(self.file, self.src, span.start, message));
     }
 
     fn finite(&mut self, v: &Spanned<f64>, what: &str) -> f64 {
         let x = *v.get_ref();
         if !x.is_finite() {
-            self.error(
-                &v.span(),
-                format!("{what} must be a finite number, found {x}"),
-            );
+            self.error(&v.span(), format!("{what} must be a finite number, found {x}"));
             return 0.0;
         }
         x
@@ -113,13 +109,7 @@ impl Ctxt<'_> {
                 [0.0; 3]
             }
             other => {
-                self.error(
-                    &v.span(),
-                    format!(
-                        "{what} must have 3 entries [x, y, z], found {}",
-                        other.len()
-                    ),
-                );
+                self.error(&v.span(), format!("{what} must have 3 entries [x, y, z], found {}", other.len()));
                 [0.0; 3]
             }
         }
@@ -143,12 +133,7 @@ impl Ctxt<'_> {
 /// Reads a robot from TOML text. `file` names the source in diagnostics.
 pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
     let raw: RawRobot = toml::from_str(src).map_err(|e| serde_error(&e, src, file))?;
-    let mut cx = Ctxt {
-        file,
-        src,
-        errors: Vec::new(),
-        warnings: Vec::new(),
-    };
+    let mut cx = Ctxt { file, src, errors: Vec::new(), warnings: Vec::new() };
 
     let name = raw.name.get_ref().trim().to_string();
     if name.is_empty() {
@@ -161,37 +146,22 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
             let hint = did_you_mean(other, &["standard", "modified"]);
             cx.error(
                 &raw.dh.span(),
-                format!(
-                    "unknown DH convention `{other}`: expected \"standard\" or \"modified\"{hint}"
-                ),
+                format!("unknown DH convention `{other}`: expected \"standard\" or \"modified\"{hint}"),
             );
             DhConvention::Standard
         }
     };
-    let gravity = raw
-        .gravity
-        .as_ref()
-        .map_or([0.0, 0.0, -9.81], |g| cx.vec3(g, "`gravity`"));
-    let strict = match raw
-        .physical_consistency
-        .as_ref()
-        .map(|s| (s.get_ref().as_str(), s.span()))
-    {
+    let gravity = raw.gravity.as_ref().map_or([0.0, 0.0, -9.81], |g| cx.vec3(g, "`gravity`"));
+    let strict = match raw.physical_consistency.as_ref().map(|s| (s.get_ref().as_str(), s.span())) {
         None | Some(("error", _)) => true,
         Some(("warn", _)) => false,
         Some((other, span)) => {
-            cx.error(
-                &span,
-                format!("`physical_consistency` must be \"error\" or \"warn\", found \"{other}\""),
-            );
+            cx.error(&span, format!("`physical_consistency` must be \"error\" or \"warn\", found \"{other}\""));
             true
         }
     };
     if raw.joints.get_ref().is_empty() {
-        cx.error(
-            &raw.joints.span(),
-            "the robot needs at least one `[[joints]]` entry",
-        );
+        cx.error(&raw.joints.span(), "the robot needs at least one `[[joints]]` entry");
     }
     if raw.joints.get_ref().len() > 64 {
         cx.error(&raw.joints.span(), "at most 64 joints are supported");
@@ -203,58 +173,34 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
     }
     for (i, j) in joints.iter().enumerate() {
         if let Some(first) = joints[..i].iter().position(|k| k.name == j.name) {
-            let span = raw.joints.get_ref()[i]
-                .name
-                .as_ref()
-                .map_or(raw.joints.get_ref()[i].kind.span(), |n| n.span());
-            cx.error(
-                &span,
-                format!(
-                    "joint name `{}` is used twice (joints {} and {})",
-                    j.name,
-                    first + 1,
-                    i + 1
-                ),
-            );
+            let span = raw.joints.get_ref()[i].name.as_ref().map_or(raw.joints.get_ref()[i].kind.span(), |n| n.span());
+            cx.error(&span, format!("joint name `{}` is used twice (joints {} and {})", j.name, first + 1, i + 1));
         }
     }
 
     if !cx.errors.is_empty() {
         return Err(Error::new(cx.errors));
     }
-    Ok(Robot {
-        name,
-        source: file.to_string(),
-        convention,
-        gravity,
-        joints,
-        warnings: cx.warnings,
-    })
+    Ok(Robot { name, source: file.to_string(), convention, gravity, joints, warnings: cx.warnings })
 }
 
-fn joint(
-    cx: &mut Ctxt<'_>,
-    convention: DhConvention,
-    strict: bool,
-    index: usize,
-    rj: &RawJoint,
-) -> Joint {
+fn joint(cx: &mut Ctxt<'_>, convention: DhConvention, strict: bool, index: usize, rj: &RawJoint) -> Joint {
     let label = format!("joint {}", index + 1);
     let kind = match rj.kind.get_ref().as_str() {
         "revolute" => JointKind::Revolute,
         "prismatic" => JointKind::Prismatic,
         other => {
             let hint = did_you_mean(other, &["revolute", "prismatic"]);
-            cx.error(&rj.kind.span(), format!("{label}: unknown joint type `{other}`: expected \"revolute\" or \"prismatic\"{hint}"));
+            cx.error(
+                &rj.kind.span(),
+                format!("{label}: unknown joint type `{other}`: expected \"revolute\" or \"prismatic\"{hint}"),
+            );
             JointKind::Revolute
         }
     };
     let name = match &rj.name {
         Some(n) if n.get_ref().trim().is_empty() => {
-            cx.error(
-                &n.span(),
-                format!("{label}: the joint name must not be empty"),
-            );
+            cx.error(&n.span(), format!("{label}: the joint name must not be empty"));
             String::new()
         }
         Some(n) => n.get_ref().clone(),
@@ -262,14 +208,9 @@ fn joint(
     };
     let a = cx.finite(&rj.a, &format!("{label}: `a`"));
     let d = cx.finite(&rj.d, &format!("{label}: `d`"));
-    let alpha = cx.angle(
-        rj.alpha.get_ref(),
-        &rj.alpha.span(),
-        &format!("{label}: `alpha`"),
-    );
-    let theta = rj.theta.as_ref().map_or(Angle::ZERO, |t| {
-        cx.angle(t.get_ref(), &t.span(), &format!("{label}: `theta`"))
-    });
+    let alpha = cx.angle(rj.alpha.get_ref(), &rj.alpha.span(), &format!("{label}: `alpha`"));
+    let theta =
+        rj.theta.as_ref().map_or(Angle::ZERO, |t| cx.angle(t.get_ref(), &t.span(), &format!("{label}: `theta`")));
     let dh = Dh { a, alpha, d, theta };
 
     let limits = rj.limits.as_ref().and_then(|l| {
@@ -279,10 +220,7 @@ fn joint(
             .iter()
             .map(|v| match (kind, v) {
                 (JointKind::Prismatic, RawAngle::Text(_)) => {
-                    cx.error(
-                        &span,
-                        format!("{label}: prismatic limits are lengths in metres, not angles"),
-                    );
+                    cx.error(&span, format!("{label}: prismatic limits are lengths in metres, not angles"));
                     0.0
                 }
                 _ => cx.angle(v, &span, &format!("{label}: `limits`")).radians,
@@ -291,17 +229,11 @@ fn joint(
         match values.as_slice() {
             [lo, hi] if lo < hi => Some([*lo, *hi]),
             [_, _] => {
-                cx.error(
-                    &span,
-                    format!("{label}: `limits` must be [lower, upper] with lower < upper"),
-                );
+                cx.error(&span, format!("{label}: `limits` must be [lower, upper] with lower < upper"));
                 None
             }
             _ => {
-                cx.error(
-                    &span,
-                    format!("{label}: `limits` must have two entries [lower, upper]"),
-                );
+                cx.error(&span, format!("{label}: `limits` must have two entries [lower, upper]"));
                 None
             }
         }
@@ -309,20 +241,14 @@ fn joint(
 
     let mass = cx.finite(&rj.mass, &format!("{label}: `mass`"));
     if mass < 0.0 {
-        cx.error(
-            &rj.mass.span(),
-            format!("{label}: `mass` must not be negative, found {mass}"),
-        );
+        cx.error(&rj.mass.span(), format!("{label}: `mass` must not be negative, found {mass}"));
     }
     let com = cx.vec3(&rj.com, &format!("{label}: `com`"));
     let inertia = match (&rj.inertia, &rj.shape) {
         (Some(i), None) => inertia_tensor(cx, &label, i),
         (None, Some(s)) => shape(cx, &label, s).map_or([[0.0; 3]; 3], |s| s.inertia(mass)),
         (Some(_), Some(s)) => {
-            cx.error(
-                &s.span(),
-                format!("{label}: give either `inertia` or `shape`, not both"),
-            );
+            cx.error(&s.span(), format!("{label}: give either `inertia` or `shape`, not both"));
             [[0.0; 3]; 3]
         }
         (None, None) if mass == 0.0 => [[0.0; 3]; 3],
@@ -337,43 +263,29 @@ fn joint(
     let span = rj.inertia.as_ref().map_or(rj.mass.span(), |i| i.span());
     let moments = principal_moments(&inertia);
     if !is_positive_semidefinite(&moments) {
-        cx.error(&span, format!("{label}: the inertia tensor is not positive semi-definite (principal moments {moments:?})"));
+        cx.error(
+            &span,
+            format!("{label}: the inertia tensor is not positive semi-definite (principal moments {moments:?})"),
+        );
     } else if let Some(why) = triangle_violation(&moments) {
         let msg = format!("{label}: the inertia tensor is not physically consistent: {why}");
         if strict {
             cx.error(&span, format!("{msg} (set physical_consistency = \"warn\" at the top of the file to accept it)"));
         } else {
-            cx.warnings
-                .push(Diagnostic::at(cx.file, cx.src, span.start, msg).warning());
+            cx.warnings.push(Diagnostic::at(cx.file, cx.src, span.start, msg).warning());
         }
     }
 
-    let actuator = rj
-        .actuator
-        .as_ref()
-        .map_or_else(Actuator::default, |a| actuator(cx, &label, a.get_ref()));
+    let actuator = rj.actuator.as_ref().map_or_else(Actuator::default, |a| actuator(cx, &label, a.get_ref()));
     let (before, angle_offset, after) = Joint::dh_frames(convention, kind, &dh);
-    Joint {
-        name,
-        kind,
-        before,
-        angle_offset,
-        after,
-        dh,
-        limits,
-        inertial: Inertial { mass, com, inertia },
-        actuator,
-    }
+    Joint { name, kind, before, angle_offset, after, dh, limits, inertial: Inertial { mass, com, inertia }, actuator }
 }
 
 fn inertia_tensor(cx: &mut Ctxt<'_>, label: &str, i: &Spanned<RawInertia>) -> [[f64; 3]; 3] {
     let r = i.get_ref();
     let values = [r.xx, r.yy, r.zz, r.xy, r.xz, r.yz];
     if values.iter().any(|v| !v.is_finite()) {
-        cx.error(
-            &i.span(),
-            format!("{label}: `inertia` must hold finite numbers"),
-        );
+        cx.error(&i.span(), format!("{label}: `inertia` must hold finite numbers"));
         return [[0.0; 3]; 3];
     }
     [[r.xx, r.xy, r.xz], [r.xy, r.yy, r.yz], [r.xz, r.yz, r.zz]]
@@ -387,35 +299,23 @@ fn shape(cx: &mut Ctxt<'_>, label: &str, s: &Spanned<RawShape>) -> Option<Shape>
         "y" => Axis::Y,
         "z" => Axis::Z,
         other => {
-            cx.error(
-                &span,
-                format!("{label}: shape axis must be \"x\", \"y\" or \"z\", found \"{other}\""),
-            );
+            cx.error(&span, format!("{label}: shape axis must be \"x\", \"y\" or \"z\", found \"{other}\""));
             return None;
         }
     };
-    let fields = [
-        ("length", r.length),
-        ("width", r.width),
-        ("height", r.height),
-        ("radius", r.radius),
-    ];
+    let fields = [("length", r.length), ("width", r.width), ("height", r.height), ("radius", r.radius)];
     let (needed, shape): (&[&str], fn(Axis, [f64; 4]) -> Shape) = match r.kind.as_str() {
         "rod" => (&["length"], |axis, v| Shape::Rod { axis, length: v[0] }),
-        "box" => (&["length", "width", "height"], |axis, v| Shape::Box {
-            axis,
-            length: v[0],
-            width: v[1],
-            height: v[2],
-        }),
-        "cylinder" => (&["radius", "length"], |axis, v| Shape::Cylinder {
-            axis,
-            length: v[0],
-            radius: v[3],
-        }),
+        "box" => {
+            (&["length", "width", "height"], |axis, v| Shape::Box { axis, length: v[0], width: v[1], height: v[2] })
+        }
+        "cylinder" => (&["radius", "length"], |axis, v| Shape::Cylinder { axis, length: v[0], radius: v[3] }),
         other => {
             let hint = did_you_mean(other, &["rod", "box", "cylinder"]);
-            cx.error(&span, format!("{label}: unknown shape `{other}`: expected \"rod\", \"box\" or \"cylinder\"{hint}"));
+            cx.error(
+                &span,
+                format!("{label}: unknown shape `{other}`: expected \"rod\", \"box\" or \"cylinder\"{hint}"),
+            );
             return None;
         }
     };
@@ -423,27 +323,17 @@ fn shape(cx: &mut Ctxt<'_>, label: &str, s: &Spanned<RawShape>) -> Option<Shape>
     for (field, value) in fields {
         match (needed.contains(&field), value) {
             (true, None) => {
-                cx.error(
-                    &span,
-                    format!("{label}: a {} shape needs `{field}`", r.kind),
-                );
+                cx.error(&span, format!("{label}: a {} shape needs `{field}`", r.kind));
                 ok = false;
             }
             (true, Some(v)) if !(v.is_finite() && v > 0.0) => {
-                cx.error(
-                    &span,
-                    format!("{label}: shape `{field}` must be a positive finite number, found {v}"),
-                );
+                cx.error(&span, format!("{label}: shape `{field}` must be a positive finite number, found {v}"));
                 ok = false;
             }
             (false, Some(_)) => {
                 cx.error(
                     &span,
-                    format!(
-                        "{label}: a {} shape has no `{field}` (it takes {})",
-                        r.kind,
-                        needed.join(", ")
-                    ),
+                    format!("{label}: a {} shape has no `{field}` (it takes {})", r.kind, needed.join(", ")),
                 );
                 ok = false;
             }
@@ -460,10 +350,7 @@ fn actuator(cx: &mut Ctxt<'_>, label: &str, a: &RawActuator) -> Actuator {
         v.as_ref().map_or(default, |v| {
             let x = cx.finite(v, &format!("{label}: actuator `{what}`"));
             if x < 0.0 {
-                cx.error(
-                    &v.span(),
-                    format!("{label}: actuator `{what}` must not be negative, found {x}"),
-                );
+                cx.error(&v.span(), format!("{label}: actuator `{what}` must not be negative, found {x}"));
             }
             x
         })
@@ -473,10 +360,7 @@ fn actuator(cx: &mut Ctxt<'_>, label: &str, a: &RawActuator) -> Actuator {
     if let Some(n) = &a.gear_ratio {
         out.gear_ratio = cx.finite(n, &format!("{label}: actuator `gear_ratio`"));
         if out.gear_ratio == 0.0 {
-            cx.error(
-                &n.span(),
-                format!("{label}: actuator `gear_ratio` must not be zero"),
-            );
+            cx.error(&n.span(), format!("{label}: actuator `gear_ratio` must not be zero"));
         }
     }
     if let Some(c) = &a.coulomb {
@@ -569,24 +453,16 @@ inertia = { xx = 0, yy = 0, zz = 0 }
     #[test]
     fn typos_are_located_and_hinted() {
         let e = err(&PENDULUM.replace("alpha = 0", "alhpa = 0"));
-        assert!(
-            e.starts_with("r.toml:9:1: error: unknown field `alhpa`"),
-            "{e}"
-        );
+        assert!(e.starts_with("r.toml:9:1: error: unknown field `alhpa`"), "{e}");
         assert!(e.contains("did you mean `alpha`?"), "{e}");
         let e = err(&PENDULUM.replace("\"revolute\"", "\"revolut\""));
-        assert!(
-            e.starts_with("r.toml:7:8: error: joint 1: unknown joint type `revolut`"),
-            "{e}"
-        );
+        assert!(e.starts_with("r.toml:7:8: error: joint 1: unknown joint type `revolut`"), "{e}");
         assert!(e.contains("did you mean `revolute`?"), "{e}");
     }
 
     #[test]
     fn errors_are_collected() {
-        let src = PENDULUM
-            .replace("mass = 2.0", "mass = -2.0")
-            .replace("com = [0, 0, 0]", "com = [0, 0]");
+        let src = PENDULUM.replace("mass = 2.0", "mass = -2.0").replace("com = [0, 0, 0]", "com = [0, 0]");
         let e = parse_toml(&src, "r.toml").unwrap_err();
         assert_eq!(e.diagnostics.len(), 2, "{e}");
         assert!(e.diagnostics[0].message.contains("must not be negative"));
@@ -598,10 +474,7 @@ inertia = { xx = 0, yy = 0, zz = 0 }
     fn physical_consistency_is_an_error_unless_relaxed() {
         let bad = PENDULUM.replace("zz = 0 }", "zz = 1 }");
         assert!(err(&bad).contains("triangle inequality"));
-        let relaxed = bad.replace(
-            "dh = \"standard\"",
-            "dh = \"standard\"\nphysical_consistency = \"warn\"",
-        );
+        let relaxed = bad.replace("dh = \"standard\"", "dh = \"standard\"\nphysical_consistency = \"warn\"");
         let r = parse_toml(&relaxed, "r.toml").unwrap();
         assert_eq!(r.warnings.len(), 1);
         let not_psd = PENDULUM.replace("xx = 0, yy = 0, zz = 0", "xx = 1, yy = 1, zz = 1, xy = 2");
@@ -610,34 +483,23 @@ inertia = { xx = 0, yy = 0, zz = 0 }
 
     #[test]
     fn bad_values() {
-        assert!(
-            err(&PENDULUM.replace("alpha = 0", "alpha = \"ninety\"")).contains("cannot read angle")
-        );
+        assert!(err(&PENDULUM.replace("alpha = 0", "alpha = \"ninety\"")).contains("cannot read angle"));
         assert!(err(&PENDULUM.replace("a = 1.0", "a = nan")).contains("finite"));
+        assert!(err(&PENDULUM.replace("dh = \"standard\"", "dh = \"standart\"")).contains("did you mean `standard`?"));
         assert!(
-            err(&PENDULUM.replace("dh = \"standard\"", "dh = \"standart\""))
-                .contains("did you mean `standard`?")
-        );
-        assert!(
-            err(&PENDULUM.replace("inertia = { xx = 0, yy = 0, zz = 0 }", ""))
-                .contains("needs `inertia` or `shape`")
+            err(&PENDULUM.replace("inertia = { xx = 0, yy = 0, zz = 0 }", "")).contains("needs `inertia` or `shape`")
         );
         let coul = format!("{PENDULUM}actuator = {{ coulomb = [-0.1, 0.1] }}\n");
         assert!(err(&coul).contains("friction opposes motion"));
-        let shape = PENDULUM.replace(
-            "inertia = { xx = 0, yy = 0, zz = 0 }",
-            "shape = { type = \"rod\", axis = \"x\" }",
-        );
+        let shape =
+            PENDULUM.replace("inertia = { xx = 0, yy = 0, zz = 0 }", "shape = { type = \"rod\", axis = \"x\" }");
         assert!(err(&shape).contains("a rod shape needs `length`"));
     }
 
     #[test]
     fn edit_distance_works() {
         assert_eq!(edit_distance("kitten", "sitting"), 3);
-        assert_eq!(
-            did_you_mean("prismatik", &["revolute", "prismatic"]),
-            ", did you mean `prismatic`?"
-        );
+        assert_eq!(did_you_mean("prismatik", &["revolute", "prismatic"]), ", did you mean `prismatic`?");
         assert_eq!(did_you_mean("spherical", &["revolute", "prismatic"]), "");
     }
 }

@@ -18,10 +18,7 @@ impl Graph {
         let mut seen = std::collections::HashSet::new();
         let mut stack = vec![root];
         while let Some(id) = stack.pop() {
-            if self.deps(id) & bit == 0
-                || self.diff_memo.contains_key(&(id, joint))
-                || !seen.insert(id)
-            {
+            if self.deps(id) & bit == 0 || self.diff_memo.contains_key(&(id, joint)) || !seen.insert(id) {
                 continue;
             }
             todo.push(id);
@@ -36,11 +33,7 @@ impl Graph {
     }
 
     fn d_of(&self, id: Id, joint: u8) -> Id {
-        if self.deps(id) & (1u64 << joint) == 0 {
-            self.zero()
-        } else {
-            self.diff_memo[&(id, joint)]
-        }
+        if self.deps(id) & (1u64 << joint) == 0 { self.zero() } else { self.diff_memo[&(id, joint)] }
     }
 
     fn diff_node(&mut self, id: Id, joint: u8) -> Id {
@@ -56,10 +49,7 @@ impl Graph {
                 _ => self.zero(),
             },
             Node::Add(terms, _) => {
-                let parts: Vec<(Id, f64)> = terms
-                    .iter()
-                    .map(|(t, c)| (self.d_of(*t, joint), c.get()))
-                    .collect();
+                let parts: Vec<(Id, f64)> = terms.iter().map(|(t, c)| (self.d_of(*t, joint), c.get())).collect();
                 self.linear(parts, 0.0)
             }
             Node::Mul(factors, coef) => {

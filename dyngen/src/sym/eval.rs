@@ -18,10 +18,7 @@ pub struct Env<'a> {
 impl<'a> Env<'a> {
     /// Only positions.
     pub fn positions(q: &'a [f64]) -> Env<'a> {
-        Env {
-            q,
-            ..Env::default()
-        }
+        Env { q, ..Env::default() }
     }
 }
 
@@ -35,10 +32,7 @@ pub struct Evaluator {
 impl Evaluator {
     /// Prepares the evaluation of `roots`.
     pub fn new(graph: &Graph, roots: &[Id]) -> Evaluator {
-        Evaluator {
-            order: graph.reachable(roots),
-            roots: roots.to_vec(),
-        }
+        Evaluator { order: graph.reachable(roots), roots: roots.to_vec() }
     }
 
     /// The roots' values. Missing inputs read as 0.
@@ -56,12 +50,10 @@ impl Evaluator {
                     Var::Sin(j) => (get(env.q, j) + graph.angle_offset(j)).sin(),
                     Var::Cos(j) => (get(env.q, j) + graph.angle_offset(j)).cos(),
                 },
-                Node::Add(terms, k) => terms
-                    .iter()
-                    .fold(k.get(), |acc, (t, c)| acc + c.get() * values[t.index()]),
-                Node::Mul(factors, k) => factors.iter().fold(k.get(), |acc, (f, p)| {
-                    acc * values[f.index()].powi(*p as i32)
-                }),
+                Node::Add(terms, k) => terms.iter().fold(k.get(), |acc, (t, c)| acc + c.get() * values[t.index()]),
+                Node::Mul(factors, k) => {
+                    factors.iter().fold(k.get(), |acc, (f, p)| acc * values[f.index()].powi(*p as i32))
+                }
                 Node::Inv(x) => 1.0 / values[x.index()],
                 Node::Coulomb(x, plus, minus) => {
                     let x = values[x.index()];

@@ -90,6 +90,10 @@ pub struct Graph {
     pub expand_limit: usize,
 }
 
+/// A sum of coefficients this small relative to the sum of their magnitudes is rounding
+/// noise of an exact cancellation, and becomes 0.
+const CANCELLATION: f64 = 1e-13;
+
 /// The default of [`Graph::expand_limit`].
 pub const DEFAULT_EXPAND_LIMIT: usize = 12;
 
@@ -126,10 +130,7 @@ impl Graph {
 
     /// The offset inside sin/cos of joint j.
     pub fn angle_offset(&self, joint: u8) -> f64 {
-        self.angle_offsets
-            .get(joint as usize)
-            .copied()
-            .unwrap_or(0.0)
+        self.angle_offsets.get(joint as usize).copied().unwrap_or(0.0)
     }
 
     /// The joints (bit j for q_j) an expression depends on.
@@ -158,10 +159,7 @@ impl Graph {
             Node::Inv(x) | Node::Coulomb(x, ..) => self.deps[x.index()],
         };
         let id = Id(u32::try_from(self.nodes.len()).expect("expression graph exceeds 2^32 nodes"));
-        debug_assert!(
-            children(&node).all(|c| c < id),
-            "children must precede parents"
-        );
+        debug_assert!(children(&node).all(|c| c < id), "children must precede parents");
         self.nodes.push(node.clone());
         self.deps.push(deps);
         self.memo.insert(node, id);
@@ -215,19 +213,25 @@ impl Graph {
 
     /// `constant + sum c_k x_k`, canonicalised.
     pub fn linear(&mut self, items: impl IntoIterator<Item = (Id, f64)>, constant: f64) -> Id {
-        let mut constant = constant;
-        let mut terms: BTreeMap<Id, f64> = BTreeMap::new();
+        // Each coefficient is summed with the magnitude of its parts, so that a cancellation
+        // down to rounding noise (0.002 - 0.001 - 0.001 = 2e-19) becomes an exact zero.
+        let mut constant = (constant, constant.abs());
+        let mut sums: BTreeMap<Id, (f64, f64)> = BTreeMap::new();
+        let add = |acc: &mut (f64, f64), v: f64| {
+            acc.0 += v;
+            acc.1 += v.abs();
+        };
         let mut work: Vec<(Id, f64)> = items.into_iter().collect();
         while let Some((id, c)) = work.pop() {
             if c == 0.0 {
                 continue;
             }
             match self.node(id) {
-                Node::Const(v) => constant += c * v.get(),
+                Node::Const(v) => add(&mut constant, c * v.get()),
                 Node::Add(ts, k) => {
-                    constant += c * k.get();
+                    add(&mut constant, c * k.get());
                     for (t, ct) in ts.iter() {
-                        *terms.entry(*t).or_insert(0.0) += c * ct.get();
+                        add(sums.entry(*t).or_insert((0.0, 0.0)), c * ct.get());
                     }
                 }
                 Node::Mul(fs, k) if k.get() != 1.0 => {
@@ -236,9 +240,12 @@ impl Graph {
                     // The unit part may itself be a sum (k * (a + b)): open it on the next round.
                     work.push((unit, c * k));
                 }
-                _ => *terms.entry(id).or_insert(0.0) += c,
+                _ => add(sums.entry(id).or_insert((0.0, 0.0)), c),
             }
         }
+        let snap = |(sum, mag): (f64, f64)| if sum.abs() <= CANCELLATION * mag { 0.0 } else { sum };
+        let mut constant = snap(constant);
+        let mut terms: BTreeMap<Id, f64> = sums.into_iter().map(|(t, acc)| (t, snap(acc))).collect();
         terms.retain(|_, c| *c != 0.0);
         constant += self.pythagoras(&mut terms);
         match (terms.len(), constant) {
@@ -248,8 +255,7 @@ impl Graph {
                 self.scaled_term(t, c)
             }
             _ => {
-                let terms: Box<[(Id, Coef)]> =
-                    terms.into_iter().map(|(t, c)| (t, Coef::new(c))).collect();
+                let terms: Box<[(Id, Coef)]> = terms.into_iter().map(|(t, c)| (t, Coef::new(c))).collect();
                 self.intern(Node::Add(terms, Coef::new(constant)))
             }
         }
@@ -323,10 +329,7 @@ impl Graph {
         match factors.as_slice() {
             [] => Some(self.one()),
             [(f, 1)] => Some(*f),
-            _ => self
-                .memo
-                .get(&Node::Mul(factors.into_boxed_slice(), Coef::new(1.0)))
-                .copied(),
+            _ => self.memo.get(&Node::Mul(factors.into_boxed_slice(), Coef::new(1.0))).copied(),
         }
     }
 
@@ -411,20 +414,16 @@ impl Graph {
                 }
             }
         }
-        let terms: Vec<(Id, f64)> = partial
-            .into_iter()
-            .map(|(fs, c)| (self.monomial(fs, 1.0), c))
-            .collect();
+        let terms: Vec<(Id, f64)> = partial.into_iter().map(|(fs, c)| (self.monomial(fs, 1.0), c)).collect();
         self.linear(terms, 0.0)
     }
 
     /// Adds `f^p` to a factor list, opening up products (terms of sums are unit products or atoms).
     fn push_factor(&self, fs: &mut Vec<(Id, u32)>, f: Id, p: u32) {
-        let put =
-            |fs: &mut Vec<(Id, u32)>, f: Id, p: u32| match fs.iter_mut().find(|(g, _)| *g == f) {
-                Some(e) => e.1 += p,
-                None => fs.push((f, p)),
-            };
+        let put = |fs: &mut Vec<(Id, u32)>, f: Id, p: u32| match fs.iter_mut().find(|(g, _)| *g == f) {
+            Some(e) => e.1 += p,
+            None => fs.push((f, p)),
+        };
         match self.node(f) {
             Node::Mul(inner, k) => {
                 debug_assert_eq!(k.get(), 1.0);
@@ -484,11 +483,7 @@ impl Graph {
             }
             stack.extend(children(self.node(id)));
         }
-        seen.iter()
-            .enumerate()
-            .filter(|(_, s)| **s)
-            .map(|(i, _)| Id(i as u32))
-            .collect()
+        seen.iter().enumerate().filter(|(_, s)| **s).map(|(i, _)| Id(i as u32)).collect()
     }
 }
 
@@ -503,10 +498,7 @@ pub fn children(node: &Node) -> impl Iterator<Item = Id> + '_ {
         Node::Inv(x) | Node::Coulomb(x, ..) => Some(*x),
         _ => None,
     };
-    a.iter()
-        .map(|(t, _)| *t)
-        .chain(b.iter().map(|(f, _)| *f))
-        .chain(single)
+    a.iter().map(|(t, _)| *t).chain(b.iter().map(|(f, _)| *f)).chain(single)
 }
 
 #[cfg(test)]

@@ -1,0 +1,215 @@
+//! Properties every correct model has: D symmetric positive definite, Ddot - 2C
+//! skew-symmetric, christoffel consistent with coriolis, forward inverting inverse dynamics,
+//! energy conserved without friction, and the same robot in standard and modified DH giving
+//! the same dynamics.
+
+use dyngen_tests::{Rng, rel_err, robot};
+use nalgebra::DMatrix;
+
+mod puma560 {
+    dyngen_macros::dynamics!("../robots/puma560.toml");
+}
+mod stanford {
+    dyngen_macros::dynamics!("../robots/stanford.toml");
+}
+mod planar2 {
+    dyngen_macros::dynamics!("../robots/planar2.toml");
+}
+
+macro_rules! properties {
+    ($test:ident, $m:ident, $file:expr) => {
+        #[test]
+        fn $test() {
+            const N: usize = $m::DOF;
+            let r = robot($file);
+            let mut rng = Rng::new(11);
+            for _ in 0..50 {
+                let q: [f64; N] = rng.positions(&r).try_into().unwrap();
+                let qd: [f64; N] = rng.vec(N, -2.0, 2.0).try_into().unwrap();
+                let d = $m::mass_matrix(&q);
+                // Symmetric to the bit, and positive definite.
+                for i in 0..N {
+                    for j in 0..N {
+                        assert_eq!(d[i][j].to_bits(), d[j][i].to_bits());
+                    }
+                }
+                let dm = DMatrix::from_fn(N, N, |i, j| d[i][j]);
+                assert!(dm.clone().cholesky().is_some(), "D not positive definite at {q:?}");
+
+                // Ddot along qd by central differences; N = Ddot - 2C must be skew.
+                let h = 1e-5;
+                let shift = |s: f64| -> [f64; N] { std::array::from_fn(|i| q[i] + s * h * qd[i]) };
+                let (dp, dn) = ($m::mass_matrix(&shift(1.0)), $m::mass_matrix(&shift(-1.0)));
+                let c = $m::coriolis_matrix(&q, &qd);
+                let scale = dm.norm() * qd.iter().map(|v| v.abs()).fold(1.0, f64::max);
+                for i in 0..N {
+                    for j in 0..N {
+                        let n_ij = (dp[i][j] - dn[i][j]) / (2.0 * h) - 2.0 * c[i][j];
+                        let n_ji = (dp[j][i] - dn[j][i]) / (2.0 * h) - 2.0 * c[j][i];
+                        assert!((n_ij + n_ji).abs() < 1e-7 * scale, "Ddot - 2C not skew at ({i},{j}): {n_ij} + {n_ji}");
+                    }
+                }
+
+                // C qd from the matrix, from the symbols, and from coriolis agree.
+                let cq = $m::coriolis(&q, &qd);
+                let sym = $m::christoffel(&q);
+                for k in 0..N {
+                    let from_matrix: f64 = (0..N).map(|j| c[k][j] * qd[j]).sum();
+                    let mut from_symbols = 0.0;
+                    for i in 0..N {
+                        for j in 0..N {
+                            assert_eq!(sym[k][i][j], sym[k][j][i], "c_kij symmetric in i, j");
+                            from_symbols += sym[k][i][j] * qd[i] * qd[j];
+                        }
+                    }
+                    let tol = 1e-10 * cq.iter().map(|v| v.abs()).fold(1e-3, f64::max);
+                    assert!((from_matrix - cq[k]).abs() < tol, "C qd: {from_matrix} vs {}", cq[k]);
+                    assert!((from_symbols - cq[k]).abs() < tol, "c_kij qd_i qd_j: {from_symbols} vs {}", cq[k]);
+                }
+
+                // forward_dynamics inverts inverse_dynamics.
+                let qdd: [f64; N] = rng.vec(N, -3.0, 3.0).try_into().unwrap();
+                let tau = $m::inverse_dynamics(&q, &qd, &qdd);
+                let back = $m::forward_dynamics(&q, &qd, &tau);
+                let cond = {
+                    let ev = dm.symmetric_eigenvalues();
+                    ev.max() / ev.min()
+                };
+                assert!(
+                    rel_err(&back, &qdd, 1e-3) < 1e-12 * cond.max(1.0),
+                    "forward(inverse(qdd)) = {back:?}, qdd = {qdd:?}"
+                );
+            }
+        }
+    };
+}
+
+properties!(puma560_properties, puma560, "puma560.toml");
+properties!(stanford_properties, stanford, "stanford.toml");
+properties!(planar2_properties, planar2, "planar2.toml");
+
+/// Total energy along a trajectory with friction cancelled (tau = b(qd)), by RK4.
+fn energy_drift<const N: usize>(
+    q0: [f64; N],
+    steps: usize,
+    dt: f64,
+    friction: fn(&[f64; N]) -> [f64; N],
+    forward: fn(&[f64; N], &[f64; N], &[f64; N]) -> [f64; N],
+    energy: impl Fn(&[f64; N], &[f64; N]) -> f64,
+) -> f64 {
+    let accel = |q: &[f64; N], qd: &[f64; N]| forward(q, qd, &friction(qd));
+    let (mut q, mut qd) = (q0, [0.0; N]);
+    let e0 = energy(&q, &qd);
+    let mut worst: f64 = 0.0;
+    let add = |a: &[f64; N], b: &[f64; N], s: f64| -> [f64; N] { std::array::from_fn(|i| a[i] + s * b[i]) };
+    for _ in 0..steps {
+        let k1v = accel(&q, &qd);
+        let k1x = qd;
+        let k2v = accel(&add(&q, &k1x, dt / 2.0), &add(&qd, &k1v, dt / 2.0));
+        let k2x = add(&qd, &k1v, dt / 2.0);
+        let k3v = accel(&add(&q, &k2x, dt / 2.0), &add(&qd, &k2v, dt / 2.0));
+        let k3x = add(&qd, &k2v, dt / 2.0);
+        let k4v = accel(&add(&q, &k3x, dt), &add(&qd, &k3v, dt));
+        let k4x = add(&qd, &k3v, dt);
+        q = std::array::from_fn(|i| q[i] + dt / 6.0 * (k1x[i] + 2.0 * k2x[i] + 2.0 * k3x[i] + k4x[i]));
+        qd = std::array::from_fn(|i| qd[i] + dt / 6.0 * (k1v[i] + 2.0 * k2v[i] + 2.0 * k3v[i] + k4v[i]));
+        worst = worst.max((energy(&q, &qd) - e0).abs());
+    }
+    worst
+}
+
+#[test]
+fn energy_is_conserved_without_friction() {
+    // PUMA released at rest from a pose, 1 s at 1 ms: the swing converts about 60 J.
+    let q0 = [0.0, 0.3, -0.5, 0.2, 0.8, 0.1];
+    let e = |q: &[f64; 6], qd: &[f64; 6]| puma560::kinetic_energy(q, qd) + puma560::potential_energy(q);
+    let swing = (puma560::potential_energy(&q0) - puma560::potential_energy(&[0.0, 1.5, -1.5, 0.2, 0.8, 0.1])).abs();
+    let drift = energy_drift(q0, 1000, 1e-3, puma560::friction, puma560::forward_dynamics, e);
+    assert!(swing > 1.0, "the pose must actually fall");
+    assert!(drift < 1e-6 * swing, "PUMA energy drift {drift} J");
+
+    let e2 = |q: &[f64; 2], qd: &[f64; 2]| planar2::kinetic_energy(q, qd) + planar2::potential_energy(q);
+    let q0 = [0.3, 0.2];
+    let swing2 = planar2::potential_energy(&q0) - planar2::potential_energy(&[-std::f64::consts::FRAC_PI_2, 0.0]);
+    let drift2 = energy_drift(q0, 2000, 1e-3, planar2::friction, planar2::forward_dynamics, e2);
+    eprintln!("energy drift: PUMA {drift:e} J of {swing:.1} J, planar2 {drift2:e} J of {swing2:.1} J");
+    assert!(drift2 < 1e-7 * swing2, "planar2 energy drift {drift2} J");
+}
+
+/// The same robot in Craig's modified DH: row i takes alpha_{i-1}, a_{i-1} from the
+/// standard row before it, and each link's inertial data moves by Tx(a_i) Rx(alpha_i).
+fn to_modified_dh(file: &str) -> String {
+    let r = robot(file);
+    let mut out = format!(
+        "name = \"{}-mdh\"\ndh = \"modified\"\ngravity = {:?}\nphysical_consistency = \"warn\"\n",
+        r.name, r.gravity
+    );
+    for (i, j) in r.joints.iter().enumerate() {
+        let (a_prev, alpha_prev) =
+            if i == 0 { (0.0, 0.0) } else { (r.joints[i - 1].dh.a, r.joints[i - 1].dh.alpha.radians) };
+        let (ca, sa) = (j.dh.alpha.radians.cos(), j.dh.alpha.radians.sin());
+        let rx = nalgebra::Matrix3::new(1.0, 0.0, 0.0, 0.0, ca, -sa, 0.0, sa, ca);
+        let c = rx * nalgebra::Vector3::from(j.inertial.com) + nalgebra::Vector3::new(j.dh.a, 0.0, 0.0);
+        let inertia = rx * nalgebra::Matrix3::from_fn(|a, b| j.inertial.inertia[a][b]) * rx.transpose();
+        let kind = match j.kind {
+            dyngen::robot::JointKind::Revolute => "revolute",
+            dyngen::robot::JointKind::Prismatic => "prismatic",
+        };
+        let act = &j.actuator;
+        out += &format!(
+            "[[joints]]\nname = \"{}\"\ntype = \"{kind}\"\na = {a_prev:?}\nalpha = {alpha_prev:?}\nd = {:?}\ntheta = {:?}\nmass = {:?}\ncom = [{:?}, {:?}, {:?}]\n\
+             inertia = {{ xx = {:?}, yy = {:?}, zz = {:?}, xy = {:?}, xz = {:?}, yz = {:?} }}\n\
+             actuator = {{ rotor_inertia = {:?}, gear_ratio = {:?}, viscous = {:?}, coulomb = [{:?}, {:?}] }}\n",
+            j.name,
+            j.dh.d,
+            j.dh.theta.radians,
+            j.inertial.mass,
+            c[0],
+            c[1],
+            c[2],
+            inertia[(0, 0)],
+            inertia[(1, 1)],
+            inertia[(2, 2)],
+            inertia[(0, 1)],
+            inertia[(0, 2)],
+            inertia[(1, 2)],
+            act.rotor_inertia,
+            act.gear_ratio,
+            act.viscous,
+            act.coulomb[0],
+            act.coulomb[1],
+        );
+    }
+    out
+}
+
+#[test]
+fn modified_and_standard_dh_give_the_same_dynamics() {
+    for file in ["puma560.toml", "stanford.toml", "planar2.toml"] {
+        let std_robot = robot(file);
+        let text = to_modified_dh(file);
+        let mdh = dyngen::parse(&text, "mdh.toml").unwrap_or_else(|e| panic!("{e}\n{text}"));
+        let (a, b) = (dyngen::Model::new(&std_robot), dyngen::Model::new(&mdh));
+        let outputs = |m: &dyngen::Model| {
+            let mut v: Vec<dyngen::sym::Id> = m.mass_matrix.iter().flatten().copied().collect();
+            v.extend(&m.gravity);
+            v.extend(&m.coriolis);
+            v.extend(&m.inverse_dynamics);
+            v.push(m.kinetic_energy);
+            v.push(m.potential_energy);
+            v
+        };
+        let (ea, eb) =
+            (dyngen::sym::Evaluator::new(&a.graph, &outputs(&a)), dyngen::sym::Evaluator::new(&b.graph, &outputs(&b)));
+        let mut rng = Rng::new(5);
+        let n = std_robot.dof();
+        for _ in 0..50 {
+            let q = rng.positions(&std_robot);
+            let qd = rng.vec(n, -2.0, 2.0);
+            let qdd = rng.vec(n, -2.0, 2.0);
+            let env = dyngen::sym::Env { q: &q, qd: &qd, qdd: &qdd, tau: &[] };
+            let (va, vb) = (ea.eval(&a.graph, &env), eb.eval(&b.graph, &env));
+            assert!(rel_err(&vb, &va, 1e-3) < 1e-10, "{file}: standard and modified DH differ");
+        }
+    }
+}
