@@ -1,10 +1,12 @@
 //! `dynamics!`: closed-form robot dynamics generated at compile time from a robot file.
 //!
-//! ```ignore
-//! mod puma {
-//!     dyngen_macros::dynamics!("robots/puma560.toml");
+//! ```
+//! mod pendulum {
+//!     dyngen_macros::dynamics!("../robots/pendulum.toml");
 //! }
-//! let d = puma::mass_matrix(&[0.0; puma::DOF]);
+//! // tau = m L^2 qdd + m g L cos q, with m = 1.5 kg and L = 0.8 m.
+//! let tau = pendulum::inverse_dynamics(&[0.0], &[0.0], &[1.0]);
+//! assert!((tau[0] - (1.5 * 0.64 + 1.5 * 9.81 * 0.8)).abs() < 1e-12);
 //! ```
 //! The path is relative to the calling crate's manifest folder, and the crate is rebuilt when
 //! the file changes. Add `nalgebra = true` for the nalgebra-typed `na` submodule. A bad file

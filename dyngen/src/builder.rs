@@ -8,12 +8,10 @@ use crate::error::{Diagnostic, Error};
 /// Generates dynamics modules into `OUT_DIR` from a build script.
 ///
 /// ```no_run
-/// // build.rs
-/// fn main() {
-///     if let Err(e) = dyngen::Builder::new().robot("robots/stanford.toml").compile() {
-///         eprintln!("{e}");
-///         std::process::exit(1);
-///     }
+/// // in build.rs's main:
+/// if let Err(e) = dyngen::Builder::new().robot("robots/stanford.toml").compile() {
+///     eprintln!("{e}");
+///     std::process::exit(1);
 /// }
 /// ```
 /// and in the crate: `mod stanford { include!(concat!(env!("OUT_DIR"), "/stanford.rs")); }`.

@@ -5,6 +5,9 @@
 //! and [`emit`] writes straight-line Rust. Use it through `dyngen_macros::dynamics!` or
 //! through [`Builder`] in a build script.
 #![warn(missing_docs)]
+// Index loops mirror the subscripts of the equations (d_ik, c_kij, U_jk), which reads better
+// than iterator chains over several arrays at once.
+#![allow(clippy::needless_range_loop)]
 
 mod builder;
 pub mod emit;

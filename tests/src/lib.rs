@@ -4,6 +4,9 @@
 //! coordinates with nalgebra, sharing nothing with dyngen's symbolic path but the parsed
 //! description. The mass matrix, gravity, Coriolis terms and energies are derived from it.
 
+// Index loops mirror the joint subscripts of the Newton-Euler recursion.
+#![allow(clippy::needless_range_loop)]
+
 use dyngen::robot::{DhConvention, JointKind, Robot};
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, Vector3};
 

@@ -88,13 +88,16 @@ properties!(puma560_properties, puma560, "puma560.toml");
 properties!(stanford_properties, stanford, "stanford.toml");
 properties!(planar2_properties, planar2, "planar2.toml");
 
+/// A generated `forward_dynamics`.
+type Forward<const N: usize> = fn(&[f64; N], &[f64; N], &[f64; N]) -> [f64; N];
+
 /// Total energy along a trajectory with friction cancelled (tau = b(qd)), by RK4.
 fn energy_drift<const N: usize>(
     q0: [f64; N],
     steps: usize,
     dt: f64,
     friction: fn(&[f64; N]) -> [f64; N],
-    forward: fn(&[f64; N], &[f64; N], &[f64; N]) -> [f64; N],
+    forward: Forward<N>,
     energy: impl Fn(&[f64; N], &[f64; N]) -> f64,
 ) -> f64 {
     let accel = |q: &[f64; N], qd: &[f64; N]| forward(q, qd, &friction(qd));

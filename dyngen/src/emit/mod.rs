@@ -2,6 +2,7 @@
 
 mod program;
 mod rust;
+pub mod text;
 
 pub use program::Ops;
 

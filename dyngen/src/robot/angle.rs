@@ -143,7 +143,7 @@ mod tests {
         assert!((Angle::parse("2*pi/3").unwrap().radians - 2.0 * PI / 3.0).abs() < 1e-15);
         assert!((Angle::parse("0.25rad").unwrap().radians - 0.25).abs() < 1e-15);
         // 1.5708 is not pi/2: a user who rounded gets what they wrote.
-        assert_eq!(Angle::from_radians(1.5708).quarter_turns, None);
+        assert_eq!(Angle::parse("1.5708").unwrap().quarter_turns, None);
         let (k, rest) = Angle::from_radians(1.7).split_quarters();
         assert_eq!(k, 1);
         assert!((rest - (1.7 - FRAC_PI_2)).abs() < 1e-15);

@@ -304,7 +304,8 @@ fn shape(cx: &mut Ctxt<'_>, label: &str, s: &Spanned<RawShape>) -> Option<Shape>
         }
     };
     let fields = [("length", r.length), ("width", r.width), ("height", r.height), ("radius", r.radius)];
-    let (needed, shape): (&[&str], fn(Axis, [f64; 4]) -> Shape) = match r.kind.as_str() {
+    type Make = fn(Axis, [f64; 4]) -> Shape;
+    let (needed, shape): (&[&str], Make) = match r.kind.as_str() {
         "rod" => (&["length"], |axis, v| Shape::Rod { axis, length: v[0] }),
         "box" => {
             (&["length", "width", "height"], |axis, v| Shape::Box { axis, length: v[0], width: v[1], height: v[2] })

@@ -106,7 +106,8 @@ mod tests {
         let fd1 = (at([q[0], q[1] + h]) - at([q[0], q[1] - h])) / (2.0 * h);
         assert!((v[1] - fd0).abs() < 1e-6, "{} vs {}", v[1], fd0);
         assert!((v[2] - fd1).abs() < 1e-6, "{} vs {}", v[2], fd1);
-        assert_eq!(g.diff(d1, 1) == g.zero(), false);
+        let dd1 = g.diff(d1, 1);
+        assert_ne!(dd1, g.zero(), "q1 appears squared, so its second derivative is not zero");
         let c = g.constant(4.0);
         assert_eq!(g.diff(c, 0), g.zero());
     }

@@ -489,16 +489,19 @@ impl Graph {
 
 /// The children of a node.
 pub fn children(node: &Node) -> impl Iterator<Item = Id> + '_ {
-    let (a, b): (&[(Id, Coef)], &[(Id, u32)]) = match node {
-        Node::Add(ts, _) => (ts, &[]),
-        Node::Mul(fs, _) => (&[], fs),
-        _ => (&[], &[]),
+    let terms = match node {
+        Node::Add(ts, _) => &ts[..],
+        _ => &[],
+    };
+    let factors = match node {
+        Node::Mul(fs, _) => &fs[..],
+        _ => &[],
     };
     let single = match node {
         Node::Inv(x) | Node::Coulomb(x, ..) => Some(*x),
         _ => None,
     };
-    a.iter().map(|(t, _)| *t).chain(b.iter().map(|(f, _)| *f)).chain(single)
+    terms.iter().map(|(t, _)| *t).chain(factors.iter().map(|(f, _)| *f)).chain(single)
 }
 
 #[cfg(test)]
