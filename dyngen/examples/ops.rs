@@ -35,7 +35,10 @@ fn main() {
             ms(t3 - t2),
             ms(t4 - t3)
         );
-        println!("  {:<18} {:>6} {:>6} {:>6} {:>5} {:>5} {:>4} {:>4}", "function", "add", "sub", "mul", "div", "neg", "sin", "cos");
+        println!(
+            "  {:<18} {:>6} {:>6} {:>6} {:>5} {:>5} {:>4} {:>4}",
+            "function", "add", "sub", "mul", "div", "neg", "sin", "cos"
+        );
         for s in &module.stats {
             let o = s.ops;
             println!(

@@ -39,7 +39,8 @@ pub fn number(v: f64, precision: usize) -> String {
     } else {
         let s = format!("{:.*e}", precision.saturating_sub(1), v);
         let (mantissa, e) = s.split_once('e').expect("exponent form");
-        let mantissa = if mantissa.contains('.') { mantissa.trim_end_matches('0').trim_end_matches('.') } else { mantissa };
+        let mantissa =
+            if mantissa.contains('.') { mantissa.trim_end_matches('0').trim_end_matches('.') } else { mantissa };
         format!("{mantissa}e{e}")
     }
 }

@@ -1,7 +1,5 @@
 //! Inertia tensors: from shapes with the textbook formulas, and their physical checks.
 
-use nalgebra::{Matrix3, SymmetricEigen};
-
 /// An axis of the link frame.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Axis {
@@ -84,12 +82,47 @@ impl Shape {
     }
 }
 
-/// Principal moments of a symmetric inertia tensor, ascending.
-pub fn principal_moments(inertia: &[[f64; 3]; 3]) -> [f64; 3] {
-    let m = Matrix3::from_fn(|i, j| inertia[i][j]);
-    let mut ev: Vec<f64> = SymmetricEigen::new(m).eigenvalues.iter().copied().collect();
+/// Principal moments of a symmetric inertia tensor, ascending: the eigenvalues of a
+/// symmetric 3x3 matrix by cyclic Jacobi rotations, which converge to rounding even for
+/// repeated moments (a rod, a cylinder). Small enough to keep a linear-algebra crate out of
+/// the generator's build.
+pub fn principal_moments(a: &[[f64; 3]; 3]) -> [f64; 3] {
+    let mut m = *a;
+    let scale: f64 = m.iter().flatten().map(|v| v * v).sum::<f64>().sqrt();
+    for _sweep in 0..64 {
+        let off = m[0][1] * m[0][1] + m[0][2] * m[0][2] + m[1][2] * m[1][2];
+        if off <= (f64::EPSILON * scale).powi(2) {
+            break;
+        }
+        for (p, q) in [(0, 1), (0, 2), (1, 2)] {
+            if m[p][q] == 0.0 {
+                continue;
+            }
+            // The rotation in the (p, q) plane that zeroes m[p][q] (Golub & Van Loan 8.5.2).
+            let theta = (m[q][q] - m[p][p]) / (2.0 * m[p][q]);
+            let t = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
+            let c = 1.0 / (t * t + 1.0).sqrt();
+            let s = t * c;
+            let mut j = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+            j[p][p] = c;
+            j[q][q] = c;
+            j[p][q] = s;
+            j[q][p] = -s;
+            let mut next = [[0.0; 3]; 3];
+            for r in 0..3 {
+                for k in 0..3 {
+                    next[r][k] = (0..3)
+                        .flat_map(|x| (0..3).map(move |y| (x, y)))
+                        .map(|(x, y)| j[x][r] * m[x][y] * j[y][k])
+                        .sum();
+                }
+            }
+            m = next;
+        }
+    }
+    let mut ev = [m[0][0], m[1][1], m[2][2]];
     ev.sort_by(f64::total_cmp);
-    [ev[0], ev[1], ev[2]]
+    ev
 }
 
 /// The tolerance for "negative" moments and triangle violations, relative to the largest moment.
@@ -129,7 +162,24 @@ mod tests {
     #[test]
     fn checks() {
         let m = principal_moments(&[[1.0, 0.5, 0.0], [0.5, 1.0, 0.0], [0.0, 0.0, 1.5]]);
-        assert!((m[0] - 0.5).abs() < 1e-12 && (m[2] - 1.5).abs() < 1e-12);
+        assert!((m[0] - 0.5).abs() < 1e-12 && (m[1] - 1.5).abs() < 1e-12 && (m[2] - 1.5).abs() < 1e-12, "{m:?}");
+        // A rotated diag(1, 2, 3): R diag R^T with R about (1, 1, 1) / sqrt 3 by 0.7 rad.
+        let (c, s) = (0.7f64.cos(), 0.7f64.sin());
+        let u = [1.0 / 3f64.sqrt(); 3];
+        let r = |i: usize, j: usize| {
+            let cross = [[0.0, -u[2], u[1]], [u[2], 0.0, -u[0]], [-u[1], u[0], 0.0]];
+            f64::from(u8::from(i == j)) * c + s * cross[i][j] + (1.0 - c) * u[i] * u[j]
+        };
+        let mut a = [[0.0; 3]; 3];
+        for i in 0..3 {
+            for j in 0..3 {
+                a[i][j] = (0..3).map(|k| r(i, k) * (k as f64 + 1.0) * r(j, k)).sum();
+            }
+        }
+        let m = principal_moments(&a);
+        for (got, want) in m.iter().zip([1.0, 2.0, 3.0]) {
+            assert!((got - want).abs() < 1e-12, "{m:?}");
+        }
         assert!(is_positive_semidefinite(&m));
         assert!(triangle_violation(&m).is_none());
         assert!(!is_positive_semidefinite(&principal_moments(&[[1.0, 2.0, 0.0], [2.0, 1.0, 0.0], [0.0, 0.0, 1.0]])));

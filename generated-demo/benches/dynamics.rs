@@ -1,0 +1,82 @@
+//! Time per call of every emitted function, on random states.
+//! Run with `RUSTFLAGS="-C target-cpu=native" cargo bench -p generated-demo`.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+
+#[allow(dead_code)]
+mod puma {
+    dyngen_macros::dynamics!("../robots/puma560.toml");
+}
+#[allow(dead_code)]
+mod stanford {
+    include!(concat!(env!("OUT_DIR"), "/stanford.rs"));
+}
+
+/// A fixed set of pseudo-random states, so that branch predictors see varied inputs.
+fn states<const N: usize>() -> Vec<[[f64; N]; 3]> {
+    let mut x: u64 = 0x2545_f491_4f6c_dd1d;
+    let mut next = move || {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        (x >> 11) as f64 / (1u64 << 53) as f64 * 4.0 - 2.0
+    };
+    (0..64).map(|_| [(); 3].map(|_| std::array::from_fn(|_| next()))).collect()
+}
+
+macro_rules! bench_robot {
+    ($c:expr, $m:ident, $label:expr) => {{
+        let s = states::<{ $m::DOF }>();
+        let mut g = $c.benchmark_group($label);
+        let mut i = 0;
+        let mut pick = move || {
+            i = (i + 1) % s.len();
+            s[i]
+        };
+        g.bench_function("mass_matrix", |b| b.iter(|| $m::mass_matrix(black_box(&pick()[0]))));
+        g.bench_function("christoffel", |b| b.iter(|| $m::christoffel(black_box(&pick()[0]))));
+        g.bench_function("coriolis_matrix", |b| {
+            b.iter(|| {
+                let [q, qd, _] = pick();
+                $m::coriolis_matrix(black_box(&q), black_box(&qd))
+            })
+        });
+        g.bench_function("coriolis", |b| {
+            b.iter(|| {
+                let [q, qd, _] = pick();
+                $m::coriolis(black_box(&q), black_box(&qd))
+            })
+        });
+        g.bench_function("gravity", |b| b.iter(|| $m::gravity(black_box(&pick()[0]))));
+        g.bench_function("friction", |b| b.iter(|| $m::friction(black_box(&pick()[1]))));
+        g.bench_function("inverse_dynamics", |b| {
+            b.iter(|| {
+                let [q, qd, qdd] = pick();
+                $m::inverse_dynamics(black_box(&q), black_box(&qd), black_box(&qdd))
+            })
+        });
+        g.bench_function("forward_dynamics", |b| {
+            b.iter(|| {
+                let [q, qd, tau] = pick();
+                $m::forward_dynamics(black_box(&q), black_box(&qd), black_box(&tau))
+            })
+        });
+        g.bench_function("kinetic_energy", |b| {
+            b.iter(|| {
+                let [q, qd, _] = pick();
+                $m::kinetic_energy(black_box(&q), black_box(&qd))
+            })
+        });
+        g.bench_function("potential_energy", |b| b.iter(|| $m::potential_energy(black_box(&pick()[0]))));
+        g.finish();
+    }};
+}
+
+fn bench(c: &mut Criterion) {
+    bench_robot!(c, puma, "puma560");
+    bench_robot!(c, stanford, "stanford");
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
