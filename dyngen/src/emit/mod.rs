@@ -209,17 +209,26 @@ pub fn module(robot: &Robot, model: &Model, options: &Options) -> Module {
     Module { tokens, stats }
 }
 
-/// The same API with stub bodies, emitted after a compile error so that the error is the only one.
+/// The same API with stub bodies, emitted after a compile error so that the error is the only
+/// one. The functions are generic over the array length, so calls with any DOF type-check.
 pub fn stub(dof: usize) -> TokenStream {
     let names: Vec<String> = (1..=dof).map(|i| format!("q{i}")).collect();
     let mut tokens = header_items("(invalid robot file)", &names);
     for spec in &FUNCTIONS {
         let name = format_ident!("{}", spec.name);
-        let params = rust::params(spec.params, &[false; 4]);
-        let ret = spec.shape.ty();
+        let params = spec.params.iter().map(|p| {
+            let p = format_ident!("_{}", p.name());
+            quote!(#p: &[f64; N])
+        });
+        let ret = match spec.shape {
+            Shape::Scalar => quote!(f64),
+            Shape::Vector => quote!([f64; N]),
+            Shape::Matrix => quote!([[f64; N]; N]),
+            Shape::Tensor3 => quote!([[[f64; N]; N]; N]),
+        };
         tokens.extend(quote! {
             #[allow(clippy::all, missing_docs)]
-            pub fn #name(#params) -> #ret {
+            pub fn #name<const N: usize>(#(#params),*) -> #ret {
                 ::core::panic!("dyngen: the robot file has errors")
             }
         });

@@ -20,7 +20,7 @@ pub enum Param {
 }
 
 impl Param {
-    fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             Param::Q => "q",
             Param::Qd => "qd",
