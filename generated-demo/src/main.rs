@@ -59,16 +59,11 @@ fn main() {
     match dyngen::load(std::path::Path::new(path), "robots/puma560.toml") {
         Ok(robot) => {
             let model = dyngen::Model::new(&robot);
-            let d = &model.mass_matrix;
-            let entries = [
-                ("d44".to_string(), d[3][3]),
-                ("d55".to_string(), d[4][4]),
-                ("d56".to_string(), d[4][5]),
-                ("d66".to_string(), d[5][5]),
-                ("G5".to_string(), model.gravity[4]),
-                ("G6".to_string(), model.gravity[5]),
-            ];
-            print!("{}", dyngen::emit::text::equations(&model.graph, &entries, 6));
+            let terms: Vec<String> = ["d44", "d55", "d56", "d66", "G5", "G6"].map(String::from).to_vec();
+            match dyngen::emit::text::render(&model, &terms, dyngen::emit::text::Format::Text, 6) {
+                Ok(text) => print!("{text}"),
+                Err(e) => eprintln!("{e}"),
+            }
         }
         Err(e) => eprintln!("{e}"),
     }

@@ -1,27 +1,121 @@
-//! Plain-text equations: shared subexpressions as numbered abbreviations, then each entry as
-//! a sum of products of c_j = cos q_j, s_j = sin q_j and the joint variables.
+//! The closed forms as text or LaTeX, indexed from 1 as in the lecture notes: d_ij (upper
+//! triangle), c_kij, the Coriolis-matrix entries C_kj, G_i, the friction terms b_i and tau_i.
+//!
+//! Entries are printed as expanded, reduced sums of products with angle sums folded
+//! (see [`crate::sym::poly`]), after a list of the abbreviations they use. An entry too large to
+//! expand is printed over shared temporaries `t1, t2, ...` instead. C_kj and tau_i are
+//! written in terms of the entries above them, which is how the lecture defines them.
+
+use std::collections::BTreeSet;
 
 use super::program::schedule;
+use crate::lagrange::Model;
+use crate::sym::poly::{self, Atom, Poly};
 use crate::sym::{Graph, Id, Node, Var};
 
-/// Renders named entries (`("d11", id)`, ...) as text lines: abbreviations first.
-pub fn equations(g: &Graph, entries: &[(String, Id)], precision: usize) -> String {
-    let roots: Vec<Id> = entries.iter().map(|(_, id)| *id).collect();
-    let plan = schedule(g, &roots);
-    let mut names: Vec<Option<String>> = vec![None; g.len()];
-    let mut out = String::new();
-    for &(j, _, _) in &plan.atoms {
-        let off = g.angle_offset(j);
-        let arg = if off == 0.0 { format!("q{}", j + 1) } else { format!("(q{} {:+})", j + 1, number(off, precision)) };
-        out += &format!("c{0} = cos {arg}, s{0} = sin {arg}\n", j + 1);
+/// Output flavour.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    /// Plain text, parseable back: `d11 = 2.5 + 0.6*c2`.
+    Text,
+    /// One LaTeX math line per equation: `d_{11} = 2.5 + 0.6\,c_{2}`.
+    Latex,
+}
+
+/// Expansions larger than this many terms fall back to temporaries.
+pub const EXPANSION_CAP: usize = 4000;
+
+/// What an entry is made of.
+#[derive(Clone, Debug)]
+enum Body {
+    /// An expression of the graph.
+    Expr(Id),
+    /// `sum coef * entry * atom`, referring to entries printed before.
+    Refs(Vec<(f64, String, Option<Atom>)>),
+}
+
+/// One named equation.
+#[derive(Clone, Debug)]
+pub struct Entry {
+    /// The name, as `--term` takes it: `d12`, `c112`, `C12`, `G3`, `b3`, `tau3`.
+    pub name: String,
+    latex: String,
+    body: Body,
+}
+
+fn sep(n: usize) -> &'static str {
+    if n >= 10 { "_" } else { "" }
+}
+
+fn idx(n: usize, parts: &[usize]) -> String {
+    parts.iter().map(|p| (p + 1).to_string()).collect::<Vec<_>>().join(sep(n))
+}
+
+fn latex_idx(n: usize, parts: &[usize]) -> String {
+    parts.iter().map(|p| (p + 1).to_string()).collect::<Vec<_>>().join(if n >= 10 { "," } else { "" })
+}
+
+/// Every entry of the model, in the lecture's order.
+pub fn entries(model: &Model) -> Vec<Entry> {
+    let n = model.dof;
+    let g = &model.graph;
+    let mut out = Vec::new();
+    let d_name = |i: usize, j: usize| format!("d{}", idx(n, &[i.min(j), i.max(j)]));
+    let c_name = |k: usize, i: usize, j: usize| format!("c{}", idx(n, &[k, i.min(j), i.max(j)]));
+    for i in 0..n {
+        for j in i..n {
+            let latex = format!("d_{{{}}}", latex_idx(n, &[i, j]));
+            out.push(Entry { name: d_name(i, j), latex, body: Body::Expr(model.mass_matrix[i][j]) });
+        }
     }
-    for (n, &id) in plan.bound.iter().enumerate() {
-        let name = format!("t{}", n + 1);
-        out += &format!("{name} = {}\n", render(g, id, &names, precision));
-        names[id.index()] = Some(name);
+    for k in 0..n {
+        for i in 0..n {
+            for j in i..n {
+                let id = model.christoffel[k][i][j];
+                if id != g.zero() {
+                    let latex = format!("c_{{{}}}", latex_idx(n, &[k, i, j]));
+                    out.push(Entry { name: c_name(k, i, j), latex, body: Body::Expr(id) });
+                }
+            }
+        }
     }
-    for (label, id) in entries {
-        out += &format!("{label} = {}\n", operand(g, *id, &names, precision));
+    for k in 0..n {
+        for j in 0..n {
+            let refs = (0..n)
+                .filter(|&i| model.christoffel[k][i][j] != g.zero())
+                .map(|i| (1.0, c_name(k, i, j), Some(Atom::Qd(i as u8))))
+                .collect();
+            let latex = format!("C_{{{}}}", latex_idx(n, &[k, j]));
+            out.push(Entry { name: format!("C{}", idx(n, &[k, j])), latex, body: Body::Refs(refs) });
+        }
+    }
+    for i in 0..n {
+        out.push(Entry {
+            name: format!("G{}", i + 1),
+            latex: format!("G_{{{}}}", i + 1),
+            body: Body::Expr(model.gravity[i]),
+        });
+    }
+    for i in 0..n {
+        out.push(Entry {
+            name: format!("b{}", i + 1),
+            latex: format!("b_{{{}}}", i + 1),
+            body: Body::Expr(model.friction[i]),
+        });
+    }
+    for i in 0..n {
+        let mut refs: Vec<(f64, String, Option<Atom>)> =
+            (0..n).map(|j| (1.0, d_name(i, j), Some(Atom::Qdd(j as u8)))).collect();
+        refs.extend((0..n).map(|j| (1.0, format!("C{}", idx(n, &[i, j])), Some(Atom::Qd(j as u8)))));
+        refs.push((1.0, format!("G{}", i + 1), None));
+        if model.friction[i] != g.zero() {
+            refs.push((1.0, format!("b{}", i + 1), None));
+        }
+        out.push(Entry {
+            name: format!("tau{}", i + 1),
+            latex: format!("\\tau_{{{}}}", i + 1),
+            body: Body::Refs(refs),
+        });
     }
     out
 }
@@ -45,72 +139,327 @@ pub fn number(v: f64, precision: usize) -> String {
     }
 }
 
-fn operand(g: &Graph, id: Id, names: &[Option<String>], p: usize) -> String {
-    if let Some(n) = &names[id.index()] {
-        return n.clone();
-    }
-    render(g, id, names, p)
+struct Style {
+    format: Format,
+    precision: usize,
+    dof: usize,
 }
 
-fn factor(g: &Graph, id: Id, names: &[Option<String>], p: usize) -> String {
-    let s = operand(g, id, names, p);
-    match g.node(id) {
-        Node::Add(..) | Node::Inv(_) if names[id.index()].is_none() => format!("({s})"),
-        Node::Const(c) if c.get() < 0.0 => format!("({s})"),
-        _ => s,
+impl Style {
+    fn num(&self, v: f64) -> String {
+        let s = number(v, self.precision);
+        match (self.format, s.split_once('e')) {
+            (Format::Latex, Some((m, e))) => format!("{m} \\times 10^{{{e}}}"),
+            _ => s,
+        }
     }
-}
 
-fn render(g: &Graph, id: Id, names: &[Option<String>], p: usize) -> String {
-    match g.node(id) {
-        Node::Const(c) => number(c.get(), p),
-        Node::Var(v) => match *v {
-            Var::Q(j) => format!("q{}", j + 1),
-            Var::Qd(j) => format!("qd{}", j + 1),
-            Var::Qdd(j) => format!("qdd{}", j + 1),
-            Var::Tau(j) => format!("tau{}", j + 1),
-            Var::Sin(j) => format!("s{}", j + 1),
-            Var::Cos(j) => format!("c{}", j + 1),
-        },
-        Node::Add(terms, k) => {
-            let mut ordered: Vec<(Id, f64)> = terms.iter().map(|(t, c)| (*t, c.get())).collect();
-            ordered.sort_by_key(|(_, c)| *c < 0.0);
-            let mut s = String::new();
-            for (n, (t, c)) in ordered.into_iter().enumerate() {
-                let body = if c.abs() == 1.0 {
-                    operand(g, t, names, p)
+    fn joints(&self, mask: u64) -> Vec<usize> {
+        (0..64).filter(|j| mask & (1 << j) != 0).collect()
+    }
+
+    fn atom(&self, a: Atom) -> String {
+        let n = self.dof;
+        let text = self.format == Format::Text;
+        match a {
+            Atom::Sin(m) | Atom::Cos(m) => {
+                let letter = if matches!(a, Atom::Sin(_)) { "s" } else { "c" };
+                let js = self.joints(m);
+                if text { format!("{letter}{}", idx(n, &js)) } else { format!("{letter}_{{{}}}", latex_idx(n, &js)) }
+            }
+            Atom::Q(j) => {
+                if text {
+                    format!("q{}", j + 1)
                 } else {
-                    format!("{}*{}", number(c.abs(), p), factor(g, t, names, p))
-                };
-                s += &match (n, c < 0.0) {
-                    (0, false) => body,
-                    (0, true) => format!("-{body}"),
-                    (_, false) => format!(" + {body}"),
-                    (_, true) => format!(" - {body}"),
-                };
+                    format!("q_{{{}}}", j + 1)
+                }
             }
-            let k = k.get();
-            if k != 0.0 {
-                s += &format!(" {} {}", if k > 0.0 { '+' } else { '-' }, number(k.abs(), p));
+            Atom::Qd(j) => {
+                if text {
+                    format!("qd{}", j + 1)
+                } else {
+                    format!("\\dot{{q}}_{{{}}}", j + 1)
+                }
             }
-            s
+            Atom::Qdd(j) => {
+                if text {
+                    format!("qdd{}", j + 1)
+                } else {
+                    format!("\\ddot{{q}}_{{{}}}", j + 1)
+                }
+            }
+            Atom::Tau(j) => {
+                if text {
+                    format!("tau{}", j + 1)
+                } else {
+                    format!("\\tau_{{{}}}", j + 1)
+                }
+            }
+            Atom::Forward(j) => {
+                if text {
+                    format!("[qd{} > 0]", j + 1)
+                } else {
+                    format!("[\\dot{{q}}_{{{}}} > 0]", j + 1)
+                }
+            }
+            Atom::Backward(j) => {
+                if text {
+                    format!("[qd{} < 0]", j + 1)
+                } else {
+                    format!("[\\dot{{q}}_{{{}}} < 0]", j + 1)
+                }
+            }
         }
-        Node::Mul(factors, k) => {
-            let k = k.get();
-            let mut parts: Vec<String> = Vec::new();
-            if k.abs() != 1.0 {
-                parts.push(number(k.abs(), p));
-            }
-            for (f, pow) in factors.iter() {
-                let t = factor(g, *f, names, p);
-                parts.push(if *pow == 1 { t } else { format!("{t}^{pow}") });
-            }
-            let body = parts.join("*");
-            if k < 0.0 { format!("-{body}") } else { body }
+    }
+
+    fn power(&self, base: String, p: u32) -> String {
+        match (p, self.format) {
+            (1, _) => base,
+            (_, Format::Text) => format!("{base}^{p}"),
+            (_, Format::Latex) => format!("{base}^{{{p}}}"),
         }
-        Node::Inv(x) => format!("1/{}", factor(g, *x, names, p)),
-        Node::Coulomb(x, plus, minus) => {
-            format!("coulomb({}; {}, {})", operand(g, *x, names, p), number(plus.get(), p), number(minus.get(), p))
+    }
+
+    fn times(&self) -> &'static str {
+        match self.format {
+            Format::Text => "*",
+            Format::Latex => "\\,",
+        }
+    }
+
+    /// `coef * f1 * f2`, sign handled by the caller.
+    fn product(&self, mag: f64, factors: Vec<String>) -> String {
+        let mut parts = Vec::new();
+        if mag != 1.0 || factors.is_empty() {
+            parts.push(self.num(mag));
+        }
+        parts.extend(factors);
+        parts.join(self.times())
+    }
+
+    /// Joins signed terms: `a + b - c`.
+    fn sum(&self, terms: Vec<(bool, String)>) -> String {
+        if terms.is_empty() {
+            return "0".into();
+        }
+        let mut s = String::new();
+        for (n, (neg, body)) in terms.into_iter().enumerate() {
+            match (n, neg) {
+                (0, false) => s += &body,
+                (0, true) => s += &format!("-{body}"),
+                (_, false) => s += &format!(" + {body}"),
+                (_, true) => s += &format!(" - {body}"),
+            }
+        }
+        s
+    }
+
+    fn poly(&self, p: &Poly) -> String {
+        let terms = p
+            .terms
+            .iter()
+            .map(|(m, c)| {
+                let factors = m.iter().map(|(a, e)| self.power(self.atom(*a), *e)).collect();
+                (*c < 0.0, self.product(c.abs(), factors))
+            })
+            .collect();
+        self.sum(terms)
+    }
+
+    fn entry_ref(&self, entries: &[Entry], name: &str) -> String {
+        match self.format {
+            Format::Text => name.to_string(),
+            Format::Latex => entries.iter().find(|e| e.name == name).map_or(name.to_string(), |e| e.latex.clone()),
+        }
+    }
+}
+
+/// Renders the selected entries (all when `terms` is empty). Unknown names are an error
+/// that lists the valid ones.
+pub fn render(model: &Model, terms: &[String], format: Format, precision: usize) -> Result<String, String> {
+    let all = entries(model);
+    let selected: Vec<&Entry> = if terms.is_empty() {
+        all.iter().collect()
+    } else {
+        let mut v = Vec::new();
+        for t in terms {
+            match all.iter().find(|e| &e.name == t) {
+                Some(e) => v.push(e),
+                None => {
+                    let zero = all.iter().any(|e| e.name.starts_with('d')) && t.starts_with('c');
+                    let hint = if zero { " (a Christoffel symbol that is not listed is exactly zero)" } else { "" };
+                    return Err(format!(
+                        "unknown term `{t}`{hint}: terms are d<ij> (i <= j), c<kij> (i <= j), C<kj>, G<i>, b<i>, tau<i>, 1-based"
+                    ));
+                }
+            }
+        }
+        v
+    };
+    let style = Style { format, precision, dof: model.dof };
+    let g = &model.graph;
+    let exprs: Vec<Id> =
+        selected.iter().filter_map(|e| if let Body::Expr(id) = e.body { Some(id) } else { None }).collect();
+    let polys = poly::expand(g, &exprs, EXPANSION_CAP);
+    let mut bodies: Vec<Option<Poly>> = Vec::new();
+    let mut fallback = Vec::new();
+    let mut k = 0;
+    for e in &selected {
+        if let Body::Expr(id) = e.body {
+            let mut p = polys[k].clone();
+            k += 1;
+            if let Some(p) = &mut p {
+                p.fold_angle_sums();
+            } else {
+                fallback.push(id);
+            }
+            bodies.push(p);
+        } else {
+            bodies.push(None);
+        }
+    }
+    // Abbreviations used anywhere, then temporaries for entries too large to expand.
+    let mut atoms: BTreeSet<Atom> = BTreeSet::new();
+    for p in bodies.iter().flatten() {
+        for m in p.terms.keys() {
+            atoms.extend(m.iter().map(|(a, _)| *a).filter(|a| matches!(a, Atom::Sin(_) | Atom::Cos(_))));
+        }
+    }
+    let plan = schedule(g, &fallback);
+    for &(j, _, _) in &plan.atoms {
+        atoms.insert(Atom::Sin(1 << j));
+        atoms.insert(Atom::Cos(1 << j));
+    }
+    let mut out = String::new();
+    for a in
+        atoms.iter().filter(|a| matches!(a, Atom::Cos(_))).chain(atoms.iter().filter(|a| matches!(a, Atom::Sin(_))))
+    {
+        let (Atom::Sin(mask) | Atom::Cos(mask)) = *a else { unreachable!() };
+        out += &style.abbreviation(g, *a, mask);
+        out.push('\n');
+    }
+    let mut names: Vec<Option<String>> = vec![None; g.len()];
+    for (n, &id) in plan.bound.iter().enumerate() {
+        let name = match format {
+            Format::Text => format!("t{}", n + 1),
+            Format::Latex => format!("t_{{{}}}", n + 1),
+        };
+        out += &format!("{name} = {}\n", style.node(g, id, &names));
+        names[id.index()] = Some(name);
+    }
+    for (e, body) in selected.iter().zip(&bodies) {
+        let lhs = match format {
+            Format::Text => e.name.clone(),
+            Format::Latex => e.latex.clone(),
+        };
+        let rhs = match (&e.body, body) {
+            (_, Some(p)) => style.poly(p),
+            (&Body::Expr(id), None) => style.operand(g, id, &names),
+            (Body::Refs(refs), None) => {
+                let terms = refs
+                    .iter()
+                    .map(|(c, name, atom)| {
+                        let mut f = vec![style.entry_ref(&all, name)];
+                        f.extend(atom.map(|a| style.atom(a)));
+                        (*c < 0.0, style.product(c.abs(), f))
+                    })
+                    .collect();
+                style.sum(terms)
+            }
+        };
+        out += &format!("{lhs} = {rhs}\n");
+    }
+    Ok(out)
+}
+
+impl Style {
+    fn abbreviation(&self, g: &Graph, atom: Atom, mask: u64) -> String {
+        let args: Vec<String> = self
+            .joints(mask)
+            .into_iter()
+            .map(|j| {
+                let q = match self.format {
+                    Format::Text => format!("q{}", j + 1),
+                    Format::Latex => format!("q_{{{}}}", j + 1),
+                };
+                let off = g.angle_offset(j as u8);
+                if off == 0.0 {
+                    q
+                } else {
+                    format!("{q} {} {}", if off > 0.0 { '+' } else { '-' }, self.num(off.abs()))
+                }
+            })
+            .collect();
+        let single = args.len() == 1 && !args[0].contains(' ');
+        let arg = if single { args[0].clone() } else { format!("({})", args.join(" + ")) };
+        let f = match (atom, self.format) {
+            (Atom::Sin(_), Format::Text) => "sin",
+            (Atom::Cos(_), Format::Text) => "cos",
+            (Atom::Sin(_), Format::Latex) => "\\sin",
+            _ => "\\cos",
+        };
+        let sp = if single { " " } else { "" };
+        format!("{} = {f}{sp}{arg}", self.atom(atom))
+    }
+
+    fn operand(&self, g: &Graph, id: Id, names: &[Option<String>]) -> String {
+        if let Some(n) = &names[id.index()] {
+            return n.clone();
+        }
+        self.node(g, id, names)
+    }
+
+    fn factor(&self, g: &Graph, id: Id, names: &[Option<String>]) -> String {
+        let s = self.operand(g, id, names);
+        match g.node(id) {
+            Node::Add(..) | Node::Inv(_) if names[id.index()].is_none() => format!("({s})"),
+            Node::Const(c) if c.get() < 0.0 => format!("({s})"),
+            _ => s,
+        }
+    }
+
+    fn node(&self, g: &Graph, id: Id, names: &[Option<String>]) -> String {
+        match g.node(id) {
+            Node::Const(c) => self.num(c.get()),
+            Node::Var(v) => self.atom(match *v {
+                Var::Q(j) => Atom::Q(j),
+                Var::Qd(j) => Atom::Qd(j),
+                Var::Qdd(j) => Atom::Qdd(j),
+                Var::Tau(j) => Atom::Tau(j),
+                Var::Sin(j) => Atom::Sin(1 << j),
+                Var::Cos(j) => Atom::Cos(1 << j),
+            }),
+            Node::Add(terms, k) => {
+                let mut parts: Vec<(bool, String)> = terms
+                    .iter()
+                    .map(|(t, c)| {
+                        let c = c.get();
+                        let body = if c.abs() == 1.0 {
+                            self.operand(g, *t, names)
+                        } else {
+                            self.product(c.abs(), vec![self.factor(g, *t, names)])
+                        };
+                        (c < 0.0, body)
+                    })
+                    .collect();
+                if k.get() != 0.0 {
+                    parts.push((k.get() < 0.0, self.num(k.get().abs())));
+                }
+                self.sum(parts)
+            }
+            Node::Mul(factors, k) => {
+                let f = factors.iter().map(|(f, p)| self.power(self.factor(g, *f, names), *p)).collect();
+                let body = self.product(k.get().abs(), f);
+                if k.get() < 0.0 { format!("-{body}") } else { body }
+            }
+            Node::Inv(x) => match self.format {
+                Format::Text => format!("1/{}", self.factor(g, *x, names)),
+                Format::Latex => format!("\\frac{{1}}{{{}}}", self.operand(g, *x, names)),
+            },
+            Node::Coulomb(x, plus, minus) => {
+                let x = self.operand(g, *x, names);
+                format!("{}*[{x} > 0] - {}*[{x} < 0]", self.num(plus.get()), self.num(-minus.get()))
+            }
         }
     }
 }

@@ -318,6 +318,23 @@ impl Model {
     }
 }
 
+impl Model {
+    /// For every d_ij, the joints it depends on (bit k for q_k). Exact where the entry's
+    /// reduced polynomial form fits in `cap` terms; the graph's structural set otherwise.
+    pub fn mass_matrix_dependencies(&self, cap: usize) -> Vec<Vec<u64>> {
+        let flat: Vec<Id> = self.mass_matrix.iter().flatten().copied().collect();
+        let polys = crate::sym::poly::expand(&self.graph, &flat, cap);
+        let n = self.dof;
+        (0..n)
+            .map(|i| {
+                (0..n)
+                    .map(|j| polys[i * n + j].as_ref().map_or(self.graph.deps(self.mass_matrix[i][j]), |p| p.deps()))
+                    .collect()
+            })
+            .collect()
+    }
+}
+
 /// Solves `a x = b` symbolically for a symmetric positive-definite `a` by LDL^T:
 /// `e_ij = a_ij - sum_{k<j} l_ik e_jk` (= l_ij d_j), `l_ij = e_ij / d_j`, `d_j = a_jj - sum l_jk e_jk`.
 fn ldlt_solve(g: &mut Graph, a: &[Vec<Id>], b: &[Id]) -> Vec<Id> {

@@ -10,6 +10,7 @@
 
 mod diff;
 mod eval;
+pub mod poly;
 
 pub use eval::{Env, Evaluator};
 

@@ -1,0 +1,285 @@
+//! The `dyngen` command: check a robot file, emit its module, print its equations, count
+//! its operations.
+//!
+//! Exit status: 0 on success, 1 for an invalid robot file, 2 for usage or I/O errors.
+
+// Index loops mirror the subscripts of d_ij.
+#![allow(clippy::needless_range_loop)]
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::Instant;
+
+use clap::{Parser, Subcommand, ValueEnum};
+use dyngen::emit::text::{self, Format};
+use dyngen::robot::JointKind;
+use dyngen::{Model, Options, Robot};
+
+#[derive(Parser)]
+#[command(name = "dyngen", version, about = "Closed-form Lagrange-Euler robot dynamics: check, emit, equations, stats")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+/// Where a URDF chain starts and ends (URDF files only).
+#[derive(clap::Args)]
+struct Chain {
+    /// URDF only: the link the chain ends at.
+    #[arg(long)]
+    tip: Option<String>,
+    /// URDF only: the link the chain starts from (the root by default).
+    #[arg(long)]
+    base: Option<String>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Validate a robot file and print a summary.
+    Check {
+        /// The robot file (.toml).
+        file: PathBuf,
+        #[command(flatten)]
+        chain: Chain,
+    },
+    /// Print the generated module, byte for byte what the macro and dyngen::Builder produce.
+    Emit {
+        /// The robot file (.toml).
+        file: PathBuf,
+        /// Write to this file instead of standard output.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        /// Also emit the nalgebra-typed `na` submodule.
+        #[arg(long)]
+        nalgebra: bool,
+        #[command(flatten)]
+        chain: Chain,
+    },
+    /// Print the closed forms, indexed from 1: d_ij, c_kij, C_kj, G_i, b_i, tau_i.
+    Equations {
+        /// The robot file (.toml).
+        file: PathBuf,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = FormatArg::Text)]
+        format: FormatArg,
+        /// Only these entries, e.g. `--term d12 G3 c112 tau1`.
+        #[arg(long, num_args = 1..)]
+        term: Vec<String>,
+        /// Significant digits of constants.
+        #[arg(long, default_value_t = 6, value_parser = clap::value_parser!(u8).range(1..=17))]
+        precision: u8,
+        #[command(flatten)]
+        chain: Chain,
+    },
+    /// Operation counts per function, generation time per stage, and the joints each d_ij depends on.
+    Stats {
+        /// The robot file (.toml).
+        file: PathBuf,
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+        #[command(flatten)]
+        chain: Chain,
+    },
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum FormatArg {
+    Text,
+    Latex,
+}
+
+/// A failure and the exit status it maps to.
+enum Failure {
+    Usage(String),
+    Invalid(dyngen::Error),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli.command) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure::Usage(msg)) => {
+            eprintln!("dyngen: {msg}");
+            ExitCode::from(2)
+        }
+        Err(Failure::Invalid(e)) => {
+            eprintln!("{e}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+fn load(file: &Path, chain: &Chain) -> Result<(Robot, f64), Failure> {
+    let display = file.to_string_lossy().into_owned();
+    let src = std::fs::read_to_string(file).map_err(|e| Failure::Usage(format!("cannot read `{display}`: {e}")))?;
+    let is_urdf = file.extension().is_some_and(|e| e == "urdf");
+    if !is_urdf && (chain.tip.is_some() || chain.base.is_some()) {
+        return Err(Failure::Usage("--tip and --base apply to URDF files only".into()));
+    }
+    let t0 = Instant::now();
+    let robot = dyngen::parse(&src, &display).map_err(Failure::Invalid)?;
+    Ok((robot, t0.elapsed().as_secs_f64() * 1e3))
+}
+
+fn write_out(output: Option<&Path>, text: &str) -> Result<(), Failure> {
+    match output {
+        Some(path) => {
+            std::fs::write(path, text).map_err(|e| Failure::Usage(format!("cannot write `{}`: {e}", path.display())))
+        }
+        None => {
+            print!("{text}");
+            Ok(())
+        }
+    }
+}
+
+fn run(command: Command) -> Result<(), Failure> {
+    match command {
+        Command::Check { file, chain } => {
+            let (robot, _) = load(&file, &chain)?;
+            print!("{}", summary(&robot));
+            Ok(())
+        }
+        Command::Emit { file, output, nalgebra, chain } => {
+            let (robot, _) = load(&file, &chain)?;
+            let text = dyngen::generate_file(&robot, &Options { nalgebra });
+            write_out(output.as_deref(), &text)
+        }
+        Command::Equations { file, format, term, precision, chain } => {
+            let (robot, _) = load(&file, &chain)?;
+            let model = Model::new(&robot);
+            let format = match format {
+                FormatArg::Text => Format::Text,
+                FormatArg::Latex => Format::Latex,
+            };
+            let out = text::render(&model, &term, format, precision as usize).map_err(Failure::Usage)?;
+            print!("{out}");
+            Ok(())
+        }
+        Command::Stats { file, json, chain } => {
+            let (robot, parse_ms) = load(&file, &chain)?;
+            let t0 = Instant::now();
+            let model = Model::new(&robot);
+            let t1 = Instant::now();
+            let module = dyngen::emit::module(&robot, &model, &Options::default());
+            let t2 = Instant::now();
+            let text = dyngen::emit::format_file(&robot.source, &module.tokens);
+            let t3 = Instant::now();
+            let ms = |a: Instant, b: Instant| (b - a).as_secs_f64() * 1e3;
+            let times = [("parse", parse_ms), ("model", ms(t0, t1)), ("emit", ms(t1, t2)), ("format", ms(t2, t3))];
+            let deps = model.mass_matrix_dependencies(text::EXPANSION_CAP);
+            let n = model.dof;
+            let joints = |mask: u64| (0..n).filter(|k| mask & (1 << k) != 0).map(|k| k + 1).collect::<Vec<_>>();
+            if json {
+                let ops: serde_json::Map<String, serde_json::Value> = module
+                    .stats
+                    .iter()
+                    .map(|s| {
+                        let o = s.ops;
+                        let v = serde_json::json!({"add": o.add, "sub": o.sub, "mul": o.mul, "div": o.div, "neg": o.neg, "sin": o.sin, "cos": o.cos, "sqrt": o.sqrt});
+                        (s.name.to_string(), v)
+                    })
+                    .collect();
+                let mut dep_map = serde_json::Map::new();
+                for i in 0..n {
+                    for j in i..n {
+                        dep_map.insert(format!("{},{}", i + 1, j + 1), serde_json::json!(joints(deps[i][j])));
+                    }
+                }
+                let times: serde_json::Map<String, serde_json::Value> =
+                    times.iter().map(|(k, v)| (k.to_string(), serde_json::json!(v))).collect();
+                let doc = serde_json::json!({
+                    "dof": n,
+                    "ops": ops,
+                    "generation_ms": times,
+                    "lines": text.lines().count(),
+                    "mass_matrix_dependencies": dep_map,
+                });
+                println!("{}", serde_json::to_string_pretty(&doc).expect("JSON values serialise"));
+            } else {
+                println!(
+                    "{}: {} joints, {} graph nodes, {} lines of code",
+                    robot.source,
+                    n,
+                    model.graph.len(),
+                    text.lines().count()
+                );
+                let t: Vec<String> = times.iter().map(|(k, v)| format!("{k} {v:.2} ms")).collect();
+                println!("generation: {}", t.join(", "));
+                println!();
+                println!(
+                    "{:<18} {:>6} {:>6} {:>6} {:>5} {:>5} {:>4} {:>4} {:>5}",
+                    "function", "add", "sub", "mul", "div", "neg", "sin", "cos", "sqrt"
+                );
+                for s in &module.stats {
+                    let o = s.ops;
+                    println!(
+                        "{:<18} {:>6} {:>6} {:>6} {:>5} {:>5} {:>4} {:>4} {:>5}",
+                        s.name, o.add, o.sub, o.mul, o.div, o.neg, o.sin, o.cos, o.sqrt
+                    );
+                }
+                println!();
+                println!("mass matrix dependencies (d_ij = f(q_min(i,j)+1 .. q_N)):");
+                for i in 0..n {
+                    for j in i..n {
+                        let js: Vec<String> = joints(deps[i][j]).iter().map(|k| format!("q{k}")).collect();
+                        println!(
+                            "  d{}{}{}: {}",
+                            i + 1,
+                            if n >= 10 { "_" } else { "" },
+                            j + 1,
+                            if js.is_empty() { "constant".into() } else { js.join(" ") }
+                        );
+                    }
+                }
+            }
+            Ok(())
+        }
+    }
+}
+
+fn summary(robot: &Robot) -> String {
+    let mut s = format!("{}: valid\n", robot.source);
+    let conv = match robot.convention {
+        dyngen::robot::DhConvention::Standard => "standard",
+        dyngen::robot::DhConvention::Modified => "modified",
+    };
+    s += &format!("robot `{}`: {} joints, {conv} DH, gravity {:?}\n", robot.name, robot.dof(), robot.gravity);
+    s += &format!("  {:<3} {:<12} {:<10} {:>9}  {:<22} {}\n", "#", "name", "type", "mass (kg)", "limits", "actuator");
+    let mut total = 0.0;
+    for (i, j) in robot.joints.iter().enumerate() {
+        total += j.inertial.mass;
+        let kind = match j.kind {
+            JointKind::Revolute => "revolute",
+            JointKind::Prismatic => "prismatic",
+        };
+        let limits = j.limits.map_or("-".to_string(), |[lo, hi]| match j.kind {
+            JointKind::Revolute => format!("[{:.1}°, {:.1}°]", lo.to_degrees(), hi.to_degrees()),
+            JointKind::Prismatic => format!("[{lo} m, {hi} m]"),
+        });
+        let a = &j.actuator;
+        let act = if a.reflected_inertia() == 0.0 && !a.has_friction() {
+            "-".to_string()
+        } else {
+            format!(
+                "N = {}, N^2 Jm = {:.4}, friction {}",
+                a.gear_ratio,
+                a.reflected_inertia(),
+                if a.has_friction() { "yes" } else { "no" }
+            )
+        };
+        s += &format!("  {:<3} {:<12} {:<10} {:>9}  {:<22} {}\n", i + 1, j.name, kind, j.inertial.mass, limits, act);
+    }
+    s += &format!("total mass: {total} kg\n");
+    s += "welded links: none (DH description)\nsnapped constants: none\n";
+    if robot.warnings.is_empty() {
+        s += "warnings: none\n";
+    } else {
+        s += &format!("warnings: {}\n", robot.warnings.len());
+        for w in &robot.warnings {
+            s += &format!("  {w}\n");
+        }
+    }
+    s
+}

@@ -1,0 +1,346 @@
+//! The `dyngen` command end to end: exit codes, `emit` against the macro's expansion,
+//! `equations` parsed back and evaluated, LaTeX well-formedness, and dependency sets
+//! against the rule and a numerical probe.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+use assert_cmd::Command;
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+fn dyngen() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_dyngen"));
+    c.current_dir(root());
+    c
+}
+
+fn stdout(args: &[&str]) -> String {
+    let out = dyngen().args(args).output().unwrap();
+    assert!(out.status.success(), "dyngen {args:?} failed: {}", String::from_utf8_lossy(&out.stderr));
+    String::from_utf8(out.stdout).unwrap()
+}
+
+const ROBOTS: [&str; 4] =
+    ["robots/pendulum.toml", "robots/planar2.toml", "robots/puma560.toml", "robots/stanford.toml"];
+
+#[test]
+fn check_exit_codes() {
+    let out = stdout(&["check", "robots/puma560.toml"]);
+    assert!(out.contains("robots/puma560.toml: valid"));
+    assert!(out.contains("6 joints"));
+    assert!(out.contains("shoulder") && out.contains("17.4"));
+    assert!(out.contains("warnings: 2"), "the relaxed consistency checks are reported");
+
+    let dir = std::env::temp_dir().join(format!("dyngen-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bad = dir.join("bad.toml");
+    let good = std::fs::read_to_string(root().join("robots/pendulum.toml")).unwrap();
+    let text = good.replace("alpha = 0", "alhpa = 0");
+    let line = text.lines().position(|l| l.starts_with("alhpa")).unwrap() + 1;
+    std::fs::write(&bad, text).unwrap();
+    let out = dyngen().arg("check").arg(&bad).output().unwrap();
+    assert_eq!(out.status.code(), Some(1), "an invalid robot file exits 1");
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.contains(&format!("bad.toml:{line}:1: error: unknown field `alhpa`")), "{err}");
+    assert!(err.contains("did you mean `alpha`?"), "{err}");
+
+    let out = dyngen().args(["check", "robots/missing.toml"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2), "an unreadable file exits 2");
+    assert!(String::from_utf8(out.stderr).unwrap().contains("robots/missing.toml"));
+    assert_eq!(dyngen().args(["check"]).output().unwrap().status.code(), Some(2), "usage errors exit 2");
+    assert_eq!(dyngen().args(["check", "robots/puma560.toml", "--tip", "x"]).output().unwrap().status.code(), Some(2));
+    assert_eq!(
+        dyngen().args(["equations", "robots/planar2.toml", "--term", "d21"]).output().unwrap().status.code(),
+        Some(2)
+    );
+    std::fs::remove_dir_all(dir).ok();
+}
+
+#[test]
+fn emit_is_the_macro_expansion_and_deterministic() {
+    for file in ROBOTS {
+        let printed = stdout(&["emit", file]);
+        assert_eq!(printed, stdout(&["emit", file]), "{file}: deterministic");
+        let args: dyngen::macro_support::Args = syn::parse_str(&format!("{file:?}")).unwrap();
+        let tokens = dyngen::macro_support::expand_with(&args, &root());
+        let mut parsed: syn::File = syn::parse2(tokens).unwrap();
+        parsed.items.retain(|item| !matches!(item, syn::Item::Const(c) if c.ident == "_"));
+        assert_eq!(printed, dyngen::emit::format_file(file, &quote::quote!(#parsed)), "{file}");
+    }
+    let dir = std::env::temp_dir().join(format!("dyngen-emit-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("p.rs");
+    dyngen().args(["emit", "robots/planar2.toml", "-o"]).arg(&out).assert().success();
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), stdout(&["emit", "robots/planar2.toml"]));
+    std::fs::remove_dir_all(dir).ok();
+}
+
+/// A small evaluator for the text format: numbers, names, + - * / ^, parentheses,
+/// `cos`/`sin` of an atom or a parenthesised sum, and Iverson brackets `[x > 0]`.
+struct Eval<'a> {
+    s: &'a [u8],
+    i: usize,
+    vars: &'a HashMap<String, f64>,
+}
+
+impl Eval<'_> {
+    fn peek(&mut self) -> u8 {
+        while self.i < self.s.len() && self.s[self.i] == b' ' {
+            self.i += 1;
+        }
+        *self.s.get(self.i).unwrap_or(&0)
+    }
+    fn sum(&mut self) -> f64 {
+        let mut v = if self.peek() == b'-' {
+            self.i += 1;
+            -self.product()
+        } else {
+            self.product()
+        };
+        loop {
+            match self.peek() {
+                b'+' => {
+                    self.i += 1;
+                    v += self.product()
+                }
+                b'-' => {
+                    self.i += 1;
+                    v -= self.product()
+                }
+                _ => return v,
+            }
+        }
+    }
+    fn product(&mut self) -> f64 {
+        let mut v = self.power();
+        loop {
+            match self.peek() {
+                b'*' => {
+                    self.i += 1;
+                    v *= self.power()
+                }
+                b'/' => {
+                    self.i += 1;
+                    v /= self.power()
+                }
+                _ => return v,
+            }
+        }
+    }
+    fn power(&mut self) -> f64 {
+        let base = self.atom();
+        if self.peek() == b'^' {
+            self.i += 1;
+            let e = self.atom();
+            return base.powi(e as i32);
+        }
+        base
+    }
+    fn atom(&mut self) -> f64 {
+        match self.peek() {
+            b'(' => {
+                self.i += 1;
+                let v = self.sum();
+                assert_eq!(self.peek(), b')');
+                self.i += 1;
+                v
+            }
+            b'[' => {
+                self.i += 1;
+                let x = self.sum();
+                let op = self.peek();
+                self.i += 1;
+                let y = self.sum();
+                assert_eq!(self.peek(), b']');
+                self.i += 1;
+                f64::from(u8::from(if op == b'>' { x > y } else { x < y }))
+            }
+            b'-' => {
+                self.i += 1;
+                -self.atom()
+            }
+            c if c.is_ascii_digit() || c == b'.' => {
+                let start = self.i;
+                while self.i < self.s.len() {
+                    let ch = self.s[self.i];
+                    // A '-' belongs to the number only right after its exponent mark.
+                    let sign_of_exponent = ch == b'-' && self.s[self.i - 1] == b'e';
+                    if !(ch.is_ascii_digit() || ch == b'.' || ch == b'e' || sign_of_exponent) {
+                        break;
+                    }
+                    self.i += 1;
+                }
+                std::str::from_utf8(&self.s[start..self.i]).unwrap().parse().unwrap()
+            }
+            _ => {
+                let start = self.i;
+                while self.i < self.s.len() && (self.s[self.i].is_ascii_alphanumeric() || self.s[self.i] == b'_') {
+                    self.i += 1;
+                }
+                let name = std::str::from_utf8(&self.s[start..self.i]).unwrap();
+                match name {
+                    "cos" => self.atom().cos(),
+                    "sin" => self.atom().sin(),
+                    _ => *self.vars.get(name).unwrap_or_else(|| panic!("unknown name `{name}`")),
+                }
+            }
+        }
+    }
+}
+
+/// Evaluates every line of `dyngen equations` output at a state.
+fn evaluate(text: &str, q: &[f64], qd: &[f64], qdd: &[f64]) -> HashMap<String, f64> {
+    let mut vars = HashMap::new();
+    for (k, ((a, b), c)) in q.iter().zip(qd).zip(qdd).enumerate() {
+        vars.insert(format!("q{}", k + 1), *a);
+        vars.insert(format!("qd{}", k + 1), *b);
+        vars.insert(format!("qdd{}", k + 1), *c);
+    }
+    for line in text.lines() {
+        let (name, expr) = line.split_once(" = ").unwrap_or_else(|| panic!("not an equation: {line}"));
+        let mut e = Eval { s: expr.as_bytes(), i: 0, vars: &vars };
+        let v = e.sum();
+        assert_eq!(e.peek(), 0, "unparsed rest in `{line}`");
+        vars.insert(name.to_string(), v);
+    }
+    vars
+}
+
+#[test]
+fn printed_equations_evaluate_to_the_model() {
+    for file in ROBOTS {
+        let text = stdout(&["equations", file, "--precision", "17"]);
+        let robot = dyngen::load(&root().join(file), file).unwrap();
+        let model = dyngen::Model::new(&robot);
+        let n = model.dof;
+        let mut roots: Vec<dyngen::sym::Id> = model.mass_matrix.iter().flatten().copied().collect();
+        roots.extend(model.christoffel.iter().flatten().flatten());
+        roots.extend(model.coriolis_matrix.iter().flatten());
+        roots.extend(&model.gravity);
+        roots.extend(&model.friction);
+        roots.extend(&model.inverse_dynamics);
+        let ev = dyngen::sym::Evaluator::new(&model.graph, &roots);
+        let mut seed = 17u64;
+        let mut rnd = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((seed >> 11) as f64 / (1u64 << 53) as f64) * 4.0 - 2.0
+        };
+        let mut names = Vec::new();
+        for i in 0..n {
+            for j in 0..n {
+                names.push(format!("d{}{}", i.min(j) + 1, i.max(j) + 1));
+            }
+        }
+        for k in 0..n {
+            for i in 0..n {
+                for j in 0..n {
+                    names.push(format!("c{}{}{}", k + 1, i.min(j) + 1, i.max(j) + 1));
+                }
+            }
+        }
+        names.extend((0..n * n).map(|x| format!("C{}{}", x / n + 1, x % n + 1)));
+        names.extend((0..n).map(|i| format!("G{}", i + 1)));
+        names.extend((0..n).map(|i| format!("b{}", i + 1)));
+        names.extend((0..n).map(|i| format!("tau{}", i + 1)));
+        for _ in 0..10 {
+            let q: Vec<f64> = (0..n).map(|_| rnd()).collect();
+            let qd: Vec<f64> = (0..n).map(|_| rnd()).collect();
+            let qdd: Vec<f64> = (0..n).map(|_| rnd()).collect();
+            let printed = evaluate(&text, &q, &qd, &qdd);
+            let env = dyngen::sym::Env { q: &q, qd: &qd, qdd: &qdd, tau: &[] };
+            let v = ev.eval(&model.graph, &env);
+            let scale = v.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+            for (name, want) in names.iter().zip(&v) {
+                // Christoffel symbols that are exactly zero are not printed.
+                let got = printed.get(name).copied().unwrap_or(0.0);
+                assert!((got - want).abs() <= 1e-10 * scale, "{file}: {name} printed {got}, model {want}");
+            }
+        }
+    }
+}
+
+#[test]
+fn latex_is_well_formed() {
+    const KNOWN: [&str; 8] = ["cos", "sin", "dot", "ddot", "tau", ",", "times", "frac"];
+    for file in ROBOTS {
+        let text = stdout(&["equations", file, "--format", "latex"]);
+        for line in text.lines() {
+            assert!(line.contains(" = "), "{line}");
+            let mut depth = 0i32;
+            for ch in line.chars() {
+                depth += match ch {
+                    '{' => 1,
+                    '}' => -1,
+                    _ => 0,
+                };
+                assert!(depth >= 0, "unbalanced braces: {line}");
+            }
+            assert_eq!(depth, 0, "unbalanced braces: {line}");
+            let mut rest = line;
+            while let Some(i) = rest.find('\\') {
+                let word: String = rest[i + 1..].chars().take_while(|c| c.is_ascii_alphabetic()).collect();
+                let cmd = if word.is_empty() { rest[i + 1..].chars().next().unwrap().to_string() } else { word };
+                assert!(KNOWN.contains(&cmd.as_str()), "unknown command \\{cmd} in {line}");
+                rest = &rest[i + 1 + cmd.len()..];
+            }
+            assert!(!line.contains('*'), "text operators in LaTeX: {line}");
+        }
+    }
+    let t = stdout(&["equations", "robots/planar2.toml", "--format", "latex", "--term", "d11"]);
+    assert!(t.ends_with("d_{11} = 2.48667 + 1.2\\,c_{2}\n"), "{t}");
+}
+
+#[test]
+fn dependency_sets_follow_the_rule_and_a_numerical_probe() {
+    const FUNCTIONS: [&str; 10] = [
+        "mass_matrix",
+        "christoffel",
+        "coriolis_matrix",
+        "coriolis",
+        "gravity",
+        "friction",
+        "inverse_dynamics",
+        "forward_dynamics",
+        "kinetic_energy",
+        "potential_energy",
+    ];
+    for file in ROBOTS {
+        let json: serde_json::Value = serde_json::from_str(&stdout(&["stats", file, "--json"])).unwrap();
+        let n = json["dof"].as_u64().unwrap() as usize;
+        for f in FUNCTIONS {
+            assert!(json["ops"][f]["mul"].is_u64(), "{file}: ops of {f}");
+        }
+        let robot = dyngen::load(&root().join(file), file).unwrap();
+        let model = dyngen::Model::new(&robot);
+        let flat: Vec<dyngen::sym::Id> = model.mass_matrix.iter().flatten().copied().collect();
+        let ev = dyngen::sym::Evaluator::new(&model.graph, &flat);
+        let d_at = |q: &[f64]| ev.eval(&model.graph, &dyngen::sym::Env::positions(q));
+        for i in 0..n {
+            for j in i..n {
+                let set: Vec<usize> = json["mass_matrix_dependencies"][format!("{},{}", i + 1, j + 1)]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|v| v.as_u64().unwrap() as usize)
+                    .collect();
+                // The rule: only q_{min(i,j)+1} .. q_N, 1-based.
+                assert!(set.iter().all(|&k| k > i + 1), "{file}: d{}{} depends on {set:?}", i + 1, j + 1);
+                // The probe: moving q_k changes d_ij exactly when k is in the set.
+                for k in 0..n {
+                    let mut moved = false;
+                    for trial in 0..4 {
+                        let q: Vec<f64> = (0..n).map(|x| 0.3 + 0.7 * (x as f64) - 0.4 * trial as f64).collect();
+                        let mut p = q.clone();
+                        p[k] += 0.9;
+                        let (a, b) = (d_at(&q)[i * n + j], d_at(&p)[i * n + j]);
+                        moved |= (a - b).abs() > 1e-12 * a.abs().max(1.0);
+                    }
+                    assert_eq!(moved, set.contains(&(k + 1)), "{file}: d{}{} and q{}", i + 1, j + 1, k + 1);
+                }
+            }
+        }
+    }
+}
