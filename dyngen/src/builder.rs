@@ -4,6 +4,7 @@ use std::path::{Path, PathBuf};
 
 use crate::emit::Options;
 use crate::error::{Diagnostic, Error};
+use crate::robot::UrdfOptions;
 
 /// Generates dynamics modules into `OUT_DIR` from a build script.
 ///
@@ -17,7 +18,7 @@ use crate::error::{Diagnostic, Error};
 /// and in the crate: `mod stanford { include!(concat!(env!("OUT_DIR"), "/stanford.rs")); }`.
 #[derive(Clone, Debug, Default)]
 pub struct Builder {
-    robots: Vec<PathBuf>,
+    robots: Vec<(PathBuf, UrdfOptions)>,
     out_dir: Option<PathBuf>,
     options: Options,
     emit_rerun: bool,
@@ -32,7 +33,12 @@ impl Builder {
     /// Adds a robot file, relative to the crate's manifest folder (the build script's working
     /// directory). The output is named after the file stem: `stanford.toml` gives `stanford.rs`.
     pub fn robot(&mut self, path: impl AsRef<Path>) -> &mut Self {
-        self.robots.push(path.as_ref().to_path_buf());
+        self.robot_with(path, UrdfOptions::default())
+    }
+
+    /// Adds a URDF robot with the options that cut its chain: base, tip, gravity.
+    pub fn robot_with(&mut self, path: impl AsRef<Path>, urdf: UrdfOptions) -> &mut Self {
+        self.robots.push((path.as_ref().to_path_buf(), urdf));
         self
     }
 
@@ -66,12 +72,12 @@ impl Builder {
             })?),
         };
         let mut errors = Vec::new();
-        for path in &self.robots {
+        for (path, urdf) in &self.robots {
             let display = path.to_string_lossy().replace('\\', "/");
             if self.emit_rerun {
                 println!("cargo:rerun-if-changed={}", path.display());
             }
-            let result = crate::load(path, &display).and_then(|robot| {
+            let result = crate::load_with(path, &display, urdf).and_then(|robot| {
                 let text = crate::generate_file(&robot, &self.options);
                 let stem = path.file_stem().map_or_else(|| "robot".into(), |s| s.to_string_lossy().into_owned());
                 let out = out_dir.join(format!("{stem}.rs"));

@@ -21,28 +21,50 @@ pub use builder::{Builder, compile};
 pub use emit::Options;
 pub use error::{Diagnostic, Error, Severity};
 pub use lagrange::Model;
-pub use robot::Robot;
+pub use robot::{Robot, UrdfOptions};
 
 use std::path::Path;
 
 /// Reads and validates a robot file. `display` is the name used in messages and in the
 /// generated header (the path as the user wrote it).
 pub fn load(path: &Path, display: &str) -> Result<Robot, Error> {
+    load_with(path, display, &UrdfOptions::default())
+}
+
+/// [`load`] with the options that cut a chain out of a URDF tree.
+pub fn load_with(path: &Path, display: &str, urdf: &UrdfOptions) -> Result<Robot, Error> {
     let src = std::fs::read_to_string(path)
         .map_err(|e| Diagnostic::file(display, format!("cannot read robot file `{}`: {e}", path.display())))?;
-    parse(&src, display)
+    parse_with(&src, display, urdf)
 }
 
 /// Reads a robot from its text; the format follows the file extension of `display`.
 pub fn parse(src: &str, display: &str) -> Result<Robot, Error> {
+    parse_with(src, display, &UrdfOptions::default())
+}
+
+/// [`parse`] with URDF options. They are an error for TOML files, which say it all themselves.
+pub fn parse_with(src: &str, display: &str, urdf: &UrdfOptions) -> Result<Robot, Error> {
     match Path::new(display).extension().and_then(|e| e.to_str()) {
-        Some("toml") => robot::parse_toml(src, display),
+        Some("toml") => {
+            if urdf.tip.is_some() || urdf.base.is_some() || urdf.gravity != UrdfOptions::default().gravity {
+                return Err(Diagnostic::file(
+                    display,
+                    "tip, base and gravity options apply to URDF files; a TOML file sets `gravity` itself",
+                )
+                .into());
+            }
+            robot::parse_toml(src, display)
+        }
+        #[cfg(feature = "urdf")]
+        Some("urdf") => robot::parse_urdf(src, display, urdf),
+        #[cfg(not(feature = "urdf"))]
         Some("urdf") => Err(Diagnostic::file(
             display,
-            "URDF import is not available yet; describe the robot in dyngen's TOML format",
+            "URDF support is off: enable the `urdf` feature of dyngen (or dyngen-macros)",
         )
         .into()),
-        _ => Err(Diagnostic::file(display, "unknown robot file type: expected a `.toml` file").into()),
+        _ => Err(Diagnostic::file(display, "unknown robot file type: expected `.toml` or `.urdf`").into()),
     }
 }
 

@@ -1,6 +1,7 @@
 //! The expansion of `dyngen_macros::dynamics!`, as an ordinary function that tests can call.
 //!
-//! `dynamics!("robots/puma560.toml")` or `dynamics!("robots/puma560.toml", nalgebra = true)`.
+//! `dynamics!("robots/puma560.toml")`, `dynamics!("robots/puma560.toml", nalgebra = true)`,
+//! `dynamics!("robots/panda.urdf", tip = "panda_hand", base = "panda_link0", gravity = [0.0, 0.0, -9.81])`.
 //! The path is relative to the calling crate's `CARGO_MANIFEST_DIR`.
 
 use std::path::{Path, PathBuf};
@@ -11,19 +12,32 @@ use syn::parse::{Parse, ParseStream};
 use syn::{LitBool, LitStr, Token};
 
 use crate::emit::{self, Options};
+use crate::robot::UrdfOptions;
 
 /// The macro's arguments.
 pub struct Args {
     /// The robot file as written.
     pub path: LitStr,
-    /// Options given after the path.
+    /// Emission options given after the path.
     pub options: Options,
+    /// URDF chain options given after the path.
+    pub urdf: UrdfOptions,
+}
+
+fn number(e: &syn::Expr) -> syn::Result<f64> {
+    match e {
+        syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Float(f), .. }) => f.base10_parse(),
+        syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Int(i), .. }) => i.base10_parse::<i64>().map(|v| v as f64),
+        syn::Expr::Unary(syn::ExprUnary { op: syn::UnOp::Neg(_), expr, .. }) => number(expr).map(|v| -v),
+        other => Err(syn::Error::new_spanned(other, "expected a number")),
+    }
 }
 
 impl Parse for Args {
     fn parse(input: ParseStream<'_>) -> syn::Result<Self> {
         let path: LitStr = input.parse()?;
         let mut options = Options::default();
+        let mut urdf = UrdfOptions::default();
         while !input.is_empty() {
             input.parse::<Token![,]>()?;
             if input.is_empty() {
@@ -33,15 +47,26 @@ impl Parse for Args {
             input.parse::<Token![=]>()?;
             match key.to_string().as_str() {
                 "nalgebra" => options.nalgebra = input.parse::<LitBool>()?.value,
+                "tip" => urdf.tip = Some(input.parse::<LitStr>()?.value()),
+                "base" => urdf.base = Some(input.parse::<LitStr>()?.value()),
+                "gravity" => {
+                    let array: syn::ExprArray = input.parse()?;
+                    let values = array.elems.iter().map(number).collect::<syn::Result<Vec<f64>>>()?;
+                    urdf.gravity = values
+                        .try_into()
+                        .map_err(|_| syn::Error::new_spanned(&array, "gravity takes three numbers [x, y, z]"))?;
+                }
                 other => {
                     return Err(syn::Error::new(
                         key.span(),
-                        format!("unknown option `{other}`: the only option is `nalgebra = true|false`"),
+                        format!(
+                            "unknown option `{other}`: the options are `nalgebra = true|false`, and for URDF files `tip = \"link\"`, `base = \"link\"`, `gravity = [x, y, z]`"
+                        ),
                     ));
                 }
             }
         }
-        Ok(Args { path, options })
+        Ok(Args { path, options, urdf })
     }
 }
 
@@ -59,7 +84,7 @@ pub fn expand(input: TokenStream) -> TokenStream {
 pub fn expand_with(args: &Args, manifest_dir: &Path) -> TokenStream {
     let display = args.path.value();
     let full = manifest_dir.join(&display);
-    match crate::load(&full, &display) {
+    match crate::load_with(&full, &display, &args.urdf) {
         Ok(robot) => {
             let module = crate::generate(&robot, &args.options);
             let tokens = module.tokens;

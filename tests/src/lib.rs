@@ -13,18 +13,23 @@ use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, Vector3};
 /// The A_i matrix of joint i at position q, straight from the DH row.
 pub fn dh_transform(robot: &Robot, i: usize, q: f64) -> Matrix4<f64> {
     let j = &robot.joints[i];
+    let dh = j.dh.expect("a DH robot");
     let (theta, d) = match j.kind {
-        JointKind::Revolute => (j.dh.theta.radians + q, j.dh.d),
-        JointKind::Prismatic => (j.dh.theta.radians, j.dh.d + q),
+        JointKind::Revolute => (dh.theta.radians + q, dh.d),
+        JointKind::Prismatic => (dh.theta.radians, dh.d + q),
     };
     let rz = rot(Vector3::z(), theta);
-    let rx = rot(Vector3::x(), j.dh.alpha.radians);
+    let rx = rot(Vector3::x(), dh.alpha.radians);
     let tz = trans(Vector3::new(0.0, 0.0, d));
-    let tx = trans(Vector3::new(j.dh.a, 0.0, 0.0));
-    match robot.convention {
+    let tx = trans(Vector3::new(dh.a, 0.0, 0.0));
+    match robot.convention.expect("a DH robot") {
         DhConvention::Standard => rz * tz * tx * rx,
         DhConvention::Modified => rx * tx * rz * tz,
     }
+}
+
+fn frame(f: &dyngen::robot::Frame) -> Matrix4<f64> {
+    Matrix4::from_fn(|i, j| f[i][j])
 }
 
 fn rot(axis: Vector3<f64>, angle: f64) -> Matrix4<f64> {
@@ -55,12 +60,23 @@ fn kinematics(robot: &Robot, q: &[f64]) -> Kinematics {
     let mut frames = Vec::new();
     let mut axes = Vec::new();
     let mut t = Matrix4::identity();
-    for i in 0..robot.dof() {
-        let next = t * dh_transform(robot, i, q[i]);
-        // Standard DH: joint i moves about z_{i-1}; modified DH: about z_i.
-        let axis_frame = match robot.convention {
-            DhConvention::Standard => t,
-            DhConvention::Modified => next,
+    for (i, j) in robot.joints.iter().enumerate() {
+        let (next, axis_frame) = match robot.convention {
+            // DH robots straight from the table. Standard DH: joint i moves about z_{i-1};
+            // modified DH: about z_i.
+            Some(conv) => {
+                let next = t * dh_transform(robot, i, q[i]);
+                (next, if conv == DhConvention::Standard { t } else { next })
+            }
+            // Other robots from their fixed transforms: A_i = P_i M(q_i) S_i about P_i's z.
+            None => {
+                let before = t * frame(&j.before);
+                let motion = match j.kind {
+                    JointKind::Revolute => rot(Vector3::z(), q[i] + j.angle_offset),
+                    JointKind::Prismatic => trans(Vector3::new(0.0, 0.0, q[i])),
+                };
+                (before * motion * frame(&j.after), before)
+            }
         };
         axes.push((rotation(&axis_frame).column(2).into_owned(), origin(&axis_frame)));
         frames.push(next);
@@ -78,19 +94,28 @@ pub struct Terms {
     pub friction: bool,
 }
 
-/// Friction at the joints, as the robot file defines it (joint side).
+/// Friction at the joints, as the robot file defines it: the motor's reflected through the
+/// gear (Robotics Toolbox convention) plus the joint's own (URDF `<dynamics>`).
 pub fn friction(robot: &Robot, qd: &[f64]) -> DVector<f64> {
     DVector::from_fn(robot.dof(), |i, _| {
-        let a = &robot.joints[i].actuator;
+        let j = &robot.joints[i];
+        let a = &j.actuator;
         let n = a.gear_ratio;
-        let coulomb = if qd[i] > 0.0 {
-            a.coulomb[0]
+        let sign = if qd[i] > 0.0 {
+            1.0
         } else if qd[i] < 0.0 {
+            -1.0
+        } else {
+            0.0
+        };
+        let motor = if sign > 0.0 {
+            a.coulomb[0]
+        } else if sign < 0.0 {
             a.coulomb[1]
         } else {
             0.0
         };
-        n * n * a.viscous * qd[i] + n.abs() * coulomb
+        (n * n * a.viscous + j.friction.viscous) * qd[i] + n.abs() * motor + j.friction.coulomb * sign
     })
 }
 
@@ -272,8 +297,17 @@ pub fn rel_err(a: &[f64], b: &[f64], floor: f64) -> f64 {
     diff / norm.max(floor)
 }
 
+/// The chain options each robot file of `robots/` is used with (the Panda ends at its hand,
+/// its fingers welded).
+pub fn options(file: &str) -> dyngen::UrdfOptions {
+    match file {
+        "panda.urdf" => dyngen::UrdfOptions { tip: Some("panda_hand".into()), ..Default::default() },
+        _ => dyngen::UrdfOptions::default(),
+    }
+}
+
 /// Loads a robot from the workspace's `robots/` folder.
 pub fn robot(file: &str) -> Robot {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots").join(file);
-    dyngen::load(&path, file).unwrap_or_else(|e| panic!("{e}"))
+    dyngen::load_with(&path, file, &options(file)).unwrap_or_else(|e| panic!("{e}"))
 }

@@ -148,11 +148,15 @@ fn to_modified_dh(file: &str) -> String {
         r.name, r.gravity
     );
     for (i, j) in r.joints.iter().enumerate() {
-        let (a_prev, alpha_prev) =
-            if i == 0 { (0.0, 0.0) } else { (r.joints[i - 1].dh.a, r.joints[i - 1].dh.alpha.radians) };
-        let (ca, sa) = (j.dh.alpha.radians.cos(), j.dh.alpha.radians.sin());
+        let dh = j.dh.unwrap();
+        let (a_prev, alpha_prev) = if i == 0 {
+            (0.0, 0.0)
+        } else {
+            (r.joints[i - 1].dh.unwrap().a, r.joints[i - 1].dh.unwrap().alpha.radians)
+        };
+        let (ca, sa) = (dh.alpha.radians.cos(), dh.alpha.radians.sin());
         let rx = nalgebra::Matrix3::new(1.0, 0.0, 0.0, 0.0, ca, -sa, 0.0, sa, ca);
-        let c = rx * nalgebra::Vector3::from(j.inertial.com) + nalgebra::Vector3::new(j.dh.a, 0.0, 0.0);
+        let c = rx * nalgebra::Vector3::from(j.inertial.com) + nalgebra::Vector3::new(dh.a, 0.0, 0.0);
         let inertia = rx * nalgebra::Matrix3::from_fn(|a, b| j.inertial.inertia[a][b]) * rx.transpose();
         let kind = match j.kind {
             dyngen::robot::JointKind::Revolute => "revolute",
@@ -164,8 +168,8 @@ fn to_modified_dh(file: &str) -> String {
              inertia = {{ xx = {:?}, yy = {:?}, zz = {:?}, xy = {:?}, xz = {:?}, yz = {:?} }}\n\
              actuator = {{ rotor_inertia = {:?}, gear_ratio = {:?}, viscous = {:?}, coulomb = [{:?}, {:?}] }}\n",
             j.name,
-            j.dh.d,
-            j.dh.theta.radians,
+            dh.d,
+            dh.theta.radians,
             j.inertial.mass,
             c[0],
             c[1],

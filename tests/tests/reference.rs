@@ -20,9 +20,15 @@ mod puma560 {
 mod stanford {
     dyngen_macros::dynamics!("../robots/stanford.toml");
 }
+mod ur5 {
+    dyngen_macros::dynamics!("../robots/ur5.urdf");
+}
+mod panda {
+    dyngen_macros::dynamics!("../robots/panda.urdf", tip = "panda_hand");
+}
 
 /// The robot files these tests cover; a file added to robots/ must be added here.
-const COVERED: [&str; 4] = ["pendulum.toml", "planar2.toml", "puma560.toml", "stanford.toml"];
+const COVERED: [&str; 6] = ["panda.urdf", "pendulum.toml", "planar2.toml", "puma560.toml", "stanford.toml", "ur5.urdf"];
 
 #[test]
 fn every_robot_file_is_covered() {
@@ -97,6 +103,8 @@ check!(pendulum_matches_newton_euler, pendulum, "pendulum.toml");
 check!(planar2_matches_newton_euler, planar2, "planar2.toml");
 check!(puma560_matches_newton_euler, puma560, "puma560.toml");
 check!(stanford_matches_newton_euler, stanford, "stanford.toml");
+check!(ur5_matches_newton_euler, ur5, "ur5.urdf");
+check!(panda_matches_newton_euler, panda, "panda.urdf");
 
 /// The symbolic model itself, evaluated in the graph, for every file found in robots/:
 /// catches a robot file that has no compiled module yet.
@@ -105,7 +113,7 @@ fn every_file_in_robots_matches_newton_euler_through_the_graph() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots");
     let mut files: Vec<_> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().path()).collect();
     files.sort();
-    for path in files.iter().filter(|p| p.extension().is_some_and(|e| e == "toml")) {
+    for path in files.iter().filter(|p| p.extension().is_some_and(|e| e == "toml" || e == "urdf")) {
         let name = path.file_name().unwrap().to_string_lossy().into_owned();
         let r = robot(&name);
         let model = dyngen::Model::new(&r);

@@ -37,14 +37,14 @@ struct Chain {
 enum Command {
     /// Validate a robot file and print a summary.
     Check {
-        /// The robot file (.toml).
+        /// The robot file (.toml or .urdf).
         file: PathBuf,
         #[command(flatten)]
         chain: Chain,
     },
     /// Print the generated module, byte for byte what the macro and dyngen::Builder produce.
     Emit {
-        /// The robot file (.toml).
+        /// The robot file (.toml or .urdf).
         file: PathBuf,
         /// Write to this file instead of standard output.
         #[arg(short, long)]
@@ -57,7 +57,7 @@ enum Command {
     },
     /// Print the closed forms, indexed from 1: d_ij, c_kij, C_kj, G_i, b_i, tau_i.
     Equations {
-        /// The robot file (.toml).
+        /// The robot file (.toml or .urdf).
         file: PathBuf,
         /// Output format.
         #[arg(long, value_enum, default_value_t = FormatArg::Text)]
@@ -73,7 +73,7 @@ enum Command {
     },
     /// Operation counts per function, generation time per stage, and the joints each d_ij depends on.
     Stats {
-        /// The robot file (.toml).
+        /// The robot file (.toml or .urdf).
         file: PathBuf,
         /// Print JSON instead of a table.
         #[arg(long)]
@@ -117,8 +117,9 @@ fn load(file: &Path, chain: &Chain) -> Result<(Robot, f64), Failure> {
     if !is_urdf && (chain.tip.is_some() || chain.base.is_some()) {
         return Err(Failure::Usage("--tip and --base apply to URDF files only".into()));
     }
+    let options = dyngen::UrdfOptions { tip: chain.tip.clone(), base: chain.base.clone(), ..Default::default() };
     let t0 = Instant::now();
-    let robot = dyngen::parse(&src, &display).map_err(Failure::Invalid)?;
+    let robot = dyngen::parse_with(&src, &display, &options).map_err(Failure::Invalid)?;
     Ok((robot, t0.elapsed().as_secs_f64() * 1e3))
 }
 
@@ -242,10 +243,11 @@ fn run(command: Command) -> Result<(), Failure> {
 fn summary(robot: &Robot) -> String {
     let mut s = format!("{}: valid\n", robot.source);
     let conv = match robot.convention {
-        dyngen::robot::DhConvention::Standard => "standard",
-        dyngen::robot::DhConvention::Modified => "modified",
+        Some(dyngen::robot::DhConvention::Standard) => "standard DH",
+        Some(dyngen::robot::DhConvention::Modified) => "modified DH",
+        None => "URDF chain",
     };
-    s += &format!("robot `{}`: {} joints, {conv} DH, gravity {:?}\n", robot.name, robot.dof(), robot.gravity);
+    s += &format!("robot `{}`: {} joints, {conv}, gravity {:?}\n", robot.name, robot.dof(), robot.gravity);
     s += &format!("  {:<3} {:<12} {:<10} {:>9}  {:<22} {}\n", "#", "name", "type", "mass (kg)", "limits", "actuator");
     let mut total = 0.0;
     for (i, j) in robot.joints.iter().enumerate() {
@@ -272,7 +274,8 @@ fn summary(robot: &Robot) -> String {
         s += &format!("  {:<3} {:<12} {:<10} {:>9}  {:<22} {}\n", i + 1, j.name, kind, j.inertial.mass, limits, act);
     }
     s += &format!("total mass: {total} kg\n");
-    s += "welded links: none (DH description)\nsnapped constants: none\n";
+    s += &list("welded", &robot.welded);
+    s += &list("snapped constants", &robot.snapped);
     if robot.warnings.is_empty() {
         s += "warnings: none\n";
     } else {
@@ -280,6 +283,17 @@ fn summary(robot: &Robot) -> String {
         for w in &robot.warnings {
             s += &format!("  {w}\n");
         }
+    }
+    s
+}
+
+fn list(what: &str, items: &[String]) -> String {
+    if items.is_empty() {
+        return format!("{what}: none\n");
+    }
+    let mut s = format!("{what}: {}\n", items.len());
+    for i in items {
+        s += &format!("  {i}\n");
     }
     s
 }

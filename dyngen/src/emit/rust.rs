@@ -50,13 +50,19 @@ struct Writer<'g> {
     plan: Schedule,
     names: Vec<Option<TokenStream>>,
     ops: Ops,
+    /// Statements written so far, partial sums among them.
+    stmts: Vec<TokenStream>,
+    partials: usize,
 }
+
+/// Sums longer than this are split into running partial sums: rustc's recursion over a long
+/// chain of `+` can overflow its stack.
+const MAX_SUM_TERMS: usize = 24;
 
 /// Writes the body that evaluates `roots`.
 pub fn body(g: &Graph, roots: &[Id]) -> Body {
     let plan = schedule(g, roots);
-    let mut w = Writer { g, names: vec![None; g.len()], ops: Ops::default(), plan };
-    let mut stmts = Vec::new();
+    let mut w = Writer { g, names: vec![None; g.len()], ops: Ops::default(), plan, stmts: Vec::new(), partials: 0 };
     for &(j, sin, cos) in &w.plan.atoms.clone() {
         let (s, c) = (format_ident!("s{}", j + 1), format_ident!("c{}", j + 1));
         let idx = Literal::usize_unsuffixed(j as usize);
@@ -70,7 +76,7 @@ pub fn body(g: &Graph, roots: &[Id]) -> Body {
         };
         w.ops.sin += u32::from(sin);
         w.ops.cos += u32::from(cos);
-        stmts.push(match (sin, cos) {
+        w.stmts.push(match (sin, cos) {
             (true, true) => quote!(let (#s, #c) = #arg.sin_cos();),
             (true, false) => quote!(let #s = #arg.sin();),
             _ => quote!(let #c = #arg.cos();),
@@ -79,12 +85,12 @@ pub fn body(g: &Graph, roots: &[Id]) -> Body {
     for (n, &id) in w.plan.bound.clone().iter().enumerate() {
         let name = format_ident!("t{}", n + 1);
         let expr = w.expr(id);
-        stmts.push(quote!(let #name = #expr;));
+        w.stmts.push(quote!(let #name = #expr;));
         w.names[id.index()] = Some(quote!(#name));
     }
     let results = roots.iter().map(|&r| w.operand(r)).collect();
     let reads = w.plan.reads.map(|m| m != 0);
-    Body { stmts, results, ops: w.ops, reads }
+    Body { stmts: w.stmts, results, ops: w.ops, reads }
 }
 
 /// A float literal that reads back to the same f64 (shortest round-trip form).
@@ -130,30 +136,41 @@ impl Writer<'_> {
                 let mut ordered: Vec<(Id, f64)> = terms.iter().map(|(t, c)| (*t, c.get())).collect();
                 ordered.sort_by_key(|(_, c)| *c < 0.0);
                 let mut out = TokenStream::new();
-                for (n, (t, c)) in ordered.into_iter().enumerate() {
-                    let mag = c.abs();
-                    let body = if mag == 1.0 {
-                        self.sum_operand(t)
-                    } else {
-                        self.ops.mul += 1;
-                        let lit = float(mag);
-                        let f = self.mul_operand(t);
-                        quote!(#lit * #f)
-                    };
-                    match (n, c < 0.0) {
-                        (0, false) => out.extend(body),
-                        (0, true) => {
-                            self.ops.neg += 1;
-                            out.extend(quote!(-#body));
+                let mut written = 0;
+                for chunk in ordered.chunks(MAX_SUM_TERMS) {
+                    if written > 0 && ordered.len() > MAX_SUM_TERMS {
+                        // Close the running partial sum in a statement of its own.
+                        self.partials += 1;
+                        let p = format_ident!("p{}", self.partials);
+                        self.stmts.push(quote!(let #p = #out;));
+                        out = quote!(#p);
+                    }
+                    for &(t, c) in chunk {
+                        let mag = c.abs();
+                        let body = if mag == 1.0 {
+                            self.sum_operand(t)
+                        } else {
+                            self.ops.mul += 1;
+                            let lit = float(mag);
+                            let f = self.mul_operand(t);
+                            quote!(#lit * #f)
+                        };
+                        match (written, c < 0.0) {
+                            (0, false) => out.extend(body),
+                            (0, true) => {
+                                self.ops.neg += 1;
+                                out.extend(quote!(-#body));
+                            }
+                            (_, false) => {
+                                self.ops.add += 1;
+                                out.extend(quote!(+ #body));
+                            }
+                            (_, true) => {
+                                self.ops.sub += 1;
+                                out.extend(quote!(- #body));
+                            }
                         }
-                        (_, false) => {
-                            self.ops.add += 1;
-                            out.extend(quote!(+ #body));
-                        }
-                        (_, true) => {
-                            self.ops.sub += 1;
-                            out.extend(quote!(- #body));
-                        }
+                        written += 1;
                     }
                 }
                 let k = k.get();

@@ -49,21 +49,6 @@ pub fn mul(g: &mut Graph, a: &SMat, b: &SMat) -> SMat {
     out
 }
 
-/// `Q_j * x`: the derivative of a joint's motion, which commutes with the motion itself.
-/// For a revolute joint Q = [[0,-1,0,0],[1,0,0,0],0,0]; for a prismatic one Q has a single 1 at (2,3).
-pub fn apply_q(g: &mut Graph, kind: JointKind, x: &SMat) -> SMat {
-    let zero = g.zero();
-    let mut out = [[zero; 4]; 4];
-    match kind {
-        JointKind::Revolute => {
-            out[0] = x[1].map(|v| g.neg(v));
-            out[1] = x[0];
-        }
-        JointKind::Prismatic => out[2] = x[3],
-    }
-    out
-}
-
 /// `m * v` for a homogeneous vector.
 pub fn mul_vec(g: &mut Graph, m: &SMat, v: &[Id; 4]) -> [Id; 4] {
     let zero = g.zero();
@@ -76,23 +61,95 @@ pub fn mul_vec(g: &mut Graph, m: &SMat, v: &[Id; 4]) -> [Id; 4] {
     out
 }
 
-/// `Trace(a * j * b^T)` for a constant symmetric `j`.
-pub fn trace_ajbt(g: &mut Graph, a: &SMat, j: &[[f64; 4]; 4], b: &SMat) -> Id {
-    let zero = g.zero();
-    let mut terms = Vec::new();
-    for r in 0..4 {
-        for (x, jrow) in j.iter().enumerate() {
-            if a[r][x] == zero {
-                continue;
-            }
-            for (y, &jxy) in jrow.iter().enumerate() {
-                if jxy == 0.0 || b[r][y] == zero {
-                    continue;
-                }
-                let p = g.mul(a[r][x], b[r][y]);
-                terms.push((p, jxy));
+/// A symmetric symbolic 4x4 matrix (a pseudo-inertia), stored whole.
+#[derive(Clone, Debug)]
+pub struct SSym(pub SMat);
+
+impl SSym {
+    /// All zeros.
+    pub fn zero(g: &Graph) -> SSym {
+        SSym([[g.zero(); 4]; 4])
+    }
+    /// A constant matrix.
+    pub fn constant(g: &mut Graph, m: &[[f64; 4]; 4]) -> SSym {
+        SSym(m.map(|row| row.map(|v| g.constant(v))))
+    }
+    /// The sum of two.
+    pub fn add(&self, g: &mut Graph, other: &SSym) -> SSym {
+        let mut out = self.0;
+        for r in 0..4 {
+            for c in 0..4 {
+                out[r][c] = g.add(self.0[r][c], other.0[r][c]);
             }
         }
+        SSym(out)
     }
-    g.linear(terms, 0.0)
+}
+
+/// `a j a^T` for a transform `a` and a symmetric `j`: the pseudo-inertia `j` expressed in the
+/// frame `a` maps from. Only the upper triangle is computed.
+pub fn congruence(g: &mut Graph, a: &SMat, j: &SSym) -> SSym {
+    let zero = g.zero();
+    // t = a j
+    let mut t = [[zero; 4]; 4];
+    for r in 0..4 {
+        for c in 0..4 {
+            let terms: Vec<Id> =
+                (0..4).filter(|&k| a[r][k] != zero && j.0[k][c] != zero).map(|k| g.mul(a[r][k], j.0[k][c])).collect();
+            t[r][c] = g.sum(terms);
+        }
+    }
+    let mut out = [[zero; 4]; 4];
+    for r in 0..4 {
+        for c in r..4 {
+            let terms: Vec<Id> =
+                (0..4).filter(|&k| t[r][k] != zero && a[c][k] != zero).map(|k| g.mul(t[r][k], a[c][k])).collect();
+            out[r][c] = g.sum(terms);
+            out[c][r] = out[r][c];
+        }
+    }
+    SSym(out)
+}
+
+/// `X = A^T Q_i^T A`: joint i's derivative operator seen from the frame `A` leads to.
+pub fn q_in_frame(g: &mut Graph, kind: JointKind, a: &SMat) -> SMat {
+    let zero = g.zero();
+    // Y = Q_i^T A has two nonzero rows (revolute: row0 = A row1, row1 = -A row0) or one
+    // (prismatic: row3 = A row2).
+    let rows: Vec<(usize, [Id; 4], f64)> = match kind {
+        JointKind::Revolute => vec![(0, a[1], 1.0), (1, a[0], -1.0)],
+        JointKind::Prismatic => vec![(3, a[2], 1.0)],
+    };
+    let mut x = [[zero; 4]; 4];
+    for r in 0..4 {
+        for c in 0..4 {
+            // X[r][c] = sum_m A[m][r] Y[m][c]
+            let terms: Vec<(Id, f64)> = rows
+                .iter()
+                .filter(|(m, y, _)| a[*m][r] != zero && y[c] != zero)
+                .map(|(m, y, sign)| (g.mul(a[*m][r], y[c]), *sign))
+                .collect();
+            x[r][c] = g.linear(terms, 0.0);
+        }
+    }
+    x
+}
+
+/// `Trace(Q_k j x)`: for a revolute joint `(j x)[0][1] - (j x)[1][0]` (Q has -1 at (0,1) and
+/// 1 at (1,0)), for a prismatic one `(j x)[3][2]`.
+pub fn trace_q_jx(g: &mut Graph, kind: JointKind, j: &SSym, x: &SMat) -> Id {
+    let zero = g.zero();
+    let entry = |g: &mut Graph, r: usize, c: usize| -> Id {
+        let terms: Vec<Id> =
+            (0..4).filter(|&m| j.0[r][m] != zero && x[m][c] != zero).map(|m| g.mul(j.0[r][m], x[m][c])).collect();
+        g.sum(terms)
+    };
+    match kind {
+        JointKind::Revolute => {
+            let a = entry(g, 0, 1);
+            let b = entry(g, 1, 0);
+            g.sub(a, b)
+        }
+        JointKind::Prismatic => entry(g, 3, 2),
+    }
 }

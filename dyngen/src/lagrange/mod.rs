@@ -9,15 +9,21 @@
 //! d_ik = sum_{j >= k} Trace(U_jk J'_j U_ji^T) + [i = k] N_i^2 J_m,i
 //! ```
 //!
-//! where `J'_j = S_j J_j S_j^T` is the pseudo-inertia of link j in `F_j`. `Fr[i][*]` depends on
-//! `q_{i+1}..q_N` only, so the dependency rule `d_ik = f(q_{min(i,k)+1} .. q_N)` holds by
-//! construction. The Christoffel symbols, Coriolis terms, gravity and energies follow.
+//! where `J'_j = S_j J_j S_j^T` is the pseudo-inertia of link j in `F_j`. By the trace's
+//! cyclicity the sum over j folds into a composite pseudo-inertia per joint (the
+//! Lagrange-Euler counterpart of the composite-rigid-body algorithm), so D costs O(N^2)
+//! small products instead of O(N^3) matrix products. `Fr[i][*]` depends on `q_{i+1}..q_N`
+//! only, so the dependency rule `d_ik = f(q_{min(i,k)+1} .. q_N)` holds by construction.
+//! The Christoffel symbols, Coriolis terms, gravity and energies follow.
 
 mod kinematics;
 
 use crate::robot::{Frame, JointKind, Robot, frame_mul};
 use crate::sym::{Graph, Id, Var};
 use kinematics::SMat;
+
+/// How far products of sums are distributed while D is built (see [`Graph::expand_limit`]).
+const D_EXPAND_LIMIT: usize = 2;
 
 /// The symbolic model of a robot: one graph, many outputs. Indices are 0-based.
 #[derive(Clone, Debug)]
@@ -134,19 +140,30 @@ impl Model {
             })
             .collect();
 
-        // D, upper triangle, in F_i coordinates.
+        // D, upper triangle. With U_ji = Q_i Fr[i][j] and U_jk = Fr[i][k] Q_k Fr[k][j] in F_i, the
+        // cyclic trace regroups the sum over j into the composite pseudo-inertia of links k..N:
+        //   d_ik = sum_{j>=k} Trace(U_jk J'_j U_ji^T) = Trace(Q_k Jc_k X_ik),
+        //   Jc_k = sum_{j>=k} Fr[k][j] J'_j Fr[k][j]^T,   X_ik = A^T Q_i^T A with A = Fr[i][k].
+        // Jc_k depends on q_{k+1}..q_N and X_ik on q_{i+1}..q_k: the rule holds by construction.
         let zero = g.zero();
+        // Distributing small products here lets sin^2 + cos^2 meet inside the entries of D;
+        // the derivatives and everything built on them stay factored.
+        g.expand_limit = D_EXPAND_LIMIT;
+        let mut composite: Vec<kinematics::SSym> = vec![kinematics::SSym::zero(&g); n];
+        for k in (0..n).rev() {
+            let own = kinematics::SSym::constant(&mut g, &pseudo[k]);
+            composite[k] = if k + 1 < n {
+                let moved = kinematics::congruence(&mut g, fr(k, k + 1), &composite[k + 1]);
+                own.add(&mut g, &moved)
+            } else {
+                own
+            };
+        }
         let mut d = vec![vec![zero; n]; n];
-        for i in 0..n {
-            let u_i: Vec<SMat> = (i..n).map(|j| kinematics::apply_q(&mut g, kinds[i], fr(i, j))).collect();
-            for k in i..n {
-                let mut terms = Vec::new();
-                for j in k..n {
-                    let qk = kinematics::apply_q(&mut g, kinds[k], fr(k, j));
-                    let u_k = if k == i { qk } else { kinematics::mul(&mut g, fr(i, k), &qk) };
-                    terms.push(kinematics::trace_ajbt(&mut g, &u_k, &pseudo[j], &u_i[j - i]));
-                }
-                let mut entry = g.sum(terms);
+        for k in 0..n {
+            for i in 0..=k {
+                let x = kinematics::q_in_frame(&mut g, kinds[i], fr(i, k));
+                let mut entry = kinematics::trace_q_jx(&mut g, kinds[k], &composite[k], &x);
                 if i == k {
                     let rotor = robot.joints[i].actuator.reflected_inertia();
                     entry = g.linear([(entry, 1.0)], rotor);
@@ -155,6 +172,8 @@ impl Model {
                 d[k][i] = entry;
             }
         }
+
+        g.expand_limit = crate::sym::DEFAULT_EXPAND_LIMIT;
 
         // Christoffel symbols c_kij = (dd_kj/dq_i + dd_ki/dq_j - dd_ij/dq_k) / 2, with the
         // dependency rule: dd_ab/dq_c = 0 for c <= min(a, b), never formed.
@@ -271,15 +290,15 @@ impl Model {
         }
         let kinetic_energy = g.linear(ke_terms, 0.0);
 
-        // b_i = N^2 B_m qd_i + |N| c(sign qd_i).
+        // b_i = (N^2 B_m + B_joint) qd_i + |N| c(sign qd_i) + c_joint sign qd_i.
         let friction: Vec<Id> = robot
             .joints
             .iter()
             .enumerate()
             .map(|(i, j)| {
-                let [plus, minus] = j.actuator.joint_coulomb();
+                let [plus, minus] = j.coulomb();
                 let coulomb = g.coulomb(qd[i], plus, minus);
-                g.linear([(qd[i], j.actuator.joint_viscous()), (coulomb, 1.0)], 0.0)
+                g.linear([(qd[i], j.viscous()), (coulomb, 1.0)], 0.0)
             })
             .collect();
 

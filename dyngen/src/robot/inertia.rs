@@ -1,4 +1,7 @@
-//! Inertia tensors: from shapes with the textbook formulas, and their physical checks.
+//! Inertia tensors: from shapes with the textbook formulas, rigid combination of bodies, and
+//! the physical checks.
+
+use super::{Frame, Inertial};
 
 /// An axis of the link frame.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -125,6 +128,42 @@ pub fn principal_moments(a: &[[f64; 3]; 3]) -> [f64; 3] {
     ev
 }
 
+/// The inertial data of bodies welded together, in a common frame: `parts` holds each body's
+/// data in its own frame and the transform from that frame to the common one. Masses add,
+/// first moments add, and second moments add about the common origin (parallel axes).
+pub fn combine(parts: &[(Frame, Inertial)]) -> Inertial {
+    let mut mass = 0.0;
+    let mut moment = [0.0; 3];
+    // Rotational inertia about the common origin, tensor form.
+    let mut about_origin = [[0.0; 3]; 3];
+    for (t, body) in parts {
+        let r = |i: usize, j: usize| t[i][j];
+        let c: [f64; 3] = std::array::from_fn(|i| t[i][3] + (0..3).map(|k| r(i, k) * body.com[k]).sum::<f64>());
+        let m = body.mass;
+        mass += m;
+        for i in 0..3 {
+            moment[i] += m * c[i];
+        }
+        let c2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+        for i in 0..3 {
+            for j in 0..3 {
+                let rotated: f64 = (0..3)
+                    .flat_map(|a| (0..3).map(move |b| (a, b)))
+                    .map(|(a, b)| r(i, a) * body.inertia[a][b] * r(j, b))
+                    .sum();
+                let shift = m * (if i == j { c2 } else { 0.0 } - c[i] * c[j]);
+                about_origin[i][j] += rotated + shift;
+            }
+        }
+    }
+    let com = if mass > 0.0 { moment.map(|h| h / mass) } else { [0.0; 3] };
+    let c2 = com[0] * com[0] + com[1] * com[1] + com[2] * com[2];
+    let inertia = std::array::from_fn(|i| {
+        std::array::from_fn(|j| about_origin[i][j] - mass * (if i == j { c2 } else { 0.0 } - com[i] * com[j]))
+    });
+    Inertial { mass, com, inertia }
+}
+
 /// The tolerance for "negative" moments and triangle violations, relative to the largest moment.
 const REL_TOL: f64 = 1e-9;
 
@@ -157,6 +196,39 @@ mod tests {
         // Box 1 (along y) x 2 (along z) x 3 (along x): Ixx = m(b^2 + c^2)/12 with b, c the other sides.
         let b = Shape::Box { axis: Axis::Y, length: 1.0, width: 2.0, height: 3.0 }.inertia(12.0);
         assert_eq!(b, [[5.0, 0.0, 0.0], [0.0, 13.0, 0.0], [0.0, 0.0, 10.0]]);
+    }
+
+    #[test]
+    fn combining_bodies_uses_parallel_axes() {
+        use super::super::{IDENTITY, frame_mul, rot_z, translate};
+        // Two 1 kg point masses at x = +-1: mass 2, COM 0, Iyy = Izz = 2.
+        let point = Inertial { mass: 1.0, com: [0.0; 3], inertia: [[0.0; 3]; 3] };
+        let both = combine(&[(translate(1.0, 0.0, 0.0), point), (translate(-1.0, 0.0, 0.0), point)]);
+        assert_eq!(both.mass, 2.0);
+        assert_eq!(both.com, [0.0; 3]);
+        assert_eq!(both.inertia, [[0.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 2.0]]);
+        // A rod along x, turned 90 degrees about z, lies along y: its Ixx and Iyy swap.
+        let rod = Inertial {
+            mass: 3.0,
+            com: [0.5, 0.0, 0.0],
+            inertia: Shape::Rod { axis: Axis::X, length: 2.0 }.inertia(3.0),
+        };
+        let turned = combine(&[(frame_mul(&rot_z((0.0, 1.0)), &IDENTITY), rod)]);
+        assert_eq!(turned.com, [0.0, 0.5, 0.0]);
+        assert_eq!(turned.inertia[0][0], 1.0);
+        assert_eq!(turned.inertia[1][1], 0.0);
+        // Off-diagonal products keep their sign convention (tensor elements) when shifted back.
+        let skew = Inertial {
+            mass: 2.0,
+            com: [0.1, 0.2, 0.0],
+            inertia: [[1.0, -0.1, 0.0], [-0.1, 2.0, 0.0], [0.0, 0.0, 2.5]],
+        };
+        let same = combine(&[(IDENTITY, skew)]);
+        for i in 0..3 {
+            for j in 0..3 {
+                assert!((same.inertia[i][j] - skew.inertia[i][j]).abs() < 1e-15);
+            }
+        }
     }
 
     #[test]

@@ -8,12 +8,37 @@
 mod angle;
 mod inertia;
 mod toml;
+#[cfg(feature = "urdf")]
+mod urdf;
 
 pub use angle::Angle;
-pub use inertia::{Axis, Shape};
+pub use inertia::{Axis, Shape, combine};
 pub use toml::parse_toml;
+#[cfg(feature = "urdf")]
+pub use urdf::parse_urdf;
 
 use crate::error::Diagnostic;
+
+/// How to cut a chain out of a URDF tree.
+#[derive(Clone, Debug, PartialEq)]
+pub struct UrdfOptions {
+    /// The link the chain starts from; the tree's root by default.
+    pub base: Option<String>,
+    /// The link the chain ends at. Without it the tree must be a chain (branches through
+    /// fixed joints only).
+    pub tip: Option<String>,
+    /// Gravity in the base frame.
+    pub gravity: [f64; 3],
+    /// Entries of fixed transforms this close to 0, +-1, +-1/2, +-sqrt(2)/2 or +-sqrt(3)/2
+    /// snap to them (URDF files often write pi/2 to 11 digits).
+    pub snap_tolerance: f64,
+}
+
+impl Default for UrdfOptions {
+    fn default() -> Self {
+        UrdfOptions { base: None, tip: None, gravity: [0.0, 0.0, -9.81], snap_tolerance: 1e-9 }
+    }
+}
 
 /// A 4x4 homogeneous transform, row-major.
 pub type Frame = [[f64; 4]; 4];
@@ -115,14 +140,41 @@ pub struct Joint {
     pub angle_offset: f64,
     /// `S_i`: the fixed transform after the joint motion, ending in the link frame.
     pub after: Frame,
-    /// The DH row this joint came from.
-    pub dh: Dh,
+    /// The DH row this joint came from (robots described by DH only).
+    pub dh: Option<Dh>,
     /// Joint limits (rad or m), documentation only: the functions are pure.
     pub limits: Option<[f64; 2]>,
     /// The link moved by this joint, in the link frame.
     pub inertial: Inertial,
     /// Motor, gear and friction.
     pub actuator: Actuator,
+    /// Joint-side friction, such as URDF's `<dynamics damping friction>`.
+    pub friction: JointFriction,
+}
+
+/// Friction acting directly at a joint (not through the gear).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct JointFriction {
+    /// Viscous coefficient: torque per unit velocity.
+    pub viscous: f64,
+    /// Coulomb level, the same in both directions.
+    pub coulomb: f64,
+}
+
+impl Joint {
+    /// The total viscous coefficient at the joint: N^2 B_m plus the joint's own.
+    pub fn viscous(&self) -> f64 {
+        self.actuator.joint_viscous() + self.friction.viscous
+    }
+    /// The total Coulomb levels at the joint for qd > 0 and qd < 0.
+    pub fn coulomb(&self) -> [f64; 2] {
+        let [p, m] = self.actuator.joint_coulomb();
+        [p + self.friction.coulomb, m - self.friction.coulomb]
+    }
+    /// Whether the joint has any friction at all.
+    pub fn has_friction(&self) -> bool {
+        self.viscous() != 0.0 || self.coulomb() != [0.0, 0.0]
+    }
 }
 
 /// A validated serial robot.
@@ -132,14 +184,18 @@ pub struct Robot {
     pub name: String,
     /// The file it came from, as the user named it.
     pub source: String,
-    /// The DH convention of the file.
-    pub convention: DhConvention,
+    /// The DH convention, for robots described by a DH table.
+    pub convention: Option<DhConvention>,
     /// Gravitational acceleration in the base frame.
     pub gravity: [f64; 3],
     /// The joints from base to tip.
     pub joints: Vec<Joint>,
     /// Warnings found while loading (relaxed checks, for example).
     pub warnings: Vec<Diagnostic>,
+    /// Links welded to the chain at their joints' zero position, with how they were attached.
+    pub welded: Vec<String>,
+    /// Constants of the fixed transforms that were snapped to exact values.
+    pub snapped: Vec<String>,
 }
 
 impl Robot {

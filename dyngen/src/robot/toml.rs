@@ -181,7 +181,16 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
     if !cx.errors.is_empty() {
         return Err(Error::new(cx.errors));
     }
-    Ok(Robot { name, source: file.to_string(), convention, gravity, joints, warnings: cx.warnings })
+    Ok(Robot {
+        name,
+        source: file.to_string(),
+        convention: Some(convention),
+        gravity,
+        joints,
+        warnings: cx.warnings,
+        welded: Vec::new(),
+        snapped: Vec::new(),
+    })
 }
 
 fn joint(cx: &mut Ctxt<'_>, convention: DhConvention, strict: bool, index: usize, rj: &RawJoint) -> Joint {
@@ -278,7 +287,19 @@ fn joint(cx: &mut Ctxt<'_>, convention: DhConvention, strict: bool, index: usize
 
     let actuator = rj.actuator.as_ref().map_or_else(Actuator::default, |a| actuator(cx, &label, a.get_ref()));
     let (before, angle_offset, after) = Joint::dh_frames(convention, kind, &dh);
-    Joint { name, kind, before, angle_offset, after, dh, limits, inertial: Inertial { mass, com, inertia }, actuator }
+    let inertial = Inertial { mass, com, inertia };
+    Joint {
+        name,
+        kind,
+        before,
+        angle_offset,
+        after,
+        dh: Some(dh),
+        limits,
+        inertial,
+        actuator,
+        friction: Default::default(),
+    }
 }
 
 fn inertia_tensor(cx: &mut Ctxt<'_>, label: &str, i: &Spanned<RawInertia>) -> [[f64; 3]; 3] {

@@ -95,8 +95,10 @@ pub struct Graph {
 /// noise of an exact cancellation, and becomes 0.
 const CANCELLATION: f64 = 1e-13;
 
-/// The default of [`Graph::expand_limit`].
-pub const DEFAULT_EXPAND_LIMIT: usize = 12;
+/// The default of [`Graph::expand_limit`]: distribution off. Measured on the six robots of
+/// `robots/`, distributing products of sums cost more operations than the identities it
+/// exposed saved (the Pythagorean rule still applies wherever products of atoms meet in a sum).
+pub const DEFAULT_EXPAND_LIMIT: usize = 1;
 
 impl Graph {
     /// An empty graph for a robot whose revolute atoms are sin(q_j + offsets[j]).
@@ -549,7 +551,8 @@ mod tests {
         let e = g.linear([(t1, 3.0), (t2, 3.0)], 0.0);
         let x3 = g.scale(x, 3.0);
         assert_eq!(e, x3);
-        // (c x + s)(c x - s) ... expands and stays correct; (c + s)^2 = 1 + 2 s c
+        // With distribution on, (c + s)^2 expands to 1 + 2 s c.
+        g.expand_limit = 4;
         let cs = g.add(c, s);
         let sq = g.mul(cs, cs);
         let sc = g.mul(s, c);
