@@ -302,6 +302,7 @@ pub fn rel_err(a: &[f64], b: &[f64], floor: f64) -> f64 {
 pub fn options(file: &str) -> dyngen::UrdfOptions {
     match file {
         "panda.urdf" => dyngen::UrdfOptions { tip: Some("panda_hand".into()), ..Default::default() },
+        "testarm.urdf" => dyngen::UrdfOptions { tip: Some("link5".into()), ..Default::default() },
         _ => dyngen::UrdfOptions::default(),
     }
 }

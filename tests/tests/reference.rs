@@ -26,9 +26,13 @@ mod ur5 {
 mod panda {
     dyngen_macros::dynamics!("../robots/panda.urdf", tip = "panda_hand");
 }
+mod testarm {
+    dyngen_macros::dynamics!("../robots/testarm.urdf", tip = "link5");
+}
 
 /// The robot files these tests cover; a file added to robots/ must be added here.
-const COVERED: [&str; 6] = ["panda.urdf", "pendulum.toml", "planar2.toml", "puma560.toml", "stanford.toml", "ur5.urdf"];
+const COVERED: [&str; 7] =
+    ["panda.urdf", "pendulum.toml", "planar2.toml", "puma560.toml", "stanford.toml", "testarm.urdf", "ur5.urdf"];
 
 #[test]
 fn every_robot_file_is_covered() {
@@ -105,6 +109,7 @@ check!(puma560_matches_newton_euler, puma560, "puma560.toml");
 check!(stanford_matches_newton_euler, stanford, "stanford.toml");
 check!(ur5_matches_newton_euler, ur5, "ur5.urdf");
 check!(panda_matches_newton_euler, panda, "panda.urdf");
+check!(testarm_matches_newton_euler, testarm, "testarm.urdf");
 
 /// The symbolic model itself, evaluated in the graph, for every file found in robots/:
 /// catches a robot file that has no compiled module yet.

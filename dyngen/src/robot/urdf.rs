@@ -500,4 +500,107 @@ mod tests {
         assert_eq!(s[0][2], 1.0);
         assert!(!log.is_empty());
     }
+
+    fn urdf(body: &str) -> String {
+        format!("<?xml version=\"1.0\"?>\n<robot name=\"t\">\n{body}\n</robot>\n")
+    }
+
+    fn link(name: &str, mass: f64, xyz: &str, rpy: &str, inertia: &str) -> String {
+        format!(
+            "<link name=\"{name}\"><inertial><origin xyz=\"{xyz}\" rpy=\"{rpy}\"/><mass value=\"{mass}\"/><inertia {inertia}/></inertial></link>"
+        )
+    }
+
+    fn joint(name: &str, kind: &str, parent: &str, child: &str, xyz: &str, rpy: &str, axis: &str) -> String {
+        format!(
+            "<joint name=\"{name}\" type=\"{kind}\"><parent link=\"{parent}\"/><child link=\"{child}\"/><origin xyz=\"{xyz}\" rpy=\"{rpy}\"/><axis xyz=\"{axis}\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>"
+        )
+    }
+
+    const ZERO_I: &str = "ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"";
+
+    fn parse(body: &str, tip: Option<&str>) -> Result<Robot, Error> {
+        let options = UrdfOptions { tip: tip.map(String::from), ..UrdfOptions::default() };
+        parse_urdf(&urdf(body), "t.urdf", &options)
+    }
+
+    #[test]
+    fn fixed_joints_merge_bodies() {
+        // Two point masses joined by a fixed joint 0.4 m apart along x.
+        let body = [
+            link("base", 0.0, "0 0 0", "0 0 0", ZERO_I),
+            link("a", 1.0, "0 0 0", "0 0 0", ZERO_I),
+            link("b", 3.0, "0 0 0", "0 0 0", ZERO_I),
+            joint("j", "revolute", "base", "a", "0 0 0", "0 0 0", "0 0 1"),
+            joint("weld", "fixed", "a", "b", "0.4 0 0", "0 0 0", "1 0 0"),
+        ]
+        .join("\n");
+        let r = parse(&body, None).unwrap();
+        let i = r.joints[0].inertial;
+        assert_eq!(i.mass, 4.0);
+        assert!((i.com[0] - 0.3).abs() < 1e-15);
+        // About the COM: 1 kg at 0.3 m and 3 kg at 0.1 m give Iyy = Izz = 0.09 + 0.03 = 0.12.
+        assert!((i.inertia[1][1] - 0.12).abs() < 1e-15 && (i.inertia[2][2] - 0.12).abs() < 1e-15);
+        assert_eq!(i.inertia[0][0], 0.0);
+    }
+
+    #[test]
+    fn inertial_frames_rotate_the_tensor() {
+        // A tensor diag(1, 2, 3) in an inertial frame turned 90 degrees about z: x and y swap.
+        let inertia = "ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"2\" iyz=\"0\" izz=\"3\"";
+        let body = [
+            link("base", 0.0, "0 0 0", "0 0 0", ZERO_I),
+            link("a", 1.0, "0 0 0", "0 0 1.5707963267948966", inertia),
+            joint("j", "revolute", "base", "a", "0 0 0", "0 0 0", "0 0 1"),
+        ]
+        .join("\n");
+        let i = parse(&body, None).unwrap().joints[0].inertial;
+        assert!((i.inertia[0][0] - 2.0).abs() < 1e-12 && (i.inertia[1][1] - 1.0).abs() < 1e-12);
+        assert!(i.inertia[0][1].abs() < 1e-12);
+    }
+
+    #[test]
+    fn products_of_inertia_keep_the_tensor_sign() {
+        // URDF's ixy is the tensor element -integral(xy dm); the pseudo-inertia needs +integral(xy dm).
+        let inertia = "ixx=\"1\" ixy=\"0.1\" ixz=\"-0.2\" iyy=\"1\" iyz=\"0.05\" izz=\"1\"";
+        let body = [
+            link("base", 0.0, "0 0 0", "0 0 0", ZERO_I),
+            link("a", 2.0, "0 0 0", "0 0 0", inertia),
+            joint("j", "revolute", "base", "a", "0 0 0", "0 0 0", "0 0 1"),
+        ]
+        .join("\n");
+        let i = parse(&body, None).unwrap().joints[0].inertial;
+        assert_eq!([i.inertia[0][1], i.inertia[0][2], i.inertia[1][2]], [0.1, -0.2, 0.05]);
+        let j = crate::lagrange::pseudo_inertia(i.mass, &i.com, &i.inertia);
+        assert_eq!([j[0][1], j[0][2], j[1][2]], [-0.1, 0.2, -0.05]);
+    }
+
+    #[test]
+    fn tree_errors_are_clear() {
+        let base = link("base", 0.0, "0 0 0", "0 0 0", ZERO_I);
+        let (a, b) = (link("a", 1.0, "0 0 0", "0 0 0", ZERO_I), link("b", 1.0, "0 0 0", "0 0 0", ZERO_I));
+        let ja = joint("ja", "revolute", "base", "a", "0 0 0", "0 0 0", "0 0 1");
+        let jb = joint("jb", "revolute", "base", "b", "0 0 0", "0 0 0", "0 1 0");
+        let branch = [base.clone(), a.clone(), b.clone(), ja.clone(), jb.clone()].join("\n");
+        let e = parse(&branch, None).unwrap_err().to_string();
+        assert!(e.contains("branches here") && e.contains("joint `ja` towards link `a`") && e.contains("tip ="), "{e}");
+        let r = parse(&branch, Some("b")).unwrap();
+        assert_eq!(r.dof(), 1);
+        assert!(r.welded.iter().any(|w| w.contains("`ja`")), "{:?}", r.welded);
+        let e = parse(&branch, Some("c")).unwrap_err().to_string();
+        assert!(e.contains("tip link `c` does not exist"), "{e}");
+        let missing =
+            [base.clone(), a.clone(), joint("jx", "revolute", "base", "nowhere", "0 0 0", "0 0 0", "0 0 1")].join("\n");
+        assert!(parse(&missing, None).unwrap_err().to_string().contains("link `nowhere`, which does not exist"));
+        let roots = [base.clone(), a.clone(), b.clone(), ja.clone()].join("\n");
+        assert!(parse(&roots, None).unwrap_err().to_string().contains("several roots"));
+        let zero_axis =
+            [base.clone(), a.clone(), joint("j0", "revolute", "base", "a", "0 0 0", "0 0 0", "0 0 0")].join("\n");
+        assert!(parse(&zero_axis, None).unwrap_err().to_string().contains("has no direction"));
+        let e =
+            parse(&format!("{base}\n{a}\n{}", joint("jf", "floating", "base", "a", "0 0 0", "0 0 0", "0 0 1")), None);
+        assert!(e.unwrap_err().to_string().contains("not supported"));
+        let loc = parse(&missing, None).unwrap_err();
+        assert!(loc.diagnostics[0].location.is_some(), "URDF errors point at the element");
+    }
 }

@@ -1,0 +1,66 @@
+//! The URDF robots against Pinocchio 4.1: M, G, C qd, tau, qdd and both energies from the
+//! committed fixture `tests/fixtures/pinocchio.json` (made by `make_pinocchio_fixture.py`).
+//! Relative error <= 1e-10. Pinocchio's tau has no friction, so ours is compared less b(qd).
+
+use dyngen_tests::rel_err;
+
+mod ur5 {
+    dyngen_macros::dynamics!("../robots/ur5.urdf");
+}
+mod panda {
+    dyngen_macros::dynamics!("../robots/panda.urdf", tip = "panda_hand");
+}
+mod testarm {
+    dyngen_macros::dynamics!("../robots/testarm.urdf", tip = "link5");
+}
+
+const TOL: f64 = 1e-10;
+const FLOOR: f64 = 1e-3;
+
+fn fixture() -> serde_json::Value {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/pinocchio.json");
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+fn vec(v: &serde_json::Value) -> Vec<f64> {
+    v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
+}
+
+macro_rules! against_pinocchio {
+    ($test:ident, $m:ident, $file:expr) => {
+        #[test]
+        fn $test() {
+            const N: usize = $m::DOF;
+            let data = fixture();
+            let robot = &data["robots"][$file];
+            let names: Vec<&str> = robot["joints"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
+            assert_eq!(names, $m::JOINT_NAMES.to_vec(), "same joints in the same order");
+            let states = robot["states"].as_array().unwrap();
+            assert!(states.len() >= 20);
+            let arr = |v: &serde_json::Value| -> [f64; N] { vec(v).try_into().unwrap() };
+            for s in states {
+                let (q, v, a) = (arr(&s["q"]), arr(&s["v"]), arr(&s["a"]));
+                let m: Vec<f64> = s["M"].as_array().unwrap().iter().flat_map(vec).collect();
+                let ours: Vec<f64> = $m::mass_matrix(&q).iter().flatten().copied().collect();
+                assert!(rel_err(&ours, &m, FLOOR) < TOL, "M at {q:?}");
+                assert!(rel_err(&$m::gravity(&q), &vec(&s["G"]), FLOOR) < TOL, "G at {q:?}");
+                assert!(rel_err(&$m::coriolis(&q, &v), &vec(&s["Cv"]), FLOOR) < TOL, "C qd at {q:?}");
+                let b = $m::friction(&v);
+                let tau: Vec<f64> = $m::inverse_dynamics(&q, &v, &a).iter().zip(&b).map(|(t, b)| t - b).collect();
+                assert!(rel_err(&tau, &vec(&s["tau"]), FLOOR) < TOL, "tau at {q:?}");
+                // Pinocchio's aba has no friction: hand ours the torque plus b(qd).
+                let tau_in = arr(&s["tau_in"]);
+                let with_b: [f64; N] = std::array::from_fn(|i| tau_in[i] + b[i]);
+                assert!(rel_err(&$m::forward_dynamics(&q, &v, &with_b), &vec(&s["aba"]), FLOOR) < TOL, "qdd at {q:?}");
+                let k = s["kinetic"].as_f64().unwrap();
+                assert!(rel_err(&[$m::kinetic_energy(&q, &v)], &[k], FLOOR) < TOL, "K at {q:?}");
+                let p = s["potential"].as_f64().unwrap();
+                assert!(rel_err(&[$m::potential_energy(&q)], &[p], FLOOR) < TOL, "P at {q:?}");
+            }
+        }
+    };
+}
+
+against_pinocchio!(ur5_matches_pinocchio, ur5, "ur5.urdf");
+against_pinocchio!(panda_matches_pinocchio, panda, "panda.urdf");
+against_pinocchio!(testarm_matches_pinocchio, testarm, "testarm.urdf");
