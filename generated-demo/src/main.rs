@@ -26,6 +26,71 @@ fn print_vector(name: &str, v: &[f64]) {
     println!("{name} = [{}]", cells.join(" "));
 }
 
+/// Releases the PUMA at rest from `q0` and integrates for `seconds` at `dt` with RK4,
+/// recording time, joint angles and total energy.
+fn simulate(q0: [f64; 6], seconds: f64, dt: f64, friction: bool) -> Vec<(f64, [f64; 6], f64)> {
+    let (mut q, mut qd) = (q0, [0.0; 6]);
+    let energy = |q: &[f64; 6], qd: &[f64; 6]| puma::kinetic_energy(q, qd) + puma::potential_energy(q);
+    let mut out = vec![(0.0, q, energy(&q, &qd))];
+    let steps = (seconds / dt).round() as usize;
+    for k in 1..=steps {
+        (q, qd) = if friction {
+            puma::rk4_step(&q, &qd, &[0.0; 6], dt)
+        } else {
+            puma::rk4_step_frictionless(&q, &qd, &[0.0; 6], dt)
+        };
+        out.push((k as f64 * dt, q, energy(&q, &qd)));
+    }
+    out
+}
+
+/// Joint angles (top) and total energy (bottom) against time, both runs.
+fn plot(
+    path: &std::path::Path,
+    free: &[(f64, [f64; 6], f64)],
+    damped: &[(f64, [f64; 6], f64)],
+) -> Result<(), Box<dyn std::error::Error>> {
+    use plotters::prelude::*;
+    let root = SVGBackend::new(path, (900, 700)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let (top, bottom) = root.split_vertically(440);
+    let t_end = free.last().map_or(1.0, |s| s.0);
+    let angle_range =
+        free.iter().chain(damped).flat_map(|s| s.1).fold((f64::MAX, f64::MIN), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    let mut angles = ChartBuilder::on(&top)
+        .caption(
+            "PUMA 560 released under gravity: joint angles (rad); thick frictionless, thin with friction",
+            ("sans-serif", 18),
+        )
+        .margin(10)
+        .x_label_area_size(30)
+        .y_label_area_size(50)
+        .build_cartesian_2d(0.0..t_end, angle_range.0 - 0.1..angle_range.1 + 0.1)?;
+    angles.configure_mesh().x_desc("t (s)").draw()?;
+    for j in 0..6 {
+        let color = Palette99::pick(j).to_rgba();
+        angles
+            .draw_series(LineSeries::new(free.iter().step_by(10).map(|s| (s.0, s.1[j])), color.stroke_width(2)))?
+            .label(format!("q{} frictionless", j + 1))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+        angles.draw_series(LineSeries::new(damped.iter().step_by(10).map(|s| (s.0, s.1[j])), color.stroke_width(1)))?;
+    }
+    angles.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw()?;
+    let e_range =
+        free.iter().chain(damped).map(|s| s.2).fold((f64::MAX, f64::MIN), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    let mut energy = ChartBuilder::on(&bottom)
+        .caption("total energy K + P (J): frictionless (blue, flat) and with friction (red)", ("sans-serif", 18))
+        .margin(10)
+        .x_label_area_size(30)
+        .y_label_area_size(50)
+        .build_cartesian_2d(0.0..t_end, e_range.0 - 1.0..e_range.1 + 1.0)?;
+    energy.configure_mesh().x_desc("t (s)").draw()?;
+    energy.draw_series(LineSeries::new(free.iter().step_by(10).map(|s| (s.0, s.2)), BLUE.stroke_width(2)))?;
+    energy.draw_series(LineSeries::new(damped.iter().step_by(10).map(|s| (s.0, s.2)), RED.stroke_width(2)))?;
+    root.present()?;
+    Ok(())
+}
+
 fn main() {
     let deg = std::f64::consts::PI / 180.0;
     // The Robotics Toolbox's nominal pose qn.
@@ -52,6 +117,28 @@ fn main() {
     print_vector("q", &qs);
     print_matrix("D(q)", &stanford::mass_matrix(&qs));
     print_vector("G(q)", &stanford::gravity(&qs));
+
+    println!();
+    let q0 = [0.0, 0.3, -0.5, 0.2, 0.8, 0.1];
+    let free = simulate(q0, 2.0, 1e-3, false);
+    let damped = simulate(q0, 2.0, 1e-3, true);
+    let e0 = free[0].2;
+    let drift = free.iter().map(|s| (s.2 - e0).abs()).fold(0.0, f64::max);
+    println!("Simulation: PUMA released at rest from {q0:?}, 2 s at 1 ms, RK4");
+    println!("  frictionless: energy {e0:.6} J, largest drift {drift:.3e} J ({:.1e} relative)", drift / e0.abs());
+    println!("  with friction: energy {:.6} J after 2 s", damped.last().map_or(e0, |s| s.2));
+    println!(
+        "  motor voltages holding qn at rest: {:?}",
+        puma::motor_voltages(&qn, &[0.0; 6], &[0.0; 6]).map(|v| (v * 1e3).round() / 1e3)
+    );
+    let svg = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/puma-simulation.svg");
+    match std::fs::create_dir_all(svg.parent().expect("a folder"))
+        .map_err(Into::into)
+        .and_then(|()| plot(&svg, &free, &damped))
+    {
+        Ok(()) => println!("  plot: docs/puma-simulation.svg"),
+        Err(e) => eprintln!("  cannot write the plot: {e}"),
+    }
 
     println!();
     println!("Closed forms of the PUMA 560 (c_j = cos q_j, s_j = sin q_j, 1-based):");

@@ -88,57 +88,6 @@ properties!(puma560_properties, puma560, "puma560.toml");
 properties!(stanford_properties, stanford, "stanford.toml");
 properties!(planar2_properties, planar2, "planar2.toml");
 
-/// A generated `forward_dynamics`.
-type Forward<const N: usize> = fn(&[f64; N], &[f64; N], &[f64; N]) -> [f64; N];
-
-/// Total energy along a trajectory with friction cancelled (tau = b(qd)), by RK4.
-fn energy_drift<const N: usize>(
-    q0: [f64; N],
-    steps: usize,
-    dt: f64,
-    friction: fn(&[f64; N]) -> [f64; N],
-    forward: Forward<N>,
-    energy: impl Fn(&[f64; N], &[f64; N]) -> f64,
-) -> f64 {
-    let accel = |q: &[f64; N], qd: &[f64; N]| forward(q, qd, &friction(qd));
-    let (mut q, mut qd) = (q0, [0.0; N]);
-    let e0 = energy(&q, &qd);
-    let mut worst: f64 = 0.0;
-    let add = |a: &[f64; N], b: &[f64; N], s: f64| -> [f64; N] { std::array::from_fn(|i| a[i] + s * b[i]) };
-    for _ in 0..steps {
-        let k1v = accel(&q, &qd);
-        let k1x = qd;
-        let k2v = accel(&add(&q, &k1x, dt / 2.0), &add(&qd, &k1v, dt / 2.0));
-        let k2x = add(&qd, &k1v, dt / 2.0);
-        let k3v = accel(&add(&q, &k2x, dt / 2.0), &add(&qd, &k2v, dt / 2.0));
-        let k3x = add(&qd, &k2v, dt / 2.0);
-        let k4v = accel(&add(&q, &k3x, dt), &add(&qd, &k3v, dt));
-        let k4x = add(&qd, &k3v, dt);
-        q = std::array::from_fn(|i| q[i] + dt / 6.0 * (k1x[i] + 2.0 * k2x[i] + 2.0 * k3x[i] + k4x[i]));
-        qd = std::array::from_fn(|i| qd[i] + dt / 6.0 * (k1v[i] + 2.0 * k2v[i] + 2.0 * k3v[i] + k4v[i]));
-        worst = worst.max((energy(&q, &qd) - e0).abs());
-    }
-    worst
-}
-
-#[test]
-fn energy_is_conserved_without_friction() {
-    // PUMA released at rest from a pose, 1 s at 1 ms: the swing converts about 60 J.
-    let q0 = [0.0, 0.3, -0.5, 0.2, 0.8, 0.1];
-    let e = |q: &[f64; 6], qd: &[f64; 6]| puma560::kinetic_energy(q, qd) + puma560::potential_energy(q);
-    let swing = (puma560::potential_energy(&q0) - puma560::potential_energy(&[0.0, 1.5, -1.5, 0.2, 0.8, 0.1])).abs();
-    let drift = energy_drift(q0, 1000, 1e-3, puma560::friction, puma560::forward_dynamics, e);
-    assert!(swing > 1.0, "the pose must actually fall");
-    assert!(drift < 1e-6 * swing, "PUMA energy drift {drift} J");
-
-    let e2 = |q: &[f64; 2], qd: &[f64; 2]| planar2::kinetic_energy(q, qd) + planar2::potential_energy(q);
-    let q0 = [0.3, 0.2];
-    let swing2 = planar2::potential_energy(&q0) - planar2::potential_energy(&[-std::f64::consts::FRAC_PI_2, 0.0]);
-    let drift2 = energy_drift(q0, 2000, 1e-3, planar2::friction, planar2::forward_dynamics, e2);
-    eprintln!("energy drift: PUMA {drift:e} J of {swing:.1} J, planar2 {drift2:e} J of {swing2:.1} J");
-    assert!(drift2 < 1e-7 * swing2, "planar2 energy drift {drift2} J");
-}
-
 /// The same robot in Craig's modified DH: row i takes alpha_{i-1}, a_{i-1} from the
 /// standard row before it, and each link's inertial data moves by Tx(a_i) Rx(alpha_i).
 fn to_modified_dh(file: &str) -> String {

@@ -203,6 +203,10 @@ pub fn module(robot: &Robot, model: &Model, options: &Options) -> Module {
         });
         stats.push(FnStats { name: spec.name, ops: body.ops });
     }
+    tokens.extend(simulation_items());
+    if let Some(motor) = motor_items(robot) {
+        tokens.extend(motor);
+    }
     if options.nalgebra {
         tokens.extend(nalgebra_items());
     }
@@ -233,7 +237,117 @@ pub fn stub(dof: usize) -> TokenStream {
             }
         });
     }
+    tokens.extend(quote! {
+        #[allow(clippy::all, missing_docs)]
+        pub fn rk4_step<const N: usize>(_q: &[f64; N], _qd: &[f64; N], _tau: &[f64; N], _dt: f64) -> ([f64; N], [f64; N]) {
+            ::core::panic!("dyngen: the robot file has errors")
+        }
+        #[allow(clippy::all, missing_docs)]
+        pub fn rk4_step_frictionless<const N: usize>(_q: &[f64; N], _qd: &[f64; N], _tau: &[f64; N], _dt: f64) -> ([f64; N], [f64; N]) {
+            ::core::panic!("dyngen: the robot file has errors")
+        }
+        #[allow(clippy::all, missing_docs)]
+        pub fn semi_implicit_euler_step<const N: usize>(_q: &[f64; N], _qd: &[f64; N], _tau: &[f64; N], _dt: f64) -> ([f64; N], [f64; N]) {
+            ::core::panic!("dyngen: the robot file has errors")
+        }
+        #[allow(clippy::all, missing_docs)]
+        pub fn semi_implicit_euler_step_frictionless<const N: usize>(_q: &[f64; N], _qd: &[f64; N], _tau: &[f64; N], _dt: f64) -> ([f64; N], [f64; N]) {
+            ::core::panic!("dyngen: the robot file has errors")
+        }
+        #[allow(clippy::all, missing_docs)]
+        pub fn motor_voltages<const N: usize>(_q: &[f64; N], _qd: &[f64; N], _qdd: &[f64; N]) -> [f64; N] {
+            ::core::panic!("dyngen: the robot file has errors")
+        }
+        #[allow(clippy::all, missing_docs)]
+        pub fn forward_dynamics_voltage<const N: usize>(_q: &[f64; N], _qd: &[f64; N], _volts: &[f64; N]) -> [f64; N] {
+            ::core::panic!("dyngen: the robot file has errors")
+        }
+    });
     tokens
+}
+
+/// Integrators over `forward_dynamics`: allocation-free, no dependency.
+fn simulation_items() -> TokenStream {
+    quote! {
+        /// One classical Runge-Kutta step of `dt` under the constant torque `tau`, friction
+        /// included: returns the new `(q, qd)`.
+        #[must_use]
+        pub fn rk4_step(q: &[f64; DOF], qd: &[f64; DOF], tau: &[f64; DOF], dt: f64) -> ([f64; DOF], [f64; DOF]) {
+            rk4(q, qd, dt, |q, qd| forward_dynamics(q, qd, tau))
+        }
+        /// [`rk4_step`] with friction switched off: b(qd) is added back to the torque at every
+        /// stage, so it cancels exactly.
+        #[must_use]
+        pub fn rk4_step_frictionless(q: &[f64; DOF], qd: &[f64; DOF], tau: &[f64; DOF], dt: f64) -> ([f64; DOF], [f64; DOF]) {
+            rk4(q, qd, dt, |q, qd| forward_dynamics(q, qd, &without_friction(qd, tau)))
+        }
+        /// One semi-implicit (symplectic) Euler step: qd' = qd + dt qdd(q, qd), q' = q + dt qd'.
+        #[must_use]
+        pub fn semi_implicit_euler_step(q: &[f64; DOF], qd: &[f64; DOF], tau: &[f64; DOF], dt: f64) -> ([f64; DOF], [f64; DOF]) {
+            let qdd = forward_dynamics(q, qd, tau);
+            let qd1: [f64; DOF] = ::core::array::from_fn(|i| qd[i] + dt * qdd[i]);
+            (::core::array::from_fn(|i| q[i] + dt * qd1[i]), qd1)
+        }
+        /// [`semi_implicit_euler_step`] with friction switched off.
+        #[must_use]
+        pub fn semi_implicit_euler_step_frictionless(q: &[f64; DOF], qd: &[f64; DOF], tau: &[f64; DOF], dt: f64) -> ([f64; DOF], [f64; DOF]) {
+            semi_implicit_euler_step(q, qd, &without_friction(qd, tau), dt)
+        }
+        fn without_friction(qd: &[f64; DOF], tau: &[f64; DOF]) -> [f64; DOF] {
+            let b = friction(qd);
+            ::core::array::from_fn(|i| tau[i] + b[i])
+        }
+        fn rk4(q: &[f64; DOF], qd: &[f64; DOF], dt: f64, qdd: impl Fn(&[f64; DOF], &[f64; DOF]) -> [f64; DOF]) -> ([f64; DOF], [f64; DOF]) {
+            let step = |x: &[f64; DOF], d: &[f64; DOF], h: f64| -> [f64; DOF] { ::core::array::from_fn(|i| x[i] + h * d[i]) };
+            let a1 = qdd(q, qd);
+            let (q2, v2) = (step(q, qd, dt / 2.0), step(qd, &a1, dt / 2.0));
+            let a2 = qdd(&q2, &v2);
+            let (q3, v3) = (step(q, &v2, dt / 2.0), step(qd, &a2, dt / 2.0));
+            let a3 = qdd(&q3, &v3);
+            let (q4, v4) = (step(q, &v3, dt), step(qd, &a3, dt));
+            let a4 = qdd(&q4, &v4);
+            (
+                ::core::array::from_fn(|i| q[i] + dt / 6.0 * (qd[i] + 2.0 * v2[i] + 2.0 * v3[i] + v4[i])),
+                ::core::array::from_fn(|i| qd[i] + dt / 6.0 * (a1[i] + 2.0 * a2[i] + 2.0 * a3[i] + a4[i])),
+            )
+        }
+    }
+}
+
+/// The DC-motor functions, when every joint has its electrical constants. With the armature
+/// inductance neglected, at joint i: `(N K_T / R) V = tau + (N^2 K_T K_E / R) qd`, where
+/// `tau` is the full inverse dynamics (rotor inertia and friction included).
+fn motor_items(robot: &Robot) -> Option<TokenStream> {
+    let motors: Vec<(f64, crate::robot::Motor)> =
+        robot.joints.iter().map(|j| j.actuator.motor.map(|m| (j.actuator.gear_ratio, m))).collect::<Option<_>>()?;
+    // V = tau / gain + emf qd, and tau = gain V - back qd.
+    let gain: Vec<TokenStream> =
+        motors.iter().map(|(n, m)| rust::float_signed(n * m.torque_constant / m.resistance)).collect();
+    let emf: Vec<TokenStream> = motors.iter().map(|(n, m)| rust::float_signed(n * m.back_emf)).collect();
+    let back: Vec<TokenStream> =
+        motors.iter().map(|(n, m)| rust::float_signed(n * n * m.torque_constant * m.back_emf / m.resistance)).collect();
+    Some(quote! {
+        /// Joint-side DC-motor gain N K_T / R per joint (torque per volt).
+        pub const MOTOR_GAIN: [f64; DOF] = [#(#gain),*];
+        /// Back-EMF per joint velocity, N K_E (volt per rad/s or per m/s).
+        pub const MOTOR_EMF: [f64; DOF] = [#(#emf),*];
+        /// Electrical damping N^2 K_T K_E / R per joint.
+        pub const MOTOR_DAMPING: [f64; DOF] = [#(#back),*];
+        /// The armature voltages that produce `qdd` at `(q, qd)`:
+        /// `V_i = (tau_i + N^2 K_T K_E / R qd_i) R / (N K_T)` with tau from [`inverse_dynamics`].
+        #[must_use]
+        pub fn motor_voltages(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
+            let tau = inverse_dynamics(q, qd, qdd);
+            ::core::array::from_fn(|i| tau[i] / MOTOR_GAIN[i] + MOTOR_EMF[i] * qd[i])
+        }
+        /// The joint accelerations under armature voltages `volts`:
+        /// [`forward_dynamics`] of `tau_i = (N K_T / R) V_i - (N^2 K_T K_E / R) qd_i`.
+        #[must_use]
+        pub fn forward_dynamics_voltage(q: &[f64; DOF], qd: &[f64; DOF], volts: &[f64; DOF]) -> [f64; DOF] {
+            let tau: [f64; DOF] = ::core::array::from_fn(|i| MOTOR_GAIN[i] * volts[i] - MOTOR_DAMPING[i] * qd[i]);
+            forward_dynamics(q, qd, &tau)
+        }
+    })
 }
 
 fn nalgebra_items() -> TokenStream {

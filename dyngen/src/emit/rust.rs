@@ -262,6 +262,11 @@ impl Writer<'_> {
     }
 }
 
+/// A float literal with its sign, for constants in emitted tables.
+pub fn float_signed(v: f64) -> TokenStream {
+    signed(v)
+}
+
 fn signed(v: f64) -> TokenStream {
     let lit = float(v.abs());
     if v < 0.0 { quote!(-#lit) } else { lit }

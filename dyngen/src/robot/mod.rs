@@ -98,11 +98,24 @@ pub struct Actuator {
     pub viscous: f64,
     /// Coulomb friction for qd > 0 and for qd < 0.
     pub coulomb: [f64; 2],
+    /// The DC motor's electrical constants, when given.
+    pub motor: Option<Motor>,
+}
+
+/// A permanent-magnet DC motor with its armature inductance neglected (L/R << J_m/B_m).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Motor {
+    /// Armature resistance R (ohm).
+    pub resistance: f64,
+    /// Torque constant K_T (N m / A).
+    pub torque_constant: f64,
+    /// Back-EMF constant K_E (V s / rad).
+    pub back_emf: f64,
 }
 
 impl Default for Actuator {
     fn default() -> Self {
-        Actuator { rotor_inertia: 0.0, gear_ratio: 1.0, viscous: 0.0, coulomb: [0.0, 0.0] }
+        Actuator { rotor_inertia: 0.0, gear_ratio: 1.0, viscous: 0.0, coulomb: [0.0, 0.0], motor: None }
     }
 }
 

@@ -6,7 +6,7 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use super::inertia::{is_positive_semidefinite, principal_moments, triangle_violation};
-use super::{Actuator, Angle, Axis, Dh, DhConvention, Inertial, Joint, JointKind, Robot, Shape};
+use super::{Actuator, Angle, Axis, Dh, DhConvention, Inertial, Joint, JointKind, Motor, Robot, Shape};
 use crate::error::{Diagnostic, Error};
 
 #[derive(Deserialize)]
@@ -77,6 +77,9 @@ struct RawActuator {
     gear_ratio: Option<Spanned<f64>>,
     viscous: Option<Spanned<f64>>,
     coulomb: Option<Spanned<Vec<f64>>>,
+    resistance: Option<Spanned<f64>>,
+    torque_constant: Option<Spanned<f64>>,
+    back_emf: Option<Spanned<f64>>,
 }
 
 /// Collects diagnostics against one source text.
@@ -394,6 +397,31 @@ fn actuator(cx: &mut Ctxt<'_>, label: &str, a: &RawActuator) -> Actuator {
             ),
             _ => cx.error(&c.span(), format!("{label}: actuator `coulomb` must have two entries [c_plus, c_minus]")),
         }
+    }
+    // The DC motor's electrical constants come together or not at all.
+    let electrical =
+        [("resistance", &a.resistance), ("torque_constant", &a.torque_constant), ("back_emf", &a.back_emf)];
+    let given: Vec<&str> = electrical.iter().filter(|(_, v)| v.is_some()).map(|(k, _)| *k).collect();
+    if given.len() == 3 {
+        let mut values = [0.0; 3];
+        for (slot, (key, v)) in values.iter_mut().zip(electrical) {
+            let v = v.as_ref().expect("given");
+            let x = cx.finite(v, &format!("{label}: actuator `{key}`"));
+            if x <= 0.0 {
+                cx.error(&v.span(), format!("{label}: actuator `{key}` must be positive, found {x}"));
+            }
+            *slot = x;
+        }
+        out.motor = Some(Motor { resistance: values[0], torque_constant: values[1], back_emf: values[2] });
+    } else if let Some((_, Some(v))) = electrical.iter().find(|(_, v)| v.is_some()) {
+        let missing: Vec<&str> = electrical.iter().filter(|(_, v)| v.is_none()).map(|(k, _)| *k).collect();
+        cx.error(
+            &v.span(),
+            format!(
+                "{label}: the DC-motor model needs `resistance`, `torque_constant` and `back_emf` together; missing {}",
+                missing.join(", ")
+            ),
+        );
     }
     out
 }
