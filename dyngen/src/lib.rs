@@ -35,7 +35,7 @@ pub fn load(path: &Path, display: &str) -> Result<Robot, Error> {
 pub fn load_with(path: &Path, display: &str, urdf: &UrdfOptions) -> Result<Robot, Error> {
     let src = std::fs::read_to_string(path)
         .map_err(|e| Diagnostic::file(display, format!("cannot read robot file `{}`: {e}", path.display())))?;
-    parse_with(&src, display, urdf)
+    parse_in(&src, display, path.parent().unwrap_or(Path::new(".")), urdf)
 }
 
 /// Reads a robot from its text; the format follows the file extension of `display`.
@@ -44,7 +44,13 @@ pub fn parse(src: &str, display: &str) -> Result<Robot, Error> {
 }
 
 /// [`parse`] with URDF options. They are an error for TOML files, which say it all themselves.
+/// A TOML file's `urdf = "..."` reference resolves against the working directory.
 pub fn parse_with(src: &str, display: &str, urdf: &UrdfOptions) -> Result<Robot, Error> {
+    parse_in(src, display, Path::new("."), urdf)
+}
+
+/// [`parse_with`], resolving a TOML file's `urdf = "..."` reference against `dir`.
+pub fn parse_in(src: &str, display: &str, dir: &Path, urdf: &UrdfOptions) -> Result<Robot, Error> {
     match Path::new(display).extension().and_then(|e| e.to_str()) {
         Some("toml") => {
             if urdf.tip.is_some() || urdf.base.is_some() || urdf.gravity != UrdfOptions::default().gravity {
@@ -54,7 +60,7 @@ pub fn parse_with(src: &str, display: &str, urdf: &UrdfOptions) -> Result<Robot,
                 )
                 .into());
             }
-            robot::parse_toml(src, display)
+            robot::parse_toml_in(src, display, dir)
         }
         #[cfg(feature = "urdf")]
         Some("urdf") => robot::parse_urdf(src, display, urdf),

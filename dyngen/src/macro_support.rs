@@ -49,6 +49,10 @@ impl Parse for Args {
                 "nalgebra" => options.nalgebra = input.parse::<LitBool>()?.value,
                 "tip" => urdf.tip = Some(input.parse::<LitStr>()?.value()),
                 "base" => urdf.base = Some(input.parse::<LitStr>()?.value()),
+                "snap_tolerance" => {
+                    let e: syn::Expr = input.parse()?;
+                    urdf.snap_tolerance = number(&e)?;
+                }
                 "gravity" => {
                     let array: syn::ExprArray = input.parse()?;
                     let values = array.elems.iter().map(number).collect::<syn::Result<Vec<f64>>>()?;
@@ -60,7 +64,7 @@ impl Parse for Args {
                     return Err(syn::Error::new(
                         key.span(),
                         format!(
-                            "unknown option `{other}`: the options are `nalgebra = true|false`, and for URDF files `tip = \"link\"`, `base = \"link\"`, `gravity = [x, y, z]`"
+                            "unknown option `{other}`: the options are `nalgebra = true|false`, and for URDF files `tip = \"link\"`, `base = \"link\"`, `gravity = [x, y, z]`, `snap_tolerance = 1e-9`"
                         ),
                     ));
                 }

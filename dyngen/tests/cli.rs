@@ -23,8 +23,28 @@ fn stdout(args: &[&str]) -> String {
     String::from_utf8(out.stdout).unwrap()
 }
 
-const ROBOTS: [&str; 4] =
-    ["robots/pendulum.toml", "robots/planar2.toml", "robots/puma560.toml", "robots/stanford.toml"];
+/// Every robot file, with the CLI arguments and the macro arguments that cut its chain.
+const ROBOTS: [(&str, &[&str], &str); 7] = [
+    ("robots/pendulum.toml", &[], ""),
+    ("robots/planar2.toml", &[], ""),
+    ("robots/puma560.toml", &[], ""),
+    ("robots/stanford.toml", &[], ""),
+    ("robots/ur5.urdf", &[], ""),
+    ("robots/panda.urdf", &["--tip", "panda_hand"], ", tip = \"panda_hand\""),
+    ("robots/testarm.urdf", &["--tip", "link5"], ", tip = \"link5\""),
+];
+
+fn run(cmd: &str, file: &str, chain: &[&str], extra: &[&str]) -> String {
+    let mut args = vec![cmd, file];
+    args.extend(chain);
+    args.extend(extra);
+    stdout(&args)
+}
+
+fn load(file: &str, macro_args: &str) -> dyngen::Robot {
+    let args: dyngen::macro_support::Args = syn::parse_str(&format!("{file:?}{macro_args}")).unwrap();
+    dyngen::load_with(&root().join(file), file, &args.urdf).unwrap()
+}
 
 #[test]
 fn check_exit_codes() {
@@ -61,10 +81,10 @@ fn check_exit_codes() {
 
 #[test]
 fn emit_is_the_macro_expansion_and_deterministic() {
-    for file in ROBOTS {
-        let printed = stdout(&["emit", file]);
-        assert_eq!(printed, stdout(&["emit", file]), "{file}: deterministic");
-        let args: dyngen::macro_support::Args = syn::parse_str(&format!("{file:?}")).unwrap();
+    for (file, chain, macro_args) in ROBOTS {
+        let printed = run("emit", file, chain, &[]);
+        assert_eq!(printed, run("emit", file, chain, &[]), "{file}: deterministic");
+        let args: dyngen::macro_support::Args = syn::parse_str(&format!("{file:?}{macro_args}")).unwrap();
         let tokens = dyngen::macro_support::expand_with(&args, &root());
         let mut parsed: syn::File = syn::parse2(tokens).unwrap();
         parsed.items.retain(|item| !matches!(item, syn::Item::Const(c) if c.ident == "_"));
@@ -211,9 +231,9 @@ fn evaluate(text: &str, q: &[f64], qd: &[f64], qdd: &[f64]) -> HashMap<String, f
 
 #[test]
 fn printed_equations_evaluate_to_the_model() {
-    for file in ROBOTS {
-        let text = stdout(&["equations", file, "--precision", "17"]);
-        let robot = dyngen::load(&root().join(file), file).unwrap();
+    for (file, chain, macro_args) in ROBOTS {
+        let text = run("equations", file, chain, &["--precision", "17"]);
+        let robot = load(file, macro_args);
         let model = dyngen::Model::new(&robot);
         let n = model.dof;
         let mut roots: Vec<dyngen::sym::Id> = model.mass_matrix.iter().flatten().copied().collect();
@@ -237,7 +257,7 @@ fn printed_equations_evaluate_to_the_model() {
         for k in 0..n {
             for i in 0..n {
                 for j in 0..n {
-                    names.push(format!("c{}{}{}", k + 1, i.min(j) + 1, i.max(j) + 1));
+                    names.push(format!("c_{}{}{}", k + 1, i.min(j) + 1, i.max(j) + 1));
                 }
             }
         }
@@ -265,8 +285,8 @@ fn printed_equations_evaluate_to_the_model() {
 #[test]
 fn latex_is_well_formed() {
     const KNOWN: [&str; 8] = ["cos", "sin", "dot", "ddot", "tau", ",", "times", "frac"];
-    for file in ROBOTS {
-        let text = stdout(&["equations", file, "--format", "latex"]);
+    for (file, chain, _) in ROBOTS {
+        let text = run("equations", file, chain, &["--format", "latex"]);
         for line in text.lines() {
             assert!(line.contains(" = "), "{line}");
             let mut depth = 0i32;
@@ -307,13 +327,13 @@ fn dependency_sets_follow_the_rule_and_a_numerical_probe() {
         "kinetic_energy",
         "potential_energy",
     ];
-    for file in ROBOTS {
-        let json: serde_json::Value = serde_json::from_str(&stdout(&["stats", file, "--json"])).unwrap();
+    for (file, chain, macro_args) in ROBOTS {
+        let json: serde_json::Value = serde_json::from_str(&run("stats", file, chain, &["--json"])).unwrap();
         let n = json["dof"].as_u64().unwrap() as usize;
         for f in FUNCTIONS {
             assert!(json["ops"][f]["mul"].is_u64(), "{file}: ops of {f}");
         }
-        let robot = dyngen::load(&root().join(file), file).unwrap();
+        let robot = load(file, macro_args);
         let model = dyngen::Model::new(&robot);
         let flat: Vec<dyngen::sym::Id> = model.mass_matrix.iter().flatten().copied().collect();
         let ev = dyngen::sym::Evaluator::new(&model.graph, &flat);

@@ -31,6 +31,9 @@ struct Chain {
     /// URDF only: the link the chain starts from (the root by default).
     #[arg(long)]
     base: Option<String>,
+    /// URDF only: fixed-transform entries this close to an exact value snap to it.
+    #[arg(long, default_value_t = 1e-9)]
+    snap_tolerance: f64,
 }
 
 #[derive(Subcommand)]
@@ -114,12 +117,21 @@ fn load(file: &Path, chain: &Chain) -> Result<(Robot, f64), Failure> {
     let display = file.to_string_lossy().into_owned();
     let src = std::fs::read_to_string(file).map_err(|e| Failure::Usage(format!("cannot read `{display}`: {e}")))?;
     let is_urdf = file.extension().is_some_and(|e| e == "urdf");
-    if !is_urdf && (chain.tip.is_some() || chain.base.is_some()) {
-        return Err(Failure::Usage("--tip and --base apply to URDF files only".into()));
+    if !is_urdf && (chain.tip.is_some() || chain.base.is_some() || chain.snap_tolerance != 1e-9) {
+        return Err(Failure::Usage("--tip, --base and --snap-tolerance apply to URDF files only".into()));
     }
-    let options = dyngen::UrdfOptions { tip: chain.tip.clone(), base: chain.base.clone(), ..Default::default() };
+    if !(0.0..1e-3).contains(&chain.snap_tolerance) {
+        return Err(Failure::Usage("--snap-tolerance must be in [0, 1e-3)".into()));
+    }
+    let options = dyngen::UrdfOptions {
+        tip: chain.tip.clone(),
+        base: chain.base.clone(),
+        snap_tolerance: chain.snap_tolerance,
+        ..Default::default()
+    };
     let t0 = Instant::now();
-    let robot = dyngen::parse_with(&src, &display, &options).map_err(Failure::Invalid)?;
+    let dir = file.parent().unwrap_or(Path::new("."));
+    let robot = dyngen::parse_in(&src, &display, dir, &options).map_err(Failure::Invalid)?;
     Ok((robot, t0.elapsed().as_secs_f64() * 1e3))
 }
 

@@ -1,5 +1,6 @@
 //! The closed forms as text or LaTeX, indexed from 1 as in the lecture notes: d_ij (upper
-//! triangle), c_kij, the Coriolis-matrix entries C_kj, G_i, the friction terms b_i and tau_i.
+//! triangle), c_kij (named `c_112` in text, `c_{1,1,2}` in LaTeX, apart from the cosine
+//! abbreviations `c23`), the Coriolis-matrix entries C_kj, G_i, the friction terms b_i and tau_i.
 //!
 //! Entries are printed as expanded, reduced sums of products with angle sums folded
 //! (see [`crate::sym::poly`]), after a list of the abbreviations they use. An entry too large to
@@ -37,7 +38,7 @@ enum Body {
 /// One named equation.
 #[derive(Clone, Debug)]
 pub struct Entry {
-    /// The name, as `--term` takes it: `d12`, `c112`, `C12`, `G3`, `b3`, `tau3`.
+    /// The name, as `--term` takes it: `d12`, `c_112`, `C12`, `G3`, `b3`, `tau3`.
     pub name: String,
     latex: String,
     body: Body,
@@ -61,7 +62,8 @@ pub fn entries(model: &Model) -> Vec<Entry> {
     let g = &model.graph;
     let mut out = Vec::new();
     let d_name = |i: usize, j: usize| format!("d{}", idx(n, &[i.min(j), i.max(j)]));
-    let c_name = |k: usize, i: usize, j: usize| format!("c{}", idx(n, &[k, i.min(j), i.max(j)]));
+    // "c_" keeps the Christoffel symbols apart from the cosine abbreviations (c234 = cos(q2 + q3 + q4)).
+    let c_name = |k: usize, i: usize, j: usize| format!("c_{}", idx(n, &[k, i.min(j), i.max(j)]));
     for i in 0..n {
         for j in i..n {
             let latex = format!("d_{{{}}}", latex_idx(n, &[i, j]));
@@ -73,7 +75,7 @@ pub fn entries(model: &Model) -> Vec<Entry> {
             for j in i..n {
                 let id = model.christoffel[k][i][j];
                 if id != g.zero() {
-                    let latex = format!("c_{{{}}}", latex_idx(n, &[k, i, j]));
+                    let latex = format!("c_{{{},{},{}}}", k + 1, i + 1, j + 1);
                     out.push(Entry { name: c_name(k, i, j), latex, body: Body::Expr(id) });
                 }
             }

@@ -13,7 +13,7 @@ mod urdf;
 
 pub use angle::Angle;
 pub use inertia::{Axis, Shape, combine};
-pub use toml::parse_toml;
+pub use toml::{parse_toml, parse_toml_in};
 #[cfg(feature = "urdf")]
 pub use urdf::parse_urdf;
 

@@ -133,7 +133,121 @@ impl Ctxt<'_> {
     }
 }
 
-/// Reads a robot from TOML text. `file` names the source in diagnostics.
+/// A TOML file that takes its kinematics and inertias from a URDF and adds actuator data by
+/// joint name.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawUrdfRobot {
+    name: Spanned<String>,
+    urdf: Spanned<String>,
+    tip: Option<String>,
+    base: Option<String>,
+    gravity: Option<Spanned<Vec<f64>>>,
+    snap_tolerance: Option<Spanned<f64>>,
+    #[serde(default)]
+    joints: Vec<RawUrdfJoint>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawUrdfJoint {
+    name: Spanned<String>,
+    actuator: Spanned<RawActuator>,
+}
+
+/// Reads a robot from TOML text. `file` names the source in diagnostics; a `urdf = "..."`
+/// reference is resolved against `dir`.
+pub fn parse_toml_in(src: &str, file: &str, dir: &std::path::Path) -> Result<Robot, Error> {
+    let table: toml::Table = toml::from_str(src).map_err(|e| serde_error(&e, src, file))?;
+    if table.contains_key("urdf") {
+        return parse_urdf_based(src, file, dir);
+    }
+    parse_toml(src, file)
+}
+
+fn parse_urdf_based(src: &str, file: &str, dir: &std::path::Path) -> Result<Robot, Error> {
+    let raw: RawUrdfRobot = toml::from_str(src).map_err(|e| serde_error(&e, src, file))?;
+    let mut cx = Ctxt { file, src, errors: Vec::new(), warnings: Vec::new() };
+    let mut options = super::UrdfOptions { tip: raw.tip.clone(), base: raw.base.clone(), ..Default::default() };
+    if let Some(g) = &raw.gravity {
+        options.gravity = cx.vec3(g, "`gravity`");
+    }
+    if let Some(t) = &raw.snap_tolerance {
+        options.snap_tolerance = cx.finite(t, "`snap_tolerance`");
+        if !(0.0..1e-3).contains(&options.snap_tolerance) {
+            cx.error(&t.span(), "`snap_tolerance` must be in [0, 1e-3)");
+        }
+    }
+    if !cx.errors.is_empty() {
+        return Err(Error::new(cx.errors));
+    }
+    let rel = raw.urdf.get_ref();
+    let path = dir.join(rel);
+    // Name the URDF in messages as the TOML file's folder plus the reference.
+    let shown =
+        std::path::Path::new(file).parent().map_or(rel.clone(), |p| p.join(rel).to_string_lossy().replace('\\', "/"));
+    let urdf_src = std::fs::read_to_string(&path).map_err(|e| {
+        Error::from(Diagnostic::at(
+            file,
+            src,
+            raw.urdf.span().start,
+            format!("cannot read URDF `{}`: {e}", path.display()),
+        ))
+    })?;
+    let mut robot = urdf_robot(&urdf_src, &shown, &options, file, src, &raw.urdf)?;
+    let names: Vec<String> = robot.joints.iter().map(|j| j.name.clone()).collect();
+    let mut seen = Vec::new();
+    for entry in &raw.joints {
+        let name = entry.name.get_ref();
+        let Some(k) = names.iter().position(|n| n == name) else {
+            let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+            let hint = did_you_mean(name, &refs);
+            cx.error(
+                &entry.name.span(),
+                format!("joint `{name}` is not a movable joint of the chain (its joints: {}){hint}", names.join(", ")),
+            );
+            continue;
+        };
+        if seen.contains(&k) {
+            cx.error(&entry.name.span(), format!("joint `{name}` is given twice"));
+        }
+        seen.push(k);
+        let label = format!("joint `{name}`");
+        robot.joints[k].actuator = actuator(&mut cx, &label, entry.actuator.get_ref());
+    }
+    if !cx.errors.is_empty() {
+        return Err(Error::new(cx.errors));
+    }
+    robot.name = raw.name.get_ref().clone();
+    robot.source = file.to_string();
+    Ok(robot)
+}
+
+#[cfg(feature = "urdf")]
+fn urdf_robot(
+    urdf_src: &str,
+    shown: &str,
+    options: &super::UrdfOptions,
+    _file: &str,
+    _src: &str,
+    _at: &Spanned<String>,
+) -> Result<Robot, Error> {
+    super::parse_urdf(urdf_src, shown, options)
+}
+
+#[cfg(not(feature = "urdf"))]
+fn urdf_robot(
+    _urdf_src: &str,
+    _shown: &str,
+    _options: &super::UrdfOptions,
+    file: &str,
+    src: &str,
+    at: &Spanned<String>,
+) -> Result<Robot, Error> {
+    Err(Diagnostic::at(file, src, at.span().start, "URDF support is off: enable the `urdf` feature of dyngen").into())
+}
+
+/// Reads a robot from TOML text in the DH format. `file` names the source in diagnostics.
 pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
     let raw: RawRobot = toml::from_str(src).map_err(|e| serde_error(&e, src, file))?;
     let mut cx = Ctxt { file, src, errors: Vec::new(), warnings: Vec::new() };
