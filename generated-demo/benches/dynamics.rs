@@ -9,6 +9,14 @@ mod puma {
     dyngen_macros::dynamics!("../robots/puma560.toml");
 }
 #[allow(dead_code)]
+mod ur5 {
+    dyngen_macros::dynamics!("../robots/ur5.urdf");
+}
+#[allow(dead_code)]
+mod panda {
+    dyngen_macros::dynamics!("../robots/panda.urdf", tip = "panda_hand");
+}
+#[allow(dead_code)]
 mod stanford {
     include!(concat!(env!("OUT_DIR"), "/stanford.rs"));
 }
@@ -76,6 +84,8 @@ macro_rules! bench_robot {
 fn bench(c: &mut Criterion) {
     bench_robot!(c, puma, "puma560");
     bench_robot!(c, stanford, "stanford");
+    bench_robot!(c, ur5, "ur5");
+    bench_robot!(c, panda, "panda");
 }
 
 criterion_group!(benches, bench);
