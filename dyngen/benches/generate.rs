@@ -19,7 +19,9 @@ fn bench(c: &mut Criterion) {
             b.iter(|| dyngen::emit::module(&robot, black_box(&model), &dyngen::Options::default()))
         });
         g.bench_function("format", |b| b.iter(|| dyngen::emit::format_file(file, black_box(&module.tokens))));
-        g.bench_function("all", |b| b.iter(|| dyngen::generate_file(black_box(&robot), &dyngen::Options::default())));
+        g.bench_function("all", |b| {
+            b.iter(|| dyngen::generate_file(black_box(&robot), &dyngen::Options::default()).unwrap())
+        });
         g.finish();
     }
 }

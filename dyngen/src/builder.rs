@@ -78,7 +78,7 @@ impl Builder {
                 println!("cargo:rerun-if-changed={}", path.display());
             }
             let result = crate::load_with(path, &display, urdf).and_then(|robot| {
-                let text = crate::generate_file(&robot, &self.options);
+                let text = crate::generate_file(&robot, &self.options)?;
                 let stem = path.file_stem().map_or_else(|| "robot".into(), |s| s.to_string_lossy().into_owned());
                 let out = out_dir.join(format!("{stem}.rs"));
                 write_if_changed(&out, &text).map_err(|e| {

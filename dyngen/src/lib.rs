@@ -76,13 +76,16 @@ pub fn parse_in(src: &str, display: &str, dir: &Path, urdf: &UrdfOptions) -> Res
 
 /// The module items (no header) for a robot: what the macro expands to, less its
 /// `include_bytes!` line.
-pub fn generate(robot: &Robot, options: &Options) -> emit::Module {
+///
+/// Fails when the model is degenerate: a joint that moves no inertia makes D(q) singular.
+pub fn generate(robot: &Robot, options: &Options) -> Result<emit::Module, Error> {
     let model = Model::new(robot);
-    emit::module(robot, &model, options)
+    model.check_regular(robot)?;
+    Ok(emit::module(robot, &model, options))
 }
 
 /// The formatted module text with its `@generated` header, byte for byte what
 /// [`Builder`] writes.
-pub fn generate_file(robot: &Robot, options: &Options) -> String {
-    emit::format_file(&robot.source, &generate(robot, options).tokens)
+pub fn generate_file(robot: &Robot, options: &Options) -> Result<String, Error> {
+    Ok(emit::format_file(&robot.source, &generate(robot, options)?.tokens))
 }

@@ -88,9 +88,8 @@ pub fn expand(input: TokenStream) -> TokenStream {
 pub fn expand_with(args: &Args, manifest_dir: &Path) -> TokenStream {
     let display = args.path.value();
     let full = manifest_dir.join(&display);
-    match crate::load_with(&full, &display, &args.urdf) {
-        Ok(robot) => {
-            let module = crate::generate(&robot, &args.options);
+    match crate::load_with(&full, &display, &args.urdf).and_then(|robot| crate::generate(&robot, &args.options)) {
+        Ok(module) => {
             let tokens = module.tokens;
             let tracked = full.to_string_lossy().into_owned();
             // Makes cargo rebuild the calling crate when the robot file changes.

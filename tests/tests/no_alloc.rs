@@ -72,3 +72,23 @@ fn emitted_functions_never_allocate() {
     no_alloc!(puma560);
     no_alloc!(stanford);
 }
+
+mod ur5 {
+    dyngen_macros::dynamics!("../robots/ur5.urdf");
+}
+mod panda {
+    dyngen_macros::dynamics!("../robots/panda.urdf", tip = "panda_hand");
+}
+
+#[test]
+fn urdf_robots_never_allocate() {
+    no_alloc!(ur5);
+    no_alloc!(panda);
+    let n = allocations(|| {
+        let _ = std::hint::black_box(puma560::rk4_step(&[0.1; 6], &[0.2; 6], &[0.0; 6], 1e-3));
+        let _ =
+            std::hint::black_box(puma560::semi_implicit_euler_step_frictionless(&[0.1; 6], &[0.2; 6], &[0.0; 6], 1e-3));
+        let _ = std::hint::black_box(puma560::motor_voltages(&[0.1; 6], &[0.2; 6], &[0.3; 6]));
+    });
+    assert_eq!(n, 0, "the integrators and motor functions allocated {n} times");
+}

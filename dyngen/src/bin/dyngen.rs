@@ -151,12 +151,13 @@ fn run(command: Command) -> Result<(), Failure> {
     match command {
         Command::Check { file, chain } => {
             let (robot, _) = load(&file, &chain)?;
+            Model::new(&robot).check_regular(&robot).map_err(Failure::Invalid)?;
             print!("{}", summary(&robot));
             Ok(())
         }
         Command::Emit { file, output, nalgebra, chain } => {
             let (robot, _) = load(&file, &chain)?;
-            let text = dyngen::generate_file(&robot, &Options { nalgebra });
+            let text = dyngen::generate_file(&robot, &Options { nalgebra }).map_err(Failure::Invalid)?;
             write_out(output.as_deref(), &text)
         }
         Command::Equations { file, format, term, precision, chain } => {

@@ -95,7 +95,12 @@ pub fn body(g: &Graph, roots: &[Id]) -> Body {
 
 /// A float literal that reads back to the same f64 (shortest round-trip form).
 pub fn float(v: f64) -> TokenStream {
-    debug_assert!(v.is_finite() && v >= 0.0);
+    if v.is_nan() {
+        return quote!(f64::NAN);
+    }
+    if v.is_infinite() {
+        return if v > 0.0 { quote!(f64::INFINITY) } else { quote!((-f64::INFINITY)) };
+    }
     let text = format!("{v:?}");
     let lit: Literal = text.parse().expect("f64 Debug output is a valid literal");
     quote!(#lit)

@@ -338,6 +338,77 @@ impl Model {
 }
 
 impl Model {
+    /// Checks that D(q) is positive definite at sampled states: a joint that moves neither
+    /// mass nor rotor inertia makes it singular, and `forward_dynamics` would divide by zero.
+    pub fn check_regular(&self, robot: &Robot) -> Result<(), crate::Error> {
+        let n = self.dof;
+        let flat: Vec<Id> = self.mass_matrix.iter().flatten().copied().collect();
+        let mut outputs = flat.clone();
+        outputs.extend(&self.inverse_dynamics);
+        outputs.push(self.potential_energy);
+        let overflow = self.graph.reachable(&outputs).into_iter().any(|id| match self.graph.node(id) {
+            crate::sym::Node::Const(c) => !c.get().is_finite(),
+            crate::sym::Node::Add(ts, k) => !k.get().is_finite() || ts.iter().any(|(_, c)| !c.get().is_finite()),
+            crate::sym::Node::Mul(_, k) => !k.get().is_finite(),
+            _ => false,
+        });
+        if overflow {
+            let msg = "the model's constants overflow f64: masses, lengths or inertias are too large to compute with";
+            return Err(crate::Diagnostic::file(&robot.source, msg).into());
+        }
+        let ev = crate::sym::Evaluator::new(&self.graph, &flat);
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut uniform = |lo: f64, hi: f64| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            lo + (hi - lo) * ((seed >> 11) as f64 / (1u64 << 53) as f64)
+        };
+        for _ in 0..8 {
+            let q: Vec<f64> = robot
+                .joints
+                .iter()
+                .map(|j| match j.limits {
+                    Some([lo, hi]) => uniform(lo, hi),
+                    None => uniform(-std::f64::consts::PI, std::f64::consts::PI),
+                })
+                .collect();
+            let d = ev.eval(&self.graph, &crate::sym::Env::positions(&q));
+            let scale = (0..n).map(|i| d[i * n + i].abs()).fold(0.0, f64::max);
+            // LDL^T pivots; the first one that vanishes names the joint that adds no inertia.
+            let mut l = vec![0.0; n * n];
+            let mut pivots = vec![0.0; n];
+            for j in 0..n {
+                let mut p = d[j * n + j];
+                for k in 0..j {
+                    p -= l[j * n + k] * l[j * n + k] * pivots[k];
+                }
+                pivots[j] = p;
+                if p.is_nan() || p <= 1e-12 * scale.max(f64::MIN_POSITIVE) {
+                    let joint = &robot.joints[j];
+                    return Err(crate::Diagnostic {
+                        severity: crate::Severity::Error,
+                        file: robot.source.clone(),
+                        location: joint.location,
+                        message: format!(
+                            "joint `{}` moves no mass or rotor inertia that the joints before it do not already move: D(q) is singular (pivot {p:e} at q = {q:?}), so the forward dynamics is undefined; give its link mass or inertia, or a rotor inertia",
+                            joint.name
+                        ),
+                    }
+                    .into());
+                }
+                for i in j + 1..n {
+                    let mut v = d[i * n + j];
+                    for k in 0..j {
+                        v -= l[i * n + k] * l[j * n + k] * pivots[k];
+                    }
+                    l[i * n + j] = v / p;
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// For every d_ij, the joints it depends on (bit k for q_k). Exact where the entry's
     /// reduced polynomial form fits in `cap` terms; the graph's structural set otherwise.
     pub fn mass_matrix_dependencies(&self, cap: usize) -> Vec<Vec<u64>> {

@@ -163,6 +163,8 @@ pub struct Joint {
     pub actuator: Actuator,
     /// Joint-side friction, such as URDF's `<dynamics damping friction>`.
     pub friction: JointFriction,
+    /// Line and column of the joint in its file, for messages about it.
+    pub location: Option<(usize, usize)>,
 }
 
 /// Friction acting directly at a joint (not through the gear).

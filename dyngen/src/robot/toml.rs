@@ -82,6 +82,10 @@ struct RawActuator {
     back_emf: Option<Spanned<f64>>,
 }
 
+/// A centre of mass farther than this from its link frame (in metres) is taken for a units or
+/// frame mistake: an error unless the file relaxes physical consistency.
+const MAX_COM_DISTANCE: f64 = 5.0;
+
 /// Collects diagnostics against one source text.
 struct Ctxt<'a> {
     file: &'a str,
@@ -370,6 +374,20 @@ fn joint(cx: &mut Ctxt<'_>, convention: DhConvention, strict: bool, index: usize
         cx.error(&rj.mass.span(), format!("{label}: `mass` must not be negative, found {mass}"));
     }
     let com = cx.vec3(&rj.com, &format!("{label}: `com`"));
+    let reach = (com[0] * com[0] + com[1] * com[1] + com[2] * com[2]).sqrt();
+    if reach > MAX_COM_DISTANCE {
+        let msg = format!(
+            "{label}: the centre of mass is {reach} m from the link frame, outside any plausible link (more than {MAX_COM_DISTANCE} m); check the units"
+        );
+        if strict {
+            cx.error(
+                &rj.com.span(),
+                format!("{msg} (set physical_consistency = \"warn\" at the top of the file to accept it)"),
+            );
+        } else {
+            cx.warnings.push(Diagnostic::at(cx.file, cx.src, rj.com.span().start, msg).warning());
+        }
+    }
     let inertia = match (&rj.inertia, &rj.shape) {
         (Some(i), None) => inertia_tensor(cx, &label, i),
         (None, Some(s)) => shape(cx, &label, s).map_or([[0.0; 3]; 3], |s| s.inertia(mass)),
@@ -416,6 +434,7 @@ fn joint(cx: &mut Ctxt<'_>, convention: DhConvention, strict: bool, index: usize
         inertial,
         actuator,
         friction: Default::default(),
+        location: Some(crate::error::line_col(cx.src, rj.kind.span().start)),
     }
 }
 

@@ -413,6 +413,7 @@ pub fn parse_urdf(src: &str, file: &str, options: &UrdfOptions) -> Result<Robot,
             inertial,
             actuator: Actuator::default(),
             friction,
+            location: Some(crate::error::line_col(src, locate(src, "joint", &joint.name))),
         });
     }
     if joints.is_empty() {

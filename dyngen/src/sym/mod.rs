@@ -32,9 +32,9 @@ impl Id {
 pub struct Coef(u64);
 
 impl Coef {
-    /// Wraps a finite value.
+    /// Wraps a value. Inputs are validated finite, but products of extreme ones can overflow;
+    /// such constants are kept and reported by [`crate::Model::check_regular`].
     pub fn new(v: f64) -> Coef {
-        debug_assert!(v.is_finite(), "non-finite constant {v}");
         Coef(if v == 0.0 { 0 } else { v.to_bits() })
     }
     /// The value.
@@ -460,7 +460,8 @@ impl Graph {
     /// `1 / x`.
     pub fn inv(&mut self, x: Id) -> Id {
         match self.node(x) {
-            Node::Const(v) => {
+            // 1/0 stays a node: the model is singular there, which the regularity check reports.
+            Node::Const(v) if v.get() != 0.0 => {
                 let v = v.get();
                 self.constant(1.0 / v)
             }
