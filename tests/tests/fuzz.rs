@@ -146,7 +146,7 @@ fn exercise(src: &str, name: &str) {
     static SEEN: AtomicUsize = AtomicUsize::new(0);
     static VALID: AtomicUsize = AtomicUsize::new(0);
     let seen = SEEN.fetch_add(1, Ordering::Relaxed) + 1;
-    if seen % 20_000 == 0 {
+    if seen.is_multiple_of(20_000) {
         eprintln!("fuzz: {seen} inputs, {} parsed as valid robots", VALID.load(Ordering::Relaxed));
     }
     match dyngen::parse(src, name) {
