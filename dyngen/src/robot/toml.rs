@@ -170,8 +170,12 @@ pub fn parse_toml_in(src: &str, file: &str, dir: &std::path::Path) -> Result<Rob
 }
 
 fn parse_urdf_based(src: &str, file: &str, dir: &std::path::Path) -> Result<Robot, Error> {
-    let raw: RawUrdfRobot = toml::from_str(src).map_err(|e| serde_error(&e, src, file))?;
-    let mut cx = Ctxt { file, src, errors: Vec::new(), warnings: Vec::new() };
+    let (raw, early): (RawUrdfRobot, _) = match deserialize_collecting(src, file) {
+        Ok(v) => (v, Vec::new()),
+        Err((d, Some(v))) => (v, d),
+        Err((d, None)) => return Err(Error::new(d)),
+    };
+    let mut cx = Ctxt { file, src, errors: early, warnings: Vec::new() };
     let mut options = super::UrdfOptions { tip: raw.tip.clone(), base: raw.base.clone(), ..Default::default() };
     if let Some(g) = &raw.gravity {
         options.gravity = cx.vec3(g, "`gravity`");
@@ -253,8 +257,12 @@ fn urdf_robot(
 
 /// Reads a robot from TOML text in the DH format. `file` names the source in diagnostics.
 pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
-    let raw: RawRobot = toml::from_str(src).map_err(|e| serde_error(&e, src, file))?;
-    let mut cx = Ctxt { file, src, errors: Vec::new(), warnings: Vec::new() };
+    let (raw, early): (RawRobot, _) = match deserialize_collecting(src, file) {
+        Ok(v) => (v, Vec::new()),
+        Err((d, Some(v))) => (v, d),
+        Err((d, None)) => return Err(Error::new(d)),
+    };
+    let mut cx = Ctxt { file, src, errors: early, warnings: Vec::new() };
 
     let name = raw.name.get_ref().trim().to_string();
     if name.is_empty() {
@@ -560,6 +568,75 @@ fn actuator(cx: &mut Ctxt<'_>, label: &str, a: &RawActuator) -> Actuator {
 }
 
 /// Turns a serde/TOML error into a located diagnostic, with a hint for misspelt keys.
+/// Deserialises, collecting schema errors instead of stopping at the first: each located
+/// unknown-field or invalid-value error is recorded, its item blanked out with spaces (so that
+/// every offset stays put), and the text read again. Errors that blanking itself causes
+/// (a now-missing field, a dangling `=`) end the search unrecorded. Returns the value read from
+/// the blanked text, when there is one, alongside the errors.
+fn deserialize_collecting<T: serde::de::DeserializeOwned>(
+    src: &str,
+    file: &str,
+) -> Result<T, (Vec<Diagnostic>, Option<T>)> {
+    let mut text: Vec<u8> = src.as_bytes().to_vec();
+    let mut found: Vec<Diagnostic> = Vec::new();
+    loop {
+        let current = String::from_utf8_lossy(&text).into_owned();
+        let e = match toml::from_str::<T>(&current) {
+            Ok(v) if found.is_empty() => return Ok(v),
+            Ok(v) => return Err((found, Some(v))),
+            Err(e) => e,
+        };
+        let message = e.message();
+        let recoverable = ["unknown field", "unknown variant", "invalid type", "invalid value"]
+            .iter()
+            .any(|k| message.starts_with(k));
+        if !found.is_empty() && !recoverable {
+            return Err((found, None));
+        }
+        found.extend(serde_error(&e, src, file).diagnostics);
+        let Some(span) = e.span().filter(|s| recoverable && found.len() < 20 && s.start < text.len()) else {
+            return Err((found, None));
+        };
+        // Blank the item: from the fault to the next separator at bracket depth 0.
+        let mut depth = 0i32;
+        let mut end = span.start;
+        while end < text.len() {
+            match text[end] {
+                b'[' | b'{' => depth += 1,
+                b']' | b'}' if depth == 0 => break,
+                b']' | b'}' => depth -= 1,
+                b',' if depth == 0 => {
+                    end += 1;
+                    break;
+                }
+                b'\n' if depth == 0 => break,
+                _ => {}
+            }
+            end += 1;
+        }
+        // The last item of an inline table or array takes the comma before it along.
+        let mut start = span.start;
+        if end < text.len() && matches!(text[end], b'}' | b']') {
+            let mut k = start;
+            while k > 0 && text[k - 1] == b' ' {
+                k -= 1;
+            }
+            if k > 0 && text[k - 1] == b',' {
+                start = k - 1;
+            }
+        }
+        let before = text.clone();
+        for b in &mut text[start..end] {
+            if *b != b'\n' {
+                *b = b' ';
+            }
+        }
+        if text == before {
+            return Err((found, None));
+        }
+    }
+}
+
 fn serde_error(e: &toml::de::Error, src: &str, file: &str) -> Error {
     let offset = e.span().map_or(0, |s| s.start);
     let mut message = e.message().trim().to_string();
@@ -641,6 +718,23 @@ inertia = { xx = 0, yy = 0, zz = 0 }
         let e = err(&PENDULUM.replace("\"revolute\"", "\"revolut\""));
         assert!(e.starts_with("r.toml:7:8: error: joint 1: unknown joint type `revolut`"), "{e}");
         assert!(e.contains("did you mean `revolute`?"), "{e}");
+    }
+
+    #[test]
+    fn schema_errors_are_collected_too() {
+        let src = PENDULUM
+            .replace("alpha = 0", "alpha = 0\nalhpa = 0")
+            .replace("mass = 2.0", "mass = -2.0")
+            .replace("inertia = { xx = 0, yy = 0, zz = 0 }", "inertia = { xx = 0, yy = 0, zz = 0, xz = 0, zx = 1 }");
+        let e = parse_toml(&src, "r.toml").unwrap_err();
+        let messages: Vec<String> = e.diagnostics.iter().map(|d| d.to_string()).collect();
+        assert!(messages.iter().any(|m| m.contains("unknown field `alhpa`")), "{messages:#?}");
+        assert!(messages.iter().any(|m| m.contains("unknown field `zx`")), "{messages:#?}");
+        assert!(messages.iter().any(|m| m.contains("must not be negative")), "{messages:#?}");
+        assert_eq!(e.diagnostics.len(), 3, "no follow-on errors: {messages:#?}");
+        // Blanking a typo away must not invent a missing-field error.
+        let e = parse_toml(&PENDULUM.replace("alpha = 0", "alhpa = 0"), "r.toml").unwrap_err();
+        assert_eq!(e.diagnostics.len(), 1, "{e}");
     }
 
     #[test]
