@@ -53,7 +53,7 @@ pub fn parse_with(src: &str, display: &str, urdf: &UrdfOptions) -> Result<Robot,
 pub fn parse_in(src: &str, display: &str, dir: &Path, urdf: &UrdfOptions) -> Result<Robot, Error> {
     match Path::new(display).extension().and_then(|e| e.to_str()) {
         Some("toml") => {
-            if urdf.tip.is_some() || urdf.base.is_some() || urdf.gravity != UrdfOptions::default().gravity {
+            if *urdf != UrdfOptions::default() {
                 return Err(Diagnostic::file(
                     display,
                     "tip, base and gravity options apply to URDF files; a TOML file sets `gravity` itself",

@@ -49,6 +49,14 @@ impl Parse for Args {
                 "nalgebra" => options.nalgebra = input.parse::<LitBool>()?.value,
                 "tip" => urdf.tip = Some(input.parse::<LitStr>()?.value()),
                 "base" => urdf.base = Some(input.parse::<LitStr>()?.value()),
+                "physical_consistency" => {
+                    let v: LitStr = input.parse()?;
+                    urdf.strict_consistency = match v.value().as_str() {
+                        "error" => true,
+                        "warn" => false,
+                        _ => return Err(syn::Error::new(v.span(), "physical_consistency is \"error\" or \"warn\"")),
+                    };
+                }
                 "snap_tolerance" => {
                     let e: syn::Expr = input.parse()?;
                     urdf.snap_tolerance = number(&e)?;
@@ -64,7 +72,7 @@ impl Parse for Args {
                     return Err(syn::Error::new(
                         key.span(),
                         format!(
-                            "unknown option `{other}`: the options are `nalgebra = true|false`, and for URDF files `tip = \"link\"`, `base = \"link\"`, `gravity = [x, y, z]`, `snap_tolerance = 1e-9`"
+                            "unknown option `{other}`: the options are `nalgebra = true|false`, and for URDF files `tip = \"link\"`, `base = \"link\"`, `gravity = [x, y, z]`, `snap_tolerance = 1e-9`, `physical_consistency = \"warn\"`"
                         ),
                     ));
                 }

@@ -1,6 +1,6 @@
 //! The emitted code: the macro and the builder give the same module, output is
 //! deterministic, exact trigonometry leaves no rounding residue, bad files become located
-//! compile errors, and the planar arm's code is snapshotted.
+//! compile errors, and every robot's module is snapshotted.
 
 use std::path::{Path, PathBuf};
 
@@ -8,6 +8,8 @@ use dyngen::macro_support::{Args, expand_with};
 use dyngen_tests::robot;
 
 const ROBOTS: [&str; 4] = ["pendulum.toml", "planar2.toml", "puma560.toml", "stanford.toml"];
+const ALL_ROBOTS: [&str; 7] =
+    ["pendulum.toml", "planar2.toml", "puma560.toml", "stanford.toml", "ur5.urdf", "panda.urdf", "testarm.urdf"];
 
 fn tests_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -104,10 +106,14 @@ fn emitted_functions_state_their_cost_and_are_straight_line() {
     }
 }
 
+/// The emitted module of every robot, so that any change to the generator shows up as a
+/// reviewable diff (`cargo insta review`) and the output is pinned across machines.
 #[test]
-fn planar2_snapshot() {
-    let text = dyngen::generate_file(&robot("planar2.toml"), &dyngen::Options::default()).unwrap();
-    insta::assert_snapshot!(text);
+fn every_robot_snapshot() {
+    for file in ALL_ROBOTS {
+        let text = dyngen::generate_file(&robot(file), &dyngen::Options::default()).unwrap();
+        insta::assert_snapshot!(format!("module_{}", file.replace('.', "_")), text);
+    }
 }
 
 fn write_temp(name: &str, text: &str) -> (PathBuf, String) {

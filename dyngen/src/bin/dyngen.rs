@@ -34,6 +34,9 @@ struct Chain {
     /// URDF only: fixed-transform entries this close to an exact value snap to it.
     #[arg(long, default_value_t = 1e-9)]
     snap_tolerance: f64,
+    /// URDF only: report physically inconsistent inertias as warnings instead of errors.
+    #[arg(long)]
+    relax_physical_consistency: bool,
 }
 
 #[derive(Subcommand)]
@@ -117,8 +120,15 @@ fn load(file: &Path, chain: &Chain) -> Result<(Robot, f64), Failure> {
     let display = file.to_string_lossy().into_owned();
     let src = std::fs::read_to_string(file).map_err(|e| Failure::Usage(format!("cannot read `{display}`: {e}")))?;
     let is_urdf = file.extension().is_some_and(|e| e == "urdf");
-    if !is_urdf && (chain.tip.is_some() || chain.base.is_some() || chain.snap_tolerance != 1e-9) {
-        return Err(Failure::Usage("--tip, --base and --snap-tolerance apply to URDF files only".into()));
+    if !is_urdf
+        && (chain.tip.is_some()
+            || chain.base.is_some()
+            || chain.snap_tolerance != 1e-9
+            || chain.relax_physical_consistency)
+    {
+        return Err(Failure::Usage(
+            "--tip, --base, --snap-tolerance and --relax-physical-consistency apply to URDF files only".into(),
+        ));
     }
     if !(0.0..1e-3).contains(&chain.snap_tolerance) {
         return Err(Failure::Usage("--snap-tolerance must be in [0, 1e-3)".into()));
@@ -127,6 +137,7 @@ fn load(file: &Path, chain: &Chain) -> Result<(Robot, f64), Failure> {
         tip: chain.tip.clone(),
         base: chain.base.clone(),
         snap_tolerance: chain.snap_tolerance,
+        strict_consistency: !chain.relax_physical_consistency,
         ..Default::default()
     };
     let t0 = Instant::now();

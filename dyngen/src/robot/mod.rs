@@ -32,11 +32,20 @@ pub struct UrdfOptions {
     /// Entries of fixed transforms this close to 0, +-1, +-1/2, +-sqrt(2)/2 or +-sqrt(3)/2
     /// snap to them (URDF files often write pi/2 to 11 digits).
     pub snap_tolerance: f64,
+    /// Whether the physical-consistency checks (triangle inequality, a centre of mass far out)
+    /// are errors, or only warnings.
+    pub strict_consistency: bool,
 }
 
 impl Default for UrdfOptions {
     fn default() -> Self {
-        UrdfOptions { base: None, tip: None, gravity: [0.0, 0.0, -9.81], snap_tolerance: 1e-9 }
+        UrdfOptions {
+            base: None,
+            tip: None,
+            gravity: [0.0, 0.0, -9.81],
+            snap_tolerance: 1e-9,
+            strict_consistency: true,
+        }
     }
 }
 

@@ -84,7 +84,7 @@ struct RawActuator {
 
 /// A centre of mass farther than this from its link frame (in metres) is taken for a units or
 /// frame mistake: an error unless the file relaxes physical consistency.
-const MAX_COM_DISTANCE: f64 = 5.0;
+pub(crate) const MAX_COM_DISTANCE: f64 = 5.0;
 
 /// Collects diagnostics against one source text.
 struct Ctxt<'a> {
@@ -148,6 +148,7 @@ struct RawUrdfRobot {
     base: Option<String>,
     gravity: Option<Spanned<Vec<f64>>>,
     snap_tolerance: Option<Spanned<f64>>,
+    physical_consistency: Option<Spanned<String>>,
     #[serde(default)]
     joints: Vec<RawUrdfJoint>,
 }
@@ -179,6 +180,13 @@ fn parse_urdf_based(src: &str, file: &str, dir: &std::path::Path) -> Result<Robo
     let mut options = super::UrdfOptions { tip: raw.tip.clone(), base: raw.base.clone(), ..Default::default() };
     if let Some(g) = &raw.gravity {
         options.gravity = cx.vec3(g, "`gravity`");
+    }
+    match raw.physical_consistency.as_ref().map(|s| (s.get_ref().as_str(), s.span())) {
+        None | Some(("error", _)) => {}
+        Some(("warn", _)) => options.strict_consistency = false,
+        Some((other, span)) => {
+            cx.error(&span, format!("`physical_consistency` must be \"error\" or \"warn\", found \"{other}\""))
+        }
     }
     if let Some(t) = &raw.snap_tolerance {
         options.snap_tolerance = cx.finite(t, "`snap_tolerance`");

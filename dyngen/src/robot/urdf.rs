@@ -322,6 +322,7 @@ pub fn parse_urdf(src: &str, file: &str, options: &UrdfOptions) -> Result<Robot,
     let mut chain: Vec<usize> = Vec::new(); // movable path joints in order
     let mut welded = Vec::new();
     let mut snapped = Vec::new();
+    let mut warnings = Vec::new();
     body_of[base] = 0;
     let mut stack = vec![base];
     let mut order = Vec::new();
@@ -434,8 +435,28 @@ pub fn parse_urdf(src: &str, file: &str, options: &UrdfOptions) -> Result<Robot,
                 [i.inertia.ixy, i.inertia.iyy, i.inertia.iyz],
                 [i.inertia.ixz, i.inertia.iyz, i.inertia.izz],
             ];
-            if !super::inertia::is_positive_semidefinite(&super::inertia::principal_moments(&tensor)) {
+            let moments = super::inertia::principal_moments(&tensor);
+            let com = i.origin.xyz.0;
+            let reach = (com[0] * com[0] + com[1] * com[1] + com[2] * com[2]).sqrt();
+            let implausible = if !super::inertia::is_positive_semidefinite(&moments) {
                 cx.at("link", &link.name, "the inertia tensor is not positive semi-definite".into());
+                None
+            } else if let Some(why) = super::inertia::triangle_violation(&moments) {
+                Some(format!("the inertia tensor is not physically consistent: {why}"))
+            } else if reach > super::toml::MAX_COM_DISTANCE {
+                Some(format!(
+                    "the centre of mass is {reach} m from the link frame, outside any plausible link; check the units"
+                ))
+            } else {
+                None
+            };
+            if let Some(msg) = implausible {
+                if options.strict_consistency {
+                    cx.at("link", &link.name, format!("{msg} (relax with physical_consistency = \"warn\")"));
+                } else {
+                    let offset = locate(src, "link", &link.name);
+                    warnings.push(Diagnostic::at(file, src, offset, format!("link `{}`: {msg}", link.name)).warning());
+                }
             }
         }
     }
@@ -451,7 +472,7 @@ pub fn parse_urdf(src: &str, file: &str, options: &UrdfOptions) -> Result<Robot,
         convention: None,
         gravity: options.gravity,
         joints,
-        warnings: Vec::new(),
+        warnings,
         welded,
         snapped,
     })
@@ -574,6 +595,22 @@ mod tests {
         assert_eq!([i.inertia[0][1], i.inertia[0][2], i.inertia[1][2]], [0.1, -0.2, 0.05]);
         let j = crate::lagrange::pseudo_inertia(i.mass, &i.com, &i.inertia);
         assert_eq!([j[0][1], j[0][2], j[1][2]], [-0.1, 0.2, -0.05]);
+    }
+
+    #[test]
+    fn inconsistent_inertia_is_an_error_unless_relaxed() {
+        let inertia = "ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"5\"";
+        let body = [
+            link("base", 0.0, "0 0 0", "0 0 0", ZERO_I),
+            link("a", 1.0, "0 0 0", "0 0 0", inertia),
+            joint("j", "revolute", "base", "a", "0 0 0", "0 0 0", "0 0 1"),
+        ]
+        .join("\n");
+        let e = parse(&body, None).unwrap_err().to_string();
+        assert!(e.contains("link `a`: the inertia tensor is not physically consistent"), "{e}");
+        let relaxed = UrdfOptions { strict_consistency: false, ..UrdfOptions::default() };
+        let r = parse_urdf(&urdf(&body), "t.urdf", &relaxed).unwrap();
+        assert_eq!(r.warnings.len(), 1);
     }
 
     #[test]
