@@ -169,3 +169,30 @@ fn modified_and_standard_dh_give_the_same_dynamics() {
         }
     }
 }
+
+/// The emitted inverse dynamics and C qd go through a symbolic Newton-Euler pass; the
+/// Lagrange-Euler forms (D qdd + C qd + G + b from the Christoffel symbols) must agree.
+#[test]
+fn newton_euler_and_lagrange_euler_paths_agree() {
+    for file in
+        ["pendulum.toml", "planar2.toml", "puma560.toml", "stanford.toml", "ur5.urdf", "panda.urdf", "testarm.urdf"]
+    {
+        let r = robot(file);
+        let m = dyngen::Model::new(&r);
+        let mut roots = m.inverse_dynamics.clone();
+        roots.extend(&m.inverse_dynamics_lagrange);
+        roots.extend(&m.coriolis_rne);
+        roots.extend(&m.coriolis);
+        let ev = dyngen::sym::Evaluator::new(&m.graph, &roots);
+        let n = r.dof();
+        let mut rng = Rng::new(21);
+        for _ in 0..30 {
+            let q = rng.positions(&r);
+            let qd = rng.vec(n, -2.0, 2.0);
+            let qdd = rng.vec(n, -3.0, 3.0);
+            let v = ev.eval(&m.graph, &dyngen::sym::Env { q: &q, qd: &qd, qdd: &qdd, tau: &[] });
+            assert!(rel_err(&v[..n], &v[n..2 * n], 1e-3) < 1e-11, "{file}: tau");
+            assert!(rel_err(&v[2 * n..3 * n], &v[3 * n..], 1e-3) < 1e-11, "{file}: C qd");
+        }
+    }
+}

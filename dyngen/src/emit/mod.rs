@@ -135,7 +135,7 @@ fn roots(model: &Model, name: &str) -> Vec<Id> {
         "mass_matrix" => flat(&model.mass_matrix),
         "christoffel" => model.christoffel.iter().flatten().flatten().copied().collect(),
         "coriolis_matrix" => flat(&model.coriolis_matrix),
-        "coriolis" => model.coriolis.clone(),
+        "coriolis" => model.coriolis_rne.clone(),
         "gravity" => model.gravity.clone(),
         "friction" => model.friction.clone(),
         "inverse_dynamics" => model.inverse_dynamics.clone(),

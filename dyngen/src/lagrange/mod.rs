@@ -17,6 +17,7 @@
 //! The Christoffel symbols, Coriolis terms, gravity and energies follow.
 
 mod kinematics;
+mod newton_euler;
 
 use crate::robot::{Frame, JointKind, Robot, frame_mul};
 use crate::sym::{Graph, Id, Var};
@@ -38,14 +39,18 @@ pub struct Model {
     pub christoffel: Vec<Vec<Vec<Id>>>,
     /// C(q, qd) with C_kj = sum_i c_kij qd_i.
     pub coriolis_matrix: Vec<Vec<Id>>,
-    /// C(q, qd) qd.
+    /// C(q, qd) qd from the Christoffel symbols.
     pub coriolis: Vec<Id>,
+    /// C(q, qd) qd from the Newton-Euler pass: the same values, fewer operations; emitted.
+    pub coriolis_rne: Vec<Id>,
     /// G(q).
     pub gravity: Vec<Id>,
     /// b(qd).
     pub friction: Vec<Id>,
-    /// D qdd + C qd + G + b.
+    /// D qdd + C qd + G + b, through the symbolic Newton-Euler pass (emitted).
     pub inverse_dynamics: Vec<Id>,
+    /// The same from the Lagrange-Euler terms, `sum_k d_ik qdd_k + (C qd)_i + G_i + b_i`.
+    pub inverse_dynamics_lagrange: Vec<Id>,
     /// D^-1 (tau - C qd - G - b), through an unrolled LDL^T.
     pub forward_dynamics: Vec<Id>,
     /// 1/2 qd^T D qd.
@@ -72,19 +77,21 @@ pub fn pseudo_inertia(mass: f64, com: &[f64; 3], inertia: &[[f64; 3]; 3]) -> [[f
 }
 
 /// `S J S^T` for a homogeneous transform S: the pseudo-inertia expressed in another frame.
+/// Each entry is summed with the magnitude of its parts, and a sum that cancels down to rounding
+/// noise is an exact zero (a COM at -a on the x axis, moved by Tx(a), is exactly at 0).
 fn transform_pseudo_inertia(s: &Frame, j: &[[f64; 4]; 4]) -> [[f64; 4]; 4] {
-    let sj = frame_mul(s, j);
-    let mut st = [[0.0; 4]; 4];
+    let mut out = [[0.0; 4]; 4];
     for a in 0..4 {
-        for b in 0..4 {
-            st[a][b] = s[b][a];
-        }
-    }
-    let mut out = frame_mul(&sj, &st);
-    // Exactly symmetric, whatever the rounding.
-    for a in 0..4 {
-        for b in 0..a {
-            let v = 0.5 * (out[a][b] + out[b][a]);
+        for b in a..4 {
+            let (mut sum, mut mag) = (0.0, 0.0);
+            for k in 0..4 {
+                for l in 0..4 {
+                    let t = s[a][k] * j[k][l] * s[b][l];
+                    sum += t;
+                    mag += t.abs();
+                }
+            }
+            let v = if sum.abs() <= 1e-13 * mag { 0.0 } else { sum };
             out[a][b] = v;
             out[b][a] = v;
         }
@@ -302,15 +309,26 @@ impl Model {
             })
             .collect();
 
-        // Nonlinear terms h = C qd + G + b, shared by both dynamics directions.
-        let h: Vec<Id> = (0..n).map(|i| g.sum([coriolis[i], gravity[i], friction[i]])).collect();
-        let inverse_dynamics: Vec<Id> = (0..n)
+        // The Lagrange-Euler form of tau, kept for the equations and for checking.
+        let h_lagrange: Vec<Id> = (0..n).map(|i| g.sum([coriolis[i], gravity[i], friction[i]])).collect();
+        let inverse_dynamics_lagrange: Vec<Id> = (0..n)
             .map(|i| {
                 let mut terms: Vec<Id> = (0..n).map(|k| g.mul(d[i][k], qdd[k])).collect();
-                terms.push(h[i]);
+                terms.push(h_lagrange[i]);
                 g.sum(terms)
             })
             .collect();
+
+        // What is emitted goes through a symbolic Newton-Euler pass, which is much cheaper; the
+        // rotors' reflected inertia and the friction are added per joint.
+        let rotor: Vec<f64> = robot.joints.iter().map(|j| j.actuator.reflected_inertia()).collect();
+        let rne = newton_euler::rnea(&mut g, &kinds, &steps, &pseudo, Some(robot.gravity), &qd, &qdd);
+        let inverse_dynamics: Vec<Id> =
+            (0..n).map(|i| g.linear([(rne[i], 1.0), (qdd[i], rotor[i]), (friction[i], 1.0)], 0.0)).collect();
+        let zeros = vec![zero; n];
+        let rne_h = newton_euler::rnea(&mut g, &kinds, &steps, &pseudo, Some(robot.gravity), &qd, &zeros);
+        let h: Vec<Id> = (0..n).map(|i| g.add(rne_h[i], friction[i])).collect();
+        let coriolis_rne = newton_euler::rnea(&mut g, &kinds, &steps, &pseudo, None, &qd, &zeros);
 
         // Forward dynamics through an unrolled LDL^T of D, without distributing products.
         let saved = g.expand_limit;
@@ -327,9 +345,11 @@ impl Model {
             christoffel,
             coriolis_matrix,
             coriolis,
+            coriolis_rne,
             gravity,
             friction,
             inverse_dynamics,
+            inverse_dynamics_lagrange,
             forward_dynamics,
             kinetic_energy,
             potential_energy,

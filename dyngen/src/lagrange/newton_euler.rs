@@ -1,0 +1,175 @@
+//! A symbolic recursive Newton-Euler pass over the same graph, used to emit the inverse
+//! dynamics and the nonlinear terms: it takes far fewer operations than summing D qdd and the
+//! Christoffel form, and tests check that both give the same numbers.
+//!
+//! Everything is written in the joint frames F_k, about their origins. With `R_k`, `p_k` the
+//! rotation and origin of F_k seen from F_{k-1} and e_z the joint axis:
+//!
+//! ```text
+//! w_k  = R_k^T w_{k-1} + e_z qd_k                                    (revolute)
+//! dw_k = R_k^T dw_{k-1} + e_z qdd_k + (R_k^T w_{k-1}) x e_z qd_k
+//! a_k  = R_k^T (a_{k-1} + dw_{k-1} x p_k + w_{k-1} x (w_{k-1} x p_k))   [+ e_z qdd_k + 2 w_k x e_z qd_k]
+//! f_k  = m a_k + dw_k x h + w_k x (w_k x h) + R_{k+1} f_{k+1}
+//! n_k  = I dw_k + w_k x I w_k + h x a_k + R_{k+1} n_{k+1} + p_{k+1} x R_{k+1} f_{k+1}
+//! ```
+//!
+//! with `h = m c` the first moment and `I` the rotational inertia about the origin of F_k,
+//! both read off the pseudo-inertia. The base moves with acceleration -g.
+
+use super::kinematics::SMat;
+use crate::robot::JointKind;
+use crate::sym::{Graph, Id};
+
+type V3 = [Id; 3];
+
+fn cross(g: &mut Graph, a: &V3, b: &V3) -> V3 {
+    let mut out = [g.zero(); 3];
+    for (i, o) in out.iter_mut().enumerate() {
+        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+        let x = g.mul(a[j], b[k]);
+        let y = g.mul(a[k], b[j]);
+        *o = g.sub(x, y);
+    }
+    out
+}
+
+fn add(g: &mut Graph, a: &V3, b: &V3) -> V3 {
+    std::array::from_fn(|i| g.add(a[i], b[i]))
+}
+
+/// `R v` for the rotation block of a transform, or `R^T v` when `transposed`.
+fn rotate(g: &mut Graph, t: &SMat, v: &V3, transposed: bool) -> V3 {
+    let zero = g.zero();
+    std::array::from_fn(|i| {
+        let terms: Vec<Id> = (0..3)
+            .map(|k| if transposed { (t[k][i], v[k]) } else { (t[i][k], v[k]) })
+            .filter(|(r, x)| *r != zero && *x != zero)
+            .map(|(r, x)| g.mul(r, x))
+            .collect();
+        g.sum(terms)
+    })
+}
+
+/// `I v` for a constant symmetric 3x3.
+fn inertia_times(g: &mut Graph, inertia: &[[f64; 3]; 3], v: &V3) -> V3 {
+    std::array::from_fn(|i| {
+        let terms: Vec<(Id, f64)> = (0..3).filter(|&k| inertia[i][k] != 0.0).map(|k| (v[k], inertia[i][k])).collect();
+        g.linear(terms, 0.0)
+    })
+}
+
+fn scale(g: &mut Graph, v: &V3, c: f64) -> V3 {
+    std::array::from_fn(|i| g.scale(v[i], c))
+}
+
+/// The joint torques `tau = D qdd + C qd + G` (no friction, no rotor inertia) for the given
+/// velocity and acceleration expressions, and gravity on or off.
+pub fn rnea(
+    g: &mut Graph,
+    kinds: &[JointKind],
+    steps: &[SMat],
+    pseudo: &[[[f64; 4]; 4]],
+    gravity: Option<[f64; 3]>,
+    qd: &[Id],
+    qdd: &[Id],
+) -> Vec<Id> {
+    let n = kinds.len();
+    let zero = g.zero();
+    let mut w: V3 = [zero; 3];
+    let mut dw: V3 = [zero; 3];
+    let mut a: V3 = match gravity {
+        Some(gr) => std::array::from_fn(|i| g.constant(-gr[i])),
+        None => [zero; 3],
+    };
+    let mut bodies = Vec::with_capacity(n);
+    for k in 0..n {
+        let t = &steps[k];
+        let p: V3 = [t[0][3], t[1][3], t[2][3]];
+        // Acceleration of F_k's origin as a point of the previous body, then in F_k.
+        let dwp = cross(g, &dw, &p);
+        let wp = cross(g, &w, &p);
+        let wwp = cross(g, &w, &wp);
+        let acc = add(g, &a, &dwp);
+        let acc = add(g, &acc, &wwp);
+        let mut a_k = rotate(g, t, &acc, true);
+        let w_in = rotate(g, t, &w, true);
+        let dw_in = rotate(g, t, &dw, true);
+        let (w_k, dw_k) = match kinds[k] {
+            JointKind::Revolute => {
+                let w_k = [w_in[0], w_in[1], g.add(w_in[2], qd[k])];
+                // (R^T w) x e_z qd = (w_y qd, -w_x qd, 0)
+                let c0 = g.mul(w_in[1], qd[k]);
+                let c1 = g.mul(w_in[0], qd[k]);
+                let dw_k = [g.add(dw_in[0], c0), g.sub(dw_in[1], c1), g.add(dw_in[2], qdd[k])];
+                (w_k, dw_k)
+            }
+            JointKind::Prismatic => {
+                // + e_z qdd + 2 w x e_z qd = (2 w_y qd, -2 w_x qd, qdd)
+                let c0 = g.mul(w_in[1], qd[k]);
+                let c1 = g.mul(w_in[0], qd[k]);
+                a_k = [
+                    g.linear([(a_k[0], 1.0), (c0, 2.0)], 0.0),
+                    g.linear([(a_k[1], 1.0), (c1, -2.0)], 0.0),
+                    g.add(a_k[2], qdd[k]),
+                ];
+                (w_in, dw_in)
+            }
+        };
+        // Link k's inertial data about F_k's origin.
+        let j = &pseudo[k];
+        let mass = j[3][3];
+        let first = [j[0][3], j[1][3], j[2][3]];
+        let trace = j[0][0] + j[1][1] + j[2][2];
+        // I = tr(Sigma) 1 - Sigma; a difference that cancels to rounding noise is an exact zero.
+        let inertia: [[f64; 3]; 3] = std::array::from_fn(|r| {
+            std::array::from_fn(|c| {
+                if r != c {
+                    return -j[r][c];
+                }
+                let v = trace - j[r][c];
+                if v.abs() <= 1e-13 * (trace.abs() + j[r][c].abs()) { 0.0 } else { v }
+            })
+        });
+        let h: V3 = first.map(|v| g.constant(v));
+        let ma = scale(g, &a_k, mass);
+        let dwh = cross(g, &dw_k, &h);
+        let wh = cross(g, &w_k, &h);
+        let wwh = cross(g, &w_k, &wh);
+        let force = add(g, &ma, &dwh);
+        let force = add(g, &force, &wwh);
+        let idw = inertia_times(g, &inertia, &dw_k);
+        let iw = inertia_times(g, &inertia, &w_k);
+        let wiw = cross(g, &w_k, &iw);
+        let ha = cross(g, &h, &a_k);
+        let moment = add(g, &idw, &wiw);
+        let moment = add(g, &moment, &ha);
+        bodies.push((force, moment));
+        w = w_k;
+        dw = dw_k;
+        a = a_k;
+    }
+    let mut tau = vec![zero; n];
+    let (mut f_next, mut n_next): (V3, V3) = ([zero; 3], [zero; 3]);
+    for k in (0..n).rev() {
+        let (force, moment) = bodies[k];
+        let (f, m) = if k + 1 < n {
+            let t = &steps[k + 1];
+            let p: V3 = [t[0][3], t[1][3], t[2][3]];
+            let rf = rotate(g, t, &f_next, false);
+            let rn = rotate(g, t, &n_next, false);
+            let prf = cross(g, &p, &rf);
+            let f = add(g, &force, &rf);
+            let m = add(g, &moment, &rn);
+            (f, add(g, &m, &prf))
+        } else {
+            (force, moment)
+        };
+        tau[k] = match kinds[k] {
+            JointKind::Revolute => m[2],
+            JointKind::Prismatic => f[2],
+        };
+        f_next = f;
+        n_next = m;
+    }
+    tau
+}
