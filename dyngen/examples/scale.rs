@@ -39,7 +39,8 @@ fn best_of<T>(runs: usize, mut f: impl FnMut() -> T) -> (T, f64) {
     (out.expect("one run"), best)
 }
 
-const FUNCTIONS: [&str; 6] = ["mass_matrix", "christoffel", "coriolis", "gravity", "inverse_dynamics", "forward_dynamics"];
+const FUNCTIONS: [&str; 6] =
+    ["mass_matrix", "christoffel", "coriolis", "gravity", "inverse_dynamics", "forward_dynamics"];
 
 fn main() {
     if let Some(n) = std::env::args().nth(1).and_then(|a| a.parse().ok()) {
@@ -47,7 +48,10 @@ fn main() {
         return;
     }
     let mut rows = Vec::new();
-    println!("| N | nodes | lines | model ms | emit ms | format ms | {} |", FUNCTIONS.map(|f| format!("{f} mul")).join(" | "));
+    println!(
+        "| N | nodes | lines | model ms | emit ms | format ms | {} |",
+        FUNCTIONS.map(|f| format!("{f} mul")).join(" | ")
+    );
     println!("|---|---|---|---|---|---|{}", "---|".repeat(FUNCTIONS.len()));
     for n in 2..=12 {
         let src = chain(n);
@@ -55,7 +59,8 @@ fn main() {
         let (model, t_model) = best_of(3, || dyngen::Model::new(&robot));
         let (module, t_emit) = best_of(3, || dyngen::emit::module(&robot, &model, &dyngen::Options::default()));
         let (text, t_format) = best_of(3, || dyngen::emit::format_file("chain.toml", &module.tokens));
-        let muls: Vec<u32> = FUNCTIONS.iter().map(|f| module.stats.iter().find(|s| s.name == *f).expect("emitted").ops.mul).collect();
+        let muls: Vec<u32> =
+            FUNCTIONS.iter().map(|f| module.stats.iter().find(|s| s.name == *f).expect("emitted").ops.mul).collect();
         println!(
             "| {n} | {} | {} | {t_model:.1} | {t_emit:.1} | {t_format:.1} | {} |",
             model.graph.len(),
@@ -67,7 +72,8 @@ fn main() {
     // Growth exponents: least squares of log(count) against log(N), for N >= 4.
     println!();
     for (k, f) in FUNCTIONS.iter().enumerate() {
-        let pts: Vec<(f64, f64)> = rows.iter().filter(|r| r.0 >= 4).map(|r| ((r.0 as f64).ln(), f64::from(r.1[k]).ln())).collect();
+        let pts: Vec<(f64, f64)> =
+            rows.iter().filter(|r| r.0 >= 4).map(|r| ((r.0 as f64).ln(), f64::from(r.1[k]).ln())).collect();
         println!("{f}: multiplications grow as N^{:.2}", slope(&pts));
     }
     let pts: Vec<(f64, f64)> = rows.iter().filter(|r| r.0 >= 4).map(|r| ((r.0 as f64).ln(), r.2.ln())).collect();
@@ -107,7 +113,12 @@ fn plot(path: &std::path::Path, rows: &[(usize, Vec<u32>, f64)]) -> Result<(), B
             .label(*f)
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
     }
-    chart.configure_series_labels().position(SeriesLabelPosition::UpperLeft).background_style(WHITE.mix(0.8)).border_style(BLACK).draw()?;
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperLeft)
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()?;
     root.present()?;
     Ok(())
 }
