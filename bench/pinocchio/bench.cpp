@@ -1,0 +1,133 @@
+// Pinocchio native and Pinocchio + CppADCodeGen timings on the models that dump_models.py
+// writes: median ns per call over the dumped random states. Built by run.sh.
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "pinocchio/codegen/cppadcg.hpp"
+#include "pinocchio/multibody.hpp"
+#include "pinocchio/algorithm/aba.hpp"
+#include "pinocchio/algorithm/crba.hpp"
+#include "pinocchio/algorithm/rnea.hpp"
+#include "pinocchio/algorithm/joint-configuration.hpp"
+#include "pinocchio/codegen/cppadcg-algo.hpp"
+
+
+using namespace pinocchio;
+
+struct Robot {
+  std::string name;
+  Model model;
+  std::vector<Eigen::VectorXd> q, v, a, tau;
+};
+
+static std::vector<Robot> read(const char * path) {
+  std::ifstream in(path);
+  std::vector<Robot> robots;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream s(line);
+    std::string tag;
+    s >> tag;
+    if (tag == "robot") {
+      robots.emplace_back();
+      int n;
+      s >> robots.back().name >> n;
+    } else if (tag == "joint") {
+      Model & m = robots.back().model;
+      std::string kind;
+      double ax, ay, az;
+      int parent;
+      s >> kind >> ax >> ay >> az >> parent;
+      double v[22];
+      for (double & x : v) s >> x;
+      Eigen::Matrix3d R;
+      R << v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8];
+      SE3 placement(R, Eigen::Vector3d(v[9], v[10], v[11]));
+      Eigen::Matrix3d I;
+      I << v[16], v[17], v[19], v[17], v[18], v[20], v[19], v[20], v[21];
+      Inertia inertia(v[12], Eigen::Vector3d(v[13], v[14], v[15]), I);
+      std::string name = "j" + std::to_string(m.njoints);
+      JointIndex id;
+      if (kind == "RX") id = m.addJoint(parent, JointModelRX(), placement, name);
+      else if (kind == "RY") id = m.addJoint(parent, JointModelRY(), placement, name);
+      else if (kind == "RZ") id = m.addJoint(parent, JointModelRZ(), placement, name);
+      else if (kind == "PX") id = m.addJoint(parent, JointModelPX(), placement, name);
+      else if (kind == "PY") id = m.addJoint(parent, JointModelPY(), placement, name);
+      else if (kind == "PZ") id = m.addJoint(parent, JointModelPZ(), placement, name);
+      else id = m.addJoint(parent, JointModelRevoluteUnaligned(ax, ay, az), placement, name);
+      m.appendBodyToJoint(id, inertia, SE3::Identity());
+    } else if (tag == "state") {
+      Robot & r = robots.back();
+      const int n = r.model.nv;
+      std::vector<double> x(4 * n);
+      for (double & y : x) s >> y;
+      auto seg = [&](int k) { return Eigen::Map<Eigen::VectorXd>(x.data() + k * n, n); };
+      r.q.push_back(seg(0));
+      r.v.push_back(seg(1));
+      r.a.push_back(seg(2));
+      r.tau.push_back(seg(3));
+    }
+  }
+  return robots;
+}
+
+// Median over 15 rounds of the mean time per call, in ns.
+template <class F> static double time_ns(size_t states, F f) {
+  std::vector<double> rounds;
+  const int reps = 2000;
+  for (int round = 0; round < 15; ++round) {
+    auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < reps; ++k) f(k % states);
+    auto t1 = std::chrono::steady_clock::now();
+    rounds.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / reps);
+  }
+  std::sort(rounds.begin(), rounds.end());
+  return rounds[rounds.size() / 2];
+}
+
+// Compiles the generated code with -O3 and -march=native as separate flags.
+template <class Base> struct Native : Base {
+  using Base::Base;
+  void build() {
+    this->initLib();
+    CppAD::cg::GccCompiler<double> compiler("/usr/bin/gcc");
+    std::vector<std::string> flags = compiler.getCompileFlags();
+    flags[0] = "-O3";
+    flags.push_back("-march=native");
+    compiler.setCompileFlags(flags);
+    this->dynamicLibManager_ptr->createDynamicLibrary(compiler, false);
+    this->loadLib(false);
+  }
+};
+
+int main(int argc, char ** argv) {
+  if (argc < 2) {
+    std::cerr << "usage: bench MODELS.txt\n";
+    return 2;
+  }
+  for (Robot & r : read(argv[1])) {
+    Data data(r.model);
+    const size_t n = r.q.size();
+    auto out = [&](const char * what, double ns) { std::cout << r.name << " " << what << " " << ns << "\n"; };
+    out("rnea_native", time_ns(n, [&](size_t k) { rnea(r.model, data, r.q[k], r.v[k], r.a[k]); }));
+    out("crba_native", time_ns(n, [&](size_t k) { crba(r.model, data, r.q[k]); }));
+    out("aba_native", time_ns(n, [&](size_t k) { aba(r.model, data, r.q[k], r.v[k], r.tau[k]); }));
+    out("gravity_native", time_ns(n, [&](size_t k) { computeGeneralizedGravity(r.model, data, r.q[k]); }));
+    out("coriolis_matrix_native", time_ns(n, [&](size_t k) { computeCoriolisMatrix(r.model, data, r.q[k], r.v[k]); }));
+    Native<CodeGenRNEA<double>> rnea_cg(r.model, "rnea", "cg_rnea_" + r.name);
+    rnea_cg.build();
+    out("rnea_codegen", time_ns(n, [&](size_t k) { rnea_cg.evalFunction(r.q[k], r.v[k], r.a[k]); }));
+    Native<CodeGenCRBA<double>> crba_cg(r.model, "crba", "cg_crba_" + r.name);
+    crba_cg.build();
+    out("crba_codegen", time_ns(n, [&](size_t k) { crba_cg.evalFunction(r.q[k]); }));
+    Native<CodeGenABA<double>> aba_cg(r.model, "aba", "cg_aba_" + r.name);
+    aba_cg.build();
+    out("aba_codegen", time_ns(n, [&](size_t k) { aba_cg.evalFunction(r.q[k], r.v[k], r.tau[k]); }));
+  }
+  return 0;
+}
