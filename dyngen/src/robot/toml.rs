@@ -95,6 +95,18 @@ struct Ctxt<'a> {
 }
 
 impl Ctxt<'_> {
+    /// `physical_consistency = "error" | "warn"`: whether the consistency checks are errors.
+    fn strictness(&mut self, key: &Option<Spanned<String>>) -> bool {
+        match key.as_ref().map(|s| (s.get_ref().as_str(), s.span())) {
+            None | Some(("error", _)) => true,
+            Some(("warn", _)) => false,
+            Some((other, span)) => {
+                self.error(&span, format!("`physical_consistency` must be \"error\" or \"warn\", found \"{other}\""));
+                true
+            }
+        }
+    }
+
     fn error(&mut self, span: &Range<usize>, message: impl Into<String>) {
         self.errors.push(Diagnostic::at(self.file, self.src, span.start, message));
     }
@@ -181,13 +193,7 @@ fn parse_urdf_based(src: &str, file: &str, dir: &std::path::Path) -> Result<Robo
     if let Some(g) = &raw.gravity {
         options.gravity = cx.vec3(g, "`gravity`");
     }
-    match raw.physical_consistency.as_ref().map(|s| (s.get_ref().as_str(), s.span())) {
-        None | Some(("error", _)) => {}
-        Some(("warn", _)) => options.strict_consistency = false,
-        Some((other, span)) => {
-            cx.error(&span, format!("`physical_consistency` must be \"error\" or \"warn\", found \"{other}\""))
-        }
-    }
+    options.strict_consistency = cx.strictness(&raw.physical_consistency);
     if let Some(t) = &raw.snap_tolerance {
         options.snap_tolerance = cx.finite(t, "`snap_tolerance`");
         if !(0.0..1e-3).contains(&options.snap_tolerance) {
@@ -289,14 +295,7 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
         }
     };
     let gravity = raw.gravity.as_ref().map_or([0.0, 0.0, -9.81], |g| cx.vec3(g, "`gravity`"));
-    let strict = match raw.physical_consistency.as_ref().map(|s| (s.get_ref().as_str(), s.span())) {
-        None | Some(("error", _)) => true,
-        Some(("warn", _)) => false,
-        Some((other, span)) => {
-            cx.error(&span, format!("`physical_consistency` must be \"error\" or \"warn\", found \"{other}\""));
-            true
-        }
-    };
+    let strict = cx.strictness(&raw.physical_consistency);
     if raw.joints.get_ref().is_empty() {
         cx.error(&raw.joints.span(), "the robot needs at least one `[[joints]]` entry");
     }
