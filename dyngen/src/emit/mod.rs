@@ -49,12 +49,13 @@ enum Shape {
 }
 
 impl Shape {
-    fn ty(self) -> TokenStream {
+    /// The result type over arrays of length `n` (`DOF`, or a stub's generic `N`).
+    fn ty(self, n: &TokenStream) -> TokenStream {
         match self {
             Shape::Scalar => quote!(f64),
-            Shape::Vector => quote!([f64; DOF]),
-            Shape::Matrix => quote!([[f64; DOF]; DOF]),
-            Shape::Tensor3 => quote!([[[f64; DOF]; DOF]; DOF]),
+            Shape::Vector => quote!([f64; #n]),
+            Shape::Matrix => quote!([[f64; #n]; #n]),
+            Shape::Tensor3 => quote!([[[f64; #n]; #n]; #n]),
         }
     }
 }
@@ -186,7 +187,7 @@ pub fn module(robot: &Robot, model: &Model, options: &Options) -> Module {
         let body = rust::body(&model.graph, &roots(model, spec.name));
         let name = format_ident!("{}", spec.name);
         let params = rust::params(spec.params, &body.reads);
-        let ret = spec.shape.ty();
+        let ret = spec.shape.ty(&quote!(DOF));
         let result = nest(spec.shape, model.dof, body.results);
         let stmts = body.stmts;
         let doc = format!(" {}", spec.doc);
@@ -224,12 +225,7 @@ pub fn stub(dof: usize) -> TokenStream {
             let p = format_ident!("_{}", p.name());
             quote!(#p: &[f64; N])
         });
-        let ret = match spec.shape {
-            Shape::Scalar => quote!(f64),
-            Shape::Vector => quote!([f64; N]),
-            Shape::Matrix => quote!([[f64; N]; N]),
-            Shape::Tensor3 => quote!([[[f64; N]; N]; N]),
-        };
+        let ret = spec.shape.ty(&quote!(N));
         tokens.extend(quote! {
             #[allow(clippy::all, missing_docs)]
             pub fn #name<const N: usize>(#(#params),*) -> #ret {

@@ -153,7 +153,7 @@ impl Writer<'_> {
                     for &(t, c) in chunk {
                         let mag = c.abs();
                         let body = if mag == 1.0 {
-                            self.sum_operand(t)
+                            self.operand(t)
                         } else {
                             self.ops.mul += 1;
                             let lit = float(mag);
@@ -251,11 +251,6 @@ impl Writer<'_> {
                 quote!((if #x > 0.0 { #p } else if #x < 0.0 { #m } else { 0.0 }))
             }
         }
-    }
-
-    /// A term of a sum: products need no parentheses there.
-    fn sum_operand(&mut self, id: Id) -> TokenStream {
-        self.operand(id)
     }
 
     /// The right operand of `coef *`: a product needs none, a sum does.
