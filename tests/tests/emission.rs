@@ -94,15 +94,38 @@ fn quarter_turns_leave_no_rounding_residue() {
 fn emitted_functions_state_their_cost_and_are_straight_line() {
     let text = dyngen::generate_file(&robot("puma560.toml"), &dyngen::Options::default()).unwrap();
     assert_eq!(text.matches("/// Cost: ").count(), 10, "every function states its op count");
-    for banned in ["Vec", "Box", "alloc", "loop", "for ", "while ", "unsafe", "std::"] {
+    for banned in ["Vec", "Box", "alloc", "unsafe"] {
         assert!(!text.contains(banned), "emitted code contains `{banned}`");
     }
-    // Each sin/cos is computed once per function.
-    for func in text.split("pub fn ").skip(1) {
-        let mut seen = std::collections::HashSet::new();
-        for line in func.lines().filter(|l| l.contains(".sin_cos()") || l.contains(".sin()") || l.contains(".cos()")) {
-            assert!(seen.insert(line.trim().to_string()), "sin or cos computed twice: {line}");
+    // The ten dynamics functions are straight-line code with one batched sin/cos each; only
+    // the helpers after them (the sin/cos batch, the integrators) loop, over DOF entries.
+    let functions: Vec<&str> = text
+        .split("pub fn ")
+        .skip(1)
+        .map(|f| &f[..f.find("\n}\n").expect("a function ends")])
+        .filter(|f| {
+            let name = &f[..f.find('(').expect("a parameter list")];
+            [
+                "mass_matrix",
+                "christoffel",
+                "coriolis_matrix",
+                "coriolis",
+                "gravity",
+                "friction",
+                "inverse_dynamics",
+                "forward_dynamics",
+                "kinetic_energy",
+                "potential_energy",
+            ]
+            .contains(&name)
+        })
+        .collect();
+    assert_eq!(functions.len(), 10);
+    for func in functions {
+        for banned in ["loop", "for ", "while ", "std::", ".sin()", ".cos()", ".sin_cos()"] {
+            assert!(!func.contains(banned), "emitted function contains `{banned}`:\n{func}");
         }
+        assert!(func.matches("sin_cos(").count() <= 1, "sin and cos computed in more than one batch:\n{func}");
     }
 }
 

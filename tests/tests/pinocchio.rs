@@ -42,7 +42,7 @@ macro_rules! against_pinocchio {
                 let (q, v, a) = (arr(&s["q"]), arr(&s["v"]), arr(&s["a"]));
                 let m: Vec<f64> = s["M"].as_array().unwrap().iter().flat_map(vec).collect();
                 let ours: Vec<f64> = $m::mass_matrix(&q).iter().flatten().copied().collect();
-                assert!(rel_err(&ours, &m, FLOOR) < TOL, "M at {q:?}");
+                assert!(rel_err(&ours, &m, FLOOR) < TOL, "M at {q:?}: {} {ours:?} {m:?}", rel_err(&ours, &m, FLOOR));
                 assert!(rel_err(&$m::gravity(&q), &vec(&s["G"]), FLOOR) < TOL, "G at {q:?}");
                 assert!(rel_err(&$m::coriolis(&q, &v), &vec(&s["Cv"]), FLOOR) < TOL, "C qd at {q:?}");
                 let b = $m::friction(&v);

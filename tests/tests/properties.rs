@@ -170,8 +170,9 @@ fn modified_and_standard_dh_give_the_same_dynamics() {
     }
 }
 
-/// The emitted inverse dynamics and C qd go through a symbolic Newton-Euler pass; the
-/// Lagrange-Euler forms (D qdd + C qd + G + b from the Christoffel symbols) must agree.
+/// The emitted inverse dynamics, C qd and (for some robots) G go through a symbolic
+/// Newton-Euler pass; the Lagrange-Euler forms (D qdd + C qd + G + b from the Christoffel
+/// symbols) must agree.
 #[test]
 fn newton_euler_and_lagrange_euler_paths_agree() {
     for file in
@@ -183,6 +184,8 @@ fn newton_euler_and_lagrange_euler_paths_agree() {
         roots.extend(&m.inverse_dynamics_lagrange);
         roots.extend(&m.coriolis_rne);
         roots.extend(&m.coriolis);
+        roots.extend(&m.gravity_rne);
+        roots.extend(&m.gravity);
         let ev = dyngen::sym::Evaluator::new(&m.graph, &roots);
         let n = r.dof();
         let mut rng = Rng::new(21);
@@ -192,7 +195,8 @@ fn newton_euler_and_lagrange_euler_paths_agree() {
             let qdd = rng.vec(n, -3.0, 3.0);
             let v = ev.eval(&m.graph, &dyngen::sym::Env { q: &q, qd: &qd, qdd: &qdd, tau: &[] });
             assert!(rel_err(&v[..n], &v[n..2 * n], 1e-3) < 1e-11, "{file}: tau");
-            assert!(rel_err(&v[2 * n..3 * n], &v[3 * n..], 1e-3) < 1e-11, "{file}: C qd");
+            assert!(rel_err(&v[2 * n..3 * n], &v[3 * n..4 * n], 1e-3) < 1e-11, "{file}: C qd");
+            assert!(rel_err(&v[4 * n..5 * n], &v[5 * n..], 1e-3) < 1e-11, "{file}: G");
         }
     }
 }

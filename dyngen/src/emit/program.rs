@@ -24,8 +24,18 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
     let order = g.reachable(roots);
     let mut uses = vec![0u32; g.len()];
     for &id in &order {
-        for c in children(g.node(id)) {
-            uses[c.index()] += 1;
+        // A factor raised to a power is read once per multiplication.
+        match g.node(id) {
+            Node::Mul(fs, _) => {
+                for (f, p) in fs.iter() {
+                    uses[f.index()] += p;
+                }
+            }
+            node => {
+                for c in children(node) {
+                    uses[c.index()] += 1;
+                }
+            }
         }
     }
     for r in roots {
@@ -93,6 +103,9 @@ pub struct Ops {
     pub cos: u32,
     /// Square roots.
     pub sqrt: u32,
+    /// Multiply-adds emitted as `fma(a, b, c)`: each is also counted as one `mul` and one
+    /// `add` or `sub`, so the other counts stay the literature's.
+    pub fma: u32,
 }
 
 impl Ops {
@@ -106,8 +119,8 @@ impl std::fmt::Display for Ops {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "{} add, {} sub, {} mul, {} div, {} neg, {} sin, {} cos, {} sqrt",
-            self.add, self.sub, self.mul, self.div, self.neg, self.sin, self.cos, self.sqrt
+            "{} add, {} sub, {} mul, {} div, {} neg, {} sin, {} cos, {} sqrt ({} of the muls fused into fma)",
+            self.add, self.sub, self.mul, self.div, self.neg, self.sin, self.cos, self.sqrt, self.fma
         )
     }
 }

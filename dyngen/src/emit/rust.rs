@@ -63,24 +63,28 @@ const MAX_SUM_TERMS: usize = 24;
 pub fn body(g: &Graph, roots: &[Id]) -> Body {
     let plan = schedule(g, roots);
     let mut w = Writer { g, names: vec![None; g.len()], ops: Ops::default(), plan, stmts: Vec::new(), partials: 0 };
+    // Every sine and cosine in one batched call, which the compiler vectorises.
+    let mut pairs = Vec::new();
+    let mut args = Vec::new();
     for &(j, sin, cos) in &w.plan.atoms.clone() {
-        let (s, c) = (format_ident!("s{}", j + 1), format_ident!("c{}", j + 1));
+        let name =
+            |used: bool, prefix: &str| if used { format_ident!("{prefix}{}", j + 1) } else { format_ident!("_") };
+        let (s, c) = (name(sin, "s"), name(cos, "c"));
+        pairs.push(quote!((#s, #c)));
         let idx = Literal::usize_unsuffixed(j as usize);
         let offset = g.angle_offset(j);
-        let arg = if offset == 0.0 {
+        args.push(if offset == 0.0 {
             quote!(q[#idx])
         } else {
             w.ops.add += 1;
             let lit = float(offset.abs());
-            if offset > 0.0 { quote!((q[#idx] + #lit)) } else { quote!((q[#idx] - #lit)) }
-        };
-        w.ops.sin += u32::from(sin);
-        w.ops.cos += u32::from(cos);
-        w.stmts.push(match (sin, cos) {
-            (true, true) => quote!(let (#s, #c) = #arg.sin_cos();),
-            (true, false) => quote!(let #s = #arg.sin();),
-            _ => quote!(let #c = #arg.cos();),
+            if offset > 0.0 { quote!(q[#idx] + #lit) } else { quote!(q[#idx] - #lit) }
         });
+        w.ops.sin += 1;
+        w.ops.cos += 1;
+    }
+    if !pairs.is_empty() {
+        w.stmts.push(quote!(let [#(#pairs),*] = sin_cos([#(#args),*]);));
     }
     for (n, &id) in w.plan.bound.clone().iter().enumerate() {
         let name = format_ident!("t{}", n + 1);
@@ -127,6 +131,8 @@ impl Writer<'_> {
         let inner = self.operand(id);
         let named = self.names[id.index()].is_some();
         match self.g.node(id) {
+            // A sum written as an `fma(..)` call needs none.
+            Node::Add(..) if !named && !has_top_level_sign(&inner) => inner,
             Node::Add(..) | Node::Inv(_) | Node::Mul(..) if !named => quote!((#inner)),
             Node::Const(c) if c.get() < 0.0 => quote!((#inner)),
             _ => inner,
@@ -137,59 +143,8 @@ impl Writer<'_> {
         match self.g.node(id).clone() {
             Node::Const(_) | Node::Var(_) => self.operand(id),
             Node::Add(terms, k) => {
-                // Positive terms first, then negative ones, the constant last.
-                let mut ordered: Vec<(Id, f64)> = terms.iter().map(|(t, c)| (*t, c.get())).collect();
-                ordered.sort_by_key(|(_, c)| *c < 0.0);
-                let mut out = TokenStream::new();
-                let mut written = 0;
-                for chunk in ordered.chunks(MAX_SUM_TERMS) {
-                    if written > 0 && ordered.len() > MAX_SUM_TERMS {
-                        // Close the running partial sum in a statement of its own.
-                        self.partials += 1;
-                        let p = format_ident!("p{}", self.partials);
-                        self.stmts.push(quote!(let #p = #out;));
-                        out = quote!(#p);
-                    }
-                    for &(t, c) in chunk {
-                        let mag = c.abs();
-                        let body = if mag == 1.0 {
-                            self.operand(t)
-                        } else {
-                            self.ops.mul += 1;
-                            let lit = float(mag);
-                            let f = self.mul_operand(t);
-                            quote!(#lit * #f)
-                        };
-                        match (written, c < 0.0) {
-                            (0, false) => out.extend(body),
-                            (0, true) => {
-                                self.ops.neg += 1;
-                                out.extend(quote!(-#body));
-                            }
-                            (_, false) => {
-                                self.ops.add += 1;
-                                out.extend(quote!(+ #body));
-                            }
-                            (_, true) => {
-                                self.ops.sub += 1;
-                                out.extend(quote!(- #body));
-                            }
-                        }
-                        written += 1;
-                    }
-                }
-                let k = k.get();
-                if k != 0.0 {
-                    let lit = float(k.abs());
-                    if k > 0.0 {
-                        self.ops.add += 1;
-                        out.extend(quote!(+ #lit));
-                    } else {
-                        self.ops.sub += 1;
-                        out.extend(quote!(- #lit));
-                    }
-                }
-                out
+                let terms: Vec<(Id, f64)> = terms.iter().map(|(t, c)| (*t, c.get())).collect();
+                self.sum(&terms, k.get())
             }
             Node::Mul(factors, k) => {
                 let k = k.get();
@@ -253,12 +208,167 @@ impl Writer<'_> {
         }
     }
 
-    /// The right operand of `coef *`: a product needs none, a sum does.
-    fn mul_operand(&mut self, id: Id) -> TokenStream {
-        match self.g.node(id) {
-            Node::Mul(..) => self.operand(id),
-            _ => self.factor(id),
+    /// A sum. Plain terms come first (positive, then negative, then the constant); each term
+    /// that is a product is then folded in as `fma(lhs, rhs, acc)`, so that a target with FMA
+    /// does the multiply and the add in one instruction. Long sums are split into running
+    /// partial sums: rustc's recursion over a deeply nested expression can overflow its stack.
+    fn sum(&mut self, terms: &[(Id, f64)], constant: f64) -> TokenStream {
+        let mut plain: Vec<(Id, f64)> = Vec::new();
+        let mut products: Vec<(Vec<TokenStream>, bool)> = Vec::new();
+        for &(t, c) in terms {
+            match self.product_parts(t, c.abs()) {
+                Some(parts) => products.push((parts, c < 0.0)),
+                None => plain.push((t, c)),
+            }
         }
+        plain.sort_by_key(|(_, c)| *c < 0.0);
+        let mut acc: Option<TokenStream> = None;
+        let long = terms.len() + usize::from(constant != 0.0) > MAX_SUM_TERMS;
+        let mut written = 0;
+        for (t, c) in plain {
+            let body = match self.g.node(t) {
+                // A sum as a term (graphs built without flattening) keeps its parentheses,
+                // unless it opens the sum with a plus sign.
+                Node::Add(..) if acc.is_some() || c < 0.0 => self.factor(t),
+                _ => self.operand(t),
+            };
+            acc = Some(match (acc, c < 0.0) {
+                (None, false) => body,
+                (None, true) => {
+                    self.ops.neg += 1;
+                    quote!(-#body)
+                }
+                (Some(a), false) => {
+                    self.ops.add += 1;
+                    quote!(#a + #body)
+                }
+                (Some(a), true) => {
+                    self.ops.sub += 1;
+                    quote!(#a - #body)
+                }
+            });
+            written += 1;
+            if long {
+                self.split_partial(&mut acc, written);
+            }
+        }
+        if constant != 0.0 {
+            let lit = float(constant.abs());
+            acc = Some(match acc {
+                None => signed(constant),
+                Some(a) if constant > 0.0 => {
+                    self.ops.add += 1;
+                    quote!(#a + #lit)
+                }
+                Some(a) => {
+                    self.ops.sub += 1;
+                    quote!(#a - #lit)
+                }
+            });
+        }
+        for (mut parts, negative) in products {
+            self.ops.mul += parts.len() as u32 - 1;
+            if negative {
+                let first = parts.remove(0);
+                parts.insert(0, quote!(-#first));
+            }
+            let mut rhs = parts.pop().expect("a product has two parts or more");
+            if acc.is_some() {
+                // Call arguments need no parentheses of their own.
+                rhs = bare(rhs);
+                if parts.len() == 1 && !negative {
+                    let only = parts.remove(0);
+                    parts.push(bare(only));
+                }
+            }
+            let mut lhs = TokenStream::new();
+            for (n, part) in parts.into_iter().enumerate() {
+                if n > 0 {
+                    lhs.extend(quote!(*));
+                }
+                lhs.extend(part);
+            }
+            acc = Some(match acc {
+                None => quote!(#lhs * #rhs),
+                Some(a) => {
+                    if negative {
+                        self.ops.sub += 1;
+                    } else {
+                        self.ops.add += 1;
+                    }
+                    self.ops.fma += 1;
+                    quote!(fma(#lhs, #rhs, #a))
+                }
+            });
+            written += 1;
+            if long {
+                self.split_partial(&mut acc, written);
+            }
+        }
+        acc.expect("a sum has two parts or more")
+    }
+
+    /// Binds the running sum to a partial-sum variable every [`MAX_SUM_TERMS`] terms.
+    fn split_partial(&mut self, acc: &mut Option<TokenStream>, written: usize) {
+        if written % MAX_SUM_TERMS == 0 {
+            if let Some(a) = acc.take() {
+                self.partials += 1;
+                let p = format_ident!("p{}", self.partials);
+                self.stmts.push(quote!(let #p = #a;));
+                *acc = Some(quote!(#p));
+            }
+        }
+    }
+
+    /// The factors of `mag * t` when it is a product that can be fused into a sum: the
+    /// literal (unless 1) and the operand, or the factors of an inline product.
+    fn product_parts(&mut self, t: Id, mag: f64) -> Option<Vec<TokenStream>> {
+        let inline_factors = match self.g.node(t) {
+            Node::Mul(fs, _) if self.names[t.index()].is_none() => {
+                let has_inv =
+                    fs.iter().any(|(f, _)| matches!(self.g.node(*f), Node::Inv(_)) && self.names[f.index()].is_none());
+                if has_inv {
+                    return if mag == 1.0 { None } else { Some(vec![float(mag), self.factor(t)]) };
+                }
+                Some(fs.clone())
+            }
+            _ => None,
+        };
+        let mut parts = Vec::new();
+        if mag != 1.0 {
+            parts.push(float(mag));
+        }
+        match inline_factors {
+            Some(fs) => {
+                for (f, p) in fs.iter() {
+                    let tokens = self.factor(*f);
+                    for _ in 0..*p {
+                        parts.push(tokens.clone());
+                    }
+                }
+            }
+            None if mag == 1.0 => return None,
+            None => parts.push(self.factor(t)),
+        }
+        Some(parts)
+    }
+}
+
+/// Whether an expression has a `+` or `-` outside any parentheses or call.
+fn has_top_level_sign(ts: &TokenStream) -> bool {
+    ts.clone()
+        .into_iter()
+        .any(|t| matches!(t, proc_macro2::TokenTree::Punct(p) if p.as_char() == '+' || p.as_char() == '-'))
+}
+
+/// An expression without its outer parentheses, if it is one parenthesised group.
+fn bare(ts: TokenStream) -> TokenStream {
+    let mut it = ts.clone().into_iter();
+    match (it.next(), it.next()) {
+        (Some(proc_macro2::TokenTree::Group(g)), None) if g.delimiter() == proc_macro2::Delimiter::Parenthesis => {
+            g.stream()
+        }
+        _ => ts,
     }
 }
 

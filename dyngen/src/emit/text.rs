@@ -436,8 +436,11 @@ impl Style {
                     .iter()
                     .map(|(t, c)| {
                         let c = c.get();
-                        let body = if c.abs() == 1.0 {
+                        // A sum as a term (graphs built without flattening) keeps its parentheses.
+                        let body = if c.abs() == 1.0 && !matches!(g.node(*t), Node::Add(..)) {
                             self.operand(g, *t, names)
+                        } else if c.abs() == 1.0 {
+                            self.factor(g, *t, names)
                         } else {
                             self.product(c.abs(), vec![self.factor(g, *t, names)])
                         };

@@ -43,8 +43,10 @@ pub struct Model {
     pub coriolis: Vec<Id>,
     /// C(q, qd) qd from the Newton-Euler pass: the same values, fewer operations; emitted.
     pub coriolis_rne: Vec<Id>,
-    /// G(q).
+    /// G(q), the Lagrange-Euler form `-sum_p m_p g^T U_pi r_p` (printed by the equations view).
     pub gravity: Vec<Id>,
+    /// G(q) from the Newton-Euler pass with qd = qdd = 0: the same values; emitted.
+    pub gravity_rne: Vec<Id>,
     /// b(qd).
     pub friction: Vec<Id>,
     /// D qdd + C qd + G + b, through the symbolic Newton-Euler pass (emitted).
@@ -181,6 +183,10 @@ impl Model {
         }
 
         g.expand_limit = crate::sym::DEFAULT_EXPAND_LIMIT;
+        // D stays canonical (its equations are printed, and the dependency rule is read off it).
+        // What is built on it keeps each derivative and sum it computes as one operand, which
+        // measured 20-40 % fewer multiplications in the Christoffel symbols and C.
+        g.flatten = false;
 
         // Christoffel symbols c_kij = (dd_kj/dq_i + dd_ki/dq_j - dd_ij/dq_k) / 2, with the
         // dependency rule: dd_ab/dq_c = 0 for c <= min(a, b), never formed.
@@ -224,7 +230,9 @@ impl Model {
             })
             .collect();
 
-        // G_i = -g^T R(F_i) Q_i sum_{j >= i} m_j Fr[i][j] p_j, p_j the COM in F_j.
+        // G_i = -g^T R(F_i) Q_i sum_{j >= i} m_j Fr[i][j] p_j, p_j the COM in F_j. Canonical
+        // again: here flattening measured cheaper.
+        g.flatten = true;
         let grav = robot.gravity;
         let com_in_f: Vec<[f64; 4]> = robot
             .joints
@@ -287,6 +295,7 @@ impl Model {
         }
         let potential_energy = g.linear(pe_terms, 0.0);
 
+        g.flatten = false;
         // K = 1/2 qd^T D qd.
         let mut ke_terms = Vec::new();
         for i in 0..n {
@@ -329,6 +338,7 @@ impl Model {
         let rne_h = newton_euler::rnea(&mut g, &kinds, &steps, &pseudo, Some(robot.gravity), &qd, &zeros);
         let h: Vec<Id> = (0..n).map(|i| g.add(rne_h[i], friction[i])).collect();
         let coriolis_rne = newton_euler::rnea(&mut g, &kinds, &steps, &pseudo, None, &qd, &zeros);
+        let gravity_rne = newton_euler::rnea(&mut g, &kinds, &steps, &pseudo, Some(robot.gravity), &zeros, &zeros);
 
         // Forward dynamics through an unrolled LDL^T of D, without distributing products.
         let saved = g.expand_limit;
@@ -347,6 +357,7 @@ impl Model {
             coriolis,
             coriolis_rne,
             gravity,
+            gravity_rne,
             friction,
             inverse_dynamics,
             inverse_dynamics_lagrange,

@@ -89,6 +89,10 @@ pub struct Graph {
     angle_offsets: Vec<f64>,
     /// Products of sums are distributed when they give at most this many terms.
     pub expand_limit: usize,
+    /// Whether sums are opened into the sums they are terms of, and products into products
+    /// (the canonical form, on by default). Off, an existing sum or product stays one operand,
+    /// so a value computed once is reused as it is: what a numeric recursion wants.
+    pub flatten: bool,
 }
 
 /// A sum of coefficients this small relative to the sum of their magnitudes is rounding
@@ -110,6 +114,7 @@ impl Graph {
             diff_memo: HashMap::new(),
             angle_offsets,
             expand_limit: DEFAULT_EXPAND_LIMIT,
+            flatten: true,
         };
         g.constant(0.0);
         g.constant(1.0);
@@ -231,7 +236,7 @@ impl Graph {
             }
             match self.node(id) {
                 Node::Const(v) => add(&mut constant, c * v.get()),
-                Node::Add(ts, k) => {
+                Node::Add(ts, k) if self.flatten => {
                     add(&mut constant, c * k.get());
                     for (t, ct) in ts.iter() {
                         add(sums.entry(*t).or_insert((0.0, 0.0)), c * ct.get());
@@ -428,7 +433,7 @@ impl Graph {
             None => fs.push((f, p)),
         };
         match self.node(f) {
-            Node::Mul(inner, k) => {
+            Node::Mul(inner, k) if self.flatten => {
                 debug_assert_eq!(k.get(), 1.0);
                 for (g, q) in inner.iter() {
                     put(fs, *g, q * p);
@@ -444,11 +449,16 @@ impl Graph {
         for id in items {
             match self.node(id) {
                 Node::Const(v) => coef *= v.get(),
-                Node::Mul(fs, k) => {
+                Node::Mul(fs, k) if self.flatten || k.get() != 1.0 => {
                     coef *= k.get();
                     let fs = fs.clone();
-                    for (f, p) in fs.iter() {
-                        self.push_factor(&mut factors, *f, *p);
+                    if self.flatten {
+                        for (f, p) in fs.iter() {
+                            self.push_factor(&mut factors, *f, *p);
+                        }
+                    } else {
+                        let unit = self.monomial(fs.to_vec(), 1.0);
+                        self.push_factor(&mut factors, unit, 1);
                     }
                 }
                 _ => self.push_factor(&mut factors, id, 1),
