@@ -59,6 +59,9 @@ struct Writer<'g> {
 /// chain of `+` can overflow its stack.
 const MAX_SUM_TERMS: usize = 24;
 
+/// The longest chain of dependent `fma` calls one sum is written as.
+const FMA_CHAIN: usize = 4;
+
 /// Writes the body that evaluates `roots`.
 pub fn body(g: &Graph, roots: &[Id]) -> Body {
     let plan = schedule(g, roots);
@@ -266,6 +269,45 @@ impl Writer<'_> {
                 }
             });
         }
+        if products.is_empty() {
+            return acc.expect("a sum has two parts or more");
+        }
+        // Products are folded in chains of at most FMA_CHAIN, and the chains added pairwise:
+        // one chain through a long sum would make its latency grow with every term.
+        let mut chains: Vec<TokenStream> = Vec::new();
+        let mut rest = products.into_iter().peekable();
+        while rest.peek().is_some() {
+            let chunk: Vec<_> = rest.by_ref().take(FMA_CHAIN).collect();
+            let chain = self.fma_chain(if chains.is_empty() { acc.take() } else { None }, chunk);
+            chains.push(chain);
+        }
+        if long {
+            for chain in &mut chains {
+                self.partials += 1;
+                let p = format_ident!("p{}", self.partials);
+                self.stmts.push(quote!(let #p = #chain;));
+                *chain = quote!(#p);
+            }
+        }
+        while chains.len() > 1 {
+            let mut next = Vec::with_capacity(chains.len().div_ceil(2));
+            let mut it = chains.into_iter();
+            while let Some(a) = it.next() {
+                next.push(match it.next() {
+                    Some(b) => {
+                        self.ops.add += 1;
+                        if next.is_empty() && it.len() == 0 { quote!(#a + #b) } else { quote!((#a + #b)) }
+                    }
+                    None => a,
+                });
+            }
+            chains = next;
+        }
+        chains.pop().expect("one chain at least")
+    }
+
+    /// `fma(l_n, r_n, .. fma(l_1, r_1, acc))`, starting from `l_1 * r_1` when there is no `acc`.
+    fn fma_chain(&mut self, mut acc: Option<TokenStream>, products: Vec<(Vec<TokenStream>, bool)>) -> TokenStream {
         for (mut parts, negative) in products {
             self.ops.mul += parts.len() as u32 - 1;
             if negative {
@@ -300,12 +342,8 @@ impl Writer<'_> {
                     quote!(fma(#lhs, #rhs, #a))
                 }
             });
-            written += 1;
-            if long {
-                self.split_partial(&mut acc, written);
-            }
         }
-        acc.expect("a sum has two parts or more")
+        acc.expect("a chain has one product at least")
     }
 
     /// Binds the running sum to a partial-sum variable every [`MAX_SUM_TERMS`] terms.
