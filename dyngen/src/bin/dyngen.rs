@@ -202,7 +202,7 @@ fn run(command: Command) -> Result<(), Failure> {
                     .iter()
                     .map(|s| {
                         let o = s.ops;
-                        let v = serde_json::json!({"add": o.add, "sub": o.sub, "mul": o.mul, "div": o.div, "neg": o.neg, "sin": o.sin, "cos": o.cos, "sqrt": o.sqrt});
+                        let v = serde_json::json!({"add": o.add, "sub": o.sub, "mul": o.mul, "div": o.div, "neg": o.neg, "sin": o.sin, "cos": o.cos, "sqrt": o.sqrt, "fma": o.fma});
                         (s.name.to_string(), v)
                     })
                     .collect();
@@ -234,14 +234,14 @@ fn run(command: Command) -> Result<(), Failure> {
                 println!("generation: {}", t.join(", "));
                 println!();
                 println!(
-                    "{:<18} {:>6} {:>6} {:>6} {:>5} {:>5} {:>4} {:>4} {:>5}",
-                    "function", "add", "sub", "mul", "div", "neg", "sin", "cos", "sqrt"
+                    "{:<18} {:>6} {:>6} {:>6} {:>5} {:>5} {:>4} {:>4} {:>5} {:>6}",
+                    "function", "add", "sub", "mul", "div", "neg", "sin", "cos", "sqrt", "fma"
                 );
                 for s in &module.stats {
                     let o = s.ops;
                     println!(
-                        "{:<18} {:>6} {:>6} {:>6} {:>5} {:>5} {:>4} {:>4} {:>5}",
-                        s.name, o.add, o.sub, o.mul, o.div, o.neg, o.sin, o.cos, o.sqrt
+                        "{:<18} {:>6} {:>6} {:>6} {:>5} {:>5} {:>4} {:>4} {:>5} {:>6}",
+                        s.name, o.add, o.sub, o.mul, o.div, o.neg, o.sin, o.cos, o.sqrt, o.fma
                     );
                 }
                 println!();
