@@ -315,22 +315,11 @@ fn latex_is_well_formed() {
 
 #[test]
 fn dependency_sets_follow_the_rule_and_a_numerical_probe() {
-    const FUNCTIONS: [&str; 10] = [
-        "mass_matrix",
-        "christoffel",
-        "coriolis_matrix",
-        "coriolis",
-        "gravity",
-        "friction",
-        "inverse_dynamics",
-        "forward_dynamics",
-        "kinetic_energy",
-        "potential_energy",
-    ];
     for (file, chain, macro_args) in ROBOTS {
         let json: serde_json::Value = serde_json::from_str(&run("stats", file, chain, &["--json"])).unwrap();
         let n = json["dof"].as_u64().unwrap() as usize;
-        for f in FUNCTIONS {
+        assert_eq!(json["ops"].as_object().unwrap().len(), 10, "{file}: ten functions");
+        for f in dyngen::emit::function_names() {
             assert!(json["ops"][f]["mul"].is_u64(), "{file}: ops of {f}");
         }
         let robot = load(file, macro_args);

@@ -103,22 +103,7 @@ fn emitted_functions_state_their_cost_and_are_straight_line() {
         .split("pub fn ")
         .skip(1)
         .map(|f| &f[..f.find("\n}\n").expect("a function ends")])
-        .filter(|f| {
-            let name = &f[..f.find('(').expect("a parameter list")];
-            [
-                "mass_matrix",
-                "christoffel",
-                "coriolis_matrix",
-                "coriolis",
-                "gravity",
-                "friction",
-                "inverse_dynamics",
-                "forward_dynamics",
-                "kinetic_energy",
-                "potential_energy",
-            ]
-            .contains(&name)
-        })
+        .filter(|f| dyngen::emit::function_names().any(|name| f.starts_with(&format!("{name}("))))
         .collect();
     assert_eq!(functions.len(), 10);
     for func in functions {

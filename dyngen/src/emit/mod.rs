@@ -130,6 +130,11 @@ const FUNCTIONS: [FnSpec; 10] = [
     },
 ];
 
+/// The names of the ten dynamics functions every module has, in the order they are emitted.
+pub fn function_names() -> impl Iterator<Item = &'static str> {
+    FUNCTIONS.iter().map(|f| f.name)
+}
+
 fn roots(model: &Model, name: &str) -> Vec<Id> {
     let flat = |m: &Vec<Vec<Id>>| m.iter().flatten().copied().collect::<Vec<Id>>();
     match name {
