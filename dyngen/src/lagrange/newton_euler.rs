@@ -8,8 +8,9 @@
 //! ```text
 //! w_k  = R_k^T w_{k-1} + e_z qd_k                                    (revolute)
 //! dw_k = R_k^T dw_{k-1} + e_z qdd_k + (R_k^T w_{k-1}) x e_z qd_k
-//! a_k  = R_k^T (a_{k-1} + dw_{k-1} x p_k + w_{k-1} x (w_{k-1} x p_k))   [+ e_z qdd_k + 2 w_k x e_z qd_k]
-//! f_k  = m a_k + dw_k x h + w_k x (w_k x h) + R_{k+1} f_{k+1}
+//! U_k  = [dw_k]x + [w_k]x [w_k]x                                   (Khalil and Kleinfinger)
+//! a_k  = R_k^T (a_{k-1} + U_{k-1} p_k)                  [+ e_z qdd_k + 2 w_k x e_z qd_k]
+//! f_k  = m a_k + U_k h + R_{k+1} f_{k+1}
 //! n_k  = I dw_k + w_k x I w_k + h x a_k + R_{k+1} n_{k+1} + p_{k+1} x R_{k+1} f_{k+1}
 //! ```
 //!
@@ -50,6 +51,30 @@ fn rotate(g: &mut Graph, t: &SMat, v: &V3, transposed: bool) -> V3 {
     })
 }
 
+/// Khalil and Kleinfinger's `U = [dw]x + [w]x[w]x`, so that `dw x v + w x (w x v) = U v`.
+/// Its six products are shared by the acceleration passed on to the next body and by the
+/// force of this one.
+fn u_matrix(g: &mut Graph, w: &V3, dw: &V3) -> [V3; 3] {
+    let sq: V3 = std::array::from_fn(|i| g.mul(w[i], w[i]));
+    let (w01, w02, w12) = (g.mul(w[0], w[1]), g.mul(w[0], w[2]), g.mul(w[1], w[2]));
+    let diag = |g: &mut Graph, a: usize, b: usize| g.linear([(sq[a], -1.0), (sq[b], -1.0)], 0.0);
+    [
+        [diag(g, 1, 2), g.sub(w01, dw[2]), g.add(w02, dw[1])],
+        [g.add(w01, dw[2]), diag(g, 0, 2), g.sub(w12, dw[0])],
+        [g.sub(w02, dw[1]), g.add(w12, dw[0]), diag(g, 0, 1)],
+    ]
+}
+
+/// `M v` for a symbolic 3x3 and a vector, skipping exact zeros.
+fn mat_times(g: &mut Graph, m: &[V3; 3], v: &V3) -> V3 {
+    let zero = g.zero();
+    std::array::from_fn(|i| {
+        let terms: Vec<Id> =
+            (0..3).filter(|&j| m[i][j] != zero && v[j] != zero).map(|j| g.mul(m[i][j], v[j])).collect();
+        g.sum(terms)
+    })
+}
+
 /// `I v` for a constant symmetric 3x3.
 fn inertia_times(g: &mut Graph, inertia: &[[f64; 3]; 3], v: &V3) -> V3 {
     std::array::from_fn(|i| {
@@ -81,16 +106,15 @@ pub fn rnea(
         Some(gr) => std::array::from_fn(|i| g.constant(-gr[i])),
         None => [zero; 3],
     };
+    // U = [dw]x + [w]x[w]x of the previous body (zero for the fixed base).
+    let mut u: [V3; 3] = [[zero; 3]; 3];
     let mut bodies = Vec::with_capacity(n);
     for k in 0..n {
         let t = &steps[k];
         let p: V3 = [t[0][3], t[1][3], t[2][3]];
-        // Acceleration of F_k's origin as a point of the previous body, then in F_k.
-        let dwp = cross(g, &dw, &p);
-        let wp = cross(g, &w, &p);
-        let wwp = cross(g, &w, &wp);
-        let acc = add(g, &a, &dwp);
-        let acc = add(g, &acc, &wwp);
+        // Acceleration of F_k's origin as a point of the previous body, a + U p, then in F_k.
+        let up = mat_times(g, &u, &p);
+        let acc = add(g, &a, &up);
         let mut a_k = rotate(g, t, &acc, true);
         let w_in = rotate(g, t, &w, true);
         let dw_in = rotate(g, t, &dw, true);
@@ -131,12 +155,10 @@ pub fn rnea(
             })
         });
         let h: V3 = first.map(|v| g.constant(v));
+        u = u_matrix(g, &w_k, &dw_k);
         let ma = scale(g, &a_k, mass);
-        let dwh = cross(g, &dw_k, &h);
-        let wh = cross(g, &w_k, &h);
-        let wwh = cross(g, &w_k, &wh);
-        let force = add(g, &ma, &dwh);
-        let force = add(g, &force, &wwh);
+        let uh = mat_times(g, &u, &h);
+        let force = add(g, &ma, &uh);
         let idw = inertia_times(g, &inertia, &dw_k);
         let iw = inertia_times(g, &inertia, &w_k);
         let wiw = cross(g, &w_k, &iw);
