@@ -68,13 +68,15 @@ fn sin_cos_reduced(x: f64) -> (f64, f64) {
     let quadrant = k.to_bits();
     let n = k - ROUND;
     let r = fma(-n, PIO2_LO, fma(-n, PIO2_HI, x));
+    // Estrin's scheme: three levels of multiply-adds where Horner's rule needs six.
     let z = r * r;
-    let ps = fma(z, fma(z, fma(z, fma(z, S6, S5), S4), S3), S2);
-    let s = fma(r * z, fma(z, ps, S1), r);
-    let pc = fma(z, fma(z, fma(z, fma(z, fma(z, C6, C5), C4), C3), C2), C1);
+    let (z2, z4) = (z * z, (z * z) * (z * z));
+    let ps = fma(z4, fma(z, S6, S5), fma(z2, fma(z, S4, S3), fma(z, S2, S1)));
+    let s = fma(r * z, ps, r);
+    let pc = fma(z4, fma(z, C6, C5), fma(z2, fma(z, C4, C3), fma(z, C2, C1)));
     let hz = 0.5 * z;
     let w = 1.0 - hz;
-    let c = w + (((1.0 - w) - hz) + z * z * pc);
+    let c = w + (((1.0 - w) - hz) + z2 * pc);
     // Quadrant n mod 4 maps (s, c) to (s, c), (c, -s), (-s, -c), (-c, s). Done on the bits,
     // without branches: the quadrant of a joint angle is as good as random to a predictor.
     let swap = 0u64.wrapping_sub(quadrant & 1);

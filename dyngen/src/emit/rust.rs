@@ -53,6 +53,8 @@ struct Writer<'g> {
     /// Statements written so far, partial sums among them.
     stmts: Vec<TokenStream>,
     partials: usize,
+    /// Longest chain of operations from the inputs to each node, for ordering sums.
+    depth: Vec<u32>,
 }
 
 /// Sums longer than this are split into running partial sums: rustc's recursion over a long
@@ -65,7 +67,9 @@ const FMA_CHAIN: usize = 4;
 /// Writes the body that evaluates `roots`.
 pub fn body(g: &Graph, roots: &[Id]) -> Body {
     let plan = schedule(g, roots);
-    let mut w = Writer { g, names: vec![None; g.len()], ops: Ops::default(), plan, stmts: Vec::new(), partials: 0 };
+    let depth = depths(g, roots);
+    let mut w =
+        Writer { g, names: vec![None; g.len()], ops: Ops::default(), plan, stmts: Vec::new(), partials: 0, depth };
     // Every sine and cosine in one batched call, which the compiler vectorises.
     let mut pairs = Vec::new();
     let mut args = Vec::new();
@@ -213,20 +217,29 @@ impl Writer<'_> {
 
     /// A sum. Plain terms come first (positive, then negative, then the constant); each term
     /// that is a product is then folded in as `fma(lhs, rhs, acc)`, so that a target with FMA
-    /// does the multiply and the add in one instruction. Long sums are split into running
-    /// partial sums: rustc's recursion over a deeply nested expression can overflow its stack.
+    /// does the multiply and the add in one instruction, shallowest first. Plain terms deeper
+    /// than every product are added at the end. Long sums are split into running partial sums:
+    /// rustc's recursion over a deeply nested expression can overflow its stack.
     fn sum(&mut self, terms: &[(Id, f64)], constant: f64) -> TokenStream {
         let mut plain: Vec<(Id, f64)> = Vec::new();
-        let mut products: Vec<(Vec<TokenStream>, bool)> = Vec::new();
+        let mut products: Vec<(u32, Vec<TokenStream>, bool)> = Vec::new();
         for &(t, c) in terms {
             match self.product_parts(t, c.abs()) {
-                Some(parts) => products.push((parts, c < 0.0)),
+                Some(parts) => products.push((self.depth[t.index()], parts, c < 0.0)),
                 None => plain.push((t, c)),
             }
         }
-        plain.sort_by_key(|(_, c)| *c < 0.0);
-        let mut acc: Option<TokenStream> = None;
+        // The operands that are ready last join the sum last, so that a recursion's critical
+        // path (the previous body's force, say) goes through one operation here, not all.
+        products.sort_by_key(|(d, _, _)| *d);
+        let deepest_product = products.last().map_or(0, |(d, _, _)| *d);
         let long = terms.len() + usize::from(constant != 0.0) > MAX_SUM_TERMS;
+        let (mut plain, mut late): (Vec<_>, Vec<_>) = plain
+            .into_iter()
+            .partition(|(t, _)| long || products.is_empty() || self.depth[t.index()] <= deepest_product);
+        plain.sort_by_key(|(_, c)| *c < 0.0);
+        late.sort_by_key(|(t, _)| self.depth[t.index()]);
+        let mut acc: Option<TokenStream> = None;
         let mut written = 0;
         for (t, c) in plain {
             let body = match self.g.node(t) {
@@ -269,9 +282,36 @@ impl Writer<'_> {
                 }
             });
         }
-        if products.is_empty() {
-            return acc.expect("a sum has two parts or more");
+        let products: Vec<(Vec<TokenStream>, bool)> = products.into_iter().map(|(_, p, n)| (p, n)).collect();
+        let sum = if products.is_empty() {
+            acc.expect("a sum has two parts or more")
+        } else {
+            self.products(acc, products, long)
+        };
+        let mut acc = sum;
+        for (t, c) in late {
+            let body = match self.g.node(t) {
+                Node::Add(..) => self.factor(t),
+                _ => self.operand(t),
+            };
+            acc = if c < 0.0 {
+                self.ops.sub += 1;
+                quote!(#acc - #body)
+            } else {
+                self.ops.add += 1;
+                quote!(#acc + #body)
+            };
         }
+        acc
+    }
+
+    /// Folds products into `acc` (see [`Writer::sum`]).
+    fn products(
+        &mut self,
+        mut acc: Option<TokenStream>,
+        products: Vec<(Vec<TokenStream>, bool)>,
+        long: bool,
+    ) -> TokenStream {
         // Products are folded in chains of at most FMA_CHAIN, and the chains added pairwise:
         // one chain through a long sum would make its latency grow with every term.
         let mut chains: Vec<TokenStream> = Vec::new();
@@ -390,6 +430,22 @@ impl Writer<'_> {
         }
         Some(parts)
     }
+}
+
+/// The depth of every node the roots reach: 0 for inputs and constants, about the latency of
+/// the batched sine and cosine for those, one more per operation above.
+fn depths(g: &Graph, roots: &[Id]) -> Vec<u32> {
+    let mut depth = vec![0u32; g.len()];
+    for id in g.reachable(roots) {
+        let node = g.node(id);
+        depth[id.index()] = match node {
+            Node::Const(_) => 0,
+            Node::Var(Var::Sin(_) | Var::Cos(_)) => 12,
+            Node::Var(_) => 0,
+            _ => 1 + crate::sym::children(node).map(|c| depth[c.index()]).max().unwrap_or(0),
+        };
+    }
+    depth
 }
 
 /// Whether an expression has a `+` or `-` outside any parentheses or call.
