@@ -33,9 +33,9 @@ pub struct Model {
     pub graph: Graph,
     /// Number of joints.
     pub dof: usize,
-    /// D(q), full and symmetric (entry [i][k] and [k][i] share one id).
+    /// D(q), full and symmetric (entry `[i][k]` and `[k][i]` share one id).
     pub mass_matrix: Vec<Vec<Id>>,
-    /// c_kij, indexed [k][i][j].
+    /// c_kij, indexed `[k][i][j]`.
     pub christoffel: Vec<Vec<Vec<Id>>>,
     /// C(q, qd) with C_kj = sum_i c_kij qd_i.
     pub coriolis_matrix: Vec<Vec<Id>>,

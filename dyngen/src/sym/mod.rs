@@ -7,6 +7,11 @@
 //! `X cos^2 q + X sin^2 q` collapses to `X`. Products of small sums are distributed when the
 //! result stays below [`Graph::expand_limit`] terms, which is where trigonometric identities
 //! show up; larger products are kept factored, so nothing is ever expanded as a tree.
+//!
+//! With [`Graph::flatten`] off, sums and products that already exist stay single operands of
+//! the sums and products built on them: the graph then mirrors a numeric recursion's reuse of
+//! its intermediate values, at the price of canonical equality (`a + (b + c)` and `(a + b) + c`
+//! are different nodes). The constructors still fold constants and drop exact zeros.
 
 mod diff;
 mod eval;
@@ -68,9 +73,11 @@ pub enum Node {
     /// An input.
     Var(Var),
     /// `constant + sum coef_k * term_k`: at least two parts, terms sorted by id and distinct,
-    /// no term is a constant, a sum or a product with a coefficient other than 1.
+    /// no term is a constant or a product with a coefficient other than 1, and (when built
+    /// with [`Graph::flatten`] on) none is a sum.
     Add(Box<[(Id, Coef)]>, Coef),
-    /// `coef * prod factor_k ^ power_k`: factors sorted and distinct, none a constant or a product.
+    /// `coef * prod factor_k ^ power_k`: factors sorted and distinct, none a constant, and
+    /// (with [`Graph::flatten`] on) none a product.
     Mul(Box<[(Id, u32)]>, Coef),
     /// `1 / x`, kept opaque.
     Inv(Id),
@@ -105,7 +112,7 @@ const CANCELLATION: f64 = 1e-13;
 pub const DEFAULT_EXPAND_LIMIT: usize = 1;
 
 impl Graph {
-    /// An empty graph for a robot whose revolute atoms are sin(q_j + offsets[j]).
+    /// An empty graph for a robot whose revolute atoms are `sin(q_j + offsets[j])`.
     pub fn new(angle_offsets: Vec<f64>) -> Graph {
         let mut g = Graph {
             nodes: Vec::new(),

@@ -26,9 +26,9 @@ pub enum Atom {
     Qdd(u8),
     /// tau_j.
     Tau(u8),
-    /// [qd_j > 0].
+    /// `[qd_j > 0]` (an Iverson bracket).
     Forward(u8),
-    /// [qd_j < 0].
+    /// `[qd_j < 0]`.
     Backward(u8),
 }
 
