@@ -17,7 +17,13 @@ pub struct Schedule {
     pub atoms: Vec<(u8, bool, bool)>,
     /// Positions, velocities, accelerations, torques read (bit j for joint j).
     pub reads: [u64; 4],
+    /// Longest chain of operations from the inputs to each node, indexed by node id: about the
+    /// latency of the batched sine and cosine for those atoms, one more per operation above.
+    pub latency: Vec<u32>,
 }
+
+/// The depth given to sine and cosine atoms in [`Schedule::latency`].
+const SIN_COS_LATENCY: u32 = 12;
 
 /// Plans the evaluation of `roots`.
 pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
@@ -43,6 +49,7 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
     }
     let mut is_bound = vec![false; g.len()];
     let mut depth = vec![0u32; g.len()];
+    let mut latency = vec![0u32; g.len()];
     let mut bound = Vec::new();
     let mut atoms = Vec::new();
     let mut reads = [0u64; 4];
@@ -60,6 +67,7 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
                         None => atoms.push((j, is_sin, !is_sin)),
                     }
                     reads[0] |= 1 << j;
+                    latency[id.index()] = SIN_COS_LATENCY;
                 }
                 Var::Q(j) => reads[0] |= 1 << j,
                 Var::Qd(j) => reads[1] |= 1 << j,
@@ -67,6 +75,7 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
                 Var::Tau(j) => reads[3] |= 1 << j,
             },
             node => {
+                latency[id.index()] = 1 + children(node).map(|c| latency[c.index()]).max().unwrap_or(0);
                 let d = 1 + children(node)
                     .map(|c| if is_bound[c.index()] { 0 } else { depth[c.index()] })
                     .max()
@@ -81,7 +90,7 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
         }
     }
     atoms.sort_unstable();
-    Schedule { bound, is_bound, atoms, reads }
+    Schedule { bound, is_bound, atoms, reads, latency }
 }
 
 /// Operation counts of emitted code.

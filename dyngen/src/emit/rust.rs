@@ -53,8 +53,6 @@ struct Writer<'g> {
     /// Statements written so far, partial sums among them.
     stmts: Vec<TokenStream>,
     partials: usize,
-    /// Longest chain of operations from the inputs to each node, for ordering sums.
-    depth: Vec<u32>,
 }
 
 /// Sums longer than this are split into running partial sums: rustc's recursion over a long
@@ -67,9 +65,7 @@ const FMA_CHAIN: usize = 4;
 /// Writes the body that evaluates `roots`.
 pub fn body(g: &Graph, roots: &[Id]) -> Body {
     let plan = schedule(g, roots);
-    let depth = depths(g, roots);
-    let mut w =
-        Writer { g, names: vec![None; g.len()], ops: Ops::default(), plan, stmts: Vec::new(), partials: 0, depth };
+    let mut w = Writer { g, names: vec![None; g.len()], ops: Ops::default(), plan, stmts: Vec::new(), partials: 0 };
     // Every sine and cosine in one batched call, which the compiler vectorises.
     let mut pairs = Vec::new();
     let mut args = Vec::new();
@@ -183,13 +179,7 @@ impl Writer<'_> {
                 }
                 self.ops.mul += parts.len() as u32 - 1;
                 self.ops.div += divisors.len() as u32;
-                let mut out = TokenStream::new();
-                for (n, p) in parts.into_iter().enumerate() {
-                    if n > 0 {
-                        out.extend(quote!(*));
-                    }
-                    out.extend(p);
-                }
+                let mut out = product(parts);
                 for d in divisors {
                     out.extend(quote!(/ #d));
                 }
@@ -225,7 +215,7 @@ impl Writer<'_> {
         let mut products: Vec<(u32, Vec<TokenStream>, bool)> = Vec::new();
         for &(t, c) in terms {
             match self.product_parts(t, c.abs()) {
-                Some(parts) => products.push((self.depth[t.index()], parts, c < 0.0)),
+                Some(parts) => products.push((self.plan.latency[t.index()], parts, c < 0.0)),
                 None => plain.push((t, c)),
             }
         }
@@ -236,36 +226,14 @@ impl Writer<'_> {
         let long = terms.len() + usize::from(constant != 0.0) > MAX_SUM_TERMS;
         let (mut plain, mut late): (Vec<_>, Vec<_>) = plain
             .into_iter()
-            .partition(|(t, _)| long || products.is_empty() || self.depth[t.index()] <= deepest_product);
+            .partition(|(t, _)| long || products.is_empty() || self.plan.latency[t.index()] <= deepest_product);
         plain.sort_by_key(|(_, c)| *c < 0.0);
-        late.sort_by_key(|(t, _)| self.depth[t.index()]);
+        late.sort_by_key(|(t, _)| self.plan.latency[t.index()]);
         let mut acc: Option<TokenStream> = None;
-        let mut written = 0;
-        for (t, c) in plain {
-            let body = match self.g.node(t) {
-                // A sum as a term (graphs built without flattening) keeps its parentheses,
-                // unless it opens the sum with a plus sign.
-                Node::Add(..) if acc.is_some() || c < 0.0 => self.factor(t),
-                _ => self.operand(t),
-            };
-            acc = Some(match (acc, c < 0.0) {
-                (None, false) => body,
-                (None, true) => {
-                    self.ops.neg += 1;
-                    quote!(-#body)
-                }
-                (Some(a), false) => {
-                    self.ops.add += 1;
-                    quote!(#a + #body)
-                }
-                (Some(a), true) => {
-                    self.ops.sub += 1;
-                    quote!(#a - #body)
-                }
-            });
-            written += 1;
+        for (written, (t, c)) in plain.into_iter().enumerate() {
+            acc = Some(self.plain_term(acc, t, c));
             if long {
-                self.split_partial(&mut acc, written);
+                self.split_partial(&mut acc, written + 1);
             }
         }
         if constant != 0.0 {
@@ -286,27 +254,38 @@ impl Writer<'_> {
         let sum = if products.is_empty() {
             acc.expect("a sum has two parts or more")
         } else {
-            self.products(acc, products, long)
+            self.fold_products(acc, products, long)
         };
-        let mut acc = sum;
-        for (t, c) in late {
-            let body = match self.g.node(t) {
-                Node::Add(..) => self.factor(t),
-                _ => self.operand(t),
-            };
-            acc = if c < 0.0 {
-                self.ops.sub += 1;
-                quote!(#acc - #body)
-            } else {
+        late.into_iter().fold(sum, |acc, (t, c)| self.plain_term(Some(acc), t, c))
+    }
+
+    /// `acc ± t` for a term with coefficient ±1, or `±t` when it opens the sum.
+    fn plain_term(&mut self, acc: Option<TokenStream>, t: Id, c: f64) -> TokenStream {
+        let body = match self.g.node(t) {
+            // A sum as a term (graphs built without flattening) keeps its parentheses, unless
+            // it opens the sum with a plus sign.
+            Node::Add(..) if acc.is_some() || c < 0.0 => self.factor(t),
+            _ => self.operand(t),
+        };
+        match (acc, c < 0.0) {
+            (None, false) => body,
+            (None, true) => {
+                self.ops.neg += 1;
+                quote!(-#body)
+            }
+            (Some(a), false) => {
                 self.ops.add += 1;
-                quote!(#acc + #body)
-            };
+                quote!(#a + #body)
+            }
+            (Some(a), true) => {
+                self.ops.sub += 1;
+                quote!(#a - #body)
+            }
         }
-        acc
     }
 
     /// Folds products into `acc` (see [`Writer::sum`]).
-    fn products(
+    fn fold_products(
         &mut self,
         mut acc: Option<TokenStream>,
         products: Vec<(Vec<TokenStream>, bool)>,
@@ -363,13 +342,7 @@ impl Writer<'_> {
                     parts.push(bare(only));
                 }
             }
-            let mut lhs = TokenStream::new();
-            for (n, part) in parts.into_iter().enumerate() {
-                if n > 0 {
-                    lhs.extend(quote!(*));
-                }
-                lhs.extend(part);
-            }
+            let lhs = product(parts);
             acc = Some(match acc {
                 None => quote!(#lhs * #rhs),
                 Some(a) => {
@@ -432,20 +405,16 @@ impl Writer<'_> {
     }
 }
 
-/// The depth of every node the roots reach: 0 for inputs and constants, about the latency of
-/// the batched sine and cosine for those, one more per operation above.
-fn depths(g: &Graph, roots: &[Id]) -> Vec<u32> {
-    let mut depth = vec![0u32; g.len()];
-    for id in g.reachable(roots) {
-        let node = g.node(id);
-        depth[id.index()] = match node {
-            Node::Const(_) => 0,
-            Node::Var(Var::Sin(_) | Var::Cos(_)) => 12,
-            Node::Var(_) => 0,
-            _ => 1 + crate::sym::children(node).map(|c| depth[c.index()]).max().unwrap_or(0),
-        };
+/// `a * b * ..`.
+fn product(parts: Vec<TokenStream>) -> TokenStream {
+    let mut out = TokenStream::new();
+    for (n, part) in parts.into_iter().enumerate() {
+        if n > 0 {
+            out.extend(quote!(*));
+        }
+        out.extend(part);
     }
-    depth
+    out
 }
 
 /// Whether an expression has a `+` or `-` outside any parentheses or call.

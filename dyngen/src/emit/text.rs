@@ -437,12 +437,12 @@ impl Style {
                     .map(|(t, c)| {
                         let c = c.get();
                         // A sum as a term (graphs built without flattening) keeps its parentheses.
-                        let body = if c.abs() == 1.0 && !matches!(g.node(*t), Node::Add(..)) {
-                            self.operand(g, *t, names)
-                        } else if c.abs() == 1.0 {
+                        let body = if c.abs() != 1.0 {
+                            self.product(c.abs(), vec![self.factor(g, *t, names)])
+                        } else if matches!(g.node(*t), Node::Add(..)) {
                             self.factor(g, *t, names)
                         } else {
-                            self.product(c.abs(), vec![self.factor(g, *t, names)])
+                            self.operand(g, *t, names)
                         };
                         (c < 0.0, body)
                     })

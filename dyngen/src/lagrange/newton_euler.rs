@@ -40,15 +40,8 @@ fn add(g: &mut Graph, a: &V3, b: &V3) -> V3 {
 
 /// `R v` for the rotation block of a transform, or `R^T v` when `transposed`.
 fn rotate(g: &mut Graph, t: &SMat, v: &V3, transposed: bool) -> V3 {
-    let zero = g.zero();
-    std::array::from_fn(|i| {
-        let terms: Vec<Id> = (0..3)
-            .map(|k| if transposed { (t[k][i], v[k]) } else { (t[i][k], v[k]) })
-            .filter(|(r, x)| *r != zero && *x != zero)
-            .map(|(r, x)| g.mul(r, x))
-            .collect();
-        g.sum(terms)
-    })
+    let r: [V3; 3] = std::array::from_fn(|i| std::array::from_fn(|k| if transposed { t[k][i] } else { t[i][k] }));
+    mat_times(g, &r, v)
 }
 
 /// Khalil and Kleinfinger's `U = [dw]x + [w]x[w]x`, so that `dw x v + w x (w x v) = U v`.
