@@ -78,6 +78,12 @@ impl Builder {
                 println!("cargo:rerun-if-changed={}", path.display());
             }
             let result = crate::load_with(path, &display, urdf).and_then(|robot| {
+                if self.emit_rerun {
+                    // The robot file is printed above; here the files it refers to.
+                    for file in robot.files.iter().skip(1) {
+                        println!("cargo:rerun-if-changed={}", file.display());
+                    }
+                }
                 let text = crate::generate_file(&robot, &self.options)?;
                 let stem = path.file_stem().map_or_else(|| "robot".into(), |s| s.to_string_lossy().into_owned());
                 let out = out_dir.join(format!("{stem}.rs"));

@@ -78,19 +78,28 @@ pub fn line_col(src: &str, offset: usize) -> (usize, usize) {
 pub struct Error {
     /// All diagnostics, errors first in file order; never empty.
     pub diagnostics: Vec<Diagnostic>,
+    /// The number of joints, when the chain could be read before the fault was found: the
+    /// macro's error stub then has the right `DOF`, so that no follow-on errors appear.
+    pub dof: Option<usize>,
 }
 
 impl Error {
     /// Wraps collected diagnostics.
     pub fn new(diagnostics: Vec<Diagnostic>) -> Self {
         debug_assert!(!diagnostics.is_empty());
-        Error { diagnostics }
+        Error { diagnostics, dof: None }
+    }
+
+    /// The same error, knowing that the chain has `dof` joints.
+    pub fn with_dof(mut self, dof: usize) -> Self {
+        self.dof = Some(dof);
+        self
     }
 }
 
 impl From<Diagnostic> for Error {
     fn from(d: Diagnostic) -> Self {
-        Error { diagnostics: vec![d] }
+        Error::new(vec![d])
     }
 }
 
@@ -107,6 +116,60 @@ impl fmt::Display for Error {
 }
 
 impl std::error::Error for Error {}
+
+/// Collects the diagnostics about one source text, so that a reader reports every fault it
+/// finds rather than stopping at the first (serde_derive's `Ctxt`). Every format's reader and
+/// the shared checks of [`crate::robot`] write into one of these.
+pub(crate) struct Collector<'a> {
+    /// The file as the user named it.
+    pub file: &'a str,
+    /// Its text, for turning byte offsets into lines and columns.
+    pub src: &'a str,
+    /// Errors so far, in the order found.
+    pub errors: Vec<Diagnostic>,
+    /// Warnings so far.
+    pub warnings: Vec<Diagnostic>,
+}
+
+impl<'a> Collector<'a> {
+    /// An empty collector for `src`, named `file` in messages.
+    pub fn new(file: &'a str, src: &'a str) -> Self {
+        Collector { file, src, errors: Vec::new(), warnings: Vec::new() }
+    }
+
+    /// An error at a byte offset of the source.
+    pub fn error(&mut self, offset: usize, message: impl Into<String>) {
+        self.errors.push(Diagnostic::at(self.file, self.src, offset, message));
+    }
+
+    /// An error about the whole file.
+    pub fn file_error(&mut self, message: impl Into<String>) {
+        self.errors.push(Diagnostic::file(self.file, message));
+    }
+
+    /// A finding that is an error unless the user relaxed physical consistency, and a warning
+    /// then. One wording for every format; the hint says how to relax it.
+    pub fn implausible(&mut self, strict: bool, offset: usize, message: impl Into<String>) {
+        let message = message.into();
+        if strict {
+            self.error(offset, format!("{message} (set physical_consistency = \"warn\" to accept it)"));
+        } else {
+            self.warnings.push(Diagnostic::at(self.file, self.src, offset, message).warning());
+        }
+    }
+
+    /// Whether any error was found.
+    pub fn failed(&self) -> bool {
+        !self.errors.is_empty()
+    }
+
+    /// The errors found so far, in file order, as a failed result (call when
+    /// [`Collector::failed`]).
+    pub fn into_error(mut self) -> Error {
+        self.errors.sort_by_key(|d| d.location);
+        Error::new(self.errors)
+    }
+}
 
 #[cfg(test)]
 mod tests {

@@ -35,7 +35,9 @@ pub fn load(path: &Path, display: &str) -> Result<Robot, Error> {
 pub fn load_with(path: &Path, display: &str, urdf: &UrdfOptions) -> Result<Robot, Error> {
     let src = std::fs::read_to_string(path)
         .map_err(|e| Diagnostic::file(display, format!("cannot read robot file `{}`: {e}", path.display())))?;
-    parse_in(&src, display, path.parent().unwrap_or(Path::new(".")), urdf)
+    let mut robot = parse_in(&src, display, path.parent().unwrap_or(Path::new(".")), urdf)?;
+    robot.files.insert(0, path.to_path_buf());
+    Ok(robot)
 }
 
 /// Reads a robot from its text; the format follows the file extension of `display`.

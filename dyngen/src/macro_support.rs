@@ -96,13 +96,19 @@ pub fn expand(input: TokenStream) -> TokenStream {
 pub fn expand_with(args: &Args, manifest_dir: &Path) -> TokenStream {
     let display = args.path.value();
     let full = manifest_dir.join(&display);
-    match crate::load_with(&full, &display, &args.urdf).and_then(|robot| crate::generate(&robot, &args.options)) {
-        Ok(module) => {
+    let robot = crate::load_with(&full, &display, &args.urdf);
+    let result = robot.and_then(|robot| match crate::generate(&robot, &args.options) {
+        Ok(module) => Ok((robot, module)),
+        Err(e) => Err(e.with_dof(robot.dof())),
+    });
+    match result {
+        Ok((robot, module)) => {
             let tokens = module.tokens;
-            let tracked = full.to_string_lossy().into_owned();
-            // Makes cargo rebuild the calling crate when the robot file changes.
+            // Makes cargo rebuild the calling crate when any file the robot was read from
+            // changes (`proc_macro::tracked` is unstable; askama does the same).
+            let tracked = robot.files.iter().map(|f| f.to_string_lossy().into_owned());
             quote! {
-                const _: &[u8] = include_bytes!(#tracked);
+                #(const _: &[u8] = include_bytes!(#tracked);)*
                 #tokens
             }
         }
@@ -110,10 +116,20 @@ pub fn expand_with(args: &Args, manifest_dir: &Path) -> TokenStream {
             let message = e.to_string();
             let span = args.path.span();
             let error = syn::Error::new(span, message).into_compile_error();
-            let dof =
-                std::fs::read_to_string(&full).map_or(0, |s| s.lines().filter(|l| l.trim() == "[[joints]]").count());
+            // A stub with the chain's DOF when it could be read (generic otherwise), so that
+            // the error above is the only one.
+            let dof = e.dof.or_else(|| joints_of_dh_table(&full));
             let stub = emit::stub(dof);
             quote!(#error #stub)
         }
     }
+}
+
+/// For a DH-table TOML file too broken to read, the number of its `[[joints]]` tables: what the
+/// user's code most likely expects `DOF` to be.
+fn joints_of_dh_table(path: &Path) -> Option<usize> {
+    let text = std::fs::read_to_string(path).ok()?;
+    let is_dh =
+        path.extension().is_some_and(|e| e == "toml") && !text.lines().any(|l| l.trim_start().starts_with("urdf"));
+    is_dh.then(|| text.lines().filter(|l| l.trim() == "[[joints]]").count())
 }

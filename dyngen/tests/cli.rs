@@ -72,10 +72,10 @@ fn check_exit_codes() {
     assert!(String::from_utf8(out.stderr).unwrap().contains("robots/missing.toml"));
     assert_eq!(dyngen().args(["check"]).output().unwrap().status.code(), Some(2), "usage errors exit 2");
     assert_eq!(dyngen().args(["check", "robots/puma560.toml", "--tip", "x"]).output().unwrap().status.code(), Some(2));
-    assert_eq!(
-        dyngen().args(["equations", "robots/planar2.toml", "--term", "d21"]).output().unwrap().status.code(),
-        Some(2)
-    );
+    let out = dyngen().args(["equations", "robots/planar2.toml", "--term", "d13"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2), "a term out of range is a usage error");
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.contains("unknown term `d13`") && err.contains("indices from 1 to 2"), "{err}");
     std::fs::remove_dir_all(dir).ok();
 }
 

@@ -7,6 +7,8 @@
 // Index loops mirror the joint subscripts of the Newton-Euler recursion.
 #![allow(clippy::needless_range_loop)]
 
+pub mod synthetic;
+
 use dyngen::robot::{DhConvention, JointKind, Robot};
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, Vector3};
 

@@ -6,6 +6,8 @@
 // Index loops mirror the subscripts of d_ij.
 #![allow(clippy::needless_range_loop)]
 
+use std::fmt::Write as _;
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -32,8 +34,11 @@ struct Chain {
     #[arg(long)]
     base: Option<String>,
     /// URDF only: fixed-transform entries this close to an exact value snap to it.
-    #[arg(long, default_value_t = 1e-9)]
+    #[arg(long, default_value_t = dyngen::robot::DEFAULT_SNAP_TOLERANCE)]
     snap_tolerance: f64,
+    /// URDF only: gravity in the base frame, `x,y,z` in m/s^2 (default 0,0,-9.81).
+    #[arg(long, value_parser = parse_gravity, allow_hyphen_values = true)]
+    gravity: Option<[f64; 3]>,
     /// URDF only: report physically inconsistent inertias as warnings instead of errors.
     #[arg(long)]
     relax_physical_consistency: bool,
@@ -95,6 +100,16 @@ enum FormatArg {
     Latex,
 }
 
+/// `x,y,z`: three finite numbers.
+fn parse_gravity(text: &str) -> Result<[f64; 3], String> {
+    let values: Vec<f64> = text
+        .split(',')
+        .map(|v| v.trim().parse::<f64>().ok().filter(|x| x.is_finite()))
+        .collect::<Option<_>>()
+        .ok_or_else(|| format!("`{text}` is not three numbers x,y,z"))?;
+    values.try_into().map_err(|_| format!("`{text}` is not three numbers x,y,z"))
+}
+
 /// A failure and the exit status it maps to.
 enum Failure {
     Usage(String),
@@ -104,7 +119,18 @@ enum Failure {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match run(cli.command) {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(text) => {
+            // A reader that stops early (`dyngen equations .. | head`) closes the pipe: that is
+            // not an error worth a message, and never a panic.
+            match std::io::stdout().lock().write_all(text.as_bytes()) {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("dyngen: cannot write the output: {e}");
+                    ExitCode::from(2)
+                }
+            }
+        }
         Err(Failure::Usage(msg)) => {
             eprintln!("dyngen: {msg}");
             ExitCode::from(2)
@@ -123,22 +149,25 @@ fn load(file: &Path, chain: &Chain) -> Result<(Robot, f64), Failure> {
     if !is_urdf
         && (chain.tip.is_some()
             || chain.base.is_some()
-            || chain.snap_tolerance != 1e-9
+            || chain.gravity.is_some()
+            || chain.snap_tolerance != dyngen::robot::DEFAULT_SNAP_TOLERANCE
             || chain.relax_physical_consistency)
     {
         return Err(Failure::Usage(
-            "--tip, --base, --snap-tolerance and --relax-physical-consistency apply to URDF files only".into(),
+            "--tip, --base, --gravity, --snap-tolerance and --relax-physical-consistency apply to URDF files only (a TOML file sets them itself)".into(),
         ));
     }
-    if !(0.0..1e-3).contains(&chain.snap_tolerance) {
-        return Err(Failure::Usage("--snap-tolerance must be in [0, 1e-3)".into()));
+    if !(0.0..dyngen::robot::MAX_SNAP_TOLERANCE).contains(&chain.snap_tolerance) {
+        let max = dyngen::robot::MAX_SNAP_TOLERANCE;
+        return Err(Failure::Usage(format!("--snap-tolerance must be in [0, {max:e})")));
     }
+    let defaults = dyngen::UrdfOptions::default();
     let options = dyngen::UrdfOptions {
         tip: chain.tip.clone(),
         base: chain.base.clone(),
+        gravity: chain.gravity.unwrap_or(defaults.gravity),
         snap_tolerance: chain.snap_tolerance,
         strict_consistency: !chain.relax_physical_consistency,
-        ..Default::default()
     };
     let t0 = Instant::now();
     let dir = file.parent().unwrap_or(Path::new("."));
@@ -146,30 +175,28 @@ fn load(file: &Path, chain: &Chain) -> Result<(Robot, f64), Failure> {
     Ok((robot, t0.elapsed().as_secs_f64() * 1e3))
 }
 
-fn write_out(output: Option<&Path>, text: &str) -> Result<(), Failure> {
+/// The text for standard output: `text` itself, or nothing once it is written to `output`.
+fn write_out(output: Option<&Path>, text: String) -> Result<String, Failure> {
     match output {
-        Some(path) => {
-            std::fs::write(path, text).map_err(|e| Failure::Usage(format!("cannot write `{}`: {e}", path.display())))
-        }
-        None => {
-            print!("{text}");
-            Ok(())
-        }
+        Some(path) => std::fs::write(path, text)
+            .map(|()| String::new())
+            .map_err(|e| Failure::Usage(format!("cannot write `{}`: {e}", path.display()))),
+        None => Ok(text),
     }
 }
 
-fn run(command: Command) -> Result<(), Failure> {
+/// Runs a command; the text it returns goes to standard output.
+fn run(command: Command) -> Result<String, Failure> {
     match command {
         Command::Check { file, chain } => {
             let (robot, _) = load(&file, &chain)?;
             Model::new(&robot).check_regular(&robot).map_err(Failure::Invalid)?;
-            print!("{}", summary(&robot));
-            Ok(())
+            Ok(summary(&robot))
         }
         Command::Emit { file, output, nalgebra, chain } => {
             let (robot, _) = load(&file, &chain)?;
             let text = dyngen::generate_file(&robot, &Options { nalgebra }).map_err(Failure::Invalid)?;
-            write_out(output.as_deref(), &text)
+            write_out(output.as_deref(), text)
         }
         Command::Equations { file, format, term, precision, chain } => {
             let (robot, _) = load(&file, &chain)?;
@@ -178,9 +205,7 @@ fn run(command: Command) -> Result<(), Failure> {
                 FormatArg::Text => Format::Text,
                 FormatArg::Latex => Format::Latex,
             };
-            let out = text::render(&model, &term, format, precision as usize).map_err(Failure::Usage)?;
-            print!("{out}");
-            Ok(())
+            text::render(&model, &term, format, precision as usize).map_err(Failure::Usage)
         }
         Command::Stats { file, json, chain } => {
             let (robot, parse_ms) = load(&file, &chain)?;
@@ -195,6 +220,7 @@ fn run(command: Command) -> Result<(), Failure> {
             let times = [("parse", parse_ms), ("model", ms(t0, t1)), ("emit", ms(t1, t2)), ("format", ms(t2, t3))];
             let deps = model.mass_matrix_dependencies(text::EXPANSION_CAP);
             let n = model.dof;
+            let mut out = String::new();
             let joints = |mask: u64| (0..n).filter(|k| mask & (1 << k) != 0).map(|k| k + 1).collect::<Vec<_>>();
             if json {
                 let ops: serde_json::Map<String, serde_json::Value> = module
@@ -221,9 +247,10 @@ fn run(command: Command) -> Result<(), Failure> {
                     "lines": text.lines().count(),
                     "mass_matrix_dependencies": dep_map,
                 });
-                println!("{}", serde_json::to_string_pretty(&doc).expect("JSON values serialise"));
+                let _ = writeln!(out, "{}", serde_json::to_string_pretty(&doc).expect("JSON values serialise"));
             } else {
-                println!(
+                let _ = writeln!(
+                    out,
                     "{}: {} joints, {} graph nodes, {} lines of code",
                     robot.source,
                     n,
@@ -231,25 +258,28 @@ fn run(command: Command) -> Result<(), Failure> {
                     text.lines().count()
                 );
                 let t: Vec<String> = times.iter().map(|(k, v)| format!("{k} {v:.2} ms")).collect();
-                println!("generation: {}", t.join(", "));
-                println!();
-                println!(
+                let _ = writeln!(out, "generation: {}", t.join(", "));
+                out.push('\n');
+                let _ = writeln!(
+                    out,
                     "{:<18} {:>6} {:>6} {:>6} {:>5} {:>5} {:>4} {:>4} {:>5} {:>6}",
                     "function", "add", "sub", "mul", "div", "neg", "sin", "cos", "sqrt", "fma"
                 );
                 for s in &module.stats {
                     let o = s.ops;
-                    println!(
+                    let _ = writeln!(
+                        out,
                         "{:<18} {:>6} {:>6} {:>6} {:>5} {:>5} {:>4} {:>4} {:>5} {:>6}",
                         s.name, o.add, o.sub, o.mul, o.div, o.neg, o.sin, o.cos, o.sqrt, o.fma
                     );
                 }
-                println!();
-                println!("mass matrix dependencies (d_ij = f(q_min(i,j)+1 .. q_N)):");
+                out.push('\n');
+                let _ = writeln!(out, "mass matrix dependencies (d_ij = f(q_min(i,j)+1 .. q_N)):");
                 for i in 0..n {
                     for j in i..n {
                         let js: Vec<String> = joints(deps[i][j]).iter().map(|k| format!("q{k}")).collect();
-                        println!(
+                        let _ = writeln!(
+                            out,
                             "  d{}{}{}: {}",
                             i + 1,
                             if n >= 10 { "_" } else { "" },
@@ -259,7 +289,7 @@ fn run(command: Command) -> Result<(), Failure> {
                     }
                 }
             }
-            Ok(())
+            Ok(out)
         }
     }
 }
@@ -271,7 +301,8 @@ fn summary(robot: &Robot) -> String {
         Some(dyngen::robot::DhConvention::Modified) => "modified DH",
         None => "URDF chain",
     };
-    s += &format!("robot `{}`: {} joints, {conv}, gravity {:?}\n", robot.name, robot.dof(), robot.gravity);
+    let gravity: Vec<String> = robot.gravity.iter().map(|g| text::number(*g, 6)).collect();
+    s += &format!("robot `{}`: {} joints, {conv}, gravity [{}]\n", robot.name, robot.dof(), gravity.join(", "));
     s += &format!("  {:<3} {:<12} {:<10} {:>9}  {:<22} {}\n", "#", "name", "type", "mass (kg)", "limits", "actuator");
     let mut total = 0.0;
     for (i, j) in robot.joints.iter().enumerate() {
@@ -295,9 +326,10 @@ fn summary(robot: &Robot) -> String {
                 if a.has_friction() { "yes" } else { "no" }
             )
         };
-        s += &format!("  {:<3} {:<12} {:<10} {:>9}  {:<22} {}\n", i + 1, j.name, kind, j.inertial.mass, limits, act);
+        let mass = text::number(j.inertial.mass, 6);
+        s += &format!("  {:<3} {:<12} {:<10} {:>9}  {:<22} {}\n", i + 1, j.name, kind, mass, limits, act);
     }
-    s += &format!("total mass: {total} kg\n");
+    s += &format!("total mass: {} kg\n", text::number(total, 6));
     s += &list("welded", &robot.welded);
     s += &list("snapped constants", &robot.snapped);
     if robot.warnings.is_empty() {

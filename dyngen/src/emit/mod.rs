@@ -1,5 +1,6 @@
 //! Emission: the model as a Rust module of closed-form functions.
 
+mod blocks;
 mod program;
 mod rust;
 pub mod text;
@@ -230,9 +231,10 @@ pub fn module(robot: &Robot, model: &Model, options: &Options) -> Module {
 }
 
 /// The same API with stub bodies, emitted after a compile error so that the error is the only
-/// one. The functions are generic over the array length, so calls with any DOF type-check.
-pub fn stub(dof: usize) -> TokenStream {
-    let names: Vec<String> = (1..=dof).map(|i| format!("q{i}")).collect();
+/// one. `DOF` is the chain's when it is known (0 otherwise); the functions are generic over the
+/// array length, so calls with any DOF type-check.
+pub fn stub(dof: Option<usize>) -> TokenStream {
+    let names: Vec<String> = (1..=dof.unwrap_or(0)).map(|i| format!("q{i}")).collect();
     let mut tokens = header_items("(invalid robot file)", &names);
     for spec in &FUNCTIONS {
         let name = format_ident!("{}", spec.name);

@@ -50,9 +50,10 @@ struct Writer<'g> {
     plan: Schedule,
     names: Vec<Option<TokenStream>>,
     ops: Ops,
-    /// Statements written so far, partial sums among them.
-    stmts: Vec<TokenStream>,
-    partials: usize,
+    /// The sin/cos batch, when the body needs one.
+    prelude: Option<TokenStream>,
+    /// Bound values so far (partial sums among them), each `t<slot + 1> = expr`.
+    stmts: Vec<Binding>,
 }
 
 /// Sums longer than this are split into running partial sums: rustc's recursion over a long
@@ -65,7 +66,7 @@ const FMA_CHAIN: usize = 4;
 /// Writes the body that evaluates `roots`.
 pub fn body(g: &Graph, roots: &[Id]) -> Body {
     let plan = schedule(g, roots);
-    let mut w = Writer { g, names: vec![None; g.len()], ops: Ops::default(), plan, stmts: Vec::new(), partials: 0 };
+    let mut w = Writer { g, names: vec![None; g.len()], ops: Ops::default(), plan, prelude: None, stmts: Vec::new() };
     // Every sine and cosine in one batched call, which the compiler vectorises.
     let mut pairs = Vec::new();
     let mut args = Vec::new();
@@ -87,17 +88,29 @@ pub fn body(g: &Graph, roots: &[Id]) -> Body {
         w.ops.cos += 1;
     }
     if !pairs.is_empty() {
-        w.stmts.push(quote!(let [#(#pairs),*] = sin_cos([#(#args),*]);));
+        w.prelude = Some(quote!(let [#(#pairs),*] = sin_cos([#(#args),*]);));
     }
-    for (n, &id) in w.plan.bound.clone().iter().enumerate() {
-        let name = format_ident!("t{}", n + 1);
+    for &id in &w.plan.bound.clone() {
         let expr = w.expr(id);
-        w.stmts.push(quote!(let #name = #expr;));
-        w.names[id.index()] = Some(quote!(#name));
+        let slot = w.bind(expr);
+        w.names[id.index()] = Some(slot);
     }
-    let results = roots.iter().map(|&r| w.operand(r)).collect();
+    let results: Vec<TokenStream> = roots.iter().map(|&r| w.operand(r)).collect();
+    let mut stmts: Vec<TokenStream> = w.prelude.take().into_iter().collect();
+    stmts.extend(super::blocks::nest(std::mem::take(&mut w.stmts), &results));
     let reads = w.plan.reads.map(|m| m != 0);
-    Body { stmts: w.stmts, results, ops: w.ops, reads }
+    Body { stmts, results, ops: w.ops, reads }
+}
+
+/// The name of the temporary in a slot: `t1`, `t2`, ...
+pub(super) fn temporary(slot: usize) -> proc_macro2::Ident {
+    format_ident!("t{}", slot + 1)
+}
+
+/// One bound value of a body: `let t<slot + 1> = expr;`.
+pub(super) struct Binding {
+    pub slot: usize,
+    pub expr: TokenStream,
 }
 
 /// A float literal that reads back to the same f64 (shortest round-trip form).
@@ -302,10 +315,7 @@ impl Writer<'_> {
         }
         if long {
             for chain in &mut chains {
-                self.partials += 1;
-                let p = format_ident!("p{}", self.partials);
-                self.stmts.push(quote!(let #p = #chain;));
-                *chain = quote!(#p);
+                *chain = self.bind(chain.clone());
             }
         }
         while chains.len() > 1 {
@@ -359,14 +369,19 @@ impl Writer<'_> {
         acc.expect("a chain has one product at least")
     }
 
+    /// Binds a value to the next temporary `t<n>` and returns its name.
+    fn bind(&mut self, expr: TokenStream) -> TokenStream {
+        let slot = self.stmts.len();
+        self.stmts.push(Binding { slot, expr });
+        let name = temporary(slot);
+        quote!(#name)
+    }
+
     /// Binds the running sum to a partial-sum variable every [`MAX_SUM_TERMS`] terms.
     fn split_partial(&mut self, acc: &mut Option<TokenStream>, written: usize) {
         if written % MAX_SUM_TERMS == 0 {
             if let Some(a) = acc.take() {
-                self.partials += 1;
-                let p = format_ident!("p{}", self.partials);
-                self.stmts.push(quote!(let #p = #a;));
-                *acc = Some(quote!(#p));
+                *acc = Some(self.bind(a));
             }
         }
     }

@@ -276,24 +276,62 @@ impl Style {
     }
 }
 
-/// Renders the selected entries (all when `terms` is empty). Unknown names are an error
-/// that lists the valid ones.
+/// A term as the user names it: `d12` or `d21`, `c112`, `c_121` or `c_1_2_1`, `C12`, `G3`, `b3`,
+/// `tau3`, indices from 1. With ten joints or more the indices need `_` between them.
+fn parse_term(term: &str, n: usize) -> Option<(&'static str, Vec<usize>)> {
+    let (kind, rest) = [("tau", "tau"), ("c_", "c"), ("d", "d"), ("c", "c"), ("C", "C"), ("G", "G"), ("b", "b")]
+        .iter()
+        .find_map(|(prefix, kind)| term.strip_prefix(prefix).map(|r| (*kind, r)))?;
+    let arity = match kind {
+        "c" => 3,
+        "d" | "C" => 2,
+        _ => 1,
+    };
+    let parts: Vec<&str> = if rest.contains('_') {
+        rest.split('_').collect()
+    } else if arity == 1 || n < 10 {
+        if arity == 1 { vec![rest] } else { rest.char_indices().map(|(i, c)| &rest[i..i + c.len_utf8()]).collect() }
+    } else {
+        return None;
+    };
+    let idx: Vec<usize> =
+        parts.iter().map(|p| p.parse::<usize>().ok().filter(|&i| (1..=n).contains(&i))).collect::<Option<_>>()?;
+    (idx.len() == arity).then(|| (kind, idx.iter().map(|i| i - 1).collect()))
+}
+
+/// Renders the selected entries (all when `terms` is empty). Symmetric entries can be named in
+/// either order (`d21` is d12, `c121` is c112); a Christoffel symbol that is exactly zero prints
+/// as `c_kij = 0`. Unknown names are an error that says how terms are named.
 pub fn render(model: &Model, terms: &[String], format: Format, precision: usize) -> Result<String, String> {
     let all = entries(model);
-    let selected: Vec<&Entry> = if terms.is_empty() {
-        all.iter().collect()
+    let n = model.dof;
+    let selected: Vec<Entry> = if terms.is_empty() {
+        all.clone()
     } else {
         let mut v = Vec::new();
         for t in terms {
-            match all.iter().find(|e| &e.name == t) {
-                Some(e) => v.push(e),
-                None => {
-                    let zero = all.iter().any(|e| e.name.starts_with('d')) && t.starts_with('c');
-                    let hint = if zero { " (a Christoffel symbol that is not listed is exactly zero)" } else { "" };
-                    return Err(format!(
-                        "unknown term `{t}`{hint}: terms are d<ij> (i <= j), c<kij> (i <= j), C<kj>, G<i>, b<i>, tau<i>, 1-based"
-                    ));
-                }
+            let Some((kind, ix)) = parse_term(t, n) else {
+                let sep = if n >= 10 { "_" } else { "" };
+                return Err(format!(
+                    "unknown term `{t}`: terms are d<i>{sep}<j>, c<k>{sep}<i>{sep}<j> (or c_<k>{sep}<i>{sep}<j>), C<k>{sep}<j>, G<i>, b<i> and tau<i>, with indices from 1 to {n}"
+                ));
+            };
+            // The entry under its canonical name: symmetric indices sorted.
+            let canonical = match kind {
+                "d" => format!("d{}", idx(n, &[ix[0].min(ix[1]), ix[0].max(ix[1])])),
+                "c" => format!("c_{}", idx(n, &[ix[0], ix[1].min(ix[2]), ix[1].max(ix[2])])),
+                _ => format!("{kind}{}", idx(n, &ix)),
+            };
+            let (name, latex) = match kind {
+                "d" => (format!("d{}", idx(n, &ix)), format!("d_{{{}}}", latex_idx(n, &ix))),
+                "c" => (format!("c_{}", idx(n, &ix)), format!("c_{{{},{},{}}}", ix[0] + 1, ix[1] + 1, ix[2] + 1)),
+                _ => (canonical.clone(), String::new()),
+            };
+            match all.iter().find(|e| e.name == canonical) {
+                Some(e) if kind == "d" || kind == "c" => v.push(Entry { name, latex, body: e.body.clone() }),
+                Some(e) => v.push(e.clone()),
+                // Only Christoffel symbols are left out of the list, and only when exactly zero.
+                None => v.push(Entry { name, latex, body: Body::Expr(model.graph.zero()) }),
             }
         }
         v
@@ -302,6 +340,7 @@ pub fn render(model: &Model, terms: &[String], format: Format, precision: usize)
     let g = &model.graph;
     let exprs: Vec<Id> =
         selected.iter().filter_map(|e| if let Body::Expr(id) = e.body { Some(id) } else { None }).collect();
+    let selected: Vec<&Entry> = selected.iter().collect();
     let polys = poly::expand(g, &exprs, EXPANSION_CAP);
     let mut bodies: Vec<Option<Poly>> = Vec::new();
     let mut fallback = Vec::new();

@@ -10,14 +10,25 @@ mod inertia;
 mod toml;
 #[cfg(feature = "urdf")]
 mod urdf;
+mod validate;
 
 pub use angle::Angle;
 pub use inertia::{Axis, Shape, combine};
 pub use toml::{parse_toml, parse_toml_in};
 #[cfg(feature = "urdf")]
 pub use urdf::parse_urdf;
+pub use validate::{MAX_COM_DISTANCE, MAX_JOINTS};
 
 use crate::error::Diagnostic;
+
+/// Gravity when a file or option does not say: 9.81 m/s^2 along -z of the base frame.
+pub const DEFAULT_GRAVITY: [f64; 3] = [0.0, 0.0, -9.81];
+
+/// The default of [`UrdfOptions::snap_tolerance`].
+pub const DEFAULT_SNAP_TOLERANCE: f64 = 1e-9;
+
+/// Snap tolerances must lie in `[0, MAX_SNAP_TOLERANCE)`: larger ones would change geometry.
+pub const MAX_SNAP_TOLERANCE: f64 = 1e-3;
 
 /// How to cut a chain out of a URDF tree.
 #[derive(Clone, Debug, PartialEq)]
@@ -42,8 +53,8 @@ impl Default for UrdfOptions {
         UrdfOptions {
             base: None,
             tip: None,
-            gravity: [0.0, 0.0, -9.81],
-            snap_tolerance: 1e-9,
+            gravity: DEFAULT_GRAVITY,
+            snap_tolerance: DEFAULT_SNAP_TOLERANCE,
             strict_consistency: true,
         }
     }
@@ -220,6 +231,10 @@ pub struct Robot {
     pub welded: Vec<String>,
     /// Constants of the fixed transforms that were snapped to exact values.
     pub snapped: Vec<String>,
+    /// Every file the description was read from, as opened: the robot file itself when it was
+    /// loaded from one, and the URDF a TOML file refers to. Generated code must be rebuilt
+    /// when any of them changes.
+    pub files: Vec<std::path::PathBuf>,
 }
 
 impl Robot {

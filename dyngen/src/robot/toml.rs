@@ -5,9 +5,9 @@ use std::ops::Range;
 use serde::Deserialize;
 use toml::Spanned;
 
-use super::inertia::{is_positive_semidefinite, principal_moments, triangle_violation};
+use super::validate::{self, Places};
 use super::{Actuator, Angle, Axis, Dh, DhConvention, Inertial, Joint, JointKind, Motor, Robot, Shape};
-use crate::error::{Diagnostic, Error};
+use crate::error::{Collector, Diagnostic, Error};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -82,39 +82,36 @@ struct RawActuator {
     back_emf: Option<Spanned<f64>>,
 }
 
-/// A centre of mass farther than this from its link frame (in metres) is taken for a units or
-/// frame mistake: an error unless the file relaxes physical consistency.
-pub(crate) const MAX_COM_DISTANCE: f64 = 5.0;
-
-/// Collects diagnostics against one source text.
-struct Ctxt<'a> {
-    file: &'a str,
-    src: &'a str,
-    errors: Vec<Diagnostic>,
-    warnings: Vec<Diagnostic>,
+/// Reading spanned TOML values into a [`Collector`], each fault at its span.
+trait Spans {
+    fn at(&mut self, span: &Range<usize>, message: impl Into<String>);
+    fn strictness(&mut self, key: &Option<Spanned<String>>) -> bool;
+    fn finite(&mut self, v: &Spanned<f64>, what: &str) -> f64;
+    fn vec3(&mut self, v: &Spanned<Vec<f64>>, what: &str) -> [f64; 3];
+    fn angle(&mut self, raw: &RawAngle, span: &Range<usize>, what: &str) -> Angle;
 }
 
-impl Ctxt<'_> {
+impl Spans for Collector<'_> {
+    fn at(&mut self, span: &Range<usize>, message: impl Into<String>) {
+        self.error(span.start, message);
+    }
+
     /// `physical_consistency = "error" | "warn"`: whether the consistency checks are errors.
     fn strictness(&mut self, key: &Option<Spanned<String>>) -> bool {
         match key.as_ref().map(|s| (s.get_ref().as_str(), s.span())) {
             None | Some(("error", _)) => true,
             Some(("warn", _)) => false,
             Some((other, span)) => {
-                self.error(&span, format!("`physical_consistency` must be \"error\" or \"warn\", found \"{other}\""));
+                self.at(&span, format!("`physical_consistency` must be \"error\" or \"warn\", found \"{other}\""));
                 true
             }
         }
     }
 
-    fn error(&mut self, span: &Range<usize>, message: impl Into<String>) {
-        self.errors.push(Diagnostic::at(self.file, self.src, span.start, message));
-    }
-
     fn finite(&mut self, v: &Spanned<f64>, what: &str) -> f64 {
         let x = *v.get_ref();
         if !x.is_finite() {
-            self.error(&v.span(), format!("{what} must be a finite number, found {x}"));
+            self.at(&v.span(), format!("{what} must be a finite number, found {x}"));
             return 0.0;
         }
         x
@@ -124,11 +121,11 @@ impl Ctxt<'_> {
         match v.get_ref().as_slice() {
             [x, y, z] if x.is_finite() && y.is_finite() && z.is_finite() => [*x, *y, *z],
             [_, _, _] => {
-                self.error(&v.span(), format!("{what} must hold finite numbers"));
+                self.at(&v.span(), format!("{what} must hold finite numbers"));
                 [0.0; 3]
             }
             other => {
-                self.error(&v.span(), format!("{what} must have 3 entries [x, y, z], found {}", other.len()));
+                self.at(&v.span(), format!("{what} must have 3 entries [x, y, z], found {}", other.len()));
                 [0.0; 3]
             }
         }
@@ -138,11 +135,11 @@ impl Ctxt<'_> {
         match raw {
             RawAngle::Number(x) if x.is_finite() => Angle::from_radians(*x),
             RawAngle::Number(x) => {
-                self.error(span, format!("{what} must be a finite angle, found {x}"));
+                self.at(span, format!("{what} must be a finite angle, found {x}"));
                 Angle::ZERO
             }
             RawAngle::Text(t) => Angle::parse(t).unwrap_or_else(|e| {
-                self.error(span, format!("{what}: {e}"));
+                self.at(span, format!("{what}: {e}"));
                 Angle::ZERO
             }),
         }
@@ -188,7 +185,8 @@ fn parse_urdf_based(src: &str, file: &str, dir: &std::path::Path) -> Result<Robo
         Err((d, Some(v))) => (v, d),
         Err((d, None)) => return Err(Error::new(d)),
     };
-    let mut cx = Ctxt { file, src, errors: early, warnings: Vec::new() };
+    let mut cx = Collector::new(file, src);
+    cx.errors = early;
     let mut options = super::UrdfOptions { tip: raw.tip.clone(), base: raw.base.clone(), ..Default::default() };
     if let Some(g) = &raw.gravity {
         options.gravity = cx.vec3(g, "`gravity`");
@@ -196,12 +194,12 @@ fn parse_urdf_based(src: &str, file: &str, dir: &std::path::Path) -> Result<Robo
     options.strict_consistency = cx.strictness(&raw.physical_consistency);
     if let Some(t) = &raw.snap_tolerance {
         options.snap_tolerance = cx.finite(t, "`snap_tolerance`");
-        if !(0.0..1e-3).contains(&options.snap_tolerance) {
-            cx.error(&t.span(), "`snap_tolerance` must be in [0, 1e-3)");
+        if !(0.0..super::MAX_SNAP_TOLERANCE).contains(&options.snap_tolerance) {
+            cx.at(&t.span(), format!("`snap_tolerance` must be in [0, {:e})", super::MAX_SNAP_TOLERANCE));
         }
     }
-    if !cx.errors.is_empty() {
-        return Err(Error::new(cx.errors));
+    if cx.failed() {
+        return Err(cx.into_error());
     }
     let rel = raw.urdf.get_ref();
     let path = dir.join(rel);
@@ -217,6 +215,7 @@ fn parse_urdf_based(src: &str, file: &str, dir: &std::path::Path) -> Result<Robo
         ))
     })?;
     let mut robot = urdf_robot(&urdf_src, &shown, &options, file, src, &raw.urdf)?;
+    robot.files.push(path);
     let names: Vec<String> = robot.joints.iter().map(|j| j.name.clone()).collect();
     let mut seen = Vec::new();
     for entry in &raw.joints {
@@ -224,21 +223,21 @@ fn parse_urdf_based(src: &str, file: &str, dir: &std::path::Path) -> Result<Robo
         let Some(k) = names.iter().position(|n| n == name) else {
             let refs: Vec<&str> = names.iter().map(String::as_str).collect();
             let hint = did_you_mean(name, &refs);
-            cx.error(
+            cx.at(
                 &entry.name.span(),
                 format!("joint `{name}` is not a movable joint of the chain (its joints: {}){hint}", names.join(", ")),
             );
             continue;
         };
         if seen.contains(&k) {
-            cx.error(&entry.name.span(), format!("joint `{name}` is given twice"));
+            cx.at(&entry.name.span(), format!("joint `{name}` is given twice"));
         }
         seen.push(k);
         let label = format!("joint `{name}`");
         robot.joints[k].actuator = actuator(&mut cx, &label, entry.actuator.get_ref());
     }
-    if !cx.errors.is_empty() {
-        return Err(Error::new(cx.errors));
+    if cx.failed() {
+        return Err(cx.into_error().with_dof(robot.dof()));
     }
     robot.name = raw.name.get_ref().clone();
     robot.source = file.to_string();
@@ -276,32 +275,33 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
         Err((d, Some(v))) => (v, d),
         Err((d, None)) => return Err(Error::new(d)),
     };
-    let mut cx = Ctxt { file, src, errors: early, warnings: Vec::new() };
+    let mut cx = Collector::new(file, src);
+    cx.errors = early;
 
     let name = raw.name.get_ref().trim().to_string();
     if name.is_empty() {
-        cx.error(&raw.name.span(), "`name` must not be empty");
+        cx.at(&raw.name.span(), "`name` must not be empty");
     }
     let convention = match raw.dh.get_ref().as_str() {
         "standard" => DhConvention::Standard,
         "modified" => DhConvention::Modified,
         other => {
             let hint = did_you_mean(other, &["standard", "modified"]);
-            cx.error(
+            cx.at(
                 &raw.dh.span(),
                 format!("unknown DH convention `{other}`: expected \"standard\" or \"modified\"{hint}"),
             );
             DhConvention::Standard
         }
     };
-    let gravity = raw.gravity.as_ref().map_or([0.0, 0.0, -9.81], |g| cx.vec3(g, "`gravity`"));
+    let gravity = raw.gravity.as_ref().map_or(super::DEFAULT_GRAVITY, |g| cx.vec3(g, "`gravity`"));
     let strict = cx.strictness(&raw.physical_consistency);
     if raw.joints.get_ref().is_empty() {
-        cx.error(&raw.joints.span(), "the robot needs at least one `[[joints]]` entry");
+        cx.at(&raw.joints.span(), "the robot needs at least one `[[joints]]` entry");
     }
-    if raw.joints.get_ref().len() > 64 {
-        cx.error(&raw.joints.span(), "at most 64 joints are supported");
-    }
+    validate::chain_length(&mut cx, raw.joints.get_ref().len(), || {
+        raw.joints.get_ref().get(validate::MAX_JOINTS).map(|j| j.kind.span().start)
+    });
 
     let mut joints = Vec::new();
     for (index, rj) in raw.joints.get_ref().iter().enumerate() {
@@ -310,12 +310,12 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
     for (i, j) in joints.iter().enumerate() {
         if let Some(first) = joints[..i].iter().position(|k| k.name == j.name) {
             let span = raw.joints.get_ref()[i].name.as_ref().map_or(raw.joints.get_ref()[i].kind.span(), |n| n.span());
-            cx.error(&span, format!("joint name `{}` is used twice (joints {} and {})", j.name, first + 1, i + 1));
+            cx.at(&span, format!("joint name `{}` is used twice (joints {} and {})", j.name, first + 1, i + 1));
         }
     }
 
-    if !cx.errors.is_empty() {
-        return Err(Error::new(cx.errors));
+    if cx.failed() {
+        return Err(cx.into_error().with_dof(joints.len()));
     }
     Ok(Robot {
         name,
@@ -326,17 +326,18 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
         warnings: cx.warnings,
         welded: Vec::new(),
         snapped: Vec::new(),
+        files: Vec::new(),
     })
 }
 
-fn joint(cx: &mut Ctxt<'_>, convention: DhConvention, strict: bool, index: usize, rj: &RawJoint) -> Joint {
+fn joint(cx: &mut Collector<'_>, convention: DhConvention, strict: bool, index: usize, rj: &RawJoint) -> Joint {
     let label = format!("joint {}", index + 1);
     let kind = match rj.kind.get_ref().as_str() {
         "revolute" => JointKind::Revolute,
         "prismatic" => JointKind::Prismatic,
         other => {
             let hint = did_you_mean(other, &["revolute", "prismatic"]);
-            cx.error(
+            cx.at(
                 &rj.kind.span(),
                 format!("{label}: unknown joint type `{other}`: expected \"revolute\" or \"prismatic\"{hint}"),
             );
@@ -345,7 +346,7 @@ fn joint(cx: &mut Ctxt<'_>, convention: DhConvention, strict: bool, index: usize
     };
     let name = match &rj.name {
         Some(n) if n.get_ref().trim().is_empty() => {
-            cx.error(&n.span(), format!("{label}: the joint name must not be empty"));
+            cx.at(&n.span(), format!("{label}: the joint name must not be empty"));
             String::new()
         }
         Some(n) => n.get_ref().clone(),
@@ -365,7 +366,7 @@ fn joint(cx: &mut Ctxt<'_>, convention: DhConvention, strict: bool, index: usize
             .iter()
             .map(|v| match (kind, v) {
                 (JointKind::Prismatic, RawAngle::Text(_)) => {
-                    cx.error(&span, format!("{label}: prismatic limits are lengths in metres, not angles"));
+                    cx.at(&span, format!("{label}: prismatic limits are lengths in metres, not angles"));
                     0.0
                 }
                 _ => cx.angle(v, &span, &format!("{label}: `limits`")).radians,
@@ -374,70 +375,44 @@ fn joint(cx: &mut Ctxt<'_>, convention: DhConvention, strict: bool, index: usize
         match values.as_slice() {
             [lo, hi] if lo < hi => Some([*lo, *hi]),
             [_, _] => {
-                cx.error(&span, format!("{label}: `limits` must be [lower, upper] with lower < upper"));
+                cx.at(&span, format!("{label}: `limits` must be [lower, upper] with lower < upper"));
                 None
             }
             _ => {
-                cx.error(&span, format!("{label}: `limits` must have two entries [lower, upper]"));
+                cx.at(&span, format!("{label}: `limits` must have two entries [lower, upper]"));
                 None
             }
         }
     });
 
     let mass = cx.finite(&rj.mass, &format!("{label}: `mass`"));
-    if mass < 0.0 {
-        cx.error(&rj.mass.span(), format!("{label}: `mass` must not be negative, found {mass}"));
-    }
     let com = cx.vec3(&rj.com, &format!("{label}: `com`"));
-    let reach = (com[0] * com[0] + com[1] * com[1] + com[2] * com[2]).sqrt();
-    if reach > MAX_COM_DISTANCE {
-        let msg = format!(
-            "{label}: the centre of mass is {reach} m from the link frame, outside any plausible link (more than {MAX_COM_DISTANCE} m); check the units"
-        );
-        if strict {
-            cx.error(
-                &rj.com.span(),
-                format!("{msg} (set physical_consistency = \"warn\" at the top of the file to accept it)"),
-            );
-        } else {
-            cx.warnings.push(Diagnostic::at(cx.file, cx.src, rj.com.span().start, msg).warning());
-        }
-    }
     let inertia = match (&rj.inertia, &rj.shape) {
         (Some(i), None) => inertia_tensor(cx, &label, i),
         (None, Some(s)) => shape(cx, &label, s).map_or([[0.0; 3]; 3], |s| s.inertia(mass)),
         (Some(_), Some(s)) => {
-            cx.error(&s.span(), format!("{label}: give either `inertia` or `shape`, not both"));
+            cx.at(&s.span(), format!("{label}: give either `inertia` or `shape`, not both"));
             [[0.0; 3]; 3]
         }
         (None, None) if mass == 0.0 => [[0.0; 3]; 3],
         (None, None) => {
-            cx.error(
+            cx.at(
                 &rj.mass.span(),
                 format!("{label}: a link with mass needs `inertia` or `shape` (for a point mass write inertia = {{ xx = 0, yy = 0, zz = 0 }})"),
             );
             [[0.0; 3]; 3]
         }
     };
-    let span = rj.inertia.as_ref().map_or(rj.mass.span(), |i| i.span());
-    let moments = principal_moments(&inertia);
-    if !is_positive_semidefinite(&moments) {
-        cx.error(
-            &span,
-            format!("{label}: the inertia tensor is not positive semi-definite (principal moments {moments:?})"),
-        );
-    } else if let Some(why) = triangle_violation(&moments) {
-        let msg = format!("{label}: the inertia tensor is not physically consistent: {why}");
-        if strict {
-            cx.error(&span, format!("{msg} (set physical_consistency = \"warn\" at the top of the file to accept it)"));
-        } else {
-            cx.warnings.push(Diagnostic::at(cx.file, cx.src, span.start, msg).warning());
-        }
-    }
+    let inertial = Inertial { mass, com, inertia };
+    let places = Places {
+        mass: rj.mass.span().start,
+        com: rj.com.span().start,
+        inertia: rj.inertia.as_ref().map_or(rj.mass.span(), |i| i.span()).start,
+    };
+    validate::inertial(cx, &label, &inertial, places, strict);
 
     let actuator = rj.actuator.as_ref().map_or_else(Actuator::default, |a| actuator(cx, &label, a.get_ref()));
     let (before, angle_offset, after) = Joint::dh_frames(convention, kind, &dh);
-    let inertial = Inertial { mass, com, inertia };
     Joint {
         name,
         kind,
@@ -453,17 +428,17 @@ fn joint(cx: &mut Ctxt<'_>, convention: DhConvention, strict: bool, index: usize
     }
 }
 
-fn inertia_tensor(cx: &mut Ctxt<'_>, label: &str, i: &Spanned<RawInertia>) -> [[f64; 3]; 3] {
+fn inertia_tensor(cx: &mut Collector<'_>, label: &str, i: &Spanned<RawInertia>) -> [[f64; 3]; 3] {
     let r = i.get_ref();
     let values = [r.xx, r.yy, r.zz, r.xy, r.xz, r.yz];
     if values.iter().any(|v| !v.is_finite()) {
-        cx.error(&i.span(), format!("{label}: `inertia` must hold finite numbers"));
+        cx.at(&i.span(), format!("{label}: `inertia` must hold finite numbers"));
         return [[0.0; 3]; 3];
     }
     [[r.xx, r.xy, r.xz], [r.xy, r.yy, r.yz], [r.xz, r.yz, r.zz]]
 }
 
-fn shape(cx: &mut Ctxt<'_>, label: &str, s: &Spanned<RawShape>) -> Option<Shape> {
+fn shape(cx: &mut Collector<'_>, label: &str, s: &Spanned<RawShape>) -> Option<Shape> {
     let r = s.get_ref();
     let span = s.span();
     let axis = match r.axis.as_str() {
@@ -471,7 +446,7 @@ fn shape(cx: &mut Ctxt<'_>, label: &str, s: &Spanned<RawShape>) -> Option<Shape>
         "y" => Axis::Y,
         "z" => Axis::Z,
         other => {
-            cx.error(&span, format!("{label}: shape axis must be \"x\", \"y\" or \"z\", found \"{other}\""));
+            cx.at(&span, format!("{label}: shape axis must be \"x\", \"y\" or \"z\", found \"{other}\""));
             return None;
         }
     };
@@ -485,10 +460,7 @@ fn shape(cx: &mut Ctxt<'_>, label: &str, s: &Spanned<RawShape>) -> Option<Shape>
         "cylinder" => (&["radius", "length"], |axis, v| Shape::Cylinder { axis, length: v[0], radius: v[3] }),
         other => {
             let hint = did_you_mean(other, &["rod", "box", "cylinder"]);
-            cx.error(
-                &span,
-                format!("{label}: unknown shape `{other}`: expected \"rod\", \"box\" or \"cylinder\"{hint}"),
-            );
+            cx.at(&span, format!("{label}: unknown shape `{other}`: expected \"rod\", \"box\" or \"cylinder\"{hint}"));
             return None;
         }
     };
@@ -496,18 +468,15 @@ fn shape(cx: &mut Ctxt<'_>, label: &str, s: &Spanned<RawShape>) -> Option<Shape>
     for (field, value) in fields {
         match (needed.contains(&field), value) {
             (true, None) => {
-                cx.error(&span, format!("{label}: a {} shape needs `{field}`", r.kind));
+                cx.at(&span, format!("{label}: a {} shape needs `{field}`", r.kind));
                 ok = false;
             }
             (true, Some(v)) if !(v.is_finite() && v > 0.0) => {
-                cx.error(&span, format!("{label}: shape `{field}` must be a positive finite number, found {v}"));
+                cx.at(&span, format!("{label}: shape `{field}` must be a positive finite number, found {v}"));
                 ok = false;
             }
             (false, Some(_)) => {
-                cx.error(
-                    &span,
-                    format!("{label}: a {} shape has no `{field}` (it takes {})", r.kind, needed.join(", ")),
-                );
+                cx.at(&span, format!("{label}: a {} shape has no `{field}` (it takes {})", r.kind, needed.join(", ")));
                 ok = false;
             }
             _ => {}
@@ -517,13 +486,13 @@ fn shape(cx: &mut Ctxt<'_>, label: &str, s: &Spanned<RawShape>) -> Option<Shape>
     ok.then(|| shape(axis, v))
 }
 
-fn actuator(cx: &mut Ctxt<'_>, label: &str, a: &RawActuator) -> Actuator {
+fn actuator(cx: &mut Collector<'_>, label: &str, a: &RawActuator) -> Actuator {
     let mut out = Actuator::default();
-    let nonneg = |cx: &mut Ctxt<'_>, v: &Option<Spanned<f64>>, what: &str, default: f64| -> f64 {
+    let nonneg = |cx: &mut Collector<'_>, v: &Option<Spanned<f64>>, what: &str, default: f64| -> f64 {
         v.as_ref().map_or(default, |v| {
             let x = cx.finite(v, &format!("{label}: actuator `{what}`"));
             if x < 0.0 {
-                cx.error(&v.span(), format!("{label}: actuator `{what}` must not be negative, found {x}"));
+                cx.at(&v.span(), format!("{label}: actuator `{what}` must not be negative, found {x}"));
             }
             x
         })
@@ -533,17 +502,17 @@ fn actuator(cx: &mut Ctxt<'_>, label: &str, a: &RawActuator) -> Actuator {
     if let Some(n) = &a.gear_ratio {
         out.gear_ratio = cx.finite(n, &format!("{label}: actuator `gear_ratio`"));
         if out.gear_ratio == 0.0 {
-            cx.error(&n.span(), format!("{label}: actuator `gear_ratio` must not be zero"));
+            cx.at(&n.span(), format!("{label}: actuator `gear_ratio` must not be zero"));
         }
     }
     if let Some(c) = &a.coulomb {
         match c.get_ref().as_slice() {
             [p, m] if p.is_finite() && m.is_finite() && *p >= 0.0 && *m <= 0.0 => out.coulomb = [*p, *m],
-            [_, _] => cx.error(
+            [_, _] => cx.at(
                 &c.span(),
                 format!("{label}: actuator `coulomb` = [c_plus, c_minus] must be finite with c_plus >= 0 and c_minus <= 0 (friction opposes motion)"),
             ),
-            _ => cx.error(&c.span(), format!("{label}: actuator `coulomb` must have two entries [c_plus, c_minus]")),
+            _ => cx.at(&c.span(), format!("{label}: actuator `coulomb` must have two entries [c_plus, c_minus]")),
         }
     }
     // The DC motor's electrical constants come together or not at all.
@@ -556,14 +525,14 @@ fn actuator(cx: &mut Ctxt<'_>, label: &str, a: &RawActuator) -> Actuator {
             let v = v.as_ref().expect("given");
             let x = cx.finite(v, &format!("{label}: actuator `{key}`"));
             if x <= 0.0 {
-                cx.error(&v.span(), format!("{label}: actuator `{key}` must be positive, found {x}"));
+                cx.at(&v.span(), format!("{label}: actuator `{key}` must be positive, found {x}"));
             }
             *slot = x;
         }
         out.motor = Some(Motor { resistance: values[0], torque_constant: values[1], back_emf: values[2] });
     } else if let Some((_, Some(v))) = electrical.iter().find(|(_, v)| v.is_some()) {
         let missing: Vec<&str> = electrical.iter().filter(|(_, v)| v.is_none()).map(|(k, _)| *k).collect();
-        cx.error(
+        cx.at(
             &v.span(),
             format!(
                 "{label}: the DC-motor model needs `resistance`, `torque_constant` and `back_emf` together; missing {}",

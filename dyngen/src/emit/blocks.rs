@@ -1,0 +1,213 @@
+//! Straight-line code as nested blocks of bounded size.
+//!
+//! Every `let` opens a lexical scope nested inside the one before it, and debug info nests its
+//! scopes the same way. LLVM walks them recursively (`DwarfCompileUnit::createAndAddScopeChildren`)
+//! and overflows rustc's stack at about 2,500 levels (measured), so a long function written as
+//! one run of `let`s crashes every build with debug info. Here the bindings are grouped into
+//! blocks of at most [`FANOUT`] statements, each block evaluating to the values used after it,
+//! and the blocks into blocks in turn:
+//!
+//! ```text
+//! let (t3, t7) = {
+//!     let t1 = ..;
+//!     ..
+//!     (t3, t7)
+//! };
+//! ```
+//!
+//! The nesting depth is then at most `FANOUT` per level, and the levels grow with the
+//! logarithm of the size. The values stay plain `let`
+//! bindings, which rustc and LLVM handle as cheaply as before (a work array, which also bounds
+//! the depth, measured 3 to 13 times slower to compile in release).
+
+use std::collections::BTreeSet;
+
+use proc_macro2::{TokenStream, TokenTree};
+use quote::quote;
+
+use super::rust::{Binding, temporary};
+
+/// The most statements or blocks one block holds. A function with up to this many bindings is
+/// written flat; 3 levels hold 16.7 million, at most 768 scopes deep, well below the ~2,500
+/// that crash.
+pub const FANOUT: usize = 256;
+
+/// A run of statements that binds some values and leaves `defines` visible after it.
+struct Unit {
+    /// The first statement after it, as an index into the bindings.
+    end: usize,
+    /// The slots it leaves bound, ascending.
+    defines: Vec<usize>,
+    tokens: TokenStream,
+}
+
+/// The slots of the temporaries an expression reads.
+fn reads(ts: &TokenStream, out: &mut BTreeSet<usize>) {
+    for t in ts.clone() {
+        match t {
+            TokenTree::Ident(i) => {
+                let s = i.to_string();
+                if let Some(n) = s.strip_prefix('t').and_then(|d| d.parse::<usize>().ok()) {
+                    if n > 0 {
+                        out.insert(n - 1);
+                    }
+                }
+            }
+            TokenTree::Group(g) => reads(&g.stream(), out),
+            _ => {}
+        }
+    }
+}
+
+/// The statements that bind `bindings` (in order, each reading only earlier ones), nested so
+/// that every value `results` read is bound at the top level.
+pub fn nest(bindings: Vec<Binding>, results: &[TokenStream]) -> Vec<TokenStream> {
+    let n = bindings.len();
+    // The last statement that reads each slot; n for the results.
+    let mut last_use = vec![0usize; n];
+    for (k, b) in bindings.iter().enumerate() {
+        debug_assert_eq!(b.slot, k, "bindings are numbered in order");
+        let mut used = BTreeSet::new();
+        reads(&b.expr, &mut used);
+        for s in used {
+            last_use[s] = last_use[s].max(k);
+        }
+    }
+    let mut used = BTreeSet::new();
+    for r in results {
+        reads(r, &mut used);
+    }
+    for s in used {
+        last_use[s] = n;
+    }
+    let mut units: Vec<Unit> = bindings
+        .into_iter()
+        .map(|b| {
+            let (name, expr) = (temporary(b.slot), b.expr);
+            Unit { end: b.slot + 1, defines: vec![b.slot], tokens: quote!(let #name = #expr;) }
+        })
+        .collect();
+    while units.len() > FANOUT {
+        let mut grouped = Vec::with_capacity(units.len().div_ceil(FANOUT));
+        let mut rest = units.into_iter().peekable();
+        while rest.peek().is_some() {
+            let chunk: Vec<Unit> = rest.by_ref().take(FANOUT).collect();
+            let end = chunk.last().expect("a chunk holds a unit").end;
+            let defines: Vec<usize> =
+                chunk.iter().flat_map(|u| &u.defines).copied().filter(|&s| last_use[s] >= end).collect();
+            let names: Vec<_> = defines.iter().map(|&s| temporary(s)).collect();
+            let body = chunk.into_iter().map(|u| u.tokens);
+            let tokens = match names.as_slice() {
+                // Every bound value is read somewhere; a block whose values all die inside it
+                // computes nothing anyone reads.
+                [] => TokenStream::new(),
+                [one] => quote!(let #one = { #(#body)* #one };),
+                _ => quote!(let (#(#names),*) = { #(#body)* (#(#names),*) };),
+            };
+            grouped.push(Unit { end, defines, tokens });
+        }
+        units = grouped;
+    }
+    units.into_iter().map(|u| u.tokens).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::collections::HashMap;
+
+    /// A tiny interpreter of what `nest` writes: `let` of a name or a tuple, blocks with a tail,
+    /// `a + b`, names and literals. A read of a name that is not in scope fails the test.
+    fn eval(e: &syn::Expr, scopes: &mut Vec<HashMap<String, f64>>) -> Vec<f64> {
+        match e {
+            syn::Expr::Lit(l) => match &l.lit {
+                syn::Lit::Float(f) => vec![f.base10_parse().unwrap()],
+                other => panic!("unexpected literal {}", quote!(#other)),
+            },
+            syn::Expr::Path(p) => {
+                let name = p.path.get_ident().unwrap().to_string();
+                let v = scopes
+                    .iter()
+                    .rev()
+                    .find_map(|s| s.get(&name))
+                    .unwrap_or_else(|| panic!("`{name}` read out of scope"));
+                vec![*v]
+            }
+            syn::Expr::Binary(b) => vec![eval(&b.left, scopes)[0] + eval(&b.right, scopes)[0]],
+            syn::Expr::Tuple(t) => t.elems.iter().map(|x| eval(x, scopes)[0]).collect(),
+            syn::Expr::Block(b) => block(&b.block, scopes),
+            other => panic!("unexpected expression {}", quote!(#other)),
+        }
+    }
+
+    fn block(b: &syn::Block, scopes: &mut Vec<HashMap<String, f64>>) -> Vec<f64> {
+        scopes.push(HashMap::new());
+        let mut value = Vec::new();
+        for stmt in &b.stmts {
+            match stmt {
+                syn::Stmt::Local(l) => {
+                    let v = eval(&l.init.as_ref().unwrap().expr, scopes);
+                    let names: Vec<String> = match &l.pat {
+                        syn::Pat::Ident(i) => vec![i.ident.to_string()],
+                        syn::Pat::Tuple(t) => t.elems.iter().map(|p| quote!(#p).to_string()).collect(),
+                        other => panic!("unexpected pattern {}", quote!(#other)),
+                    };
+                    assert_eq!(names.len(), v.len());
+                    scopes.last_mut().unwrap().extend(names.into_iter().zip(v));
+                }
+                syn::Stmt::Expr(e, None) => value = eval(e, scopes),
+                other => panic!("unexpected statement {}", quote!(#other)),
+            }
+        }
+        scopes.pop();
+        value
+    }
+
+    fn depth(ts: &TokenStream) -> usize {
+        ts.clone()
+            .into_iter()
+            .map(|t| match t {
+                TokenTree::Group(g) if g.delimiter() == proc_macro2::Delimiter::Brace => 1 + depth(&g.stream()),
+                TokenTree::Group(g) => depth(&g.stream()),
+                _ => 0,
+            })
+            .max()
+            .unwrap_or(0)
+    }
+
+    #[test]
+    fn nested_blocks_compute_what_the_flat_bindings_compute() {
+        for n in [1, 2, 255, 256, 257, 65535, 65537, 70000] {
+            // t_k = t_{k-1} + t_{k/2}: reads reach back both near and far.
+            let mut flat = vec![1.0f64];
+            let bindings: Vec<Binding> = (0..n)
+                .map(|k| {
+                    let expr = if k == 0 {
+                        quote!(1.0)
+                    } else {
+                        flat.push(flat[k - 1] + flat[k / 2]);
+                        let (a, b) = (temporary(k - 1), temporary(k / 2));
+                        quote!(#a + #b)
+                    };
+                    Binding { slot: k, expr }
+                })
+                .collect();
+            let (last, first, mid) = (temporary(n - 1), temporary(0), temporary(n / 3));
+            let results = [quote!(#last), quote!(#first), quote!(#mid)];
+            let stmts = nest(bindings, &results);
+            assert!(stmts.len() <= FANOUT, "n = {n}");
+            let code = quote!({ #(#stmts)* (#(#results),*) });
+            let levels = if n <= FANOUT {
+                1
+            } else if n <= FANOUT * FANOUT {
+                2
+            } else {
+                3
+            };
+            assert_eq!(depth(&code), levels, "n = {n}: nesting grows with the logarithm of the size");
+            let parsed: syn::Block = syn::parse2(code).expect("valid Rust");
+            let got = block(&parsed, &mut Vec::new());
+            assert_eq!(got, vec![flat[n - 1], flat[0], flat[n / 3]], "n = {n}");
+        }
+    }
+}

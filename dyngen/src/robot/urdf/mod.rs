@@ -1,0 +1,615 @@
+//! URDF import: the kinematic tree, the chain from a base to a tip, fixed joints merged, side
+//! branches welded, and every joint put in the form `P M(q) S`.
+//!
+//! In named steps: [`read`] the XML into located elements, resolve the tree, find the path
+//! from base to tip, gather the links into one body per movable joint, and check.
+
+mod read;
+
+use std::collections::BTreeMap;
+
+use super::validate::{self, Places};
+use super::{Frame, IDENTITY, Inertial, Joint, JointFriction, JointKind, Robot, UrdfOptions, combine, frame_mul};
+use crate::error::{Collector, Error};
+use read::{Kind, Urdf};
+
+const EXACT: [f64; 9] = [
+    0.0,
+    1.0,
+    -1.0,
+    0.5,
+    -0.5,
+    std::f64::consts::FRAC_1_SQRT_2,
+    -std::f64::consts::FRAC_1_SQRT_2,
+    0.866_025_403_784_438_6,
+    -0.866_025_403_784_438_6,
+];
+
+/// Snaps near-exact entries of a transform, recording what changed.
+fn snap(mut t: Frame, tol: f64, what: &str, log: &mut Vec<String>) -> Frame {
+    for (i, row) in t.iter_mut().enumerate().take(3) {
+        for (j, v) in row.iter_mut().enumerate() {
+            // Rotation entries snap to exact trig values, translations only to 0.
+            let candidates: &[f64] = if j < 3 { &EXACT } else { &EXACT[..1] };
+            if let Some(&c) = candidates.iter().find(|&&c| (*v - c).abs() <= tol && *v != c) {
+                log.push(format!("{what}: entry ({}, {}) {:e} -> {c}", i + 1, j + 1, *v));
+                *v = c;
+            }
+        }
+    }
+    t
+}
+
+/// A rotation that maps the z axis to the unit vector `u`.
+fn z_to(u: [f64; 3]) -> Frame {
+    let [x, y, z] = u;
+    let s = (x * x + y * y).sqrt();
+    if s == 0.0 {
+        return if z > 0.0 {
+            IDENTITY
+        } else {
+            [[1.0, 0.0, 0.0, 0.0], [0.0, -1.0, 0.0, 0.0], [0.0, 0.0, -1.0, 0.0], [0.0, 0.0, 0.0, 1.0]]
+        };
+    }
+    // Rodrigues about k = (z x u) / |z x u| = (-y, x, 0) / s, by the angle with cos z, sin s.
+    let (kx, ky) = (-y / s, x / s);
+    let (c, v) = (z, 1.0 - z);
+    [
+        [c + kx * kx * v, kx * ky * v, ky * s, 0.0],
+        [kx * ky * v, c + ky * ky * v, -kx * s, 0.0],
+        [-ky * s, kx * s, c, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ]
+}
+
+fn transpose_rotation(t: &Frame) -> Frame {
+    let mut out = IDENTITY;
+    for i in 0..3 {
+        for j in 0..3 {
+            out[i][j] = t[j][i];
+        }
+    }
+    out
+}
+
+/// A link's inertial data in its link frame (a link without `<inertial>` has none).
+fn link_inertial(link: &read::Link) -> Inertial {
+    match &link.inertial {
+        None => Inertial { mass: 0.0, com: [0.0; 3], inertia: [[0.0; 3]; 3] },
+        Some(i) => combine(&[(i.origin, Inertial { mass: i.mass, com: [0.0; 3], inertia: i.tensor })]),
+    }
+}
+
+/// Reads a robot from URDF text. `file` names the source in diagnostics.
+pub fn parse_urdf(src: &str, file: &str, options: &UrdfOptions) -> Result<Robot, Error> {
+    let mut cx = Collector::new(file, src);
+    let urdf = read::read(&mut cx, src);
+    let urdf = match urdf {
+        Some(u) if !cx.failed() => u,
+        _ => return Err(cx.into_error()),
+    };
+    let tree = Tree::resolve(&mut cx, &urdf);
+    if cx.failed() {
+        return Err(cx.into_error());
+    }
+    let Some(path) = tree.path(&mut cx, options) else {
+        return Err(cx.into_error());
+    };
+    let chain = tree.chain(&mut cx, &path, options);
+    for link in &tree.urdf.links {
+        check_link(&mut cx, link, options.strict_consistency);
+    }
+    if options.gravity.iter().any(|g| !g.is_finite()) {
+        cx.file_error("gravity must be finite");
+    }
+    if cx.failed() {
+        return Err(cx.into_error().with_dof(chain.joints.len()));
+    }
+    Ok(Robot {
+        name: urdf.name.clone(),
+        source: file.to_string(),
+        convention: None,
+        gravity: options.gravity,
+        joints: chain.joints,
+        warnings: cx.warnings,
+        welded: chain.welded,
+        snapped: chain.snapped,
+        files: Vec::new(),
+    })
+}
+
+fn check_link(cx: &mut Collector<'_>, link: &read::Link, strict: bool) {
+    if let Some(i) = &link.inertial {
+        let places = Places { mass: i.mass_at, com: i.origin_at, inertia: i.inertia_at };
+        validate::inertial(cx, &format!("link `{}`", link.name), &link_inertial(link), places, strict);
+    }
+}
+
+/// The kinematic tree: which joint is each link's parent, and which joints hang below it.
+struct Tree<'u> {
+    urdf: &'u Urdf,
+    link_index: BTreeMap<&'u str, usize>,
+    parent_joint: Vec<Option<usize>>,
+    children: Vec<Vec<usize>>,
+    root: usize,
+}
+
+/// The chain cut out of the tree.
+struct Chain {
+    joints: Vec<Joint>,
+    welded: Vec<String>,
+    snapped: Vec<String>,
+}
+
+impl<'u> Tree<'u> {
+    /// Links the joints to their links and finds the root. Faults: duplicate links, joints
+    /// to missing links, links with two parents, unsupported joint types, axes with no
+    /// direction, several roots, cycles.
+    fn resolve(cx: &mut Collector<'_>, urdf: &'u Urdf) -> Tree<'u> {
+        let n = urdf.links.len();
+        let mut link_index: BTreeMap<&str, usize> = BTreeMap::new();
+        for (i, l) in urdf.links.iter().enumerate() {
+            if link_index.insert(l.name.as_str(), i).is_some() {
+                cx.error(l.at, format!("link `{}` is defined twice", l.name));
+            }
+        }
+        let mut joint_names: BTreeMap<&str, usize> = BTreeMap::new();
+        let mut parent_joint: Vec<Option<usize>> = vec![None; n];
+        let mut children: Vec<Vec<usize>> = vec![Vec::new(); n];
+        for (ji, j) in urdf.joints.iter().enumerate() {
+            if joint_names.insert(j.name.as_str(), ji).is_some() {
+                cx.error(j.at, format!("joint `{}` is defined twice", j.name));
+            }
+            let names: Vec<&str> = link_index.keys().copied().collect();
+            let find = |cx: &mut Collector<'_>, name: &str, at: usize| -> Option<usize> {
+                let found = link_index.get(name).copied();
+                if found.is_none() {
+                    let hint = super::toml::did_you_mean(name, &names);
+                    cx.error(at, format!("joint `{}` refers to link `{name}`, which does not exist{hint}", j.name));
+                }
+                found
+            };
+            let (p, c) = (find(cx, &j.parent, j.parent_at), find(cx, &j.child, j.child_at));
+            let (Some(p), Some(c)) = (p, c) else { continue };
+            if let Some(other) = parent_joint[c] {
+                cx.error(
+                    j.child_at,
+                    format!(
+                        "joint `{}`: link `{}` already has parent joint `{}`: a link has one parent",
+                        j.name, j.child, urdf.joints[other].name
+                    ),
+                );
+                continue;
+            }
+            parent_joint[c] = Some(ji);
+            children[p].push(ji);
+            if matches!(j.kind, Kind::Floating | Kind::Planar) {
+                cx.error(
+                    j.kind_at,
+                    format!(
+                        "joint `{}`: type {} is not supported: use revolute, continuous, prismatic or fixed",
+                        j.name,
+                        j.kind.name()
+                    ),
+                );
+            }
+            if j.kind.movable() {
+                let u = j.axis;
+                let norm = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt();
+                if norm <= 1e-12 {
+                    cx.error(j.axis_at, format!("joint `{}`: axis {u:?} has no direction", j.name));
+                }
+            }
+        }
+        let roots: Vec<usize> = (0..n).filter(|&l| parent_joint[l].is_none()).collect();
+        match roots.as_slice() {
+            [] if n > 0 => cx.file_error("the links form a cycle: no link is the root"),
+            [] => cx.file_error("the URDF has no links"),
+            [_] => {}
+            many => {
+                let names: Vec<&str> = many.iter().map(|&l| urdf.links[l].name.as_str()).collect();
+                cx.error(
+                    urdf.links[many[1]].at,
+                    format!(
+                        "link `{}`: the URDF has several roots ({}): every link but one must be the child of a joint",
+                        urdf.links[many[1]].name,
+                        names.join(", ")
+                    ),
+                );
+            }
+        }
+        let root = roots.first().copied().unwrap_or(0);
+        let tree = Tree { urdf, link_index, parent_joint, children, root };
+        if cx.failed() {
+            return tree;
+        }
+        // Every link must hang from the root: anything else sits on a cycle.
+        let mut reach = vec![false; n];
+        let mut stack = vec![root];
+        while let Some(l) = stack.pop() {
+            reach[l] = true;
+            stack.extend(tree.children[l].iter().map(|&j| tree.child_of(j)));
+        }
+        for (l, r) in reach.iter().enumerate() {
+            if !r {
+                let link = &urdf.links[l];
+                cx.error(
+                    link.at,
+                    format!("link `{}` is not connected to the root (its joints form a cycle)", link.name),
+                );
+            }
+        }
+        tree
+    }
+
+    fn child_of(&self, j: usize) -> usize {
+        self.link_index[self.urdf.joints[j].child.as_str()]
+    }
+
+    fn parent_of(&self, j: usize) -> usize {
+        self.link_index[self.urdf.joints[j].parent.as_str()]
+    }
+
+    fn movable(&self, j: usize) -> bool {
+        self.urdf.joints[j].kind.movable()
+    }
+
+    /// Whether any movable joint hangs below link `l`.
+    fn has_movable(&self, l: usize) -> bool {
+        let mut stack = vec![l];
+        while let Some(x) = stack.pop() {
+            for &j in &self.children[x] {
+                if self.movable(j) {
+                    return true;
+                }
+                stack.push(self.child_of(j));
+            }
+        }
+        false
+    }
+
+    /// Whether joint j leads towards a movable joint.
+    fn leads_on(&self, j: usize) -> bool {
+        self.movable(j) || self.has_movable(self.child_of(j))
+    }
+
+    fn find_link(&self, cx: &mut Collector<'_>, name: &str, what: &str) -> Option<usize> {
+        let found = self.link_index.get(name).copied();
+        if found.is_none() {
+            let names: Vec<&str> = self.link_index.keys().copied().collect();
+            let hint = super::toml::did_you_mean(name, &names);
+            cx.file_error(format!("{what} link `{name}` does not exist{hint}"));
+        }
+        found
+    }
+
+    /// The base link and the joints on the path from the base to the tip (or, without a tip,
+    /// down the only branch that has movable joints).
+    fn path(&self, cx: &mut Collector<'_>, options: &UrdfOptions) -> Option<(usize, Vec<usize>)> {
+        let base = match &options.base {
+            Some(b) => self.find_link(cx, b, "base"),
+            None => Some(self.root),
+        };
+        let tip = options.tip.as_ref().map(|t| self.find_link(cx, t, "tip"));
+        let base = base?;
+        let mut path = Vec::new();
+        match tip {
+            Some(None) => return None,
+            Some(Some(t)) => {
+                let mut l = t;
+                while l != base {
+                    let Some(j) = self.parent_joint[l] else {
+                        let (b, t) = (&self.urdf.links[base].name, &self.urdf.links[t].name);
+                        cx.file_error(format!("tip link `{t}` does not hang below base link `{b}`"));
+                        return None;
+                    };
+                    path.push(j);
+                    l = self.parent_of(j);
+                }
+                path.reverse();
+            }
+            None => {
+                let mut l = base;
+                loop {
+                    let branches: Vec<usize> = self.children[l].iter().copied().filter(|&j| self.leads_on(j)).collect();
+                    match branches.as_slice() {
+                        [] => break,
+                        [j] => {
+                            path.push(*j);
+                            l = self.child_of(*j);
+                        }
+                        many => {
+                            let list: Vec<String> = many
+                                .iter()
+                                .map(|&j| {
+                                    // The deepest link down each branch, as a tip suggestion.
+                                    let mut end = self.child_of(j);
+                                    while let Some(&next) = self.children[end].iter().find(|&&k| self.leads_on(k)) {
+                                        end = self.child_of(next);
+                                    }
+                                    let joint = &self.urdf.joints[j].name;
+                                    format!("joint `{joint}` towards link `{}`", self.urdf.links[end].name)
+                                })
+                                .collect();
+                            let link = &self.urdf.links[l];
+                            cx.error(
+                                link.at,
+                                format!(
+                                    "link `{}`: the tree branches here through movable joints: {}. Name the chain's end with tip = \"<link>\" (tip = \"{}\" welds the branches at their zero position)",
+                                    link.name,
+                                    list.join("; "),
+                                    link.name
+                                ),
+                            );
+                            return None;
+                        }
+                    }
+                }
+            }
+        }
+        Some((base, path))
+    }
+
+    /// Gathers the links into bodies and writes each movable joint of the path as `P M(q) S`.
+    /// Body 0 is the base; body k the link moved by the k-th movable joint of the path, with
+    /// every link welded to it by a fixed joint or by a movable joint off the path (at its zero
+    /// position).
+    fn chain(&self, cx: &mut Collector<'_>, (base, path): &(usize, Vec<usize>), options: &UrdfOptions) -> Chain {
+        let urdf = self.urdf;
+        let n = urdf.links.len();
+        let on_path: Vec<bool> = (0..urdf.joints.len()).map(|j| path.contains(&j)).collect();
+        let mut body_of = vec![usize::MAX; n];
+        let mut in_body = vec![IDENTITY; n]; // link frame in its body's frame
+        let mut movable_path: Vec<usize> = Vec::new();
+        let mut welded = Vec::new();
+        let mut snapped = Vec::new();
+        body_of[*base] = 0;
+        let mut stack = vec![*base];
+        while let Some(l) = stack.pop() {
+            for &j in self.children[l].iter().rev() {
+                let joint = &urdf.joints[j];
+                let c = self.child_of(j);
+                if on_path[j] && joint.kind.movable() {
+                    continue; // starts a new body; handled in path order below
+                }
+                if joint.kind.movable() {
+                    welded.push(format!(
+                        "joint `{}` ({}) welded at 0 with link `{}`",
+                        joint.name,
+                        joint.kind.name(),
+                        joint.child
+                    ));
+                }
+                let what = format!("joint `{}` origin", joint.name);
+                let origin = snap(joint.origin, options.snap_tolerance, &what, &mut snapped);
+                body_of[c] = body_of[l];
+                in_body[c] = frame_mul(&in_body[l], &origin);
+                stack.push(c);
+            }
+            for &j in &self.children[l] {
+                if on_path[j] && self.movable(j) {
+                    movable_path.push(j);
+                    let c = self.child_of(j);
+                    body_of[c] = movable_path.len();
+                    in_body[c] = IDENTITY;
+                    stack.push(c);
+                }
+            }
+        }
+        movable_path.sort_by_key(|j| path.iter().position(|p| p == j));
+        validate::chain_length(cx, movable_path.len(), || {
+            movable_path.get(validate::MAX_JOINTS).map(|&j| urdf.joints[j].at)
+        });
+
+        let mut joints = Vec::new();
+        for (k, &j) in movable_path.iter().enumerate() {
+            let joint = &urdf.joints[j];
+            if let Some(at) = joint.mimic_at {
+                cx.error(
+                    at,
+                    format!(
+                        "joint `{}` on the chain mimics another joint: mimic joints are not modelled (dyngen would treat it as independent); weld it off the chain with tip, or remove <mimic>",
+                        joint.name
+                    ),
+                );
+            }
+            if joint.damping < 0.0 || joint.friction < 0.0 {
+                cx.error(
+                    joint.dynamics_at,
+                    format!("joint `{}`: <dynamics> damping and friction must not be negative", joint.name),
+                );
+            }
+            let u = joint.axis;
+            let norm = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt();
+            let u = u.map(|v| v / norm);
+            let align = snap(z_to(u), options.snap_tolerance, &format!("joint `{}` axis", joint.name), &mut snapped);
+            let what = format!("joint `{}` origin", joint.name);
+            let origin = snap(joint.origin, options.snap_tolerance, &what, &mut snapped);
+            let before = frame_mul(&frame_mul(&in_body[self.parent_of(j)], &origin), &align);
+            let parts: Vec<(Frame, Inertial)> =
+                (0..n).filter(|&l| body_of[l] == k + 1).map(|l| (in_body[l], link_inertial(&urdf.links[l]))).collect();
+            joints.push(Joint {
+                name: joint.name.clone(),
+                kind: if joint.kind == Kind::Prismatic { JointKind::Prismatic } else { JointKind::Revolute },
+                before,
+                angle_offset: 0.0,
+                after: transpose_rotation(&align),
+                dh: None,
+                limits: if joint.kind == Kind::Continuous { None } else { joint.limits },
+                inertial: combine(&parts),
+                actuator: Default::default(),
+                friction: JointFriction { viscous: joint.damping, coulomb: joint.friction },
+                location: Some(crate::error::line_col(cx.src, joint.at)),
+            });
+        }
+        if joints.is_empty() {
+            cx.file_error("the chain has no movable joint");
+        }
+        Chain { joints, welded, snapped }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn axis_alignment_maps_z_to_the_axis() {
+        for u in [[0.0, 0.0, 1.0], [0.0, 0.0, -1.0], [1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.48, -0.6, 0.64]] {
+            let r = z_to(u);
+            for i in 0..3 {
+                assert!((r[i][2] - u[i]).abs() < 1e-15, "{u:?}");
+            }
+            // Orthonormal.
+            for a in 0..3 {
+                for b in 0..3 {
+                    let dot: f64 = (0..3).map(|k| r[k][a] * r[k][b]).sum();
+                    assert!((dot - f64::from(u8::from(a == b))).abs() < 1e-15);
+                }
+            }
+        }
+    }
+
+    /// pi/2 to 11 digits, as the UR5 file writes it.
+    #[allow(clippy::approx_constant)]
+    const UR5_HALF_PI: f64 = 1.57079632679;
+
+    #[test]
+    fn rpy_is_fixed_axis_roll_pitch_yaw() {
+        // rpy = (0, pi/2, 0): x goes to -z.
+        let pose = |rpy: [f64; 3]| {
+            let r = read::rpy_matrix(rpy);
+            let mut t = IDENTITY;
+            for i in 0..3 {
+                t[i][..3].copy_from_slice(&r[i]);
+            }
+            t
+        };
+        let t = pose([0.0, std::f64::consts::FRAC_PI_2, 0.0]);
+        assert!((t[2][0] + 1.0).abs() < 1e-15);
+        let mut log = Vec::new();
+        let s = snap(pose([0.0, UR5_HALF_PI, 0.0]), 1e-9, "j", &mut log);
+        assert_eq!(s[0][0], 0.0);
+        assert_eq!(s[0][2], 1.0);
+        assert!(!log.is_empty());
+    }
+
+    fn urdf(body: &str) -> String {
+        format!("<?xml version=\"1.0\"?>\n<robot name=\"t\">\n{body}\n</robot>\n")
+    }
+
+    fn link(name: &str, mass: f64, xyz: &str, rpy: &str, inertia: &str) -> String {
+        format!(
+            "<link name=\"{name}\"><inertial><origin xyz=\"{xyz}\" rpy=\"{rpy}\"/><mass value=\"{mass}\"/><inertia {inertia}/></inertial></link>"
+        )
+    }
+
+    fn joint(name: &str, kind: &str, parent: &str, child: &str, xyz: &str, rpy: &str, axis: &str) -> String {
+        format!(
+            "<joint name=\"{name}\" type=\"{kind}\"><parent link=\"{parent}\"/><child link=\"{child}\"/><origin xyz=\"{xyz}\" rpy=\"{rpy}\"/><axis xyz=\"{axis}\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>"
+        )
+    }
+
+    const ZERO_I: &str = "ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"";
+
+    fn parse(body: &str, tip: Option<&str>) -> Result<Robot, Error> {
+        let options = UrdfOptions { tip: tip.map(String::from), ..UrdfOptions::default() };
+        parse_urdf(&urdf(body), "t.urdf", &options)
+    }
+
+    #[test]
+    fn fixed_joints_merge_bodies() {
+        // Two point masses joined by a fixed joint 0.4 m apart along x.
+        let body = [
+            link("base", 0.0, "0 0 0", "0 0 0", ZERO_I),
+            link("a", 1.0, "0 0 0", "0 0 0", ZERO_I),
+            link("b", 3.0, "0 0 0", "0 0 0", ZERO_I),
+            joint("j", "revolute", "base", "a", "0 0 0", "0 0 0", "0 0 1"),
+            joint("weld", "fixed", "a", "b", "0.4 0 0", "0 0 0", "1 0 0"),
+        ]
+        .join("\n");
+        let r = parse(&body, None).unwrap();
+        let i = r.joints[0].inertial;
+        assert_eq!(i.mass, 4.0);
+        assert!((i.com[0] - 0.3).abs() < 1e-15);
+        // About the COM: 1 kg at 0.3 m and 3 kg at 0.1 m give Iyy = Izz = 0.09 + 0.03 = 0.12.
+        assert!((i.inertia[1][1] - 0.12).abs() < 1e-15 && (i.inertia[2][2] - 0.12).abs() < 1e-15);
+        assert_eq!(i.inertia[0][0], 0.0);
+    }
+
+    #[test]
+    fn inertial_frames_rotate_the_tensor() {
+        // A tensor diag(1, 2, 3) in an inertial frame turned 90 degrees about z: x and y swap.
+        let inertia = "ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"2\" iyz=\"0\" izz=\"3\"";
+        let body = [
+            link("base", 0.0, "0 0 0", "0 0 0", ZERO_I),
+            link("a", 1.0, "0 0 0", "0 0 1.5707963267948966", inertia),
+            joint("j", "revolute", "base", "a", "0 0 0", "0 0 0", "0 0 1"),
+        ]
+        .join("\n");
+        let i = parse(&body, None).unwrap().joints[0].inertial;
+        assert!((i.inertia[0][0] - 2.0).abs() < 1e-12 && (i.inertia[1][1] - 1.0).abs() < 1e-12);
+        assert!(i.inertia[0][1].abs() < 1e-12);
+    }
+
+    #[test]
+    fn products_of_inertia_keep_the_tensor_sign() {
+        // URDF's ixy is the tensor element -integral(xy dm); the pseudo-inertia needs +integral(xy dm).
+        let inertia = "ixx=\"1\" ixy=\"0.1\" ixz=\"-0.2\" iyy=\"1\" iyz=\"0.05\" izz=\"1\"";
+        let body = [
+            link("base", 0.0, "0 0 0", "0 0 0", ZERO_I),
+            link("a", 2.0, "0 0 0", "0 0 0", inertia),
+            joint("j", "revolute", "base", "a", "0 0 0", "0 0 0", "0 0 1"),
+        ]
+        .join("\n");
+        let i = parse(&body, None).unwrap().joints[0].inertial;
+        assert_eq!([i.inertia[0][1], i.inertia[0][2], i.inertia[1][2]], [0.1, -0.2, 0.05]);
+        let j = crate::lagrange::pseudo_inertia(i.mass, &i.com, &i.inertia);
+        assert_eq!([j[0][1], j[0][2], j[1][2]], [-0.1, 0.2, -0.05]);
+    }
+
+    #[test]
+    fn inconsistent_inertia_is_an_error_unless_relaxed() {
+        let inertia = "ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"5\"";
+        let body = [
+            link("base", 0.0, "0 0 0", "0 0 0", ZERO_I),
+            link("a", 1.0, "0 0 0", "0 0 0", inertia),
+            joint("j", "revolute", "base", "a", "0 0 0", "0 0 0", "0 0 1"),
+        ]
+        .join("\n");
+        let e = parse(&body, None).unwrap_err().to_string();
+        assert!(e.contains("link `a`: the inertia tensor is not physically consistent"), "{e}");
+        let relaxed = UrdfOptions { strict_consistency: false, ..UrdfOptions::default() };
+        let r = parse_urdf(&urdf(&body), "t.urdf", &relaxed).unwrap();
+        assert_eq!(r.warnings.len(), 1);
+    }
+
+    #[test]
+    fn tree_errors_are_clear() {
+        let base = link("base", 0.0, "0 0 0", "0 0 0", ZERO_I);
+        let (a, b) = (link("a", 1.0, "0 0 0", "0 0 0", ZERO_I), link("b", 1.0, "0 0 0", "0 0 0", ZERO_I));
+        let ja = joint("ja", "revolute", "base", "a", "0 0 0", "0 0 0", "0 0 1");
+        let jb = joint("jb", "revolute", "base", "b", "0 0 0", "0 0 0", "0 1 0");
+        let branch = [base.clone(), a.clone(), b.clone(), ja.clone(), jb.clone()].join("\n");
+        let e = parse(&branch, None).unwrap_err().to_string();
+        assert!(e.contains("branches here") && e.contains("joint `ja` towards link `a`") && e.contains("tip ="), "{e}");
+        let r = parse(&branch, Some("b")).unwrap();
+        assert_eq!(r.dof(), 1);
+        assert!(r.welded.iter().any(|w| w.contains("`ja`")), "{:?}", r.welded);
+        let e = parse(&branch, Some("c")).unwrap_err().to_string();
+        assert!(e.contains("tip link `c` does not exist"), "{e}");
+        let missing =
+            [base.clone(), a.clone(), joint("jx", "revolute", "base", "nowhere", "0 0 0", "0 0 0", "0 0 1")].join("\n");
+        assert!(parse(&missing, None).unwrap_err().to_string().contains("link `nowhere`, which does not exist"));
+        let roots = [base.clone(), a.clone(), b.clone(), ja.clone()].join("\n");
+        assert!(parse(&roots, None).unwrap_err().to_string().contains("several roots"));
+        let zero_axis =
+            [base.clone(), a.clone(), joint("j0", "revolute", "base", "a", "0 0 0", "0 0 0", "0 0 0")].join("\n");
+        assert!(parse(&zero_axis, None).unwrap_err().to_string().contains("has no direction"));
+        let e =
+            parse(&format!("{base}\n{a}\n{}", joint("jf", "floating", "base", "a", "0 0 0", "0 0 0", "0 0 1")), None);
+        assert!(e.unwrap_err().to_string().contains("not supported"));
+        let loc = parse(&missing, None).unwrap_err();
+        assert!(loc.diagnostics[0].location.is_some(), "URDF errors point at the element");
+    }
+}

@@ -1,0 +1,68 @@
+//! The checks every format's data goes through, one wording per fault: a link's mass, centre
+//! of mass and inertia tensor, and the chain's length.
+
+use super::Inertial;
+use super::inertia::{is_positive_semidefinite, principal_moments, triangle_violation};
+use crate::error::Collector;
+
+/// The most joints a chain may have: the expression graph keeps a joint set as a 64-bit mask.
+pub const MAX_JOINTS: usize = 64;
+
+/// A centre of mass farther than this from its link frame (in metres) is taken for a units or
+/// frame mistake: an error unless physical consistency is relaxed.
+pub const MAX_COM_DISTANCE: f64 = 5.0;
+
+/// Where the parts of one link's inertial data sit in its file (byte offsets).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Places {
+    /// The mass.
+    pub mass: usize,
+    /// The centre of mass.
+    pub com: usize,
+    /// The inertia tensor.
+    pub inertia: usize,
+}
+
+/// Checks one link's inertial data (finite values assumed): the mass is not negative, the
+/// tensor is positive semi-definite, and, unless `strict` is off, its principal moments obey
+/// the triangle inequality and the centre of mass lies within [`MAX_COM_DISTANCE`].
+pub(crate) fn inertial(cx: &mut Collector<'_>, label: &str, i: &Inertial, at: Places, strict: bool) {
+    if i.mass < 0.0 {
+        cx.error(at.mass, format!("{label}: `mass` must not be negative, found {}", i.mass));
+    }
+    let reach = i.com.iter().map(|c| c * c).sum::<f64>().sqrt();
+    if reach > MAX_COM_DISTANCE {
+        cx.implausible(
+            strict,
+            at.com,
+            format!(
+                "{label}: the centre of mass is {reach} m from the link frame, outside any plausible link (more than {MAX_COM_DISTANCE} m); check the units"
+            ),
+        );
+    }
+    let moments = principal_moments(&i.inertia);
+    if !is_positive_semidefinite(&moments) {
+        cx.error(
+            at.inertia,
+            format!("{label}: the inertia tensor is not positive semi-definite (principal moments {moments:?})"),
+        );
+    } else if let Some(why) = triangle_violation(&moments) {
+        cx.implausible(strict, at.inertia, format!("{label}: the inertia tensor is not physically consistent: {why}"));
+    }
+}
+
+/// Checks the number of movable joints; `at` is where the first joint past the limit sits.
+pub(crate) fn chain_length(cx: &mut Collector<'_>, joints: usize, at: impl FnOnce() -> Option<usize>) {
+    let message = || {
+        format!(
+            "the chain has {joints} movable joints, and at most {MAX_JOINTS} are supported (joint {} is the first past the limit)",
+            MAX_JOINTS + 1
+        )
+    };
+    if joints > MAX_JOINTS {
+        match at() {
+            Some(offset) => cx.error(offset, message()),
+            None => cx.file_error(message()),
+        }
+    }
+}
