@@ -76,7 +76,7 @@ pub fn line_col(src: &str, offset: usize) -> (usize, usize) {
 /// A failed load or generation: one or more errors, collected rather than stopping at the first.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Error {
-    /// All diagnostics, errors first in file order; never empty.
+    /// All diagnostics, each file's in file order; never empty once returned.
     pub diagnostics: Vec<Diagnostic>,
     /// The number of joints, when the chain could be read before the fault was found: the
     /// macro's error stub then has the right `DOF`, so that no follow-on errors appear.
@@ -86,7 +86,6 @@ pub struct Error {
 impl Error {
     /// Wraps collected diagnostics.
     pub fn new(diagnostics: Vec<Diagnostic>) -> Self {
-        debug_assert!(!diagnostics.is_empty());
         Error { diagnostics, dof: None }
     }
 

@@ -353,3 +353,85 @@ fn dependency_sets_follow_the_rule_and_a_numerical_probe() {
         }
     }
 }
+
+#[test]
+fn terms_are_named_in_either_order() {
+    // The example of `--help`.
+    let out = stdout(&["equations", "robots/puma560.toml", "--term", "d12", "G3", "c112", "tau1"]);
+    for name in ["d12 = ", "G3 = ", "c_112 = ", "tau1 = "] {
+        assert!(out.lines().any(|l| l.starts_with(name)), "{name} missing:\n{out}");
+    }
+    // c_kij = c_kji and d_ij = d_ji: both spellings and both orders print the same entry, and a
+    // symbol that is exactly zero prints as 0.
+    let out = stdout(&["equations", "robots/planar2.toml", "--term", "c121", "c_112", "d21", "d12", "c111"]);
+    let rhs = |name: &str| {
+        let line =
+            out.lines().find(|l| l.starts_with(&format!("{name} = "))).unwrap_or_else(|| panic!("{name}:\n{out}"));
+        line.split_once(" = ").unwrap().1.to_string()
+    };
+    assert_eq!(rhs("c_121"), rhs("c_112"));
+    assert_eq!(rhs("c_121"), "-0.6*s2");
+    assert_eq!(rhs("d21"), rhs("d12"));
+    assert_eq!(rhs("c_111"), "0", "c_111 vanishes by the dependency rule");
+    // Only an entry that is zero is said to be zero; a name out of range is a usage error.
+    let out = dyngen().args(["equations", "robots/planar2.toml", "--term", "c_123"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.contains("unknown term `c_123`") && !err.contains("zero"), "{err}");
+}
+
+#[test]
+fn urdf_gravity_from_the_command_line() {
+    // On the Moon gravity is 1.62 m/s^2: every G entry scales by 1.62 / 9.81.
+    let g = |extra: &[&str]| -> Vec<f64> {
+        let mut args = vec!["equations", "robots/ur5.urdf", "--term", "G2", "--precision", "12"];
+        args.extend(extra);
+        let out = stdout(&args);
+        let line = out.lines().find(|l| l.starts_with("G2 = ")).unwrap().to_string();
+        // The coefficients of G2, in order.
+        line[5..].split(|c: char| c == ' ' || c == '*').filter_map(|w| w.parse::<f64>().ok()).collect()
+    };
+    let (earth, moon) = (g(&[]), g(&["--gravity", "0,0,-1.62"]));
+    assert_eq!(earth.len(), moon.len());
+    assert!(!earth.is_empty());
+    for (e, m) in earth.iter().zip(&moon) {
+        assert!((m / e - 1.62 / 9.81).abs() < 1e-9, "{e} {m}");
+    }
+    let out = dyngen().args(["check", "robots/puma560.toml", "--gravity", "0,0,-1"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2), "a TOML file sets its own gravity");
+    let out = dyngen().args(["check", "robots/ur5.urdf", "--gravity", "0,0"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2), "gravity takes three numbers");
+}
+
+#[test]
+fn check_prints_round_numbers() {
+    for (file, chain, _) in ROBOTS {
+        let out = run("check", file, chain, &[]);
+        for bad in ["0000000", "9999999"] {
+            assert!(!out.contains(bad), "{file}: floating-point noise in the summary:\n{out}");
+        }
+    }
+    // The PUMA: 17.4 kg for the shoulder link, and 17.4 + 4.8 + 0.82 + 0.34 + 0.09 in all.
+    let out = stdout(&["check", "robots/puma560.toml"]);
+    assert!(out.contains(" 17.4 "), "{out}");
+    assert!(out.contains("total mass: 23.45 kg"), "{out}");
+}
+
+#[test]
+fn a_closed_pipe_is_not_a_panic() {
+    use std::io::Read;
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_dyngen"))
+        .args(["emit", "robots/panda.urdf", "--tip", "panda_hand"])
+        .current_dir(root())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = [0u8; 64];
+    child.stdout.take().unwrap().read_exact(&mut first).unwrap();
+    // The pipe's read end is dropped here, as `| head -c 64` would.
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+    assert_eq!(out.status.code(), Some(0), "{err}");
+}

@@ -158,3 +158,30 @@ fn macro_arguments_are_checked() {
     assert!(syn::parse_str::<Args>("\"a.toml\", nalgebra = true").unwrap().options.nalgebra);
     assert!(syn::parse_str::<Args>("a.toml").is_err());
 }
+
+#[test]
+fn the_macro_tracks_every_file_it_reads() {
+    // A TOML file on a URDF: both files become include_bytes! of the expansion.
+    let text = expand_with(&args("robots/ur5_motors.toml"), &tests_dir()).to_string();
+    let tracked: Vec<&str> = text.match_indices("include_bytes !").map(|(i, _)| &text[i..i + 200]).collect();
+    assert_eq!(tracked.len(), 2, "{tracked:?}");
+    assert!(tracked[0].contains("ur5_motors.toml") && tracked[1].contains("ur5.urdf"), "{tracked:?}");
+}
+
+#[test]
+fn the_stub_has_the_chains_dof_when_the_chain_was_read() {
+    // A URDF whose chain reads but whose link breaks a physical check.
+    let urdf = std::fs::read_to_string(tests_dir().join("../robots/ur5.urdf")).unwrap();
+    let bad = urdf.replacen("<mass value=\"8.393\"/>", "<mass value=\"-8.393\"/>", 1);
+    assert_ne!(bad, urdf);
+    let (dir, name) = write_temp("heavy.urdf", &bad);
+    let text = expand_with(&args(&name), &dir).to_string();
+    assert!(text.contains("`mass` must not be negative"), "{text}");
+    assert!(text.contains("pub const DOF : usize = 6"), "{text}");
+    // A DH table whose D is singular: found after the robot was read.
+    let arm = "name = \"a\"\ndh = \"standard\"\n[[joints]]\ntype = \"revolute\"\na = 1\nalpha = 0\nd = 0\nmass = 0\ncom = [0, 0, 0]\n";
+    let (dir, name) = write_temp("singular.toml", arm);
+    let text = expand_with(&args(&name), &dir).to_string();
+    assert!(text.contains("D(q) is singular") && text.contains("pub const DOF : usize = 1"), "{text}");
+    std::fs::remove_dir_all(dir).ok();
+}

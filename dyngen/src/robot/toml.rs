@@ -198,23 +198,29 @@ fn parse_urdf_based(src: &str, file: &str, dir: &std::path::Path) -> Result<Robo
             cx.at(&t.span(), format!("`snap_tolerance` must be in [0, {:e})", super::MAX_SNAP_TOLERANCE));
         }
     }
-    if cx.failed() {
-        return Err(cx.into_error());
-    }
+    // The URDF is read even when this file has faults of its own: the chain's length is then
+    // known, and its faults are reported with these.
     let rel = raw.urdf.get_ref();
     let path = dir.join(rel);
     // Name the URDF in messages as the TOML file's folder plus the reference.
     let shown =
         std::path::Path::new(file).parent().map_or(rel.clone(), |p| p.join(rel).to_string_lossy().replace('\\', "/"));
-    let urdf_src = std::fs::read_to_string(&path).map_err(|e| {
-        Error::from(Diagnostic::at(
-            file,
-            src,
-            raw.urdf.span().start,
-            format!("cannot read URDF `{}`: {e}", path.display()),
-        ))
-    })?;
-    let mut robot = urdf_robot(&urdf_src, &shown, &options, file, src, &raw.urdf)?;
+    let read = std::fs::read_to_string(&path).map_err(|e| {
+        cx.error(raw.urdf.span().start, format!("cannot read URDF `{}`: {e}", path.display()));
+        None
+    });
+    let read = read.and_then(|text| urdf_robot(&text, &shown, &options, file, src, &raw.urdf).map_err(Some));
+    let mut robot = match read {
+        Ok(robot) => robot,
+        // This file's faults in its order, then the URDF's.
+        Err(urdf) => {
+            let (dof, theirs) = urdf.map_or((None, Vec::new()), |e| (e.dof, e.diagnostics));
+            let mut e = if cx.failed() { cx.into_error() } else { Error::new(Vec::new()) };
+            e.diagnostics.extend(theirs);
+            e.dof = dof;
+            return Err(e);
+        }
+    };
     robot.files.push(path);
     let names: Vec<String> = robot.joints.iter().map(|j| j.name.clone()).collect();
     let mut seen = Vec::new();

@@ -29,6 +29,7 @@ pub(crate) struct Places {
 pub(crate) fn inertial(cx: &mut Collector<'_>, label: &str, i: &Inertial, at: Places, strict: bool) {
     if i.mass < 0.0 {
         cx.error(at.mass, format!("{label}: `mass` must not be negative, found {}", i.mass));
+        return;
     }
     let reach = i.com.iter().map(|c| c * c).sum::<f64>().sqrt();
     if reach > MAX_COM_DISTANCE {

@@ -121,7 +121,10 @@ pub fn parse_urdf(src: &str, file: &str, options: &UrdfOptions) -> Result<Robot,
 fn check_link(cx: &mut Collector<'_>, link: &read::Link, strict: bool) {
     if let Some(i) = &link.inertial {
         let places = Places { mass: i.mass_at, com: i.origin_at, inertia: i.inertia_at };
-        validate::inertial(cx, &format!("link `{}`", link.name), &link_inertial(link), places, strict);
+        // The tensor's moments do not depend on the axes it is written in.
+        let com = [i.origin[0][3], i.origin[1][3], i.origin[2][3]];
+        let data = Inertial { mass: i.mass, com, inertia: i.tensor };
+        validate::inertial(cx, &format!("link `{}`", link.name), &data, places, strict);
     }
 }
 
@@ -202,7 +205,11 @@ impl<'u> Tree<'u> {
             }
         }
         let roots: Vec<usize> = (0..n).filter(|&l| parent_joint[l].is_none()).collect();
+        // A joint that names a missing link leaves its child without a parent: no root count
+        // on top of that error.
+        let failed = cx.failed();
         match roots.as_slice() {
+            _ if failed => {}
             [] if n > 0 => cx.file_error("the links form a cycle: no link is the root"),
             [] => cx.file_error("the URDF has no links"),
             [_] => {}
@@ -611,5 +618,183 @@ mod tests {
         assert!(e.unwrap_err().to_string().contains("not supported"));
         let loc = parse(&missing, None).unwrap_err();
         assert!(loc.diagnostics[0].location.is_some(), "URDF errors point at the element");
+    }
+
+    /// A small valid arm; each case below breaks one thing in it.
+    const ARM: &str = r#"<?xml version="1.0"?>
+<robot name="arm">
+  <link name="base"/>
+  <link name="upper">
+    <inertial>
+      <origin xyz="0 0 0.2" rpy="0 0 0"/>
+      <mass value="2.0"/>
+      <inertia ixx="0.02" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.01"/>
+    </inertial>
+  </link>
+  <joint name="shoulder" type="revolute">
+    <parent link="base"/>
+    <child link="upper"/>
+    <origin xyz="0 0 0.1" rpy="0 0 0"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="-2" upper="2" effort="10" velocity="1"/>
+  </joint>
+</robot>
+"#;
+
+    /// The diagnostics of a broken ARM, as `LINE:COL: message`.
+    fn faults(text: &str) -> Vec<String> {
+        let e = parse_urdf(text, "arm.urdf", &UrdfOptions::default()).unwrap_err();
+        e.diagnostics
+            .iter()
+            .map(|d| {
+                let (l, c) = d.location.unwrap_or_else(|| panic!("unlocated: {d}"));
+                format!("{l}:{c}: {}", d.message)
+            })
+            .collect()
+    }
+
+    /// Where `needle` starts in `text`, as `LINE:COL`.
+    fn at(text: &str, needle: &str) -> String {
+        let (l, c) = crate::error::line_col(text, text.find(needle).unwrap_or_else(|| panic!("{needle}")));
+        format!("{l}:{c}")
+    }
+
+    fn one_fault(text: &str, needle: &str, says: &str) {
+        let f = faults(text);
+        assert_eq!(f.len(), 1, "{f:#?}");
+        assert!(
+            f[0].starts_with(&format!("{}: ", at(text, needle))),
+            "{} expected at {}: {f:?}",
+            says,
+            at(text, needle)
+        );
+        assert!(f[0].contains(says), "{f:?}");
+    }
+
+    #[test]
+    fn the_arm_reads() {
+        let r = parse_urdf(ARM, "arm.urdf", &UrdfOptions::default()).unwrap();
+        assert_eq!(r.dof(), 1);
+        assert_eq!(r.joints[0].limits, Some([-2.0, 2.0]));
+        assert_eq!(r.joints[0].inertial.com, [0.0, 0.0, 0.2]);
+    }
+
+    #[test]
+    fn xml_syntax_errors_are_located() {
+        // Cut short: the fault is at the end of what is there.
+        let cut = &ARM[..ARM.find("<limit").unwrap()];
+        let f = faults(cut);
+        assert_eq!(f.len(), 1, "{f:?}");
+        let end = crate::error::line_col(cut, cut.trim_end().len());
+        assert!(f[0].starts_with(&format!("{}:{}: XML syntax", end.0, end.1)), "{f:?}");
+        assert!(f[0].contains("cut short"), "{f:?}");
+        // An unclosed tag: roxmltree names the mismatch where the wrong close tag stands.
+        let unclosed = ARM.replace("</inertial>", "");
+        let f = faults(&unclosed);
+        assert!(f[0].starts_with(&format!("{}: XML syntax", at(&unclosed, "</link>"))), "{f:?}");
+        // A bad attribute: no quotes.
+        let bad = ARM.replace("<mass value=\"2.0\"/>", "<mass value=2.0/>");
+        let f = faults(&bad);
+        assert_eq!(f.len(), 1);
+        assert!(f[0].starts_with(&format!("{}: XML syntax", at(&bad, "2.0/>"))), "{f:?}");
+    }
+
+    #[test]
+    fn values_are_located() {
+        one_fault(&ARM.replace("\"revolute\"", "\"revolve\""), "revolve", "unknown joint type `revolve`");
+        one_fault(&ARM.replace("\"revolute\"", "\"revolve\""), "revolve", "did you mean `revolute`?");
+        one_fault(&ARM.replace("xyz=\"0 1 0\"", "xyz=\"0 one 0\""), "0 one 0", "`one` is not a finite number");
+        one_fault(&ARM.replace("xyz=\"0 1 0\"", "xyz=\"0 1\""), "0 1\"", "must be 3 numbers");
+        one_fault(&ARM.replace("<mass value=\"2.0\"/>", ""), "<inertial>", "needs a <mass value=");
+        one_fault(&ARM.replace("value=\"2.0\"", "value=\"nan\""), "nan", "not a finite number");
+        one_fault(&ARM.replace(" izz=\"0.01\"", ""), "<inertia ", "needs a `izz` attribute");
+        one_fault(&ARM.replace("<parent link=\"base\"/>", ""), "<joint", "needs a <parent link=");
+        one_fault(&ARM.replace("<child link=\"upper\"/>", "<child/>"), "<child/>", "needs a `link` attribute");
+        // Misspelt names: an attribute that would silently read as its default, an element.
+        one_fault(&ARM.replace("<axis xyz=", "<axis xzy="), "xzy", "unknown attribute `xzy` of <axis>");
+        one_fault(
+            &ARM.replace("<origin xyz=\"0 0 0.1\"", "<orign xyz=\"0 0 0.1\""),
+            "<orign",
+            "did you mean `origin`?",
+        );
+        one_fault(&ARM.replace("upper=\"2\"", "upper=\"-3\""), "<limit", "`upper` (-3) is below `lower` (-2)");
+        one_fault(&ARM.replace("\"revolute\"", "\"floating\""), "floating", "type floating is not supported");
+        one_fault(
+            &ARM.replace("<robot name=\"arm\">", "<robot name=\"arm\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">\n  <xacro:property name=\"l\" value=\"1\"/>"),
+            "<xacro:property",
+            "expand the file first",
+        );
+        one_fault(&ARM.replace("xyz=\"0 0 0.2\"", "xyz=\"0 0 ${l}\""), "0 0 ${l}", "unexpanded xacro expression");
+        // Extensions are not faults: simulator attributes and elements are skipped.
+        let extended = ARM
+            .replace(
+                "<axis xyz=\"0 1 0\"/>",
+                "<axis xyz=\"0 1 0\"/>\n    <dynamics damping=\"0.1\" K=\"7\" mu_coulomb=\"0\"/>",
+            )
+            .replace("</robot>", "  <gazebo reference=\"upper\"><material>Gazebo/Red</material></gazebo>\n</robot>");
+        assert!(parse_urdf(&extended, "arm.urdf", &UrdfOptions::default()).is_ok());
+    }
+
+    #[test]
+    fn tree_and_chain_errors_are_located() {
+        one_fault(
+            &ARM.replace("<child link=\"upper\"/>", "<child link=\"uper\"/>"),
+            "uper\"/>",
+            "link `uper`, which does not exist, did you mean `upper`?",
+        );
+        let twice = ARM.replace("<link name=\"base\"/>", "<link name=\"base\"/>\n  <link name=\"upper\"/>");
+        let f = faults(&twice);
+        assert!(f[0].contains("link `upper` is defined twice"), "{f:?}");
+        let mimic = ARM.replace("<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 1 0\"/>\n    <mimic joint=\"other\"/>");
+        one_fault(&mimic, "<mimic", "mimic joints are not modelled");
+        one_fault(&ARM.replace("xyz=\"0 1 0\"", "xyz=\"0 0 0\""), "0 0 0\"/>\n    <limit", "has no direction");
+        let heavy = ARM.replace("izz=\"0.01\"", "izz=\"0.5\"");
+        one_fault(&heavy, "<inertia ", "link `upper`: the inertia tensor is not physically consistent");
+        let negative = ARM.replace("value=\"2.0\"", "value=\"-2.0\"");
+        one_fault(&negative, "-2.0", "link `upper`: `mass` must not be negative, found -2");
+    }
+
+    #[test]
+    fn versions_1_1_and_1_2() {
+        // 1.1: quat_xyzw, a quarter turn about z here; not together with rpy.
+        let q = ARM.replace("<robot name=\"arm\">", "<robot name=\"arm\" version=\"1.1\">").replace(
+            "<origin xyz=\"0 0 0.1\" rpy=\"0 0 0\"/>",
+            "<origin xyz=\"0 0 0.1\" quat_xyzw=\"0 0 0.7071067811865476 0.7071067811865476\"/>",
+        );
+        let r = parse_urdf(&q, "arm.urdf", &UrdfOptions::default()).unwrap();
+        // The axis y turned a quarter about z is -x: P maps the joint's z to the parent's -x.
+        let p = r.joints[0].before;
+        assert!((p[0][2] + 1.0).abs() < 1e-12 && p[1][2].abs() < 1e-12, "{p:?}");
+        let both = q.replace("quat_xyzw=", "rpy=\"0 0 0\" quat_xyzw=");
+        one_fault(&both, "quat_xyzw", "both `rpy` and `quat_xyzw`");
+        // Before 1.1 quat_xyzw is not an attribute URDF reads, so it is not read.
+        let old = q.replace(" version=\"1.1\"", "");
+        assert_eq!(parse_urdf(&old, "arm.urdf", &UrdfOptions::default()).unwrap().joints[0].before[0][2], 0.0);
+        // 1.2: omitted bounds mean none; an unknown version is an error.
+        let open =
+            ARM.replace("<robot name=\"arm\">", "<robot name=\"arm\" version=\"1.2\">").replace(" lower=\"-2\"", "");
+        assert_eq!(parse_urdf(&open, "arm.urdf", &UrdfOptions::default()).unwrap().joints[0].limits, None);
+        one_fault(
+            &ARM.replace("<robot name=\"arm\">", "<robot name=\"arm\" version=\"2.0\">"),
+            "2.0\">",
+            "version `2.0` is not supported",
+        );
+    }
+
+    #[test]
+    fn at_most_64_joints() {
+        let chain = |n: usize| {
+            let mut s = String::from("<robot name=\"long\">\n<link name=\"l0\"/>\n");
+            for k in 1..=n {
+                s += &format!(
+                    "<link name=\"l{k}\"><inertial><mass value=\"1\"/><inertia ixx=\"0.1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"/></inertial></link>\n<joint name=\"j{k}\" type=\"revolute\"><parent link=\"l{}\"/><child link=\"l{k}\"/><axis xyz=\"0 0 1\"/></joint>\n",
+                    k - 1
+                );
+            }
+            s + "</robot>\n"
+        };
+        assert_eq!(parse_urdf(&chain(64), "long.urdf", &UrdfOptions::default()).unwrap().dof(), 64);
+        let text = chain(65);
+        one_fault(&text, "<joint name=\"j65\"", "the chain has 65 movable joints, and at most 64 are supported");
     }
 }

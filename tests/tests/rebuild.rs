@@ -1,0 +1,119 @@
+//! Every file a robot is read from is tracked: a crate whose TOML robot takes its data from a
+//! URDF is rebuilt when the URDF changes, through the macro and through the build script.
+//!
+//! The test writes two such crates into the target folder, one for each path (in one crate a
+//! rerun build script would recompile the crate and hide an untracked macro input), runs them
+//! with cargo, edits the URDF's link mass, runs them again, and reads the new mass matrix.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const URDF: &str = r#"<?xml version="1.0"?>
+<robot name="arm">
+  <link name="base"/>
+  <link name="upper">
+    <inertial>
+      <origin xyz="0 0 0.2"/>
+      <mass value="2.0"/>
+      <inertia ixx="0.02" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.01"/>
+    </inertial>
+  </link>
+  <joint name="shoulder" type="revolute">
+    <parent link="base"/>
+    <child link="upper"/>
+    <axis xyz="0 1 0"/>
+  </joint>
+</robot>
+"#;
+
+const TOML: &str = r#"name = "arm-motor"
+urdf = "arm.urdf"
+
+[[joints]]
+name = "shoulder"
+actuator = { rotor_inertia = 1e-4, gear_ratio = 10 }
+"#;
+
+const BY_MACRO: &str = r#"mod arm {
+    dyngen_macros::dynamics!("../robots/arm.toml");
+}
+fn main() {
+    println!("{:?}", arm::mass_matrix(&[0.0])[0][0]);
+}
+"#;
+
+const BY_BUILDER: &str = r#"mod arm {
+    include!(concat!(env!("OUT_DIR"), "/arm.rs"));
+}
+fn main() {
+    println!("{:?}", arm::mass_matrix(&[0.0])[0][0]);
+}
+"#;
+
+const BUILD: &str = r#"fn main() {
+    if let Err(e) = dyngen::Builder::new().robot("../robots/arm.toml").compile() {
+        eprintln!("{e}");
+        std::process::exit(1);
+    }
+}
+"#;
+
+fn workspace() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
+}
+
+/// Runs one crate of the workspace and returns the D11 it prints.
+fn run(dir: &Path, package: &str) -> f64 {
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let out = Command::new(cargo)
+        .args(["run", "-q", "--offline", "-p", package])
+        .current_dir(dir)
+        .env("CARGO_TARGET_DIR", dir.join("target"))
+        .env_remove("RUSTFLAGS")
+        .output()
+        .expect("cargo runs");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{stdout}\n{}", String::from_utf8_lossy(&out.stderr));
+    stdout.trim().parse().unwrap()
+}
+
+#[test]
+fn editing_the_urdf_behind_a_toml_file_rebuilds_both_paths() {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("rebuild");
+    let ws = workspace();
+    let write = |path: &str, text: &str| {
+        let path = dir.join(path);
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(path, text).unwrap();
+    };
+    write("Cargo.toml", "[workspace]\nmembers = [\"by_macro\", \"by_builder\"]\nresolver = \"3\"\n");
+    let package = |name: &str| format!("[package]\nname = \"{name}\"\nversion = \"0.1.0\"\nedition = \"2024\"\n");
+    let macros = format!("dyngen-macros = {{ path = {:?} }}\n", ws.join("dyngen-macros"));
+    let dyngen =
+        format!("dyngen = {{ path = {:?}, default-features = false, features = [\"urdf\"] }}\n", ws.join("dyngen"));
+    write("by_macro/Cargo.toml", &format!("{}\n[dependencies]\n{macros}", package("by_macro")));
+    write("by_macro/src/main.rs", BY_MACRO);
+    write("by_builder/Cargo.toml", &format!("{}\n[build-dependencies]\n{dyngen}", package("by_builder")));
+    write("by_builder/build.rs", BUILD);
+    write("by_builder/src/main.rs", BY_BUILDER);
+    write("robots/arm.toml", TOML);
+    write("robots/arm.urdf", URDF);
+    // The workspace's lock file pins the same dependency versions, and --offline needs no index.
+    std::fs::copy(ws.join("Cargo.lock"), dir.join("Cargo.lock")).unwrap();
+
+    // D11 = Iyy + m 0.2^2 + N^2 J_m.
+    let expect = 0.02 + 2.0 * 0.04 + 100.0 * 1e-4;
+    for package in ["by_macro", "by_builder"] {
+        let d11 = run(&dir, package);
+        assert!((d11 - expect).abs() < 1e-12, "{package}: {d11}");
+    }
+
+    // Only the URDF changes: 3 kg instead of 2 adds 0.04 to D11 on both paths.
+    std::thread::sleep(std::time::Duration::from_millis(50));
+    write("robots/arm.urdf", &URDF.replace("value=\"2.0\"", "value=\"3.0\""));
+    let expect = expect + 0.04;
+    let d11 = run(&dir, "by_macro");
+    assert!((d11 - expect).abs() < 1e-12, "the macro's module was not rebuilt: {d11}");
+    let d11 = run(&dir, "by_builder");
+    assert!((d11 - expect).abs() < 1e-12, "the build script did not rerun: {d11}");
+}
