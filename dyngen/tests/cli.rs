@@ -389,7 +389,7 @@ fn urdf_gravity_from_the_command_line() {
         let out = stdout(&args);
         let line = out.lines().find(|l| l.starts_with("G2 = ")).unwrap().to_string();
         // The coefficients of G2, in order.
-        line[5..].split(|c: char| c == ' ' || c == '*').filter_map(|w| w.parse::<f64>().ok()).collect()
+        line[5..].split([' ', '*']).filter_map(|w| w.parse::<f64>().ok()).collect()
     };
     let (earth, moon) = (g(&[]), g(&["--gravity", "0,0,-1.62"]));
     assert_eq!(earth.len(), moon.len());
