@@ -9,14 +9,22 @@ fn bench(c: &mut Criterion) {
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots").join(file);
         let src = std::fs::read_to_string(&path).unwrap();
         let robot = dyngen::parse(&src, file).unwrap();
-        let model = dyngen::Model::new(&robot);
-        let module = dyngen::emit::module(&robot, &model, &dyngen::Options::default());
+        let mut model = dyngen::Model::new(&robot);
+        dyngen::emit::derive(&mut model);
+        let module = dyngen::emit::module(&mut model.clone(), &dyngen::Options::default());
         let mut g = c.benchmark_group(file);
         g.sample_size(20);
         g.bench_function("parse", |b| b.iter(|| dyngen::parse(black_box(&src), file).unwrap()));
-        g.bench_function("model", |b| b.iter(|| dyngen::Model::new(black_box(&robot))));
+        g.bench_function("model", |b| {
+            b.iter(|| {
+                let mut m = dyngen::Model::new(black_box(&robot));
+                dyngen::emit::derive(&mut m);
+                m
+            })
+        });
+        // Writing the module from a model whose stages are built (the clone is part of it).
         g.bench_function("emit", |b| {
-            b.iter(|| dyngen::emit::module(&robot, black_box(&model), &dyngen::Options::default()))
+            b.iter(|| dyngen::emit::module(&mut black_box(&model).clone(), &dyngen::Options::default()))
         });
         g.bench_function("format", |b| b.iter(|| dyngen::emit::format_file(file, black_box(&module.tokens))));
         g.bench_function("all", |b| {

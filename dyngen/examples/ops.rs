@@ -19,9 +19,9 @@ fn main() {
             }
         };
         let t1 = Instant::now();
-        let model = dyngen::Model::new(&robot);
+        let mut model = dyngen::Model::new(&robot);
         let t2 = Instant::now();
-        let module = dyngen::emit::module(&robot, &model, &dyngen::Options::default());
+        let module = dyngen::emit::module(&mut model, &dyngen::Options::default());
         let t3 = Instant::now();
         let text = dyngen::emit::format_file(&robot.source, &module.tokens);
         let t4 = Instant::now();

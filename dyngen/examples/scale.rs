@@ -56,8 +56,12 @@ fn main() {
     for n in 2..=12 {
         let src = chain(n);
         let robot = dyngen::parse(&src, "chain.toml").expect("a valid chain");
-        let (model, t_model) = best_of(3, || dyngen::Model::new(&robot));
-        let (module, t_emit) = best_of(3, || dyngen::emit::module(&robot, &model, &dyngen::Options::default()));
+        let (model, t_model) = best_of(3, || {
+            let mut m = dyngen::Model::new(&robot);
+            dyngen::emit::derive(&mut m);
+            m
+        });
+        let (module, t_emit) = best_of(3, || dyngen::emit::module(&mut model.clone(), &dyngen::Options::default()));
         let (text, t_format) = best_of(3, || dyngen::emit::format_file("chain.toml", &module.tokens));
         let muls: Vec<u32> =
             FUNCTIONS.iter().map(|f| module.stats.iter().find(|s| s.name == *f).expect("emitted").ops.mul).collect();

@@ -81,9 +81,9 @@ pub fn parse_in(src: &str, display: &str, dir: &Path, urdf: &UrdfOptions) -> Res
 ///
 /// Fails when the model is degenerate: a joint that moves no inertia makes D(q) singular.
 pub fn generate(robot: &Robot, options: &Options) -> Result<emit::Module, Error> {
-    let model = Model::new(robot);
-    model.check_regular(robot)?;
-    Ok(emit::module(robot, &model, options))
+    let mut model = Model::new(robot);
+    model.check_regular()?;
+    Ok(emit::module(&mut model, options))
 }
 
 /// The formatted module text with its `@generated` header, byte for byte what

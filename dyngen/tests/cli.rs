@@ -234,14 +234,14 @@ fn printed_equations_evaluate_to_the_model() {
     for (file, chain, macro_args) in ROBOTS {
         let text = run("equations", file, chain, &["--precision", "17"]);
         let robot = load(file, macro_args);
-        let model = dyngen::Model::new(&robot);
+        let mut model = dyngen::Model::new(&robot);
         let n = model.dof;
-        let mut roots: Vec<dyngen::sym::Id> = model.mass_matrix.iter().flatten().copied().collect();
-        roots.extend(model.christoffel.iter().flatten().flatten());
-        roots.extend(model.coriolis_matrix.iter().flatten());
-        roots.extend(&model.gravity);
-        roots.extend(&model.friction);
-        roots.extend(&model.inverse_dynamics);
+        let mut roots: Vec<dyngen::sym::Id> = model.mass_matrix().iter().flatten().copied().collect();
+        roots.extend(model.christoffel().iter().flatten().flatten());
+        roots.extend(model.coriolis_matrix().iter().flatten());
+        roots.extend(&model.gravity());
+        roots.extend(&model.friction());
+        roots.extend(&model.inverse_dynamics());
         let ev = dyngen::sym::Evaluator::new(&model.graph, &roots);
         let mut seed = 17u64;
         let mut rnd = || {
@@ -323,8 +323,8 @@ fn dependency_sets_follow_the_rule_and_a_numerical_probe() {
             assert!(json["ops"][f]["mul"].is_u64(), "{file}: ops of {f}");
         }
         let robot = load(file, macro_args);
-        let model = dyngen::Model::new(&robot);
-        let flat: Vec<dyngen::sym::Id> = model.mass_matrix.iter().flatten().copied().collect();
+        let mut model = dyngen::Model::new(&robot);
+        let flat: Vec<dyngen::sym::Id> = model.mass_matrix().iter().flatten().copied().collect();
         let ev = dyngen::sym::Evaluator::new(&model.graph, &flat);
         let d_at = |q: &[f64]| ev.eval(&model.graph, &dyngen::sym::Env::positions(q));
         for i in 0..n {

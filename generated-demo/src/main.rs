@@ -145,9 +145,9 @@ fn main() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/puma560.toml");
     match dyngen::load(std::path::Path::new(path), "robots/puma560.toml") {
         Ok(robot) => {
-            let model = dyngen::Model::new(&robot);
+            let mut model = dyngen::Model::new(&robot);
             let terms: Vec<String> = ["d44", "d55", "d56", "d66", "G5", "G6"].map(String::from).to_vec();
-            match dyngen::emit::text::render(&model, &terms, dyngen::emit::text::Format::Text, 6) {
+            match dyngen::emit::text::render(&mut model, &terms, dyngen::emit::text::Format::Text, 6) {
                 Ok(text) => print!("{text}"),
                 Err(e) => eprintln!("{e}"),
             }

@@ -38,8 +38,9 @@ fn pendulum_is_m_l2_thetadd_plus_m_g_l_cos_theta() {
 
 #[test]
 fn pendulum_mass_is_a_constant_node() {
-    let model = dyngen::Model::new(&robot("pendulum.toml"));
-    let d = model.graph.as_const(model.mass_matrix[0][0]).expect("D11 folds to a constant");
+    let mut model = dyngen::Model::new(&robot("pendulum.toml"));
+    let d11 = model.mass_matrix()[0][0];
+    let d = model.graph.as_const(d11).expect("D11 folds to a constant");
     close(d, 1.5 * 0.8 * 0.8, "D11");
 }
 
@@ -103,28 +104,30 @@ fn planar2_closed_forms() {
 
 #[test]
 fn planar2_structure_follows_the_dependency_rule() {
-    let model = dyngen::Model::new(&robot("planar2.toml"));
+    let mut model = dyngen::Model::new(&robot("planar2.toml"));
+    let (d, c) = (model.mass_matrix(), model.christoffel());
     let g = &model.graph;
     // d_ij depends only on q_{min(i,j)+1}..q_N: d11 and d12 on q2 alone, d22 on nothing.
-    assert_eq!(g.deps(model.mass_matrix[0][0]), 0b10);
-    assert_eq!(g.deps(model.mass_matrix[0][1]), 0b10);
-    assert_eq!(g.deps(model.mass_matrix[1][1]), 0);
+    assert_eq!(g.deps(d[0][0]), 0b10);
+    assert_eq!(g.deps(d[0][1]), 0b10);
+    assert_eq!(g.deps(d[1][1]), 0);
     // sin^2 + cos^2 = 1 has been applied: D22 is the exact constant m2 l2^2 / 3.
-    let d22 = g.as_const(model.mass_matrix[1][1]).expect("D22 is a constant");
+    let d22 = g.as_const(d[1][1]).expect("D22 is a constant");
     close(d22, 1.5 * 0.8 * 0.8 / 3.0, "D22");
     // The Christoffel symbols that the rule makes zero are exact zeros.
-    assert_eq!(model.christoffel[0][0][0], g.zero());
-    assert_eq!(model.christoffel[1][1][1], g.zero());
+    assert_eq!(c[0][0][0], g.zero());
+    assert_eq!(c[1][1][1], g.zero());
 }
 
 #[test]
 fn the_dependency_rule_holds_symbolically_for_every_robot() {
     for file in ["puma560.toml", "stanford.toml", "planar2.toml"] {
-        let model = dyngen::Model::new(&robot(file));
-        for i in 0..model.dof {
-            for j in 0..model.dof {
+        let mut model = dyngen::Model::new(&robot(file));
+        let d = model.mass_matrix();
+        for (i, row) in d.iter().enumerate() {
+            for (j, &entry) in row.iter().enumerate() {
                 let allowed: u64 = (i.min(j) + 1..model.dof).map(|k| 1u64 << k).sum();
-                let deps = model.graph.deps(model.mass_matrix[i][j]);
+                let deps = model.graph.deps(entry);
                 assert_eq!(deps & !allowed, 0, "{file}: d_{}{} depends on {deps:b}", i + 1, j + 1);
             }
         }

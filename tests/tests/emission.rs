@@ -71,11 +71,11 @@ fn quarter_turns_leave_no_rounding_residue() {
     // cos(pi/2) computed in floating point is 6.1e-17; with exact angles no constant that
     // small can appear in any expression of the model.
     for file in ROBOTS {
-        let model = dyngen::Model::new(&robot(file));
-        let mut roots: Vec<_> = model.mass_matrix.iter().flatten().copied().collect();
-        roots.extend(&model.inverse_dynamics);
-        roots.extend(&model.forward_dynamics);
-        roots.push(model.potential_energy);
+        let mut model = dyngen::Model::new(&robot(file));
+        let mut roots: Vec<_> = model.mass_matrix().iter().flatten().copied().collect();
+        roots.extend(&model.inverse_dynamics());
+        roots.extend(&model.forward_dynamics());
+        roots.push(model.potential_energy());
         for id in model.graph.reachable(&roots) {
             let coefs: Vec<f64> = match model.graph.node(id) {
                 dyngen::sym::Node::Const(c) => vec![c.get()],
@@ -184,4 +184,22 @@ fn the_stub_has_the_chains_dof_when_the_chain_was_read() {
     let text = expand_with(&args(&name), &dir).to_string();
     assert!(text.contains("D(q) is singular") && text.contains("pub const DOF : usize = 1"), "{text}");
     std::fs::remove_dir_all(dir).ok();
+}
+
+/// The README's list of the generated API is the table of outputs: every function the table
+/// has is listed with its exact signature, and nothing else is.
+#[test]
+fn the_readme_lists_the_table_of_outputs() {
+    let readme = std::fs::read_to_string(tests_dir().join("../README.md")).unwrap();
+    let start = readme.find("### The generated API").expect("the API section");
+    let block = &readme[start..];
+    let block = &block[block.find("```rust").unwrap() + 7..];
+    let block = &block[..block.find("```").unwrap()];
+    let listed: Vec<String> = block
+        .lines()
+        .filter(|l| l.starts_with("pub fn "))
+        .map(|l| l.split("//").next().unwrap().trim().to_string())
+        .collect();
+    let table: Vec<String> = dyngen::emit::OUTPUTS.iter().map(|o| o.signature()).collect();
+    assert_eq!(listed, table, "README.md's API list and dyngen::emit::OUTPUTS differ");
 }

@@ -145,18 +145,19 @@ fn modified_and_standard_dh_give_the_same_dynamics() {
         let std_robot = robot(file);
         let text = to_modified_dh(file);
         let mdh = dyngen::parse(&text, "mdh.toml").unwrap_or_else(|e| panic!("{e}\n{text}"));
-        let (a, b) = (dyngen::Model::new(&std_robot), dyngen::Model::new(&mdh));
-        let outputs = |m: &dyngen::Model| {
-            let mut v: Vec<dyngen::sym::Id> = m.mass_matrix.iter().flatten().copied().collect();
-            v.extend(&m.gravity);
-            v.extend(&m.coriolis);
-            v.extend(&m.inverse_dynamics);
-            v.push(m.kinetic_energy);
-            v.push(m.potential_energy);
+        let (mut a, mut b) = (dyngen::Model::new(&std_robot), dyngen::Model::new(&mdh));
+        let outputs = |m: &mut dyngen::Model| {
+            let mut v: Vec<dyngen::sym::Id> = m.mass_matrix().iter().flatten().copied().collect();
+            v.extend(&m.gravity());
+            v.extend(&m.coriolis());
+            v.extend(&m.inverse_dynamics());
+            v.push(m.kinetic_energy());
+            v.push(m.potential_energy());
             v
         };
+        let (roots_a, roots_b) = (outputs(&mut a), outputs(&mut b));
         let (ea, eb) =
-            (dyngen::sym::Evaluator::new(&a.graph, &outputs(&a)), dyngen::sym::Evaluator::new(&b.graph, &outputs(&b)));
+            (dyngen::sym::Evaluator::new(&a.graph, &roots_a), dyngen::sym::Evaluator::new(&b.graph, &roots_b));
         let mut rng = Rng::new(5);
         let n = std_robot.dof();
         for _ in 0..50 {
@@ -179,13 +180,13 @@ fn newton_euler_and_lagrange_euler_paths_agree() {
         ["pendulum.toml", "planar2.toml", "puma560.toml", "stanford.toml", "ur5.urdf", "panda.urdf", "testarm.urdf"]
     {
         let r = robot(file);
-        let m = dyngen::Model::new(&r);
-        let mut roots = m.inverse_dynamics.clone();
-        roots.extend(&m.inverse_dynamics_lagrange);
-        roots.extend(&m.coriolis_rne);
-        roots.extend(&m.coriolis);
-        roots.extend(&m.gravity_rne);
-        roots.extend(&m.gravity);
+        let mut m = dyngen::Model::new(&r);
+        let mut roots = m.inverse_dynamics().clone();
+        roots.extend(&m.inverse_dynamics_lagrange());
+        roots.extend(&m.coriolis_rne());
+        roots.extend(&m.coriolis());
+        roots.extend(&m.gravity_rne());
+        roots.extend(&m.gravity());
         let ev = dyngen::sym::Evaluator::new(&m.graph, &roots);
         let n = r.dof();
         let mut rng = Rng::new(21);

@@ -121,10 +121,10 @@ fn every_file_in_robots_matches_newton_euler_through_the_graph() {
     for path in files.iter().filter(|p| p.extension().is_some_and(|e| e == "toml" || e == "urdf")) {
         let name = path.file_name().unwrap().to_string_lossy().into_owned();
         let r = robot(&name);
-        let model = dyngen::Model::new(&r);
+        let mut model = dyngen::Model::new(&r);
         let n = r.dof();
-        let mut roots: Vec<dyngen::sym::Id> = model.mass_matrix.iter().flatten().copied().collect();
-        roots.extend(&model.inverse_dynamics);
+        let mut roots: Vec<dyngen::sym::Id> = model.mass_matrix().iter().flatten().copied().collect();
+        roots.extend(&model.inverse_dynamics());
         let ev = dyngen::sym::Evaluator::new(&model.graph, &roots);
         let mut rng = Rng::new(7);
         for _ in 0..20 {

@@ -190,7 +190,7 @@ fn run(command: Command) -> Result<String, Failure> {
     match command {
         Command::Check { file, chain } => {
             let (robot, _) = load(&file, &chain)?;
-            Model::new(&robot).check_regular(&robot).map_err(Failure::Invalid)?;
+            Model::new(&robot).check_regular().map_err(Failure::Invalid)?;
             Ok(summary(&robot))
         }
         Command::Emit { file, output, nalgebra, chain } => {
@@ -200,19 +200,20 @@ fn run(command: Command) -> Result<String, Failure> {
         }
         Command::Equations { file, format, term, precision, chain } => {
             let (robot, _) = load(&file, &chain)?;
-            let model = Model::new(&robot);
+            let mut model = Model::new(&robot);
             let format = match format {
                 FormatArg::Text => Format::Text,
                 FormatArg::Latex => Format::Latex,
             };
-            text::render(&model, &term, format, precision as usize).map_err(Failure::Usage)
+            text::render(&mut model, &term, format, precision as usize).map_err(Failure::Usage)
         }
         Command::Stats { file, json, chain } => {
             let (robot, parse_ms) = load(&file, &chain)?;
             let t0 = Instant::now();
-            let model = Model::new(&robot);
+            let mut model = Model::new(&robot);
+            dyngen::emit::derive(&mut model);
             let t1 = Instant::now();
-            let module = dyngen::emit::module(&robot, &model, &Options::default());
+            let module = dyngen::emit::module(&mut model, &Options::default());
             let t2 = Instant::now();
             let text = dyngen::emit::format_file(&robot.source, &module.tokens);
             let t3 = Instant::now();

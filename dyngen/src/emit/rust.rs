@@ -3,35 +3,9 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
+use super::outputs::Arg;
 use super::program::{Ops, Schedule, schedule};
 use crate::sym::{Graph, Id, Node, Var};
-
-/// The inputs a function takes, in order.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Param {
-    /// `q`
-    Q,
-    /// `qd`
-    Qd,
-    /// `qdd`
-    Qdd,
-    /// `tau`
-    Tau,
-}
-
-impl Param {
-    pub(crate) fn name(self) -> &'static str {
-        match self {
-            Param::Q => "q",
-            Param::Qd => "qd",
-            Param::Qdd => "qdd",
-            Param::Tau => "tau",
-        }
-    }
-    fn slot(self) -> usize {
-        self as usize
-    }
-}
 
 /// A function body: its statements, its result expressions and what it costs.
 pub struct Body {
@@ -41,8 +15,21 @@ pub struct Body {
     pub results: Vec<TokenStream>,
     /// Operation counts.
     pub ops: Ops,
-    /// Which parameters the body reads.
-    pub reads: [bool; 4],
+    /// Which of q, qd, qdd, tau the body reads.
+    reads: [bool; 4],
+}
+
+impl Body {
+    /// Whether the body reads an argument.
+    pub fn reads(&self, arg: Arg) -> bool {
+        match arg {
+            Arg::Q => self.reads[0],
+            Arg::Qd => self.reads[1],
+            Arg::Qdd => self.reads[2],
+            Arg::Tau => self.reads[3],
+            Arg::Volts | Arg::Dt => false,
+        }
+    }
 }
 
 struct Writer<'g> {
@@ -462,10 +449,10 @@ fn signed(v: f64) -> TokenStream {
 
 fn var(v: Var) -> TokenStream {
     let (param, j) = match v {
-        Var::Q(j) => (Param::Q, j),
-        Var::Qd(j) => (Param::Qd, j),
-        Var::Qdd(j) => (Param::Qdd, j),
-        Var::Tau(j) => (Param::Tau, j),
+        Var::Q(j) => (Arg::Q, j),
+        Var::Qd(j) => (Arg::Qd, j),
+        Var::Qdd(j) => (Arg::Qdd, j),
+        Var::Tau(j) => (Arg::Tau, j),
         Var::Sin(j) => {
             let s = format_ident!("s{}", j + 1);
             return quote!(#s);
@@ -478,13 +465,4 @@ fn var(v: Var) -> TokenStream {
     let name = format_ident!("{}", param.name());
     let idx = Literal::usize_unsuffixed(j as usize);
     quote!(#name[#idx])
-}
-
-/// The parameter list: `q: &[f64; DOF]` and so on, with an underscore for unread ones.
-pub fn params(params: &[Param], reads: &[bool; 4]) -> TokenStream {
-    let list = params.iter().map(|p| {
-        let name = if reads[p.slot()] { format_ident!("{}", p.name()) } else { format_ident!("_{}", p.name()) };
-        quote!(#name: &[f64; DOF])
-    });
-    quote!(#(#list),*)
 }

@@ -57,8 +57,10 @@ fn latex_idx(n: usize, parts: &[usize]) -> String {
 }
 
 /// Every entry of the model, in the lecture's order.
-pub fn entries(model: &Model) -> Vec<Entry> {
+pub fn entries(model: &mut Model) -> Vec<Entry> {
     let n = model.dof;
+    let (d, christoffel, gravity, friction) =
+        (model.mass_matrix(), model.christoffel(), model.gravity(), model.friction());
     let g = &model.graph;
     let mut out = Vec::new();
     let d_name = |i: usize, j: usize| format!("d{}", idx(n, &[i.min(j), i.max(j)]));
@@ -67,13 +69,13 @@ pub fn entries(model: &Model) -> Vec<Entry> {
     for i in 0..n {
         for j in i..n {
             let latex = format!("d_{{{}}}", latex_idx(n, &[i, j]));
-            out.push(Entry { name: d_name(i, j), latex, body: Body::Expr(model.mass_matrix[i][j]) });
+            out.push(Entry { name: d_name(i, j), latex, body: Body::Expr(d[i][j]) });
         }
     }
     for k in 0..n {
         for i in 0..n {
             for j in i..n {
-                let id = model.christoffel[k][i][j];
+                let id = christoffel[k][i][j];
                 if id != g.zero() {
                     let latex = format!("c_{{{},{},{}}}", k + 1, i + 1, j + 1);
                     out.push(Entry { name: c_name(k, i, j), latex, body: Body::Expr(id) });
@@ -84,7 +86,7 @@ pub fn entries(model: &Model) -> Vec<Entry> {
     for k in 0..n {
         for j in 0..n {
             let refs = (0..n)
-                .filter(|&i| model.christoffel[k][i][j] != g.zero())
+                .filter(|&i| christoffel[k][i][j] != g.zero())
                 .map(|i| (1.0, c_name(k, i, j), Some(Atom::Qd(i as u8))))
                 .collect();
             let latex = format!("C_{{{}}}", latex_idx(n, &[k, j]));
@@ -95,14 +97,14 @@ pub fn entries(model: &Model) -> Vec<Entry> {
         out.push(Entry {
             name: format!("G{}", i + 1),
             latex: format!("G_{{{}}}", i + 1),
-            body: Body::Expr(model.gravity[i]),
+            body: Body::Expr(gravity[i]),
         });
     }
     for i in 0..n {
         out.push(Entry {
             name: format!("b{}", i + 1),
             latex: format!("b_{{{}}}", i + 1),
-            body: Body::Expr(model.friction[i]),
+            body: Body::Expr(friction[i]),
         });
     }
     for i in 0..n {
@@ -110,7 +112,7 @@ pub fn entries(model: &Model) -> Vec<Entry> {
             (0..n).map(|j| (1.0, d_name(i, j), Some(Atom::Qdd(j as u8)))).collect();
         refs.extend((0..n).map(|j| (1.0, format!("C{}", idx(n, &[i, j])), Some(Atom::Qd(j as u8)))));
         refs.push((1.0, format!("G{}", i + 1), None));
-        if model.friction[i] != g.zero() {
+        if friction[i] != g.zero() {
             refs.push((1.0, format!("b{}", i + 1), None));
         }
         out.push(Entry {
@@ -302,7 +304,7 @@ fn parse_term(term: &str, n: usize) -> Option<(&'static str, Vec<usize>)> {
 /// Renders the selected entries (all when `terms` is empty). Symmetric entries can be named in
 /// either order (`d21` is d12, `c121` is c112); a Christoffel symbol that is exactly zero prints
 /// as `c_kij = 0`. Unknown names are an error that says how terms are named.
-pub fn render(model: &Model, terms: &[String], format: Format, precision: usize) -> Result<String, String> {
+pub fn render(model: &mut Model, terms: &[String], format: Format, precision: usize) -> Result<String, String> {
     let all = entries(model);
     let n = model.dof;
     let selected: Vec<Entry> = if terms.is_empty() {

@@ -5,13 +5,15 @@
 //! egg `RecExpr` idea). Every constructor canonicalises: constants fold, exact zeros and
 //! ones vanish, sums collect like terms with sorted operands, products merge powers, and
 //! `X cos^2 q + X sin^2 q` collapses to `X`. Products of small sums are distributed when the
-//! result stays below [`Graph::expand_limit`] terms, which is where trigonometric identities
+//! result stays below [`Mode::expand_limit`] terms, which is where trigonometric identities
 //! show up; larger products are kept factored, so nothing is ever expanded as a tree.
 //!
-//! With [`Graph::flatten`] off, sums and products that already exist stay single operands of
+//! With [`Mode::flatten`] off, sums and products that already exist stay single operands of
 //! the sums and products built on them: the graph then mirrors a numeric recursion's reuse of
 //! its intermediate values, at the price of canonical equality (`a + (b + c)` and `(a + b) + c`
 //! are different nodes). The constructors still fold constants and drop exact zeros.
+//!
+//! The mode is an argument of a construction, [`Graph::in_mode`], never a setting left behind.
 
 mod diff;
 mod eval;
@@ -74,10 +76,10 @@ pub enum Node {
     Var(Var),
     /// `constant + sum coef_k * term_k`: at least two parts, terms sorted by id and distinct,
     /// no term is a constant or a product with a coefficient other than 1, and (when built
-    /// with [`Graph::flatten`] on) none is a sum.
+    /// with [`Mode::flatten`] on) none is a sum.
     Add(Box<[(Id, Coef)]>, Coef),
     /// `coef * prod factor_k ^ power_k`: factors sorted and distinct, none a constant, and
-    /// (with [`Graph::flatten`] on) none a product.
+    /// (with [`Mode::flatten`] on) none a product.
     Mul(Box<[(Id, u32)]>, Coef),
     /// `1 / x`, kept opaque.
     Inv(Id),
@@ -94,19 +96,37 @@ pub struct Graph {
     deps: Vec<u64>,
     diff_memo: HashMap<(Id, u8), Id>,
     angle_offsets: Vec<f64>,
+    mode: Mode,
+}
+
+/// How the constructors canonicalise, for one construction ([`Graph::in_mode`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Mode {
+    /// Whether sums are opened into the sums they are terms of, and products into products
+    /// (the canonical form). Off, an existing sum or product stays one operand, so a value
+    /// computed once is reused as it is: what a numeric recursion wants.
+    pub flatten: bool,
     /// Products of sums are distributed when they give at most this many terms.
     pub expand_limit: usize,
-    /// Whether sums are opened into the sums they are terms of, and products into products
-    /// (the canonical form, on by default). Off, an existing sum or product stays one operand,
-    /// so a value computed once is reused as it is: what a numeric recursion wants.
-    pub flatten: bool,
+}
+
+impl Mode {
+    /// Canonical sums and products, nothing distributed: the graph's default.
+    pub const CANONICAL: Mode = Mode { flatten: true, expand_limit: DEFAULT_EXPAND_LIMIT };
+    /// Existing sums and products kept as operands, nothing distributed: for recursions.
+    pub const RECURSIVE: Mode = Mode { flatten: false, expand_limit: DEFAULT_EXPAND_LIMIT };
+
+    /// The same mode, distributing products of sums up to `limit` terms.
+    pub const fn expanding(self, limit: usize) -> Mode {
+        Mode { expand_limit: limit, ..self }
+    }
 }
 
 /// A sum of coefficients this small relative to the sum of their magnitudes is rounding
 /// noise of an exact cancellation, and becomes 0.
 const CANCELLATION: f64 = 1e-13;
 
-/// The default of [`Graph::expand_limit`]: distribution off. Measured on the six robots of
+/// The default of [`Mode::expand_limit`]: distribution off. Measured on the six robots of
 /// `robots/`, distributing products of sums cost more operations than the identities it
 /// exposed saved (the Pythagorean rule still applies wherever products of atoms meet in a sum).
 pub const DEFAULT_EXPAND_LIMIT: usize = 1;
@@ -120,12 +140,24 @@ impl Graph {
             deps: Vec::new(),
             diff_memo: HashMap::new(),
             angle_offsets,
-            expand_limit: DEFAULT_EXPAND_LIMIT,
-            flatten: true,
+            mode: Mode::CANONICAL,
         };
         g.constant(0.0);
         g.constant(1.0);
         g
+    }
+
+    /// Runs a construction with the constructors in `mode`, and restores the mode after it.
+    pub fn in_mode<T>(&mut self, mode: Mode, build: impl FnOnce(&mut Graph) -> T) -> T {
+        let saved = std::mem::replace(&mut self.mode, mode);
+        let out = build(self);
+        self.mode = saved;
+        out
+    }
+
+    /// The mode the constructors are in.
+    pub fn mode(&self) -> Mode {
+        self.mode
     }
 
     /// Number of nodes.
@@ -243,7 +275,7 @@ impl Graph {
             }
             match self.node(id) {
                 Node::Const(v) => add(&mut constant, c * v.get()),
-                Node::Add(ts, k) if self.flatten => {
+                Node::Add(ts, k) if self.mode.flatten => {
                     add(&mut constant, c * k.get());
                     for (t, ct) in ts.iter() {
                         add(sums.entry(*t).or_insert((0.0, 0.0)), c * ct.get());
@@ -398,7 +430,7 @@ impl Graph {
             shared |= seen & d != 0 || (*p > 1 && d != 0);
             seen |= d;
         }
-        if !has_sum || !shared || combos > self.expand_limit {
+        if !has_sum || !shared || combos > self.mode.expand_limit {
             return self.monomial(factors, coef);
         }
         // Distribute: start from the monomial part, multiply in each sum term by term.
@@ -440,7 +472,7 @@ impl Graph {
             None => fs.push((f, p)),
         };
         match self.node(f) {
-            Node::Mul(inner, k) if self.flatten => {
+            Node::Mul(inner, k) if self.mode.flatten => {
                 debug_assert_eq!(k.get(), 1.0);
                 for (g, q) in inner.iter() {
                     put(fs, *g, q * p);
@@ -456,10 +488,10 @@ impl Graph {
         for id in items {
             match self.node(id) {
                 Node::Const(v) => coef *= v.get(),
-                Node::Mul(fs, k) if self.flatten || k.get() != 1.0 => {
+                Node::Mul(fs, k) if self.mode.flatten || k.get() != 1.0 => {
                     coef *= k.get();
                     let fs = fs.clone();
-                    if self.flatten {
+                    if self.mode.flatten {
                         for (f, p) in fs.iter() {
                             self.push_factor(&mut factors, *f, *p);
                         }
@@ -570,9 +602,8 @@ mod tests {
         let x3 = g.scale(x, 3.0);
         assert_eq!(e, x3);
         // With distribution on, (c + s)^2 expands to 1 + 2 s c.
-        g.expand_limit = 4;
         let cs = g.add(c, s);
-        let sq = g.mul(cs, cs);
+        let sq = g.in_mode(Mode::CANONICAL.expanding(4), |g| g.mul(cs, cs));
         let sc = g.mul(s, c);
         let expect = g.linear([(sc, 2.0)], 1.0);
         assert_eq!(sq, expect);

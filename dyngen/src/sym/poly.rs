@@ -261,12 +261,11 @@ mod tests {
         let cs = g.product([c1, s2]);
         let c12 = g.sub(cc, ss);
         let s12 = g.add(sc, cs);
-        let saved = g.expand_limit;
-        g.expand_limit = 0;
-        let a = g.mul(c12, c12);
-        let b = g.mul(s12, s12);
-        let one = g.add(a, b);
-        g.expand_limit = saved;
+        let one = g.in_mode(crate::sym::Mode::CANONICAL.expanding(0), |g| {
+            let a = g.mul(c12, c12);
+            let b = g.mul(s12, s12);
+            g.add(a, b)
+        });
         let p = expand(&g, &[one, s12, c12], 1000);
         assert_eq!(p[0].as_ref().unwrap().terms, BTreeMap::from([(vec![], 1.0)]));
         assert_eq!(p[0].as_ref().unwrap().deps(), 0, "the dependency on q1, q2 cancels exactly");

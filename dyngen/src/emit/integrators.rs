@@ -1,0 +1,65 @@
+//! The functions written in Rust over other outputs: integrators over `forward_dynamics` and
+//! the DC-motor functions. Allocation-free, no dependency.
+
+use proc_macro2::TokenStream;
+use quote::quote;
+
+/// Private helpers the integrators call.
+pub fn support_items() -> TokenStream {
+    quote! {
+        fn without_friction(qd: &[f64; DOF], tau: &[f64; DOF]) -> [f64; DOF] {
+            let b = friction(qd);
+            ::core::array::from_fn(|i| tau[i] + b[i])
+        }
+        fn rk4(q: &[f64; DOF], qd: &[f64; DOF], dt: f64, qdd: impl Fn(&[f64; DOF], &[f64; DOF]) -> [f64; DOF]) -> ([f64; DOF], [f64; DOF]) {
+            let step = |x: &[f64; DOF], d: &[f64; DOF], h: f64| -> [f64; DOF] { ::core::array::from_fn(|i| x[i] + h * d[i]) };
+            let a1 = qdd(q, qd);
+            let (q2, v2) = (step(q, qd, dt / 2.0), step(qd, &a1, dt / 2.0));
+            let a2 = qdd(&q2, &v2);
+            let (q3, v3) = (step(q, &v2, dt / 2.0), step(qd, &a2, dt / 2.0));
+            let a3 = qdd(&q3, &v3);
+            let (q4, v4) = (step(q, &v3, dt), step(qd, &a3, dt));
+            let a4 = qdd(&q4, &v4);
+            (
+                ::core::array::from_fn(|i| q[i] + dt / 6.0 * (qd[i] + 2.0 * v2[i] + 2.0 * v3[i] + v4[i])),
+                ::core::array::from_fn(|i| qd[i] + dt / 6.0 * (a1[i] + 2.0 * a2[i] + 2.0 * a3[i] + a4[i])),
+            )
+        }
+    }
+}
+
+pub fn rk4_step() -> TokenStream {
+    quote!(rk4(q, qd, dt, |q, qd| forward_dynamics(q, qd, tau)))
+}
+
+pub fn rk4_step_frictionless() -> TokenStream {
+    quote!(rk4(q, qd, dt, |q, qd| forward_dynamics(q, qd, &without_friction(qd, tau))))
+}
+
+pub fn semi_implicit_euler_step() -> TokenStream {
+    quote! {
+        let qdd = forward_dynamics(q, qd, tau);
+        let qd1: [f64; DOF] = ::core::array::from_fn(|i| qd[i] + dt * qdd[i]);
+        (::core::array::from_fn(|i| q[i] + dt * qd1[i]), qd1)
+    }
+}
+
+pub fn semi_implicit_euler_step_frictionless() -> TokenStream {
+    quote!(semi_implicit_euler_step(q, qd, &without_friction(qd, tau), dt))
+}
+
+/// With the armature inductance neglected, at joint i: `(N K_T / R) V = tau + (N^2 K_T K_E / R) qd`,
+/// where `tau` is the full inverse dynamics (rotor inertia and friction included).
+pub fn motor_voltages() -> TokenStream {
+    quote! {
+        let tau = inverse_dynamics(q, qd, qdd);
+        ::core::array::from_fn(|i| tau[i] / MOTOR_GAIN[i] + MOTOR_EMF[i] * qd[i])
+    }
+}
+
+pub fn forward_dynamics_voltage() -> TokenStream {
+    quote! {
+        let tau: [f64; DOF] = ::core::array::from_fn(|i| MOTOR_GAIN[i] * volts[i] - MOTOR_DAMPING[i] * qd[i]);
+        forward_dynamics(q, qd, &tau)
+    }
+}

@@ -1,0 +1,124 @@
+//! Assembling a module: every output of the table the model has, its constants, the numeric
+//! helpers, and the nalgebra wrappers when asked for.
+
+use proc_macro2::TokenStream;
+use quote::{format_ident, quote};
+
+use super::outputs::{Body, Needs, OUTPUTS, Output, Shape, parameters, rust_type};
+use super::{FnStats, Module, Options, header, integrators, nalgebra, rust};
+use crate::lagrange::Model;
+
+/// Nests a flat list of results into array literals of the given shape.
+fn nest(shape: Shape, dof: usize, flat: &mut std::vec::IntoIter<TokenStream>) -> TokenStream {
+    let dim = |d: super::outputs::Dim| match d {
+        super::outputs::Dim::Dof => dof,
+        super::outputs::Dim::Fixed(k) => k,
+    };
+    let take = |flat: &mut std::vec::IntoIter<TokenStream>, n: usize| -> Vec<TokenStream> { flat.take(n).collect() };
+    match shape {
+        Shape::Scalar => flat.next().expect("one result"),
+        Shape::Vector(n) => {
+            let v = take(flat, dim(n));
+            quote!([#(#v),*])
+        }
+        Shape::Matrix(r, c) => {
+            let rows: Vec<TokenStream> = (0..dim(r))
+                .map(|_| {
+                    let v = take(flat, dim(c));
+                    quote!([#(#v),*])
+                })
+                .collect();
+            quote!([#(#rows),*])
+        }
+        Shape::Tensor3 => {
+            let planes: Vec<TokenStream> = (0..dof)
+                .map(|_| nest(Shape::Matrix(super::outputs::Dim::Dof, super::outputs::Dim::Dof), dof, flat))
+                .collect();
+            quote!([#(#planes),*])
+        }
+        Shape::Tuple(parts) => {
+            let parts: Vec<TokenStream> = parts.iter().map(|p| nest(*p, dof, flat)).collect();
+            quote!((#(#parts),*))
+        }
+    }
+}
+
+/// The outputs a model has: all of the table, the motor functions only with motors.
+pub fn present(model: &Model) -> Vec<&'static Output> {
+    let motors = model.description.motors.is_some();
+    OUTPUTS.iter().filter(|o| o.needs == Needs::Always || motors).collect()
+}
+
+/// Builds every stage the model's outputs need (the "model" step of generation, timed apart
+/// from writing the module).
+pub fn derive(model: &mut Model) {
+    for o in present(model) {
+        if let Body::Graph(forms) = o.body {
+            forms(model);
+        }
+    }
+}
+
+/// Emits every function of the API for a model, building what it needs of the model.
+pub fn module(model: &mut Model, options: &Options) -> Module {
+    let desc = model.description.clone();
+    let mut tokens = header::constants(&desc.name, &desc.joint_names);
+    if let Some(motors) = &desc.motors {
+        tokens.extend(header::motor_constants(motors));
+    }
+    let dof_type = quote!(DOF);
+    let mut stats = Vec::new();
+    let outputs = present(model);
+    for o in &outputs {
+        let name = format_ident!("{}", o.name);
+        let ret = rust_type(o.shape, &dof_type);
+        let doc = format!(" {}", o.doc);
+        match o.body {
+            Body::Graph(forms) => {
+                let body = forms(model)
+                    .iter()
+                    .map(|roots| rust::body(&model.graph, roots))
+                    .min_by_key(|body| body.ops.total())
+                    .expect("every function has a form");
+                debug_assert_eq!(body.results.len(), o.shape.len(model.dof), "{}", o.name);
+                let params = parameters(o.args, &dof_type, |a| !body.reads(a));
+                let result = nest(o.shape, model.dof, &mut body.results.clone().into_iter());
+                let stmts = &body.stmts;
+                let ops = format!(" Cost: {}.", body.ops);
+                tokens.extend(quote! {
+                    #[doc = #doc]
+                    #[doc = ""]
+                    #[doc = #ops]
+                    #[must_use]
+                    pub fn #name(#params) -> #ret {
+                        #(#stmts)*
+                        #result
+                    }
+                });
+                stats.push(FnStats { name: o.name, ops: body.ops });
+            }
+            Body::Rust(write) => {
+                let params = parameters(o.args, &dof_type, |_| false);
+                let body = write();
+                tokens.extend(quote! {
+                    #[doc = #doc]
+                    #[must_use]
+                    pub fn #name(#params) -> #ret {
+                        #body
+                    }
+                });
+            }
+        }
+    }
+    tokens.extend(kernel_items());
+    tokens.extend(integrators::support_items());
+    if options.nalgebra {
+        tokens.extend(nalgebra::items(&outputs));
+    }
+    Module { tokens, stats }
+}
+
+/// The helpers the function bodies call: `fma` and the batched `sin_cos` of `kernel.rs`.
+fn kernel_items() -> TokenStream {
+    include_str!("kernel.rs").parse().expect("kernel.rs is valid Rust")
+}

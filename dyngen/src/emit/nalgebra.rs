@@ -1,0 +1,87 @@
+//! The `na` submodule: every function of the module over nalgebra's fixed-size types.
+
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+
+use super::outputs::{Dim, Output, Shape};
+
+fn dim(d: Dim) -> TokenStream {
+    match d {
+        Dim::Dof => quote!(DOF),
+        Dim::Fixed(k) => {
+            let k = Literal::usize_unsuffixed(k);
+            quote!(#k)
+        }
+    }
+}
+
+/// The nalgebra type of a result, and the conversion of the array value `x` to it.
+fn convert(shape: Shape, x: TokenStream) -> (TokenStream, TokenStream) {
+    match shape {
+        Shape::Scalar => (quote!(f64), x),
+        Shape::Vector(Dim::Dof) => (quote!(Vector), quote!(Vector::from(#x))),
+        Shape::Vector(d) => {
+            let d = dim(d);
+            (quote!(::nalgebra::SVector<f64, #d>), quote!(::nalgebra::SVector::<f64, #d>::from(#x)))
+        }
+        Shape::Matrix(Dim::Dof, Dim::Dof) => (quote!(Matrix), quote!(mat(#x))),
+        Shape::Matrix(r, c) => {
+            let (r, c) = (dim(r), dim(c));
+            let ty = quote!(::nalgebra::SMatrix<f64, #r, #c>);
+            (ty, quote!({ let m = #x; ::nalgebra::SMatrix::<f64, #r, #c>::from_fn(|i, j| m[i][j]) }))
+        }
+        Shape::Tensor3 => (quote!([Matrix; DOF]), quote!(#x.map(mat))),
+        Shape::Tuple(parts) => {
+            let names: Vec<_> = (0..parts.len()).map(|k| format_ident!("x{k}")).collect();
+            let (types, values): (Vec<_>, Vec<_>) =
+                parts.iter().zip(&names).map(|(p, n)| convert(*p, quote!(#n))).unzip();
+            (quote!((#(#types),*)), quote!({ let (#(#names),*) = #x; (#(#values),*) }))
+        }
+    }
+}
+
+/// The `na` submodule with a wrapper for each of `outputs`.
+pub fn items(outputs: &[&Output]) -> TokenStream {
+    let wrappers = outputs.iter().map(|o| {
+        let name = format_ident!("{}", o.name);
+        let params = o.args.iter().map(|a| {
+            let n = format_ident!("{}", a.name());
+            if a.is_array() { quote!(#n: &Vector) } else { quote!(#n: f64) }
+        });
+        let call_args = o.args.iter().map(|a| {
+            let n = format_ident!("{}", a.name());
+            if a.is_array() { quote!(&arr(#n)) } else { quote!(#n) }
+        });
+        let (ret, value) = convert(o.shape, quote!(super::#name(#(#call_args),*)));
+        let doc = match o.shape {
+            Shape::Tensor3 => format!(" See [`super::{}`]: element `k` is the matrix `[i][j]` of index k.", o.name),
+            _ => format!(" See [`super::{}`].", o.name),
+        };
+        quote! {
+            #[doc = #doc]
+            #[must_use]
+            pub fn #name(#(#params),*) -> #ret {
+                #value
+            }
+        }
+    });
+    quote! {
+        /// The same functions over nalgebra's fixed-size types.
+        pub mod na {
+            use super::DOF;
+            /// A joint-space vector.
+            pub type Vector = ::nalgebra::SVector<f64, DOF>;
+            /// A joint-space matrix.
+            pub type Matrix = ::nalgebra::SMatrix<f64, DOF, DOF>;
+            #[allow(dead_code)]
+            fn arr(v: &Vector) -> [f64; DOF] {
+                ::core::array::from_fn(|i| v[i])
+            }
+            #[allow(dead_code)]
+            fn mat(m: [[f64; DOF]; DOF]) -> Matrix {
+                Matrix::from_fn(|i, j| m[i][j])
+            }
+            #(#wrappers)*
+        }
+    }
+}

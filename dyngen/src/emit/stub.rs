@@ -1,0 +1,28 @@
+//! The API with stub bodies, emitted after a compile error so that the error is the only one.
+
+use proc_macro2::TokenStream;
+use quote::{format_ident, quote};
+
+use super::header;
+use super::outputs::{OUTPUTS, parameters, rust_type};
+
+/// Every function of the table and the constants, with `DOF` the chain's when it is known (0
+/// otherwise). The functions are generic over the array length, so calls with any DOF
+/// type-check.
+pub fn stub(dof: Option<usize>) -> TokenStream {
+    let names: Vec<String> = (1..=dof.unwrap_or(0)).map(|i| format!("q{i}")).collect();
+    let mut tokens = header::constants("(invalid robot file)", &names);
+    let n = quote!(N);
+    for o in OUTPUTS {
+        let name = format_ident!("{}", o.name);
+        let params = parameters(o.args, &n, |_| true);
+        let ret = rust_type(o.shape, &n);
+        tokens.extend(quote! {
+            #[allow(clippy::all, missing_docs)]
+            pub fn #name<const N: usize>(#params) -> #ret {
+                ::core::panic!("dyngen: the robot file has errors")
+            }
+        });
+    }
+    tokens
+}

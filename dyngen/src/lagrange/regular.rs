@@ -1,0 +1,91 @@
+//! Checks of a built model: D must be regular, and its constants finite.
+
+use super::Model;
+use crate::error::{Diagnostic, Error, Severity};
+use crate::sym::{Env, Evaluator, Id, Node, poly};
+
+impl Model {
+    /// Checks that D(q) is positive definite at sampled states: a joint that moves neither
+    /// mass nor rotor inertia makes it singular, and `forward_dynamics` would divide by zero.
+    pub fn check_regular(&mut self) -> Result<(), Error> {
+        let n = self.dof;
+        let flat: Vec<Id> = self.mass_matrix().iter().flatten().copied().collect();
+        let mut outputs = flat.clone();
+        outputs.extend(self.inverse_dynamics());
+        outputs.push(self.potential_energy());
+        let overflow = self.graph.reachable(&outputs).into_iter().any(|id| match self.graph.node(id) {
+            Node::Const(c) => !c.get().is_finite(),
+            Node::Add(ts, k) => !k.get().is_finite() || ts.iter().any(|(_, c)| !c.get().is_finite()),
+            Node::Mul(_, k) => !k.get().is_finite(),
+            _ => false,
+        });
+        if overflow {
+            let msg = "the model's constants overflow f64: masses, lengths or inertias are too large to compute with";
+            return Err(Diagnostic::file(&self.description.source, msg).into());
+        }
+        let ev = Evaluator::new(&self.graph, &flat);
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut uniform = |lo: f64, hi: f64| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            lo + (hi - lo) * ((seed >> 11) as f64 / (1u64 << 53) as f64)
+        };
+        for _ in 0..8 {
+            let q: Vec<f64> = self
+                .description
+                .limits
+                .iter()
+                .map(|l| match *l {
+                    Some([lo, hi]) => uniform(lo, hi),
+                    None => uniform(-std::f64::consts::PI, std::f64::consts::PI),
+                })
+                .collect();
+            let d = ev.eval(&self.graph, &Env::positions(&q));
+            let scale = (0..n).map(|i| d[i * n + i].abs()).fold(0.0, f64::max);
+            // LDL^T pivots; the first one that vanishes names the joint that adds no inertia.
+            let mut l = vec![0.0; n * n];
+            let mut pivots = vec![0.0; n];
+            for j in 0..n {
+                let mut p = d[j * n + j];
+                for k in 0..j {
+                    p -= l[j * n + k] * l[j * n + k] * pivots[k];
+                }
+                pivots[j] = p;
+                if p.is_nan() || p <= 1e-12 * scale.max(f64::MIN_POSITIVE) {
+                    let desc = &self.description;
+                    return Err(Diagnostic {
+                        severity: Severity::Error,
+                        file: desc.source.clone(),
+                        location: desc.joint_locations[j],
+                        message: format!(
+                            "joint `{}` moves no mass or rotor inertia that the joints before it do not already move: D(q) is singular (pivot {p:e} at q = {q:?}), so the forward dynamics is undefined; give its link mass or inertia, or a rotor inertia",
+                            desc.joint_names[j]
+                        ),
+                    }
+                    .into());
+                }
+                for i in j + 1..n {
+                    let mut v = d[i * n + j];
+                    for k in 0..j {
+                        v -= l[i * n + k] * l[j * n + k] * pivots[k];
+                    }
+                    l[i * n + j] = v / p;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// For every d_ij, the joints it depends on (bit k for q_k). Exact where the entry's
+    /// reduced polynomial form fits in `cap` terms; the graph's structural set otherwise.
+    pub fn mass_matrix_dependencies(&mut self, cap: usize) -> Vec<Vec<u64>> {
+        let d = self.mass_matrix();
+        let flat: Vec<Id> = d.iter().flatten().copied().collect();
+        let polys = poly::expand(&self.graph, &flat, cap);
+        let n = self.dof;
+        (0..n)
+            .map(|i| (0..n).map(|j| polys[i * n + j].as_ref().map_or(self.graph.deps(d[i][j]), |p| p.deps())).collect())
+            .collect()
+    }
+}
