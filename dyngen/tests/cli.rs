@@ -318,7 +318,7 @@ fn dependency_sets_follow_the_rule_and_a_numerical_probe() {
     for (file, chain, macro_args) in ROBOTS {
         let json: serde_json::Value = serde_json::from_str(&run("stats", file, chain, &["--json"])).unwrap();
         let n = json["dof"].as_u64().unwrap() as usize;
-        assert_eq!(json["ops"].as_object().unwrap().len(), 10, "{file}: ten functions");
+        assert_eq!(json["ops"].as_object().unwrap().len(), dyngen::emit::function_names().count(), "{file}");
         for f in dyngen::emit::function_names() {
             assert!(json["ops"][f]["mul"].is_u64(), "{file}: ops of {f}");
         }

@@ -9,6 +9,8 @@
 
 pub mod synthetic;
 
+pub use nalgebra;
+
 use dyngen::robot::{DhConvention, JointKind, Robot};
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, Vector3};
 
@@ -313,4 +315,150 @@ pub fn options(file: &str) -> dyngen::UrdfOptions {
 pub fn robot(file: &str) -> Robot {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots").join(file);
     dyngen::load_with(&path, file, &options(file)).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Relative error the reference comparisons allow.
+pub const TOL: f64 = 1e-10;
+/// Norms below this count as this, so that exact zeros compare against rounding noise.
+pub const FLOOR: f64 = 1e-3;
+
+/// Compares a generated module `$m` with the independent Newton-Euler reference of this crate
+/// for the robot `$robot`, on `$states` random states: D, G, C qd, b, tau, the forward
+/// dynamics and both energies, relative error below [`TOL`].
+#[macro_export]
+macro_rules! check_against_reference {
+    ($m:ident, $robot:expr, $states:expr) => {{
+        let r = $robot;
+        assert_eq!($m::DOF, r.dof());
+        let names: Vec<&str> = r.joints.iter().map(|j| j.name.as_str()).collect();
+        assert_eq!($m::JOINT_NAMES.to_vec(), names);
+        let mut rng = $crate::Rng::new(0x5eed ^ $m::DOF as u64);
+        let n = $m::DOF;
+        for _ in 0..$states {
+            let q: [f64; $m::DOF] = rng.positions(&r).try_into().unwrap();
+            let qd: [f64; $m::DOF] = rng.vec(n, -2.0, 2.0).try_into().unwrap();
+            let qdd: [f64; $m::DOF] = rng.vec(n, -3.0, 3.0).try_into().unwrap();
+            let tau: [f64; $m::DOF] = rng.vec(n, -20.0, 20.0).try_into().unwrap();
+
+            let d = $m::mass_matrix(&q);
+            let d_ref = $crate::mass_matrix(&r, &q);
+            let flat: Vec<f64> = d.iter().flatten().copied().collect();
+            let flat_ref: Vec<f64> = d_ref.transpose().iter().copied().collect();
+            assert!($crate::rel_err(&flat, &flat_ref, $crate::FLOOR) < $crate::TOL, "D at {q:?}: {d:?} vs {d_ref}");
+
+            let g = $m::gravity(&q);
+            let g_ref = $crate::gravity(&r, &q);
+            assert!($crate::rel_err(&g, g_ref.as_slice(), $crate::FLOOR) < $crate::TOL, "G at {q:?}: {g:?} vs {g_ref}");
+
+            let c = $m::coriolis(&q, &qd);
+            let c_ref = $crate::coriolis(&r, &q, &qd);
+            assert!(
+                $crate::rel_err(&c, c_ref.as_slice(), $crate::FLOOR) < $crate::TOL,
+                "C qd at {q:?}, {qd:?}: {c:?} vs {c_ref}"
+            );
+
+            let b = $m::friction(&qd);
+            let b_ref = $crate::friction(&r, &qd);
+            assert!($crate::rel_err(&b, b_ref.as_slice(), $crate::FLOOR) < $crate::TOL, "b: {b:?} vs {b_ref}");
+
+            let t = $m::inverse_dynamics(&q, &qd, &qdd);
+            let t_ref = $crate::inverse_dynamics(&r, &q, &qd, &qdd);
+            assert!($crate::rel_err(&t, t_ref.as_slice(), $crate::FLOOR) < $crate::TOL, "tau: {t:?} vs {t_ref}");
+
+            let a = $m::forward_dynamics(&q, &qd, &tau);
+            let a_ref = $crate::forward_dynamics(&r, &q, &qd, &tau);
+            // The solve amplifies rounding by cond(D); compare through the residual too.
+            assert!($crate::rel_err(&a, a_ref.as_slice(), $crate::FLOOR) < 1e3 * $crate::TOL, "qdd: {a:?} vs {a_ref}");
+            // The residual of a backward-stable solve is small next to |D| |qdd|, which exceeds
+            // |tau| by up to cond(D) on a long chain.
+            let back = $m::inverse_dynamics(&q, &qd, &a);
+            let d_norm = flat_ref.iter().map(|v| v * v).sum::<f64>().sqrt();
+            let scale = (d_norm * a.iter().map(|v| v * v).sum::<f64>().sqrt()).max(tau.iter().map(|v| v * v).sum::<f64>().sqrt());
+            let residual = back.iter().zip(&tau).map(|(x, y)| (x - y) * (x - y)).sum::<f64>().sqrt();
+            assert!(residual < $crate::TOL * scale, "D qdd + h = tau: {back:?} vs {tau:?}");
+
+            let k = $m::kinetic_energy(&q, &qd);
+            let k_ref = $crate::kinetic_energy(&r, &q, &qd);
+            assert!($crate::rel_err(&[k], &[k_ref], $crate::FLOOR) < $crate::TOL, "K: {k} vs {k_ref}");
+
+            let p = $m::potential_energy(&q);
+            let p_ref = $crate::potential_energy(&r, &q);
+            assert!($crate::rel_err(&[p], &[p_ref], $crate::FLOOR) < $crate::TOL, "P: {p} vs {p_ref}");
+        }
+    }};
+}
+
+/// The properties every correct model has, on `$states` random states of `$robot`: D
+/// symmetric to the bit and positive definite, `Ddot - 2C` skew-symmetric, the Christoffel
+/// symbols, C and C qd consistent, and the forward dynamics inverting the inverse dynamics.
+#[macro_export]
+macro_rules! check_properties {
+    ($m:ident, $robot:expr, $states:expr) => {{
+        const N: usize = $m::DOF;
+        let r = $robot;
+        let mut rng = $crate::Rng::new(11);
+        for _ in 0..$states {
+            let q: [f64; N] = rng.positions(&r).try_into().unwrap();
+            let qd: [f64; N] = rng.vec(N, -2.0, 2.0).try_into().unwrap();
+            let d = $m::mass_matrix(&q);
+            // Symmetric to the bit, and positive definite.
+            for i in 0..N {
+                for j in 0..N {
+                    assert_eq!(d[i][j].to_bits(), d[j][i].to_bits());
+                }
+            }
+            let dm = $crate::nalgebra::DMatrix::from_fn(N, N, |i, j| d[i][j]);
+            assert!(dm.clone().cholesky().is_some(), "D not positive definite at {q:?}");
+
+            // Ddot along qd by central differences; N = Ddot - 2C must be skew.
+            let h = 1e-5;
+            let shift = |s: f64| -> [f64; N] { std::array::from_fn(|i| q[i] + s * h * qd[i]) };
+            let (dp, dn) = ($m::mass_matrix(&shift(1.0)), $m::mass_matrix(&shift(-1.0)));
+            let c = $m::coriolis_matrix(&q, &qd);
+            let scale = dm.norm() * qd.iter().map(|v| v.abs()).fold(1.0, f64::max);
+            for i in 0..N {
+                for j in 0..N {
+                    let n_ij = (dp[i][j] - dn[i][j]) / (2.0 * h) - 2.0 * c[i][j];
+                    let n_ji = (dp[j][i] - dn[j][i]) / (2.0 * h) - 2.0 * c[j][i];
+                    assert!((n_ij + n_ji).abs() < 1e-7 * scale, "Ddot - 2C not skew at ({i},{j}): {n_ij} + {n_ji}");
+                }
+            }
+
+            // C qd from the matrix, from the symbols, and from coriolis agree.
+            let cq = $m::coriolis(&q, &qd);
+            let sym = $m::christoffel(&q);
+            for k in 0..N {
+                let from_matrix: f64 = (0..N).map(|j| c[k][j] * qd[j]).sum();
+                let mut from_symbols = 0.0;
+                for i in 0..N {
+                    for j in 0..N {
+                        assert_eq!(sym[k][i][j], sym[k][j][i], "c_kij symmetric in i, j");
+                        from_symbols += sym[k][i][j] * qd[i] * qd[j];
+                    }
+                }
+                let tol = 1e-10 * cq.iter().map(|v| v.abs()).fold(1e-3, f64::max);
+                assert!((from_matrix - cq[k]).abs() < tol, "C qd: {from_matrix} vs {}", cq[k]);
+                assert!((from_symbols - cq[k]).abs() < tol, "c_kij qd_i qd_j: {from_symbols} vs {}", cq[k]);
+            }
+
+            // forward_dynamics inverts inverse_dynamics.
+            let qdd: [f64; N] = rng.vec(N, -3.0, 3.0).try_into().unwrap();
+            let tau = $m::inverse_dynamics(&q, &qd, &qdd);
+            let back = $m::forward_dynamics(&q, &qd, &tau);
+            let cond = {
+                let ev = dm.symmetric_eigenvalues();
+                ev.max() / ev.min()
+            };
+            assert!(
+                $crate::rel_err(&back, &qdd, 1e-3) < 1e-12 * cond.max(1.0),
+                "forward(inverse(qdd)) = {back:?}, qdd = {qdd:?}"
+            );
+        }
+    }};
+}
+
+/// Loads one of this crate's own robots, in `tests/robots/`.
+pub fn test_robot(file: &str) -> Robot {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots").join(file);
+    dyngen::load(&path, file).unwrap_or_else(|e| panic!("{e}"))
 }

@@ -93,11 +93,12 @@ fn quarter_turns_leave_no_rounding_residue() {
 #[test]
 fn emitted_functions_state_their_cost_and_are_straight_line() {
     let text = dyngen::generate_file(&robot("puma560.toml"), &dyngen::Options::default()).unwrap();
-    assert_eq!(text.matches("/// Cost: ").count(), 10, "every function states its op count");
+    let computed = dyngen::emit::function_names().count();
+    assert_eq!(text.matches("/// Cost: ").count(), computed, "every function states its op count");
     for banned in ["Vec", "Box", "alloc", "unsafe"] {
         assert!(!text.contains(banned), "emitted code contains `{banned}`");
     }
-    // The ten dynamics functions are straight-line code with one batched sin/cos each; only
+    // The functions computed from the model are straight-line code with one batched sin/cos each; only
     // the helpers after them (the sin/cos batch, the integrators) loop, over DOF entries.
     let functions: Vec<&str> = text
         .split("pub fn ")
@@ -105,7 +106,7 @@ fn emitted_functions_state_their_cost_and_are_straight_line() {
         .map(|f| &f[..f.find("\n}\n").expect("a function ends")])
         .filter(|f| dyngen::emit::function_names().any(|name| f.starts_with(&format!("{name}("))))
         .collect();
-    assert_eq!(functions.len(), 10);
+    assert_eq!(functions.len(), computed);
     for func in functions {
         for banned in ["loop", "for ", "while ", "std::", ".sin()", ".cos()", ".sin_cos()"] {
             assert!(!func.contains(banned), "emitted function contains `{banned}`:\n{func}");

@@ -1,5 +1,5 @@
-//! The URDF robots against Pinocchio 4.1: M, G, C qd, tau, qdd and both energies from the
-//! committed fixture `tests/fixtures/pinocchio.json` (made by `make_pinocchio_fixture.py`).
+//! The URDF robots against Pinocchio 4.1: M, G, C qd, tau, qdd, both energies, the tip
+//! frame's pose and its Jacobian from the committed fixture `tests/fixtures/pinocchio.json` (made by `make_pinocchio_fixture.py`).
 //! Relative error <= 1e-10. Pinocchio's tau has no friction, so ours is compared less b(qd).
 
 use dyngen_tests::rel_err;
@@ -56,6 +56,13 @@ macro_rules! against_pinocchio {
                 assert!(rel_err(&[$m::kinetic_energy(&q, &v)], &[k], FLOOR) < TOL, "K at {q:?}");
                 let p = s["potential"].as_f64().unwrap();
                 assert!(rel_err(&[$m::potential_energy(&q)], &[p], FLOOR) < TOL, "P at {q:?}");
+                // The tip frame (`tip` in the fixture) and its Jacobian, LOCAL_WORLD_ALIGNED.
+                let pose: Vec<f64> = s["pose"].as_array().unwrap().iter().flat_map(vec).collect();
+                let ours: Vec<f64> = $m::end_effector_pose(&q).iter().flatten().copied().collect();
+                assert!(rel_err(&ours, &pose, FLOOR) < TOL, "pose at {q:?}: {ours:?} vs {pose:?}");
+                let jac: Vec<f64> = s["jacobian"].as_array().unwrap().iter().flat_map(vec).collect();
+                let ours: Vec<f64> = $m::jacobian(&q).iter().flatten().copied().collect();
+                assert!(rel_err(&ours, &jac, FLOOR) < TOL, "jacobian at {q:?}: {ours:?} vs {jac:?}");
             }
         }
     };

@@ -4,7 +4,6 @@
 //! the same dynamics.
 
 use dyngen_tests::{Rng, rel_err, robot};
-use nalgebra::DMatrix;
 
 mod puma560 {
     dyngen_macros::dynamics!("../robots/puma560.toml");
@@ -15,71 +14,21 @@ mod stanford {
 mod planar2 {
     dyngen_macros::dynamics!("../robots/planar2.toml");
 }
+mod ur5 {
+    dyngen_macros::dynamics!("../robots/ur5.urdf");
+}
+mod panda {
+    dyngen_macros::dynamics!("../robots/panda.urdf", tip = "panda_hand");
+}
+mod testarm {
+    dyngen_macros::dynamics!("../robots/testarm.urdf", tip = "link5");
+}
 
 macro_rules! properties {
     ($test:ident, $m:ident, $file:expr) => {
         #[test]
         fn $test() {
-            const N: usize = $m::DOF;
-            let r = robot($file);
-            let mut rng = Rng::new(11);
-            for _ in 0..50 {
-                let q: [f64; N] = rng.positions(&r).try_into().unwrap();
-                let qd: [f64; N] = rng.vec(N, -2.0, 2.0).try_into().unwrap();
-                let d = $m::mass_matrix(&q);
-                // Symmetric to the bit, and positive definite.
-                for i in 0..N {
-                    for j in 0..N {
-                        assert_eq!(d[i][j].to_bits(), d[j][i].to_bits());
-                    }
-                }
-                let dm = DMatrix::from_fn(N, N, |i, j| d[i][j]);
-                assert!(dm.clone().cholesky().is_some(), "D not positive definite at {q:?}");
-
-                // Ddot along qd by central differences; N = Ddot - 2C must be skew.
-                let h = 1e-5;
-                let shift = |s: f64| -> [f64; N] { std::array::from_fn(|i| q[i] + s * h * qd[i]) };
-                let (dp, dn) = ($m::mass_matrix(&shift(1.0)), $m::mass_matrix(&shift(-1.0)));
-                let c = $m::coriolis_matrix(&q, &qd);
-                let scale = dm.norm() * qd.iter().map(|v| v.abs()).fold(1.0, f64::max);
-                for i in 0..N {
-                    for j in 0..N {
-                        let n_ij = (dp[i][j] - dn[i][j]) / (2.0 * h) - 2.0 * c[i][j];
-                        let n_ji = (dp[j][i] - dn[j][i]) / (2.0 * h) - 2.0 * c[j][i];
-                        assert!((n_ij + n_ji).abs() < 1e-7 * scale, "Ddot - 2C not skew at ({i},{j}): {n_ij} + {n_ji}");
-                    }
-                }
-
-                // C qd from the matrix, from the symbols, and from coriolis agree.
-                let cq = $m::coriolis(&q, &qd);
-                let sym = $m::christoffel(&q);
-                for k in 0..N {
-                    let from_matrix: f64 = (0..N).map(|j| c[k][j] * qd[j]).sum();
-                    let mut from_symbols = 0.0;
-                    for i in 0..N {
-                        for j in 0..N {
-                            assert_eq!(sym[k][i][j], sym[k][j][i], "c_kij symmetric in i, j");
-                            from_symbols += sym[k][i][j] * qd[i] * qd[j];
-                        }
-                    }
-                    let tol = 1e-10 * cq.iter().map(|v| v.abs()).fold(1e-3, f64::max);
-                    assert!((from_matrix - cq[k]).abs() < tol, "C qd: {from_matrix} vs {}", cq[k]);
-                    assert!((from_symbols - cq[k]).abs() < tol, "c_kij qd_i qd_j: {from_symbols} vs {}", cq[k]);
-                }
-
-                // forward_dynamics inverts inverse_dynamics.
-                let qdd: [f64; N] = rng.vec(N, -3.0, 3.0).try_into().unwrap();
-                let tau = $m::inverse_dynamics(&q, &qd, &qdd);
-                let back = $m::forward_dynamics(&q, &qd, &tau);
-                let cond = {
-                    let ev = dm.symmetric_eigenvalues();
-                    ev.max() / ev.min()
-                };
-                assert!(
-                    rel_err(&back, &qdd, 1e-3) < 1e-12 * cond.max(1.0),
-                    "forward(inverse(qdd)) = {back:?}, qdd = {qdd:?}"
-                );
-            }
+            dyngen_tests::check_properties!($m, robot($file), 50);
         }
     };
 }
@@ -87,6 +36,9 @@ macro_rules! properties {
 properties!(puma560_properties, puma560, "puma560.toml");
 properties!(stanford_properties, stanford, "stanford.toml");
 properties!(planar2_properties, planar2, "planar2.toml");
+properties!(ur5_properties, ur5, "ur5.urdf");
+properties!(panda_properties, panda, "panda.urdf");
+properties!(testarm_properties, testarm, "testarm.urdf");
 
 /// The same robot in Craig's modified DH: row i takes alpha_{i-1}, a_{i-1} from the
 /// standard row before it, and each link's inertial data moves by Tx(a_i) Rx(alpha_i).

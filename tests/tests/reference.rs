@@ -1,12 +1,9 @@
 //! Every robot in robots/: the generated functions against the independent Newton-Euler
 //! reference of the test crate, on random states. Relative error <= 1e-10.
 
-use dyngen_tests::{Rng, rel_err, robot};
+use dyngen_tests::{FLOOR, Rng, TOL, rel_err, robot};
 
-const TOL: f64 = 1e-10;
 const STATES: usize = 100;
-/// Norms below this count as this, so that exact zeros compare against rounding noise.
-const FLOOR: f64 = 1e-3;
 
 mod pendulum {
     dyngen_macros::dynamics!("../robots/pendulum.toml");
@@ -50,55 +47,7 @@ macro_rules! check {
     ($test:ident, $m:ident, $file:expr) => {
         #[test]
         fn $test() {
-            let r = robot($file);
-            assert_eq!($m::DOF, r.dof());
-            let names: Vec<&str> = r.joints.iter().map(|j| j.name.as_str()).collect();
-            assert_eq!($m::JOINT_NAMES.to_vec(), names);
-            let mut rng = Rng::new(0x5eed ^ $m::DOF as u64);
-            let n = $m::DOF;
-            for _ in 0..STATES {
-                let q: [f64; $m::DOF] = rng.positions(&r).try_into().unwrap();
-                let qd: [f64; $m::DOF] = rng.vec(n, -2.0, 2.0).try_into().unwrap();
-                let qdd: [f64; $m::DOF] = rng.vec(n, -3.0, 3.0).try_into().unwrap();
-                let tau: [f64; $m::DOF] = rng.vec(n, -20.0, 20.0).try_into().unwrap();
-
-                let d = $m::mass_matrix(&q);
-                let d_ref = dyngen_tests::mass_matrix(&r, &q);
-                let flat: Vec<f64> = d.iter().flatten().copied().collect();
-                let flat_ref: Vec<f64> = d_ref.transpose().iter().copied().collect();
-                assert!(rel_err(&flat, &flat_ref, FLOOR) < TOL, "D at {q:?}: {d:?} vs {d_ref}");
-
-                let g = $m::gravity(&q);
-                let g_ref = dyngen_tests::gravity(&r, &q);
-                assert!(rel_err(&g, g_ref.as_slice(), FLOOR) < TOL, "G at {q:?}: {g:?} vs {g_ref}");
-
-                let c = $m::coriolis(&q, &qd);
-                let c_ref = dyngen_tests::coriolis(&r, &q, &qd);
-                assert!(rel_err(&c, c_ref.as_slice(), FLOOR) < TOL, "C qd at {q:?}, {qd:?}: {c:?} vs {c_ref}");
-
-                let b = $m::friction(&qd);
-                let b_ref = dyngen_tests::friction(&r, &qd);
-                assert!(rel_err(&b, b_ref.as_slice(), FLOOR) < TOL, "b: {b:?} vs {b_ref}");
-
-                let t = $m::inverse_dynamics(&q, &qd, &qdd);
-                let t_ref = dyngen_tests::inverse_dynamics(&r, &q, &qd, &qdd);
-                assert!(rel_err(&t, t_ref.as_slice(), FLOOR) < TOL, "tau: {t:?} vs {t_ref}");
-
-                let a = $m::forward_dynamics(&q, &qd, &tau);
-                let a_ref = dyngen_tests::forward_dynamics(&r, &q, &qd, &tau);
-                // The solve amplifies rounding by cond(D); compare through the residual too.
-                assert!(rel_err(&a, a_ref.as_slice(), FLOOR) < 1e3 * TOL, "qdd: {a:?} vs {a_ref}");
-                let back = $m::inverse_dynamics(&q, &qd, &a);
-                assert!(rel_err(&back, &tau, FLOOR) < TOL, "D qdd + h = tau: {back:?} vs {tau:?}");
-
-                let k = $m::kinetic_energy(&q, &qd);
-                let k_ref = dyngen_tests::kinetic_energy(&r, &q, &qd);
-                assert!(rel_err(&[k], &[k_ref], FLOOR) < TOL, "K: {k} vs {k_ref}");
-
-                let p = $m::potential_energy(&q);
-                let p_ref = dyngen_tests::potential_energy(&r, &q);
-                assert!(rel_err(&[p], &[p_ref], FLOOR) < TOL, "P: {p} vs {p_ref}");
-            }
+            dyngen_tests::check_against_reference!($m, robot($file), STATES);
         }
     };
 }

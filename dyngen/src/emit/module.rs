@@ -5,7 +5,7 @@ use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
 use super::outputs::{Body, Needs, OUTPUTS, Output, Shape, parameters, rust_type};
-use super::{FnStats, Module, Options, header, integrators, nalgebra, rust};
+use super::{FnStats, Module, Options, header, integrators, nalgebra, program, rust};
 use crate::lagrange::Model;
 
 /// Nests a flat list of results into array literals of the given shape.
@@ -75,21 +75,21 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
         let doc = format!(" {}", o.doc);
         match o.body {
             Body::Graph(forms) => {
-                let body = forms(model)
-                    .iter()
-                    .map(|roots| rust::body(&model.graph, roots))
-                    .min_by_key(|body| body.ops.total())
-                    .expect("every function has a form");
+                let forms = forms(model);
+                let body = cheapest(&model.graph, forms);
                 debug_assert_eq!(body.results.len(), o.shape.len(model.dof), "{}", o.name);
                 let params = parameters(o.args, &dof_type, |a| !body.reads(a));
                 let result = nest(o.shape, model.dof, &mut body.results.clone().into_iter());
                 let stmts = &body.stmts;
                 let ops = format!(" Cost: {}.", body.ops);
+                // Constants such as 0.7071067811865476 are exact values of snapped angles'
+                // sines and cosines, not approximations of FRAC_1_SQRT_2 to be replaced.
                 tokens.extend(quote! {
                     #[doc = #doc]
                     #[doc = ""]
                     #[doc = #ops]
                     #[must_use]
+                    #[allow(clippy::approx_constant)]
                     pub fn #name(#params) -> #ret {
                         #(#stmts)*
                         #result
@@ -116,6 +116,24 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
         tokens.extend(nalgebra::items(&outputs));
     }
     Module { tokens, stats }
+}
+
+/// How close two forms' estimates must be for both to be written and counted exactly.
+const CLOSE: f64 = 1.1;
+
+/// The body of the cheapest form. Forms are ranked by [`program::estimate`]; those within
+/// [`CLOSE`] of the best estimate are written and the fewest written operations win (the
+/// first form on a tie), so that a far costlier form is never written out.
+fn cheapest(g: &crate::sym::Graph, forms: Vec<Vec<crate::sym::Id>>) -> rust::Body {
+    let estimates: Vec<u64> = forms.iter().map(|roots| program::estimate(g, roots)).collect();
+    let best = *estimates.iter().min().expect("every function has a form");
+    forms
+        .iter()
+        .zip(&estimates)
+        .filter(|(_, e)| (**e as f64) <= best as f64 * CLOSE)
+        .map(|(roots, _)| rust::body(g, roots))
+        .min_by_key(|body| body.ops.total())
+        .expect("the best form passes")
 }
 
 /// The helpers the function bodies call: `fma` and the batched `sin_cos` of `kernel.rs`.

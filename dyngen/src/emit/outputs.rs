@@ -141,7 +141,9 @@ pub const OUTPUTS: &[Output] = &[
         doc: "D(q): the joint-space inertia matrix, with the reflected rotor inertia N^2 J_m on the diagonal.",
         args: Q,
         shape: MATRIX,
-        body: Body::Graph(|m| vec![flat(m.mass_matrix())]),
+        // The trace form shares the entries' common factors where axes are parallel or
+        // perpendicular; the composite-rigid-body recursion is cheaper for general geometry.
+        body: Body::Graph(|m| vec![flat(m.mass_matrix()), flat(m.mass_matrix_crba())]),
         needs: Needs::Always,
     },
     Output {
@@ -149,7 +151,12 @@ pub const OUTPUTS: &[Output] = &[
         doc: "The Christoffel symbols of the first kind, `[k][i][j]` = c_kij = (dd_kj/dq_i + dd_ki/dq_j - dd_ij/dq_k) / 2.",
         args: Q,
         shape: Shape::Tensor3,
-        body: Body::Graph(|m| vec![m.christoffel().into_iter().flatten().flatten().collect()]),
+        // Differentiating D is cheapest where D's entries are small; the spatial form, where the
+        // geometry is general.
+        body: Body::Graph(|m| {
+            let tensor = |t: crate::lagrange::Tensor| t.into_iter().flatten().flatten().collect();
+            vec![tensor(m.christoffel()), tensor(m.christoffel_spatial())]
+        }),
         needs: Needs::Always,
     },
     Output {
@@ -157,7 +164,9 @@ pub const OUTPUTS: &[Output] = &[
         doc: "C(q, qd) with C_kj = sum_i c_kij qd_i, so that Ddot - 2C is skew-symmetric.",
         args: Q_QD,
         shape: MATRIX,
-        body: Body::Graph(|m| vec![flat(m.coriolis_matrix())]),
+        body: Body::Graph(|m| {
+            vec![flat(m.coriolis_matrix()), flat(m.coriolis_matrix_spatial()), flat(m.coriolis_matrix_momentum())]
+        }),
         needs: Needs::Always,
     },
     Output {
@@ -199,7 +208,7 @@ pub const OUTPUTS: &[Output] = &[
         doc: "qdd = D(q)^-1 (tau - C(q, qd) qd - G(q) - b(qd)), solved by an unrolled LDL^T of D.",
         args: &[Arg::Q, Arg::Qd, Arg::Tau],
         shape: VECTOR,
-        body: Body::Graph(|m| vec![m.forward_dynamics()]),
+        body: Body::Graph(|m| vec![m.forward_dynamics(), m.forward_dynamics_crba()]),
         needs: Needs::Always,
     },
     Output {
@@ -207,7 +216,7 @@ pub const OUTPUTS: &[Output] = &[
         doc: "K = qd^T D(q) qd / 2 (including the rotors' reflected inertia).",
         args: Q_QD,
         shape: Shape::Scalar,
-        body: Body::Graph(|m| vec![vec![m.kinetic_energy()]]),
+        body: Body::Graph(|m| vec![vec![m.kinetic_energy()], vec![m.kinetic_energy_rne()]]),
         needs: Needs::Always,
     },
     Output {
@@ -216,6 +225,25 @@ pub const OUTPUTS: &[Output] = &[
         args: Q,
         shape: Shape::Scalar,
         body: Body::Graph(|m| vec![vec![m.potential_energy()]]),
+        needs: Needs::Always,
+    },
+    Output {
+        name: "end_effector_pose",
+        doc: "The homogeneous transform of the tip frame in the base frame: A_1 .. A_N for a DH table; for a URDF, the `tip` link's frame, or the child link of the last movable joint.",
+        args: Q,
+        shape: Shape::Matrix(Dim::Fixed(4), Dim::Fixed(4)),
+        body: Body::Graph(|m| {
+            let rows = |t: [[Id; 4]; 4]| t.into_iter().flatten().collect();
+            vec![rows(m.end_effector_pose()), rows(m.end_effector_pose_recursive())]
+        }),
+        needs: Needs::Always,
+    },
+    Output {
+        name: "jacobian",
+        doc: "The geometric Jacobian of the tip frame's origin, `[row][joint]` with rows [vx, vy, vz, wx, wy, wz] in base-frame axes (Pinocchio's LOCAL_WORLD_ALIGNED, the Robotics Toolbox's jacob0).",
+        args: Q,
+        shape: Shape::Matrix(Dim::Fixed(6), Dim::Dof),
+        body: Body::Graph(|m| vec![flat(m.jacobian()), flat(m.jacobian_recursive())]),
         needs: Needs::Always,
     },
     Output {

@@ -93,6 +93,30 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
     Schedule { bound, is_bound, atoms, reads, latency }
 }
 
+/// An estimate of the operations the code for `roots` takes, from the graph alone: one per
+/// term joined into a sum, one per factor joined into a product, one per coefficient other
+/// than +-1, one division per inverse, a sine and a cosine per joint angle. It ranks forms of
+/// one output without writing them; the written count can differ by the odd negation.
+pub fn estimate(g: &Graph, roots: &[Id]) -> u64 {
+    let scaled = |c: f64| u64::from(c.abs() != 1.0);
+    let mut total = 0u64;
+    for id in g.reachable(roots) {
+        total += match g.node(id) {
+            Node::Const(_) => 0,
+            Node::Var(Var::Sin(_) | Var::Cos(_)) => 1,
+            Node::Var(_) => 0,
+            Node::Add(terms, k) => {
+                let joins = terms.len() as u64 - 1 + u64::from(k.get() != 0.0);
+                joins + terms.iter().map(|(_, c)| scaled(c.get())).sum::<u64>()
+            }
+            Node::Mul(factors, k) => factors.iter().map(|(_, p)| u64::from(*p)).sum::<u64>() - 1 + scaled(k.get()),
+            Node::Inv(_) => 1,
+            Node::Coulomb(..) => 0,
+        };
+    }
+    total
+}
+
 /// Operation counts of emitted code.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Ops {

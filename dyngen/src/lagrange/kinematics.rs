@@ -153,3 +153,44 @@ pub fn trace_q_jx(g: &mut Graph, kind: JointKind, j: &SSym, x: &SMat) -> Id {
         JointKind::Prismatic => entry(g, 3, 2),
     }
 }
+
+/// A symbolic 3-vector.
+pub type V3 = [Id; 3];
+
+/// `a x b`.
+pub fn cross(g: &mut Graph, a: &V3, b: &V3) -> V3 {
+    let mut out = [g.zero(); 3];
+    for (i, o) in out.iter_mut().enumerate() {
+        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+        let x = g.mul(a[j], b[k]);
+        let y = g.mul(a[k], b[j]);
+        *o = g.sub(x, y);
+    }
+    out
+}
+
+/// `a + b`.
+pub fn add(g: &mut Graph, a: &V3, b: &V3) -> V3 {
+    std::array::from_fn(|i| g.add(a[i], b[i]))
+}
+
+/// `R v` for the rotation block of a transform, or `R^T v` when `transposed`.
+pub fn rotate(g: &mut Graph, t: &SMat, v: &V3, transposed: bool) -> V3 {
+    let r: [V3; 3] = std::array::from_fn(|i| std::array::from_fn(|k| if transposed { t[k][i] } else { t[i][k] }));
+    mat_times(g, &r, v)
+}
+
+/// `M v` for a symbolic 3x3 and a vector, skipping exact zeros.
+pub fn mat_times(g: &mut Graph, m: &[V3; 3], v: &V3) -> V3 {
+    let zero = g.zero();
+    std::array::from_fn(|i| {
+        let terms: Vec<Id> =
+            (0..3).filter(|&j| m[i][j] != zero && v[j] != zero).map(|j| g.mul(m[i][j], v[j])).collect();
+        g.sum(terms)
+    })
+}
+
+/// `c v`.
+pub fn scale(g: &mut Graph, v: &V3, c: f64) -> V3 {
+    std::array::from_fn(|i| g.scale(v[i], c))
+}

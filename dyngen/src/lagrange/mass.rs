@@ -11,10 +11,16 @@
 //!
 //! `Jc_k` depends on `q_{k+1}..q_N` and `X_ik` on `q_{i+1}..q_k`: the dependency rule
 //! `d_ik = f(q_{min(i,k)+1} .. q_N)` holds by construction.
+//!
+//! The same D also comes from the composite-rigid-body recursion: the momentum `Jc_k S_k` of
+//! the bodies k..N moving with joint k alone, carried joint by joint towards the base, gives
+//! `d_ik` as its component along joint i. That form shares every carried vector between the
+//! entries of a column, and costs about 30 multiplications per entry where the geometry is
+//! general (the trace form's entries grow with the chain's length).
 
 use super::Matrix;
 use super::frames::Frames;
-use super::kinematics::{self, SSym};
+use super::kinematics::{self, SMat, SSym, V3, add, cross, rotate};
 use crate::robot::JointKind;
 use crate::sym::{Graph, Id, Mode};
 
@@ -35,16 +41,7 @@ pub fn mass_matrix(
     g.in_mode(Mode::CANONICAL.expanding(D_EXPAND_LIMIT), |g| {
         let n = kinds.len();
         let zero = g.zero();
-        let mut composite: Vec<SSym> = vec![SSym::zero(g); n];
-        for k in (0..n).rev() {
-            let own = SSym::constant(g, &pseudo[k]);
-            composite[k] = if k + 1 < n {
-                let moved = kinematics::congruence(g, frames.fr(k, k + 1), &composite[k + 1]);
-                own.add(g, &moved)
-            } else {
-                own
-            };
-        }
+        let composite = composites(g, &frames.steps, pseudo);
         let mut d = vec![vec![zero; n]; n];
         for k in 0..n {
             for i in 0..=k {
@@ -70,6 +67,137 @@ pub fn kinetic_energy(g: &mut Graph, d: &Matrix, qd: &[Id]) -> Id {
             for k in i..n {
                 let t = g.product([d[i][k], qd[i], qd[k]]);
                 terms.push((t, if i == k { 0.5 } else { 1.0 }));
+            }
+        }
+        g.linear(terms, 0.0)
+    })
+}
+
+/// The composite pseudo-inertia of links k..N in `F_k`, for every k, in the graph's mode.
+pub(super) fn composites(g: &mut Graph, steps: &[SMat], pseudo: &[[[f64; 4]; 4]]) -> Vec<SSym> {
+    let n = pseudo.len();
+    let mut composite: Vec<SSym> = vec![SSym::zero(g); n];
+    for k in (0..n).rev() {
+        let own = SSym::constant(g, &pseudo[k]);
+        composite[k] = if k + 1 < n {
+            let moved = kinematics::congruence(g, &steps[k + 1], &composite[k + 1]);
+            own.add(g, &moved)
+        } else {
+            own
+        };
+    }
+    composite
+}
+
+/// The momentum `(f, n)` (force, moment about the origin) of a pseudo-inertia `j` moving with
+/// unit speed along joint kind `kind` of its frame: for a rotation about z, `f = z x h` and
+/// `n = I z` with `I = tr(Sigma) 1 - Sigma`; for a translation, `f = m z` and `n = h x z`.
+pub(super) fn unit_momentum(g: &mut Graph, kind: JointKind, j: &SSym) -> (V3, V3) {
+    let j = &j.0;
+    let zero = g.zero();
+    match kind {
+        JointKind::Revolute => {
+            let f = [g.neg(j[1][3]), j[0][3], zero];
+            let n = [g.neg(j[0][2]), g.neg(j[1][2]), g.add(j[0][0], j[1][1])];
+            (f, n)
+        }
+        JointKind::Prismatic => ([zero, zero, j[3][3]], [j[1][3], g.neg(j[0][3]), zero]),
+    }
+}
+
+/// The component of a momentum along a joint of its frame: the moment about z, or the force
+/// along it.
+pub(super) fn along(kind: JointKind, (f, n): &(V3, V3)) -> Id {
+    match kind {
+        JointKind::Revolute => n[2],
+        JointKind::Prismatic => f[2],
+    }
+}
+
+/// A momentum in `F_{k}` written in `F_{k-1}`, across `step = steps[k]`: `f' = R f`,
+/// `n' = R n + p x f'`.
+pub(super) fn carry(g: &mut Graph, step: &SMat, (f, n): &(V3, V3)) -> (V3, V3) {
+    let p: V3 = [step[0][3], step[1][3], step[2][3]];
+    let rf = rotate(g, step, f, false);
+    let rn = rotate(g, step, n, false);
+    let prf = cross(g, &p, &rf);
+    (rf, add(g, &rn, &prf))
+}
+
+/// D(q) by the composite-rigid-body recursion, with the rotors' `rotor[i]` on the diagonal.
+/// Built keeping sums and products as operands, so that each carried momentum is computed once.
+pub fn mass_matrix_crba(
+    g: &mut Graph,
+    kinds: &[JointKind],
+    frames: &Frames,
+    pseudo: &[[[f64; 4]; 4]],
+    rotor: &[f64],
+) -> Matrix {
+    g.in_mode(Mode::RECURSIVE, |g| {
+        let n = kinds.len();
+        let composite = composites(g, &frames.steps, pseudo);
+        let mut d = vec![vec![g.zero(); n]; n];
+        for k in 0..n {
+            let mut momentum = unit_momentum(g, kinds[k], &composite[k]);
+            let own = along(kinds[k], &momentum);
+            d[k][k] = g.linear([(own, 1.0)], rotor[k]);
+            for i in (0..k).rev() {
+                momentum = carry(g, &frames.steps[i + 1], &momentum);
+                let entry = along(kinds[i], &momentum);
+                d[i][k] = entry;
+                d[k][i] = entry;
+            }
+        }
+        d
+    })
+}
+
+/// `K = sum_k (m_k v_k.v_k + 2 v_k.(w_k x h_k) + w_k.I_k w_k) / 2 + sum_i N_i^2 J_m,i qd_i^2 / 2`,
+/// from each body's velocity `(w_k, v_k)` at the origin of `F_k`, carried out from the base as
+/// in the Newton-Euler pass: O(N) where `qd^T D qd / 2` is O(N^2).
+pub fn kinetic_energy_rne(
+    g: &mut Graph,
+    kinds: &[JointKind],
+    steps: &[SMat],
+    pseudo: &[[[f64; 4]; 4]],
+    rotor: &[f64],
+    qd: &[Id],
+) -> Id {
+    g.in_mode(Mode::RECURSIVE, |g| {
+        let vel = super::momentum::velocities(g, kinds, steps, qd);
+        let mut twice = Vec::new();
+        for (k, (w, v)) in vel.iter().enumerate() {
+            let j = &pseudo[k];
+            let (mass, h) = (j[3][3], [j[0][3], j[1][3], j[2][3]]);
+            let trace = j[0][0] + j[1][1] + j[2][2];
+            // m v.v + 2 v.(w x h) + w.I w, with I = tr(Sigma) 1 - Sigma.
+            let mut terms: Vec<(Id, f64)> = Vec::new();
+            for a in 0..3 {
+                let vv = g.mul(v[a], v[a]);
+                terms.push((vv, mass));
+            }
+            let hk = h.map(|x| g.constant(x));
+            let wh = cross(g, w, &hk);
+            for a in 0..3 {
+                let t = g.mul(v[a], wh[a]);
+                terms.push((t, 2.0));
+            }
+            for a in 0..3 {
+                for b in a..3 {
+                    let coef = if a == b { trace - j[a][a] } else { -2.0 * j[a][b] };
+                    if coef != 0.0 {
+                        let t = g.mul(w[a], w[b]);
+                        terms.push((t, coef));
+                    }
+                }
+            }
+            twice.push(g.linear(terms, 0.0));
+        }
+        let mut terms: Vec<(Id, f64)> = twice.into_iter().map(|t| (t, 0.5)).collect();
+        for (i, &r) in rotor.iter().enumerate() {
+            if r != 0.0 {
+                let sq = g.mul(qd[i], qd[i]);
+                terms.push((sq, 0.5 * r));
             }
         }
         g.linear(terms, 0.0)

@@ -17,9 +17,12 @@ mod gravity;
 mod inertia;
 mod kinematics;
 mod mass;
+mod momentum;
 mod newton_euler;
 mod regular;
 mod solve;
+mod spatial;
+mod tip;
 
 pub use inertia::pseudo_inertia;
 
@@ -81,15 +84,27 @@ struct Input {
     /// Coulomb levels for qd > 0 and qd < 0, joint-side.
     coulomb: Vec<[f64; 2]>,
     gravity: [f64; 3],
+    /// The tip frame in `F_{N-1}`: the last joint's `S` and the robot's tip offset.
+    tip: Frame,
 }
 
 /// The stages built so far.
 #[derive(Clone, Debug, Default)]
 struct Built {
     frames: Option<Rc<Frames>>,
+    chain_recursive: Option<Rc<Vec<kinematics::SMat>>>,
+    end_effector_pose: Option<kinematics::SMat>,
+    end_effector_pose_recursive: Option<kinematics::SMat>,
+    jacobian: Option<Matrix>,
+    jacobian_recursive: Option<Matrix>,
     mass_matrix: Option<Matrix>,
+    mass_matrix_crba: Option<Matrix>,
     christoffel: Option<Tensor>,
+    christoffel_spatial: Option<Tensor>,
     coriolis_matrix: Option<Matrix>,
+    coriolis_matrix_spatial: Option<Matrix>,
+    momentum: Option<Vec<Id>>,
+    coriolis_matrix_momentum: Option<Matrix>,
     coriolis: Option<Vec<Id>>,
     coriolis_rne: Option<Vec<Id>>,
     gravity: Option<Vec<Id>>,
@@ -99,7 +114,9 @@ struct Built {
     inverse_dynamics_lagrange: Option<Vec<Id>>,
     nonlinear: Option<Vec<Id>>,
     forward_dynamics: Option<Vec<Id>>,
+    forward_dynamics_crba: Option<Vec<Id>>,
     kinetic_energy: Option<Id>,
+    kinetic_energy_rne: Option<Id>,
     potential_energy: Option<Id>,
 }
 
@@ -180,6 +197,7 @@ impl Model {
             viscous: joints.iter().map(|j| j.viscous()).collect(),
             coulomb: joints.iter().map(|j| j.coulomb()).collect(),
             gravity: robot.gravity,
+            tip: frame_mul(&joints[n - 1].after, &robot.tip),
         };
         let description = Description {
             name: robot.name.clone(),
@@ -208,6 +226,61 @@ impl Model {
     );
 
     stage!(
+        /// The base-to-`F_k` transforms multiplied out keeping each product as an operand,
+        /// so that each is computed once on the way to the tip.
+        chain_recursive -> Rc<Vec<kinematics::SMat>>,
+        |m| {
+            let f = m.frames();
+            m.graph.in_mode(Mode::RECURSIVE, |g| {
+                let mut base = vec![f.steps[0]];
+                for k in 1..f.steps.len() {
+                    let next = kinematics::mul(g, &base[k - 1], &f.steps[k]);
+                    base.push(next);
+                }
+                Rc::new(base)
+            })
+        }
+    );
+
+    stage!(
+        /// The tip frame's pose in the base frame, `[row][column]` of the homogeneous transform.
+        end_effector_pose -> kinematics::SMat,
+        |m| {
+            let f = m.frames();
+            tip::pose(&mut m.graph, &f.base, &m.input.tip)
+        }
+    );
+
+    stage!(
+        /// The same pose on [`Model::chain_recursive`].
+        end_effector_pose_recursive -> kinematics::SMat,
+        |m| {
+            let base = m.chain_recursive();
+            m.graph.in_mode(Mode::RECURSIVE, |g| tip::pose(g, &base, &m.input.tip))
+        }
+    );
+
+    stage!(
+        /// The geometric Jacobian of the tip frame's origin, `[row][joint]`, rows
+        /// `[vx, vy, vz, wx, wy, wz]` in base-frame axes.
+        jacobian -> Matrix,
+        |m| {
+            let (f, pose) = (m.frames(), m.end_effector_pose());
+            tip::jacobian(&mut m.graph, &m.input.kinds, &f.base, &pose)
+        }
+    );
+
+    stage!(
+        /// The same Jacobian on [`Model::chain_recursive`].
+        jacobian_recursive -> Matrix,
+        |m| {
+            let (base, pose) = (m.chain_recursive(), m.end_effector_pose_recursive());
+            let kinds = &m.input.kinds;
+            m.graph.in_mode(Mode::RECURSIVE, |g| tip::jacobian(g, kinds, &base, &pose))
+        }
+    );
+
+    stage!(
         /// D(q), full and symmetric, with `N^2 J_m` on the diagonal.
         mass_matrix -> Matrix,
         |m| {
@@ -217,11 +290,59 @@ impl Model {
     );
 
     stage!(
+        /// D(q) by the composite-rigid-body recursion: the same values, and fewer operations
+        /// where the geometry is general.
+        mass_matrix_crba -> Matrix,
+        |m| {
+            let f = m.frames();
+            mass::mass_matrix_crba(&mut m.graph, &m.input.kinds, &f, &m.input.pseudo, &m.input.rotor)
+        }
+    );
+
+    stage!(
         /// The Christoffel symbols `c_kij`, indexed `[k][i][j]`.
         christoffel -> Tensor,
         |m| {
             let d = m.mass_matrix();
             christoffel::christoffel(&mut m.graph, &d)
+        }
+    );
+
+    stage!(
+        /// The Christoffel symbols from spatial quantities, without differentiating D: the
+        /// same values, and far fewer operations where the geometry is general.
+        christoffel_spatial -> Tensor,
+        |m| {
+            let f = m.frames();
+            spatial::christoffel(&mut m.graph, &m.input.kinds, &f, &m.input.pseudo)
+        }
+    );
+
+    stage!(
+        /// C(q, qd) on [`Model::christoffel_spatial`].
+        coriolis_matrix_spatial -> Matrix,
+        |m| {
+            let (c, qd) = (m.christoffel_spatial(), m.qd());
+            christoffel::coriolis_matrix(&mut m.graph, &c, &qd)
+        }
+    );
+
+    stage!(
+        /// The generalized momentum `p = D(q) qd`, by recursion.
+        momentum -> Vec<Id>,
+        |m| {
+            let (f, qd) = (m.frames(), m.qd());
+            let i = &m.input;
+            momentum::momentum(&mut m.graph, &i.kinds, &f.steps, &i.pseudo, &i.rotor, &qd)
+        }
+    );
+
+    stage!(
+        /// C(q, qd) as `(Ddot + dp/dq - (dp/dq)^T) / 2`: the Christoffel matrix, in O(N^2).
+        coriolis_matrix_momentum -> Matrix,
+        |m| {
+            let (d, p) = (m.mass_matrix_crba(), m.momentum());
+            momentum::coriolis_matrix(&mut m.graph, &d, &p)
         }
     );
 
@@ -343,6 +464,25 @@ impl Model {
         |m| {
             let (d, h) = (m.mass_matrix(), m.nonlinear());
             solve::forward_dynamics(&mut m.graph, &d, &h)
+        }
+    );
+
+    stage!(
+        /// The forward dynamics solved on [`Model::mass_matrix_crba`].
+        forward_dynamics_crba -> Vec<Id>,
+        |m| {
+            let (d, h) = (m.mass_matrix_crba(), m.nonlinear());
+            solve::forward_dynamics(&mut m.graph, &d, &h)
+        }
+    );
+
+    stage!(
+        /// `K` from the bodies' velocities, the rotors included: the same value, O(N).
+        kinetic_energy_rne -> Id,
+        |m| {
+            let (f, qd) = (m.frames(), m.qd());
+            let i = &m.input;
+            mass::kinetic_energy_rne(&mut m.graph, &i.kinds, &f.steps, &i.pseudo, &i.rotor, &qd)
         }
     );
 

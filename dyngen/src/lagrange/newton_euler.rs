@@ -17,32 +17,9 @@
 //! with `h = m c` the first moment and `I` the rotational inertia about the origin of F_k,
 //! both read off the pseudo-inertia. The base moves with acceleration -g.
 
-use super::kinematics::SMat;
+use super::kinematics::{SMat, V3, add, cross, mat_times, rotate, scale};
 use crate::robot::JointKind;
 use crate::sym::{Graph, Id};
-
-type V3 = [Id; 3];
-
-fn cross(g: &mut Graph, a: &V3, b: &V3) -> V3 {
-    let mut out = [g.zero(); 3];
-    for (i, o) in out.iter_mut().enumerate() {
-        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
-        let x = g.mul(a[j], b[k]);
-        let y = g.mul(a[k], b[j]);
-        *o = g.sub(x, y);
-    }
-    out
-}
-
-fn add(g: &mut Graph, a: &V3, b: &V3) -> V3 {
-    std::array::from_fn(|i| g.add(a[i], b[i]))
-}
-
-/// `R v` for the rotation block of a transform, or `R^T v` when `transposed`.
-fn rotate(g: &mut Graph, t: &SMat, v: &V3, transposed: bool) -> V3 {
-    let r: [V3; 3] = std::array::from_fn(|i| std::array::from_fn(|k| if transposed { t[k][i] } else { t[i][k] }));
-    mat_times(g, &r, v)
-}
 
 /// Khalil and Kleinfinger's `U = [dw]x + [w]x[w]x`, so that `dw x v + w x (w x v) = U v`.
 /// Its six products are shared by the acceleration passed on to the next body and by the
@@ -58,26 +35,12 @@ fn u_matrix(g: &mut Graph, w: &V3, dw: &V3) -> [V3; 3] {
     ]
 }
 
-/// `M v` for a symbolic 3x3 and a vector, skipping exact zeros.
-fn mat_times(g: &mut Graph, m: &[V3; 3], v: &V3) -> V3 {
-    let zero = g.zero();
-    std::array::from_fn(|i| {
-        let terms: Vec<Id> =
-            (0..3).filter(|&j| m[i][j] != zero && v[j] != zero).map(|j| g.mul(m[i][j], v[j])).collect();
-        g.sum(terms)
-    })
-}
-
 /// `I v` for a constant symmetric 3x3.
 fn inertia_times(g: &mut Graph, inertia: &[[f64; 3]; 3], v: &V3) -> V3 {
     std::array::from_fn(|i| {
         let terms: Vec<(Id, f64)> = (0..3).filter(|&k| inertia[i][k] != 0.0).map(|k| (v[k], inertia[i][k])).collect();
         g.linear(terms, 0.0)
     })
-}
-
-fn scale(g: &mut Graph, v: &V3, c: f64) -> V3 {
-    std::array::from_fn(|i| g.scale(v[i], c))
 }
 
 /// The joint torques `tau = D qdd + C qd + G` (no friction, no rotor inertia) for the given

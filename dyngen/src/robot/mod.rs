@@ -225,6 +225,10 @@ pub struct Robot {
     pub gravity: [f64; 3],
     /// The joints from base to tip.
     pub joints: Vec<Joint>,
+    /// The tip frame in the frame the last joint's `S` ends in: the identity for a DH table
+    /// (the tip frame is `A_1 .. A_N`) and for a URDF chain without a tip (the child link of the
+    /// last movable joint); for a URDF tip below it, the fixed offsets down to the tip link.
+    pub tip: Frame,
     /// Warnings found while loading (relaxed checks, for example).
     pub warnings: Vec<Diagnostic>,
     /// Links welded to the chain at their joints' zero position, with how they were attached.

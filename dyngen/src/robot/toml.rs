@@ -329,6 +329,7 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
         convention: Some(convention),
         gravity,
         joints,
+        tip: super::IDENTITY,
         warnings: cx.warnings,
         welded: Vec::new(),
         snapped: Vec::new(),

@@ -1,4 +1,5 @@
-//! Memoised differentiation with respect to a joint position q_j.
+//! Memoised differentiation: with respect to a joint position q_j, and along the joint
+//! velocities (the rate `sum_j qd_j de/dq_j` of an expression's dependence on q).
 
 use super::{Graph, Id, Node, Var};
 
@@ -30,6 +31,83 @@ impl Graph {
             self.diff_memo.insert((id, joint), d);
         }
         self.diff_memo[&(root, joint)]
+    }
+
+    /// `sum_j qd_j de/dq_j`: how fast an expression of q changes when q moves with velocity
+    /// qd (the velocities in it held fixed), memoised per node. For an expression of q alone,
+    /// such as D(q), it is the time derivative. Nodes that depend on no q are never visited.
+    pub fn rate(&mut self, root: Id) -> Id {
+        if self.deps(root) == 0 {
+            return self.zero();
+        }
+        if let Some(&d) = self.rate_memo.get(&root) {
+            return d;
+        }
+        let mut todo = Vec::new();
+        let mut seen = std::collections::HashSet::new();
+        let mut stack = vec![root];
+        while let Some(id) = stack.pop() {
+            if self.deps(id) == 0 || self.rate_memo.contains_key(&id) || !seen.insert(id) {
+                continue;
+            }
+            todo.push(id);
+            stack.extend(super::children(self.node(id)));
+        }
+        todo.sort();
+        for id in todo {
+            let d = self.rate_node(id);
+            self.rate_memo.insert(id, d);
+        }
+        self.rate_memo[&root]
+    }
+
+    fn rate_of(&self, id: Id) -> Id {
+        if self.deps(id) == 0 { self.zero() } else { self.rate_memo[&id] }
+    }
+
+    fn rate_node(&mut self, id: Id) -> Id {
+        match self.node(id).clone() {
+            Node::Const(_) | Node::Coulomb(..) => self.zero(),
+            Node::Var(v) => match v {
+                Var::Q(j) => self.var(Var::Qd(j)),
+                Var::Sin(j) => {
+                    let (c, qd) = (self.var(Var::Cos(j)), self.var(Var::Qd(j)));
+                    self.mul(c, qd)
+                }
+                Var::Cos(j) => {
+                    let (s, qd) = (self.var(Var::Sin(j)), self.var(Var::Qd(j)));
+                    let sq = self.mul(s, qd);
+                    self.neg(sq)
+                }
+                _ => self.zero(),
+            },
+            Node::Add(terms, _) => {
+                let parts: Vec<(Id, f64)> = terms.iter().map(|(t, c)| (self.rate_of(*t), c.get())).collect();
+                self.linear(parts, 0.0)
+            }
+            Node::Mul(factors, coef) => {
+                let mut parts = Vec::new();
+                for (k, &(f, p)) in factors.iter().enumerate() {
+                    let df = self.rate_of(f);
+                    if df == self.zero() {
+                        continue;
+                    }
+                    let mut items = vec![df];
+                    for (l, &(g, q)) in factors.iter().enumerate() {
+                        let q = if l == k { q - 1 } else { q };
+                        items.extend(std::iter::repeat_n(g, q as usize));
+                    }
+                    let term = self.product(items);
+                    parts.push((term, coef.get() * f64::from(p)));
+                }
+                self.linear(parts, 0.0)
+            }
+            Node::Inv(x) => {
+                let dx = self.rate_of(x);
+                let sq = self.product([id, id, dx]);
+                self.neg(sq)
+            }
+        }
     }
 
     fn d_of(&self, id: Id, joint: u8) -> Id {
@@ -110,5 +188,24 @@ mod tests {
         assert_ne!(dd1, g.zero(), "q1 appears squared, so its second derivative is not zero");
         let c = g.constant(4.0);
         assert_eq!(g.diff(c, 0), g.zero());
+    }
+
+    #[test]
+    fn the_rate_is_the_derivative_along_the_velocities() {
+        // e(q) = s0 c1^2 / (2 + q1), whose rate is sum_j qd_j de/dq_j.
+        let mut g = Graph::new(vec![0.3, -0.2]);
+        let (s0, c1, q1) = (g.var(Var::Sin(0)), g.var(Var::Cos(1)), g.var(Var::Q(1)));
+        let den = g.linear([(q1, 1.0)], 2.0);
+        let inv = g.inv(den);
+        let e = g.product([s0, c1, c1, inv]);
+        let rate = g.rate(e);
+        assert_eq!(g.rate(e), rate, "memoised");
+        let (d0, d1) = (g.diff(e, 0), g.diff(e, 1));
+        let ev = Evaluator::new(&g, &[rate, d0, d1]);
+        let (q, qd) = ([0.7, -1.3], [0.4, 1.9]);
+        let v = ev.eval(&g, &Env { q: &q, qd: &qd, ..Env::default() });
+        assert!((v[0] - (qd[0] * v[1] + qd[1] * v[2])).abs() < 1e-14, "{v:?}");
+        let k = g.constant(3.0);
+        assert_eq!(g.rate(k), g.zero());
     }
 }

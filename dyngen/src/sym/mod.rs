@@ -95,6 +95,7 @@ pub struct Graph {
     /// Bit j set when a node depends on q_j.
     deps: Vec<u64>,
     diff_memo: HashMap<(Id, u8), Id>,
+    rate_memo: HashMap<Id, Id>,
     angle_offsets: Vec<f64>,
     mode: Mode,
 }
@@ -139,6 +140,7 @@ impl Graph {
             memo: HashMap::new(),
             deps: Vec::new(),
             diff_memo: HashMap::new(),
+            rate_memo: HashMap::new(),
             angle_offsets,
             mode: Mode::CANONICAL,
         };

@@ -111,6 +111,7 @@ pub fn parse_urdf(src: &str, file: &str, options: &UrdfOptions) -> Result<Robot,
         convention: None,
         gravity: options.gravity,
         joints: chain.joints,
+        tip: chain.tip,
         warnings: cx.warnings,
         welded: chain.welded,
         snapped: chain.snapped,
@@ -140,6 +141,8 @@ struct Tree<'u> {
 /// The chain cut out of the tree.
 struct Chain {
     joints: Vec<Joint>,
+    /// The tip link's frame in the last body's frame.
+    tip: Frame,
     welded: Vec<String>,
     snapped: Vec<String>,
 }
@@ -452,7 +455,14 @@ impl<'u> Tree<'u> {
         if joints.is_empty() {
             cx.file_error("the chain has no movable joint");
         }
-        Chain { joints, welded, snapped }
+        // The tip: the link named as the chain's end, or the child of the last movable joint.
+        let tip = options
+            .tip
+            .as_ref()
+            .and_then(|t| self.link_index.get(t.as_str()))
+            .filter(|&&l| body_of[l] == joints.len())
+            .map_or(IDENTITY, |&l| in_body[l]);
+        Chain { joints, tip, welded, snapped }
     }
 }
 
