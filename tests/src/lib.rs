@@ -373,7 +373,8 @@ macro_rules! check_against_reference {
             // |tau| by up to cond(D) on a long chain.
             let back = $m::inverse_dynamics(&q, &qd, &a);
             let d_norm = flat_ref.iter().map(|v| v * v).sum::<f64>().sqrt();
-            let scale = (d_norm * a.iter().map(|v| v * v).sum::<f64>().sqrt()).max(tau.iter().map(|v| v * v).sum::<f64>().sqrt());
+            let scale = (d_norm * a.iter().map(|v| v * v).sum::<f64>().sqrt())
+                .max(tau.iter().map(|v| v * v).sum::<f64>().sqrt());
             let residual = back.iter().zip(&tau).map(|(x, y)| (x - y) * (x - y)).sum::<f64>().sqrt();
             assert!(residual < $crate::TOL * scale, "D qdd + h = tau: {back:?} vs {tau:?}");
 

@@ -59,6 +59,8 @@ macro_rules! no_alloc {
             sink += $m::forward_dynamics(&q, &qd, &qdd)[0];
             sink += $m::kinetic_energy(&q, &qd);
             sink += $m::potential_energy(&q);
+            sink += $m::end_effector_pose(&q)[0][3];
+            sink += $m::jacobian(&q)[0][0];
         });
         assert!(sink.is_finite());
         assert_eq!(n, 0, "{} allocated {n} times", stringify!($m));

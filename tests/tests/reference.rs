@@ -108,4 +108,21 @@ fn nalgebra_variants_agree_with_arrays() {
     }
     let g = puma560::na::gravity(&SVector::from(q));
     assert_eq!(g.as_slice(), puma560::gravity(&q));
+    // Results that are not joint-space: a 4x4 transform and a 6 x DOF Jacobian.
+    let (t, tn) = (puma560::end_effector_pose(&q), puma560::na::end_effector_pose(&SVector::from(q)));
+    let (j, jn) = (puma560::jacobian(&q), puma560::na::jacobian(&SVector::from(q)));
+    for r in 0..4 {
+        for c in 0..4 {
+            assert_eq!(tn[(r, c)], t[r][c]);
+        }
+    }
+    for r in 0..6 {
+        for c in 0..6 {
+            assert_eq!(jn[(r, c)], j[r][c]);
+        }
+    }
+    // An integrator through the wrappers.
+    let (q1, qd1) = puma560::na::rk4_step(&SVector::from(q), &SVector::from(qd), &SVector::zeros(), 1e-3);
+    let (q2, qd2) = puma560::rk4_step(&q, &qd, &[0.0; 6], 1e-3);
+    assert_eq!((q1.as_slice(), qd1.as_slice()), (&q2[..], &qd2[..]));
 }

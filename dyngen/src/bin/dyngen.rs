@@ -229,7 +229,7 @@ fn run(command: Command) -> Result<String, Failure> {
                     .iter()
                     .map(|s| {
                         let o = s.ops;
-                        let v = serde_json::json!({"add": o.add, "sub": o.sub, "mul": o.mul, "div": o.div, "neg": o.neg, "sin": o.sin, "cos": o.cos, "sqrt": o.sqrt, "fma": o.fma});
+                        let v = serde_json::json!({"add": o.add, "sub": o.sub, "mul": o.mul, "div": o.div, "neg": o.neg, "sin": o.sin, "cos": o.cos, "sqrt": o.sqrt, "fma": o.fma, "form": s.form});
                         (s.name.to_string(), v)
                     })
                     .collect();
@@ -263,15 +263,15 @@ fn run(command: Command) -> Result<String, Failure> {
                 out.push('\n');
                 let _ = writeln!(
                     out,
-                    "{:<18} {:>6} {:>6} {:>6} {:>5} {:>5} {:>4} {:>4} {:>5} {:>6}",
+                    "{:<18} {:>6} {:>6} {:>6} {:>5} {:>5} {:>4} {:>4} {:>5} {:>6}  form",
                     "function", "add", "sub", "mul", "div", "neg", "sin", "cos", "sqrt", "fma"
                 );
                 for s in &module.stats {
                     let o = s.ops;
                     let _ = writeln!(
                         out,
-                        "{:<18} {:>6} {:>6} {:>6} {:>5} {:>5} {:>4} {:>4} {:>5} {:>6}",
-                        s.name, o.add, o.sub, o.mul, o.div, o.neg, o.sin, o.cos, o.sqrt, o.fma
+                        "{:<18} {:>6} {:>6} {:>6} {:>5} {:>5} {:>4} {:>4} {:>5} {:>6}  {}",
+                        s.name, o.add, o.sub, o.mul, o.div, o.neg, o.sin, o.cos, o.sqrt, o.fma, s.form
                     );
                 }
                 out.push('\n');

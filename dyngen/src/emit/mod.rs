@@ -39,6 +39,8 @@ pub struct Options {
 pub struct FnStats {
     /// The function's name.
     pub name: &'static str,
+    /// The form it was written from (see [`outputs::Form`]).
+    pub form: &'static str,
     /// Its operation counts.
     pub ops: Ops,
 }

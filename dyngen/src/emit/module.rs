@@ -4,7 +4,7 @@
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
-use super::outputs::{Body, Needs, OUTPUTS, Output, Shape, parameters, rust_type};
+use super::outputs::{Body, Form, Needs, OUTPUTS, Output, Shape, parameters, rust_type};
 use super::{FnStats, Module, Options, header, integrators, nalgebra, program, rust};
 use crate::lagrange::Model;
 
@@ -76,7 +76,7 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
         match o.body {
             Body::Graph(forms) => {
                 let forms = forms(model);
-                let body = cheapest(&model.graph, forms);
+                let (body, form) = cheapest(&model.graph, forms);
                 debug_assert_eq!(body.results.len(), o.shape.len(model.dof), "{}", o.name);
                 let params = parameters(o.args, &dof_type, |a| !body.reads(a));
                 let result = nest(o.shape, model.dof, &mut body.results.clone().into_iter());
@@ -95,7 +95,7 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
                         #result
                     }
                 });
-                stats.push(FnStats { name: o.name, ops: body.ops });
+                stats.push(FnStats { name: o.name, form, ops: body.ops });
             }
             Body::Rust(write) => {
                 let params = parameters(o.args, &dof_type, |_| false);
@@ -124,15 +124,15 @@ const CLOSE: f64 = 1.1;
 /// The body of the cheapest form. Forms are ranked by [`program::estimate`]; those within
 /// [`CLOSE`] of the best estimate are written and the fewest written operations win (the
 /// first form on a tie), so that a far costlier form is never written out.
-fn cheapest(g: &crate::sym::Graph, forms: Vec<Vec<crate::sym::Id>>) -> rust::Body {
-    let estimates: Vec<u64> = forms.iter().map(|roots| program::estimate(g, roots)).collect();
+fn cheapest(g: &crate::sym::Graph, forms: Vec<Form>) -> (rust::Body, &'static str) {
+    let estimates: Vec<u64> = forms.iter().map(|f| program::estimate(g, &f.roots)).collect();
     let best = *estimates.iter().min().expect("every function has a form");
     forms
         .iter()
         .zip(&estimates)
         .filter(|(_, e)| (**e as f64) <= best as f64 * CLOSE)
-        .map(|(roots, _)| rust::body(g, roots))
-        .min_by_key(|body| body.ops.total())
+        .map(|(f, _)| (rust::body(g, &f.roots), f.name))
+        .min_by_key(|(body, _)| body.ops.total())
         .expect("the best form passes")
 }
 

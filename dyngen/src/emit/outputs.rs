@@ -87,12 +87,25 @@ impl Shape {
     }
 }
 
+/// One derivation of an output: its name, as `dyngen stats` reports it, and the result's
+/// entries in row-major order.
+pub struct Form {
+    /// What the derivation is, in a few words.
+    pub name: &'static str,
+    /// The entries.
+    pub roots: Vec<Id>,
+}
+
+fn form(name: &'static str, roots: Vec<Id>) -> Form {
+    Form { name, roots }
+}
+
 /// How an output is computed.
 #[derive(Clone, Copy)]
 pub enum Body {
-    /// Expressions of the model. Each form lists the result's entries in row-major order; where
-    /// there are several (tests check them equal), the cheapest is emitted.
-    Graph(fn(&mut Model) -> Vec<Vec<Id>>),
+    /// Expressions of the model, in one or more forms; where there are several (tests check
+    /// them equal), the cheapest is emitted.
+    Graph(fn(&mut Model) -> Vec<Form>),
     /// Rust over other outputs (the integrators and the motor functions).
     Rust(fn() -> TokenStream),
 }
@@ -143,7 +156,9 @@ pub const OUTPUTS: &[Output] = &[
         shape: MATRIX,
         // The trace form shares the entries' common factors where axes are parallel or
         // perpendicular; the composite-rigid-body recursion is cheaper for general geometry.
-        body: Body::Graph(|m| vec![flat(m.mass_matrix()), flat(m.mass_matrix_crba())]),
+        body: Body::Graph(|m| {
+            vec![form("trace", flat(m.mass_matrix())), form("composite-rigid-body", flat(m.mass_matrix_crba()))]
+        }),
         needs: Needs::Always,
     },
     Output {
@@ -155,7 +170,7 @@ pub const OUTPUTS: &[Output] = &[
         // geometry is general.
         body: Body::Graph(|m| {
             let tensor = |t: crate::lagrange::Tensor| t.into_iter().flatten().flatten().collect();
-            vec![tensor(m.christoffel()), tensor(m.christoffel_spatial())]
+            vec![form("derivatives of D", tensor(m.christoffel())), form("spatial", tensor(m.christoffel_spatial()))]
         }),
         needs: Needs::Always,
     },
@@ -165,7 +180,11 @@ pub const OUTPUTS: &[Output] = &[
         args: Q_QD,
         shape: MATRIX,
         body: Body::Graph(|m| {
-            vec![flat(m.coriolis_matrix()), flat(m.coriolis_matrix_spatial()), flat(m.coriolis_matrix_momentum())]
+            vec![
+                form("derivatives of D", flat(m.coriolis_matrix())),
+                form("spatial", flat(m.coriolis_matrix_spatial())),
+                form("momentum", flat(m.coriolis_matrix_momentum())),
+            ]
         }),
         needs: Needs::Always,
     },
@@ -174,7 +193,7 @@ pub const OUTPUTS: &[Output] = &[
         doc: "C(q, qd) qd: the Coriolis and centrifugal torques.",
         args: Q_QD,
         shape: VECTOR,
-        body: Body::Graph(|m| vec![m.coriolis_rne()]),
+        body: Body::Graph(|m| vec![form("newton-euler", m.coriolis_rne())]),
         needs: Needs::Always,
     },
     Output {
@@ -184,7 +203,7 @@ pub const OUTPUTS: &[Output] = &[
         shape: VECTOR,
         // The Newton-Euler pass is cheapest for general geometry (the Panda's), the
         // Lagrange-Euler sum for arms whose axes are parallel or perpendicular.
-        body: Body::Graph(|m| vec![m.gravity_rne(), m.gravity()]),
+        body: Body::Graph(|m| vec![form("newton-euler", m.gravity_rne()), form("lagrange", m.gravity())]),
         needs: Needs::Always,
     },
     Output {
@@ -192,7 +211,7 @@ pub const OUTPUTS: &[Output] = &[
         doc: "b(qd) = N^2 B_m qd + |N| c(sign qd): viscous and Coulomb friction at the joints (Coulomb is 0 at qd = 0).",
         args: &[Arg::Qd],
         shape: VECTOR,
-        body: Body::Graph(|m| vec![m.friction()]),
+        body: Body::Graph(|m| vec![form("joints", m.friction())]),
         needs: Needs::Always,
     },
     Output {
@@ -200,7 +219,7 @@ pub const OUTPUTS: &[Output] = &[
         doc: "tau = D(q) qdd + C(q, qd) qd + G(q) + b(qd).",
         args: &[Arg::Q, Arg::Qd, Arg::Qdd],
         shape: VECTOR,
-        body: Body::Graph(|m| vec![m.inverse_dynamics()]),
+        body: Body::Graph(|m| vec![form("newton-euler", m.inverse_dynamics())]),
         needs: Needs::Always,
     },
     Output {
@@ -208,7 +227,9 @@ pub const OUTPUTS: &[Output] = &[
         doc: "qdd = D(q)^-1 (tau - C(q, qd) qd - G(q) - b(qd)), solved by an unrolled LDL^T of D.",
         args: &[Arg::Q, Arg::Qd, Arg::Tau],
         shape: VECTOR,
-        body: Body::Graph(|m| vec![m.forward_dynamics(), m.forward_dynamics_crba()]),
+        body: Body::Graph(|m| {
+            vec![form("ldlt of trace D", m.forward_dynamics()), form("ldlt of recursive D", m.forward_dynamics_crba())]
+        }),
         needs: Needs::Always,
     },
     Output {
@@ -216,7 +237,9 @@ pub const OUTPUTS: &[Output] = &[
         doc: "K = qd^T D(q) qd / 2 (including the rotors' reflected inertia).",
         args: Q_QD,
         shape: Shape::Scalar,
-        body: Body::Graph(|m| vec![vec![m.kinetic_energy()], vec![m.kinetic_energy_rne()]]),
+        body: Body::Graph(|m| {
+            vec![form("qd D qd", vec![m.kinetic_energy()]), form("velocities", vec![m.kinetic_energy_rne()])]
+        }),
         needs: Needs::Always,
     },
     Output {
@@ -224,7 +247,7 @@ pub const OUTPUTS: &[Output] = &[
         doc: "P = -sum_j m_j g^T T_j r_j: gravitational potential energy, zero at the base origin.",
         args: Q,
         shape: Shape::Scalar,
-        body: Body::Graph(|m| vec![vec![m.potential_energy()]]),
+        body: Body::Graph(|m| vec![form("frames", vec![m.potential_energy()])]),
         needs: Needs::Always,
     },
     Output {
@@ -234,7 +257,10 @@ pub const OUTPUTS: &[Output] = &[
         shape: Shape::Matrix(Dim::Fixed(4), Dim::Fixed(4)),
         body: Body::Graph(|m| {
             let rows = |t: [[Id; 4]; 4]| t.into_iter().flatten().collect();
-            vec![rows(m.end_effector_pose()), rows(m.end_effector_pose_recursive())]
+            vec![
+                form("frames", rows(m.end_effector_pose())),
+                form("recursive frames", rows(m.end_effector_pose_recursive())),
+            ]
         }),
         needs: Needs::Always,
     },
@@ -243,7 +269,9 @@ pub const OUTPUTS: &[Output] = &[
         doc: "The geometric Jacobian of the tip frame's origin, `[row][joint]` with rows [vx, vy, vz, wx, wy, wz] in base-frame axes (Pinocchio's LOCAL_WORLD_ALIGNED, the Robotics Toolbox's jacob0).",
         args: Q,
         shape: Shape::Matrix(Dim::Fixed(6), Dim::Dof),
-        body: Body::Graph(|m| vec![flat(m.jacobian()), flat(m.jacobian_recursive())]),
+        body: Body::Graph(|m| {
+            vec![form("frames", flat(m.jacobian())), form("recursive frames", flat(m.jacobian_recursive()))]
+        }),
         needs: Needs::Always,
     },
     Output {

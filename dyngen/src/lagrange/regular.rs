@@ -9,7 +9,8 @@ impl Model {
     /// mass nor rotor inertia makes it singular, and `forward_dynamics` would divide by zero.
     pub fn check_regular(&mut self) -> Result<(), Error> {
         let n = self.dof;
-        let flat: Vec<Id> = self.mass_matrix().iter().flatten().copied().collect();
+        // The recursion's D: the same values as the trace form, and cheap to build for any chain.
+        let flat: Vec<Id> = self.mass_matrix_crba().iter().flatten().copied().collect();
         let mut outputs = flat.clone();
         outputs.extend(self.inverse_dynamics());
         outputs.push(self.potential_energy());
