@@ -213,7 +213,12 @@ impl Eval<'_> {
 
 /// Evaluates every line of `dyngen equations` output at a state.
 fn evaluate(text: &str, q: &[f64], qd: &[f64], qdd: &[f64]) -> HashMap<String, f64> {
-    let mut vars = HashMap::new();
+    evaluate_with(text, q, qd, qdd, &[])
+}
+
+/// [`evaluate`] with the robot file's parameters bound to their values.
+fn evaluate_with(text: &str, q: &[f64], qd: &[f64], qdd: &[f64], params: &[(String, f64)]) -> HashMap<String, f64> {
+    let mut vars: HashMap<String, f64> = params.iter().cloned().collect();
     for (k, ((a, b), c)) in q.iter().zip(qd).zip(qdd).enumerate() {
         vars.insert(format!("q{}", k + 1), *a);
         vars.insert(format!("qd{}", k + 1), *b);
@@ -242,7 +247,6 @@ fn printed_equations_evaluate_to_the_model() {
         roots.extend(&model.gravity());
         roots.extend(&model.friction());
         roots.extend(&model.inverse_dynamics());
-        let ev = dyngen::sym::Evaluator::new(&model.graph, &roots);
         let mut seed = 17u64;
         let mut rnd = || {
             seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
@@ -265,12 +269,20 @@ fn printed_equations_evaluate_to_the_model() {
         names.extend((0..n).map(|i| format!("G{}", i + 1)));
         names.extend((0..n).map(|i| format!("b{}", i + 1)));
         names.extend((0..n).map(|i| format!("tau{}", i + 1)));
+        // h = C qd, and the energies.
+        roots.extend(model.coriolis());
+        roots.push(model.kinetic_energy());
+        roots.push(model.potential_energy());
+        let ev = dyngen::sym::Evaluator::new(&model.graph, &roots);
+        names.extend((0..n).map(|i| format!("h{}", i + 1)));
+        names.push("K".into());
+        names.push("P".into());
         for _ in 0..10 {
             let q: Vec<f64> = (0..n).map(|_| rnd()).collect();
             let qd: Vec<f64> = (0..n).map(|_| rnd()).collect();
             let qdd: Vec<f64> = (0..n).map(|_| rnd()).collect();
             let printed = evaluate(&text, &q, &qd, &qdd);
-            let env = dyngen::sym::Env { q: &q, qd: &qd, qdd: &qdd, tau: &[] };
+            let env = dyngen::sym::Env { q: &q, qd: &qd, qdd: &qdd, ..Default::default() };
             let v = ev.eval(&model.graph, &env);
             let scale = v.iter().fold(1.0f64, |m, x| m.max(x.abs()));
             for (name, want) in names.iter().zip(&v) {
@@ -434,4 +446,53 @@ fn a_closed_pipe_is_not_a_panic() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!err.contains("panicked"), "{err}");
     assert_eq!(out.status.code(), Some(0), "{err}");
+}
+
+/// `equations --symbolic` prints the entries with the file's parameters as symbols; with the
+/// parameters bound to their values, every printed entry equals the numeric model's.
+#[test]
+fn symbolic_equations_evaluate_to_the_model() {
+    for file in ["robots/pendulum.toml", "robots/planar2.toml", "tests/robots/puma560_masses.toml"] {
+        let text = run("equations", file, &[], &["--symbolic", "--precision", "17"]);
+        let robot = load(file, "");
+        let params: Vec<(String, f64)> = robot.parameters.iter().map(|p| (p.name.clone(), p.value)).collect();
+        assert!(!params.is_empty(), "{file}");
+        for (name, _) in &params {
+            assert!(text.contains(name.as_str()), "{file}: `{name}` is printed as a symbol");
+        }
+        let mut model = dyngen::Model::new(&robot);
+        let n = model.dof;
+        let d = model.mass_matrix();
+        let (g, tau) = (model.gravity(), model.inverse_dynamics());
+        let mut roots: Vec<dyngen::sym::Id> = d.iter().flatten().copied().collect();
+        roots.extend(&g);
+        roots.extend(&tau);
+        roots.extend(model.coriolis());
+        roots.push(model.kinetic_energy());
+        roots.push(model.potential_energy());
+        let ev = dyngen::sym::Evaluator::new(&model.graph, &roots);
+        let mut names: Vec<String> =
+            (0..n * n).map(|x| format!("d{}{}", (x / n).min(x % n) + 1, (x / n).max(x % n) + 1)).collect();
+        names.extend((0..n).map(|i| format!("G{}", i + 1)));
+        names.extend((0..n).map(|i| format!("tau{}", i + 1)));
+        names.extend((0..n).map(|i| format!("h{}", i + 1)));
+        names.extend(["K".to_string(), "P".to_string()]);
+        let mut seed = 29u64;
+        let mut rnd = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((seed >> 11) as f64 / (1u64 << 53) as f64) * 4.0 - 2.0
+        };
+        for _ in 0..10 {
+            let q: Vec<f64> = (0..n).map(|_| rnd()).collect();
+            let qd: Vec<f64> = (0..n).map(|_| rnd()).collect();
+            let qdd: Vec<f64> = (0..n).map(|_| rnd()).collect();
+            let printed = evaluate_with(&text, &q, &qd, &qdd, &params);
+            let v = ev.eval(&model.graph, &dyngen::sym::Env { q: &q, qd: &qd, qdd: &qdd, ..Default::default() });
+            let scale = v.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+            for (name, want) in names.iter().zip(&v) {
+                let got = printed[name];
+                assert!((got - want).abs() <= 1e-10 * scale, "{file}: {name} printed {got}, model {want}");
+            }
+        }
+    }
 }

@@ -77,6 +77,8 @@ macro_rules! bench_robot {
             })
         });
         g.bench_function("potential_energy", |b| b.iter(|| $m::potential_energy(black_box(&pick()[0]))));
+        g.bench_function("end_effector_pose", |b| b.iter(|| $m::end_effector_pose(black_box(&pick()[0]))));
+        g.bench_function("jacobian", |b| b.iter(|| $m::jacobian(black_box(&pick()[0]))));
         g.finish();
     }};
 }

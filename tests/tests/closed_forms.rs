@@ -133,3 +133,55 @@ fn the_dependency_rule_holds_symbolically_for_every_robot() {
         }
     }
 }
+
+/// The planar arm's equations in symbols: the terms of each entry, as `dyngen equations
+/// --symbolic` prints them, against the lecture's formulas written out by hand (parameters in
+/// the file's order m1, m2, l1, l2, g; lc = l/2 for the slender links).
+#[test]
+fn planar2_in_symbols_is_the_lecture() {
+    let r = robot("planar2.toml");
+    let mut model = dyngen::Model::symbolic(&r).expect("a DH file");
+    let text = dyngen::emit::text::render(&mut model, &[], dyngen::emit::text::Format::Text, 6).unwrap();
+    let terms = |name: &str| -> Vec<String> {
+        let line =
+            text.lines().find(|l| l.starts_with(&format!("{name} = "))).unwrap_or_else(|| panic!("{name}:\n{text}"));
+        // Split the sum into signed terms.
+        let rhs = line.split_once(" = ").unwrap().1.replace(" - ", " + -");
+        let mut t: Vec<String> = rhs.split(" + ").map(String::from).collect();
+        t.sort();
+        t
+    };
+    let expect = |t: &[&str]| -> Vec<String> {
+        let mut t: Vec<String> = t.iter().map(|s| s.to_string()).collect();
+        t.sort();
+        t
+    };
+    // D11 = m1 l1^2/3 + m2 l1^2 + m2 l2^2/3 + m2 l1 l2 c2
+    assert_eq!(terms("d11"), expect(&["m1*l1^2/3", "m2*l1^2", "m2*l2^2/3", "m2*l1*l2*c2"]), "\n{text}");
+    // D12 = m2 l2^2/3 + m2 l1 l2 c2/2, D22 = m2 l2^2/3
+    assert_eq!(terms("d12"), expect(&["m2*l2^2/3", "m2*l1*l2*c2/2"]));
+    assert_eq!(terms("d22"), expect(&["m2*l2^2/3"]));
+    // c_112 = c_122 = -m2 l1 lc2 s2, c_211 = m2 l1 lc2 s2.
+    assert_eq!(terms("c_112"), expect(&["-m2*l1*l2*s2/2"]));
+    assert_eq!(terms("c_122"), expect(&["-m2*l1*l2*s2/2"]));
+    assert_eq!(terms("c_211"), expect(&["m2*l1*l2*s2/2"]));
+    // G1 = (m1/2 + m2) g l1 c1 + m2 g l2 c12/2, G2 = m2 g l2 c12/2
+    assert_eq!(terms("G1"), expect(&["m1*l1*g*c1/2", "m2*l1*g*c1", "m2*l2*g*c12/2"]));
+    assert_eq!(terms("G2"), expect(&["m2*l2*g*c12/2"]));
+    // h_i = sum_jk c_ijk qd_j qd_k, and tau through it.
+    assert_eq!(terms("h1"), expect(&["2*c_112*qd1*qd2", "c_122*qd2^2"]));
+    assert_eq!(terms("h2"), expect(&["c_211*qd1^2"]));
+    assert_eq!(terms("tau1"), expect(&["d11*qdd1", "d12*qdd2", "h1", "G1"]));
+    // P = m1 g lc1 s1 + m2 g (l1 s1 + lc2 s12), K on D.
+    assert_eq!(terms("P"), expect(&["m1*l1*g*s1/2", "m2*l1*g*s1", "m2*l2*g*s12/2"]));
+    assert_eq!(terms("K"), expect(&["d11*qd1^2/2", "d12*qd1*qd2", "d22*qd2^2/2"]));
+}
+
+/// The pendulum in symbols: D11 = m L^2, G1 = m g L cos(theta).
+#[test]
+fn pendulum_in_symbols() {
+    let mut model = dyngen::Model::symbolic(&robot("pendulum.toml")).unwrap();
+    let text = dyngen::emit::text::render(&mut model, &[], dyngen::emit::text::Format::Text, 6).unwrap();
+    assert!(text.contains("\nd11 = m*L^2\n"), "{text}");
+    assert!(text.contains("\nG1 = m*L*g*c1\n"), "{text}");
+}

@@ -136,7 +136,8 @@ fn write_temp(name: &str, text: &str) -> (PathBuf, String) {
 #[test]
 fn a_bad_file_is_a_located_compile_error_with_a_stub() {
     let good = std::fs::read_to_string(tests_dir().join("../robots/planar2.toml")).unwrap();
-    let bad = good.replace("type = \"revolute\"\na = 0.8", "type = \"revolut\"\na = 0.8");
+    let bad = good.replace("type = \"revolute\"\na = \"l2\"", "type = \"revolut\"\na = \"l2\"");
+    assert_ne!(bad, good);
     let (dir, name) = write_temp("bad.toml", &bad);
     let text = expand_with(&args(&name), &dir).to_string();
     assert!(text.contains("compile_error"), "{text}");

@@ -116,7 +116,7 @@ fn modified_and_standard_dh_give_the_same_dynamics() {
             let q = rng.positions(&std_robot);
             let qd = rng.vec(n, -2.0, 2.0);
             let qdd = rng.vec(n, -2.0, 2.0);
-            let env = dyngen::sym::Env { q: &q, qd: &qd, qdd: &qdd, tau: &[] };
+            let env = dyngen::sym::Env { q: &q, qd: &qd, qdd: &qdd, ..Default::default() };
             let (va, vb) = (ea.eval(&a.graph, &env), eb.eval(&b.graph, &env));
             assert!(rel_err(&vb, &va, 1e-3) < 1e-10, "{file}: standard and modified DH differ");
         }
@@ -146,7 +146,7 @@ fn newton_euler_and_lagrange_euler_paths_agree() {
             let q = rng.positions(&r);
             let qd = rng.vec(n, -2.0, 2.0);
             let qdd = rng.vec(n, -3.0, 3.0);
-            let v = ev.eval(&m.graph, &dyngen::sym::Env { q: &q, qd: &qd, qdd: &qdd, tau: &[] });
+            let v = ev.eval(&m.graph, &dyngen::sym::Env { q: &q, qd: &qd, qdd: &qdd, ..Default::default() });
             assert!(rel_err(&v[..n], &v[n..2 * n], 1e-3) < 1e-11, "{file}: tau");
             assert!(rel_err(&v[2 * n..3 * n], &v[3 * n..4 * n], 1e-3) < 1e-11, "{file}: C qd");
             assert!(rel_err(&v[4 * n..5 * n], &v[5 * n..], 1e-3) < 1e-11, "{file}: G");

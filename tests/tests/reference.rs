@@ -80,7 +80,7 @@ fn every_file_in_robots_matches_newton_euler_through_the_graph() {
             let q = rng.positions(&r);
             let qd = rng.vec(n, -2.0, 2.0);
             let qdd = rng.vec(n, -3.0, 3.0);
-            let env = dyngen::sym::Env { q: &q, qd: &qd, qdd: &qdd, tau: &[] };
+            let env = dyngen::sym::Env { q: &q, qd: &qd, qdd: &qdd, ..Default::default() };
             let v = ev.eval(&model.graph, &env);
             let d_ref = dyngen_tests::mass_matrix(&r, &q);
             let flat_ref: Vec<f64> = d_ref.transpose().iter().copied().collect();

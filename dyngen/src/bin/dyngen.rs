@@ -66,7 +66,7 @@ enum Command {
         #[command(flatten)]
         chain: Chain,
     },
-    /// Print the closed forms, indexed from 1: d_ij, c_kij, C_kj, G_i, b_i, tau_i.
+    /// Print the closed forms, indexed from 1: d_ij, c_kij, C_kj, h_i, G_i, b_i, tau_i, K, P, V_i.
     Equations {
         /// The robot file (.toml or .urdf).
         file: PathBuf,
@@ -79,6 +79,9 @@ enum Command {
         /// Significant digits of constants.
         #[arg(long, default_value_t = 6, value_parser = clap::value_parser!(u8).range(1..=17))]
         precision: u8,
+        /// Keep the file's named parameters as symbols (DH files with a [parameters] table).
+        #[arg(long)]
+        symbolic: bool,
         #[command(flatten)]
         chain: Chain,
     },
@@ -198,9 +201,19 @@ fn run(command: Command) -> Result<String, Failure> {
             let text = dyngen::generate_file(&robot, &Options { nalgebra }).map_err(Failure::Invalid)?;
             write_out(output.as_deref(), text)
         }
-        Command::Equations { file, format, term, precision, chain } => {
+        Command::Equations { file, format, term, precision, symbolic, chain } => {
             let (robot, _) = load(&file, &chain)?;
-            let mut model = Model::new(&robot);
+            let mut model = if symbolic {
+                if robot.parameters.is_empty() {
+                    return Err(Failure::Usage(format!(
+                        "--symbolic keeps a file's named parameters as symbols, and `{}` names none: add a [parameters] table",
+                        file.display()
+                    )));
+                }
+                Model::symbolic(&robot).ok_or_else(|| Failure::Usage("--symbolic applies to DH files".into()))?
+            } else {
+                Model::new(&robot)
+            };
             let format = match format {
                 FormatArg::Text => Format::Text,
                 FormatArg::Latex => Format::Latex,

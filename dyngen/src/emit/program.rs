@@ -73,6 +73,8 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
                 Var::Qd(j) => reads[1] |= 1 << j,
                 Var::Qdd(j) => reads[2] |= 1 << j,
                 Var::Tau(j) => reads[3] |= 1 << j,
+                // Parameters are emitted by runtime-parameter functions only.
+                Var::Param(_) => {}
             },
             node => {
                 latency[id.index()] = 1 + children(node).map(|c| latency[c.index()]).max().unwrap_or(0);

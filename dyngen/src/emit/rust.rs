@@ -461,8 +461,72 @@ fn var(v: Var) -> TokenStream {
             let c = format_ident!("c{}", j + 1);
             return quote!(#c);
         }
+        // A parameter read at run time, `p[k]`.
+        Var::Param(k) => {
+            let idx = Literal::usize_unsuffixed(k as usize);
+            return quote!(p[#idx]);
+        }
     };
     let name = format_ident!("{}", param.name());
     let idx = Literal::usize_unsuffixed(j as usize);
     quote!(#name[#idx])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sym::Mode;
+
+    /// The body of `roots` as a formatted function, for snapshots.
+    fn written(g: &Graph, roots: &[Id]) -> String {
+        let b = body(g, roots);
+        let (stmts, results) = (&b.stmts, &b.results);
+        let file: syn::File = syn::parse2(quote! {
+            fn f(q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [f64; 2] {
+                #(#stmts)*
+                [#(#results),*]
+            }
+        })
+        .expect("valid Rust");
+        format!("// {}\n{}", b.ops, prettyplease::unparse(&file))
+    }
+
+    #[test]
+    fn products_join_sums_as_fused_multiply_adds() {
+        // tau = 2 q1 qdd1 + qd1 qd2 - 0.5: the products fold into fma, the constant first.
+        let mut g = Graph::new(vec![0.0; 2]);
+        let (q, qd1, qd2, qdd) = (g.var(Var::Q(0)), g.var(Var::Qd(0)), g.var(Var::Qd(1)), g.var(Var::Qdd(0)));
+        let a = g.product([q, qdd]);
+        let b = g.product([qd1, qd2]);
+        let e = g.linear([(a, 2.0), (b, 1.0)], -0.5);
+        let zero = g.zero();
+        insta::assert_snapshot!(written(&g, &[e, zero]));
+    }
+
+    #[test]
+    fn shared_values_are_bound_once_and_angles_batched() {
+        // (s1 c2 + c1 s2) appears in both results: one `let`; the sines and cosines of both
+        // joints come from one sin_cos call, the offset of joint 2 inside it.
+        let mut g = Graph::new(vec![0.0, 0.25]);
+        let (s1, c1, s2, c2) = (g.var(Var::Sin(0)), g.var(Var::Cos(0)), g.var(Var::Sin(1)), g.var(Var::Cos(1)));
+        let shared = g.in_mode(Mode::RECURSIVE, |g| {
+            let x = g.mul(s1, c2);
+            let y = g.mul(c1, s2);
+            g.add(x, y)
+        });
+        let (qd1, qd2) = (g.var(Var::Qd(0)), g.var(Var::Qd(1)));
+        let (r1, r2) = g.in_mode(Mode::RECURSIVE, |g| (g.mul(shared, qd1), g.mul(shared, qd2)));
+        insta::assert_snapshot!(written(&g, &[r1, r2]));
+    }
+
+    #[test]
+    fn coulomb_friction_and_division() {
+        let mut g = Graph::new(vec![0.0; 2]);
+        let (qd, q) = (g.var(Var::Qd(1)), g.var(Var::Q(0)));
+        let b = g.coulomb(qd, 0.4, -0.3);
+        let den = g.linear([(q, 1.0)], 2.0);
+        let inv = g.inv(den);
+        let r = g.mul(qd, inv);
+        insta::assert_snapshot!(written(&g, &[b, r]));
+    }
 }

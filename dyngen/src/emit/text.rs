@@ -1,11 +1,15 @@
 //! The closed forms as text or LaTeX, indexed from 1 as in the lecture notes: d_ij (upper
 //! triangle), c_kij (named `c_112` in text, `c_{1,1,2}` in LaTeX, apart from the cosine
-//! abbreviations `c23`), the Coriolis-matrix entries C_kj, G_i, the friction terms b_i and tau_i.
+//! abbreviations `c23`), the Coriolis-matrix entries C_kj, the velocity terms h_i, G_i, the
+//! friction terms b_i, tau_i, the energies K and P, and with motors the voltages V_i.
 //!
 //! Entries are printed as expanded, reduced sums of products with angle sums folded
 //! (see [`crate::sym::poly`]), after a list of the abbreviations they use. An entry too large to
-//! expand is printed over shared temporaries `t1, t2, ...` instead. C_kj and tau_i are
-//! written in terms of the entries above them, which is how the lecture defines them.
+//! expand is printed over shared temporaries `t1, t2, ...` instead. C_kj, h_i, tau_i, K and V_i
+//! are written in terms of the entries above them, which is how the lecture defines them.
+//!
+//! A symbolic model's parameters print by name, and its coefficients as fractions where a
+//! fraction is what they are (`m1*l1^2/3`).
 
 use std::collections::BTreeSet;
 
@@ -31,14 +35,15 @@ pub const EXPANSION_CAP: usize = 4000;
 enum Body {
     /// An expression of the graph.
     Expr(Id),
-    /// `sum coef * entry * atom`, referring to entries printed before.
-    Refs(Vec<(f64, String, Option<Atom>)>),
+    /// `sum coef * entry * monomial`, referring to entries printed before (or to none).
+    Refs(Vec<(f64, Option<String>, poly::Mono)>),
 }
 
 /// One named equation.
 #[derive(Clone, Debug)]
 pub struct Entry {
-    /// The name, as `--term` takes it: `d12`, `c_112`, `C12`, `G3`, `b3`, `tau3`.
+    /// The name, as `--term` takes it: `d12`, `c_112`, `C12`, `h2`, `G3`, `b3`, `tau3`, `K`,
+    /// `P`, `V1`.
     pub name: String,
     latex: String,
     body: Body,
@@ -56,20 +61,27 @@ fn latex_idx(n: usize, parts: &[usize]) -> String {
     parts.iter().map(|p| (p + 1).to_string()).collect::<Vec<_>>().join(if n >= 10 { "," } else { "" })
 }
 
+/// `qd_a qd_b` as a monomial.
+fn velocities(a: usize, b: usize) -> poly::Mono {
+    if a == b { vec![(Atom::Qd(a as u8), 2)] } else { vec![(Atom::Qd(a as u8), 1), (Atom::Qd(b as u8), 1)] }
+}
+
 /// Every entry of the model, in the lecture's order.
 pub fn entries(model: &mut Model) -> Vec<Entry> {
     let n = model.dof;
-    let (d, christoffel, gravity, friction) =
-        (model.mass_matrix(), model.christoffel(), model.gravity(), model.friction());
+    let (d, christoffel, gravity, friction, potential) =
+        (model.mass_matrix(), model.christoffel(), model.gravity(), model.friction(), model.potential_energy());
+    let motors = model.description.motors.clone();
     let g = &model.graph;
     let mut out = Vec::new();
     let d_name = |i: usize, j: usize| format!("d{}", idx(n, &[i.min(j), i.max(j)]));
     // "c_" keeps the Christoffel symbols apart from the cosine abbreviations (c234 = cos(q2 + q3 + q4)).
     let c_name = |k: usize, i: usize, j: usize| format!("c_{}", idx(n, &[k, i.min(j), i.max(j)]));
+    let entry = |name: String, latex: String, body: Body| Entry { name, latex, body };
+    let one = |i: usize, text: &str, latex: &str| (format!("{text}{}", i + 1), format!("{latex}_{{{}}}", i + 1));
     for i in 0..n {
         for j in i..n {
-            let latex = format!("d_{{{}}}", latex_idx(n, &[i, j]));
-            out.push(Entry { name: d_name(i, j), latex, body: Body::Expr(d[i][j]) });
+            out.push(entry(d_name(i, j), format!("d_{{{}}}", latex_idx(n, &[i, j])), Body::Expr(d[i][j])));
         }
     }
     for k in 0..n {
@@ -78,7 +90,7 @@ pub fn entries(model: &mut Model) -> Vec<Entry> {
                 let id = christoffel[k][i][j];
                 if id != g.zero() {
                     let latex = format!("c_{{{},{},{}}}", k + 1, i + 1, j + 1);
-                    out.push(Entry { name: c_name(k, i, j), latex, body: Body::Expr(id) });
+                    out.push(entry(c_name(k, i, j), latex, Body::Expr(id)));
                 }
             }
         }
@@ -87,39 +99,61 @@ pub fn entries(model: &mut Model) -> Vec<Entry> {
         for j in 0..n {
             let refs = (0..n)
                 .filter(|&i| christoffel[k][i][j] != g.zero())
-                .map(|i| (1.0, c_name(k, i, j), Some(Atom::Qd(i as u8))))
+                .map(|i| (1.0, Some(c_name(k, i, j)), vec![(Atom::Qd(i as u8), 1)]))
                 .collect();
             let latex = format!("C_{{{}}}", latex_idx(n, &[k, j]));
-            out.push(Entry { name: format!("C{}", idx(n, &[k, j])), latex, body: Body::Refs(refs) });
+            out.push(entry(format!("C{}", idx(n, &[k, j])), latex, Body::Refs(refs)));
         }
     }
+    // h_i = sum_jk c_ijk qd_j qd_k, each pair (j, k) with j < k twice.
     for i in 0..n {
-        out.push(Entry {
-            name: format!("G{}", i + 1),
-            latex: format!("G_{{{}}}", i + 1),
-            body: Body::Expr(gravity[i]),
-        });
+        let mut refs = Vec::new();
+        for j in 0..n {
+            for k in j..n {
+                if christoffel[i][j][k] != g.zero() {
+                    refs.push((if j == k { 1.0 } else { 2.0 }, Some(c_name(i, j, k)), velocities(j, k)));
+                }
+            }
+        }
+        let (name, latex) = one(i, "h", "h");
+        out.push(entry(name, latex, Body::Refs(refs)));
     }
     for i in 0..n {
-        out.push(Entry {
-            name: format!("b{}", i + 1),
-            latex: format!("b_{{{}}}", i + 1),
-            body: Body::Expr(friction[i]),
-        });
+        let (name, latex) = one(i, "G", "G");
+        out.push(entry(name, latex, Body::Expr(gravity[i])));
     }
     for i in 0..n {
-        let mut refs: Vec<(f64, String, Option<Atom>)> =
-            (0..n).map(|j| (1.0, d_name(i, j), Some(Atom::Qdd(j as u8)))).collect();
-        refs.extend((0..n).map(|j| (1.0, format!("C{}", idx(n, &[i, j])), Some(Atom::Qd(j as u8)))));
-        refs.push((1.0, format!("G{}", i + 1), None));
+        let (name, latex) = one(i, "b", "b");
+        out.push(entry(name, latex, Body::Expr(friction[i])));
+    }
+    for i in 0..n {
+        let mut refs: Vec<(f64, Option<String>, poly::Mono)> =
+            (0..n).map(|j| (1.0, Some(d_name(i, j)), vec![(Atom::Qdd(j as u8), 1)])).collect();
+        refs.push((1.0, Some(format!("h{}", i + 1)), Vec::new()));
+        refs.push((1.0, Some(format!("G{}", i + 1)), Vec::new()));
         if friction[i] != g.zero() {
-            refs.push((1.0, format!("b{}", i + 1), None));
+            refs.push((1.0, Some(format!("b{}", i + 1)), Vec::new()));
         }
-        out.push(Entry {
-            name: format!("tau{}", i + 1),
-            latex: format!("\\tau_{{{}}}", i + 1),
-            body: Body::Refs(refs),
-        });
+        let (name, latex) = one(i, "tau", "\\tau");
+        out.push(entry(name, latex, Body::Refs(refs)));
+    }
+    // K = qd^T D qd / 2.
+    let mut refs = Vec::new();
+    for i in 0..n {
+        for j in i..n {
+            refs.push((if i == j { 0.5 } else { 1.0 }, Some(d_name(i, j)), velocities(i, j)));
+        }
+    }
+    out.push(entry("K".into(), "K".into(), Body::Refs(refs)));
+    out.push(entry("P".into(), "P".into(), Body::Expr(potential)));
+    // V_i = tau_i / (N K_T / R) + N K_E qd_i.
+    for (i, m) in motors.iter().flatten().enumerate() {
+        let refs = vec![
+            (1.0 / m.gain, Some(format!("tau{}", i + 1)), Vec::new()),
+            (m.emf, None, vec![(Atom::Qd(i as u8), 1)]),
+        ];
+        let (name, latex) = one(i, "V", "V");
+        out.push(entry(name, latex, Body::Refs(refs)));
     }
     out
 }
@@ -147,6 +181,38 @@ struct Style {
     format: Format,
     precision: usize,
     dof: usize,
+    /// The parameters' names, for a symbolic model's `Atom::Param`.
+    params: Vec<String>,
+    /// Whether coefficients that are fractions print as fractions (a symbolic model's do).
+    fractions: bool,
+}
+
+/// A parameter's name in LaTeX: `m2` is `m_{2}`, `Izz1` is `I_{zz1}`, `mass` is `\\mathrm{mass}`.
+fn latex_name(name: &str) -> String {
+    let mut chars = name.chars();
+    let first: String = chars.next().into_iter().collect();
+    let rest: String = chars.collect();
+    let letters = name.chars().take_while(|c| c.is_alphabetic()).count();
+    if rest.is_empty() {
+        first
+    } else if letters == 1 || rest.chars().all(|c| c.is_ascii_digit()) {
+        format!("{first}_{{{}}}", rest.replace('_', ""))
+    } else {
+        format!("\\mathrm{{{}}}", name.replace('_', "\\_"))
+    }
+}
+
+/// `(n, d)` with `v = n / d`, for the denominators the textbook formulas make (`2^a 3^b` up
+/// to 64: halves, thirds, twelfths): `m1*l1^2/3` reads as the lecture writes it, while a
+/// number such as 9.81 or 0.82 stays a decimal.
+fn fraction(v: f64) -> Option<(i64, i64)> {
+    if v.fract() == 0.0 {
+        return None;
+    }
+    [2, 3, 4, 6, 8, 9, 12, 16, 18, 24, 27, 32, 36, 48, 54, 64].into_iter().find_map(|d: i64| {
+        let n = (v * d as f64).round();
+        ((v * d as f64 - n).abs() <= 1e-12 * n.abs().max(1.0) && n.abs() <= 1000.0).then_some((n as i64, d))
+    })
 }
 
 impl Style {
@@ -166,6 +232,10 @@ impl Style {
         let n = self.dof;
         let text = self.format == Format::Text;
         match a {
+            Atom::Param(k) => {
+                let name = self.params.get(k as usize).cloned().unwrap_or_else(|| format!("p{k}"));
+                if text { name } else { latex_name(&name) }
+            }
             Atom::Sin(m) | Atom::Cos(m) => {
                 let letter = if matches!(a, Atom::Sin(_)) { "s" } else { "c" };
                 let js = self.joints(m);
@@ -233,6 +303,24 @@ impl Style {
 
     /// `coef * f1 * f2`, sign handled by the caller.
     fn product(&self, mag: f64, factors: Vec<String>) -> String {
+        if let Some((n, d)) = self.fractions.then(|| fraction(mag)).flatten() {
+            // m1*l1^2/3, 3*m2*l1/2 in text; \frac{1}{3}\,m_{1}\,l_{1}^{2} in LaTeX.
+            return match self.format {
+                Format::Text => {
+                    let mut parts: Vec<String> = Vec::new();
+                    if n != 1 || factors.is_empty() {
+                        parts.push(n.to_string());
+                    }
+                    parts.extend(factors);
+                    format!("{}/{d}", parts.join("*"))
+                }
+                Format::Latex => {
+                    let mut parts = vec![format!("\\frac{{{n}}}{{{d}}}")];
+                    parts.extend(factors);
+                    parts.join(self.times())
+                }
+            };
+        }
         let mut parts = Vec::new();
         if mag != 1.0 || factors.is_empty() {
             parts.push(self.num(mag));
@@ -281,9 +369,23 @@ impl Style {
 /// A term as the user names it: `d12` or `d21`, `c112`, `c_121` or `c_1_2_1`, `C12`, `G3`, `b3`,
 /// `tau3`, indices from 1. With ten joints or more the indices need `_` between them.
 fn parse_term(term: &str, n: usize) -> Option<(&'static str, Vec<usize>)> {
-    let (kind, rest) = [("tau", "tau"), ("c_", "c"), ("d", "d"), ("c", "c"), ("C", "C"), ("G", "G"), ("b", "b")]
-        .iter()
-        .find_map(|(prefix, kind)| term.strip_prefix(prefix).map(|r| (*kind, r)))?;
+    match term {
+        "K" => return Some(("K", Vec::new())),
+        "P" => return Some(("P", Vec::new())),
+        _ => {}
+    }
+    let prefixes = [
+        ("tau", "tau"),
+        ("c_", "c"),
+        ("d", "d"),
+        ("c", "c"),
+        ("C", "C"),
+        ("h", "h"),
+        ("G", "G"),
+        ("b", "b"),
+        ("V", "V"),
+    ];
+    let (kind, rest) = prefixes.iter().find_map(|(prefix, kind)| term.strip_prefix(prefix).map(|r| (*kind, r)))?;
     let arity = match kind {
         "c" => 3,
         "d" | "C" => 2,
@@ -315,7 +417,7 @@ pub fn render(model: &mut Model, terms: &[String], format: Format, precision: us
             let Some((kind, ix)) = parse_term(t, n) else {
                 let sep = if n >= 10 { "_" } else { "" };
                 return Err(format!(
-                    "unknown term `{t}`: terms are d<i>{sep}<j>, c<k>{sep}<i>{sep}<j> (or c_<k>{sep}<i>{sep}<j>), C<k>{sep}<j>, G<i>, b<i> and tau<i>, with indices from 1 to {n}"
+                    "unknown term `{t}`: terms are d<i>{sep}<j>, c<k>{sep}<i>{sep}<j> (or c_<k>{sep}<i>{sep}<j>), C<k>{sep}<j>, h<i>, G<i>, b<i>, tau<i>, K, P and (with motors) V<i>, with indices from 1 to {n}"
                 ));
             };
             // The entry under its canonical name: symmetric indices sorted.
@@ -333,12 +435,23 @@ pub fn render(model: &mut Model, terms: &[String], format: Format, precision: us
                 Some(e) if kind == "d" || kind == "c" => v.push(Entry { name, latex, body: e.body.clone() }),
                 Some(e) => v.push(e.clone()),
                 // Only Christoffel symbols are left out of the list, and only when exactly zero.
-                None => v.push(Entry { name, latex, body: Body::Expr(model.graph.zero()) }),
+                None if kind == "c" => v.push(Entry { name, latex, body: Body::Expr(model.graph.zero()) }),
+                None => {
+                    return Err(format!(
+                        "`{t}`: this robot has no such entry (V<i> needs every joint's motor constants)"
+                    ));
+                }
             }
         }
         v
     };
-    let style = Style { format, precision, dof: model.dof };
+    let style = Style {
+        format,
+        precision,
+        dof: model.dof,
+        params: model.description.parameters.iter().map(|(n, _)| n.clone()).collect(),
+        fractions: model.description.symbolic,
+    };
     let g = &model.graph;
     let exprs: Vec<Id> =
         selected.iter().filter_map(|e| if let Body::Expr(id) = e.body { Some(id) } else { None }).collect();
@@ -401,9 +514,9 @@ pub fn render(model: &mut Model, terms: &[String], format: Format, precision: us
             (Body::Refs(refs), None) => {
                 let terms = refs
                     .iter()
-                    .map(|(c, name, atom)| {
-                        let mut f = vec![style.entry_ref(&all, name)];
-                        f.extend(atom.map(|a| style.atom(a)));
+                    .map(|(c, name, mono)| {
+                        let mut f: Vec<String> = name.iter().map(|n| style.entry_ref(&all, n)).collect();
+                        f.extend(mono.iter().map(|(a, p)| style.power(style.atom(*a), *p)));
                         (*c < 0.0, style.product(c.abs(), f))
                     })
                     .collect();
@@ -471,6 +584,7 @@ impl Style {
                 Var::Tau(j) => Atom::Tau(j),
                 Var::Sin(j) => Atom::Sin(1 << j),
                 Var::Cos(j) => Atom::Cos(1 << j),
+                Var::Param(k) => Atom::Param(k),
             }),
             Node::Add(terms, k) => {
                 let mut parts: Vec<(bool, String)> = terms

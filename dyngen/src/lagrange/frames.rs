@@ -2,7 +2,7 @@
 //! after the previous motion, `F_{k-1}`, to `F_k`, and their products.
 
 use super::kinematics::{self, SMat};
-use crate::robot::{Frame, JointKind};
+use crate::robot::JointKind;
 use crate::sym::Graph;
 
 /// The frames of a chain: `steps[k]` maps `F_k` coordinates to `F_{k-1}` (`F_{-1}` the base),
@@ -25,13 +25,12 @@ impl Frames {
 
 /// Builds the frames from the constant links `C_k` (`C_0 = P_0`, `C_k = S_{k-1} P_k`) and the
 /// joint kinds, in the graph's current mode.
-pub fn frames(g: &mut Graph, kinds: &[JointKind], links: &[Frame]) -> Frames {
+pub fn frames(g: &mut Graph, kinds: &[JointKind], links: &[SMat]) -> Frames {
     let n = kinds.len();
     let steps: Vec<SMat> = (0..n)
         .map(|k| {
-            let c = kinematics::constant(g, &links[k]);
             let m = kinematics::motion(g, kinds[k], k as u8);
-            kinematics::mul(g, &c, &m)
+            kinematics::mul(g, &links[k], &m)
         })
         .collect();
     let mut base: Vec<SMat> = Vec::with_capacity(n);

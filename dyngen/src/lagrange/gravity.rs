@@ -11,9 +11,9 @@ pub fn gravity(
     g: &mut Graph,
     kinds: &[JointKind],
     frames: &Frames,
-    mass: &[f64],
-    com: &[[f64; 4]],
-    grav: [f64; 3],
+    mass: &[Id],
+    com: &[[Id; 4]],
+    grav: [Id; 3],
 ) -> Vec<Id> {
     g.in_mode(Mode::CANONICAL, |g| {
         let n = kinds.len();
@@ -22,11 +22,10 @@ pub fn gravity(
         for i in 0..n {
             let mut moment = [zero; 4];
             for j in i..n {
-                let m = mass[j];
-                if m == 0.0 {
+                if mass[j] == zero {
                     continue;
                 }
-                let p = com[j].map(|v| g.constant(m * v));
+                let p = com[j].map(|v| g.mul(mass[j], v));
                 let h = kinematics::mul_vec(g, frames.fr(i, j), &p);
                 for a in 0..4 {
                     moment[a] = g.add(moment[a], h[a]);
@@ -40,9 +39,9 @@ pub fn gravity(
             let mut terms = Vec::new();
             for (a, &ga) in grav.iter().enumerate() {
                 for (b, &qb) in qm.iter().enumerate() {
-                    if ga != 0.0 {
-                        let t = g.mul(frames.base[i][a][b], qb);
-                        terms.push((t, -ga));
+                    if ga != zero {
+                        let t = g.product([frames.base[i][a][b], qb, ga]);
+                        terms.push((t, -1.0));
                     }
                 }
             }
@@ -53,19 +52,19 @@ pub fn gravity(
 }
 
 /// `P = -sum_j m_j g^T (T_j r_j)`, zero at the base origin.
-pub fn potential_energy(g: &mut Graph, frames: &Frames, mass: &[f64], com: &[[f64; 4]], grav: [f64; 3]) -> Id {
+pub fn potential_energy(g: &mut Graph, frames: &Frames, mass: &[Id], com: &[[Id; 4]], grav: [Id; 3]) -> Id {
     g.in_mode(Mode::CANONICAL, |g| {
+        let zero = g.zero();
         let mut terms = Vec::new();
         for j in 0..mass.len() {
-            let m = mass[j];
-            if m == 0.0 {
+            if mass[j] == zero {
                 continue;
             }
-            let p = com[j].map(|v| g.constant(v));
-            let pos = kinematics::mul_vec(g, &frames.base[j], &p);
+            let pos = kinematics::mul_vec(g, &frames.base[j], &com[j]);
             for a in 0..3 {
-                if grav[a] != 0.0 {
-                    terms.push((pos[a], -m * grav[a]));
+                if grav[a] != zero {
+                    let t = g.product([pos[a], mass[j], grav[a]]);
+                    terms.push((t, -1.0));
                 }
             }
         }

@@ -189,8 +189,3 @@ pub fn mat_times(g: &mut Graph, m: &[V3; 3], v: &V3) -> V3 {
         g.sum(terms)
     })
 }
-
-/// `c v`.
-pub fn scale(g: &mut Graph, v: &V3, c: f64) -> V3 {
-    std::array::from_fn(|i| g.scale(v[i], c))
-}

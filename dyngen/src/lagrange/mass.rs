@@ -31,13 +31,7 @@ const D_EXPAND_LIMIT: usize = 2;
 /// D(q) with the rotors' reflected inertia `rotor[i]` on the diagonal, full and symmetric
 /// (`[i][k]` and `[k][i]` share one id). Canonical: its entries are printed, and the
 /// dependency rule is read off them.
-pub fn mass_matrix(
-    g: &mut Graph,
-    kinds: &[JointKind],
-    frames: &Frames,
-    pseudo: &[[[f64; 4]; 4]],
-    rotor: &[f64],
-) -> Matrix {
+pub fn mass_matrix(g: &mut Graph, kinds: &[JointKind], frames: &Frames, pseudo: &[SSym], rotor: &[Id]) -> Matrix {
     g.in_mode(Mode::CANONICAL.expanding(D_EXPAND_LIMIT), |g| {
         let n = kinds.len();
         let zero = g.zero();
@@ -48,7 +42,7 @@ pub fn mass_matrix(
                 let x = kinematics::q_in_frame(g, kinds[i], frames.fr(i, k));
                 let mut entry = kinematics::trace_q_jx(g, kinds[k], &composite[k], &x);
                 if i == k {
-                    entry = g.linear([(entry, 1.0)], rotor[i]);
+                    entry = g.add(entry, rotor[i]);
                 }
                 d[i][k] = entry;
                 d[k][i] = entry;
@@ -74,11 +68,11 @@ pub fn kinetic_energy(g: &mut Graph, d: &Matrix, qd: &[Id]) -> Id {
 }
 
 /// The composite pseudo-inertia of links k..N in `F_k`, for every k, in the graph's mode.
-pub(super) fn composites(g: &mut Graph, steps: &[SMat], pseudo: &[[[f64; 4]; 4]]) -> Vec<SSym> {
+pub(super) fn composites(g: &mut Graph, steps: &[SMat], pseudo: &[SSym]) -> Vec<SSym> {
     let n = pseudo.len();
     let mut composite: Vec<SSym> = vec![SSym::zero(g); n];
     for k in (0..n).rev() {
-        let own = SSym::constant(g, &pseudo[k]);
+        let own = pseudo[k].clone();
         composite[k] = if k + 1 < n {
             let moved = kinematics::congruence(g, &steps[k + 1], &composite[k + 1]);
             own.add(g, &moved)
@@ -126,13 +120,7 @@ pub(super) fn carry(g: &mut Graph, step: &SMat, (f, n): &(V3, V3)) -> (V3, V3) {
 
 /// D(q) by the composite-rigid-body recursion, with the rotors' `rotor[i]` on the diagonal.
 /// Built keeping sums and products as operands, so that each carried momentum is computed once.
-pub fn mass_matrix_crba(
-    g: &mut Graph,
-    kinds: &[JointKind],
-    frames: &Frames,
-    pseudo: &[[[f64; 4]; 4]],
-    rotor: &[f64],
-) -> Matrix {
+pub fn mass_matrix_crba(g: &mut Graph, kinds: &[JointKind], frames: &Frames, pseudo: &[SSym], rotor: &[Id]) -> Matrix {
     g.in_mode(Mode::RECURSIVE, |g| {
         let n = kinds.len();
         let composite = composites(g, &frames.steps, pseudo);
@@ -140,7 +128,7 @@ pub fn mass_matrix_crba(
         for k in 0..n {
             let mut momentum = unit_momentum(g, kinds[k], &composite[k]);
             let own = along(kinds[k], &momentum);
-            d[k][k] = g.linear([(own, 1.0)], rotor[k]);
+            d[k][k] = g.add(own, rotor[k]);
             for i in (0..k).rev() {
                 momentum = carry(g, &frames.steps[i + 1], &momentum);
                 let entry = along(kinds[i], &momentum);
@@ -159,35 +147,38 @@ pub fn kinetic_energy_rne(
     g: &mut Graph,
     kinds: &[JointKind],
     steps: &[SMat],
-    pseudo: &[[[f64; 4]; 4]],
-    rotor: &[f64],
+    pseudo: &[SSym],
+    rotor: &[Id],
     qd: &[Id],
 ) -> Id {
     g.in_mode(Mode::RECURSIVE, |g| {
         let vel = super::momentum::velocities(g, kinds, steps, qd);
         let mut twice = Vec::new();
         for (k, (w, v)) in vel.iter().enumerate() {
-            let j = &pseudo[k];
+            let j = &pseudo[k].0;
             let (mass, h) = (j[3][3], [j[0][3], j[1][3], j[2][3]]);
-            let trace = j[0][0] + j[1][1] + j[2][2];
             // m v.v + 2 v.(w x h) + w.I w, with I = tr(Sigma) 1 - Sigma.
             let mut terms: Vec<(Id, f64)> = Vec::new();
             for a in 0..3 {
-                let vv = g.mul(v[a], v[a]);
-                terms.push((vv, mass));
+                let vv = g.product([mass, v[a], v[a]]);
+                terms.push((vv, 1.0));
             }
-            let hk = h.map(|x| g.constant(x));
-            let wh = cross(g, w, &hk);
+            let wh = cross(g, w, &h);
             for a in 0..3 {
                 let t = g.mul(v[a], wh[a]);
                 terms.push((t, 2.0));
             }
             for a in 0..3 {
                 for b in a..3 {
-                    let coef = if a == b { trace - j[a][a] } else { -2.0 * j[a][b] };
-                    if coef != 0.0 {
-                        let t = g.mul(w[a], w[b]);
-                        terms.push((t, coef));
+                    let coef = if a == b {
+                        let (x, y) = ((a + 1) % 3, (a + 2) % 3);
+                        g.add(j[x][x], j[y][y])
+                    } else {
+                        g.scale(j[a][b], -2.0)
+                    };
+                    if coef != g.zero() {
+                        let t = g.product([coef, w[a], w[b]]);
+                        terms.push((t, 1.0));
                     }
                 }
             }
@@ -195,9 +186,9 @@ pub fn kinetic_energy_rne(
         }
         let mut terms: Vec<(Id, f64)> = twice.into_iter().map(|t| (t, 0.5)).collect();
         for (i, &r) in rotor.iter().enumerate() {
-            if r != 0.0 {
-                let sq = g.mul(qd[i], qd[i]);
-                terms.push((sq, 0.5 * r));
+            if r != g.zero() {
+                let sq = g.product([r, qd[i], qd[i]]);
+                terms.push((sq, 0.5));
             }
         }
         g.linear(terms, 0.0)

@@ -22,15 +22,19 @@ mod newton_euler;
 mod regular;
 mod solve;
 mod spatial;
+mod symbolic;
+#[cfg(test)]
+mod tests;
 mod tip;
 
 pub use inertia::pseudo_inertia;
 
 use std::rc::Rc;
 
-use crate::robot::{Frame, JointKind, Robot, frame_mul};
+use crate::robot::{JointKind, Robot, frame_mul};
 use crate::sym::{Graph, Id, Mode, Var};
 use frames::Frames;
+use kinematics::{SMat, SSym};
 
 /// A matrix of expressions, `[row][column]`.
 pub type Matrix = Vec<Vec<Id>>;
@@ -64,37 +68,43 @@ pub struct Description {
     pub limits: Vec<Option<[f64; 2]>>,
     /// The DC motors, when every joint has one.
     pub motors: Option<Vec<MotorConstants>>,
+    /// The robot file's parameters, names and values; a symbolic model's `Var::Param(k)` is
+    /// the k-th.
+    pub parameters: Vec<(String, f64)>,
+    /// Whether the parameters are symbols in the graph ([`Model::symbolic`]).
+    pub symbolic: bool,
 }
 
-/// The numbers the stages are built from, format-neutral.
+/// What the stages are built from, format-neutral, as graph expressions: constants for a
+/// numeric model, expressions of the parameters for a symbolic one.
 #[derive(Clone, Debug)]
 struct Input {
     kinds: Vec<JointKind>,
     /// `C_0 = P_0`, `C_k = S_{k-1} P_k`: the constant transforms between consecutive motions.
-    links: Vec<Frame>,
+    links: Vec<SMat>,
     /// The pseudo-inertia of each link in its frame `F_k`.
-    pseudo: Vec<[[f64; 4]; 4]>,
+    pseudo: Vec<SSym>,
     /// Each link's centre of mass in `F_k`, homogeneous.
-    com: Vec<[f64; 4]>,
-    mass: Vec<f64>,
+    com: Vec<[Id; 4]>,
+    mass: Vec<Id>,
     /// `N^2 J_m` per joint.
-    rotor: Vec<f64>,
+    rotor: Vec<Id>,
     /// Viscous friction per joint, joint-side.
-    viscous: Vec<f64>,
+    viscous: Vec<Id>,
     /// Coulomb levels for qd > 0 and qd < 0, joint-side.
-    coulomb: Vec<[f64; 2]>,
-    gravity: [f64; 3],
+    coulomb: Vec<[Id; 2]>,
+    gravity: [Id; 3],
     /// The tip frame in `F_{N-1}`: the last joint's `S` and the robot's tip offset.
-    tip: Frame,
+    tip: SMat,
 }
 
 /// The stages built so far.
 #[derive(Clone, Debug, Default)]
 struct Built {
     frames: Option<Rc<Frames>>,
-    chain_recursive: Option<Rc<Vec<kinematics::SMat>>>,
-    end_effector_pose: Option<kinematics::SMat>,
-    end_effector_pose_recursive: Option<kinematics::SMat>,
+    chain_recursive: Option<Rc<Vec<SMat>>>,
+    end_effector_pose: Option<SMat>,
+    end_effector_pose_recursive: Option<SMat>,
     jacobian: Option<Matrix>,
     jacobian_recursive: Option<Matrix>,
     mass_matrix: Option<Matrix>,
@@ -150,32 +160,9 @@ macro_rules! stage {
     };
 }
 
-impl Model {
-    /// The model of a robot, with nothing built yet.
-    pub fn new(robot: &Robot) -> Model {
-        let n = robot.dof();
+impl Description {
+    fn of(robot: &Robot) -> Description {
         let joints = &robot.joints;
-        let links = (0..n)
-            .map(|k| if k == 0 { joints[0].before } else { frame_mul(&joints[k - 1].after, &joints[k].before) })
-            .collect();
-        let pseudo = joints
-            .iter()
-            .map(|j| {
-                let p = pseudo_inertia(j.inertial.mass, &j.inertial.com, &j.inertial.inertia);
-                inertia::transform_pseudo_inertia(&j.after, &p)
-            })
-            .collect();
-        let com = joints
-            .iter()
-            .map(|j| {
-                let (c, s) = (j.inertial.com, &j.after);
-                let mut p = [0.0, 0.0, 0.0, 1.0];
-                for (a, pa) in p.iter_mut().enumerate().take(3) {
-                    *pa = s[a][3] + (0..3).map(|b| s[a][b] * c[b]).sum::<f64>();
-                }
-                p
-            })
-            .collect();
         let motors = joints
             .iter()
             .map(|j| {
@@ -187,28 +174,81 @@ impl Model {
                 })
             })
             .collect();
-        let input = Input {
-            kinds: joints.iter().map(|j| j.kind).collect(),
-            links,
-            pseudo,
-            com,
-            mass: joints.iter().map(|j| j.inertial.mass).collect(),
-            rotor: joints.iter().map(|j| j.actuator.reflected_inertia()).collect(),
-            viscous: joints.iter().map(|j| j.viscous()).collect(),
-            coulomb: joints.iter().map(|j| j.coulomb()).collect(),
-            gravity: robot.gravity,
-            tip: frame_mul(&joints[n - 1].after, &robot.tip),
-        };
-        let description = Description {
+        Description {
             name: robot.name.clone(),
             source: robot.source.clone(),
             joint_names: joints.iter().map(|j| j.name.clone()).collect(),
             joint_locations: joints.iter().map(|j| j.location).collect(),
             limits: joints.iter().map(|j| j.limits).collect(),
             motors,
-        };
-        let graph = Graph::new(joints.iter().map(|j| j.angle_offset).collect());
-        Model { graph, dof: n, description, input, built: Built::default() }
+            parameters: robot.parameters.iter().map(|p| (p.name.clone(), p.value)).collect(),
+            symbolic: false,
+        }
+    }
+}
+
+/// The input of a numeric model: the robot's numbers as constants.
+fn numeric_input(g: &mut Graph, robot: &Robot) -> Input {
+    let n = robot.dof();
+    let joints = &robot.joints;
+    let links = (0..n)
+        .map(|k| {
+            let c = if k == 0 { joints[0].before } else { frame_mul(&joints[k - 1].after, &joints[k].before) };
+            kinematics::constant(g, &c)
+        })
+        .collect();
+    let pseudo = joints
+        .iter()
+        .map(|j| {
+            let p = pseudo_inertia(j.inertial.mass, &j.inertial.com, &j.inertial.inertia);
+            SSym::constant(g, &inertia::transform_pseudo_inertia(&j.after, &p))
+        })
+        .collect();
+    let com = joints
+        .iter()
+        .map(|j| {
+            let (c, s) = (j.inertial.com, &j.after);
+            let mut p = [0.0, 0.0, 0.0, 1.0];
+            for (a, pa) in p.iter_mut().enumerate().take(3) {
+                *pa = s[a][3] + (0..3).map(|b| s[a][b] * c[b]).sum::<f64>();
+            }
+            p.map(|v| g.constant(v))
+        })
+        .collect();
+    let tip = kinematics::constant(g, &frame_mul(&joints[n - 1].after, &robot.tip));
+    Input {
+        kinds: joints.iter().map(|j| j.kind).collect(),
+        links,
+        pseudo,
+        com,
+        mass: joints.iter().map(|j| g.constant(j.inertial.mass)).collect(),
+        rotor: joints.iter().map(|j| g.constant(j.actuator.reflected_inertia())).collect(),
+        viscous: joints.iter().map(|j| g.constant(j.viscous())).collect(),
+        coulomb: joints.iter().map(|j| j.coulomb().map(|c| g.constant(c))).collect(),
+        gravity: robot.gravity.map(|v| g.constant(v)),
+        tip,
+    }
+}
+
+impl Model {
+    /// The model of a robot, with nothing built yet. Every value is a number: this is the
+    /// model that is emitted.
+    pub fn new(robot: &Robot) -> Model {
+        let mut graph = Graph::new(robot.joints.iter().map(|j| j.angle_offset).collect());
+        let input = numeric_input(&mut graph, robot);
+        Model { graph, dof: robot.dof(), description: Description::of(robot), input, built: Built::default() }
+    }
+
+    /// The model with the robot file's named parameters kept as symbols (`Var::Param(k)` for
+    /// the k-th), for reading the equations in symbols. A number written as a number stays a
+    /// number. `None` for a robot that is not a DH table (a URDF has no parameters).
+    pub fn symbolic(robot: &Robot) -> Option<Model> {
+        let mut graph = Graph::new(robot.joints.iter().map(|j| j.angle_offset).collect());
+        let params: Vec<Id> = (0..robot.parameters.len()).map(|k| graph.var(Var::Param(k as u16))).collect();
+        let input = symbolic::input(&mut graph, robot, &params)?;
+        let mut description = Description::of(robot);
+        description.symbolic = true;
+        Some(Model { graph, dof: robot.dof(), description, input, built: Built::default() })
     }
 
     fn qd(&mut self) -> Vec<Id> {
@@ -228,7 +268,7 @@ impl Model {
     stage!(
         /// The base-to-`F_k` transforms multiplied out keeping each product as an operand,
         /// so that each is computed once on the way to the tip.
-        chain_recursive -> Rc<Vec<kinematics::SMat>>,
+        chain_recursive -> Rc<Vec<SMat>>,
         |m| {
             let f = m.frames();
             m.graph.in_mode(Mode::RECURSIVE, |g| {
@@ -244,7 +284,7 @@ impl Model {
 
     stage!(
         /// The tip frame's pose in the base frame, `[row][column]` of the homogeneous transform.
-        end_effector_pose -> kinematics::SMat,
+        end_effector_pose -> SMat,
         |m| {
             let f = m.frames();
             tip::pose(&mut m.graph, &f.base, &m.input.tip)
@@ -253,7 +293,7 @@ impl Model {
 
     stage!(
         /// The same pose on [`Model::chain_recursive`].
-        end_effector_pose_recursive -> kinematics::SMat,
+        end_effector_pose_recursive -> SMat,
         |m| {
             let base = m.chain_recursive();
             m.graph.in_mode(Mode::RECURSIVE, |g| tip::pose(g, &base, &m.input.tip))
@@ -405,8 +445,18 @@ impl Model {
                 (0..qd.len())
                     .map(|k| {
                         let [plus, minus] = i.coulomb[k];
-                        let coulomb = g.coulomb(qd[k], plus, minus);
-                        g.linear([(qd[k], i.viscous[k]), (coulomb, 1.0)], 0.0)
+                        // Numeric levels make one node; symbolic ones weigh the Iverson
+                        // brackets [qd > 0] and [qd < 0].
+                        let coulomb = match (g.as_const(plus), g.as_const(minus)) {
+                            (Some(p), Some(n)) => g.coulomb(qd[k], p, n),
+                            _ => {
+                                let (pos, neg) = (g.coulomb(qd[k], 1.0, 0.0), g.coulomb(qd[k], 0.0, 1.0));
+                                let (a, b) = (g.mul(pos, plus), g.mul(neg, minus));
+                                g.add(a, b)
+                            }
+                        };
+                        let viscous = g.mul(qd[k], i.viscous[k]);
+                        g.add(viscous, coulomb)
                     })
                     .collect()
             })
@@ -423,7 +473,12 @@ impl Model {
             let rne = m.rnea(&f, g, &qd, &qdd);
             let rotor = m.input.rotor.clone();
             m.graph.in_mode(Mode::RECURSIVE, |g| {
-                (0..rne.len()).map(|i| g.linear([(rne[i], 1.0), (qdd[i], rotor[i]), (b[i], 1.0)], 0.0)).collect()
+                (0..rne.len())
+                    .map(|i| {
+                        let spin = g.mul(qdd[i], rotor[i]);
+                        g.sum([rne[i], spin, b[i]])
+                    })
+                    .collect()
             })
         }
     );
@@ -507,7 +562,7 @@ impl Model {
 
     /// A Newton-Euler pass (no rotor inertia, no friction) for the given velocity and
     /// acceleration expressions, with gravity or without.
-    fn rnea(&mut self, f: &Frames, gravity: Option<[f64; 3]>, qd: &[Id], qdd: &[Id]) -> Vec<Id> {
+    fn rnea(&mut self, f: &Frames, gravity: Option<[Id; 3]>, qd: &[Id], qdd: &[Id]) -> Vec<Id> {
         let i = &self.input;
         self.graph.in_mode(Mode::RECURSIVE, |g| newton_euler::rnea(g, &i.kinds, &f.steps, &i.pseudo, gravity, qd, qdd))
     }

@@ -10,7 +10,7 @@
 //! `P` the derivatives of the N momenta: O(N^2) operations where summing the symbols is O(N^3).
 
 use super::Matrix;
-use super::kinematics::{SMat, V3, add, cross, rotate};
+use super::kinematics::{SMat, SSym, V3, add, cross, rotate};
 use super::mass::{along, carry};
 use super::spatial;
 use crate::robot::JointKind;
@@ -44,8 +44,8 @@ pub fn momentum(
     g: &mut Graph,
     kinds: &[JointKind],
     steps: &[SMat],
-    pseudo: &[[[f64; 4]; 4]],
-    rotor: &[f64],
+    pseudo: &[SSym],
+    rotor: &[Id],
     qd: &[Id],
 ) -> Vec<Id> {
     g.in_mode(Mode::RECURSIVE, |g| {
@@ -54,8 +54,7 @@ pub fn momentum(
         let mut p = vec![g.zero(); n];
         let mut composite: Option<(V3, V3)> = None;
         for k in (0..n).rev() {
-            let j = super::kinematics::SSym::constant(g, &pseudo[k]);
-            let own = spatial::momentum(g, &j, &vel[k]);
+            let own = spatial::momentum(g, &pseudo[k], &vel[k]);
             let total = match composite {
                 Some(outer) => {
                     let moved = carry(g, &steps[k + 1], &outer);
@@ -64,7 +63,8 @@ pub fn momentum(
                 None => own,
             };
             let component = along(kinds[k], &total);
-            p[k] = g.linear([(component, 1.0), (qd[k], rotor[k])], 0.0);
+            let spin = g.mul(qd[k], rotor[k]);
+            p[k] = g.add(component, spin);
             composite = Some(total);
         }
         p

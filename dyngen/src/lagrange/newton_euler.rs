@@ -15,9 +15,10 @@
 //! ```
 //!
 //! with `h = m c` the first moment and `I` the rotational inertia about the origin of F_k,
-//! both read off the pseudo-inertia. The base moves with acceleration -g.
+//! both read off the pseudo-inertia (numbers, or expressions of a model's parameters). The
+//! base moves with acceleration -g.
 
-use super::kinematics::{SMat, V3, add, cross, mat_times, rotate, scale};
+use super::kinematics::{SMat, SSym, V3, add, cross, mat_times, rotate};
 use crate::robot::JointKind;
 use crate::sym::{Graph, Id};
 
@@ -35,22 +36,14 @@ fn u_matrix(g: &mut Graph, w: &V3, dw: &V3) -> [V3; 3] {
     ]
 }
 
-/// `I v` for a constant symmetric 3x3.
-fn inertia_times(g: &mut Graph, inertia: &[[f64; 3]; 3], v: &V3) -> V3 {
-    std::array::from_fn(|i| {
-        let terms: Vec<(Id, f64)> = (0..3).filter(|&k| inertia[i][k] != 0.0).map(|k| (v[k], inertia[i][k])).collect();
-        g.linear(terms, 0.0)
-    })
-}
-
 /// The joint torques `tau = D qdd + C qd + G` (no friction, no rotor inertia) for the given
 /// velocity and acceleration expressions, and gravity on or off.
 pub fn rnea(
     g: &mut Graph,
     kinds: &[JointKind],
     steps: &[SMat],
-    pseudo: &[[[f64; 4]; 4]],
-    gravity: Option<[f64; 3]>,
+    pseudo: &[SSym],
+    gravity: Option<[Id; 3]>,
     qd: &[Id],
     qdd: &[Id],
 ) -> Vec<Id> {
@@ -59,7 +52,7 @@ pub fn rnea(
     let mut w: V3 = [zero; 3];
     let mut dw: V3 = [zero; 3];
     let mut a: V3 = match gravity {
-        Some(gr) => std::array::from_fn(|i| g.constant(-gr[i])),
+        Some(gr) => gr.map(|v| g.neg(v)),
         None => [zero; 3],
     };
     // U = [dw]x + [w]x[w]x of the previous body (zero for the fixed base).
@@ -95,28 +88,21 @@ pub fn rnea(
                 (w_in, dw_in)
             }
         };
-        // Link k's inertial data about F_k's origin.
-        let j = &pseudo[k];
+        // Link k's inertial data about F_k's origin: I = tr(Sigma) 1 - Sigma.
+        let j = &pseudo[k].0;
         let mass = j[3][3];
-        let first = [j[0][3], j[1][3], j[2][3]];
-        let trace = j[0][0] + j[1][1] + j[2][2];
-        // I = tr(Sigma) 1 - Sigma; a difference that cancels to rounding noise is an exact zero.
-        let inertia: [[f64; 3]; 3] = std::array::from_fn(|r| {
+        let h: V3 = [j[0][3], j[1][3], j[2][3]];
+        let inertia: [V3; 3] = std::array::from_fn(|r| {
             std::array::from_fn(|c| {
-                if r != c {
-                    return -j[r][c];
-                }
-                let v = trace - j[r][c];
-                if v.abs() <= 1e-13 * (trace.abs() + j[r][c].abs()) { 0.0 } else { v }
+                if r != c { g.neg(j[r][c]) } else { g.add(j[(r + 1) % 3][(r + 1) % 3], j[(r + 2) % 3][(r + 2) % 3]) }
             })
         });
-        let h: V3 = first.map(|v| g.constant(v));
         u = u_matrix(g, &w_k, &dw_k);
-        let ma = scale(g, &a_k, mass);
+        let ma: V3 = std::array::from_fn(|i| g.mul(a_k[i], mass));
         let uh = mat_times(g, &u, &h);
         let force = add(g, &ma, &uh);
-        let idw = inertia_times(g, &inertia, &dw_k);
-        let iw = inertia_times(g, &inertia, &w_k);
+        let idw = mat_times(g, &inertia, &dw_k);
+        let iw = mat_times(g, &inertia, &w_k);
         let wiw = cross(g, &w_k, &iw);
         let ha = cross(g, &h, &a_k);
         let moment = add(g, &idw, &wiw);

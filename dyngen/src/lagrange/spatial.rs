@@ -81,7 +81,7 @@ fn pair(g: &mut Graph, (w, v): &Motion, (f, n): &Momentum) -> Id {
 
 /// The Christoffel symbols `c_kij = (dd_kj/dq_i + dd_ki/dq_j - dd_ij/dq_k) / 2`, indexed
 /// `[k][i][j]`, from the spatial form of the derivatives (see the module documentation).
-pub fn christoffel(g: &mut Graph, kinds: &[JointKind], frames: &Frames, pseudo: &[[[f64; 4]; 4]]) -> Tensor {
+pub fn christoffel(g: &mut Graph, kinds: &[JointKind], frames: &Frames, pseudo: &[SSym]) -> Tensor {
     g.in_mode(Mode::RECURSIVE, |g| {
         let n = kinds.len();
         let composite = composites(g, &frames.steps, pseudo);

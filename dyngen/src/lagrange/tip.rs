@@ -1,14 +1,13 @@
 //! Kinematics the dynamics already builds: the tip frame's pose and its geometric Jacobian.
 
 use super::kinematics::{self, SMat, V3, cross};
-use crate::robot::{Frame, JointKind};
+use crate::robot::JointKind;
 use crate::sym::{Graph, Id};
 
 /// The tip frame in the base frame, `base[N-1] * tip` with `tip` the constant offset from
 /// `F_{N-1}` to the tip frame (`S_N` for a DH table).
-pub fn pose(g: &mut Graph, base: &[SMat], tip: &Frame) -> SMat {
-    let offset = kinematics::constant(g, tip);
-    kinematics::mul(g, base.last().expect("a chain has a joint"), &offset)
+pub fn pose(g: &mut Graph, base: &[SMat], tip: &SMat) -> SMat {
+    kinematics::mul(g, base.last().expect("a chain has a joint"), tip)
 }
 
 /// The geometric Jacobian of the tip frame's origin, `[row][joint]`, rows `[vx, vy, vz, wx,

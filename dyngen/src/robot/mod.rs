@@ -6,6 +6,7 @@
 //! homogeneous transforms. Standard and modified DH are two ways to fill it in.
 
 mod angle;
+pub mod expr;
 mod inertia;
 mod toml;
 #[cfg(feature = "urdf")]
@@ -185,6 +186,42 @@ pub struct Joint {
     pub friction: JointFriction,
     /// Line and column of the joint in its file, for messages about it.
     pub location: Option<(usize, usize)>,
+    /// What a DH file writes for the joint, as expressions (none for a URDF joint).
+    pub symbolic: Option<Box<Symbolic>>,
+}
+
+/// A named value of a file's `[parameters]` table.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Parameter {
+    /// Its name, as expressions write it.
+    pub name: String,
+    /// Its value.
+    pub value: f64,
+}
+
+/// What a TOML file writes for a joint, as expressions over its parameters (a number is an
+/// expression too): what the symbolic model is built from. The joint's numbers are these
+/// expressions' values.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Symbolic {
+    /// DH link length.
+    pub a: expr::Expr,
+    /// DH link offset.
+    pub d: expr::Expr,
+    /// The link's mass.
+    pub mass: expr::Expr,
+    /// Its centre of mass in the link frame.
+    pub com: [expr::Expr; 3],
+    /// Its inertia tensor about the centre of mass, link-frame axes.
+    pub inertia: [[expr::Expr; 3]; 3],
+    /// The motor-side rotor inertia J_m.
+    pub rotor_inertia: expr::Expr,
+    /// The gear ratio N.
+    pub gear_ratio: expr::Expr,
+    /// The motor-side viscous friction B_m.
+    pub viscous: expr::Expr,
+    /// The motor-side Coulomb levels for qd > 0 and qd < 0.
+    pub coulomb: [expr::Expr; 2],
 }
 
 /// Friction acting directly at a joint (not through the gear).
@@ -223,6 +260,10 @@ pub struct Robot {
     pub convention: Option<DhConvention>,
     /// Gravitational acceleration in the base frame.
     pub gravity: [f64; 3],
+    /// Gravity as a DH file writes it, as expressions (none for a URDF).
+    pub symbolic_gravity: Option<[expr::Expr; 3]>,
+    /// The file's `[parameters]`, in the order written.
+    pub parameters: Vec<Parameter>,
     /// The joints from base to tip.
     pub joints: Vec<Joint>,
     /// The tip frame in the frame the last joint's `S` ends in: the identity for a DH table

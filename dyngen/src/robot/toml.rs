@@ -1,12 +1,16 @@
 //! The TOML robot format, read through serde with spans so that every error has a location.
 
+use std::collections::BTreeMap;
 use std::ops::Range;
 
 use serde::Deserialize;
 use toml::Spanned;
 
+use super::expr::{self, Expr};
 use super::validate::{self, Places};
-use super::{Actuator, Angle, Axis, Dh, DhConvention, Inertial, Joint, JointKind, Motor, Robot, Shape};
+use super::{
+    Actuator, Angle, Axis, Dh, DhConvention, Inertial, Joint, JointKind, Motor, Parameter, Robot, Shape, Symbolic,
+};
 use crate::error::{Collector, Diagnostic, Error};
 
 #[derive(Deserialize)]
@@ -14,10 +18,44 @@ use crate::error::{Collector, Diagnostic, Error};
 struct RawRobot {
     name: Spanned<String>,
     dh: Spanned<String>,
-    gravity: Option<Spanned<Vec<f64>>>,
+    parameters: Option<BTreeMap<String, Spanned<RawValue>>>,
+    gravity: Option<Spanned<Vec<Val>>>,
     physical_consistency: Option<Spanned<String>>,
     joints: Spanned<Vec<RawJoint>>,
 }
+
+/// A number, or an expression over the file's parameters (`"m2*l2^2/12"`).
+enum RawValue {
+    Number(f64),
+    Text(String),
+}
+
+impl<'de> Deserialize<'de> for RawValue {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Visitor;
+        impl serde::de::Visitor<'_> for Visitor {
+            type Value = RawValue;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("a number, or an expression over the [parameters] as a string (\"l1/2\")")
+            }
+            fn visit_f64<E>(self, v: f64) -> Result<RawValue, E> {
+                Ok(RawValue::Number(v))
+            }
+            fn visit_i64<E>(self, v: i64) -> Result<RawValue, E> {
+                Ok(RawValue::Number(v as f64))
+            }
+            fn visit_u64<E>(self, v: u64) -> Result<RawValue, E> {
+                Ok(RawValue::Number(v as f64))
+            }
+            fn visit_str<E>(self, v: &str) -> Result<RawValue, E> {
+                Ok(RawValue::Text(v.to_string()))
+            }
+        }
+        d.deserialize_any(Visitor)
+    }
+}
+
+type Val = Spanned<RawValue>;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -25,13 +63,13 @@ struct RawJoint {
     #[serde(rename = "type")]
     kind: Spanned<String>,
     name: Option<Spanned<String>>,
-    a: Spanned<f64>,
+    a: Val,
     alpha: Spanned<RawAngle>,
-    d: Spanned<f64>,
+    d: Val,
     theta: Option<Spanned<RawAngle>>,
     limits: Option<Spanned<Vec<RawAngle>>>,
-    mass: Spanned<f64>,
-    com: Spanned<Vec<f64>>,
+    mass: Val,
+    com: Spanned<Vec<Val>>,
     inertia: Option<Spanned<RawInertia>>,
     shape: Option<Spanned<RawShape>>,
     actuator: Option<Spanned<RawActuator>>,
@@ -47,15 +85,12 @@ enum RawAngle {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawInertia {
-    xx: f64,
-    yy: f64,
-    zz: f64,
-    #[serde(default)]
-    xy: f64,
-    #[serde(default)]
-    xz: f64,
-    #[serde(default)]
-    yz: f64,
+    xx: Val,
+    yy: Val,
+    zz: Val,
+    xy: Option<Val>,
+    xz: Option<Val>,
+    yz: Option<Val>,
 }
 
 #[derive(Deserialize)]
@@ -64,22 +99,22 @@ struct RawShape {
     #[serde(rename = "type")]
     kind: String,
     axis: String,
-    length: Option<f64>,
-    width: Option<f64>,
-    height: Option<f64>,
-    radius: Option<f64>,
+    length: Option<Val>,
+    width: Option<Val>,
+    height: Option<Val>,
+    radius: Option<Val>,
 }
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawActuator {
-    rotor_inertia: Option<Spanned<f64>>,
-    gear_ratio: Option<Spanned<f64>>,
-    viscous: Option<Spanned<f64>>,
-    coulomb: Option<Spanned<Vec<f64>>>,
-    resistance: Option<Spanned<f64>>,
-    torque_constant: Option<Spanned<f64>>,
-    back_emf: Option<Spanned<f64>>,
+    rotor_inertia: Option<Val>,
+    gear_ratio: Option<Val>,
+    viscous: Option<Val>,
+    coulomb: Option<Spanned<Vec<Val>>>,
+    resistance: Option<Val>,
+    torque_constant: Option<Val>,
+    back_emf: Option<Val>,
 }
 
 /// Reading spanned TOML values into a [`Collector`], each fault at its span.
@@ -87,7 +122,6 @@ trait Spans {
     fn at(&mut self, span: &Range<usize>, message: impl Into<String>);
     fn strictness(&mut self, key: &Option<Spanned<String>>) -> bool;
     fn finite(&mut self, v: &Spanned<f64>, what: &str) -> f64;
-    fn vec3(&mut self, v: &Spanned<Vec<f64>>, what: &str) -> [f64; 3];
     fn angle(&mut self, raw: &RawAngle, span: &Range<usize>, what: &str) -> Angle;
 }
 
@@ -117,20 +151,6 @@ impl Spans for Collector<'_> {
         x
     }
 
-    fn vec3(&mut self, v: &Spanned<Vec<f64>>, what: &str) -> [f64; 3] {
-        match v.get_ref().as_slice() {
-            [x, y, z] if x.is_finite() && y.is_finite() && z.is_finite() => [*x, *y, *z],
-            [_, _, _] => {
-                self.at(&v.span(), format!("{what} must hold finite numbers"));
-                [0.0; 3]
-            }
-            other => {
-                self.at(&v.span(), format!("{what} must have 3 entries [x, y, z], found {}", other.len()));
-                [0.0; 3]
-            }
-        }
-    }
-
     fn angle(&mut self, raw: &RawAngle, span: &Range<usize>, what: &str) -> Angle {
         match raw {
             RawAngle::Number(x) if x.is_finite() => Angle::from_radians(*x),
@@ -146,6 +166,153 @@ impl Spans for Collector<'_> {
     }
 }
 
+/// A value as read: its number, and the expression it was written as (a number is an
+/// expression too).
+#[derive(Clone, Debug)]
+struct Quantity {
+    value: f64,
+    expr: Expr,
+}
+
+impl Quantity {
+    fn zero() -> Quantity {
+        Quantity { value: 0.0, expr: Expr::Num(0.0) }
+    }
+}
+
+/// The `[parameters]` table: names, values, where each is written and whether it is used.
+#[derive(Default)]
+struct Params {
+    names: Vec<String>,
+    values: Vec<f64>,
+    at: Vec<usize>,
+    used: Vec<bool>,
+}
+
+/// Reads a file's values into a [`Collector`]: numbers, and expressions over the parameters.
+struct Reader<'c, 'a> {
+    cx: &'c mut Collector<'a>,
+    params: Params,
+}
+
+impl<'c, 'a> Reader<'c, 'a> {
+    /// Reads `[parameters]`: each a finite number, named like an identifier that no name of
+    /// the equations takes. In file order.
+    fn new(cx: &'c mut Collector<'a>, raw: &Option<BTreeMap<String, Spanned<RawValue>>>) -> Self {
+        let mut params = Params::default();
+        let mut entries: Vec<(&String, &Spanned<RawValue>)> = raw.iter().flatten().collect();
+        entries.sort_by_key(|(_, v)| v.span().start);
+        for (name, v) in entries {
+            // The key's own position: the last occurrence of its name before the value.
+            let at = cx.src[..v.span().start].rfind(name.as_str()).unwrap_or(v.span().start);
+            let identifier = name.chars().next().is_some_and(|c| c.is_alphabetic() || c == '_')
+                && name.chars().all(|c| c.is_alphanumeric() || c == '_');
+            if !identifier {
+                cx.error(
+                    at,
+                    format!("parameter `{name}`: a parameter's name is a letter or `_`, then letters, digits or `_`"),
+                );
+            } else if expr::clashes(name) {
+                cx.error(
+                    at,
+                    format!(
+                        "parameter `{name}` would read as one of the equations' own names (c2 = cos q2, s23, q1, qd1, d12, c_112, G1, K, ...): choose another"
+                    ),
+                );
+            }
+            let value = match v.get_ref() {
+                RawValue::Number(x) if x.is_finite() => *x,
+                RawValue::Number(x) => {
+                    cx.at(&v.span(), format!("parameter `{name}` must be a finite number, found {x}"));
+                    0.0
+                }
+                RawValue::Text(_) => {
+                    cx.at(
+                        &v.span(),
+                        format!("parameter `{name}` is a number (expressions go where the parameters are used)"),
+                    );
+                    0.0
+                }
+            };
+            params.names.push(name.clone());
+            params.values.push(value);
+            params.at.push(at);
+            params.used.push(false);
+        }
+        Reader { cx, params }
+    }
+
+    /// A number or an expression; faults inside an expression are located inside its string.
+    fn value(&mut self, v: &Val, what: &str) -> Quantity {
+        match v.get_ref() {
+            RawValue::Number(x) if x.is_finite() => Quantity { value: *x, expr: Expr::Num(*x) },
+            RawValue::Number(x) => {
+                self.cx.at(&v.span(), format!("{what} must be a finite number, found {x}"));
+                Quantity::zero()
+            }
+            RawValue::Text(text) => {
+                let start = v.span().start;
+                let rest = &self.cx.src[start..];
+                let quote = if rest.starts_with("\"\"\"") || rest.starts_with("'''") { 3 } else { 1 };
+                let names = &self.params.names;
+                let resolve = |name: &str| -> Result<usize, String> {
+                    names.iter().position(|n| n == name).ok_or_else(|| {
+                        let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+                        let hint = did_you_mean(name, &refs);
+                        if names.is_empty() {
+                            format!("unknown parameter `{name}`: name it in a [parameters] table")
+                        } else {
+                            format!("unknown parameter `{name}` (the parameters: {}){hint}", names.join(", "))
+                        }
+                    })
+                };
+                match expr::parse(text, &resolve) {
+                    Ok(e) => {
+                        let mut used = Vec::new();
+                        e.params(&mut used);
+                        for k in used {
+                            self.params.used[k] = true;
+                        }
+                        let value = e.eval(&self.params.values);
+                        if value.is_finite() {
+                            Quantity { value, expr: e }
+                        } else {
+                            self.cx.at(&v.span(), format!("{what} = {text:?} is {value}, not a finite number"));
+                            Quantity::zero()
+                        }
+                    }
+                    Err(f) => {
+                        self.cx.error(start + quote + f.at, format!("{what}: {}", f.message));
+                        Quantity::zero()
+                    }
+                }
+            }
+        }
+    }
+
+    /// `N` values written as an array laid out as `layout` (`[x, y, z]`).
+    fn values<const N: usize>(&mut self, v: &Spanned<Vec<Val>>, what: &str, layout: &str) -> [Quantity; N] {
+        let items = v.get_ref();
+        if items.len() != N {
+            self.cx.at(&v.span(), format!("{what} must have {N} entries {layout}, found {}", items.len()));
+            return std::array::from_fn(|_| Quantity::zero());
+        }
+        std::array::from_fn(|k| self.value(&items[k], what))
+    }
+
+    /// Warns about the parameters nothing uses, and hands back the table.
+    fn finish(self) -> Vec<Parameter> {
+        let p = self.params;
+        for (k, name) in p.names.iter().enumerate() {
+            if !p.used[k] {
+                let d = Diagnostic::at(self.cx.file, self.cx.src, p.at[k], format!("parameter `{name}` is never used"));
+                self.cx.warnings.push(d.warning());
+            }
+        }
+        p.names.into_iter().zip(p.values).map(|(name, value)| Parameter { name, value }).collect()
+    }
+}
+
 /// A TOML file that takes its kinematics and inertias from a URDF and adds actuator data by
 /// joint name.
 #[derive(Deserialize)]
@@ -155,7 +322,8 @@ struct RawUrdfRobot {
     urdf: Spanned<String>,
     tip: Option<String>,
     base: Option<String>,
-    gravity: Option<Spanned<Vec<f64>>>,
+    parameters: Option<BTreeMap<String, Spanned<RawValue>>>,
+    gravity: Option<Spanned<Vec<Val>>>,
     snap_tolerance: Option<Spanned<f64>>,
     physical_consistency: Option<Spanned<String>>,
     #[serde(default)]
@@ -187,15 +355,16 @@ fn parse_urdf_based(src: &str, file: &str, dir: &std::path::Path) -> Result<Robo
     };
     let mut cx = Collector::new(file, src);
     cx.errors = early;
+    let mut r = Reader::new(&mut cx, &raw.parameters);
     let mut options = super::UrdfOptions { tip: raw.tip.clone(), base: raw.base.clone(), ..Default::default() };
     if let Some(g) = &raw.gravity {
-        options.gravity = cx.vec3(g, "`gravity`");
+        options.gravity = r.values::<3>(g, "`gravity`", "[x, y, z]").map(|q| q.value);
     }
-    options.strict_consistency = cx.strictness(&raw.physical_consistency);
+    options.strict_consistency = r.cx.strictness(&raw.physical_consistency);
     if let Some(t) = &raw.snap_tolerance {
-        options.snap_tolerance = cx.finite(t, "`snap_tolerance`");
+        options.snap_tolerance = r.cx.finite(t, "`snap_tolerance`");
         if !(0.0..super::MAX_SNAP_TOLERANCE).contains(&options.snap_tolerance) {
-            cx.at(&t.span(), format!("`snap_tolerance` must be in [0, {:e})", super::MAX_SNAP_TOLERANCE));
+            r.cx.at(&t.span(), format!("`snap_tolerance` must be in [0, {:e})", super::MAX_SNAP_TOLERANCE));
         }
     }
     // The URDF is read even when this file has faults of its own: the chain's length is then
@@ -206,7 +375,7 @@ fn parse_urdf_based(src: &str, file: &str, dir: &std::path::Path) -> Result<Robo
     let shown =
         std::path::Path::new(file).parent().map_or(rel.clone(), |p| p.join(rel).to_string_lossy().replace('\\', "/"));
     let read = std::fs::read_to_string(&path).map_err(|e| {
-        cx.error(raw.urdf.span().start, format!("cannot read URDF `{}`: {e}", path.display()));
+        r.cx.error(raw.urdf.span().start, format!("cannot read URDF `{}`: {e}", path.display()));
         None
     });
     let read = read.and_then(|text| urdf_robot(&text, &shown, &options, file, src, &raw.urdf).map_err(Some));
@@ -214,6 +383,7 @@ fn parse_urdf_based(src: &str, file: &str, dir: &std::path::Path) -> Result<Robo
         Ok(robot) => robot,
         // This file's faults in its order, then the URDF's.
         Err(urdf) => {
+            r.finish();
             let (dof, theirs) = urdf.map_or((None, Vec::new()), |e| (e.dof, e.diagnostics));
             let mut e = if cx.failed() { cx.into_error() } else { Error::new(Vec::new()) };
             e.diagnostics.extend(theirs);
@@ -229,19 +399,21 @@ fn parse_urdf_based(src: &str, file: &str, dir: &std::path::Path) -> Result<Robo
         let Some(k) = names.iter().position(|n| n == name) else {
             let refs: Vec<&str> = names.iter().map(String::as_str).collect();
             let hint = did_you_mean(name, &refs);
-            cx.at(
+            r.cx.at(
                 &entry.name.span(),
                 format!("joint `{name}` is not a movable joint of the chain (its joints: {}){hint}", names.join(", ")),
             );
             continue;
         };
         if seen.contains(&k) {
-            cx.at(&entry.name.span(), format!("joint `{name}` is given twice"));
+            r.cx.at(&entry.name.span(), format!("joint `{name}` is given twice"));
         }
         seen.push(k);
         let label = format!("joint `{name}`");
-        robot.joints[k].actuator = actuator(&mut cx, &label, entry.actuator.get_ref());
+        robot.joints[k].actuator = actuator(&mut r, &label, entry.actuator.get_ref()).0;
     }
+    robot.parameters = r.finish();
+    robot.warnings.append(&mut cx.warnings);
     if cx.failed() {
         return Err(cx.into_error().with_dof(robot.dof()));
     }
@@ -283,42 +455,47 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
     };
     let mut cx = Collector::new(file, src);
     cx.errors = early;
+    let mut r = Reader::new(&mut cx, &raw.parameters);
 
     let name = raw.name.get_ref().trim().to_string();
     if name.is_empty() {
-        cx.at(&raw.name.span(), "`name` must not be empty");
+        r.cx.at(&raw.name.span(), "`name` must not be empty");
     }
     let convention = match raw.dh.get_ref().as_str() {
         "standard" => DhConvention::Standard,
         "modified" => DhConvention::Modified,
         other => {
             let hint = did_you_mean(other, &["standard", "modified"]);
-            cx.at(
+            r.cx.at(
                 &raw.dh.span(),
                 format!("unknown DH convention `{other}`: expected \"standard\" or \"modified\"{hint}"),
             );
             DhConvention::Standard
         }
     };
-    let gravity = raw.gravity.as_ref().map_or(super::DEFAULT_GRAVITY, |g| cx.vec3(g, "`gravity`"));
-    let strict = cx.strictness(&raw.physical_consistency);
+    let gravity: [Quantity; 3] = match &raw.gravity {
+        Some(g) => r.values(g, "`gravity`", "[x, y, z]"),
+        None => super::DEFAULT_GRAVITY.map(|v| Quantity { value: v, expr: Expr::Num(v) }),
+    };
+    let strict = r.cx.strictness(&raw.physical_consistency);
     if raw.joints.get_ref().is_empty() {
-        cx.at(&raw.joints.span(), "the robot needs at least one `[[joints]]` entry");
+        r.cx.at(&raw.joints.span(), "the robot needs at least one `[[joints]]` entry");
     }
-    validate::chain_length(&mut cx, raw.joints.get_ref().len(), || {
+    validate::chain_length(r.cx, raw.joints.get_ref().len(), || {
         raw.joints.get_ref().get(validate::MAX_JOINTS).map(|j| j.kind.span().start)
     });
 
     let mut joints = Vec::new();
     for (index, rj) in raw.joints.get_ref().iter().enumerate() {
-        joints.push(joint(&mut cx, convention, strict, index, rj));
+        joints.push(joint(&mut r, convention, strict, index, rj));
     }
     for (i, j) in joints.iter().enumerate() {
         if let Some(first) = joints[..i].iter().position(|k| k.name == j.name) {
             let span = raw.joints.get_ref()[i].name.as_ref().map_or(raw.joints.get_ref()[i].kind.span(), |n| n.span());
-            cx.at(&span, format!("joint name `{}` is used twice (joints {} and {})", j.name, first + 1, i + 1));
+            r.cx.at(&span, format!("joint name `{}` is used twice (joints {} and {})", j.name, first + 1, i + 1));
         }
     }
+    let parameters = r.finish();
 
     if cx.failed() {
         return Err(cx.into_error().with_dof(joints.len()));
@@ -327,7 +504,9 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
         name,
         source: file.to_string(),
         convention: Some(convention),
-        gravity,
+        gravity: gravity.clone().map(|q| q.value),
+        symbolic_gravity: Some(gravity.map(|q| q.expr)),
+        parameters,
         joints,
         tip: super::IDENTITY,
         warnings: cx.warnings,
@@ -337,14 +516,14 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
     })
 }
 
-fn joint(cx: &mut Collector<'_>, convention: DhConvention, strict: bool, index: usize, rj: &RawJoint) -> Joint {
+fn joint(r: &mut Reader<'_, '_>, convention: DhConvention, strict: bool, index: usize, rj: &RawJoint) -> Joint {
     let label = format!("joint {}", index + 1);
     let kind = match rj.kind.get_ref().as_str() {
         "revolute" => JointKind::Revolute,
         "prismatic" => JointKind::Prismatic,
         other => {
             let hint = did_you_mean(other, &["revolute", "prismatic"]);
-            cx.at(
+            r.cx.at(
                 &rj.kind.span(),
                 format!("{label}: unknown joint type `{other}`: expected \"revolute\" or \"prismatic\"{hint}"),
             );
@@ -353,18 +532,18 @@ fn joint(cx: &mut Collector<'_>, convention: DhConvention, strict: bool, index: 
     };
     let name = match &rj.name {
         Some(n) if n.get_ref().trim().is_empty() => {
-            cx.at(&n.span(), format!("{label}: the joint name must not be empty"));
+            r.cx.at(&n.span(), format!("{label}: the joint name must not be empty"));
             String::new()
         }
         Some(n) => n.get_ref().clone(),
         None => format!("q{}", index + 1),
     };
-    let a = cx.finite(&rj.a, &format!("{label}: `a`"));
-    let d = cx.finite(&rj.d, &format!("{label}: `d`"));
-    let alpha = cx.angle(rj.alpha.get_ref(), &rj.alpha.span(), &format!("{label}: `alpha`"));
+    let a = r.value(&rj.a, &format!("{label}: `a`"));
+    let d = r.value(&rj.d, &format!("{label}: `d`"));
+    let alpha = r.cx.angle(rj.alpha.get_ref(), &rj.alpha.span(), &format!("{label}: `alpha`"));
     let theta =
-        rj.theta.as_ref().map_or(Angle::ZERO, |t| cx.angle(t.get_ref(), &t.span(), &format!("{label}: `theta`")));
-    let dh = Dh { a, alpha, d, theta };
+        rj.theta.as_ref().map_or(Angle::ZERO, |t| r.cx.angle(t.get_ref(), &t.span(), &format!("{label}: `theta`")));
+    let dh = Dh { a: a.value, alpha, d: d.value, theta };
 
     let limits = rj.limits.as_ref().and_then(|l| {
         let span = l.span();
@@ -373,53 +552,72 @@ fn joint(cx: &mut Collector<'_>, convention: DhConvention, strict: bool, index: 
             .iter()
             .map(|v| match (kind, v) {
                 (JointKind::Prismatic, RawAngle::Text(_)) => {
-                    cx.at(&span, format!("{label}: prismatic limits are lengths in metres, not angles"));
+                    r.cx.at(&span, format!("{label}: prismatic limits are lengths in metres, not angles"));
                     0.0
                 }
-                _ => cx.angle(v, &span, &format!("{label}: `limits`")).radians,
+                _ => r.cx.angle(v, &span, &format!("{label}: `limits`")).radians,
             })
             .collect();
         match values.as_slice() {
             [lo, hi] if lo < hi => Some([*lo, *hi]),
             [_, _] => {
-                cx.at(&span, format!("{label}: `limits` must be [lower, upper] with lower < upper"));
+                r.cx.at(&span, format!("{label}: `limits` must be [lower, upper] with lower < upper"));
                 None
             }
             _ => {
-                cx.at(&span, format!("{label}: `limits` must have two entries [lower, upper]"));
+                r.cx.at(&span, format!("{label}: `limits` must have two entries [lower, upper]"));
                 None
             }
         }
     });
 
-    let mass = cx.finite(&rj.mass, &format!("{label}: `mass`"));
-    let com = cx.vec3(&rj.com, &format!("{label}: `com`"));
-    let inertia = match (&rj.inertia, &rj.shape) {
-        (Some(i), None) => inertia_tensor(cx, &label, i),
-        (None, Some(s)) => shape(cx, &label, s).map_or([[0.0; 3]; 3], |s| s.inertia(mass)),
+    let mass = r.value(&rj.mass, &format!("{label}: `mass`"));
+    let com: [Quantity; 3] = r.values(&rj.com, &format!("{label}: `com`"), "[x, y, z]");
+    let zero = || std::array::from_fn(|_| std::array::from_fn(|_| Quantity::zero()));
+    let inertia: [[Quantity; 3]; 3] = match (&rj.inertia, &rj.shape) {
+        (Some(i), None) => inertia_tensor(r, &label, i),
+        (None, Some(s)) => shape(r, &label, s, &mass).unwrap_or_else(zero),
         (Some(_), Some(s)) => {
-            cx.at(&s.span(), format!("{label}: give either `inertia` or `shape`, not both"));
-            [[0.0; 3]; 3]
+            r.cx.at(&s.span(), format!("{label}: give either `inertia` or `shape`, not both"));
+            zero()
         }
-        (None, None) if mass == 0.0 => [[0.0; 3]; 3],
+        (None, None) if mass.value == 0.0 => zero(),
         (None, None) => {
-            cx.at(
+            r.cx.at(
                 &rj.mass.span(),
                 format!("{label}: a link with mass needs `inertia` or `shape` (for a point mass write inertia = {{ xx = 0, yy = 0, zz = 0 }})"),
             );
-            [[0.0; 3]; 3]
+            zero()
         }
     };
-    let inertial = Inertial { mass, com, inertia };
+    let inertial = Inertial {
+        mass: mass.value,
+        com: com.clone().map(|c| c.value),
+        inertia: inertia.clone().map(|row| row.map(|c| c.value)),
+    };
     let places = Places {
         mass: rj.mass.span().start,
         com: rj.com.span().start,
         inertia: rj.inertia.as_ref().map_or(rj.mass.span(), |i| i.span()).start,
     };
-    validate::inertial(cx, &label, &inertial, places, strict);
+    validate::inertial(r.cx, &label, &inertial, places, strict);
 
-    let actuator = rj.actuator.as_ref().map_or_else(Actuator::default, |a| actuator(cx, &label, a.get_ref()));
+    let (actuator, motor_exprs) = rj
+        .actuator
+        .as_ref()
+        .map_or_else(|| (Actuator::default(), ActuatorExprs::default()), |a| actuator(r, &label, a.get_ref()));
     let (before, angle_offset, after) = Joint::dh_frames(convention, kind, &dh);
+    let symbolic = Symbolic {
+        a: a.expr,
+        d: d.expr,
+        mass: mass.expr,
+        com: com.map(|c| c.expr),
+        inertia: inertia.map(|row| row.map(|c| c.expr)),
+        rotor_inertia: motor_exprs.rotor_inertia,
+        gear_ratio: motor_exprs.gear_ratio,
+        viscous: motor_exprs.viscous,
+        coulomb: motor_exprs.coulomb,
+    };
     Joint {
         name,
         kind,
@@ -431,115 +629,191 @@ fn joint(cx: &mut Collector<'_>, convention: DhConvention, strict: bool, index: 
         inertial,
         actuator,
         friction: Default::default(),
-        location: Some(crate::error::line_col(cx.src, rj.kind.span().start)),
+        location: Some(crate::error::line_col(r.cx.src, rj.kind.span().start)),
+        symbolic: Some(Box::new(symbolic)),
     }
 }
 
-fn inertia_tensor(cx: &mut Collector<'_>, label: &str, i: &Spanned<RawInertia>) -> [[f64; 3]; 3] {
-    let r = i.get_ref();
-    let values = [r.xx, r.yy, r.zz, r.xy, r.xz, r.yz];
-    if values.iter().any(|v| !v.is_finite()) {
-        cx.at(&i.span(), format!("{label}: `inertia` must hold finite numbers"));
-        return [[0.0; 3]; 3];
-    }
-    [[r.xx, r.xy, r.xz], [r.xy, r.yy, r.yz], [r.xz, r.yz, r.zz]]
+fn inertia_tensor(r: &mut Reader<'_, '_>, label: &str, i: &Spanned<RawInertia>) -> [[Quantity; 3]; 3] {
+    let raw = i.get_ref();
+    let what = format!("{label}: `inertia`");
+    let mut v = |x: &Option<Val>| x.as_ref().map_or_else(Quantity::zero, |x| r.value(x, &what));
+    let (xy, xz, yz) = (v(&raw.xy), v(&raw.xz), v(&raw.yz));
+    let mut v = |x: &Val| r.value(x, &what);
+    let (xx, yy, zz) = (v(&raw.xx), v(&raw.yy), v(&raw.zz));
+    [[xx, xy.clone(), xz.clone()], [xy, yy, yz.clone()], [xz, yz, zz]]
 }
 
-fn shape(cx: &mut Collector<'_>, label: &str, s: &Spanned<RawShape>) -> Option<Shape> {
-    let r = s.get_ref();
+/// A shape's inertia about its centre of mass, as numbers and as expressions (the textbook
+/// formulas over the written dimensions and mass).
+fn shape(r: &mut Reader<'_, '_>, label: &str, s: &Spanned<RawShape>, mass: &Quantity) -> Option<[[Quantity; 3]; 3]> {
+    let raw = s.get_ref();
     let span = s.span();
-    let axis = match r.axis.as_str() {
+    let axis = match raw.axis.as_str() {
         "x" => Axis::X,
         "y" => Axis::Y,
         "z" => Axis::Z,
         other => {
-            cx.at(&span, format!("{label}: shape axis must be \"x\", \"y\" or \"z\", found \"{other}\""));
+            r.cx.at(&span, format!("{label}: shape axis must be \"x\", \"y\" or \"z\", found \"{other}\""));
             return None;
         }
     };
-    let fields = [("length", r.length), ("width", r.width), ("height", r.height), ("radius", r.radius)];
-    type Make = fn(Axis, [f64; 4]) -> Shape;
-    let (needed, shape): (&[&str], Make) = match r.kind.as_str() {
-        "rod" => (&["length"], |axis, v| Shape::Rod { axis, length: v[0] }),
-        "box" => {
-            (&["length", "width", "height"], |axis, v| Shape::Box { axis, length: v[0], width: v[1], height: v[2] })
-        }
-        "cylinder" => (&["radius", "length"], |axis, v| Shape::Cylinder { axis, length: v[0], radius: v[3] }),
+    let fields = [("length", &raw.length), ("width", &raw.width), ("height", &raw.height), ("radius", &raw.radius)];
+    let needed: &[&str] = match raw.kind.as_str() {
+        "rod" => &["length"],
+        "box" => &["length", "width", "height"],
+        "cylinder" => &["radius", "length"],
         other => {
             let hint = did_you_mean(other, &["rod", "box", "cylinder"]);
-            cx.at(&span, format!("{label}: unknown shape `{other}`: expected \"rod\", \"box\" or \"cylinder\"{hint}"));
+            r.cx.at(
+                &span,
+                format!("{label}: unknown shape `{other}`: expected \"rod\", \"box\" or \"cylinder\"{hint}"),
+            );
             return None;
         }
     };
     let mut ok = true;
-    for (field, value) in fields {
-        match (needed.contains(&field), value) {
+    let mut dims: [Quantity; 4] = std::array::from_fn(|_| Quantity::zero());
+    for (k, (field, value)) in fields.iter().enumerate() {
+        match (needed.contains(field), value) {
             (true, None) => {
-                cx.at(&span, format!("{label}: a {} shape needs `{field}`", r.kind));
+                r.cx.at(&span, format!("{label}: a {} shape needs `{field}`", raw.kind));
                 ok = false;
             }
-            (true, Some(v)) if !(v.is_finite() && v > 0.0) => {
-                cx.at(&span, format!("{label}: shape `{field}` must be a positive finite number, found {v}"));
-                ok = false;
+            (true, Some(v)) => {
+                let q = r.value(v, &format!("{label}: shape `{field}`"));
+                if q.value <= 0.0 {
+                    r.cx.at(
+                        &v.span(),
+                        format!("{label}: shape `{field}` must be a positive finite number, found {}", q.value),
+                    );
+                    ok = false;
+                }
+                dims[k] = q;
             }
             (false, Some(_)) => {
-                cx.at(&span, format!("{label}: a {} shape has no `{field}` (it takes {})", r.kind, needed.join(", ")));
+                r.cx.at(
+                    &span,
+                    format!("{label}: a {} shape has no `{field}` (it takes {})", raw.kind, needed.join(", ")),
+                );
                 ok = false;
             }
-            _ => {}
+            (false, None) => {}
         }
     }
-    let v = fields.map(|(_, v)| v.unwrap_or(0.0));
-    ok.then(|| shape(axis, v))
+    if !ok {
+        return None;
+    }
+    let [length, width, height, radius] = dims;
+    let numbers = match raw.kind.as_str() {
+        "rod" => Shape::Rod { axis, length: length.value },
+        "box" => Shape::Box { axis, length: length.value, width: width.value, height: height.value },
+        _ => Shape::Cylinder { axis, length: length.value, radius: radius.value },
+    };
+    let tensor = numbers.inertia(mass.value);
+    // The same formulas over the expressions: principal moments about (axis, next, after).
+    let m = || mass.expr.clone();
+    let sq = |q: &Quantity| Expr::Pow(Box::new(q.expr.clone()), 2);
+    let over = |e: Expr, k: f64| Expr::Div(Box::new(e), Box::new(Expr::Num(k)));
+    let times = |a: Expr, b: Expr| Expr::Mul(Box::new(a), Box::new(b));
+    let plus = |a: Expr, b: Expr| Expr::Add(Box::new(a), Box::new(b));
+    let moments: [Expr; 3] = match raw.kind.as_str() {
+        "rod" => [Expr::Num(0.0), over(times(m(), sq(&length)), 12.0), over(times(m(), sq(&length)), 12.0)],
+        "box" => [
+            over(times(m(), plus(sq(&width), sq(&height))), 12.0),
+            over(times(m(), plus(sq(&height), sq(&length))), 12.0),
+            over(times(m(), plus(sq(&width), sq(&length))), 12.0),
+        ],
+        _ => {
+            let perp = over(times(m(), plus(times(Expr::Num(3.0), sq(&radius)), sq(&length))), 12.0);
+            [over(times(m(), sq(&radius)), 2.0), perp.clone(), perp]
+        }
+    };
+    let mut out: [[Quantity; 3]; 3] = std::array::from_fn(|_| std::array::from_fn(|_| Quantity::zero()));
+    for (k, e) in moments.into_iter().enumerate() {
+        let i = (axis.index() + k) % 3;
+        out[i][i] = Quantity { value: tensor[i][i], expr: e };
+    }
+    Some(out)
 }
 
-fn actuator(cx: &mut Collector<'_>, label: &str, a: &RawActuator) -> Actuator {
+/// The actuator's values as expressions, for the symbolic model.
+struct ActuatorExprs {
+    rotor_inertia: Expr,
+    gear_ratio: Expr,
+    viscous: Expr,
+    coulomb: [Expr; 2],
+}
+
+impl Default for ActuatorExprs {
+    fn default() -> Self {
+        ActuatorExprs {
+            rotor_inertia: Expr::Num(0.0),
+            gear_ratio: Expr::Num(1.0),
+            viscous: Expr::Num(0.0),
+            coulomb: [Expr::Num(0.0), Expr::Num(0.0)],
+        }
+    }
+}
+
+fn actuator(r: &mut Reader<'_, '_>, label: &str, a: &RawActuator) -> (Actuator, ActuatorExprs) {
     let mut out = Actuator::default();
-    let nonneg = |cx: &mut Collector<'_>, v: &Option<Spanned<f64>>, what: &str, default: f64| -> f64 {
-        v.as_ref().map_or(default, |v| {
-            let x = cx.finite(v, &format!("{label}: actuator `{what}`"));
-            if x < 0.0 {
-                cx.at(&v.span(), format!("{label}: actuator `{what}` must not be negative, found {x}"));
+    let mut exprs = ActuatorExprs::default();
+    let nonneg = |r: &mut Reader<'_, '_>, v: &Option<Val>, what: &str| -> Option<Quantity> {
+        v.as_ref().map(|v| {
+            let x = r.value(v, &format!("{label}: actuator `{what}`"));
+            if x.value < 0.0 {
+                r.cx.at(&v.span(), format!("{label}: actuator `{what}` must not be negative, found {}", x.value));
             }
             x
         })
     };
-    out.rotor_inertia = nonneg(cx, &a.rotor_inertia, "rotor_inertia", 0.0);
-    out.viscous = nonneg(cx, &a.viscous, "viscous", 0.0);
+    if let Some(q) = nonneg(r, &a.rotor_inertia, "rotor_inertia") {
+        out.rotor_inertia = q.value;
+        exprs.rotor_inertia = q.expr;
+    }
+    if let Some(q) = nonneg(r, &a.viscous, "viscous") {
+        out.viscous = q.value;
+        exprs.viscous = q.expr;
+    }
     if let Some(n) = &a.gear_ratio {
-        out.gear_ratio = cx.finite(n, &format!("{label}: actuator `gear_ratio`"));
-        if out.gear_ratio == 0.0 {
-            cx.at(&n.span(), format!("{label}: actuator `gear_ratio` must not be zero"));
+        let q = r.value(n, &format!("{label}: actuator `gear_ratio`"));
+        if q.value == 0.0 {
+            r.cx.at(&n.span(), format!("{label}: actuator `gear_ratio` must not be zero"));
         }
+        out.gear_ratio = q.value;
+        exprs.gear_ratio = q.expr;
     }
     if let Some(c) = &a.coulomb {
-        match c.get_ref().as_slice() {
-            [p, m] if p.is_finite() && m.is_finite() && *p >= 0.0 && *m <= 0.0 => out.coulomb = [*p, *m],
-            [_, _] => cx.at(
+        let [p, m]: [Quantity; 2] = r.values(c, &format!("{label}: actuator `coulomb`"), "[c_plus, c_minus]");
+        if p.value >= 0.0 && m.value <= 0.0 {
+            out.coulomb = [p.value, m.value];
+            exprs.coulomb = [p.expr, m.expr];
+        } else if c.get_ref().len() == 2 {
+            r.cx.at(
                 &c.span(),
-                format!("{label}: actuator `coulomb` = [c_plus, c_minus] must be finite with c_plus >= 0 and c_minus <= 0 (friction opposes motion)"),
-            ),
-            _ => cx.at(&c.span(), format!("{label}: actuator `coulomb` must have two entries [c_plus, c_minus]")),
+                format!("{label}: actuator `coulomb` = [c_plus, c_minus] must have c_plus >= 0 and c_minus <= 0 (friction opposes motion)"),
+            );
         }
     }
     // The DC motor's electrical constants come together or not at all.
     let electrical =
         [("resistance", &a.resistance), ("torque_constant", &a.torque_constant), ("back_emf", &a.back_emf)];
-    let given: Vec<&str> = electrical.iter().filter(|(_, v)| v.is_some()).map(|(k, _)| *k).collect();
-    if given.len() == 3 {
+    let given = electrical.iter().filter(|(_, v)| v.is_some()).count();
+    if given == 3 {
         let mut values = [0.0; 3];
         for (slot, (key, v)) in values.iter_mut().zip(electrical) {
             let v = v.as_ref().expect("given");
-            let x = cx.finite(v, &format!("{label}: actuator `{key}`"));
+            let x = r.value(v, &format!("{label}: actuator `{key}`")).value;
             if x <= 0.0 {
-                cx.at(&v.span(), format!("{label}: actuator `{key}` must be positive, found {x}"));
+                r.cx.at(&v.span(), format!("{label}: actuator `{key}` must be positive, found {x}"));
             }
             *slot = x;
         }
         out.motor = Some(Motor { resistance: values[0], torque_constant: values[1], back_emf: values[2] });
     } else if let Some((_, Some(v))) = electrical.iter().find(|(_, v)| v.is_some()) {
         let missing: Vec<&str> = electrical.iter().filter(|(_, v)| v.is_none()).map(|(k, _)| *k).collect();
-        cx.at(
+        r.cx.at(
             &v.span(),
             format!(
                 "{label}: the DC-motor model needs `resistance`, `torque_constant` and `back_emf` together; missing {}",
@@ -547,7 +821,7 @@ fn actuator(cx: &mut Collector<'_>, label: &str, a: &RawActuator) -> Actuator {
             ),
         );
     }
-    out
+    (out, exprs)
 }
 
 /// Turns a serde/TOML error into a located diagnostic, with a hint for misspelt keys.
@@ -761,5 +1035,81 @@ inertia = { xx = 0, yy = 0, zz = 0 }
         assert_eq!(edit_distance("kitten", "sitting"), 3);
         assert_eq!(did_you_mean("prismatik", &["revolute", "prismatic"]), ", did you mean `prismatic`?");
         assert_eq!(did_you_mean("spherical", &["revolute", "prismatic"]), "");
+    }
+
+    const LECTURE_ARM: &str = r#"
+name = "arm"
+dh = "standard"
+gravity = [0, "-g", 0]
+
+[parameters]
+m1 = 2.0
+l1 = 1.0
+g = 9.81
+
+[[joints]]
+type = "revolute"
+a = "l1"
+alpha = 0
+d = 0
+mass = "m1"
+com = ["-l1/2", 0, 0]
+shape = { type = "rod", axis = "x", length = "l1" }
+"#;
+
+    #[test]
+    fn parameters_are_values_and_expressions() {
+        let r = parse_toml(LECTURE_ARM, "arm.toml").unwrap();
+        assert_eq!(r.parameters.iter().map(|p| p.name.as_str()).collect::<Vec<_>>(), ["m1", "l1", "g"]);
+        assert_eq!(r.gravity, [0.0, -9.81, 0.0]);
+        let j = &r.joints[0];
+        assert_eq!((j.inertial.mass, j.inertial.com), (2.0, [-0.5, 0.0, 0.0]));
+        assert!((j.inertial.inertia[1][1] - 2.0 / 12.0).abs() < 1e-15, "the rod's m l^2 / 12");
+        let s = j.symbolic.as_ref().unwrap();
+        assert_eq!(s.mass, Expr::Param(0));
+        assert_eq!(s.a, Expr::Param(1));
+        assert!(r.warnings.is_empty(), "{:?}", r.warnings);
+    }
+
+    /// Where `needle` is in `src`, as (line, column).
+    fn at(src: &str, needle: &str) -> (usize, usize) {
+        crate::error::line_col(src, src.find(needle).unwrap_or_else(|| panic!("{needle}")))
+    }
+
+    #[test]
+    fn parameter_faults_are_located() {
+        // An unknown name, pointed at inside its string, with a hint.
+        let src = LECTURE_ARM.replace("mass = \"m1\"", "mass = \"2 * m11\"");
+        let e = parse_toml(&src, "arm.toml").unwrap_err();
+        assert_eq!(e.diagnostics.len(), 1, "{e}");
+        let (line, col) = at(&src, "m11\"");
+        assert_eq!(e.diagnostics[0].location, Some((line, col)), "{e}");
+        assert!(
+            e.diagnostics[0].message.contains("unknown parameter `m11`")
+                && e.to_string().contains("did you mean `m1`?"),
+            "{e}"
+        );
+        // A name that reads as an abbreviation of the equations.
+        let src = LECTURE_ARM.replace("g = 9.81", "g = 9.81\nc2 = 1.0");
+        let e = parse_toml(&src, "arm.toml").unwrap_err();
+        assert_eq!(e.diagnostics[0].location, Some(at(&src, "c2 = 1.0")), "{e}");
+        assert!(e.to_string().contains("would read as one of the equations' own names"), "{e}");
+        // A malformed expression, at the fault.
+        let src = LECTURE_ARM.replace("a = \"l1\"", "a = \"l1 *\"");
+        let e = parse_toml(&src, "arm.toml").unwrap_err();
+        let (line, col) = at(&src, "\"l1 *\"");
+        assert_eq!(e.diagnostics[0].location, Some((line, col + 5)), "{e}");
+        // Parameters are numbers.
+        let src = LECTURE_ARM.replace("l1 = 1.0", "l1 = \"2*g\"");
+        assert!(parse_toml(&src, "arm.toml").unwrap_err().to_string().contains("parameter `l1` is a number"));
+        // One never used is a warning where it is defined.
+        let src = LECTURE_ARM.replace("g = 9.81", "g = 9.81\nunused = 3");
+        let r = parse_toml(&src, "arm.toml").unwrap();
+        assert_eq!(r.warnings.len(), 1);
+        assert_eq!(r.warnings[0].location, Some(at(&src, "unused = 3")));
+        assert!(r.warnings[0].message.contains("parameter `unused` is never used"));
+        // An expression whose value is not a number.
+        let src = LECTURE_ARM.replace("a = \"l1\"", "a = \"l1 / (l1 - 1)\"");
+        assert!(parse_toml(&src, "arm.toml").unwrap_err().to_string().contains("not a finite number"));
     }
 }

@@ -13,6 +13,8 @@ pub struct Env<'a> {
     pub qdd: &'a [f64],
     /// Joint torques.
     pub tau: &'a [f64],
+    /// Parameter values, for a symbolic model.
+    pub params: &'a [f64],
 }
 
 impl<'a> Env<'a> {
@@ -47,6 +49,7 @@ impl Evaluator {
                     Var::Qd(j) => get(env.qd, j),
                     Var::Qdd(j) => get(env.qdd, j),
                     Var::Tau(j) => get(env.tau, j),
+                    Var::Param(k) => env.params.get(k as usize).copied().unwrap_or(0.0),
                     Var::Sin(j) => (get(env.q, j) + graph.angle_offset(j)).sin(),
                     Var::Cos(j) => (get(env.q, j) + graph.angle_offset(j)).cos(),
                 },

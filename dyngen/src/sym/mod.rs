@@ -65,6 +65,9 @@ pub enum Var {
     Sin(u8),
     /// cos(q_j + offset_j).
     Cos(u8),
+    /// A parameter of the model (a named value of the robot file, in a symbolic model): a
+    /// constant that stays a symbol.
+    Param(u16),
 }
 
 /// One canonical node.

@@ -14,6 +14,8 @@ use crate::sym::{Graph, Id, Node, Var};
 /// A factor of a monomial.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Atom {
+    /// A parameter of a symbolic model; first, so that a monomial reads `m2*l1*l2*c2`.
+    Param(u16),
     /// sin of the sum of the angles of the joints in the mask.
     Sin(u64),
     /// cos of the sum of the angles of the joints in the mask.
@@ -204,6 +206,7 @@ pub fn expand(g: &Graph, roots: &[Id], cap: usize) -> Vec<Option<Poly>> {
                 Var::Qd(j) => Atom::Qd(j),
                 Var::Qdd(j) => Atom::Qdd(j),
                 Var::Tau(j) => Atom::Tau(j),
+                Var::Param(k) => Atom::Param(k),
             })),
             Node::Add(terms, k) => {
                 let parts: Option<Vec<(Poly, f64)>> =

@@ -110,6 +110,8 @@ pub fn parse_urdf(src: &str, file: &str, options: &UrdfOptions) -> Result<Robot,
         source: file.to_string(),
         convention: None,
         gravity: options.gravity,
+        symbolic_gravity: None,
+        parameters: Vec::new(),
         joints: chain.joints,
         tip: chain.tip,
         warnings: cx.warnings,
@@ -450,6 +452,7 @@ impl<'u> Tree<'u> {
                 actuator: Default::default(),
                 friction: JointFriction { viscous: joint.damping, coulomb: joint.friction },
                 location: Some(crate::error::line_col(cx.src, joint.at)),
+                symbolic: None,
             });
         }
         if joints.is_empty() {

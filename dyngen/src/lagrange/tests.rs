@@ -1,0 +1,192 @@
+//! The stages on one- and two-joint robots: every form of an output against the others and
+//! against closed forms, evaluated in the graph.
+
+use super::Model;
+use crate::sym::{Env, Evaluator, Id};
+
+const PENDULUM: &str = r#"
+name = "pendulum"
+dh = "standard"
+gravity = [0, -9.81, 0]
+[[joints]]
+type = "revolute"
+a = 0.8
+alpha = 0
+d = 0
+mass = 1.5
+com = [0, 0, 0]
+inertia = { xx = 0, yy = 0, zz = 0 }
+"#;
+
+/// The lecture's planar arm (m1 = 2, m2 = 1.5, l1 = 1, l2 = 0.8), with a motor on joint 2.
+const PLANAR: &str = r#"
+name = "planar"
+dh = "standard"
+gravity = [0, -9.81, 0]
+[[joints]]
+type = "revolute"
+a = 1.0
+alpha = 0
+d = 0
+mass = 2.0
+com = [-0.5, 0, 0]
+shape = { type = "rod", axis = "x", length = 1.0 }
+[[joints]]
+type = "revolute"
+a = 0.8
+alpha = 0
+d = 0
+mass = 1.5
+com = [-0.4, 0, 0]
+shape = { type = "rod", axis = "x", length = 0.8 }
+actuator = { rotor_inertia = 1e-4, gear_ratio = 20, viscous = 1e-3, coulomb = [0.2, -0.1] }
+"#;
+
+fn model(src: &str) -> Model {
+    Model::new(&crate::parse(src, "robot.toml").unwrap())
+}
+
+fn flat(m: Vec<Vec<Id>>) -> Vec<Id> {
+    m.into_iter().flatten().collect()
+}
+
+/// The values of `roots` at (q, qd).
+fn values(m: &Model, roots: &[Id], q: &[f64], qd: &[f64]) -> Vec<f64> {
+    Evaluator::new(&m.graph, roots).eval(&m.graph, &Env { q, qd, ..Env::default() })
+}
+
+fn close(a: &[f64], b: &[f64], what: &str) {
+    assert_eq!(a.len(), b.len(), "{what}");
+    for (x, y) in a.iter().zip(b) {
+        assert!((x - y).abs() <= 1e-12 * y.abs().max(1.0), "{what}: {a:?} vs {b:?}");
+    }
+}
+
+const STATES: [([f64; 2], [f64; 2]); 3] =
+    [([0.3, -1.1], [0.7, 2.0]), ([2.5, 0.4], [-1.3, 0.2]), ([-0.9, 3.0], [0.0, -0.8])];
+
+#[test]
+fn the_pendulums_stages() {
+    let mut m = model(PENDULUM);
+    // D is the constant m L^2 in both forms, and K = D qd^2 / 2 in both.
+    for d in [m.mass_matrix(), m.mass_matrix_crba()] {
+        let v = m.graph.as_const(d[0][0]).expect("a constant");
+        assert!((v - 1.5 * 0.64).abs() < 1e-15);
+    }
+    for (q, qd) in STATES {
+        let (q, qd) = ([q[0]], [qd[0]]);
+        let roots = [m.gravity()[0], m.gravity_rne()[0], m.kinetic_energy(), m.kinetic_energy_rne(), m.momentum()[0]];
+        let v = values(&m, &roots, &q, &qd);
+        let g = 1.5 * 9.81 * 0.8 * q[0].cos();
+        close(&v, &[g, g, 0.5 * 0.96 * qd[0] * qd[0], 0.5 * 0.96 * qd[0] * qd[0], 0.96 * qd[0]], "G, K, p");
+        // One joint: no Coriolis terms in any form.
+        let c = [flat(m.coriolis_matrix()), flat(m.coriolis_matrix_spatial()), flat(m.coriolis_matrix_momentum())];
+        for form in c {
+            close(&values(&m, &form, &q, &qd), &[0.0], "C");
+        }
+    }
+}
+
+#[test]
+fn the_planar_arms_forms_agree() {
+    let mut m = model(PLANAR);
+    let forms: Vec<(&str, Vec<Id>, Vec<Id>)> = vec![
+        ("D", flat(m.mass_matrix()), flat(m.mass_matrix_crba())),
+        (
+            "c",
+            m.christoffel().into_iter().flatten().flatten().collect(),
+            m.christoffel_spatial().into_iter().flatten().flatten().collect(),
+        ),
+        ("C", flat(m.coriolis_matrix()), flat(m.coriolis_matrix_spatial())),
+        ("C momentum", flat(m.coriolis_matrix()), flat(m.coriolis_matrix_momentum())),
+        ("C qd", m.coriolis(), m.coriolis_rne()),
+        ("G", m.gravity(), m.gravity_rne()),
+        ("K", vec![m.kinetic_energy()], vec![m.kinetic_energy_rne()]),
+        ("qdd", m.forward_dynamics(), m.forward_dynamics_crba()),
+        (
+            "pose",
+            m.end_effector_pose().into_iter().flatten().collect(),
+            m.end_effector_pose_recursive().into_iter().flatten().collect(),
+        ),
+        ("J", flat(m.jacobian()), flat(m.jacobian_recursive())),
+    ];
+    for (q, qd) in STATES {
+        for (what, a, b) in &forms {
+            let env = Env { q: &q, qd: &qd, qdd: &[0.4, -0.2], tau: &[1.0, -2.0], ..Env::default() };
+            let (va, vb) =
+                (Evaluator::new(&m.graph, a).eval(&m.graph, &env), Evaluator::new(&m.graph, b).eval(&m.graph, &env));
+            close(&va, &vb, what);
+        }
+        // p = D qd.
+        let (d, p) = (flat(m.mass_matrix()), m.momentum());
+        let (dv, pv) = (values(&m, &d, &q, &qd), values(&m, &p, &q, &qd));
+        close(&pv, &[dv[0] * qd[0] + dv[1] * qd[1], dv[2] * qd[0] + dv[3] * qd[1]], "p = D qd");
+    }
+}
+
+#[test]
+fn the_planar_arms_closed_forms() {
+    let mut m = model(PLANAR);
+    let (pose, jac) = (m.end_effector_pose(), flat(m.jacobian()));
+    let pose: Vec<Id> = pose.into_iter().flatten().collect();
+    let (friction, d) = (m.friction(), flat(m.mass_matrix()));
+    for (q, qd) in STATES {
+        let (c1, s1, c12, s12) = (q[0].cos(), q[0].sin(), (q[0] + q[1]).cos(), (q[0] + q[1]).sin());
+        let (x, y) = (c1 + 0.8 * c12, s1 + 0.8 * s12);
+        close(
+            &values(&m, &pose, &q, &qd),
+            &[c12, -s12, 0.0, x, s12, c12, 0.0, y, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+            "the tip frame",
+        );
+        // Rows vx, vy, vz, wx, wy, wz; columns the joints.
+        close(
+            &values(&m, &jac, &q, &qd),
+            &[-y, -0.8 * s12, x, 0.8 * c12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0],
+            "the Jacobian",
+        );
+        // The rotor adds N^2 J_m = 0.04 to d22; friction is N^2 B_m qd + |N| c(sign qd).
+        let dv = values(&m, &d, &q, &qd);
+        assert!((dv[3] - (1.5 * 0.64 / 3.0 + 0.04)).abs() < 1e-12, "{dv:?}");
+        let b = values(&m, &friction, &q, &qd);
+        let coulomb = if qd[1] > 0.0 {
+            20.0 * 0.2
+        } else if qd[1] < 0.0 {
+            -20.0 * 0.1
+        } else {
+            0.0
+        };
+        close(&b, &[0.0, 400.0 * 1e-3 * qd[1] + coulomb], "b");
+    }
+}
+
+#[test]
+fn the_symbolic_model_is_the_numeric_one_at_the_parameters_values() {
+    let src = PLANAR
+        .replace("gravity = [0, -9.81, 0]", "gravity = [0, -9.81, 0]\n[parameters]\nm2 = 1.5\nl2 = 0.8\nN = 20")
+        .replace("a = 0.8", "a = \"l2\"")
+        .replace("mass = 1.5", "mass = \"m2\"")
+        .replace("com = [-0.4, 0, 0]", "com = [\"-l2/2\", 0, 0]")
+        .replace("length = 0.8", "length = \"l2\"")
+        .replace("gear_ratio = 20", "gear_ratio = \"N\"");
+    let robot = crate::parse(&src, "robot.toml").unwrap();
+    let (mut numeric, mut symbolic) = (Model::new(&robot), Model::symbolic(&robot).unwrap());
+    let params = [1.5, 0.8, 20.0];
+    let outputs = |m: &mut Model| -> Vec<Id> {
+        let mut v = flat(m.mass_matrix());
+        v.extend(m.inverse_dynamics());
+        v.extend(m.gravity());
+        v.extend(m.friction());
+        v.push(m.potential_energy());
+        v
+    };
+    let (a, b) = (outputs(&mut numeric), outputs(&mut symbolic));
+    for (q, qd) in STATES {
+        let env = Env { q: &q, qd: &qd, qdd: &[0.4, -0.2], params: &params, ..Env::default() };
+        let va = Evaluator::new(&numeric.graph, &a).eval(&numeric.graph, &env);
+        let vb = Evaluator::new(&symbolic.graph, &b).eval(&symbolic.graph, &env);
+        close(&vb, &va, "symbolic and numeric");
+    }
+    // The symbols are in the expressions: D22 = m2 l2^2 / 3 + N^2 J_m is not a constant.
+    let d22 = symbolic.mass_matrix()[1][1];
+    assert!(symbolic.graph.as_const(d22).is_none());
+}
