@@ -347,9 +347,13 @@ impl Style {
     }
 
     fn poly(&self, p: &Poly) -> String {
-        let terms = p
-            .terms
-            .iter()
+        let mut monomials: Vec<(&poly::Mono, &f64)> = p.terms.iter().collect();
+        if self.fractions {
+            // In symbols, the terms free of q first, as the lecture writes D11.
+            monomials.sort_by_key(|(m, _)| m.iter().any(|(a, _)| !matches!(a, Atom::Param(_))));
+        }
+        let terms = monomials
+            .into_iter()
             .map(|(m, c)| {
                 let factors = m.iter().map(|(a, e)| self.power(self.atom(*a), *e)).collect();
                 (*c < 0.0, self.product(c.abs(), factors))
