@@ -13,6 +13,8 @@
 #include "pinocchio/algorithm/aba.hpp"
 #include "pinocchio/algorithm/crba.hpp"
 #include "pinocchio/algorithm/rnea.hpp"
+#include "pinocchio/algorithm/frames.hpp"
+#include "pinocchio/algorithm/jacobian.hpp"
 #include "pinocchio/algorithm/joint-configuration.hpp"
 #include "pinocchio/codegen/cppadcg-algo.hpp"
 
@@ -22,6 +24,7 @@ using namespace pinocchio;
 struct Robot {
   std::string name;
   Model model;
+  FrameIndex tip = 0;
   std::vector<Eigen::VectorXd> q, v, a, tau;
 };
 
@@ -61,6 +64,15 @@ static std::vector<Robot> read(const char * path) {
       else if (kind == "PZ") id = m.addJoint(parent, JointModelPZ(), placement, name);
       else id = m.addJoint(parent, JointModelRevoluteUnaligned(ax, ay, az), placement, name);
       m.appendBodyToJoint(id, inertia, SE3::Identity());
+    } else if (tag == "tip") {
+      Robot & r = robots.back();
+      JointIndex parent;
+      s >> parent;
+      double v[12];
+      for (double & x : v) s >> x;
+      Eigen::Matrix3d R;
+      R << v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8];
+      r.tip = r.model.addFrame(Frame("tip", parent, SE3(R, Eigen::Vector3d(v[9], v[10], v[11])), OP_FRAME));
     } else if (tag == "state") {
       Robot & r = robots.back();
       const int n = r.model.nv;
@@ -119,6 +131,15 @@ int main(int argc, char ** argv) {
     out("aba_native", time_ns(n, [&](size_t k) { aba(r.model, data, r.q[k], r.v[k], r.tau[k]); }));
     out("gravity_native", time_ns(n, [&](size_t k) { computeGeneralizedGravity(r.model, data, r.q[k]); }));
     out("coriolis_matrix_native", time_ns(n, [&](size_t k) { computeCoriolisMatrix(r.model, data, r.q[k], r.v[k]); }));
+    out("pose_native", time_ns(n, [&](size_t k) {
+      forwardKinematics(r.model, data, r.q[k]);
+      updateFramePlacements(r.model, data);
+    }));
+    Data::Matrix6x J(6, r.model.nv);
+    out("jacobian_native", time_ns(n, [&](size_t k) {
+      J.setZero();
+      computeFrameJacobian(r.model, data, r.q[k], r.tip, LOCAL_WORLD_ALIGNED, J);
+    }));
     Native<CodeGenRNEA<double>> rnea_cg(r.model, "rnea", "cg_rnea_" + r.name);
     rnea_cg.build();
     out("rnea_codegen", time_ns(n, [&](size_t k) { rnea_cg.evalFunction(r.q[k], r.v[k], r.a[k]); }));

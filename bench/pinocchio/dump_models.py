@@ -1,7 +1,7 @@
 """Dumps the UR5 and the Panda (fingers locked) as Pinocchio builds them from robots/*.urdf,
 in a plain format that bench.cpp rebuilds through Pinocchio's C++ API (calling the wheel's
 prebuilt URDF parser from code compiled with -march=native crashes: an Eigen alignment ABI
-mismatch). Also dumps 64 random states per robot."""
+mismatch), with the tip frame. Also dumps 64 random states per robot."""
 
 import sys
 
@@ -9,6 +9,8 @@ import numpy as np
 import pinocchio as pin
 
 ROBOTS = {"ur5": ("ur5.urdf", []), "panda": ("panda.urdf", ["panda_finger_joint1", "panda_finger_joint2"])}
+# The frame dyngen's end_effector_pose and jacobian are of (see tests/fixtures).
+TIPS = {"ur5": "wrist_3_link", "panda": "panda_hand"}
 
 
 def main(robots_dir):
@@ -36,6 +38,9 @@ def main(robots_dir):
             I = inertia.inertia
             values += [I[0, 0], I[0, 1], I[1, 1], I[0, 2], I[1, 2], I[2, 2]]
             print(f"joint {kind} {model.parents[i] } " + " ".join(repr(float(v)) for v in values))
+        tip = model.frames[model.getFrameId(TIPS[name])]
+        values = list(tip.placement.rotation.flatten()) + list(tip.placement.translation)
+        print(f"tip {tip.parentJoint} " + " ".join(repr(float(v)) for v in values))
         lo, hi = np.maximum(model.lowerPositionLimit, -np.pi), np.minimum(model.upperPositionLimit, np.pi)
         for _ in range(64):
             q = rng.uniform(lo, hi)

@@ -9,6 +9,8 @@ ROWS = [
     ("forward_dynamics", "aba_native", "aba_codegen"),
     ("gravity", "gravity_native", None),
     ("coriolis_matrix", "coriolis_matrix_native", None),
+    ("end_effector_pose", "pose_native", None),
+    ("jacobian", "jacobian_native", None),
 ]
 
 

@@ -159,3 +159,44 @@ impl std::fmt::Display for Ops {
         )
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sym::Mode;
+
+    #[test]
+    fn shared_nodes_are_bound_and_inputs_recorded() {
+        // r1 = (s1 + q2) qd1, r2 = (s1 + q2) qdd2: the sum is read twice, so it is bound; the
+        // products are read once and stay inline.
+        let mut g = Graph::new(vec![0.0; 2]);
+        let (s1, q2, qd1, qdd2) = (g.var(Var::Sin(0)), g.var(Var::Q(1)), g.var(Var::Qd(0)), g.var(Var::Qdd(1)));
+        let sum = g.in_mode(Mode::RECURSIVE, |g| g.add(s1, q2));
+        let (r1, r2) = g.in_mode(Mode::RECURSIVE, |g| (g.mul(sum, qd1), g.mul(sum, qdd2)));
+        let plan = schedule(&g, &[r1, r2]);
+        assert_eq!(plan.bound, vec![sum]);
+        assert_eq!(plan.atoms, vec![(0, true, false)], "the sine of joint 1 only");
+        assert_eq!(plan.reads, [0b11, 0b01, 0b10, 0], "q1 (through s1) and q2; qd1; qdd2");
+        assert_eq!(plan.latency[sum.index()], SIN_COS_LATENCY + 1);
+        assert_eq!(plan.latency[r1.index()], SIN_COS_LATENCY + 2);
+        // One join for the sum, one for each product; the sine once.
+        assert_eq!(estimate(&g, &[r1, r2]), 3 + 1);
+    }
+
+    #[test]
+    fn deep_expressions_are_bound_to_stay_shallow() {
+        // A chain of products nested deeper than MAX_INLINE_DEPTH gets a binding part way.
+        let mut g = Graph::new(vec![0.0]);
+        let q = g.var(Var::Q(0));
+        let mut e = q;
+        for k in 0..(2 * MAX_INLINE_DEPTH) {
+            e = g.in_mode(Mode::RECURSIVE, |g| {
+                let c = g.constant(1.0 + k as f64);
+                let sum = g.add(e, c);
+                g.mul(sum, q)
+            });
+        }
+        let plan = schedule(&g, &[e]);
+        assert!(!plan.bound.is_empty(), "a {}-deep expression is written in parts", 4 * MAX_INLINE_DEPTH);
+    }
+}
