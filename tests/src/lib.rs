@@ -463,3 +463,205 @@ pub fn test_robot(file: &str) -> Robot {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots").join(file);
     dyngen::load(&path, file).unwrap_or_else(|e| panic!("{e}"))
 }
+
+/// The standard parameters of a robot as identification writes them, computed here from the
+/// description: per body `[m, m c, I about the link frame's origin]` (`Ixx, Ixy, Iyy, Ixz, Iyz,
+/// Izz`, tensor elements), then per joint `[N^2 J_m, viscous, Coulomb for qd > 0, for qd < 0]`
+/// at the joint.
+pub fn standard_parameters(robot: &Robot) -> Vec<f64> {
+    let mut p = Vec::new();
+    for j in &robot.joints {
+        let l = &j.inertial;
+        let c = Vector3::from(l.com);
+        let ic = Matrix3::from_fn(|a, b| l.inertia[a][b]);
+        // Parallel axes: I_o = I_c + m (c.c 1 - c c^T).
+        let io = ic + l.mass * (Matrix3::identity() * c.dot(&c) - c * c.transpose());
+        p.extend([l.mass, l.mass * c.x, l.mass * c.y, l.mass * c.z]);
+        p.extend([io[(0, 0)], io[(0, 1)], io[(1, 1)], io[(0, 2)], io[(1, 2)], io[(2, 2)]]);
+    }
+    for j in &robot.joints {
+        let a = &j.actuator;
+        let n = a.gear_ratio;
+        p.extend([
+            n * n * a.rotor_inertia,
+            n * n * a.viscous + j.friction.viscous,
+            n.abs() * a.coulomb[0] + j.friction.coulomb,
+            n.abs() * a.coulomb[1] - j.friction.coulomb,
+        ]);
+    }
+    p
+}
+
+/// The same chain with random inertial and actuator data: masses in [0.5, 4) kg, centres of
+/// mass within 0.15 m of the link frame, inertias `R diag R^T` of random orientation, rotors,
+/// gears and friction of both signs' levels.
+pub fn randomize(robot: &Robot, rng: &mut Rng) -> Robot {
+    let mut r = robot.clone();
+    for j in &mut r.joints {
+        let axis = Vector3::new(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(0.1, 1.0));
+        let rot = nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(axis), rng.uniform(-3.0, 3.0));
+        let (a, b) = (rng.uniform(0.01, 0.1), rng.uniform(0.01, 0.1));
+        // Principal moments that satisfy the triangle inequality.
+        let diag = Matrix3::from_diagonal(&Vector3::new(a, b, rng.uniform((a - b).abs() + 0.001, a + b)));
+        let inertia = rot.matrix() * diag * rot.matrix().transpose();
+        j.inertial = dyngen::robot::Inertial {
+            mass: rng.uniform(0.5, 4.0),
+            com: [rng.uniform(-0.15, 0.15), rng.uniform(-0.15, 0.15), rng.uniform(-0.15, 0.15)],
+            inertia: std::array::from_fn(|x| std::array::from_fn(|y| inertia[(x, y)])),
+        };
+        let sign = if rng.uniform(0.0, 1.0) < 0.5 { -1.0 } else { 1.0 };
+        j.actuator = dyngen::robot::Actuator {
+            rotor_inertia: rng.uniform(0.0, 1e-4),
+            gear_ratio: sign * rng.uniform(10.0, 100.0),
+            viscous: rng.uniform(0.0, 1e-3),
+            coulomb: [rng.uniform(0.0, 0.05), -rng.uniform(0.0, 0.05)],
+            motor: None,
+        };
+        j.friction = dyngen::robot::JointFriction { viscous: rng.uniform(0.0, 0.5), coulomb: rng.uniform(0.0, 0.5) };
+    }
+    r
+}
+
+/// The robot with a rigid payload fixed to its last body (centre of mass and inertia about it
+/// in that body's link frame), merged into one body here.
+pub fn with_payload(robot: &Robot, mass: f64, com: [f64; 3], inertia: [[f64; 3]; 3]) -> Robot {
+    let mut r = robot.clone();
+    let l = &mut r.joints.last_mut().expect("a joint").inertial;
+    let (c1, c2) = (Vector3::from(l.com), Vector3::from(com));
+    let total = l.mass + mass;
+    let c = (l.mass * c1 + mass * c2) / total;
+    let shift = |m: f64, d: Vector3<f64>| m * (Matrix3::identity() * d.dot(&d) - d * d.transpose());
+    let i = Matrix3::from_fn(|a, b| l.inertia[a][b])
+        + Matrix3::from_fn(|a, b| inertia[a][b])
+        + shift(l.mass, c1 - c)
+        + shift(mass, c2 - c);
+    *l = dyngen::robot::Inertial {
+        mass: total,
+        com: [c.x, c.y, c.z],
+        inertia: std::array::from_fn(|a| std::array::from_fn(|b| i[(a, b)])),
+    };
+    r
+}
+
+/// Identification on a generated module `$m` for the robot `$robot`:
+/// - `PARAMS` are the file's standard parameters;
+/// - on robots with the same chain and random inertial and actuator data, `regressor * p`,
+///   `base_regressor * base_parameters(p)` and `inverse_dynamics_with(p)` equal the reference
+///   tau, and `mass_matrix_with`, `gravity_with`, `forward_dynamics_with` the reference's;
+/// - at `PARAMS` the three forms of tau equal `inverse_dynamics` to 1e-12 relative;
+/// - `add_payload` against the reference with the payload merged into the last body.
+#[macro_export]
+macro_rules! check_identification {
+    ($m:ident, $robot:expr, $states:expr) => {{
+        const N: usize = $m::DOF;
+        const P: usize = $m::NPARAMS;
+        let r = $robot;
+        assert_eq!(P, 14 * N);
+        assert_eq!($m::PARAM_NAMES.len(), P);
+        let own = $crate::standard_parameters(&r);
+        assert!($crate::rel_err(&$m::PARAMS, &own, $crate::FLOOR) < 1e-14, "PARAMS {:?} vs {own:?}", $m::PARAMS);
+        let mut rng = $crate::Rng::new(0x1d ^ N as u64);
+        let dot = |y: &[f64], p: &[f64]| -> f64 { y.iter().zip(p).map(|(a, b)| a * b).sum() };
+        let states = |rng: &mut $crate::Rng| -> ([f64; N], [f64; N], [f64; N], [f64; N]) {
+            let q: [f64; N] = rng.positions(&r).try_into().unwrap();
+            let qd: [f64; N] = rng.vec(N, -2.0, 2.0).try_into().unwrap();
+            let qdd: [f64; N] = rng.vec(N, -3.0, 3.0).try_into().unwrap();
+            let tau: [f64; N] = rng.vec(N, -20.0, 20.0).try_into().unwrap();
+            (q, qd, qdd, tau)
+        };
+        for _ in 0..3 {
+            let other = $crate::randomize(&r, &mut rng);
+            let p: [f64; P] = $crate::standard_parameters(&other).try_into().unwrap();
+            let beta = $m::base_parameters(&p);
+            for _ in 0..$states {
+                let (q, qd, qdd, tau) = states(&mut rng);
+                let tau_ref = $crate::inverse_dynamics(&other, &q, &qd, &qdd);
+                let y = $m::regressor(&q, &qd, &qdd);
+                let yb = $m::base_regressor(&q, &qd, &qdd);
+                let full: Vec<f64> = y.iter().map(|row| dot(row, &p)).collect();
+                let base: Vec<f64> = yb.iter().map(|row| dot(row, &beta)).collect();
+                let tol = $crate::TOL;
+                assert!(
+                    $crate::rel_err(&full, tau_ref.as_slice(), $crate::FLOOR) < tol,
+                    "Y p at {q:?}: {full:?} vs {tau_ref}"
+                );
+                assert!(
+                    $crate::rel_err(&base, tau_ref.as_slice(), $crate::FLOOR) < tol,
+                    "Y_B beta at {q:?}: {base:?} vs {tau_ref}"
+                );
+                let with = $m::inverse_dynamics_with(&p, &q, &qd, &qdd);
+                assert!($crate::rel_err(&with, tau_ref.as_slice(), $crate::FLOOR) < tol, "tau_with at {q:?}");
+                let d: Vec<f64> = $m::mass_matrix_with(&p, &q).iter().flatten().copied().collect();
+                let d_ref: Vec<f64> = $crate::mass_matrix(&other, &q).transpose().iter().copied().collect();
+                assert!($crate::rel_err(&d, &d_ref, $crate::FLOOR) < tol, "D_with at {q:?}");
+                let g_ref = $crate::gravity(&other, &q);
+                assert!(
+                    $crate::rel_err(&$m::gravity_with(&p, &q), g_ref.as_slice(), $crate::FLOOR) < tol,
+                    "G_with at {q:?}"
+                );
+                let fd_ref = $crate::forward_dynamics(&other, &q, &qd, &tau);
+                let fd = $m::forward_dynamics_with(&p, &q, &qd, &tau);
+                assert!(
+                    $crate::rel_err(&fd, fd_ref.as_slice(), $crate::FLOOR) < 1e3 * tol,
+                    "qdd_with at {q:?}: {fd:?} vs {fd_ref}"
+                );
+            }
+        }
+        // At the robot's own parameters, all three forms are the baked tau.
+        let beta = $m::base_parameters(&$m::PARAMS);
+        for _ in 0..$states {
+            let (q, qd, qdd, _) = states(&mut rng);
+            let tau = $m::inverse_dynamics(&q, &qd, &qdd);
+            let scale = tau.iter().fold(1e-3f64, |a, t| a.max(t.abs()));
+            let y = $m::regressor(&q, &qd, &qdd);
+            let yb = $m::base_regressor(&q, &qd, &qdd);
+            let with = $m::inverse_dynamics_with(&$m::PARAMS, &q, &qd, &qdd);
+            for i in 0..N {
+                let (full, base) = (dot(&y[i], &$m::PARAMS), dot(&yb[i], &beta));
+                for (what, v) in [("Y PARAMS", full), ("Y_B beta", base), ("tau_with", with[i])] {
+                    assert!((v - tau[i]).abs() <= 1e-12 * scale, "{what} at {q:?}, joint {i}: {v} vs {}", tau[i]);
+                }
+            }
+        }
+        // A payload on the last body.
+        let (mass, com, inertia) =
+            (2.3, [0.02, -0.04, 0.09], [[0.02, 0.001, -0.003], [0.001, 0.017, 0.002], [-0.003, 0.002, 0.011]]);
+        let loaded = $m::add_payload(&$m::PARAMS, mass, &com, &inertia);
+        let other = $crate::with_payload(&r, mass, com, inertia);
+        for _ in 0..$states {
+            let (q, qd, qdd, _) = states(&mut rng);
+            let tau_ref = $crate::inverse_dynamics(&other, &q, &qd, &qdd);
+            let with = $m::inverse_dynamics_with(&loaded, &q, &qd, &qdd);
+            assert!($crate::rel_err(&with, tau_ref.as_slice(), $crate::FLOOR) < $crate::TOL, "payload at {q:?}");
+        }
+    }};
+}
+
+/// The numerical rank of a module's regressor stacked over 200 random states, by SVD, and the
+/// ratio of the singular values either side of the rank (the gap it is read from).
+#[macro_export]
+macro_rules! regressor_rank {
+    ($m:ident, $robot:expr) => {{
+        const N: usize = $m::DOF;
+        let r = $robot;
+        let mut rng = $crate::Rng::new(200);
+        let states = 200;
+        let mut w = $crate::nalgebra::DMatrix::<f64>::zeros(N * states, $m::NPARAMS);
+        for s in 0..states {
+            let q: [f64; N] = rng.positions(&r).try_into().unwrap();
+            let qd: [f64; N] = rng.vec(N, -2.0, 2.0).try_into().unwrap();
+            let qdd: [f64; N] = rng.vec(N, -3.0, 3.0).try_into().unwrap();
+            let y = $m::regressor(&q, &qd, &qdd);
+            for i in 0..N {
+                for k in 0..$m::NPARAMS {
+                    w[(s * N + i, k)] = y[i][k];
+                }
+            }
+        }
+        let mut sv: Vec<f64> = w.svd(false, false).singular_values.iter().copied().collect();
+        sv.sort_by(|a, b| b.total_cmp(a));
+        let rank = sv.iter().filter(|&&s| s > 1e-9 * sv[0]).count();
+        let gap = if rank < sv.len() { sv[rank - 1] / sv[rank].max(1e-300) } else { f64::INFINITY };
+        (rank, gap)
+    }};
+}

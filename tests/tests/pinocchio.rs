@@ -1,5 +1,7 @@
 //! The URDF robots against Pinocchio 4.1: M, G, C qd, tau, qdd, both energies, the tip
-//! frame's pose and its Jacobian from the committed fixture `tests/fixtures/pinocchio.json` (made by `make_pinocchio_fixture.py`).
+//! frame's pose and its Jacobian, the joint torque regressor, and tau and M with a payload on the
+//! last body, from the committed fixture `tests/fixtures/pinocchio.json` (made by
+//! `make_pinocchio_fixture.py`).
 //! Relative error <= 1e-10. Pinocchio's tau has no friction, so ours is compared less b(qd).
 
 use dyngen_tests::rel_err;
@@ -38,6 +40,12 @@ macro_rules! against_pinocchio {
             let states = robot["states"].as_array().unwrap();
             assert!(states.len() >= 20);
             let arr = |v: &serde_json::Value| -> [f64; N] { vec(v).try_into().unwrap() };
+            let payload = &robot["payload"];
+            let com: [f64; 3] = vec(&payload["com"]).try_into().unwrap();
+            let rows: Vec<[f64; 3]> =
+                payload["inertia"].as_array().unwrap().iter().map(|r| vec(r).try_into().unwrap()).collect();
+            let inertia: [[f64; 3]; 3] = rows.try_into().unwrap();
+            let loaded = $m::add_payload(&$m::PARAMS, payload["mass"].as_f64().unwrap(), &com, &inertia);
             for s in states {
                 let (q, v, a) = (arr(&s["q"]), arr(&s["v"]), arr(&s["a"]));
                 let m: Vec<f64> = s["M"].as_array().unwrap().iter().flat_map(vec).collect();
@@ -63,6 +71,18 @@ macro_rules! against_pinocchio {
                 let jac: Vec<f64> = s["jacobian"].as_array().unwrap().iter().flat_map(vec).collect();
                 let ours: Vec<f64> = $m::jacobian(&q).iter().flatten().copied().collect();
                 assert!(rel_err(&ours, &jac, FLOOR) < TOL, "jacobian at {q:?}: {ours:?} vs {jac:?}");
+                // The regressor's body columns are Pinocchio's, in its order.
+                let reg: Vec<f64> = s["regressor"].as_array().unwrap().iter().flat_map(vec).collect();
+                let ours: Vec<f64> = $m::regressor(&q, &v, &a).iter().flat_map(|row| row[..10 * N].to_vec()).collect();
+                assert!(rel_err(&ours, &reg, FLOOR) < TOL, "regressor at {q:?}: {}", rel_err(&ours, &reg, FLOOR));
+                // With the payload, at run time: tau (less friction) and M.
+                let b = $m::friction(&v);
+                let tau: Vec<f64> =
+                    $m::inverse_dynamics_with(&loaded, &q, &v, &a).iter().zip(&b).map(|(t, b)| t - b).collect();
+                assert!(rel_err(&tau, &vec(&s["tau_payload"]), FLOOR) < TOL, "tau with the payload at {q:?}");
+                let m: Vec<f64> = s["M_payload"].as_array().unwrap().iter().flat_map(vec).collect();
+                let ours: Vec<f64> = $m::mass_matrix_with(&loaded, &q).iter().flatten().copied().collect();
+                assert!(rel_err(&ours, &m, FLOOR) < TOL, "M with the payload at {q:?}");
             }
         }
     };

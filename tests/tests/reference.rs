@@ -126,3 +126,39 @@ fn nalgebra_variants_agree_with_arrays() {
     let (q2, qd2) = puma560::rk4_step(&q, &qd, &[0.0; 6], 1e-3);
     assert_eq!((q1.as_slice(), qd1.as_slice()), (&q2[..], &qd2[..]));
 }
+
+macro_rules! identify {
+    ($test:ident, $m:ident, $file:expr) => {
+        #[test]
+        fn $test() {
+            dyngen_tests::check_identification!($m, robot($file), 20);
+        }
+    };
+}
+
+identify!(pendulum_identification, pendulum, "pendulum.toml");
+identify!(planar2_identification, planar2, "planar2.toml");
+identify!(puma560_identification, puma560, "puma560.toml");
+identify!(stanford_identification, stanford, "stanford.toml");
+identify!(ur5_identification, ur5, "ur5.urdf");
+identify!(panda_identification, panda, "panda.urdf");
+identify!(testarm_identification, testarm, "testarm.urdf");
+
+/// NBASE is the regressor's rank, computed here independently by SVD over 200 states, with a
+/// clear gap below it.
+macro_rules! rank {
+    ($test:ident, $m:ident, $file:expr) => {
+        #[test]
+        fn $test() {
+            let (rank, gap) = dyngen_tests::regressor_rank!($m, robot($file));
+            assert_eq!($m::NBASE, rank, "NBASE against the SVD rank");
+            assert!(gap > 1e4, "singular values either side of the rank differ by {gap:e} only");
+        }
+    };
+}
+
+rank!(puma560_base_parameter_count, puma560, "puma560.toml");
+rank!(stanford_base_parameter_count, stanford, "stanford.toml");
+rank!(ur5_base_parameter_count, ur5, "ur5.urdf");
+rank!(panda_base_parameter_count, panda, "panda.urdf");
+rank!(testarm_base_parameter_count, testarm, "testarm.urdf");

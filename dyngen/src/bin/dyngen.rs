@@ -85,6 +85,20 @@ enum Command {
         #[command(flatten)]
         chain: Chain,
     },
+    /// The standard inertial and actuator parameters with their values, then the base
+    /// parameters: the combinations the joint torques determine, as identification estimates them.
+    Params {
+        /// The robot file (.toml or .urdf).
+        file: PathBuf,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = FormatArg::Text)]
+        format: FormatArg,
+        /// Print JSON instead of text.
+        #[arg(long, conflicts_with = "format")]
+        json: bool,
+        #[command(flatten)]
+        chain: Chain,
+    },
     /// Operation counts per function, generation time per stage, and the joints each d_ij depends on.
     Stats {
         /// The robot file (.toml or .urdf).
@@ -220,6 +234,16 @@ fn run(command: Command) -> Result<String, Failure> {
             };
             text::render(&mut model, &term, format, precision as usize).map_err(Failure::Usage)
         }
+        Command::Params { file, format, json, chain } => {
+            let (robot, _) = load(&file, &chain)?;
+            let mut model = Model::new(&robot);
+            model.check_regular().map_err(Failure::Invalid)?;
+            let format = match format {
+                FormatArg::Text => Format::Text,
+                FormatArg::Latex => Format::Latex,
+            };
+            Ok(params(&mut model, format, json))
+        }
         Command::Stats { file, json, chain } => {
             let (robot, parse_ms) = load(&file, &chain)?;
             let t0 = Instant::now();
@@ -306,6 +330,76 @@ fn run(command: Command) -> Result<String, Failure> {
             Ok(out)
         }
     }
+}
+
+/// The `params` report.
+fn params(model: &mut Model, format: Format, json: bool) -> String {
+    let base = model.base_parameters();
+    let standard = model.description.standard.clone();
+    let value =
+        |b: &dyngen::lagrange::base::BaseParameter| b.terms.iter().map(|&(k, c)| c * standard[k].1).sum::<f64>();
+    let mut out = String::new();
+    if json {
+        let doc = serde_json::json!({
+            "robot": model.description.source,
+            "standard": standard.iter().map(|(n, v)| serde_json::json!({"name": n, "value": v})).collect::<Vec<_>>(),
+            "base": base.params.iter().map(|b| serde_json::json!({
+                "name": b.name,
+                "value": value(b),
+                "terms": b.terms.iter().map(|&(k, c)| serde_json::json!({"parameter": standard[k].0, "coefficient": c})).collect::<Vec<_>>(),
+            })).collect::<Vec<_>>(),
+            "unidentifiable": base.unidentifiable.iter().map(|&k| &standard[k].0).collect::<Vec<_>>(),
+        });
+        let _ = writeln!(out, "{}", serde_json::to_string_pretty(&doc).expect("JSON values serialise"));
+        return out;
+    }
+    let n = (standard.len(), base.params.len());
+    match format {
+        Format::Text => {
+            let _ = writeln!(out, "{}: {} standard parameters, {} base parameters", model.description.source, n.0, n.1);
+            let _ = writeln!(out, "\nstandard parameters (link frames; I about the frame origin):");
+            for (k, (name, v)) in standard.iter().enumerate() {
+                let _ = writeln!(out, "  {:>3}  {:<6} {}", k + 1, name, text::number(*v, 6));
+            }
+            let _ = writeln!(out, "\nbase parameters:");
+            for (k, b) in base.params.iter().enumerate() {
+                let _ = writeln!(out, "  {:>3}  {:>12}  {}", k + 1, text::number(value(b), 6), b.name);
+            }
+            let none: Vec<&str> = base.unidentifiable.iter().map(|&k| standard[k].0.as_str()).collect();
+            let _ = writeln!(
+                out,
+                "\nno effect on the torques: {}",
+                if none.is_empty() { "none".into() } else { none.join(", ") }
+            );
+        }
+        Format::Latex => {
+            let _ =
+                writeln!(out, "% {}: {} standard parameters, {} base parameters", model.description.source, n.0, n.1);
+            let _ = writeln!(out, "\\begin{{align*}}");
+            let lines: Vec<String> = base
+                .params
+                .iter()
+                .enumerate()
+                .map(|(k, b)| {
+                    let terms: Vec<(String, String)> = b
+                        .terms
+                        .iter()
+                        .zip(&b.coefficients)
+                        .map(|(&(s, _), c)| (c.clone(), standard[s].0.clone()))
+                        .collect();
+                    format!(
+                        "\\beta_{{{}}} &= {} = {}",
+                        k + 1,
+                        text::latex_combination(&terms),
+                        text::number(value(b), 6)
+                    )
+                })
+                .collect();
+            let _ = writeln!(out, "{}", lines.join(" \\\\\n"));
+            let _ = writeln!(out, "\\end{{align*}}");
+        }
+    }
+    out
 }
 
 fn summary(robot: &Robot) -> String {

@@ -18,6 +18,28 @@ pub fn constants(robot_name: &str, names: &[String]) -> TokenStream {
     }
 }
 
+/// The standard parameters (names and this robot's values) and the base parameters' names.
+pub fn parameter_constants(standard: &[(String, f64)], base: &[String]) -> TokenStream {
+    let (np, nb) = (Literal::usize_unsuffixed(standard.len()), Literal::usize_unsuffixed(base.len()));
+    let names = standard.iter().map(|(n, _)| n);
+    let values = standard.iter().map(|(_, v)| rust::float_signed(*v));
+    quote! {
+        /// The number of standard parameters: ten per body, then four per joint.
+        pub const NPARAMS: usize = #np;
+        /// The standard parameters: per body `[m, mx, my, mz, Ixx, Ixy, Iyy, Ixz, Iyz, Izz]`
+        /// (first moments `m c` and the inertia about the link frame's origin, in the link
+        /// frame; products of inertia as tensor elements), then per joint `[Ia, fv, fcp, fcn]`
+        /// (reflected rotor inertia, viscous coefficient, Coulomb levels for qd > 0 and qd < 0).
+        pub const PARAM_NAMES: [&str; NPARAMS] = [#(#names),*];
+        /// This robot's own standard parameters.
+        pub const PARAMS: [f64; NPARAMS] = [#(#values),*];
+        /// The number of base parameters: the rank of the regressor over generic states.
+        pub const NBASE: usize = #nb;
+        /// The base parameters, each written as the combination of standard parameters it is.
+        pub const BASE_PARAM_NAMES: [&str; NBASE] = [#(#base),*];
+    }
+}
+
 /// The DC-motor constants, per joint.
 pub fn motor_constants(motors: &[MotorConstants]) -> TokenStream {
     let gain = motors.iter().map(|m| rust::float_signed(m.gain));

@@ -1,5 +1,5 @@
 //! The functions written in Rust over other outputs: integrators over `forward_dynamics` and
-//! the DC-motor functions. Allocation-free, no dependency.
+//! the DC-motor functions, and the payload helper. Allocation-free, no dependency.
 
 use proc_macro2::TokenStream;
 use quote::quote;
@@ -61,5 +61,22 @@ pub fn forward_dynamics_voltage() -> TokenStream {
     quote! {
         let tau: [f64; DOF] = ::core::array::from_fn(|i| MOTOR_GAIN[i] * volts[i] - MOTOR_DAMPING[i] * qd[i]);
         forward_dynamics(q, qd, &tau)
+    }
+}
+
+/// The last body's ten parameters `[m, m c, I about the origin]` plus the payload's, by the
+/// parallel-axis theorem: `I_o += I_c + m (|c|^2 1 - c c^T)`.
+pub fn add_payload() -> TokenStream {
+    quote! {
+        let (m, c, ic) = (mass, com, inertia_about_com);
+        let cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+        let io = |a: usize, b: usize| ic[a][b] + m * (if a == b { cc } else { 0.0 } - c[a] * c[b]);
+        let add = [m, m * c[0], m * c[1], m * c[2], io(0, 0), io(0, 1), io(1, 1), io(0, 2), io(1, 2), io(2, 2)];
+        let mut out = *p;
+        let last = 10 * (DOF - 1);
+        for (k, v) in add.iter().enumerate() {
+            out[last + k] += v;
+        }
+        out
     }
 }

@@ -4,40 +4,35 @@
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
-use super::outputs::{Body, Form, Needs, OUTPUTS, Output, Shape, parameters, rust_type};
+use super::outputs::{Body, Dim, DimNames, Form, Needs, OUTPUTS, Output, Shape, Sizes, Which, parameters, rust_type};
 use super::{FnStats, Module, Options, header, integrators, nalgebra, program, rust};
 use crate::lagrange::Model;
 
 /// Nests a flat list of results into array literals of the given shape.
-fn nest(shape: Shape, dof: usize, flat: &mut std::vec::IntoIter<TokenStream>) -> TokenStream {
-    let dim = |d: super::outputs::Dim| match d {
-        super::outputs::Dim::Dof => dof,
-        super::outputs::Dim::Fixed(k) => k,
-    };
+fn nest(shape: Shape, sizes: &Sizes, flat: &mut std::vec::IntoIter<TokenStream>) -> TokenStream {
     let take = |flat: &mut std::vec::IntoIter<TokenStream>, n: usize| -> Vec<TokenStream> { flat.take(n).collect() };
     match shape {
         Shape::Scalar => flat.next().expect("one result"),
         Shape::Vector(n) => {
-            let v = take(flat, dim(n));
+            let v = take(flat, sizes.of(n));
             quote!([#(#v),*])
         }
         Shape::Matrix(r, c) => {
-            let rows: Vec<TokenStream> = (0..dim(r))
+            let rows: Vec<TokenStream> = (0..sizes.of(r))
                 .map(|_| {
-                    let v = take(flat, dim(c));
+                    let v = take(flat, sizes.of(c));
                     quote!([#(#v),*])
                 })
                 .collect();
             quote!([#(#rows),*])
         }
         Shape::Tensor3 => {
-            let planes: Vec<TokenStream> = (0..dof)
-                .map(|_| nest(Shape::Matrix(super::outputs::Dim::Dof, super::outputs::Dim::Dof), dof, flat))
-                .collect();
+            let planes: Vec<TokenStream> =
+                (0..sizes.dof).map(|_| nest(Shape::Matrix(Dim::Dof, Dim::Dof), sizes, flat)).collect();
             quote!([#(#planes),*])
         }
         Shape::Tuple(parts) => {
-            let parts: Vec<TokenStream> = parts.iter().map(|p| nest(*p, dof, flat)).collect();
+            let parts: Vec<TokenStream> = parts.iter().map(|p| nest(*p, sizes, flat)).collect();
             quote!((#(#parts),*))
         }
     }
@@ -63,10 +58,14 @@ pub fn derive(model: &mut Model) {
 pub fn module(model: &mut Model, options: &Options) -> Module {
     let desc = model.description.clone();
     let mut tokens = header::constants(&desc.name, &desc.joint_names);
+    let base = model.base_parameters();
+    let base_names: Vec<String> = base.params.iter().map(|b| b.name.clone()).collect();
+    tokens.extend(header::parameter_constants(&desc.standard, &base_names));
     if let Some(motors) = &desc.motors {
         tokens.extend(header::motor_constants(motors));
     }
-    let dof_type = quote!(DOF);
+    let sizes = Sizes { dof: model.dof, params: desc.standard.len(), base: base.kept.len() };
+    let dof_type = DimNames::module();
     let mut stats = Vec::new();
     let outputs = present(model);
     for o in &outputs {
@@ -76,10 +75,14 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
         match o.body {
             Body::Graph(forms) => {
                 let forms = forms(model);
-                let (body, form) = cheapest(&model.graph, forms);
-                debug_assert_eq!(body.results.len(), o.shape.len(model.dof), "{}", o.name);
+                let graph = match o.model {
+                    Which::Baked => &model.graph,
+                    Which::Runtime => &model.runtime().graph,
+                };
+                let (body, form) = cheapest(graph, forms);
+                debug_assert_eq!(body.results.len(), o.shape.len(&sizes), "{}", o.name);
                 let params = parameters(o.args, &dof_type, |a| !body.reads(a));
-                let result = nest(o.shape, model.dof, &mut body.results.clone().into_iter());
+                let result = nest(o.shape, &sizes, &mut body.results.clone().into_iter());
                 let stmts = &body.stmts;
                 let ops = format!(" Cost: {}.", body.ops);
                 // Constants such as 0.7071067811865476 are exact values of snapped angles'

@@ -3,11 +3,13 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
-use super::outputs::{Dim, Output, Shape};
+use super::outputs::{ArgType, Dim, Output, Shape};
 
 fn dim(d: Dim) -> TokenStream {
     match d {
         Dim::Dof => quote!(DOF),
+        Dim::Params => quote!(NPARAMS),
+        Dim::Base => quote!(NBASE),
         Dim::Fixed(k) => {
             let k = Literal::usize_unsuffixed(k);
             quote!(#k)
@@ -46,11 +48,23 @@ pub fn items(outputs: &[&Output]) -> TokenStream {
         let name = format_ident!("{}", o.name);
         let params = o.args.iter().map(|a| {
             let n = format_ident!("{}", a.name());
-            if a.is_array() { quote!(#n: &Vector) } else { quote!(#n: f64) }
+            match a.ty() {
+                ArgType::Scalar => quote!(#n: f64),
+                ArgType::Array(Dim::Dof) => quote!(#n: &Vector),
+                ArgType::Array(d) => {
+                    let d = dim(d);
+                    quote!(#n: &::nalgebra::SVector<f64, #d>)
+                }
+                ArgType::Matrix3 => quote!(#n: &::nalgebra::Matrix3<f64>),
+            }
         });
         let call_args = o.args.iter().map(|a| {
             let n = format_ident!("{}", a.name());
-            if a.is_array() { quote!(&arr(#n)) } else { quote!(#n) }
+            match a.ty() {
+                ArgType::Scalar => quote!(#n),
+                ArgType::Array(_) => quote!(&::core::array::from_fn(|i| #n[i])),
+                ArgType::Matrix3 => quote!(&::core::array::from_fn(|i| ::core::array::from_fn(|j| #n[(i, j)]))),
+            }
         });
         let (ret, value) = convert(o.shape, quote!(super::#name(#(#call_args),*)));
         let doc = match o.shape {
@@ -68,15 +82,12 @@ pub fn items(outputs: &[&Output]) -> TokenStream {
     quote! {
         /// The same functions over nalgebra's fixed-size types.
         pub mod na {
-            use super::DOF;
+            #[allow(unused_imports)]
+            use super::{DOF, NBASE, NPARAMS};
             /// A joint-space vector.
             pub type Vector = ::nalgebra::SVector<f64, DOF>;
             /// A joint-space matrix.
             pub type Matrix = ::nalgebra::SMatrix<f64, DOF, DOF>;
-            #[allow(dead_code)]
-            fn arr(v: &Vector) -> [f64; DOF] {
-                ::core::array::from_fn(|i| v[i])
-            }
             #[allow(dead_code)]
             fn mat(m: [[f64; DOF]; DOF]) -> Matrix {
                 Matrix::from_fn(|i, j| m[i][j])

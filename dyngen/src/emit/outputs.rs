@@ -13,6 +13,8 @@ use crate::sym::Id;
 /// An argument of an emitted function.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Arg {
+    /// `p: &[f64; NPARAMS]`, the standard parameters (see [`crate::lagrange::regressor`]).
+    P,
     /// `q: &[f64; DOF]`, joint positions.
     Q,
     /// `qd: &[f64; DOF]`, joint velocities.
@@ -25,24 +27,51 @@ pub enum Arg {
     Volts,
     /// `dt: f64`, a time step.
     Dt,
+    /// `mass: f64`, a payload's mass.
+    Mass,
+    /// `com: &[f64; 3]`, a payload's centre of mass.
+    Com,
+    /// `inertia_about_com: &[[f64; 3]; 3]`, a payload's inertia tensor about its centre of mass.
+    InertiaAboutCom,
+}
+
+/// The type of an argument.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ArgType {
+    /// `f64`.
+    Scalar,
+    /// `&[f64; n]`.
+    Array(Dim),
+    /// `&[[f64; 3]; 3]`.
+    Matrix3,
 }
 
 impl Arg {
     /// The parameter's name.
     pub fn name(self) -> &'static str {
         match self {
+            Arg::P => "p",
             Arg::Q => "q",
             Arg::Qd => "qd",
             Arg::Qdd => "qdd",
             Arg::Tau => "tau",
             Arg::Volts => "volts",
             Arg::Dt => "dt",
+            Arg::Mass => "mass",
+            Arg::Com => "com",
+            Arg::InertiaAboutCom => "inertia_about_com",
         }
     }
 
-    /// Whether it is a joint-space array (else a scalar).
-    pub fn is_array(self) -> bool {
-        self != Arg::Dt
+    /// Its type.
+    pub fn ty(self) -> ArgType {
+        match self {
+            Arg::P => ArgType::Array(Dim::Params),
+            Arg::Q | Arg::Qd | Arg::Qdd | Arg::Tau | Arg::Volts => ArgType::Array(Dim::Dof),
+            Arg::Dt | Arg::Mass => ArgType::Scalar,
+            Arg::Com => ArgType::Array(Dim::Fixed(3)),
+            Arg::InertiaAboutCom => ArgType::Matrix3,
+        }
     }
 }
 
@@ -51,8 +80,67 @@ impl Arg {
 pub enum Dim {
     /// The number of joints.
     Dof,
+    /// The number of standard parameters, `NPARAMS = 14 DOF`.
+    Params,
+    /// The number of base parameters, `NBASE`.
+    Base,
     /// A fixed size, such as 4 for a homogeneous transform.
     Fixed(usize),
+}
+
+/// The sizes the dimensions stand for in one module.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Sizes {
+    /// Joints.
+    pub dof: usize,
+    /// Standard parameters.
+    pub params: usize,
+    /// Base parameters.
+    pub base: usize,
+}
+
+impl Sizes {
+    /// The size of a dimension.
+    pub fn of(&self, d: Dim) -> usize {
+        match d {
+            Dim::Dof => self.dof,
+            Dim::Params => self.params,
+            Dim::Base => self.base,
+            Dim::Fixed(n) => n,
+        }
+    }
+}
+
+/// How the dimensions are written in types: `DOF`, `NPARAMS` and `NBASE` in a module, the
+/// const generics `N`, `P` and `B` in the error stub.
+#[derive(Clone, Debug)]
+pub struct DimNames {
+    /// For [`Dim::Dof`].
+    pub dof: TokenStream,
+    /// For [`Dim::Params`].
+    pub params: TokenStream,
+    /// For [`Dim::Base`].
+    pub base: TokenStream,
+}
+
+impl DimNames {
+    /// The module's constants.
+    pub fn module() -> DimNames {
+        DimNames { dof: quote!(DOF), params: quote!(NPARAMS), base: quote!(NBASE) }
+    }
+
+    /// The dimension as a type-level length.
+    pub fn dim(&self, d: Dim) -> TokenStream {
+        match d {
+            Dim::Dof => self.dof.clone(),
+            Dim::Params => self.params.clone(),
+            Dim::Base => self.base.clone(),
+            Dim::Fixed(k) => {
+                let k = proc_macro2::Literal::usize_unsuffixed(k);
+                quote!(#k)
+            }
+        }
+    }
 }
 
 /// The shape of a result.
@@ -71,18 +159,14 @@ pub enum Shape {
 }
 
 impl Shape {
-    /// The number of `f64` entries, for `dof` joints.
-    pub fn len(self, dof: usize) -> usize {
-        let d = |d: Dim| match d {
-            Dim::Dof => dof,
-            Dim::Fixed(n) => n,
-        };
+    /// The number of `f64` entries.
+    pub fn len(self, s: &Sizes) -> usize {
         match self {
             Shape::Scalar => 1,
-            Shape::Vector(n) => d(n),
-            Shape::Matrix(r, c) => d(r) * d(c),
-            Shape::Tensor3 => dof * dof * dof,
-            Shape::Tuple(parts) => parts.iter().map(|p| p.len(dof)).sum(),
+            Shape::Vector(n) => s.of(n),
+            Shape::Matrix(r, c) => s.of(r) * s.of(c),
+            Shape::Tensor3 => s.dof * s.dof * s.dof,
+            Shape::Tuple(parts) => parts.iter().map(|p| p.len(s)).sum(),
         }
     }
 }
@@ -104,7 +188,8 @@ fn form(name: &'static str, roots: Vec<Id>) -> Form {
 #[derive(Clone, Copy)]
 pub enum Body {
     /// Expressions of the model, in one or more forms; where there are several (tests check
-    /// them equal), the cheapest is emitted.
+    /// them equal), the cheapest is emitted. The roots are in the graph of the model that
+    /// [`Output::model`] names.
     Graph(fn(&mut Model) -> Vec<Form>),
     /// Rust over other outputs (the integrators and the motor functions).
     Rust(fn() -> TokenStream),
@@ -134,6 +219,17 @@ pub struct Output {
     pub body: Body,
     /// When a module has it.
     pub needs: Needs,
+    /// Which model's graph the forms are in.
+    pub model: Which,
+}
+
+/// Which model an output's expressions belong to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Which {
+    /// The robot's own numbers, baked in as constants.
+    Baked,
+    /// The standard parameters as `p[k]`, read at run time ([`Model::runtime`]).
+    Runtime,
 }
 
 const Q: &[Arg] = &[Arg::Q];
@@ -160,6 +256,7 @@ pub const OUTPUTS: &[Output] = &[
             vec![form("trace", flat(m.mass_matrix())), form("composite-rigid-body", flat(m.mass_matrix_crba()))]
         }),
         needs: Needs::Always,
+        model: Which::Baked,
     },
     Output {
         name: "christoffel",
@@ -173,6 +270,7 @@ pub const OUTPUTS: &[Output] = &[
             vec![form("derivatives of D", tensor(m.christoffel())), form("spatial", tensor(m.christoffel_spatial()))]
         }),
         needs: Needs::Always,
+        model: Which::Baked,
     },
     Output {
         name: "coriolis_matrix",
@@ -187,6 +285,7 @@ pub const OUTPUTS: &[Output] = &[
             ]
         }),
         needs: Needs::Always,
+        model: Which::Baked,
     },
     Output {
         name: "coriolis",
@@ -195,6 +294,7 @@ pub const OUTPUTS: &[Output] = &[
         shape: VECTOR,
         body: Body::Graph(|m| vec![form("newton-euler", m.coriolis_rne())]),
         needs: Needs::Always,
+        model: Which::Baked,
     },
     Output {
         name: "gravity",
@@ -205,6 +305,7 @@ pub const OUTPUTS: &[Output] = &[
         // Lagrange-Euler sum for arms whose axes are parallel or perpendicular.
         body: Body::Graph(|m| vec![form("newton-euler", m.gravity_rne()), form("lagrange", m.gravity())]),
         needs: Needs::Always,
+        model: Which::Baked,
     },
     Output {
         name: "friction",
@@ -213,6 +314,7 @@ pub const OUTPUTS: &[Output] = &[
         shape: VECTOR,
         body: Body::Graph(|m| vec![form("joints", m.friction())]),
         needs: Needs::Always,
+        model: Which::Baked,
     },
     Output {
         name: "inverse_dynamics",
@@ -221,6 +323,7 @@ pub const OUTPUTS: &[Output] = &[
         shape: VECTOR,
         body: Body::Graph(|m| vec![form("newton-euler", m.inverse_dynamics())]),
         needs: Needs::Always,
+        model: Which::Baked,
     },
     Output {
         name: "forward_dynamics",
@@ -231,6 +334,7 @@ pub const OUTPUTS: &[Output] = &[
             vec![form("ldlt of trace D", m.forward_dynamics()), form("ldlt of recursive D", m.forward_dynamics_crba())]
         }),
         needs: Needs::Always,
+        model: Which::Baked,
     },
     Output {
         name: "kinetic_energy",
@@ -241,6 +345,7 @@ pub const OUTPUTS: &[Output] = &[
             vec![form("qd D qd", vec![m.kinetic_energy()]), form("velocities", vec![m.kinetic_energy_rne()])]
         }),
         needs: Needs::Always,
+        model: Which::Baked,
     },
     Output {
         name: "potential_energy",
@@ -249,6 +354,7 @@ pub const OUTPUTS: &[Output] = &[
         shape: Shape::Scalar,
         body: Body::Graph(|m| vec![form("frames", vec![m.potential_energy()])]),
         needs: Needs::Always,
+        model: Which::Baked,
     },
     Output {
         name: "end_effector_pose",
@@ -263,6 +369,7 @@ pub const OUTPUTS: &[Output] = &[
             ]
         }),
         needs: Needs::Always,
+        model: Which::Baked,
     },
     Output {
         name: "jacobian",
@@ -273,6 +380,95 @@ pub const OUTPUTS: &[Output] = &[
             vec![form("frames", flat(m.jacobian())), form("recursive frames", flat(m.jacobian_recursive()))]
         }),
         needs: Needs::Always,
+        model: Which::Baked,
+    },
+    Output {
+        name: "regressor",
+        doc: "Y(q, qd, qdd), `[joint][parameter]`: tau = Y pi, linear in the standard parameters (`PARAM_NAMES`); `inverse_dynamics` is `regressor(..) * PARAMS`.",
+        args: &[Arg::Q, Arg::Qd, Arg::Qdd],
+        shape: Shape::Matrix(Dim::Dof, Dim::Params),
+        body: Body::Graph(|m| vec![form("newton-euler wrenches", flat(m.regressor()))]),
+        needs: Needs::Always,
+        model: Which::Baked,
+    },
+    Output {
+        name: "base_regressor",
+        doc: "The regressor's columns of the base parameters (`BASE_PARAM_NAMES`): tau = base_regressor(..) * base_parameters(pi).",
+        args: &[Arg::Q, Arg::Qd, Arg::Qdd],
+        shape: Shape::Matrix(Dim::Dof, Dim::Base),
+        body: Body::Graph(|m| vec![form("regressor columns", flat(m.base_regressor()))]),
+        needs: Needs::Always,
+        model: Which::Baked,
+    },
+    Output {
+        name: "base_parameters",
+        doc: "The base parameters of the standard parameters `p`: the combinations the joint torques determine, as `BASE_PARAM_NAMES` writes them.",
+        args: &[Arg::P],
+        shape: Shape::Vector(Dim::Base),
+        body: Body::Graph(|m| {
+            let base = m.base_parameters();
+            let g = &mut m.runtime().graph;
+            let roots = base
+                .params
+                .iter()
+                .map(|b| {
+                    let terms: Vec<(Id, f64)> =
+                        b.terms.iter().map(|&(k, c)| (g.var(crate::sym::Var::Param(k as u16)), c)).collect();
+                    g.linear(terms, 0.0)
+                })
+                .collect();
+            vec![form("combinations", roots)]
+        }),
+        needs: Needs::Always,
+        model: Which::Runtime,
+    },
+    Output {
+        name: "inverse_dynamics_with",
+        doc: "[`inverse_dynamics`] with the standard parameters `p` read at run time (the kinematics stay baked in).",
+        args: &[Arg::P, Arg::Q, Arg::Qd, Arg::Qdd],
+        shape: VECTOR,
+        body: Body::Graph(|m| vec![form("newton-euler", m.runtime().inverse_dynamics())]),
+        needs: Needs::Always,
+        model: Which::Runtime,
+    },
+    Output {
+        name: "mass_matrix_with",
+        doc: "[`mass_matrix`] with the standard parameters `p` read at run time.",
+        args: &[Arg::P, Arg::Q],
+        shape: MATRIX,
+        body: Body::Graph(|m| vec![form("composite-rigid-body", flat(m.runtime().mass_matrix_crba()))]),
+        needs: Needs::Always,
+        model: Which::Runtime,
+    },
+    Output {
+        name: "gravity_with",
+        doc: "[`gravity`] with the standard parameters `p` read at run time.",
+        args: &[Arg::P, Arg::Q],
+        shape: VECTOR,
+        body: Body::Graph(|m| {
+            let r = m.runtime();
+            vec![form("newton-euler", r.gravity_rne()), form("lagrange", r.gravity())]
+        }),
+        needs: Needs::Always,
+        model: Which::Runtime,
+    },
+    Output {
+        name: "forward_dynamics_with",
+        doc: "[`forward_dynamics`] with the standard parameters `p` read at run time.",
+        args: &[Arg::P, Arg::Q, Arg::Qd, Arg::Tau],
+        shape: VECTOR,
+        body: Body::Graph(|m| vec![form("ldlt of recursive D", m.runtime().forward_dynamics_crba())]),
+        needs: Needs::Always,
+        model: Which::Runtime,
+    },
+    Output {
+        name: "add_payload",
+        doc: "The standard parameters `p` with a rigid payload added to the last body: `mass`, its centre of mass `com` and its inertia tensor about that centre, both in the last body's link frame (the frame of its ten parameters).",
+        args: &[Arg::P, Arg::Mass, Arg::Com, Arg::InertiaAboutCom],
+        shape: Shape::Vector(Dim::Params),
+        body: Body::Rust(integrators::add_payload),
+        needs: Needs::Always,
+        model: Which::Baked,
     },
     Output {
         name: "rk4_step",
@@ -281,6 +477,7 @@ pub const OUTPUTS: &[Output] = &[
         shape: STATE,
         body: Body::Rust(integrators::rk4_step),
         needs: Needs::Always,
+        model: Which::Baked,
     },
     Output {
         name: "rk4_step_frictionless",
@@ -289,6 +486,7 @@ pub const OUTPUTS: &[Output] = &[
         shape: STATE,
         body: Body::Rust(integrators::rk4_step_frictionless),
         needs: Needs::Always,
+        model: Which::Baked,
     },
     Output {
         name: "semi_implicit_euler_step",
@@ -297,6 +495,7 @@ pub const OUTPUTS: &[Output] = &[
         shape: STATE,
         body: Body::Rust(integrators::semi_implicit_euler_step),
         needs: Needs::Always,
+        model: Which::Baked,
     },
     Output {
         name: "semi_implicit_euler_step_frictionless",
@@ -305,6 +504,7 @@ pub const OUTPUTS: &[Output] = &[
         shape: STATE,
         body: Body::Rust(integrators::semi_implicit_euler_step_frictionless),
         needs: Needs::Always,
+        model: Which::Baked,
     },
     Output {
         name: "motor_voltages",
@@ -313,6 +513,7 @@ pub const OUTPUTS: &[Output] = &[
         shape: VECTOR,
         body: Body::Rust(integrators::motor_voltages),
         needs: Needs::Motors,
+        model: Which::Baked,
     },
     Output {
         name: "forward_dynamics_voltage",
@@ -321,6 +522,7 @@ pub const OUTPUTS: &[Output] = &[
         shape: VECTOR,
         body: Body::Rust(integrators::forward_dynamics_voltage),
         needs: Needs::Motors,
+        model: Which::Baked,
     },
 ];
 
@@ -330,26 +532,22 @@ pub fn function_names() -> impl Iterator<Item = &'static str> {
     OUTPUTS.iter().filter(|o| matches!(o.body, Body::Graph(_))).map(|o| o.name)
 }
 
-/// The Rust type of a shape, with `n` for the joint count (`DOF`, or a stub's `N`).
-pub fn rust_type(shape: Shape, n: &TokenStream) -> TokenStream {
-    let dim = |d: Dim| match d {
-        Dim::Dof => n.clone(),
-        Dim::Fixed(k) => {
-            let k = proc_macro2::Literal::usize_unsuffixed(k);
-            quote!(#k)
-        }
-    };
+/// The Rust type of a shape.
+pub fn rust_type(shape: Shape, n: &DimNames) -> TokenStream {
     match shape {
         Shape::Scalar => quote!(f64),
         Shape::Vector(d) => {
-            let d = dim(d);
+            let d = n.dim(d);
             quote!([f64; #d])
         }
         Shape::Matrix(r, c) => {
-            let (r, c) = (dim(r), dim(c));
+            let (r, c) = (n.dim(r), n.dim(c));
             quote!([[f64; #c]; #r])
         }
-        Shape::Tensor3 => quote!([[[f64; #n]; #n]; #n]),
+        Shape::Tensor3 => {
+            let d = &n.dof;
+            quote!([[[f64; #d]; #d]; #d])
+        }
         Shape::Tuple(parts) => {
             let parts = parts.iter().map(|p| rust_type(*p, n));
             quote!((#(#parts),*))
@@ -357,25 +555,37 @@ pub fn rust_type(shape: Shape, n: &TokenStream) -> TokenStream {
     }
 }
 
-/// The parameter list over arrays of length `n`; parameters named in `unread` get a `_`.
-pub fn parameters(args: &[Arg], n: &TokenStream, unread: impl Fn(Arg) -> bool) -> TokenStream {
+/// The parameter list; parameters named in `unread` get a `_`.
+pub fn parameters(args: &[Arg], n: &DimNames, unread: impl Fn(Arg) -> bool) -> TokenStream {
     let list = args.iter().map(|&a| {
         let name = if unread(a) { format_ident!("_{}", a.name()) } else { format_ident!("{}", a.name()) };
-        if a.is_array() { quote!(#name: &[f64; #n]) } else { quote!(#name: f64) }
+        match a.ty() {
+            ArgType::Scalar => quote!(#name: f64),
+            ArgType::Array(d) => {
+                let d = n.dim(d);
+                quote!(#name: &[f64; #d])
+            }
+            ArgType::Matrix3 => quote!(#name: &[[f64; 3]; 3]),
+        }
     });
     quote!(#(#list),*)
 }
 
+fn dim_text(d: Dim) -> String {
+    match d {
+        Dim::Dof => "DOF".to_string(),
+        Dim::Params => "NPARAMS".to_string(),
+        Dim::Base => "NBASE".to_string(),
+        Dim::Fixed(k) => k.to_string(),
+    }
+}
+
 /// A shape written as Rust, for documentation: `[[f64; DOF]; DOF]`.
 pub fn type_text(shape: Shape) -> String {
-    let dim = |d: Dim| match d {
-        Dim::Dof => "DOF".to_string(),
-        Dim::Fixed(k) => k.to_string(),
-    };
     match shape {
         Shape::Scalar => "f64".into(),
-        Shape::Vector(d) => format!("[f64; {}]", dim(d)),
-        Shape::Matrix(r, c) => format!("[[f64; {}]; {}]", dim(c), dim(r)),
+        Shape::Vector(d) => format!("[f64; {}]", dim_text(d)),
+        Shape::Matrix(r, c) => format!("[[f64; {}]; {}]", dim_text(c), dim_text(r)),
         Shape::Tensor3 => "[[[f64; DOF]; DOF]; DOF]".into(),
         Shape::Tuple(parts) => format!("({})", parts.iter().map(|p| type_text(*p)).collect::<Vec<_>>().join(", ")),
     }
@@ -387,7 +597,11 @@ impl Output {
         let params: Vec<String> = self
             .args
             .iter()
-            .map(|a| if a.is_array() { format!("{}: &[f64; DOF]", a.name()) } else { format!("{}: f64", a.name()) })
+            .map(|a| match a.ty() {
+                ArgType::Scalar => format!("{}: f64", a.name()),
+                ArgType::Array(d) => format!("{}: &[f64; {}]", a.name(), dim_text(d)),
+                ArgType::Matrix3 => format!("{}: &[[f64; 3]; 3]", a.name()),
+            })
             .collect();
         format!("pub fn {}({}) -> {};", self.name, params.join(", "), type_text(self.shape))
     }

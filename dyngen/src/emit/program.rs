@@ -17,6 +17,8 @@ pub struct Schedule {
     pub atoms: Vec<(u8, bool, bool)>,
     /// Positions, velocities, accelerations, torques read (bit j for joint j).
     pub reads: [u64; 4],
+    /// Whether any standard parameter `p[k]` is read.
+    pub reads_params: bool,
     /// Longest chain of operations from the inputs to each node, indexed by node id: about the
     /// latency of the batched sine and cosine for those atoms, one more per operation above.
     pub latency: Vec<u32>,
@@ -53,6 +55,7 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
     let mut bound = Vec::new();
     let mut atoms = Vec::new();
     let mut reads = [0u64; 4];
+    let mut reads_params = false;
     for &id in &order {
         match g.node(id) {
             Node::Const(_) => {}
@@ -73,8 +76,8 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
                 Var::Qd(j) => reads[1] |= 1 << j,
                 Var::Qdd(j) => reads[2] |= 1 << j,
                 Var::Tau(j) => reads[3] |= 1 << j,
-                // Parameters are emitted by runtime-parameter functions only.
-                Var::Param(_) => {}
+                // Read by the runtime-parameter functions only.
+                Var::Param(_) => reads_params = true,
             },
             node => {
                 latency[id.index()] = 1 + children(node).map(|c| latency[c.index()]).max().unwrap_or(0);
@@ -92,7 +95,7 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
         }
     }
     atoms.sort_unstable();
-    Schedule { bound, is_bound, atoms, reads, latency }
+    Schedule { bound, is_bound, atoms, reads, reads_params, latency }
 }
 
 /// An estimate of the operations the code for `roots` takes, from the graph alone: one per

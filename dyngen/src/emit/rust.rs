@@ -15,8 +15,8 @@ pub struct Body {
     pub results: Vec<TokenStream>,
     /// Operation counts.
     pub ops: Ops,
-    /// Which of q, qd, qdd, tau the body reads.
-    reads: [bool; 4],
+    /// Which of q, qd, qdd, tau and p the body reads.
+    reads: [bool; 5],
 }
 
 impl Body {
@@ -27,7 +27,8 @@ impl Body {
             Arg::Qd => self.reads[1],
             Arg::Qdd => self.reads[2],
             Arg::Tau => self.reads[3],
-            Arg::Volts | Arg::Dt => false,
+            Arg::P => self.reads[4],
+            Arg::Volts | Arg::Dt | Arg::Mass | Arg::Com | Arg::InertiaAboutCom => false,
         }
     }
 }
@@ -85,7 +86,8 @@ pub fn body(g: &Graph, roots: &[Id]) -> Body {
     let results: Vec<TokenStream> = roots.iter().map(|&r| w.operand(r)).collect();
     let mut stmts: Vec<TokenStream> = w.prelude.take().into_iter().collect();
     stmts.extend(super::blocks::nest(std::mem::take(&mut w.stmts), &results));
-    let reads = w.plan.reads.map(|m| m != 0);
+    let [q, qd, qdd, tau] = w.plan.reads.map(|m| m != 0);
+    let reads = [q, qd, qdd, tau, w.plan.reads_params];
     Body { stmts, results, ops: w.ops, reads }
 }
 

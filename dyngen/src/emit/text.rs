@@ -642,3 +642,48 @@ mod tests {
         assert_eq!(number(100.0, 6), "100");
     }
 }
+
+/// A standard parameter's or a length's name in LaTeX: `Izz1` as `I_{zz,1}`, `m2` as `m_{2}`,
+/// `mx2` as `\mathrm{mx}_{2}`, `fcp1` as `f_{c+,1}`, `a2` as `a_{2}`.
+fn latex_parameter(name: &str) -> String {
+    let split = name.find(|c: char| c.is_ascii_digit()).unwrap_or(name.len());
+    let (stem, index) = name.split_at(split);
+    match stem {
+        "Ixx" | "Ixy" | "Iyy" | "Ixz" | "Iyz" | "Izz" => format!("I_{{{},{index}}}", &stem[1..]),
+        "mx" | "my" | "mz" => format!("\\mathrm{{{stem}}}_{{{index}}}"),
+        "Ia" => format!("I_{{a,{index}}}"),
+        "fv" => format!("f_{{v,{index}}}"),
+        "fcp" => format!("f_{{c+,{index}}}"),
+        "fcn" => format!("f_{{c-,{index}}}"),
+        _ => format!("{stem}_{{{index}}}"),
+    }
+}
+
+/// A base parameter in LaTeX from its terms, each a coefficient as
+/// [`crate::lagrange::base::BaseParameter::coefficients`] writes it and a parameter's name.
+pub fn latex_combination(terms: &[(String, String)]) -> String {
+    let mut out = String::new();
+    for (k, (coefficient, name)) in terms.iter().enumerate() {
+        let (negative, rest) = match coefficient.strip_prefix('-') {
+            Some(rest) => (true, rest),
+            None => (false, coefficient.as_str()),
+        };
+        out.push_str(match (k, negative) {
+            (0, false) => "",
+            (0, true) => "-",
+            (_, false) => " + ",
+            (_, true) => " - ",
+        });
+        for factor in rest.trim_end_matches('*').split('*').filter(|f| !f.is_empty()) {
+            let latex = match factor.split_once('^') {
+                _ if factor.parse::<f64>().is_ok() => factor.to_string(),
+                Some((base, power)) => format!("{}^{{{power}}}", latex_parameter(base)),
+                None => latex_parameter(factor),
+            };
+            out.push_str(&latex);
+            out.push_str("\\,");
+        }
+        out.push_str(&latex_parameter(name));
+    }
+    out
+}

@@ -5,36 +5,28 @@ use super::kinematics;
 use crate::robot::JointKind;
 use crate::sym::{Graph, Id, Mode};
 
-/// `G_i = -g^T R(F_i) Q_i sum_{j >= i} m_j Fr[i][j] p_j`, with `p_j` the centre of mass of link
-/// j in `F_j` (homogeneous). Canonical: here flattening measured cheaper.
-pub fn gravity(
-    g: &mut Graph,
-    kinds: &[JointKind],
-    frames: &Frames,
-    mass: &[Id],
-    com: &[[Id; 4]],
-    grav: [Id; 3],
-) -> Vec<Id> {
+/// `G_i = -g^T R(F_i) Q_i sum_{j >= i} Fr[i][j] m_j p_j`, with `m_j p_j` the first moment of
+/// link j in `F_j` (homogeneous). Canonical: here flattening measured cheaper.
+pub fn gravity(g: &mut Graph, kinds: &[JointKind], frames: &Frames, moment: &[[Id; 4]], grav: [Id; 3]) -> Vec<Id> {
     g.in_mode(Mode::CANONICAL, |g| {
         let n = kinds.len();
         let zero = g.zero();
         let mut out = Vec::with_capacity(n);
         for i in 0..n {
-            let mut moment = [zero; 4];
+            let mut total = [zero; 4];
             for j in i..n {
-                if mass[j] == zero {
+                if moment[j] == [zero; 4] {
                     continue;
                 }
-                let p = com[j].map(|v| g.mul(mass[j], v));
-                let h = kinematics::mul_vec(g, frames.fr(i, j), &p);
+                let h = kinematics::mul_vec(g, frames.fr(i, j), &moment[j]);
                 for a in 0..4 {
-                    moment[a] = g.add(moment[a], h[a]);
+                    total[a] = g.add(total[a], h[a]);
                 }
             }
             // Q_i applied to the moment, then rotated to the base.
             let qm = match kinds[i] {
-                JointKind::Revolute => [g.neg(moment[1]), moment[0], zero],
-                JointKind::Prismatic => [zero, zero, moment[3]],
+                JointKind::Revolute => [g.neg(total[1]), total[0], zero],
+                JointKind::Prismatic => [zero, zero, total[3]],
             };
             let mut terms = Vec::new();
             for (a, &ga) in grav.iter().enumerate() {
@@ -51,19 +43,19 @@ pub fn gravity(
     })
 }
 
-/// `P = -sum_j m_j g^T (T_j r_j)`, zero at the base origin.
-pub fn potential_energy(g: &mut Graph, frames: &Frames, mass: &[Id], com: &[[Id; 4]], grav: [Id; 3]) -> Id {
+/// `P = -sum_j g^T (T_j m_j r_j)`, zero at the base origin.
+pub fn potential_energy(g: &mut Graph, frames: &Frames, moment: &[[Id; 4]], grav: [Id; 3]) -> Id {
     g.in_mode(Mode::CANONICAL, |g| {
         let zero = g.zero();
         let mut terms = Vec::new();
-        for j in 0..mass.len() {
-            if mass[j] == zero {
+        for j in 0..moment.len() {
+            if moment[j] == [zero; 4] {
                 continue;
             }
-            let pos = kinematics::mul_vec(g, &frames.base[j], &com[j]);
+            let pos = kinematics::mul_vec(g, &frames.base[j], &moment[j]);
             for a in 0..3 {
                 if grav[a] != zero {
-                    let t = g.product([pos[a], mass[j], grav[a]]);
+                    let t = g.mul(pos[a], grav[a]);
                     terms.push((t, -1.0));
                 }
             }

@@ -11,6 +11,7 @@
 //! [`Model`] builds a stage the first time an output needs it, so a build pays only for what
 //! it emits, and the tests' cross-checks ask for the forms they compare.
 
+pub mod base;
 mod christoffel;
 mod frames;
 mod gravity;
@@ -19,6 +20,7 @@ mod kinematics;
 mod mass;
 mod momentum;
 mod newton_euler;
+pub mod regressor;
 mod regular;
 mod solve;
 mod spatial;
@@ -73,6 +75,11 @@ pub struct Description {
     pub parameters: Vec<(String, f64)>,
     /// Whether the parameters are symbols in the graph ([`Model::symbolic`]).
     pub symbolic: bool,
+    /// The standard parameters' names and this robot's values (see [`regressor`]).
+    pub standard: Vec<(String, f64)>,
+    /// The chain's lengths by name (`a2`, `d3` of a DH table; `x2`, `y2`, `z2` for the origin of
+    /// a URDF joint), which the base parameters' coefficients are written in.
+    pub lengths: Vec<(String, f64)>,
 }
 
 /// What the stages are built from, format-neutral, as graph expressions: constants for a
@@ -84,9 +91,9 @@ struct Input {
     links: Vec<SMat>,
     /// The pseudo-inertia of each link in its frame `F_k`.
     pseudo: Vec<SSym>,
-    /// Each link's centre of mass in `F_k`, homogeneous.
-    com: Vec<[Id; 4]>,
-    mass: Vec<Id>,
+    /// Each link's first moment in `F_k`, homogeneous: `m [c, 1]` for its centre of mass c
+    /// (the last column of its pseudo-inertia).
+    moment: Vec<[Id; 4]>,
     /// `N^2 J_m` per joint.
     rotor: Vec<Id>,
     /// Viscous friction per joint, joint-side.
@@ -96,6 +103,8 @@ struct Input {
     gravity: [Id; 3],
     /// The tip frame in `F_{N-1}`: the last joint's `S` and the robot's tip offset.
     tip: SMat,
+    /// Each joint's `S_k`, ending in the link frame the standard parameters are written in.
+    afters: Vec<crate::robot::Frame>,
 }
 
 /// The stages built so far.
@@ -128,6 +137,9 @@ struct Built {
     kinetic_energy: Option<Id>,
     kinetic_energy_rne: Option<Id>,
     potential_energy: Option<Id>,
+    regressor: Option<Matrix>,
+    base_regressor: Option<Matrix>,
+    base_parameters: Option<Rc<base::BaseParameters>>,
 }
 
 /// The symbolic model of a robot: one graph, many outputs, each built when first asked for.
@@ -142,6 +154,9 @@ pub struct Model {
     pub description: Description,
     input: Input,
     built: Built,
+    /// The same robot with its standard parameters as the symbols `Var::Param(k)`, for the
+    /// functions that take them at run time (`*_with`); its kinematics are this model's.
+    runtime: Option<Box<Model>>,
 }
 
 /// A lazily built stage: returns the stage's value, building it (and what it needs) once.
@@ -183,8 +198,28 @@ impl Description {
             motors,
             parameters: robot.parameters.iter().map(|p| (p.name.clone(), p.value)).collect(),
             symbolic: false,
+            standard: regressor::names(robot.dof()).into_iter().zip(regressor::values(robot)).collect(),
+            lengths: lengths(robot),
         }
     }
+}
+
+/// The chain's named lengths: see [`Description::lengths`].
+fn lengths(robot: &Robot) -> Vec<(String, f64)> {
+    let mut out = Vec::new();
+    for (k, j) in robot.joints.iter().enumerate() {
+        let named: Vec<(String, f64)> = match j.dh {
+            Some(dh) => {
+                let d = if j.kind == JointKind::Revolute { dh.d } else { 0.0 };
+                vec![(format!("a{}", k + 1), dh.a), (format!("d{}", k + 1), d)]
+            }
+            None => {
+                ["x", "y", "z"].iter().enumerate().map(|(a, n)| (format!("{n}{}", k + 1), j.before[a][3])).collect()
+            }
+        };
+        out.extend(named.into_iter().filter(|(_, v)| v.abs() > 1e-12));
+    }
+    out
 }
 
 /// The input of a numeric model: the robot's numbers as constants.
@@ -204,7 +239,7 @@ fn numeric_input(g: &mut Graph, robot: &Robot) -> Input {
             SSym::constant(g, &inertia::transform_pseudo_inertia(&j.after, &p))
         })
         .collect();
-    let com = joints
+    let moment = joints
         .iter()
         .map(|j| {
             let (c, s) = (j.inertial.com, &j.after);
@@ -212,7 +247,11 @@ fn numeric_input(g: &mut Graph, robot: &Robot) -> Input {
             for (a, pa) in p.iter_mut().enumerate().take(3) {
                 *pa = s[a][3] + (0..3).map(|b| s[a][b] * c[b]).sum::<f64>();
             }
-            p.map(|v| g.constant(v))
+            let mass = g.constant(j.inertial.mass);
+            p.map(|v| {
+                let v = g.constant(v);
+                g.mul(mass, v)
+            })
         })
         .collect();
     let tip = kinematics::constant(g, &frame_mul(&joints[n - 1].after, &robot.tip));
@@ -220,14 +259,30 @@ fn numeric_input(g: &mut Graph, robot: &Robot) -> Input {
         kinds: joints.iter().map(|j| j.kind).collect(),
         links,
         pseudo,
-        com,
-        mass: joints.iter().map(|j| g.constant(j.inertial.mass)).collect(),
+        moment,
         rotor: joints.iter().map(|j| g.constant(j.actuator.reflected_inertia())).collect(),
         viscous: joints.iter().map(|j| g.constant(j.viscous())).collect(),
         coulomb: joints.iter().map(|j| j.coulomb().map(|c| g.constant(c))).collect(),
         gravity: robot.gravity.map(|v| g.constant(v)),
         tip,
+        afters: joints.iter().map(|j| j.after).collect(),
     }
+}
+
+/// The input of the runtime-parameter model: the numeric input with every inertial and
+/// actuator value replaced by its standard parameter's symbol.
+fn runtime_input(g: &mut Graph, robot: &Robot) -> Input {
+    let mut input = numeric_input(g, robot);
+    let n = robot.dof();
+    input.pseudo = regressor::symbolic_pseudo(g, robot);
+    input.moment = input.pseudo.iter().map(|p| std::array::from_fn(|r| p.0[r][3])).collect();
+    for i in 0..n {
+        let [ia, fv, plus, minus] = regressor::symbolic_joint(g, n, i);
+        input.rotor[i] = ia;
+        input.viscous[i] = fv;
+        input.coulomb[i] = [plus, minus];
+    }
+    input
 }
 
 impl Model {
@@ -236,7 +291,24 @@ impl Model {
     pub fn new(robot: &Robot) -> Model {
         let mut graph = Graph::new(robot.joints.iter().map(|j| j.angle_offset).collect());
         let input = numeric_input(&mut graph, robot);
-        Model { graph, dof: robot.dof(), description: Description::of(robot), input, built: Built::default() }
+        let description = Description::of(robot);
+        let mut runtime_graph = Graph::new(robot.joints.iter().map(|j| j.angle_offset).collect());
+        let runtime_input = runtime_input(&mut runtime_graph, robot);
+        let runtime = Model {
+            graph: runtime_graph,
+            dof: robot.dof(),
+            description: description.clone(),
+            input: runtime_input,
+            built: Built::default(),
+            runtime: None,
+        };
+        Model { graph, dof: robot.dof(), description, input, built: Built::default(), runtime: Some(Box::new(runtime)) }
+    }
+
+    /// The model with the standard parameters as symbols, whose outputs the `*_with` functions
+    /// are emitted from.
+    pub fn runtime(&mut self) -> &mut Model {
+        self.runtime.as_deref_mut().expect("a numeric model has a runtime model")
     }
 
     /// The model with the robot file's named parameters kept as symbols (`Var::Param(k)` for
@@ -248,7 +320,7 @@ impl Model {
         let input = symbolic::input(&mut graph, robot, &params)?;
         let mut description = Description::of(robot);
         description.symbolic = true;
-        Some(Model { graph, dof: robot.dof(), description, input, built: Built::default() })
+        Some(Model { graph, dof: robot.dof(), description, input, built: Built::default(), runtime: None })
     }
 
     fn qd(&mut self) -> Vec<Id> {
@@ -420,7 +492,7 @@ impl Model {
         |m| {
             let f = m.frames();
             let i = &m.input;
-            gravity::gravity(&mut m.graph, &i.kinds, &f, &i.mass, &i.com, i.gravity)
+            gravity::gravity(&mut m.graph, &i.kinds, &f, &i.moment, i.gravity)
         }
     );
 
@@ -556,7 +628,38 @@ impl Model {
         |m| {
             let f = m.frames();
             let i = &m.input;
-            gravity::potential_energy(&mut m.graph, &f, &i.mass, &i.com, i.gravity)
+            gravity::potential_energy(&mut m.graph, &f, &i.moment, i.gravity)
+        }
+    );
+
+    stage!(
+        /// The regressor Y, `[joint][standard parameter]`, with `tau = Y pi`.
+        regressor -> Matrix,
+        |m| {
+            let (f, qd, qdd) = (m.frames(), m.qd(), m.qdd());
+            let i = &m.input;
+            m.graph.in_mode(Mode::RECURSIVE, |g| {
+                regressor::regressor(g, &i.kinds, &f.steps, &i.afters, i.gravity, (&qd, &qdd))
+            })
+        }
+    );
+
+    stage!(
+        /// The base parameters, found on the regressor.
+        base_parameters -> Rc<base::BaseParameters>,
+        |m| {
+            let y = m.regressor();
+            let names: Vec<String> = m.description.standard.iter().map(|(n, _)| n.clone()).collect();
+            Rc::new(base::base_parameters(&m.graph, &y, &names, &m.description.lengths))
+        }
+    );
+
+    stage!(
+        /// The base regressor: the regressor's columns of the kept parameters.
+        base_regressor -> Matrix,
+        |m| {
+            let (y, b) = (m.regressor(), m.base_parameters());
+            y.iter().map(|row| b.kept.iter().map(|&k| row[k]).collect()).collect()
         }
     );
 

@@ -36,17 +36,30 @@ fn u_matrix(g: &mut Graph, w: &V3, dw: &V3) -> [V3; 3] {
     ]
 }
 
-/// The joint torques `tau = D qdd + C qd + G` (no friction, no rotor inertia) for the given
-/// velocity and acceleration expressions, and gravity on or off.
-pub fn rnea(
+/// How body k moves, in `F_k`: angular velocity and acceleration, the acceleration of the
+/// frame's origin, and `U = [dw]x + [w]x[w]x`.
+#[derive(Clone, Copy, Debug)]
+pub struct Motion {
+    /// Angular velocity.
+    pub w: V3,
+    /// Angular acceleration.
+    pub dw: V3,
+    /// Acceleration of the origin of `F_k` (gravity included as a base acceleration).
+    pub a: V3,
+    /// Khalil and Kleinfinger's U of this body.
+    pub u: [V3; 3],
+}
+
+/// The forward pass: every body's [`Motion`] for the given velocity and acceleration
+/// expressions, with gravity or without.
+pub fn motions(
     g: &mut Graph,
     kinds: &[JointKind],
     steps: &[SMat],
-    pseudo: &[SSym],
     gravity: Option<[Id; 3]>,
     qd: &[Id],
     qdd: &[Id],
-) -> Vec<Id> {
+) -> Vec<Motion> {
     let n = kinds.len();
     let zero = g.zero();
     let mut w: V3 = [zero; 3];
@@ -57,7 +70,7 @@ pub fn rnea(
     };
     // U = [dw]x + [w]x[w]x of the previous body (zero for the fixed base).
     let mut u: [V3; 3] = [[zero; 3]; 3];
-    let mut bodies = Vec::with_capacity(n);
+    let mut out = Vec::with_capacity(n);
     for k in 0..n {
         let t = &steps[k];
         let p: V3 = [t[0][3], t[1][3], t[2][3]];
@@ -88,30 +101,54 @@ pub fn rnea(
                 (w_in, dw_in)
             }
         };
-        // Link k's inertial data about F_k's origin: I = tr(Sigma) 1 - Sigma.
-        let j = &pseudo[k].0;
-        let mass = j[3][3];
-        let h: V3 = [j[0][3], j[1][3], j[2][3]];
-        let inertia: [V3; 3] = std::array::from_fn(|r| {
-            std::array::from_fn(|c| {
-                if r != c { g.neg(j[r][c]) } else { g.add(j[(r + 1) % 3][(r + 1) % 3], j[(r + 2) % 3][(r + 2) % 3]) }
-            })
-        });
         u = u_matrix(g, &w_k, &dw_k);
-        let ma: V3 = std::array::from_fn(|i| g.mul(a_k[i], mass));
-        let uh = mat_times(g, &u, &h);
-        let force = add(g, &ma, &uh);
-        let idw = mat_times(g, &inertia, &dw_k);
-        let iw = mat_times(g, &inertia, &w_k);
-        let wiw = cross(g, &w_k, &iw);
-        let ha = cross(g, &h, &a_k);
-        let moment = add(g, &idw, &wiw);
-        let moment = add(g, &moment, &ha);
-        bodies.push((force, moment));
+        out.push(Motion { w: w_k, dw: dw_k, a: a_k, u });
         w = w_k;
         dw = dw_k;
         a = a_k;
     }
+    out
+}
+
+/// The force and moment about `F_k`'s origin that move a body with pseudo-inertia `pseudo`
+/// (in `F_k`) as `m` says: `f = m a + U h`, `n = I dw + w x I w + h x a`. Linear in the
+/// pseudo-inertia, which is what the regressor's columns are.
+pub fn wrench(g: &mut Graph, m: &Motion, pseudo: &SSym) -> (V3, V3) {
+    // The inertial data about F_k's origin: I = tr(Sigma) 1 - Sigma.
+    let j = &pseudo.0;
+    let mass = j[3][3];
+    let h: V3 = [j[0][3], j[1][3], j[2][3]];
+    let inertia: [V3; 3] = std::array::from_fn(|r| {
+        std::array::from_fn(|c| {
+            if r != c { g.neg(j[r][c]) } else { g.add(j[(r + 1) % 3][(r + 1) % 3], j[(r + 2) % 3][(r + 2) % 3]) }
+        })
+    });
+    let ma: V3 = std::array::from_fn(|i| g.mul(m.a[i], mass));
+    let uh = mat_times(g, &m.u, &h);
+    let force = add(g, &ma, &uh);
+    let idw = mat_times(g, &inertia, &m.dw);
+    let iw = mat_times(g, &inertia, &m.w);
+    let wiw = cross(g, &m.w, &iw);
+    let ha = cross(g, &h, &m.a);
+    let moment = add(g, &idw, &wiw);
+    (force, add(g, &moment, &ha))
+}
+
+/// The joint torques `tau = D qdd + C qd + G` (no friction, no rotor inertia) for the given
+/// velocity and acceleration expressions, and gravity on or off.
+pub fn rnea(
+    g: &mut Graph,
+    kinds: &[JointKind],
+    steps: &[SMat],
+    pseudo: &[SSym],
+    gravity: Option<[Id; 3]>,
+    qd: &[Id],
+    qdd: &[Id],
+) -> Vec<Id> {
+    let n = kinds.len();
+    let zero = g.zero();
+    let motions = motions(g, kinds, steps, gravity, qd, qdd);
+    let bodies: Vec<(V3, V3)> = (0..n).map(|k| wrench(g, &motions[k], &pseudo[k])).collect();
     let mut tau = vec![zero; n];
     let (mut f_next, mut n_next): (V3, V3) = ([zero; 3], [zero; 3]);
     for k in (0..n).rev() {

@@ -127,8 +127,7 @@ pub fn input(g: &mut Graph, robot: &Robot, params: &[Id]) -> Option<Input> {
     let links =
         (0..n).map(|k| if k == 0 { befores[0] } else { kinematics::mul(g, &afters[k - 1], &befores[k]) }).collect();
     let mut pseudo = Vec::with_capacity(n);
-    let mut com = Vec::with_capacity(n);
-    let mut mass = Vec::with_capacity(n);
+    let mut moment = Vec::with_capacity(n);
     let (mut rotor, mut viscous, mut coulomb) = (Vec::new(), Vec::new(), Vec::new());
     for (k, (j, s)) in robot.joints.iter().zip(&sym).enumerate() {
         let m = lower(g, &s.mass, params);
@@ -137,8 +136,8 @@ pub fn input(g: &mut Graph, robot: &Robot, params: &[Id]) -> Option<Input> {
         let own = pseudo_inertia(g, m, &c, &inertia);
         pseudo.push(kinematics::congruence(g, &afters[k], &own));
         let one = g.one();
-        com.push(kinematics::mul_vec(g, &afters[k], &[c[0], c[1], c[2], one]));
-        mass.push(m);
+        let com = kinematics::mul_vec(g, &afters[k], &[c[0], c[1], c[2], one]);
+        moment.push(com.map(|v| g.mul(m, v)));
         // Reflected through the gear: N^2 J_m, N^2 B_m, |N| c (with N's sign from its value).
         let ratio = lower(g, &s.gear_ratio, params);
         let (jm, bm) = (lower(g, &s.rotor_inertia, params), lower(g, &s.viscous, params));
@@ -156,12 +155,12 @@ pub fn input(g: &mut Graph, robot: &Robot, params: &[Id]) -> Option<Input> {
         kinds: robot.joints.iter().map(|j| j.kind).collect(),
         links,
         pseudo,
-        com,
-        mass,
+        moment,
         rotor,
         viscous,
         coulomb,
         gravity,
         tip,
+        afters: robot.joints.iter().map(|j| j.after).collect(),
     })
 }

@@ -190,3 +190,60 @@ fn the_symbolic_model_is_the_numeric_one_at_the_parameters_values() {
     let d22 = symbolic.mass_matrix()[1][1];
     assert!(symbolic.graph.as_const(d22).is_none());
 }
+
+/// `Y pi = tau` and `Y_B beta(pi) = tau` on a robot, at a few states; returns the base
+/// parameters' names.
+fn check_identification(m: &mut Model) -> Vec<String> {
+    let n = m.dof;
+    let (y, tau, base) = (m.regressor(), m.inverse_dynamics(), m.base_parameters());
+    let pi: Vec<f64> = m.description.standard.iter().map(|(_, v)| *v).collect();
+    let yb = m.base_regressor();
+    let beta: Vec<f64> = base.params.iter().map(|b| b.terms.iter().map(|(k, c)| c * pi[*k]).sum()).collect();
+    let (fy, fb) = (flat(y), flat(yb));
+    for s in 0..5 {
+        let q: Vec<f64> = (0..n).map(|i| (0.7 * i as f64 + 0.3 * s as f64).sin() * 2.0).collect();
+        let qd: Vec<f64> = (0..n).map(|i| (1.3 * i as f64 - 0.5 * s as f64).cos()).collect();
+        let qdd: Vec<f64> = (0..n).map(|i| (0.4 * i as f64 + s as f64).sin() * 3.0).collect();
+        let env = Env { q: &q, qd: &qd, qdd: &qdd, ..Env::default() };
+        let t = Evaluator::new(&m.graph, &tau).eval(&m.graph, &env);
+        let yv = Evaluator::new(&m.graph, &fy).eval(&m.graph, &env);
+        let bv = Evaluator::new(&m.graph, &fb).eval(&m.graph, &env);
+        let scale = t.iter().fold(1.0f64, |a, x| a.max(x.abs()));
+        for i in 0..n {
+            let full: f64 = (0..pi.len()).map(|k| yv[i * pi.len() + k] * pi[k]).sum();
+            let reduced: f64 = (0..beta.len()).map(|k| bv[i * beta.len() + k] * beta[k]).sum();
+            assert!((full - t[i]).abs() <= 1e-12 * scale, "Y pi: joint {i}: {full} vs {}", t[i]);
+            assert!((reduced - t[i]).abs() <= 1e-12 * scale, "Y_B beta: joint {i}: {reduced} vs {}", t[i]);
+        }
+    }
+    base.params.iter().map(|b| b.name.clone()).collect()
+}
+
+#[test]
+fn the_planar_arms_regressor_and_base_parameters() {
+    let mut m = model(PLANAR);
+    let names = check_identification(&mut m);
+    // The planar arm's six inertial base parameters (Khalil and Dombre): each link's Izz about
+    // its joint, and its first moments mx, my, with the masses grouped by the parallel-axis
+    // rule. The link frames sit at the links' far ends, so about joint 2 body 2 has
+    // Izz2 + 2 a2 mx2 + a2^2 m2 = (Izz2 - a2^2 m2) + 2 a2 (mx2 + a2 m2), and body 1 carries m2
+    // at the elbow: Izz1 + 2 a1 mx1 + a1^2 (m1 + m2). With a1 = 1 its coefficients are 1.
+    // Joint 1's rotor turns about the same axis as body 1, so Ia1 joins Izz1; Ia2 stays
+    // (it is not rotated by joint 1, while body 2 is); friction is four per joint less Ia.
+    let expected = [
+        "Izz1 - m1 - m2 + Ia1",
+        "mx1 + m1 + m2",
+        "my1",
+        "Izz2 - a2^2*m2",
+        "mx2 + a2*m2",
+        "my2",
+        "fv1",
+        "fcp1",
+        "fcn1",
+        "Ia2",
+        "fv2",
+        "fcp2",
+        "fcn2",
+    ];
+    assert_eq!(names, expected);
+}

@@ -1,0 +1,173 @@
+//! The dynamics as linear in the inertial and actuator parameters, `tau = Y(q, qd, qdd) pi`.
+//!
+//! The standard parameter vector `pi` has ten entries per body, then four per joint:
+//! - body i (what joint i moves, welded children included): `[m, m cx, m cy, m cz, Ixx, Ixy,
+//!   Iyy, Ixz, Iyz, Izz]`, with c and I in the body's link frame and I about that frame's
+//!   origin (tensor elements: `Ixy = -integral x y dm`), Pinocchio's dynamic parameters;
+//! - joint i: `[Ia, fv, fc+, fc-]`, the reflected rotor inertia `N^2 J_m`, the joint-side
+//!   viscous coefficient and the Coulomb levels for qd > 0 and qd < 0.
+//!
+//! Y's body columns come from the Newton-Euler pass: body j's wrench is linear in its
+//! pseudo-inertia, so the column of its k-th parameter is the wrench of the k-th basis
+//! pseudo-inertia, and its torque at joint i <= j is that wrench paired with joint i's axis
+//! carried to `F_j` (a motion vector, `s_i^(j)`). The forward pass is τ's own, shared.
+
+use super::kinematics::{self, SMat, SSym, V3};
+use super::newton_euler::{self, Motion};
+use crate::robot::{JointKind, Robot};
+use crate::sym::{Graph, Id, Var};
+
+/// Parameters per body.
+pub const PER_BODY: usize = 10;
+/// Parameters per joint.
+pub const PER_JOINT: usize = 4;
+
+/// The names of a body's parameters, without the body's number.
+pub const BODY_NAMES: [&str; PER_BODY] = ["m", "mx", "my", "mz", "Ixx", "Ixy", "Iyy", "Ixz", "Iyz", "Izz"];
+/// The names of a joint's parameters, without the joint's number: `fcp` and `fcn` are the
+/// Coulomb levels for positive and negative velocity.
+pub const JOINT_NAMES: [&str; PER_JOINT] = ["Ia", "fv", "fcp", "fcn"];
+
+/// The number of standard parameters of a chain of `dof` joints.
+pub fn count(dof: usize) -> usize {
+    (PER_BODY + PER_JOINT) * dof
+}
+
+/// The standard parameters' names (1-based body and joint numbers: `m1`, `Izz3`, `Ia2`).
+pub fn names(dof: usize) -> Vec<String> {
+    let bodies = (1..=dof).flat_map(|i| BODY_NAMES.iter().map(move |n| format!("{n}{i}")));
+    let joints = (1..=dof).flat_map(|i| JOINT_NAMES.iter().map(move |n| format!("{n}{i}")));
+    bodies.chain(joints).collect()
+}
+
+/// A robot's own standard parameters, in the order of [`names`].
+pub fn values(robot: &Robot) -> Vec<f64> {
+    let mut out = Vec::with_capacity(count(robot.dof()));
+    for j in &robot.joints {
+        let (m, c, ic) = (j.inertial.mass, j.inertial.com, j.inertial.inertia);
+        // I about the link frame's origin: I_c + m (|c|^2 1 - c c^T).
+        let cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+        let io = |a: usize, b: usize| ic[a][b] + m * (if a == b { cc } else { 0.0 } - c[a] * c[b]);
+        out.extend([m, m * c[0], m * c[1], m * c[2], io(0, 0), io(0, 1), io(1, 1), io(0, 2), io(1, 2), io(2, 2)]);
+    }
+    for j in &robot.joints {
+        let [plus, minus] = j.coulomb();
+        out.extend([j.actuator.reflected_inertia(), j.viscous(), plus, minus]);
+    }
+    out
+}
+
+/// The pseudo-inertia `[[Sigma, h], [h^T, m]]` about the link frame's origin of the body whose
+/// parameters are `p` (`[m, h, I]` in the order of [`BODY_NAMES`]), with `Sigma = tr(I)/2 1 - I`.
+pub fn pseudo_of(p: &[f64; PER_BODY]) -> [[f64; 4]; 4] {
+    let [m, hx, hy, hz, ixx, ixy, iyy, ixz, iyz, izz] = *p;
+    let inertia = [[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]];
+    let half = 0.5 * (ixx + iyy + izz);
+    let h = [hx, hy, hz];
+    let mut j = [[0.0; 4]; 4];
+    for a in 0..3 {
+        for b in 0..3 {
+            j[a][b] = if a == b { half } else { 0.0 } - inertia[a][b];
+        }
+        j[a][3] = h[a];
+        j[3][a] = h[a];
+    }
+    j[3][3] = m;
+    j
+}
+
+/// The pseudo-inertia of the k-th body parameter set to 1 and the others to 0.
+fn basis(k: usize) -> [[f64; 4]; 4] {
+    let mut p = [0.0; PER_BODY];
+    p[k] = 1.0;
+    pseudo_of(&p)
+}
+
+/// Each body's pseudo-inertia in `F_k` with its ten parameters as the symbols
+/// `Var::Param(10 k ..)`: `S_k J(pi_k) S_k^T`, linear in them.
+pub fn symbolic_pseudo(g: &mut Graph, robot: &Robot) -> Vec<SSym> {
+    robot
+        .joints
+        .iter()
+        .enumerate()
+        .map(|(b, j)| {
+            let params: Vec<Id> = (0..PER_BODY).map(|k| g.var(Var::Param((PER_BODY * b + k) as u16))).collect();
+            let bases: Vec<[[f64; 4]; 4]> = (0..PER_BODY).map(basis).collect();
+            let own = SSym(std::array::from_fn(|r| {
+                std::array::from_fn(|c| g.linear((0..PER_BODY).map(|k| (params[k], bases[k][r][c])), 0.0))
+            }));
+            let after = kinematics::constant(g, &j.after);
+            kinematics::congruence(g, &after, &own)
+        })
+        .collect()
+}
+
+/// Joint i's parameter symbols `[Ia, fv, fc+, fc-]`.
+pub fn symbolic_joint(g: &mut Graph, dof: usize, i: usize) -> [Id; PER_JOINT] {
+    std::array::from_fn(|k| g.var(Var::Param((PER_BODY * dof + PER_JOINT * i + k) as u16)))
+}
+
+/// Joint i's axis as a motion vector `(linear, angular)` about the origin of `F_i`, in `F_i`.
+fn axis(g: &Graph, kind: JointKind) -> (V3, V3) {
+    let (zero, one) = (g.zero(), g.one());
+    let ez = [zero, zero, one];
+    match kind {
+        JointKind::Revolute => ([zero; 3], ez),
+        JointKind::Prismatic => (ez, [zero; 3]),
+    }
+}
+
+/// A motion vector carried from `F_{j-1}` to `F_j` by `step = C_j M_j(q_j)`:
+/// `(R^T (v + w x p), R^T w)`.
+fn carry(g: &mut Graph, step: &SMat, (v, w): &(V3, V3)) -> (V3, V3) {
+    let p: V3 = [step[0][3], step[1][3], step[2][3]];
+    let wp = kinematics::cross(g, w, &p);
+    let v = kinematics::add(g, v, &wp);
+    (kinematics::rotate(g, step, &v, true), kinematics::rotate(g, step, w, true))
+}
+
+/// `s . (f, n)`: the torque or force a wrench about `F_j`'s origin exerts on a joint whose axis
+/// in `F_j` is `s`.
+fn pair(g: &mut Graph, (v, w): &(V3, V3), (f, n): &(V3, V3)) -> Id {
+    let terms: Vec<Id> = (0..3).flat_map(|a| [(v[a], f[a]), (w[a], n[a])]).map(|(x, y)| g.mul(x, y)).collect();
+    g.sum(terms)
+}
+
+/// Y, `[joint][parameter]`, for a chain with the given constant transforms, in the graph's
+/// current mode. `afters` are the link frames `S_k`, in which the parameters are written.
+pub fn regressor(
+    g: &mut Graph,
+    kinds: &[JointKind],
+    steps: &[SMat],
+    afters: &[[[f64; 4]; 4]],
+    gravity: [Id; 3],
+    (qd, qdd): (&[Id], &[Id]),
+) -> Vec<Vec<Id>> {
+    let n = kinds.len();
+    let zero = g.zero();
+    let mut y = vec![vec![zero; count(n)]; n];
+    let motions: Vec<Motion> = newton_euler::motions(g, kinds, steps, Some(gravity), qd, qdd);
+    // axes[i] is joint i's axis carried to the body being visited.
+    let mut axes: Vec<(V3, V3)> = Vec::with_capacity(n);
+    for j in 0..n {
+        for s in axes.iter_mut() {
+            *s = carry(g, &steps[j], s);
+        }
+        axes.push(axis(g, kinds[j]));
+        for k in 0..PER_BODY {
+            let pseudo = SSym::constant(g, &super::inertia::transform_pseudo_inertia(&afters[j], &basis(k)));
+            let w = newton_euler::wrench(g, &motions[j], &pseudo);
+            for (i, s) in axes.iter().enumerate() {
+                y[i][PER_BODY * j + k] = pair(g, s, &w);
+            }
+        }
+    }
+    for i in 0..n {
+        let col = PER_BODY * n + PER_JOINT * i;
+        y[i][col] = qdd[i];
+        y[i][col + 1] = qd[i];
+        y[i][col + 2] = g.coulomb(qd[i], 1.0, 0.0);
+        y[i][col + 3] = g.coulomb(qd[i], 0.0, 1.0);
+    }
+    y
+}
