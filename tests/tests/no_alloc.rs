@@ -61,6 +61,19 @@ macro_rules! no_alloc {
             sink += $m::potential_energy(&q);
             sink += $m::end_effector_pose(&q)[0][3];
             sink += $m::jacobian(&q)[0][0];
+            sink += $m::regressor(&q, &qd, &qdd)[0][9];
+            sink += $m::base_regressor(&q, &qd, &qdd)[0][0];
+            let p = $m::add_payload(
+                &$m::PARAMS,
+                1.0,
+                &[0.0, 0.0, 0.1],
+                &[[0.01, 0.0, 0.0], [0.0, 0.01, 0.0], [0.0, 0.0, 0.01]],
+            );
+            sink += $m::base_parameters(&p)[0];
+            sink += $m::inverse_dynamics_with(&p, &q, &qd, &qdd)[0];
+            sink += $m::mass_matrix_with(&p, &q)[0][0];
+            sink += $m::gravity_with(&p, &q)[1];
+            sink += $m::forward_dynamics_with(&p, &q, &qd, &qdd)[0];
         });
         assert!(sink.is_finite());
         assert_eq!(n, 0, "{} allocated {n} times", stringify!($m));

@@ -121,6 +121,29 @@ fn nalgebra_variants_agree_with_arrays() {
             assert_eq!(jn[(r, c)], j[r][c]);
         }
     }
+    // Identification: the regressor (DOF x NPARAMS), the base parameters, a runtime-parameter
+    // function and the payload helper, whose inertia argument is a Matrix3.
+    let qdd = [0.2, -0.1, 0.3, -0.5, 0.4, 0.6];
+    let y = puma560::regressor(&q, &qd, &qdd);
+    let yn = puma560::na::regressor(&SVector::from(q), &SVector::from(qd), &SVector::from(qdd));
+    for r in 0..6 {
+        for c in 0..puma560::NPARAMS {
+            assert_eq!(yn[(r, c)], y[r][c]);
+        }
+    }
+    let p = SVector::from(puma560::PARAMS);
+    assert_eq!(puma560::na::base_parameters(&p).as_slice(), puma560::base_parameters(&puma560::PARAMS));
+    let t = puma560::na::inverse_dynamics_with(&p, &SVector::from(q), &SVector::from(qd), &SVector::from(qdd));
+    assert_eq!(t.as_slice(), puma560::inverse_dynamics_with(&puma560::PARAMS, &q, &qd, &qdd));
+    let inertia = [[0.01, 0.001, 0.0], [0.001, 0.02, 0.0], [0.0, 0.0, 0.03]];
+    let com = [0.0, 0.01, 0.1];
+    let loaded = puma560::na::add_payload(
+        &p,
+        1.5,
+        &nalgebra::Vector3::from(com),
+        &nalgebra::Matrix3::from_fn(|i, j| inertia[i][j]),
+    );
+    assert_eq!(loaded.as_slice(), puma560::add_payload(&puma560::PARAMS, 1.5, &com, &inertia));
     // An integrator through the wrappers.
     let (q1, qd1) = puma560::na::rk4_step(&SVector::from(q), &SVector::from(qd), &SVector::zeros(), 1e-3);
     let (q2, qd2) = puma560::rk4_step(&q, &qd, &[0.0; 6], 1e-3);

@@ -111,8 +111,8 @@ impl Sizes {
     }
 }
 
-/// How the dimensions are written in types: `DOF`, `NPARAMS` and `NBASE` in a module, the
-/// const generics `N`, `P` and `B` in the error stub.
+/// How the dimensions are written in types: `DOF`, `NPARAMS` and `NBASE` in a module; the error
+/// stub writes the const generic `N` for `DOF`.
 #[derive(Clone, Debug)]
 pub struct DimNames {
     /// For [`Dim::Dof`].

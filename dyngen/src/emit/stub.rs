@@ -7,7 +7,7 @@ use super::header;
 use super::outputs::{DimNames, OUTPUTS, parameters, rust_type};
 
 /// Every function of the table and the constants, with `DOF` the chain's when it is known (0
-/// otherwise; `NBASE` is 0). The functions are generic over the array lengths, so calls with any
+/// otherwise; `NBASE` is 0). The functions are generic over the joint count, so calls with any
 /// DOF type-check.
 pub fn stub(dof: Option<usize>) -> TokenStream {
     let names: Vec<String> = (1..=dof.unwrap_or(0)).map(|i| format!("q{i}")).collect();
@@ -15,14 +15,16 @@ pub fn stub(dof: Option<usize>) -> TokenStream {
     let standard: Vec<(String, f64)> =
         crate::lagrange::regressor::names(names.len()).into_iter().map(|n| (n, 0.0)).collect();
     tokens.extend(header::parameter_constants(&standard, &[]));
-    let n = DimNames { dof: quote!(N), params: quote!(P), base: quote!(B) };
+    // The parameter counts are the stub's constants (14 DOF, and 0 base parameters): a const
+    // generic that no argument fixes could not be inferred at the call.
+    let n = DimNames { dof: quote!(N), params: quote!(NPARAMS), base: quote!(NBASE) };
     for o in OUTPUTS {
         let name = format_ident!("{}", o.name);
         let params = parameters(o.args, &n, |_| true);
         let ret = rust_type(o.shape, &n);
         tokens.extend(quote! {
             #[allow(clippy::all, missing_docs)]
-            pub fn #name<const N: usize, const P: usize, const B: usize>(#params) -> #ret {
+            pub fn #name<const N: usize>(#params) -> #ret {
                 ::core::panic!("dyngen: the robot file has errors")
             }
         });
