@@ -548,11 +548,16 @@ pub fn with_payload(robot: &Robot, mass: f64, com: [f64; 3], inertia: [[f64; 3];
 /// - on robots with the same chain and random inertial and actuator data, `regressor * p`,
 ///   `base_regressor * base_parameters(p)` and `inverse_dynamics_with(p)` equal the reference
 ///   tau, and `mass_matrix_with`, `gravity_with`, `forward_dynamics_with` the reference's;
-/// - at `PARAMS` the three forms of tau equal `inverse_dynamics` to 1e-12 relative;
+/// - at `PARAMS` the three forms of tau equal `inverse_dynamics` to 1e-12 relative to the
+///   largest torque (or `$base_tol` for the base form, where given: its coefficients are
+///   computed in f64 from the stacked regressor, which long chains condition less well);
 /// - `add_payload` against the reference with the payload merged into the last body.
 #[macro_export]
 macro_rules! check_identification {
-    ($m:ident, $robot:expr, $states:expr) => {{
+    ($m:ident, $robot:expr, $states:expr) => {
+        $crate::check_identification!($m, $robot, $states, 1e-12)
+    };
+    ($m:ident, $robot:expr, $states:expr, $base_tol:expr) => {{
         const N: usize = $m::DOF;
         const P: usize = $m::NPARAMS;
         let r = $robot;
@@ -618,8 +623,10 @@ macro_rules! check_identification {
             let with = $m::inverse_dynamics_with(&$m::PARAMS, &q, &qd, &qdd);
             for i in 0..N {
                 let (full, base) = (dot(&y[i], &$m::PARAMS), dot(&yb[i], &beta));
-                for (what, v) in [("Y PARAMS", full), ("Y_B beta", base), ("tau_with", with[i])] {
-                    assert!((v - tau[i]).abs() <= 1e-12 * scale, "{what} at {q:?}, joint {i}: {v} vs {}", tau[i]);
+                for (what, v, tol) in
+                    [("Y PARAMS", full, 1e-12), ("Y_B beta", base, $base_tol), ("tau_with", with[i], 1e-12)]
+                {
+                    assert!((v - tau[i]).abs() <= tol * scale, "{what} at {q:?}, joint {i}: {v} vs {}", tau[i]);
                 }
             }
         }

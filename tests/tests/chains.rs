@@ -20,3 +20,15 @@ fn chain24_matches_newton_euler() {
 fn chain24_properties() {
     dyngen_tests::check_properties!(chain24, test_robot("chain24.urdf"), 5);
 }
+
+#[test]
+fn chain24_identification() {
+    // The regressor, base parameters and runtime-parameter functions of a chain with prismatic
+    // joints, fixed brackets and unaligned axes, on random inertial data. The base form at the
+    // robot's own parameters agrees to about 6e-12 of the largest torque here (1e-12 on the
+    // robots of robots/): its 250 coefficients come from f64 least squares.
+    let checks = std::thread::Builder::new().stack_size(64 << 20).spawn(|| {
+        dyngen_tests::check_identification!(chain24, test_robot("chain24.urdf"), 3, 1e-10);
+    });
+    checks.unwrap().join().unwrap();
+}

@@ -201,8 +201,15 @@ impl Writer<'_> {
             }
             Node::Coulomb(x, plus, minus) => {
                 let x = self.operand(x);
-                let (p, m) = (signed(plus.get()), signed(minus.get()));
-                quote!((if #x > 0.0 { #p } else if #x < 0.0 { #m } else { 0.0 }))
+                let (pv, mv) = (plus.get(), minus.get());
+                let (p, m) = (signed(pv), signed(mv));
+                // A level that is 0 needs no branch of its own (the regressor's Iverson
+                // brackets [qd > 0] and [qd < 0]).
+                match (pv == 0.0, mv == 0.0) {
+                    (false, true) => quote!((if #x > 0.0 { #p } else { 0.0 })),
+                    (true, false) => quote!((if #x < 0.0 { #m } else { 0.0 })),
+                    _ => quote!((if #x > 0.0 { #p } else if #x < 0.0 { #m } else { 0.0 })),
+                }
             }
         }
     }

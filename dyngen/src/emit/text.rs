@@ -628,21 +628,6 @@ impl Style {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn numbers() {
-        assert_eq!(number(2.486666666666667, 6), "2.48667");
-        assert_eq!(number(0.6000000000000001, 6), "0.6");
-        assert_eq!(number(-9.81, 6), "-9.81");
-        assert_eq!(number(1.5e-7, 6), "1.5e-7");
-        assert_eq!(number(123456789.0, 6), "1.23457e8");
-        assert_eq!(number(100.0, 6), "100");
-    }
-}
-
 /// A standard parameter's or a length's name in LaTeX: `Izz1` as `I_{zz,1}`, `m2` as `m_{2}`,
 /// `mx2` as `\mathrm{mx}_{2}`, `fcp1` as `f_{c+,1}`, `a2` as `a_{2}`.
 fn latex_parameter(name: &str) -> String {
@@ -686,4 +671,19 @@ pub fn latex_combination(terms: &[(String, String)]) -> String {
         out.push_str(&latex_parameter(name));
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers() {
+        assert_eq!(number(2.486666666666667, 6), "2.48667");
+        assert_eq!(number(0.6000000000000001, 6), "0.6");
+        assert_eq!(number(-9.81, 6), "-9.81");
+        assert_eq!(number(1.5e-7, 6), "1.5e-7");
+        assert_eq!(number(123456789.0, 6), "1.23457e8");
+        assert_eq!(number(100.0, 6), "100");
+    }
 }

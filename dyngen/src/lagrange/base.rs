@@ -260,6 +260,8 @@ pub fn base_parameters(graph: &Graph, y: &[Vec<Id>], names: &[String], lengths: 
         let rest = dot(&v, &v).sqrt();
         if rest <= DEPENDENT {
             // Solve R beta = coef by back substitution; beta is on the scaled kept columns.
+            // (Iterative refinement was tried: it changes nothing, as the dependency is exact
+            // and the error is the rounding in W itself.)
             let mut beta = coef;
             for k in (0..beta.len()).rev() {
                 for l in k + 1..beta.len() {
