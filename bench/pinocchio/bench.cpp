@@ -15,6 +15,7 @@
 #include "pinocchio/algorithm/rnea.hpp"
 #include "pinocchio/algorithm/frames.hpp"
 #include "pinocchio/algorithm/jacobian.hpp"
+#include "pinocchio/algorithm/regressor.hpp"
 #include "pinocchio/algorithm/joint-configuration.hpp"
 #include "pinocchio/codegen/cppadcg-algo.hpp"
 
@@ -140,6 +141,7 @@ int main(int argc, char ** argv) {
       J.setZero();
       computeFrameJacobian(r.model, data, r.q[k], r.tip, LOCAL_WORLD_ALIGNED, J);
     }));
+    out("regressor_native", time_ns(n, [&](size_t k) { computeJointTorqueRegressor(r.model, data, r.q[k], r.v[k], r.a[k]); }));
     Native<CodeGenRNEA<double>> rnea_cg(r.model, "rnea", "cg_rnea_" + r.name);
     rnea_cg.build();
     out("rnea_codegen", time_ns(n, [&](size_t k) { rnea_cg.evalFunction(r.q[k], r.v[k], r.a[k]); }));

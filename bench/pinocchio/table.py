@@ -11,6 +11,8 @@ ROWS = [
     ("coriolis_matrix", "coriolis_matrix_native", None),
     ("end_effector_pose", "pose_native", None),
     ("jacobian", "jacobian_native", None),
+    ("regressor", "regressor_native", None),
+    ("base_regressor", "regressor_native", None),
 ]
 
 

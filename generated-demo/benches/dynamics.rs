@@ -79,6 +79,34 @@ macro_rules! bench_robot {
         g.bench_function("potential_energy", |b| b.iter(|| $m::potential_energy(black_box(&pick()[0]))));
         g.bench_function("end_effector_pose", |b| b.iter(|| $m::end_effector_pose(black_box(&pick()[0]))));
         g.bench_function("jacobian", |b| b.iter(|| $m::jacobian(black_box(&pick()[0]))));
+        g.bench_function("regressor", |b| {
+            b.iter(|| {
+                let [q, qd, qdd] = pick();
+                $m::regressor(black_box(&q), black_box(&qd), black_box(&qdd))
+            })
+        });
+        g.bench_function("base_regressor", |b| {
+            b.iter(|| {
+                let [q, qd, qdd] = pick();
+                $m::base_regressor(black_box(&q), black_box(&qd), black_box(&qdd))
+            })
+        });
+        let p = $m::PARAMS;
+        g.bench_function("base_parameters", |b| b.iter(|| $m::base_parameters(black_box(&p))));
+        g.bench_function("inverse_dynamics_with", |b| {
+            b.iter(|| {
+                let [q, qd, qdd] = pick();
+                $m::inverse_dynamics_with(black_box(&p), black_box(&q), black_box(&qd), black_box(&qdd))
+            })
+        });
+        g.bench_function("mass_matrix_with", |b| b.iter(|| $m::mass_matrix_with(black_box(&p), black_box(&pick()[0]))));
+        g.bench_function("gravity_with", |b| b.iter(|| $m::gravity_with(black_box(&p), black_box(&pick()[0]))));
+        g.bench_function("forward_dynamics_with", |b| {
+            b.iter(|| {
+                let [q, qd, tau] = pick();
+                $m::forward_dynamics_with(black_box(&p), black_box(&q), black_box(&qd), black_box(&tau))
+            })
+        });
         g.finish();
     }};
 }
