@@ -496,3 +496,74 @@ fn symbolic_equations_evaluate_to_the_model() {
         }
     }
 }
+
+/// The chain's lengths as `dyngen params` names them in coefficients: `a2`, `d3` of a DH
+/// table, `x4`, `y4`, `z4` for the origin of a URDF joint.
+fn lengths(robot: &dyngen::Robot) -> Vec<(String, f64)> {
+    let mut out = Vec::new();
+    for (k, j) in robot.joints.iter().enumerate() {
+        match j.dh {
+            Some(dh) => {
+                out.push((format!("a{}", k + 1), dh.a));
+                out.push((format!("d{}", k + 1), dh.d));
+            }
+            None => {
+                for (a, n) in ["x", "y", "z"].iter().enumerate() {
+                    out.push((format!("{n}{}", k + 1), j.before[a][3]));
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Each base parameter's printed name, evaluated with the standard parameters' values and the
+/// chain's lengths, is its value; the JSON's terms add up to it too; LaTeX has every one.
+#[test]
+fn base_parameter_names_are_their_combinations() {
+    for (file, chain, macro_args) in ROBOTS {
+        let robot = load(file, macro_args);
+        let json: serde_json::Value = serde_json::from_str(&run("params", file, chain, &["--json"])).unwrap();
+        let standard: Vec<(String, f64)> = json["standard"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| (p["name"].as_str().unwrap().to_string(), p["value"].as_f64().unwrap()))
+            .collect();
+        assert_eq!(standard.len(), 14 * robot.dof(), "{file}");
+        let mut vars = standard.clone();
+        vars.extend(lengths(&robot));
+        let base = json["base"].as_array().unwrap();
+        assert!(!base.is_empty());
+        let lines: String =
+            base.iter().enumerate().map(|(k, b)| format!("b{k} = {}\n", b["name"].as_str().unwrap())).collect();
+        let values = evaluate_with(&lines, &[], &[], &[], &vars);
+        let value_of: HashMap<&str, f64> = standard.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+        for (k, b) in base.iter().enumerate() {
+            let v = b["value"].as_f64().unwrap();
+            let terms = b["terms"].as_array().unwrap();
+            let parts: Vec<f64> = terms
+                .iter()
+                .map(|t| t["coefficient"].as_f64().unwrap() * value_of[t["parameter"].as_str().unwrap()])
+                .collect();
+            let size: f64 = parts.iter().map(|p| p.abs()).sum::<f64>() + 1e-12;
+            assert!((parts.iter().sum::<f64>() - v).abs() <= 1e-12 * size, "{file}: terms of {}", b["name"]);
+            // Unsnapped coefficients print in six digits.
+            assert!(
+                (values[&format!("b{k}")] - v).abs() <= 1e-5 * size,
+                "{file}: `{}` is {} not {v}",
+                b["name"],
+                values[&format!("b{k}")]
+            );
+        }
+        let text = run("params", file, chain, &[]);
+        assert!(text.lines().next().unwrap().ends_with(&format!(
+            "{} standard parameters, {} base parameters",
+            standard.len(),
+            base.len()
+        )));
+        let latex = run("params", file, chain, &["--format", "latex"]);
+        assert!(latex.contains("\\begin{align*}") && latex.contains("\\end{align*}"), "{file}");
+        assert_eq!(latex.matches("\\beta_{").count(), base.len(), "{file}");
+    }
+}

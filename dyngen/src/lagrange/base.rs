@@ -88,6 +88,8 @@ struct Candidate {
     /// Lower is simpler; among matches the simplest wins.
     rank: u8,
     form: Form,
+    /// Whether the value is minus the form's.
+    negated: bool,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -116,8 +118,8 @@ impl<'a> Snapper<'a> {
     fn new(lengths: &'a [(String, f64)]) -> Snapper<'a> {
         let mut table = Vec::new();
         let mut push = |value: f64, rank: u8, form: Form| {
-            table.push(Candidate { value, rank, form });
-            table.push(Candidate { value: -value, rank, form });
+            table.push(Candidate { value, rank, form, negated: false });
+            table.push(Candidate { value: -value, rank, form, negated: true });
         };
         for k in 1..=4u8 {
             push(k as f64, 0, Form::Integer(k));
@@ -176,8 +178,9 @@ impl<'a> Snapper<'a> {
 
     fn text(&self, c: &Candidate) -> String {
         let name = |i: u16| self.lengths[i as usize].0.as_str();
-        let negative = c.value < 0.0;
-        let sign = if negative { "-" } else { "" };
+        // The form's own value may be negative (a length of -0.12 m): the sign written is
+        // whether the coefficient is minus the form.
+        let sign = if c.negated { "-" } else { "" };
         match c.form {
             Form::Integer(1) => sign.to_string(),
             Form::Integer(k) => format!("{sign}{k}*"),
@@ -330,6 +333,11 @@ mod tests {
         let s3 = Snapper::new(&three);
         let c = 0.4318f64 * 0.4318 - 0.15005 * 0.15005 + 0.0203 * 0.0203;
         assert_eq!(s3.snap(-c).1, "-(a2^2 + a3^2 - d3^2)*");
+        // A negative length: its coefficient is written as the length, not as minus it.
+        let negative = vec![("y3".to_string(), -0.1197), ("z3".to_string(), 0.425)];
+        let sn = Snapper::new(&negative);
+        assert_eq!(sn.snap(-0.1197), (-0.1197, "y3*".to_string()));
+        assert_eq!(sn.snap(0.1197 * 0.425), (0.1197 * 0.425, "-y3*z3*".to_string()));
         // Not one of those: kept as computed, written in six digits.
         assert_eq!(snap(0.123456789, &lengths), (0.123456789, "0.123457*".to_string()));
     }
