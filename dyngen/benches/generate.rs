@@ -10,7 +10,7 @@ fn bench(c: &mut Criterion) {
         let src = std::fs::read_to_string(&path).unwrap();
         let robot = dyngen::parse(&src, file).unwrap();
         let mut model = dyngen::Model::new(&robot);
-        dyngen::emit::derive(&mut model);
+        dyngen::emit::derive(&mut model, &dyngen::Options::default());
         let module = dyngen::emit::module(&mut model.clone(), &dyngen::Options::default());
         let mut g = c.benchmark_group(file);
         g.sample_size(20);
@@ -18,7 +18,7 @@ fn bench(c: &mut Criterion) {
         g.bench_function("model", |b| {
             b.iter(|| {
                 let mut m = dyngen::Model::new(black_box(&robot));
-                dyngen::emit::derive(&mut m);
+                dyngen::emit::derive(&mut m, &dyngen::Options::default());
                 m
             })
         });

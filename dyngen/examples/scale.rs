@@ -58,7 +58,7 @@ fn main() {
         let robot = dyngen::parse(&src, "chain.toml").expect("a valid chain");
         let (model, t_model) = best_of(3, || {
             let mut m = dyngen::Model::new(&robot);
-            dyngen::emit::derive(&mut m);
+            dyngen::emit::derive(&mut m, &dyngen::Options::default());
             m
         });
         let (module, t_emit) = best_of(3, || dyngen::emit::module(&mut model.clone(), &dyngen::Options::default()));

@@ -54,6 +54,13 @@ impl Builder {
         self
     }
 
+    /// Whether to emit the identification items (on by default): see
+    /// [`Options::identification`].
+    pub fn identification(&mut self, yes: bool) -> &mut Self {
+        self.options.identification = yes;
+        self
+    }
+
     /// Whether to print `cargo:rerun-if-changed` lines (on by default).
     pub fn emit_rerun_if_changed(&mut self, yes: bool) -> &mut Self {
         self.emit_rerun = yes;

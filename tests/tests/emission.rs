@@ -205,3 +205,22 @@ fn the_readme_lists_the_table_of_outputs() {
     let table: Vec<String> = dyngen::emit::OUTPUTS.iter().map(|o| o.signature()).collect();
     assert_eq!(listed, table, "README.md's API list and dyngen::emit::OUTPUTS differ");
 }
+
+/// `identification = false` leaves out every identification item, and only those.
+#[test]
+fn identification_can_be_left_out() {
+    let robot = dyngen_tests::robot("puma560.toml");
+    let full = dyngen::generate_file(&robot, &dyngen::Options::default()).unwrap();
+    let options = dyngen::Options { identification: false, ..Default::default() };
+    let plain = dyngen::generate_file(&robot, &options).unwrap();
+    for item in dyngen::emit::OUTPUTS {
+        let def = format!("pub fn {}(", item.name);
+        let identification = matches!(item.needs, dyngen::emit::outputs::Needs::Identification);
+        assert!(full.contains(&def), "{} is in the full module", item.name);
+        assert_eq!(!plain.contains(&def), identification, "{} in the module without identification", item.name);
+    }
+    for constant in ["NPARAMS", "PARAM_NAMES", "PARAMS", "NBASE", "BASE_PARAM_NAMES"] {
+        assert!(!plain.contains(&format!("pub const {constant}:")), "{constant}");
+    }
+    assert!(plain.lines().count() < full.lines().count() * 2 / 3, "the module without identification is smaller");
+}

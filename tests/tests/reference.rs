@@ -185,3 +185,12 @@ rank!(stanford_base_parameter_count, stanford, "stanford.toml");
 rank!(ur5_base_parameter_count, ur5, "ur5.urdf");
 rank!(panda_base_parameter_count, panda, "panda.urdf");
 rank!(testarm_base_parameter_count, testarm, "testarm.urdf");
+
+mod puma560_plain {
+    dyngen_macros::dynamics!("../robots/puma560.toml", identification = false);
+}
+
+#[test]
+fn puma560_without_identification_matches_newton_euler() {
+    dyngen_tests::check_against_reference!(puma560_plain, robot("puma560.toml"), 10);
+}

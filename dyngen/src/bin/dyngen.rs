@@ -63,6 +63,10 @@ enum Command {
         /// Also emit the nalgebra-typed `na` submodule.
         #[arg(long)]
         nalgebra: bool,
+        /// Leave out the identification items (parameter constants, regressors, base
+        /// parameters, the `_with` functions, `add_payload`).
+        #[arg(long)]
+        no_identification: bool,
         #[command(flatten)]
         chain: Chain,
     },
@@ -210,9 +214,10 @@ fn run(command: Command) -> Result<String, Failure> {
             Model::new(&robot).check_regular().map_err(Failure::Invalid)?;
             Ok(summary(&robot))
         }
-        Command::Emit { file, output, nalgebra, chain } => {
+        Command::Emit { file, output, nalgebra, no_identification, chain } => {
             let (robot, _) = load(&file, &chain)?;
-            let text = dyngen::generate_file(&robot, &Options { nalgebra }).map_err(Failure::Invalid)?;
+            let options = Options { nalgebra, identification: !no_identification };
+            let text = dyngen::generate_file(&robot, &options).map_err(Failure::Invalid)?;
             write_out(output.as_deref(), text)
         }
         Command::Equations { file, format, term, precision, symbolic, chain } => {
@@ -248,7 +253,7 @@ fn run(command: Command) -> Result<String, Failure> {
             let (robot, parse_ms) = load(&file, &chain)?;
             let t0 = Instant::now();
             let mut model = Model::new(&robot);
-            dyngen::emit::derive(&mut model);
+            dyngen::emit::derive(&mut model, &Options::default());
             let t1 = Instant::now();
             let module = dyngen::emit::module(&mut model, &Options::default());
             let t2 = Instant::now();

@@ -27,11 +27,21 @@ pub use stub::stub;
 use proc_macro2::TokenStream;
 
 /// What to emit besides the core API.
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Options {
     /// Also emit a `na` submodule with nalgebra-typed wrappers (the user crate then needs
     /// nalgebra as a dependency).
     pub nalgebra: bool,
+    /// Emit the identification items: the parameter constants, the regressors, the base
+    /// parameters, the `_with` functions and `add_payload` (on by default; off, a long chain's
+    /// module is about a third smaller and no base parameters are computed).
+    pub identification: bool,
+}
+
+impl Default for Options {
+    fn default() -> Options {
+        Options { nalgebra: false, identification: true }
+    }
 }
 
 /// One emitted function: its name and operation counts.

@@ -38,16 +38,24 @@ fn nest(shape: Shape, sizes: &Sizes, flat: &mut std::vec::IntoIter<TokenStream>)
     }
 }
 
-/// The outputs a model has: all of the table, the motor functions only with motors.
-pub fn present(model: &Model) -> Vec<&'static Output> {
+/// The outputs a module has: all of the table, the motor functions only with motors, the
+/// identification functions unless they are switched off.
+pub fn present(model: &Model, options: &Options) -> Vec<&'static Output> {
     let motors = model.description.motors.is_some();
-    OUTPUTS.iter().filter(|o| o.needs == Needs::Always || motors).collect()
+    OUTPUTS
+        .iter()
+        .filter(|o| match o.needs {
+            Needs::Always => true,
+            Needs::Motors => motors,
+            Needs::Identification => options.identification,
+        })
+        .collect()
 }
 
 /// Builds every stage the model's outputs need (the "model" step of generation, timed apart
 /// from writing the module).
-pub fn derive(model: &mut Model) {
-    for o in present(model) {
+pub fn derive(model: &mut Model, options: &Options) {
+    for o in present(model, options) {
         if let Body::Graph(forms) = o.body {
             forms(model);
         }
@@ -58,16 +66,19 @@ pub fn derive(model: &mut Model) {
 pub fn module(model: &mut Model, options: &Options) -> Module {
     let desc = model.description.clone();
     let mut tokens = header::constants(&desc.name, &desc.joint_names);
-    let base = model.base_parameters();
-    let base_names: Vec<String> = base.params.iter().map(|b| b.name.clone()).collect();
-    tokens.extend(header::parameter_constants(&desc.standard, &base_names));
+    let mut sizes = Sizes { dof: model.dof, params: desc.standard.len(), base: 0 };
+    if options.identification {
+        let base = model.base_parameters();
+        let base_names: Vec<String> = base.params.iter().map(|b| b.name.clone()).collect();
+        tokens.extend(header::parameter_constants(&desc.standard, &base_names));
+        sizes.base = base.kept.len();
+    }
     if let Some(motors) = &desc.motors {
         tokens.extend(header::motor_constants(motors));
     }
-    let sizes = Sizes { dof: model.dof, params: desc.standard.len(), base: base.kept.len() };
     let dof_type = DimNames::module();
     let mut stats = Vec::new();
-    let outputs = present(model);
+    let outputs = present(model, options);
     for o in &outputs {
         let name = format_ident!("{}", o.name);
         let ret = rust_type(o.shape, &dof_type);

@@ -83,7 +83,7 @@ pub fn items(outputs: &[&Output]) -> TokenStream {
         /// The same functions over nalgebra's fixed-size types.
         pub mod na {
             #[allow(unused_imports)]
-            use super::{DOF, NBASE, NPARAMS};
+            use super::*;
             /// A joint-space vector.
             pub type Vector = ::nalgebra::SVector<f64, DOF>;
             /// A joint-space matrix.

@@ -202,6 +202,8 @@ pub enum Needs {
     Always,
     /// When every joint has DC-motor constants.
     Motors,
+    /// Unless identification is switched off ([`super::Options::identification`]).
+    Identification,
 }
 
 /// One emitted function.
@@ -388,7 +390,7 @@ pub const OUTPUTS: &[Output] = &[
         args: &[Arg::Q, Arg::Qd, Arg::Qdd],
         shape: Shape::Matrix(Dim::Dof, Dim::Params),
         body: Body::Graph(|m| vec![form("newton-euler wrenches", flat(m.regressor()))]),
-        needs: Needs::Always,
+        needs: Needs::Identification,
         model: Which::Baked,
     },
     Output {
@@ -397,7 +399,7 @@ pub const OUTPUTS: &[Output] = &[
         args: &[Arg::Q, Arg::Qd, Arg::Qdd],
         shape: Shape::Matrix(Dim::Dof, Dim::Base),
         body: Body::Graph(|m| vec![form("regressor columns", flat(m.base_regressor()))]),
-        needs: Needs::Always,
+        needs: Needs::Identification,
         model: Which::Baked,
     },
     Output {
@@ -419,7 +421,7 @@ pub const OUTPUTS: &[Output] = &[
                 .collect();
             vec![form("combinations", roots)]
         }),
-        needs: Needs::Always,
+        needs: Needs::Identification,
         model: Which::Runtime,
     },
     Output {
@@ -428,7 +430,7 @@ pub const OUTPUTS: &[Output] = &[
         args: &[Arg::P, Arg::Q, Arg::Qd, Arg::Qdd],
         shape: VECTOR,
         body: Body::Graph(|m| vec![form("newton-euler", m.runtime().inverse_dynamics())]),
-        needs: Needs::Always,
+        needs: Needs::Identification,
         model: Which::Runtime,
     },
     Output {
@@ -437,7 +439,7 @@ pub const OUTPUTS: &[Output] = &[
         args: &[Arg::P, Arg::Q],
         shape: MATRIX,
         body: Body::Graph(|m| vec![form("composite-rigid-body", flat(m.runtime().mass_matrix_crba()))]),
-        needs: Needs::Always,
+        needs: Needs::Identification,
         model: Which::Runtime,
     },
     Output {
@@ -449,7 +451,7 @@ pub const OUTPUTS: &[Output] = &[
             let r = m.runtime();
             vec![form("newton-euler", r.gravity_rne()), form("lagrange", r.gravity())]
         }),
-        needs: Needs::Always,
+        needs: Needs::Identification,
         model: Which::Runtime,
     },
     Output {
@@ -458,7 +460,7 @@ pub const OUTPUTS: &[Output] = &[
         args: &[Arg::P, Arg::Q, Arg::Qd, Arg::Tau],
         shape: VECTOR,
         body: Body::Graph(|m| vec![form("ldlt of recursive D", m.runtime().forward_dynamics_crba())]),
-        needs: Needs::Always,
+        needs: Needs::Identification,
         model: Which::Runtime,
     },
     Output {
@@ -467,7 +469,7 @@ pub const OUTPUTS: &[Output] = &[
         args: &[Arg::P, Arg::Mass, Arg::Com, Arg::InertiaAboutCom],
         shape: Shape::Vector(Dim::Params),
         body: Body::Rust(integrators::add_payload),
-        needs: Needs::Always,
+        needs: Needs::Identification,
         model: Which::Baked,
     },
     Output {
