@@ -563,7 +563,8 @@ fn base_parameter_names_are_their_combinations() {
             base.len()
         )));
         let latex = run("params", file, chain, &["--format", "latex"]);
-        assert!(latex.contains("\\begin{align*}") && latex.contains("\\end{align*}"), "{file}");
+        assert_eq!(latex.matches("\\begin{align*}").count(), 2, "{file}: standard, then base parameters");
+        assert_eq!(latex.matches("\\end{align*}").count(), 2, "{file}");
         assert_eq!(latex.matches("\\beta_{").count(), base.len(), "{file}");
     }
 }

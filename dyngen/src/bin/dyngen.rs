@@ -380,6 +380,17 @@ fn params(model: &mut Model, format: Format, json: bool) -> String {
         Format::Latex => {
             let _ =
                 writeln!(out, "% {}: {} standard parameters, {} base parameters", model.description.source, n.0, n.1);
+            let _ = writeln!(out, "% standard parameters (link frames; I about the frame origin)");
+            let _ = writeln!(out, "\\begin{{align*}}");
+            let lines: Vec<String> = standard
+                .iter()
+                .map(|(name, v)| {
+                    format!("{} &= {}", text::latex_combination(&[(String::new(), name.clone())]), text::number(*v, 6))
+                })
+                .collect();
+            let _ = writeln!(out, "{}", lines.join(" \\\\\n"));
+            let _ = writeln!(out, "\\end{{align*}}");
+            let _ = writeln!(out, "% base parameters");
             let _ = writeln!(out, "\\begin{{align*}}");
             let lines: Vec<String> = base
                 .params
