@@ -61,6 +61,12 @@ impl Builder {
         self
     }
 
+    /// Whether the module may use std (on by default): see [`Options::std`].
+    pub fn std(&mut self, yes: bool) -> &mut Self {
+        self.options.std = yes;
+        self
+    }
+
     /// Whether to print `cargo:rerun-if-changed` lines (on by default).
     pub fn emit_rerun_if_changed(&mut self, yes: bool) -> &mut Self {
         self.emit_rerun = yes;

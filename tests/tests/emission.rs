@@ -224,3 +224,16 @@ fn identification_can_be_left_out() {
     }
     assert!(plain.lines().count() < full.lines().count() * 2 / 3, "the module without identification is smaller");
 }
+
+/// `std = false` modules call nothing of std: no `mul_add`, no `f64::sin_cos` (the no-std-demo
+/// crate builds them under `#![no_std]`, which would reject either).
+#[test]
+fn core_only_modules_call_no_std() {
+    let robot = dyngen_tests::robot("panda.urdf");
+    let options = dyngen::Options { std: false, ..Default::default() };
+    let text = dyngen::generate_file(&robot, &options).unwrap();
+    assert!(!text.contains("mul_add") && !text.contains(".sin_cos()"), "a std call in a core-only module");
+    assert!(text.contains("fn sin_cos_large("));
+    let std = dyngen::generate_file(&robot, &dyngen::Options::default()).unwrap();
+    assert!(std.contains("mul_add") && !std.contains("fn sin_cos_large("));
+}

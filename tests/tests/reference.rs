@@ -194,3 +194,26 @@ mod puma560_plain {
 fn puma560_without_identification_matches_newton_euler() {
     dyngen_tests::check_against_reference!(puma560_plain, robot("puma560.toml"), 10);
 }
+
+mod puma560_core {
+    dyngen_macros::dynamics!("../robots/puma560.toml", std = false);
+}
+mod panda_core {
+    dyngen_macros::dynamics!("../robots/panda.urdf", tip = "panda_hand", std = false);
+}
+
+// The core-only modules (`std = false`: unfused multiply-adds, the core large-angle reduction)
+// against the reference too.
+check!(puma560_core_matches_newton_euler, puma560_core, "puma560.toml");
+check!(panda_core_matches_newton_euler, panda_core, "panda.urdf");
+
+/// The core-only modules agree with the std ones at angles beyond 1e6 rad, where the two take
+/// different sine and cosine paths (a continuous joint that has turned for hours).
+#[test]
+fn core_modules_agree_at_large_angles() {
+    let q = [2.5e6, -3.1e7, 1.0e9, 4.0e6, -7.7e8, 9.9e9];
+    let qd = [0.1, -0.2, 0.3, 0.4, -0.5, 0.6];
+    let qdd = [0.2, 0.1, -0.3, 0.5, 0.2, -0.4];
+    let (a, b) = (puma560::inverse_dynamics(&q, &qd, &qdd), puma560_core::inverse_dynamics(&q, &qd, &qdd));
+    assert!(rel_err(&a, &b, FLOOR) < 1e-12, "{a:?} vs {b:?}");
+}

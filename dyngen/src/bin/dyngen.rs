@@ -67,6 +67,9 @@ enum Command {
         /// parameters, the `_with` functions, `add_payload`).
         #[arg(long)]
         no_identification: bool,
+        /// Use core only: for `#![no_std]` crates.
+        #[arg(long)]
+        no_std: bool,
         #[command(flatten)]
         chain: Chain,
     },
@@ -214,9 +217,9 @@ fn run(command: Command) -> Result<String, Failure> {
             Model::new(&robot).check_regular().map_err(Failure::Invalid)?;
             Ok(summary(&robot))
         }
-        Command::Emit { file, output, nalgebra, no_identification, chain } => {
+        Command::Emit { file, output, nalgebra, no_identification, no_std, chain } => {
             let (robot, _) = load(&file, &chain)?;
-            let options = Options { nalgebra, identification: !no_identification };
+            let options = Options { nalgebra, identification: !no_identification, std: !no_std };
             let text = dyngen::generate_file(&robot, &options).map_err(Failure::Invalid)?;
             write_out(output.as_deref(), text)
         }

@@ -1,6 +1,7 @@
-// The numeric helpers every generated module carries. This file is both compiled into dyngen
-// (where its tests check it against std) and emitted as it is (`super::kernel_items`), so what
-// is tested is what users run. Keep it free of `use` items and of anything but core and std.
+// The numeric helpers every generated module carries: this file, with `kernel_std.rs` (the
+// default) or `kernel_core.rs` (no_std). Both pairs are compiled into dyngen (where their tests
+// check them against std) and emitted as they are (`super::kernel_items`), so what is tested
+// is what users run. Keep them free of `use` items; this file and kernel_core.rs use core only.
 //
 // The sine and cosine polynomials are fdlibm's __kernel_sin and __kernel_cos:
 //   Copyright (C) 1993 by Sun Microsystems, Inc. All rights reserved.
@@ -8,43 +9,8 @@
 //   Permission to use, copy, modify, and distribute this software is freely granted,
 //   provided that this notice is preserved.
 
-/// `a * b + c`, fused into one rounding where the target has FMA (`-C target-cpu=native` on
-/// most x86-64 and every aarch64 machine), plain otherwise.
-#[allow(dead_code)]
-#[inline(always)]
-fn fma(a: f64, b: f64, c: f64) -> f64 {
-    #[cfg(any(target_feature = "fma", target_arch = "aarch64"))]
-    {
-        a.mul_add(b, c)
-    }
-    #[cfg(not(any(target_feature = "fma", target_arch = "aarch64")))]
-    {
-        a * b + c
-    }
-}
-
-/// `(sin x, cos x)` of every entry, within an ulp of std's. Angles up to 1e6 rad in magnitude
-/// go through an inlined reduction and the fdlibm polynomials, which the compiler vectorises
-/// across joints; if any entry is larger (or not a number), all go through `f64::sin_cos`.
-/// Kept out of line: inlined into a long function body, it measured slower (register pressure).
-#[allow(dead_code)]
-#[inline(never)]
-fn sin_cos<const M: usize>(x: [f64; M]) -> [(f64, f64); M] {
-    let mut out = [(0.0, 0.0); M];
-    if x.iter().all(|v| v.abs() <= 1.0e6) {
-        for (o, v) in out.iter_mut().zip(x) {
-            *o = sin_cos_reduced(v);
-        }
-    } else {
-        for (o, v) in out.iter_mut().zip(x) {
-            *o = v.sin_cos();
-        }
-    }
-    out
-}
-
 /// `(sin x, cos x)` for |x| <= 1e6: x = n pi/2 + r with |r| <= pi/4, by a two-part Cody-Waite
-/// reduction (n times the 33-bit head of pi/2 is exact), then the quadrant's signs and swap.
+/// reduction (n times the 33-bit head of pi/2 is exact), then [`sin_cos_quadrant`].
 #[allow(dead_code)]
 #[inline(always)]
 fn sin_cos_reduced(x: f64) -> (f64, f64) {
@@ -52,6 +18,18 @@ fn sin_cos_reduced(x: f64) -> (f64, f64) {
     const ROUND: f64 = 6755399441055744.0;
     const PIO2_HI: f64 = 1.5707963267341256;
     const PIO2_LO: f64 = 6.077100506506192e-11;
+    let k = fma(x, ::core::f64::consts::FRAC_2_PI, ROUND);
+    let quadrant = k.to_bits();
+    let n = k - ROUND;
+    let r = fma(-n, PIO2_LO, fma(-n, PIO2_HI, x));
+    sin_cos_quadrant(r, quadrant)
+}
+
+/// `(sin x, cos x)` from `x = n pi/2 + r`, |r| <= pi/4, and the low bits of n (`quadrant`):
+/// fdlibm's polynomials, then the quadrant's signs and swap.
+#[allow(dead_code)]
+#[inline(always)]
+fn sin_cos_quadrant(r: f64, quadrant: u64) -> (f64, f64) {
     const S1: f64 = -0.16666666666666632;
     const S2: f64 = 0.00833333333332249;
     const S3: f64 = -0.0001984126982985795;
@@ -64,10 +42,6 @@ fn sin_cos_reduced(x: f64) -> (f64, f64) {
     const C4: f64 = -2.7557314351390663e-7;
     const C5: f64 = 2.087572321298175e-9;
     const C6: f64 = -1.1359647557788195e-11;
-    let k = fma(x, ::core::f64::consts::FRAC_2_PI, ROUND);
-    let quadrant = k.to_bits();
-    let n = k - ROUND;
-    let r = fma(-n, PIO2_LO, fma(-n, PIO2_HI, x));
     // Estrin's scheme: three levels of multiply-adds where Horner's rule needs six.
     let z = r * r;
     let (z2, z4) = (z * z, (z * z) * (z * z));

@@ -36,11 +36,14 @@ pub struct Options {
     /// parameters, the `_with` functions and `add_payload` (on by default; off, a long chain's
     /// module is about a third smaller and no base parameters are computed).
     pub identification: bool,
+    /// Use std (on by default). Off, the module uses core only: `fma` is a plain multiply-add
+    /// and large angles are reduced without `f64::sin_cos` (see `kernel_core.rs`).
+    pub std: bool,
 }
 
 impl Default for Options {
     fn default() -> Options {
-        Options { nalgebra: false, identification: true }
+        Options { nalgebra: false, identification: true, std: true }
     }
 }
 

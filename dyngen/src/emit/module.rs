@@ -124,7 +124,7 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
             }
         }
     }
-    tokens.extend(kernel_items());
+    tokens.extend(kernel_items(options.std));
     tokens.extend(integrators::support_items());
     if options.nalgebra {
         tokens.extend(nalgebra::items(&outputs));
@@ -150,7 +150,11 @@ fn cheapest(g: &crate::sym::Graph, forms: Vec<Form>) -> (rust::Body, &'static st
         .expect("the best form passes")
 }
 
-/// The helpers the function bodies call: `fma` and the batched `sin_cos` of `kernel.rs`.
-fn kernel_items() -> TokenStream {
-    include_str!("kernel.rs").parse().expect("kernel.rs is valid Rust")
+/// The helpers the function bodies call: `fma` and the batched `sin_cos` of `kernel.rs`, with
+/// its std half or its core-only half.
+fn kernel_items(std: bool) -> TokenStream {
+    let half = if std { include_str!("kernel_std.rs") } else { include_str!("kernel_core.rs") };
+    let mut tokens: TokenStream = include_str!("kernel.rs").parse().expect("kernel.rs is valid Rust");
+    tokens.extend(half.parse::<TokenStream>().expect("the kernel's halves are valid Rust"));
+    tokens
 }
