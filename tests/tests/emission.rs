@@ -237,3 +237,17 @@ fn core_only_modules_call_no_std() {
     let std = dyngen::generate_file(&robot, &dyngen::Options::default()).unwrap();
     assert!(std.contains("mul_add") && !std.contains("fn sin_cos_large("));
 }
+
+/// The README's run command, `cargo run -p generated-demo --release`, names no binary: with
+/// more than one in the demo crate, the crate must say which one it runs.
+#[test]
+fn the_readme_run_command_has_one_binary_to_run() {
+    let readme = std::fs::read_to_string(tests_dir().join("../README.md")).unwrap();
+    assert!(readme.contains("\ncargo run -p generated-demo --release   #"), "the README's run command");
+    let demo = tests_dir().join("../generated-demo");
+    let manifest = std::fs::read_to_string(demo.join("Cargo.toml")).unwrap();
+    let extra_bins = std::fs::read_dir(demo.join("src/bin")).map_or(0, |d| d.count());
+    if extra_bins > 0 {
+        assert!(manifest.contains("default-run = \"generated-demo\""), "generated-demo needs default-run");
+    }
+}
