@@ -233,9 +233,9 @@ fn core_only_modules_call_no_std() {
     let options = dyngen::Options { std: false, ..Default::default() };
     let text = dyngen::generate_file(&robot, &options).unwrap();
     assert!(!text.contains("mul_add") && !text.contains(".sin_cos()"), "a std call in a core-only module");
-    assert!(text.contains("fn sin_cos_large("));
+    assert!(text.contains("const PARTS"), "the core-only reduction");
     let std = dyngen::generate_file(&robot, &dyngen::Options::default()).unwrap();
-    assert!(std.contains("mul_add") && !std.contains("fn sin_cos_large("));
+    assert!(std.contains("mul_add") && !std.contains("const PARTS"));
 }
 
 /// The README's run command, `cargo run -p generated-demo --release`, names no binary: with

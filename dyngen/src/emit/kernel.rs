@@ -9,6 +9,28 @@
 //   Permission to use, copy, modify, and distribute this software is freely granted,
 //   provided that this notice is preserved.
 
+/// `(sin x, cos x)` of every entry, within an ulp of std's. Angles up to 1e6 rad in magnitude
+/// go through an inlined reduction and the fdlibm polynomials, which the compiler vectorises
+/// across joints; if any entry is larger (or not a number), all go through the half's
+/// `sin_cos_beyond`: std's `f64::sin_cos`, or the core-only reduction.
+/// Kept out of line: inlined into a long function body, it measured slower (register pressure).
+#[allow(dead_code)]
+#[inline(never)]
+fn sin_cos<const M: usize>(x: [f64; M]) -> [(f64, f64); M] {
+    let mut out = [(0.0, 0.0); M];
+    if x.iter().all(|v| v.abs() <= 1.0e6) {
+        for (o, v) in out.iter_mut().zip(x) {
+            *o = sin_cos_reduced(v);
+        }
+    } else {
+        for (o, v) in out.iter_mut().zip(x) {
+            *o = sin_cos_beyond(v);
+        }
+    }
+    out
+}
+
+
 /// `(sin x, cos x)` for |x| <= 1e6: x = n pi/2 + r with |r| <= pi/4, by a two-part Cody-Waite
 /// reduction (n times the 33-bit head of pi/2 is exact), then [`sin_cos_quadrant`].
 #[allow(dead_code)]

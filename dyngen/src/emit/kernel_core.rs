@@ -10,32 +10,15 @@ fn fma(a: f64, b: f64, c: f64) -> f64 {
     a * b + c
 }
 
-/// `(sin x, cos x)` of every entry, core only. Angles up to 1e6 rad take the same path as the
-/// std kernel's; a batch with a larger angle goes through [`sin_cos_large`], within an ulp of
-/// std's up to 1e10 rad. Not-a-number and infinities give not-a-number.
-#[allow(dead_code)]
-#[inline(never)]
-fn sin_cos<const M: usize>(x: [f64; M]) -> [(f64, f64); M] {
-    let mut out = [(0.0, 0.0); M];
-    if x.iter().all(|v| v.abs() <= 1.0e6) {
-        for (o, v) in out.iter_mut().zip(x) {
-            *o = sin_cos_reduced(v);
-        }
-    } else {
-        for (o, v) in out.iter_mut().zip(x) {
-            *o = sin_cos_large(v);
-        }
-    }
-    out
-}
-
-/// `(sin x, cos x)` for |x| up to 1e10: x = n pi/2 + r by an eight-part Cody-Waite reduction.
+/// `(sin x, cos x)` of an angle beyond the fast path's 1e6 rad, for |x| up to 1e10 within an
+/// ulp of std's: x = n pi/2 + r by an eight-part Cody-Waite reduction.
 /// Each part of pi/2 has 20 significant bits, so n times it is exact for n < 2^33; the parts
 /// hold pi/2 to 160 bits, and the first subtractions cancel exactly. Beyond 2^33 pi/2
-/// (1.35e10 rad) the products round, and the result loses accuracy as |x| grows.
+/// (1.35e10 rad) the products round, and the result loses accuracy as |x| grows. Not-a-number
+/// and infinities give not-a-number.
 #[allow(dead_code)]
 #[inline(never)]
-fn sin_cos_large(x: f64) -> (f64, f64) {
+fn sin_cos_beyond(x: f64) -> (f64, f64) {
     const ROUND: f64 = 6755399441055744.0;
     const PARTS: [f64; 8] = [
         1.5707950592041016,

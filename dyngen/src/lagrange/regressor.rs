@@ -86,13 +86,13 @@ fn basis(k: usize) -> [[f64; 4]; 4] {
 /// Each body's pseudo-inertia in `F_k` with its ten parameters as the symbols
 /// `Var::Param(10 k ..)`: `S_k J(pi_k) S_k^T`, linear in them.
 pub fn symbolic_pseudo(g: &mut Graph, robot: &Robot) -> Vec<SSym> {
+    let bases: Vec<[[f64; 4]; 4]> = (0..PER_BODY).map(basis).collect();
     robot
         .joints
         .iter()
         .enumerate()
         .map(|(b, j)| {
             let params: Vec<Id> = (0..PER_BODY).map(|k| g.var(Var::Param((PER_BODY * b + k) as u16))).collect();
-            let bases: Vec<[[f64; 4]; 4]> = (0..PER_BODY).map(basis).collect();
             let own = SSym(std::array::from_fn(|r| {
                 std::array::from_fn(|c| g.linear((0..PER_BODY).map(|k| (params[k], bases[k][r][c])), 0.0))
             }));
