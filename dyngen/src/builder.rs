@@ -2,7 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::emit::Options;
+use crate::emit::{Lanes, Options, Scalar};
 use crate::error::{Diagnostic, Error};
 use crate::robot::UrdfOptions;
 
@@ -64,6 +64,18 @@ impl Builder {
     /// Whether the module may use std (on by default): see [`Options::std`].
     pub fn std(&mut self, yes: bool) -> &mut Self {
         self.options.std = yes;
+        self
+    }
+
+    /// The floating-point type of every function (f64 by default): see [`Scalar`].
+    pub fn scalar(&mut self, scalar: Scalar) -> &mut Self {
+        self.options.scalar = scalar;
+        self
+    }
+
+    /// Also emits the `batch` submodule over `lanes` states at once: see [`Lanes`].
+    pub fn lanes(&mut self, lanes: Lanes) -> &mut Self {
+        self.options.lanes = Some(lanes);
         self
     }
 

@@ -18,7 +18,7 @@ pub mod robot;
 pub mod sym;
 
 pub use builder::{Builder, compile};
-pub use emit::Options;
+pub use emit::{Lanes, Options, Scalar};
 pub use error::{Diagnostic, Error, Severity};
 pub use lagrange::Model;
 pub use robot::{Robot, UrdfOptions};

@@ -6,7 +6,7 @@
 
 use std::path::{Path, PathBuf};
 
-use proc_macro2::TokenStream;
+use proc_macro2::{Group, Span, TokenStream, TokenTree};
 use quote::quote;
 use syn::parse::{Parse, ParseStream};
 use syn::{LitBool, LitStr, Token};
@@ -49,6 +49,17 @@ impl Parse for Args {
                 "nalgebra" => options.nalgebra = input.parse::<LitBool>()?.value,
                 "identification" => options.identification = input.parse::<LitBool>()?.value,
                 "std" => options.std = input.parse::<LitBool>()?.value,
+                "scalar" => {
+                    let v: LitStr = input.parse()?;
+                    options.scalar = crate::Scalar::parse(&v.value())
+                        .ok_or_else(|| syn::Error::new(v.span(), "scalar is \"f64\" or \"f32\""))?;
+                }
+                "lanes" => {
+                    let v: syn::LitInt = input.parse()?;
+                    let n: u64 = v.base10_parse()?;
+                    options.lanes =
+                        Some(crate::Lanes::new(n).ok_or_else(|| syn::Error::new(v.span(), "lanes is 4 or 8"))?);
+                }
                 "tip" => urdf.tip = Some(input.parse::<LitStr>()?.value()),
                 "base" => urdf.base = Some(input.parse::<LitStr>()?.value()),
                 "physical_consistency" => {
@@ -74,7 +85,7 @@ impl Parse for Args {
                     return Err(syn::Error::new(
                         key.span(),
                         format!(
-                            "unknown option `{other}`: the options are `nalgebra = true|false`, `identification = true|false`, `std = true|false`, and for URDF files `tip = \"link\"`, `base = \"link\"`, `gravity = [x, y, z]`, `snap_tolerance = 1e-9`, `physical_consistency = \"warn\"`"
+                            "unknown option `{other}`: the options are `nalgebra = true|false`, `identification = true|false`, `std = true|false`, `scalar = \"f64\"|\"f32\"`, `lanes = 4|8`, and for URDF files `tip = \"link\"`, `base = \"link\"`, `gravity = [x, y, z]`, `snap_tolerance = 1e-9`, `physical_consistency = \"warn\"`"
                         ),
                     ));
                 }
@@ -105,7 +116,10 @@ pub fn expand_with(args: &Args, manifest_dir: &Path) -> TokenStream {
     });
     match result {
         Ok((robot, module)) => {
-            let tokens = module.tokens;
+            // Every token at the path literal's place (with the call site's resolution): a
+            // span over several lines, which a formatted invocation has, makes clippy's
+            // line-based lints (`possible_missing_comma`) misfire on every `[a - b, ..]`.
+            let tokens = respan(module.tokens, Span::call_site().located_at(args.path.span()));
             // Makes cargo rebuild the calling crate when any file the robot was read from
             // changes (`proc_macro::tracked` is unstable; askama does the same).
             let tracked = robot.files.iter().map(|f| f.to_string_lossy().into_owned());
@@ -121,10 +135,27 @@ pub fn expand_with(args: &Args, manifest_dir: &Path) -> TokenStream {
             // A stub with the chain's DOF when it could be read (generic otherwise), so that
             // the error above is the only one.
             let dof = e.dof.or_else(|| joints_of_dh_table(&full));
-            let stub = emit::stub(dof);
+            let stub = emit::stub(dof, &args.options);
             quote!(#error #stub)
         }
     }
+}
+
+/// The tokens, every one (and every group's delimiters) with `span`.
+fn respan(tokens: TokenStream, span: Span) -> TokenStream {
+    tokens
+        .into_iter()
+        .map(|mut t| {
+            if let TokenTree::Group(g) = &t {
+                let mut inner = Group::new(g.delimiter(), respan(g.stream(), span));
+                inner.set_span(span);
+                TokenTree::Group(inner)
+            } else {
+                t.set_span(span);
+                t
+            }
+        })
+        .collect()
 }
 
 /// For a DH-table TOML file too broken to read, the number of its `[[joints]]` tables: what the

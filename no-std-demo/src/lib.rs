@@ -13,6 +13,17 @@ pub mod panda {
     dyngen_macros::dynamics!("../robots/panda.urdf", tip = "panda_hand", std = false);
 }
 
+/// The PUMA 560 in single precision, core only, with eight-state batches: for a Cortex-M4F or
+/// any FPU without f64, and the embedded-SIMD case (`std = false, scalar = "f32", lanes = 8`).
+pub mod puma_f32 {
+    dyngen_macros::dynamics!("../robots/puma560.toml", std = false, scalar = "f32", lanes = 8);
+}
+
+/// Gravity compensation in f32, `tau = G(q)`: the single-precision inner loop.
+pub fn gravity_compensation(q: &[f32; puma_f32::DOF]) -> [f32; puma_f32::DOF] {
+    puma_f32::gravity(q)
+}
+
 /// A computed-torque law, `tau = D(q) (qdd_d + kp e + kd e') + h(q, qd)`, allocation-free and
 /// core only: what a controller's inner loop calls.
 pub fn computed_torque(
@@ -39,5 +50,10 @@ mod tests {
         assert_eq!(computed_torque(&q, &qd, &q, &qd, &qdd, (100.0, 20.0)), puma::inverse_dynamics(&q, &qd, &qdd));
         let p = panda::gravity(&[0.0, -0.7, 0.0, -2.3, 0.0, 1.6, 0.8]);
         assert!(p.iter().all(|v| v.is_finite()));
+        let q32 = q.map(|v| v as f32);
+        let g = puma::gravity(&q);
+        for (a, b) in gravity_compensation(&q32).iter().zip(g) {
+            assert!((f64::from(*a) - b).abs() <= 1e-4 * (1.0 + b.abs()), "{a} vs {b}");
+        }
     }
 }

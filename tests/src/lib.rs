@@ -8,6 +8,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod synthetic;
+pub mod targets;
 
 pub use nalgebra;
 

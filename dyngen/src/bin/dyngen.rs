@@ -15,7 +15,7 @@ use std::time::Instant;
 use clap::{Parser, Subcommand, ValueEnum};
 use dyngen::emit::text::{self, Format};
 use dyngen::robot::JointKind;
-use dyngen::{Model, Options, Robot};
+use dyngen::{Lanes, Model, Options, Robot, Scalar};
 
 #[derive(Parser)]
 #[command(name = "dyngen", version, about = "Closed-form Lagrange-Euler robot dynamics: check, emit, equations, stats")]
@@ -70,6 +70,12 @@ enum Command {
         /// Use core only: for `#![no_std]` crates.
         #[arg(long)]
         no_std: bool,
+        /// The floating-point type of every function.
+        #[arg(long, value_enum, default_value = "f64")]
+        scalar: ScalarArg,
+        /// Also emit a `batch` submodule over this many states at once (4 or 8).
+        #[arg(long, value_parser = parse_lanes)]
+        lanes: Option<Lanes>,
         #[command(flatten)]
         chain: Chain,
     },
@@ -116,6 +122,18 @@ enum Command {
         #[command(flatten)]
         chain: Chain,
     },
+}
+
+/// `--scalar`.
+#[derive(Clone, Copy, ValueEnum)]
+enum ScalarArg {
+    F64,
+    F32,
+}
+
+/// `--lanes`: 4 or 8.
+fn parse_lanes(text: &str) -> Result<Lanes, String> {
+    text.parse::<u64>().ok().and_then(Lanes::new).ok_or_else(|| format!("`{text}` lanes: a batch has 4 or 8"))
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -217,9 +235,13 @@ fn run(command: Command) -> Result<String, Failure> {
             Model::new(&robot).check_regular().map_err(Failure::Invalid)?;
             Ok(summary(&robot))
         }
-        Command::Emit { file, output, nalgebra, no_identification, no_std, chain } => {
+        Command::Emit { file, output, nalgebra, no_identification, no_std, scalar, lanes, chain } => {
             let (robot, _) = load(&file, &chain)?;
-            let options = Options { nalgebra, identification: !no_identification, std: !no_std };
+            let scalar = match scalar {
+                ScalarArg::F64 => Scalar::F64,
+                ScalarArg::F32 => Scalar::F32,
+            };
+            let options = Options { nalgebra, identification: !no_identification, std: !no_std, scalar, lanes };
             let text = dyngen::generate_file(&robot, &options).map_err(Failure::Invalid)?;
             write_out(output.as_deref(), text)
         }

@@ -3,7 +3,7 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
-use super::rust;
+use super::{Scalar, rust};
 use crate::lagrange::MotorConstants;
 
 /// `DOF` and `JOINT_NAMES`.
@@ -19,10 +19,11 @@ pub fn constants(robot_name: &str, names: &[String]) -> TokenStream {
 }
 
 /// The standard parameters (names and this robot's values) and the base parameters' names.
-pub fn parameter_constants(standard: &[(String, f64)], base: &[String]) -> TokenStream {
+pub fn parameter_constants(standard: &[(String, f64)], base: &[String], scalar: Scalar) -> TokenStream {
+    let real = scalar.ty();
     let (np, nb) = (Literal::usize_unsuffixed(standard.len()), Literal::usize_unsuffixed(base.len()));
     let names = standard.iter().map(|(n, _)| n);
-    let values = standard.iter().map(|(_, v)| rust::float_signed(*v));
+    let values = standard.iter().map(|(_, v)| rust::float_signed(*v, scalar));
     quote! {
         /// The number of standard parameters: ten per body, then four per joint.
         pub const NPARAMS: usize = #np;
@@ -32,7 +33,7 @@ pub fn parameter_constants(standard: &[(String, f64)], base: &[String]) -> Token
         /// (reflected rotor inertia, viscous coefficient, Coulomb levels for qd > 0 and qd < 0).
         pub const PARAM_NAMES: [&str; NPARAMS] = [#(#names),*];
         /// This robot's own standard parameters.
-        pub const PARAMS: [f64; NPARAMS] = [#(#values),*];
+        pub const PARAMS: [#real; NPARAMS] = [#(#values),*];
         /// The number of base parameters: the rank of the regressor over generic states.
         pub const NBASE: usize = #nb;
         /// The base parameters, each written as the combination of standard parameters it is.
@@ -41,17 +42,18 @@ pub fn parameter_constants(standard: &[(String, f64)], base: &[String]) -> Token
 }
 
 /// The DC-motor constants, per joint.
-pub fn motor_constants(motors: &[MotorConstants]) -> TokenStream {
-    let gain = motors.iter().map(|m| rust::float_signed(m.gain));
-    let emf = motors.iter().map(|m| rust::float_signed(m.emf));
-    let damping = motors.iter().map(|m| rust::float_signed(m.damping));
+pub fn motor_constants(motors: &[MotorConstants], scalar: Scalar) -> TokenStream {
+    let real = scalar.ty();
+    let gain = motors.iter().map(|m| rust::float_signed(m.gain, scalar));
+    let emf = motors.iter().map(|m| rust::float_signed(m.emf, scalar));
+    let damping = motors.iter().map(|m| rust::float_signed(m.damping, scalar));
     quote! {
         /// Joint-side DC-motor gain N K_T / R per joint (torque per volt).
-        pub const MOTOR_GAIN: [f64; DOF] = [#(#gain),*];
+        pub const MOTOR_GAIN: [#real; DOF] = [#(#gain),*];
         /// Back-EMF per joint velocity, N K_E (volt per rad/s or per m/s).
-        pub const MOTOR_EMF: [f64; DOF] = [#(#emf),*];
+        pub const MOTOR_EMF: [#real; DOF] = [#(#emf),*];
         /// Electrical damping N^2 K_T K_E / R per joint.
-        pub const MOTOR_DAMPING: [f64; DOF] = [#(#damping),*];
+        pub const MOTOR_DAMPING: [#real; DOF] = [#(#damping),*];
     }
 }
 

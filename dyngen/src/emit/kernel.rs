@@ -18,7 +18,7 @@
 #[inline(never)]
 fn sin_cos<const M: usize>(x: [f64; M]) -> [(f64, f64); M] {
     let mut out = [(0.0, 0.0); M];
-    if x.iter().all(|v| v.abs() <= 1.0e6) {
+    if x.iter().all(|v| v.abs() <= SIN_COS_FAST) {
         for (o, v) in out.iter_mut().zip(x) {
             *o = sin_cos_reduced(v);
         }
@@ -30,6 +30,9 @@ fn sin_cos<const M: usize>(x: [f64; M]) -> [(f64, f64); M] {
     out
 }
 
+/// The fast path's limit: [`sin_cos_reduced`] is exact enough up to here.
+#[allow(dead_code)]
+const SIN_COS_FAST: f64 = 1.0e6;
 
 /// `(sin x, cos x)` for |x| <= 1e6: x = n pi/2 + r with |r| <= pi/4, by a two-part Cody-Waite
 /// reduction (n times the 33-bit head of pi/2 is exact), then [`sin_cos_quadrant`].
@@ -80,4 +83,17 @@ fn sin_cos_quadrant(r: f64, quadrant: u64) -> (f64, f64) {
     let sin = (sb & !swap) | (cb & swap);
     let cos = (cb & !swap) | (sb & swap);
     (f64::from_bits(sin ^ ((quadrant & 2) << 62)), f64::from_bits(cos ^ (((quadrant + 1) & 2) << 62)))
+}
+
+/// Coulomb friction's level: `plus` for x > 0, `minus` for x < 0, 0 at x = 0 (and for NaN).
+#[allow(dead_code)]
+#[inline(always)]
+fn coulomb(x: f64, plus: f64, minus: f64) -> f64 {
+    if x > 0.0 {
+        plus
+    } else if x < 0.0 {
+        minus
+    } else {
+        0.0
+    }
 }

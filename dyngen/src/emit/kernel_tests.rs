@@ -114,3 +114,103 @@ mod core_only {
         assert_eq!(fma(3.0, 4.0, 5.0), 17.0);
     }
 }
+
+/// f32 angles: magnitudes across the fast path (to 6000 rad) and past it, up to `limit`.
+fn samples_f32(limit: f32) -> impl Iterator<Item = f32> {
+    let mut x: u64 = 0xd1b5_4a32_d192_ed03;
+    (0..400_000).map(move |i| {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        let u = (x >> 40) as f32 / (1u32 << 24) as f32 * 2.0 - 1.0;
+        u * [1e-6, 0.7, 4.0, 100.0, 1e3, 6e3, 1e5, limit][i % 8]
+    })
+}
+
+/// The worst absolute difference from `f32::sin_cos` over `xs`, asserting one ulp of 1
+/// (`f32::EPSILON`), the f64 kernel's bound in single precision.
+fn check_f32(xs: impl Iterator<Item = f32>, sin_cos: impl Fn(f32) -> (f32, f32)) -> f32 {
+    let mut worst = 0.0f32;
+    for x in xs {
+        let (s, c) = sin_cos(x);
+        let (s0, c0) = x.sin_cos();
+        let err = (s - s0).abs().max((c - c0).abs());
+        assert!(err <= f32::EPSILON, "x = {x:e}: ({s}, {c}) vs ({s0}, {c0})");
+        worst = worst.max(err);
+    }
+    worst
+}
+
+/// The f32 kernel of `scalar = "f32"` modules, with its std half.
+mod f32_std {
+    include!("kernel_f32.rs");
+    include!("kernel_f32_std.rs");
+
+    #[test]
+    fn sin_cos_is_within_an_ulp_of_one_of_std() {
+        let worst = super::check_f32(super::samples_f32(1e7), |x| sin_cos([x])[0]);
+        assert!(worst > 0.0, "the comparison ran");
+        eprintln!("f32 std kernel: worst difference {worst:e} (f32::EPSILON {:e})", f32::EPSILON);
+        // Small angles need no reduction: relative accuracy there.
+        for x in [1e-30f32, 1e-10, 1e-5, 0.1, 0.78] {
+            let [(s, c)] = sin_cos([x]);
+            assert!((s - x.sin()).abs() <= x.sin() * f32::EPSILON && (c - x.cos()).abs() <= f32::EPSILON, "{x}");
+        }
+    }
+
+    #[test]
+    fn sin_cos_edges() {
+        let pio2 = std::f32::consts::FRAC_PI_2;
+        for k in -3800..=3800 {
+            let x = k as f32 * pio2;
+            for x in [x, f32::from_bits(x.to_bits() + 1), f32::from_bits(x.to_bits().saturating_sub(1))] {
+                super::check_f32([x].into_iter(), |x| sin_cos([x])[0]);
+            }
+        }
+        assert_eq!(sin_cos([0.0f32]), [(0.0, 1.0)]);
+        for x in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+            let [(s, c), (s1, c1)] = sin_cos([0.5f32, x]);
+            assert_eq!((s, c), 0.5f32.sin_cos(), "a non-finite neighbour sends the batch to std");
+            assert!(s1.is_nan() && c1.is_nan(), "{x}");
+        }
+        assert_eq!(coulomb(0.5, 2.0, -1.0), 2.0);
+        assert_eq!(coulomb(-0.5, 2.0, -1.0), -1.0);
+        assert_eq!(coulomb(0.0, 2.0, -1.0), 0.0);
+        assert_eq!(fma(3.0, 4.0, 5.0), 17.0);
+    }
+}
+
+/// The f32 kernel with its core-only half (`std = false, scalar = "f32"`).
+mod f32_core {
+    include!("kernel_f32.rs");
+    include!("kernel_f32_core.rs");
+
+    #[test]
+    fn sin_cos_is_within_an_ulp_of_one_of_std() {
+        let worst = super::check_f32(super::samples_f32(1.3e7), |x| sin_cos([x])[0]);
+        assert!(worst > 0.0, "the comparison ran");
+        eprintln!("f32 core kernel: worst difference {worst:e} (f32::EPSILON {:e})", f32::EPSILON);
+    }
+
+    #[test]
+    fn sin_cos_edges() {
+        let pio2 = std::f64::consts::FRAC_PI_2;
+        for k in [1.0, 3.0, 3000.0, 3900.0, 1e5, 7e5, 8e6] {
+            let x = (k * pio2) as f32;
+            for x in [x, f32::from_bits(x.to_bits() + 1), f32::from_bits(x.to_bits() - 1)] {
+                super::check_f32([x].into_iter(), |x| sin_cos([x])[0]);
+            }
+        }
+        // Small angles in a batch sent beyond the fast path by a large one: n = -1, 0, 1 there.
+        for x in [-2.0f32, -1.0, -0.1, 0.0, 0.1, 1.0, 2.0] {
+            let [(s, c), _] = sin_cos([x, 1.0e5]);
+            assert!((s - x.sin()).abs() <= f32::EPSILON && (c - x.cos()).abs() <= f32::EPSILON, "{x}");
+        }
+        for x in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+            let [(s, c), (s1, c1)] = sin_cos([0.5f32, x]);
+            assert!((s - 0.5f32.sin()).abs() <= f32::EPSILON && (c - 0.5f32.cos()).abs() <= f32::EPSILON);
+            assert!(s1.is_nan() && c1.is_nan(), "{x}");
+        }
+        assert_eq!(fma(3.0, 4.0, 5.0), 17.0);
+    }
+}

@@ -5,6 +5,7 @@
 //! error [`stub`] comes from the same table. [`rust`] writes one function body from the graph,
 //! scheduled by [`program`] and nested by [`blocks`]; [`text`] prints the equations.
 
+mod batch;
 mod blocks;
 pub mod header;
 mod integrators;
@@ -25,6 +26,7 @@ pub use program::Ops;
 pub use stub::stub;
 
 use proc_macro2::TokenStream;
+use quote::quote;
 
 /// What to emit besides the core API.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -39,11 +41,81 @@ pub struct Options {
     /// Use std (on by default). Off, the module uses core only: `fma` is a plain multiply-add
     /// and large angles are reduced without `f64::sin_cos` (see `kernel_core.rs`).
     pub std: bool,
+    /// The floating-point type of every argument, result and constant (f64 by default).
+    pub scalar: Scalar,
+    /// Also emit a `batch` submodule whose functions take this many states at once.
+    pub lanes: Option<Lanes>,
 }
 
 impl Default for Options {
     fn default() -> Options {
-        Options { nalgebra: false, identification: true, std: true }
+        Options { nalgebra: false, identification: true, std: true, scalar: Scalar::F64, lanes: None }
+    }
+}
+
+/// The floating-point type a module computes in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Scalar {
+    /// `f64`, the default.
+    #[default]
+    F64,
+    /// `f32`: constants rounded once from the model's f64 values, a single-precision sin/cos
+    /// kernel (`kernel_f32.rs`), f32 arithmetic throughout.
+    F32,
+}
+
+impl Scalar {
+    /// `"f64"` or `"f32"` as an option value.
+    pub fn parse(text: &str) -> Option<Scalar> {
+        match text {
+            "f64" => Some(Scalar::F64),
+            "f32" => Some(Scalar::F32),
+            _ => None,
+        }
+    }
+
+    /// The type's name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Scalar::F64 => "f64",
+            Scalar::F32 => "f32",
+        }
+    }
+
+    /// The type as tokens.
+    pub fn ty(self) -> TokenStream {
+        match self {
+            Scalar::F64 => quote!(f64),
+            Scalar::F32 => quote!(f32),
+        }
+    }
+}
+
+/// How many states a `batch` function takes at once.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Lanes {
+    /// Four: one 256-bit vector of f64 (AVX2), two of f64 on 128-bit targets.
+    Four,
+    /// Eight: one 512-bit vector of f64 (AVX-512), or one 256-bit vector of f32.
+    Eight,
+}
+
+impl Lanes {
+    /// The lane count of `4` or `8`; other counts are not offered.
+    pub fn new(count: u64) -> Option<Lanes> {
+        match count {
+            4 => Some(Lanes::Four),
+            8 => Some(Lanes::Eight),
+            _ => None,
+        }
+    }
+
+    /// The number of lanes.
+    pub fn count(self) -> usize {
+        match self {
+            Lanes::Four => 4,
+            Lanes::Eight => 8,
+        }
     }
 }
 

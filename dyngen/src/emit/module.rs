@@ -4,8 +4,8 @@
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
-use super::outputs::{Body, Dim, DimNames, Form, Needs, OUTPUTS, Output, Shape, Sizes, Which, parameters, rust_type};
-use super::{FnStats, Module, Options, header, integrators, nalgebra, program, rust};
+use super::outputs::{Body, Dim, Form, Needs, OUTPUTS, Output, Shape, Sizes, TypeNames, Which, parameters, rust_type};
+use super::{FnStats, Module, Options, Scalar, batch, header, integrators, nalgebra, program, rust};
 use crate::lagrange::Model;
 
 /// Nests a flat list of results into array literals of the given shape.
@@ -62,74 +62,108 @@ pub fn derive(model: &mut Model, options: &Options) {
     }
 }
 
+/// One function of a module: its entry of the table, and for a function of the model its
+/// written body (which a batch module reuses as it is, over lane vectors).
+pub(super) struct Function {
+    pub output: &'static Output,
+    pub body: Option<rust::Body>,
+}
+
 /// Emits every function of the API for a model, building what it needs of the model.
 pub fn module(model: &mut Model, options: &Options) -> Module {
     let desc = model.description.clone();
+    let scalar = options.scalar;
     let mut tokens = header::constants(&desc.name, &desc.joint_names);
     let mut sizes = Sizes { dof: model.dof, params: desc.standard.len(), base: 0 };
     if options.identification {
         let base = model.base_parameters();
         let base_names: Vec<String> = base.params.iter().map(|b| b.name.clone()).collect();
-        tokens.extend(header::parameter_constants(&desc.standard, &base_names));
+        tokens.extend(header::parameter_constants(&desc.standard, &base_names, scalar));
         sizes.base = base.kept.len();
     }
     if let Some(motors) = &desc.motors {
-        tokens.extend(header::motor_constants(motors));
+        tokens.extend(header::motor_constants(motors, scalar));
     }
-    let dof_type = DimNames::module();
+    let types = TypeNames::module(scalar.ty());
     let mut stats = Vec::new();
     let outputs = present(model, options);
-    for o in &outputs {
-        let name = format_ident!("{}", o.name);
-        let ret = rust_type(o.shape, &dof_type);
-        let doc = format!(" {}", o.doc);
-        match o.body {
+    let mut functions = Vec::new();
+    for &o in &outputs {
+        let body = match o.body {
             Body::Graph(forms) => {
                 let forms = forms(model);
                 let graph = match o.model {
                     Which::Baked => &model.graph,
                     Which::Runtime => &model.runtime().graph,
                 };
-                let (body, form) = cheapest(graph, forms);
+                let (body, form) = cheapest(graph, forms, scalar);
                 debug_assert_eq!(body.results.len(), o.shape.len(&sizes), "{}", o.name);
-                let params = parameters(o.args, &dof_type, |a| !body.reads(a));
-                let result = nest(o.shape, &sizes, &mut body.results.clone().into_iter());
-                let stmts = &body.stmts;
-                let ops = format!(" Cost: {}.", body.ops);
-                // Constants such as 0.7071067811865476 are exact values of snapped angles'
-                // sines and cosines, not approximations of FRAC_1_SQRT_2 to be replaced.
-                tokens.extend(quote! {
-                    #[doc = #doc]
-                    #[doc = ""]
-                    #[doc = #ops]
-                    #[must_use]
-                    #[allow(clippy::approx_constant)]
-                    pub fn #name(#params) -> #ret {
-                        #(#stmts)*
-                        #result
-                    }
-                });
                 stats.push(FnStats { name: o.name, form, ops: body.ops });
+                Some(body)
             }
-            Body::Rust(write) => {
-                let params = parameters(o.args, &dof_type, |_| false);
-                let body = write();
-                tokens.extend(quote! {
-                    #[doc = #doc]
-                    #[must_use]
-                    pub fn #name(#params) -> #ret {
-                        #body
-                    }
-                });
-            }
-        }
+            Body::Rust(_) => None,
+        };
+        functions.push(Function { output: o, body });
     }
-    tokens.extend(kernel_items(options.std));
-    tokens.extend(integrators::support_items());
+    for f in &functions {
+        tokens.extend(function(f, &types, &sizes, |r| r));
+    }
+    tokens.extend(kernel_items(options));
+    tokens.extend(integrators::support_items(&types.real));
     if options.nalgebra {
-        tokens.extend(nalgebra::items(&outputs));
+        tokens.extend(nalgebra::items(&outputs, scalar));
+    }
+    if let Some(lanes) = options.lanes {
+        tokens.extend(batch::items(&functions, &sizes, options, lanes));
     }
     Module { tokens, stats }
+}
+
+/// One function written over the entry type `types.real`, each result passed through `result`.
+pub(super) fn function(
+    f: &Function,
+    types: &TypeNames,
+    sizes: &Sizes,
+    result: impl Fn(TokenStream) -> TokenStream,
+) -> TokenStream {
+    let o = f.output;
+    let name = format_ident!("{}", o.name);
+    let ret = rust_type(o.shape, types);
+    let doc = format!(" {}", o.doc);
+    match (&f.body, o.body) {
+        (Some(body), _) => {
+            let params = parameters(o.args, types, |a| !body.reads(a));
+            let results: Vec<TokenStream> = body.results.iter().cloned().map(result).collect();
+            let value = nest(o.shape, sizes, &mut results.into_iter());
+            let stmts = &body.stmts;
+            let ops = format!(" Cost: {}.", body.ops);
+            // Constants such as 0.7071067811865476 are exact values of snapped angles'
+            // sines and cosines, not approximations of FRAC_1_SQRT_2 to be replaced.
+            quote! {
+                #[doc = #doc]
+                #[doc = ""]
+                #[doc = #ops]
+                #[must_use]
+                #[allow(clippy::approx_constant)]
+                pub fn #name(#params) -> #ret {
+                    #(#stmts)*
+                    #value
+                }
+            }
+        }
+        (None, Body::Rust(write)) => {
+            let params = parameters(o.args, types, |_| false);
+            let body = write(&types.real);
+            quote! {
+                #[doc = #doc]
+                #[must_use]
+                pub fn #name(#params) -> #ret {
+                    #body
+                }
+            }
+        }
+        (None, Body::Graph(_)) => unreachable!("a function of the model is written before it is emitted"),
+    }
 }
 
 /// How close two forms' estimates must be for both to be written and counted exactly.
@@ -138,23 +172,28 @@ const CLOSE: f64 = 1.1;
 /// The body of the cheapest form. Forms are ranked by [`program::estimate`]; those within
 /// [`CLOSE`] of the best estimate are written and the fewest written operations win (the
 /// first form on a tie), so that a far costlier form is never written out.
-fn cheapest(g: &crate::sym::Graph, forms: Vec<Form>) -> (rust::Body, &'static str) {
+fn cheapest(g: &crate::sym::Graph, forms: Vec<Form>, scalar: Scalar) -> (rust::Body, &'static str) {
     let estimates: Vec<u64> = forms.iter().map(|f| program::estimate(g, &f.roots)).collect();
     let best = *estimates.iter().min().expect("every function has a form");
     forms
         .iter()
         .zip(&estimates)
         .filter(|(_, e)| (**e as f64) <= best as f64 * CLOSE)
-        .map(|(f, _)| (rust::body(g, &f.roots), f.name))
+        .map(|(f, _)| (rust::body(g, &f.roots, scalar), f.name))
         .min_by_key(|(body, _)| body.ops.total())
         .expect("the best form passes")
 }
 
-/// The helpers the function bodies call: `fma` and the batched `sin_cos` of `kernel.rs`, with
-/// its std half or its core-only half.
-fn kernel_items(std: bool) -> TokenStream {
-    let half = if std { include_str!("kernel_std.rs") } else { include_str!("kernel_core.rs") };
-    let mut tokens: TokenStream = include_str!("kernel.rs").parse().expect("kernel.rs is valid Rust");
-    tokens.extend(half.parse::<TokenStream>().expect("the kernel's halves are valid Rust"));
+/// The helpers the function bodies call: `fma`, `coulomb` and the batched `sin_cos` of
+/// `kernel.rs` (f64) or `kernel_f32.rs`, with its std half or its core-only half.
+fn kernel_items(options: &Options) -> TokenStream {
+    let (shared, half) = match (options.scalar, options.std) {
+        (Scalar::F64, true) => (include_str!("kernel.rs"), include_str!("kernel_std.rs")),
+        (Scalar::F64, false) => (include_str!("kernel.rs"), include_str!("kernel_core.rs")),
+        (Scalar::F32, true) => (include_str!("kernel_f32.rs"), include_str!("kernel_f32_std.rs")),
+        (Scalar::F32, false) => (include_str!("kernel_f32.rs"), include_str!("kernel_f32_core.rs")),
+    };
+    let mut tokens: TokenStream = shared.parse().expect("the kernels are valid Rust");
+    tokens.extend(half.parse::<TokenStream>().expect("the kernels' halves are valid Rust"));
     tokens
 }

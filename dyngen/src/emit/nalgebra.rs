@@ -18,44 +18,45 @@ fn dim(d: Dim) -> TokenStream {
 }
 
 /// The nalgebra type of a result, and the conversion of the array value `x` to it.
-fn convert(shape: Shape, x: TokenStream) -> (TokenStream, TokenStream) {
+fn convert(shape: Shape, x: TokenStream, r: &TokenStream) -> (TokenStream, TokenStream) {
     match shape {
-        Shape::Scalar => (quote!(f64), x),
+        Shape::Scalar => (r.clone(), x),
         Shape::Vector(Dim::Dof) => (quote!(Vector), quote!(Vector::from(#x))),
         Shape::Vector(d) => {
             let d = dim(d);
-            (quote!(::nalgebra::SVector<f64, #d>), quote!(::nalgebra::SVector::<f64, #d>::from(#x)))
+            (quote!(::nalgebra::SVector<#r, #d>), quote!(::nalgebra::SVector::<#r, #d>::from(#x)))
         }
         Shape::Matrix(Dim::Dof, Dim::Dof) => (quote!(Matrix), quote!(mat(#x))),
-        Shape::Matrix(r, c) => {
-            let (r, c) = (dim(r), dim(c));
-            let ty = quote!(::nalgebra::SMatrix<f64, #r, #c>);
-            (ty, quote!({ let m = #x; ::nalgebra::SMatrix::<f64, #r, #c>::from_fn(|i, j| m[i][j]) }))
+        Shape::Matrix(rows, c) => {
+            let (rows, c) = (dim(rows), dim(c));
+            let ty = quote!(::nalgebra::SMatrix<#r, #rows, #c>);
+            (ty, quote!({ let m = #x; ::nalgebra::SMatrix::<#r, #rows, #c>::from_fn(|i, j| m[i][j]) }))
         }
         Shape::Tensor3 => (quote!([Matrix; DOF]), quote!(#x.map(mat))),
         Shape::Tuple(parts) => {
             let names: Vec<_> = (0..parts.len()).map(|k| format_ident!("x{k}")).collect();
             let (types, values): (Vec<_>, Vec<_>) =
-                parts.iter().zip(&names).map(|(p, n)| convert(*p, quote!(#n))).unzip();
+                parts.iter().zip(&names).map(|(p, n)| convert(*p, quote!(#n), r)).unzip();
             (quote!((#(#types),*)), quote!({ let (#(#names),*) = #x; (#(#values),*) }))
         }
     }
 }
 
 /// The `na` submodule with a wrapper for each of `outputs`.
-pub fn items(outputs: &[&Output]) -> TokenStream {
+pub fn items(outputs: &[&Output], scalar: super::Scalar) -> TokenStream {
+    let r = &scalar.ty();
     let wrappers = outputs.iter().map(|o| {
         let name = format_ident!("{}", o.name);
         let params = o.args.iter().map(|a| {
             let n = format_ident!("{}", a.name());
             match a.ty() {
-                ArgType::Scalar => quote!(#n: f64),
+                ArgType::Scalar => quote!(#n: #r),
                 ArgType::Array(Dim::Dof) => quote!(#n: &Vector),
                 ArgType::Array(d) => {
                     let d = dim(d);
-                    quote!(#n: &::nalgebra::SVector<f64, #d>)
+                    quote!(#n: &::nalgebra::SVector<#r, #d>)
                 }
-                ArgType::Matrix3 => quote!(#n: &::nalgebra::Matrix3<f64>),
+                ArgType::Matrix3 => quote!(#n: &::nalgebra::Matrix3<#r>),
             }
         });
         let call_args = o.args.iter().map(|a| {
@@ -66,7 +67,7 @@ pub fn items(outputs: &[&Output]) -> TokenStream {
                 ArgType::Matrix3 => quote!(&::core::array::from_fn(|i| ::core::array::from_fn(|j| #n[(i, j)]))),
             }
         });
-        let (ret, value) = convert(o.shape, quote!(super::#name(#(#call_args),*)));
+        let (ret, value) = convert(o.shape, quote!(super::#name(#(#call_args),*)), r);
         let doc = match o.shape {
             Shape::Tensor3 => format!(" See [`super::{}`]: element `k` is the matrix `[i][j]` of index k.", o.name),
             _ => format!(" See [`super::{}`].", o.name),
@@ -85,11 +86,11 @@ pub fn items(outputs: &[&Output]) -> TokenStream {
             #[allow(unused_imports)]
             use super::*;
             /// A joint-space vector.
-            pub type Vector = ::nalgebra::SVector<f64, DOF>;
+            pub type Vector = ::nalgebra::SVector<#r, DOF>;
             /// A joint-space matrix.
-            pub type Matrix = ::nalgebra::SMatrix<f64, DOF, DOF>;
+            pub type Matrix = ::nalgebra::SMatrix<#r, DOF, DOF>;
             #[allow(dead_code)]
-            fn mat(m: [[f64; DOF]; DOF]) -> Matrix {
+            fn mat(m: [[#r; DOF]; DOF]) -> Matrix {
                 Matrix::from_fn(|i, j| m[i][j])
             }
             #(#wrappers)*

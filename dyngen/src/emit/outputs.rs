@@ -111,22 +111,25 @@ impl Sizes {
     }
 }
 
-/// How the dimensions are written in types: `DOF`, `NPARAMS` and `NBASE` in a module; the error
-/// stub writes the const generic `N` for `DOF`.
+/// How types are written: the dimensions (`DOF`, `NPARAMS` and `NBASE` in a module; the error
+/// stub writes the const generic `N` for `DOF`) and the entries' type (`f64`, `f32`, or a
+/// batch's lane array).
 #[derive(Clone, Debug)]
-pub struct DimNames {
+pub struct TypeNames {
     /// For [`Dim::Dof`].
     pub dof: TokenStream,
     /// For [`Dim::Params`].
     pub params: TokenStream,
     /// For [`Dim::Base`].
     pub base: TokenStream,
+    /// The type of one entry.
+    pub real: TokenStream,
 }
 
-impl DimNames {
-    /// The module's constants.
-    pub fn module() -> DimNames {
-        DimNames { dof: quote!(DOF), params: quote!(NPARAMS), base: quote!(NBASE) }
+impl TypeNames {
+    /// The module's constants, with entries of type `real`.
+    pub fn module(real: TokenStream) -> TypeNames {
+        TypeNames { dof: quote!(DOF), params: quote!(NPARAMS), base: quote!(NBASE), real }
     }
 
     /// The dimension as a type-level length.
@@ -191,8 +194,8 @@ pub enum Body {
     /// them equal), the cheapest is emitted. The roots are in the graph of the model that
     /// [`Output::model`] names.
     Graph(fn(&mut Model) -> Vec<Form>),
-    /// Rust over other outputs (the integrators and the motor functions).
-    Rust(fn() -> TokenStream),
+    /// Rust over other outputs (the integrators and the motor functions), given the entry type.
+    Rust(fn(&TokenStream) -> TokenStream),
 }
 
 /// When a module has an output.
@@ -535,20 +538,21 @@ pub fn function_names() -> impl Iterator<Item = &'static str> {
 }
 
 /// The Rust type of a shape.
-pub fn rust_type(shape: Shape, n: &DimNames) -> TokenStream {
+pub fn rust_type(shape: Shape, n: &TypeNames) -> TokenStream {
+    let r = &n.real;
     match shape {
-        Shape::Scalar => quote!(f64),
+        Shape::Scalar => r.clone(),
         Shape::Vector(d) => {
             let d = n.dim(d);
-            quote!([f64; #d])
+            quote!([#r; #d])
         }
-        Shape::Matrix(r, c) => {
-            let (r, c) = (n.dim(r), n.dim(c));
-            quote!([[f64; #c]; #r])
+        Shape::Matrix(rows, c) => {
+            let (rows, c) = (n.dim(rows), n.dim(c));
+            quote!([[#r; #c]; #rows])
         }
         Shape::Tensor3 => {
             let d = &n.dof;
-            quote!([[[f64; #d]; #d]; #d])
+            quote!([[[#r; #d]; #d]; #d])
         }
         Shape::Tuple(parts) => {
             let parts = parts.iter().map(|p| rust_type(*p, n));
@@ -557,18 +561,25 @@ pub fn rust_type(shape: Shape, n: &DimNames) -> TokenStream {
     }
 }
 
+/// The type of an argument.
+pub fn arg_type(a: Arg, n: &TypeNames) -> TokenStream {
+    let r = &n.real;
+    match a.ty() {
+        ArgType::Scalar => r.clone(),
+        ArgType::Array(d) => {
+            let d = n.dim(d);
+            quote!(&[#r; #d])
+        }
+        ArgType::Matrix3 => quote!(&[[#r; 3]; 3]),
+    }
+}
+
 /// The parameter list; parameters named in `unread` get a `_`.
-pub fn parameters(args: &[Arg], n: &DimNames, unread: impl Fn(Arg) -> bool) -> TokenStream {
+pub fn parameters(args: &[Arg], n: &TypeNames, unread: impl Fn(Arg) -> bool) -> TokenStream {
     let list = args.iter().map(|&a| {
         let name = if unread(a) { format_ident!("_{}", a.name()) } else { format_ident!("{}", a.name()) };
-        match a.ty() {
-            ArgType::Scalar => quote!(#name: f64),
-            ArgType::Array(d) => {
-                let d = n.dim(d);
-                quote!(#name: &[f64; #d])
-            }
-            ArgType::Matrix3 => quote!(#name: &[[f64; 3]; 3]),
-        }
+        let ty = arg_type(a, n);
+        quote!(#name: #ty)
     });
     quote!(#(#list),*)
 }

@@ -3,6 +3,7 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
+use super::Scalar;
 use super::outputs::Arg;
 use super::program::{Ops, Schedule, schedule};
 use crate::sym::{Graph, Id, Node, Var};
@@ -35,6 +36,8 @@ impl Body {
 
 struct Writer<'g> {
     g: &'g Graph,
+    /// The type literals are written in.
+    scalar: Scalar,
     plan: Schedule,
     names: Vec<Option<TokenStream>>,
     ops: Ops,
@@ -51,10 +54,11 @@ const MAX_SUM_TERMS: usize = 24;
 /// The longest chain of dependent `fma` calls one sum is written as.
 const FMA_CHAIN: usize = 4;
 
-/// Writes the body that evaluates `roots`.
-pub fn body(g: &Graph, roots: &[Id]) -> Body {
+/// Writes the body that evaluates `roots`, its literals in `scalar`.
+pub fn body(g: &Graph, roots: &[Id], scalar: Scalar) -> Body {
     let plan = schedule(g, roots);
-    let mut w = Writer { g, names: vec![None; g.len()], ops: Ops::default(), plan, prelude: None, stmts: Vec::new() };
+    let mut w =
+        Writer { g, scalar, names: vec![None; g.len()], ops: Ops::default(), plan, prelude: None, stmts: Vec::new() };
     // Every sine and cosine in one batched call, which the compiler vectorises.
     let mut pairs = Vec::new();
     let mut args = Vec::new();
@@ -69,7 +73,7 @@ pub fn body(g: &Graph, roots: &[Id]) -> Body {
             quote!(q[#idx])
         } else {
             w.ops.add += 1;
-            let lit = float(offset.abs());
+            let lit = float(offset.abs(), scalar);
             if offset > 0.0 { quote!(q[#idx] + #lit) } else { quote!(q[#idx] - #lit) }
         });
         w.ops.sin += 1;
@@ -102,17 +106,23 @@ pub(super) struct Binding {
     pub expr: TokenStream,
 }
 
-/// A float literal that reads back to the same f64 (shortest round-trip form).
-pub fn float(v: f64) -> TokenStream {
-    if v.is_nan() {
-        return quote!(f64::NAN);
+/// A float literal: for f64, one that reads back to the same value (the shortest round-trip
+/// form); for f32, the value rounded once to f32, in the shortest form that reads back to that.
+pub fn float(v: f64, scalar: Scalar) -> TokenStream {
+    let ty = scalar.ty();
+    let text = match scalar {
+        Scalar::F64 => format!("{v:?}"),
+        Scalar::F32 => format!("{:?}", v as f32),
+    };
+    match text.as_str() {
+        "NaN" => quote!(#ty::NAN),
+        "inf" => quote!(#ty::INFINITY),
+        "-inf" => quote!((-#ty::INFINITY)),
+        _ => {
+            let lit: Literal = text.parse().expect("float Debug output is a valid literal");
+            quote!(#lit)
+        }
     }
-    if v.is_infinite() {
-        return if v > 0.0 { quote!(f64::INFINITY) } else { quote!((-f64::INFINITY)) };
-    }
-    let text = format!("{v:?}");
-    let lit: Literal = text.parse().expect("f64 Debug output is a valid literal");
-    quote!(#lit)
 }
 
 impl Writer<'_> {
@@ -122,7 +132,7 @@ impl Writer<'_> {
             return name.clone();
         }
         match self.g.node(id) {
-            Node::Const(c) => signed(c.get()),
+            Node::Const(c) => signed(c.get(), self.scalar),
             Node::Var(v) => var(*v),
             _ => {
                 debug_assert!(!self.plan.is_bound[id.index()], "bound nodes are named before use");
@@ -177,7 +187,7 @@ impl Writer<'_> {
                 }
                 let mag = k.abs();
                 if mag != 1.0 || parts.is_empty() {
-                    parts.insert(0, float(mag));
+                    parts.insert(0, float(mag, self.scalar));
                 }
                 self.ops.mul += parts.len() as u32 - 1;
                 self.ops.div += divisors.len() as u32;
@@ -201,15 +211,9 @@ impl Writer<'_> {
             }
             Node::Coulomb(x, plus, minus) => {
                 let x = self.operand(x);
-                let (pv, mv) = (plus.get(), minus.get());
-                let (p, m) = (signed(pv), signed(mv));
-                // A level that is 0 needs no branch of its own (the regressor's Iverson
-                // brackets [qd > 0] and [qd < 0]).
-                match (pv == 0.0, mv == 0.0) {
-                    (false, true) => quote!((if #x > 0.0 { #p } else { 0.0 })),
-                    (true, false) => quote!((if #x < 0.0 { #m } else { 0.0 })),
-                    _ => quote!((if #x > 0.0 { #p } else if #x < 0.0 { #m } else { 0.0 })),
-                }
+                let (p, m) = (signed(plus.get(), self.scalar), signed(minus.get(), self.scalar));
+                // The kernel's `coulomb`, a branch per level (a select per lane in a batch).
+                quote!(coulomb(#x, #p, #m))
             }
         }
     }
@@ -246,9 +250,9 @@ impl Writer<'_> {
             }
         }
         if constant != 0.0 {
-            let lit = float(constant.abs());
+            let lit = float(constant.abs(), self.scalar);
             acc = Some(match acc {
-                None => signed(constant),
+                None => signed(constant, self.scalar),
                 Some(a) if constant > 0.0 => {
                     self.ops.add += 1;
                     quote!(#a + #lit)
@@ -390,7 +394,7 @@ impl Writer<'_> {
                 let has_inv =
                     fs.iter().any(|(f, _)| matches!(self.g.node(*f), Node::Inv(_)) && self.names[f.index()].is_none());
                 if has_inv {
-                    return if mag == 1.0 { None } else { Some(vec![float(mag), self.factor(t)]) };
+                    return if mag == 1.0 { None } else { Some(vec![float(mag, self.scalar), self.factor(t)]) };
                 }
                 Some(fs.clone())
             }
@@ -398,7 +402,7 @@ impl Writer<'_> {
         };
         let mut parts = Vec::new();
         if mag != 1.0 {
-            parts.push(float(mag));
+            parts.push(float(mag, self.scalar));
         }
         match inline_factors {
             Some(fs) => {
@@ -447,12 +451,12 @@ fn bare(ts: TokenStream) -> TokenStream {
 }
 
 /// A float literal with its sign, for constants in emitted tables.
-pub fn float_signed(v: f64) -> TokenStream {
-    signed(v)
+pub fn float_signed(v: f64, scalar: Scalar) -> TokenStream {
+    signed(v, scalar)
 }
 
-fn signed(v: f64) -> TokenStream {
-    let lit = float(v.abs());
+fn signed(v: f64, scalar: Scalar) -> TokenStream {
+    let lit = float(v.abs(), scalar);
     if v < 0.0 { quote!(-#lit) } else { lit }
 }
 
@@ -488,7 +492,7 @@ mod tests {
 
     /// The body of `roots` as a formatted function, for snapshots.
     fn written(g: &Graph, roots: &[Id]) -> String {
-        let b = body(g, roots);
+        let b = body(g, roots, Scalar::F64);
         let (stmts, results) = (&b.stmts, &b.results);
         let file: syn::File = syn::parse2(quote! {
             fn f(q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [f64; 2] {

@@ -1,23 +1,46 @@
 //! The API with stub bodies, emitted after a compile error so that the error is the only one.
 
-use proc_macro2::TokenStream;
+use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
+use super::Options;
 use super::header;
-use super::outputs::{DimNames, OUTPUTS, parameters, rust_type};
+use super::outputs::{OUTPUTS, TypeNames, parameters, rust_type};
 
 /// Every function of the table and the constants, with `DOF` the chain's when it is known (0
-/// otherwise; `NBASE` is 0). The functions are generic over the joint count, so calls with any
+/// otherwise; `NBASE` is 0), over the options' scalar type, and the `batch` submodule when
+/// the options ask for one. The functions are generic over the joint count, so calls with any
 /// DOF type-check.
-pub fn stub(dof: Option<usize>) -> TokenStream {
+pub fn stub(dof: Option<usize>, options: &Options) -> TokenStream {
     let names: Vec<String> = (1..=dof.unwrap_or(0)).map(|i| format!("q{i}")).collect();
     let mut tokens = header::constants("(invalid robot file)", &names);
     let standard: Vec<(String, f64)> =
         crate::lagrange::regressor::names(names.len()).into_iter().map(|n| (n, 0.0)).collect();
-    tokens.extend(header::parameter_constants(&standard, &[]));
+    tokens.extend(header::parameter_constants(&standard, &[], options.scalar));
+    let real = options.scalar.ty();
+    tokens.extend(functions(real.clone()));
+    if let Some(lanes) = options.lanes {
+        let count = Literal::usize_unsuffixed(lanes.count());
+        let batch = functions(quote!([#real; LANES]));
+        tokens.extend(quote! {
+            #[allow(missing_docs)]
+            pub mod batch {
+                #[allow(unused_imports)]
+                use super::*;
+                pub const LANES: usize = #count;
+                #batch
+            }
+        });
+    }
+    tokens
+}
+
+/// The table's functions with panicking bodies, over entries of type `real`.
+fn functions(real: TokenStream) -> TokenStream {
     // The parameter counts are the stub's constants (14 DOF, and 0 base parameters): a const
     // generic that no argument fixes could not be inferred at the call.
-    let n = DimNames { dof: quote!(N), params: quote!(NPARAMS), base: quote!(NBASE) };
+    let n = TypeNames { dof: quote!(N), params: quote!(NPARAMS), base: quote!(NBASE), real };
+    let mut tokens = TokenStream::new();
     for o in OUTPUTS {
         let name = format_ident!("{}", o.name);
         let params = parameters(o.args, &n, |_| true);

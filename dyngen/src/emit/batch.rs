@@ -1,0 +1,200 @@
+//! The `batch` submodule (`lanes = 4 | 8`): every function of the module over `LANES` states at
+//! once, in structure-of-arrays layout (`q: &[[f64; LANES]; DOF]`, joint-major, lane-minor).
+//!
+//! The bodies are the scalar module's own statements, unchanged, evaluated over a private lane
+//! vector `V` (`[f64; LANES]`, aligned to its width) whose operators act lane by lane and take
+//! plain literals. Every lane thus performs the same IEEE operations in the same order as the
+//! scalar function on that lane's state, and gets the same bits; `fma` and the sines and
+//! cosines call the scalar kernel per lane. The code is straight-line over fixed-size arrays,
+//! which LLVM's SLP vectoriser turns into vector instructions with no dependency.
+//!
+//! The public functions convert the arrays to lane vectors and back (copies the optimiser
+//! folds) around a private submodule `lanes`, which holds the bodies over `V`.
+
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+
+use super::module::{Function, function};
+use super::outputs::{ArgType, Shape, Sizes, TypeNames, parameters, rust_type};
+use super::{Lanes, Options, Scalar, integrators};
+
+/// The `batch` submodule of a module whose functions are `functions`.
+pub(super) fn items(functions: &[Function], sizes: &Sizes, options: &Options, lanes: Lanes) -> TokenStream {
+    let r = options.scalar.ty();
+    let count = Literal::usize_unsuffixed(lanes.count());
+    let bytes = lanes.count()
+        * match options.scalar {
+            Scalar::F64 => 8,
+            Scalar::F32 => 4,
+        };
+    let align = Literal::usize_unsuffixed(bytes);
+    let lane_types = TypeNames::module(quote!(V));
+    let inner = functions.iter().map(|f| function(f, &lane_types, sizes, |x| quote!(lift(#x))));
+    let support = integrators::support_items(&quote!(V));
+    let public = TypeNames::module(quote!([#r; LANES]));
+    let wrappers = functions.iter().map(|f| wrapper(f, &public));
+    let doc = format!(
+        " The module's functions over {n} states at once: each argument and result one dimension \
+         wider, lane-minor (`q: &[[{r}; {n}]; DOF]`, `[{r}; DOF]` becomes `[[{r}; {n}]; DOF]`). \
+         Lane `l` of every result equals the scalar function on lane `l` of the arguments, bit \
+         for bit.",
+        n = lanes.count(),
+        r = options.scalar.name(),
+    );
+    quote! {
+        #[doc = #doc]
+        pub mod batch {
+            #[allow(unused_imports)]
+            use super::*;
+
+            /// The number of states each function takes at once.
+            pub const LANES: usize = #count;
+
+            /// One entry over all lanes. Its operators act lane by lane and take plain literals
+            /// on either side, so that the scalar module's statements compile over it as they are.
+            #[derive(Clone, Copy)]
+            #[repr(C, align(#align))]
+            struct V([#r; LANES]);
+
+            impl From<#r> for V {
+                #[inline(always)]
+                fn from(x: #r) -> V {
+                    V([x; LANES])
+                }
+            }
+
+            macro_rules! lane_op {
+                ($op:ident, $f:ident, $sym:tt) => {
+                    impl<R: Into<V>> ::core::ops::$op<R> for V {
+                        type Output = V;
+                        #[inline(always)]
+                        fn $f(self, rhs: R) -> V {
+                            let rhs = rhs.into();
+                            V(::core::array::from_fn(|l| self.0[l] $sym rhs.0[l]))
+                        }
+                    }
+                    impl ::core::ops::$op<V> for #r {
+                        type Output = V;
+                        #[inline(always)]
+                        fn $f(self, rhs: V) -> V {
+                            V::from(self) $sym rhs
+                        }
+                    }
+                };
+            }
+            lane_op!(Add, add, +);
+            lane_op!(Sub, sub, -);
+            lane_op!(Mul, mul, *);
+            lane_op!(Div, div, /);
+
+            impl ::core::ops::Neg for V {
+                type Output = V;
+                #[inline(always)]
+                fn neg(self) -> V {
+                    V(self.0.map(|x| -x))
+                }
+            }
+
+            /// A value as a lane vector: literals are splatted.
+            #[allow(dead_code)]
+            #[inline(always)]
+            fn lift(x: impl Into<V>) -> V {
+                x.into()
+            }
+
+            /// The scalar kernel's `fma`, lane by lane.
+            #[allow(dead_code)]
+            #[inline(always)]
+            fn fma(a: impl Into<V>, b: impl Into<V>, c: impl Into<V>) -> V {
+                let (a, b, c) = (a.into(), b.into(), c.into());
+                V(::core::array::from_fn(|l| super::fma(a.0[l], b.0[l], c.0[l])))
+            }
+
+            /// The scalar kernel's `coulomb`, lane by lane (a select).
+            #[allow(dead_code)]
+            #[inline(always)]
+            fn coulomb(x: V, plus: #r, minus: #r) -> V {
+                V(x.0.map(|v| super::coulomb(v, plus, minus)))
+            }
+
+            /// The scalar kernel's `sin_cos` of every lane's angles. When every angle of every
+            /// lane is within the fast path, each goes through the inlined reduction, which
+            /// vectorises across lanes; otherwise each lane's angles go through the scalar
+            /// batch as that lane's scalar call would.
+            #[allow(dead_code)]
+            #[inline(never)]
+            fn sin_cos<const M: usize>(x: [V; M]) -> [(V, V); M] {
+                let zero = V::from(0.0);
+                let mut out = [(zero, zero); M];
+                if x.iter().all(|v| v.0.iter().all(|a| a.abs() <= super::SIN_COS_FAST)) {
+                    for (o, v) in out.iter_mut().zip(x) {
+                        for l in 0..LANES {
+                            (o.0.0[l], o.1.0[l]) = super::sin_cos_reduced(v.0[l]);
+                        }
+                    }
+                } else {
+                    for l in 0..LANES {
+                        let lane: [(#r, #r); M] = super::sin_cos(::core::array::from_fn(|j| x[j].0[l]));
+                        for (o, (s, c)) in out.iter_mut().zip(lane) {
+                            (o.0.0[l], o.1.0[l]) = (s, c);
+                        }
+                    }
+                }
+                out
+            }
+
+            /// The module's functions over lane vectors.
+            mod lanes {
+                #[allow(unused_imports)]
+                use super::super::*;
+                #[allow(unused_imports)]
+                use super::{LANES, V, coulomb, fma, lift, sin_cos};
+                #support
+                #(#inner)*
+            }
+
+            #(#wrappers)*
+        }
+    }
+}
+
+/// The public batch function: the arguments as lane vectors, the inner function, the result
+/// back as arrays.
+fn wrapper(f: &Function, public: &TypeNames) -> TokenStream {
+    let o = f.output;
+    let name = format_ident!("{}", o.name);
+    let params = parameters(o.args, public, |_| false);
+    let ret = rust_type(o.shape, public);
+    let args = o.args.iter().map(|a| {
+        let n = format_ident!("{}", a.name());
+        match a.ty() {
+            ArgType::Scalar => quote!(V(#n)),
+            ArgType::Array(_) => quote!(&#n.map(V)),
+            ArgType::Matrix3 => quote!(&#n.map(|row| row.map(V))),
+        }
+    });
+    let value = unlift(o.shape, quote!(lanes::#name(#(#args),*)));
+    let doc = format!(" [`super::{}`] over `LANES` states.", o.name);
+    quote! {
+        #[doc = #doc]
+        #[must_use]
+        pub fn #name(#params) -> #ret {
+            #value
+        }
+    }
+}
+
+/// The lane vectors of a result of `shape` back as arrays.
+fn unlift(shape: Shape, x: TokenStream) -> TokenStream {
+    match shape {
+        Shape::Scalar => quote!(#x.0),
+        Shape::Vector(_) => quote!(#x.map(|v| v.0)),
+        Shape::Matrix(..) => quote!(#x.map(|row| row.map(|v| v.0))),
+        Shape::Tensor3 => quote!(#x.map(|m| m.map(|row| row.map(|v| v.0)))),
+        Shape::Tuple(parts) => {
+            let names: Vec<_> = (0..parts.len()).map(|k| format_ident!("x{k}")).collect();
+            let values = parts.iter().zip(&names).map(|(p, n)| unlift(*p, quote!(#n)));
+            quote!({ let (#(#names),*) = #x; (#(#values),*) })
+        }
+    }
+}

@@ -1,0 +1,151 @@
+//! The other targets (#14): f32 modules, `batch` modules over lanes of states, and their
+//! combinations with `std = false`, against the plain f64 functions.
+
+use std::collections::BTreeSet;
+
+use dyngen_tests::{check_against_reference, check_lanes, f32_errors, robot};
+
+/// Groups of states per batch check.
+const GROUPS: usize = 24;
+/// States per f32 error measurement.
+const STATES: usize = 2000;
+
+/// The functions a module's table has (the identification and motor ones when present).
+fn table(identification: bool, motors: bool) -> BTreeSet<&'static str> {
+    use dyngen::emit::outputs::Needs;
+    dyngen::emit::OUTPUTS
+        .iter()
+        .filter(|o| match o.needs {
+            Needs::Always => true,
+            Needs::Identification => identification,
+            Needs::Motors => motors,
+        })
+        .map(|o| o.name)
+        .collect()
+}
+
+macro_rules! batch_robot {
+    ($test:ident, $m:ident, $file:expr, motors: $motors:tt, $($option:tt)*) => {
+        mod $m {
+            dyngen_macros::dynamics!($($option)*);
+        }
+        #[test]
+        fn $test() {
+            let checked = check_lanes!($m, f64, robot($file), GROUPS, identification: true, motors: $motors);
+            assert_eq!(checked, table(true, $motors), "every function of the table is checked");
+        }
+    };
+}
+
+// `lanes = 4` on every robot in robots/: each lane of each batch function equals the scalar
+// function on that lane's state, bit for bit.
+batch_robot!(pendulum_lanes_equal_scalar, pendulum4, "pendulum.toml", motors: false, "../robots/pendulum.toml", lanes = 4);
+batch_robot!(planar2_lanes_equal_scalar, planar2_4, "planar2.toml", motors: false, "../robots/planar2.toml", lanes = 4);
+batch_robot!(puma560_lanes_equal_scalar, puma560_4, "puma560.toml", motors: true, "../robots/puma560.toml", lanes = 4);
+batch_robot!(stanford_lanes_equal_scalar, stanford4, "stanford.toml", motors: false, "../robots/stanford.toml", lanes = 4);
+batch_robot!(ur5_lanes_equal_scalar, ur5_4, "ur5.urdf", motors: false, "../robots/ur5.urdf", lanes = 4);
+batch_robot!(panda_lanes_equal_scalar, panda4, "panda.urdf", motors: false, "../robots/panda.urdf", tip = "panda_hand", lanes = 4);
+batch_robot!(testarm_lanes_equal_scalar, testarm4, "testarm.urdf", motors: false, "../robots/testarm.urdf", tip = "link5", lanes = 4);
+
+mod puma560_f32 {
+    dyngen_macros::dynamics!("../robots/puma560.toml", scalar = "f32");
+}
+mod ur5_f32 {
+    dyngen_macros::dynamics!("../robots/ur5.urdf", scalar = "f32");
+}
+mod panda_f32 {
+    dyngen_macros::dynamics!("../robots/panda.urdf", tip = "panda_hand", scalar = "f32");
+}
+
+/// The bound on f32 outputs: relative to each output's largest entry, over random states.
+const F32_BOUND: f64 = 1e-5;
+
+/// Asserts the f32 errors `[D, G, tau, qdd]` within [`F32_BOUND`], and prints them.
+fn assert_f32(name: &str, errors: [f64; 4]) {
+    eprintln!(
+        "{name}: f32 vs f64, worst relative error D {:.1e}, G {:.1e}, tau {:.1e}, qdd {:.1e}",
+        errors[0], errors[1], errors[2], errors[3]
+    );
+    for (output, e) in ["D", "G", "tau", "qdd"].iter().zip(errors) {
+        assert!(e <= F32_BOUND, "{name}: {output} in f32 is {e:e} from f64 (bound {F32_BOUND:e})");
+        assert!(e > 0.0, "{name}: {output} was compared");
+    }
+}
+
+#[test]
+fn f32_modules_agree_with_f64() {
+    assert_f32("puma560", f32_errors!(puma560_f32, puma560_4, robot("puma560.toml"), STATES));
+    assert_f32("ur5", f32_errors!(ur5_f32, ur5_4, robot("ur5.urdf"), STATES));
+    assert_f32("panda", f32_errors!(panda_f32, panda4, robot("panda.urdf"), STATES));
+}
+
+/// f32 constants are the model's f64 values rounded once: PARAMS entry by entry.
+#[test]
+fn f32_constants_are_rounded_once() {
+    for (a, b) in panda_f32::PARAMS.iter().zip(panda4::PARAMS) {
+        assert_eq!(*a, b as f32);
+    }
+}
+
+/// An f32 integrator step against the f64 one.
+#[test]
+fn f32_integrators_agree_with_f64() {
+    let q = [0.3f32, -0.7, 1.1, 0.2, -0.4, 0.9];
+    let qd = [0.5f32, 0.1, -0.3, 0.8, -0.2, 0.4];
+    let tau = [2.0f32, -10.0, 5.0, 0.1, -0.2, 0.05];
+    let w = |x: [f32; 6]| x.map(f64::from);
+    let (a, b) = (ur5_f32::rk4_step(&q, &qd, &tau, 1e-3), ur5_4::rk4_step(&w(q), &w(qd), &w(tau), 1e-3));
+    let (c, d) = (
+        ur5_f32::semi_implicit_euler_step(&q, &qd, &tau, 1e-3),
+        ur5_4::semi_implicit_euler_step(&w(q), &w(qd), &w(tau), 1e-3),
+    );
+    for (x, y) in [(a.0, b.0), (a.1, b.1), (c.0, d.0), (c.1, d.1)] {
+        for (u, v) in x.iter().zip(y) {
+            assert!((f64::from(*u) - v).abs() <= 1e-5 * v.abs().max(1.0), "{u} vs {v}");
+        }
+    }
+}
+
+// The combinations: `std = false, scalar = "f32"`; `scalar = "f32", lanes = 8` (`lanes = 4`
+// is above, on every robot).
+mod puma560_core_f32 {
+    dyngen_macros::dynamics!("../robots/puma560.toml", std = false, scalar = "f32");
+}
+mod ur5_f32_8 {
+    dyngen_macros::dynamics!("../robots/ur5.urdf", scalar = "f32", lanes = 8);
+}
+// Written over several lines, as rustfmt formats a long invocation: CI's clippy run checks that
+// the expansion raises no lint there (the tokens carry the path literal's one-line span).
+mod panda_core_f32_8 {
+    dyngen_macros::dynamics!(
+        "../robots/panda.urdf",
+        tip = "panda_hand",
+        std = false,
+        scalar = "f32",
+        lanes = 8,
+        identification = false
+    );
+}
+
+#[test]
+fn core_f32_agrees_with_f64() {
+    assert_f32("puma560 core f32", f32_errors!(puma560_core_f32, puma560_4, robot("puma560.toml"), STATES));
+}
+
+#[test]
+fn f32_batches_equal_their_scalar_functions_and_agree_with_f64() {
+    let checked = check_lanes!(ur5_f32_8, f32, robot("ur5.urdf"), GROUPS, identification: true, motors: false);
+    assert_eq!(checked, table(true, false));
+    assert_f32("ur5 f32 lanes 8", f32_errors!(ur5_f32_8, ur5_4, robot("ur5.urdf"), STATES));
+    // The embedded-SIMD case: core only, f32, eight lanes.
+    let checked =
+        check_lanes!(panda_core_f32_8, f32, robot("panda.urdf"), GROUPS, identification: false, motors: false);
+    assert_eq!(checked, table(false, false));
+    assert_f32("panda core f32 lanes 8", f32_errors!(panda_core_f32_8, panda4, robot("panda.urdf"), STATES));
+}
+
+// The f64 batch modules' scalar functions are the plain ones: checked against the reference.
+#[test]
+fn batch_modules_scalar_functions_match_newton_euler() {
+    check_against_reference!(panda4, robot("panda.urdf"), 10);
+}
