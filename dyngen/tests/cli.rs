@@ -98,6 +98,35 @@ fn emit_is_the_macro_expansion_and_deterministic() {
     std::fs::remove_dir_all(dir).ok();
 }
 
+/// The target options print what the macro expands to with the same options, and a bad lane
+/// count or scalar type is a usage error that says what is allowed.
+#[test]
+fn emit_takes_the_target_options() {
+    let printed = run("emit", "robots/ur5.urdf", &[], &["--scalar", "f32", "--lanes", "8", "--no-std"]);
+    let args: dyngen::macro_support::Args =
+        syn::parse_str("\"robots/ur5.urdf\", scalar = \"f32\", lanes = 8, std = false").unwrap();
+    let mut parsed: syn::File = syn::parse2(dyngen::macro_support::expand_with(&args, &root())).unwrap();
+    parsed.items.retain(|item| !matches!(item, syn::Item::Const(c) if c.ident == "_"));
+    assert_eq!(printed, dyngen::emit::format_file("robots/ur5.urdf", &quote::quote!(#parsed)));
+    assert!(printed.contains("pub mod batch") && printed.contains("pub const LANES: usize = 8;"));
+    // f64 appears in the core f32 kernel's reduction beyond 6000 rad, and nowhere else.
+    let beyond = printed.find("fn sin_cos_beyond").unwrap();
+    let end = beyond + printed[beyond..].find("\n}\n").unwrap();
+    let outside = printed[..beyond].to_string() + &printed[end..];
+    let code = |text: &str| text.lines().filter(|l| !l.trim_start().starts_with("//")).any(|l| l.contains("f64"));
+    assert!(!code(&outside), "f64 outside the core f32 kernel's large-angle path");
+    assert!(code(&printed[beyond..end]));
+    let std_f32 = run("emit", "robots/ur5.urdf", &[], &["--scalar", "f32"]);
+    assert!(!code(&std_f32), "a std f32 module has no f64 at all");
+
+    for (flag, value, message) in [("--lanes", "3", "4 or 8"), ("--scalar", "f16", "f32")] {
+        let out = dyngen().args(["emit", "robots/ur5.urdf", flag, value]).output().unwrap();
+        assert_eq!(out.status.code(), Some(2), "{flag} {value}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(message), "{flag} {value}: {err}");
+    }
+}
+
 /// A small evaluator for the text format: numbers, names, + - * / ^, parentheses,
 /// `cos`/`sin` of an atom or a parenthesised sum, and Iverson brackets `[x > 0]`.
 struct Eval<'a> {

@@ -7,7 +7,7 @@ use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
 
 macro_rules! modules {
-    ($($m:ident: $($option:tt)*;)*) => {
+    ($($m:ident: ($($option:tt)*);)*) => {
         $(
             #[allow(dead_code)]
             mod $m {
@@ -18,12 +18,12 @@ macro_rules! modules {
 }
 
 modules! {
-    ur5_4: "../robots/ur5.urdf", identification = false, lanes = 4;
-    ur5_8: "../robots/ur5.urdf", identification = false, lanes = 8;
-    ur5_f32: "../robots/ur5.urdf", identification = false, scalar = "f32", lanes = 8;
-    panda_4: "../robots/panda.urdf", tip = "panda_hand", identification = false, lanes = 4;
-    panda_8: "../robots/panda.urdf", tip = "panda_hand", identification = false, lanes = 8;
-    panda_f32: "../robots/panda.urdf", tip = "panda_hand", identification = false, scalar = "f32", lanes = 8;
+    ur5_4: ("../robots/ur5.urdf", identification = false, lanes = 4);
+    ur5_8: ("../robots/ur5.urdf", identification = false, lanes = 8);
+    ur5_f32: ("../robots/ur5.urdf", identification = false, scalar = "f32", lanes = 8);
+    panda_4: ("../robots/panda.urdf", tip = "panda_hand", identification = false, lanes = 4);
+    panda_8: ("../robots/panda.urdf", tip = "panda_hand", identification = false, lanes = 8);
+    panda_f32: ("../robots/panda.urdf", tip = "panda_hand", identification = false, scalar = "f32", lanes = 8);
 }
 
 /// 64 pseudo-random values in [-2, 2) of any shape of f64 or f32 arrays.
@@ -40,66 +40,51 @@ fn states<T: Copy + Default, const N: usize, const L: usize>(from: impl Fn(f64) 
     (0..64).map(|_| [(); 3].map(|_| std::array::from_fn(|_| std::array::from_fn(|_| random(&mut x, from))))).collect()
 }
 
-/// One group per robot and function: the scalar function over `L` states, then the batch.
+/// The scalar function on one state, then the batch function on `L`: criterion's throughput
+/// (states per second) compares them per state.
 macro_rules! bench_pair {
-    ($c:expr, $label:expr, $real:ty, $scalar:ident, $batch:ident, $lanes:expr) => {{
-        const N: usize = $scalar::DOF;
+    ($c:expr, $label:expr, $real:ty, $m:ident, $lanes:expr) => {{
+        const N: usize = $m::DOF;
         const L: usize = $lanes;
-        let s = states::<$real, N, L>(|v| v as $real);
-        let lane = |x: &[[$real; L]; N], l: usize| -> [$real; N] { std::array::from_fn(|j| x[j][l]) };
-        let mut g = $c.benchmark_group(format!("{}/{}", $label, stringify!($real)));
-        g.throughput(Throughput::Elements(L as u64));
-        let mut i = 0;
-        let mut pick = move || {
-            i = (i + 1) % s.len();
-            s[i]
+        let batches = states::<$real, N, L>(|v| v as $real);
+        let singles: Vec<[[$real; N]; 3]> =
+            batches.iter().flat_map(|b| (0..L).map(move |l| b.map(|x| std::array::from_fn(|j| x[j][l])))).collect();
+        let mut g = $c.benchmark_group(format!("{}/{} lanes {}", $label, stringify!($real), L));
+        let (mut i, mut k) = (0, 0);
+        let mut one = move || {
+            i = (i + 1) % singles.len();
+            singles[i]
         };
-        g.bench_function(format!("inverse_dynamics/scalar x{L}"), |b| {
+        let mut many = move || {
+            k = (k + 1) % batches.len();
+            batches[k]
+        };
+        g.throughput(Throughput::Elements(1));
+        g.bench_function("inverse_dynamics/scalar", |b| {
             b.iter(|| {
-                let [q, qd, qdd] = pick();
-                let out: [[$real; N]; L] = std::array::from_fn(|l| {
-                    $scalar::inverse_dynamics(
-                        black_box(&lane(&q, l)),
-                        black_box(&lane(&qd, l)),
-                        black_box(&lane(&qdd, l)),
-                    )
-                });
-                out
+                let [q, qd, qdd] = one();
+                $m::inverse_dynamics(black_box(&q), black_box(&qd), black_box(&qdd))
             })
         });
-        g.bench_function(format!("inverse_dynamics/lanes {L}"), |b| {
+        g.bench_function("mass_matrix/scalar", |b| b.iter(|| $m::mass_matrix(black_box(&one()[0]))));
+        g.bench_function("forward_dynamics/scalar", |b| {
             b.iter(|| {
-                let [q, qd, qdd] = pick();
-                $batch::batch::inverse_dynamics(black_box(&q), black_box(&qd), black_box(&qdd))
+                let [q, qd, tau] = one();
+                $m::forward_dynamics(black_box(&q), black_box(&qd), black_box(&tau))
             })
         });
-        g.bench_function(format!("mass_matrix/scalar x{L}"), |b| {
+        g.throughput(Throughput::Elements(L as u64));
+        g.bench_function("inverse_dynamics/batch", |b| {
             b.iter(|| {
-                let q = pick()[0];
-                let out: [[[$real; N]; N]; L] = std::array::from_fn(|l| $scalar::mass_matrix(black_box(&lane(&q, l))));
-                out
+                let [q, qd, qdd] = many();
+                $m::batch::inverse_dynamics(black_box(&q), black_box(&qd), black_box(&qdd))
             })
         });
-        g.bench_function(format!("mass_matrix/lanes {L}"), |b| {
-            b.iter(|| $batch::batch::mass_matrix(black_box(&pick()[0])))
-        });
-        g.bench_function(format!("forward_dynamics/scalar x{L}"), |b| {
+        g.bench_function("mass_matrix/batch", |b| b.iter(|| $m::batch::mass_matrix(black_box(&many()[0]))));
+        g.bench_function("forward_dynamics/batch", |b| {
             b.iter(|| {
-                let [q, qd, tau] = pick();
-                let out: [[$real; N]; L] = std::array::from_fn(|l| {
-                    $scalar::forward_dynamics(
-                        black_box(&lane(&q, l)),
-                        black_box(&lane(&qd, l)),
-                        black_box(&lane(&tau, l)),
-                    )
-                });
-                out
-            })
-        });
-        g.bench_function(format!("forward_dynamics/lanes {L}"), |b| {
-            b.iter(|| {
-                let [q, qd, tau] = pick();
-                $batch::batch::forward_dynamics(black_box(&q), black_box(&qd), black_box(&tau))
+                let [q, qd, tau] = many();
+                $m::batch::forward_dynamics(black_box(&q), black_box(&qd), black_box(&tau))
             })
         });
         g.finish();
@@ -107,12 +92,12 @@ macro_rules! bench_pair {
 }
 
 fn bench(c: &mut Criterion) {
-    bench_pair!(c, "ur5", f64, ur5_4, ur5_4, 4);
-    bench_pair!(c, "ur5", f64, ur5_8, ur5_8, 8);
-    bench_pair!(c, "ur5", f32, ur5_f32, ur5_f32, 8);
-    bench_pair!(c, "panda", f64, panda_4, panda_4, 4);
-    bench_pair!(c, "panda", f64, panda_8, panda_8, 8);
-    bench_pair!(c, "panda", f32, panda_f32, panda_f32, 8);
+    bench_pair!(c, "ur5", f64, ur5_4, 4);
+    bench_pair!(c, "ur5", f64, ur5_8, 8);
+    bench_pair!(c, "ur5", f32, ur5_f32, 8);
+    bench_pair!(c, "panda", f64, panda_4, 4);
+    bench_pair!(c, "panda", f64, panda_8, 8);
+    bench_pair!(c, "panda", f32, panda_f32, 8);
 }
 
 criterion_group!(benches, bench);
