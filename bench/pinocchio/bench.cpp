@@ -16,6 +16,8 @@
 #include "pinocchio/algorithm/frames.hpp"
 #include "pinocchio/algorithm/jacobian.hpp"
 #include "pinocchio/algorithm/regressor.hpp"
+#include "pinocchio/algorithm/rnea-derivatives.hpp"
+#include "pinocchio/algorithm/aba-derivatives.hpp"
 #include "pinocchio/algorithm/joint-configuration.hpp"
 #include "pinocchio/codegen/cppadcg-algo.hpp"
 
@@ -142,6 +144,14 @@ int main(int argc, char ** argv) {
       computeFrameJacobian(r.model, data, r.q[k], r.tip, LOCAL_WORLD_ALIGNED, J);
     }));
     out("regressor_native", time_ns(n, [&](size_t k) { computeJointTorqueRegressor(r.model, data, r.q[k], r.v[k], r.a[k]); }));
+    Data::MatrixXs dq(r.model.nv, r.model.nv), dv(r.model.nv, r.model.nv), da(r.model.nv, r.model.nv);
+    out("rnea_derivatives_native", time_ns(n, [&](size_t k) {
+      computeRNEADerivatives(r.model, data, r.q[k], r.v[k], r.a[k], dq, dv, da);
+    }));
+    out("aba_derivatives_native", time_ns(n, [&](size_t k) {
+      computeABADerivatives(r.model, data, r.q[k], r.v[k], r.tau[k], dq, dv, da);
+    }));
+    out("minv_native", time_ns(n, [&](size_t k) { computeMinverse(r.model, data, r.q[k]); }));
     Native<CodeGenRNEA<double>> rnea_cg(r.model, "rnea", "cg_rnea_" + r.name);
     rnea_cg.build();
     out("rnea_codegen", time_ns(n, [&](size_t k) { rnea_cg.evalFunction(r.q[k], r.v[k], r.a[k]); }));
@@ -151,6 +161,15 @@ int main(int argc, char ** argv) {
     Native<CodeGenABA<double>> aba_cg(r.model, "aba", "cg_aba_" + r.name);
     aba_cg.build();
     out("aba_codegen", time_ns(n, [&](size_t k) { aba_cg.evalFunction(r.q[k], r.v[k], r.tau[k]); }));
+    Native<CodeGenRNEADerivatives<double>> rnea_d_cg(r.model, "partial_rnea", "cg_partial_rnea_" + r.name);
+    rnea_d_cg.build();
+    out("rnea_derivatives_codegen", time_ns(n, [&](size_t k) { rnea_d_cg.evalFunction(r.q[k], r.v[k], r.a[k]); }));
+    Native<CodeGenABADerivatives<double>> aba_d_cg(r.model, "partial_aba", "cg_partial_aba_" + r.name);
+    aba_d_cg.build();
+    out("aba_derivatives_codegen", time_ns(n, [&](size_t k) { aba_d_cg.evalFunction(r.q[k], r.v[k], r.tau[k]); }));
+    Native<CodeGenMinv<double>> minv_cg(r.model, "minv", "cg_minv_" + r.name);
+    minv_cg.build();
+    out("minv_codegen", time_ns(n, [&](size_t k) { minv_cg.evalFunction(r.q[k]); }));
   }
   return 0;
 }

@@ -12,6 +12,9 @@ ROWS = [
     ("end_effector_pose", "pose_native", None),
     ("jacobian", "jacobian_native", None),
     ("regressor", "regressor_native", None),
+    ("inverse_dynamics_derivatives", "rnea_derivatives_native", "rnea_derivatives_codegen"),
+    ("forward_dynamics_derivatives", "aba_derivatives_native", "aba_derivatives_codegen"),
+    ("mass_matrix_inverse", "minv_native", "minv_codegen"),
     ("base_regressor", "regressor_native", None),
 ]
 

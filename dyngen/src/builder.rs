@@ -61,6 +61,12 @@ impl Builder {
         self
     }
 
+    /// Whether to emit the derivatives (on by default): see [`Options::derivatives`].
+    pub fn derivatives(&mut self, yes: bool) -> &mut Self {
+        self.options.derivatives = yes;
+        self
+    }
+
     /// Whether the module may use std (on by default): see [`Options::std`].
     pub fn std(&mut self, yes: bool) -> &mut Self {
         self.options.std = yes;

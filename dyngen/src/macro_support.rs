@@ -48,6 +48,7 @@ impl Parse for Args {
             match key.to_string().as_str() {
                 "nalgebra" => options.nalgebra = input.parse::<LitBool>()?.value,
                 "identification" => options.identification = input.parse::<LitBool>()?.value,
+                "derivatives" => options.derivatives = input.parse::<LitBool>()?.value,
                 "std" => options.std = input.parse::<LitBool>()?.value,
                 "scalar" => {
                     let v: LitStr = input.parse()?;
@@ -85,7 +86,7 @@ impl Parse for Args {
                     return Err(syn::Error::new(
                         key.span(),
                         format!(
-                            "unknown option `{other}`: the options are `nalgebra = true|false`, `identification = true|false`, `std = true|false`, `scalar = \"f64\"|\"f32\"`, `lanes = 4|8`, and for URDF files `tip = \"link\"`, `base = \"link\"`, `gravity = [x, y, z]`, `snap_tolerance = 1e-9`, `physical_consistency = \"warn\"`"
+                            "unknown option `{other}`: the options are `nalgebra = true|false`, `identification = true|false`, `derivatives = true|false`, `std = true|false`, `scalar = \"f64\"|\"f32\"`, `lanes = 4|8`, and for URDF files `tip = \"link\"`, `base = \"link\"`, `gravity = [x, y, z]`, `snap_tolerance = 1e-9`, `physical_consistency = \"warn\"`"
                         ),
                     ));
                 }

@@ -79,6 +79,25 @@ macro_rules! bench_robot {
         g.bench_function("potential_energy", |b| b.iter(|| $m::potential_energy(black_box(&pick()[0]))));
         g.bench_function("end_effector_pose", |b| b.iter(|| $m::end_effector_pose(black_box(&pick()[0]))));
         g.bench_function("jacobian", |b| b.iter(|| $m::jacobian(black_box(&pick()[0]))));
+        g.bench_function("inverse_dynamics_derivatives", |b| {
+            b.iter(|| {
+                let [q, qd, qdd] = pick();
+                $m::inverse_dynamics_derivatives(black_box(&q), black_box(&qd), black_box(&qdd))
+            })
+        });
+        g.bench_function("forward_dynamics_derivatives", |b| {
+            b.iter(|| {
+                let [q, qd, tau] = pick();
+                $m::forward_dynamics_derivatives(black_box(&q), black_box(&qd), black_box(&tau))
+            })
+        });
+        g.bench_function("mass_matrix_inverse", |b| b.iter(|| $m::mass_matrix_inverse(black_box(&pick()[0]))));
+        g.bench_function("semi_implicit_euler_jacobians", |b| {
+            b.iter(|| {
+                let [q, qd, tau] = pick();
+                $m::semi_implicit_euler_jacobians(black_box(&q), black_box(&qd), black_box(&tau), 1e-3)
+            })
+        });
         g.bench_function("regressor", |b| {
             b.iter(|| {
                 let [q, qd, qdd] = pick();

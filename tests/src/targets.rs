@@ -35,6 +35,14 @@ impl<A: Flat, B: Flat> Flat for (A, B) {
     }
 }
 
+impl<A: Flat, B: Flat, C: Flat> Flat for (A, B, C) {
+    fn flat_into(&self, out: &mut Vec<f64>) {
+        self.0.flat_into(out);
+        self.1.flat_into(out);
+        self.2.flat_into(out);
+    }
+}
+
 /// The entries of a result.
 pub fn flat(x: &impl Flat) -> Vec<f64> {
     let mut out = Vec::new();
@@ -120,6 +128,10 @@ macro_rules! check_lanes {
             $crate::lanes_agree!($m, checked, rk4_step_frictionless(q, qd, tau; dt));
             $crate::lanes_agree!($m, checked, semi_implicit_euler_step(q, qd, tau; dt));
             $crate::lanes_agree!($m, checked, semi_implicit_euler_step_frictionless(q, qd, tau; dt));
+            $crate::lanes_agree!($m, checked, inverse_dynamics_derivatives(q, qd, qdd));
+            $crate::lanes_agree!($m, checked, forward_dynamics_derivatives(q, qd, tau));
+            $crate::lanes_agree!($m, checked, mass_matrix_inverse(q));
+            $crate::lanes_agree!($m, checked, semi_implicit_euler_jacobians(q, qd, tau; dt));
             $crate::check_lanes!(@identification $ident, $m, $real, checked, rng, q, qd, qdd, tau);
             $crate::check_lanes!(@motors $motors, $m, checked, q, qd, qdd, volts);
         }

@@ -17,6 +17,16 @@ fn chain24_matches_newton_euler() {
 }
 
 #[test]
+fn chain24_derivatives() {
+    // Against central differences of the chain's own functions, on a larger stack: unoptimised,
+    // the derivatives keep a stack slot for each of their ~100,000 values.
+    let checks = std::thread::Builder::new().stack_size(64 << 20).spawn(|| {
+        dyngen_tests::check_derivatives!(chain24, test_robot("chain24.urdf"), 2);
+    });
+    checks.unwrap().join().unwrap();
+}
+
+#[test]
 fn chain24_properties() {
     dyngen_tests::check_properties!(chain24, test_robot("chain24.urdf"), 5);
 }

@@ -222,7 +222,27 @@ fn identification_can_be_left_out() {
     for constant in ["NPARAMS", "PARAM_NAMES", "PARAMS", "NBASE", "BASE_PARAM_NAMES"] {
         assert!(!plain.contains(&format!("pub const {constant}:")), "{constant}");
     }
-    assert!(plain.lines().count() < full.lines().count() * 2 / 3, "the module without identification is smaller");
+    assert!(plain.lines().count() < full.lines().count() * 3 / 4, "the module without identification is smaller");
+}
+
+/// `derivatives = false` leaves out the derivatives, and only those.
+#[test]
+fn derivatives_can_be_left_out() {
+    let robot = dyngen_tests::robot("panda.urdf");
+    let full = dyngen::generate_file(&robot, &dyngen::Options::default()).unwrap();
+    let options = dyngen::Options { derivatives: false, ..Default::default() };
+    let plain = dyngen::generate_file(&robot, &options).unwrap();
+    for item in dyngen::emit::OUTPUTS {
+        let def = format!("pub fn {}(", item.name);
+        let derivative = matches!(item.needs, dyngen::emit::outputs::Needs::Derivatives);
+        if matches!(item.needs, dyngen::emit::outputs::Needs::Motors) {
+            continue;
+        }
+        assert!(full.contains(&def), "{} is in the full module", item.name);
+        assert_eq!(!plain.contains(&def), derivative, "{} in the module without derivatives", item.name);
+    }
+    // The state's size is a literal: 14 for the Panda's 7 joints.
+    assert!(full.contains("-> ([[f64; 14]; 14], [[f64; DOF]; 14])"), "literal sizes");
 }
 
 /// `std = false` modules call nothing of std: no `mul_add`, no `f64::sin_cos` (the no-std-demo

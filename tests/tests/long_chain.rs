@@ -7,7 +7,8 @@
 //! larger stack; optimised builds keep them in registers.
 
 mod chain36 {
-    dyngen_macros::dynamics!("robots/chain36.urdf");
+    // Without the derivatives: with them the module is 1.4 million lines (see the README).
+    dyngen_macros::dynamics!("robots/chain36.urdf", derivatives = false);
 }
 
 #[test]

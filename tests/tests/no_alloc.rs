@@ -74,6 +74,10 @@ macro_rules! no_alloc {
             sink += $m::mass_matrix_with(&p, &q)[0][0];
             sink += $m::gravity_with(&p, &q)[1];
             sink += $m::forward_dynamics_with(&p, &q, &qd, &qdd)[0];
+            sink += $m::inverse_dynamics_derivatives(&q, &qd, &qdd).0[0][1];
+            sink += $m::forward_dynamics_derivatives(&q, &qd, &qdd).1[1][0];
+            sink += $m::mass_matrix_inverse(&q)[0][0];
+            sink += $m::semi_implicit_euler_jacobians(&q, &qd, &qdd, 1e-3).0[0][0];
         });
         assert!(sink.is_finite());
         assert_eq!(n, 0, "{} allocated {n} times", stringify!($m));

@@ -18,6 +18,8 @@ mod testarm {
 
 const TOL: f64 = 1e-10;
 const FLOOR: f64 = 1e-3;
+/// The derivatives' bound (issue #13: 1e-9 relative).
+const DERIVATIVE_TOL: f64 = 1e-9;
 
 fn fixture() -> serde_json::Value {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/pinocchio.json");
@@ -83,6 +85,28 @@ macro_rules! against_pinocchio {
                 let m: Vec<f64> = s["M_payload"].as_array().unwrap().iter().flat_map(vec).collect();
                 let ours: Vec<f64> = $m::mass_matrix_with(&loaded, &q).iter().flatten().copied().collect();
                 assert!(rel_err(&ours, &m, FLOOR) < TOL, "M with the payload at {q:?}");
+                // The derivatives. Pinocchio's have no friction: dtau/dqd gains the viscous
+                // diagonal fv (in PARAMS), and with tau_in + b(qd) handed to ours, dqdd/dqd is
+                // Pinocchio's less M^-1 diag(fv).
+                let mat = |key: &str| -> Vec<f64> { s[key].as_array().unwrap().iter().flat_map(vec).collect() };
+                let fv: [f64; N] = std::array::from_fn(|i| $m::PARAMS[10 * N + 4 * i + 1]);
+                let (dq, dqd) = $m::inverse_dynamics_derivatives(&q, &v, &a);
+                let flat = |m: &[[f64; N]; N]| -> Vec<f64> { m.iter().flatten().copied().collect() };
+                assert!(rel_err(&flat(&dq), &mat("dtau_dq"), FLOOR) < DERIVATIVE_TOL, "dtau/dq at {q:?}");
+                let theirs: Vec<f64> = mat("dtau_dv")
+                    .iter()
+                    .enumerate()
+                    .map(|(k, x)| if k / N == k % N { x + fv[k % N] } else { *x })
+                    .collect();
+                assert!(rel_err(&flat(&dqd), &theirs, FLOOR) < DERIVATIVE_TOL, "dtau/dqd at {q:?}");
+                let minv = mat("Minv");
+                assert!(rel_err(&flat(&$m::mass_matrix_inverse(&q)), &minv, FLOOR) < DERIVATIVE_TOL, "M^-1 at {q:?}");
+                let (aq, aqd, atau) = $m::forward_dynamics_derivatives(&q, &v, &with_b);
+                assert!(rel_err(&flat(&aq), &mat("daba_dq"), FLOOR) < DERIVATIVE_TOL, "dqdd/dq at {q:?}");
+                let theirs: Vec<f64> =
+                    mat("daba_dv").iter().enumerate().map(|(k, x)| x - minv[k] * fv[k % N]).collect();
+                assert!(rel_err(&flat(&aqd), &theirs, FLOOR) < DERIVATIVE_TOL, "dqdd/dqd at {q:?}");
+                assert!(rel_err(&flat(&atau), &minv, FLOOR) < DERIVATIVE_TOL, "dqdd/dtau at {q:?}");
             }
         }
     };

@@ -144,6 +144,28 @@ fn nalgebra_variants_agree_with_arrays() {
         &nalgebra::Matrix3::from_fn(|i, j| inertia[i][j]),
     );
     assert_eq!(loaded.as_slice(), puma560::add_payload(&puma560::PARAMS, 1.5, &com, &inertia));
+    // The derivatives: tuples of matrices, and the step's 12 x 12 and 12 x 6 Jacobians.
+    let (dq, dqd) = puma560::inverse_dynamics_derivatives(&q, &qd, &qdd);
+    let (dqn, dqdn) =
+        puma560::na::inverse_dynamics_derivatives(&SVector::from(q), &SVector::from(qd), &SVector::from(qdd));
+    let minv = puma560::mass_matrix_inverse(&q);
+    let minvn = puma560::na::mass_matrix_inverse(&SVector::from(q));
+    let (a, b) = puma560::semi_implicit_euler_jacobians(&q, &qd, &qdd, 1e-3);
+    let (an, bn) =
+        puma560::na::semi_implicit_euler_jacobians(&SVector::from(q), &SVector::from(qd), &SVector::from(qdd), 1e-3);
+    for r in 0..6 {
+        for c in 0..6 {
+            assert_eq!((dqn[(r, c)], dqdn[(r, c)], minvn[(r, c)]), (dq[r][c], dqd[r][c], minv[r][c]));
+        }
+    }
+    for r in 0..12 {
+        for c in 0..12 {
+            assert_eq!(an[(r, c)], a[r][c]);
+        }
+        for c in 0..6 {
+            assert_eq!(bn[(r, c)], b[r][c]);
+        }
+    }
     // An integrator through the wrappers.
     let (q1, qd1) = puma560::na::rk4_step(&SVector::from(q), &SVector::from(qd), &SVector::zeros(), 1e-3);
     let (q2, qd2) = puma560::rk4_step(&q, &qd, &[0.0; 6], 1e-3);

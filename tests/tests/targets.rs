@@ -19,9 +19,16 @@ fn table(identification: bool, motors: bool) -> BTreeSet<&'static str> {
             Needs::Always => true,
             Needs::Identification => identification,
             Needs::Motors => motors,
+            Needs::Derivatives => true,
         })
         .map(|o| o.name)
         .collect()
+}
+
+/// Runs `f` on a thread with a 64 MB stack: unoptimised, the batch derivatives of a 7-joint arm
+/// keep thousands of lane vectors on the stack (see the README's limits).
+fn big_stack(f: impl FnOnce() + Send + 'static) {
+    std::thread::Builder::new().stack_size(64 << 20).spawn(f).unwrap().join().unwrap();
 }
 
 macro_rules! batch_robot {
@@ -31,8 +38,10 @@ macro_rules! batch_robot {
         }
         #[test]
         fn $test() {
-            let checked = check_lanes!($m, f64, robot($file), GROUPS, identification: true, motors: $motors);
-            assert_eq!(checked, table(true, $motors), "every function of the table is checked");
+            big_stack(|| {
+                let checked = check_lanes!($m, f64, robot($file), GROUPS, identification: true, motors: $motors);
+                assert_eq!(checked, table(true, $motors), "every function of the table is checked");
+            });
         }
     };
 }
@@ -134,6 +143,10 @@ fn core_f32_agrees_with_f64() {
 
 #[test]
 fn f32_batches_equal_their_scalar_functions_and_agree_with_f64() {
+    big_stack(f32_batches);
+}
+
+fn f32_batches() {
     let checked = check_lanes!(ur5_f32_8, f32, robot("ur5.urdf"), GROUPS, identification: true, motors: false);
     assert_eq!(checked, table(true, false));
     assert_f32("ur5 f32 lanes 8", f32_errors!(ur5_f32_8, ur5_4, robot("ur5.urdf"), STATES));

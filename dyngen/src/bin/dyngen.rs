@@ -67,6 +67,10 @@ enum Command {
         /// parameters, the `_with` functions, `add_payload`).
         #[arg(long)]
         no_identification: bool,
+        /// Leave out the derivatives (inverse_dynamics_derivatives, forward_dynamics_derivatives,
+        /// mass_matrix_inverse, semi_implicit_euler_jacobians).
+        #[arg(long)]
+        no_derivatives: bool,
         /// Use core only: for `#![no_std]` crates.
         #[arg(long)]
         no_std: bool,
@@ -235,13 +239,20 @@ fn run(command: Command) -> Result<String, Failure> {
             Model::new(&robot).check_regular().map_err(Failure::Invalid)?;
             Ok(summary(&robot))
         }
-        Command::Emit { file, output, nalgebra, no_identification, no_std, scalar, lanes, chain } => {
+        Command::Emit { file, output, nalgebra, no_identification, no_derivatives, no_std, scalar, lanes, chain } => {
             let (robot, _) = load(&file, &chain)?;
             let scalar = match scalar {
                 ScalarArg::F64 => Scalar::F64,
                 ScalarArg::F32 => Scalar::F32,
             };
-            let options = Options { nalgebra, identification: !no_identification, std: !no_std, scalar, lanes };
+            let options = Options {
+                nalgebra,
+                identification: !no_identification,
+                derivatives: !no_derivatives,
+                std: !no_std,
+                scalar,
+                lanes,
+            };
             let text = dyngen::generate_file(&robot, &options).map_err(Failure::Invalid)?;
             write_out(output.as_deref(), text)
         }

@@ -28,10 +28,10 @@ pub(super) fn items(functions: &[Function], sizes: &Sizes, options: &Options, la
             Scalar::F32 => 4,
         };
     let align = Literal::usize_unsuffixed(bytes);
-    let lane_types = TypeNames::module(quote!(V));
+    let lane_types = TypeNames::module(quote!(V), sizes);
     let inner = functions.iter().map(|f| function(f, &lane_types, sizes, |x| quote!(lift(#x))));
     let support = integrators::support_items(&quote!(V));
-    let public = TypeNames::module(quote!([#r; LANES]));
+    let public = TypeNames::module(quote!([#r; LANES]), sizes);
     let wrappers = functions.iter().map(|f| wrapper(f, &public));
     let doc = format!(
         " The module's functions over {n} states at once: each argument and result one dimension \
@@ -178,6 +178,7 @@ fn wrapper(f: &Function, public: &TypeNames) -> TokenStream {
     quote! {
         #[doc = #doc]
         #[must_use]
+        #[allow(clippy::type_complexity)]
         pub fn #name(#params) -> #ret {
             #value
         }

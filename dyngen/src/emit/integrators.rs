@@ -47,6 +47,32 @@ pub fn semi_implicit_euler_step(r: &TokenStream) -> TokenStream {
     }
 }
 
+/// With qd' = qd + dt qdd and q' = q + dt qd': dqd'/dx = [dt a, I + dt b] and
+/// dq'/dx = [I + dt^2 a, dt (I + dt b)], where (a, b, m) are qdd's derivatives; the inputs give
+/// dqd'/dtau = dt m and dq'/dtau = dt^2 m.
+pub fn semi_implicit_euler_jacobians(_: &TokenStream) -> TokenStream {
+    quote! {
+        let (a, b, m) = forward_dynamics_derivatives(q, qd, tau);
+        let delta = |i: usize, j: usize| if i == j { 1.0 } else { 0.0 };
+        // The joint of a state index: r for q_r, r - DOF for qd_(r - DOF).
+        let joint = |r: usize| if r < DOF { r } else { r - DOF };
+        (
+            ::core::array::from_fn(|r| {
+                ::core::array::from_fn(|c| {
+                    let (i, j) = (joint(r), joint(c));
+                    // dqd'_i / dx_c.
+                    let velocity = if c < DOF { dt * a[i][j] } else { dt * b[i][j] + delta(i, j) };
+                    if r >= DOF { velocity } else if c < DOF { dt * velocity + delta(i, j) } else { dt * velocity }
+                })
+            }),
+            ::core::array::from_fn(|r| {
+                let i = joint(r);
+                ::core::array::from_fn(|j| if r >= DOF { dt * m[i][j] } else { dt * (dt * m[i][j]) })
+            }),
+        )
+    }
+}
+
 pub fn semi_implicit_euler_step_frictionless(_: &TokenStream) -> TokenStream {
     quote!(semi_implicit_euler_step(q, qd, &without_friction(qd, tau), dt))
 }

@@ -38,6 +38,9 @@ pub struct Options {
     /// parameters, the `_with` functions and `add_payload` (on by default; off, a long chain's
     /// module is about a third smaller and no base parameters are computed).
     pub identification: bool,
+    /// Emit the derivatives for optimal control (on by default): `inverse_dynamics_derivatives`,
+    /// `forward_dynamics_derivatives`, `mass_matrix_inverse`, `semi_implicit_euler_jacobians`.
+    pub derivatives: bool,
     /// Use std (on by default). Off, the module uses core only: `fma` is a plain multiply-add
     /// and large angles are reduced without `f64::sin_cos` (see `kernel_core.rs`).
     pub std: bool,
@@ -49,7 +52,14 @@ pub struct Options {
 
 impl Default for Options {
     fn default() -> Options {
-        Options { nalgebra: false, identification: true, std: true, scalar: Scalar::F64, lanes: None }
+        Options {
+            nalgebra: false,
+            identification: true,
+            derivatives: true,
+            std: true,
+            scalar: Scalar::F64,
+            lanes: None,
+        }
     }
 }
 

@@ -48,6 +48,7 @@ pub fn present(model: &Model, options: &Options) -> Vec<&'static Output> {
             Needs::Always => true,
             Needs::Motors => motors,
             Needs::Identification => options.identification,
+            Needs::Derivatives => options.derivatives,
         })
         .collect()
 }
@@ -84,7 +85,7 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
     if let Some(motors) = &desc.motors {
         tokens.extend(header::motor_constants(motors, scalar));
     }
-    let types = TypeNames::module(scalar.ty());
+    let types = TypeNames::module(scalar.ty(), &sizes);
     let mut stats = Vec::new();
     let outputs = present(model, options);
     let mut functions = Vec::new();
@@ -111,7 +112,7 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
     tokens.extend(kernel_items(options));
     tokens.extend(integrators::support_items(&types.real));
     if options.nalgebra {
-        tokens.extend(nalgebra::items(&outputs, scalar));
+        tokens.extend(nalgebra::items(&outputs, &TypeNames::module(scalar.ty(), &sizes)));
     }
     if let Some(lanes) = options.lanes {
         tokens.extend(batch::items(&functions, &sizes, options, lanes));
@@ -144,7 +145,7 @@ pub(super) fn function(
                 #[doc = ""]
                 #[doc = #ops]
                 #[must_use]
-                #[allow(clippy::approx_constant)]
+                #[allow(clippy::approx_constant, clippy::type_complexity)]
                 pub fn #name(#params) -> #ret {
                     #(#stmts)*
                     #value
@@ -157,6 +158,7 @@ pub(super) fn function(
             quote! {
                 #[doc = #doc]
                 #[must_use]
+                #[allow(clippy::type_complexity)]
                 pub fn #name(#params) -> #ret {
                     #body
                 }

@@ -1,34 +1,23 @@
 //! The `na` submodule: every function of the module over nalgebra's fixed-size types.
 
-use proc_macro2::{Literal, TokenStream};
+use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
-use super::outputs::{ArgType, Dim, Output, Shape};
-
-fn dim(d: Dim) -> TokenStream {
-    match d {
-        Dim::Dof => quote!(DOF),
-        Dim::Params => quote!(NPARAMS),
-        Dim::Base => quote!(NBASE),
-        Dim::Fixed(k) => {
-            let k = Literal::usize_unsuffixed(k);
-            quote!(#k)
-        }
-    }
-}
+use super::outputs::{ArgType, Dim, Output, Shape, TypeNames};
 
 /// The nalgebra type of a result, and the conversion of the array value `x` to it.
-fn convert(shape: Shape, x: TokenStream, r: &TokenStream) -> (TokenStream, TokenStream) {
+fn convert(shape: Shape, x: TokenStream, n: &TypeNames) -> (TokenStream, TokenStream) {
+    let r = &n.real;
     match shape {
         Shape::Scalar => (r.clone(), x),
         Shape::Vector(Dim::Dof) => (quote!(Vector), quote!(Vector::from(#x))),
         Shape::Vector(d) => {
-            let d = dim(d);
+            let d = n.dim(d);
             (quote!(::nalgebra::SVector<#r, #d>), quote!(::nalgebra::SVector::<#r, #d>::from(#x)))
         }
         Shape::Matrix(Dim::Dof, Dim::Dof) => (quote!(Matrix), quote!(mat(#x))),
         Shape::Matrix(rows, c) => {
-            let (rows, c) = (dim(rows), dim(c));
+            let (rows, c) = (n.dim(rows), n.dim(c));
             let ty = quote!(::nalgebra::SMatrix<#r, #rows, #c>);
             (ty, quote!({ let m = #x; ::nalgebra::SMatrix::<#r, #rows, #c>::from_fn(|i, j| m[i][j]) }))
         }
@@ -36,15 +25,15 @@ fn convert(shape: Shape, x: TokenStream, r: &TokenStream) -> (TokenStream, Token
         Shape::Tuple(parts) => {
             let names: Vec<_> = (0..parts.len()).map(|k| format_ident!("x{k}")).collect();
             let (types, values): (Vec<_>, Vec<_>) =
-                parts.iter().zip(&names).map(|(p, n)| convert(*p, quote!(#n), r)).unzip();
+                parts.iter().zip(&names).map(|(p, name)| convert(*p, quote!(#name), n)).unzip();
             (quote!((#(#types),*)), quote!({ let (#(#names),*) = #x; (#(#values),*) }))
         }
     }
 }
 
 /// The `na` submodule with a wrapper for each of `outputs`.
-pub fn items(outputs: &[&Output], scalar: super::Scalar) -> TokenStream {
-    let r = &scalar.ty();
+pub fn items(outputs: &[&Output], types: &TypeNames) -> TokenStream {
+    let r = &types.real;
     let wrappers = outputs.iter().map(|o| {
         let name = format_ident!("{}", o.name);
         let params = o.args.iter().map(|a| {
@@ -53,7 +42,7 @@ pub fn items(outputs: &[&Output], scalar: super::Scalar) -> TokenStream {
                 ArgType::Scalar => quote!(#n: #r),
                 ArgType::Array(Dim::Dof) => quote!(#n: &Vector),
                 ArgType::Array(d) => {
-                    let d = dim(d);
+                    let d = types.dim(d);
                     quote!(#n: &::nalgebra::SVector<#r, #d>)
                 }
                 ArgType::Matrix3 => quote!(#n: &::nalgebra::Matrix3<#r>),
@@ -67,7 +56,7 @@ pub fn items(outputs: &[&Output], scalar: super::Scalar) -> TokenStream {
                 ArgType::Matrix3 => quote!(&::core::array::from_fn(|i| ::core::array::from_fn(|j| #n[(i, j)]))),
             }
         });
-        let (ret, value) = convert(o.shape, quote!(super::#name(#(#call_args),*)), r);
+        let (ret, value) = convert(o.shape, quote!(super::#name(#(#call_args),*)), types);
         let doc = match o.shape {
             Shape::Tensor3 => format!(" See [`super::{}`]: element `k` is the matrix `[i][j]` of index k.", o.name),
             _ => format!(" See [`super::{}`].", o.name),
@@ -75,6 +64,7 @@ pub fn items(outputs: &[&Output], scalar: super::Scalar) -> TokenStream {
         quote! {
             #[doc = #doc]
             #[must_use]
+            #[allow(clippy::type_complexity)]
             pub fn #name(#(#params),*) -> #ret {
                 #value
             }

@@ -86,6 +86,8 @@ pub enum Dim {
     Base,
     /// A fixed size, such as 4 for a homogeneous transform.
     Fixed(usize),
+    /// The state `(q, qd)`: `2 DOF`, written as a literal.
+    State,
 }
 
 /// The sizes the dimensions stand for in one module.
@@ -107,6 +109,7 @@ impl Sizes {
             Dim::Params => self.params,
             Dim::Base => self.base,
             Dim::Fixed(n) => n,
+            Dim::State => 2 * self.dof,
         }
     }
 }
@@ -122,14 +125,17 @@ pub struct TypeNames {
     pub params: TokenStream,
     /// For [`Dim::Base`].
     pub base: TokenStream,
+    /// For [`Dim::State`].
+    pub state: TokenStream,
     /// The type of one entry.
     pub real: TokenStream,
 }
 
 impl TypeNames {
-    /// The module's constants, with entries of type `real`.
-    pub fn module(real: TokenStream) -> TypeNames {
-        TypeNames { dof: quote!(DOF), params: quote!(NPARAMS), base: quote!(NBASE), real }
+    /// The module's constants, with entries of type `real`; the state's size as a literal.
+    pub fn module(real: TokenStream, sizes: &Sizes) -> TypeNames {
+        let state = proc_macro2::Literal::usize_unsuffixed(2 * sizes.dof);
+        TypeNames { dof: quote!(DOF), params: quote!(NPARAMS), base: quote!(NBASE), state: quote!(#state), real }
     }
 
     /// The dimension as a type-level length.
@@ -138,6 +144,7 @@ impl TypeNames {
             Dim::Dof => self.dof.clone(),
             Dim::Params => self.params.clone(),
             Dim::Base => self.base.clone(),
+            Dim::State => self.state.clone(),
             Dim::Fixed(k) => {
                 let k = proc_macro2::Literal::usize_unsuffixed(k);
                 quote!(#k)
@@ -162,6 +169,17 @@ pub enum Shape {
 }
 
 impl Shape {
+    /// Whether a dimension of the shape is `d`.
+    pub fn has(self, d: Dim) -> bool {
+        match self {
+            Shape::Scalar => false,
+            Shape::Vector(n) => n == d,
+            Shape::Matrix(r, c) => r == d || c == d,
+            Shape::Tensor3 => d == Dim::Dof,
+            Shape::Tuple(parts) => parts.iter().any(|p| p.has(d)),
+        }
+    }
+
     /// The number of `f64` entries.
     pub fn len(self, s: &Sizes) -> usize {
         match self {
@@ -207,6 +225,8 @@ pub enum Needs {
     Motors,
     /// Unless identification is switched off ([`super::Options::identification`]).
     Identification,
+    /// Unless the derivatives are switched off ([`super::Options::derivatives`]).
+    Derivatives,
 }
 
 /// One emitted function.
@@ -388,6 +408,65 @@ pub const OUTPUTS: &[Output] = &[
         model: Which::Baked,
     },
     Output {
+        name: "inverse_dynamics_derivatives",
+        doc: "(dtau/dq, dtau/dqd), each `[i][j]` = d tau_i / d x_j, of [`inverse_dynamics`]. dtau/dqd includes the viscous friction's diagonal; Coulomb friction is piecewise constant in qd, so its derivative is 0 away from qd = 0 (and is taken as 0 there).",
+        args: &[Arg::Q, Arg::Qd, Arg::Qdd],
+        shape: Shape::Tuple(&[MATRIX, MATRIX]),
+        // tau's own graph differentiated (Newton-Euler); dtau/dqd also as 2 C + fv.
+        body: Body::Graph(|m| {
+            let pair = |(a, b): (crate::lagrange::Matrix, crate::lagrange::Matrix)| {
+                flat(a).into_iter().chain(flat(b)).collect()
+            };
+            let (dq, dqd) = m.inverse_dynamics_derivatives();
+            let spatial = m.coriolis_matrix_spatial();
+            let momentum = m.coriolis_matrix_momentum();
+            let twice_spatial = m.velocity_jacobian(&spatial);
+            let twice_momentum = m.velocity_jacobian(&momentum);
+            vec![
+                form("newton-euler differentiated", pair((dq.clone(), dqd))),
+                form("dq differentiated, dqd = 2 C (spatial) + fv", pair((dq.clone(), twice_spatial))),
+                form("dq differentiated, dqd = 2 C (momentum) + fv", pair((dq, twice_momentum))),
+            ]
+        }),
+        needs: Needs::Derivatives,
+        model: Which::Baked,
+    },
+    Output {
+        name: "forward_dynamics_derivatives",
+        doc: "(dqdd/dq, dqdd/dqd, dqdd/dtau = D^-1), each `[i][j]` = d qdd_i / d x_j, at qdd = [`forward_dynamics`]`(q, qd, tau)`: dqdd/dx = -D^-1 dtau/dx, on the LDL^T the forward dynamics uses. Friction as in [`inverse_dynamics_derivatives`].",
+        args: &[Arg::Q, Arg::Qd, Arg::Tau],
+        shape: Shape::Tuple(&[MATRIX, MATRIX, MATRIX]),
+        body: Body::Graph(|m| {
+            let triple = |(a, b, c): (crate::lagrange::Matrix, crate::lagrange::Matrix, crate::lagrange::Matrix)| {
+                flat(a).into_iter().chain(flat(b)).chain(flat(c)).collect()
+            };
+            vec![
+                form("ldlt of trace D", triple(m.forward_dynamics_derivatives())),
+                form("ldlt of recursive D", triple(m.forward_dynamics_derivatives_crba())),
+                form(
+                    "ldlt of recursive D, dtau/dqd = 2 C + fv",
+                    triple(m.forward_dynamics_derivatives_crba_coriolis()),
+                ),
+            ]
+        }),
+        needs: Needs::Derivatives,
+        model: Which::Baked,
+    },
+    Output {
+        name: "mass_matrix_inverse",
+        doc: "D(q)^-1 (rotor inertia included), by an unrolled LDL^T of D; exactly symmetric.",
+        args: Q,
+        shape: MATRIX,
+        body: Body::Graph(|m| {
+            vec![
+                form("ldlt of trace D", flat(m.mass_matrix_inverse())),
+                form("ldlt of recursive D", flat(m.mass_matrix_inverse_crba())),
+            ]
+        }),
+        needs: Needs::Derivatives,
+        model: Which::Baked,
+    },
+    Output {
         name: "regressor",
         doc: "Y(q, qd, qdd), `[joint][parameter]`: tau = Y pi, linear in the standard parameters (`PARAM_NAMES`); `inverse_dynamics` is `regressor(..) * PARAMS`.",
         args: &[Arg::Q, Arg::Qd, Arg::Qdd],
@@ -512,6 +591,15 @@ pub const OUTPUTS: &[Output] = &[
         model: Which::Baked,
     },
     Output {
+        name: "semi_implicit_euler_jacobians",
+        doc: "The Jacobians of [`semi_implicit_euler_step`], x' = f(x, tau) with x = (q, qd): A = dx'/dx (`[2 DOF][2 DOF]`) and B = dx'/dtau (`[2 DOF][DOF]`), from [`forward_dynamics_derivatives`].",
+        args: STEP,
+        shape: Shape::Tuple(&[Shape::Matrix(Dim::State, Dim::State), Shape::Matrix(Dim::State, Dim::Dof)]),
+        body: Body::Rust(integrators::semi_implicit_euler_jacobians),
+        needs: Needs::Derivatives,
+        model: Which::Baked,
+    },
+    Output {
         name: "motor_voltages",
         doc: "The armature voltages that produce `qdd` at `(q, qd)`: `V_i = (tau_i + N^2 K_T K_E / R qd_i) R / (N K_T)` with tau from [`inverse_dynamics`].",
         args: &[Arg::Q, Arg::Qd, Arg::Qdd],
@@ -590,6 +678,7 @@ fn dim_text(d: Dim) -> String {
         Dim::Params => "NPARAMS".to_string(),
         Dim::Base => "NBASE".to_string(),
         Dim::Fixed(k) => k.to_string(),
+        Dim::State => "2 * DOF".to_string(),
     }
 }
 

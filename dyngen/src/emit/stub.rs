@@ -5,7 +5,7 @@ use quote::{format_ident, quote};
 
 use super::Options;
 use super::header;
-use super::outputs::{OUTPUTS, TypeNames, parameters, rust_type};
+use super::outputs::{Dim, OUTPUTS, TypeNames, parameters, rust_type};
 
 /// Every function of the table and the constants, with `DOF` the chain's when it is known (0
 /// otherwise; `NBASE` is 0), over the options' scalar type, and the `batch` submodule when
@@ -39,15 +39,18 @@ pub fn stub(dof: Option<usize>, options: &Options) -> TokenStream {
 fn functions(real: TokenStream) -> TokenStream {
     // The parameter counts are the stub's constants (14 DOF, and 0 base parameters): a const
     // generic that no argument fixes could not be inferred at the call.
-    let n = TypeNames { dof: quote!(N), params: quote!(NPARAMS), base: quote!(NBASE), real };
+    // The state's size is a second const generic `M`, for the functions whose results have it.
+    let n = TypeNames { dof: quote!(N), params: quote!(NPARAMS), base: quote!(NBASE), state: quote!(M), real };
     let mut tokens = TokenStream::new();
     for o in OUTPUTS {
         let name = format_ident!("{}", o.name);
         let params = parameters(o.args, &n, |_| true);
         let ret = rust_type(o.shape, &n);
+        let generics =
+            if o.shape.has(Dim::State) { quote!(<const N: usize, const M: usize>) } else { quote!(<const N: usize>) };
         tokens.extend(quote! {
             #[allow(clippy::all, missing_docs)]
-            pub fn #name<const N: usize>(#params) -> #ret {
+            pub fn #name #generics(#params) -> #ret {
                 ::core::panic!("dyngen: the robot file has errors")
             }
         });

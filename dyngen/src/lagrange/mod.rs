@@ -13,6 +13,7 @@
 
 pub mod base;
 mod christoffel;
+mod derivatives;
 mod frames;
 mod gravity;
 mod inertia;
@@ -140,6 +141,12 @@ struct Built {
     regressor: Option<Matrix>,
     base_regressor: Option<Matrix>,
     base_parameters: Option<Rc<base::BaseParameters>>,
+    inverse_dynamics_derivatives: Option<(Matrix, Matrix)>,
+    mass_matrix_inverse: Option<Matrix>,
+    mass_matrix_inverse_crba: Option<Matrix>,
+    forward_dynamics_derivatives: Option<(Matrix, Matrix, Matrix)>,
+    forward_dynamics_derivatives_crba: Option<(Matrix, Matrix, Matrix)>,
+    forward_dynamics_derivatives_crba_coriolis: Option<(Matrix, Matrix, Matrix)>,
 }
 
 /// The symbolic model of a robot: one graph, many outputs, each built when first asked for.
@@ -660,6 +667,84 @@ impl Model {
         |m| {
             let (y, b) = (m.regressor(), m.base_parameters());
             y.iter().map(|row| b.kept.iter().map(|&k| row[k]).collect()).collect()
+        }
+    );
+
+    stage!(
+        /// `(dtau/dq, dtau/dqd)` of the Newton-Euler tau, `[i][j]`: its own graph differentiated.
+        inverse_dynamics_derivatives -> (Matrix, Matrix),
+        |m| {
+            let tau = m.inverse_dynamics();
+            derivatives::jacobians(&mut m.graph, &tau)
+        }
+    );
+
+    /// `dtau/dqd` from a Coriolis matrix `c` built on the Christoffel symbols: the velocity
+    /// terms `h_k = sum_ij c_kij qd_i qd_j` are quadratic in qd with `c_kij = c_kji`, so
+    /// `dh_k/dqd_j = 2 sum_i c_kij qd_i = 2 C_kj`; friction adds its viscous diagonal.
+    pub fn velocity_jacobian(&mut self, c: &Matrix) -> Matrix {
+        let viscous = self.input.viscous.clone();
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            (0..c.len())
+                .map(|k| {
+                    (0..c.len())
+                        .map(|j| {
+                            let twice = g.scale(c[k][j], 2.0);
+                            if k == j { g.add(twice, viscous[k]) } else { twice }
+                        })
+                        .collect()
+                })
+                .collect()
+        })
+    }
+
+    stage!(
+        /// `D^-1` from the LDL^T of the trace D.
+        mass_matrix_inverse -> Matrix,
+        |m| {
+            let d = m.mass_matrix();
+            solve::inverse(&mut m.graph, &d)
+        }
+    );
+
+    stage!(
+        /// `D^-1` from the LDL^T of the composite-rigid-body D.
+        mass_matrix_inverse_crba -> Matrix,
+        |m| {
+            let d = m.mass_matrix_crba();
+            solve::inverse(&mut m.graph, &d)
+        }
+    );
+
+    stage!(
+        /// `(dqdd/dq, dqdd/dqd, D^-1)` on the trace D's factorisation.
+        forward_dynamics_derivatives -> (Matrix, Matrix, Matrix),
+        |m| {
+            let (qdd, minv, (dq, dqd)) = (m.forward_dynamics(), m.mass_matrix_inverse(), m.inverse_dynamics_derivatives());
+            derivatives::forward(&mut m.graph, &qdd, &minv, &dq, &dqd)
+        }
+    );
+
+    stage!(
+        /// The same on the composite-rigid-body D's factorisation.
+        forward_dynamics_derivatives_crba -> (Matrix, Matrix, Matrix),
+        |m| {
+            let (qdd, minv, (dq, dqd)) =
+                (m.forward_dynamics_crba(), m.mass_matrix_inverse_crba(), m.inverse_dynamics_derivatives());
+            derivatives::forward(&mut m.graph, &qdd, &minv, &dq, &dqd)
+        }
+    );
+
+    stage!(
+        /// The same on the composite-rigid-body D's factorisation, with `dtau/dqd = 2 C + fv`
+        /// from the spatial Coriolis matrix.
+        forward_dynamics_derivatives_crba_coriolis -> (Matrix, Matrix, Matrix),
+        |m| {
+            let (qdd, minv, (dq, _)) =
+                (m.forward_dynamics_crba(), m.mass_matrix_inverse_crba(), m.inverse_dynamics_derivatives());
+            let c = m.coriolis_matrix_spatial();
+            let dqd = m.velocity_jacobian(&c);
+            derivatives::forward(&mut m.graph, &qdd, &minv, &dq, &dqd)
         }
     );
 

@@ -3,23 +3,50 @@
 
 use super::{Graph, Id, Node, Var};
 
+/// What an expression is differentiated with respect to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Wrt {
+    /// A joint position q_j.
+    Q(u8),
+    /// A joint velocity qd_j.
+    Qd(u8),
+}
+
 impl Graph {
     /// `d expr / d q_j`, memoised per (node, joint). Nodes that do not depend on q_j
     /// are never visited.
     pub fn diff(&mut self, root: Id, joint: u8) -> Id {
-        let bit = 1u64 << joint;
-        if self.deps(root) & bit == 0 {
+        self.derivative(root, Wrt::Q(joint))
+    }
+
+    /// `d expr / d qd_j`, memoised the same way. Coulomb friction's derivative is 0: it is
+    /// piecewise constant in the velocity (and not differentiable at 0).
+    pub fn diff_qd(&mut self, root: Id, joint: u8) -> Id {
+        self.derivative(root, Wrt::Qd(joint))
+    }
+
+    /// Whether `id` depends on what `wrt` names.
+    fn depends(&self, id: Id, wrt: Wrt) -> bool {
+        match wrt {
+            Wrt::Q(j) => self.deps(id) & (1u64 << j) != 0,
+            Wrt::Qd(j) => self.velocity_deps(id) & (1u64 << j) != 0,
+        }
+    }
+
+    /// The derivative of `root`, built over the sub-graph that depends on `wrt`, children
+    /// first, in the graph's current mode.
+    fn derivative(&mut self, root: Id, wrt: Wrt) -> Id {
+        if !self.depends(root, wrt) {
             return self.zero();
         }
-        if let Some(&d) = self.diff_memo.get(&(root, joint)) {
+        if let Some(&d) = self.diff_memo.get(&(root, wrt)) {
             return d;
         }
-        // The sub-graph that depends on q_j and is not yet differentiated, children first.
         let mut todo = Vec::new();
         let mut seen = std::collections::HashSet::new();
         let mut stack = vec![root];
         while let Some(id) = stack.pop() {
-            if self.deps(id) & bit == 0 || self.diff_memo.contains_key(&(id, joint)) || !seen.insert(id) {
+            if !self.depends(id, wrt) || self.diff_memo.contains_key(&(id, wrt)) || !seen.insert(id) {
                 continue;
             }
             todo.push(id);
@@ -27,10 +54,50 @@ impl Graph {
         }
         todo.sort();
         for id in todo {
-            let d = self.diff_node(id, joint);
-            self.diff_memo.insert((id, joint), d);
+            let d = self.diff_node(id, wrt);
+            self.diff_memo.insert((id, wrt), d);
         }
-        self.diff_memo[&(root, joint)]
+        self.diff_memo[&(root, wrt)]
+    }
+
+    /// The expressions `roots` with each input `v` for which `by(v)` is `Some(e)` replaced by
+    /// `e`, rebuilt in the graph's current mode; what does not depend on a replaced input is
+    /// kept as it is.
+    pub fn substitute(&mut self, roots: &[Id], by: impl Fn(Var) -> Option<Id>) -> Vec<Id> {
+        let mut todo = Vec::new();
+        let mut seen = std::collections::HashSet::new();
+        let mut stack = roots.to_vec();
+        while let Some(id) = stack.pop() {
+            if seen.insert(id) {
+                todo.push(id);
+                stack.extend(super::children(self.node(id)));
+            }
+        }
+        todo.sort();
+        let mut new: std::collections::HashMap<Id, Id> = std::collections::HashMap::new();
+        for id in todo {
+            let node = self.node(id).clone();
+            let changed = super::children(&node).any(|c| new[&c] != c);
+            let rebuilt = match node {
+                Node::Var(v) => by(v).unwrap_or(id),
+                _ if !changed => id,
+                Node::Const(_) => id,
+                Node::Add(terms, k) => {
+                    let terms: Vec<(Id, f64)> = terms.iter().map(|(t, c)| (new[t], c.get())).collect();
+                    self.linear(terms, k.get())
+                }
+                Node::Mul(factors, k) => {
+                    let items: Vec<Id> =
+                        factors.iter().flat_map(|&(f, p)| std::iter::repeat_n(new[&f], p as usize)).collect();
+                    let product = self.product(items);
+                    self.scale(product, k.get())
+                }
+                Node::Inv(x) => self.inv(new[&x]),
+                Node::Coulomb(x, plus, minus) => self.coulomb(new[&x], plus.get(), minus.get()),
+            };
+            new.insert(id, rebuilt);
+        }
+        roots.iter().map(|r| new[r]).collect()
     }
 
     /// `sum_j qd_j de/dq_j`: how fast an expression of q changes when q moves with velocity
@@ -110,30 +177,30 @@ impl Graph {
         }
     }
 
-    fn d_of(&self, id: Id, joint: u8) -> Id {
-        if self.deps(id) & (1u64 << joint) == 0 { self.zero() } else { self.diff_memo[&(id, joint)] }
+    fn d_of(&self, id: Id, wrt: Wrt) -> Id {
+        if self.depends(id, wrt) { self.diff_memo[&(id, wrt)] } else { self.zero() }
     }
 
-    fn diff_node(&mut self, id: Id, joint: u8) -> Id {
+    fn diff_node(&mut self, id: Id, wrt: Wrt) -> Id {
         match self.node(id).clone() {
             Node::Const(_) | Node::Coulomb(..) => self.zero(),
-            Node::Var(v) => match v {
-                Var::Q(j) if j == joint => self.one(),
-                Var::Sin(j) if j == joint => self.var(Var::Cos(j)),
-                Var::Cos(j) if j == joint => {
+            Node::Var(v) => match (v, wrt) {
+                (Var::Q(j), Wrt::Q(k)) | (Var::Qd(j), Wrt::Qd(k)) if j == k => self.one(),
+                (Var::Sin(j), Wrt::Q(k)) if j == k => self.var(Var::Cos(j)),
+                (Var::Cos(j), Wrt::Q(k)) if j == k => {
                     let s = self.var(Var::Sin(j));
                     self.neg(s)
                 }
                 _ => self.zero(),
             },
             Node::Add(terms, _) => {
-                let parts: Vec<(Id, f64)> = terms.iter().map(|(t, c)| (self.d_of(*t, joint), c.get())).collect();
+                let parts: Vec<(Id, f64)> = terms.iter().map(|(t, c)| (self.d_of(*t, wrt), c.get())).collect();
                 self.linear(parts, 0.0)
             }
             Node::Mul(factors, coef) => {
                 let mut parts = Vec::new();
                 for (k, &(f, p)) in factors.iter().enumerate() {
-                    let df = self.d_of(f, joint);
+                    let df = self.d_of(f, wrt);
                     if df == self.zero() {
                         continue;
                     }
@@ -149,7 +216,7 @@ impl Graph {
                 self.linear(parts, 0.0)
             }
             Node::Inv(x) => {
-                let dx = self.d_of(x, joint);
+                let dx = self.d_of(x, wrt);
                 let sq = self.product([id, id, dx]);
                 self.neg(sq)
             }
@@ -188,6 +255,35 @@ mod tests {
         assert_ne!(dd1, g.zero(), "q1 appears squared, so its second derivative is not zero");
         let c = g.constant(4.0);
         assert_eq!(g.diff(c, 0), g.zero());
+    }
+
+    #[test]
+    fn velocity_derivatives_and_substitution() {
+        // e = qd0^2 s1 + 3 qd0 qd1 + coulomb(qd1) + qdd0 q1: de/dqd0 = 2 qd0 s1 + 3 qd1,
+        // de/dqd1 = 3 qd0 (Coulomb is piecewise constant), and qdd0 replaced by qd1 q0.
+        let mut g = Graph::new(vec![0.0, 0.0]);
+        let (qd0, qd1, s1, q0, q1) =
+            (g.var(Var::Qd(0)), g.var(Var::Qd(1)), g.var(Var::Sin(1)), g.var(Var::Q(0)), g.var(Var::Q(1)));
+        let qdd0 = g.var(Var::Qdd(0));
+        let a = g.product([qd0, qd0, s1]);
+        let b = g.product([qd0, qd1]);
+        let c = g.coulomb(qd1, 0.5, -0.5);
+        let d = g.product([qdd0, q1]);
+        let e = g.linear([(a, 1.0), (b, 3.0), (c, 1.0), (d, 1.0)], 0.0);
+        let (d0, d1) = (g.diff_qd(e, 0), g.diff_qd(e, 1));
+        assert_eq!(g.diff_qd(s1, 0), g.zero(), "no velocity in it");
+        let replaced = g.substitute(&[e, a], |v| (v == Var::Qdd(0)).then_some(b));
+        assert_eq!(replaced[1], a, "what does not read qdd0 is kept");
+        let x = g.product([qd1, q0]);
+        let sub = g.substitute(&[e], |v| (v == Var::Qdd(0)).then_some(x))[0];
+        let ev = Evaluator::new(&g, &[d0, d1, sub, e]);
+        let (q, qd, qdd) = ([0.4, -0.9], [1.3, -0.7], [2.5, 0.0]);
+        let v = ev.eval(&g, &Env { q: &q, qd: &qd, qdd: &qdd, ..Env::default() });
+        let s = q[1].sin();
+        assert!((v[0] - (2.0 * qd[0] * s + 3.0 * qd[1])).abs() < 1e-14, "{v:?}");
+        assert!((v[1] - 3.0 * qd[0]).abs() < 1e-14, "{v:?}");
+        let expected = v[3] - qdd[0] * q[1] + qd[1] * q[0] * q[1];
+        assert!((v[2] - expected).abs() < 1e-14, "{v:?}");
     }
 
     #[test]

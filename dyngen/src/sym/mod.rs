@@ -19,6 +19,7 @@ mod diff;
 mod eval;
 pub mod poly;
 
+pub use diff::Wrt;
 pub use eval::{Env, Evaluator};
 
 use std::collections::{BTreeMap, HashMap};
@@ -97,7 +98,9 @@ pub struct Graph {
     memo: HashMap<Node, Id>,
     /// Bit j set when a node depends on q_j.
     deps: Vec<u64>,
-    diff_memo: HashMap<(Id, u8), Id>,
+    /// Bit j set when a node depends on qd_j.
+    velocity_deps: Vec<u64>,
+    diff_memo: HashMap<(Id, Wrt), Id>,
     rate_memo: HashMap<Id, Id>,
     angle_offsets: Vec<f64>,
     mode: Mode,
@@ -142,6 +145,7 @@ impl Graph {
             nodes: Vec::new(),
             memo: HashMap::new(),
             deps: Vec::new(),
+            velocity_deps: Vec::new(),
             diff_memo: HashMap::new(),
             rate_memo: HashMap::new(),
             angle_offsets,
@@ -190,6 +194,11 @@ impl Graph {
         self.deps[id.index()]
     }
 
+    /// The joint velocities (bit j for qd_j) an expression depends on.
+    pub fn velocity_deps(&self, id: Id) -> u64 {
+        self.velocity_deps[id.index()]
+    }
+
     /// The value of a constant node.
     pub fn as_const(&self, id: Id) -> Option<f64> {
         match self.node(id) {
@@ -210,10 +219,15 @@ impl Graph {
             Node::Mul(factors, _) => factors.iter().fold(0, |m, (f, _)| m | self.deps[f.index()]),
             Node::Inv(x) | Node::Coulomb(x, ..) => self.deps[x.index()],
         };
+        let velocity_deps = match &node {
+            Node::Var(Var::Qd(j)) => 1u64 << j,
+            _ => children(&node).fold(0, |m, c| m | self.velocity_deps[c.index()]),
+        };
         let id = Id(u32::try_from(self.nodes.len()).expect("expression graph exceeds 2^32 nodes"));
         debug_assert!(children(&node).all(|c| c < id), "children must precede parents");
         self.nodes.push(node.clone());
         self.deps.push(deps);
+        self.velocity_deps.push(velocity_deps);
         self.memo.insert(node, id);
         id
     }
