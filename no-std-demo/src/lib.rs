@@ -16,7 +16,14 @@ pub mod panda {
 /// The PUMA 560 in single precision, core only, with eight-state batches: for a Cortex-M4F or
 /// any FPU without f64, and the embedded-SIMD case (`std = false, scalar = "f32", lanes = 8`).
 pub mod puma_f32 {
-    dyngen_macros::dynamics!("../robots/puma560.toml", std = false, scalar = "f32", lanes = 8, identification = false, derivatives = false);
+    dyngen_macros::dynamics!(
+        "../robots/puma560.toml",
+        std = false,
+        scalar = "f32",
+        lanes = 8,
+        identification = false,
+        derivatives = false
+    );
 }
 
 /// Gravity compensation in f32, `tau = G(q)`: the single-precision inner loop.
