@@ -11,6 +11,35 @@ mod chain24 {
     dyngen_macros::dynamics!("robots/chain24.urdf");
 }
 
+// The same chain with a batch module, as a user would build it (dev profile, full debug info):
+// the lane-vector code of a 24-joint chain compiles and each lane equals the scalar function.
+mod chain24_lanes {
+    dyngen_macros::dynamics!("robots/chain24.urdf", lanes = 4, identification = false, derivatives = false);
+}
+
+#[test]
+fn chain24_lanes_equal_scalar() {
+    let checks = std::thread::Builder::new().stack_size(256 << 20).spawn(|| {
+        let robot = test_robot("chain24.urdf");
+        let mut rng = dyngen_tests::Rng::new(0x24);
+        let mut checked = std::collections::BTreeSet::new();
+        const N: usize = chain24_lanes::DOF;
+        const L: usize = chain24_lanes::batch::LANES;
+        for _ in 0..3 {
+            let mut state = || -> [[f64; N]; L] { std::array::from_fn(|_| rng.positions(&robot).try_into().unwrap()) };
+            let (q, qd, qdd, tau) = (state(), state(), state(), state());
+            dyngen_tests::lanes_agree!(chain24_lanes, checked, mass_matrix(q));
+            dyngen_tests::lanes_agree!(chain24_lanes, checked, gravity(q));
+            dyngen_tests::lanes_agree!(chain24_lanes, checked, inverse_dynamics(q, qd, qdd));
+            dyngen_tests::lanes_agree!(chain24_lanes, checked, forward_dynamics(q, qd, tau));
+            dyngen_tests::lanes_agree!(chain24_lanes, checked, coriolis_matrix(q, qd));
+            dyngen_tests::lanes_agree!(chain24_lanes, checked, jacobian(q));
+        }
+        assert_eq!(checked.len(), 6);
+    });
+    checks.unwrap().join().unwrap();
+}
+
 #[test]
 fn chain24_matches_newton_euler() {
     dyngen_tests::check_against_reference!(chain24, test_robot("chain24.urdf"), 10);
