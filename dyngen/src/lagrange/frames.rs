@@ -1,31 +1,33 @@
-//! The chain's frames as graph expressions: each joint's step `C_k M_k(q_k)` from the frame
-//! after the previous motion, `F_{k-1}`, to `F_k`, and their products.
+//! The tree's frames as graph expressions: each joint's step `C_k M_k(q_k)` from its parent's
+//! frame `F_λ(k)` (the base for a joint on the base) to `F_k`, and their products.
 
 use super::kinematics::{self, SMat};
 use crate::robot::JointKind;
+use crate::robot::Topology;
 use crate::sym::Graph;
 
-/// The frames of a chain: `steps[k]` maps `F_k` coordinates to `F_{k-1}` (`F_{-1}` the base),
-/// `base[k]` maps `F_k` to the base, and `fr(m, k)` maps `F_k` to `F_m` for `m <= k`.
+/// The frames of a tree: `steps[k]` maps `F_k` coordinates to `F_λ(k)`, `base[k]` maps `F_k`
+/// to the base, and `fr(m, k)` maps `F_k` to `F_m` for `m` an ancestor of k (or k itself).
 #[derive(Clone, Debug)]
 pub struct Frames {
     /// `C_k M_k(q_k)`.
     pub steps: Vec<SMat>,
-    /// `steps[0] .. steps[k]`.
+    /// The steps from the base to k multiplied out.
     pub base: Vec<SMat>,
-    rel: Vec<Vec<SMat>>,
+    /// `rel[m][k]`, for k in the subtree of m.
+    rel: Vec<Vec<Option<SMat>>>,
 }
 
 impl Frames {
-    /// The transform from `F_k` to `F_m`, `m <= k` (the identity for `m = k`).
+    /// The transform from `F_k` to `F_m`, `m` an ancestor of k or k (the identity for `m = k`).
     pub fn fr(&self, m: usize, k: usize) -> &SMat {
-        &self.rel[m][k - m]
+        self.rel[m][k].as_ref().expect("fr(m, k) needs m to be an ancestor of k")
     }
 }
 
-/// Builds the frames from the constant links `C_k` (`C_0 = P_0`, `C_k = S_{k-1} P_k`) and the
-/// joint kinds, in the graph's current mode.
-pub fn frames(g: &mut Graph, kinds: &[JointKind], links: &[SMat]) -> Frames {
+/// Builds the frames from the constant links `C_k` (`C_k = S_λ(k) P_k`, `P_k` on the base)
+/// and the joint kinds, in the graph's current mode.
+pub fn frames(g: &mut Graph, kinds: &[JointKind], topology: &Topology, links: &[SMat]) -> Frames {
     let n = kinds.len();
     let steps: Vec<SMat> = (0..n)
         .map(|k| {
@@ -35,15 +37,19 @@ pub fn frames(g: &mut Graph, kinds: &[JointKind], links: &[SMat]) -> Frames {
         .collect();
     let mut base: Vec<SMat> = Vec::with_capacity(n);
     for k in 0..n {
-        let b = if k == 0 { steps[0] } else { kinematics::mul(g, &base[k - 1], &steps[k]) };
+        let b = match topology.parent(k) {
+            None => steps[k],
+            Some(p) => kinematics::mul(g, &base[p], &steps[k]),
+        };
         base.push(b);
     }
-    let mut rel: Vec<Vec<SMat>> = Vec::with_capacity(n);
+    let mut rel: Vec<Vec<Option<SMat>>> = Vec::with_capacity(n);
     for m in 0..n {
-        let mut row = vec![kinematics::identity(g)];
-        for k in m + 1..n {
-            let next = kinematics::mul(g, &row[k - m - 1], &steps[k]);
-            row.push(next);
+        let mut row = vec![None; n];
+        row[m] = Some(kinematics::identity(g));
+        for &k in &topology.subtree(m)[1..] {
+            let up = row[topology.parent(k).expect("below m")].expect("parents come first");
+            row[k] = Some(kinematics::mul(g, &up, &steps[k]));
         }
         rel.push(row);
     }

@@ -3,18 +3,27 @@
 use super::frames::Frames;
 use super::kinematics;
 use crate::robot::JointKind;
+use crate::robot::Topology;
 use crate::sym::{Graph, Id, Mode};
 
-/// `G_i = -g^T R(F_i) Q_i sum_{j >= i} Fr[i][j] m_j p_j`, with `m_j p_j` the first moment of
-/// link j in `F_j` (homogeneous). Canonical: here flattening measured cheaper.
-pub fn gravity(g: &mut Graph, kinds: &[JointKind], frames: &Frames, moment: &[[Id; 4]], grav: [Id; 3]) -> Vec<Id> {
+/// `G_i = -g^T R(F_i) Q_i sum_{j in subtree(i)} Fr[i][j] m_j p_j`, with `m_j p_j` the first
+/// moment of link j in `F_j` (homogeneous); on a chain the subtree of i is `j >= i`.
+/// Canonical: here flattening measured cheaper.
+pub fn gravity(
+    g: &mut Graph,
+    kinds: &[JointKind],
+    topology: &Topology,
+    frames: &Frames,
+    moment: &[[Id; 4]],
+    grav: [Id; 3],
+) -> Vec<Id> {
     g.in_mode(Mode::CANONICAL, |g| {
         let n = kinds.len();
         let zero = g.zero();
         let mut out = Vec::with_capacity(n);
         for i in 0..n {
             let mut total = [zero; 4];
-            for j in i..n {
+            for &j in topology.subtree(i) {
                 if moment[j] == [zero; 4] {
                     continue;
                 }

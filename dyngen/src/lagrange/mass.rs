@@ -1,27 +1,29 @@
 //! D(q) in the lecture's trace form, through composite pseudo-inertias, and the kinetic energy
 //! written on it.
 //!
-//! With `U_ji = Q_i Fr[i][j]` and `U_jk = Fr[i][k] Q_k Fr[k][j]` in `F_i`, the cyclic trace
-//! regroups the sum over links into the composite pseudo-inertia of links k..N:
+//! With `U_ji = Q_i Fr[i][j]` and `U_jk = Fr[i][k] Q_k Fr[k][j]` in `F_i` (i supporting k), the
+//! cyclic trace regroups the sum over links into the composite pseudo-inertia of k's subtree:
 //!
 //! ```text
-//! d_ik = sum_{j>=k} Trace(U_jk J'_j U_ji^T) = Trace(Q_k Jc_k X_ik),
-//! Jc_k = sum_{j>=k} Fr[k][j] J'_j Fr[k][j]^T,   X_ik = A^T Q_i^T A with A = Fr[i][k].
+//! d_ik = sum_{j in sub(k)} Trace(U_jk J'_j U_ji^T) = Trace(Q_k Jc_k X_ik),
+//! Jc_k = sum_{j in sub(k)} Fr[k][j] J'_j Fr[k][j]^T,   X_ik = A^T Q_i^T A with A = Fr[i][k],
 //! ```
 //!
-//! `Jc_k` depends on `q_{k+1}..q_N` and `X_ik` on `q_{i+1}..q_k`: the dependency rule
-//! `d_ik = f(q_{min(i,k)+1} .. q_N)` holds by construction.
+//! and `d_ik = 0` exactly when neither joint supports the other. `Jc_k` depends on the joints
+//! strictly below k and `X_ik` on those from i (excluded) to k: the dependency rule
+//! ([`Topology::moves`]; on a chain `d_ik = f(q_{min(i,k)+1} .. q_N)`) holds by construction.
 //!
 //! The same D also comes from the composite-rigid-body recursion: the momentum `Jc_k S_k` of
-//! the bodies k..N moving with joint k alone, carried joint by joint towards the base, gives
-//! `d_ik` as its component along joint i. That form shares every carried vector between the
-//! entries of a column, and costs about 30 multiplications per entry where the geometry is
-//! general (the trace form's entries grow with the chain's length).
+//! k's subtree moving with joint k alone, carried joint by joint towards the base, gives
+//! `d_ik` as its component along each joint i it passes. That form shares every carried
+//! vector between the entries of a column, and costs about 30 multiplications per entry where
+//! the geometry is general (the trace form's entries grow with the chain's length).
 
 use super::Matrix;
 use super::frames::Frames;
-use super::kinematics::{self, SMat, SSym, V3, add, cross, rotate};
-use crate::robot::JointKind;
+use super::kinematics::{self, SMat, SSym, cross};
+use super::spatial::{self, along, force_to_parent, unit_momentum};
+use crate::robot::{JointKind, Topology};
 use crate::sym::{Graph, Id, Mode};
 
 /// How far products of sums are distributed while D is built: far enough for
@@ -31,14 +33,22 @@ const D_EXPAND_LIMIT: usize = 2;
 /// D(q) with the rotors' reflected inertia `rotor[i]` on the diagonal, full and symmetric
 /// (`[i][k]` and `[k][i]` share one id). Canonical: its entries are printed, and the
 /// dependency rule is read off them.
-pub fn mass_matrix(g: &mut Graph, kinds: &[JointKind], frames: &Frames, pseudo: &[SSym], rotor: &[Id]) -> Matrix {
+pub fn mass_matrix(
+    g: &mut Graph,
+    kinds: &[JointKind],
+    topology: &Topology,
+    frames: &Frames,
+    pseudo: &[SSym],
+    rotor: &[Id],
+) -> Matrix {
     g.in_mode(Mode::CANONICAL.expanding(D_EXPAND_LIMIT), |g| {
         let n = kinds.len();
         let zero = g.zero();
-        let composite = composites(g, &frames.steps, pseudo);
+        let composite = composites(g, topology, &frames.steps, pseudo);
         let mut d = vec![vec![zero; n]; n];
         for k in 0..n {
-            for i in 0..=k {
+            // d_ik = 0 exactly unless i supports k.
+            for i in topology.support(k) {
                 let x = kinematics::q_in_frame(g, kinds[i], frames.fr(i, k));
                 let mut entry = kinematics::trace_q_jx(g, kinds[k], &composite[k], &x);
                 if i == k {
@@ -67,73 +77,48 @@ pub fn kinetic_energy(g: &mut Graph, d: &Matrix, qd: &[Id]) -> Id {
     })
 }
 
-/// The composite pseudo-inertia of links k..N in `F_k`, for every k, in the graph's mode.
-pub(super) fn composites(g: &mut Graph, steps: &[SMat], pseudo: &[SSym]) -> Vec<SSym> {
+/// The composite pseudo-inertia of the links in k's subtree, in `F_k`, for every k, in the
+/// graph's mode.
+pub(super) fn composites(g: &mut Graph, topology: &Topology, steps: &[SMat], pseudo: &[SSym]) -> Vec<SSym> {
     let n = pseudo.len();
     let mut composite: Vec<SSym> = vec![SSym::zero(g); n];
     for k in (0..n).rev() {
-        let own = pseudo[k].clone();
-        composite[k] = if k + 1 < n {
-            let moved = kinematics::congruence(g, &steps[k + 1], &composite[k + 1]);
-            own.add(g, &moved)
-        } else {
-            own
-        };
+        let mut total = pseudo[k].clone();
+        for &c in topology.children(k) {
+            let moved = kinematics::congruence(g, &steps[c], &composite[c]);
+            total = total.add(g, &moved);
+        }
+        composite[k] = total;
     }
     composite
 }
 
-/// The momentum `(f, n)` (force, moment about the origin) of a pseudo-inertia `j` moving with
-/// unit speed along joint kind `kind` of its frame: for a rotation about z, `f = z x h` and
-/// `n = I z` with `I = tr(Sigma) 1 - Sigma`; for a translation, `f = m z` and `n = h x z`.
-pub(super) fn unit_momentum(g: &mut Graph, kind: JointKind, j: &SSym) -> (V3, V3) {
-    let j = &j.0;
-    let zero = g.zero();
-    match kind {
-        JointKind::Revolute => {
-            let f = [g.neg(j[1][3]), j[0][3], zero];
-            let n = [g.neg(j[0][2]), g.neg(j[1][2]), g.add(j[0][0], j[1][1])];
-            (f, n)
-        }
-        JointKind::Prismatic => ([zero, zero, j[3][3]], [j[1][3], g.neg(j[0][3]), zero]),
-    }
-}
-
-/// The component of a momentum along a joint of its frame: the moment about z, or the force
-/// along it.
-pub(super) fn along(kind: JointKind, (f, n): &(V3, V3)) -> Id {
-    match kind {
-        JointKind::Revolute => n[2],
-        JointKind::Prismatic => f[2],
-    }
-}
-
-/// A momentum in `F_{k}` written in `F_{k-1}`, across `step = steps[k]`: `f' = R f`,
-/// `n' = R n + p x f'`.
-pub(super) fn carry(g: &mut Graph, step: &SMat, (f, n): &(V3, V3)) -> (V3, V3) {
-    let p: V3 = [step[0][3], step[1][3], step[2][3]];
-    let rf = rotate(g, step, f, false);
-    let rn = rotate(g, step, n, false);
-    let prf = cross(g, &p, &rf);
-    (rf, add(g, &rn, &prf))
-}
-
 /// D(q) by the composite-rigid-body recursion, with the rotors' `rotor[i]` on the diagonal.
 /// Built keeping sums and products as operands, so that each carried momentum is computed once.
-pub fn mass_matrix_crba(g: &mut Graph, kinds: &[JointKind], frames: &Frames, pseudo: &[SSym], rotor: &[Id]) -> Matrix {
+pub fn mass_matrix_crba(
+    g: &mut Graph,
+    kinds: &[JointKind],
+    topology: &Topology,
+    frames: &Frames,
+    pseudo: &[SSym],
+    rotor: &[Id],
+) -> Matrix {
     g.in_mode(Mode::RECURSIVE, |g| {
         let n = kinds.len();
-        let composite = composites(g, &frames.steps, pseudo);
+        let composite = composites(g, topology, &frames.steps, pseudo);
         let mut d = vec![vec![g.zero(); n]; n];
         for k in 0..n {
             let mut momentum = unit_momentum(g, kinds[k], &composite[k]);
             let own = along(kinds[k], &momentum);
             d[k][k] = g.add(own, rotor[k]);
-            for i in (0..k).rev() {
-                momentum = carry(g, &frames.steps[i + 1], &momentum);
+            // Carried towards the base: its component along each joint that supports k.
+            let mut below = k;
+            for i in topology.ancestors(k) {
+                momentum = force_to_parent(g, &frames.steps[below], &momentum);
                 let entry = along(kinds[i], &momentum);
                 d[i][k] = entry;
                 d[k][i] = entry;
+                below = i;
             }
         }
         d
@@ -146,15 +131,16 @@ pub fn mass_matrix_crba(g: &mut Graph, kinds: &[JointKind], frames: &Frames, pse
 pub fn kinetic_energy_rne(
     g: &mut Graph,
     kinds: &[JointKind],
+    topology: &Topology,
     steps: &[SMat],
     pseudo: &[SSym],
     rotor: &[Id],
     qd: &[Id],
 ) -> Id {
     g.in_mode(Mode::RECURSIVE, |g| {
-        let vel = super::momentum::velocities(g, kinds, steps, qd);
+        let vel = super::momentum::velocities(g, kinds, topology, steps, qd);
         let mut twice = Vec::new();
-        for (k, (w, v)) in vel.iter().enumerate() {
+        for (k, spatial::Motion { w, v }) in vel.iter().enumerate() {
             let j = &pseudo[k].0;
             let (mass, h) = (j[3][3], [j[0][3], j[1][3], j[2][3]]);
             // m v.v + 2 v.(w x h) + w.I w, with I = tr(Sigma) 1 - Sigma.

@@ -34,7 +34,7 @@ pub use inertia::pseudo_inertia;
 
 use std::rc::Rc;
 
-use crate::robot::{JointKind, Robot, frame_mul};
+use crate::robot::{JointKind, Robot, Topology, frame_mul};
 use crate::sym::{Graph, Id, Mode, Var};
 use frames::Frames;
 use kinematics::{SMat, SSym};
@@ -88,7 +88,10 @@ pub struct Description {
 #[derive(Clone, Debug)]
 struct Input {
     kinds: Vec<JointKind>,
-    /// `C_0 = P_0`, `C_k = S_{k-1} P_k`: the constant transforms between consecutive motions.
+    /// Which joint each joint hangs from.
+    topology: Topology,
+    /// `C_k = S_λ(k) P_k` (`P_k` for a joint on the base): the constant transforms from the
+    /// parent's motion to each joint's.
     links: Vec<SMat>,
     /// The pseudo-inertia of each link in its frame `F_k`.
     pseudo: Vec<SSym>,
@@ -235,7 +238,10 @@ fn numeric_input(g: &mut Graph, robot: &Robot) -> Input {
     let joints = &robot.joints;
     let links = (0..n)
         .map(|k| {
-            let c = if k == 0 { joints[0].before } else { frame_mul(&joints[k - 1].after, &joints[k].before) };
+            let c = match joints[k].parent {
+                None => joints[k].before,
+                Some(p) => frame_mul(&joints[p].after, &joints[k].before),
+            };
             kinematics::constant(g, &c)
         })
         .collect();
@@ -264,6 +270,7 @@ fn numeric_input(g: &mut Graph, robot: &Robot) -> Input {
     let tip = kinematics::constant(g, &frame_mul(&joints[n - 1].after, &robot.tip));
     Input {
         kinds: joints.iter().map(|j| j.kind).collect(),
+        topology: robot.topology(),
         links,
         pseudo,
         moment,
@@ -341,7 +348,7 @@ impl Model {
     stage!(
         /// The chain's frames.
         frames -> Rc<Frames>,
-        |m| Rc::new(frames::frames(&mut m.graph, &m.input.kinds, &m.input.links))
+        |m| Rc::new(frames::frames(&mut m.graph, &m.input.kinds, &m.input.topology, &m.input.links))
     );
 
     stage!(
@@ -350,10 +357,14 @@ impl Model {
         chain_recursive -> Rc<Vec<SMat>>,
         |m| {
             let f = m.frames();
+            let topology = &m.input.topology;
             m.graph.in_mode(Mode::RECURSIVE, |g| {
-                let mut base = vec![f.steps[0]];
-                for k in 1..f.steps.len() {
-                    let next = kinematics::mul(g, &base[k - 1], &f.steps[k]);
+                let mut base: Vec<SMat> = Vec::with_capacity(f.steps.len());
+                for (k, step) in f.steps.iter().enumerate() {
+                    let next = match topology.parent(k) {
+                        None => *step,
+                        Some(p) => kinematics::mul(g, &base[p], step),
+                    };
                     base.push(next);
                 }
                 Rc::new(base)
@@ -385,7 +396,8 @@ impl Model {
         jacobian -> Matrix,
         |m| {
             let (f, pose) = (m.frames(), m.end_effector_pose());
-            tip::jacobian(&mut m.graph, &m.input.kinds, &f.base, &pose)
+            let support = tip::tip_support(&m.input.topology);
+            tip::jacobian(&mut m.graph, &m.input.kinds, &support, &f.base, &pose)
         }
     );
 
@@ -394,8 +406,8 @@ impl Model {
         jacobian_recursive -> Matrix,
         |m| {
             let (base, pose) = (m.chain_recursive(), m.end_effector_pose_recursive());
-            let kinds = &m.input.kinds;
-            m.graph.in_mode(Mode::RECURSIVE, |g| tip::jacobian(g, kinds, &base, &pose))
+            let (kinds, support) = (&m.input.kinds, tip::tip_support(&m.input.topology));
+            m.graph.in_mode(Mode::RECURSIVE, |g| tip::jacobian(g, kinds, &support, &base, &pose))
         }
     );
 
@@ -404,7 +416,8 @@ impl Model {
         mass_matrix -> Matrix,
         |m| {
             let f = m.frames();
-            mass::mass_matrix(&mut m.graph, &m.input.kinds, &f, &m.input.pseudo, &m.input.rotor)
+            let i = &m.input;
+            mass::mass_matrix(&mut m.graph, &i.kinds, &i.topology, &f, &i.pseudo, &i.rotor)
         }
     );
 
@@ -414,7 +427,8 @@ impl Model {
         mass_matrix_crba -> Matrix,
         |m| {
             let f = m.frames();
-            mass::mass_matrix_crba(&mut m.graph, &m.input.kinds, &f, &m.input.pseudo, &m.input.rotor)
+            let i = &m.input;
+            mass::mass_matrix_crba(&mut m.graph, &i.kinds, &i.topology, &f, &i.pseudo, &i.rotor)
         }
     );
 
@@ -423,7 +437,7 @@ impl Model {
         christoffel -> Tensor,
         |m| {
             let d = m.mass_matrix();
-            christoffel::christoffel(&mut m.graph, &d)
+            christoffel::christoffel(&mut m.graph, &m.input.topology, &d)
         }
     );
 
@@ -433,7 +447,8 @@ impl Model {
         christoffel_spatial -> Tensor,
         |m| {
             let f = m.frames();
-            spatial::christoffel(&mut m.graph, &m.input.kinds, &f, &m.input.pseudo)
+            let i = &m.input;
+            christoffel::spatial(&mut m.graph, &i.kinds, &i.topology, &f, &i.pseudo)
         }
     );
 
@@ -452,7 +467,7 @@ impl Model {
         |m| {
             let (f, qd) = (m.frames(), m.qd());
             let i = &m.input;
-            momentum::momentum(&mut m.graph, &i.kinds, &f.steps, &i.pseudo, &i.rotor, &qd)
+            momentum::momentum(&mut m.graph, &i.kinds, &i.topology, &f.steps, &i.pseudo, &i.rotor, &qd)
         }
     );
 
@@ -499,7 +514,7 @@ impl Model {
         |m| {
             let f = m.frames();
             let i = &m.input;
-            gravity::gravity(&mut m.graph, &i.kinds, &f, &i.moment, i.gravity)
+            gravity::gravity(&mut m.graph, &i.kinds, &i.topology, &f, &i.moment, i.gravity)
         }
     );
 
@@ -616,7 +631,7 @@ impl Model {
         |m| {
             let (f, qd) = (m.frames(), m.qd());
             let i = &m.input;
-            mass::kinetic_energy_rne(&mut m.graph, &i.kinds, &f.steps, &i.pseudo, &i.rotor, &qd)
+            mass::kinetic_energy_rne(&mut m.graph, &i.kinds, &i.topology, &f.steps, &i.pseudo, &i.rotor, &qd)
         }
     );
 
@@ -646,7 +661,7 @@ impl Model {
             let (f, qd, qdd) = (m.frames(), m.qd(), m.qdd());
             let i = &m.input;
             m.graph.in_mode(Mode::RECURSIVE, |g| {
-                regressor::regressor(g, &i.kinds, &f.steps, &i.afters, i.gravity, (&qd, &qdd))
+                regressor::regressor(g, &i.kinds, &i.topology, &f.steps, &i.afters, i.gravity, (&qd, &qdd))
             })
         }
     );
@@ -752,6 +767,9 @@ impl Model {
     /// acceleration expressions, with gravity or without.
     fn rnea(&mut self, f: &Frames, gravity: Option<[Id; 3]>, qd: &[Id], qdd: &[Id]) -> Vec<Id> {
         let i = &self.input;
-        self.graph.in_mode(Mode::RECURSIVE, |g| newton_euler::rnea(g, &i.kinds, &f.steps, &i.pseudo, gravity, qd, qdd))
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            let motions = newton_euler::motions(g, &i.kinds, &i.topology, &f.steps, gravity, qd, qdd);
+            newton_euler::rnea(g, &i.kinds, &i.topology, &f.steps, &i.pseudo, &motions)
+        })
     }
 }

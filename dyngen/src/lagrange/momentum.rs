@@ -10,39 +10,42 @@
 //! `P` the derivatives of the N momenta: O(N^2) operations where summing the symbols is O(N^3).
 
 use super::Matrix;
-use super::kinematics::{SMat, SSym, V3, add, cross, rotate};
-use super::mass::{along, carry};
-use super::spatial;
+use super::kinematics::{SMat, SSym};
+use super::spatial::{self, Force, Motion, add_forces, along, force_to_parent, motion_to_child};
 use crate::robot::JointKind;
+use crate::robot::Topology;
 use crate::sym::{Graph, Id, Mode};
 
-/// The velocity `(w, v)` of each body at the origin of its frame `F_k`, in `F_k`, carried out
-/// from the fixed base as in the Newton-Euler pass.
-pub(super) fn velocities(g: &mut Graph, kinds: &[JointKind], steps: &[SMat], qd: &[Id]) -> Vec<(V3, V3)> {
+/// The velocity of each body at the origin of its frame `F_k`, in `F_k`, carried out from the
+/// fixed base as in the Newton-Euler pass.
+pub(super) fn velocities(
+    g: &mut Graph,
+    kinds: &[JointKind],
+    topology: &Topology,
+    steps: &[SMat],
+    qd: &[Id],
+) -> Vec<Motion> {
     let zero = g.zero();
-    let (mut w, mut v): (V3, V3) = ([zero; 3], [zero; 3]);
-    let mut out = Vec::with_capacity(kinds.len());
+    let at_rest = Motion { w: [zero; 3], v: [zero; 3] };
+    let mut out: Vec<Motion> = Vec::with_capacity(kinds.len());
     for k in 0..kinds.len() {
-        let t = &steps[k];
-        let p: V3 = [t[0][3], t[1][3], t[2][3]];
-        let wp = cross(g, &w, &p);
-        let at = add(g, &v, &wp);
-        v = rotate(g, t, &at, true);
-        w = rotate(g, t, &w, true);
+        let from = topology.parent(k).map_or(at_rest, |p| out[p]);
+        let mut m = motion_to_child(g, &steps[k], &from);
         match kinds[k] {
-            JointKind::Revolute => w[2] = g.add(w[2], qd[k]),
-            JointKind::Prismatic => v[2] = g.add(v[2], qd[k]),
+            JointKind::Revolute => m.w[2] = g.add(m.w[2], qd[k]),
+            JointKind::Prismatic => m.v[2] = g.add(m.v[2], qd[k]),
         }
-        out.push((w, v));
+        out.push(m);
     }
     out
 }
 
-/// `p = D(q) qd`: each body's momentum, summed from the tip into composite momenta, and each
-/// composite's component along its joint, plus the rotor's `N^2 J_m qd`.
+/// `p = D(q) qd`: each body's momentum, summed from the leaves into composite momenta, and
+/// each composite's component along its joint, plus the rotor's `N^2 J_m qd`.
 pub fn momentum(
     g: &mut Graph,
     kinds: &[JointKind],
+    topology: &Topology,
     steps: &[SMat],
     pseudo: &[SSym],
     rotor: &[Id],
@@ -50,22 +53,20 @@ pub fn momentum(
 ) -> Vec<Id> {
     g.in_mode(Mode::RECURSIVE, |g| {
         let n = kinds.len();
-        let vel = velocities(g, kinds, steps, qd);
+        let vel = velocities(g, kinds, topology, steps, qd);
         let mut p = vec![g.zero(); n];
-        let mut composite: Option<(V3, V3)> = None;
+        let mut composite: Vec<Option<Force>> = vec![None; n];
         for k in (0..n).rev() {
-            let own = spatial::momentum(g, &pseudo[k], &vel[k]);
-            let total = match composite {
-                Some(outer) => {
-                    let moved = carry(g, &steps[k + 1], &outer);
-                    (add(g, &own.0, &moved.0), add(g, &own.1, &moved.1))
-                }
-                None => own,
-            };
+            let mut total = spatial::momentum(g, &pseudo[k], &vel[k]);
+            for &c in topology.children(k) {
+                let outer = composite[c].expect("children come after their parent");
+                let moved = force_to_parent(g, &steps[c], &outer);
+                total = add_forces(g, &total, &moved);
+            }
             let component = along(kinds[k], &total);
             let spin = g.mul(qd[k], rotor[k]);
             p[k] = g.add(component, spin);
-            composite = Some(total);
+            composite[k] = Some(total);
         }
         p
     })

@@ -19,7 +19,9 @@
 //! base moves with acceleration -g.
 
 use super::kinematics::{SMat, SSym, V3, add, cross, mat_times, rotate};
+use super::spatial::{Force, add_from_child, along, origin, rotational_inertia};
 use crate::robot::JointKind;
+use crate::robot::Topology;
 use crate::sym::{Graph, Id};
 
 /// Khalil and Kleinfinger's `U = [dw]x + [w]x[w]x`, so that `dw x v + w x (w x v) = U v`.
@@ -55,6 +57,7 @@ pub struct Motion {
 pub fn motions(
     g: &mut Graph,
     kinds: &[JointKind],
+    topology: &Topology,
     steps: &[SMat],
     gravity: Option<[Id; 3]>,
     qd: &[Id],
@@ -62,19 +65,22 @@ pub fn motions(
 ) -> Vec<Motion> {
     let n = kinds.len();
     let zero = g.zero();
-    let mut w: V3 = [zero; 3];
-    let mut dw: V3 = [zero; 3];
-    let mut a: V3 = match gravity {
-        Some(gr) => gr.map(|v| g.neg(v)),
-        None => [zero; 3],
+    // The fixed base: at rest, accelerating with -g, and U = 0.
+    let base = Motion {
+        w: [zero; 3],
+        dw: [zero; 3],
+        a: match gravity {
+            Some(gr) => gr.map(|v| g.neg(v)),
+            None => [zero; 3],
+        },
+        u: [[zero; 3]; 3],
     };
-    // U = [dw]x + [w]x[w]x of the previous body (zero for the fixed base).
-    let mut u: [V3; 3] = [[zero; 3]; 3];
-    let mut out = Vec::with_capacity(n);
+    let mut out: Vec<Motion> = Vec::with_capacity(n);
     for k in 0..n {
+        let Motion { w, dw, a, u } = topology.parent(k).map_or(base, |p| out[p]);
         let t = &steps[k];
-        let p: V3 = [t[0][3], t[1][3], t[2][3]];
-        // Acceleration of F_k's origin as a point of the previous body, a + U p, then in F_k.
+        let p = origin(t);
+        // Acceleration of F_k's origin as a point of the parent body, a + U p, then in F_k.
         let up = mat_times(g, &u, &p);
         let acc = add(g, &a, &up);
         let mut a_k = rotate(g, t, &acc, true);
@@ -101,11 +107,8 @@ pub fn motions(
                 (w_in, dw_in)
             }
         };
-        u = u_matrix(g, &w_k, &dw_k);
+        let u = u_matrix(g, &w_k, &dw_k);
         out.push(Motion { w: w_k, dw: dw_k, a: a_k, u });
-        w = w_k;
-        dw = dw_k;
-        a = a_k;
     }
     out
 }
@@ -113,16 +116,12 @@ pub fn motions(
 /// The force and moment about `F_k`'s origin that move a body with pseudo-inertia `pseudo`
 /// (in `F_k`) as `m` says: `f = m a + U h`, `n = I dw + w x I w + h x a`. Linear in the
 /// pseudo-inertia, which is what the regressor's columns are.
-pub fn wrench(g: &mut Graph, m: &Motion, pseudo: &SSym) -> (V3, V3) {
-    // The inertial data about F_k's origin: I = tr(Sigma) 1 - Sigma.
+pub fn wrench(g: &mut Graph, m: &Motion, pseudo: &SSym) -> Force {
+    // The inertial data about F_k's origin.
     let j = &pseudo.0;
     let mass = j[3][3];
     let h: V3 = [j[0][3], j[1][3], j[2][3]];
-    let inertia: [V3; 3] = std::array::from_fn(|r| {
-        std::array::from_fn(|c| {
-            if r != c { g.neg(j[r][c]) } else { g.add(j[(r + 1) % 3][(r + 1) % 3], j[(r + 2) % 3][(r + 2) % 3]) }
-        })
-    });
+    let inertia = rotational_inertia(g, pseudo);
     let ma: V3 = std::array::from_fn(|i| g.mul(m.a[i], mass));
     let uh = mat_times(g, &m.u, &h);
     let force = add(g, &ma, &uh);
@@ -131,46 +130,28 @@ pub fn wrench(g: &mut Graph, m: &Motion, pseudo: &SSym) -> (V3, V3) {
     let wiw = cross(g, &m.w, &iw);
     let ha = cross(g, &h, &m.a);
     let moment = add(g, &idw, &wiw);
-    (force, add(g, &moment, &ha))
+    Force { f: force, n: add(g, &moment, &ha) }
 }
 
-/// The joint torques `tau = D qdd + C qd + G` (no friction, no rotor inertia) for the given
-/// velocity and acceleration expressions, and gravity on or off.
+/// The joint torques `tau = D qdd + C qd + G` (no friction, no rotor inertia) of bodies moving
+/// as [`motions`] says.
 pub fn rnea(
     g: &mut Graph,
     kinds: &[JointKind],
+    topology: &Topology,
     steps: &[SMat],
     pseudo: &[SSym],
-    gravity: Option<[Id; 3]>,
-    qd: &[Id],
-    qdd: &[Id],
+    motions: &[Motion],
 ) -> Vec<Id> {
     let n = kinds.len();
-    let zero = g.zero();
-    let motions = motions(g, kinds, steps, gravity, qd, qdd);
-    let bodies: Vec<(V3, V3)> = (0..n).map(|k| wrench(g, &motions[k], &pseudo[k])).collect();
-    let mut tau = vec![zero; n];
-    let (mut f_next, mut n_next): (V3, V3) = ([zero; 3], [zero; 3]);
+    let mut wrenches: Vec<Force> = (0..n).map(|k| wrench(g, &motions[k], &pseudo[k])).collect();
+    // From the leaves: each body's wrench plus what its children transmit.
     for k in (0..n).rev() {
-        let (force, moment) = bodies[k];
-        let (f, m) = if k + 1 < n {
-            let t = &steps[k + 1];
-            let p: V3 = [t[0][3], t[1][3], t[2][3]];
-            let rf = rotate(g, t, &f_next, false);
-            let rn = rotate(g, t, &n_next, false);
-            let prf = cross(g, &p, &rf);
-            let f = add(g, &force, &rf);
-            let m = add(g, &moment, &rn);
-            (f, add(g, &m, &prf))
-        } else {
-            (force, moment)
-        };
-        tau[k] = match kinds[k] {
-            JointKind::Revolute => m[2],
-            JointKind::Prismatic => f[2],
-        };
-        f_next = f;
-        n_next = m;
+        let mut total = wrenches[k];
+        for &c in topology.children(k) {
+            total = add_from_child(g, &total, &steps[c], &wrenches[c]);
+        }
+        wrenches[k] = total;
     }
-    tau
+    (0..n).map(|k| along(kinds[k], &wrenches[k])).collect()
 }

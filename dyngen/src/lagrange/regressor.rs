@@ -9,11 +9,13 @@
 //!
 //! Y's body columns come from the Newton-Euler pass: body j's wrench is linear in its
 //! pseudo-inertia, so the column of its k-th parameter is the wrench of the k-th basis
-//! pseudo-inertia, and its torque at joint i <= j is that wrench paired with joint i's axis
-//! carried to `F_j` (a motion vector, `s_i^(j)`). The forward pass is τ's own, shared.
+//! pseudo-inertia, and its torque at each joint i supporting j is that wrench paired with joint
+//! i's axis carried to `F_j` (a motion vector, `s_i^(j)`). The forward pass is τ's own, shared.
 
-use super::kinematics::{self, SMat, SSym, V3};
-use super::newton_euler::{self, Motion};
+use super::kinematics::{self, SMat, SSym};
+use super::newton_euler;
+use super::spatial::{self, Motion, motion_to_child, power};
+use crate::robot::Topology;
 use crate::robot::{JointKind, Robot};
 use crate::sym::{Graph, Id, Var};
 
@@ -107,37 +109,12 @@ pub fn symbolic_joint(g: &mut Graph, dof: usize, i: usize) -> [Id; PER_JOINT] {
     std::array::from_fn(|k| g.var(Var::Param((PER_BODY * dof + PER_JOINT * i + k) as u16)))
 }
 
-/// Joint i's axis as a motion vector `(linear, angular)` about the origin of `F_i`, in `F_i`.
-fn axis(g: &Graph, kind: JointKind) -> (V3, V3) {
-    let (zero, one) = (g.zero(), g.one());
-    let ez = [zero, zero, one];
-    match kind {
-        JointKind::Revolute => ([zero; 3], ez),
-        JointKind::Prismatic => (ez, [zero; 3]),
-    }
-}
-
-/// A motion vector carried from `F_{j-1}` to `F_j` by `step = C_j M_j(q_j)`:
-/// `(R^T (v + w x p), R^T w)`.
-fn carry(g: &mut Graph, step: &SMat, (v, w): &(V3, V3)) -> (V3, V3) {
-    let p: V3 = [step[0][3], step[1][3], step[2][3]];
-    let wp = kinematics::cross(g, w, &p);
-    let v = kinematics::add(g, v, &wp);
-    (kinematics::rotate(g, step, &v, true), kinematics::rotate(g, step, w, true))
-}
-
-/// `s . (f, n)`: the torque or force a wrench about `F_j`'s origin exerts on a joint whose axis
-/// in `F_j` is `s`.
-fn pair(g: &mut Graph, (v, w): &(V3, V3), (f, n): &(V3, V3)) -> Id {
-    let terms: Vec<Id> = (0..3).flat_map(|a| [(v[a], f[a]), (w[a], n[a])]).map(|(x, y)| g.mul(x, y)).collect();
-    g.sum(terms)
-}
-
 /// Y, `[joint][parameter]`, for a chain with the given constant transforms, in the graph's
 /// current mode. `afters` are the link frames `S_k`, in which the parameters are written.
 pub fn regressor(
     g: &mut Graph,
     kinds: &[JointKind],
+    topology: &Topology,
     steps: &[SMat],
     afters: &[[[f64; 4]; 4]],
     gravity: [Id; 3],
@@ -146,21 +123,23 @@ pub fn regressor(
     let n = kinds.len();
     let zero = g.zero();
     let mut y = vec![vec![zero; count(n)]; n];
-    let motions: Vec<Motion> = newton_euler::motions(g, kinds, steps, Some(gravity), qd, qdd);
-    // axes[i] is joint i's axis carried to the body being visited.
-    let mut axes: Vec<(V3, V3)> = Vec::with_capacity(n);
+    let motions = newton_euler::motions(g, kinds, topology, steps, Some(gravity), qd, qdd);
+    // axes[j]: the axes of the joints supporting body j, carried to F_j, base first.
+    let mut axes: Vec<Vec<(usize, Motion)>> = Vec::with_capacity(n);
     for j in 0..n {
-        for s in axes.iter_mut() {
-            *s = carry(g, &steps[j], s);
-        }
-        axes.push(axis(g, kinds[j]));
+        let mut here: Vec<(usize, Motion)> = match topology.parent(j) {
+            Some(p) => axes[p].iter().map(|(i, s)| (*i, motion_to_child(g, &steps[j], s))).collect(),
+            None => Vec::new(),
+        };
+        here.push((j, spatial::axis(g, kinds[j])));
         for k in 0..PER_BODY {
             let pseudo = SSym::constant(g, &super::inertia::transform_pseudo_inertia(&afters[j], &basis(k)));
             let w = newton_euler::wrench(g, &motions[j], &pseudo);
-            for (i, s) in axes.iter().enumerate() {
-                y[i][PER_BODY * j + k] = pair(g, s, &w);
+            for (i, s) in &here {
+                y[*i][PER_BODY * j + k] = power(g, s, &w);
             }
         }
+        axes.push(here);
     }
     for i in 0..n {
         let col = PER_BODY * n + PER_JOINT * i;

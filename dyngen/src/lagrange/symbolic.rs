@@ -124,8 +124,12 @@ pub fn input(g: &mut Graph, robot: &Robot, params: &[Id]) -> Option<Input> {
         befores.push(before);
         afters.push(after);
     }
-    let links =
-        (0..n).map(|k| if k == 0 { befores[0] } else { kinematics::mul(g, &afters[k - 1], &befores[k]) }).collect();
+    let links = (0..n)
+        .map(|k| match robot.joints[k].parent {
+            None => befores[k],
+            Some(p) => kinematics::mul(g, &afters[p], &befores[k]),
+        })
+        .collect();
     let mut pseudo = Vec::with_capacity(n);
     let mut moment = Vec::with_capacity(n);
     let (mut rotor, mut viscous, mut coulomb) = (Vec::new(), Vec::new(), Vec::new());
@@ -153,6 +157,7 @@ pub fn input(g: &mut Graph, robot: &Robot, params: &[Id]) -> Option<Input> {
     let tip = afters[n - 1];
     Some(Input {
         kinds: robot.joints.iter().map(|j| j.kind).collect(),
+        topology: robot.topology(),
         links,
         pseudo,
         moment,

@@ -9,6 +9,7 @@ mod angle;
 pub mod expr;
 mod inertia;
 mod toml;
+mod topology;
 #[cfg(feature = "urdf")]
 mod urdf;
 mod validate;
@@ -16,6 +17,7 @@ mod validate;
 pub use angle::Angle;
 pub use inertia::{Axis, Shape, combine};
 pub use toml::{parse_toml, parse_toml_in};
+pub use topology::{Ancestors, Topology};
 #[cfg(feature = "urdf")]
 pub use urdf::parse_urdf;
 pub use validate::{MAX_COM_DISTANCE, MAX_JOINTS};
@@ -167,7 +169,11 @@ pub struct Joint {
     pub name: String,
     /// Revolute or prismatic.
     pub kind: JointKind,
-    /// `P_i`: the fixed transform before the joint motion.
+    /// The joint this one hangs from (its index, always smaller), or `None` for a joint on the
+    /// base: the previous joint on a chain.
+    pub parent: Option<usize>,
+    /// `P_i`: the fixed transform before the joint motion, from the parent's link frame (the
+    /// base frame for a joint on the base).
     pub before: Frame,
     /// For revolute joints, a constant added to q inside sin and cos (quarter turns are
     /// folded exactly into `before` instead).
@@ -286,6 +292,11 @@ impl Robot {
     /// Number of joints.
     pub fn dof(&self) -> usize {
         self.joints.len()
+    }
+
+    /// Which joint each joint hangs from.
+    pub fn topology(&self) -> Topology {
+        Topology::new(self.joints.iter().map(|j| j.parent).collect())
     }
 }
 

@@ -621,6 +621,7 @@ fn joint(r: &mut Reader<'_, '_>, convention: DhConvention, strict: bool, index: 
     Joint {
         name,
         kind,
+        parent: index.checked_sub(1),
         before,
         angle_offset,
         after,

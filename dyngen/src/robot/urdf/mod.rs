@@ -443,6 +443,7 @@ impl<'u> Tree<'u> {
             joints.push(Joint {
                 name: joint.name.clone(),
                 kind: if joint.kind == Kind::Prismatic { JointKind::Prismatic } else { JointKind::Revolute },
+                parent: k.checked_sub(1),
                 before,
                 angle_offset: 0.0,
                 after: transpose_rotation(&align),
