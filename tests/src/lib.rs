@@ -63,10 +63,11 @@ struct Kinematics {
 }
 
 fn kinematics(robot: &Robot, q: &[f64]) -> Kinematics {
-    let mut frames = Vec::new();
+    let mut frames: Vec<Matrix4<f64>> = Vec::new();
     let mut axes = Vec::new();
-    let mut t = Matrix4::identity();
     for (i, j) in robot.joints.iter().enumerate() {
+        // The frame the joint hangs from: its parent's link frame, or the base.
+        let t = j.parent.map_or_else(Matrix4::identity, |p| frames[p]);
         let (next, axis_frame) = match robot.convention {
             // DH robots straight from the table. Standard DH: joint i moves about z_{i-1};
             // modified DH: about z_i.
@@ -86,7 +87,6 @@ fn kinematics(robot: &Robot, q: &[f64]) -> Kinematics {
         };
         axes.push((rotation(&axis_frame).column(2).into_owned(), origin(&axis_frame)));
         frames.push(next);
-        t = next;
     }
     Kinematics { frames, axes }
 }
@@ -126,17 +126,20 @@ pub fn friction(robot: &Robot, qd: &[f64]) -> DVector<f64> {
 }
 
 /// Recursive Newton-Euler inverse dynamics in world coordinates, with the reflected rotor
-/// inertia N^2 J_m qdd_i added at each joint.
+/// inertia N^2 J_m qdd_i added at each joint. Each joint hangs from its `parent` (the previous
+/// joint on a chain); forces pass from every child to its parent.
 pub fn rne(robot: &Robot, q: &[f64], qd: &[f64], qdd: &[f64], terms: Terms) -> DVector<f64> {
     let n = robot.dof();
     let k = kinematics(robot, q);
     let g = Vector3::from(robot.gravity);
-    // Reference point of each body: its joint axis point.
-    let (mut w, mut dw) = (Vector3::zeros(), Vector3::zeros());
-    let mut o_prev = Vector3::zeros();
-    let mut a_prev = if terms.gravity { -g } else { Vector3::zeros() };
+    // Reference point of each body: its joint axis point. The base: at rest at the origin,
+    // accelerating with -g.
+    let base =
+        (Vector3::zeros(), Vector3::zeros(), Vector3::zeros(), if terms.gravity { -g } else { Vector3::zeros() });
+    let mut moving: Vec<(Vector3<f64>, Vector3<f64>, Vector3<f64>, Vector3<f64>)> = Vec::with_capacity(n);
     let mut bodies = Vec::with_capacity(n);
     for i in 0..n {
+        let (w, dw, o_prev, a_prev) = robot.joints[i].parent.map_or(base, |p| moving[p]);
         let (z, e) = k.axes[i];
         let r = e - o_prev;
         let a_e = a_prev + dw.cross(&r) + w.cross(&w.cross(&r));
@@ -153,25 +156,25 @@ pub fn rne(robot: &Robot, q: &[f64], qd: &[f64], qdd: &[f64], terms: Terms) -> D
         let force = link.mass * a_c;
         let torque = inertia * dw_i + w_i.cross(&(inertia * w_i));
         bodies.push((e, rc, force, torque, z));
-        w = w_i;
-        dw = dw_i;
-        a_prev = a_i;
-        o_prev = e;
+        moving.push((w_i, dw_i, e, a_i));
     }
+    // Each body's force and moment about its reference point, the children's included.
+    let mut transmitted: Vec<(Vector3<f64>, Vector3<f64>)> =
+        bodies.iter().map(|(_, rc, force, torque, _)| (*force, torque + rc.cross(force))).collect();
     let mut tau = DVector::zeros(n);
-    let (mut f_next, mut n_next, mut e_next) = (Vector3::zeros(), Vector3::zeros(), Vector3::zeros());
     for i in (0..n).rev() {
-        let (e, rc, force, torque, z) = bodies[i];
-        let f = force + f_next;
-        let m = torque + rc.cross(&force) + n_next + (e_next - e).cross(&f_next);
+        let (e, _, _, _, z) = bodies[i];
+        let (f, m) = transmitted[i];
         let a = &robot.joints[i].actuator;
         tau[i] = match robot.joints[i].kind {
             JointKind::Revolute => z.dot(&m),
             JointKind::Prismatic => z.dot(&f),
         } + a.reflected_inertia() * qdd[i];
-        f_next = f;
-        n_next = m;
-        e_next = e;
+        if let Some(p) = robot.joints[i].parent {
+            let e_p = bodies[p].0;
+            transmitted[p].0 += f;
+            transmitted[p].1 += m + (e - e_p).cross(&f);
+        }
     }
     if terms.friction {
         tau += friction(robot, qd);
@@ -222,9 +225,11 @@ pub fn forward_dynamics(robot: &Robot, q: &[f64], qd: &[f64], tau: &[f64]) -> DV
 /// Kinetic energy from the link velocities (translation, rotation and rotors).
 pub fn kinetic_energy(robot: &Robot, q: &[f64], qd: &[f64]) -> f64 {
     let k = kinematics(robot, q);
-    let (mut w, mut v_prev, mut o_prev) = (Vector3::zeros(), Vector3::zeros(), Vector3::zeros());
+    let mut moving: Vec<(Vector3<f64>, Vector3<f64>, Vector3<f64>)> = Vec::new();
     let mut energy = 0.0;
     for i in 0..robot.dof() {
+        let zero = Vector3::zeros();
+        let (w, v_prev, o_prev) = robot.joints[i].parent.map_or((zero, zero, zero), |p| moving[p]);
         let (z, e) = k.axes[i];
         let v_e = v_prev + w.cross(&(e - o_prev));
         let (w_i, v_i) = match robot.joints[i].kind {
@@ -238,9 +243,7 @@ pub fn kinetic_energy(robot: &Robot, q: &[f64], qd: &[f64]) -> f64 {
         let inertia = rot * Matrix3::from_fn(|a, b| link.inertia[a][b]) * rot.transpose();
         energy += 0.5 * link.mass * v_c.norm_squared() + 0.5 * w_i.dot(&(inertia * w_i));
         energy += 0.5 * robot.joints[i].actuator.reflected_inertia() * qd[i] * qd[i];
-        w = w_i;
-        v_prev = v_i;
-        o_prev = e;
+        moving.push((w_i, v_i, e));
     }
     energy
 }

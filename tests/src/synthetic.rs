@@ -118,3 +118,77 @@ pub fn chain_urdf(n: usize) -> String {
     out.push_str("</robot>\n");
     out
 }
+
+/// One joint of a synthetic tree: its name, the link it hangs from, revolute or prismatic,
+/// and whether a fixed bracket with mass sits between it and its parent link.
+struct Branch {
+    name: &'static str,
+    parent: &'static str,
+    prismatic: bool,
+    bracket: bool,
+}
+
+/// A synthetic kinematic tree: a two-joint trunk on the base, and on its second link a left
+/// arm (with a prismatic joint, a fixed bracket mid-branch and a two-joint finger branching off
+/// its second link: a branch off a branch), a right arm, and a second root joint carrying a
+/// short arm of its own. Joints are written out of order and named so that name order (the
+/// order dyngen numbers them in) differs from the file's. Axes, origins and inertial frames
+/// are unaligned as in [`chain_urdf`].
+pub fn tree_urdf() -> String {
+    const BRANCHES: [Branch; 14] = [
+        Branch { name: "r_arm1", parent: "trunk2", prismatic: false, bracket: false },
+        Branch { name: "trunk1", parent: "base", prismatic: false, bracket: false },
+        Branch { name: "l_arm2", parent: "l_arm1", prismatic: true, bracket: false },
+        Branch { name: "trunk2", parent: "trunk1", prismatic: false, bracket: false },
+        Branch { name: "l_arm1", parent: "trunk2", prismatic: false, bracket: false },
+        Branch { name: "l_arm3", parent: "l_arm2", prismatic: false, bracket: true },
+        Branch { name: "l_finger_b", parent: "l_finger_a", prismatic: false, bracket: false },
+        Branch { name: "l_finger_a", parent: "l_arm2", prismatic: false, bracket: false },
+        Branch { name: "r_arm2", parent: "r_arm1", prismatic: false, bracket: true },
+        Branch { name: "r_arm3", parent: "r_arm2", prismatic: false, bracket: false },
+        Branch { name: "aux1", parent: "base", prismatic: true, bracket: false },
+        Branch { name: "aux2", parent: "aux1", prismatic: false, bracket: false },
+        Branch { name: "l_arm4", parent: "l_arm3", prismatic: false, bracket: false },
+        Branch { name: "r_wrist", parent: "r_arm3", prismatic: false, bracket: false },
+    ];
+    let mut out = String::from(
+        "<?xml version=\"1.0\"?>\n<!-- A synthetic 14-joint tree made by dyngen-tests' tree_urdf(); regenerate, do not edit. -->\n<robot name=\"tree14\">\n  <link name=\"base\"/>\n",
+    );
+    for (k, b) in BRANCHES.iter().enumerate() {
+        let f = k as f64;
+        let mass = 3.0 * 0.9f64.powi(k as i32) + 0.3;
+        link(&mut out, b.name, mass, k);
+        let mut parent = b.parent.to_string();
+        if b.bracket {
+            let bracket = format!("{}_bracket", b.name);
+            link(&mut out, &bracket, 0.35, k + 7);
+            writeln!(
+                out,
+                "  <joint name=\"{}_fix\" type=\"fixed\">\n    <parent link=\"{parent}\"/>\n    <child link=\"{bracket}\"/>\n    <origin xyz=\"0.01 0 0.06\" rpy=\"0.2 -0.4 0.1\"/>\n  </joint>",
+                b.name
+            )
+            .unwrap();
+            parent = bracket;
+        }
+        let kind = if b.prismatic { "prismatic" } else { "revolute" };
+        let limit = if b.prismatic { "lower=\"-0.1\" upper=\"0.3\"" } else { "lower=\"-2.5\" upper=\"2.5\"" };
+        writeln!(
+            out,
+            "  <joint name=\"{}\" type=\"{kind}\">\n    <parent link=\"{parent}\"/>\n    <child link=\"{}\"/>\n    <origin xyz=\"{:.3} {:.3} {:.3}\" rpy=\"{} {} {}\"/>\n    <axis xyz=\"{}\"/>\n    <limit {limit} effort=\"50\" velocity=\"2\"/>\n    <dynamics damping=\"{:.3}\" friction=\"{:.3}\"/>\n  </joint>",
+            b.name,
+            b.name,
+            0.03 * ((k % 3) as f64 - 1.0),
+            0.04 - 0.02 * (k % 2) as f64,
+            0.1 + 0.015 * (k % 4) as f64,
+            num(if k % 4 == 1 { QUARTER_TURN } else { 0.15 * (k % 3) as f64 }),
+            num(0.07 * (f * 0.9).sin()),
+            num(if k % 4 == 3 { -QUARTER_TURN } else { 0.05 * f }),
+            axis(k),
+            0.04 + 0.01 * (k % 3) as f64,
+            0.05 * (k % 2) as f64,
+        )
+        .unwrap();
+    }
+    out.push_str("</robot>\n");
+    out
+}

@@ -456,14 +456,29 @@ fn params(model: &mut Model, format: Format, json: bool) -> String {
 
 fn summary(robot: &Robot) -> String {
     let mut s = format!("{}: valid\n", robot.source);
+    let tree = !robot.topology().is_chain();
     let conv = match robot.convention {
         Some(dyngen::robot::DhConvention::Standard) => "standard DH",
         Some(dyngen::robot::DhConvention::Modified) => "modified DH",
+        None if tree => "URDF tree",
         None => "URDF chain",
     };
     let gravity: Vec<String> = robot.gravity.iter().map(|g| text::number(*g, 6)).collect();
     s += &format!("robot `{}`: {} joints, {conv}, gravity [{}]\n", robot.name, robot.dof(), gravity.join(", "));
-    s += &format!("  {:<3} {:<12} {:<10} {:>9}  {:<22} {}\n", "#", "name", "type", "mass (kg)", "limits", "actuator");
+    // A tree's rows name the joint each hangs from; the columns fit the longest name.
+    let width = robot.joints.iter().map(|j| j.name.len()).max().unwrap_or(0).max(12);
+    let parent_of = |j: &dyngen::robot::Joint| -> String {
+        if !tree {
+            return String::new();
+        }
+        let p = j.parent.map_or("base", |p| robot.joints[p].name.as_str());
+        format!("{p:<width$} ")
+    };
+    let parent_head = if tree { format!("{:<width$} ", "parent") } else { String::new() };
+    s += &format!(
+        "  {:<3} {:<width$} {parent_head}{:<10} {:>9}  {:<22} {}\n",
+        "#", "name", "type", "mass (kg)", "limits", "actuator"
+    );
     let mut total = 0.0;
     for (i, j) in robot.joints.iter().enumerate() {
         total += j.inertial.mass;
@@ -487,7 +502,8 @@ fn summary(robot: &Robot) -> String {
             )
         };
         let mass = text::number(j.inertial.mass, 6);
-        s += &format!("  {:<3} {:<12} {:<10} {:>9}  {:<22} {}\n", i + 1, j.name, kind, mass, limits, act);
+        let parent = parent_of(j);
+        s += &format!("  {:<3} {:<width$} {parent}{:<10} {:>9}  {:<22} {}\n", i + 1, j.name, kind, mass, limits, act);
     }
     s += &format!("total mass: {} kg\n", text::number(total, 6));
     s += &list("welded", &robot.welded);

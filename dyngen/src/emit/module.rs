@@ -39,9 +39,11 @@ fn nest(shape: Shape, sizes: &Sizes, flat: &mut std::vec::IntoIter<TokenStream>)
 }
 
 /// The outputs a module has: all of the table, the motor functions only with motors, the
-/// identification functions unless they are switched off.
+/// identification functions unless they are switched off, the tip's pose and Jacobian only on
+/// a chain.
 pub fn present(model: &Model, options: &Options) -> Vec<&'static Output> {
     let motors = model.description.motors.is_some();
+    let chain = model.topology().is_chain();
     OUTPUTS
         .iter()
         .filter(|o| match o.needs {
@@ -49,6 +51,7 @@ pub fn present(model: &Model, options: &Options) -> Vec<&'static Output> {
             Needs::Motors => motors,
             Needs::Identification => options.identification,
             Needs::Derivatives => options.derivatives,
+            Needs::Chain => chain,
         })
         .collect()
 }

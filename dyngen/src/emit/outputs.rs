@@ -227,6 +227,8 @@ pub enum Needs {
     Identification,
     /// Unless the derivatives are switched off ([`super::Options::derivatives`]).
     Derivatives,
+    /// When the joints form one chain, which has one tip.
+    Chain,
 }
 
 /// One emitted function.
@@ -393,7 +395,7 @@ pub const OUTPUTS: &[Output] = &[
                 form("recursive frames", rows(m.end_effector_pose_recursive())),
             ]
         }),
-        needs: Needs::Always,
+        needs: Needs::Chain,
         model: Which::Baked,
     },
     Output {
@@ -404,7 +406,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Graph(|m| {
             vec![form("frames", flat(m.jacobian())), form("recursive frames", flat(m.jacobian_recursive()))]
         }),
-        needs: Needs::Always,
+        needs: Needs::Chain,
         model: Which::Baked,
     },
     Output {

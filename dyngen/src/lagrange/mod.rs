@@ -337,6 +337,11 @@ impl Model {
         Some(Model { graph, dof: robot.dof(), description, input, built: Built::default(), runtime: None })
     }
 
+    /// Which joint each joint hangs from.
+    pub fn topology(&self) -> &Topology {
+        &self.input.topology
+    }
+
     fn qd(&mut self) -> Vec<Id> {
         (0..self.dof).map(|j| self.graph.var(Var::Qd(j as u8))).collect()
     }

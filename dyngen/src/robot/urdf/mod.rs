@@ -1,5 +1,5 @@
-//! URDF import: the kinematic tree, the chain from a base to a tip, fixed joints merged, side
-//! branches welded, and every joint put in the form `P M(q) S`.
+//! URDF import: the kinematic tree (or the chain from a base to a tip, side branches welded),
+//! fixed joints merged, and every joint put in the form `P M(q) S`.
 //!
 //! In named steps: [`read`] the XML into located elements, resolve the tree, find the path
 //! from base to tip, gather the links into one body per movable joint, and check.
@@ -266,25 +266,6 @@ impl<'u> Tree<'u> {
         self.urdf.joints[j].kind.movable()
     }
 
-    /// Whether any movable joint hangs below link `l`.
-    fn has_movable(&self, l: usize) -> bool {
-        let mut stack = vec![l];
-        while let Some(x) = stack.pop() {
-            for &j in &self.children[x] {
-                if self.movable(j) {
-                    return true;
-                }
-                stack.push(self.child_of(j));
-            }
-        }
-        false
-    }
-
-    /// Whether joint j leads towards a movable joint.
-    fn leads_on(&self, j: usize) -> bool {
-        self.movable(j) || self.has_movable(self.child_of(j))
-    }
-
     fn find_link(&self, cx: &mut Collector<'_>, name: &str, what: &str) -> Option<usize> {
         let found = self.link_index.get(name).copied();
         if found.is_none() {
@@ -295,8 +276,9 @@ impl<'u> Tree<'u> {
         found
     }
 
-    /// The base link and the joints on the path from the base to the tip (or, without a tip,
-    /// down the only branch that has movable joints).
+    /// The base link and the movable joints modelled: with a tip, those on the path from the
+    /// base to it; without, every movable joint below the base, depth first with siblings
+    /// sorted by joint name (Pinocchio's order, since urdfdom keeps child joints by name).
     fn path(&self, cx: &mut Collector<'_>, options: &UrdfOptions) -> Option<(usize, Vec<usize>)> {
         let base = match &options.base {
             Some(b) => self.find_link(cx, b, "base"),
@@ -321,58 +303,35 @@ impl<'u> Tree<'u> {
                 path.reverse();
             }
             None => {
-                let mut l = base;
-                loop {
-                    let branches: Vec<usize> = self.children[l].iter().copied().filter(|&j| self.leads_on(j)).collect();
-                    match branches.as_slice() {
-                        [] => break,
-                        [j] => {
-                            path.push(*j);
-                            l = self.child_of(*j);
-                        }
-                        many => {
-                            let list: Vec<String> = many
-                                .iter()
-                                .map(|&j| {
-                                    // The deepest link down each branch, as a tip suggestion.
-                                    let mut end = self.child_of(j);
-                                    while let Some(&next) = self.children[end].iter().find(|&&k| self.leads_on(k)) {
-                                        end = self.child_of(next);
-                                    }
-                                    let joint = &self.urdf.joints[j].name;
-                                    format!("joint `{joint}` towards link `{}`", self.urdf.links[end].name)
-                                })
-                                .collect();
-                            let link = &self.urdf.links[l];
-                            cx.error(
-                                link.at,
-                                format!(
-                                    "link `{}`: the tree branches here through movable joints: {}. Name the chain's end with tip = \"<link>\" (tip = \"{}\" welds the branches at their zero position)",
-                                    link.name,
-                                    list.join("; "),
-                                    link.name
-                                ),
-                            );
-                            return None;
-                        }
-                    }
+                // Joints in preorder: each one, then everything below it, then its next sibling.
+                let sorted = |l: usize| {
+                    let mut below = self.children[l].clone();
+                    below.sort_by(|&a, &b| self.urdf.joints[a].name.cmp(&self.urdf.joints[b].name));
+                    below
+                };
+                let mut stack: Vec<usize> = sorted(base).into_iter().rev().collect();
+                while let Some(j) = stack.pop() {
+                    path.push(j);
+                    stack.extend(sorted(self.child_of(j)).into_iter().rev());
                 }
             }
         }
+        path.retain(|&j| self.movable(j));
         Some((base, path))
     }
 
-    /// Gathers the links into bodies and writes each movable joint of the path as `P M(q) S`.
-    /// Body 0 is the base; body k the link moved by the k-th movable joint of the path, with
-    /// every link welded to it by a fixed joint or by a movable joint off the path (at its zero
-    /// position).
+    /// Gathers the links into bodies and writes each modelled joint as `P M(q) S`. Body 0 is
+    /// the base; body k the link moved by the k-th modelled joint, with every link welded to it
+    /// by a fixed joint or by a movable joint that is not modelled (at its zero position).
     fn chain(&self, cx: &mut Collector<'_>, (base, path): &(usize, Vec<usize>), options: &UrdfOptions) -> Chain {
         let urdf = self.urdf;
         let n = urdf.links.len();
-        let on_path: Vec<bool> = (0..urdf.joints.len()).map(|j| path.contains(&j)).collect();
+        let mut modelled: Vec<Option<usize>> = vec![None; urdf.joints.len()];
+        for (k, &j) in path.iter().enumerate() {
+            modelled[j] = Some(k);
+        }
         let mut body_of = vec![usize::MAX; n];
         let mut in_body = vec![IDENTITY; n]; // link frame in its body's frame
-        let mut movable_path: Vec<usize> = Vec::new();
         let mut welded = Vec::new();
         let mut snapped = Vec::new();
         body_of[*base] = 0;
@@ -381,34 +340,28 @@ impl<'u> Tree<'u> {
             for &j in self.children[l].iter().rev() {
                 let joint = &urdf.joints[j];
                 let c = self.child_of(j);
-                if on_path[j] && joint.kind.movable() {
-                    continue; // starts a new body; handled in path order below
+                if let Some(k) = modelled[j] {
+                    body_of[c] = k + 1;
+                    in_body[c] = IDENTITY;
+                } else {
+                    if joint.kind.movable() {
+                        welded.push(format!(
+                            "joint `{}` ({}) welded at 0 with link `{}`",
+                            joint.name,
+                            joint.kind.name(),
+                            joint.child
+                        ));
+                    }
+                    let what = format!("joint `{}` origin", joint.name);
+                    let origin = snap(joint.origin, options.snap_tolerance, &what, &mut snapped);
+                    body_of[c] = body_of[l];
+                    in_body[c] = frame_mul(&in_body[l], &origin);
                 }
-                if joint.kind.movable() {
-                    welded.push(format!(
-                        "joint `{}` ({}) welded at 0 with link `{}`",
-                        joint.name,
-                        joint.kind.name(),
-                        joint.child
-                    ));
-                }
-                let what = format!("joint `{}` origin", joint.name);
-                let origin = snap(joint.origin, options.snap_tolerance, &what, &mut snapped);
-                body_of[c] = body_of[l];
-                in_body[c] = frame_mul(&in_body[l], &origin);
                 stack.push(c);
             }
-            for &j in &self.children[l] {
-                if on_path[j] && self.movable(j) {
-                    movable_path.push(j);
-                    let c = self.child_of(j);
-                    body_of[c] = movable_path.len();
-                    in_body[c] = IDENTITY;
-                    stack.push(c);
-                }
-            }
         }
-        movable_path.sort_by_key(|j| path.iter().position(|p| p == j));
+        welded.sort();
+        let movable_path = path.clone();
         validate::chain_length(cx, movable_path.len(), || {
             movable_path.get(validate::MAX_JOINTS).map(|&j| urdf.joints[j].at)
         });
@@ -443,7 +396,7 @@ impl<'u> Tree<'u> {
             joints.push(Joint {
                 name: joint.name.clone(),
                 kind: if joint.kind == Kind::Prismatic { JointKind::Prismatic } else { JointKind::Revolute },
-                parent: k.checked_sub(1),
+                parent: body_of[self.parent_of(j)].checked_sub(1),
                 before,
                 angle_offset: 0.0,
                 after: transpose_rotation(&align),
@@ -612,8 +565,12 @@ mod tests {
         let ja = joint("ja", "revolute", "base", "a", "0 0 0", "0 0 0", "0 0 1");
         let jb = joint("jb", "revolute", "base", "b", "0 0 0", "0 0 0", "0 1 0");
         let branch = [base.clone(), a.clone(), b.clone(), ja.clone(), jb.clone()].join("\n");
-        let e = parse(&branch, None).unwrap_err().to_string();
-        assert!(e.contains("branches here") && e.contains("joint `ja` towards link `a`") && e.contains("tip ="), "{e}");
+        // Without a tip the whole tree is modelled: both joints hang from the base.
+        let tree = parse(&branch, None).unwrap();
+        assert_eq!(
+            tree.joints.iter().map(|j| (j.name.as_str(), j.parent)).collect::<Vec<_>>(),
+            [("ja", None), ("jb", None)]
+        );
         let r = parse(&branch, Some("b")).unwrap();
         assert_eq!(r.dof(), 1);
         assert!(r.welded.iter().any(|w| w.contains("`ja`")), "{:?}", r.welded);
