@@ -136,7 +136,9 @@ pub fn rne(robot: &Robot, q: &[f64], qd: &[f64], qdd: &[f64], terms: Terms) -> D
     // accelerating with -g.
     let base =
         (Vector3::zeros(), Vector3::zeros(), Vector3::zeros(), if terms.gravity { -g } else { Vector3::zeros() });
-    let mut moving: Vec<(Vector3<f64>, Vector3<f64>, Vector3<f64>, Vector3<f64>)> = Vec::with_capacity(n);
+    // Per body: angular velocity and acceleration, reference point, its acceleration.
+    type Moving = (Vector3<f64>, Vector3<f64>, Vector3<f64>, Vector3<f64>);
+    let mut moving: Vec<Moving> = Vec::with_capacity(n);
     let mut bodies = Vec::with_capacity(n);
     for i in 0..n {
         let (w, dw, o_prev, a_prev) = robot.joints[i].parent.map_or(base, |p| moving[p]);

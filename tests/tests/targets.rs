@@ -10,7 +10,7 @@ const GROUPS: usize = 24;
 /// States per f32 error measurement.
 const STATES: usize = 2000;
 
-/// The functions a module's table has (the identification and motor ones when present).
+/// The functions a chain's module has (the identification and motor ones when present).
 fn table(identification: bool, motors: bool) -> BTreeSet<&'static str> {
     use dyngen::emit::outputs::Needs;
     dyngen::emit::OUTPUTS
@@ -19,7 +19,7 @@ fn table(identification: bool, motors: bool) -> BTreeSet<&'static str> {
             Needs::Always => true,
             Needs::Identification => identification,
             Needs::Motors => motors,
-            Needs::Derivatives => true,
+            Needs::Derivatives | Needs::Chain => true,
         })
         .map(|o| o.name)
         .collect()
