@@ -15,6 +15,11 @@ mod testarm_tree {
 mod testarm_tree_f32 {
     dyngen_macros::dynamics!("../robots/testarm.urdf", scalar = "f32", std = false);
 }
+// The Allegro hand from example-robot-data: four fingers on a palm. Four of its links break the
+// triangle inequality (Pinocchio does not check), hence "warn".
+mod allegro {
+    dyngen_macros::dynamics!("robots/allegro_right_hand.urdf", physical_consistency = "warn");
+}
 
 fn testarm_tree() -> dyngen::Robot {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots/testarm.urdf");
@@ -168,3 +173,102 @@ fn chain_cut_out_of_a_tree_is_unchanged() {
     assert!(chain.topology().is_chain());
     assert!(!testarm_tree().topology().is_chain());
 }
+
+/// A tree of the fixture, as the macro reads it.
+fn load(file: &str) -> dyngen::Robot {
+    match file {
+        "testarm.urdf" => testarm_tree(),
+        "allegro_right_hand.urdf" => {
+            let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots").join(file);
+            let options = dyngen::UrdfOptions { strict_consistency: false, ..Default::default() };
+            dyngen::load_with(&path, file, &options).unwrap()
+        }
+        _ => test_robot(file),
+    }
+}
+
+fn pinocchio_fixture() -> serde_json::Value {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/pinocchio_trees.json");
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+fn numbers(v: &serde_json::Value) -> Vec<f64> {
+    match v {
+        serde_json::Value::Array(items) => items.iter().flat_map(numbers).collect(),
+        x => vec![x.as_f64().unwrap()],
+    }
+}
+
+/// Pinocchio 4.1 on the same trees (`tests/fixtures/make_pinocchio_trees.py`): the joint order
+/// and parents, M, g, C qd, tau, qdd (ABA), K, P, the regressor's body columns, dtau/dx, dqdd/dx
+/// and M^-1, to 1e-10 relative (the derivatives 1e-9, as for chains). Pinocchio has no
+/// friction: ours is compared less b(qd), as in tests/tests/pinocchio.rs.
+macro_rules! against_pinocchio {
+    ($test:ident, $m:ident, $file:expr) => {
+        #[test]
+        fn $test() {
+            const N: usize = $m::DOF;
+            const TOL: f64 = 1e-10;
+            const FLOOR: f64 = 1e-3;
+            let data = pinocchio_fixture();
+            let robot = &data["robots"][$file];
+            let names: Vec<&str> = robot["joints"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
+            assert_eq!(names, $m::JOINT_NAMES.to_vec(), "Pinocchio's joint order");
+            let states = robot["states"].as_array().unwrap();
+            assert!(states.len() >= 20);
+            let arr = |v: &serde_json::Value| -> [f64; N] { numbers(v).try_into().unwrap() };
+            let flat = |m: &[[f64; N]; N]| -> Vec<f64> { m.iter().flatten().copied().collect() };
+            let close = |ours: &[f64], key: &str, s: &serde_json::Value, tol: f64| {
+                let theirs = numbers(&s[key]);
+                let e = dyngen_tests::rel_err(ours, &theirs, FLOOR);
+                assert!(e < tol, "{key} of {}: relative error {e:e}", $file);
+            };
+            let fv: [f64; N] = std::array::from_fn(|i| $m::PARAMS[10 * N + 4 * i + 1]);
+            for s in states {
+                let (q, v, a) = (arr(&s["q"]), arr(&s["v"]), arr(&s["a"]));
+                close(&flat(&$m::mass_matrix(&q)), "M", s, TOL);
+                close(&$m::gravity(&q), "G", s, TOL);
+                close(&$m::coriolis(&q, &v), "Cv", s, TOL);
+                let b = $m::friction(&v);
+                let tau: Vec<f64> = $m::inverse_dynamics(&q, &v, &a).iter().zip(&b).map(|(t, b)| t - b).collect();
+                close(&tau, "tau", s, TOL);
+                let tau_in = arr(&s["tau_in"]);
+                let with_b: [f64; N] = std::array::from_fn(|i| tau_in[i] + b[i]);
+                close(&$m::forward_dynamics(&q, &v, &with_b), "aba", s, TOL);
+                close(&[$m::kinetic_energy(&q, &v)], "kinetic", s, TOL);
+                close(&[$m::potential_energy(&q)], "potential", s, TOL);
+                let reg: Vec<f64> = $m::regressor(&q, &v, &a).iter().flat_map(|row| row[..10 * N].to_vec()).collect();
+                close(&reg, "regressor", s, TOL);
+                let (dq, dqd) = $m::inverse_dynamics_derivatives(&q, &v, &a);
+                close(&flat(&dq), "dtau_dq", s, 1e-9);
+                let viscous = |m: &[[f64; N]; N], sign: f64, minv: Option<&[f64]>| -> Vec<f64> {
+                    // Pinocchio's dtau/dv plus diag(fv), or its dqdd/dv less M^-1 diag(fv).
+                    (0..N * N)
+                        .map(|k| {
+                            let (i, j) = (k / N, k % N);
+                            m[i][j] - sign * minv.map_or(if i == j { fv[j] } else { 0.0 }, |w| w[k] * fv[j])
+                        })
+                        .collect()
+                };
+                close(&viscous(&dqd, 1.0, None), "dtau_dv", s, 1e-9);
+                let minv = flat(&$m::mass_matrix_inverse(&q));
+                close(&minv, "Minv", s, 1e-9);
+                let (aq, aqd, _) = $m::forward_dynamics_derivatives(&q, &v, &with_b);
+                close(&flat(&aq), "daba_dq", s, 1e-9);
+                close(&viscous(&aqd, -1.0, Some(&minv)), "daba_dv", s, 1e-9);
+            }
+            let parents: Vec<Option<usize>> = robot["parents"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|p| usize::try_from(p.as_i64().unwrap()).ok())
+                .collect();
+            let ours: Vec<Option<usize>> = load($file).joints.iter().map(|j| j.parent).collect();
+            assert_eq!(ours, parents, "Pinocchio's parents");
+        }
+    };
+}
+
+against_pinocchio!(tree14_matches_pinocchio, tree14, "tree14.urdf");
+against_pinocchio!(testarm_tree_matches_pinocchio, testarm_tree, "testarm.urdf");
+against_pinocchio!(allegro_matches_pinocchio, allegro, "allegro_right_hand.urdf");
