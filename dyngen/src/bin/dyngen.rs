@@ -300,7 +300,7 @@ fn run(command: Command) -> Result<String, Failure> {
             let deps = model.mass_matrix_dependencies(text::EXPANSION_CAP);
             let n = model.dof;
             let mut out = String::new();
-            let joints = |mask: u64| (0..n).filter(|k| mask & (1 << k) != 0).map(|k| k + 1).collect::<Vec<_>>();
+            let joints = |mask: u128| (0..n).filter(|k| mask & (1 << k) != 0).map(|k| k + 1).collect::<Vec<_>>();
             if json {
                 let ops: serde_json::Map<String, serde_json::Value> = module
                     .stats

@@ -16,7 +16,7 @@ use std::collections::BTreeSet;
 use super::program::schedule;
 use crate::lagrange::Model;
 use crate::sym::poly::{self, Atom, Poly};
-use crate::sym::{Graph, Id, Node, Var};
+use crate::sym::{Graph, Id, Mask, Node, Var};
 
 /// Output flavour.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -224,7 +224,7 @@ impl Style {
         }
     }
 
-    fn joints(&self, mask: u64) -> Vec<usize> {
+    fn joints(&self, mask: Mask) -> Vec<usize> {
         (0..64).filter(|j| mask & (1 << j) != 0).collect()
     }
 
@@ -533,7 +533,7 @@ pub fn render(model: &mut Model, terms: &[String], format: Format, precision: us
 }
 
 impl Style {
-    fn abbreviation(&self, g: &Graph, atom: Atom, mask: u64) -> String {
+    fn abbreviation(&self, g: &Graph, atom: Atom, mask: Mask) -> String {
         let args: Vec<String> = self
             .joints(mask)
             .into_iter()

@@ -80,7 +80,7 @@ impl Model {
 
     /// For every d_ij, the joints it depends on (bit k for q_k). Exact where the entry's
     /// reduced polynomial form fits in `cap` terms; the graph's structural set otherwise.
-    pub fn mass_matrix_dependencies(&mut self, cap: usize) -> Vec<Vec<u64>> {
+    pub fn mass_matrix_dependencies(&mut self, cap: usize) -> Vec<Vec<crate::sym::Mask>> {
         let d = self.mass_matrix();
         let flat: Vec<Id> = d.iter().flatten().copied().collect();
         let polys = poly::expand(&self.graph, &flat, cap);

@@ -167,10 +167,14 @@ pub fn combine(parts: &[(Frame, Inertial)]) -> Inertial {
 /// The tolerance for "negative" moments and triangle violations, relative to the largest moment.
 const REL_TOL: f64 = 1e-9;
 
+/// Moments this small (kg m^2) are zero written with rounding noise, whatever the others are:
+/// files write a massless link's tensor as `1e-35`s of both signs.
+const ABS_TOL: f64 = 1e-15;
+
 /// Whether the tensor is positive semi-definite (up to rounding).
 pub fn is_positive_semidefinite(moments: &[f64; 3]) -> bool {
     let scale = moments.iter().fold(0.0_f64, |a, m| a.max(m.abs()));
-    moments[0] >= -REL_TOL * scale
+    moments[0] >= -(REL_TOL * scale + ABS_TOL)
 }
 
 /// The first triangle inequality the principal moments violate, as text.

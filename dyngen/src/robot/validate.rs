@@ -5,8 +5,9 @@ use super::Inertial;
 use super::inertia::{is_positive_semidefinite, principal_moments, triangle_violation};
 use crate::error::Collector;
 
-/// The most joints a chain may have: the expression graph keeps a joint set as a 64-bit mask.
-pub const MAX_JOINTS: usize = 64;
+/// The most joints a robot may have: the expression graph keeps a joint set as a 128-bit mask
+/// ([`crate::sym::Mask`]).
+pub const MAX_JOINTS: usize = 128;
 
 /// A centre of mass farther than this from its link frame (in metres) is taken for a units or
 /// frame mistake: an error unless physical consistency is relaxed.
@@ -23,8 +24,8 @@ pub(crate) struct Places {
     pub inertia: usize,
 }
 
-/// Checks one link's inertial data (finite values assumed): the mass is not negative, the
-/// tensor is positive semi-definite, and, unless `strict` is off, its principal moments obey
+/// Checks one link's inertial data (finite values assumed): the mass is not negative, and,
+/// unless `strict` is off, the tensor is positive semi-definite, its principal moments obey
 /// the triangle inequality and the centre of mass lies within [`MAX_COM_DISTANCE`].
 pub(crate) fn inertial(cx: &mut Collector<'_>, label: &str, i: &Inertial, at: Places, strict: bool) {
     if i.mass < 0.0 {
@@ -43,7 +44,10 @@ pub(crate) fn inertial(cx: &mut Collector<'_>, label: &str, i: &Inertial, at: Pl
     }
     let moments = principal_moments(&i.inertia);
     if !is_positive_semidefinite(&moments) {
-        cx.error(
+        // Relaxed, a slightly indefinite tensor (as some exported files have) is taken as
+        // written: D's positive definiteness is still checked on the built model.
+        cx.implausible(
+            strict,
             at.inertia,
             format!("{label}: the inertia tensor is not positive semi-definite (principal moments {moments:?})"),
         );
@@ -56,7 +60,7 @@ pub(crate) fn inertial(cx: &mut Collector<'_>, label: &str, i: &Inertial, at: Pl
 pub(crate) fn chain_length(cx: &mut Collector<'_>, joints: usize, at: impl FnOnce() -> Option<usize>) {
     let message = || {
         format!(
-            "the chain has {joints} movable joints, and at most {MAX_JOINTS} are supported (joint {} is the first past the limit)",
+            "the robot has {joints} movable joints, and at most {MAX_JOINTS} are supported (joint {} is the first past the limit)",
             MAX_JOINTS + 1
         )
     };

@@ -28,8 +28,8 @@ impl Graph {
     /// Whether `id` depends on what `wrt` names.
     fn depends(&self, id: Id, wrt: Wrt) -> bool {
         match wrt {
-            Wrt::Q(j) => self.deps(id) & (1u64 << j) != 0,
-            Wrt::Qd(j) => self.velocity_deps(id) & (1u64 << j) != 0,
+            Wrt::Q(j) => self.deps(id) & (1 << j) != 0,
+            Wrt::Qd(j) => self.velocity_deps(id) & (1 << j) != 0,
         }
     }
 

@@ -24,6 +24,9 @@ pub use eval::{Env, Evaluator};
 
 use std::collections::{BTreeMap, HashMap};
 
+/// A set of joints, bit j for joint j: [`crate::robot::MAX_JOINTS`] fits in it.
+pub type Mask = u128;
+
 /// A node's index in its graph.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct Id(u32);
@@ -97,9 +100,9 @@ pub struct Graph {
     nodes: Vec<Node>,
     memo: HashMap<Node, Id>,
     /// Bit j set when a node depends on q_j.
-    deps: Vec<u64>,
+    deps: Vec<Mask>,
     /// Bit j set when a node depends on qd_j.
-    velocity_deps: Vec<u64>,
+    velocity_deps: Vec<Mask>,
     diff_memo: HashMap<(Id, Wrt), Id>,
     rate_memo: HashMap<Id, Id>,
     angle_offsets: Vec<f64>,
@@ -190,12 +193,12 @@ impl Graph {
     }
 
     /// The joints (bit j for q_j) an expression depends on.
-    pub fn deps(&self, id: Id) -> u64 {
+    pub fn deps(&self, id: Id) -> Mask {
         self.deps[id.index()]
     }
 
     /// The joint velocities (bit j for qd_j) an expression depends on.
-    pub fn velocity_deps(&self, id: Id) -> u64 {
+    pub fn velocity_deps(&self, id: Id) -> Mask {
         self.velocity_deps[id.index()]
     }
 
@@ -213,14 +216,14 @@ impl Graph {
         }
         let deps = match &node {
             Node::Const(_) => 0,
-            Node::Var(Var::Q(j) | Var::Sin(j) | Var::Cos(j)) => 1u64 << j,
+            Node::Var(Var::Q(j) | Var::Sin(j) | Var::Cos(j)) => 1 << j,
             Node::Var(_) => 0,
             Node::Add(terms, _) => terms.iter().fold(0, |m, (t, _)| m | self.deps[t.index()]),
             Node::Mul(factors, _) => factors.iter().fold(0, |m, (f, _)| m | self.deps[f.index()]),
             Node::Inv(x) | Node::Coulomb(x, ..) => self.deps[x.index()],
         };
         let velocity_deps = match &node {
-            Node::Var(Var::Qd(j)) => 1u64 << j,
+            Node::Var(Var::Qd(j)) => 1 << j,
             _ => children(&node).fold(0, |m, c| m | self.velocity_deps[c.index()]),
         };
         let id = Id(u32::try_from(self.nodes.len()).expect("expression graph exceeds 2^32 nodes"));
@@ -443,7 +446,7 @@ impl Graph {
         }
         // Distributing only pays when factors share a joint: then sin^2 + cos^2 can meet.
         let mut shared = false;
-        let mut seen = 0u64;
+        let mut seen: Mask = 0;
         for (f, p) in &factors {
             let d = self.deps(*f);
             shared |= seen & d != 0 || (*p > 1 && d != 0);

@@ -9,7 +9,7 @@
 
 use std::collections::BTreeMap;
 
-use crate::sym::{Graph, Id, Node, Var};
+use crate::sym::{Graph, Id, Mask, Node, Var};
 
 /// A factor of a monomial.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -17,9 +17,9 @@ pub enum Atom {
     /// A parameter of a symbolic model; first, so that a monomial reads `m2*l1*l2*c2`.
     Param(u16),
     /// sin of the sum of the angles of the joints in the mask.
-    Sin(u64),
+    Sin(Mask),
     /// cos of the sum of the angles of the joints in the mask.
-    Cos(u64),
+    Cos(Mask),
     /// q_j (prismatic joints).
     Q(u8),
     /// qd_j.
@@ -92,7 +92,7 @@ impl Poly {
     }
 
     /// The joints this polynomial depends on (bit j for q_j).
-    pub fn deps(&self) -> u64 {
+    pub fn deps(&self) -> Mask {
         let mut mask = 0;
         for m in self.terms.keys() {
             for (a, _) in m {

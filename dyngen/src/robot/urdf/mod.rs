@@ -753,7 +753,7 @@ mod tests {
     }
 
     #[test]
-    fn at_most_64_joints() {
+    fn at_most_128_joints() {
         let chain = |n: usize| {
             let mut s = String::from("<robot name=\"long\">\n<link name=\"l0\"/>\n");
             for k in 1..=n {
@@ -764,8 +764,8 @@ mod tests {
             }
             s + "</robot>\n"
         };
-        assert_eq!(parse_urdf(&chain(64), "long.urdf", &UrdfOptions::default()).unwrap().dof(), 64);
-        let text = chain(65);
-        one_fault(&text, "<joint name=\"j65\"", "the chain has 65 movable joints, and at most 64 are supported");
+        assert_eq!(parse_urdf(&chain(128), "long.urdf", &UrdfOptions::default()).unwrap().dof(), 128);
+        let text = chain(129);
+        one_fault(&text, "<joint name=\"j129\"", "the robot has 129 movable joints, and at most 128 are supported");
     }
 }
