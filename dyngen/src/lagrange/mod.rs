@@ -617,7 +617,7 @@ impl Model {
         forward_dynamics -> Vec<Id>,
         |m| {
             let (d, h) = (m.mass_matrix(), m.nonlinear());
-            solve::forward_dynamics(&mut m.graph, &d, &h)
+            solve::forward_dynamics(&mut m.graph, &m.input.topology, &d, &h)
         }
     );
 
@@ -626,7 +626,7 @@ impl Model {
         forward_dynamics_crba -> Vec<Id>,
         |m| {
             let (d, h) = (m.mass_matrix_crba(), m.nonlinear());
-            solve::forward_dynamics(&mut m.graph, &d, &h)
+            solve::forward_dynamics(&mut m.graph, &m.input.topology, &d, &h)
         }
     );
 
@@ -723,7 +723,7 @@ impl Model {
         mass_matrix_inverse -> Matrix,
         |m| {
             let d = m.mass_matrix();
-            solve::inverse(&mut m.graph, &d)
+            solve::inverse(&mut m.graph, &m.input.topology, &d)
         }
     );
 
@@ -732,7 +732,7 @@ impl Model {
         mass_matrix_inverse_crba -> Matrix,
         |m| {
             let d = m.mass_matrix_crba();
-            solve::inverse(&mut m.graph, &d)
+            solve::inverse(&mut m.graph, &m.input.topology, &d)
         }
     );
 
