@@ -10,15 +10,17 @@ mod tree14 {
     dyngen_macros::dynamics!("robots/tree14.urdf");
 }
 mod testarm_tree {
-    dyngen_macros::dynamics!("../robots/testarm.urdf", lanes = 4);
+    dyngen_macros::dynamics!("../robots/testarm.urdf", lanes = 4, nalgebra = true);
 }
 mod testarm_tree_f32 {
     dyngen_macros::dynamics!("../robots/testarm.urdf", scalar = "f32", std = false);
 }
 // The Allegro hand from example-robot-data: four fingers on a palm. Four of its links break the
-// triangle inequality (Pinocchio does not check), hence "warn".
+// triangle inequality (Pinocchio does not check), hence "warn"; its thumb's rpy writes zeros as
+// 9e-10, which the default tolerance snaps (moving the thumb tip by 1e-10 m), hence 0 for the
+// comparison at 1e-10.
 mod allegro {
-    dyngen_macros::dynamics!("robots/allegro_right_hand.urdf", physical_consistency = "warn");
+    dyngen_macros::dynamics!("robots/allegro_right_hand.urdf", physical_consistency = "warn", snap_tolerance = 0.0);
 }
 
 fn testarm_tree() -> dyngen::Robot {
@@ -151,6 +153,13 @@ fn testarm_tree_targets() {
         dyngen_tests::lanes_agree!(testarm_tree, checked, inverse_dynamics(q, qd, qdd));
         dyngen_tests::lanes_agree!(testarm_tree, checked, forward_dynamics(q, qd, tau));
         dyngen_tests::lanes_agree!(testarm_tree, checked, coriolis_matrix(q, qd));
+        dyngen_tests::lanes_agree!(testarm_tree, checked, frame_poses(q));
+        dyngen_tests::lanes_agree!(testarm_tree, checked, frame_jacobians(q));
+        // The nalgebra wrappers give the same frames.
+        let wrapped = testarm_tree::na::frame_jacobians(&dyngen_tests::nalgebra::SVector::from(q[0]));
+        for (f, j) in wrapped.iter().zip(testarm_tree::frame_jacobians(&q[0])) {
+            assert!((0..6).all(|r| (0..N).all(|c| f[(r, c)] == j[r][c])));
+        }
         let q32: [f32; N] = q[0].map(|v| v as f32);
         let d32 = testarm_tree_f32::mass_matrix(&q32);
         let d64 = testarm_tree::mass_matrix(&q32.map(f64::from));
@@ -161,7 +170,7 @@ fn testarm_tree_targets() {
             }
         }
     }
-    assert_eq!(checked.len(), 4);
+    assert_eq!(checked.len(), 6);
 }
 
 /// The test arm's chain (tip = link5) is the tree with the side finger welded: its functions
@@ -180,7 +189,7 @@ fn load(file: &str) -> dyngen::Robot {
         "testarm.urdf" => testarm_tree(),
         "allegro_right_hand.urdf" => {
             let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots").join(file);
-            let options = dyngen::UrdfOptions { strict_consistency: false, ..Default::default() };
+            let options = dyngen::UrdfOptions { strict_consistency: false, snap_tolerance: 0.0, ..Default::default() };
             dyngen::load_with(&path, file, &options).unwrap()
         }
         _ => test_robot(file),
@@ -201,7 +210,8 @@ fn numbers(v: &serde_json::Value) -> Vec<f64> {
 
 /// Pinocchio 4.1 on the same trees (`tests/fixtures/make_pinocchio_trees.py`): the joint order
 /// and parents, M, g, C qd, tau, qdd (ABA), K, P, the regressor's body columns, dtau/dx, dqdd/dx
-/// and M^-1, to 1e-10 relative (the derivatives 1e-9, as for chains). Pinocchio has no
+/// and M^-1, the leaves' frame poses and LOCAL_WORLD_ALIGNED Jacobians, to 1e-10 relative (the
+/// derivatives 1e-9, as for chains). Pinocchio has no
 /// friction: ours is compared less b(qd), as in tests/tests/pinocchio.rs.
 macro_rules! against_pinocchio {
     ($test:ident, $m:ident, $file:expr) => {
@@ -256,7 +266,13 @@ macro_rules! against_pinocchio {
                 let (aq, aqd, _) = $m::forward_dynamics_derivatives(&q, &v, &with_b);
                 close(&flat(&aq), "daba_dq", s, 1e-9);
                 close(&viscous(&aqd, -1.0, Some(&minv)), "daba_dv", s, 1e-9);
+                let poses: Vec<f64> = $m::frame_poses(&q).iter().flatten().flatten().copied().collect();
+                close(&poses, "frame_poses", s, TOL);
+                let jacobians: Vec<f64> = $m::frame_jacobians(&q).iter().flatten().flatten().copied().collect();
+                close(&jacobians, "frame_jacobians", s, TOL);
             }
+            let frames: Vec<&str> = robot["frames"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
+            assert_eq!(frames, $m::FRAMES.to_vec(), "the leaves' links, in joint order");
             let parents: Vec<Option<usize>> = robot["parents"]
                 .as_array()
                 .unwrap()

@@ -191,7 +191,7 @@ fn unlift(shape: Shape, x: TokenStream) -> TokenStream {
         Shape::Scalar => quote!(#x.0),
         Shape::Vector(_) => quote!(#x.map(|v| v.0)),
         Shape::Matrix(..) => quote!(#x.map(|row| row.map(|v| v.0))),
-        Shape::Tensor3 => quote!(#x.map(|m| m.map(|row| row.map(|v| v.0)))),
+        Shape::Array3(..) => quote!(#x.map(|m| m.map(|row| row.map(|v| v.0)))),
         Shape::Tuple(parts) => {
             let names: Vec<_> = (0..parts.len()).map(|k| format_ident!("x{k}")).collect();
             let values = parts.iter().zip(&names).map(|(p, n)| unlift(*p, quote!(#n)));

@@ -18,6 +18,18 @@ pub fn constants(robot_name: &str, names: &[String]) -> TokenStream {
     }
 }
 
+/// `NFRAMES` and `FRAMES`: the frames `frame_poses` and `frame_jacobians` give.
+pub fn frame_constants(names: &[String]) -> TokenStream {
+    let n = Literal::usize_unsuffixed(names.len());
+    quote! {
+        /// The number of named frames.
+        pub const NFRAMES: usize = #n;
+        /// The named frames (links of the robot file), in the order `frame_poses` and
+        /// `frame_jacobians` give them.
+        pub const FRAMES: [&str; NFRAMES] = [#(#names),*];
+    }
+}
+
 /// The standard parameters (names and this robot's values) and the base parameters' names.
 pub fn parameter_constants(standard: &[(String, f64)], base: &[String], scalar: Scalar) -> TokenStream {
     let real = scalar.ty();

@@ -4,7 +4,7 @@
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
-use super::outputs::{Body, Dim, Form, Needs, OUTPUTS, Output, Shape, Sizes, TypeNames, Which, parameters, rust_type};
+use super::outputs::{Body, Form, Needs, OUTPUTS, Output, Shape, Sizes, TypeNames, Which, parameters, rust_type};
 use super::{FnStats, Module, Options, Scalar, batch, header, integrators, nalgebra, program, rust};
 use crate::lagrange::Model;
 
@@ -26,9 +26,8 @@ fn nest(shape: Shape, sizes: &Sizes, flat: &mut std::vec::IntoIter<TokenStream>)
                 .collect();
             quote!([#(#rows),*])
         }
-        Shape::Tensor3 => {
-            let planes: Vec<TokenStream> =
-                (0..sizes.dof).map(|_| nest(Shape::Matrix(Dim::Dof, Dim::Dof), sizes, flat)).collect();
+        Shape::Array3(p, r, c) => {
+            let planes: Vec<TokenStream> = (0..sizes.of(p)).map(|_| nest(Shape::Matrix(r, c), sizes, flat)).collect();
             quote!([#(#planes),*])
         }
         Shape::Tuple(parts) => {
@@ -44,6 +43,7 @@ fn nest(shape: Shape, sizes: &Sizes, flat: &mut std::vec::IntoIter<TokenStream>)
 pub fn present(model: &Model, options: &Options) -> Vec<&'static Output> {
     let motors = model.description.motors.is_some();
     let chain = model.topology().is_chain();
+    let frames = !model.description.frame_names.is_empty();
     OUTPUTS
         .iter()
         .filter(|o| match o.needs {
@@ -52,6 +52,7 @@ pub fn present(model: &Model, options: &Options) -> Vec<&'static Output> {
             Needs::Identification => options.identification,
             Needs::Derivatives => options.derivatives,
             Needs::Chain => chain,
+            Needs::Frames => frames,
         })
         .collect()
 }
@@ -78,7 +79,10 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
     let desc = model.description.clone();
     let scalar = options.scalar;
     let mut tokens = header::constants(&desc.name, &desc.joint_names);
-    let mut sizes = Sizes { dof: model.dof, params: desc.standard.len(), base: 0 };
+    let mut sizes = Sizes { dof: model.dof, params: desc.standard.len(), base: 0, frames: desc.frame_names.len() };
+    if !desc.frame_names.is_empty() {
+        tokens.extend(header::frame_constants(&desc.frame_names));
+    }
     if options.identification {
         let base = model.base_parameters();
         let base_names: Vec<String> = base.params.iter().map(|b| b.name.clone()).collect();

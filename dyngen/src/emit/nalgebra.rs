@@ -21,7 +21,13 @@ fn convert(shape: Shape, x: TokenStream, n: &TypeNames) -> (TokenStream, TokenSt
             let ty = quote!(::nalgebra::SMatrix<#r, #rows, #c>);
             (ty, quote!({ let m = #x; ::nalgebra::SMatrix::<#r, #rows, #c>::from_fn(|i, j| m[i][j]) }))
         }
-        Shape::Tensor3 => (quote!([Matrix; DOF]), quote!(#x.map(mat))),
+        Shape::Array3(Dim::Dof, Dim::Dof, Dim::Dof) => (quote!([Matrix; DOF]), quote!(#x.map(mat))),
+        Shape::Array3(p, rows, c) => {
+            let (p, rows, c) = (n.dim(p), n.dim(rows), n.dim(c));
+            let ty = quote!(::nalgebra::SMatrix<#r, #rows, #c>);
+            let each = quote!(|m| ::nalgebra::SMatrix::<#r, #rows, #c>::from_fn(|i, j| m[i][j]));
+            (quote!([#ty; #p]), quote!(#x.map(#each)))
+        }
         Shape::Tuple(parts) => {
             let names: Vec<_> = (0..parts.len()).map(|k| format_ident!("x{k}")).collect();
             let (types, values): (Vec<_>, Vec<_>) =
@@ -58,7 +64,7 @@ pub fn items(outputs: &[&Output], types: &TypeNames) -> TokenStream {
         });
         let (ret, value) = convert(o.shape, quote!(super::#name(#(#call_args),*)), types);
         let doc = match o.shape {
-            Shape::Tensor3 => format!(" See [`super::{}`]: element `k` is the matrix `[i][j]` of index k.", o.name),
+            Shape::Array3(..) => format!(" See [`super::{}`]: element `k` is the matrix `[i][j]` of index k.", o.name),
             _ => format!(" See [`super::{}`].", o.name),
         };
         quote! {

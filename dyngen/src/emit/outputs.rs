@@ -88,6 +88,8 @@ pub enum Dim {
     Fixed(usize),
     /// The state `(q, qd)`: `2 DOF`, written as a literal.
     State,
+    /// The number of named frames, `NFRAMES`.
+    Frames,
 }
 
 /// The sizes the dimensions stand for in one module.
@@ -99,6 +101,8 @@ pub struct Sizes {
     pub params: usize,
     /// Base parameters.
     pub base: usize,
+    /// Named frames.
+    pub frames: usize,
 }
 
 impl Sizes {
@@ -108,6 +112,7 @@ impl Sizes {
             Dim::Dof => self.dof,
             Dim::Params => self.params,
             Dim::Base => self.base,
+            Dim::Frames => self.frames,
             Dim::Fixed(n) => n,
             Dim::State => 2 * self.dof,
         }
@@ -127,6 +132,8 @@ pub struct TypeNames {
     pub base: TokenStream,
     /// For [`Dim::State`].
     pub state: TokenStream,
+    /// For [`Dim::Frames`].
+    pub frames: TokenStream,
     /// The type of one entry.
     pub real: TokenStream,
 }
@@ -135,7 +142,14 @@ impl TypeNames {
     /// The module's constants, with entries of type `real`; the state's size as a literal.
     pub fn module(real: TokenStream, sizes: &Sizes) -> TypeNames {
         let state = proc_macro2::Literal::usize_unsuffixed(2 * sizes.dof);
-        TypeNames { dof: quote!(DOF), params: quote!(NPARAMS), base: quote!(NBASE), state: quote!(#state), real }
+        TypeNames {
+            dof: quote!(DOF),
+            params: quote!(NPARAMS),
+            base: quote!(NBASE),
+            state: quote!(#state),
+            frames: quote!(NFRAMES),
+            real,
+        }
     }
 
     /// The dimension as a type-level length.
@@ -145,6 +159,7 @@ impl TypeNames {
             Dim::Params => self.params.clone(),
             Dim::Base => self.base.clone(),
             Dim::State => self.state.clone(),
+            Dim::Frames => self.frames.clone(),
             Dim::Fixed(k) => {
                 let k = proc_macro2::Literal::usize_unsuffixed(k);
                 quote!(#k)
@@ -162,8 +177,8 @@ pub enum Shape {
     Vector(Dim),
     /// `[[f64; cols]; rows]`, as `Matrix(rows, cols)`.
     Matrix(Dim, Dim),
-    /// `[[[f64; DOF]; DOF]; DOF]`.
-    Tensor3,
+    /// `[[[f64; cols]; rows]; planes]`, as `Array3(planes, rows, cols)`.
+    Array3(Dim, Dim, Dim),
     /// A tuple of shapes, such as the `(q, qd)` an integrator returns.
     Tuple(&'static [Shape]),
 }
@@ -175,7 +190,7 @@ impl Shape {
             Shape::Scalar => false,
             Shape::Vector(n) => n == d,
             Shape::Matrix(r, c) => r == d || c == d,
-            Shape::Tensor3 => d == Dim::Dof,
+            Shape::Array3(p, r, c) => p == d || r == d || c == d,
             Shape::Tuple(parts) => parts.iter().any(|p| p.has(d)),
         }
     }
@@ -186,7 +201,7 @@ impl Shape {
             Shape::Scalar => 1,
             Shape::Vector(n) => s.of(n),
             Shape::Matrix(r, c) => s.of(r) * s.of(c),
-            Shape::Tensor3 => s.dof * s.dof * s.dof,
+            Shape::Array3(p, r, c) => s.of(p) * s.of(r) * s.of(c),
             Shape::Tuple(parts) => parts.iter().map(|p| p.len(s)).sum(),
         }
     }
@@ -229,6 +244,8 @@ pub enum Needs {
     Derivatives,
     /// When the joints form one chain, which has one tip.
     Chain,
+    /// When the robot names frames (a tree's leaves).
+    Frames,
 }
 
 /// One emitted function.
@@ -289,7 +306,7 @@ pub const OUTPUTS: &[Output] = &[
         name: "christoffel",
         doc: "The Christoffel symbols of the first kind, `[k][i][j]` = c_kij = (dd_kj/dq_i + dd_ki/dq_j - dd_ij/dq_k) / 2.",
         args: Q,
-        shape: Shape::Tensor3,
+        shape: Shape::Array3(Dim::Dof, Dim::Dof, Dim::Dof),
         // Differentiating D is cheapest where D's entries are small; the spatial form, where the
         // geometry is general.
         body: Body::Graph(|m| {
@@ -407,6 +424,30 @@ pub const OUTPUTS: &[Output] = &[
             vec![form("frames", flat(m.jacobian())), form("recursive frames", flat(m.jacobian_recursive()))]
         }),
         needs: Needs::Chain,
+        model: Which::Baked,
+    },
+    Output {
+        name: "frame_poses",
+        doc: "The homogeneous transform of each frame of `FRAMES` in the base frame, `[frame][row][col]`.",
+        args: Q,
+        shape: Shape::Array3(Dim::Frames, Dim::Fixed(4), Dim::Fixed(4)),
+        body: Body::Graph(|m| {
+            let rows = |ts: Vec<[[Id; 4]; 4]>| ts.into_iter().flatten().flatten().collect();
+            vec![form("frames", rows(m.frame_poses())), form("recursive frames", rows(m.frame_poses_recursive()))]
+        }),
+        needs: Needs::Frames,
+        model: Which::Baked,
+    },
+    Output {
+        name: "frame_jacobians",
+        doc: "The geometric Jacobian of each frame of `FRAMES` at its origin, `[frame][row][joint]` with rows [vx, vy, vz, wx, wy, wz] in base-frame axes (Pinocchio's LOCAL_WORLD_ALIGNED); the columns of joints that do not move the frame are zero.",
+        args: Q,
+        shape: Shape::Array3(Dim::Frames, Dim::Fixed(6), Dim::Dof),
+        body: Body::Graph(|m| {
+            let all = |js: Vec<Vec<Vec<Id>>>| js.into_iter().flatten().flatten().collect();
+            vec![form("frames", all(m.frame_jacobians())), form("recursive frames", all(m.frame_jacobians_recursive()))]
+        }),
+        needs: Needs::Frames,
         model: Which::Baked,
     },
     Output {
@@ -640,9 +681,9 @@ pub fn rust_type(shape: Shape, n: &TypeNames) -> TokenStream {
             let (rows, c) = (n.dim(rows), n.dim(c));
             quote!([[#r; #c]; #rows])
         }
-        Shape::Tensor3 => {
-            let d = &n.dof;
-            quote!([[[#r; #d]; #d]; #d])
+        Shape::Array3(p, rows, c) => {
+            let (p, rows, c) = (n.dim(p), n.dim(rows), n.dim(c));
+            quote!([[[#r; #c]; #rows]; #p])
         }
         Shape::Tuple(parts) => {
             let parts = parts.iter().map(|p| rust_type(*p, n));
@@ -681,6 +722,7 @@ fn dim_text(d: Dim) -> String {
         Dim::Base => "NBASE".to_string(),
         Dim::Fixed(k) => k.to_string(),
         Dim::State => "2 * DOF".to_string(),
+        Dim::Frames => "NFRAMES".to_string(),
     }
 }
 
@@ -690,7 +732,7 @@ pub fn type_text(shape: Shape) -> String {
         Shape::Scalar => "f64".into(),
         Shape::Vector(d) => format!("[f64; {}]", dim_text(d)),
         Shape::Matrix(r, c) => format!("[[f64; {}]; {}]", dim_text(c), dim_text(r)),
-        Shape::Tensor3 => "[[[f64; DOF]; DOF]; DOF]".into(),
+        Shape::Array3(p, r, c) => format!("[[[f64; {}]; {}]; {}]", dim_text(c), dim_text(r), dim_text(p)),
         Shape::Tuple(parts) => format!("({})", parts.iter().map(|p| type_text(*p)).collect::<Vec<_>>().join(", ")),
     }
 }

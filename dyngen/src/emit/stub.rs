@@ -17,6 +17,7 @@ pub fn stub(dof: Option<usize>, options: &Options) -> TokenStream {
     let standard: Vec<(String, f64)> =
         crate::lagrange::regressor::names(names.len()).into_iter().map(|n| (n, 0.0)).collect();
     tokens.extend(header::parameter_constants(&standard, &[], options.scalar));
+    tokens.extend(header::frame_constants(&[]));
     let real = options.scalar.ty();
     tokens.extend(functions(real.clone()));
     if let Some(lanes) = options.lanes {
@@ -40,7 +41,14 @@ fn functions(real: TokenStream) -> TokenStream {
     // The parameter counts are the stub's constants (14 DOF, and 0 base parameters): a const
     // generic that no argument fixes could not be inferred at the call.
     // The state's size is a second const generic `M`, for the functions whose results have it.
-    let n = TypeNames { dof: quote!(N), params: quote!(NPARAMS), base: quote!(NBASE), state: quote!(M), real };
+    let n = TypeNames {
+        dof: quote!(N),
+        params: quote!(NPARAMS),
+        base: quote!(NBASE),
+        state: quote!(M),
+        frames: quote!(NFRAMES),
+        real,
+    };
     let mut tokens = TokenStream::new();
     for o in OUTPUTS {
         let name = format_ident!("{}", o.name);

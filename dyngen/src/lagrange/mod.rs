@@ -65,6 +65,8 @@ pub struct Description {
     pub source: String,
     /// The joint names, base to tip.
     pub joint_names: Vec<String>,
+    /// The named frames' names (`FRAMES`), in the order `frame_poses` gives them.
+    pub frame_names: Vec<String>,
     /// Where each joint is written in its file, for messages.
     pub joint_locations: Vec<Option<(usize, usize)>>,
     /// Joint limits, where given (rad or m).
@@ -107,6 +109,8 @@ struct Input {
     gravity: [Id; 3],
     /// The tip frame in `F_{N-1}`: the last joint's `S` and the robot's tip offset.
     tip: SMat,
+    /// The named frames: each one's joint, and the frame in that joint's `F_k`.
+    frames: Vec<(usize, SMat)>,
     /// Each joint's `S_k`, ending in the link frame the standard parameters are written in.
     afters: Vec<crate::robot::Frame>,
 }
@@ -118,6 +122,10 @@ struct Built {
     chain_recursive: Option<Rc<Vec<SMat>>>,
     end_effector_pose: Option<SMat>,
     end_effector_pose_recursive: Option<SMat>,
+    frame_poses: Option<Vec<SMat>>,
+    frame_poses_recursive: Option<Vec<SMat>>,
+    frame_jacobians: Option<Vec<Matrix>>,
+    frame_jacobians_recursive: Option<Vec<Matrix>>,
     jacobian: Option<Matrix>,
     jacobian_recursive: Option<Matrix>,
     mass_matrix: Option<Matrix>,
@@ -203,6 +211,7 @@ impl Description {
             name: robot.name.clone(),
             source: robot.source.clone(),
             joint_names: joints.iter().map(|j| j.name.clone()).collect(),
+            frame_names: robot.frames.iter().map(|f| f.name.clone()).collect(),
             joint_locations: joints.iter().map(|j| j.location).collect(),
             limits: joints.iter().map(|j| j.limits).collect(),
             motors,
@@ -268,6 +277,11 @@ fn numeric_input(g: &mut Graph, robot: &Robot) -> Input {
         })
         .collect();
     let tip = kinematics::constant(g, &frame_mul(&joints[n - 1].after, &robot.tip));
+    let frames = robot
+        .frames
+        .iter()
+        .map(|f| (f.joint, kinematics::constant(g, &frame_mul(&joints[f.joint].after, &f.offset))))
+        .collect();
     Input {
         kinds: joints.iter().map(|j| j.kind).collect(),
         topology: robot.topology(),
@@ -279,6 +293,7 @@ fn numeric_input(g: &mut Graph, robot: &Robot) -> Input {
         coulomb: joints.iter().map(|j| j.coulomb().map(|c| g.constant(c))).collect(),
         gravity: robot.gravity.map(|v| g.constant(v)),
         tip,
+        frames,
         afters: joints.iter().map(|j| j.after).collect(),
     }
 }
@@ -413,6 +428,62 @@ impl Model {
             let (base, pose) = (m.chain_recursive(), m.end_effector_pose_recursive());
             let (kinds, support) = (&m.input.kinds, tip::tip_support(&m.input.topology));
             m.graph.in_mode(Mode::RECURSIVE, |g| tip::jacobian(g, kinds, &support, &base, &pose))
+        }
+    );
+
+    stage!(
+        /// Each named frame's pose in the base frame, `[row][column]` of its homogeneous
+        /// transform.
+        frame_poses -> Vec<SMat>,
+        |m| {
+            let f = m.frames();
+            let named = m.input.frames.clone();
+            named.iter().map(|(k, offset)| kinematics::mul(&mut m.graph, &f.base[*k], offset)).collect()
+        }
+    );
+
+    stage!(
+        /// The same poses on [`Model::chain_recursive`].
+        frame_poses_recursive -> Vec<SMat>,
+        |m| {
+            let base = m.chain_recursive();
+            let named = m.input.frames.clone();
+            m.graph.in_mode(Mode::RECURSIVE, |g| named.iter().map(|(k, offset)| kinematics::mul(g, &base[*k], offset)).collect())
+        }
+    );
+
+    stage!(
+        /// Each named frame's geometric Jacobian, `[row][joint]` as [`Model::jacobian`]'s: the
+        /// columns of the joints that do not support its body are zero.
+        frame_jacobians -> Vec<Matrix>,
+        |m| {
+            let (f, poses) = (m.frames(), m.frame_poses());
+            let named = m.input.frames.clone();
+            named
+                .iter()
+                .zip(&poses)
+                .map(|((k, _), pose)| {
+                    let support = m.input.topology.support(*k);
+                    tip::jacobian(&mut m.graph, &m.input.kinds, &support, &f.base, pose)
+                })
+                .collect()
+        }
+    );
+
+    stage!(
+        /// The same Jacobians on [`Model::chain_recursive`].
+        frame_jacobians_recursive -> Vec<Matrix>,
+        |m| {
+            let (base, poses) = (m.chain_recursive(), m.frame_poses_recursive());
+            let named = m.input.frames.clone();
+            let (kinds, topology) = (&m.input.kinds, &m.input.topology);
+            m.graph.in_mode(Mode::RECURSIVE, |g| {
+                named
+                    .iter()
+                    .zip(&poses)
+                    .map(|((k, _), pose)| tip::jacobian(g, kinds, &topology.support(*k), &base, pose))
+                    .collect()
+            })
         }
     );
 

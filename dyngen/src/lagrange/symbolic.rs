@@ -166,6 +166,8 @@ pub fn input(g: &mut Graph, robot: &Robot, params: &[Id]) -> Option<Input> {
         coulomb,
         gravity,
         tip,
+        // A DH table is a chain: it names no frames.
+        frames: Vec::new(),
         afters: robot.joints.iter().map(|j| j.after).collect(),
     })
 }

@@ -255,7 +255,19 @@ impl Joint {
     }
 }
 
-/// A validated serial robot.
+/// A named frame fixed to one body: a link of the URDF (its own frame), for `frame_poses` and
+/// `frame_jacobians`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NamedFrame {
+    /// The link's name.
+    pub name: String,
+    /// The joint that moves it (its body).
+    pub joint: usize,
+    /// The frame in that joint's link frame (the frame its `S` ends in).
+    pub offset: Frame,
+}
+
+/// A validated robot: a chain, or a tree of joints each hanging from its `parent`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Robot {
     /// The robot's name.
@@ -276,6 +288,9 @@ pub struct Robot {
     /// (the tip frame is `A_1 .. A_N`) and for a URDF chain without a tip (the child link of the
     /// last movable joint); for a URDF tip below it, the fixed offsets down to the tip link.
     pub tip: Frame,
+    /// The frames `frame_poses` and `frame_jacobians` give, in order: on a tree, the child link
+    /// of every joint with no joint below it; none on a chain.
+    pub frames: Vec<NamedFrame>,
     /// Warnings found while loading (relaxed checks, for example).
     pub warnings: Vec<Diagnostic>,
     /// Links welded to the chain at their joints' zero position, with how they were attached.

@@ -509,6 +509,7 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
         parameters,
         joints,
         tip: super::IDENTITY,
+        frames: Vec::new(),
         warnings: cx.warnings,
         welded: Vec::new(),
         snapped: Vec::new(),

@@ -9,7 +9,9 @@ mod read;
 use std::collections::BTreeMap;
 
 use super::validate::{self, Places};
-use super::{Frame, IDENTITY, Inertial, Joint, JointFriction, JointKind, Robot, UrdfOptions, combine, frame_mul};
+use super::{
+    Frame, IDENTITY, Inertial, Joint, JointFriction, JointKind, NamedFrame, Robot, UrdfOptions, combine, frame_mul,
+};
 use crate::error::{Collector, Error};
 use read::{Kind, Urdf};
 
@@ -114,6 +116,7 @@ pub fn parse_urdf(src: &str, file: &str, options: &UrdfOptions) -> Result<Robot,
         parameters: Vec::new(),
         joints: chain.joints,
         tip: chain.tip,
+        frames: chain.frames,
         warnings: cx.warnings,
         welded: chain.welded,
         snapped: chain.snapped,
@@ -145,6 +148,8 @@ struct Chain {
     joints: Vec<Joint>,
     /// The tip link's frame in the last body's frame.
     tip: Frame,
+    /// On a tree, the leaves' links.
+    frames: Vec<NamedFrame>,
     welded: Vec<String>,
     snapped: Vec<String>,
 }
@@ -419,7 +424,19 @@ impl<'u> Tree<'u> {
             .and_then(|t| self.link_index.get(t.as_str()))
             .filter(|&&l| body_of[l] == joints.len())
             .map_or(IDENTITY, |&l| in_body[l]);
-        Chain { joints, tip, welded, snapped }
+        // A tree's frames: the child link of each joint with no joint below it, in joint order.
+        let has_child: Vec<bool> = (0..joints.len()).map(|k| joints.iter().any(|j| j.parent == Some(k))).collect();
+        let is_chain = joints.iter().enumerate().all(|(k, j)| j.parent == k.checked_sub(1));
+        let frames = if is_chain {
+            Vec::new()
+        } else {
+            path.iter()
+                .enumerate()
+                .filter(|&(k, _)| !has_child[k])
+                .map(|(k, &j)| NamedFrame { name: urdf.joints[j].child.clone(), joint: k, offset: IDENTITY })
+                .collect()
+        };
+        Chain { joints, tip, frames, welded, snapped }
     }
 }
 
