@@ -20,6 +20,7 @@ fn table(identification: bool, motors: bool) -> BTreeSet<&'static str> {
             Needs::Identification => identification,
             Needs::Motors => motors,
             Needs::Derivatives | Needs::Chain => true,
+            Needs::Frames => false,
         })
         .map(|o| o.name)
         .collect()
