@@ -468,7 +468,15 @@ macro_rules! check_properties {
 /// Loads one of this crate's own robots, in `tests/robots/`.
 pub fn test_robot(file: &str) -> Robot {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots").join(file);
-    dyngen::load(&path, file).unwrap_or_else(|e| panic!("{e}"))
+    // The Allegro hand as tests/tests/trees.rs builds it: four of its links break the triangle
+    // inequality, and its thumb's 9e-10 rpy entries are kept as written.
+    let options = match file {
+        "allegro_right_hand.urdf" => {
+            dyngen::UrdfOptions { strict_consistency: false, snap_tolerance: 0.0, ..Default::default() }
+        }
+        _ => dyngen::UrdfOptions::default(),
+    };
+    dyngen::load_with(&path, file, &options).unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// The standard parameters of a robot as identification writes them, computed here from the

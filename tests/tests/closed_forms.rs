@@ -119,16 +119,35 @@ fn planar2_structure_follows_the_dependency_rule() {
     assert_eq!(c[1][1][1], g.zero());
 }
 
+/// The dependency rule, read off D's symbolic entries: on a chain `d_ij` depends only on
+/// `q_{min(i,j)+1} .. q_N`; on a tree only on the joints [`dyngen::robot::Topology::moves`]
+/// allows, and entries of joints on different branches are constant zeros.
 #[test]
 fn the_dependency_rule_holds_symbolically_for_every_robot() {
-    for file in ["puma560.toml", "stanford.toml", "planar2.toml"] {
-        let mut model = dyngen::Model::new(&robot(file));
+    let trees = [dyngen_tests::test_robot("tree14.urdf"), dyngen_tests::test_robot("allegro_right_hand.urdf")];
+    let robots = ["puma560.toml", "stanford.toml", "planar2.toml"].map(robot).into_iter().chain(trees);
+    for r in robots {
+        let t = r.topology();
+        let mut model = dyngen::Model::new(&r);
         let d = model.mass_matrix();
         for (i, row) in d.iter().enumerate() {
             for (j, &entry) in row.iter().enumerate() {
-                let allowed: u64 = (i.min(j) + 1..model.dof).map(|k| 1u64 << k).sum();
+                let allowed: u128 = (0..model.dof).filter(|&c| t.moves(i, j, c)).map(|k| 1u128 << k).sum();
+                if t.is_chain() {
+                    assert_eq!(allowed, (i.min(j) + 1..model.dof).map(|k| 1u128 << k).sum::<u128>());
+                }
                 let deps = model.graph.deps(entry);
-                assert_eq!(deps & !allowed, 0, "{file}: d_{}{} depends on {deps:b}", i + 1, j + 1);
+                assert_eq!(deps & !allowed, 0, "{}: d_{}{} depends on {deps:b}", r.name, i + 1, j + 1);
+                if !t.related(i, j) {
+                    assert_eq!(
+                        model.graph.as_const(entry),
+                        Some(0.0),
+                        "{}: d_{}{} is an exact zero",
+                        r.name,
+                        i + 1,
+                        j + 1
+                    );
+                }
             }
         }
     }

@@ -93,7 +93,9 @@ fn quarter_turns_leave_no_rounding_residue() {
 #[test]
 fn emitted_functions_state_their_cost_and_are_straight_line() {
     let text = dyngen::generate_file(&robot("puma560.toml"), &dyngen::Options::default()).unwrap();
-    let computed = dyngen::emit::function_names().count();
+    // A chain has every computed function of the table but the frame functions of trees.
+    let frames = dyngen::emit::OUTPUTS.iter().filter(|o| o.needs == dyngen::emit::outputs::Needs::Frames).count();
+    let computed = dyngen::emit::function_names().count() - frames;
     assert_eq!(text.matches("/// Cost: ").count(), computed, "every function states its op count");
     for banned in ["Vec", "Box", "alloc", "unsafe"] {
         assert!(!text.contains(banned), "emitted code contains `{banned}`");
@@ -216,6 +218,10 @@ fn identification_can_be_left_out() {
     for item in dyngen::emit::OUTPUTS {
         let def = format!("pub fn {}(", item.name);
         let identification = matches!(item.needs, dyngen::emit::outputs::Needs::Identification);
+        if item.needs == dyngen::emit::outputs::Needs::Frames {
+            assert!(!full.contains(&def), "a chain has no {}", item.name);
+            continue;
+        }
         assert!(full.contains(&def), "{} is in the full module", item.name);
         assert_eq!(!plain.contains(&def), identification, "{} in the module without identification", item.name);
     }
@@ -235,7 +241,7 @@ fn derivatives_can_be_left_out() {
     for item in dyngen::emit::OUTPUTS {
         let def = format!("pub fn {}(", item.name);
         let derivative = matches!(item.needs, dyngen::emit::outputs::Needs::Derivatives);
-        if matches!(item.needs, dyngen::emit::outputs::Needs::Motors) {
+        if matches!(item.needs, dyngen::emit::outputs::Needs::Motors | dyngen::emit::outputs::Needs::Frames) {
             continue;
         }
         assert!(full.contains(&def), "{} is in the full module", item.name);

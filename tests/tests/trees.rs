@@ -187,11 +187,6 @@ fn chain_cut_out_of_a_tree_is_unchanged() {
 fn load(file: &str) -> dyngen::Robot {
     match file {
         "testarm.urdf" => testarm_tree(),
-        "allegro_right_hand.urdf" => {
-            let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots").join(file);
-            let options = dyngen::UrdfOptions { strict_consistency: false, snap_tolerance: 0.0, ..Default::default() };
-            dyngen::load_with(&path, file, &options).unwrap()
-        }
         _ => test_robot(file),
     }
 }
