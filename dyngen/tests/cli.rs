@@ -359,8 +359,16 @@ fn dependency_sets_follow_the_rule_and_a_numerical_probe() {
     for (file, chain, macro_args) in ROBOTS {
         let json: serde_json::Value = serde_json::from_str(&run("stats", file, chain, &["--json"])).unwrap();
         let n = json["dof"].as_u64().unwrap() as usize;
-        assert_eq!(json["ops"].as_object().unwrap().len(), dyngen::emit::function_names().count(), "{file}");
-        for f in dyngen::emit::function_names() {
+        // These robots are chains: every computed function but a tree's frame functions.
+        let chain_functions: Vec<&str> = dyngen::emit::OUTPUTS
+            .iter()
+            .filter(|o| dyngen::emit::function_names().any(|f| f == o.name))
+            .filter(|o| o.needs != dyngen::emit::outputs::Needs::Frames)
+            .map(|o| o.name)
+            .collect();
+        assert_eq!(json["ops"].as_object().unwrap().len(), chain_functions.len(), "{file}");
+        assert_eq!(json["mass_matrix_zeros"], 0, "{file}: a chain has no branch-induced zeros");
+        for f in chain_functions {
             assert!(json["ops"][f]["mul"].is_u64(), "{file}: ops of {f}");
         }
         let robot = load(file, macro_args);
@@ -596,4 +604,28 @@ fn base_parameter_names_are_their_combinations() {
         assert_eq!(latex.matches("\\end{align*}").count(), 2, "{file}");
         assert_eq!(latex.matches("\\beta_{").count(), base.len(), "{file}");
     }
+}
+
+/// `stats` on a tree: each joint's parent, the branch-induced zeros counted and named, and the
+/// frame functions' costs.
+#[test]
+fn stats_of_a_tree_count_its_zeros() {
+    let json: serde_json::Value =
+        serde_json::from_str(&stdout(&["stats", "tests/robots/tree14.urdf", "--json"])).unwrap();
+    assert_eq!(json["parents"][1], 1, "aux2 hangs from aux1");
+    assert!(json["parents"][2].is_null(), "trunk1 hangs from the base");
+    // Of the 105 entries in the upper triangle of a 14-joint D, those of joints on different
+    // branches, counted from the topology.
+    let zeros = json["mass_matrix_zeros"].as_u64().unwrap();
+    let robot = dyngen::load(&root().join("tests/robots/tree14.urdf"), "tree14.urdf").unwrap();
+    let t = robot.topology();
+    let expected = (0..14).flat_map(|i| (i..14).map(move |j| (i, j))).filter(|&(i, j)| !t.related(i, j)).count();
+    assert_eq!(zeros as usize, expected);
+    assert!(zeros > 40, "{zeros}");
+    assert_eq!(json["mass_matrix_dependencies"]["1,3"], serde_json::json!([]));
+    assert!(json["ops"]["frame_jacobians"]["mul"].is_u64());
+    assert!(json["ops"].get("jacobian").is_none(), "no single tip on a tree");
+    let text = stdout(&["stats", "tests/robots/tree14.urdf"]);
+    assert!(text.contains(&format!("{zeros} of 105 entries of the upper triangle are branch-induced zeros")), "{text}");
+    assert!(text.contains("d1_3: zero (different branches)"), "{text}");
 }

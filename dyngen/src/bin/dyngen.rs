@@ -299,6 +299,19 @@ fn run(command: Command) -> Result<String, Failure> {
             let times = [("parse", parse_ms), ("model", ms(t0, t1)), ("emit", ms(t1, t2)), ("format", ms(t2, t3))];
             let deps = model.mass_matrix_dependencies(text::EXPANSION_CAP);
             let n = model.dof;
+            // Branch-induced zeros: d_ij of joints on different branches (none on a chain).
+            let topology = robot.topology();
+            let zeros =
+                (0..n).flat_map(|i| (i..n).map(move |j| (i, j))).filter(|&(i, j)| !topology.related(i, j)).count();
+            let describe = |i: usize, j: usize, js: &[usize]| -> String {
+                if !topology.related(i, j) {
+                    "zero (different branches)".into()
+                } else if js.is_empty() {
+                    "constant".into()
+                } else {
+                    js.iter().map(|k| format!("q{k}")).collect::<Vec<_>>().join(" ")
+                }
+            };
             let mut out = String::new();
             let joints = |mask: u128| (0..n).filter(|k| mask & (1 << k) != 0).map(|k| k + 1).collect::<Vec<_>>();
             if json {
@@ -321,6 +334,8 @@ fn run(command: Command) -> Result<String, Failure> {
                     times.iter().map(|(k, v)| (k.to_string(), serde_json::json!(v))).collect();
                 let doc = serde_json::json!({
                     "dof": n,
+                    "parents": robot.joints.iter().map(|j| j.parent.map(|p| p + 1)).collect::<Vec<_>>(),
+                    "mass_matrix_zeros": zeros,
                     "ops": ops,
                     "generation_ms": times,
                     "lines": text.lines().count(),
@@ -353,17 +368,24 @@ fn run(command: Command) -> Result<String, Failure> {
                     );
                 }
                 out.push('\n');
-                let _ = writeln!(out, "mass matrix dependencies (d_ij = f(q_min(i,j)+1 .. q_N)):");
+                if topology.is_chain() {
+                    let _ = writeln!(out, "mass matrix dependencies (d_ij = f(q_min(i,j)+1 .. q_N)):");
+                } else {
+                    let _ = writeln!(
+                        out,
+                        "mass matrix dependencies (a tree: d_ij = 0 off a common path, else f(joints below the upper one, on or below the lower one's path)); {zeros} of {} entries of the upper triangle are branch-induced zeros:",
+                        n * (n + 1) / 2
+                    );
+                }
                 for i in 0..n {
                     for j in i..n {
-                        let js: Vec<String> = joints(deps[i][j]).iter().map(|k| format!("q{k}")).collect();
                         let _ = writeln!(
                             out,
                             "  d{}{}{}: {}",
                             i + 1,
                             if n >= 10 { "_" } else { "" },
                             j + 1,
-                            if js.is_empty() { "constant".into() } else { js.join(" ") }
+                            describe(i, j, &joints(deps[i][j]))
                         );
                     }
                 }
