@@ -284,11 +284,11 @@ impl Rng {
     pub fn vec(&mut self, n: usize, lo: f64, hi: f64) -> Vec<f64> {
         (0..n).map(|_| self.uniform(lo, hi)).collect()
     }
-    /// Positions within the joint limits where given, else in [-pi, pi].
+    /// Positions of the independent joints (the coordinates: mimic joints follow theirs) within
+    /// the joint limits where given, else in [-pi, pi].
     pub fn positions(&mut self, robot: &Robot) -> Vec<f64> {
         robot
-            .joints
-            .iter()
+            .independent()
             .map(|j| match j.limits {
                 Some([lo, hi]) => self.uniform(lo, hi),
                 None => match j.kind {

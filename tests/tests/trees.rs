@@ -15,6 +15,16 @@ mod testarm_tree {
 mod testarm_tree_f32 {
     dyngen_macros::dynamics!("../robots/testarm.urdf", scalar = "f32", std = false);
 }
+// The Panda with its fingers, the second coupled to the first by <mimic> (8 coordinates, 9
+// joints), and Baxter from example-robot-data (two arms, a head, two grippers whose right
+// fingers mimic the left ones with multiplier -1: 17 coordinates, 19 joints).
+mod panda_tree {
+    dyngen_macros::dynamics!("../robots/panda.urdf");
+}
+mod baxter {
+    dyngen_macros::dynamics!("robots/baxter.urdf");
+}
+
 // The Allegro hand from example-robot-data: four fingers on a palm. Four of its links break the
 // triangle inequality (Pinocchio does not check), hence "warn"; its thumb's rpy writes zeros as
 // 9e-10, which the default tolerance snaps (moving the thumb tip by 1e-10 m), hence 0 for the
@@ -23,9 +33,14 @@ mod allegro {
     dyngen_macros::dynamics!("robots/allegro_right_hand.urdf", physical_consistency = "warn", snap_tolerance = 0.0);
 }
 
+/// A URDF of robots/ as a whole tree (no tip).
+fn whole(file: &str) -> dyngen::Robot {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots").join(file);
+    dyngen::load_with(&path, file, &dyngen::UrdfOptions::default()).unwrap()
+}
+
 fn testarm_tree() -> dyngen::Robot {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots/testarm.urdf");
-    dyngen::load_with(&path, "testarm.urdf", &dyngen::UrdfOptions::default()).unwrap()
+    whole("testarm.urdf")
 }
 
 #[test]
@@ -186,7 +201,7 @@ fn chain_cut_out_of_a_tree_is_unchanged() {
 /// A tree of the fixture, as the macro reads it.
 fn load(file: &str) -> dyngen::Robot {
     match file {
-        "testarm.urdf" => testarm_tree(),
+        "testarm.urdf" | "panda.urdf" => whole(file),
         _ => test_robot(file),
     }
 }
@@ -228,7 +243,13 @@ macro_rules! against_pinocchio {
                 let e = dyngen_tests::rel_err(ours, &theirs, FLOOR);
                 assert!(e < tol, "{key} of {}: relative error {e:e}", $file);
             };
-            let fv: [f64; N] = std::array::from_fn(|i| $m::PARAMS[10 * N + 4 * i + 1]);
+            // Each coordinate's viscous coefficient, mimic joints' included: b_i(2 e_i) - b_i(e_i).
+            let fv: [f64; N] = std::array::from_fn(|i| {
+                let unit = |x: f64| -> [f64; N] { std::array::from_fn(|k| if k == i { x } else { 0.0 }) };
+                $m::friction(&unit(2.0))[i] - $m::friction(&unit(1.0))[i]
+            });
+            // Ten regressor columns per body: mimic joints are bodies too.
+            let bodies = $m::NPARAMS / 14;
             for s in states {
                 let (q, v, a) = (arr(&s["q"]), arr(&s["v"]), arr(&s["a"]));
                 close(&flat(&$m::mass_matrix(&q)), "M", s, TOL);
@@ -242,7 +263,8 @@ macro_rules! against_pinocchio {
                 close(&$m::forward_dynamics(&q, &v, &with_b), "aba", s, TOL);
                 close(&[$m::kinetic_energy(&q, &v)], "kinetic", s, TOL);
                 close(&[$m::potential_energy(&q)], "potential", s, TOL);
-                let reg: Vec<f64> = $m::regressor(&q, &v, &a).iter().flat_map(|row| row[..10 * N].to_vec()).collect();
+                let reg: Vec<f64> =
+                    $m::regressor(&q, &v, &a).iter().flat_map(|row| row[..10 * bodies].to_vec()).collect();
                 close(&reg, "regressor", s, TOL);
                 let (dq, dqd) = $m::inverse_dynamics_derivatives(&q, &v, &a);
                 close(&flat(&dq), "dtau_dq", s, 1e-9);
@@ -283,3 +305,19 @@ macro_rules! against_pinocchio {
 against_pinocchio!(tree14_matches_pinocchio, tree14, "tree14.urdf");
 against_pinocchio!(testarm_tree_matches_pinocchio, testarm_tree, "testarm.urdf");
 against_pinocchio!(allegro_matches_pinocchio, allegro, "allegro_right_hand.urdf");
+against_pinocchio!(panda_tree_matches_pinocchio, panda_tree, "panda.urdf");
+against_pinocchio!(baxter_matches_pinocchio, baxter, "baxter.urdf");
+
+/// A mimic joint is a body but not a coordinate: the Panda's eight coordinates move nine joints,
+/// and its second finger follows the first.
+#[test]
+fn mimic_joints_follow_their_primary() {
+    assert_eq!(panda_tree::DOF, 8);
+    assert_eq!(*panda_tree::JOINT_NAMES.last().unwrap(), "panda_finger_joint1");
+    assert_eq!(panda_tree::NPARAMS, 14 * 9, "parameters per body, the mimic finger's included");
+    dyngen_tests::check_properties!(panda_tree, whole("panda.urdf"), 5);
+    let checks = std::thread::Builder::new().stack_size(64 << 20).spawn(|| {
+        dyngen_tests::check_derivatives!(panda_tree, whole("panda.urdf"), 2);
+    });
+    checks.unwrap().join().unwrap();
+}

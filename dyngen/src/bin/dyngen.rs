@@ -486,7 +486,10 @@ fn summary(robot: &Robot) -> String {
         None => "URDF chain",
     };
     let gravity: Vec<String> = robot.gravity.iter().map(|g| text::number(*g, 6)).collect();
-    s += &format!("robot `{}`: {} joints, {conv}, gravity [{}]\n", robot.name, robot.dof(), gravity.join(", "));
+    let mimics = robot.joints.len() - robot.dof();
+    let coupled = if mimics > 0 { format!(" (and {mimics} mimic joints that follow them)") } else { String::new() };
+    s +=
+        &format!("robot `{}`: {} joints{coupled}, {conv}, gravity [{}]\n", robot.name, robot.dof(), gravity.join(", "));
     // A tree's rows name the joint each hangs from; the columns fit the longest name.
     let width = robot.joints.iter().map(|j| j.name.len()).max().unwrap_or(0).max(12);
     let parent_of = |j: &dyngen::robot::Joint| -> String {
@@ -513,7 +516,9 @@ fn summary(robot: &Robot) -> String {
             JointKind::Prismatic => format!("[{lo} m, {hi} m]"),
         });
         let a = &j.actuator;
-        let act = if a.reflected_inertia() == 0.0 && !a.has_friction() {
+        let act = if let Some(m) = j.mimic {
+            format!("mimics {} (x {})", robot.joints[m.primary].name, text::number(m.multiplier, 6))
+        } else if a.reflected_inertia() == 0.0 && !a.has_friction() {
             "-".to_string()
         } else {
             format!(

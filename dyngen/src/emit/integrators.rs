@@ -93,7 +93,7 @@ pub fn forward_dynamics_voltage(r: &TokenStream) -> TokenStream {
     }
 }
 
-/// The last body's ten parameters `[m, m c, I about the origin]` plus the payload's, by the
+/// The last body's (the last joint's, mimic joints included) ten parameters `[m, m c, I about the origin]` plus the payload's, by the
 /// parallel-axis theorem: `I_o += I_c + m (|c|^2 1 - c c^T)`.
 pub fn add_payload(_: &TokenStream) -> TokenStream {
     quote! {
@@ -103,7 +103,8 @@ pub fn add_payload(_: &TokenStream) -> TokenStream {
         // expression for every entry type.
         let io = |a: usize, b: usize| ic[a][b] + m * (cc * (if a == b { 1.0 } else { 0.0 }) - c[a] * c[b]);
         let add = [m, m * c[0], m * c[1], m * c[2], io(0, 0), io(0, 1), io(1, 1), io(0, 2), io(1, 2), io(2, 2)];
-        let last = 10 * (DOF - 1);
+        // Fourteen parameters per body: ten, then four of its joint's.
+        let last = 10 * (NPARAMS / 14 - 1);
         ::core::array::from_fn(|k| if (last..last + 10).contains(&k) { p[k] + add[k - last] } else { p[k] })
     }
 }

@@ -30,15 +30,15 @@ use crate::robot::Topology;
 use crate::sym::{Graph, Id, Mode};
 
 /// `c_kij = (dd_kj/dq_i + dd_ki/dq_j - dd_ij/dq_k) / 2`, indexed `[k][i][j]`, with the
-/// dependency rule ([`Topology::moves`]; `c <= min(a, b)` on a chain): the derivatives it makes
-/// zero are never formed. Built keeping each derivative and sum as one operand, which measured
+/// dependency rule of `topology` ([`Topology::moves`]; `c <= min(a, b)` on a chain): the
+/// derivatives it makes zero are never formed (without a topology, the graph finds them). Built keeping each derivative and sum as one operand, which measured
 /// 20-40 % fewer multiplications than the canonical form in the symbols and C.
-pub fn christoffel(g: &mut Graph, topology: &Topology, d: &Matrix) -> Tensor {
+pub fn christoffel(g: &mut Graph, topology: Option<&Topology>, d: &Matrix) -> Tensor {
     g.in_mode(Mode::RECURSIVE, |g| {
         let n = d.len();
         let zero = g.zero();
         let dd = |g: &mut Graph, a: usize, b: usize, c: usize| -> Id {
-            if topology.moves(a, b, c) { g.diff(d[a][b], c as u8) } else { g.zero() }
+            if topology.is_none_or(|t| t.moves(a, b, c)) { g.diff(d[a][b], c as u8) } else { g.zero() }
         };
         let mut c = vec![vec![vec![zero; n]; n]; n];
         for k in 0..n {

@@ -25,13 +25,20 @@ impl Frames {
     }
 }
 
-/// Builds the frames from the constant links `C_k` (`C_k = S_λ(k) P_k`, `P_k` on the base)
-/// and the joint kinds, in the graph's current mode.
-pub fn frames(g: &mut Graph, kinds: &[JointKind], topology: &Topology, links: &[SMat]) -> Frames {
+/// Builds the frames from the constant links `C_k` (`C_k = S_λ(k) P_k`, `P_k` on the base),
+/// the joint kinds and the coordinate each joint moves with, in the graph's current mode.
+pub fn frames(
+    g: &mut Graph,
+    kinds: &[JointKind],
+    topology: &Topology,
+    coupling: &[(usize, f64)],
+    links: &[SMat],
+) -> Frames {
     let n = kinds.len();
     let steps: Vec<SMat> = (0..n)
         .map(|k| {
-            let m = kinematics::motion(g, kinds[k], k as u8);
+            let (coordinate, multiplier) = coupling[k];
+            let m = kinematics::motion(g, kinds[k], coordinate as u8, multiplier);
             kinematics::mul(g, &links[k], &m)
         })
         .collect();

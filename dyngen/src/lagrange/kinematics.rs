@@ -12,18 +12,21 @@ pub fn constant(g: &mut Graph, f: &Frame) -> SMat {
     f.map(|row| row.map(|v| g.constant(v)))
 }
 
-/// The motion of joint j: Rz(q_j + offset) through its sin/cos atoms, or Tz(q_j).
-pub fn motion(g: &mut Graph, kind: JointKind, j: u8) -> SMat {
+/// The motion of a joint moving with coordinate j times `multiplier` (1 but for a mimic
+/// joint): Rz(±(q_j + offset)) through j's sin/cos atoms (a revolute multiplier is ±1), or
+/// Tz(multiplier q_j).
+pub fn motion(g: &mut Graph, kind: JointKind, j: u8, multiplier: f64) -> SMat {
     let (z, o) = (g.zero(), g.one());
     match kind {
         JointKind::Revolute => {
             let c = g.var(Var::Cos(j));
             let s = g.var(Var::Sin(j));
-            let ms = g.neg(s);
+            let (s, ms) = if multiplier < 0.0 { (g.neg(s), s) } else { (s, g.neg(s)) };
             [[c, ms, z, z], [s, c, z, z], [z, z, o, z], [z, z, z, o]]
         }
         JointKind::Prismatic => {
             let q = g.var(Var::Q(j));
+            let q = if multiplier == 1.0 { q } else { g.scale(q, multiplier) };
             [[o, z, z, z], [z, o, z, z], [z, z, o, q], [z, z, z, o]]
         }
     }

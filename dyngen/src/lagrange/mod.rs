@@ -90,8 +90,11 @@ pub struct Description {
 #[derive(Clone, Debug)]
 struct Input {
     kinds: Vec<JointKind>,
-    /// Which joint each joint hangs from.
+    /// Which joint each joint hangs from. Joints here are the tree's bodies: a mimic joint is
+    /// one, though not a coordinate.
     topology: Topology,
+    /// Each joint's coordinate and multiplier ([`Robot::coupling`]).
+    coupling: Vec<(usize, f64)>,
     /// `C_k = S_λ(k) P_k` (`P_k` for a joint on the base): the constant transforms from the
     /// parent's motion to each joint's.
     links: Vec<SMat>,
@@ -141,6 +144,7 @@ struct Built {
     gravity: Option<Vec<Id>>,
     gravity_rne: Option<Vec<Id>>,
     friction: Option<Vec<Id>>,
+    friction_at_joints: Option<Vec<Id>>,
     inverse_dynamics: Option<Vec<Id>>,
     inverse_dynamics_lagrange: Option<Vec<Id>>,
     nonlinear: Option<Vec<Id>>,
@@ -195,9 +199,8 @@ macro_rules! stage {
 
 impl Description {
     fn of(robot: &Robot) -> Description {
-        let joints = &robot.joints;
-        let motors = joints
-            .iter()
+        let motors = robot
+            .independent()
             .map(|j| {
                 let (n, m) = (j.actuator.gear_ratio, j.actuator.motor?);
                 Some(MotorConstants {
@@ -210,14 +213,14 @@ impl Description {
         Description {
             name: robot.name.clone(),
             source: robot.source.clone(),
-            joint_names: joints.iter().map(|j| j.name.clone()).collect(),
+            joint_names: robot.independent().map(|j| j.name.clone()).collect(),
             frame_names: robot.frames.iter().map(|f| f.name.clone()).collect(),
-            joint_locations: joints.iter().map(|j| j.location).collect(),
-            limits: joints.iter().map(|j| j.limits).collect(),
+            joint_locations: robot.independent().map(|j| j.location).collect(),
+            limits: robot.independent().map(|j| j.limits).collect(),
             motors,
             parameters: robot.parameters.iter().map(|p| (p.name.clone(), p.value)).collect(),
             symbolic: false,
-            standard: regressor::names(robot.dof()).into_iter().zip(regressor::values(robot)).collect(),
+            standard: regressor::names(robot.joints.len()).into_iter().zip(regressor::values(robot)).collect(),
             lengths: lengths(robot),
         }
     }
@@ -243,7 +246,8 @@ fn lengths(robot: &Robot) -> Vec<(String, f64)> {
 
 /// The input of a numeric model: the robot's numbers as constants.
 fn numeric_input(g: &mut Graph, robot: &Robot) -> Input {
-    let n = robot.dof();
+    // Per joint of the tree, mimic joints included.
+    let n = robot.joints.len();
     let joints = &robot.joints;
     let links = (0..n)
         .map(|k| {
@@ -285,6 +289,7 @@ fn numeric_input(g: &mut Graph, robot: &Robot) -> Input {
     Input {
         kinds: joints.iter().map(|j| j.kind).collect(),
         topology: robot.topology(),
+        coupling: robot.coupling(),
         links,
         pseudo,
         moment,
@@ -302,7 +307,7 @@ fn numeric_input(g: &mut Graph, robot: &Robot) -> Input {
 /// actuator value replaced by its standard parameter's symbol.
 fn runtime_input(g: &mut Graph, robot: &Robot) -> Input {
     let mut input = numeric_input(g, robot);
-    let n = robot.dof();
+    let n = robot.joints.len();
     input.pseudo = regressor::symbolic_pseudo(g, robot);
     input.moment = input.pseudo.iter().map(|p| std::array::from_fn(|r| p.0[r][3])).collect();
     for i in 0..n {
@@ -318,10 +323,10 @@ impl Model {
     /// The model of a robot, with nothing built yet. Every value is a number: this is the
     /// model that is emitted.
     pub fn new(robot: &Robot) -> Model {
-        let mut graph = Graph::new(robot.joints.iter().map(|j| j.angle_offset).collect());
+        let mut graph = Graph::new(robot.independent().map(|j| j.angle_offset).collect());
         let input = numeric_input(&mut graph, robot);
         let description = Description::of(robot);
-        let mut runtime_graph = Graph::new(robot.joints.iter().map(|j| j.angle_offset).collect());
+        let mut runtime_graph = Graph::new(robot.independent().map(|j| j.angle_offset).collect());
         let runtime_input = runtime_input(&mut runtime_graph, robot);
         let runtime = Model {
             graph: runtime_graph,
@@ -344,7 +349,7 @@ impl Model {
     /// the k-th), for reading the equations in symbols. A number written as a number stays a
     /// number. `None` for a robot that is not a DH table (a URDF has no parameters).
     pub fn symbolic(robot: &Robot) -> Option<Model> {
-        let mut graph = Graph::new(robot.joints.iter().map(|j| j.angle_offset).collect());
+        let mut graph = Graph::new(robot.independent().map(|j| j.angle_offset).collect());
         let params: Vec<Id> = (0..robot.parameters.len()).map(|k| graph.var(Var::Param(k as u16))).collect();
         let input = symbolic::input(&mut graph, robot, &params)?;
         let mut description = Description::of(robot);
@@ -365,10 +370,100 @@ impl Model {
         (0..self.dof).map(|j| self.graph.var(Var::Qdd(j as u8))).collect()
     }
 
+    /// The pattern D's factorisation may rely on: the tree's, or on coupled coordinates none
+    /// (a dense LDL^T).
+    fn solve_topology(&self) -> Topology {
+        if self.coupled() { Topology::chain(self.dof) } else { self.input.topology.clone() }
+    }
+
+    /// Whether some joint is a mimic joint: then the bodies outnumber the coordinates, and
+    /// what the stages compute per body is projected onto the coordinates.
+    fn coupled(&self) -> bool {
+        self.input.coupling.len() != self.dof
+    }
+
+    /// The joints' rates from the coordinates' (`G v`, with G the coupling's matrix).
+    fn at_joints(&mut self, v: &[Id]) -> Vec<Id> {
+        if !self.coupled() {
+            return v.to_vec();
+        }
+        let coupling = self.input.coupling.clone();
+        coupling.iter().map(|&(c, k)| if k == 1.0 { v[c] } else { self.graph.scale(v[c], k) }).collect()
+    }
+
+    /// The coordinates' share of per-joint forces (`G^T f`): each mimic joint's adds to its
+    /// primary's, times the multiplier (virtual work).
+    fn project(&mut self, f: Vec<Id>) -> Vec<Id> {
+        if !self.coupled() {
+            return f;
+        }
+        let (n, coupling) = (self.dof, self.input.coupling.clone());
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            (0..n)
+                .map(|c| {
+                    let terms: Vec<(Id, f64)> =
+                        coupling.iter().zip(&f).filter(|((k, _), _)| *k == c).map(|((_, m), &x)| (x, *m)).collect();
+                    g.linear(terms, 0.0)
+                })
+                .collect()
+        })
+    }
+
+    /// `G^T a G` of a per-joint matrix, exactly symmetric when `a` is: the lower triangle then
+    /// mirrors the upper.
+    fn project_matrix(&mut self, a: Matrix) -> Matrix {
+        if !self.coupled() {
+            return a;
+        }
+        let rows: Vec<Vec<Id>> = (0..a.len()).map(|r| a.iter().map(|row| row[r]).collect()).collect();
+        let cols: Vec<Vec<Id>> = rows.into_iter().map(|col| self.project(col)).collect();
+        // cols[j][c] = (G^T a)[c][j]; project each row of that.
+        let n = self.dof;
+        let half: Vec<Vec<Id>> = (0..n).map(|c| cols.iter().map(|col| col[c]).collect()).collect();
+        let mut out: Matrix = half.into_iter().map(|row| self.project(row)).collect();
+        let symmetric = (0..a.len()).all(|i| (0..i).all(|j| a[i][j] == a[j][i]));
+        if symmetric {
+            for i in 0..n {
+                for j in 0..i {
+                    out[i][j] = out[j][i];
+                }
+            }
+        }
+        out
+    }
+
+    /// `J G`: a per-joint Jacobian's columns summed onto the coordinates.
+    fn project_columns(&mut self, j: Matrix) -> Matrix {
+        j.into_iter().map(|row| self.project(row)).collect()
+    }
+
+    /// The Christoffel symbols of the coordinates, `c_kij = sum G_ak G_bi G_cj c_abc`.
+    fn project_tensor(&mut self, t: Tensor) -> Tensor {
+        if !self.coupled() {
+            return t;
+        }
+        let n = self.dof;
+        // Project the last two indices of each plane, then the first across planes.
+        let planes: Vec<Matrix> = t.into_iter().map(|plane| self.project_matrix(plane)).collect();
+        let mut out = vec![vec![vec![self.graph.zero(); n]; n]; n];
+        for i in 0..n {
+            for j in 0..n {
+                let column: Vec<Id> = planes.iter().map(|p| p[i][j]).collect();
+                for (k, v) in self.project(column).into_iter().enumerate() {
+                    out[k][i][j] = v;
+                }
+            }
+        }
+        out
+    }
+
     stage!(
         /// The chain's frames.
         frames -> Rc<Frames>,
-        |m| Rc::new(frames::frames(&mut m.graph, &m.input.kinds, &m.input.topology, &m.input.links))
+        |m| {
+            let i = &m.input;
+            Rc::new(frames::frames(&mut m.graph, &i.kinds, &i.topology, &i.coupling, &i.links))
+        }
     );
 
     stage!(
@@ -417,7 +512,8 @@ impl Model {
         |m| {
             let (f, pose) = (m.frames(), m.end_effector_pose());
             let support = tip::tip_support(&m.input.topology);
-            tip::jacobian(&mut m.graph, &m.input.kinds, &support, &f.base, &pose)
+            let j = tip::jacobian(&mut m.graph, &m.input.kinds, &support, &f.base, &pose);
+            m.project_columns(j)
         }
     );
 
@@ -427,7 +523,8 @@ impl Model {
         |m| {
             let (base, pose) = (m.chain_recursive(), m.end_effector_pose_recursive());
             let (kinds, support) = (&m.input.kinds, tip::tip_support(&m.input.topology));
-            m.graph.in_mode(Mode::RECURSIVE, |g| tip::jacobian(g, kinds, &support, &base, &pose))
+            let j = m.graph.in_mode(Mode::RECURSIVE, |g| tip::jacobian(g, kinds, &support, &base, &pose));
+            m.project_columns(j)
         }
     );
 
@@ -459,14 +556,15 @@ impl Model {
         |m| {
             let (f, poses) = (m.frames(), m.frame_poses());
             let named = m.input.frames.clone();
-            named
+            let each: Vec<Matrix> = named
                 .iter()
                 .zip(&poses)
                 .map(|((k, _), pose)| {
                     let support = m.input.topology.support(*k);
                     tip::jacobian(&mut m.graph, &m.input.kinds, &support, &f.base, pose)
                 })
-                .collect()
+                .collect();
+            each.into_iter().map(|j| m.project_columns(j)).collect()
         }
     );
 
@@ -477,13 +575,14 @@ impl Model {
             let (base, poses) = (m.chain_recursive(), m.frame_poses_recursive());
             let named = m.input.frames.clone();
             let (kinds, topology) = (&m.input.kinds, &m.input.topology);
-            m.graph.in_mode(Mode::RECURSIVE, |g| {
+            let each: Vec<Matrix> = m.graph.in_mode(Mode::RECURSIVE, |g| {
                 named
                     .iter()
                     .zip(&poses)
                     .map(|((k, _), pose)| tip::jacobian(g, kinds, &topology.support(*k), &base, pose))
                     .collect()
-            })
+            });
+            each.into_iter().map(|j| m.project_columns(j)).collect()
         }
     );
 
@@ -493,7 +592,8 @@ impl Model {
         |m| {
             let f = m.frames();
             let i = &m.input;
-            mass::mass_matrix(&mut m.graph, &i.kinds, &i.topology, &f, &i.pseudo, &i.rotor)
+            let d = mass::mass_matrix(&mut m.graph, &i.kinds, &i.topology, &f, &i.pseudo, &i.rotor);
+            m.project_matrix(d)
         }
     );
 
@@ -504,7 +604,8 @@ impl Model {
         |m| {
             let f = m.frames();
             let i = &m.input;
-            mass::mass_matrix_crba(&mut m.graph, &i.kinds, &i.topology, &f, &i.pseudo, &i.rotor)
+            let d = mass::mass_matrix_crba(&mut m.graph, &i.kinds, &i.topology, &f, &i.pseudo, &i.rotor);
+            m.project_matrix(d)
         }
     );
 
@@ -513,7 +614,10 @@ impl Model {
         christoffel -> Tensor,
         |m| {
             let d = m.mass_matrix();
-            christoffel::christoffel(&mut m.graph, &m.input.topology, &d)
+            // The skip rule is the tree's; coupled coordinates have no tree of their own, and
+            // the graph finds the zeros of their derivatives by itself.
+            let topology = (!m.coupled()).then(|| m.input.topology.clone());
+            christoffel::christoffel(&mut m.graph, topology.as_ref(), &d)
         }
     );
 
@@ -524,7 +628,8 @@ impl Model {
         |m| {
             let f = m.frames();
             let i = &m.input;
-            christoffel::spatial(&mut m.graph, &i.kinds, &i.topology, &f, &i.pseudo)
+            let c = christoffel::spatial(&mut m.graph, &i.kinds, &i.topology, &f, &i.pseudo);
+            m.project_tensor(c)
         }
     );
 
@@ -542,8 +647,10 @@ impl Model {
         momentum -> Vec<Id>,
         |m| {
             let (f, qd) = (m.frames(), m.qd());
+            let rates = m.at_joints(&qd);
             let i = &m.input;
-            momentum::momentum(&mut m.graph, &i.kinds, &i.topology, &f.steps, &i.pseudo, &i.rotor, &qd)
+            let p = momentum::momentum(&mut m.graph, &i.kinds, &i.topology, &f.steps, &i.pseudo, &i.rotor, &rates);
+            m.project(p)
         }
     );
 
@@ -580,7 +687,8 @@ impl Model {
         |m| {
             let (f, qd) = (m.frames(), m.qd());
             let zeros = vec![m.graph.zero(); m.dof];
-            m.rnea(&f, None, &qd, &zeros)
+            let rne = m.rnea(&f, None, &qd, &zeros);
+            m.project(rne)
         }
     );
 
@@ -590,7 +698,8 @@ impl Model {
         |m| {
             let f = m.frames();
             let i = &m.input;
-            gravity::gravity(&mut m.graph, &i.kinds, &i.topology, &f, &i.moment, i.gravity)
+            let g = gravity::gravity(&mut m.graph, &i.kinds, &i.topology, &f, &i.moment, i.gravity);
+            m.project(g)
         }
     );
 
@@ -601,7 +710,8 @@ impl Model {
             let f = m.frames();
             let zeros = vec![m.graph.zero(); m.dof];
             let g = Some(m.input.gravity);
-            m.rnea(&f, g, &zeros, &zeros)
+            let rne = m.rnea(&f, g, &zeros, &zeros);
+            m.project(rne)
         }
     );
 
@@ -609,7 +719,17 @@ impl Model {
         /// b(qd): `(N^2 B_m + B_joint) qd_i + |N| c(sign qd_i) + c_joint sign qd_i`.
         friction -> Vec<Id>,
         |m| {
+            let b = m.friction_at_joints();
+            m.project(b)
+        }
+    );
+
+    stage!(
+        /// b at each joint, for its own rate (a mimic joint's included).
+        friction_at_joints -> Vec<Id>,
+        |m| {
             let qd = m.qd();
+            let qd = m.at_joints(&qd);
             let i = &m.input;
             m.graph.in_mode(Mode::RECURSIVE, |g| {
                 (0..qd.len())
@@ -638,18 +758,19 @@ impl Model {
         /// per joint.
         inverse_dynamics -> Vec<Id>,
         |m| {
-            let (f, qd, qdd, b) = (m.frames(), m.qd(), m.qdd(), m.friction());
+            let (f, qd, qdd, b) = (m.frames(), m.qd(), m.qdd(), m.friction_at_joints());
             let g = Some(m.input.gravity);
             let rne = m.rnea(&f, g, &qd, &qdd);
-            let rotor = m.input.rotor.clone();
-            m.graph.in_mode(Mode::RECURSIVE, |g| {
+            let (rotor, qdd) = (m.input.rotor.clone(), m.at_joints(&qdd));
+            let tau = m.graph.in_mode(Mode::RECURSIVE, |g| {
                 (0..rne.len())
                     .map(|i| {
                         let spin = g.mul(qdd[i], rotor[i]);
                         g.sum([rne[i], spin, b[i]])
                     })
                     .collect()
-            })
+            });
+            m.project(tau)
         }
     );
 
@@ -675,11 +796,12 @@ impl Model {
         /// `h = C qd + G + b`, the torque at zero acceleration, through the Newton-Euler pass.
         nonlinear -> Vec<Id>,
         |m| {
-            let (f, qd, b) = (m.frames(), m.qd(), m.friction());
+            let (f, qd, b) = (m.frames(), m.qd(), m.friction_at_joints());
             let zeros = vec![m.graph.zero(); m.dof];
             let g = Some(m.input.gravity);
             let rne = m.rnea(&f, g, &qd, &zeros);
-            m.graph.in_mode(Mode::RECURSIVE, |g| (0..rne.len()).map(|i| g.add(rne[i], b[i])).collect())
+            let h = m.graph.in_mode(Mode::RECURSIVE, |g| (0..rne.len()).map(|i| g.add(rne[i], b[i])).collect());
+            m.project(h)
         }
     );
 
@@ -688,7 +810,8 @@ impl Model {
         forward_dynamics -> Vec<Id>,
         |m| {
             let (d, h) = (m.mass_matrix(), m.nonlinear());
-            solve::forward_dynamics(&mut m.graph, &m.input.topology, &d, &h)
+            let t = m.solve_topology();
+            solve::forward_dynamics(&mut m.graph, &t, &d, &h)
         }
     );
 
@@ -697,7 +820,8 @@ impl Model {
         forward_dynamics_crba -> Vec<Id>,
         |m| {
             let (d, h) = (m.mass_matrix_crba(), m.nonlinear());
-            solve::forward_dynamics(&mut m.graph, &m.input.topology, &d, &h)
+            let t = m.solve_topology();
+            solve::forward_dynamics(&mut m.graph, &t, &d, &h)
         }
     );
 
@@ -706,8 +830,9 @@ impl Model {
         kinetic_energy_rne -> Id,
         |m| {
             let (f, qd) = (m.frames(), m.qd());
+            let rates = m.at_joints(&qd);
             let i = &m.input;
-            mass::kinetic_energy_rne(&mut m.graph, &i.kinds, &i.topology, &f.steps, &i.pseudo, &i.rotor, &qd)
+            mass::kinetic_energy_rne(&mut m.graph, &i.kinds, &i.topology, &f.steps, &i.pseudo, &i.rotor, &rates)
         }
     );
 
@@ -735,10 +860,15 @@ impl Model {
         regressor -> Matrix,
         |m| {
             let (f, qd, qdd) = (m.frames(), m.qd(), m.qdd());
+            let (qd, qdd) = (m.at_joints(&qd), m.at_joints(&qdd));
             let i = &m.input;
-            m.graph.in_mode(Mode::RECURSIVE, |g| {
+            let y = m.graph.in_mode(Mode::RECURSIVE, |g| {
                 regressor::regressor(g, &i.kinds, &i.topology, &f.steps, &i.afters, i.gravity, (&qd, &qdd))
-            })
+            });
+            // Rows per joint, projected onto the coordinates column by column.
+            let columns: Vec<Vec<Id>> = (0..y.first().map_or(0, Vec::len)).map(|k| y.iter().map(|row| row[k]).collect()).collect();
+            let projected: Vec<Vec<Id>> = columns.into_iter().map(|c| m.project(c)).collect();
+            (0..m.dof).map(|r| projected.iter().map(|c| c[r]).collect()).collect()
         }
     );
 
@@ -774,7 +904,19 @@ impl Model {
     /// terms `h_k = sum_ij c_kij qd_i qd_j` are quadratic in qd with `c_kij = c_kji`, so
     /// `dh_k/dqd_j = 2 sum_i c_kij qd_i = 2 C_kj`; friction adds its viscous diagonal.
     pub fn velocity_jacobian(&mut self, c: &Matrix) -> Matrix {
-        let viscous = self.input.viscous.clone();
+        // Each coordinate's viscous coefficient: sum of m^2 fv over the joints that move with it.
+        let viscous: Vec<Id> = if self.coupled() {
+            let (coupling, fv) = (self.input.coupling.clone(), self.input.viscous.clone());
+            (0..self.dof)
+                .map(|c| {
+                    let terms: Vec<(Id, f64)> =
+                        coupling.iter().zip(&fv).filter(|((k, _), _)| *k == c).map(|((_, m), &v)| (v, m * m)).collect();
+                    self.graph.linear(terms, 0.0)
+                })
+                .collect()
+        } else {
+            self.input.viscous.clone()
+        };
         self.graph.in_mode(Mode::RECURSIVE, |g| {
             (0..c.len())
                 .map(|k| {
@@ -794,7 +936,8 @@ impl Model {
         mass_matrix_inverse -> Matrix,
         |m| {
             let d = m.mass_matrix();
-            solve::inverse(&mut m.graph, &m.input.topology, &d)
+            let t = m.solve_topology();
+            solve::inverse(&mut m.graph, &t, &d)
         }
     );
 
@@ -803,7 +946,8 @@ impl Model {
         mass_matrix_inverse_crba -> Matrix,
         |m| {
             let d = m.mass_matrix_crba();
-            solve::inverse(&mut m.graph, &m.input.topology, &d)
+            let t = m.solve_topology();
+            solve::inverse(&mut m.graph, &t, &d)
         }
     );
 
@@ -842,6 +986,7 @@ impl Model {
     /// A Newton-Euler pass (no rotor inertia, no friction) for the given velocity and
     /// acceleration expressions, with gravity or without.
     fn rnea(&mut self, f: &Frames, gravity: Option<[Id; 3]>, qd: &[Id], qdd: &[Id]) -> Vec<Id> {
+        let (qd, qdd) = (&self.at_joints(qd), &self.at_joints(qdd));
         let i = &self.input;
         self.graph.in_mode(Mode::RECURSIVE, |g| {
             let motions = newton_euler::motions(g, &i.kinds, &i.topology, &f.steps, gravity, qd, qdd);

@@ -44,7 +44,7 @@ pub fn names(dof: usize) -> Vec<String> {
 
 /// A robot's own standard parameters, in the order of [`names`].
 pub fn values(robot: &Robot) -> Vec<f64> {
-    let mut out = Vec::with_capacity(count(robot.dof()));
+    let mut out = Vec::with_capacity(count(robot.joints.len()));
     for j in &robot.joints {
         let (m, c, ic) = (j.inertial.mass, j.inertial.com, j.inertial.inertia);
         // I about the link frame's origin: I_c + m (|c|^2 1 - c c^T).

@@ -114,7 +114,7 @@ pub fn input(g: &mut Graph, robot: &Robot, params: &[Id]) -> Option<Input> {
     let convention = robot.convention?;
     let sym: Vec<&Symbolic> = robot.joints.iter().map(|j| j.symbolic.as_deref()).collect::<Option<_>>()?;
     let gravity = robot.symbolic_gravity.as_ref()?;
-    let n = robot.dof();
+    let n = robot.joints.len();
     let mut befores = Vec::with_capacity(n);
     let mut afters = Vec::with_capacity(n);
     for (j, s) in robot.joints.iter().zip(&sym) {
@@ -158,6 +158,7 @@ pub fn input(g: &mut Graph, robot: &Robot, params: &[Id]) -> Option<Input> {
     Some(Input {
         kinds: robot.joints.iter().map(|j| j.kind).collect(),
         topology: robot.topology(),
+        coupling: robot.coupling(),
         links,
         pseudo,
         moment,

@@ -172,6 +172,8 @@ pub struct Joint {
     /// The joint this one hangs from (its index, always smaller), or `None` for a joint on the
     /// base: the previous joint on a chain.
     pub parent: Option<usize>,
+    /// For a URDF `<mimic>` joint, the joint it follows: it is not a coordinate of its own.
+    pub mimic: Option<Mimic>,
     /// `P_i`: the fixed transform before the joint motion, from the parent's link frame (the
     /// base frame for a joint on the base).
     pub before: Frame,
@@ -194,6 +196,16 @@ pub struct Joint {
     pub location: Option<(usize, usize)>,
     /// What a DH file writes for the joint, as expressions (none for a URDF joint).
     pub symbolic: Option<Box<Symbolic>>,
+}
+
+/// A joint coupled to another, `q = multiplier q_primary` (a URDF `<mimic>`; its offset is folded
+/// into the joint's `before`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Mimic {
+    /// The index of the joint it follows, itself not a mimic joint.
+    pub primary: usize,
+    /// `dq / dq_primary`: any value for a prismatic joint, 1 or -1 for a revolute one.
+    pub multiplier: f64,
 }
 
 /// A named value of a file's `[parameters]` table.
@@ -304,9 +316,37 @@ pub struct Robot {
 }
 
 impl Robot {
-    /// Number of joints.
+    /// Number of independent joints: the coordinates, `DOF`. Mimic joints are bodies of the
+    /// tree but not coordinates.
     pub fn dof(&self) -> usize {
-        self.joints.len()
+        self.joints.iter().filter(|j| j.mimic.is_none()).count()
+    }
+
+    /// For each joint, the coordinate it moves with and the multiplier: itself and 1, or for
+    /// a mimic joint its primary's coordinate and its multiplier. Coordinates number the
+    /// independent joints in order.
+    pub fn coupling(&self) -> Vec<(usize, f64)> {
+        let mut coordinate = vec![0; self.joints.len()];
+        let mut next = 0;
+        for (k, j) in self.joints.iter().enumerate() {
+            if j.mimic.is_none() {
+                coordinate[k] = next;
+                next += 1;
+            }
+        }
+        self.joints
+            .iter()
+            .enumerate()
+            .map(|(k, j)| match j.mimic {
+                None => (coordinate[k], 1.0),
+                Some(m) => (coordinate[m.primary], m.multiplier),
+            })
+            .collect()
+    }
+
+    /// The independent joints, in order: `JOINT_NAMES`.
+    pub fn independent(&self) -> impl Iterator<Item = &Joint> {
+        self.joints.iter().filter(|j| j.mimic.is_none())
     }
 
     /// Which joint each joint hangs from.

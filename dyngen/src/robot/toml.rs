@@ -623,6 +623,7 @@ fn joint(r: &mut Reader<'_, '_>, convention: DhConvention, strict: bool, index: 
         name,
         kind,
         parent: index.checked_sub(1),
+        mimic: None,
         before,
         angle_offset,
         after,

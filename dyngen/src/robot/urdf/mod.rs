@@ -105,7 +105,7 @@ pub fn parse_urdf(src: &str, file: &str, options: &UrdfOptions) -> Result<Robot,
         cx.file_error("gravity must be finite");
     }
     if cx.failed() {
-        return Err(cx.into_error().with_dof(chain.joints.len()));
+        return Err(cx.into_error().with_dof(chain.coordinates));
     }
     Ok(Robot {
         name: urdf.name.clone(),
@@ -150,6 +150,8 @@ struct Chain {
     tip: Frame,
     /// On a tree, the leaves' links.
     frames: Vec<NamedFrame>,
+    /// The joints without `<mimic>`: the DOF, also for the stub after an error.
+    coordinates: usize,
     welded: Vec<String>,
     snapped: Vec<String>,
 }
@@ -271,6 +273,58 @@ impl<'u> Tree<'u> {
         self.urdf.joints[j].kind.movable()
     }
 
+    /// The coupling of a modelled `<mimic>` joint, or an error where it cannot be modelled:
+    /// its joint must exist, be modelled, be of the same type and not mimic another itself; a
+    /// revolute joint must follow with multiplier 1 or -1 (`sin(m q + o)` for other m would need
+    /// trigonometric atoms of its own).
+    fn mimic(
+        &self,
+        cx: &mut Collector<'_>,
+        joint: &read::Joint,
+        spec: &read::MimicSpec,
+        modelled: &[Option<usize>],
+    ) -> Option<super::Mimic> {
+        let who = format!("joint `{}` mimics `{}`", joint.name, spec.joint);
+        let Some(p) = self.urdf.joints.iter().position(|x| x.name == spec.joint) else {
+            let names: Vec<&str> =
+                self.urdf.joints.iter().filter(|x| x.kind.movable()).map(|x| x.name.as_str()).collect();
+            let hint = super::toml::did_you_mean(&spec.joint, &names);
+            cx.error(spec.joint_at, format!("{who}, which does not exist{hint}"));
+            return None;
+        };
+        let primary = &self.urdf.joints[p];
+        let fault = if !primary.kind.movable() {
+            Some(format!("{who}, which is {}: a mimic joint follows a movable joint", primary.kind.name()))
+        } else if modelled[p].is_none() {
+            Some(format!("{who}, which is welded off the chain: name a tip below both, or weld this joint off too"))
+        } else if primary.mimic.is_some() {
+            Some(format!(
+                "{who}, which mimics `{}` in turn: name the first joint directly",
+                primary.mimic.as_ref().map_or("", |m| m.joint.as_str())
+            ))
+        } else if (joint.kind == Kind::Prismatic) != (primary.kind == Kind::Prismatic) {
+            Some(format!("{who}: a {} joint cannot follow a {} one", joint.kind.name(), primary.kind.name()))
+        } else {
+            None
+        };
+        if let Some(f) = fault {
+            cx.error(spec.joint_at, f);
+            return None;
+        }
+        if joint.kind != Kind::Prismatic && (spec.multiplier.abs() - 1.0).abs() > 1e-12 {
+            cx.error(
+                spec.multiplier_at,
+                format!(
+                    "{who} with multiplier {}: revolute mimic joints are modelled with multiplier 1 or -1 (sin(m q + o) for other m needs atoms dyngen does not have yet)",
+                    spec.multiplier
+                ),
+            );
+            return None;
+        }
+        let multiplier = if joint.kind == Kind::Prismatic { spec.multiplier } else { spec.multiplier.signum() };
+        Some(super::Mimic { primary: modelled[p]?, multiplier })
+    }
+
     fn find_link(&self, cx: &mut Collector<'_>, name: &str, what: &str) -> Option<usize> {
         let found = self.link_index.get(name).copied();
         if found.is_none() {
@@ -374,15 +428,7 @@ impl<'u> Tree<'u> {
         let mut joints = Vec::new();
         for (k, &j) in movable_path.iter().enumerate() {
             let joint = &urdf.joints[j];
-            if let Some(at) = joint.mimic_at {
-                cx.error(
-                    at,
-                    format!(
-                        "joint `{}` on the chain mimics another joint: mimic joints are not modelled (dyngen would treat it as independent); weld it off the chain with tip, or remove <mimic>",
-                        joint.name
-                    ),
-                );
-            }
+            let mimic = joint.mimic.as_ref().and_then(|spec| self.mimic(cx, joint, spec, &modelled));
             if joint.damping < 0.0 || joint.friction < 0.0 {
                 cx.error(
                     joint.dynamics_at,
@@ -395,13 +441,23 @@ impl<'u> Tree<'u> {
             let align = snap(z_to(u), options.snap_tolerance, &format!("joint `{}` axis", joint.name), &mut snapped);
             let what = format!("joint `{}` origin", joint.name);
             let origin = snap(joint.origin, options.snap_tolerance, &what, &mut snapped);
-            let before = frame_mul(&frame_mul(&in_body[self.parent_of(j)], &origin), &align);
+            let mut before = frame_mul(&frame_mul(&in_body[self.parent_of(j)], &origin), &align);
+            // A mimic joint's offset is a constant motion about or along its axis: it goes
+            // into P, so that M follows the primary's coordinate alone.
+            if let Some(offset) = joint.mimic.as_ref().map(|m| m.offset).filter(|o| *o != 0.0) {
+                let shift = match joint.kind {
+                    Kind::Prismatic => super::translate(0.0, 0.0, offset),
+                    _ => super::rot_z((offset.cos(), offset.sin())),
+                };
+                before = frame_mul(&before, &shift);
+            }
             let parts: Vec<(Frame, Inertial)> =
                 (0..n).filter(|&l| body_of[l] == k + 1).map(|l| (in_body[l], link_inertial(&urdf.links[l]))).collect();
             joints.push(Joint {
                 name: joint.name.clone(),
                 kind: if joint.kind == Kind::Prismatic { JointKind::Prismatic } else { JointKind::Revolute },
                 parent: body_of[self.parent_of(j)].checked_sub(1),
+                mimic,
                 before,
                 angle_offset: 0.0,
                 after: transpose_rotation(&align),
@@ -436,7 +492,8 @@ impl<'u> Tree<'u> {
                 .map(|(k, &j)| NamedFrame { name: urdf.joints[j].child.clone(), joint: k, offset: IDENTITY })
                 .collect()
         };
-        Chain { joints, tip, frames, welded, snapped }
+        let coordinates = path.iter().filter(|&&j| urdf.joints[j].mimic.is_none()).count();
+        Chain { joints, tip, frames, coordinates, welded, snapped }
     }
 }
 
@@ -723,6 +780,58 @@ mod tests {
         assert!(parse_urdf(&extended, "arm.urdf", &UrdfOptions::default()).is_ok());
     }
 
+    /// Two fingers on the arm's link, the second following the first: the tree has three
+    /// joints and two coordinates; offsets fold into P; what cannot be modelled is located.
+    #[test]
+    fn mimic_joints_are_coupled() {
+        let finger = |name: &str, kind: &str, mimic: &str| {
+            let link = link(
+                &format!("{name}_link"),
+                0.1,
+                "0 0 0.02",
+                "0 0 0",
+                "ixx=\"1e-4\" ixy=\"0\" ixz=\"0\" iyy=\"1e-4\" iyz=\"0\" izz=\"1e-4\"",
+            );
+            let joint = joint(name, kind, "upper", &format!("{name}_link"), "0 0 0.3", "0 0 0", "1 0 0")
+                .replace("</joint>", &format!("{mimic}</joint>"));
+            format!("{link}\n{joint}")
+        };
+        let arm = |a: &str, b: &str| ARM.replace("</robot>", &format!("{a}\n{b}\n</robot>"));
+        let text = arm(
+            &finger("fa", "prismatic", ""),
+            &finger("fb", "prismatic", "<mimic joint=\"fa\" multiplier=\"-1\" offset=\"0.01\"/>"),
+        );
+        let r = parse_urdf(&text, "arm.urdf", &UrdfOptions::default()).unwrap();
+        assert_eq!((r.joints.len(), r.dof()), (3, 2));
+        assert_eq!(r.joints[2].mimic, Some(crate::robot::Mimic { primary: 1, multiplier: -1.0 }));
+        assert_eq!(r.coupling(), vec![(0, 1.0), (1, 1.0), (1, -1.0)]);
+        // The offset moves P along the axis: fb's P ends 0.01 further along its z than fa's.
+        let (pa, pb) = (r.joints[1].before, r.joints[2].before);
+        assert!((0..3).all(|i| (pb[i][3] - pa[i][3] - 0.01 * pa[i][2]).abs() < 1e-15));
+        let revolute =
+            arm(&finger("fa", "revolute", ""), &finger("fb", "revolute", "<mimic joint=\"fa\" multiplier=\"0.5\"/>"));
+        one_fault(
+            &revolute,
+            "0.5\"",
+            "with multiplier 0.5: revolute mimic joints are modelled with multiplier 1 or -1",
+        );
+        let mixed = arm(&finger("fa", "revolute", ""), &finger("fb", "prismatic", "<mimic joint=\"fa\"/>"));
+        one_fault(&mixed, "fa\"/>", "a prismatic joint cannot follow a revolute one");
+        let chained = arm(
+            &finger("fa", "prismatic", "<mimic joint=\"fb\"/>"),
+            &finger("fb", "prismatic", "<mimic joint=\"shoulder\"/>"),
+        );
+        assert!(
+            faults(&chained).iter().any(|f| f.contains("which mimics `shoulder` in turn")),
+            "{:?}",
+            faults(&chained)
+        );
+        // With a tip that welds the primary off the chain, its follower on the chain is refused.
+        let options = UrdfOptions { tip: Some("fb_link".into()), ..UrdfOptions::default() };
+        let e = parse_urdf(&text, "arm.urdf", &options).unwrap_err().to_string();
+        assert!(e.contains("joint `fb` mimics `fa`, which is welded off the chain"), "{e}");
+    }
+
     #[test]
     fn tree_and_chain_errors_are_located() {
         one_fault(
@@ -733,8 +842,12 @@ mod tests {
         let twice = ARM.replace("<link name=\"base\"/>", "<link name=\"base\"/>\n  <link name=\"upper\"/>");
         let f = faults(&twice);
         assert!(f[0].contains("link `upper` is defined twice"), "{f:?}");
-        let mimic = ARM.replace("<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 1 0\"/>\n    <mimic joint=\"other\"/>");
-        one_fault(&mimic, "<mimic", "mimic joints are not modelled");
+        let mimic = ARM.replace("<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 1 0\"/>\n    <mimic joint=\"shoulderr\"/>");
+        one_fault(
+            &mimic,
+            "shoulderr",
+            "joint `shoulder` mimics `shoulderr`, which does not exist, did you mean `shoulder`?",
+        );
         one_fault(&ARM.replace("xyz=\"0 1 0\"", "xyz=\"0 0 0\""), "0 0 0\"/>\n    <limit", "has no direction");
         let heavy = ARM.replace("izz=\"0.01\"", "izz=\"0.5\"");
         one_fault(&heavy, "<inertia ", "link `upper`: the inertia tensor is not physically consistent");

@@ -92,8 +92,18 @@ pub(super) struct Joint {
     pub damping: f64,
     pub friction: f64,
     pub dynamics_at: usize,
-    /// Where a `<mimic>` element is, if the joint has one.
-    pub mimic_at: Option<usize>,
+    /// `<mimic joint multiplier offset>`: `q = multiplier q_joint + offset`, and where the
+    /// `joint` attribute's value is.
+    pub mimic: Option<MimicSpec>,
+}
+
+/// What a `<mimic>` element says.
+pub(super) struct MimicSpec {
+    pub joint: String,
+    pub joint_at: usize,
+    pub multiplier: f64,
+    pub multiplier_at: usize,
+    pub offset: f64,
 }
 
 /// The elements of each kind that are read, and the ones that are known and skipped. A child
@@ -432,7 +442,17 @@ impl Reader<'_, '_> {
             damping = self.number(d, "damping", Some(0.0), &what);
             friction = self.number(d, "friction", Some(0.0), &what);
         }
-        let mimic_at = self.single(&children, "mimic", &owner).map(|m| m.range().start);
+        let mimic_node = self.single(&children, "mimic", &owner);
+        let mimic = mimic_node.map(|m| {
+            self.attributes(m, &["joint", "multiplier", "offset"]);
+            let what = format!("{owner} <mimic>");
+            let (joint, joint_at) =
+                self.required(m, "joint", &what).map_or((String::new(), m.range().start), |(v, o)| (v.to_string(), o));
+            let multiplier_at = m.attribute_node("multiplier").map_or(m.range().start, |x| x.range_value().start);
+            let multiplier = self.number(m, "multiplier", Some(1.0), &what);
+            let offset = self.number(m, "offset", Some(0.0), &what);
+            MimicSpec { joint, joint_at, multiplier, multiplier_at, offset }
+        });
         Some(Joint {
             name,
             at,
@@ -449,7 +469,7 @@ impl Reader<'_, '_> {
             damping,
             friction,
             dynamics_at,
-            mimic_at,
+            mimic,
         })
     }
 
