@@ -30,7 +30,10 @@ pub fn dh_transform(robot: &Robot, i: usize, q: f64) -> Matrix4<f64> {
     let tx = trans(Vector3::new(dh.a, 0.0, 0.0));
     match robot.convention.expect("a DH robot") {
         DhConvention::Standard => rz * tz * tx * rx,
-        DhConvention::Modified => rx * tx * rz * tz,
+        // Khalil and Kleinfinger's tree rows start with Rz(gamma) Tz(b) (both 0 on a chain).
+        DhConvention::Modified => {
+            rot(Vector3::z(), dh.gamma.radians) * trans(Vector3::new(0.0, 0.0, dh.b)) * rx * tx * rz * tz
+        }
     }
 }
 
@@ -89,6 +92,12 @@ fn kinematics(robot: &Robot, q: &[f64]) -> Kinematics {
         frames.push(next);
     }
     Kinematics { frames, axes }
+}
+
+/// Each joint's link frame in the base frame, straight from the description (the frame a
+/// tree's `frame_poses` gives for a leaf joint of a TOML file).
+pub fn link_frames(robot: &Robot, q: &[f64]) -> Vec<Matrix4<f64>> {
+    kinematics(robot, q).frames
 }
 
 /// Which terms [`rne`] includes.

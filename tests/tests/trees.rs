@@ -321,3 +321,57 @@ fn mimic_joints_follow_their_primary() {
     });
     checks.unwrap().join().unwrap();
 }
+
+mod fingers {
+    dyngen_macros::dynamics!("robots/fingers.toml");
+}
+
+/// A TOML tree: two fingers on a palm in modified DH, the thumb placed with Khalil and
+/// Kleinfinger's gamma and b, against the reference built from the DH rows; its frames are
+/// the leaf joints', named by the joints.
+#[test]
+fn toml_tree_matches_newton_euler() {
+    let r = test_robot("fingers.toml");
+    let parents: Vec<Option<usize>> = r.joints.iter().map(|j| j.parent).collect();
+    assert_eq!(parents, [None, Some(0), Some(1), Some(0), Some(3)]);
+    assert_eq!(fingers::FRAMES, ["index_tip", "thumb_slide"]);
+    dyngen_tests::check_against_reference!(fingers, test_robot("fingers.toml"), 30);
+    dyngen_tests::check_properties!(fingers, test_robot("fingers.toml"), 10);
+    let mut rng = Rng::new(0xf1);
+    for _ in 0..10 {
+        let q: [f64; fingers::DOF] = rng.positions(&r).try_into().unwrap();
+        let frames = dyngen_tests::link_frames(&r, &q);
+        for (pose, k) in fingers::frame_poses(&q).iter().zip([2, 4]) {
+            for i in 0..4 {
+                for j in 0..4 {
+                    assert!((pose[i][j] - frames[k][(i, j)]).abs() < 1e-14, "frame of joint {k} at {q:?}");
+                }
+            }
+        }
+    }
+}
+
+/// `parent` errors, each located at the key's value.
+#[test]
+fn toml_parent_errors_are_located() {
+    let text =
+        std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots/fingers.toml")).unwrap();
+    let error = |t: &str| dyngen::robot::parse_toml(t, "fingers.toml").unwrap_err().to_string();
+    let line = |t: &str, needle: &str| t.lines().position(|l| l.contains(needle)).unwrap() + 1;
+    let standard = text.replace("dh = \"modified\"", "dh = \"standard\"");
+    let e = error(&standard);
+    assert!(
+        e.contains(&format!(
+            "fingers.toml:{}:10: error: joint 2: `parent` needs dh = \"modified\"",
+            line(&standard, "parent = \"palm\"")
+        )),
+        "{e}"
+    );
+    assert!(e.contains("`gamma` belongs to modified DH"), "{e}");
+    let typo = text.replacen("parent = \"palm\"", "parent = \"plam\"", 1);
+    let e = error(&typo);
+    assert!(e.contains("joint 2: parent `plam` is not a joint of this file, did you mean `palm`?"), "{e}");
+    let later = text.replacen("parent = \"palm\"", "parent = \"thumb_base\"", 1);
+    let e = error(&later);
+    assert!(e.contains("joint 2: parent `thumb_base` is joint 4, written after this one"), "{e}");
+}

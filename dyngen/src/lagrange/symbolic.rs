@@ -62,15 +62,19 @@ fn dh_frames(
     g: &mut Graph,
     convention: DhConvention,
     kind: JointKind,
-    a: Id,
-    alpha: Angle,
-    d: Id,
-    theta: Angle,
+    (a, alpha, d, theta): (Id, Angle, Id, Angle),
+    (gamma, b): (Angle, Id),
 ) -> (SMat, f64, SMat) {
     let zero = g.zero();
     let tx = translate(g, [a, zero, zero]);
     let rx = kinematics::constant(g, &rot_x(alpha.cos_sin()));
-    let link = kinematics::mul(g, &tx, &rx);
+    let mut link = kinematics::mul(g, &tx, &rx);
+    if gamma.radians != 0.0 || b != zero {
+        let rz = kinematics::constant(g, &rot_z(gamma.cos_sin()));
+        let tz = translate(g, [zero, zero, b]);
+        let kk = kinematics::mul(g, &rz, &tz);
+        link = kinematics::mul(g, &kk, &link);
+    }
     let tz = translate(g, [zero, zero, d]);
     let (before, offset, after) = match kind {
         JointKind::Revolute => {
@@ -120,7 +124,8 @@ pub fn input(g: &mut Graph, robot: &Robot, params: &[Id]) -> Option<Input> {
     for (j, s) in robot.joints.iter().zip(&sym) {
         let dh = j.dh?;
         let (a, d) = (lower(g, &s.a, params), lower(g, &s.d, params));
-        let (before, _, after) = dh_frames(g, convention, j.kind, a, dh.alpha, d, dh.theta);
+        let b = lower(g, &s.b, params);
+        let (before, _, after) = dh_frames(g, convention, j.kind, (a, dh.alpha, d, dh.theta), (dh.gamma, b));
         befores.push(before);
         afters.push(after);
     }

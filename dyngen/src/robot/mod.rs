@@ -96,6 +96,11 @@ pub struct Dh {
     pub d: f64,
     /// Joint angle (offset for revolute joints).
     pub theta: Angle,
+    /// Khalil and Kleinfinger's rotation about the parent's z before `alpha` (modified DH; zero
+    /// on a chain).
+    pub gamma: Angle,
+    /// Khalil and Kleinfinger's offset along the parent's z before `alpha` (modified DH).
+    pub b: f64,
 }
 
 /// Mass, centre of mass and inertia of one link, in its link frame.
@@ -226,6 +231,8 @@ pub struct Symbolic {
     pub a: expr::Expr,
     /// DH link offset.
     pub d: expr::Expr,
+    /// Khalil and Kleinfinger's offset `b` (zero but in a tree's modified DH rows).
+    pub b: expr::Expr,
     /// The link's mass.
     pub mass: expr::Expr,
     /// Its centre of mass in the link frame.
@@ -388,10 +395,14 @@ pub fn translate(x: f64, y: f64, z: f64) -> Frame {
 impl Joint {
     /// Builds `P`, the angle offset and `S` of a joint from its DH row.
     ///
-    /// In modified DH a row holds `alpha_{i-1}`, `a_{i-1}`, `theta_i`, `d_i` (Craig's table).
+    /// In modified DH a row holds `alpha_{i-1}`, `a_{i-1}`, `theta_i`, `d_i` (Craig's table),
+    /// after Khalil and Kleinfinger's `Rz(gamma) Tz(b)` where a tree's joint needs them.
     pub fn dh_frames(convention: DhConvention, kind: JointKind, dh: &Dh) -> (Frame, f64, Frame) {
         // Tx(a) and Rx(alpha) commute, so one product serves both conventions.
-        let link = frame_mul(&translate(dh.a, 0.0, 0.0), &rot_x(dh.alpha.cos_sin()));
+        let mut link = frame_mul(&translate(dh.a, 0.0, 0.0), &rot_x(dh.alpha.cos_sin()));
+        if dh.gamma.radians != 0.0 || dh.b != 0.0 {
+            link = frame_mul(&frame_mul(&rot_z(dh.gamma.cos_sin()), &translate(0.0, 0.0, dh.b)), &link);
+        }
         let (motion_before, offset, motion_after) = match kind {
             // Rz(theta + q) = Rz(k pi/2) Rz(q + rest): the exact quarter turns go into P.
             JointKind::Revolute => {

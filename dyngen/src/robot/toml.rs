@@ -73,6 +73,12 @@ struct RawJoint {
     inertia: Option<Spanned<RawInertia>>,
     shape: Option<Spanned<RawShape>>,
     actuator: Option<Spanned<RawActuator>>,
+    /// The joint this one hangs from, by name (modified DH only); the previous one by default.
+    parent: Option<Spanned<String>>,
+    /// Khalil and Kleinfinger's rotation about and offset along the parent's z before the row's
+    /// `alpha` and `a`, for a joint that does not continue its parent's common normal.
+    gamma: Option<Spanned<RawAngle>>,
+    b: Option<Val>,
 }
 
 #[derive(Deserialize)]
@@ -489,6 +495,45 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
     for (index, rj) in raw.joints.get_ref().iter().enumerate() {
         joints.push(joint(&mut r, convention, strict, index, rj));
     }
+    // `parent = "<joint>"`: a tree, written in modified DH with parents before their children.
+    let names: Vec<String> = joints.iter().map(|j| j.name.clone()).collect();
+    for (i, rj) in raw.joints.get_ref().iter().enumerate() {
+        let Some(p) = &rj.parent else { continue };
+        let label = format!("joint {}", i + 1);
+        if convention == DhConvention::Standard {
+            r.cx.at(
+                &p.span(),
+                format!("{label}: `parent` needs dh = \"modified\" (Khalil-Kleinfinger): each row is written from its parent's frame"),
+            );
+        }
+        match names.iter().position(|n| n == p.get_ref()) {
+            Some(k) if k < i => joints[i].parent = Some(k),
+            Some(k) if k == i => r.cx.at(&p.span(), format!("{label}: a joint cannot hang from itself")),
+            Some(k) => r.cx.at(
+                &p.span(),
+                format!(
+                    "{label}: parent `{}` is joint {}, written after this one: write parents before their children",
+                    p.get_ref(),
+                    k + 1
+                ),
+            ),
+            None => {
+                let known: Vec<&str> = names[..i].iter().map(String::as_str).collect();
+                let hint = did_you_mean(p.get_ref(), &known);
+                r.cx.at(&p.span(), format!("{label}: parent `{}` is not a joint of this file{hint}", p.get_ref()));
+            }
+        }
+    }
+    // A tree's frames: each leaf joint's link frame, named by the joint.
+    let chain = joints.iter().enumerate().all(|(k, j)| j.parent == k.checked_sub(1));
+    let frames: Vec<super::NamedFrame> = if chain {
+        Vec::new()
+    } else {
+        (0..joints.len())
+            .filter(|&k| !joints.iter().any(|j| j.parent == Some(k)))
+            .map(|k| super::NamedFrame { name: joints[k].name.clone(), joint: k, offset: super::IDENTITY })
+            .collect()
+    };
     for (i, j) in joints.iter().enumerate() {
         if let Some(first) = joints[..i].iter().position(|k| k.name == j.name) {
             let span = raw.joints.get_ref()[i].name.as_ref().map_or(raw.joints.get_ref()[i].kind.span(), |n| n.span());
@@ -509,7 +554,7 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
         parameters,
         joints,
         tip: super::IDENTITY,
-        frames: Vec::new(),
+        frames,
         warnings: cx.warnings,
         welded: Vec::new(),
         snapped: Vec::new(),
@@ -544,7 +589,24 @@ fn joint(r: &mut Reader<'_, '_>, convention: DhConvention, strict: bool, index: 
     let alpha = r.cx.angle(rj.alpha.get_ref(), &rj.alpha.span(), &format!("{label}: `alpha`"));
     let theta =
         rj.theta.as_ref().map_or(Angle::ZERO, |t| r.cx.angle(t.get_ref(), &t.span(), &format!("{label}: `theta`")));
-    let dh = Dh { a: a.value, alpha, d: d.value, theta };
+    let gamma =
+        rj.gamma.as_ref().map_or(Angle::ZERO, |t| r.cx.angle(t.get_ref(), &t.span(), &format!("{label}: `gamma`")));
+    let b = rj.b.as_ref().map_or_else(Quantity::zero, |b| r.value(b, &format!("{label}: `b`")));
+    if convention == DhConvention::Standard {
+        if let Some(g) = &rj.gamma {
+            r.cx.at(
+                &g.span(),
+                format!("{label}: `gamma` belongs to modified DH (Khalil-Kleinfinger): set dh = \"modified\""),
+            );
+        }
+        if let Some(b) = &rj.b {
+            r.cx.at(
+                &b.span(),
+                format!("{label}: `b` belongs to modified DH (Khalil-Kleinfinger): set dh = \"modified\""),
+            );
+        }
+    }
+    let dh = Dh { a: a.value, alpha, d: d.value, theta, gamma, b: b.value };
 
     let limits = rj.limits.as_ref().and_then(|l| {
         let span = l.span();
@@ -611,6 +673,7 @@ fn joint(r: &mut Reader<'_, '_>, convention: DhConvention, strict: bool, index: 
     let symbolic = Symbolic {
         a: a.expr,
         d: d.expr,
+        b: b.expr,
         mass: mass.expr,
         com: com.map(|c| c.expr),
         inertia: inertia.map(|row| row.map(|c| c.expr)),
