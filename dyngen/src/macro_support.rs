@@ -62,6 +62,18 @@ impl Parse for Args {
                         Some(crate::Lanes::new(n).ok_or_else(|| syn::Error::new(v.span(), "lanes is 4 or 8"))?);
                 }
                 "tip" => urdf.tip = Some(input.parse::<LitStr>()?.value()),
+                "frames" => {
+                    let array: syn::ExprArray = input.parse()?;
+                    let names = array
+                        .elems
+                        .iter()
+                        .map(|e| match e {
+                            syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Str(s), .. }) => Ok(s.value()),
+                            other => Err(syn::Error::new_spanned(other, "frames are link names: [\"left_hand\", ..]")),
+                        })
+                        .collect::<syn::Result<Vec<String>>>()?;
+                    urdf.frames = Some(names);
+                }
                 "base" => urdf.base = Some(input.parse::<LitStr>()?.value()),
                 "physical_consistency" => {
                     let v: LitStr = input.parse()?;
@@ -86,7 +98,7 @@ impl Parse for Args {
                     return Err(syn::Error::new(
                         key.span(),
                         format!(
-                            "unknown option `{other}`: the options are `nalgebra = true|false`, `identification = true|false`, `derivatives = true|false`, `std = true|false`, `scalar = \"f64\"|\"f32\"`, `lanes = 4|8`, and for URDF files `tip = \"link\"`, `base = \"link\"`, `gravity = [x, y, z]`, `snap_tolerance = 1e-9`, `physical_consistency = \"warn\"`"
+                            "unknown option `{other}`: the options are `nalgebra = true|false`, `identification = true|false`, `derivatives = true|false`, `std = true|false`, `scalar = \"f64\"|\"f32\"`, `lanes = 4|8`, and for URDF files `tip = \"link\"`, `base = \"link\"`, `frames = [\"link\", ..]`, `gravity = [x, y, z]`, `snap_tolerance = 1e-9`, `physical_consistency = \"warn\"`"
                         ),
                     ));
                 }

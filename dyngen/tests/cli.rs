@@ -629,3 +629,15 @@ fn stats_of_a_tree_count_its_zeros() {
     assert!(text.contains(&format!("{zeros} of 105 entries of the upper triangle are branch-induced zeros")), "{text}");
     assert!(text.contains("d1_3: zero (different branches)"), "{text}");
 }
+
+/// `--frames a,b` names the links `frame_poses` gives, on a chain too; on a TOML file it is a
+/// usage error.
+#[test]
+fn frames_option_names_links() {
+    let text = stdout(&["emit", "robots/testarm.urdf", "--tip", "link5", "--frames", "link5,link3"]);
+    assert!(text.contains("pub const FRAMES: [&str; NFRAMES] = [\"link5\", \"link3\"];"), "{}", &text[..2000]);
+    assert!(text.contains("pub fn frame_jacobians(") && text.contains("pub fn jacobian("));
+    let out = dyngen().args(["emit", "robots/puma560.toml", "--frames", "link3"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--frames apply to URDF files only"));
+}

@@ -375,3 +375,76 @@ fn toml_parent_errors_are_located() {
     let e = error(&later);
     assert!(e.contains("joint 2: parent `thumb_base` is joint 4, written after this one"), "{e}");
 }
+
+// Named frames: on the test arm's chain the tip link and a link mid-chain; on tree14 a bracket
+// welded mid-branch by a fixed joint, and a trunk link.
+mod testarm_frames {
+    dyngen_macros::dynamics!("../robots/testarm.urdf", tip = "link5", frames = ["link5", "link3"], derivatives = false);
+}
+mod tree14_frames {
+    dyngen_macros::dynamics!("robots/tree14.urdf", frames = ["l_arm3_bracket", "trunk2"], derivatives = false);
+}
+
+/// `frames = [..]` names any link that moves: the chain's tip frame is its end-effector pose
+/// and Jacobian; a bracket's frame is its link's frame times the fixed joint's origin.
+#[test]
+fn named_frames_are_any_moving_link() {
+    assert_eq!(testarm_frames::FRAMES, ["link5", "link3"]);
+    assert_eq!(tree14_frames::FRAMES, ["l_arm3_bracket", "trunk2"]);
+    let chain = robot("testarm.urdf");
+    let mut rng = Rng::new(0xf4);
+    for _ in 0..20 {
+        let q: [f64; 5] = rng.positions(&chain).try_into().unwrap();
+        let (poses, jacobians) = (testarm_frames::frame_poses(&q), testarm_frames::frame_jacobians(&q));
+        let (pose, jacobian) = (testarm_frames::end_effector_pose(&q), testarm_frames::jacobian(&q));
+        for i in 0..4 {
+            for j in 0..4 {
+                assert!((poses[0][i][j] - pose[i][j]).abs() < 1e-14);
+            }
+        }
+        for i in 0..6 {
+            for j in 0..5 {
+                assert!((jacobians[0][i][j] - jacobian[i][j]).abs() < 1e-13);
+            }
+        }
+        // link3 is moved by j1..j3 only.
+        assert!((0..6).all(|i| jacobians[1][i][3] == 0.0 && jacobians[1][i][4] == 0.0));
+    }
+    // The bracket hangs from l_arm2's link (joint 6 in JOINT_NAMES order) by l_arm3_fix's origin
+    // (xyz 0.01 0 0.06, rpy 0.2 -0.4 0.1, as tree_urdf writes it).
+    let tree = test_robot("tree14.urdf");
+    let rpy = dyngen_tests::nalgebra::Rotation3::from_euler_angles(0.2, -0.4, 0.1);
+    let origin = dyngen_tests::nalgebra::Isometry3::from_parts(
+        dyngen_tests::nalgebra::Translation3::new(0.01, 0.0, 0.06),
+        dyngen_tests::nalgebra::UnitQuaternion::from_rotation_matrix(&rpy),
+    )
+    .to_homogeneous();
+    for _ in 0..20 {
+        let q: [f64; 14] = rng.positions(&tree).try_into().unwrap();
+        let links = dyngen_tests::link_frames(&tree, &q);
+        let expected = [links[5] * origin, links[3]];
+        for (pose, e) in tree14_frames::frame_poses(&q).iter().zip(expected) {
+            for i in 0..4 {
+                for j in 0..4 {
+                    assert!((pose[i][j] - e[(i, j)]).abs() < 1e-9, "{pose:?} vs {e}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn frame_names_are_checked() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots/tree14.urdf");
+    let with = |names: &[&str]| {
+        let options =
+            dyngen::UrdfOptions { frames: Some(names.iter().map(|n| n.to_string()).collect()), ..Default::default() };
+        dyngen::load_with(&path, "tree14.urdf", &options).unwrap_err().to_string()
+    };
+    let e = with(&["l_arm3_brackt"]);
+    assert!(e.contains("frame link `l_arm3_brackt` does not exist, did you mean `l_arm3_bracket`?"), "{e}");
+    let e = with(&["base"]);
+    assert!(e.contains("frame link `base` is fixed to the base"), "{e}");
+    let e = with(&["trunk2", "trunk2"]);
+    assert!(e.contains("frame `trunk2` is named twice"), "{e}");
+}

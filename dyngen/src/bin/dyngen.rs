@@ -42,6 +42,10 @@ struct Chain {
     /// URDF only: report physically inconsistent inertias as warnings instead of errors.
     #[arg(long)]
     relax_physical_consistency: bool,
+    /// URDF only: the links `frame_poses` and `frame_jacobians` give, `a,b,c` (a tree's leaves
+    /// by default).
+    #[arg(long, value_delimiter = ',')]
+    frames: Option<Vec<String>>,
 }
 
 #[derive(Subcommand)]
@@ -197,10 +201,11 @@ fn load(file: &Path, chain: &Chain) -> Result<(Robot, f64), Failure> {
             || chain.base.is_some()
             || chain.gravity.is_some()
             || chain.snap_tolerance != dyngen::robot::DEFAULT_SNAP_TOLERANCE
-            || chain.relax_physical_consistency)
+            || chain.relax_physical_consistency
+            || chain.frames.is_some())
     {
         return Err(Failure::Usage(
-            "--tip, --base, --gravity, --snap-tolerance and --relax-physical-consistency apply to URDF files only (a TOML file sets them itself)".into(),
+            "--tip, --base, --gravity, --snap-tolerance, --relax-physical-consistency and --frames apply to URDF files only (a TOML file sets them itself)".into(),
         ));
     }
     if !(0.0..dyngen::robot::MAX_SNAP_TOLERANCE).contains(&chain.snap_tolerance) {
@@ -214,6 +219,7 @@ fn load(file: &Path, chain: &Chain) -> Result<(Robot, f64), Failure> {
         gravity: chain.gravity.unwrap_or(defaults.gravity),
         snap_tolerance: chain.snap_tolerance,
         strict_consistency: !chain.relax_physical_consistency,
+        frames: chain.frames.clone(),
     };
     let t0 = Instant::now();
     let dir = file.parent().unwrap_or(Path::new("."));

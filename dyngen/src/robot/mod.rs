@@ -49,6 +49,10 @@ pub struct UrdfOptions {
     /// Whether the physical-consistency checks (triangle inequality, a centre of mass far out)
     /// are errors, or only warnings.
     pub strict_consistency: bool,
+    /// The links whose frames `frame_poses` and `frame_jacobians` give, in this order, any
+    /// link that moves (links welded by fixed joints included); by default a tree's leaves,
+    /// and none on a chain.
+    pub frames: Option<Vec<String>>,
 }
 
 impl Default for UrdfOptions {
@@ -59,6 +63,7 @@ impl Default for UrdfOptions {
             gravity: DEFAULT_GRAVITY,
             snap_tolerance: DEFAULT_SNAP_TOLERANCE,
             strict_consistency: true,
+            frames: None,
         }
     }
 }

@@ -325,6 +325,32 @@ impl<'u> Tree<'u> {
         Some(super::Mimic { primary: modelled[p]?, multiplier })
     }
 
+    /// The frames named by the `frames` option: each link's frame in its body's link frame.
+    fn named_frames(
+        &self,
+        cx: &mut Collector<'_>,
+        names: &[String],
+        body_of: &[usize],
+        in_body: &[Frame],
+    ) -> Vec<NamedFrame> {
+        let mut out = Vec::new();
+        for (k, name) in names.iter().enumerate() {
+            if names[..k].contains(name) {
+                cx.file_error(format!("frame `{name}` is named twice in `frames`"));
+                continue;
+            }
+            let Some(l) = self.find_link(cx, name, "frame") else { continue };
+            match body_of[l] {
+                0 => cx.file_error(format!(
+                    "frame link `{name}` is fixed to the base: its pose is constant and its Jacobian zero; name a link that moves"
+                )),
+                usize::MAX => cx.file_error(format!("frame link `{name}` does not hang below the base link")),
+                b => out.push(NamedFrame { name: name.clone(), joint: b - 1, offset: in_body[l] }),
+            }
+        }
+        out
+    }
+
     fn find_link(&self, cx: &mut Collector<'_>, name: &str, what: &str) -> Option<usize> {
         let found = self.link_index.get(name).copied();
         if found.is_none() {
@@ -483,7 +509,9 @@ impl<'u> Tree<'u> {
         // A tree's frames: the child link of each joint with no joint below it, in joint order.
         let has_child: Vec<bool> = (0..joints.len()).map(|k| joints.iter().any(|j| j.parent == Some(k))).collect();
         let is_chain = joints.iter().enumerate().all(|(k, j)| j.parent == k.checked_sub(1));
-        let frames = if is_chain {
+        let frames = if let Some(names) = &options.frames {
+            self.named_frames(cx, names, &body_of, &in_body)
+        } else if is_chain {
             Vec::new()
         } else {
             path.iter()
