@@ -460,15 +460,10 @@ pub const OUTPUTS: &[Output] = &[
             let pair = |(a, b): (crate::lagrange::Matrix, crate::lagrange::Matrix)| {
                 flat(a).into_iter().chain(flat(b)).collect()
             };
-            let (dq, dqd) = m.inverse_dynamics_derivatives();
-            let spatial = m.coriolis_matrix_spatial();
-            let momentum = m.coriolis_matrix_momentum();
-            let twice_spatial = m.velocity_jacobian(&spatial);
-            let twice_momentum = m.velocity_jacobian(&momentum);
             vec![
-                form("newton-euler differentiated", pair((dq.clone(), dqd))),
-                form("dq differentiated, dqd = 2 C (spatial) + fv", pair((dq.clone(), twice_spatial))),
-                form("dq differentiated, dqd = 2 C (momentum) + fv", pair((dq, twice_momentum))),
+                form("newton-euler differentiated", pair(m.inverse_dynamics_derivatives())),
+                form("dq differentiated, dqd = 2 C (spatial) + fv", pair(m.inverse_dynamics_derivatives_spatial())),
+                form("dq differentiated, dqd = 2 C (momentum) + fv", pair(m.inverse_dynamics_derivatives_momentum())),
             ]
         }),
         needs: Needs::Derivatives,
@@ -532,20 +527,7 @@ pub const OUTPUTS: &[Output] = &[
         doc: "The base parameters of the standard parameters `p`: the combinations the joint torques determine, as `BASE_PARAM_NAMES` writes them.",
         args: &[Arg::P],
         shape: Shape::Vector(Dim::Base),
-        body: Body::Graph(|m| {
-            let base = m.base_parameters();
-            let g = &mut m.runtime().graph;
-            let roots = base
-                .params
-                .iter()
-                .map(|b| {
-                    let terms: Vec<(Id, f64)> =
-                        b.terms.iter().map(|&(k, c)| (g.var(crate::sym::Var::Param(k as u16)), c)).collect();
-                    g.linear(terms, 0.0)
-                })
-                .collect();
-            vec![form("combinations", roots)]
-        }),
+        body: Body::Graph(|m| vec![form("combinations", m.base_parameter_combinations())]),
         needs: Needs::Identification,
         model: Which::Runtime,
     },

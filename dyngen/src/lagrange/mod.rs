@@ -118,52 +118,6 @@ struct Input {
     afters: Vec<crate::robot::Frame>,
 }
 
-/// The stages built so far.
-#[derive(Clone, Debug, Default)]
-struct Built {
-    frames: Option<Rc<Frames>>,
-    chain_recursive: Option<Rc<Vec<SMat>>>,
-    end_effector_pose: Option<SMat>,
-    end_effector_pose_recursive: Option<SMat>,
-    frame_poses: Option<Vec<SMat>>,
-    frame_poses_recursive: Option<Vec<SMat>>,
-    frame_jacobians: Option<Vec<Matrix>>,
-    frame_jacobians_recursive: Option<Vec<Matrix>>,
-    jacobian: Option<Matrix>,
-    jacobian_recursive: Option<Matrix>,
-    mass_matrix: Option<Matrix>,
-    mass_matrix_crba: Option<Matrix>,
-    christoffel: Option<Tensor>,
-    christoffel_spatial: Option<Tensor>,
-    coriolis_matrix: Option<Matrix>,
-    coriolis_matrix_spatial: Option<Matrix>,
-    momentum: Option<Vec<Id>>,
-    coriolis_matrix_momentum: Option<Matrix>,
-    coriolis: Option<Vec<Id>>,
-    coriolis_rne: Option<Vec<Id>>,
-    gravity: Option<Vec<Id>>,
-    gravity_rne: Option<Vec<Id>>,
-    friction: Option<Vec<Id>>,
-    friction_at_joints: Option<Vec<Id>>,
-    inverse_dynamics: Option<Vec<Id>>,
-    inverse_dynamics_lagrange: Option<Vec<Id>>,
-    nonlinear: Option<Vec<Id>>,
-    forward_dynamics: Option<Vec<Id>>,
-    forward_dynamics_crba: Option<Vec<Id>>,
-    kinetic_energy: Option<Id>,
-    kinetic_energy_rne: Option<Id>,
-    potential_energy: Option<Id>,
-    regressor: Option<Matrix>,
-    base_regressor: Option<Matrix>,
-    base_parameters: Option<Rc<base::BaseParameters>>,
-    inverse_dynamics_derivatives: Option<(Matrix, Matrix)>,
-    mass_matrix_inverse: Option<Matrix>,
-    mass_matrix_inverse_crba: Option<Matrix>,
-    forward_dynamics_derivatives: Option<(Matrix, Matrix, Matrix)>,
-    forward_dynamics_derivatives_crba: Option<(Matrix, Matrix, Matrix)>,
-    forward_dynamics_derivatives_crba_coriolis: Option<(Matrix, Matrix, Matrix)>,
-}
-
 /// The symbolic model of a robot: one graph, many outputs, each built when first asked for.
 /// Indices are 0-based.
 #[derive(Clone, Debug)]
@@ -181,18 +135,30 @@ pub struct Model {
     runtime: Option<Box<Model>>,
 }
 
-/// A lazily built stage: returns the stage's value, building it (and what it needs) once.
-macro_rules! stage {
-    ($(#[$doc:meta])* $name:ident -> $ty:ty, |$m:ident| $body:expr) => {
-        $(#[$doc])*
-        pub fn $name(&mut self) -> $ty {
-            if let Some(v) = &self.built.$name {
-                return v.clone();
-            }
-            let $m = &mut *self;
-            let v: $ty = $body;
-            self.built.$name = Some(v.clone());
-            v
+/// The model's stages, each declared once: the declaration gives the stage's cache slot in
+/// `Built` and its accessor, which returns the stage's value, building it (and what it needs)
+/// the first time (as rustc's queries and salsa declare a query once).
+macro_rules! stages {
+    ($($(#[$doc:meta])* $name:ident -> $ty:ty, |$m:ident| $body:expr;)*) => {
+        /// The stages built so far: one slot per stage.
+        #[derive(Clone, Debug, Default)]
+        struct Built {
+            $($name: Option<$ty>,)*
+        }
+
+        impl Model {
+            $(
+                $(#[$doc])*
+                pub fn $name(&mut self) -> $ty {
+                    if let Some(v) = &self.built.$name {
+                        return v.clone();
+                    }
+                    let $m = &mut *self;
+                    let v: $ty = $body;
+                    self.built.$name = Some(v.clone());
+                    v
+                }
+            )*
         }
     };
 }
@@ -457,449 +423,6 @@ impl Model {
         out
     }
 
-    stage!(
-        /// The chain's frames.
-        frames -> Rc<Frames>,
-        |m| {
-            let i = &m.input;
-            Rc::new(frames::frames(&mut m.graph, &i.kinds, &i.topology, &i.coupling, &i.links))
-        }
-    );
-
-    stage!(
-        /// The base-to-`F_k` transforms multiplied out keeping each product as an operand,
-        /// so that each is computed once on the way to the tip.
-        chain_recursive -> Rc<Vec<SMat>>,
-        |m| {
-            let f = m.frames();
-            let topology = &m.input.topology;
-            m.graph.in_mode(Mode::RECURSIVE, |g| {
-                let mut base: Vec<SMat> = Vec::with_capacity(f.steps.len());
-                for (k, step) in f.steps.iter().enumerate() {
-                    let next = match topology.parent(k) {
-                        None => *step,
-                        Some(p) => kinematics::mul(g, &base[p], step),
-                    };
-                    base.push(next);
-                }
-                Rc::new(base)
-            })
-        }
-    );
-
-    stage!(
-        /// The tip frame's pose in the base frame, `[row][column]` of the homogeneous transform.
-        end_effector_pose -> SMat,
-        |m| {
-            let f = m.frames();
-            tip::pose(&mut m.graph, &f.base, &m.input.tip)
-        }
-    );
-
-    stage!(
-        /// The same pose on [`Model::chain_recursive`].
-        end_effector_pose_recursive -> SMat,
-        |m| {
-            let base = m.chain_recursive();
-            m.graph.in_mode(Mode::RECURSIVE, |g| tip::pose(g, &base, &m.input.tip))
-        }
-    );
-
-    stage!(
-        /// The geometric Jacobian of the tip frame's origin, `[row][joint]`, rows
-        /// `[vx, vy, vz, wx, wy, wz]` in base-frame axes.
-        jacobian -> Matrix,
-        |m| {
-            let (f, pose) = (m.frames(), m.end_effector_pose());
-            let support = tip::tip_support(&m.input.topology);
-            let j = tip::jacobian(&mut m.graph, &m.input.kinds, &support, &f.base, &pose);
-            m.project_columns(j)
-        }
-    );
-
-    stage!(
-        /// The same Jacobian on [`Model::chain_recursive`].
-        jacobian_recursive -> Matrix,
-        |m| {
-            let (base, pose) = (m.chain_recursive(), m.end_effector_pose_recursive());
-            let (kinds, support) = (&m.input.kinds, tip::tip_support(&m.input.topology));
-            let j = m.graph.in_mode(Mode::RECURSIVE, |g| tip::jacobian(g, kinds, &support, &base, &pose));
-            m.project_columns(j)
-        }
-    );
-
-    stage!(
-        /// Each named frame's pose in the base frame, `[row][column]` of its homogeneous
-        /// transform.
-        frame_poses -> Vec<SMat>,
-        |m| {
-            let f = m.frames();
-            let named = m.input.frames.clone();
-            named.iter().map(|(k, offset)| kinematics::mul(&mut m.graph, &f.base[*k], offset)).collect()
-        }
-    );
-
-    stage!(
-        /// The same poses on [`Model::chain_recursive`].
-        frame_poses_recursive -> Vec<SMat>,
-        |m| {
-            let base = m.chain_recursive();
-            let named = m.input.frames.clone();
-            m.graph.in_mode(Mode::RECURSIVE, |g| named.iter().map(|(k, offset)| kinematics::mul(g, &base[*k], offset)).collect())
-        }
-    );
-
-    stage!(
-        /// Each named frame's geometric Jacobian, `[row][joint]` as [`Model::jacobian`]'s: the
-        /// columns of the joints that do not support its body are zero.
-        frame_jacobians -> Vec<Matrix>,
-        |m| {
-            let (f, poses) = (m.frames(), m.frame_poses());
-            let named = m.input.frames.clone();
-            let each: Vec<Matrix> = named
-                .iter()
-                .zip(&poses)
-                .map(|((k, _), pose)| {
-                    let support = m.input.topology.support(*k);
-                    tip::jacobian(&mut m.graph, &m.input.kinds, &support, &f.base, pose)
-                })
-                .collect();
-            each.into_iter().map(|j| m.project_columns(j)).collect()
-        }
-    );
-
-    stage!(
-        /// The same Jacobians on [`Model::chain_recursive`].
-        frame_jacobians_recursive -> Vec<Matrix>,
-        |m| {
-            let (base, poses) = (m.chain_recursive(), m.frame_poses_recursive());
-            let named = m.input.frames.clone();
-            let (kinds, topology) = (&m.input.kinds, &m.input.topology);
-            let each: Vec<Matrix> = m.graph.in_mode(Mode::RECURSIVE, |g| {
-                named
-                    .iter()
-                    .zip(&poses)
-                    .map(|((k, _), pose)| tip::jacobian(g, kinds, &topology.support(*k), &base, pose))
-                    .collect()
-            });
-            each.into_iter().map(|j| m.project_columns(j)).collect()
-        }
-    );
-
-    stage!(
-        /// D(q), full and symmetric, with `N^2 J_m` on the diagonal.
-        mass_matrix -> Matrix,
-        |m| {
-            let f = m.frames();
-            let i = &m.input;
-            let d = mass::mass_matrix(&mut m.graph, &i.kinds, &i.topology, &f, &i.pseudo, &i.rotor);
-            m.project_matrix(d)
-        }
-    );
-
-    stage!(
-        /// D(q) by the composite-rigid-body recursion: the same values, and fewer operations
-        /// where the geometry is general.
-        mass_matrix_crba -> Matrix,
-        |m| {
-            let f = m.frames();
-            let i = &m.input;
-            let d = mass::mass_matrix_crba(&mut m.graph, &i.kinds, &i.topology, &f, &i.pseudo, &i.rotor);
-            m.project_matrix(d)
-        }
-    );
-
-    stage!(
-        /// The Christoffel symbols `c_kij`, indexed `[k][i][j]`.
-        christoffel -> Tensor,
-        |m| {
-            let d = m.mass_matrix();
-            // The skip rule is the tree's; coupled coordinates have no tree of their own, and
-            // the graph finds the zeros of their derivatives by itself.
-            let topology = (!m.coupled()).then(|| m.input.topology.clone());
-            christoffel::christoffel(&mut m.graph, topology.as_ref(), &d)
-        }
-    );
-
-    stage!(
-        /// The Christoffel symbols from spatial quantities, without differentiating D: the
-        /// same values, and far fewer operations where the geometry is general.
-        christoffel_spatial -> Tensor,
-        |m| {
-            let f = m.frames();
-            let i = &m.input;
-            let c = christoffel::spatial(&mut m.graph, &i.kinds, &i.topology, &f, &i.pseudo);
-            m.project_tensor(c)
-        }
-    );
-
-    stage!(
-        /// C(q, qd) on [`Model::christoffel_spatial`].
-        coriolis_matrix_spatial -> Matrix,
-        |m| {
-            let (c, qd) = (m.christoffel_spatial(), m.qd());
-            christoffel::coriolis_matrix(&mut m.graph, &c, &qd)
-        }
-    );
-
-    stage!(
-        /// The generalized momentum `p = D(q) qd`, by recursion.
-        momentum -> Vec<Id>,
-        |m| {
-            let (f, qd) = (m.frames(), m.qd());
-            let rates = m.at_joints(&qd);
-            let i = &m.input;
-            let p = momentum::momentum(&mut m.graph, &i.kinds, &i.topology, &f.steps, &i.pseudo, &i.rotor, &rates);
-            m.project(p)
-        }
-    );
-
-    stage!(
-        /// C(q, qd) as `(Ddot + dp/dq - (dp/dq)^T) / 2`: the Christoffel matrix, in O(N^2).
-        coriolis_matrix_momentum -> Matrix,
-        |m| {
-            let (d, p) = (m.mass_matrix_crba(), m.momentum());
-            momentum::coriolis_matrix(&mut m.graph, &d, &p)
-        }
-    );
-
-    stage!(
-        /// C(q, qd) with `C_kj = sum_i c_kij qd_i`.
-        coriolis_matrix -> Matrix,
-        |m| {
-            let (c, qd) = (m.christoffel(), m.qd());
-            christoffel::coriolis_matrix(&mut m.graph, &c, &qd)
-        }
-    );
-
-    stage!(
-        /// C(q, qd) qd from the Christoffel symbols.
-        coriolis -> Vec<Id>,
-        |m| {
-            let (c, qd) = (m.christoffel(), m.qd());
-            christoffel::coriolis(&mut m.graph, &c, &qd)
-        }
-    );
-
-    stage!(
-        /// C(q, qd) qd from the Newton-Euler pass: the same values, fewer operations.
-        coriolis_rne -> Vec<Id>,
-        |m| {
-            let (f, qd) = (m.frames(), m.qd());
-            let zeros = vec![m.graph.zero(); m.dof];
-            let rne = m.rnea(&f, None, &qd, &zeros);
-            m.project(rne)
-        }
-    );
-
-    stage!(
-        /// G(q) in the Lagrange-Euler form (printed by the equations view).
-        gravity -> Vec<Id>,
-        |m| {
-            let f = m.frames();
-            let i = &m.input;
-            let g = gravity::gravity(&mut m.graph, &i.kinds, &i.topology, &f, &i.moment, i.gravity);
-            m.project(g)
-        }
-    );
-
-    stage!(
-        /// G(q) from the Newton-Euler pass with qd = qdd = 0: the same values.
-        gravity_rne -> Vec<Id>,
-        |m| {
-            let f = m.frames();
-            let zeros = vec![m.graph.zero(); m.dof];
-            let g = Some(m.input.gravity);
-            let rne = m.rnea(&f, g, &zeros, &zeros);
-            m.project(rne)
-        }
-    );
-
-    stage!(
-        /// b(qd): `(N^2 B_m + B_joint) qd_i + |N| c(sign qd_i) + c_joint sign qd_i`.
-        friction -> Vec<Id>,
-        |m| {
-            let b = m.friction_at_joints();
-            m.project(b)
-        }
-    );
-
-    stage!(
-        /// b at each joint, for its own rate (a mimic joint's included).
-        friction_at_joints -> Vec<Id>,
-        |m| {
-            let qd = m.qd();
-            let qd = m.at_joints(&qd);
-            let i = &m.input;
-            m.graph.in_mode(Mode::RECURSIVE, |g| {
-                (0..qd.len())
-                    .map(|k| {
-                        let [plus, minus] = i.coulomb[k];
-                        // Numeric levels make one node; symbolic ones weigh the Iverson
-                        // brackets [qd > 0] and [qd < 0].
-                        let coulomb = match (g.as_const(plus), g.as_const(minus)) {
-                            (Some(p), Some(n)) => g.coulomb(qd[k], p, n),
-                            _ => {
-                                let (pos, neg) = (g.coulomb(qd[k], 1.0, 0.0), g.coulomb(qd[k], 0.0, 1.0));
-                                let (a, b) = (g.mul(pos, plus), g.mul(neg, minus));
-                                g.add(a, b)
-                            }
-                        };
-                        let viscous = g.mul(qd[k], i.viscous[k]);
-                        g.add(viscous, coulomb)
-                    })
-                    .collect()
-            })
-        }
-    );
-
-    stage!(
-        /// `D qdd + C qd + G + b` through the Newton-Euler pass, rotor inertia and friction added
-        /// per joint.
-        inverse_dynamics -> Vec<Id>,
-        |m| {
-            let (f, qd, qdd, b) = (m.frames(), m.qd(), m.qdd(), m.friction_at_joints());
-            let g = Some(m.input.gravity);
-            let rne = m.rnea(&f, g, &qd, &qdd);
-            let (rotor, qdd) = (m.input.rotor.clone(), m.at_joints(&qdd));
-            let tau = m.graph.in_mode(Mode::RECURSIVE, |g| {
-                (0..rne.len())
-                    .map(|i| {
-                        let spin = g.mul(qdd[i], rotor[i]);
-                        g.sum([rne[i], spin, b[i]])
-                    })
-                    .collect()
-            });
-            m.project(tau)
-        }
-    );
-
-    stage!(
-        /// The same from the Lagrange-Euler terms, `sum_k d_ik qdd_k + (C qd)_i + G_i + b_i`.
-        inverse_dynamics_lagrange -> Vec<Id>,
-        |m| {
-            let (d, c, gr, b, qdd) = (m.mass_matrix(), m.coriolis(), m.gravity(), m.friction(), m.qdd());
-            m.graph.in_mode(Mode::RECURSIVE, |g| {
-                (0..qdd.len())
-                    .map(|i| {
-                        let h = g.sum([c[i], gr[i], b[i]]);
-                        let mut terms: Vec<Id> = (0..qdd.len()).map(|k| g.mul(d[i][k], qdd[k])).collect();
-                        terms.push(h);
-                        g.sum(terms)
-                    })
-                    .collect()
-            })
-        }
-    );
-
-    stage!(
-        /// `h = C qd + G + b`, the torque at zero acceleration, through the Newton-Euler pass.
-        nonlinear -> Vec<Id>,
-        |m| {
-            let (f, qd, b) = (m.frames(), m.qd(), m.friction_at_joints());
-            let zeros = vec![m.graph.zero(); m.dof];
-            let g = Some(m.input.gravity);
-            let rne = m.rnea(&f, g, &qd, &zeros);
-            let h = m.graph.in_mode(Mode::RECURSIVE, |g| (0..rne.len()).map(|i| g.add(rne[i], b[i])).collect());
-            m.project(h)
-        }
-    );
-
-    stage!(
-        /// `qdd = D^-1 (tau - h)`, through an unrolled LDL^T of D.
-        forward_dynamics -> Vec<Id>,
-        |m| {
-            let (d, h) = (m.mass_matrix(), m.nonlinear());
-            let t = m.solve_topology();
-            solve::forward_dynamics(&mut m.graph, &t, &d, &h)
-        }
-    );
-
-    stage!(
-        /// The forward dynamics solved on [`Model::mass_matrix_crba`].
-        forward_dynamics_crba -> Vec<Id>,
-        |m| {
-            let (d, h) = (m.mass_matrix_crba(), m.nonlinear());
-            let t = m.solve_topology();
-            solve::forward_dynamics(&mut m.graph, &t, &d, &h)
-        }
-    );
-
-    stage!(
-        /// `K` from the bodies' velocities, the rotors included: the same value, O(N).
-        kinetic_energy_rne -> Id,
-        |m| {
-            let (f, qd) = (m.frames(), m.qd());
-            let rates = m.at_joints(&qd);
-            let i = &m.input;
-            mass::kinetic_energy_rne(&mut m.graph, &i.kinds, &i.topology, &f.steps, &i.pseudo, &i.rotor, &rates)
-        }
-    );
-
-    stage!(
-        /// `K = qd^T D qd / 2`, the rotors included.
-        kinetic_energy -> Id,
-        |m| {
-            let (d, qd) = (m.mass_matrix(), m.qd());
-            mass::kinetic_energy(&mut m.graph, &d, &qd)
-        }
-    );
-
-    stage!(
-        /// `P = -sum m_j g^T T_j r_j`, zero at the base origin.
-        potential_energy -> Id,
-        |m| {
-            let f = m.frames();
-            let i = &m.input;
-            gravity::potential_energy(&mut m.graph, &f, &i.moment, i.gravity)
-        }
-    );
-
-    stage!(
-        /// The regressor Y, `[joint][standard parameter]`, with `tau = Y pi`.
-        regressor -> Matrix,
-        |m| {
-            let (f, qd, qdd) = (m.frames(), m.qd(), m.qdd());
-            let (qd, qdd) = (m.at_joints(&qd), m.at_joints(&qdd));
-            let i = &m.input;
-            let y = m.graph.in_mode(Mode::RECURSIVE, |g| {
-                regressor::regressor(g, &i.kinds, &i.topology, &f.steps, &i.afters, i.gravity, (&qd, &qdd))
-            });
-            // Rows per joint, projected onto the coordinates column by column.
-            let columns: Vec<Vec<Id>> = (0..y.first().map_or(0, Vec::len)).map(|k| y.iter().map(|row| row[k]).collect()).collect();
-            let projected: Vec<Vec<Id>> = columns.into_iter().map(|c| m.project(c)).collect();
-            (0..m.dof).map(|r| projected.iter().map(|c| c[r]).collect()).collect()
-        }
-    );
-
-    stage!(
-        /// The base parameters, found on the regressor.
-        base_parameters -> Rc<base::BaseParameters>,
-        |m| {
-            let y = m.regressor();
-            let names: Vec<String> = m.description.standard.iter().map(|(n, _)| n.clone()).collect();
-            Rc::new(base::base_parameters(&m.graph, &y, &names, &m.description.lengths))
-        }
-    );
-
-    stage!(
-        /// The base regressor: the regressor's columns of the kept parameters.
-        base_regressor -> Matrix,
-        |m| {
-            let (y, b) = (m.regressor(), m.base_parameters());
-            y.iter().map(|row| b.kept.iter().map(|&k| row[k]).collect()).collect()
-        }
-    );
-
-    stage!(
-        /// `(dtau/dq, dtau/dqd)` of the Newton-Euler tau, `[i][j]`: its own graph differentiated.
-        inverse_dynamics_derivatives -> (Matrix, Matrix),
-        |m| {
-            let tau = m.inverse_dynamics();
-            derivatives::jacobians(&mut m.graph, &tau)
-        }
-    );
-
     /// `dtau/dqd` from a Coriolis matrix `c` built on the Christoffel symbols: the velocity
     /// terms `h_k = sum_ij c_kij qd_i qd_j` are quadratic in qd with `c_kij = c_kji`, so
     /// `dh_k/dqd_j = 2 sum_i c_kij qd_i = 2 C_kj`; friction adds its viscous diagonal.
@@ -931,58 +454,6 @@ impl Model {
         })
     }
 
-    stage!(
-        /// `D^-1` from the LDL^T of the trace D.
-        mass_matrix_inverse -> Matrix,
-        |m| {
-            let d = m.mass_matrix();
-            let t = m.solve_topology();
-            solve::inverse(&mut m.graph, &t, &d)
-        }
-    );
-
-    stage!(
-        /// `D^-1` from the LDL^T of the composite-rigid-body D.
-        mass_matrix_inverse_crba -> Matrix,
-        |m| {
-            let d = m.mass_matrix_crba();
-            let t = m.solve_topology();
-            solve::inverse(&mut m.graph, &t, &d)
-        }
-    );
-
-    stage!(
-        /// `(dqdd/dq, dqdd/dqd, D^-1)` on the trace D's factorisation.
-        forward_dynamics_derivatives -> (Matrix, Matrix, Matrix),
-        |m| {
-            let (qdd, minv, (dq, dqd)) = (m.forward_dynamics(), m.mass_matrix_inverse(), m.inverse_dynamics_derivatives());
-            derivatives::forward(&mut m.graph, &qdd, &minv, &dq, &dqd)
-        }
-    );
-
-    stage!(
-        /// The same on the composite-rigid-body D's factorisation.
-        forward_dynamics_derivatives_crba -> (Matrix, Matrix, Matrix),
-        |m| {
-            let (qdd, minv, (dq, dqd)) =
-                (m.forward_dynamics_crba(), m.mass_matrix_inverse_crba(), m.inverse_dynamics_derivatives());
-            derivatives::forward(&mut m.graph, &qdd, &minv, &dq, &dqd)
-        }
-    );
-
-    stage!(
-        /// The same on the composite-rigid-body D's factorisation, with `dtau/dqd = 2 C + fv`
-        /// from the spatial Coriolis matrix.
-        forward_dynamics_derivatives_crba_coriolis -> (Matrix, Matrix, Matrix),
-        |m| {
-            let (qdd, minv, (dq, _)) =
-                (m.forward_dynamics_crba(), m.mass_matrix_inverse_crba(), m.inverse_dynamics_derivatives());
-            let c = m.coriolis_matrix_spatial();
-            let dqd = m.velocity_jacobian(&c);
-            derivatives::forward(&mut m.graph, &qdd, &minv, &dq, &dqd)
-        }
-    );
-
     /// A Newton-Euler pass (no rotor inertia, no friction) for the given velocity and
     /// acceleration expressions, with gravity or without.
     fn rnea(&mut self, f: &Frames, gravity: Option<[Id; 3]>, qd: &[Id], qdd: &[Id]) -> Vec<Id> {
@@ -993,4 +464,448 @@ impl Model {
             newton_euler::rnea(g, &i.kinds, &i.topology, &f.steps, &i.pseudo, &motions)
         })
     }
+}
+
+stages! {
+    /// The chain's frames.
+    frames -> Rc<Frames>,
+    |m| {
+        let i = &m.input;
+        Rc::new(frames::frames(&mut m.graph, &i.kinds, &i.topology, &i.coupling, &i.links))
+    };
+
+    /// The base-to-`F_k` transforms multiplied out keeping each product as an operand,
+    /// so that each is computed once on the way to the tip.
+    chain_recursive -> Rc<Vec<SMat>>,
+    |m| {
+        let f = m.frames();
+        let topology = &m.input.topology;
+        m.graph.in_mode(Mode::RECURSIVE, |g| {
+            let mut base: Vec<SMat> = Vec::with_capacity(f.steps.len());
+            for (k, step) in f.steps.iter().enumerate() {
+                let next = match topology.parent(k) {
+                    None => *step,
+                    Some(p) => kinematics::mul(g, &base[p], step),
+                };
+                base.push(next);
+            }
+            Rc::new(base)
+        })
+    };
+
+    /// The tip frame's pose in the base frame, `[row][column]` of the homogeneous transform.
+    end_effector_pose -> SMat,
+    |m| {
+        let f = m.frames();
+        tip::pose(&mut m.graph, &f.base, &m.input.tip)
+    };
+
+    /// The same pose on [`Model::chain_recursive`].
+    end_effector_pose_recursive -> SMat,
+    |m| {
+        let base = m.chain_recursive();
+        m.graph.in_mode(Mode::RECURSIVE, |g| tip::pose(g, &base, &m.input.tip))
+    };
+
+    /// The geometric Jacobian of the tip frame's origin, `[row][joint]`, rows
+    /// `[vx, vy, vz, wx, wy, wz]` in base-frame axes.
+    jacobian -> Matrix,
+    |m| {
+        let (f, pose) = (m.frames(), m.end_effector_pose());
+        let support = tip::tip_support(&m.input.topology);
+        let j = tip::jacobian(&mut m.graph, &m.input.kinds, &support, &f.base, &pose);
+        m.project_columns(j)
+    };
+
+    /// The same Jacobian on [`Model::chain_recursive`].
+    jacobian_recursive -> Matrix,
+    |m| {
+        let (base, pose) = (m.chain_recursive(), m.end_effector_pose_recursive());
+        let (kinds, support) = (&m.input.kinds, tip::tip_support(&m.input.topology));
+        let j = m.graph.in_mode(Mode::RECURSIVE, |g| tip::jacobian(g, kinds, &support, &base, &pose));
+        m.project_columns(j)
+    };
+
+    /// Each named frame's pose in the base frame, `[row][column]` of its homogeneous
+    /// transform.
+    frame_poses -> Vec<SMat>,
+    |m| {
+        let f = m.frames();
+        let named = m.input.frames.clone();
+        named.iter().map(|(k, offset)| kinematics::mul(&mut m.graph, &f.base[*k], offset)).collect()
+    };
+
+    /// The same poses on [`Model::chain_recursive`].
+    frame_poses_recursive -> Vec<SMat>,
+    |m| {
+        let base = m.chain_recursive();
+        let named = m.input.frames.clone();
+        m.graph.in_mode(Mode::RECURSIVE, |g| named.iter().map(|(k, offset)| kinematics::mul(g, &base[*k], offset)).collect())
+    };
+
+    /// Each named frame's geometric Jacobian, `[row][joint]` as [`Model::jacobian`]'s: the
+    /// columns of the joints that do not support its body are zero.
+    frame_jacobians -> Vec<Matrix>,
+    |m| {
+        let (f, poses) = (m.frames(), m.frame_poses());
+        let named = m.input.frames.clone();
+        let each: Vec<Matrix> = named
+            .iter()
+            .zip(&poses)
+            .map(|((k, _), pose)| {
+                let support = m.input.topology.support(*k);
+                tip::jacobian(&mut m.graph, &m.input.kinds, &support, &f.base, pose)
+            })
+            .collect();
+        each.into_iter().map(|j| m.project_columns(j)).collect()
+    };
+
+    /// The same Jacobians on [`Model::chain_recursive`].
+    frame_jacobians_recursive -> Vec<Matrix>,
+    |m| {
+        let (base, poses) = (m.chain_recursive(), m.frame_poses_recursive());
+        let named = m.input.frames.clone();
+        let (kinds, topology) = (&m.input.kinds, &m.input.topology);
+        let each: Vec<Matrix> = m.graph.in_mode(Mode::RECURSIVE, |g| {
+            named
+                .iter()
+                .zip(&poses)
+                .map(|((k, _), pose)| tip::jacobian(g, kinds, &topology.support(*k), &base, pose))
+                .collect()
+        });
+        each.into_iter().map(|j| m.project_columns(j)).collect()
+    };
+
+    /// D(q), full and symmetric, with `N^2 J_m` on the diagonal.
+    mass_matrix -> Matrix,
+    |m| {
+        let f = m.frames();
+        let i = &m.input;
+        let d = mass::mass_matrix(&mut m.graph, &i.kinds, &i.topology, &f, &i.pseudo, &i.rotor);
+        m.project_matrix(d)
+    };
+
+    /// D(q) by the composite-rigid-body recursion: the same values, and fewer operations
+    /// where the geometry is general.
+    mass_matrix_crba -> Matrix,
+    |m| {
+        let f = m.frames();
+        let i = &m.input;
+        let d = mass::mass_matrix_crba(&mut m.graph, &i.kinds, &i.topology, &f, &i.pseudo, &i.rotor);
+        m.project_matrix(d)
+    };
+
+    /// The Christoffel symbols `c_kij`, indexed `[k][i][j]`.
+    christoffel -> Tensor,
+    |m| {
+        let d = m.mass_matrix();
+        // The skip rule is the tree's; coupled coordinates have no tree of their own, and
+        // the graph finds the zeros of their derivatives by itself.
+        let topology = (!m.coupled()).then(|| m.input.topology.clone());
+        christoffel::christoffel(&mut m.graph, topology.as_ref(), &d)
+    };
+
+    /// The Christoffel symbols from spatial quantities, without differentiating D: the
+    /// same values, and far fewer operations where the geometry is general.
+    christoffel_spatial -> Tensor,
+    |m| {
+        let f = m.frames();
+        let i = &m.input;
+        let c = christoffel::spatial(&mut m.graph, &i.kinds, &i.topology, &f, &i.pseudo);
+        m.project_tensor(c)
+    };
+
+    /// C(q, qd) on [`Model::christoffel_spatial`].
+    coriolis_matrix_spatial -> Matrix,
+    |m| {
+        let (c, qd) = (m.christoffel_spatial(), m.qd());
+        christoffel::coriolis_matrix(&mut m.graph, &c, &qd)
+    };
+
+    /// The generalized momentum `p = D(q) qd`, by recursion.
+    momentum -> Vec<Id>,
+    |m| {
+        let (f, qd) = (m.frames(), m.qd());
+        let rates = m.at_joints(&qd);
+        let i = &m.input;
+        let p = momentum::momentum(&mut m.graph, &i.kinds, &i.topology, &f.steps, &i.pseudo, &i.rotor, &rates);
+        m.project(p)
+    };
+
+    /// C(q, qd) as `(Ddot + dp/dq - (dp/dq)^T) / 2`: the Christoffel matrix, in O(N^2).
+    coriolis_matrix_momentum -> Matrix,
+    |m| {
+        let (d, p) = (m.mass_matrix_crba(), m.momentum());
+        momentum::coriolis_matrix(&mut m.graph, &d, &p)
+    };
+
+    /// C(q, qd) with `C_kj = sum_i c_kij qd_i`.
+    coriolis_matrix -> Matrix,
+    |m| {
+        let (c, qd) = (m.christoffel(), m.qd());
+        christoffel::coriolis_matrix(&mut m.graph, &c, &qd)
+    };
+
+    /// C(q, qd) qd from the Christoffel symbols.
+    coriolis -> Vec<Id>,
+    |m| {
+        let (c, qd) = (m.christoffel(), m.qd());
+        christoffel::coriolis(&mut m.graph, &c, &qd)
+    };
+
+    /// C(q, qd) qd from the Newton-Euler pass: the same values, fewer operations.
+    coriolis_rne -> Vec<Id>,
+    |m| {
+        let (f, qd) = (m.frames(), m.qd());
+        let zeros = vec![m.graph.zero(); m.dof];
+        let rne = m.rnea(&f, None, &qd, &zeros);
+        m.project(rne)
+    };
+
+    /// G(q) in the Lagrange-Euler form (printed by the equations view).
+    gravity -> Vec<Id>,
+    |m| {
+        let f = m.frames();
+        let i = &m.input;
+        let g = gravity::gravity(&mut m.graph, &i.kinds, &i.topology, &f, &i.moment, i.gravity);
+        m.project(g)
+    };
+
+    /// G(q) from the Newton-Euler pass with qd = qdd = 0: the same values.
+    gravity_rne -> Vec<Id>,
+    |m| {
+        let f = m.frames();
+        let zeros = vec![m.graph.zero(); m.dof];
+        let g = Some(m.input.gravity);
+        let rne = m.rnea(&f, g, &zeros, &zeros);
+        m.project(rne)
+    };
+
+    /// b(qd): `(N^2 B_m + B_joint) qd_i + |N| c(sign qd_i) + c_joint sign qd_i`.
+    friction -> Vec<Id>,
+    |m| {
+        let b = m.friction_at_joints();
+        m.project(b)
+    };
+
+    /// b at each joint, for its own rate (a mimic joint's included).
+    friction_at_joints -> Vec<Id>,
+    |m| {
+        let qd = m.qd();
+        let qd = m.at_joints(&qd);
+        let i = &m.input;
+        m.graph.in_mode(Mode::RECURSIVE, |g| {
+            (0..qd.len())
+                .map(|k| {
+                    let [plus, minus] = i.coulomb[k];
+                    // Numeric levels make one node; symbolic ones weigh the Iverson
+                    // brackets [qd > 0] and [qd < 0].
+                    let coulomb = match (g.as_const(plus), g.as_const(minus)) {
+                        (Some(p), Some(n)) => g.coulomb(qd[k], p, n),
+                        _ => {
+                            let (pos, neg) = (g.coulomb(qd[k], 1.0, 0.0), g.coulomb(qd[k], 0.0, 1.0));
+                            let (a, b) = (g.mul(pos, plus), g.mul(neg, minus));
+                            g.add(a, b)
+                        }
+                    };
+                    let viscous = g.mul(qd[k], i.viscous[k]);
+                    g.add(viscous, coulomb)
+                })
+                .collect()
+        })
+    };
+
+    /// `D qdd + C qd + G + b` through the Newton-Euler pass, rotor inertia and friction added
+    /// per joint.
+    inverse_dynamics -> Vec<Id>,
+    |m| {
+        let (f, qd, qdd, b) = (m.frames(), m.qd(), m.qdd(), m.friction_at_joints());
+        let g = Some(m.input.gravity);
+        let rne = m.rnea(&f, g, &qd, &qdd);
+        let (rotor, qdd) = (m.input.rotor.clone(), m.at_joints(&qdd));
+        let tau = m.graph.in_mode(Mode::RECURSIVE, |g| {
+            (0..rne.len())
+                .map(|i| {
+                    let spin = g.mul(qdd[i], rotor[i]);
+                    g.sum([rne[i], spin, b[i]])
+                })
+                .collect()
+        });
+        m.project(tau)
+    };
+
+    /// The same from the Lagrange-Euler terms, `sum_k d_ik qdd_k + (C qd)_i + G_i + b_i`.
+    inverse_dynamics_lagrange -> Vec<Id>,
+    |m| {
+        let (d, c, gr, b, qdd) = (m.mass_matrix(), m.coriolis(), m.gravity(), m.friction(), m.qdd());
+        m.graph.in_mode(Mode::RECURSIVE, |g| {
+            (0..qdd.len())
+                .map(|i| {
+                    let h = g.sum([c[i], gr[i], b[i]]);
+                    let mut terms: Vec<Id> = (0..qdd.len()).map(|k| g.mul(d[i][k], qdd[k])).collect();
+                    terms.push(h);
+                    g.sum(terms)
+                })
+                .collect()
+        })
+    };
+
+    /// `h = C qd + G + b`, the torque at zero acceleration, through the Newton-Euler pass.
+    nonlinear -> Vec<Id>,
+    |m| {
+        let (f, qd, b) = (m.frames(), m.qd(), m.friction_at_joints());
+        let zeros = vec![m.graph.zero(); m.dof];
+        let g = Some(m.input.gravity);
+        let rne = m.rnea(&f, g, &qd, &zeros);
+        let h = m.graph.in_mode(Mode::RECURSIVE, |g| (0..rne.len()).map(|i| g.add(rne[i], b[i])).collect());
+        m.project(h)
+    };
+
+    /// `qdd = D^-1 (tau - h)`, through an unrolled LDL^T of D.
+    forward_dynamics -> Vec<Id>,
+    |m| {
+        let (d, h) = (m.mass_matrix(), m.nonlinear());
+        let t = m.solve_topology();
+        solve::forward_dynamics(&mut m.graph, &t, &d, &h)
+    };
+
+    /// The forward dynamics solved on [`Model::mass_matrix_crba`].
+    forward_dynamics_crba -> Vec<Id>,
+    |m| {
+        let (d, h) = (m.mass_matrix_crba(), m.nonlinear());
+        let t = m.solve_topology();
+        solve::forward_dynamics(&mut m.graph, &t, &d, &h)
+    };
+
+    /// `K` from the bodies' velocities, the rotors included: the same value, O(N).
+    kinetic_energy_rne -> Id,
+    |m| {
+        let (f, qd) = (m.frames(), m.qd());
+        let rates = m.at_joints(&qd);
+        let i = &m.input;
+        mass::kinetic_energy_rne(&mut m.graph, &i.kinds, &i.topology, &f.steps, &i.pseudo, &i.rotor, &rates)
+    };
+
+    /// `K = qd^T D qd / 2`, the rotors included.
+    kinetic_energy -> Id,
+    |m| {
+        let (d, qd) = (m.mass_matrix(), m.qd());
+        mass::kinetic_energy(&mut m.graph, &d, &qd)
+    };
+
+    /// `P = -sum m_j g^T T_j r_j`, zero at the base origin.
+    potential_energy -> Id,
+    |m| {
+        let f = m.frames();
+        let i = &m.input;
+        gravity::potential_energy(&mut m.graph, &f, &i.moment, i.gravity)
+    };
+
+    /// The regressor Y, `[joint][standard parameter]`, with `tau = Y pi`.
+    regressor -> Matrix,
+    |m| {
+        let (f, qd, qdd) = (m.frames(), m.qd(), m.qdd());
+        let (qd, qdd) = (m.at_joints(&qd), m.at_joints(&qdd));
+        let i = &m.input;
+        let y = m.graph.in_mode(Mode::RECURSIVE, |g| {
+            regressor::regressor(g, &i.kinds, &i.topology, &f.steps, &i.afters, i.gravity, (&qd, &qdd))
+        });
+        // Rows per joint, projected onto the coordinates column by column.
+        let columns: Vec<Vec<Id>> = (0..y.first().map_or(0, Vec::len)).map(|k| y.iter().map(|row| row[k]).collect()).collect();
+        let projected: Vec<Vec<Id>> = columns.into_iter().map(|c| m.project(c)).collect();
+        (0..m.dof).map(|r| projected.iter().map(|c| c[r]).collect()).collect()
+    };
+
+    /// The base parameters, found on the regressor.
+    base_parameters -> Rc<base::BaseParameters>,
+    |m| {
+        let y = m.regressor();
+        let names: Vec<String> = m.description.standard.iter().map(|(n, _)| n.clone()).collect();
+        Rc::new(base::base_parameters(&m.graph, &y, &names, &m.description.lengths))
+    };
+
+    /// The base regressor: the regressor's columns of the kept parameters.
+    base_regressor -> Matrix,
+    |m| {
+        let (y, b) = (m.regressor(), m.base_parameters());
+        y.iter().map(|row| b.kept.iter().map(|&k| row[k]).collect()).collect()
+    };
+
+    /// `(dtau/dq, dtau/dqd)` of the Newton-Euler tau, `[i][j]`: its own graph differentiated.
+    inverse_dynamics_derivatives -> (Matrix, Matrix),
+    |m| {
+        let tau = m.inverse_dynamics();
+        derivatives::jacobians(&mut m.graph, &tau)
+    };
+
+    /// The same dtau/dq, with `dtau/dqd = 2 C + fv` on the spatial Coriolis matrix.
+    inverse_dynamics_derivatives_spatial -> (Matrix, Matrix),
+    |m| {
+        let ((dq, _), c) = (m.inverse_dynamics_derivatives(), m.coriolis_matrix_spatial());
+        (dq, m.velocity_jacobian(&c))
+    };
+
+    /// The same dtau/dq, with `dtau/dqd = 2 C + fv` on the momentum form of C.
+    inverse_dynamics_derivatives_momentum -> (Matrix, Matrix),
+    |m| {
+        let ((dq, _), c) = (m.inverse_dynamics_derivatives(), m.coriolis_matrix_momentum());
+        (dq, m.velocity_jacobian(&c))
+    };
+
+    /// The base parameters as combinations of the standard parameters `Var::Param(k)`, in the
+    /// runtime model's graph (which [`Model::runtime`] gives).
+    base_parameter_combinations -> Vec<Id>,
+    |m| {
+        let base = m.base_parameters();
+        let g = &mut m.runtime().graph;
+        base.params
+            .iter()
+            .map(|b| {
+                let terms: Vec<(Id, f64)> = b.terms.iter().map(|&(k, c)| (g.var(Var::Param(k as u16)), c)).collect();
+                g.linear(terms, 0.0)
+            })
+            .collect()
+    };
+
+    /// `D^-1` from the LDL^T of the trace D.
+    mass_matrix_inverse -> Matrix,
+    |m| {
+        let d = m.mass_matrix();
+        let t = m.solve_topology();
+        solve::inverse(&mut m.graph, &t, &d)
+    };
+
+    /// `D^-1` from the LDL^T of the composite-rigid-body D.
+    mass_matrix_inverse_crba -> Matrix,
+    |m| {
+        let d = m.mass_matrix_crba();
+        let t = m.solve_topology();
+        solve::inverse(&mut m.graph, &t, &d)
+    };
+
+    /// `(dqdd/dq, dqdd/dqd, D^-1)` on the trace D's factorisation.
+    forward_dynamics_derivatives -> (Matrix, Matrix, Matrix),
+    |m| {
+        let (qdd, minv, (dq, dqd)) = (m.forward_dynamics(), m.mass_matrix_inverse(), m.inverse_dynamics_derivatives());
+        derivatives::forward(&mut m.graph, &qdd, &minv, &dq, &dqd)
+    };
+
+    /// The same on the composite-rigid-body D's factorisation.
+    forward_dynamics_derivatives_crba -> (Matrix, Matrix, Matrix),
+    |m| {
+        let (qdd, minv, (dq, dqd)) =
+            (m.forward_dynamics_crba(), m.mass_matrix_inverse_crba(), m.inverse_dynamics_derivatives());
+        derivatives::forward(&mut m.graph, &qdd, &minv, &dq, &dqd)
+    };
+
+    /// The same on the composite-rigid-body D's factorisation, with `dtau/dqd = 2 C + fv`
+    /// from the spatial Coriolis matrix.
+    forward_dynamics_derivatives_crba_coriolis -> (Matrix, Matrix, Matrix),
+    |m| {
+        let (qdd, minv, (dq, _)) =
+            (m.forward_dynamics_crba(), m.mass_matrix_inverse_crba(), m.inverse_dynamics_derivatives());
+        let c = m.coriolis_matrix_spatial();
+        let dqd = m.velocity_jacobian(&c);
+        derivatives::forward(&mut m.graph, &qdd, &minv, &dq, &dqd)
+    };
 }
