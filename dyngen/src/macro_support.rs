@@ -62,6 +62,14 @@ impl Parse for Args {
                         Some(crate::Lanes::new(n).ok_or_else(|| syn::Error::new(v.span(), "lanes is 4 or 8"))?);
                 }
                 "tip" => urdf.tip = Some(input.parse::<LitStr>()?.value()),
+                "mimic" => {
+                    let v: LitStr = input.parse()?;
+                    urdf.mimic_independent = match v.value().as_str() {
+                        "coupled" => false,
+                        "independent" => true,
+                        _ => return Err(syn::Error::new(v.span(), "mimic is \"coupled\" or \"independent\"")),
+                    };
+                }
                 "frames" => {
                     let array: syn::ExprArray = input.parse()?;
                     let names = array
@@ -98,7 +106,7 @@ impl Parse for Args {
                     return Err(syn::Error::new(
                         key.span(),
                         format!(
-                            "unknown option `{other}`: the options are `nalgebra = true|false`, `identification = true|false`, `derivatives = true|false`, `std = true|false`, `scalar = \"f64\"|\"f32\"`, `lanes = 4|8`, and for URDF files `tip = \"link\"`, `base = \"link\"`, `frames = [\"link\", ..]`, `gravity = [x, y, z]`, `snap_tolerance = 1e-9`, `physical_consistency = \"warn\"`"
+                            "unknown option `{other}`: the options are `nalgebra = true|false`, `identification = true|false`, `derivatives = true|false`, `std = true|false`, `scalar = \"f64\"|\"f32\"`, `lanes = 4|8`, and for URDF files `tip = \"link\"`, `base = \"link\"`, `frames = [\"link\", ..]`, `mimic = \"independent\"`, `gravity = [x, y, z]`, `snap_tolerance = 1e-9`, `physical_consistency = \"warn\"`"
                         ),
                     ));
                 }

@@ -448,3 +448,44 @@ fn frame_names_are_checked() {
     let e = with(&["trunk2", "trunk2"]);
     assert!(e.contains("frame `trunk2` is named twice"), "{e}");
 }
+
+mod panda_independent {
+    dyngen_macros::dynamics!(
+        "../robots/panda.urdf",
+        mimic = "independent",
+        derivatives = false,
+        identification = false
+    );
+}
+
+/// `MIMIC_JOINTS` lists the coupled joints; `mimic = "independent"` models them as free joints
+/// (Pinocchio's `mimic=False`), and the coupled model is `G^T D G` and `G^T tau` of that one.
+#[test]
+fn coupled_model_is_the_independent_one_projected() {
+    assert_eq!(panda_tree::MIMIC_JOINTS, [("panda_finger_joint2", "panda_finger_joint1", 1.0, 0.0)]);
+    assert_eq!(baxter::MIMIC_JOINTS.map(|m| m.2), [-1.0, -1.0]);
+    assert_eq!(panda_independent::DOF, 9);
+    let r = whole("panda.urdf");
+    let mut rng = Rng::new(0x9a);
+    // All nine joints from the eight coordinates: the second finger follows the first.
+    let expand = |v: &[f64; 8]| -> [f64; 9] { std::array::from_fn(|k| v[k.min(7)]) };
+    for _ in 0..20 {
+        let q: [f64; 8] = rng.positions(&r).try_into().unwrap();
+        let (qd, qdd): ([f64; 8], [f64; 8]) =
+            (rng.vec(8, -2.0, 2.0).try_into().unwrap(), rng.vec(8, -3.0, 3.0).try_into().unwrap());
+        let d9 = panda_independent::mass_matrix(&expand(&q));
+        let d8 = panda_tree::mass_matrix(&q);
+        let tau9 = panda_independent::inverse_dynamics(&expand(&q), &expand(&qd), &expand(&qdd));
+        let tau8 = panda_tree::inverse_dynamics(&q, &qd, &qdd);
+        let g = |i: usize, c: usize| f64::from(u8::from(i.min(7) == c));
+        for a in 0..8 {
+            let t: f64 = (0..9).map(|i| g(i, a) * tau9[i]).sum();
+            assert!((t - tau8[a]).abs() < 1e-10 * (1.0 + tau8[a].abs()), "tau_{a}: {t} vs {}", tau8[a]);
+            for b in 0..8 {
+                let m: f64 =
+                    (0..9).flat_map(|i| (0..9).map(move |j| (i, j))).map(|(i, j)| g(i, a) * d9[i][j] * g(j, b)).sum();
+                assert!((m - d8[a][b]).abs() < 1e-12 * (1.0 + d8[a][b].abs()), "D_{a}{b}: {m} vs {}", d8[a][b]);
+            }
+        }
+    }
+}

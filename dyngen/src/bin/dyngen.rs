@@ -46,6 +46,9 @@ struct Chain {
     /// by default).
     #[arg(long, value_delimiter = ',')]
     frames: Option<Vec<String>>,
+    /// URDF only: model `<mimic>` joints as independent joints instead of coupling them.
+    #[arg(long)]
+    mimic_independent: bool,
 }
 
 #[derive(Subcommand)]
@@ -202,10 +205,11 @@ fn load(file: &Path, chain: &Chain) -> Result<(Robot, f64), Failure> {
             || chain.gravity.is_some()
             || chain.snap_tolerance != dyngen::robot::DEFAULT_SNAP_TOLERANCE
             || chain.relax_physical_consistency
-            || chain.frames.is_some())
+            || chain.frames.is_some()
+            || chain.mimic_independent)
     {
         return Err(Failure::Usage(
-            "--tip, --base, --gravity, --snap-tolerance, --relax-physical-consistency and --frames apply to URDF files only (a TOML file sets them itself)".into(),
+            "--tip, --base, --gravity, --snap-tolerance, --relax-physical-consistency, --frames and --mimic-independent apply to URDF files only (a TOML file sets them itself)".into(),
         ));
     }
     if !(0.0..dyngen::robot::MAX_SNAP_TOLERANCE).contains(&chain.snap_tolerance) {
@@ -220,6 +224,7 @@ fn load(file: &Path, chain: &Chain) -> Result<(Robot, f64), Failure> {
         snap_tolerance: chain.snap_tolerance,
         strict_consistency: !chain.relax_physical_consistency,
         frames: chain.frames.clone(),
+        mimic_independent: chain.mimic_independent,
     };
     let t0 = Instant::now();
     let dir = file.parent().unwrap_or(Path::new("."));

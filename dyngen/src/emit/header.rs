@@ -30,6 +30,24 @@ pub fn frame_constants(names: &[String]) -> TokenStream {
     }
 }
 
+/// `NMIMIC` and `MIMIC_JOINTS`: the joints that follow others, `q = multiplier q_primary +
+/// offset`, which are not coordinates.
+pub fn mimic_constants(mimics: &[(String, String, f64, f64)]) -> TokenStream {
+    let n = Literal::usize_unsuffixed(mimics.len());
+    let rows = mimics.iter().map(|(name, primary, m, o)| {
+        let (m, o) = (rust::float_signed(*m, Scalar::F64), rust::float_signed(*o, Scalar::F64));
+        quote!((#name, #primary, #m, #o))
+    });
+    quote! {
+        /// The number of mimic joints.
+        pub const NMIMIC: usize = #n;
+        /// The mimic joints, each `(name, primary, multiplier, offset)` with `q = multiplier *
+        /// q_primary + offset`: they move bodies of the tree but are not coordinates (not in
+        /// `JOINT_NAMES`).
+        pub const MIMIC_JOINTS: [(&str, &str, f64, f64); NMIMIC] = [#(#rows),*];
+    }
+}
+
 /// The standard parameters (names and this robot's values) and the base parameters' names.
 pub fn parameter_constants(standard: &[(String, f64)], base: &[String], scalar: Scalar) -> TokenStream {
     let real = scalar.ty();

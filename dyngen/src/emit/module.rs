@@ -83,6 +83,9 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
     if !desc.frame_names.is_empty() {
         tokens.extend(header::frame_constants(&desc.frame_names));
     }
+    if !desc.mimics.is_empty() {
+        tokens.extend(header::mimic_constants(&desc.mimics));
+    }
     if options.identification {
         let base = model.base_parameters();
         let base_names: Vec<String> = base.params.iter().map(|b| b.name.clone()).collect();

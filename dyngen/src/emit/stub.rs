@@ -18,6 +18,7 @@ pub fn stub(dof: Option<usize>, options: &Options) -> TokenStream {
         crate::lagrange::regressor::names(names.len()).into_iter().map(|n| (n, 0.0)).collect();
     tokens.extend(header::parameter_constants(&standard, &[], options.scalar));
     tokens.extend(header::frame_constants(&[]));
+    tokens.extend(header::mimic_constants(&[]));
     let real = options.scalar.ty();
     tokens.extend(functions(real.clone()));
     if let Some(lanes) = options.lanes {

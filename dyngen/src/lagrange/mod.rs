@@ -67,6 +67,8 @@ pub struct Description {
     pub joint_names: Vec<String>,
     /// The named frames' names (`FRAMES`), in the order `frame_poses` gives them.
     pub frame_names: Vec<String>,
+    /// The mimic joints (`MIMIC_JOINTS`): name, primary, multiplier, offset.
+    pub mimics: Vec<(String, String, f64, f64)>,
     /// Where each joint is written in its file, for messages.
     pub joint_locations: Vec<Option<(usize, usize)>>,
     /// Joint limits, where given (rad or m).
@@ -181,6 +183,13 @@ impl Description {
             source: robot.source.clone(),
             joint_names: robot.independent().map(|j| j.name.clone()).collect(),
             frame_names: robot.frames.iter().map(|f| f.name.clone()).collect(),
+            mimics: robot
+                .joints
+                .iter()
+                .filter_map(|j| {
+                    j.mimic.map(|m| (j.name.clone(), robot.joints[m.primary].name.clone(), m.multiplier, m.offset))
+                })
+                .collect(),
             joint_locations: robot.independent().map(|j| j.location).collect(),
             limits: robot.independent().map(|j| j.limits).collect(),
             motors,

@@ -49,6 +49,9 @@ pub struct UrdfOptions {
     /// Whether the physical-consistency checks (triangle inequality, a centre of mass far out)
     /// are errors, or only warnings.
     pub strict_consistency: bool,
+    /// Whether `<mimic>` joints are modelled as independent joints (Pinocchio's `mimic=False`)
+    /// rather than coupled to their primaries.
+    pub mimic_independent: bool,
     /// The links whose frames `frame_poses` and `frame_jacobians` give, in this order, any
     /// link that moves (links welded by fixed joints included); by default a tree's leaves,
     /// and none on a chain.
@@ -63,6 +66,7 @@ impl Default for UrdfOptions {
             gravity: DEFAULT_GRAVITY,
             snap_tolerance: DEFAULT_SNAP_TOLERANCE,
             strict_consistency: true,
+            mimic_independent: false,
             frames: None,
         }
     }
@@ -216,6 +220,8 @@ pub struct Mimic {
     pub primary: usize,
     /// `dq / dq_primary`: any value for a prismatic joint, 1 or -1 for a revolute one.
     pub multiplier: f64,
+    /// The offset the file gives, for `MIMIC_JOINTS` (the model has it in `before`).
+    pub offset: f64,
 }
 
 /// A named value of a file's `[parameters]` table.

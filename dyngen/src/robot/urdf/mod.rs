@@ -322,7 +322,7 @@ impl<'u> Tree<'u> {
             return None;
         }
         let multiplier = if joint.kind == Kind::Prismatic { spec.multiplier } else { spec.multiplier.signum() };
-        Some(super::Mimic { primary: modelled[p]?, multiplier })
+        Some(super::Mimic { primary: modelled[p]?, multiplier, offset: spec.offset })
     }
 
     /// The frames named by the `frames` option: each link's frame in its body's link frame.
@@ -454,7 +454,8 @@ impl<'u> Tree<'u> {
         let mut joints = Vec::new();
         for (k, &j) in movable_path.iter().enumerate() {
             let joint = &urdf.joints[j];
-            let mimic = joint.mimic.as_ref().and_then(|spec| self.mimic(cx, joint, spec, &modelled));
+            let spec = joint.mimic.as_ref().filter(|_| !options.mimic_independent);
+            let mimic = spec.and_then(|spec| self.mimic(cx, joint, spec, &modelled));
             if joint.damping < 0.0 || joint.friction < 0.0 {
                 cx.error(
                     joint.dynamics_at,
@@ -470,7 +471,7 @@ impl<'u> Tree<'u> {
             let mut before = frame_mul(&frame_mul(&in_body[self.parent_of(j)], &origin), &align);
             // A mimic joint's offset is a constant motion about or along its axis: it goes
             // into P, so that M follows the primary's coordinate alone.
-            if let Some(offset) = joint.mimic.as_ref().map(|m| m.offset).filter(|o| *o != 0.0) {
+            if let Some(offset) = spec.map(|m| m.offset).filter(|o| *o != 0.0) {
                 let shift = match joint.kind {
                     Kind::Prismatic => super::translate(0.0, 0.0, offset),
                     _ => super::rot_z((offset.cos(), offset.sin())),
@@ -520,7 +521,7 @@ impl<'u> Tree<'u> {
                 .map(|(k, &j)| NamedFrame { name: urdf.joints[j].child.clone(), joint: k, offset: IDENTITY })
                 .collect()
         };
-        let coordinates = path.iter().filter(|&&j| urdf.joints[j].mimic.is_none()).count();
+        let coordinates = path.iter().filter(|&&j| options.mimic_independent || urdf.joints[j].mimic.is_none()).count();
         Chain { joints, tip, frames, coordinates, welded, snapped }
     }
 }
@@ -831,7 +832,10 @@ mod tests {
         );
         let r = parse_urdf(&text, "arm.urdf", &UrdfOptions::default()).unwrap();
         assert_eq!((r.joints.len(), r.dof()), (3, 2));
-        assert_eq!(r.joints[2].mimic, Some(crate::robot::Mimic { primary: 1, multiplier: -1.0 }));
+        assert_eq!(r.joints[2].mimic, Some(crate::robot::Mimic { primary: 1, multiplier: -1.0, offset: 0.01 }));
+        let independent = UrdfOptions { mimic_independent: true, ..UrdfOptions::default() };
+        let free = parse_urdf(&text, "arm.urdf", &independent).unwrap();
+        assert_eq!((free.joints.len(), free.dof(), free.joints[2].mimic), (3, 3, None));
         assert_eq!(r.coupling(), vec![(0, 1.0), (1, 1.0), (1, -1.0)]);
         // The offset moves P along the axis: fb's P ends 0.01 further along its z than fa's.
         let (pa, pb) = (r.joints[1].before, r.joints[2].before);
