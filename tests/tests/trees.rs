@@ -481,10 +481,10 @@ fn coupled_model_is_the_independent_one_projected() {
         for a in 0..8 {
             let t: f64 = (0..9).map(|i| g(i, a) * tau9[i]).sum();
             assert!((t - tau8[a]).abs() < 1e-10 * (1.0 + tau8[a].abs()), "tau_{a}: {t} vs {}", tau8[a]);
-            for b in 0..8 {
-                let m: f64 =
-                    (0..9).flat_map(|i| (0..9).map(move |j| (i, j))).map(|(i, j)| g(i, a) * d9[i][j] * g(j, b)).sum();
-                assert!((m - d8[a][b]).abs() < 1e-12 * (1.0 + d8[a][b].abs()), "D_{a}{b}: {m} vs {}", d8[a][b]);
+            for (b, &expected) in d8[a].iter().enumerate() {
+                let pairs = (0..9).flat_map(|i| (0..9).map(move |j| (i, j)));
+                let m: f64 = pairs.map(|(i, j)| g(i, a) * d9[i][j] * g(j, b)).sum();
+                assert!((m - expected).abs() < 1e-12 * (1.0 + expected.abs()), "D_{a}{b}: {m} vs {expected}");
             }
         }
     }
