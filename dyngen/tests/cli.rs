@@ -641,3 +641,18 @@ fn frames_option_names_links() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--frames apply to URDF files only"));
 }
+
+/// `equations` and `params` on trees: entries of joints on different branches are exact zeros,
+/// a mimic finger's mass adds to its primary's, and the parameters count every body.
+#[test]
+fn equations_and_params_on_trees() {
+    let t = stdout(&["equations", "tests/robots/fingers.toml", "--term", "d2_4"]);
+    assert!(t.trim_end().ends_with("d24 = 0"), "{t}");
+    let t = stdout(&["equations", "tests/robots/fingers.toml", "--term", "d2_3"]);
+    assert!(!t.trim_end().ends_with("= 0"), "{t}");
+    // The Panda's two fingers, 0.015 kg each, move together along the first's coordinate.
+    let t = stdout(&["equations", "robots/panda.urdf", "--term", "d8_8"]);
+    assert!(t.trim_end().ends_with("d88 = 0.03"), "{t}");
+    let t = stdout(&["params", "robots/panda.urdf"]);
+    assert!(t.starts_with("robots/panda.urdf: 126 standard parameters"), "{t}");
+}

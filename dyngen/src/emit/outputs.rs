@@ -283,6 +283,15 @@ const VECTOR: Shape = Shape::Vector(Dim::Dof);
 const MATRIX: Shape = Shape::Matrix(Dim::Dof, Dim::Dof);
 const STATE: Shape = Shape::Tuple(&[VECTOR, VECTOR]);
 
+/// The names of the two factored forms: LDL^T on a chain, LTDL (from the leaves) on a tree.
+fn factored(m: &Model) -> [&'static str; 2] {
+    if m.factored_from_leaves() {
+        ["ltdl of trace D", "ltdl of recursive D"]
+    } else {
+        ["ldlt of trace D", "ldlt of recursive D"]
+    }
+}
+
 fn flat(m: Vec<Vec<Id>>) -> Vec<Id> {
     m.into_iter().flatten().collect()
 }
@@ -375,7 +384,8 @@ pub const OUTPUTS: &[Output] = &[
         args: &[Arg::Q, Arg::Qd, Arg::Tau],
         shape: VECTOR,
         body: Body::Graph(|m| {
-            vec![form("ldlt of trace D", m.forward_dynamics()), form("ldlt of recursive D", m.forward_dynamics_crba())]
+            let [trace, recursive] = factored(m);
+            vec![form(trace, m.forward_dynamics()), form(recursive, m.forward_dynamics_crba())]
         }),
         needs: Needs::Always,
         model: Which::Baked,
@@ -479,10 +489,14 @@ pub const OUTPUTS: &[Output] = &[
                 flat(a).into_iter().chain(flat(b)).chain(flat(c)).collect()
             };
             vec![
-                form("ldlt of trace D", triple(m.forward_dynamics_derivatives())),
-                form("ldlt of recursive D", triple(m.forward_dynamics_derivatives_crba())),
+                form(factored(m)[0], triple(m.forward_dynamics_derivatives())),
+                form(factored(m)[1], triple(m.forward_dynamics_derivatives_crba())),
                 form(
-                    "ldlt of recursive D, dtau/dqd = 2 C + fv",
+                    if m.factored_from_leaves() {
+                        "ltdl of recursive D, dtau/dqd = 2 C + fv"
+                    } else {
+                        "ldlt of recursive D, dtau/dqd = 2 C + fv"
+                    },
                     triple(m.forward_dynamics_derivatives_crba_coriolis()),
                 ),
             ]
@@ -497,8 +511,8 @@ pub const OUTPUTS: &[Output] = &[
         shape: MATRIX,
         body: Body::Graph(|m| {
             vec![
-                form("ldlt of trace D", flat(m.mass_matrix_inverse())),
-                form("ldlt of recursive D", flat(m.mass_matrix_inverse_crba())),
+                form(factored(m)[0], flat(m.mass_matrix_inverse())),
+                form(factored(m)[1], flat(m.mass_matrix_inverse_crba())),
             ]
         }),
         needs: Needs::Derivatives,
@@ -566,7 +580,7 @@ pub const OUTPUTS: &[Output] = &[
         doc: "[`forward_dynamics`] with the standard parameters `p` read at run time.",
         args: &[Arg::P, Arg::Q, Arg::Qd, Arg::Tau],
         shape: VECTOR,
-        body: Body::Graph(|m| vec![form("ldlt of recursive D", m.runtime().forward_dynamics_crba())]),
+        body: Body::Graph(|m| vec![form(factored(m)[1], m.runtime().forward_dynamics_crba())]),
         needs: Needs::Identification,
         model: Which::Runtime,
     },

@@ -345,6 +345,12 @@ impl Model {
         (0..self.dof).map(|j| self.graph.var(Var::Qdd(j as u8))).collect()
     }
 
+    /// Whether D is factored from the leaves (LTDL, on a tree without mimic joints) rather than
+    /// by LDL^T, for the forms' names.
+    pub fn factored_from_leaves(&self) -> bool {
+        !self.solve_topology().is_chain()
+    }
+
     /// The pattern D's factorisation may rely on: the tree's, or on coupled coordinates none
     /// (a dense LDL^T).
     fn solve_topology(&self) -> Topology {
