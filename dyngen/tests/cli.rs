@@ -639,7 +639,8 @@ fn frames_option_names_links() {
     assert!(text.contains("pub fn frame_jacobians(") && text.contains("pub fn jacobian("));
     let out = dyngen().args(["emit", "robots/puma560.toml", "--frames", "link3"]).output().unwrap();
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--frames apply to URDF files only"));
+    let e = String::from_utf8_lossy(&out.stderr);
+    assert!(e.contains("--frames") && e.contains("apply to URDF files only"), "{e}");
 }
 
 /// `equations` and `params` on trees: entries of joints on different branches are exact zeros,
