@@ -36,24 +36,10 @@ use crate::sym::{Graph, Id, Mode};
 pub fn christoffel(g: &mut Graph, topology: Option<&Topology>, d: &Matrix) -> Tensor {
     g.in_mode(Mode::RECURSIVE, |g| {
         let n = d.len();
-        let zero = g.zero();
         let dd = |g: &mut Graph, a: usize, b: usize, c: usize| -> Id {
             if topology.is_none_or(|t| t.moves(a, b, c)) { g.diff(d[a][b], c as u8) } else { g.zero() }
         };
-        let mut c = vec![vec![vec![zero; n]; n]; n];
-        for k in 0..n {
-            for i in 0..n {
-                for j in i..n {
-                    let t1 = dd(g, k, j, i);
-                    let t2 = dd(g, k, i, j);
-                    let t3 = dd(g, i, j, k);
-                    let v = g.linear([(t1, 0.5), (t2, 0.5), (t3, -0.5)], 0.0);
-                    c[k][i][j] = v;
-                    c[k][j][i] = v;
-                }
-            }
-        }
-        c
+        symbols(g, n, dd)
     })
 }
 
@@ -90,7 +76,7 @@ pub fn spatial(g: &mut Graph, kinds: &[JointKind], topology: &Topology, frames: 
         let mut pushed: Vec<Vec<Option<Force>>> = vec![vec![None; n]; n];
         let mut dd_memo: Vec<Vec<Vec<Option<Id>>>> = vec![vec![vec![None; n]; n]; n];
         // dd_ab/dq_c for any order of a and b.
-        let mut dd = |g: &mut Graph, a: usize, b: usize, c: usize| -> Id {
+        let dd = |g: &mut Graph, a: usize, b: usize, c: usize| -> Id {
             let (a, b) = (a.min(b), a.max(b));
             if !topology.moves(a, b, c) {
                 return g.zero();
@@ -119,22 +105,28 @@ pub fn spatial(g: &mut Graph, kinds: &[JointKind], topology: &Topology, frames: 
             dd_memo[a][b][c] = Some(v);
             v
         };
-        let zero = g.zero();
-        let mut out = vec![vec![vec![zero; n]; n]; n];
-        for k in 0..n {
-            for i in 0..n {
-                for j in i..n {
-                    let t1 = dd(g, k, j, i);
-                    let t2 = dd(g, k, i, j);
-                    let t3 = dd(g, i, j, k);
-                    let v = g.linear([(t1, 0.5), (t2, 0.5), (t3, -0.5)], 0.0);
-                    out[k][i][j] = v;
-                    out[k][j][i] = v;
-                }
+        symbols(g, n, dd)
+    })
+}
+
+/// `c_kij = (dd_kj/dq_i + dd_ki/dq_j - dd_ij/dq_k) / 2` for every k and i <= j (mirrored in
+/// i, j), from `dd(a, b, c) = dd_ab/dq_c`: the assembly both forms share.
+fn symbols(g: &mut Graph, n: usize, mut dd: impl FnMut(&mut Graph, usize, usize, usize) -> Id) -> Tensor {
+    let zero = g.zero();
+    let mut out = vec![vec![vec![zero; n]; n]; n];
+    for k in 0..n {
+        for i in 0..n {
+            for j in i..n {
+                let t1 = dd(g, k, j, i);
+                let t2 = dd(g, k, i, j);
+                let t3 = dd(g, i, j, k);
+                let v = g.linear([(t1, 0.5), (t2, 0.5), (t3, -0.5)], 0.0);
+                out[k][i][j] = v;
+                out[k][j][i] = v;
             }
         }
-        out
-    })
+    }
+    out
 }
 
 /// C(q, qd) with `C_kj = sum_i c_kij qd_i`, so that `Ddot - 2C` is skew-symmetric.
