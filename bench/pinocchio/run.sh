@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # Side by side: Pinocchio (native C++ and CppADCodeGen) and dyngen's generated code, on the UR5
-# and the Panda (fingers locked), same machine, same run. Prints median ns per call and ratios.
+# and the Panda (fingers locked), and on two fixed-base trees, the Allegro hand (16 joints) and
+# the Talos humanoid (talos_reduced, 32 joints); same machine, same run. Prints median ns per call
+# and ratios.
 #
-#   bench/pinocchio/run.sh            # takes about 15 minutes on 2 cores, most of it compiling
+#   bench/pinocchio/run.sh            # the first run takes about an hour on 2 cores, most of it
+#                                     # compiling (Pinocchio's templates; the trees' modules)
 #
-# Installs Pinocchio into a virtual environment under target/ (pip install pin cmeel-eigen
-# cmeel-cppad cmeel-cppadcodegen), dumps the models with Python, rebuilds them through the C++
+# Installs Pinocchio and example-robot-data into a virtual environment under target/ (pip install
+# pin cmeel-eigen cmeel-cppad cmeel-cppadcodegen example-robot-data), dumps the models with Python, rebuilds them through the C++
 # API in bench.cpp (the wheel's URDF parser crashes when called from -march=native code: an
 # Eigen alignment ABI mismatch), and runs dyngen's criterion benches beside it.
 set -euo pipefail
@@ -19,7 +22,14 @@ if [ ! -x "$venv/bin/python" ]; then
   "$venv/bin/pip" install -q pin cmeel-eigen cmeel-cppad cmeel-cppadcodegen
 fi
 prefix="$("$venv/bin/python" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')/cmeel.prefix"
-"$venv/bin/python" "$here/dump_models.py" "$root/robots" > "$build/models.txt"
+erd="$prefix/share/example-robot-data/robots"
+if [ ! -d "$erd" ]; then
+  "$venv/bin/pip" install -q example-robot-data
+fi
+# The Talos URDF is under CC BY-NC-ND, so the project does not ship it: the tree bench's macro
+# reads this copy (generated-demo/benches/trees.rs).
+cp "$erd/talos_data/robots/talos_reduced.urdf" "$build/talos_reduced.urdf"
+"$venv/bin/python" "$here/dump_models.py" "$root" "$erd" > "$build/models.txt"
 if [ ! -x "$build/bench" ] || [ "$here/bench.cpp" -nt "$build/bench" ]; then
   g++ -std=c++17 -O3 -march=native \
     -DBOOST_MPL_LIMIT_LIST_SIZE=30 -DBOOST_MPL_LIMIT_VECTOR_SIZE=30 -DBOOST_MPL_CFG_NO_PREPROCESSED_HEADERS \
@@ -29,7 +39,9 @@ if [ ! -x "$build/bench" ] || [ "$here/bench.cpp" -nt "$build/bench" ]; then
     -Wl,-rpath,"$prefix/lib"
 fi
 # The generated libraries land in the working directory.
-(cd "$build" && ./bench models.txt) > "$build/pinocchio.txt"
+(cd "$build" && ./bench models.txt) > "$build/pinocchio.txt" 2> "$build/pinocchio-codegen-times.txt"
 (cd "$root" && RUSTFLAGS="-C target-cpu=native" cargo bench -q -p generated-demo --bench dynamics -- 'ur5|panda' \
   --warm-up-time 1 --measurement-time 3 2>/dev/null) > "$build/dyngen.txt"
+(cd "$root" && RUSTFLAGS="-C target-cpu=native" cargo bench -q -p generated-demo --features tree-bench --bench trees -- \
+  --warm-up-time 1 --measurement-time 3 2>/dev/null) >> "$build/dyngen.txt"
 python3 "$here/table.py" "$build/pinocchio.txt" "$build/dyngen.txt"

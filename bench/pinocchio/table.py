@@ -43,8 +43,10 @@ def main(pin_path, ours_path):
     ours = criterion(ours_path)
     print("| robot | function | dyngen | Pinocchio native | ratio | Pinocchio codegen | ratio |")
     print("|---|---|---|---|---|---|---|")
-    for robot in ("ur5", "panda"):
+    for robot in ("ur5", "panda", "allegro", "talos"):
         for ours_fn, native, codegen in ROWS:
+            if (robot, native) not in pin:
+                continue
             o = ours.get((robot, ours_fn))
             n = pin.get((robot, native))
             c = pin.get((robot, codegen)) if codegen else None

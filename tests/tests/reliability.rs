@@ -48,6 +48,23 @@ fn a_joint_that_moves_nothing_is_named() {
     );
     let r = dyngen::parse(&fixed, "arm.toml").unwrap();
     assert!(dyngen::generate(&r, &dyngen::Options::default()).is_ok());
+    // The error says how to model it anyway; relaxed, it is a warning at the same place (as
+    // for example-robot-data's iCub and Romeo, whose hand joints move massless links), and every
+    // joint that moves nothing is named, not only the first.
+    assert!(text.contains("physical_consistency = \"warn\""), "{text}");
+    let relaxed = ARM.replace("dh = \"standard\"", "dh = \"standard\"\nphysical_consistency = \"warn\"");
+    let two = format!(
+        "{relaxed}\n[[joints]]\nname = \"tool\"\ntype = \"revolute\"\na = 0\nalpha = 0\nd = 0\nmass = 0\ncom = [0, 0, 0]\n"
+    );
+    let r = dyngen::parse(&two, "arm.toml").unwrap();
+    let mut model = dyngen::Model::new(&r);
+    let warnings = model.check_regular().expect("relaxed: warnings, not an error");
+    let named: Vec<String> = warnings.iter().map(|w| w.to_string()).collect();
+    assert_eq!(warnings.len(), 2, "{named:?}");
+    let wrist = two.lines().enumerate().filter(|(_, l)| l.starts_with("type = ")).nth(1).unwrap().0 + 1;
+    assert!(named[0].starts_with(&format!("arm.toml:{wrist}:8: warning: joint `wrist` moves no mass")), "{named:?}");
+    assert!(named[1].contains("joint `tool` moves no mass") && named[1].contains("forward_dynamics"), "{named:?}");
+    assert!(dyngen::generate(&r, &dyngen::Options::default()).is_ok());
 }
 
 #[test]

@@ -308,6 +308,123 @@ against_pinocchio!(allegro_matches_pinocchio, allegro, "allegro_right_hand.urdf"
 against_pinocchio!(panda_tree_matches_pinocchio, panda_tree, "panda.urdf");
 against_pinocchio!(baxter_matches_pinocchio, baxter, "baxter.urdf");
 
+/// The fixed-base Talos humanoid (talos_reduced from example-robot-data: 32 joints, two legs, two
+/// arms with grippers, a torso and a head) against Pinocchio 4.1
+/// (`tests/fixtures/pinocchio_talos.json`, from `make_pinocchio_trees.py --talos`), to 1e-10
+/// relative (derivatives 1e-9). Its URDF is under CC BY-NC-ND, so the project does not ship it:
+/// `.ci/run` takes it from example-robot-data's wheel on PyPI and runs this test with
+/// `DYNGEN_TALOS_URDF` set. Its module has 218,000 lines, a minute's build in every test run, so
+/// this test evaluates the model's expressions instead: every form of every output in the table
+/// that has a Pinocchio counterpart (the emitted code is compared with them on the other trees).
+#[test]
+#[ignore = "needs DYNGEN_TALOS_URDF, example-robot-data's talos_reduced.urdf; .ci/run sets it"]
+fn talos_matches_pinocchio() {
+    use dyngen::emit::outputs::{Body, OUTPUTS, Which};
+    use dyngen::sym::{Env, Evaluator};
+    let path = std::env::var("DYNGEN_TALOS_URDF")
+        .expect("DYNGEN_TALOS_URDF: the path of example-robot-data's talos_data/robots/talos_reduced.urdf");
+    let robot = dyngen::load(std::path::Path::new(&path), "talos_reduced.urdf").unwrap();
+    let fixture: serde_json::Value = {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/pinocchio_talos.json");
+        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+    };
+    let data = &fixture["robots"]["talos_reduced.urdf"];
+    let names: Vec<&str> = robot.joints.iter().map(|j| j.name.as_str()).collect();
+    let theirs: Vec<&str> = data["joints"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
+    assert_eq!(names, theirs, "Pinocchio's joint order");
+    let parents: Vec<Option<usize>> =
+        data["parents"].as_array().unwrap().iter().map(|p| usize::try_from(p.as_i64().unwrap()).ok()).collect();
+    assert_eq!(robot.joints.iter().map(|j| j.parent).collect::<Vec<_>>(), parents, "Pinocchio's parents");
+    let frames: Vec<&str> = data["frames"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
+    assert_eq!(robot.frames.iter().map(|f| f.name.as_str()).collect::<Vec<_>>(), frames, "the leaves' links");
+    let n = robot.dof();
+    assert_eq!(n, 32);
+    let mut model = dyngen::Model::new(&robot);
+    let eval = |model: &dyngen::Model, roots: &[dyngen::sym::Id], env: &Env<'_>| {
+        Evaluator::new(&model.graph, roots).eval(&model.graph, env)
+    };
+    let friction = OUTPUTS.iter().find(|o| o.name == "friction").unwrap();
+    let Body::Graph(friction) = friction.body else { unreachable!() };
+    let friction = friction(&mut model).remove(0).roots;
+    // Each joint's viscous coefficient: b_i(2 e_i) - b_i(e_i).
+    let fv: Vec<f64> = (0..n)
+        .map(|i| {
+            let unit = |x: f64| -> Vec<f64> { (0..n).map(|k| if k == i { x } else { 0.0 }).collect() };
+            let at = |x: f64| eval(&model, &friction, &Env { qd: &unit(x), ..Env::default() })[i];
+            at(2.0) - at(1.0)
+        })
+        .collect();
+    let mut checked = Vec::new();
+    for s in data["states"].as_array().unwrap() {
+        let (q, v, a, tau_in) = (numbers(&s["q"]), numbers(&s["v"]), numbers(&s["a"]), numbers(&s["tau_in"]));
+        let b = eval(&model, &friction, &Env { qd: &v, ..Env::default() });
+        let with_b: Vec<f64> = tau_in.iter().zip(&b).map(|(t, b)| t + b).collect();
+        let env = Env { q: &q, qd: &v, qdd: &a, tau: &with_b, ..Env::default() };
+        let minv = numbers(&s["Minv"]);
+        // Pinocchio's dtau/dv plus diag(fv), or its dqdd/dv less M^-1 diag(fv).
+        let viscous = |m: Vec<f64>, minv: Option<&[f64]>| -> Vec<f64> {
+            m.iter()
+                .enumerate()
+                .map(|(k, x)| {
+                    let (i, j) = (k / n, k % n);
+                    match minv {
+                        None => x + if i == j { fv[j] } else { 0.0 },
+                        Some(w) => x - w[k] * fv[j],
+                    }
+                })
+                .collect()
+        };
+        let key = |k: &str| numbers(&s[k]);
+        let expected = |name: &str| -> Option<(Vec<f64>, f64)> {
+            Some(match name {
+                "mass_matrix" => (key("M"), 1e-10),
+                "gravity" => (key("G"), 1e-10),
+                "coriolis" => (key("Cv"), 1e-10),
+                "inverse_dynamics" => (key("tau").iter().zip(&b).map(|(t, b)| t + b).collect(), 1e-10),
+                "forward_dynamics" => (key("aba"), 1e-10),
+                "kinetic_energy" => (key("kinetic"), 1e-10),
+                "potential_energy" => (key("potential"), 1e-10),
+                "frame_poses" => (key("frame_poses"), 1e-10),
+                "frame_jacobians" => (key("frame_jacobians"), 1e-10),
+                "mass_matrix_inverse" => (minv.clone(), 1e-9),
+                "inverse_dynamics_derivatives" => ([key("dtau_dq"), viscous(key("dtau_dv"), None)].concat(), 1e-9),
+                "forward_dynamics_derivatives" => {
+                    ([key("daba_dq"), viscous(key("daba_dv"), Some(&minv)), minv.clone()].concat(), 1e-9)
+                }
+                _ => return None,
+            })
+        };
+        for output in OUTPUTS {
+            let (Body::Graph(forms), Which::Baked) = (output.body, output.model) else { continue };
+            if output.name == "regressor" {
+                // Ten columns per body of Pinocchio's, then ours has four actuator columns per joint.
+                let theirs = key("regressor");
+                for form in forms(&mut model) {
+                    let y = eval(&model, &form.roots, &env);
+                    let cols = y.len() / n;
+                    let ours: Vec<f64> = y.chunks(cols).flat_map(|row| row[..10 * n].to_vec()).collect();
+                    let e = dyngen_tests::rel_err(&ours, &theirs, 1e-3);
+                    assert!(e < 1e-10, "regressor ({}): relative error {e:e}", form.name);
+                    checked.push(format!("regressor ({})", form.name));
+                }
+                continue;
+            }
+            let Some((theirs, tol)) = expected(output.name) else { continue };
+            for form in forms(&mut model) {
+                let ours = eval(&model, &form.roots, &env);
+                let e = dyngen_tests::rel_err(&ours, &theirs, 1e-3);
+                assert!(e < tol, "{} ({}): relative error {e:e}", output.name, form.name);
+                checked.push(format!("{} ({})", output.name, form.name));
+            }
+        }
+    }
+    checked.sort();
+    checked.dedup();
+    // Every output with a counterpart, in each of its forms.
+    assert!(checked.len() >= 20, "{checked:?}");
+    eprintln!("checked against Pinocchio: {}", checked.join(", "));
+}
+
 /// A mimic joint is a body but not a coordinate: the Panda's eight coordinates move nine joints,
 /// and its second finger follows the first.
 #[test]

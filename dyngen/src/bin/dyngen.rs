@@ -39,7 +39,8 @@ struct Chain {
     /// URDF only: gravity in the base frame, `x,y,z` in m/s^2 (default 0,0,-9.81).
     #[arg(long, value_parser = parse_gravity, allow_hyphen_values = true)]
     gravity: Option<[f64; 3]>,
-    /// URDF only: report physically inconsistent inertias as warnings instead of errors.
+    /// URDF only: report physically inconsistent inertias, and a singular D(q) (a joint that
+    /// moves no mass), as warnings instead of errors.
     #[arg(long)]
     relax_physical_consistency: bool,
     /// URDF only: the links `frame_poses` and `frame_jacobians` give, `a,b,c` (a tree's leaves
@@ -246,8 +247,9 @@ fn write_out(output: Option<&Path>, text: String) -> Result<String, Failure> {
 fn run(command: Command) -> Result<String, Failure> {
     match command {
         Command::Check { file, chain } => {
-            let (robot, _) = load(&file, &chain)?;
-            Model::new(&robot).check_regular().map_err(Failure::Invalid)?;
+            let (mut robot, _) = load(&file, &chain)?;
+            let singular = Model::new(&robot).check_regular().map_err(Failure::Invalid)?;
+            robot.warnings.extend(singular);
             Ok(summary(&robot))
         }
         Command::Emit { file, output, nalgebra, no_identification, no_derivatives, no_std, scalar, lanes, chain } => {

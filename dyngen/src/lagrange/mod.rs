@@ -71,6 +71,8 @@ pub struct Description {
     pub mimics: Vec<(String, String, f64, f64)>,
     /// Where each joint is written in its file, for messages.
     pub joint_locations: Vec<Option<(usize, usize)>>,
+    /// Whether a singular D(q) is an error ([`Robot::strict_consistency`]) or a warning.
+    pub strict_consistency: bool,
     /// Joint limits, where given (rad or m).
     pub limits: Vec<Option<[f64; 2]>>,
     /// The DC motors, when every joint has one.
@@ -191,6 +193,7 @@ impl Description {
                 })
                 .collect(),
             joint_locations: robot.independent().map(|j| j.location).collect(),
+            strict_consistency: robot.strict_consistency,
             limits: robot.independent().map(|j| j.limits).collect(),
             motors,
             parameters: robot.parameters.iter().map(|p| (p.name.clone(), p.value)).collect(),

@@ -7,7 +7,11 @@ use crate::sym::{Env, Evaluator, Id, Node, poly};
 impl Model {
     /// Checks that D(q) is positive definite at sampled states: a joint that moves neither
     /// mass nor rotor inertia makes it singular, and `forward_dynamics` would divide by zero.
-    pub fn check_regular(&mut self) -> Result<(), Error> {
+    /// That is an error, or under relaxed physical consistency
+    /// ([`crate::Robot::strict_consistency`]) a warning, returned: the model is then right for
+    /// everything but what divides by D's pivots (the forward dynamics, `D^-1`, the forward
+    /// derivatives and the integrators), which give infinities or NaN.
+    pub fn check_regular(&mut self) -> Result<Vec<Diagnostic>, Error> {
         let n = self.dof;
         // The recursion's D: the same values as the trace form, and cheap to build for any chain.
         let flat: Vec<Id> = self.mass_matrix_crba().iter().flatten().copied().collect();
@@ -32,6 +36,7 @@ impl Model {
             seed ^= seed << 17;
             lo + (hi - lo) * ((seed >> 11) as f64 / (1u64 << 53) as f64)
         };
+        let (mut warnings, mut singular_joints) = (Vec::new(), Vec::new());
         for _ in 0..8 {
             let q: Vec<f64> = self
                 .description
@@ -44,7 +49,8 @@ impl Model {
                 .collect();
             let d = ev.eval(&self.graph, &Env::positions(&q));
             let scale = (0..n).map(|i| d[i * n + i].abs()).fold(0.0, f64::max);
-            // LDL^T pivots; the first one that vanishes names the joint that adds no inertia.
+            // LDL^T pivots; one that vanishes names a joint that adds no inertia. Relaxed, the
+            // factorisation goes on past it (as if the joint were decoupled) to find the others.
             let mut l = vec![0.0; n * n];
             let mut pivots = vec![0.0; n];
             for j in 0..n {
@@ -55,16 +61,31 @@ impl Model {
                 pivots[j] = p;
                 if p.is_nan() || p <= 1e-12 * scale.max(f64::MIN_POSITIVE) {
                     let desc = &self.description;
-                    return Err(Diagnostic {
-                        severity: Severity::Error,
+                    let singular = format!(
+                        "joint `{}` moves no mass or rotor inertia that the joints before it do not already move: D(q) is singular (pivot {p:e} at q = {q:?})",
+                        desc.joint_names[j]
+                    );
+                    let found = |severity, message| Diagnostic {
+                        severity,
                         file: desc.source.clone(),
                         location: desc.joint_locations[j],
-                        message: format!(
-                            "joint `{}` moves no mass or rotor inertia that the joints before it do not already move: D(q) is singular (pivot {p:e} at q = {q:?}), so the forward dynamics is undefined; give its link mass or inertia, or a rotor inertia",
-                            desc.joint_names[j]
-                        ),
+                        message,
+                    };
+                    if desc.strict_consistency {
+                        let message = format!(
+                            "{singular}, so the forward dynamics is undefined; give its link mass or inertia, or a rotor inertia (or, to model it anyway, relax the physical-consistency checks: physical_consistency = \"warn\")"
+                        );
+                        return Err(found(Severity::Error, message).into());
                     }
-                    .into());
+                    if !singular_joints.contains(&j) {
+                        singular_joints.push(j);
+                        let message = format!(
+                            "{singular}: forward_dynamics, mass_matrix_inverse, the forward derivatives and the integrators divide by zero there (infinities or NaN); everything else is exact"
+                        );
+                        warnings.push(found(Severity::Warning, message));
+                    }
+                    pivots[j] = scale.max(1.0);
+                    continue;
                 }
                 for i in j + 1..n {
                     let mut v = d[i * n + j];
@@ -75,7 +96,8 @@ impl Model {
                 }
             }
         }
-        Ok(())
+        warnings.sort_by_key(|w| w.location);
+        Ok(warnings)
     }
 
     /// For every d_ij, the joints it depends on (bit k for q_k). Exact where the entry's

@@ -323,6 +323,10 @@ pub struct Robot {
     pub frames: Vec<NamedFrame>,
     /// Warnings found while loading (relaxed checks, for example).
     pub warnings: Vec<Diagnostic>,
+    /// Whether the physical-consistency checks are errors (the default) or warnings
+    /// (`physical_consistency = "warn"`, [`UrdfOptions::strict_consistency`]); a singular D(q)
+    /// is one of them ([`crate::Model::check_regular`]).
+    pub strict_consistency: bool,
     /// Links welded to the chain at their joints' zero position, with how they were attached.
     pub welded: Vec<String>,
     /// Constants of the fixed transforms that were snapped to exact values.

@@ -556,6 +556,7 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
         tip: super::IDENTITY,
         frames,
         warnings: cx.warnings,
+        strict_consistency: strict,
         welded: Vec::new(),
         snapped: Vec::new(),
         files: Vec::new(),

@@ -118,6 +118,7 @@ pub fn parse_urdf(src: &str, file: &str, options: &UrdfOptions) -> Result<Robot,
         tip: chain.tip,
         frames: chain.frames,
         warnings: cx.warnings,
+        strict_consistency: options.strict_consistency,
         welded: chain.welded,
         snapped: chain.snapped,
         files: Vec::new(),
@@ -289,7 +290,12 @@ impl<'u> Tree<'u> {
             let names: Vec<&str> =
                 self.urdf.joints.iter().filter(|x| x.kind.movable()).map(|x| x.name.as_str()).collect();
             let hint = super::toml::did_you_mean(&spec.joint, &names);
-            cx.error(spec.joint_at, format!("{who}, which does not exist{hint}"));
+            cx.error(
+                spec.joint_at,
+                format!(
+                    "{who}, which does not exist{hint}; or, to model every mimic joint as a free joint (Pinocchio's mimic=False), set mimic = \"independent\" (--mimic-independent)"
+                ),
+            );
             return None;
         };
         let primary = &self.urdf.joints[p];
