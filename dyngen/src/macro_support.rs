@@ -103,10 +103,27 @@ impl Parse for Args {
                         .map_err(|_| syn::Error::new_spanned(&array, "gravity takes three numbers [x, y, z]"))?;
                 }
                 other => {
+                    const OPTIONS: &[&str] = &[
+                        "nalgebra",
+                        "identification",
+                        "derivatives",
+                        "std",
+                        "scalar",
+                        "lanes",
+                        "tip",
+                        "base",
+                        "frames",
+                        "mimic",
+                        "gravity",
+                        "snap_tolerance",
+                        "physical_consistency",
+                    ];
+                    let hint = crate::robot::did_you_mean(other, OPTIONS);
+                    let lead = if hint.is_empty() { ": the".to_string() } else { format!("{hint} The") };
                     return Err(syn::Error::new(
                         key.span(),
                         format!(
-                            "unknown option `{other}`: the options are `nalgebra = true|false`, `identification = true|false`, `derivatives = true|false`, `std = true|false`, `scalar = \"f64\"|\"f32\"`, `lanes = 4|8`, and for URDF files `tip = \"link\"`, `base = \"link\"`, `frames = [\"link\", ..]`, `mimic = \"independent\"`, `gravity = [x, y, z]`, `snap_tolerance = 1e-9`, `physical_consistency = \"warn\"`"
+                            "unknown option `{other}`{lead} options are `nalgebra = true|false`, `identification = true|false`, `derivatives = true|false`, `std = true|false`, `scalar = \"f64\"|\"f32\"`, `lanes = 4|8`, and for URDF files `tip = \"link\"`, `base = \"link\"`, `frames = [\"link\", ..]`, `mimic = \"independent\"`, `gravity = [x, y, z]`, `snap_tolerance = 1e-9`, `physical_consistency = \"warn\"`"
                         ),
                     ));
                 }

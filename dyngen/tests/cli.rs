@@ -79,6 +79,39 @@ fn check_exit_codes() {
     std::fs::remove_dir_all(dir).ok();
 }
 
+/// The top-level help's first line names every subcommand that its list has.
+#[test]
+fn help_names_every_subcommand() {
+    let help = stdout(&["--help"]);
+    let about = help.lines().next().unwrap();
+    let commands: Vec<&str> = help
+        .lines()
+        .skip_while(|l| !l.starts_with("Commands:"))
+        .skip(1)
+        .take_while(|l| l.starts_with("  "))
+        .filter_map(|l| l.split_whitespace().next())
+        .filter(|c| *c != "help")
+        .collect();
+    assert!(commands.len() >= 5, "{help}");
+    for c in commands {
+        assert!(about.contains(c), "the help's first line leaves out `{c}`: {about}");
+    }
+}
+
+/// `--symbolic` on a URDF says what a URDF user can do instead of asking for a [parameters]
+/// table that a URDF cannot have.
+#[test]
+fn symbolic_on_a_urdf_says_what_to_do() {
+    let out = dyngen().args(["equations", "robots/ur5.urdf", "--symbolic"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.contains("is a URDF") && err.contains("DH table in TOML") && err.contains("leave out --symbolic"),
+        "{err}"
+    );
+    assert!(!err.contains("add a [parameters] table"), "{err}");
+}
+
 #[test]
 fn emit_is_the_macro_expansion_and_deterministic() {
     for (file, chain, macro_args) in ROBOTS {
@@ -628,6 +661,23 @@ fn stats_of_a_tree_count_its_zeros() {
     let text = stdout(&["stats", "tests/robots/tree14.urdf"]);
     assert!(text.contains(&format!("{zeros} of 105 entries of the upper triangle are branch-induced zeros")), "{text}");
     assert!(text.contains("d1_3: zero (different branches)"), "{text}");
+    // The operation table stays aligned with long function names: every row's `add` column
+    // ends where the header's does.
+    let table: Vec<&str> =
+        text.lines().skip_while(|l| !l.starts_with("function")).take_while(|l| !l.is_empty()).collect();
+    let end = table[0].find("add").unwrap() + 3;
+    assert!(
+        table
+            .iter()
+            .any(|l| l.starts_with("semi_implicit_euler_jacobians") || l.starts_with("forward_dynamics_derivatives"))
+    );
+    for row in &table[1..] {
+        let name_end = row.find(' ').unwrap();
+        let add_end = name_end
+            + row[name_end..].find(|c: char| c != ' ').unwrap()
+            + row[name_end..].trim_start().find(' ').unwrap();
+        assert_eq!(add_end, end, "misaligned: {row}");
+    }
 }
 
 /// `--frames a,b` names the links `frame_poses` gives, on a chain too; on a TOML file it is a

@@ -117,3 +117,59 @@ fn editing_the_urdf_behind_a_toml_file_rebuilds_both_paths() {
     let d11 = run(&dir, "by_builder");
     assert!((d11 - expect).abs() < 1e-12, "the build script did not rerun: {d11}");
 }
+
+/// The README's "Using it in your crate", tried as a new user would: a crate outside the
+/// workspace with the README's own dependency lines (its `../dyngen/` clone standing for this
+/// workspace), by both routes, on a URDF robot. Both must pass
+/// `cargo clippy -- -D warnings -W clippy::pedantic`: the macro's module because lints do not
+/// look into macro expansions, the Builder's file because each of its items allows them.
+#[test]
+fn readme_dependency_lines_build_lint_clean_outside_the_workspace() {
+    let ws = workspace();
+    let readme = std::fs::read_to_string(ws.join("README.md")).unwrap();
+    let section = &readme[readme.find("### Using it in your crate").expect("the README's section")..];
+    let section = &section[..4 + section[4..].find("\n### ").unwrap()];
+    let blocks: Vec<&str> = section.split("```toml\n").skip(1).map(|b| &b[..b.find("```").unwrap()]).collect();
+    let (macro_lines, builder_lines) = (blocks[0], blocks[1]);
+    assert!(macro_lines.contains("[dependencies]") && macro_lines.contains("dyngen-macros"), "{macro_lines}");
+    assert!(builder_lines.contains("[build-dependencies]") && builder_lines.contains("default-features = false"));
+    let here = |lines: &str| lines.replace("\"../dyngen/", &format!("\"{}/", ws.display()));
+    // The build script as the README writes it, with this crate's robot.
+    let readme_build = &readme[readme.find("// build.rs\n").unwrap() + "// build.rs\n".len()..];
+    let build = readme_build[..readme_build.find("```").unwrap()].replace("robots/stanford.toml", "../robots/arm.urdf");
+
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("user-crate");
+    let write = |path: &str, text: &str| {
+        let path = dir.join(path);
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(path, text).unwrap();
+    };
+    write("Cargo.toml", "[workspace]\nmembers = [\"by_macro\", \"by_builder\"]\nresolver = \"3\"\n");
+    let package = |name: &str| format!("[package]\nname = \"{name}\"\nversion = \"0.1.0\"\nedition = \"2024\"\n\n");
+    write("by_macro/Cargo.toml", &(package("by_macro") + &here(macro_lines)));
+    write(
+        "by_macro/src/main.rs",
+        "mod arm {\n    dyngen_macros::dynamics!(\"../robots/arm.urdf\");\n}\n\nfn main() {\n    println!(\"{}\", arm::mass_matrix(&[0.0])[0][0]);\n}\n",
+    );
+    write("by_builder/Cargo.toml", &(package("by_builder") + &here(builder_lines)));
+    write("by_builder/build.rs", &build);
+    write(
+        "by_builder/src/main.rs",
+        "mod arm {\n    include!(concat!(env!(\"OUT_DIR\"), \"/arm.rs\"));\n}\n\nfn main() {\n    println!(\"{}\", arm::mass_matrix(&[0.0])[0][0]);\n}\n",
+    );
+    write("robots/arm.urdf", URDF);
+    std::fs::copy(ws.join("Cargo.lock"), dir.join("Cargo.lock")).unwrap();
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    // The rebuild test's target folder: the same dependencies, built once.
+    let target = Path::new(env!("CARGO_TARGET_TMPDIR")).join("rebuild").join("target");
+    let out = Command::new(cargo)
+        .args(["clippy", "-q", "--offline", "--workspace", "--", "-D", "warnings", "-W", "clippy::pedantic"])
+        .current_dir(&dir)
+        .env("CARGO_TARGET_DIR", target)
+        .env_remove("RUSTFLAGS")
+        .output()
+        .expect("cargo runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert!(!stderr.contains("warning"), "{stderr}");
+}

@@ -18,7 +18,11 @@ use dyngen::robot::JointKind;
 use dyngen::{Lanes, Model, Options, Robot, Scalar};
 
 #[derive(Parser)]
-#[command(name = "dyngen", version, about = "Closed-form Lagrange-Euler robot dynamics: check, emit, equations, stats")]
+#[command(
+    name = "dyngen",
+    version,
+    about = "Closed-form Lagrange-Euler robot dynamics: check, emit, equations, params, stats"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -272,6 +276,13 @@ fn run(command: Command) -> Result<String, Failure> {
         Command::Equations { file, format, term, precision, symbolic, chain } => {
             let (robot, _) = load(&file, &chain)?;
             let mut model = if symbolic {
+                if robot.convention.is_none() {
+                    // A URDF, or a TOML file over one: numbers without names.
+                    return Err(Failure::Usage(format!(
+                        "--symbolic keeps the named parameters of a DH table as symbols, and `{}` is a URDF (or built on one), whose numbers have no names: write the arm as a DH table in TOML with a [parameters] table (see the README's \"In symbols\"), or leave out --symbolic for the equations in numbers",
+                        file.display()
+                    )));
+                }
                 if robot.parameters.is_empty() {
                     return Err(Failure::Usage(format!(
                         "--symbolic keeps a file's named parameters as symbols, and `{}` names none: add a [parameters] table",
@@ -367,16 +378,18 @@ fn run(command: Command) -> Result<String, Failure> {
                 let t: Vec<String> = times.iter().map(|(k, v)| format!("{k} {v:.2} ms")).collect();
                 let _ = writeln!(out, "generation: {}", t.join(", "));
                 out.push('\n');
+                // The name column is as wide as the longest name, so the counts stay aligned.
+                let w = module.stats.iter().map(|s| s.name.len()).max().unwrap_or(0).max("function".len());
                 let _ = writeln!(
                     out,
-                    "{:<18} {:>6} {:>6} {:>6} {:>5} {:>5} {:>4} {:>4} {:>5} {:>6}  form",
+                    "{:<w$} {:>6} {:>6} {:>6} {:>5} {:>5} {:>4} {:>4} {:>5} {:>6}  form",
                     "function", "add", "sub", "mul", "div", "neg", "sin", "cos", "sqrt", "fma"
                 );
                 for s in &module.stats {
                     let o = s.ops;
                     let _ = writeln!(
                         out,
-                        "{:<18} {:>6} {:>6} {:>6} {:>5} {:>5} {:>4} {:>4} {:>5} {:>6}  {}",
+                        "{:<w$} {:>6} {:>6} {:>6} {:>5} {:>5} {:>4} {:>4} {:>5} {:>6}  {}",
                         s.name, o.add, o.sub, o.mul, o.div, o.neg, o.sin, o.cos, o.sqrt, o.fma, s.form
                     );
                 }

@@ -16,6 +16,7 @@ mod validate;
 
 pub use angle::Angle;
 pub use inertia::{Axis, Shape, combine};
+pub(crate) use toml::did_you_mean;
 pub use toml::{parse_toml, parse_toml_in};
 pub use topology::{Ancestors, Topology};
 #[cfg(feature = "urdf")]

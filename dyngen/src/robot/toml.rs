@@ -979,27 +979,13 @@ fn serde_error(e: &toml::de::Error, src: &str, file: &str) -> Error {
 
 /// ", did you mean `x`?" for the closest candidate within a small edit distance.
 pub(crate) fn did_you_mean(word: &str, candidates: &[&str]) -> String {
+    // Optimal string alignment: a transposition (`lenght`) counts as one edit.
     candidates
         .iter()
-        .map(|c| (edit_distance(word, c), *c))
+        .map(|c| (strsim::osa_distance(word, c), *c))
         .filter(|(d, c)| *d <= 2.max(c.len() / 3))
         .min()
         .map_or(String::new(), |(_, c)| format!(", did you mean `{c}`?"))
-}
-
-fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut prev = row[0];
-        row[0] = i + 1;
-        for (j, cb) in b.iter().enumerate() {
-            let cur = row[j + 1];
-            row[j + 1] = (prev + usize::from(ca != *cb)).min(row[j] + 1).min(cur + 1);
-            prev = cur;
-        }
-    }
-    row[b.len()]
 }
 
 #[cfg(test)]
@@ -1098,8 +1084,9 @@ inertia = { xx = 0, yy = 0, zz = 0 }
     }
 
     #[test]
-    fn edit_distance_works() {
-        assert_eq!(edit_distance("kitten", "sitting"), 3);
+    fn did_you_mean_counts_a_transposition_as_one_edit() {
+        // Levenshtein makes both 2 edits away, and offered `height` first.
+        assert_eq!(did_you_mean("lenght", &["height", "length"]), ", did you mean `length`?");
         assert_eq!(did_you_mean("prismatik", &["revolute", "prismatic"]), ", did you mean `prismatic`?");
         assert_eq!(did_you_mean("spherical", &["revolute", "prismatic"]), "");
     }
