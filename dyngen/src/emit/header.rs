@@ -96,7 +96,7 @@ pub fn motor_constants(motors: &[MotorConstants], scalar: Scalar) -> TokenStream
 const ALLOW: &str = "#[allow(warnings, clippy::all, clippy::pedantic, clippy::nursery, clippy::restriction)]";
 
 /// The module as formatted source text with its `@generated` header, as `dyngen::Builder`
-/// writes it: the macro's items, each with the [`ALLOW`] attribute.
+/// writes it: the macro's items, each with the `ALLOW` attribute.
 pub fn format_file(source: &str, tokens: &TokenStream) -> String {
     let mut file: syn::File =
         syn::parse2(tokens.clone()).unwrap_or_else(|e| panic!("emitted tokens parse as a Rust file: {e}"));

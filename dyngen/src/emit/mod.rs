@@ -1,9 +1,9 @@
 //! Emission: the model as a Rust module of closed-form functions, and as text.
 //!
 //! [`outputs`] is the table every emitted function comes from; [`module`] assembles a module
-//! from it, with [`header`]'s constants, the [`integrators`] and the nalgebra wrappers; the
-//! error [`stub`] comes from the same table. [`rust`] writes one function body from the graph,
-//! scheduled by [`program`] and nested by [`blocks`]; [`text`] prints the equations.
+//! from it, with [`header`]'s constants, the `integrators` and the nalgebra wrappers; the
+//! error [`stub`] comes from the same table. `rust` writes one function body from the graph,
+//! scheduled by `program` and nested by `blocks`; [`text`] prints the equations.
 
 mod batch;
 mod blocks;

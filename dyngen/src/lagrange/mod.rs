@@ -1,12 +1,12 @@
 //! The model: the robot's equations of motion as expressions of one graph, derived in stages.
 //!
 //! With `A_i = P_i M_i(q_i) S_i`, let `F_i` be the frame right after joint i's motion
-//! ([`frames`]). The stages, each a function of named inputs:
-//! - [`mass`]: D through composite pseudo-inertias, the lecture's trace form, and K on it;
-//! - [`christoffel`]: the symbols `c_kij` from dD/dq, then C and C qd;
-//! - [`gravity`]: `G_i = -sum_p m_p g^T U_pi r_p` and P;
-//! - [`newton_euler`]: a symbolic recursive Newton-Euler pass, for tau, C qd, h and G;
-//! - [`solve`]: the forward dynamics by an unrolled LDL^T.
+//! (`frames`). The stages, each a function of named inputs:
+//! - `mass`: D through composite pseudo-inertias, the lecture's trace form, and K on it;
+//! - `christoffel`: the symbols `c_kij` from dD/dq, then C and C qd;
+//! - `gravity`: `G_i = -sum_p m_p g^T U_pi r_p` and P;
+//! - `newton_euler`: a symbolic recursive Newton-Euler pass, for tau, C qd, h and G;
+//! - `solve`: the forward dynamics by an unrolled LDL^T.
 //!
 //! [`Model`] builds a stage the first time an output needs it, so a build pays only for what
 //! it emits, and the tests' cross-checks ask for the forms they compare.
