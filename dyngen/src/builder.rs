@@ -22,12 +22,13 @@ pub struct Builder {
     out_dir: Option<PathBuf>,
     options: Options,
     emit_rerun: bool,
+    emit_warnings: bool,
 }
 
 impl Builder {
     /// A builder with no robots, writing to `OUT_DIR`.
     pub fn new() -> Builder {
-        Builder { emit_rerun: true, ..Builder::default() }
+        Builder { emit_rerun: true, emit_warnings: true, ..Builder::default() }
     }
 
     /// Adds a robot file, relative to the crate's manifest folder (the build script's working
@@ -91,6 +92,14 @@ impl Builder {
         self
     }
 
+    /// Whether to print each warning about a robot (a relaxed consistency check, an unused
+    /// parameter, an angle that looks like degrees) as `cargo:warning=FILE:LINE:COL: ...`,
+    /// which cargo shows at the build (on by default).
+    pub fn emit_warnings(&mut self, yes: bool) -> &mut Self {
+        self.emit_warnings = yes;
+        self
+    }
+
     /// Generates every robot; all errors of all files are collected.
     pub fn compile(&self) -> Result<(), Error> {
         let out_dir = match &self.out_dir {
@@ -115,7 +124,13 @@ impl Builder {
                         println!("cargo:rerun-if-changed={}", file.display());
                     }
                 }
-                let text = crate::generate_file(&robot, &self.options)?;
+                let module = crate::generate(&robot, &self.options)?;
+                if self.emit_warnings {
+                    for w in &module.warnings {
+                        println!("cargo:warning={w}");
+                    }
+                }
+                let text = crate::emit::format_file(&robot.source, &module.tokens);
                 let stem = path.file_stem().map_or_else(|| "robot".into(), |s| s.to_string_lossy().into_owned());
                 let out = out_dir.join(format!("{stem}.rs"));
                 write_if_changed(&out, &text).map_err(|e| {

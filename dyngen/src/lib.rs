@@ -82,8 +82,10 @@ pub fn parse_in(src: &str, display: &str, dir: &Path, urdf: &UrdfOptions) -> Res
 /// Fails when the model is degenerate: a joint that moves no inertia makes D(q) singular.
 pub fn generate(robot: &Robot, options: &Options) -> Result<emit::Module, Error> {
     let mut model = Model::new(robot);
-    model.check_regular()?;
-    Ok(emit::module(&mut model, options))
+    let singular = model.check_regular()?;
+    let mut module = emit::module(&mut model, options);
+    module.warnings = robot.warnings.iter().cloned().chain(singular).collect();
+    Ok(module)
 }
 
 /// The formatted module text with its `@generated` header, byte for byte what

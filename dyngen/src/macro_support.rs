@@ -161,9 +161,28 @@ pub fn expand_with(args: &Args, manifest_dir: &Path) -> TokenStream {
             // Makes cargo rebuild the calling crate when any file the robot was read from
             // changes (`proc_macro::tracked` is unstable; askama does the same).
             let tracked = robot.files.iter().map(|f| f.to_string_lossy().into_owned());
+            // Each warning about the robot reaches the build as a deprecation warning at the
+            // path literal (the one kind of warning a macro can raise on stable Rust).
+            let warnings = module.warnings.iter().enumerate().map(|(k, w)| {
+                proc_macro_warning::FormattedWarning::new_deprecated(
+                    format!("dyngen_warning_{k}"),
+                    format!("{w}\n(a warning of dyngen's about the robot file; `#[allow(deprecated)]` on the module silences it)"),
+                    args.path.span(),
+                )
+            });
+            // Placed in a block whose clippy lints are off (the warning's carrier is a unit `let`),
+            // rustc's own lints on, so that the deprecation shows.
+            let warnings: Vec<_> = warnings.collect();
+            let warnings = (!warnings.is_empty()).then(|| {
+                quote! {
+                    #[allow(clippy::all, clippy::pedantic, clippy::nursery, clippy::restriction)]
+                    const _: () = { #(#warnings)* };
+                }
+            });
             quote! {
                 #(const _: &[u8] = include_bytes!(#tracked);)*
                 #tokens
+                #warnings
             }
         }
         Err(e) => {

@@ -7,7 +7,7 @@ use std::hint::black_box;
 mod common;
 use common::states;
 
-#[allow(dead_code)]
+#[allow(dead_code, deprecated)] // deprecated: the file relaxes its consistency checks
 mod puma {
     dyngen_macros::dynamics!("../robots/puma560.toml");
 }

@@ -2,7 +2,7 @@
 //! `build.rs`, and a few closed-form entries as text.
 
 // The demo calls only part of each generated API.
-#[allow(dead_code)]
+#[allow(dead_code, deprecated)] // deprecated: the file relaxes its consistency checks
 mod puma {
     dyngen_macros::dynamics!("../robots/puma560.toml");
 }

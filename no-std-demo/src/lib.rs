@@ -4,6 +4,7 @@
 #![cfg_attr(not(test), no_std)]
 
 /// The PUMA 560, core only.
+#[allow(deprecated)] // the file relaxes its consistency checks: known warnings
 pub mod puma {
     dyngen_macros::dynamics!("../robots/puma560.toml", std = false);
 }
@@ -15,6 +16,7 @@ pub mod panda {
 
 /// The PUMA 560 in single precision, core only, with eight-state batches: for a Cortex-M4F or
 /// any FPU without f64, and the embedded-SIMD case (`std = false, scalar = "f32", lanes = 8`).
+#[allow(deprecated)] // the file relaxes its consistency checks: known warnings
 pub mod puma_f32 {
     dyngen_macros::dynamics!(
         "../robots/puma560.toml",

@@ -7,6 +7,7 @@ const STATES: usize = 20;
 
 macro_rules! check {
     ($test:ident, $m:ident, $file:expr, $($option:tt)*) => {
+        #[allow(deprecated)] // the PUMA and Stanford files relax their consistency checks
         mod $m {
             dyngen_macros::dynamics!($($option)*);
         }

@@ -20,13 +20,16 @@ fn args(path: &str) -> Args {
 }
 
 /// The macro's items, formatted the way the builder formats its file, without the
-/// macro-only `include_bytes!` line.
+/// macro-only `include_bytes!` line and the block that carries the robot's warnings (the
+/// builder prints them as `cargo:warning` instead).
 fn macro_as_file(path: &str) -> String {
     let tokens = expand_with(&args(path), &tests_dir());
     let mut file: syn::File = syn::parse2(tokens).unwrap();
     let before = file.items.len();
+    let warned = !robot(path.trim_start_matches("../robots/")).warnings.is_empty();
     file.items.retain(|item| !matches!(item, syn::Item::Const(c) if c.ident == "_"));
-    assert_eq!(file.items.len(), before - 1, "the macro emits exactly one include_bytes! const");
+    let macro_only = 1 + usize::from(warned);
+    assert_eq!(file.items.len(), before - macro_only, "the macro emits one include_bytes! const, and one for warnings");
     dyngen::emit::format_file(path, &quote::quote!(#file))
 }
 

@@ -35,9 +35,11 @@ fn allocations(f: impl FnOnce()) -> usize {
     COUNT.with(Cell::get)
 }
 
+#[allow(deprecated)] // the file relaxes its consistency checks: known warnings
 mod puma560 {
     dyngen_macros::dynamics!("../robots/puma560.toml");
 }
+#[allow(deprecated)] // the file relaxes its consistency checks: known warnings
 mod stanford {
     dyngen_macros::dynamics!("../robots/stanford.toml");
 }

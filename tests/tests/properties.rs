@@ -5,9 +5,11 @@
 
 use dyngen_tests::{Rng, rel_err, robot};
 
+#[allow(deprecated)] // the file relaxes its consistency checks: known warnings
 mod puma560 {
     dyngen_macros::dynamics!("../robots/puma560.toml");
 }
+#[allow(deprecated)] // the file relaxes its consistency checks: known warnings
 mod stanford {
     dyngen_macros::dynamics!("../robots/stanford.toml");
 }

@@ -144,17 +144,17 @@ fn readme_dependency_lines_build_lint_clean_outside_the_workspace() {
         std::fs::create_dir_all(path.parent().unwrap()).unwrap();
         std::fs::write(path, text).unwrap();
     };
-    write("Cargo.toml", "[workspace]\nmembers = [\"by_macro\", \"by_builder\"]\nresolver = \"3\"\n");
+    write("Cargo.toml", "[workspace]\nmembers = [\"user_macro\", \"user_builder\"]\nresolver = \"3\"\n");
     let package = |name: &str| format!("[package]\nname = \"{name}\"\nversion = \"0.1.0\"\nedition = \"2024\"\n\n");
-    write("by_macro/Cargo.toml", &(package("by_macro") + &here(macro_lines)));
+    write("user_macro/Cargo.toml", &(package("user_macro") + &here(macro_lines)));
     write(
-        "by_macro/src/main.rs",
+        "user_macro/src/main.rs",
         "mod arm {\n    dyngen_macros::dynamics!(\"../robots/arm.urdf\");\n}\n\nfn main() {\n    println!(\"{}\", arm::mass_matrix(&[0.0])[0][0]);\n}\n",
     );
-    write("by_builder/Cargo.toml", &(package("by_builder") + &here(builder_lines)));
-    write("by_builder/build.rs", &build);
+    write("user_builder/Cargo.toml", &(package("user_builder") + &here(builder_lines)));
+    write("user_builder/build.rs", &build);
     write(
-        "by_builder/src/main.rs",
+        "user_builder/src/main.rs",
         "mod arm {\n    include!(concat!(env!(\"OUT_DIR\"), \"/arm.rs\"));\n}\n\nfn main() {\n    println!(\"{}\", arm::mass_matrix(&[0.0])[0][0]);\n}\n",
     );
     write("robots/arm.urdf", URDF);
@@ -172,4 +172,35 @@ fn readme_dependency_lines_build_lint_clean_outside_the_workspace() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{stderr}");
     assert!(!stderr.contains("warning"), "{stderr}");
+
+    // A robot with something to warn about (a parameter it never uses): both routes pass the
+    // warning on to the build, located, the build script as `cargo:warning`, the macro as a
+    // deprecation at the path literal.
+    let pendulum = std::fs::read_to_string(ws.join("robots/pendulum.toml")).unwrap();
+    let warned = pendulum.replace("g = 9.81    # m/s^2", "g = 9.81    # m/s^2\nspare = 3");
+    let line = warned.lines().position(|l| l.starts_with("spare")).unwrap() + 1;
+    write("robots/warned.toml", &warned);
+    let main = |module: &str| {
+        format!("mod pendulum {{\n    {module}\n}}\n\nfn main() {{\n    println!(\"{{}}\", pendulum::DOF);\n}}\n")
+    };
+    write("user_macro/src/main.rs", &main("dyngen_macros::dynamics!(\"../robots/warned.toml\");"));
+    write("user_builder/build.rs", &build.replace("../robots/arm.urdf", "../robots/warned.toml"));
+    write("user_builder/src/main.rs", &main("include!(concat!(env!(\"OUT_DIR\"), \"/warned.rs\"));"));
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let out = Command::new(cargo)
+        .args(["build", "--offline", "--workspace"])
+        .current_dir(&dir)
+        .env("CARGO_TARGET_DIR", Path::new(env!("CARGO_TARGET_TMPDIR")).join("rebuild").join("target"))
+        .env_remove("RUSTFLAGS")
+        .output()
+        .expect("cargo runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    let located = format!("../robots/warned.toml:{line}:1: warning: parameter `spare` is never used");
+    assert!(stderr.contains(&format!("warning: user_builder@0.1.0: {located}")), "{stderr}");
+    assert!(
+        stderr.contains(&format!("use of deprecated constant")) && stderr.matches(&located).count() == 2,
+        "{stderr}"
+    );
+    assert!(stderr.contains("user_macro/src/main.rs:2:30"), "the macro's warning is at the path literal: {stderr}");
 }

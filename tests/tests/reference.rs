@@ -11,9 +11,11 @@ mod pendulum {
 mod planar2 {
     dyngen_macros::dynamics!("../robots/planar2.toml");
 }
+#[allow(deprecated)] // the file relaxes its consistency checks: known warnings
 mod puma560 {
     dyngen_macros::dynamics!("../robots/puma560.toml", nalgebra = true);
 }
+#[allow(deprecated)] // the file relaxes its consistency checks: known warnings
 mod stanford {
     dyngen_macros::dynamics!("../robots/stanford.toml");
 }
@@ -208,6 +210,7 @@ rank!(ur5_base_parameter_count, ur5, "ur5.urdf");
 rank!(panda_base_parameter_count, panda, "panda.urdf");
 rank!(testarm_base_parameter_count, testarm, "testarm.urdf");
 
+#[allow(deprecated)] // the file relaxes its consistency checks: known warnings
 mod puma560_plain {
     dyngen_macros::dynamics!("../robots/puma560.toml", identification = false);
 }
@@ -217,6 +220,7 @@ fn puma560_without_identification_matches_newton_euler() {
     dyngen_tests::check_against_reference!(puma560_plain, robot("puma560.toml"), 10);
 }
 
+#[allow(deprecated)] // the file relaxes its consistency checks: known warnings
 mod puma560_core {
     dyngen_macros::dynamics!("../robots/puma560.toml", std = false);
 }

@@ -3,6 +3,7 @@
 
 use dyngen_tests::robot;
 
+#[allow(deprecated)] // the file relaxes its consistency checks: known warnings
 mod puma560 {
     dyngen_macros::dynamics!("../robots/puma560.toml");
 }

@@ -4,6 +4,7 @@
 
 use dyngen_tests::Rng;
 
+#[allow(deprecated)] // the file relaxes its consistency checks: known warnings
 mod puma {
     dyngen_macros::dynamics!("../robots/puma560.toml");
 }

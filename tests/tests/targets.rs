@@ -34,6 +34,7 @@ fn big_stack(f: impl FnOnce() + Send + 'static) {
 
 macro_rules! batch_robot {
     ($test:ident, $m:ident, $file:expr, motors: $motors:tt, $($option:tt)*) => {
+        #[allow(deprecated)] // the PUMA and Stanford files relax their consistency checks
         mod $m {
             dyngen_macros::dynamics!($($option)*);
         }
@@ -57,6 +58,7 @@ batch_robot!(ur5_lanes_equal_scalar, ur5_4, "ur5.urdf", motors: false, "../robot
 batch_robot!(panda_lanes_equal_scalar, panda4, "panda.urdf", motors: false, "../robots/panda.urdf", tip = "panda_hand", lanes = 4);
 batch_robot!(testarm_lanes_equal_scalar, testarm4, "testarm.urdf", motors: false, "../robots/testarm.urdf", tip = "link5", lanes = 4);
 
+#[allow(deprecated)] // the file relaxes its consistency checks: known warnings
 mod puma560_f32 {
     dyngen_macros::dynamics!("../robots/puma560.toml", scalar = "f32");
 }
@@ -118,6 +120,7 @@ fn f32_integrators_agree_with_f64() {
 
 // The combinations: `std = false, scalar = "f32"`; `scalar = "f32", lanes = 8` (`lanes = 4`
 // is above, on every robot).
+#[allow(deprecated)] // the file relaxes its consistency checks: known warnings
 mod puma560_core_f32 {
     dyngen_macros::dynamics!("../robots/puma560.toml", std = false, scalar = "f32");
 }

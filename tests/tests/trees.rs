@@ -29,6 +29,7 @@ mod baxter {
 // triangle inequality (Pinocchio does not check), hence "warn"; its thumb's rpy writes zeros as
 // 9e-10, which the default tolerance snaps (moving the thumb tip by 1e-10 m), hence 0 for the
 // comparison at 1e-10.
+#[allow(deprecated)] // the file relaxes its consistency checks: known warnings
 mod allegro {
     dyngen_macros::dynamics!("robots/allegro_right_hand.urdf", physical_consistency = "warn", snap_tolerance = 0.0);
 }

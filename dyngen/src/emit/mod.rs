@@ -146,4 +146,7 @@ pub struct Module {
     pub tokens: TokenStream,
     /// Per-function operation counts of the functions computed from the model.
     pub stats: Vec<FnStats>,
+    /// The robot's warnings, from loading it and from checking its model (a singular D under
+    /// relaxed consistency), which the macro and the Builder pass on to the build.
+    pub warnings: Vec<crate::Diagnostic>,
 }

@@ -127,7 +127,7 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
     if let Some(lanes) = options.lanes {
         tokens.extend(batch::items(&functions, &sizes, options, lanes));
     }
-    Module { tokens, stats }
+    Module { tokens, stats, warnings: Vec::new() }
 }
 
 /// One function written over the entry type `types.real`, each result passed through `result`.

@@ -15,6 +15,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
+#[allow(deprecated)] // the file relaxes its consistency checks: known warnings
 mod puma {
     dyngen_macros::dynamics!("../robots/puma560.toml");
 }
