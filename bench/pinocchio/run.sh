@@ -4,8 +4,9 @@
 # the Talos humanoid (talos_reduced, 32 joints); same machine, same run. Prints median ns per call
 # and ratios.
 #
-#   bench/pinocchio/run.sh            # the first run takes about an hour on 2 cores, most of it
-#                                     # compiling (Pinocchio's templates; the trees' modules)
+#   bench/pinocchio/run.sh            # the first run took 50 minutes on 2 cores, later ones 20:
+#                                     # Pinocchio's templates, then its code generation (minutes
+#                                     # per function on the Talos humanoid)
 #
 # Installs Pinocchio and example-robot-data into a virtual environment under target/ (pip install
 # pin cmeel-eigen cmeel-cppad cmeel-cppadcodegen example-robot-data), dumps the models with Python, rebuilds them through the C++

@@ -22,6 +22,9 @@ pub struct Diagnostic {
     pub location: Option<(usize, usize)>,
     /// What is wrong, in words.
     pub message: String,
+    /// The option (of the macro, the Builder or the CLI) the fault is in, such as `tip`, when it
+    /// is in one rather than in the file: the macro places the error there.
+    pub option: Option<&'static str>,
 }
 
 impl Diagnostic {
@@ -32,12 +35,25 @@ impl Diagnostic {
             file: file.to_string(),
             location: Some(line_col(src, offset)),
             message: message.into(),
+            option: None,
         }
     }
 
     /// An error about the whole file (for example, it cannot be read).
     pub fn file(file: &str, message: impl Into<String>) -> Self {
-        Diagnostic { severity: Severity::Error, file: file.to_string(), location: None, message: message.into() }
+        Diagnostic {
+            severity: Severity::Error,
+            file: file.to_string(),
+            location: None,
+            message: message.into(),
+            option: None,
+        }
+    }
+
+    /// The same diagnostic, about the value of the option `name`.
+    pub fn in_option(mut self, name: &'static str) -> Self {
+        self.option = Some(name);
+        self
     }
 
     /// The same diagnostic as a warning.
@@ -141,9 +157,19 @@ impl<'a> Collector<'a> {
         self.errors.push(Diagnostic::at(self.file, self.src, offset, message));
     }
 
+    /// A warning at a byte offset of the source.
+    pub fn warn(&mut self, offset: usize, message: impl Into<String>) {
+        self.warnings.push(Diagnostic::at(self.file, self.src, offset, message).warning());
+    }
+
     /// An error about the whole file.
     pub fn file_error(&mut self, message: impl Into<String>) {
         self.errors.push(Diagnostic::file(self.file, message));
+    }
+
+    /// An error about the value of an option (`tip`, `base`, `frames`) given with the file.
+    pub fn option_error(&mut self, option: &'static str, message: impl Into<String>) {
+        self.errors.push(Diagnostic::file(self.file, message).in_option(option));
     }
 
     /// A finding that is an error unless the user relaxed physical consistency, and a warning

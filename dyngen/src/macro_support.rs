@@ -22,6 +22,8 @@ pub struct Args {
     pub options: Options,
     /// URDF chain options given after the path.
     pub urdf: UrdfOptions,
+    /// Where each option's value is written, for errors about it.
+    pub spans: Vec<(String, Span)>,
 }
 
 fn number(e: &syn::Expr) -> syn::Result<f64> {
@@ -38,6 +40,7 @@ impl Parse for Args {
         let path: LitStr = input.parse()?;
         let mut options = Options::default();
         let mut urdf = UrdfOptions::default();
+        let mut spans = Vec::new();
         while !input.is_empty() {
             input.parse::<Token![,]>()?;
             if input.is_empty() {
@@ -45,6 +48,7 @@ impl Parse for Args {
             }
             let key: syn::Ident = input.parse()?;
             input.parse::<Token![=]>()?;
+            spans.push((key.to_string(), input.span()));
             match key.to_string().as_str() {
                 "nalgebra" => options.nalgebra = input.parse::<LitBool>()?.value,
                 "identification" => options.identification = input.parse::<LitBool>()?.value,
@@ -83,6 +87,7 @@ impl Parse for Args {
                     urdf.frames = Some(names);
                 }
                 "base" => urdf.base = Some(input.parse::<LitStr>()?.value()),
+                "friction" => urdf.joint_friction = input.parse::<LitBool>()?.value,
                 "physical_consistency" => {
                     let v: LitStr = input.parse()?;
                     urdf.strict_consistency = match v.value().as_str() {
@@ -114,6 +119,7 @@ impl Parse for Args {
                         "base",
                         "frames",
                         "mimic",
+                        "friction",
                         "gravity",
                         "snap_tolerance",
                         "physical_consistency",
@@ -123,13 +129,13 @@ impl Parse for Args {
                     return Err(syn::Error::new(
                         key.span(),
                         format!(
-                            "unknown option `{other}`{lead} options are `nalgebra = true|false`, `identification = true|false`, `derivatives = true|false`, `std = true|false`, `scalar = \"f64\"|\"f32\"`, `lanes = 4|8`, and for URDF files `tip = \"link\"`, `base = \"link\"`, `frames = [\"link\", ..]`, `mimic = \"independent\"`, `gravity = [x, y, z]`, `snap_tolerance = 1e-9`, `physical_consistency = \"warn\"`"
+                            "unknown option `{other}`{lead} options are `nalgebra = true|false`, `identification = true|false`, `derivatives = true|false`, `std = true|false`, `scalar = \"f64\"|\"f32\"`, `lanes = 4|8`, and for URDF files `tip = \"link\"`, `base = \"link\"`, `frames = [\"link\", ..]`, `mimic = \"independent\"`, `friction = false`, `gravity = [x, y, z]`, `snap_tolerance = 1e-9`, `physical_consistency = \"warn\"`"
                         ),
                     ));
                 }
             }
         }
-        Ok(Args { path, options, urdf })
+        Ok(Args { path, options, urdf, spans })
     }
 }
 
@@ -186,9 +192,19 @@ pub fn expand_with(args: &Args, manifest_dir: &Path) -> TokenStream {
             }
         }
         Err(e) => {
-            let message = e.to_string();
-            let span = args.path.span();
-            let error = syn::Error::new(span, message).into_compile_error();
+            // A fault in an option's value (an unknown `tip`) at that value; the file's at the
+            // path literal, all of them in one message.
+            let at_option = |d: &crate::Diagnostic| {
+                d.option.and_then(|o| args.spans.iter().find(|(k, _)| k == o)).map(|(_, span)| *span)
+            };
+            let (in_options, in_file): (Vec<_>, Vec<_>) = e.diagnostics.iter().partition(|d| at_option(d).is_some());
+            let mut errors: Vec<syn::Error> =
+                in_options.iter().map(|d| syn::Error::new(at_option(d).expect("partitioned"), d.to_string())).collect();
+            if !in_file.is_empty() {
+                let message: Vec<String> = in_file.iter().map(|d| d.to_string()).collect();
+                errors.push(syn::Error::new(args.path.span(), message.join("\n")));
+            }
+            let error: TokenStream = errors.into_iter().map(|e| e.into_compile_error()).collect();
             // A stub with the chain's DOF when it could be read (generic otherwise), so that
             // the error above is the only one.
             let dof = e.dof.or_else(|| joints_of_dh_table(&full));

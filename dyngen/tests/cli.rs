@@ -79,6 +79,74 @@ fn check_exit_codes() {
     std::fs::remove_dir_all(dir).ok();
 }
 
+/// `check` shows a URDF joint's <dynamics> friction; `--no-friction` leaves it out of the model.
+#[test]
+fn check_shows_urdf_joint_friction() {
+    let text = stdout(&["check", "robots/testarm.urdf", "--tip", "link5"]);
+    assert!(text.contains("damping 0.5, Coulomb 0.1"), "{text}");
+    let emitted = stdout(&["emit", "robots/testarm.urdf", "--tip", "link5", "--no-friction"]);
+    let friction = &emitted[emitted.find("pub fn friction(").unwrap()..];
+    let body = &friction[..friction.find("\n}\n").unwrap()];
+    assert!(body.contains("[0.0, 0.0, 0.0, 0.0, 0.0]") || !body.contains("qd["), "{body}");
+    let out = dyngen().args(["check", "robots/puma560.toml", "--no-friction"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2), "a URDF-only option on a TOML file");
+}
+
+/// `params` writes coefficients in the file's own parameter names, and says which DH entries a
+/// length stands for when several share its value: here `hb` is both d1 and a3.
+#[test]
+fn params_names_lengths_by_the_files_parameters() {
+    let arm = r#"name = "arm3"
+dh = "standard"
+
+[parameters]
+hb = 0.3
+l2 = 0.5
+
+[[joints]]
+type = "revolute"
+a = 0
+alpha = "pi/2"
+d = "hb"
+mass = 2.0
+com = [0, 0, -0.1]
+inertia = { xx = 0.02, yy = 0.02, zz = 0.01 }
+
+[[joints]]
+type = "revolute"
+a = "l2"
+alpha = 0
+d = 0
+mass = 1.5
+com = [-0.25, 0, 0]
+inertia = { xx = 0.001, yy = 0.03, zz = 0.03 }
+
+[[joints]]
+type = "revolute"
+a = "hb"
+alpha = 0
+d = 0
+mass = 1.0
+com = [-0.15, 0, 0]
+inertia = { xx = 0.001, yy = 0.01, zz = 0.01 }
+"#;
+    let dir = std::env::temp_dir().join(format!("dyngen-params-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("arm3.toml");
+    std::fs::write(&file, arm).unwrap();
+    let out = dyngen().arg("params").arg(&file).output().unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("hb = 0.3 m stands for d1 and a3"), "{text}");
+    assert!(text.contains("l2 = 0.5 m stands for a2"), "{text}");
+    let base = &text[text.find("base parameters:").unwrap()..text.find("no effect").unwrap()];
+    assert!(base.contains("hb") || base.contains("l2"), "the coefficients use the file's names: {base}");
+    let words: Vec<&str> = base.split(|c: char| !c.is_ascii_alphanumeric() && c != '_').collect();
+    for dh in ["d1", "a2", "a3"] {
+        assert!(!words.contains(&dh), "`{dh}` printed instead of the file's name: {base}");
+    }
+    std::fs::remove_dir_all(dir).ok();
+}
+
 /// The top-level help's first line names every subcommand that its list has.
 #[test]
 fn help_names_every_subcommand() {
@@ -568,9 +636,10 @@ fn symbolic_equations_evaluate_to_the_model() {
 }
 
 /// The chain's lengths as `dyngen params` names them in coefficients: `a2`, `d3` of a DH
-/// table, `x4`, `y4`, `z4` for the origin of a URDF joint.
+/// table, `x4`, `y4`, `z4` for the origin of a URDF joint, or the file's own parameter where a
+/// DH entry is written as one.
 fn lengths(robot: &dyngen::Robot) -> Vec<(String, f64)> {
-    let mut out = Vec::new();
+    let mut out: Vec<(String, f64)> = robot.parameters.iter().map(|p| (p.name.clone(), p.value)).collect();
     for (k, j) in robot.joints.iter().enumerate() {
         match j.dh {
             Some(dh) => {

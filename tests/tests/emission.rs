@@ -191,6 +191,16 @@ fn the_stub_has_the_chains_dof_when_the_chain_was_read() {
     let text = expand_with(&args(&name), &dir).to_string();
     assert!(text.contains("D(q) is singular") && text.contains("pub const DOF : usize = 1"), "{text}");
     std::fs::remove_dir_all(dir).ok();
+    // A misspelt tip: the stub has the DOF of the chain to the link the hint offers (the
+    // Panda's arm, 7), or, with no link near the name, of the whole tree (8 coordinates).
+    let stub = |tip: &str| {
+        let args: Args = syn::parse_str(&format!("\"../robots/panda.urdf\", tip = \"{tip}\"")).unwrap();
+        expand_with(&args, &tests_dir()).to_string()
+    };
+    let text = stub("panda_hnd");
+    assert!(text.contains("did you mean `panda_hand`?") && text.contains("pub const DOF : usize = 7"), "{text}");
+    let text = stub("gripper");
+    assert!(text.contains("tip link `gripper` does not exist") && text.contains("pub const DOF : usize = 8"), "{text}");
 }
 
 /// The README's list of the generated API is the table of outputs: every function the table

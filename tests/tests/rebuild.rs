@@ -198,9 +198,6 @@ fn readme_dependency_lines_build_lint_clean_outside_the_workspace() {
     assert!(out.status.success(), "{stderr}");
     let located = format!("../robots/warned.toml:{line}:1: warning: parameter `spare` is never used");
     assert!(stderr.contains(&format!("warning: user_builder@0.1.0: {located}")), "{stderr}");
-    assert!(
-        stderr.contains(&format!("use of deprecated constant")) && stderr.matches(&located).count() == 2,
-        "{stderr}"
-    );
+    assert!(stderr.contains("use of deprecated constant") && stderr.matches(&located).count() == 2, "{stderr}");
     assert!(stderr.contains("user_macro/src/main.rs:2:30"), "the macro's warning is at the path literal: {stderr}");
 }

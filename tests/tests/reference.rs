@@ -243,3 +243,52 @@ fn core_modules_agree_at_large_angles() {
     let (a, b) = (puma560::inverse_dynamics(&q, &qd, &qdd), puma560_core::inverse_dynamics(&q, &qd, &qdd));
     assert!(rel_err(&a, &b, FLOOR) < 1e-12, "{a:?} vs {b:?}");
 }
+
+/// `POSITION_LIMITS`, `VELOCITY_LIMITS` and `EFFORT_LIMITS` against the URDF files' `<limit>`
+/// elements, read here with roxmltree on their own (a continuous joint's position limits are
+/// infinite), and a TOML file's `limits` (in degrees there), with no velocity or effort limit.
+#[test]
+fn limit_constants_are_the_files() {
+    fn urdf_limits(file: &str, names: &[&str]) -> Vec<([f64; 2], f64, f64)> {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots").join(file);
+        let text = std::fs::read_to_string(path).unwrap();
+        let doc = roxmltree::Document::parse(&text).unwrap();
+        names
+            .iter()
+            .map(|name| {
+                let joint = doc
+                    .descendants()
+                    .find(|n| n.has_tag_name("joint") && n.attribute("name") == Some(name))
+                    .unwrap_or_else(|| panic!("{file}: joint {name}"));
+                let limit = joint.children().find(|n| n.has_tag_name("limit"));
+                let get = |a: &str| limit.and_then(|l| l.attribute(a)).map(|v| v.parse::<f64>().unwrap());
+                let position = if joint.attribute("type") == Some("continuous") {
+                    [f64::NEG_INFINITY, f64::INFINITY]
+                } else {
+                    [get("lower").unwrap(), get("upper").unwrap()]
+                };
+                let positive = |v: Option<f64>| v.filter(|v| *v > 0.0).unwrap_or(f64::INFINITY);
+                (position, positive(get("velocity")), positive(get("effort")))
+            })
+            .collect()
+    }
+    macro_rules! check {
+        ($m:ident, $file:expr) => {{
+            let expected = urdf_limits($file, &$m::JOINT_NAMES);
+            for (k, (position, velocity, effort)) in expected.into_iter().enumerate() {
+                assert_eq!($m::POSITION_LIMITS[k], position, "{} {}", $file, $m::JOINT_NAMES[k]);
+                assert_eq!($m::VELOCITY_LIMITS[k], velocity, "{} {}", $file, $m::JOINT_NAMES[k]);
+                assert_eq!($m::EFFORT_LIMITS[k], effort, "{} {}", $file, $m::JOINT_NAMES[k]);
+            }
+        }};
+    }
+    check!(ur5, "ur5.urdf");
+    check!(panda, "panda.urdf");
+    check!(testarm, "testarm.urdf");
+    assert!(testarm::POSITION_LIMITS.iter().any(|l| l[1] == f64::INFINITY), "the test arm has a continuous joint");
+    assert!(panda::VELOCITY_LIMITS.iter().all(|v| v.is_finite()) && panda::EFFORT_LIMITS[0] == 87.0);
+    // The PUMA's file: limits in degrees, no velocity or effort limits.
+    let [lo, hi] = puma560::POSITION_LIMITS[0];
+    assert!((lo + 160f64.to_radians()).abs() < 1e-15 && (hi - 160f64.to_radians()).abs() < 1e-15, "{lo} {hi}");
+    assert!(puma560::VELOCITY_LIMITS.iter().chain(&puma560::EFFORT_LIMITS).all(|v| *v == f64::INFINITY));
+}

@@ -123,3 +123,40 @@ fn motor_pendulum_closed_form() {
         assert!((back - qdd).abs() < 1e-10 * qdd.abs().max(1.0));
     }
 }
+
+/// The README's computed-torque law: `inverse_dynamics(q, qd, qdd_ref + Kd ė + Kp e)` cancels
+/// the PUMA's whole dynamics, friction included, so that each joint's error follows
+/// `ë + Kd ė + Kp e = 0` exactly. Critically damped (Kp = ω², Kd = 2ω) from rest towards a
+/// fixed reference: e(t) = e0 (1 + ω t) e^(-ω t). Simulated with RK4 under the torque held over
+/// each 0.1 ms step.
+#[test]
+fn computed_torque_tracks_as_the_linear_error_dynamics() {
+    let w = 8.0;
+    let (kp, kd) = (w * w, 2.0 * w);
+    let q_ref = [0.4, 0.9, -0.6, 0.3, 0.7, -0.2];
+    let mut q = [0.0, 0.3, -0.5, 0.2, 0.8, 0.1];
+    let mut qd = [0.0; 6];
+    let e0: [f64; 6] = std::array::from_fn(|i| q_ref[i] - q[i]);
+    let dt = 1e-4;
+    let mut friction_work: f64 = 0.0;
+    for step in 1..=10_000 {
+        let qdd: [f64; 6] = std::array::from_fn(|i| kd * (0.0 - qd[i]) + kp * (q_ref[i] - q[i]));
+        let tau = puma::inverse_dynamics(&q, &qd, &qdd);
+        friction_work += puma::friction(&qd).iter().zip(&qd).map(|(b, v)| b * v).sum::<f64>() * dt;
+        (q, qd) = puma::rk4_step(&q, &qd, &tau, dt);
+        if step % 1000 == 0 {
+            let t = step as f64 * dt;
+            for i in 0..6 {
+                let expected = e0[i] * (1.0 + w * t) * (-w * t).exp();
+                let e = q_ref[i] - q[i];
+                assert!(
+                    (e - expected).abs() < 1e-3 * e0[i].abs(),
+                    "joint {}: e({t}) = {e}, expected {expected}",
+                    i + 1
+                );
+            }
+        }
+    }
+    // The friction it compensated is not negligible: without it the errors would differ.
+    assert!(friction_work > 0.05, "{friction_work}");
+}

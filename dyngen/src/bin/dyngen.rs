@@ -54,6 +54,9 @@ struct Chain {
     /// URDF only: model `<mimic>` joints as independent joints instead of coupling them.
     #[arg(long)]
     mimic_independent: bool,
+    /// URDF only: leave the joints' `<dynamics damping friction>` out of the model.
+    #[arg(long)]
+    no_friction: bool,
 }
 
 #[derive(Subcommand)]
@@ -211,10 +214,11 @@ fn load(file: &Path, chain: &Chain) -> Result<(Robot, f64), Failure> {
             || chain.snap_tolerance != dyngen::robot::DEFAULT_SNAP_TOLERANCE
             || chain.relax_physical_consistency
             || chain.frames.is_some()
-            || chain.mimic_independent)
+            || chain.mimic_independent
+            || chain.no_friction)
     {
         return Err(Failure::Usage(
-            "--tip, --base, --gravity, --snap-tolerance, --relax-physical-consistency, --frames and --mimic-independent apply to URDF files only (a TOML file sets them itself)".into(),
+            "--tip, --base, --gravity, --snap-tolerance, --relax-physical-consistency, --frames, --mimic-independent and --no-friction apply to URDF files only (a TOML file sets them itself)".into(),
         ));
     }
     if !(0.0..dyngen::robot::MAX_SNAP_TOLERANCE).contains(&chain.snap_tolerance) {
@@ -230,6 +234,7 @@ fn load(file: &Path, chain: &Chain) -> Result<(Robot, f64), Failure> {
         strict_consistency: !chain.relax_physical_consistency,
         frames: chain.frames.clone(),
         mimic_independent: chain.mimic_independent,
+        joint_friction: !chain.no_friction,
     };
     let t0 = Instant::now();
     let dir = file.parent().unwrap_or(Path::new("."));
@@ -460,6 +465,13 @@ fn params(model: &mut Model, format: Format, json: bool) -> String {
                 "\nno effect on the torques: {}",
                 if none.is_empty() { "none".into() } else { none.join(", ") }
             );
+            let legend = &model.description.length_legend;
+            if !legend.is_empty() {
+                let _ = writeln!(out, "\nlengths in the coefficients:");
+                for (name, v, entries) in legend {
+                    let _ = writeln!(out, "  {name} = {} m stands for {}", text::number(*v, 6), entries.join(" and "));
+                }
+            }
         }
         Format::Latex => {
             let _ =
@@ -542,17 +554,22 @@ fn summary(robot: &Robot) -> String {
             JointKind::Prismatic => format!("[{lo} m, {hi} m]"),
         });
         let a = &j.actuator;
+        // A URDF joint's <dynamics>: viscous damping and a symmetric Coulomb level.
+        let f = &j.friction;
+        let joint_friction = (f.viscous != 0.0 || f.coulomb != 0.0)
+            .then(|| format!("damping {}, Coulomb {}", text::number(f.viscous, 6), text::number(f.coulomb, 6)));
         let act = if let Some(m) = j.mimic {
             format!("mimics {} (x {})", robot.joints[m.primary].name, text::number(m.multiplier, 6))
         } else if a.reflected_inertia() == 0.0 && !a.has_friction() {
-            "-".to_string()
+            joint_friction.unwrap_or_else(|| "-".to_string())
         } else {
-            format!(
+            let motor = format!(
                 "N = {}, N^2 Jm = {:.4}, friction {}",
                 a.gear_ratio,
                 a.reflected_inertia(),
                 if a.has_friction() { "yes" } else { "no" }
-            )
+            );
+            joint_friction.map_or(motor.clone(), |f| format!("{motor}; joint {f}"))
         };
         let mass = text::number(j.inertial.mass, 6);
         let parent = parent_of(j);

@@ -18,6 +18,41 @@ pub fn constants(robot_name: &str, names: &[String]) -> TokenStream {
     }
 }
 
+/// `POSITION_LIMITS`, `VELOCITY_LIMITS` and `EFFORT_LIMITS`, per coordinate, with infinities
+/// where the file gives none.
+pub fn limit_constants(
+    position: &[Option<[f64; 2]>],
+    velocity: &[Option<f64>],
+    effort: &[Option<f64>],
+    scalar: Scalar,
+) -> TokenStream {
+    let real = scalar.ty();
+    let value = |v: Option<f64>, infinite: TokenStream| match v {
+        Some(v) => rust::float_signed(v, scalar),
+        None => quote!(#real::#infinite),
+    };
+    let position = position.iter().map(|l| {
+        let lo = value(l.map(|l| l[0]), quote!(NEG_INFINITY));
+        let hi = value(l.map(|l| l[1]), quote!(INFINITY));
+        quote!([#lo, #hi])
+    });
+    let velocity = velocity.iter().map(|v| value(*v, quote!(INFINITY)));
+    let effort = effort.iter().map(|v| value(*v, quote!(INFINITY)));
+    quote! {
+        /// Each joint's position limits `[lower, upper]` (rad or m), infinite where the file
+        /// gives none (a continuous joint, a TOML joint without `limits`). The functions do not
+        /// enforce them.
+        #[allow(clippy::approx_constant)]
+        pub const POSITION_LIMITS: [[#real; 2]; DOF] = [#(#position),*];
+        /// Each joint's velocity limit (rad/s or m/s), from a URDF's `<limit velocity>`;
+        /// infinite where none (or 0) is given.
+        pub const VELOCITY_LIMITS: [#real; DOF] = [#(#velocity),*];
+        /// Each joint's effort limit (N·m or N), from a URDF's `<limit effort>`; infinite where
+        /// none (or 0) is given.
+        pub const EFFORT_LIMITS: [#real; DOF] = [#(#effort),*];
+    }
+}
+
 /// `NFRAMES` and `FRAMES`: the frames `frame_poses` and `frame_jacobians` give.
 pub fn frame_constants(names: &[String]) -> TokenStream {
     let n = Literal::usize_unsuffixed(names.len());

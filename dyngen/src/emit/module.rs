@@ -79,6 +79,7 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
     let desc = model.description.clone();
     let scalar = options.scalar;
     let mut tokens = header::constants(&desc.name, &desc.joint_names);
+    tokens.extend(header::limit_constants(&desc.limits, &desc.velocity_limits, &desc.effort_limits, scalar));
     let mut sizes = Sizes { dof: model.dof, params: desc.standard.len(), base: 0, frames: desc.frame_names.len() };
     if !desc.frame_names.is_empty() {
         tokens.extend(header::frame_constants(&desc.frame_names));

@@ -300,7 +300,7 @@ fn flat(m: Vec<Vec<Id>>) -> Vec<Id> {
 pub const OUTPUTS: &[Output] = &[
     Output {
         name: "mass_matrix",
-        doc: "D(q): the joint-space inertia matrix, with the reflected rotor inertia N^2 J_m on the diagonal.",
+        doc: "D(q), `[i][j]` = d_ij: the joint-space inertia matrix, symmetric, with the reflected rotor inertia N^2 J_m on the diagonal.",
         args: Q,
         shape: MATRIX,
         // The trace form shares the entries' common factors where axes are parallel or
@@ -327,7 +327,7 @@ pub const OUTPUTS: &[Output] = &[
     },
     Output {
         name: "coriolis_matrix",
-        doc: "C(q, qd) with C_kj = sum_i c_kij qd_i, so that Ddot - 2C is skew-symmetric.",
+        doc: "C(q, qd), `[k][j]` = C_kj = sum_i c_kij qd_i, so that Ddot - 2C is skew-symmetric.",
         args: Q_QD,
         shape: MATRIX,
         body: Body::Graph(|m| {
@@ -412,7 +412,7 @@ pub const OUTPUTS: &[Output] = &[
     },
     Output {
         name: "end_effector_pose",
-        doc: "The homogeneous transform of the tip frame in the base frame: A_1 .. A_N for a DH table; for a URDF, the `tip` link's frame, or the child link of the last movable joint.",
+        doc: "The homogeneous transform of the tip frame in the base frame, `[row][col]`: the rotation in rows and columns 0..3, the position in column 3, `[0, 0, 0, 1]` below; A_1 .. A_N for a DH table; for a URDF, the `tip` link's frame, or the child link of the last movable joint.",
         args: Q,
         shape: Shape::Matrix(Dim::Fixed(4), Dim::Fixed(4)),
         body: Body::Graph(|m| {
@@ -438,7 +438,7 @@ pub const OUTPUTS: &[Output] = &[
     },
     Output {
         name: "frame_poses",
-        doc: "The homogeneous transform of each frame of `FRAMES` in the base frame, `[frame][row][col]`.",
+        doc: "The homogeneous transform of each frame of `FRAMES` in the base frame, `[frame][row][col]`: each the rotation in rows and columns 0..3, the position in column 3.",
         args: Q,
         shape: Shape::Array3(Dim::Frames, Dim::Fixed(4), Dim::Fixed(4)),
         body: Body::Graph(|m| {
@@ -506,7 +506,7 @@ pub const OUTPUTS: &[Output] = &[
     },
     Output {
         name: "mass_matrix_inverse",
-        doc: "D(q)^-1 (rotor inertia included), by an unrolled LDL^T of D; exactly symmetric.",
+        doc: "D(q)^-1, `[i][j]` (rotor inertia included), by an unrolled LDL^T of D; exactly symmetric.",
         args: Q,
         shape: MATRIX,
         body: Body::Graph(|m| {
@@ -529,7 +529,7 @@ pub const OUTPUTS: &[Output] = &[
     },
     Output {
         name: "base_regressor",
-        doc: "The regressor's columns of the base parameters (`BASE_PARAM_NAMES`): tau = base_regressor(..) * base_parameters(pi).",
+        doc: "The regressor's columns of the base parameters (`BASE_PARAM_NAMES`), `[joint][base parameter]`: tau = base_regressor(..) * base_parameters(pi).",
         args: &[Arg::Q, Arg::Qd, Arg::Qdd],
         shape: Shape::Matrix(Dim::Dof, Dim::Base),
         body: Body::Graph(|m| vec![form("regressor columns", flat(m.base_regressor()))]),
@@ -556,7 +556,7 @@ pub const OUTPUTS: &[Output] = &[
     },
     Output {
         name: "mass_matrix_with",
-        doc: "[`mass_matrix`] with the standard parameters `p` read at run time.",
+        doc: "[`mass_matrix`] (`[i][j]`) with the standard parameters `p` read at run time.",
         args: &[Arg::P, Arg::Q],
         shape: MATRIX,
         body: Body::Graph(|m| vec![form("composite-rigid-body", flat(m.runtime().mass_matrix_crba()))]),

@@ -14,6 +14,8 @@ use super::outputs::{Dim, OUTPUTS, TypeNames, parameters, rust_type};
 pub fn stub(dof: Option<usize>, options: &Options) -> TokenStream {
     let names: Vec<String> = (1..=dof.unwrap_or(0)).map(|i| format!("q{i}")).collect();
     let mut tokens = header::constants("(invalid robot file)", &names);
+    let n = names.len();
+    tokens.extend(header::limit_constants(&vec![None; n], &vec![None; n], &vec![None; n], options.scalar));
     let standard: Vec<(String, f64)> =
         crate::lagrange::regressor::names(names.len()).into_iter().map(|n| (n, 0.0)).collect();
     tokens.extend(header::parameter_constants(&standard, &[], options.scalar));

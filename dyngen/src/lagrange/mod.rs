@@ -75,6 +75,10 @@ pub struct Description {
     pub strict_consistency: bool,
     /// Joint limits, where given (rad or m).
     pub limits: Vec<Option<[f64; 2]>>,
+    /// Velocity limits, where given (rad/s or m/s).
+    pub velocity_limits: Vec<Option<f64>>,
+    /// Effort limits, where given (N·m or N).
+    pub effort_limits: Vec<Option<f64>>,
     /// The DC motors, when every joint has one.
     pub motors: Option<Vec<MotorConstants>>,
     /// The robot file's parameters, names and values; a symbolic model's `Var::Param(k)` is
@@ -87,6 +91,9 @@ pub struct Description {
     /// The chain's lengths by name (`a2`, `d3` of a DH table; `x2`, `y2`, `z2` for the origin of
     /// a URDF joint), which the base parameters' coefficients are written in.
     pub lengths: Vec<(String, f64)>,
+    /// The lengths whose name is not one DH entry's: a file parameter's (`hb`), or one that
+    /// stands for several entries of equal value; each with the entries (`a3`, `d1`).
+    pub length_legend: Vec<(String, f64, Vec<String>)>,
 }
 
 /// What the stages are built from, format-neutral, as graph expressions: constants for a
@@ -195,29 +202,70 @@ impl Description {
             joint_locations: robot.independent().map(|j| j.location).collect(),
             strict_consistency: robot.strict_consistency,
             limits: robot.independent().map(|j| j.limits).collect(),
+            velocity_limits: robot.independent().map(|j| j.velocity_limit).collect(),
+            effort_limits: robot.independent().map(|j| j.effort_limit).collect(),
             motors,
             parameters: robot.parameters.iter().map(|p| (p.name.clone(), p.value)).collect(),
             symbolic: false,
             standard: regressor::names(robot.joints.len()).into_iter().zip(regressor::values(robot)).collect(),
-            lengths: lengths(robot),
+            lengths: lengths(robot).into_iter().map(|l| (l.name, l.value)).collect(),
+            length_legend: lengths(robot)
+                .into_iter()
+                .filter(|l| l.stands_for.len() > 1 || l.stands_for.first() != Some(&l.name))
+                .map(|l| (l.name, l.value, l.stands_for))
+                .collect(),
         }
     }
 }
 
-/// The chain's named lengths: see [`Description::lengths`].
-fn lengths(robot: &Robot) -> Vec<(String, f64)> {
-    let mut out = Vec::new();
+/// One length the base parameters' coefficients are written in.
+struct Length {
+    /// Its name: the file's parameter where a DH entry is one (`hb`), else `a2`, `d3`, `z4`.
+    name: String,
+    value: f64,
+    /// The chain's entries of this value (`a3`, `d1`), in order.
+    stands_for: Vec<String>,
+}
+
+/// The chain's lengths: see [`Description::lengths`]. Entries of equal value are one length,
+/// named by the file's own parameter when a DH entry is written as one, else by the first entry.
+fn lengths(robot: &Robot) -> Vec<Length> {
+    let mut out: Vec<Length> = Vec::new();
     for (k, j) in robot.joints.iter().enumerate() {
-        let named: Vec<(String, f64)> = match j.dh {
+        // (DH name, the file's parameter it is written as, value)
+        let named: Vec<(String, Option<String>, f64)> = match j.dh {
             Some(dh) => {
+                let param = |e: Option<&crate::robot::expr::Expr>| match e {
+                    Some(crate::robot::expr::Expr::Param(p)) => robot.parameters.get(*p).map(|p| p.name.clone()),
+                    _ => None,
+                };
+                let s = j.symbolic.as_deref();
                 let d = if j.kind == JointKind::Revolute { dh.d } else { 0.0 };
-                vec![(format!("a{}", k + 1), dh.a), (format!("d{}", k + 1), d)]
+                vec![
+                    (format!("a{}", k + 1), param(s.map(|s| &s.a)), dh.a),
+                    (format!("d{}", k + 1), param(s.map(|s| &s.d)), d),
+                ]
             }
-            None => {
-                ["x", "y", "z"].iter().enumerate().map(|(a, n)| (format!("{n}{}", k + 1), j.before[a][3])).collect()
-            }
+            None => ["x", "y", "z"]
+                .iter()
+                .enumerate()
+                .map(|(a, n)| (format!("{n}{}", k + 1), None, j.before[a][3]))
+                .collect(),
         };
-        out.extend(named.into_iter().filter(|(_, v)| v.abs() > 1e-12));
+        for (entry, param, value) in named.into_iter().filter(|(_, _, v)| v.abs() > 1e-12) {
+            match out.iter_mut().find(|l| l.value == value) {
+                Some(l) => {
+                    // The file's own name wins over a DH entry's.
+                    if let Some(p) = param.filter(|_| l.name == l.stands_for[0]) {
+                        l.name = p;
+                    }
+                    l.stands_for.push(entry);
+                }
+                None => {
+                    out.push(Length { name: param.unwrap_or_else(|| entry.clone()), value, stands_for: vec![entry] })
+                }
+            }
+        }
     }
     out
 }

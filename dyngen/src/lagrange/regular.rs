@@ -70,6 +70,7 @@ impl Model {
                         file: desc.source.clone(),
                         location: desc.joint_locations[j],
                         message,
+                        option: None,
                     };
                     if desc.strict_consistency {
                         let message = format!(

@@ -53,6 +53,9 @@ pub struct UrdfOptions {
     /// Whether `<mimic>` joints are modelled as independent joints (Pinocchio's `mimic=False`)
     /// rather than coupled to their primaries.
     pub mimic_independent: bool,
+    /// Whether the joints' `<dynamics damping friction>` enter the model (on by default):
+    /// off, b(qd) has only what a TOML file's actuators add.
+    pub joint_friction: bool,
     /// The links whose frames `frame_poses` and `frame_jacobians` give, in this order, any
     /// link that moves (links welded by fixed joints included); by default a tree's leaves,
     /// and none on a chain.
@@ -68,6 +71,7 @@ impl Default for UrdfOptions {
             snap_tolerance: DEFAULT_SNAP_TOLERANCE,
             strict_consistency: true,
             mimic_independent: false,
+            joint_friction: true,
             frames: None,
         }
     }
@@ -201,6 +205,10 @@ pub struct Joint {
     pub dh: Option<Dh>,
     /// Joint limits (rad or m), documentation only: the functions are pure.
     pub limits: Option<[f64; 2]>,
+    /// The velocity limit (rad/s or m/s), where given (a URDF's `<limit velocity>`).
+    pub velocity_limit: Option<f64>,
+    /// The effort limit (N·m or N), where given (a URDF's `<limit effort>`).
+    pub effort_limit: Option<f64>,
     /// The link moved by this joint, in the link frame.
     pub inertial: Inertial,
     /// Motor, gear and friction.

@@ -159,7 +159,18 @@ impl Spans for Collector<'_> {
 
     fn angle(&mut self, raw: &RawAngle, span: &Range<usize>, what: &str) -> Angle {
         match raw {
-            RawAngle::Number(x) if x.is_finite() => Angle::from_radians(*x),
+            RawAngle::Number(x) if x.is_finite() => {
+                // A bare number is radians; beyond a full turn it is almost always degrees.
+                if x.abs() > std::f64::consts::TAU {
+                    self.warn(
+                        span.start,
+                        format!(
+                            "{what} is {x} rad, more than a full turn: a bare number is radians; did you mean \"{x}deg\"?"
+                        ),
+                    );
+                }
+                Angle::from_radians(*x)
+            }
             RawAngle::Number(x) => {
                 self.at(span, format!("{what} must be a finite angle, found {x}"));
                 Angle::ZERO
@@ -665,6 +676,25 @@ fn joint(r: &mut Reader<'_, '_>, convention: DhConvention, strict: bool, index: 
         inertia: rj.inertia.as_ref().map_or(rj.mass.span(), |i| i.span()).start,
     };
     validate::inertial(r.cx, &label, &inertial, places, strict);
+    if mass.value < 0.0 {
+        // A negative mass written through parameters: the fault is where they are defined.
+        let mut used = Vec::new();
+        mass.expr.params(&mut used);
+        used.dedup();
+        let sources: Vec<String> = used
+            .iter()
+            .map(|&k| {
+                let (line, col) = crate::error::line_col(r.cx.src, r.params.at[k]);
+                format!(
+                    "parameter `{}` = {} is defined at {}:{line}:{col}",
+                    r.params.names[k], r.params.values[k], r.cx.file
+                )
+            })
+            .collect();
+        if let (false, Some(e)) = (sources.is_empty(), r.cx.errors.last_mut()) {
+            e.message = format!("{} ({})", e.message, sources.join("; "));
+        }
+    }
 
     let (actuator, motor_exprs) = rj
         .actuator
@@ -693,6 +723,8 @@ fn joint(r: &mut Reader<'_, '_>, convention: DhConvention, strict: bool, index: 
         after,
         dh: Some(dh),
         limits,
+        velocity_limit: None,
+        effort_limit: None,
         inertial,
         actuator,
         friction: Default::default(),
@@ -891,18 +923,22 @@ fn actuator(r: &mut Reader<'_, '_>, label: &str, a: &RawActuator) -> (Actuator, 
     (out, exprs)
 }
 
-/// Turns a serde/TOML error into a located diagnostic, with a hint for misspelt keys.
 /// Deserialises, collecting schema errors instead of stopping at the first: each located
 /// unknown-field or invalid-value error is recorded, its item blanked out with spaces (so that
-/// every offset stays put), and the text read again. Errors that blanking itself causes
-/// (a now-missing field, a dangling `=`) end the search unrecorded. Returns the value read from
-/// the blanked text, when there is one, alongside the errors.
+/// every offset stays put), and the text read again. A required key that is then missing in a
+/// `[table]` (`alhpa = 0` was blanked, so `alpha` is missing) gets a neutral value written into
+/// the blanked space of the same table ([`placeholder`]), so that the reading goes on to the
+/// file's later faults; it is reported unless the misspelt key's hint already named it. Other
+/// errors that blanking causes (a dangling `=`) end the search unrecorded. Returns the value
+/// read from the blanked text, when there is one, alongside the errors.
 fn deserialize_collecting<T: serde::de::DeserializeOwned>(
     src: &str,
     file: &str,
 ) -> Result<T, (Vec<Diagnostic>, Option<T>)> {
     let mut text: Vec<u8> = src.as_bytes().to_vec();
     let mut found: Vec<Diagnostic> = Vec::new();
+    // The blanked ranges not yet reused.
+    let mut blanks: Vec<(usize, usize)> = Vec::new();
     loop {
         let current = String::from_utf8_lossy(&text).into_owned();
         let e = match toml::from_str::<T>(&current) {
@@ -911,6 +947,28 @@ fn deserialize_collecting<T: serde::de::DeserializeOwned>(
             Err(e) => e,
         };
         let message = e.message();
+        if let (Some(field), Some(span)) =
+            (message.strip_prefix("missing field `").and_then(|r| r.split('`').next()), e.span())
+        {
+            // A `[table]` or `[[table]]` header: the table runs to the next header.
+            // (The top-level table's span is empty, at 0.)
+            let header = text.get(span.start) == Some(&b'[') || span == (0..0);
+            let table_end = (span.end..text.len())
+                .find(|&k| text[k] == b'[' && (k == 0 || text[k - 1] == b'\n'))
+                .unwrap_or(text.len());
+            let entry = placeholder(field).map(|v| format!("{field}={v}"));
+            let room = entry.as_ref().and_then(|entry| {
+                blanks.iter().position(|&(s, e)| header && s >= span.end && e <= table_end && e - s >= entry.len())
+            });
+            if let (Some(entry), Some(k)) = (entry, room) {
+                let (start, _) = blanks.remove(k);
+                text[start..start + entry.len()].copy_from_slice(entry.as_bytes());
+                if !found.iter().any(|d| d.message.contains(&format!("did you mean `{field}`?"))) {
+                    found.extend(serde_error(&e, src, file).diagnostics);
+                }
+                continue;
+            }
+        }
         let recoverable = ["unknown field", "unknown variant", "invalid type", "invalid value"]
             .iter()
             .any(|k| message.starts_with(k));
@@ -958,9 +1016,26 @@ fn deserialize_collecting<T: serde::de::DeserializeOwned>(
         if text == before {
             return Err((found, None));
         }
+        if !text[start..end].contains(&b'\n') {
+            blanks.push((start, end));
+        }
     }
 }
 
+/// A neutral value for a required key that a misspelling left missing, so that reading can go
+/// on: one that raises no fault of its own later (a zero length, no mass at the origin).
+fn placeholder(field: &str) -> Option<&'static str> {
+    Some(match field {
+        "type" => "\"revolute\"",
+        "a" | "d" | "alpha" | "mass" => "0",
+        "com" => "[0,0,0]",
+        "dh" => "\"standard\"",
+        "name" => "\"robot\"",
+        _ => return None,
+    })
+}
+
+/// Turns a serde/TOML error into a located diagnostic, with a hint for misspelt keys.
 fn serde_error(e: &toml::de::Error, src: &str, file: &str) -> Error {
     let offset = e.span().map_or(0, |s| s.start);
     let mut message = e.message().trim().to_string();
@@ -979,13 +1054,18 @@ fn serde_error(e: &toml::de::Error, src: &str, file: &str) -> Error {
 
 /// ", did you mean `x`?" for the closest candidate within a small edit distance.
 pub(crate) fn did_you_mean(word: &str, candidates: &[&str]) -> String {
-    // Optimal string alignment: a transposition (`lenght`) counts as one edit.
+    closest(word, candidates).map_or(String::new(), |c| format!(", did you mean `{c}`?"))
+}
+
+/// The candidate a misspelt word most likely means: the nearest by optimal string alignment
+/// (a transposition, `lenght`, counts as one edit), if near enough.
+pub(crate) fn closest<'c>(word: &str, candidates: &[&'c str]) -> Option<&'c str> {
     candidates
         .iter()
         .map(|c| (strsim::osa_distance(word, c), *c))
         .filter(|(d, c)| *d <= 2.max(c.len() / 3))
         .min()
-        .map_or(String::new(), |(_, c)| format!(", did you mean `{c}`?"))
+        .map(|(_, c)| c)
 }
 
 #[cfg(test)]
@@ -1081,6 +1161,57 @@ inertia = { xx = 0, yy = 0, zz = 0 }
         let shape =
             PENDULUM.replace("inertia = { xx = 0, yy = 0, zz = 0 }", "shape = { type = \"rod\", axis = \"x\" }");
         assert!(err(&shape).contains("a rod shape needs `length`"));
+    }
+
+    /// A misspelt required key (`alhpa`) no longer hides the file's later faults: one run
+    /// reports the typo (with its hint, and no second error for the missing `alpha`), a
+    /// negative mass in the next joint and a misspelt shape type after it.
+    #[test]
+    fn a_misspelt_required_key_hides_no_later_fault() {
+        let two = format!(
+            "{}\n[[joints]]\ntype = \"revolute\"\na = 0.5\nalpha = 0\nd = 0\nmass = -1.0\ncom = [0, 0, 0]\nshape = {{ type = \"cilinder\", axis = \"z\", radius = 0.1, length = 0.2 }}\n",
+            PENDULUM.replace("alpha = 0", "alhpa = 0")
+        );
+        let e = parse_toml(&two, "p.toml").unwrap_err();
+        let text = e.to_string();
+        assert!(text.contains("unknown field `alhpa`") && text.contains("did you mean `alpha`?"), "{text}");
+        assert!(!text.contains("missing field"), "the typo's follow-on is not reported: {text}");
+        assert!(text.contains("joint 2: `mass` must not be negative"), "{text}");
+        assert!(text.contains("cilinder"), "{text}");
+        assert_eq!(e.diagnostics[0].location, Some(at(&two, "alhpa")));
+        // A key that is simply missing is still reported (and ends the reading there).
+        let missing = PENDULUM.replace("alpha = 0\n", "");
+        assert!(parse_toml(&missing, "p.toml").unwrap_err().to_string().contains("missing field `alpha`"));
+    }
+
+    #[test]
+    fn a_negative_mass_from_a_parameter_points_at_its_definition() {
+        let src = LECTURE_ARM.replace("m1 = 2.0", "m1 = -2.0");
+        let e = parse_toml(&src, "arm.toml").unwrap_err().to_string();
+        let (line, col) = at(&src, "m1 = -2.0");
+        assert!(e.contains("`mass` must not be negative, found -2"), "{e}");
+        assert!(e.contains(&format!("parameter `m1` = -2 is defined at arm.toml:{line}:{col}")), "{e}");
+    }
+
+    #[test]
+    fn an_angle_beyond_a_full_turn_is_taken_for_degrees() {
+        let src = PENDULUM.replace("alpha = 0", "alpha = 90");
+        let r = parse_toml(&src, "p.toml").unwrap();
+        assert_eq!(r.warnings.len(), 1, "{:?}", r.warnings);
+        assert_eq!(r.warnings[0].location, Some(at(&src, "90")));
+        let text = r.warnings[0].to_string();
+        assert!(
+            text.contains("joint 1: `alpha` is 90 rad, more than a full turn")
+                && text.contains("did you mean \"90deg\"?"),
+            "{text}"
+        );
+        // Radians within a turn, and degrees written as such, are quiet.
+        for quiet in ["alpha = 6.0", "alpha = -3.14", "alpha = \"90deg\"", "alpha = \"-pi/2\""] {
+            assert!(
+                parse_toml(&PENDULUM.replace("alpha = 0", quiet), "p.toml").unwrap().warnings.is_empty(),
+                "{quiet}"
+            );
+        }
     }
 
     #[test]

@@ -342,29 +342,37 @@ impl<'u> Tree<'u> {
         let mut out = Vec::new();
         for (k, name) in names.iter().enumerate() {
             if names[..k].contains(name) {
-                cx.file_error(format!("frame `{name}` is named twice in `frames`"));
+                cx.option_error("frames", format!("frame `{name}` is named twice in `frames`"));
                 continue;
             }
             let Some(l) = self.find_link(cx, name, "frame") else { continue };
             match body_of[l] {
-                0 => cx.file_error(format!(
+                0 => cx.option_error("frames", format!(
                     "frame link `{name}` is fixed to the base: its pose is constant and its Jacobian zero; name a link that moves"
                 )),
-                usize::MAX => cx.file_error(format!("frame link `{name}` does not hang below the base link")),
+                usize::MAX => cx.option_error("frames", format!("frame link `{name}` does not hang below the base link")),
                 b => out.push(NamedFrame { name: name.clone(), joint: b - 1, offset: in_body[l] }),
             }
         }
         out
     }
 
-    fn find_link(&self, cx: &mut Collector<'_>, name: &str, what: &str) -> Option<usize> {
+    /// The link an option (`tip`, `base`, `frames`) names, or an error about the option.
+    fn find_link(&self, cx: &mut Collector<'_>, name: &str, what: &'static str) -> Option<usize> {
         let found = self.link_index.get(name).copied();
         if found.is_none() {
             let names: Vec<&str> = self.link_index.keys().copied().collect();
             let hint = super::toml::did_you_mean(name, &names);
-            cx.file_error(format!("{what} link `{name}` does not exist{hint}"));
+            let option = if what == "frame" { "frames" } else { what };
+            cx.option_error(option, format!("{what} link `{name}` does not exist{hint}"));
         }
         found
+    }
+
+    /// The link a misspelt name most likely means, as the did-you-mean hint offers it.
+    fn closest_link(&self, name: &str) -> Option<usize> {
+        let names: Vec<&str> = self.link_index.keys().copied().collect();
+        super::toml::closest(name, &names).and_then(|n| self.link_index.get(n).copied())
     }
 
     /// The base link and the movable joints modelled: with a tip, those on the path from the
@@ -375,17 +383,19 @@ impl<'u> Tree<'u> {
             Some(b) => self.find_link(cx, b, "base"),
             None => Some(self.root),
         };
-        let tip = options.tip.as_ref().map(|t| self.find_link(cx, t, "tip"));
+        // An unknown tip is an error; the chain is still read, to the link the hint offers or
+        // else as the whole tree, so that the macro's stub has the DOF the code most likely
+        // expects and the error is the only one.
+        let tip = options.tip.as_ref().and_then(|t| self.find_link(cx, t, "tip").or_else(|| self.closest_link(t)));
         let base = base?;
         let mut path = Vec::new();
         match tip {
-            Some(None) => return None,
-            Some(Some(t)) => {
+            Some(t) => {
                 let mut l = t;
                 while l != base {
                     let Some(j) = self.parent_joint[l] else {
                         let (b, t) = (&self.urdf.links[base].name, &self.urdf.links[t].name);
-                        cx.file_error(format!("tip link `{t}` does not hang below base link `{b}`"));
+                        cx.option_error("tip", format!("tip link `{t}` does not hang below base link `{b}`"));
                         return None;
                     };
                     path.push(j);
@@ -496,9 +506,15 @@ impl<'u> Tree<'u> {
                 after: transpose_rotation(&align),
                 dh: None,
                 limits: if joint.kind == Kind::Continuous { None } else { joint.limits },
+                velocity_limit: joint.velocity_limit,
+                effort_limit: joint.effort_limit,
                 inertial: combine(&parts),
                 actuator: Default::default(),
-                friction: JointFriction { viscous: joint.damping, coulomb: joint.friction },
+                friction: if options.joint_friction {
+                    JointFriction { viscous: joint.damping, coulomb: joint.friction }
+                } else {
+                    JointFriction::default()
+                },
                 location: Some(crate::error::line_col(cx.src, joint.at)),
                 symbolic: None,
             });
@@ -813,6 +829,20 @@ mod tests {
             )
             .replace("</robot>", "  <gazebo reference=\"upper\"><material>Gazebo/Red</material></gazebo>\n</robot>");
         assert!(parse_urdf(&extended, "arm.urdf", &UrdfOptions::default()).is_ok());
+    }
+
+    /// `<dynamics damping friction>` is the joint's friction, unless `joint_friction` is off.
+    #[test]
+    fn joint_friction_can_be_left_out() {
+        let with = ARM.replace(
+            "<axis xyz=\"0 1 0\"/>",
+            "<axis xyz=\"0 1 0\"/>\n    <dynamics damping=\"0.1\" friction=\"0.3\"/>",
+        );
+        let r = parse_urdf(&with, "arm.urdf", &UrdfOptions::default()).unwrap();
+        assert_eq!((r.joints[0].viscous(), r.joints[0].coulomb()), (0.1, [0.3, -0.3]));
+        let off = UrdfOptions { joint_friction: false, ..UrdfOptions::default() };
+        let r = parse_urdf(&with, "arm.urdf", &off).unwrap();
+        assert!(!r.joints[0].has_friction());
     }
 
     /// Two fingers on the arm's link, the second following the first: the tree has three

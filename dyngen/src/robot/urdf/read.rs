@@ -88,6 +88,9 @@ pub(super) struct Joint {
     pub axis_at: usize,
     /// `[lower, upper]` when the file gives a proper interval.
     pub limits: Option<[f64; 2]>,
+    /// `<limit velocity effort>` when given and positive.
+    pub velocity_limit: Option<f64>,
+    pub effort_limit: Option<f64>,
     /// `<dynamics damping friction>`, and where it is.
     pub damping: f64,
     pub friction: f64,
@@ -430,9 +433,9 @@ impl Reader<'_, '_> {
             // URDF's default axis.
             None => ([1.0, 0.0, 0.0], at),
         };
-        let limits = match self.single(&children, "limit", &owner) {
+        let (limits, velocity_limit, effort_limit) = match self.single(&children, "limit", &owner) {
             Some(l) => self.limit(l, &owner),
-            None => None,
+            None => (None, None, None),
         };
         let (mut damping, mut friction, mut dynamics_at) = (0.0, 0.0, at);
         if let Some(d) = self.single(&children, "dynamics", &owner) {
@@ -466,6 +469,8 @@ impl Reader<'_, '_> {
             axis,
             axis_at,
             limits,
+            velocity_limit,
+            effort_limit,
             damping,
             friction,
             dynamics_at,
@@ -473,7 +478,9 @@ impl Reader<'_, '_> {
         })
     }
 
-    fn limit(&mut self, node: Node<'_, '_>, owner: &str) -> Option<[f64; 2]> {
+    /// The position interval, and the velocity and effort limits (a missing or zero value is
+    /// no limit, as files write 0 for "unknown").
+    fn limit(&mut self, node: Node<'_, '_>, owner: &str) -> (Option<[f64; 2]>, Option<f64>, Option<f64>) {
         let newer = self.version >= (1, 2);
         let allowed: &[&str] = if newer {
             &["lower", "upper", "effort", "velocity", "acceleration", "deceleration", "jerk"]
@@ -495,7 +502,10 @@ impl Reader<'_, '_> {
         if upper < lower {
             self.cx.error(node.range().start, format!("{what}: `upper` ({upper}) is below `lower` ({lower})"));
         }
-        (lower < upper && lower.is_finite() && upper.is_finite()).then_some([lower, upper])
+        let positive = |v: f64| (v > 0.0 && v.is_finite()).then_some(v);
+        let velocity = positive(self.number(node, "velocity", Some(0.0), &what));
+        let effort = positive(self.number(node, "effort", Some(0.0), &what));
+        ((lower < upper && lower.is_finite() && upper.is_finite()).then_some([lower, upper]), velocity, effort)
     }
 }
 
