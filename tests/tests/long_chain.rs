@@ -1,6 +1,7 @@
 //! The 36-joint synthetic chain (`tests/robots/chain36.urdf`): its module is about 600,000
-//! lines, so it is an ignored test that `.ci/run` runs on its own
-//! (`cargo test -p dyngen-tests --test long_chain -- --ignored`).
+//! lines, so it is built only with the `long-chain` feature and is an ignored test that
+//! `.ci/run` runs on its own
+//! (`cargo test -p dyngen-tests --features long-chain --test long_chain -- --ignored`).
 //!
 //! Unoptimised, its largest functions keep a stack slot for each of their ~250,000 values
 //! (about 2 MB, the size of a test thread's stack), so the checks run on a thread with a
