@@ -62,16 +62,36 @@ fn workspace() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
 }
 
-/// Runs one crate of the workspace and returns the D11 it prints.
-fn run(dir: &Path, package: &str) -> f64 {
+/// The rebuild test's target folder, which the user-crate test shares: the same dependencies,
+/// built once.
+fn shared_target() -> PathBuf {
+    Path::new(env!("CARGO_TARGET_TMPDIR")).join("rebuild").join("target")
+}
+
+/// Runs cargo with `args` in the workspace `dir`, building into the shared target folder.
+fn cargo(dir: &Path, args: &[&str]) -> std::process::Output {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    let out = Command::new(cargo)
-        .args(["run", "-q", "--offline", "-p", package])
+    Command::new(cargo)
+        .args(args)
         .current_dir(dir)
-        .env("CARGO_TARGET_DIR", dir.join("target"))
+        .env("CARGO_TARGET_DIR", shared_target())
         .env_remove("RUSTFLAGS")
         .output()
-        .expect("cargo runs");
+        .expect("cargo runs")
+}
+
+/// A writer of files below `dir`, making their folders.
+fn writer(dir: &Path) -> impl Fn(&str, &str) + '_ {
+    move |path, text| {
+        let path = dir.join(path);
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(path, text).unwrap();
+    }
+}
+
+/// Runs one crate of the workspace and returns the D11 it prints.
+fn run(dir: &Path, package: &str) -> f64 {
+    let out = cargo(dir, &["run", "-q", "--offline", "-p", package]);
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(out.status.success(), "{stdout}\n{}", String::from_utf8_lossy(&out.stderr));
     stdout.trim().parse().unwrap()
@@ -81,11 +101,7 @@ fn run(dir: &Path, package: &str) -> f64 {
 fn editing_the_urdf_behind_a_toml_file_rebuilds_both_paths() {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("rebuild");
     let ws = workspace();
-    let write = |path: &str, text: &str| {
-        let path = dir.join(path);
-        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
-        std::fs::write(path, text).unwrap();
-    };
+    let write = writer(&dir);
     write("Cargo.toml", "[workspace]\nmembers = [\"by_macro\", \"by_builder\"]\nresolver = \"3\"\n");
     let package = |name: &str| format!("[package]\nname = \"{name}\"\nversion = \"0.1.0\"\nedition = \"2024\"\n");
     let macros = format!("dyngen-macros = {{ path = {:?} }}\n", ws.join("dyngen-macros"));
@@ -139,11 +155,7 @@ fn readme_dependency_lines_build_lint_clean_outside_the_workspace() {
     let build = readme_build[..readme_build.find("```").unwrap()].replace("robots/stanford.toml", "../robots/arm.urdf");
 
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("user-crate");
-    let write = |path: &str, text: &str| {
-        let path = dir.join(path);
-        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
-        std::fs::write(path, text).unwrap();
-    };
+    let write = writer(&dir);
     write("Cargo.toml", "[workspace]\nmembers = [\"user_macro\", \"user_builder\"]\nresolver = \"3\"\n");
     let package = |name: &str| format!("[package]\nname = \"{name}\"\nversion = \"0.1.0\"\nedition = \"2024\"\n\n");
     write("user_macro/Cargo.toml", &(package("user_macro") + &here(macro_lines)));
@@ -159,16 +171,8 @@ fn readme_dependency_lines_build_lint_clean_outside_the_workspace() {
     );
     write("robots/arm.urdf", URDF);
     std::fs::copy(ws.join("Cargo.lock"), dir.join("Cargo.lock")).unwrap();
-    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    // The rebuild test's target folder: the same dependencies, built once.
-    let target = Path::new(env!("CARGO_TARGET_TMPDIR")).join("rebuild").join("target");
-    let out = Command::new(cargo)
-        .args(["clippy", "-q", "--offline", "--workspace", "--", "-D", "warnings", "-W", "clippy::pedantic"])
-        .current_dir(&dir)
-        .env("CARGO_TARGET_DIR", target)
-        .env_remove("RUSTFLAGS")
-        .output()
-        .expect("cargo runs");
+    let out =
+        cargo(&dir, &["clippy", "-q", "--offline", "--workspace", "--", "-D", "warnings", "-W", "clippy::pedantic"]);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{stderr}");
     assert!(!stderr.contains("warning"), "{stderr}");
@@ -186,14 +190,7 @@ fn readme_dependency_lines_build_lint_clean_outside_the_workspace() {
     write("user_macro/src/main.rs", &main("dyngen_macros::dynamics!(\"../robots/warned.toml\");"));
     write("user_builder/build.rs", &build.replace("../robots/arm.urdf", "../robots/warned.toml"));
     write("user_builder/src/main.rs", &main("include!(concat!(env!(\"OUT_DIR\"), \"/warned.rs\"));"));
-    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    let out = Command::new(cargo)
-        .args(["build", "--offline", "--workspace"])
-        .current_dir(&dir)
-        .env("CARGO_TARGET_DIR", Path::new(env!("CARGO_TARGET_TMPDIR")).join("rebuild").join("target"))
-        .env_remove("RUSTFLAGS")
-        .output()
-        .expect("cargo runs");
+    let out = cargo(&dir, &["build", "--offline", "--workspace"]);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{stderr}");
     let located = format!("../robots/warned.toml:{line}:1: warning: parameter `spare` is never used");

@@ -176,6 +176,7 @@ macro_rules! stages {
 
 impl Description {
     fn of(robot: &Robot) -> Description {
+        let lengths = lengths(robot);
         let motors = robot
             .independent()
             .map(|j| {
@@ -208,10 +209,10 @@ impl Description {
             parameters: robot.parameters.iter().map(|p| (p.name.clone(), p.value)).collect(),
             symbolic: false,
             standard: regressor::names(robot.joints.len()).into_iter().zip(regressor::values(robot)).collect(),
-            lengths: lengths(robot).into_iter().map(|l| (l.name, l.value)).collect(),
-            length_legend: lengths(robot)
+            lengths: lengths.iter().map(|l| (l.name.clone(), l.value)).collect(),
+            length_legend: lengths
                 .into_iter()
-                .filter(|l| l.stands_for.len() > 1 || l.stands_for.first() != Some(&l.name))
+                .filter(|l| l.stands_for.len() > 1 || l.stands_for[0] != l.name)
                 .map(|l| (l.name, l.value, l.stands_for))
                 .collect(),
         }
