@@ -86,6 +86,13 @@ impl Builder {
         self
     }
 
+    /// Gives Coulomb friction its smooth form with this velocity scale, for every robot: see
+    /// [`Options::smooth_coulomb`].
+    pub fn smooth_coulomb(&mut self, scale: f64) -> &mut Self {
+        self.options.smooth_coulomb = Some(scale);
+        self
+    }
+
     /// Whether to print `cargo:rerun-if-changed` lines (on by default).
     pub fn emit_rerun_if_changed(&mut self, yes: bool) -> &mut Self {
         self.emit_rerun = yes;

@@ -81,6 +81,16 @@ pub fn parse_in(src: &str, display: &str, dir: &Path, urdf: &UrdfOptions) -> Res
 ///
 /// Fails when the model is degenerate: a joint that moves no inertia makes D(q) singular.
 pub fn generate(robot: &Robot, options: &Options) -> Result<emit::Module, Error> {
+    let smoothed;
+    let robot = match options.smooth_coulomb {
+        Some(scale) => {
+            robot::check_smooth_coulomb(scale)
+                .map_err(|m| Diagnostic::file(&robot.source, m).in_option("smooth_coulomb"))?;
+            smoothed = Robot { smooth_coulomb: Some(scale), ..robot.clone() };
+            &smoothed
+        }
+        None => robot,
+    };
     let mut model = Model::new(robot);
     let singular = model.check_regular()?;
     let mut module = emit::module(&mut model, options);

@@ -65,6 +65,12 @@ impl Parse for Args {
                     options.lanes =
                         Some(crate::Lanes::new(n).ok_or_else(|| syn::Error::new(v.span(), "lanes is 4 or 8"))?);
                 }
+                "smooth_coulomb" => {
+                    let e: syn::Expr = input.parse()?;
+                    let scale = number(&e)?;
+                    crate::robot::check_smooth_coulomb(scale).map_err(|m| syn::Error::new_spanned(&e, m))?;
+                    options.smooth_coulomb = Some(scale);
+                }
                 "tip" => urdf.tip = Some(input.parse::<LitStr>()?.value()),
                 "mimic" => {
                     let v: LitStr = input.parse()?;
@@ -115,6 +121,7 @@ impl Parse for Args {
                         "std",
                         "scalar",
                         "lanes",
+                        "smooth_coulomb",
                         "tip",
                         "base",
                         "frames",
@@ -129,7 +136,7 @@ impl Parse for Args {
                     return Err(syn::Error::new(
                         key.span(),
                         format!(
-                            "unknown option `{other}`{lead} options are `nalgebra = true|false`, `identification = true|false`, `derivatives = true|false`, `std = true|false`, `scalar = \"f64\"|\"f32\"`, `lanes = 4|8`, and for URDF files `tip = \"link\"`, `base = \"link\"`, `frames = [\"link\", ..]`, `mimic = \"independent\"`, `friction = false`, `gravity = [x, y, z]`, `snap_tolerance = 1e-9`, `physical_consistency = \"warn\"`"
+                            "unknown option `{other}`{lead} options are `nalgebra = true|false`, `identification = true|false`, `derivatives = true|false`, `std = true|false`, `scalar = \"f64\"|\"f32\"`, `lanes = 4|8`, `smooth_coulomb = 0.01`, and for URDF files `tip = \"link\"`, `base = \"link\"`, `frames = [\"link\", ..]`, `mimic = \"independent\"`, `friction = false`, `gravity = [x, y, z]`, `snap_tolerance = 1e-9`, `physical_consistency = \"warn\"`"
                         ),
                     ));
                 }

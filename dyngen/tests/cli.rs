@@ -92,6 +92,22 @@ fn check_shows_urdf_joint_friction() {
     assert_eq!(out.status.code(), Some(2), "a URDF-only option on a TOML file");
 }
 
+/// `--smooth-coulomb S` works on either format: `check` says so, `emit` and `equations` write
+/// tanh; a scale that is not positive is a usage error.
+#[test]
+fn smooth_coulomb_option() {
+    let text = stdout(&["check", "robots/puma560.toml", "--smooth-coulomb", "0.05"]);
+    assert!(text.contains("Coulomb friction: smooth, c tanh(qd / 0.05)"), "{text}");
+    assert!(!stdout(&["check", "robots/puma560.toml"]).contains("Coulomb friction: smooth"));
+    let emitted = stdout(&["emit", "robots/testarm.urdf", "--tip", "link5", "--smooth-coulomb", "0.05"]);
+    assert!(emitted.contains("tanh("), "the URDF's <dynamics friction> in the smooth form");
+    let equations = stdout(&["equations", "robots/puma560.toml", "--term", "b1", "--smooth-coulomb", "0.05"]);
+    assert!(equations.contains("tanh(20*qd1)"), "{equations}");
+    let out = dyngen().args(["check", "robots/puma560.toml", "--smooth-coulomb", "-1"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--smooth-coulomb: `smooth_coulomb` is the velocity scale"));
+}
+
 /// `params` writes coefficients in the file's own parameter names, and says which DH entries a
 /// length stands for when several share its value: here `hb` is both d1 and a3.
 #[test]

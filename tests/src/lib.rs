@@ -110,27 +110,26 @@ pub struct Terms {
 }
 
 /// Friction at the joints, as the robot file defines it: the motor's reflected through the
-/// gear (Robotics Toolbox convention) plus the joint's own (URDF `<dynamics>`).
+/// gear (Robotics Toolbox convention) plus the joint's own (URDF `<dynamics>`). Coulomb
+/// friction takes the level c+ for qd > 0 and c- for qd < 0 (0 at rest); in the smooth form of
+/// scale s, the weights t (1 + t) / 2 and t (t - 1) / 2 of t = tanh(qd / s), as the README
+/// defines it.
 pub fn friction(robot: &Robot, qd: &[f64]) -> DVector<f64> {
     DVector::from_fn(robot.dof(), |i, _| {
         let j = &robot.joints[i];
         let a = &j.actuator;
         let n = a.gear_ratio;
-        let sign = if qd[i] > 0.0 {
-            1.0
-        } else if qd[i] < 0.0 {
-            -1.0
-        } else {
-            0.0
+        let (pos, neg) = match robot.smooth_coulomb {
+            None if qd[i] > 0.0 => (1.0, 0.0),
+            None if qd[i] < 0.0 => (0.0, 1.0),
+            None => (0.0, 0.0),
+            Some(s) => {
+                let t = (qd[i] / s).tanh();
+                (t * (1.0 + t) / 2.0, t * (t - 1.0) / 2.0)
+            }
         };
-        let motor = if sign > 0.0 {
-            a.coulomb[0]
-        } else if sign < 0.0 {
-            a.coulomb[1]
-        } else {
-            0.0
-        };
-        (n * n * a.viscous + j.friction.viscous) * qd[i] + n.abs() * motor + j.friction.coulomb * sign
+        let motor = a.coulomb[0] * pos + a.coulomb[1] * neg;
+        (n * n * a.viscous + j.friction.viscous) * qd[i] + n.abs() * motor + j.friction.coulomb * (pos - neg)
     })
 }
 

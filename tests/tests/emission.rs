@@ -52,6 +52,34 @@ fn macro_and_builder_emit_the_same_module() {
     std::fs::remove_dir_all(&out).ok();
 }
 
+/// `smooth_coulomb` through the Builder: the same module as the macro's, the friction written
+/// with the kernel's `tanh`, and a scale that is not positive an error about the option.
+#[test]
+fn the_builder_takes_smooth_coulomb() {
+    let out = std::env::temp_dir().join(format!("dyngen-smooth-test-{}", std::process::id()));
+    std::fs::create_dir_all(&out).unwrap();
+    let rel = "robots/motor_pendulum.toml";
+    let mut b = dyngen::Builder::new();
+    b.robot(tests_dir().join(rel)).out_dir(&out).emit_rerun_if_changed(false).smooth_coulomb(0.05);
+    b.compile().unwrap();
+    let built = std::fs::read_to_string(out.join("motor_pendulum.rs")).unwrap();
+    let built = built.replacen(&tests_dir().join(rel).to_string_lossy().into_owned(), rel, 1);
+    let args: Args = syn::parse_str(&format!("\"{rel}\", smooth_coulomb = 0.05")).unwrap();
+    let mut file: syn::File = syn::parse2(expand_with(&args, &tests_dir())).unwrap();
+    file.items.retain(|item| !matches!(item, syn::Item::Const(c) if c.ident == "_"));
+    assert_eq!(built, dyngen::emit::format_file(rel, &quote::quote!(#file)));
+    let friction = &built[built.find("pub fn friction(").unwrap()..];
+    assert!(friction[..friction.find("\n}\n").unwrap()].contains("tanh("), "{friction}");
+    assert!(built.contains("fn tanh(x: f64) -> f64"));
+    let plain = dyngen::generate_file(&robot("puma560.toml"), &dyngen::Options::default()).unwrap();
+    assert!(!plain.contains("fn tanh"), "a module without the smooth form has no tanh");
+    let err = dyngen::Builder::new().robot(tests_dir().join(rel)).out_dir(&out).smooth_coulomb(0.0).compile();
+    let e = err.unwrap_err();
+    assert_eq!(e.diagnostics[0].option, Some("smooth_coulomb"));
+    assert!(e.to_string().contains("a positive finite number, found 0"), "{e}");
+    std::fs::remove_dir_all(&out).ok();
+}
+
 #[test]
 fn output_is_deterministic() {
     for file in ROBOTS {
@@ -162,6 +190,9 @@ fn a_bad_file_is_a_located_compile_error_with_a_stub() {
 fn macro_arguments_are_checked() {
     let err = syn::parse_str::<Args>("\"a.toml\", nalgebr = true").err().unwrap().to_string();
     assert!(err.contains("unknown option `nalgebr`"), "{err}");
+    let err = syn::parse_str::<Args>("\"a.toml\", smooth_coulomb = -0.1").err().unwrap().to_string();
+    assert!(err.contains("`smooth_coulomb` is the velocity scale") && err.contains("found -0.1"), "{err}");
+    assert_eq!(syn::parse_str::<Args>("\"a.toml\", smooth_coulomb = 0.05").unwrap().options.smooth_coulomb, Some(0.05));
     assert!(syn::parse_str::<Args>("\"a.toml\", nalgebra = true").unwrap().options.nalgebra);
     assert!(syn::parse_str::<Args>("a.toml").is_err());
 }

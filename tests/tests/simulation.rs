@@ -1,6 +1,7 @@
 //! The emitted integrators and the DC-motor model: energy conservation without friction,
 //! dissipation with it, the convergence orders of RK4 and semi-implicit Euler, and the motor
-//! functions against each other and against the 1-DOF closed form.
+//! functions against each other and against the 1-DOF closed form; Coulomb friction's smooth
+//! form against its closed form and the reference, and against the sign form's chatter.
 
 use dyngen_tests::Rng;
 
@@ -13,6 +14,16 @@ mod planar2 {
 }
 mod motor_pendulum {
     dyngen_macros::dynamics!("robots/motor_pendulum.toml");
+}
+mod wrist_sign {
+    dyngen_macros::dynamics!("robots/wrist.toml", identification = false);
+}
+mod wrist_smooth {
+    dyngen_macros::dynamics!("robots/wrist.toml", smooth_coulomb = 0.1, identification = false);
+}
+/// Asymmetric Coulomb levels through a negative gear ratio, in the smooth form.
+mod motor_smooth {
+    dyngen_macros::dynamics!("robots/motor_pendulum.toml", smooth_coulomb = 0.05);
 }
 
 type Step<const N: usize> = fn(&[f64; N], &[f64; N], &[f64; N], f64) -> ([f64; N], [f64; N]);
@@ -159,4 +170,90 @@ fn computed_torque_tracks_as_the_linear_error_dynamics() {
     }
     // The friction it compensated is not negligible: without it the errors would differ.
     assert!(friction_work > 0.05, "{friction_work}");
+}
+
+/// The smooth form of Coulomb friction on the wrist (c = 1 N m, s = 0.1 rad/s): b = tanh(qd / s)
+/// exactly, tau = I qdd + b, and dtau/dqd = (1 - tanh^2) / s, its slope; the sign form gives
+/// sign(qd), 0 at rest, and a zero slope.
+#[test]
+fn smooth_coulomb_closed_form() {
+    let inertia = wrist_sign::mass_matrix(&[0.3])[0][0];
+    assert!((inertia - 1.0 * 0.027568f64.powi(2)).abs() < 1e-18, "{inertia}");
+    for qd in [-3.0, -0.25, -0.1, -0.01, -1e-6, 0.0, 1e-6, 0.01, 0.1, 0.25, 3.0] {
+        let t = (qd / 0.1f64).tanh();
+        let b = wrist_smooth::friction(&[qd])[0];
+        assert!((b - t).abs() <= 4.0 * f64::EPSILON * t.abs(), "b({qd}) = {b}, tanh = {t}");
+        let sign = wrist_sign::friction(&[qd])[0];
+        assert_eq!(
+            sign,
+            if qd > 0.0 {
+                1.0
+            } else if qd < 0.0 {
+                -1.0
+            } else {
+                0.0
+            },
+            "{qd}"
+        );
+        let (q, qdd) = (0.7, 2.5);
+        let tau = wrist_smooth::inverse_dynamics(&[q], &[qd], &[qdd])[0];
+        assert!((tau - (inertia * qdd + t)).abs() < 1e-14, "{tau}");
+        let (_, dqd) = wrist_smooth::inverse_dynamics_derivatives(&[q], &[qd], &[qdd]);
+        let slope = (1.0 - t * t) / 0.1;
+        assert!((dqd[0][0] - slope).abs() <= 1e-12 * slope, "{} vs {slope}", dqd[0][0]);
+        assert_eq!(wrist_sign::inverse_dynamics_derivatives(&[q], &[qd], &[qdd]).1[0][0], 0.0);
+    }
+}
+
+/// The reason for the smooth form: RK4 at dt = 1e-5 on the light wrist, spun at 0.5 rad/s
+/// and left to friction, which should stop it within 0.4 ms. With the sign form it never
+/// stops: once the velocity is below c dt / (2 I) = 6.6e-3 rad/s, RK4's four stages see
+/// alternating signs, their slopes cancel (-1 + 2 - 2 + 1), and the joint coasts on at
+/// 4.4e-3 rad/s against a friction 1300 times its inertia. With the smooth form (s = 0.1 rad/s;
+/// RK4 is stable for dt < 2.78 I s / c = 2.1e-4 s) the velocity falls to rest without changing
+/// sign, and the kinetic energy never rises.
+#[test]
+fn smooth_coulomb_does_not_chatter_under_rk4() {
+    let (dt, steps) = (1e-5, 20_000);
+    let run = |step: Step<1>| {
+        let (mut q, mut qd) = ([0.0], [0.5]);
+        let (mut flips, mut rises, mut peak_after) = (0, 0, 0.0f64);
+        for k in 0..steps {
+            let (q1, qd1) = step(&q, &qd, &[0.0], dt);
+            flips += usize::from(qd1[0] * qd[0] < 0.0);
+            rises += usize::from(qd1[0].abs() > qd[0].abs());
+            if k >= steps / 2 {
+                peak_after = peak_after.max(qd1[0].abs());
+            }
+            (q, qd) = (q1, qd1);
+        }
+        (flips, rises, peak_after)
+    };
+    let (_, _, peak) = run(wrist_sign::rk4_step);
+    assert!(peak > 1e-3, "the sign form leaves the joint moving at {peak} rad/s after 0.1 s");
+    let (flips, rises, peak) = run(wrist_smooth::rk4_step);
+    assert_eq!((flips, rises), (0, 0), "the smooth form decays monotonically");
+    assert!(peak < 1e-6, "and comes to rest: {peak} rad/s after 0.1 s");
+}
+
+/// The smooth form with asymmetric levels (c+ = 0.02, c- = -0.03 motor-side through N = -50):
+/// against the reference (`dyngen_tests::friction` with the file's scale), the derivatives
+/// against central differences at any velocity, 0 included, and the regressor: tau = Y pi.
+#[test]
+fn smooth_coulomb_matches_the_reference_derivatives_and_regressor() {
+    let mut r = dyngen_tests::test_robot("motor_pendulum.toml");
+    r.smooth_coulomb = Some(0.05);
+    dyngen_tests::check_against_reference!(motor_smooth, r.clone(), 50);
+    dyngen_tests::check_derivatives!(motor_smooth, r.clone(), 20);
+    dyngen_tests::check_identification!(motor_smooth, r.clone(), 20);
+    // At rest the smooth form is 0 and its slope is (c+ - c-) |N| / (2 s) = 25.
+    assert_eq!(motor_smooth::friction(&[0.0]), [0.0]);
+    let (_, dqd) = motor_smooth::inverse_dynamics_derivatives(&[0.1], &[0.0], &[0.0]);
+    let viscous = 50.0 * 50.0 * 2e-4;
+    assert!((dqd[0][0] - (viscous + 50.0 * 0.05 / (2.0 * 0.05))).abs() < 1e-12, "{}", dqd[0][0]);
+    // Friction opposes motion at every velocity.
+    for k in -100..=100 {
+        let qd = f64::from(k) * 0.003;
+        assert!(motor_smooth::friction(&[qd])[0] * qd >= 0.0, "{qd}");
+    }
 }

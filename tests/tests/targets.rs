@@ -166,3 +166,49 @@ fn f32_batches() {
 fn batch_modules_scalar_functions_match_newton_euler() {
     check_against_reference!(panda4, robot("panda.urdf"), 10);
 }
+
+// Coulomb friction's smooth form, whose tanh each target computes its own way: std's in f64
+// and f32, the core-only one of `kernel_tanh.rs` without std, lane by lane in a batch.
+mod motor_smooth4 {
+    dyngen_macros::dynamics!("robots/motor_pendulum.toml", smooth_coulomb = 0.05, lanes = 4);
+}
+mod motor_smooth_core {
+    dyngen_macros::dynamics!("robots/motor_pendulum.toml", smooth_coulomb = 0.05, std = false);
+}
+mod motor_smooth_core_f32_8 {
+    dyngen_macros::dynamics!(
+        "robots/motor_pendulum.toml",
+        smooth_coulomb = 0.05,
+        std = false,
+        scalar = "f32",
+        lanes = 8
+    );
+}
+
+#[test]
+fn smooth_coulomb_on_every_target() {
+    big_stack(|| {
+        let robot = || {
+            let mut r = dyngen_tests::test_robot("motor_pendulum.toml");
+            r.smooth_coulomb = Some(0.05);
+            r
+        };
+        let checked = check_lanes!(motor_smooth4, f64, robot(), GROUPS, identification: true, motors: true);
+        assert_eq!(checked, table(true, true));
+        check_against_reference!(motor_smooth4, robot(), 10);
+        // The core tanh is within a few ulps of std's: so is the friction, over its knee.
+        for k in -300..=300 {
+            let qd = f64::from(k) * 1e-3;
+            let (b, b_core) = (motor_smooth4::friction(&[qd])[0], motor_smooth_core::friction(&[qd])[0]);
+            assert!((b - b_core).abs() <= 1e-15 * b.abs().max(1e-3), "b({qd}): {b} vs {b_core} without std");
+            let b32 = motor_smooth_core_f32_8::friction(&[qd as f32])[0];
+            assert!((f64::from(b32) - b).abs() <= 1e-6 * b.abs().max(1e-3), "b({qd}): {b} vs {b32} in f32");
+        }
+        let checked = check_lanes!(motor_smooth_core_f32_8, f32, robot(), GROUPS, identification: true, motors: true);
+        assert_eq!(checked, table(true, true));
+        // One joint: each error is relative to one value, and qdd = (tau - G - b) / D cancels.
+        let [_, g, tau, qdd] = f32_errors!(motor_smooth_core_f32_8, motor_smooth4, robot(), STATES);
+        eprintln!("motor smooth core f32 lanes 8: G {g:.1e}, tau {tau:.1e}, qdd {qdd:.1e}");
+        assert!(g <= F32_BOUND && tau <= F32_BOUND && qdd <= 10.0 * F32_BOUND);
+    });
+}

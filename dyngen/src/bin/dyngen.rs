@@ -57,6 +57,10 @@ struct Chain {
     /// URDF only: leave the joints' `<dynamics damping friction>` out of the model.
     #[arg(long)]
     no_friction: bool,
+    /// Coulomb friction's smooth form, c tanh(qd / S), with the velocity scale S in rad/s (m/s
+    /// for a prismatic joint), in place of the sign form: for explicit integrators.
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    smooth_coulomb: Option<f64>,
 }
 
 #[derive(Subcommand)]
@@ -238,7 +242,11 @@ fn load(file: &Path, chain: &Chain) -> Result<(Robot, f64), Failure> {
     };
     let t0 = Instant::now();
     let dir = file.parent().unwrap_or(Path::new("."));
-    let robot = dyngen::parse_in(&src, &display, dir, &options).map_err(Failure::Invalid)?;
+    let mut robot = dyngen::parse_in(&src, &display, dir, &options).map_err(Failure::Invalid)?;
+    if let Some(scale) = chain.smooth_coulomb {
+        dyngen::robot::check_smooth_coulomb(scale).map_err(|m| Failure::Usage(format!("--smooth-coulomb: {m}")))?;
+        robot.smooth_coulomb = Some(scale);
+    }
     Ok((robot, t0.elapsed().as_secs_f64() * 1e3))
 }
 
@@ -274,6 +282,8 @@ fn run(command: Command) -> Result<String, Failure> {
                 std: !no_std,
                 scalar,
                 lanes,
+                // Set on the robot by `load`.
+                smooth_coulomb: None,
             };
             let text = dyngen::generate_file(&robot, &options).map_err(Failure::Invalid)?;
             write_out(output.as_deref(), text)
@@ -576,6 +586,9 @@ fn summary(robot: &Robot) -> String {
         s += &format!("  {:<3} {:<width$} {parent}{:<10} {:>9}  {:<22} {}\n", i + 1, j.name, kind, mass, limits, act);
     }
     s += &format!("total mass: {} kg\n", text::number(total, 6));
+    if let Some(scale) = robot.smooth_coulomb {
+        s += &format!("Coulomb friction: smooth, c tanh(qd / {})\n", text::number(scale, 6));
+    }
     s += &list("welded", &robot.welded);
     s += &list("snapped constants", &robot.snapped);
     if robot.warnings.is_empty() {

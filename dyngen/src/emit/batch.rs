@@ -33,6 +33,23 @@ pub(super) fn items(functions: &[Function], sizes: &Sizes, options: &Options, la
     let support = integrators::support_items(&quote!(V));
     let public = TypeNames::module(quote!([#r; LANES]), sizes);
     let wrappers = functions.iter().map(|f| wrapper(f, &public));
+    let (tanh, use_tanh) = if super::module::uses_tanh(functions) {
+        let item = quote! {
+            /// The scalar kernel's `tanh`, lane by lane.
+            #[inline(always)]
+            fn tanh(x: V) -> V {
+                V(x.0.map(super::tanh))
+            }
+        };
+        (
+            item,
+            quote!(
+                use super::tanh;
+            ),
+        )
+    } else {
+        (TokenStream::new(), TokenStream::new())
+    };
     let doc = format!(
         " The module's functions over {n} states at once: each argument and result one dimension \
          wider, lane-minor (`q: &[[{r}; {n}]; DOF]`, `[{r}; DOF]` becomes `[[{r}; {n}]; DOF]`). \
@@ -117,6 +134,8 @@ pub(super) fn items(functions: &[Function], sizes: &Sizes, options: &Options, la
                 V(x.0.map(|v| super::coulomb(v, plus, minus)))
             }
 
+            #tanh
+
             /// The scalar kernel's `sin_cos` of every lane's angles. When every angle of every
             /// lane is within the fast path, each goes through the inlined reduction, which
             /// vectorises across lanes; otherwise each lane's angles go through the scalar
@@ -149,6 +168,7 @@ pub(super) fn items(functions: &[Function], sizes: &Sizes, options: &Options, la
                 use super::super::*;
                 #[allow(unused_imports)]
                 use super::{LANES, V, coulomb, fma, lift, sin_cos};
+                #use_tanh
                 #support
                 #(#inner)*
             }

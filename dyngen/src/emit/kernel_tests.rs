@@ -69,6 +69,29 @@ fn fma_is_a_multiply_add() {
 mod core_only {
     include!("kernel.rs");
     include!("kernel_core.rs");
+    include!("kernel_tanh.rs");
+
+    fn tanh(x: f64) -> f64 {
+        tanh_f64(x)
+    }
+
+    /// The core-only tanh (`kernel_tanh.rs`) against std's.
+    #[test]
+    fn tanh_is_within_a_few_ulps_of_std() {
+        let mut worst = 0.0f64;
+        for x in super::samples().chain([0.0, -0.0, 1e-300, 0.3465, 0.3466, 0.5, 1.0, 21.99, 22.0, 50.0, 1e300]) {
+            for x in [x, -x] {
+                let (t, t0) = (tanh(x), x.tanh());
+                let ulps = (t - t0).abs() / (t0.abs().max(f64::MIN_POSITIVE) * f64::EPSILON);
+                worst = worst.max(ulps);
+                assert!(ulps <= 4.0, "x = {x:e}: {t} vs std's {t0} ({ulps} ulps)");
+                assert_eq!(t.is_sign_negative(), t0.is_sign_negative(), "the sign of tanh({x:e})");
+            }
+        }
+        eprintln!("core tanh: worst {worst} ulps of std's");
+        assert!(tanh(f64::NAN).is_nan());
+        assert_eq!((tanh(f64::INFINITY), tanh(f64::NEG_INFINITY)), (1.0, -1.0));
+    }
 
     /// The std kernel's samples, and angles up to 1e10 rad: within an ulp of std.
     #[test]
@@ -184,6 +207,25 @@ mod f32_std {
 mod f32_core {
     include!("kernel_f32.rs");
     include!("kernel_f32_core.rs");
+    include!("kernel_tanh.rs");
+
+    /// What an f32 core module's `tanh` is (`module::tanh_items`).
+    fn tanh(x: f32) -> f32 {
+        tanh_f64(f64::from(x)) as f32
+    }
+
+    #[test]
+    fn tanh_is_within_an_ulp_of_the_rounded_f64_one() {
+        // Against std's f64 tanh rounded to f32, not std's f32 tanh, which can be two ulps off
+        // (x = -0.23620476 gives -0.23190777; the rounded value is -0.2319078).
+        for x in super::samples().map(|x| x as f32).chain([0.0, 1e-30, 0.5, 9.0, 10.0, 1e30]) {
+            for x in [x, -x] {
+                let (t, t0) = (tanh(x), f64::from(x).tanh() as f32);
+                assert!((t - t0).abs() <= t0.abs() * f32::EPSILON, "x = {x:e}: {t} vs {t0}");
+            }
+        }
+        assert!(tanh(f32::NAN).is_nan());
+    }
 
     #[test]
     fn sin_cos_is_within_an_ulp_of_one_of_std() {

@@ -29,7 +29,7 @@ use proc_macro2::TokenStream;
 use quote::quote;
 
 /// What to emit besides the core API.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Options {
     /// Also emit a `na` submodule with nalgebra-typed wrappers (the user crate then needs
     /// nalgebra as a dependency).
@@ -48,6 +48,10 @@ pub struct Options {
     pub scalar: Scalar,
     /// Also emit a `batch` submodule whose functions take this many states at once.
     pub lanes: Option<Lanes>,
+    /// Coulomb friction's smooth form, with this velocity scale (rad/s, m/s for a prismatic
+    /// joint), in place of the file's choice ([`crate::Robot::smooth_coulomb`]): what explicit
+    /// integrators want. None keeps the file's (the sign form unless it says otherwise).
+    pub smooth_coulomb: Option<f64>,
 }
 
 impl Default for Options {
@@ -59,6 +63,7 @@ impl Default for Options {
             std: true,
             scalar: Scalar::F64,
             lanes: None,
+            smooth_coulomb: None,
         }
     }
 }

@@ -121,6 +121,9 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
         tokens.extend(function(f, &types, &sizes, |r| r));
     }
     tokens.extend(kernel_items(options));
+    if uses_tanh(&functions) {
+        tokens.extend(tanh_items(options));
+    }
     tokens.extend(integrators::support_items(&types.real));
     if options.nalgebra {
         tokens.extend(nalgebra::items(&outputs, &TypeNames::module(scalar.ty(), &sizes)));
@@ -208,5 +211,33 @@ fn kernel_items(options: &Options) -> TokenStream {
     };
     let mut tokens: TokenStream = shared.parse().expect("the kernels are valid Rust");
     tokens.extend(half.parse::<TokenStream>().expect("the kernels' halves are valid Rust"));
+    tokens
+}
+
+/// Whether any function calls the kernel's `tanh`. Coulomb friction's smooth form is its one
+/// user: a module without it has none.
+pub(super) fn uses_tanh(functions: &[Function]) -> bool {
+    functions.iter().any(|f| f.body.as_ref().is_some_and(|b| b.ops.tanh > 0))
+}
+
+/// The kernel's `tanh`: std's, or without std the core-only one of `kernel_tanh.rs` (computed
+/// in f64 for an f32 module).
+fn tanh_items(options: &Options) -> TokenStream {
+    let body = match (options.scalar, options.std) {
+        (_, true) => quote!(x.tanh()),
+        (Scalar::F64, false) => quote!(tanh_f64(x)),
+        (Scalar::F32, false) => quote!(tanh_f64(f64::from(x)) as f32),
+    };
+    let r = options.scalar.ty();
+    let mut tokens = quote! {
+        /// `tanh x`, for Coulomb friction's smooth form.
+        #[inline(always)]
+        fn tanh(x: #r) -> #r {
+            #body
+        }
+    };
+    if !options.std {
+        tokens.extend(include_str!("kernel_tanh.rs").parse::<TokenStream>().expect("the core tanh is valid Rust"));
+    }
     tokens
 }

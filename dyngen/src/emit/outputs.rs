@@ -362,7 +362,7 @@ pub const OUTPUTS: &[Output] = &[
     },
     Output {
         name: "friction",
-        doc: "b(qd) = N^2 B_m qd + |N| c(sign qd): viscous and Coulomb friction at the joints (Coulomb is 0 at qd = 0).",
+        doc: "b(qd) = N^2 B_m qd + |N| c(sign qd): viscous and Coulomb friction at the joints (Coulomb is 0 at qd = 0; in its smooth form, `smooth_coulomb = s`, c tanh(qd / s) for symmetric levels).",
         args: &[Arg::Qd],
         shape: VECTOR,
         body: Body::Graph(|m| vec![form("joints", m.friction())]),
@@ -462,7 +462,7 @@ pub const OUTPUTS: &[Output] = &[
     },
     Output {
         name: "inverse_dynamics_derivatives",
-        doc: "(dtau/dq, dtau/dqd), each `[i][j]` = d tau_i / d x_j, of [`inverse_dynamics`]. dtau/dqd includes the viscous friction's diagonal; Coulomb friction is piecewise constant in qd, so its derivative is 0 away from qd = 0 (and is taken as 0 there).",
+        doc: "(dtau/dq, dtau/dqd), each `[i][j]` = d tau_i / d x_j, of [`inverse_dynamics`]. dtau/dqd includes the friction's diagonal: the viscous coefficients, and the slope of Coulomb friction's smooth form when it has one; the sign form is piecewise constant in qd, so its derivative is 0 away from qd = 0 (and is taken as 0 there).",
         args: &[Arg::Q, Arg::Qd, Arg::Qdd],
         shape: Shape::Tuple(&[MATRIX, MATRIX]),
         // tau's own graph differentiated (Newton-Euler); dtau/dqd also as 2 C + fv.

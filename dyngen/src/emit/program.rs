@@ -117,6 +117,8 @@ pub fn estimate(g: &Graph, roots: &[Id]) -> u64 {
             Node::Mul(factors, k) => factors.iter().map(|(_, p)| u64::from(*p)).sum::<u64>() - 1 + scaled(k.get()),
             Node::Inv(_) => 1,
             Node::Coulomb(..) => 0,
+            // An exponential and a division: about as dear as a sine and a cosine.
+            Node::Tanh(_) => 2,
         };
     }
     total
@@ -141,6 +143,8 @@ pub struct Ops {
     pub cos: u32,
     /// Square roots.
     pub sqrt: u32,
+    /// Hyperbolic tangents (Coulomb friction's smooth form).
+    pub tanh: u32,
     /// Multiply-adds emitted as `fma(a, b, c)`: each is also counted as one `mul` and one
     /// `add` or `sub`, so the other counts stay the literature's.
     pub fma: u32,
@@ -149,7 +153,7 @@ pub struct Ops {
 impl Ops {
     /// All arithmetic operations together.
     pub fn total(&self) -> u32 {
-        self.add + self.sub + self.mul + self.div + self.neg + self.sin + self.cos + self.sqrt
+        self.add + self.sub + self.mul + self.div + self.neg + self.sin + self.cos + self.sqrt + self.tanh
     }
 }
 
@@ -159,7 +163,11 @@ impl std::fmt::Display for Ops {
             f,
             "{} add, {} sub, {} mul, {} div, {} neg, {} sin, {} cos, {} sqrt ({} of the muls fused into fma)",
             self.add, self.sub, self.mul, self.div, self.neg, self.sin, self.cos, self.sqrt, self.fma
-        )
+        )?;
+        if self.tanh != 0 {
+            write!(f, ", {} tanh", self.tanh)?;
+        }
+        Ok(())
     }
 }
 

@@ -215,6 +215,12 @@ impl Writer<'_> {
                 // The kernel's `coulomb`, a branch per level (a select per lane in a batch).
                 quote!(coulomb(#x, #p, #m))
             }
+            Node::Tanh(x) => {
+                self.ops.tanh += 1;
+                let x = self.operand(x);
+                // The kernel's `tanh`: std's, or a core-only one (`kernel_tanh.rs`).
+                quote!(tanh(#x))
+            }
         }
     }
 

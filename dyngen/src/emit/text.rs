@@ -624,6 +624,10 @@ impl Style {
                 let x = self.operand(g, *x, names);
                 format!("{}*[{x} > 0] - {}*[{x} < 0]", self.num(plus.get()), self.num(-minus.get()))
             }
+            Node::Tanh(x) => match self.format {
+                Format::Text => format!("tanh({})", self.operand(g, *x, names)),
+                Format::Latex => format!("\\tanh\\left({}\\right)", self.operand(g, *x, names)),
+            },
         }
     }
 }

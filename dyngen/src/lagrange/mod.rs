@@ -120,6 +120,9 @@ struct Input {
     viscous: Vec<Id>,
     /// Coulomb levels for qd > 0 and qd < 0, joint-side.
     coulomb: Vec<[Id; 2]>,
+    /// The velocity scale of Coulomb friction's smooth form ([`Robot::smooth_coulomb`]), or
+    /// none for the sign form.
+    smooth_coulomb: Option<f64>,
     gravity: [Id; 3],
     /// The tip frame in `F_{N-1}`: the last joint's `S` and the robot's tip offset.
     tip: SMat,
@@ -271,6 +274,47 @@ fn lengths(robot: &Robot) -> Vec<Length> {
     out
 }
 
+/// What multiplies the Coulomb levels c+ and c- at velocity `qd`: the Iverson brackets
+/// [qd > 0] and [qd < 0] of the sign form, or with a smoothing scale s the weights
+/// t (1 + t) / 2 and t (t - 1) / 2 of `t = tanh(qd / s)`, which tend to the brackets as |qd|
+/// grows past s. Either way `c+ w+ + c- w-` opposes the motion (c+ >= 0 >= c-).
+pub(crate) fn coulomb_weights(g: &mut Graph, qd: Id, smooth: Option<f64>) -> [Id; 2] {
+    match smooth {
+        None => [g.coulomb(qd, 1.0, 0.0), g.coulomb(qd, 0.0, 1.0)],
+        Some(scale) => {
+            let t = tanh_of(g, qd, scale);
+            let sq = g.product([t, t]);
+            [g.linear([(t, 0.5), (sq, 0.5)], 0.0), g.linear([(t, -0.5), (sq, 0.5)], 0.0)]
+        }
+    }
+}
+
+/// `tanh(qd / scale)`.
+fn tanh_of(g: &mut Graph, qd: Id, scale: f64) -> Id {
+    let x = g.scale(qd, 1.0 / scale);
+    g.tanh(x)
+}
+
+/// Coulomb friction `c+ w+ + c- w-` ([`coulomb_weights`]). Numeric levels make one node in
+/// the sign form (`coulomb(qd, c+, c-)`), and `a t + b t^2` with a = (c+ - c-)/2 and
+/// b = (c+ + c-)/2 in the smooth one: `c tanh(qd / s)` for symmetric levels.
+fn coulomb_friction(g: &mut Graph, qd: Id, [plus, minus]: [Id; 2], smooth: Option<f64>) -> Id {
+    match (g.as_const(plus), g.as_const(minus), smooth) {
+        (Some(p), Some(n), None) => g.coulomb(qd, p, n),
+        (Some(p), Some(n), Some(_)) if p == 0.0 && n == 0.0 => g.zero(),
+        (Some(p), Some(n), Some(scale)) => {
+            let t = tanh_of(g, qd, scale);
+            let sq = g.product([t, t]);
+            g.linear([(t, (p - n) / 2.0), (sq, (p + n) / 2.0)], 0.0)
+        }
+        _ => {
+            let [pos, neg] = coulomb_weights(g, qd, smooth);
+            let (a, b) = (g.mul(pos, plus), g.mul(neg, minus));
+            g.add(a, b)
+        }
+    }
+}
+
 /// The input of a numeric model: the robot's numbers as constants.
 fn numeric_input(g: &mut Graph, robot: &Robot) -> Input {
     // Per joint of the tree, mimic joints included.
@@ -323,6 +367,7 @@ fn numeric_input(g: &mut Graph, robot: &Robot) -> Input {
         rotor: joints.iter().map(|j| g.constant(j.actuator.reflected_inertia())).collect(),
         viscous: joints.iter().map(|j| g.constant(j.viscous())).collect(),
         coulomb: joints.iter().map(|j| j.coulomb().map(|c| g.constant(c))).collect(),
+        smooth_coulomb: robot.smooth_coulomb,
         gravity: robot.gravity.map(|v| g.constant(v)),
         tip,
         frames,
@@ -492,21 +537,14 @@ impl Model {
 
     /// `dtau/dqd` from a Coriolis matrix `c` built on the Christoffel symbols: the velocity
     /// terms `h_k = sum_ij c_kij qd_i qd_j` are quadratic in qd with `c_kij = c_kji`, so
-    /// `dh_k/dqd_j = 2 sum_i c_kij qd_i = 2 C_kj`; friction adds its viscous diagonal.
+    /// `dh_k/dqd_j = 2 sum_i c_kij qd_i = 2 C_kj`; friction adds its diagonal `db_k/dqd_k`
+    /// (b_k depends on qd_k alone): the viscous coefficients (summed as m^2 fv over the joints
+    /// that move with a coordinate), and the smooth Coulomb form's slope.
     pub fn velocity_jacobian(&mut self, c: &Matrix) -> Matrix {
-        // Each coordinate's viscous coefficient: sum of m^2 fv over the joints that move with it.
-        let viscous: Vec<Id> = if self.coupled() {
-            let (coupling, fv) = (self.input.coupling.clone(), self.input.viscous.clone());
-            (0..self.dof)
-                .map(|c| {
-                    let terms: Vec<(Id, f64)> =
-                        coupling.iter().zip(&fv).filter(|((k, _), _)| *k == c).map(|((_, m), &v)| (v, m * m)).collect();
-                    self.graph.linear(terms, 0.0)
-                })
-                .collect()
-        } else {
-            self.input.viscous.clone()
-        };
+        let friction = self.friction();
+        let viscous: Vec<Id> = self
+            .graph
+            .in_mode(Mode::RECURSIVE, |g| friction.iter().enumerate().map(|(k, &b)| g.diff_qd(b, k as u8)).collect());
         self.graph.in_mode(Mode::RECURSIVE, |g| {
             (0..c.len())
                 .map(|k| {
@@ -764,17 +802,7 @@ stages! {
         m.graph.in_mode(Mode::RECURSIVE, |g| {
             (0..qd.len())
                 .map(|k| {
-                    let [plus, minus] = i.coulomb[k];
-                    // Numeric levels make one node; symbolic ones weigh the Iverson
-                    // brackets [qd > 0] and [qd < 0].
-                    let coulomb = match (g.as_const(plus), g.as_const(minus)) {
-                        (Some(p), Some(n)) => g.coulomb(qd[k], p, n),
-                        _ => {
-                            let (pos, neg) = (g.coulomb(qd[k], 1.0, 0.0), g.coulomb(qd[k], 0.0, 1.0));
-                            let (a, b) = (g.mul(pos, plus), g.mul(neg, minus));
-                            g.add(a, b)
-                        }
-                    };
+                    let coulomb = coulomb_friction(g, qd[k], i.coulomb[k], i.smooth_coulomb);
                     let viscous = g.mul(qd[k], i.viscous[k]);
                     g.add(viscous, coulomb)
                 })
@@ -875,7 +903,8 @@ stages! {
         let (qd, qdd) = (m.at_joints(&qd), m.at_joints(&qdd));
         let i = &m.input;
         let y = m.graph.in_mode(Mode::RECURSIVE, |g| {
-            regressor::regressor(g, &i.kinds, &i.topology, &f.steps, &i.afters, i.gravity, (&qd, &qdd))
+            let chain = regressor::Chain { kinds: &i.kinds, topology: &i.topology, steps: &f.steps, afters: &i.afters };
+            regressor::regressor(g, &chain, i.gravity, (&qd, &qdd), i.smooth_coulomb)
         });
         // Rows per joint, projected onto the coordinates column by column.
         let columns: Vec<Vec<Id>> = (0..y.first().map_or(0, Vec::len)).map(|k| y.iter().map(|row| row[k]).collect()).collect();

@@ -109,17 +109,30 @@ pub fn symbolic_joint(g: &mut Graph, dof: usize, i: usize) -> [Id; PER_JOINT] {
     std::array::from_fn(|k| g.var(Var::Param((PER_BODY * dof + PER_JOINT * i + k) as u16)))
 }
 
+/// The tree the regressor is written for: its joints' kinds and parents, the constant
+/// transforms between their motions, and the link frames `S_k`.
+#[derive(Clone, Copy)]
+pub struct Chain<'a> {
+    /// Each joint's kind.
+    pub kinds: &'a [JointKind],
+    /// Which joint each hangs from.
+    pub topology: &'a Topology,
+    /// The constant transforms from each parent's motion to the joint's.
+    pub steps: &'a [SMat],
+    /// The link frames `S_k`.
+    pub afters: &'a [[[f64; 4]; 4]],
+}
+
 /// Y, `[joint][parameter]`, for a chain with the given constant transforms, in the graph's
 /// current mode. `afters` are the link frames `S_k`, in which the parameters are written.
 pub fn regressor(
     g: &mut Graph,
-    kinds: &[JointKind],
-    topology: &Topology,
-    steps: &[SMat],
-    afters: &[[[f64; 4]; 4]],
+    chain: &Chain,
     gravity: [Id; 3],
     (qd, qdd): (&[Id], &[Id]),
+    smooth_coulomb: Option<f64>,
 ) -> Vec<Vec<Id>> {
+    let Chain { kinds, topology, steps, afters } = *chain;
     let n = kinds.len();
     let zero = g.zero();
     let mut y = vec![vec![zero; count(n)]; n];
@@ -145,8 +158,7 @@ pub fn regressor(
         let col = PER_BODY * n + PER_JOINT * i;
         y[i][col] = qdd[i];
         y[i][col + 1] = qd[i];
-        y[i][col + 2] = g.coulomb(qd[i], 1.0, 0.0);
-        y[i][col + 3] = g.coulomb(qd[i], 0.0, 1.0);
+        [y[i][col + 2], y[i][col + 3]] = super::coulomb_weights(g, qd[i], smooth_coulomb);
     }
     y
 }

@@ -170,6 +170,7 @@ pub fn input(g: &mut Graph, robot: &Robot, params: &[Id]) -> Option<Input> {
         rotor,
         viscous,
         coulomb,
+        smooth_coulomb: robot.smooth_coulomb,
         gravity,
         tip,
         // A DH table is a chain: it names no frames.

@@ -77,6 +77,18 @@ impl Default for UrdfOptions {
     }
 }
 
+/// Whether `scale` can be Coulomb friction's smoothing scale ([`Robot::smooth_coulomb`]): a
+/// positive finite velocity; the error says what it is otherwise.
+pub fn check_smooth_coulomb(scale: f64) -> Result<(), String> {
+    if scale > 0.0 && scale.is_finite() {
+        Ok(())
+    } else {
+        Err(format!(
+            "`smooth_coulomb` is the velocity scale of Coulomb friction's smooth form, tanh(qd / s) (rad/s, or m/s for a prismatic joint): a positive finite number, found {scale}"
+        ))
+    }
+}
+
 /// A 4x4 homogeneous transform, row-major.
 pub type Frame = [[f64; 4]; 4];
 
@@ -336,6 +348,12 @@ pub struct Robot {
     /// (`physical_consistency = "warn"`, [`UrdfOptions::strict_consistency`]); a singular D(q)
     /// is one of them ([`crate::Model::check_regular`]).
     pub strict_consistency: bool,
+    /// Coulomb friction's form: none for the sign form (a level `c+` for qd > 0, `c-` for
+    /// qd < 0, 0 at rest), or the velocity scale s (rad/s, m/s for a prismatic joint) of the
+    /// smooth form `c+ t (1 + t) / 2 + c- t (t - 1) / 2` with `t = tanh(qd / s)`, which is
+    /// `c tanh(qd / s)` for symmetric levels. From a TOML file's `smooth_coulomb = s`, or the
+    /// `smooth_coulomb` option ([`crate::Options::smooth_coulomb`]).
+    pub smooth_coulomb: Option<f64>,
     /// Links welded to the chain at their joints' zero position, with how they were attached.
     pub welded: Vec<String>,
     /// Constants of the fixed transforms that were snapped to exact values.

@@ -21,6 +21,8 @@ struct RawRobot {
     parameters: Option<BTreeMap<String, Spanned<RawValue>>>,
     gravity: Option<Spanned<Vec<Val>>>,
     physical_consistency: Option<Spanned<String>>,
+    /// The velocity scale of Coulomb friction's smooth form ([`Robot::smooth_coulomb`]).
+    smooth_coulomb: Option<Val>,
     joints: Spanned<Vec<RawJoint>>,
 }
 
@@ -318,6 +320,19 @@ impl<'c, 'a> Reader<'c, 'a> {
     }
 
     /// Warns about the parameters nothing uses, and hands back the table.
+    /// `smooth_coulomb = s`: a positive velocity scale, or none.
+    fn smoothing(&mut self, v: &Option<Val>) -> Option<f64> {
+        let v = v.as_ref()?;
+        let x = self.value(v, "`smooth_coulomb`").value;
+        match super::check_smooth_coulomb(x) {
+            Ok(()) => Some(x),
+            Err(message) => {
+                self.cx.at(&v.span(), message);
+                None
+            }
+        }
+    }
+
     fn finish(self) -> Vec<Parameter> {
         let p = self.params;
         for (k, name) in p.names.iter().enumerate() {
@@ -343,6 +358,7 @@ struct RawUrdfRobot {
     gravity: Option<Spanned<Vec<Val>>>,
     snap_tolerance: Option<Spanned<f64>>,
     physical_consistency: Option<Spanned<String>>,
+    smooth_coulomb: Option<Val>,
     #[serde(default)]
     joints: Vec<RawUrdfJoint>,
 }
@@ -378,6 +394,7 @@ fn parse_urdf_based(src: &str, file: &str, dir: &std::path::Path) -> Result<Robo
         options.gravity = r.values::<3>(g, "`gravity`", "[x, y, z]").map(|q| q.value);
     }
     options.strict_consistency = r.cx.strictness(&raw.physical_consistency);
+    let smooth_coulomb = r.smoothing(&raw.smooth_coulomb);
     if let Some(t) = &raw.snap_tolerance {
         options.snap_tolerance = r.cx.finite(t, "`snap_tolerance`");
         if !(0.0..super::MAX_SNAP_TOLERANCE).contains(&options.snap_tolerance) {
@@ -436,6 +453,7 @@ fn parse_urdf_based(src: &str, file: &str, dir: &std::path::Path) -> Result<Robo
     }
     robot.name = raw.name.get_ref().clone();
     robot.source = file.to_string();
+    robot.smooth_coulomb = smooth_coulomb;
     Ok(robot)
 }
 
@@ -495,6 +513,7 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
         None => super::DEFAULT_GRAVITY.map(|v| Quantity { value: v, expr: Expr::Num(v) }),
     };
     let strict = r.cx.strictness(&raw.physical_consistency);
+    let smooth_coulomb = r.smoothing(&raw.smooth_coulomb);
     if raw.joints.get_ref().is_empty() {
         r.cx.at(&raw.joints.span(), "the robot needs at least one `[[joints]]` entry");
     }
@@ -568,6 +587,7 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
         frames,
         warnings: cx.warnings,
         strict_consistency: strict,
+        smooth_coulomb,
         welded: Vec::new(),
         snapped: Vec::new(),
         files: Vec::new(),
@@ -1161,6 +1181,27 @@ inertia = { xx = 0, yy = 0, zz = 0 }
         let shape =
             PENDULUM.replace("inertia = { xx = 0, yy = 0, zz = 0 }", "shape = { type = \"rod\", axis = \"x\" }");
         assert!(err(&shape).contains("a rod shape needs `length`"));
+    }
+
+    /// `smooth_coulomb = s` chooses Coulomb friction's smooth form; a scale that is not a
+    /// positive number (or a parameter that is not) is an error at its value.
+    #[test]
+    fn smooth_coulomb_is_read_and_checked() {
+        let with = |v: &str| {
+            PENDULUM.replace("gravity = [0, -9.81, 0]", &format!("gravity = [0, -9.81, 0]\nsmooth_coulomb = {v}"))
+        };
+        assert_eq!(parse_toml(&with("0.05"), "r.toml").unwrap().smooth_coulomb, Some(0.05));
+        assert_eq!(parse_toml(&with("1"), "r.toml").unwrap().smooth_coulomb, Some(1.0), "an integer is a number");
+        assert_eq!(parse_toml(PENDULUM, "r.toml").unwrap().smooth_coulomb, None, "the sign form by default");
+        let e = err(&with("-0.1"));
+        assert!(
+            e.contains("r.toml:5:18: error: `smooth_coulomb` is the velocity scale") && e.contains("found -0.1"),
+            "{e}"
+        );
+        assert!(err(&with("0")).contains("a positive finite number, found 0"));
+        let by_parameter = format!("{}\n[parameters]\ns = -2\n", with("\"s\""));
+        let e = err(&by_parameter);
+        assert!(e.contains("found -2"), "{e}");
     }
 
     /// A misspelt required key (`alhpa`) no longer hides the file's later faults: one run

@@ -94,6 +94,7 @@ impl Graph {
                 }
                 Node::Inv(x) => self.inv(new[&x]),
                 Node::Coulomb(x, plus, minus) => self.coulomb(new[&x], plus.get(), minus.get()),
+                Node::Tanh(x) => self.tanh(new[&x]),
             };
             new.insert(id, rebuilt);
         }
@@ -174,6 +175,10 @@ impl Graph {
                 let sq = self.product([id, id, dx]);
                 self.neg(sq)
             }
+            Node::Tanh(x) => {
+                let dx = self.rate_of(x);
+                self.tanh_chain(id, dx)
+            }
         }
     }
 
@@ -220,7 +225,18 @@ impl Graph {
                 let sq = self.product([id, id, dx]);
                 self.neg(sq)
             }
+            Node::Tanh(x) => {
+                let dx = self.d_of(x, wrt);
+                self.tanh_chain(id, dx)
+            }
         }
+    }
+
+    /// `(1 - t^2) dx`, the derivative of `t = tanh x`.
+    fn tanh_chain(&mut self, t: Id, dx: Id) -> Id {
+        let sq = self.product([t, t]);
+        let slope = self.linear([(sq, -1.0)], 1.0);
+        self.mul(slope, dx)
     }
 }
 
@@ -303,5 +319,27 @@ mod tests {
         assert!((v[0] - (qd[0] * v[1] + qd[1] * v[2])).abs() < 1e-14, "{v:?}");
         let k = g.constant(3.0);
         assert_eq!(g.rate(k), g.zero());
+    }
+
+    #[test]
+    fn tanh_derivatives_match_finite_differences() {
+        // e = qd0 tanh(s0 + 3 qd0): de/dq0, de/dqd0 and the rate against central differences.
+        let mut g = Graph::new(vec![0.0]);
+        let (s0, qd0) = (g.var(Var::Sin(0)), g.var(Var::Qd(0)));
+        let x = g.linear([(s0, 1.0), (qd0, 3.0)], 0.0);
+        let t = g.tanh(x);
+        let e = g.mul(qd0, t);
+        let (dq, dqd, rate) = (g.diff(e, 0), g.diff_qd(e, 0), g.rate(e));
+        let zero = g.zero();
+        assert_eq!(g.tanh(zero), zero);
+        let ev = Evaluator::new(&g, &[e, dq, dqd, rate]);
+        let at = |q: f64, qd: f64| ev.eval(&g, &Env { q: &[q], qd: &[qd], ..Env::default() });
+        let (q, qd, h) = (0.4, -0.3, 1e-6);
+        let v = at(q, qd);
+        assert!((v[0] - qd * (q.sin() + 3.0 * qd).tanh()).abs() < 1e-15);
+        let fq = (at(q + h, qd)[0] - at(q - h, qd)[0]) / (2.0 * h);
+        let fqd = (at(q, qd + h)[0] - at(q, qd - h)[0]) / (2.0 * h);
+        assert!((v[1] - fq).abs() < 1e-8 && (v[2] - fqd).abs() < 1e-8, "{v:?} vs {fq}, {fqd}");
+        assert!((v[3] - qd * v[1]).abs() < 1e-15, "the rate is qd de/dq");
     }
 }

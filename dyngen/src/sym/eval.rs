@@ -58,6 +58,7 @@ impl Evaluator {
                     factors.iter().fold(k.get(), |acc, (f, p)| acc * values[f.index()].powi(*p as i32))
                 }
                 Node::Inv(x) => 1.0 / values[x.index()],
+                Node::Tanh(x) => values[x.index()].tanh(),
                 Node::Coulomb(x, plus, minus) => {
                     let x = values[x.index()];
                     if x > 0.0 {

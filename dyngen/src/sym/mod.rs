@@ -92,6 +92,8 @@ pub enum Node {
     Inv(Id),
     /// Coulomb friction of a velocity: `plus` if x > 0, `minus` if x < 0, else 0.
     Coulomb(Id, Coef, Coef),
+    /// `tanh x`, kept opaque: Coulomb friction's smooth form.
+    Tanh(Id),
 }
 
 /// The arena. See the module documentation.
@@ -220,7 +222,7 @@ impl Graph {
             Node::Var(_) => 0,
             Node::Add(terms, _) => terms.iter().fold(0, |m, (t, _)| m | self.deps[t.index()]),
             Node::Mul(factors, _) => factors.iter().fold(0, |m, (f, _)| m | self.deps[f.index()]),
-            Node::Inv(x) | Node::Coulomb(x, ..) => self.deps[x.index()],
+            Node::Inv(x) | Node::Coulomb(x, ..) | Node::Tanh(x) => self.deps[x.index()],
         };
         let velocity_deps = match &node {
             Node::Var(Var::Qd(j)) => 1 << j,
@@ -548,6 +550,14 @@ impl Graph {
         self.intern(Node::Coulomb(x, Coef::new(plus), Coef::new(minus)))
     }
 
+    /// `tanh x`.
+    pub fn tanh(&mut self, x: Id) -> Id {
+        match self.node(x) {
+            Node::Const(v) if v.get() == 0.0 => self.zero(),
+            _ => self.intern(Node::Tanh(x)),
+        }
+    }
+
     /// Every node reachable from `roots`, in ascending id order (children first).
     pub fn reachable(&self, roots: &[Id]) -> Vec<Id> {
         let mut seen = vec![false; self.nodes.len()];
@@ -573,7 +583,7 @@ pub fn children(node: &Node) -> impl Iterator<Item = Id> + '_ {
         _ => &[],
     };
     let single = match node {
-        Node::Inv(x) | Node::Coulomb(x, ..) => Some(*x),
+        Node::Inv(x) | Node::Coulomb(x, ..) | Node::Tanh(x) => Some(*x),
         _ => None,
     };
     terms.iter().map(|(t, _)| *t).chain(factors.iter().map(|(f, _)| *f)).chain(single)

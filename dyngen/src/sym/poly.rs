@@ -241,7 +241,7 @@ pub fn expand(g: &Graph, roots: &[Id], cap: usize) -> Vec<Option<Poly>> {
                 }
                 _ => None,
             },
-            Node::Inv(_) => None,
+            Node::Inv(_) | Node::Tanh(_) => None,
         };
         memo[id.index()] = Some(p.filter(|p| p.terms.len() <= cap));
     }
