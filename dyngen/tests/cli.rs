@@ -24,7 +24,7 @@ fn stdout(args: &[&str]) -> String {
 }
 
 /// Every robot file, with the CLI arguments and the macro arguments that cut its chain.
-const ROBOTS: [(&str, &[&str], &str); 7] = [
+const ROBOTS: [(&str, &[&str], &str); 8] = [
     ("robots/pendulum.toml", &[], ""),
     ("robots/planar2.toml", &[], ""),
     ("robots/puma560.toml", &[], ""),
@@ -32,6 +32,7 @@ const ROBOTS: [(&str, &[&str], &str); 7] = [
     ("robots/ur5.urdf", &[], ""),
     ("robots/panda.urdf", &["--tip", "panda_hand"], ", tip = \"panda_hand\""),
     ("robots/testarm.urdf", &["--tip", "link5"], ", tip = \"link5\""),
+    ("tests/robots/offsets.toml", &[], ""),
 ];
 
 fn run(cmd: &str, file: &str, chain: &[&str], extra: &[&str]) -> String {
@@ -244,8 +245,8 @@ fn emit_takes_the_target_options() {
     }
 }
 
-/// A small evaluator for the text format: numbers, names, + - * / ^, parentheses,
-/// `cos`/`sin` of an atom or a parenthesised sum, and Iverson brackets `[x > 0]`.
+/// A small evaluator for the text format: numbers, names, `pi`, + - * / ^, parentheses,
+/// `cos`/`sin`/`abs`/`tanh` of an atom or a parenthesised sum, and Iverson brackets `[x > 0]`.
 struct Eval<'a> {
     s: &'a [u8],
     i: usize,
@@ -350,6 +351,9 @@ impl Eval<'_> {
                 match name {
                     "cos" => self.atom().cos(),
                     "sin" => self.atom().sin(),
+                    "abs" => self.atom().abs(),
+                    "tanh" => self.atom().tanh(),
+                    "pi" => std::f64::consts::PI,
                     _ => *self.vars.get(name).unwrap_or_else(|| panic!("unknown name `{name}`")),
                 }
             }
@@ -442,7 +446,7 @@ fn printed_equations_evaluate_to_the_model() {
 
 #[test]
 fn latex_is_well_formed() {
-    const KNOWN: [&str; 8] = ["cos", "sin", "dot", "ddot", "tau", ",", "times", "frac"];
+    const KNOWN: [&str; 11] = ["cos", "sin", "dot", "ddot", "tau", ",", "times", "frac", "pi", "left", "right"];
     for (file, chain, _) in ROBOTS {
         let text = run("equations", file, chain, &["--format", "latex"]);
         for line in text.lines() {
@@ -606,7 +610,9 @@ fn a_closed_pipe_is_not_a_panic() {
 /// parameters bound to their values, every printed entry equals the numeric model's.
 #[test]
 fn symbolic_equations_evaluate_to_the_model() {
-    for file in ["robots/pendulum.toml", "robots/planar2.toml", "tests/robots/puma560_masses.toml"] {
+    for file in
+        ["robots/pendulum.toml", "robots/planar2.toml", "tests/robots/puma560_masses.toml", "tests/robots/offsets.toml"]
+    {
         let text = run("equations", file, &[], &["--symbolic", "--precision", "17"]);
         let robot = load(file, "");
         let params: Vec<(String, f64)> = robot.parameters.iter().map(|p| (p.name.clone(), p.value)).collect();
@@ -649,6 +655,68 @@ fn symbolic_equations_evaluate_to_the_model() {
             }
         }
     }
+}
+
+/// The printed equations' exact forms (issue #22): a joint-angle offset that is a multiple of
+/// pi prints as one; the motor constants stay symbols in V_i; a gear ratio's size is `abs(N)`,
+/// so the printed b_i is right for either sign of N; Christoffel symbols that expand to zero
+/// are neither listed nor carried into C and h.
+#[test]
+fn printed_forms_are_exact() {
+    let file = "tests/robots/offsets.toml";
+    for extra in [&[][..], &["--symbolic"][..]] {
+        let text = run("equations", file, &[], extra);
+        let has = |l: &str| text.lines().any(|x| x == l);
+        assert!(has("c2 = cos(q2 - pi/6)") && has("c3 = cos(q3 + 0.4)"), "{text}");
+    }
+    let latex = run("equations", file, &[], &["--format", "latex", "--symbolic"]);
+    assert!(latex.contains("c_{2} = \\cos(q_{2} - \\frac{\\pi}{6})"), "{latex}");
+    assert!(latex.contains("\\left|N\\right|"), "{latex}");
+    let symbolic = run("equations", file, &[], &["--symbolic", "--precision", "17"]);
+    let line = |name: &str| symbolic.lines().find(|l| l.starts_with(&format!("{name} = "))).unwrap().to_string();
+    assert_eq!(line("b1"), "b1 = N^2*Bm*qd1 + Cp*abs(N)*[qd1 > 0] + Cm*abs(N)*[qd1 < 0]");
+    // In symbols, over the shared temporary t1 = 1/(N*KT) where two joints share it.
+    assert_eq!(line("t1"), "t1 = 1/(N*KT)");
+    for v in ["V1", "V2", "V3"] {
+        let l = line(v);
+        assert!(["R", "KE", "N"].iter().all(|p| l.contains(p)) && (l.contains("KT") || l.contains("t1")), "{l}");
+        assert!(!l.contains('.'), "no number in {l}");
+    }
+    // Evaluated with the file's N = -50 and with N = +50: each against the model of that file.
+    let robot = load(file, "");
+    let params: Vec<(String, f64)> = robot.parameters.iter().map(|p| (p.name.clone(), p.value)).collect();
+    for sign in [1.0, -1.0] {
+        let bound: Vec<(String, f64)> =
+            params.iter().map(|(n, v)| (n.clone(), if n == "N" { sign * v } else { *v })).collect();
+        let src = std::fs::read_to_string(root().join(file)).unwrap();
+        let src = if sign < 0.0 { src.replace("N = -50", "N = 50") } else { src };
+        let flipped = dyngen::parse(&src, "offsets.toml").unwrap();
+        let mut model = dyngen::Model::new(&flipped);
+        let (b, tau) = (model.friction(), model.inverse_dynamics());
+        let roots: Vec<dyngen::sym::Id> = b.iter().chain(&tau).copied().collect();
+        let ev = dyngen::sym::Evaluator::new(&model.graph, &roots);
+        let (q, qd, qdd) = ([0.3, -0.8, 1.1], [0.7, -0.4, 0.2], [1.5, -2.0, 0.5]);
+        let printed = evaluate_with(&symbolic, &q, &qd, &qdd, &bound);
+        let v = ev.eval(&model.graph, &dyngen::sym::Env { q: &q, qd: &qd, qdd: &qdd, ..Default::default() });
+        let motors = model.description.motors.clone().unwrap();
+        for i in 0..3 {
+            let (b_want, tau_want) = (v[i], v[3 + i]);
+            let (b_got, tau_got) = (printed[&format!("b{}", i + 1)], printed[&format!("tau{}", i + 1)]);
+            assert!((b_got - b_want).abs() < 1e-12 && (tau_got - tau_want).abs() < 1e-10, "N sign {sign}: b{i}");
+            let volts = tau_want / motors[i].gain + motors[i].emf * qd[i];
+            let got = printed[&format!("V{}", i + 1)];
+            assert!((got - volts).abs() < 1e-10 * volts.abs().max(1.0), "N sign {sign}: V{} {got} vs {volts}", i + 1);
+        }
+    }
+    // The PUMA's c_166, c_213, .. expand to zero: not listed, not in C16 or h1.
+    let puma = run("equations", "robots/puma560.toml", &[], &[]);
+    assert!(!puma.lines().any(|l| l.starts_with("c_") && l.ends_with(" = 0")), "a zero symbol is listed");
+    let c16 = puma.lines().find(|l| l.starts_with("C16 = ")).unwrap();
+    assert!(c16.contains("c_156") && !c16.contains("c_166"), "{c16}");
+    let h1 = puma.lines().find(|l| l.starts_with("h1 = ")).unwrap();
+    assert!(h1.contains("c_156") && !h1.contains("c_166"), "{h1}");
+    // Asked for by name, a zero symbol still prints as 0.
+    assert_eq!(stdout(&["equations", "robots/puma560.toml", "--term", "c166"]).trim_end(), "c_166 = 0");
 }
 
 /// The chain's lengths as `dyngen params` names them in coefficients: `a2`, `d3` of a DH

@@ -119,6 +119,7 @@ pub fn estimate(g: &Graph, roots: &[Id]) -> u64 {
             Node::Coulomb(..) => 0,
             // An exponential and a division: about as dear as a sine and a cosine.
             Node::Tanh(_) => 2,
+            Node::Abs(_) => 1,
         };
     }
     total

@@ -215,6 +215,10 @@ impl Writer<'_> {
                 // The kernel's `coulomb`, a branch per level (a select per lane in a batch).
                 quote!(coulomb(#x, #p, #m))
             }
+            Node::Abs(x) => {
+                let x = self.factor(x);
+                quote!(#x.abs())
+            }
             Node::Tanh(x) => {
                 self.ops.tanh += 1;
                 let x = self.operand(x);

@@ -72,7 +72,30 @@ pub fn entries(model: &mut Model) -> Vec<Entry> {
     let (d, christoffel, gravity, friction, potential) =
         (model.mass_matrix(), model.christoffel(), model.gravity(), model.friction(), model.potential_energy());
     let motors = model.description.motors.clone();
+    // A symbolic model's V_i = R/(N K_T) tau_i + N K_E qd_i, over the atom tau_i.
+    let coefficients = model.voltage_coefficients().map(<[[Id; 2]]>::to_vec);
+    let voltage: Option<Vec<Id>> = coefficients.map(|c| {
+        let g = &mut model.graph;
+        c.iter()
+            .enumerate()
+            .map(|(i, &[inv_gain, emf])| {
+                let (tau, qd) = (g.var(Var::Tau(i as u8)), g.var(Var::Qd(i as u8)));
+                let (a, b) = (g.mul(inv_gain, tau), g.mul(emf, qd));
+                g.add(a, b)
+            })
+            .collect()
+    });
     let g = &model.graph;
+    // A symbol whose expanded form is empty is zero, though its graph may not be the zero node
+    // (the PUMA's c_166, c_213): it is left out of the list, of C and of h.
+    let ids: Vec<Id> = christoffel.iter().flatten().flatten().copied().collect();
+    let expanded = poly::expand(g, &ids, EXPANSION_CAP);
+    let mut zero =
+        expanded.iter().zip(&ids).map(|(p, &id)| id == g.zero() || p.as_ref().is_some_and(|p| p.terms.is_empty()));
+    let christoffel: Vec<Vec<Vec<bool>>> = (0..n)
+        .map(|_| (0..n).map(|_| (0..n).map(|_| !zero.next().expect("n^3 symbols")).collect()).collect())
+        .collect();
+    let nonzero = |k: usize, i: usize, j: usize| christoffel[k][i][j];
     let mut out = Vec::new();
     let d_name = |i: usize, j: usize| format!("d{}", idx(n, &[i.min(j), i.max(j)]));
     // "c_" keeps the Christoffel symbols apart from the cosine abbreviations (c234 = cos(q2 + q3 + q4)).
@@ -87,8 +110,8 @@ pub fn entries(model: &mut Model) -> Vec<Entry> {
     for k in 0..n {
         for i in 0..n {
             for j in i..n {
-                let id = christoffel[k][i][j];
-                if id != g.zero() {
+                if nonzero(k, i, j) {
+                    let id = ids[(k * n + i) * n + j];
                     let latex = format!("c_{{{},{},{}}}", k + 1, i + 1, j + 1);
                     out.push(entry(c_name(k, i, j), latex, Body::Expr(id)));
                 }
@@ -98,7 +121,7 @@ pub fn entries(model: &mut Model) -> Vec<Entry> {
     for k in 0..n {
         for j in 0..n {
             let refs = (0..n)
-                .filter(|&i| christoffel[k][i][j] != g.zero())
+                .filter(|&i| nonzero(k, i, j))
                 .map(|i| (1.0, Some(c_name(k, i, j)), vec![(Atom::Qd(i as u8), 1)]))
                 .collect();
             let latex = format!("C_{{{}}}", latex_idx(n, &[k, j]));
@@ -110,7 +133,7 @@ pub fn entries(model: &mut Model) -> Vec<Entry> {
         let mut refs = Vec::new();
         for j in 0..n {
             for k in j..n {
-                if christoffel[i][j][k] != g.zero() {
+                if nonzero(i, j, k) {
                     refs.push((if j == k { 1.0 } else { 2.0 }, Some(c_name(i, j, k)), velocities(j, k)));
                 }
             }
@@ -146,7 +169,14 @@ pub fn entries(model: &mut Model) -> Vec<Entry> {
     }
     out.push(entry("K".into(), "K".into(), Body::Refs(refs)));
     out.push(entry("P".into(), "P".into(), Body::Expr(potential)));
-    // V_i = tau_i / (N K_T / R) + N K_E qd_i.
+    // V_i = tau_i / (N K_T / R) + N K_E qd_i: in symbols where the file names the constants.
+    if let Some(voltage) = voltage {
+        for (i, v) in voltage.into_iter().enumerate() {
+            let (name, latex) = one(i, "V", "V");
+            out.push(entry(name, latex, Body::Expr(v)));
+        }
+        return out;
+    }
     for (i, m) in motors.iter().flatten().enumerate() {
         let refs = vec![
             (1.0 / m.gain, Some(format!("tau{}", i + 1)), Vec::new()),
@@ -215,7 +245,33 @@ fn fraction(v: f64) -> Option<(i64, i64)> {
     })
 }
 
+/// `(k, d)` with `x = k pi / d` to rounding, for d up to 36 (the multiples of 5 degrees and
+/// of pi/12): an angle offset written as `"pi/6"` or `"30deg"` prints as `pi/6`.
+fn pi_fraction(x: f64) -> Option<(i64, i64)> {
+    (1..=36).find_map(|d: i64| {
+        let k = (x * d as f64 / std::f64::consts::PI).round();
+        let exact = k * std::f64::consts::PI / d as f64;
+        (k != 0.0 && k.abs() <= 1000.0 && (x - exact).abs() <= 4.0 * f64::EPSILON * x.abs()).then_some((k as i64, d))
+    })
+}
+
 impl Style {
+    /// A positive angle: a multiple of pi exactly (`pi/6`, `2*pi/3`; `\frac{\pi}{6}` in
+    /// LaTeX), any other as a number.
+    fn angle(&self, x: f64) -> String {
+        let Some((k, d)) = pi_fraction(x) else { return self.num(x) };
+        match (self.format, k, d) {
+            (Format::Text, 1, 1) => "pi".into(),
+            (Format::Text, 1, _) => format!("pi/{d}"),
+            (Format::Text, _, 1) => format!("{k}*pi"),
+            (Format::Text, _, _) => format!("{k}*pi/{d}"),
+            (Format::Latex, 1, 1) => "\\pi".into(),
+            (Format::Latex, _, 1) => format!("{k}\\pi"),
+            (Format::Latex, 1, _) => format!("\\frac{{\\pi}}{{{d}}}"),
+            (Format::Latex, _, _) => format!("\\frac{{{k}\\pi}}{{{d}}}"),
+        }
+    }
+
     fn num(&self, v: f64) -> String {
         let s = number(v, self.precision);
         match (self.format, s.split_once('e')) {
@@ -235,6 +291,10 @@ impl Style {
             Atom::Param(k) => {
                 let name = self.params.get(k as usize).cloned().unwrap_or_else(|| format!("p{k}"));
                 if text { name } else { latex_name(&name) }
+            }
+            Atom::AbsParam(k) => {
+                let name = self.params.get(k as usize).cloned().unwrap_or_else(|| format!("p{k}"));
+                if text { format!("abs({name})") } else { format!("\\left|{}\\right|", latex_name(&name)) }
             }
             Atom::Sin(m) | Atom::Cos(m) => {
                 let letter = if matches!(a, Atom::Sin(_)) { "s" } else { "c" };
@@ -546,7 +606,7 @@ impl Style {
                 if off == 0.0 {
                     q
                 } else {
-                    format!("{q} {} {}", if off > 0.0 { '+' } else { '-' }, self.num(off.abs()))
+                    format!("{q} {} {}", if off > 0.0 { '+' } else { '-' }, self.angle(off.abs()))
                 }
             })
             .collect();
@@ -571,11 +631,20 @@ impl Style {
 
     fn factor(&self, g: &Graph, id: Id, names: &[Option<String>]) -> String {
         let s = self.operand(g, id, names);
+        let unnamed = names[id.index()].is_none();
         match g.node(id) {
-            Node::Add(..) | Node::Inv(_) if names[id.index()].is_none() => format!("({s})"),
+            Node::Add(..) | Node::Inv(_) | Node::Coulomb(..) if unnamed => format!("({s})"),
+            Node::Mul(_, k) if unnamed && k.get() < 0.0 => format!("({s})"),
             Node::Const(c) if c.get() < 0.0 => format!("({s})"),
             _ => s,
         }
+    }
+
+    /// A denominator: in parentheses unless it is one name or number.
+    fn denominator(&self, g: &Graph, id: Id, names: &[Option<String>]) -> String {
+        let s = self.operand(g, id, names);
+        let single = names[id.index()].is_some() || matches!(g.node(id), Node::Var(_) | Node::Const(_));
+        if single && !s.starts_with('-') { s } else { format!("({s})") }
     }
 
     fn node(&self, g: &Graph, id: Id, names: &[Option<String>]) -> String {
@@ -612,18 +681,56 @@ impl Style {
                 self.sum(parts)
             }
             Node::Mul(factors, k) => {
-                let f = factors.iter().map(|(f, p)| self.power(self.factor(g, *f, names), *p)).collect();
-                let body = self.product(k.get().abs(), f);
+                // Inverses not bound to a name are divisors: `R*tau1/(N*KT)`.
+                let divisor = |f: &Id| match g.node(*f) {
+                    Node::Inv(x) if names[f.index()].is_none() => Some(*x),
+                    _ => None,
+                };
+                let over: Vec<(Id, u32)> = factors.iter().filter_map(|(f, p)| divisor(f).map(|x| (x, *p))).collect();
+                let f = factors
+                    .iter()
+                    .filter(|(f, _)| divisor(f).is_none())
+                    .map(|(f, p)| self.power(self.factor(g, *f, names), *p))
+                    .collect();
+                let mut body = self.product(k.get().abs(), f);
+                if !over.is_empty() {
+                    let den: Vec<String> = over
+                        .iter()
+                        .map(|&(x, p)| match (p, self.format) {
+                            (1, Format::Latex) => self.operand(g, x, names),
+                            (1, Format::Text) => self.denominator(g, x, names),
+                            _ => self.power(self.denominator(g, x, names), p),
+                        })
+                        .collect();
+                    body = match self.format {
+                        Format::Text if den.len() == 1 => format!("{body}/{}", den[0]),
+                        Format::Text => format!("{body}/({})", den.join("*")),
+                        Format::Latex => format!("\\frac{{{body}}}{{{}}}", den.join(self.times())),
+                    };
+                }
                 if k.get() < 0.0 { format!("-{body}") } else { body }
             }
             Node::Inv(x) => match self.format {
-                Format::Text => format!("1/{}", self.factor(g, *x, names)),
+                Format::Text => format!("1/{}", self.denominator(g, *x, names)),
                 Format::Latex => format!("\\frac{{1}}{{{}}}", self.operand(g, *x, names)),
             },
             Node::Coulomb(x, plus, minus) => {
                 let x = self.operand(g, *x, names);
-                format!("{}*[{x} > 0] - {}*[{x} < 0]", self.num(plus.get()), self.num(-minus.get()))
+                let (gt, lt) = match self.format {
+                    Format::Text => (format!("[{x} > 0]"), format!("[{x} < 0]")),
+                    Format::Latex => (format!("[{x} > 0]"), format!("[{x} < 0]")),
+                };
+                let parts: Vec<(bool, String)> = [(plus.get(), gt), (minus.get(), lt)]
+                    .into_iter()
+                    .filter(|(c, _)| *c != 0.0)
+                    .map(|(c, bracket)| (c < 0.0, self.product(c.abs(), vec![bracket])))
+                    .collect();
+                self.sum(parts)
             }
+            Node::Abs(x) => match self.format {
+                Format::Text => format!("abs({})", self.operand(g, *x, names)),
+                Format::Latex => format!("\\left|{}\\right|", self.operand(g, *x, names)),
+            },
             Node::Tanh(x) => match self.format {
                 Format::Text => format!("tanh({})", self.operand(g, *x, names)),
                 Format::Latex => format!("\\tanh\\left({}\\right)", self.operand(g, *x, names)),

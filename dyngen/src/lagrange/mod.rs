@@ -120,6 +120,10 @@ struct Input {
     viscous: Vec<Id>,
     /// Coulomb levels for qd > 0 and qd < 0, joint-side.
     coulomb: Vec<[Id; 2]>,
+    /// In a symbolic model whose every joint has DC-motor constants, each joint's
+    /// `[R / (N K_T), N K_E]` as expressions of the file's parameters: `V = R / (N K_T) tau +
+    /// N K_E qd`. None otherwise (a numeric model's are [`Description::motors`]).
+    voltage: Option<Vec<[Id; 2]>>,
     /// The velocity scale of Coulomb friction's smooth form ([`Robot::smooth_coulomb`]), or
     /// none for the sign form.
     smooth_coulomb: Option<f64>,
@@ -367,6 +371,7 @@ fn numeric_input(g: &mut Graph, robot: &Robot) -> Input {
         rotor: joints.iter().map(|j| g.constant(j.actuator.reflected_inertia())).collect(),
         viscous: joints.iter().map(|j| g.constant(j.viscous())).collect(),
         coulomb: joints.iter().map(|j| j.coulomb().map(|c| g.constant(c))).collect(),
+        voltage: None,
         smooth_coulomb: robot.smooth_coulomb,
         gravity: robot.gravity.map(|v| g.constant(v)),
         tip,
@@ -427,6 +432,12 @@ impl Model {
         let mut description = Description::of(robot);
         description.symbolic = true;
         Some(Model { graph, dof: robot.dof(), description, input, built: Built::default(), runtime: None })
+    }
+
+    /// A symbolic model's motor coefficients `[R / (N K_T), N K_E]` per joint, as expressions
+    /// of the file's parameters, when every joint has a DC motor; None in a numeric model.
+    pub fn voltage_coefficients(&self) -> Option<&[[Id; 2]]> {
+        self.input.voltage.as_deref()
     }
 
     /// Which joint each joint hangs from.

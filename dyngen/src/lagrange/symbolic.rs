@@ -138,7 +138,7 @@ pub fn input(g: &mut Graph, robot: &Robot, params: &[Id]) -> Option<Input> {
     let mut pseudo = Vec::with_capacity(n);
     let mut moment = Vec::with_capacity(n);
     let (mut rotor, mut viscous, mut coulomb) = (Vec::new(), Vec::new(), Vec::new());
-    for (k, (j, s)) in robot.joints.iter().zip(&sym).enumerate() {
+    for (k, s) in sym.iter().enumerate() {
         let m = lower(g, &s.mass, params);
         let c = s.com.clone().map(|e| lower(g, &e, params));
         let inertia = s.inertia.clone().map(|row| row.map(|e| lower(g, &e, params)));
@@ -147,17 +147,28 @@ pub fn input(g: &mut Graph, robot: &Robot, params: &[Id]) -> Option<Input> {
         let one = g.one();
         let com = kinematics::mul_vec(g, &afters[k], &[c[0], c[1], c[2], one]);
         moment.push(com.map(|v| g.mul(m, v)));
-        // Reflected through the gear: N^2 J_m, N^2 B_m, |N| c (with N's sign from its value).
+        // Reflected through the gear: N^2 J_m, N^2 B_m, |N| c, true for either sign of N.
         let ratio = lower(g, &s.gear_ratio, params);
         let (jm, bm) = (lower(g, &s.rotor_inertia, params), lower(g, &s.viscous, params));
         rotor.push(g.product([ratio, ratio, jm]));
         viscous.push(g.product([ratio, ratio, bm]));
-        let size = if j.actuator.gear_ratio < 0.0 { g.neg(ratio) } else { ratio };
+        let size = g.abs(ratio);
         coulomb.push(s.coulomb.clone().map(|e| {
             let level = lower(g, &e, params);
             g.mul(size, level)
         }));
     }
+    // V = R / (N K_T) tau + N K_E qd, in symbols, when every joint has a motor.
+    let voltage = sym
+        .iter()
+        .map(|s| {
+            let [r, kt, ke] = s.motor.clone()?.map(|e| lower(g, &e, params));
+            let ratio = lower(g, &s.gear_ratio, params);
+            let torque = g.product([ratio, kt]);
+            let inv = g.inv(torque);
+            Some([g.product([r, inv]), g.product([ratio, ke])])
+        })
+        .collect::<Option<Vec<[Id; 2]>>>();
     let gravity = gravity.clone().map(|e| lower(g, &e, params));
     let tip = afters[n - 1];
     Some(Input {
@@ -170,6 +181,7 @@ pub fn input(g: &mut Graph, robot: &Robot, params: &[Id]) -> Option<Input> {
         rotor,
         viscous,
         coulomb,
+        voltage,
         smooth_coulomb: robot.smooth_coulomb,
         gravity,
         tip,

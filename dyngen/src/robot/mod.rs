@@ -279,6 +279,8 @@ pub struct Symbolic {
     pub viscous: expr::Expr,
     /// The motor-side Coulomb levels for qd > 0 and qd < 0.
     pub coulomb: [expr::Expr; 2],
+    /// The DC motor's resistance, torque constant and back-EMF constant, when it has them.
+    pub motor: Option<[expr::Expr; 3]>,
 }
 
 /// Friction acting directly at a joint (not through the gear).

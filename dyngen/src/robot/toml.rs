@@ -732,6 +732,7 @@ fn joint(r: &mut Reader<'_, '_>, convention: DhConvention, strict: bool, index: 
         gear_ratio: motor_exprs.gear_ratio,
         viscous: motor_exprs.viscous,
         coulomb: motor_exprs.coulomb,
+        motor: motor_exprs.motor,
     };
     Joint {
         name,
@@ -862,6 +863,7 @@ struct ActuatorExprs {
     gear_ratio: Expr,
     viscous: Expr,
     coulomb: [Expr; 2],
+    motor: Option<[Expr; 3]>,
 }
 
 impl Default for ActuatorExprs {
@@ -871,6 +873,7 @@ impl Default for ActuatorExprs {
             gear_ratio: Expr::Num(1.0),
             viscous: Expr::Num(0.0),
             coulomb: [Expr::Num(0.0), Expr::Num(0.0)],
+            motor: None,
         }
     }
 }
@@ -921,15 +924,17 @@ fn actuator(r: &mut Reader<'_, '_>, label: &str, a: &RawActuator) -> (Actuator, 
     let given = electrical.iter().filter(|(_, v)| v.is_some()).count();
     if given == 3 {
         let mut values = [0.0; 3];
-        for (slot, (key, v)) in values.iter_mut().zip(electrical) {
+        let mut written = [Expr::Num(0.0), Expr::Num(0.0), Expr::Num(0.0)];
+        for ((slot, expr), (key, v)) in values.iter_mut().zip(&mut written).zip(electrical) {
             let v = v.as_ref().expect("given");
-            let x = r.value(v, &format!("{label}: actuator `{key}`")).value;
-            if x <= 0.0 {
-                r.cx.at(&v.span(), format!("{label}: actuator `{key}` must be positive, found {x}"));
+            let x = r.value(v, &format!("{label}: actuator `{key}`"));
+            if x.value <= 0.0 {
+                r.cx.at(&v.span(), format!("{label}: actuator `{key}` must be positive, found {}", x.value));
             }
-            *slot = x;
+            (*slot, *expr) = (x.value, x.expr);
         }
         out.motor = Some(Motor { resistance: values[0], torque_constant: values[1], back_emf: values[2] });
+        exprs.motor = Some(written);
     } else if let Some((_, Some(v))) = electrical.iter().find(|(_, v)| v.is_some()) {
         let missing: Vec<&str> = electrical.iter().filter(|(_, v)| v.is_none()).map(|(k, _)| *k).collect();
         r.cx.at(

@@ -95,6 +95,7 @@ impl Graph {
                 Node::Inv(x) => self.inv(new[&x]),
                 Node::Coulomb(x, plus, minus) => self.coulomb(new[&x], plus.get(), minus.get()),
                 Node::Tanh(x) => self.tanh(new[&x]),
+                Node::Abs(x) => self.abs(new[&x]),
             };
             new.insert(id, rebuilt);
         }
@@ -179,6 +180,10 @@ impl Graph {
                 let dx = self.rate_of(x);
                 self.tanh_chain(id, dx)
             }
+            Node::Abs(x) => {
+                let dx = self.rate_of(x);
+                self.abs_chain(x, dx)
+            }
         }
     }
 
@@ -229,7 +234,17 @@ impl Graph {
                 let dx = self.d_of(x, wrt);
                 self.tanh_chain(id, dx)
             }
+            Node::Abs(x) => {
+                let dx = self.d_of(x, wrt);
+                self.abs_chain(x, dx)
+            }
         }
+    }
+
+    /// `sign(x) dx`, the derivative of `|x|` (taken as 0 at x = 0).
+    fn abs_chain(&mut self, x: Id, dx: Id) -> Id {
+        let sign = self.coulomb(x, 1.0, -1.0);
+        self.mul(sign, dx)
     }
 
     /// `(1 - t^2) dx`, the derivative of `t = tanh x`.

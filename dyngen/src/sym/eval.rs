@@ -59,6 +59,7 @@ impl Evaluator {
                 }
                 Node::Inv(x) => 1.0 / values[x.index()],
                 Node::Tanh(x) => values[x.index()].tanh(),
+                Node::Abs(x) => values[x.index()].abs(),
                 Node::Coulomb(x, plus, minus) => {
                     let x = values[x.index()];
                     if x > 0.0 {

@@ -94,6 +94,8 @@ pub enum Node {
     Coulomb(Id, Coef, Coef),
     /// `tanh x`, kept opaque: Coulomb friction's smooth form.
     Tanh(Id),
+    /// `|x|`, kept opaque: the size of a gear ratio given as a symbol.
+    Abs(Id),
 }
 
 /// The arena. See the module documentation.
@@ -222,7 +224,7 @@ impl Graph {
             Node::Var(_) => 0,
             Node::Add(terms, _) => terms.iter().fold(0, |m, (t, _)| m | self.deps[t.index()]),
             Node::Mul(factors, _) => factors.iter().fold(0, |m, (f, _)| m | self.deps[f.index()]),
-            Node::Inv(x) | Node::Coulomb(x, ..) | Node::Tanh(x) => self.deps[x.index()],
+            Node::Inv(x) | Node::Coulomb(x, ..) | Node::Tanh(x) | Node::Abs(x) => self.deps[x.index()],
         };
         let velocity_deps = match &node {
             Node::Var(Var::Qd(j)) => 1 << j,
@@ -558,6 +560,23 @@ impl Graph {
         }
     }
 
+    /// `|x|`; `|k y| = |k| |y|` for a constant factor k.
+    pub fn abs(&mut self, x: Id) -> Id {
+        match self.node(x).clone() {
+            Node::Const(v) => {
+                let v = v.get().abs();
+                self.constant(v)
+            }
+            Node::Mul(factors, k) if k.get() != 1.0 => {
+                let items: Vec<Id> = factors.iter().flat_map(|&(f, p)| std::iter::repeat_n(f, p as usize)).collect();
+                let rest = self.product(items);
+                let size = self.intern(Node::Abs(rest));
+                self.scale(size, k.get().abs())
+            }
+            _ => self.intern(Node::Abs(x)),
+        }
+    }
+
     /// Every node reachable from `roots`, in ascending id order (children first).
     pub fn reachable(&self, roots: &[Id]) -> Vec<Id> {
         let mut seen = vec![false; self.nodes.len()];
@@ -583,7 +602,7 @@ pub fn children(node: &Node) -> impl Iterator<Item = Id> + '_ {
         _ => &[],
     };
     let single = match node {
-        Node::Inv(x) | Node::Coulomb(x, ..) | Node::Tanh(x) => Some(*x),
+        Node::Inv(x) | Node::Coulomb(x, ..) | Node::Tanh(x) | Node::Abs(x) => Some(*x),
         _ => None,
     };
     terms.iter().map(|(t, _)| *t).chain(factors.iter().map(|(f, _)| *f)).chain(single)

@@ -16,6 +16,8 @@ use crate::sym::{Graph, Id, Mask, Node, Var};
 pub enum Atom {
     /// A parameter of a symbolic model; first, so that a monomial reads `m2*l1*l2*c2`.
     Param(u16),
+    /// `|p|` of a parameter of a symbolic model (a gear ratio's size).
+    AbsParam(u16),
     /// sin of the sum of the angles of the joints in the mask.
     Sin(Mask),
     /// cos of the sum of the angles of the joints in the mask.
@@ -239,6 +241,10 @@ pub fn expand(g: &Graph, roots: &[Id], cap: usize) -> Vec<Option<Poly>> {
                     let (f, b) = (Poly::atom(Atom::Forward(*j)), Poly::atom(Atom::Backward(*j)));
                     Some(Poly::linear(&[(&f, plus.get()), (&b, minus.get())]))
                 }
+                _ => None,
+            },
+            Node::Abs(x) => match g.node(*x) {
+                Node::Var(Var::Param(k)) => Some(Poly::atom(Atom::AbsParam(*k))),
                 _ => None,
             },
             Node::Inv(_) | Node::Tanh(_) => None,
