@@ -719,6 +719,59 @@ fn printed_forms_are_exact() {
     assert_eq!(stdout(&["equations", "robots/puma560.toml", "--term", "c166"]).trim_end(), "c_166 = 0");
 }
 
+/// `--pseudo-inertia` prints each link's J_i = ∫ r r^T dm in its link frame: on every robot
+/// the README's map from the standard parameters (`[m, mx, my, mz, Ixx, Ixy, Iyy, Ixz, Iyz,
+/// Izz]` about the link frame's origin, tensor elements), J = [[(-Ixx+Iyy+Izz)/2, -Ixy, -Ixz,
+/// mx], .., [mx, my, mz, m]]; in symbols, the planar arm's slender rods are the lecture's
+/// J = [[m l^2/3, 0, 0, -m l/2], 0, 0, [-m l/2, 0, 0, m]]; in LaTeX one matrix per link.
+#[test]
+fn pseudo_inertias_are_the_standard_parameters() {
+    for (file, chain, macro_args) in ROBOTS {
+        let text = run("equations", file, chain, &["--pseudo-inertia", "--precision", "17"]);
+        let printed = evaluate(&text, &[], &[], &[]);
+        let robot = load(file, macro_args);
+        let model = dyngen::Model::new(&robot);
+        let p: Vec<f64> = model.description.standard.iter().map(|(_, v)| *v).collect();
+        for i in 0..robot.joints.len() {
+            let [m, mx, my, mz, ixx, ixy, iyy, ixz, iyz, izz] = p[10 * i..10 * i + 10].try_into().unwrap();
+            let j = [
+                [(-ixx + iyy + izz) / 2.0, -ixy, -ixz, mx],
+                [-ixy, (ixx - iyy + izz) / 2.0, -iyz, my],
+                [-ixz, -iyz, (ixx + iyy - izz) / 2.0, mz],
+                [mx, my, mz, m],
+            ];
+            for r in 0..4 {
+                for c in r..4 {
+                    let got = printed[&format!("J{}_{}{}", i + 1, r + 1, c + 1)];
+                    assert!(
+                        (got - j[r][c]).abs() <= 1e-12 * m.max(1.0),
+                        "{file}: J{}_{}{}: {got} vs {}",
+                        i + 1,
+                        r + 1,
+                        c + 1,
+                        j[r][c]
+                    );
+                }
+            }
+        }
+    }
+    let planar = run("equations", "robots/planar2.toml", &[], &["--symbolic", "--term", "J2"]);
+    let lines: Vec<&str> = planar.lines().filter(|l| !l.ends_with(" = 0")).collect();
+    assert_eq!(lines, ["J2_11 = m2*l2^2/3", "J2_14 = -m2*l2/2", "J2_44 = m2"], "{planar}");
+    let latex = run("equations", "robots/planar2.toml", &[], &["--symbolic", "--term", "J2", "--format", "latex"]);
+    assert_eq!(
+        latex,
+        "J_{2} = \\begin{bmatrix} \\frac{1}{3}\\,m_{2}\\,l_{2}^{2} & 0 & 0 & -\\frac{1}{2}\\,m_{2}\\,l_{2} \\\\ 0 & 0 & 0 & 0 \\\\ 0 & 0 & 0 & 0 \\\\ -\\frac{1}{2}\\,m_{2}\\,l_{2} & 0 & 0 & m_{2} \\end{bmatrix}\n"
+    );
+    assert_eq!(
+        stdout(&["equations", "robots/puma560.toml", "--term", "J3_41"]),
+        stdout(&["equations", "robots/puma560.toml", "--term", "J3_14"])
+    );
+    let out = dyngen().args(["equations", "robots/puma560.toml", "--term", "J7"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("links 1 to 6"));
+}
+
 /// The chain's lengths as `dyngen params` names them in coefficients: `a2`, `d3` of a DH
 /// table, `x4`, `y4`, `z4` for the origin of a URDF joint, or the file's own parameter where a
 /// DH entry is written as one.

@@ -118,6 +118,10 @@ enum Command {
         /// Keep the file's named parameters as symbols (DH files with a [parameters] table).
         #[arg(long)]
         symbolic: bool,
+        /// Print each link's pseudo-inertia J_i = ∫ r r^T dm (in its link frame) instead of
+        /// the equations of motion; `--term J2` prints one link's.
+        #[arg(long, conflicts_with = "term")]
+        pseudo_inertia: bool,
         #[command(flatten)]
         chain: Chain,
     },
@@ -288,7 +292,7 @@ fn run(command: Command) -> Result<String, Failure> {
             let text = dyngen::generate_file(&robot, &options).map_err(Failure::Invalid)?;
             write_out(output.as_deref(), text)
         }
-        Command::Equations { file, format, term, precision, symbolic, chain } => {
+        Command::Equations { file, format, term, precision, symbolic, pseudo_inertia, chain } => {
             let (robot, _) = load(&file, &chain)?;
             let mut model = if symbolic {
                 if robot.convention.is_none() {
@@ -312,7 +316,8 @@ fn run(command: Command) -> Result<String, Failure> {
                 FormatArg::Text => Format::Text,
                 FormatArg::Latex => Format::Latex,
             };
-            text::render(&mut model, &term, format, precision as usize).map_err(Failure::Usage)
+            let listing = if pseudo_inertia { text::Listing::PseudoInertia } else { text::Listing::Dynamics };
+            text::render_listing(&mut model, &term, format, precision as usize, listing).map_err(Failure::Usage)
         }
         Command::Params { file, format, json, chain } => {
             let (robot, _) = load(&file, &chain)?;

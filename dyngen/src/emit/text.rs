@@ -72,6 +72,7 @@ pub fn entries(model: &mut Model) -> Vec<Entry> {
     let (d, christoffel, gravity, friction, potential) =
         (model.mass_matrix(), model.christoffel(), model.gravity(), model.friction(), model.potential_energy());
     let motors = model.description.motors.clone();
+    let pseudo = model.pseudo_inertias();
     // A symbolic model's V_i = R/(N K_T) tau_i + N K_E qd_i, over the atom tau_i.
     let coefficients = model.voltage_coefficients().map(<[[Id; 2]]>::to_vec);
     let voltage: Option<Vec<Id>> = coefficients.map(|c| {
@@ -169,6 +170,16 @@ pub fn entries(model: &mut Model) -> Vec<Entry> {
     }
     out.push(entry("K".into(), "K".into(), Body::Refs(refs)));
     out.push(entry("P".into(), "P".into(), Body::Expr(potential)));
+    // J_i of each link, upper triangle row by row: not in the dynamics listing, asked for by
+    // `--term J2` or `--pseudo-inertia`.
+    for (i, j) in pseudo.iter().enumerate() {
+        for r in 0..4 {
+            for c in r..4 {
+                let name = format!("J{}_{}{}", i + 1, r + 1, c + 1);
+                out.push(entry(name, format!("J_{{{},{}{}}}", i + 1, r + 1, c + 1), Body::Expr(j[r][c])));
+            }
+        }
+    }
     // V_i = tau_i / (N K_T / R) + N K_E qd_i: in symbols where the file names the constants.
     if let Some(voltage) = voltage {
         for (i, v) in voltage.into_iter().enumerate() {
@@ -471,17 +482,70 @@ fn parse_term(term: &str, n: usize) -> Option<(&'static str, Vec<usize>)> {
 /// either order (`d21` is d12, `c121` is c112); a Christoffel symbol that is exactly zero prints
 /// as `c_kij = 0`. Unknown names are an error that says how terms are named.
 pub fn render(model: &mut Model, terms: &[String], format: Format, precision: usize) -> Result<String, String> {
+    render_listing(model, terms, format, precision, Listing::Dynamics)
+}
+
+/// What a listing without `--term` prints.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Listing {
+    /// The equations of motion: d, c, C, h, G, b, tau, K, P (and V).
+    Dynamics,
+    /// The pseudo-inertia J_i of each link (`--pseudo-inertia`).
+    PseudoInertia,
+}
+
+/// Whether an entry is a pseudo-inertia entry (`J2_14`).
+fn is_pseudo(name: &str) -> bool {
+    name.starts_with('J')
+}
+
+/// [`render`], with the listing printed when `terms` is empty. `--term J2` selects link 2's
+/// pseudo-inertia (its ten entries), `J2_14` one entry (either order).
+pub fn render_listing(
+    model: &mut Model,
+    terms: &[String],
+    format: Format,
+    precision: usize,
+    listing: Listing,
+) -> Result<String, String> {
     let all = entries(model);
     let n = model.dof;
+    let bodies = model.pseudo_inertias().len();
     let selected: Vec<Entry> = if terms.is_empty() {
-        all.clone()
+        all.iter().filter(|e| is_pseudo(&e.name) == (listing == Listing::PseudoInertia)).cloned().collect()
     } else {
         let mut v = Vec::new();
         for t in terms {
+            if let Some(rest) = t.strip_prefix('J') {
+                let (link, entry) = rest.split_once('_').map_or((rest, None), |(l, e)| (l, Some(e)));
+                let link = link.parse::<usize>().ok().filter(|l| (1..=bodies).contains(l));
+                let entry = match entry.map(|e| e.as_bytes()) {
+                    None => Some(None),
+                    Some(&[r, c]) if (b'1'..=b'4').contains(&r) && (b'1'..=b'4').contains(&c) => {
+                        Some(Some((r.min(c) - b'0', r.max(c) - b'0')))
+                    }
+                    Some(_) => None,
+                };
+                let (Some(link), Some(entry)) = (link, entry) else {
+                    return Err(format!(
+                        "unknown term `{t}`: a link's pseudo-inertia is J<i> (links 1 to {bodies}), one entry J<i>_<rc> with r, c from 1 to 4"
+                    ));
+                };
+                let prefix = format!("J{link}_");
+                v.extend(
+                    all.iter()
+                        .filter(|e| match entry {
+                            None => e.name.starts_with(&prefix),
+                            Some((r, c)) => e.name == format!("{prefix}{r}{c}"),
+                        })
+                        .cloned(),
+                );
+                continue;
+            }
             let Some((kind, ix)) = parse_term(t, n) else {
                 let sep = if n >= 10 { "_" } else { "" };
                 return Err(format!(
-                    "unknown term `{t}`: terms are d<i>{sep}<j>, c<k>{sep}<i>{sep}<j> (or c_<k>{sep}<i>{sep}<j>), C<k>{sep}<j>, h<i>, G<i>, b<i>, tau<i>, K, P and (with motors) V<i>, with indices from 1 to {n}"
+                    "unknown term `{t}`: terms are d<i>{sep}<j>, c<k>{sep}<i>{sep}<j> (or c_<k>{sep}<i>{sep}<j>), C<k>{sep}<j>, h<i>, G<i>, b<i>, tau<i>, K, P and (with motors) V<i>, with indices from 1 to {n}, and a link's pseudo-inertia J<i>"
                 ));
             };
             // The entry under its canonical name: symmetric indices sorted.
@@ -567,11 +631,18 @@ pub fn render(model: &mut Model, terms: &[String], format: Format, precision: us
         out += &format!("{name} = {}\n", style.node(g, id, &names));
         names[id.index()] = Some(name);
     }
+    // In LaTeX, a link's whole pseudo-inertia is one matrix, in the lecture's layout.
+    let mut matrices: std::collections::BTreeMap<String, [[String; 4]; 4]> = std::collections::BTreeMap::new();
     for (e, body) in selected.iter().zip(&bodies) {
         let lhs = match format {
             Format::Text => e.name.clone(),
             Format::Latex => e.latex.clone(),
         };
+        let pseudo_entry = (format == Format::Latex && is_pseudo(&e.name)).then(|| {
+            let (link, rc) = e.name[1..].split_once('_').expect("J<i>_<rc>");
+            let rc = rc.as_bytes();
+            (link.to_string(), usize::from(rc[0] - b'1'), usize::from(rc[1] - b'1'))
+        });
         let rhs = match (&e.body, body) {
             (_, Some(p)) => style.poly(p),
             (&Body::Expr(id), None) => style.operand(g, id, &names),
@@ -587,6 +658,19 @@ pub fn render(model: &mut Model, terms: &[String], format: Format, precision: us
                 style.sum(terms)
             }
         };
+        if let Some((link, r, c)) = pseudo_entry {
+            let m = matrices.entry(link.clone()).or_default();
+            (m[r][c], m[c][r]) = (rhs.clone(), rhs.clone());
+            // The last entry of a whole matrix (4, 4) prints it.
+            let whole = selected.iter().filter(|x| x.name.starts_with(&format!("J{link}_"))).count() == 10;
+            if whole && (r, c) == (3, 3) {
+                let rows: Vec<String> = m.iter().map(|row| row.join(" & ")).collect();
+                out += &format!("J_{{{link}}} = \\begin{{bmatrix}} {} \\end{{bmatrix}}\n", rows.join(" \\\\ "));
+            } else if !whole {
+                out += &format!("{lhs} = {rhs}\n");
+            }
+            continue;
+        }
         out += &format!("{lhs} = {rhs}\n");
     }
     Ok(out)

@@ -111,6 +111,9 @@ struct Input {
     links: Vec<SMat>,
     /// The pseudo-inertia of each link in its frame `F_k`.
     pseudo: Vec<SSym>,
+    /// The pseudo-inertia of each link in its own link frame (the DH frame i, a URDF child
+    /// link's frame), `J = ∫ r r^T dm`: the lecture's J_i, for printing.
+    link_pseudo: Vec<SSym>,
     /// Each link's first moment in `F_k`, homogeneous: `m [c, 1]` for its centre of mass c
     /// (the last column of its pseudo-inertia).
     moment: Vec<[Id; 4]>,
@@ -340,6 +343,10 @@ fn numeric_input(g: &mut Graph, robot: &Robot) -> Input {
             SSym::constant(g, &inertia::transform_pseudo_inertia(&j.after, &p))
         })
         .collect();
+    let link_pseudo = joints
+        .iter()
+        .map(|j| SSym::constant(g, &pseudo_inertia(j.inertial.mass, &j.inertial.com, &j.inertial.inertia)))
+        .collect();
     let moment = joints
         .iter()
         .map(|j| {
@@ -367,6 +374,7 @@ fn numeric_input(g: &mut Graph, robot: &Robot) -> Input {
         coupling: robot.coupling(),
         links,
         pseudo,
+        link_pseudo,
         moment,
         rotor: joints.iter().map(|j| g.constant(j.actuator.reflected_inertia())).collect(),
         viscous: joints.iter().map(|j| g.constant(j.viscous())).collect(),
@@ -438,6 +446,13 @@ impl Model {
     /// of the file's parameters, when every joint has a DC motor; None in a numeric model.
     pub fn voltage_coefficients(&self) -> Option<&[[Id; 2]]> {
         self.input.voltage.as_deref()
+    }
+
+    /// Each link's pseudo-inertia `J_i = ∫ r r^T dm` in its own link frame (the DH frame i, a
+    /// URDF child link's frame), `[row][col]`: numbers, or in a symbolic model expressions of
+    /// the file's parameters. Indexed by body (a mimic joint's link included).
+    pub fn pseudo_inertias(&self) -> Vec<[[Id; 4]; 4]> {
+        self.input.link_pseudo.iter().map(|j| j.0).collect()
     }
 
     /// Which joint each joint hangs from.

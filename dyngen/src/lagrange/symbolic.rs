@@ -136,6 +136,7 @@ pub fn input(g: &mut Graph, robot: &Robot, params: &[Id]) -> Option<Input> {
         })
         .collect();
     let mut pseudo = Vec::with_capacity(n);
+    let mut link_pseudo = Vec::with_capacity(n);
     let mut moment = Vec::with_capacity(n);
     let (mut rotor, mut viscous, mut coulomb) = (Vec::new(), Vec::new(), Vec::new());
     for (k, s) in sym.iter().enumerate() {
@@ -144,6 +145,7 @@ pub fn input(g: &mut Graph, robot: &Robot, params: &[Id]) -> Option<Input> {
         let inertia = s.inertia.clone().map(|row| row.map(|e| lower(g, &e, params)));
         let own = pseudo_inertia(g, m, &c, &inertia);
         pseudo.push(kinematics::congruence(g, &afters[k], &own));
+        link_pseudo.push(own);
         let one = g.one();
         let com = kinematics::mul_vec(g, &afters[k], &[c[0], c[1], c[2], one]);
         moment.push(com.map(|v| g.mul(m, v)));
@@ -177,6 +179,7 @@ pub fn input(g: &mut Graph, robot: &Robot, params: &[Id]) -> Option<Input> {
         coupling: robot.coupling(),
         links,
         pseudo,
+        link_pseudo,
         moment,
         rotor,
         viscous,
