@@ -122,6 +122,9 @@ macro_rules! check_lanes {
             $crate::lanes_agree!($m, checked, forward_dynamics(q, qd, tau));
             $crate::lanes_agree!($m, checked, kinetic_energy(q, qd));
             $crate::lanes_agree!($m, checked, potential_energy(q));
+            let w: [[$real; 6]; L] = ::std::array::from_fn(|_| ::std::array::from_fn(|_| rng.uniform(-10.0, 10.0) as $real));
+            $crate::lanes_agree!($m, checked, inverse_dynamics_external(q, qd, qdd, w));
+            $crate::lanes_agree!($m, checked, forward_dynamics_external(q, qd, tau, w));
             $crate::lanes_agree!($m, checked, end_effector_pose(q));
             $crate::lanes_agree!($m, checked, jacobian(q));
             $crate::lanes_agree!($m, checked, rk4_step(q, qd, tau; dt));

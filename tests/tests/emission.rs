@@ -263,7 +263,9 @@ fn identification_can_be_left_out() {
         let def = format!("pub fn {}(", item.name);
         let identification = matches!(item.needs, dyngen::emit::outputs::Needs::Identification);
         if item.needs == dyngen::emit::outputs::Needs::Frames {
-            assert!(!full.contains(&def), "a chain has no {}", item.name);
+            // A tree's own functions; the external-wrench ones have a chain's twin (tip wrench).
+            let twin = dyngen::emit::OUTPUTS.iter().any(|o| o.name == item.name && o.needs != item.needs);
+            assert!(twin || !full.contains(&def), "a chain has no {}", item.name);
             continue;
         }
         assert!(full.contains(&def), "{} is in the full module", item.name);

@@ -107,6 +107,20 @@ macro_rules! against_pinocchio {
                     mat("daba_dv").iter().enumerate().map(|(k, x)| x - minv[k] * fv[k % N]).collect();
                 assert!(rel_err(&flat(&aqd), &theirs, FLOOR) < DERIVATIVE_TOL, "dqdd/dqd at {q:?}");
                 assert!(rel_err(&flat(&atau), &minv, FLOOR) < DERIVATIVE_TOL, "dqdd/dtau at {q:?}");
+                // An external wrench on the tip: Pinocchio's rnea and aba with fext.
+                let w: [f64; 6] = vec(&s["wrench"]).try_into().unwrap();
+                let tau: Vec<f64> =
+                    $m::inverse_dynamics_external(&q, &v, &a, &w).iter().zip(&b).map(|(t, b)| t - b).collect();
+                assert!(rel_err(&tau, &vec(&s["tau_fext"]), FLOOR) < TOL, "tau with fext at {q:?}");
+                let qdd = $m::forward_dynamics_external(&q, &v, &with_b, &w);
+                assert!(rel_err(&qdd, &vec(&s["aba_fext"]), FLOOR) < TOL, "qdd with fext at {q:?}");
+                // And tau - J^T w from the module's own Jacobian; with w = 0 the plain functions.
+                let jac = $m::jacobian(&q);
+                let plain = $m::inverse_dynamics(&q, &v, &a);
+                let by_jacobian: Vec<f64> =
+                    (0..N).map(|j| plain[j] - (0..6).map(|r| jac[r][j] * w[r]).sum::<f64>()).collect();
+                assert!(rel_err(&$m::inverse_dynamics_external(&q, &v, &a, &w), &by_jacobian, FLOOR) < TOL);
+                assert_eq!($m::inverse_dynamics_external(&q, &v, &a, &[0.0; 6]), plain);
             }
         }
     };

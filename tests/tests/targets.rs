@@ -19,7 +19,7 @@ fn table(identification: bool, motors: bool) -> BTreeSet<&'static str> {
             Needs::Always => true,
             Needs::Identification => identification,
             Needs::Motors => motors,
-            Needs::Derivatives | Needs::Chain => true,
+            Needs::Derivatives | Needs::Chain | Needs::Tip => true,
             Needs::Frames => false,
         })
         .map(|o| o.name)

@@ -222,8 +222,9 @@ fn numbers(v: &serde_json::Value) -> Vec<f64> {
 /// Pinocchio 4.1 on the same trees (`tests/fixtures/make_pinocchio_trees.py`): the joint order
 /// and parents, M, g, C qd, tau, qdd (ABA), K, P, the regressor's body columns, dtau/dx, dqdd/dx
 /// and M^-1, the leaves' frame poses and LOCAL_WORLD_ALIGNED Jacobians, to 1e-10 relative (the
-/// derivatives 1e-9, as for chains). Pinocchio has no
-/// friction: ours is compared less b(qd), as in tests/tests/pinocchio.rs.
+/// derivatives 1e-9, as for chains), and on the trees without mimic joints tau and qdd under an
+/// external wrench on every frame (`rnea`/`aba` with `fext`). Pinocchio has no friction: ours
+/// is compared less b(qd), as in tests/tests/pinocchio.rs.
 macro_rules! against_pinocchio {
     ($test:ident, $m:ident, $file:expr) => {
         #[test]
@@ -251,6 +252,7 @@ macro_rules! against_pinocchio {
             });
             // Ten regressor columns per body: mimic joints are bodies too.
             let bodies = $m::NPARAMS / 14;
+            let mut checked_wrenches = 0;
             for s in states {
                 let (q, v, a) = (arr(&s["q"]), arr(&s["v"]), arr(&s["a"]));
                 close(&flat(&$m::mass_matrix(&q)), "M", s, TOL);
@@ -288,6 +290,21 @@ macro_rules! against_pinocchio {
                 close(&poses, "frame_poses", s, TOL);
                 let jacobians: Vec<f64> = $m::frame_jacobians(&q).iter().flatten().flatten().copied().collect();
                 close(&jacobians, "frame_jacobians", s, TOL);
+                // An external wrench on every frame: Pinocchio's rnea and aba with fext (the
+                // trees without mimic joints).
+                if !s["wrenches"].is_null() {
+                    let rows: Vec<[f64; 6]> =
+                        s["wrenches"].as_array().unwrap().iter().map(|w| numbers(w).try_into().unwrap()).collect();
+                    let w: [[f64; 6]; $m::NFRAMES] = rows.try_into().unwrap();
+                    let tau: Vec<f64> =
+                        $m::inverse_dynamics_external(&q, &v, &a, &w).iter().zip(&b).map(|(t, b)| t - b).collect();
+                    close(&tau, "tau_fext", s, TOL);
+                    close(&$m::forward_dynamics_external(&q, &v, &with_b, &w), "aba_fext", s, TOL);
+                    checked_wrenches += 1;
+                }
+            }
+            if !$file.contains("panda") && !$file.contains("baxter") {
+                assert_eq!(checked_wrenches, states.len(), "external wrenches on every state");
             }
             let frames: Vec<&str> = robot["frames"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
             assert_eq!(frames, $m::FRAMES.to_vec(), "the leaves' links, in joint order");

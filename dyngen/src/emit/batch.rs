@@ -190,7 +190,7 @@ fn wrapper(f: &Function, public: &TypeNames) -> TokenStream {
         match a.ty() {
             ArgType::Scalar => quote!(V(#n)),
             ArgType::Array(_) => quote!(&#n.map(V)),
-            ArgType::Matrix3 => quote!(&#n.map(|row| row.map(V))),
+            ArgType::Matrix(..) => quote!(&#n.map(|row| row.map(V))),
         }
     });
     let value = unlift(o.shape, quote!(lanes::#name(#(#args),*)));

@@ -53,6 +53,7 @@ pub fn present(model: &Model, options: &Options) -> Vec<&'static Output> {
             Needs::Derivatives => options.derivatives,
             Needs::Chain => chain,
             Needs::Frames => frames,
+            Needs::Tip => chain && !frames,
         })
         .collect()
 }

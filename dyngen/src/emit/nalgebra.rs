@@ -51,7 +51,12 @@ pub fn items(outputs: &[&Output], types: &TypeNames) -> TokenStream {
                     let d = types.dim(d);
                     quote!(#n: &::nalgebra::SVector<#r, #d>)
                 }
-                ArgType::Matrix3 => quote!(#n: &::nalgebra::Matrix3<#r>),
+                ArgType::Matrix(Dim::Fixed(3), Dim::Fixed(3)) => quote!(#n: &::nalgebra::Matrix3<#r>),
+                // Other matrices (the wrenches, one row per frame) stay arrays.
+                ArgType::Matrix(rows, cols) => {
+                    let (rows, cols) = (types.dim(rows), types.dim(cols));
+                    quote!(#n: &[[#r; #cols]; #rows])
+                }
             }
         });
         let call_args = o.args.iter().map(|a| {
@@ -59,7 +64,10 @@ pub fn items(outputs: &[&Output], types: &TypeNames) -> TokenStream {
             match a.ty() {
                 ArgType::Scalar => quote!(#n),
                 ArgType::Array(_) => quote!(&::core::array::from_fn(|i| #n[i])),
-                ArgType::Matrix3 => quote!(&::core::array::from_fn(|i| ::core::array::from_fn(|j| #n[(i, j)]))),
+                ArgType::Matrix(Dim::Fixed(3), Dim::Fixed(3)) => {
+                    quote!(&::core::array::from_fn(|i| ::core::array::from_fn(|j| #n[(i, j)])))
+                }
+                ArgType::Matrix(..) => quote!(#n),
             }
         });
         let (ret, value) = convert(o.shape, quote!(super::#name(#(#call_args),*)), types);

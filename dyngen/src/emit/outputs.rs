@@ -33,6 +33,11 @@ pub enum Arg {
     Com,
     /// `inertia_about_com: &[[f64; 3]; 3]`, a payload's inertia tensor about its centre of mass.
     InertiaAboutCom,
+    /// `w: &[f64; 6]`, the external wrench on the tip frame: force then torque, base axes, at
+    /// the frame's origin.
+    TipWrench,
+    /// `w: &[[f64; 6]; NFRAMES]`, the external wrench on each frame, as [`Arg::TipWrench`].
+    Wrenches,
 }
 
 /// The type of an argument.
@@ -42,8 +47,8 @@ pub enum ArgType {
     Scalar,
     /// `&[f64; n]`.
     Array(Dim),
-    /// `&[[f64; 3]; 3]`.
-    Matrix3,
+    /// `&[[f64; c]; r]`, rows outer.
+    Matrix(Dim, Dim),
 }
 
 impl Arg {
@@ -60,6 +65,7 @@ impl Arg {
             Arg::Mass => "mass",
             Arg::Com => "com",
             Arg::InertiaAboutCom => "inertia_about_com",
+            Arg::TipWrench | Arg::Wrenches => "w",
         }
     }
 
@@ -70,7 +76,9 @@ impl Arg {
             Arg::Q | Arg::Qd | Arg::Qdd | Arg::Tau | Arg::Volts => ArgType::Array(Dim::Dof),
             Arg::Dt | Arg::Mass => ArgType::Scalar,
             Arg::Com => ArgType::Array(Dim::Fixed(3)),
-            Arg::InertiaAboutCom => ArgType::Matrix3,
+            Arg::InertiaAboutCom => ArgType::Matrix(Dim::Fixed(3), Dim::Fixed(3)),
+            Arg::TipWrench => ArgType::Array(Dim::Fixed(6)),
+            Arg::Wrenches => ArgType::Matrix(Dim::Frames, Dim::Fixed(6)),
         }
     }
 }
@@ -246,6 +254,9 @@ pub enum Needs {
     Chain,
     /// When the robot names frames (a tree's leaves).
     Frames,
+    /// When the joints form one chain and the robot names no frames: the tip is then the one
+    /// frame external wrenches act on.
+    Tip,
 }
 
 /// One emitted function.
@@ -388,6 +399,48 @@ pub const OUTPUTS: &[Output] = &[
             vec![form(trace, m.forward_dynamics()), form(recursive, m.forward_dynamics_crba())]
         }),
         needs: Needs::Always,
+        model: Which::Baked,
+    },
+    Output {
+        name: "inverse_dynamics_external",
+        doc: "tau = D(q) qdd + C(q, qd) qd + G(q) + b(qd) - J(q)^T w: the torques that produce `qdd` while the environment applies the wrench `w` = [force, torque] on the tip frame, in base-frame axes at its origin (Pinocchio's `rnea` with `fext`). With `w` = 0 it is [`inverse_dynamics`].",
+        args: &[Arg::Q, Arg::Qd, Arg::Qdd, Arg::TipWrench],
+        shape: VECTOR,
+        body: Body::Graph(|m| vec![form("newton-euler", m.inverse_dynamics_external())]),
+        needs: Needs::Tip,
+        model: Which::Baked,
+    },
+    Output {
+        name: "inverse_dynamics_external",
+        doc: "tau = D(q) qdd + C(q, qd) qd + G(q) + b(qd) - sum_i J_i(q)^T w_i: the torques that produce `qdd` while the environment applies the wrench `w[i]` = [force, torque] on frame `FRAMES[i]`, in base-frame axes at its origin (Pinocchio's `rnea` with `fext`). With `w` = 0 it is [`inverse_dynamics`].",
+        args: &[Arg::Q, Arg::Qd, Arg::Qdd, Arg::Wrenches],
+        shape: VECTOR,
+        body: Body::Graph(|m| vec![form("newton-euler", m.inverse_dynamics_external())]),
+        needs: Needs::Frames,
+        model: Which::Baked,
+    },
+    Output {
+        name: "forward_dynamics_external",
+        doc: "qdd under the torques `tau` and the wrench `w` on the tip frame (as [`inverse_dynamics_external`]): [`forward_dynamics`] at tau + J(q)^T w.",
+        args: &[Arg::Q, Arg::Qd, Arg::Tau, Arg::TipWrench],
+        shape: VECTOR,
+        body: Body::Graph(|m| {
+            let [trace, recursive] = factored(m);
+            vec![form(trace, m.forward_dynamics_external()), form(recursive, m.forward_dynamics_external_crba())]
+        }),
+        needs: Needs::Tip,
+        model: Which::Baked,
+    },
+    Output {
+        name: "forward_dynamics_external",
+        doc: "qdd under the torques `tau` and the wrenches `w` on the frames (as [`inverse_dynamics_external`]): [`forward_dynamics`] at tau + sum_i J_i(q)^T w_i.",
+        args: &[Arg::Q, Arg::Qd, Arg::Tau, Arg::Wrenches],
+        shape: VECTOR,
+        body: Body::Graph(|m| {
+            let [trace, recursive] = factored(m);
+            vec![form(trace, m.forward_dynamics_external()), form(recursive, m.forward_dynamics_external_crba())]
+        }),
+        needs: Needs::Frames,
         model: Which::Baked,
     },
     Output {
@@ -697,7 +750,10 @@ pub fn arg_type(a: Arg, n: &TypeNames) -> TokenStream {
             let d = n.dim(d);
             quote!(&[#r; #d])
         }
-        ArgType::Matrix3 => quote!(&[[#r; 3]; 3]),
+        ArgType::Matrix(rows, cols) => {
+            let (rows, cols) = (n.dim(rows), n.dim(cols));
+            quote!(&[[#r; #cols]; #rows])
+        }
     }
 }
 
@@ -742,7 +798,7 @@ impl Output {
             .map(|a| match a.ty() {
                 ArgType::Scalar => format!("{}: f64", a.name()),
                 ArgType::Array(d) => format!("{}: &[f64; {}]", a.name(), dim_text(d)),
-                ArgType::Matrix3 => format!("{}: &[[f64; 3]; 3]", a.name()),
+                ArgType::Matrix(r, c) => format!("{}: &[[f64; {}]; {}]", a.name(), dim_text(c), dim_text(r)),
             })
             .collect();
         format!("pub fn {}({}) -> {};", self.name, params.join(", "), type_text(self.shape))

@@ -19,6 +19,8 @@ pub struct Schedule {
     pub reads: [u64; 4],
     /// Whether any standard parameter `p[k]` is read.
     pub reads_params: bool,
+    /// Whether any external wrench `w` is read.
+    pub reads_wrenches: bool,
     /// Longest chain of operations from the inputs to each node, indexed by node id: about the
     /// latency of the batched sine and cosine for those atoms, one more per operation above.
     pub latency: Vec<u32>,
@@ -56,6 +58,7 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
     let mut atoms = Vec::new();
     let mut reads = [0u64; 4];
     let mut reads_params = false;
+    let mut reads_wrenches = false;
     for &id in &order {
         match g.node(id) {
             Node::Const(_) => {}
@@ -78,6 +81,7 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
                 Var::Tau(j) => reads[3] |= 1 << j,
                 // Read by the runtime-parameter functions only.
                 Var::Param(_) => reads_params = true,
+                Var::Wrench(..) => reads_wrenches = true,
             },
             node => {
                 latency[id.index()] = 1 + children(node).map(|c| latency[c.index()]).max().unwrap_or(0);
@@ -95,7 +99,7 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
         }
     }
     atoms.sort_unstable();
-    Schedule { bound, is_bound, atoms, reads, reads_params, latency }
+    Schedule { bound, is_bound, atoms, reads, reads_params, reads_wrenches, latency }
 }
 
 /// An estimate of the operations the code for `roots` takes, from the graph alone: one per

@@ -16,8 +16,8 @@ pub struct Body {
     pub results: Vec<TokenStream>,
     /// Operation counts.
     pub ops: Ops,
-    /// Which of q, qd, qdd, tau and p the body reads.
-    reads: [bool; 5],
+    /// Which of q, qd, qdd, tau, p and w the body reads.
+    reads: [bool; 6],
 }
 
 impl Body {
@@ -29,6 +29,7 @@ impl Body {
             Arg::Qdd => self.reads[2],
             Arg::Tau => self.reads[3],
             Arg::P => self.reads[4],
+            Arg::TipWrench | Arg::Wrenches => self.reads[5],
             Arg::Volts | Arg::Dt | Arg::Mass | Arg::Com | Arg::InertiaAboutCom => false,
         }
     }
@@ -91,7 +92,7 @@ pub fn body(g: &Graph, roots: &[Id], scalar: Scalar) -> Body {
     let mut stmts: Vec<TokenStream> = w.prelude.take().into_iter().collect();
     stmts.extend(super::blocks::nest(std::mem::take(&mut w.stmts), &results));
     let [q, qd, qdd, tau] = w.plan.reads.map(|m| m != 0);
-    let reads = [q, qd, qdd, tau, w.plan.reads_params];
+    let reads = [q, qd, qdd, tau, w.plan.reads_params, w.plan.reads_wrenches];
     Body { stmts, results, ops: w.ops, reads }
 }
 
@@ -488,6 +489,15 @@ fn var(v: Var) -> TokenStream {
         Var::Param(k) => {
             let idx = Literal::usize_unsuffixed(k as usize);
             return quote!(p[#idx]);
+        }
+        // An external wrench's component: `w[k]` at the tip, `w[f][k]` on frame f.
+        Var::Wrench(f, k) => {
+            let k = Literal::usize_unsuffixed(usize::from(k));
+            if f == crate::sym::TIP {
+                return quote!(w[#k]);
+            }
+            let f = Literal::usize_unsuffixed(usize::from(f));
+            return quote!(w[#f][#k]);
         }
     };
     let name = format_ident!("{}", param.name());

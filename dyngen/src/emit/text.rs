@@ -303,6 +303,11 @@ impl Style {
                 let name = self.params.get(k as usize).cloned().unwrap_or_else(|| format!("p{k}"));
                 if text { name } else { latex_name(&name) }
             }
+            // w3 for the tip wrench's third component; w2_3 for frame 2's.
+            Atom::Wrench(f, k) => {
+                let name = if f == crate::sym::TIP { format!("w{}", k + 1) } else { format!("w{}_{}", f + 1, k + 1) };
+                if text { name } else { format!("w_{{{}}}", &name[1..].replace('_', ",")) }
+            }
             Atom::AbsParam(k) => {
                 let name = self.params.get(k as usize).cloned().unwrap_or_else(|| format!("p{k}"));
                 if text { format!("abs({name})") } else { format!("\\left|{}\\right|", latex_name(&name)) }
@@ -742,6 +747,7 @@ impl Style {
                 Var::Sin(j) => Atom::Sin(1 << j),
                 Var::Cos(j) => Atom::Cos(1 << j),
                 Var::Param(k) => Atom::Param(k),
+                Var::Wrench(f, k) => Atom::Wrench(f, k),
             }),
             Node::Add(terms, k) => {
                 let mut parts: Vec<(bool, String)> = terms

@@ -585,6 +585,24 @@ impl Model {
         })
     }
 
+    /// `roots` with each torque `tau_j` replaced by `tau_j + extra_j`.
+    fn shifted_torques(&mut self, roots: &[Id], extra: &[Id]) -> Vec<Id> {
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            let shifted: Vec<Id> = extra
+                .iter()
+                .enumerate()
+                .map(|(j, &e)| {
+                    let tau = g.var(Var::Tau(j as u8));
+                    g.add(tau, e)
+                })
+                .collect();
+            g.substitute(roots, |v| match v {
+                Var::Tau(j) => Some(shifted[usize::from(j)]),
+                _ => None,
+            })
+        })
+    }
+
     /// A Newton-Euler pass (no rotor inertia, no friction) for the given velocity and
     /// acceleration expressions, with gravity or without.
     fn rnea(&mut self, f: &Frames, gravity: Option<[Id; 3]>, qd: &[Id], qdd: &[Id]) -> Vec<Id> {
@@ -705,6 +723,60 @@ stages! {
                 .collect()
         });
         each.into_iter().map(|j| m.project_columns(j)).collect()
+    };
+
+    /// The joint torques of the external wrenches, `sum_i J_i^T w_i`: each named frame's
+    /// geometric Jacobian (base axes, at its origin) against its wrench `Var::Wrench(i, ..)`,
+    /// force then torque; on a chain without named frames, the tip's (`Var::Wrench(TIP, ..)`).
+    /// The power of the wrench, `f . v + n . w`, is `tau . qd` of these torques.
+    external_torques -> Vec<Id>,
+    |m| {
+        let jacobians: Vec<(u8, Matrix)> = if m.description.frame_names.is_empty() {
+            vec![(crate::sym::TIP, m.jacobian_recursive())]
+        } else {
+            let each = m.frame_jacobians_recursive();
+            each.into_iter().enumerate().map(|(f, j)| (u8::try_from(f).expect("at most 254 frames"), j)).collect()
+        };
+        let dof = m.dof;
+        m.graph.in_mode(Mode::RECURSIVE, |g| {
+            (0..dof)
+                .map(|j| {
+                    let mut terms = Vec::new();
+                    for (f, jac) in &jacobians {
+                        for (r, row) in jac.iter().enumerate() {
+                            if row[j] != g.zero() {
+                                let w = g.var(Var::Wrench(*f, r as u8));
+                                terms.push(g.mul(row[j], w));
+                            }
+                        }
+                    }
+                    g.sum(terms)
+                })
+                .collect()
+        })
+    };
+
+    /// `tau - sum_i J_i^T w_i`: the torques that produce `qdd` while the environment applies
+    /// the wrenches ([`Model::external_torques`]).
+    inverse_dynamics_external -> Vec<Id>,
+    |m| {
+        let (tau, ext) = (m.inverse_dynamics(), m.external_torques());
+        m.graph.in_mode(Mode::RECURSIVE, |g| tau.iter().zip(&ext).map(|(&t, &e)| g.linear([(t, 1.0), (e, -1.0)], 0.0)).collect())
+    };
+
+    /// The forward dynamics under the torques and the external wrenches: `forward_dynamics` at
+    /// `tau + sum_i J_i^T w_i`, from the LDL^T form.
+    forward_dynamics_external -> Vec<Id>,
+    |m| {
+        let (a, ext) = (m.forward_dynamics(), m.external_torques());
+        m.shifted_torques(&a, &ext)
+    };
+
+    /// The same from the CRBA form.
+    forward_dynamics_external_crba -> Vec<Id>,
+    |m| {
+        let (a, ext) = (m.forward_dynamics_crba(), m.external_torques());
+        m.shifted_torques(&a, &ext)
     };
 
     /// D(q), full and symmetric, with `N^2 J_m` on the diagonal.

@@ -15,6 +15,8 @@ pub struct Env<'a> {
     pub tau: &'a [f64],
     /// Parameter values, for a symbolic model.
     pub params: &'a [f64],
+    /// External wrenches, six per frame (force then torque), the tip's alone on a chain.
+    pub wrenches: &'a [f64],
 }
 
 impl<'a> Env<'a> {
@@ -50,6 +52,11 @@ impl Evaluator {
                     Var::Qdd(j) => get(env.qdd, j),
                     Var::Tau(j) => get(env.tau, j),
                     Var::Param(k) => env.params.get(k as usize).copied().unwrap_or(0.0),
+                    Var::Wrench(f, k) => {
+                        let at =
+                            if f == crate::sym::TIP { usize::from(k) } else { 6 * usize::from(f) + usize::from(k) };
+                        env.wrenches.get(at).copied().unwrap_or(0.0)
+                    }
                     Var::Sin(j) => (get(env.q, j) + graph.angle_offset(j)).sin(),
                     Var::Cos(j) => (get(env.q, j) + graph.angle_offset(j)).cos(),
                 },

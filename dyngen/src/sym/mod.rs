@@ -72,7 +72,13 @@ pub enum Var {
     /// A parameter of the model (a named value of the robot file, in a symbolic model): a
     /// constant that stays a symbol.
     Param(u16),
+    /// Component k (force, then torque) of the external wrench on frame f, `Wrench(f, k)`; the
+    /// tip's on a chain without named frames is `Wrench(TIP, k)`.
+    Wrench(u8, u8),
 }
+
+/// The frame index of the tip's external wrench ([`Var::Wrench`]).
+pub const TIP: u8 = u8::MAX;
 
 /// One canonical node.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]

@@ -34,6 +34,8 @@ pub enum Atom {
     Forward(u8),
     /// `[qd_j < 0]`.
     Backward(u8),
+    /// An external wrench's component ([`Var::Wrench`]).
+    Wrench(u8, u8),
 }
 
 /// A monomial: atoms with powers, sorted.
@@ -209,6 +211,7 @@ pub fn expand(g: &Graph, roots: &[Id], cap: usize) -> Vec<Option<Poly>> {
                 Var::Qdd(j) => Atom::Qdd(j),
                 Var::Tau(j) => Atom::Tau(j),
                 Var::Param(k) => Atom::Param(k),
+                Var::Wrench(f, k) => Atom::Wrench(f, k),
             })),
             Node::Add(terms, k) => {
                 let parts: Option<Vec<(Poly, f64)>> =
