@@ -772,6 +772,59 @@ fn pseudo_inertias_are_the_standard_parameters() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("links 1 to 6"));
 }
 
+/// `--newton-euler` prints the lectures' recursion line by line (ω, ω̇, v̇, v̇_c, F, N outward,
+/// f, n inward, then τ): parsed back and evaluated at random states, its torques are the
+/// model's `inverse_dynamics` on every robot, in numbers and (for the DH files with
+/// parameters) in symbols; its LaTeX is well formed; a robot with mimic joints is refused.
+#[test]
+fn newton_euler_recursion_prints_and_evaluates_to_the_torques() {
+    let symbolic = ["robots/pendulum.toml", "robots/planar2.toml", "tests/robots/offsets.toml"];
+    let cases =
+        ROBOTS.iter().map(|(f, c, m)| (*f, *c, *m, false)).chain(symbolic.iter().map(|f| (*f, &[][..], "", true)));
+    for (file, chain, macro_args, in_symbols) in cases {
+        let mut extra = vec!["--newton-euler", "--precision", "17"];
+        if in_symbols {
+            extra.push("--symbolic");
+        }
+        let text = run("equations", file, chain, &extra);
+        let robot = load(file, macro_args);
+        let params: Vec<(String, f64)> = robot.parameters.iter().map(|p| (p.name.clone(), p.value)).collect();
+        let mut model = dyngen::Model::new(&robot);
+        let n = model.dof;
+        let tau = model.inverse_dynamics();
+        let ev = dyngen::sym::Evaluator::new(&model.graph, &tau);
+        for name in ["w1x", "wd1z", "vd1y", "vdc1x", "F1x", "N1z", "f1x", "n1z", "tau1", "vd0z"] {
+            assert!(text.lines().any(|l| l.starts_with(&format!("{name} = "))), "{file}: no {name}");
+        }
+        let mut seed = 41u64;
+        let mut rnd = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((seed >> 11) as f64 / (1u64 << 53) as f64) * 4.0 - 2.0
+        };
+        for _ in 0..5 {
+            let q: Vec<f64> = (0..n).map(|_| rnd()).collect();
+            let qd: Vec<f64> = (0..n).map(|_| rnd()).collect();
+            let qdd: Vec<f64> = (0..n).map(|_| rnd()).collect();
+            let printed = evaluate_with(&text, &q, &qd, &qdd, &params);
+            let want = ev.eval(&model.graph, &dyngen::sym::Env { q: &q, qd: &qd, qdd: &qdd, ..Default::default() });
+            let scale = want.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+            for (i, w) in want.iter().enumerate() {
+                let got = printed[&format!("tau{}", i + 1)];
+                assert!((got - w).abs() <= 1e-10 * scale, "{file}: tau{} printed {got}, model {w}", i + 1);
+            }
+        }
+    }
+    let latex = run("equations", "robots/puma560.toml", &[], &["--newton-euler", "--format", "latex"]);
+    for line in latex.lines() {
+        assert_eq!(line.matches('{').count(), line.matches('}').count(), "{line}");
+        assert!(!line.contains('*'), "{line}");
+    }
+    assert!(latex.contains("\\dot{v}_{c3,x} = ") && latex.contains("\\omega_{2,z} = "), "{latex}");
+    let out = dyngen().args(["equations", "robots/panda.urdf", "--newton-euler"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2), "the Panda's whole tree has a mimic finger");
+    assert!(String::from_utf8_lossy(&out.stderr).contains("<mimic>"));
+}
+
 /// The chain's lengths as `dyngen params` names them in coefficients: `a2`, `d3` of a DH
 /// table, `x4`, `y4`, `z4` for the origin of a URDF joint, or the file's own parameter where a
 /// DH entry is written as one.

@@ -122,6 +122,10 @@ enum Command {
         /// the equations of motion; `--term J2` prints one link's.
         #[arg(long, conflicts_with = "term")]
         pseudo_inertia: bool,
+        /// Print the recursive Newton-Euler algorithm instead, as the lectures write it: the
+        /// outward pass (w, wd, vd, vdc, F, N of each body), the inward pass (f, n), then tau.
+        #[arg(long, conflicts_with_all = ["term", "pseudo_inertia"])]
+        newton_euler: bool,
         #[command(flatten)]
         chain: Chain,
     },
@@ -292,7 +296,7 @@ fn run(command: Command) -> Result<String, Failure> {
             let text = dyngen::generate_file(&robot, &options).map_err(Failure::Invalid)?;
             write_out(output.as_deref(), text)
         }
-        Command::Equations { file, format, term, precision, symbolic, pseudo_inertia, chain } => {
+        Command::Equations { file, format, term, precision, symbolic, pseudo_inertia, newton_euler, chain } => {
             let (robot, _) = load(&file, &chain)?;
             let mut model = if symbolic {
                 if robot.convention.is_none() {
@@ -316,6 +320,9 @@ fn run(command: Command) -> Result<String, Failure> {
                 FormatArg::Text => Format::Text,
                 FormatArg::Latex => Format::Latex,
             };
+            if newton_euler {
+                return text::render_newton_euler(&mut model, format, precision as usize).map_err(Failure::Usage);
+            }
             let listing = if pseudo_inertia { text::Listing::PseudoInertia } else { text::Listing::Dynamics };
             text::render_listing(&mut model, &term, format, precision as usize, listing).map_err(Failure::Usage)
         }

@@ -224,6 +224,8 @@ struct Style {
     dof: usize,
     /// The parameters' names, for a symbolic model's `Atom::Param`.
     params: Vec<String>,
+    /// Their LaTeX, where it is not [`latex_name`]'s (the recursion's quantities).
+    param_latex: Vec<Option<String>>,
     /// Whether coefficients that are fractions print as fractions (a symbolic model's do).
     fractions: bool,
 }
@@ -301,7 +303,11 @@ impl Style {
         match a {
             Atom::Param(k) => {
                 let name = self.params.get(k as usize).cloned().unwrap_or_else(|| format!("p{k}"));
-                if text { name } else { latex_name(&name) }
+                match self.param_latex.get(k as usize) {
+                    Some(Some(latex)) if !text => latex.clone(),
+                    _ if text => name,
+                    _ => latex_name(&name),
+                }
             }
             // w3 for the tip wrench's third component; w2_3 for frame 2's.
             Atom::Wrench(f, k) => {
@@ -583,9 +589,76 @@ pub fn render_listing(
         precision,
         dof: model.dof,
         params: model.description.parameters.iter().map(|(n, _)| n.clone()).collect(),
+        param_latex: Vec::new(),
         fractions: model.description.symbolic,
     };
-    let g = &model.graph;
+    Ok(write(&model.graph, &selected, &all, &style))
+}
+
+/// The recursive Newton-Euler algorithm as the lectures write it (`--newton-euler`; see
+/// [`crate::lagrange::recursion`]): the base's acceleration `vd0x..`, then outward for each
+/// body k the components of ω (`w1x`), ω̇ (`wd1x`), v̇ (`vd1x`), v̇_c (`vdc1x`), F (`F1x`) and N
+/// (`N1x`), inward f (`f1x`) and n (`n1x`), and the torques `tau1 ..`. Each line is in terms of
+/// the lines before it; in LaTeX `\omega_{1,x}`, `\dot{\omega}_{1,x}`, `\dot{v}_{1,x}`,
+/// `\dot{v}_{c1,x}`, `F_{1,x}`, `N_{1,x}`, `f_{1,x}`, `n_{1,x}`, `\tau_{1}`.
+pub fn render_newton_euler(model: &mut Model, format: Format, precision: usize) -> Result<String, String> {
+    use crate::lagrange::recursion::Quantity;
+    let params: Vec<String> = model.description.parameters.iter().map(|(n, _)| n.clone()).collect();
+    let first = u16::try_from(params.len()).map_err(|_| "too many parameters".to_string())?;
+    let lines = model.newton_euler_recursion(first)?;
+    let names: Vec<(String, String)> = lines
+        .iter()
+        .map(|l| {
+            let (text, latex) = match l.quantity {
+                Quantity::AngularVelocity => ("w", "\\omega"),
+                Quantity::AngularAcceleration => ("wd", "\\dot{\\omega}"),
+                Quantity::Acceleration => ("vd", "\\dot{v}"),
+                Quantity::ComAcceleration => ("vdc", "\\dot{v}_{c"),
+                Quantity::InertialForce => ("F", "F"),
+                Quantity::InertialMoment => ("N", "N"),
+                Quantity::Force => ("f", "f"),
+                Quantity::Moment => ("n", "n"),
+                Quantity::Torque => ("tau", "\\tau"),
+            };
+            let axis = l.axis.map_or(String::new(), |a| ["x", "y", "z"][a].to_string());
+            let text_name = format!("{text}{}{axis}", l.body);
+            let sub = match l.axis {
+                Some(_) => format!("{},{axis}", l.body),
+                None => l.body.to_string(),
+            };
+            // v̇_c's subscript opens inside its name: \dot{v}_{c1,x}.
+            let latex_name = if l.quantity == Quantity::ComAcceleration {
+                format!("{latex}{sub}}}")
+            } else {
+                format!("{latex}_{{{sub}}}")
+            };
+            (text_name, latex_name)
+        })
+        .collect();
+    let entries: Vec<Entry> = lines
+        .iter()
+        .zip(&names)
+        .map(|(l, (text, latex))| Entry { name: text.clone(), latex: latex.clone(), body: Body::Expr(l.value) })
+        .collect();
+    let mut all_params = params.clone();
+    all_params.extend(names.iter().map(|(t, _)| t.clone()));
+    let mut param_latex: Vec<Option<String>> = vec![None; params.len()];
+    param_latex.extend(names.iter().map(|(_, l)| Some(l.clone())));
+    let style = Style {
+        format,
+        precision,
+        dof: model.dof,
+        params: all_params,
+        param_latex,
+        fractions: model.description.symbolic,
+    };
+    Ok(write(&model.graph, &entries, &entries, &style))
+}
+
+/// The listing of `selected` (abbreviations, temporaries, then one line per entry); `all`
+/// holds every entry a reference can name.
+fn write(g: &Graph, selected: &[Entry], all: &[Entry], style: &Style) -> String {
+    let format = style.format;
     let exprs: Vec<Id> =
         selected.iter().filter_map(|e| if let Body::Expr(id) = e.body { Some(id) } else { None }).collect();
     let selected: Vec<&Entry> = selected.iter().collect();
@@ -655,7 +728,7 @@ pub fn render_listing(
                 let terms = refs
                     .iter()
                     .map(|(c, name, mono)| {
-                        let mut f: Vec<String> = name.iter().map(|n| style.entry_ref(&all, n)).collect();
+                        let mut f: Vec<String> = name.iter().map(|n| style.entry_ref(all, n)).collect();
                         f.extend(mono.iter().map(|(a, p)| style.power(style.atom(*a), *p)));
                         (*c < 0.0, style.product(c.abs(), f))
                     })
@@ -678,7 +751,7 @@ pub fn render_listing(
         }
         out += &format!("{lhs} = {rhs}\n");
     }
-    Ok(out)
+    out
 }
 
 impl Style {

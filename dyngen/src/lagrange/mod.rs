@@ -21,6 +21,7 @@ mod kinematics;
 mod mass;
 mod momentum;
 mod newton_euler;
+pub mod recursion;
 pub mod regressor;
 mod regular;
 mod solve;
@@ -114,6 +115,9 @@ struct Input {
     /// The pseudo-inertia of each link in its own link frame (the DH frame i, a URDF child
     /// link's frame), `J = ∫ r r^T dm`: the lecture's J_i, for printing.
     link_pseudo: Vec<SSym>,
+    /// Each body's mass, centre of mass in `F_k` and inertia about it in `F_k`'s axes: the
+    /// Newton-Euler recursion as the lectures print it ([`recursion`]).
+    bodies: Vec<recursion::BodyInertia>,
     /// Each link's first moment in `F_k`, homogeneous: `m [c, 1]` for its centre of mass c
     /// (the last column of its pseudo-inertia).
     moment: Vec<[Id; 4]>,
@@ -347,6 +351,7 @@ fn numeric_input(g: &mut Graph, robot: &Robot) -> Input {
         .iter()
         .map(|j| SSym::constant(g, &pseudo_inertia(j.inertial.mass, &j.inertial.com, &j.inertial.inertia)))
         .collect();
+    let bodies = joints.iter().map(|j| recursion::BodyInertia::numeric(g, &j.inertial, &j.after)).collect();
     let moment = joints
         .iter()
         .map(|j| {
@@ -375,6 +380,7 @@ fn numeric_input(g: &mut Graph, robot: &Robot) -> Input {
         links,
         pseudo,
         link_pseudo,
+        bodies,
         moment,
         rotor: joints.iter().map(|j| g.constant(j.actuator.reflected_inertia())).collect(),
         viscous: joints.iter().map(|j| g.constant(j.viscous())).collect(),

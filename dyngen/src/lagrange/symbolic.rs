@@ -137,6 +137,7 @@ pub fn input(g: &mut Graph, robot: &Robot, params: &[Id]) -> Option<Input> {
         .collect();
     let mut pseudo = Vec::with_capacity(n);
     let mut link_pseudo = Vec::with_capacity(n);
+    let mut bodies = Vec::with_capacity(n);
     let mut moment = Vec::with_capacity(n);
     let (mut rotor, mut viscous, mut coulomb) = (Vec::new(), Vec::new(), Vec::new());
     for (k, s) in sym.iter().enumerate() {
@@ -149,6 +150,7 @@ pub fn input(g: &mut Graph, robot: &Robot, params: &[Id]) -> Option<Input> {
         let one = g.one();
         let com = kinematics::mul_vec(g, &afters[k], &[c[0], c[1], c[2], one]);
         moment.push(com.map(|v| g.mul(m, v)));
+        bodies.push(super::recursion::BodyInertia::in_frame(g, m, &c, &inertia, &afters[k]));
         // Reflected through the gear: N^2 J_m, N^2 B_m, |N| c, true for either sign of N.
         let ratio = lower(g, &s.gear_ratio, params);
         let (jm, bm) = (lower(g, &s.rotor_inertia, params), lower(g, &s.viscous, params));
@@ -180,6 +182,7 @@ pub fn input(g: &mut Graph, robot: &Robot, params: &[Id]) -> Option<Input> {
         links,
         pseudo,
         link_pseudo,
+        bodies,
         moment,
         rotor,
         viscous,
