@@ -137,6 +137,20 @@ pub fn friction(robot: &Robot, qd: &[f64]) -> DVector<f64> {
 /// inertia N^2 J_m qdd_i added at each joint. Each joint hangs from its `parent` (the previous
 /// joint on a chain); forces pass from every child to its parent.
 pub fn rne(robot: &Robot, q: &[f64], qd: &[f64], qdd: &[f64], terms: Terms) -> DVector<f64> {
+    rne_external(robot, q, qd, qdd, terms, &[])
+}
+
+/// [`rne`] with external wrenches: each `(body, point, [force, torque])` acts on joint `body`'s
+/// link at `point`, world coordinates and axes. The body's own force and moment requirement
+/// drops by what the environment supplies.
+pub fn rne_external(
+    robot: &Robot,
+    q: &[f64],
+    qd: &[f64],
+    qdd: &[f64],
+    terms: Terms,
+    external: &[(usize, Vector3<f64>, [f64; 6])],
+) -> DVector<f64> {
     let n = robot.dof();
     let k = kinematics(robot, q);
     let g = Vector3::from(robot.gravity);
@@ -171,6 +185,12 @@ pub fn rne(robot: &Robot, q: &[f64], qd: &[f64], qdd: &[f64], terms: Terms) -> D
     // Each body's force and moment about its reference point, the children's included.
     let mut transmitted: Vec<(Vector3<f64>, Vector3<f64>)> =
         bodies.iter().map(|(_, rc, force, torque, _)| (*force, torque + rc.cross(force))).collect();
+    for (body, point, w) in external {
+        let (f, m) = (Vector3::new(w[0], w[1], w[2]), Vector3::new(w[3], w[4], w[5]));
+        let e = bodies[*body].0;
+        transmitted[*body].0 -= f;
+        transmitted[*body].1 -= m + (point - e).cross(&f);
+    }
     let mut tau = DVector::zeros(n);
     for i in (0..n).rev() {
         let (e, _, _, _, z) = bodies[i];
@@ -222,6 +242,15 @@ pub fn coriolis(robot: &Robot, q: &[f64], qd: &[f64]) -> DVector<f64> {
 /// tau with every term.
 pub fn inverse_dynamics(robot: &Robot, q: &[f64], qd: &[f64], qdd: &[f64]) -> DVector<f64> {
     rne(robot, q, qd, qdd, Terms { gravity: true, friction: true })
+}
+
+/// tau with every term and the wrench `w` = [force, torque] (world axes) on the tip frame's
+/// origin, a chain's last link: the tip is the last link frame times the robot's tip offset.
+pub fn inverse_dynamics_tip_wrench(robot: &Robot, q: &[f64], qd: &[f64], qdd: &[f64], w: &[f64; 6]) -> DVector<f64> {
+    let last = robot.dof() - 1;
+    let tip = kinematics(robot, q).frames[last] * frame(&robot.tip);
+    let all = Terms { gravity: true, friction: true };
+    rne_external(robot, q, qd, qdd, all, &[(last, origin(&tip), *w)])
 }
 
 /// qdd = D^-1 (tau - C qd - G - b), solved with nalgebra.

@@ -50,8 +50,30 @@ macro_rules! check {
         #[test]
         fn $test() {
             dyngen_tests::check_against_reference!($m, robot($file), STATES);
+            external_wrench!($m, robot($file));
         }
     };
+}
+
+/// The external-wrench functions against the reference Newton-Euler with the wrench on the
+/// tip link (at the tip's origin, world axes): tau, and qdd back through them.
+macro_rules! external_wrench {
+    ($m:ident, $robot:expr) => {{
+        const N: usize = $m::DOF;
+        let r = $robot;
+        let mut rng = Rng::new(0xf0ce);
+        for _ in 0..20 {
+            let q: [f64; N] = rng.positions(&r).try_into().unwrap();
+            let qd: [f64; N] = rng.vec(N, -2.0, 2.0).try_into().unwrap();
+            let qdd: [f64; N] = rng.vec(N, -3.0, 3.0).try_into().unwrap();
+            let w: [f64; 6] = rng.vec(6, -10.0, 10.0).try_into().unwrap();
+            let tau = $m::inverse_dynamics_external(&q, &qd, &qdd, &w);
+            let reference = dyngen_tests::inverse_dynamics_tip_wrench(&r, &q, &qd, &qdd, &w);
+            assert!(rel_err(&tau, reference.as_slice(), FLOOR) < TOL, "tau with w: {tau:?} vs {reference}");
+            let back = $m::forward_dynamics_external(&q, &qd, &tau, &w);
+            assert!(rel_err(&back, &qdd, FLOOR) < 1e3 * TOL, "qdd back through the wrench: {back:?} vs {qdd:?}");
+        }
+    }};
 }
 
 check!(pendulum_matches_newton_euler, pendulum, "pendulum.toml");
