@@ -5,7 +5,7 @@ use quote::{format_ident, quote};
 
 use super::Options;
 use super::header;
-use super::outputs::{Dim, OUTPUTS, TypeNames, parameters, rust_type};
+use super::outputs::{Arg, Dim, OUTPUTS, TypeNames, parameters, rust_type};
 
 /// Every function of the table and the constants, with `DOF` the chain's when it is known (0
 /// otherwise; `NBASE` is 0), over the options' scalar type, and the `batch` submodule when
@@ -53,12 +53,27 @@ fn functions(real: TokenStream) -> TokenStream {
         real,
     };
     let mut tokens = TokenStream::new();
+    let mut seen = std::collections::BTreeSet::new();
     for o in OUTPUTS {
+        // A function the table has twice (the external-wrench ones, a chain's and a tree's)
+        // once, its wrench of any type: a call written for either kind of robot type-checks.
+        if !seen.insert(o.name) {
+            continue;
+        }
         let name = format_ident!("{}", o.name);
-        let params = parameters(o.args, &n, |_| true);
+        let wrench = |a: &Arg| matches!(a, Arg::TipWrench | Arg::Wrenches);
+        let plain: Vec<Arg> = o.args.iter().copied().filter(|a| !wrench(a)).collect();
+        let mut params = parameters(&plain, &n, |_| true);
+        let any_wrench = o.args.iter().any(wrench);
+        if any_wrench {
+            params.extend(quote!(, _w: W));
+        }
         let ret = rust_type(o.shape, &n);
-        let generics =
-            if o.shape.has(Dim::State) { quote!(<const N: usize, const M: usize>) } else { quote!(<const N: usize>) };
+        let generics = match (o.shape.has(Dim::State), any_wrench) {
+            (true, _) => quote!(<const N: usize, const M: usize>),
+            (false, true) => quote!(<const N: usize, W>),
+            (false, false) => quote!(<const N: usize>),
+        };
         tokens.extend(quote! {
             #[allow(clippy::all, missing_docs)]
             pub fn #name #generics(#params) -> #ret {
