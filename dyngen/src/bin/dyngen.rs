@@ -247,6 +247,7 @@ fn load(file: &Path, chain: &Chain) -> Result<(Robot, f64), Failure> {
         frames: chain.frames.clone(),
         mimic_independent: chain.mimic_independent,
         joint_friction: !chain.no_friction,
+        floating_base: false,
     };
     let t0 = Instant::now();
     let dir = file.parent().unwrap_or(Path::new("."));

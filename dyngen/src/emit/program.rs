@@ -82,6 +82,8 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
                 // Read by the runtime-parameter functions only.
                 Var::Param(_) => reads_params = true,
                 Var::Wrench(..) => reads_wrenches = true,
+                // Computed from the orientation in the function's prologue.
+                Var::Gravity(_) => {}
             },
             node => {
                 latency[id.index()] = 1 + children(node).map(|c| latency[c.index()]).max().unwrap_or(0);

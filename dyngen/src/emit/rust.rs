@@ -490,6 +490,11 @@ fn var(v: Var) -> TokenStream {
             let idx = Literal::usize_unsuffixed(k as usize);
             return quote!(p[#idx]);
         }
+        // Gravity in the base frame, bound by a floating base's prologue.
+        Var::Gravity(k) => {
+            let k = Literal::usize_unsuffixed(usize::from(k));
+            return quote!(gravity_base[#k]);
+        }
         // An external wrench's component: `w[k]` at the tip, `w[f][k]` on frame f.
         Var::Wrench(f, k) => {
             let k = Literal::usize_unsuffixed(usize::from(k));

@@ -309,6 +309,11 @@ impl Style {
                     _ => latex_name(&name),
                 }
             }
+            // gbx for gravity's x component in the base frame.
+            Atom::Gravity(k) => {
+                let axis = ["x", "y", "z"][usize::from(k)];
+                if text { format!("gb{axis}") } else { format!("g_{{b,{axis}}}") }
+            }
             // w3 for the tip wrench's third component; w2_3 for frame 2's.
             Atom::Wrench(f, k) => {
                 let name = if f == crate::sym::TIP { format!("w{}", k + 1) } else { format!("w{}_{}", f + 1, k + 1) };
@@ -821,6 +826,7 @@ impl Style {
                 Var::Cos(j) => Atom::Cos(1 << j),
                 Var::Param(k) => Atom::Param(k),
                 Var::Wrench(f, k) => Atom::Wrench(f, k),
+                Var::Gravity(k) => Atom::Gravity(k),
             }),
             Node::Add(terms, k) => {
                 let mut parts: Vec<(bool, String)> = terms

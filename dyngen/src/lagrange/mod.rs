@@ -14,6 +14,7 @@
 pub mod base;
 mod christoffel;
 mod derivatives;
+pub mod floating;
 mod frames;
 mod gravity;
 mod inertia;
@@ -131,6 +132,9 @@ struct Input {
     /// `[R / (N K_T), N K_E]` as expressions of the file's parameters: `V = R / (N K_T) tau +
     /// N K_E qd`. None otherwise (a numeric model's are [`Description::motors`]).
     voltage: Option<Vec<[Id; 2]>>,
+    /// A floating base's body, its pseudo-inertia in the base frame ([`floating`]); none for a
+    /// fixed base.
+    floating: Option<SSym>,
     /// The velocity scale of Coulomb friction's smooth form ([`Robot::smooth_coulomb`]), or
     /// none for the sign form.
     smooth_coulomb: Option<f64>,
@@ -367,7 +371,8 @@ fn numeric_input(g: &mut Graph, robot: &Robot) -> Input {
             })
         })
         .collect();
-    let tip = kinematics::constant(g, &frame_mul(&joints[n - 1].after, &robot.tip));
+    // A floating rigid body without joints has its tip on the base.
+    let tip = kinematics::constant(g, &joints.last().map_or(robot.tip, |j| frame_mul(&j.after, &robot.tip)));
     let frames = robot
         .frames
         .iter()
@@ -386,6 +391,7 @@ fn numeric_input(g: &mut Graph, robot: &Robot) -> Input {
         viscous: joints.iter().map(|j| g.constant(j.viscous())).collect(),
         coulomb: joints.iter().map(|j| j.coulomb().map(|c| g.constant(c))).collect(),
         voltage: None,
+        floating: None,
         smooth_coulomb: robot.smooth_coulomb,
         gravity: robot.gravity.map(|v| g.constant(v)),
         tip,

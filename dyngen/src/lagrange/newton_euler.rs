@@ -27,7 +27,7 @@ use crate::sym::{Graph, Id};
 /// Khalil and Kleinfinger's `U = [dw]x + [w]x[w]x`, so that `dw x v + w x (w x v) = U v`.
 /// Its six products are shared by the acceleration passed on to the next body and by the
 /// force of this one.
-fn u_matrix(g: &mut Graph, w: &V3, dw: &V3) -> [V3; 3] {
+pub(super) fn u_matrix(g: &mut Graph, w: &V3, dw: &V3) -> [V3; 3] {
     let sq: V3 = std::array::from_fn(|i| g.mul(w[i], w[i]));
     let (w01, w02, w12) = (g.mul(w[0], w[1]), g.mul(w[0], w[2]), g.mul(w[1], w[2]));
     let diag = |g: &mut Graph, a: usize, b: usize| g.linear([(sq[a], -1.0), (sq[b], -1.0)], 0.0);
@@ -63,7 +63,6 @@ pub fn motions(
     qd: &[Id],
     qdd: &[Id],
 ) -> Vec<Motion> {
-    let n = kinds.len();
     let zero = g.zero();
     // The fixed base: at rest, accelerating with -g, and U = 0.
     let base = Motion {
@@ -75,6 +74,22 @@ pub fn motions(
         },
         u: [[zero; 3]; 3],
     };
+    motions_from(g, kinds, topology, steps, &base, qd, qdd)
+}
+
+/// [`motions`] with the base moving as `base` says (a floating base's own motion, gravity
+/// folded into its acceleration).
+pub fn motions_from(
+    g: &mut Graph,
+    kinds: &[JointKind],
+    topology: &Topology,
+    steps: &[SMat],
+    base: &Motion,
+    qd: &[Id],
+    qdd: &[Id],
+) -> Vec<Motion> {
+    let n = kinds.len();
+    let base = *base;
     let mut out: Vec<Motion> = Vec::with_capacity(n);
     for k in 0..n {
         let Motion { w, dw, a, u } = topology.parent(k).map_or(base, |p| out[p]);

@@ -188,6 +188,7 @@ pub fn input(g: &mut Graph, robot: &Robot, params: &[Id]) -> Option<Input> {
         viscous,
         coulomb,
         voltage,
+        floating: None,
         smooth_coulomb: robot.smooth_coulomb,
         gravity,
         tip,

@@ -56,6 +56,9 @@ pub struct UrdfOptions {
     /// Whether the joints' `<dynamics damping friction>` enter the model (on by default):
     /// off, b(qd) has only what a TOML file's actuators add.
     pub joint_friction: bool,
+    /// Whether the base floats (Pinocchio's free flyer): a robot may then have no movable
+    /// joint at all, a single rigid body. Off by default.
+    pub floating_base: bool,
     /// The links whose frames `frame_poses` and `frame_jacobians` give, in this order, any
     /// link that moves (links welded by fixed joints included); by default a tree's leaves,
     /// and none on a chain.
@@ -72,6 +75,7 @@ impl Default for UrdfOptions {
             strict_consistency: true,
             mimic_independent: false,
             joint_friction: true,
+            floating_base: false,
             frames: None,
         }
     }
@@ -139,6 +143,11 @@ pub struct Inertial {
     /// Inertia tensor about the centre of mass, link-frame axes (tensor elements, so the
     /// off-diagonal entries are minus the products of inertia).
     pub inertia: [[f64; 3]; 3],
+}
+
+impl Inertial {
+    /// No mass at all.
+    pub const ZERO: Inertial = Inertial { mass: 0.0, com: [0.0; 3], inertia: [[0.0; 3]; 3] };
 }
 
 /// The motor and gear behind a joint, motor-side values (Robotics Toolbox convention).
@@ -356,6 +365,10 @@ pub struct Robot {
     /// `c tanh(qd / s)` for symmetric levels. From a TOML file's `smooth_coulomb = s`, or the
     /// `smooth_coulomb` option ([`crate::Options::smooth_coulomb`]).
     pub smooth_coulomb: Option<f64>,
+    /// The base body's inertial data in the base link's frame: a URDF's root link with the
+    /// links welded to it (zero for a DH table). A fixed base ignores it; a floating base
+    /// moves it ([`crate::Model::floating`]).
+    pub base_inertial: Inertial,
     /// Links welded to the chain at their joints' zero position, with how they were attached.
     pub welded: Vec<String>,
     /// Constants of the fixed transforms that were snapped to exact values.

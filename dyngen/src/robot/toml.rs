@@ -588,6 +588,7 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
         warnings: cx.warnings,
         strict_consistency: strict,
         smooth_coulomb,
+        base_inertial: Inertial::ZERO,
         welded: Vec::new(),
         snapped: Vec::new(),
         files: Vec::new(),

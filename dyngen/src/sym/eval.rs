@@ -17,6 +17,8 @@ pub struct Env<'a> {
     pub params: &'a [f64],
     /// External wrenches, six per frame (force then torque), the tip's alone on a chain.
     pub wrenches: &'a [f64],
+    /// Gravity in the base frame, for a floating base.
+    pub gravity: &'a [f64],
 }
 
 impl<'a> Env<'a> {
@@ -52,6 +54,7 @@ impl Evaluator {
                     Var::Qdd(j) => get(env.qdd, j),
                     Var::Tau(j) => get(env.tau, j),
                     Var::Param(k) => env.params.get(k as usize).copied().unwrap_or(0.0),
+                    Var::Gravity(k) => env.gravity.get(usize::from(k)).copied().unwrap_or(0.0),
                     Var::Wrench(f, k) => {
                         let at =
                             if f == crate::sym::TIP { usize::from(k) } else { 6 * usize::from(f) + usize::from(k) };

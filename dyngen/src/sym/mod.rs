@@ -75,6 +75,9 @@ pub enum Var {
     /// Component k (force, then torque) of the external wrench on frame f, `Wrench(f, k)`; the
     /// tip's on a chain without named frames is `Wrench(TIP, k)`.
     Wrench(u8, u8),
+    /// Component k of gravity in the base frame: a floating base's input, which the
+    /// orientation enters through alone.
+    Gravity(u8),
 }
 
 /// The frame index of the tip's external wrench ([`Var::Wrench`]).

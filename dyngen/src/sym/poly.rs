@@ -36,6 +36,8 @@ pub enum Atom {
     Backward(u8),
     /// An external wrench's component ([`Var::Wrench`]).
     Wrench(u8, u8),
+    /// Gravity in the base frame ([`Var::Gravity`]).
+    Gravity(u8),
 }
 
 /// A monomial: atoms with powers, sorted.
@@ -212,6 +214,7 @@ pub fn expand(g: &Graph, roots: &[Id], cap: usize) -> Vec<Option<Poly>> {
                 Var::Tau(j) => Atom::Tau(j),
                 Var::Param(k) => Atom::Param(k),
                 Var::Wrench(f, k) => Atom::Wrench(f, k),
+                Var::Gravity(k) => Atom::Gravity(k),
             })),
             Node::Add(terms, k) => {
                 let parts: Option<Vec<(Poly, f64)>> =

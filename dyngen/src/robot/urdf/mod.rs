@@ -120,6 +120,7 @@ pub fn parse_urdf(src: &str, file: &str, options: &UrdfOptions) -> Result<Robot,
         warnings: cx.warnings,
         strict_consistency: options.strict_consistency,
         smooth_coulomb: None,
+        base_inertial: chain.base_inertial,
         welded: chain.welded,
         snapped: chain.snapped,
         files: Vec::new(),
@@ -154,6 +155,8 @@ struct Chain {
     frames: Vec<NamedFrame>,
     /// The joints without `<mimic>`: the DOF, also for the stub after an error.
     coordinates: usize,
+    /// The base body: the base link with every link welded to it, in the base link's frame.
+    base_inertial: Inertial,
     welded: Vec<String>,
     snapped: Vec<String>,
 }
@@ -520,9 +523,13 @@ impl<'u> Tree<'u> {
                 symbolic: None,
             });
         }
-        if joints.is_empty() {
+        // A floating base may be a single rigid body; a fixed one needs a joint to move.
+        if joints.is_empty() && !options.floating_base {
             cx.file_error("the chain has no movable joint");
         }
+        let base_parts: Vec<(Frame, Inertial)> =
+            (0..n).filter(|&l| body_of[l] == 0).map(|l| (in_body[l], link_inertial(&urdf.links[l]))).collect();
+        let base_inertial = combine(&base_parts);
         // The tip: the link named as the chain's end, or the child of the last movable joint.
         let tip = options
             .tip
@@ -545,7 +552,7 @@ impl<'u> Tree<'u> {
                 .collect()
         };
         let coordinates = path.iter().filter(|&&j| options.mimic_independent || urdf.joints[j].mimic.is_none()).count();
-        Chain { joints, tip, frames, coordinates, welded, snapped }
+        Chain { joints, tip, frames, coordinates, base_inertial, welded, snapped }
     }
 }
 

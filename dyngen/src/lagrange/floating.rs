@@ -1,0 +1,102 @@
+//! The floating base (Pinocchio's free flyer), first part: the model and its Newton-Euler
+//! pass, in the base frame.
+//!
+//! Coordinates: the base's six velocities first, `v = [v_x, v_y, v_z, ω_x, ω_y, ω_z]` of the
+//! base link frame in its own axes (Pinocchio's convention, linear first), then the joints.
+//! `Var::Qd(0..6)` and `Var::Qdd(0..6)` are the base's, `Var::Qd(6 + k)` joint k's. The
+//! orientation enters only through gravity in the base frame, `Var::Gravity(0..3)` (`R^T g`
+//! for the base-to-world rotation R), so the graph depends on the joint angles alone: what the
+//! emitted code's prologue computes from the quaternion.
+//!
+//! The base body moves with `w = ω`, `dw = ω̇` and its origin's classical acceleration
+//! `a = v̇ + ω × v - g_base`, gravity folded in as for a fixed base; the joints' bodies follow
+//! by the usual outward pass. The first six entries of τ are the wrench the base needs,
+//! `[f, n]` about its origin in its own axes; the rest are the joint torques.
+//!
+//! Not yet emitted: the module's API (`q` with the base position and quaternion, `integrate`,
+//! the centroidal quantities, contact dynamics) builds on this.
+
+use super::kinematics::{SSym, V3, add, cross};
+use super::newton_euler::{self, Motion};
+use super::spatial::{Force, add_from_child, along};
+use super::{Built, Description, Model, numeric_input, pseudo_inertia};
+use crate::Robot;
+use crate::sym::{Graph, Id, Mode, Var};
+
+/// The base's coordinates: six velocities (linear, then angular).
+pub const BASE_COORDINATES: usize = 6;
+
+impl Model {
+    /// The robot on a floating base (see the [module](self)): `dof` is then `6 + DOF`, the
+    /// base body is the URDF's root link with the links welded to it
+    /// ([`Robot::base_inertial`]), and gravity is an input in the base frame.
+    pub fn floating(robot: &Robot) -> Model {
+        let mut offsets = vec![0.0; BASE_COORDINATES];
+        offsets.extend(robot.independent().map(|j| j.angle_offset));
+        let mut graph = Graph::new(offsets);
+        let mut input = numeric_input(&mut graph, robot);
+        // The joints' motions read their coordinates six places on.
+        input.coupling = input.coupling.iter().map(|&(c, m)| (c + BASE_COORDINATES, m)).collect();
+        input.gravity = std::array::from_fn(|k| graph.var(Var::Gravity(k as u8)));
+        let b = robot.base_inertial;
+        input.floating = Some(SSym::constant(&mut graph, &pseudo_inertia(b.mass, &b.com, &b.inertia)));
+        Model {
+            graph,
+            dof: robot.dof() + BASE_COORDINATES,
+            description: Description::of(robot),
+            input,
+            built: Built::default(),
+            runtime: None,
+        }
+    }
+
+    /// Whether the base floats ([`Model::floating`]).
+    pub fn is_floating(&self) -> bool {
+        self.input.floating.is_some()
+    }
+
+    /// The Newton-Euler pass of a floating model for the given velocity and acceleration
+    /// expressions (base first), with gravity or without: the base's wrench `[f, n]`, then the
+    /// joint torques (no rotor inertia, no friction). `D qdd + C qd + G` in the base frame,
+    /// as Pinocchio's `rnea` with a free flyer gives it.
+    pub fn floating_rnea(&mut self, qd: &[Id], qdd: &[Id], gravity: bool) -> Vec<Id> {
+        let base_pseudo = self.input.floating.clone().expect("a floating model (Model::floating)");
+        let f = self.frames();
+        let (rates, accelerations) = (self.at_joints(qd), self.at_joints(qdd));
+        let i = &self.input;
+        let n = i.kinds.len();
+        let (root, joints) = self.graph.in_mode(Mode::RECURSIVE, |g| {
+            let v: V3 = [qd[0], qd[1], qd[2]];
+            let w: V3 = [qd[3], qd[4], qd[5]];
+            let dv: V3 = [qdd[0], qdd[1], qdd[2]];
+            let dw: V3 = [qdd[3], qdd[4], qdd[5]];
+            // The classical acceleration of the base's origin, less gravity.
+            let wv = cross(g, &w, &v);
+            let mut a = add(g, &dv, &wv);
+            if gravity {
+                a = std::array::from_fn(|k| g.sub(a[k], i.gravity[k]));
+            }
+            let u = newton_euler::u_matrix(g, &w, &dw);
+            let base = Motion { w, dw, a, u };
+            let motions = newton_euler::motions_from(g, &i.kinds, &i.topology, &f.steps, &base, &rates, &accelerations);
+            let mut totals: Vec<Force> = (0..n).map(|k| newton_euler::wrench(g, &motions[k], &i.pseudo[k])).collect();
+            for k in (0..n).rev() {
+                let mut total = totals[k];
+                for &c in i.topology.children(k) {
+                    total = add_from_child(g, &total, &f.steps[c], &totals[c]);
+                }
+                totals[k] = total;
+            }
+            let mut root = newton_euler::wrench(g, &base, &base_pseudo);
+            for k in (0..n).filter(|&k| i.topology.parent(k).is_none()) {
+                root = add_from_child(g, &root, &f.steps[k], &totals[k]);
+            }
+            let joints: Vec<Id> = (0..n).map(|k| along(i.kinds[k], &totals[k])).collect();
+            (root, joints)
+        });
+        let mut out = self.project(joints);
+        out[..3].copy_from_slice(&root.f);
+        out[3..BASE_COORDINATES].copy_from_slice(&root.n);
+        out
+    }
+}

@@ -1,0 +1,86 @@
+//! The floating base (#20), first part: the model's Newton-Euler pass in the base frame
+//! against Pinocchio 4.1's free flyer (`tests/fixtures/pinocchio_floating.json`, made by
+//! `make_pinocchio_floating.py`) on a 14-joint tree and on a single rigid body, at random
+//! states with random unit quaternions: tau (rnea), the nonlinear effects, gravity and M,
+//! to 1e-10 relative. The orientation enters through gravity in the base frame alone, which
+//! the test computes from the quaternion.
+
+use dyngen::sym::{Env, Evaluator, Id};
+use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+
+fn fixture() -> serde_json::Value {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/pinocchio_floating.json");
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+fn numbers(v: &serde_json::Value) -> Vec<f64> {
+    match v {
+        serde_json::Value::Array(items) => items.iter().flat_map(numbers).collect(),
+        x => vec![x.as_f64().unwrap()],
+    }
+}
+
+fn floating(file: &str) -> dyngen::Robot {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots").join(file);
+    let options = dyngen::UrdfOptions { floating_base: true, ..Default::default() };
+    dyngen::load_with(&path, file, &options).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn check(file: &str) {
+    let data = fixture();
+    let fixture = &data["robots"][file];
+    let robot = floating(file);
+    let names: Vec<&str> = fixture["joints"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
+    let ours: Vec<&str> = robot.joints.iter().map(|j| j.name.as_str()).collect();
+    assert_eq!(ours, names, "Pinocchio's joint order below the free flyer");
+    let mut model = dyngen::Model::floating(&robot);
+    assert!(model.is_floating());
+    let nv = model.dof;
+    assert_eq!(nv, 6 + robot.dof());
+    let g = &mut model.graph;
+    let qd: Vec<Id> = (0..nv).map(|j| g.var(dyngen::sym::Var::Qd(j as u8))).collect();
+    let qdd: Vec<Id> = (0..nv).map(|j| g.var(dyngen::sym::Var::Qdd(j as u8))).collect();
+    let zeros = vec![g.zero(); nv];
+    let mut roots = model.floating_rnea(&qd, &qdd, true);
+    roots.extend(model.floating_rnea(&qd, &zeros, true));
+    roots.extend(model.floating_rnea(&zeros, &zeros, true));
+    for j in 0..nv {
+        let unit: Vec<Id> = (0..nv).map(|k| if k == j { model.graph.one() } else { model.graph.zero() }).collect();
+        roots.extend(model.floating_rnea(&zeros, &unit, false));
+    }
+    let ev = Evaluator::new(&model.graph, &roots);
+    let gravity = Vector3::from_vec(numbers(&fixture["gravity"]));
+    let states = fixture["states"].as_array().unwrap();
+    assert!(states.len() >= 10);
+    for s in states {
+        let q = numbers(&s["q"]);
+        let (v, a) = (numbers(&s["v"]), numbers(&s["a"]));
+        let rotation = UnitQuaternion::from_quaternion(Quaternion::new(q[6], q[3], q[4], q[5]));
+        let g_base = rotation.inverse() * gravity;
+        // Joint angles at their coordinates, six places on; the base has none.
+        let mut angles = vec![0.0; nv];
+        angles[6..].copy_from_slice(&q[7..]);
+        let env = Env { q: &angles, qd: &v, qdd: &a, gravity: g_base.as_slice(), ..Env::default() };
+        let values = ev.eval(&model.graph, &env);
+        let (tau, rest) = values.split_at(nv);
+        let (nle, rest) = rest.split_at(nv);
+        let (gr, columns) = rest.split_at(nv);
+        // Column j of M is rnea(0, e_j) without gravity: M[i][j] = columns[j][i].
+        let m: Vec<f64> = (0..nv * nv).map(|k| columns[(k % nv) * nv + k / nv]).collect();
+        for (ours, key) in [(tau, "tau"), (nle, "nle"), (gr, "G"), (&m[..], "M")] {
+            let theirs = numbers(&s[key]);
+            let e = dyngen_tests::rel_err(ours, &theirs, 1e-3);
+            assert!(e < 1e-10, "{file}: {key} relative error {e:e}\nours {ours:?}\ntheirs {theirs:?}");
+        }
+    }
+}
+
+#[test]
+fn floating_tree_matches_pinocchio() {
+    check("tree14.urdf");
+}
+
+#[test]
+fn floating_single_body_matches_pinocchio() {
+    check("single_body.urdf");
+}
