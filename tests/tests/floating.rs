@@ -1,8 +1,8 @@
 //! The floating base (#20), first part: the model's Newton-Euler pass in the base frame
 //! against Pinocchio 4.1's free flyer (`tests/fixtures/pinocchio_floating.json`, made by
 //! `make_pinocchio_floating.py`) on a 14-joint tree and on a single rigid body, at random
-//! states with random unit quaternions: tau (rnea), the nonlinear effects, gravity and M,
-//! to 1e-10 relative. The orientation enters through gravity in the base frame alone, which
+//! states with random unit quaternions: tau (rnea), the nonlinear effects, gravity, M and the
+//! forward dynamics (aba), to 1e-10 relative. The orientation enters through gravity in the base frame alone, which
 //! the test computes from the quaternion.
 
 use dyngen::sym::{Env, Evaluator, Id};
@@ -44,10 +44,8 @@ fn check(file: &str) {
     let mut roots = model.floating_rnea(&qd, &qdd, true);
     roots.extend(model.floating_rnea(&qd, &zeros, true));
     roots.extend(model.floating_rnea(&zeros, &zeros, true));
-    for j in 0..nv {
-        let unit: Vec<Id> = (0..nv).map(|k| if k == j { model.graph.one() } else { model.graph.zero() }).collect();
-        roots.extend(model.floating_rnea(&zeros, &unit, false));
-    }
+    roots.extend(model.floating_mass_matrix().into_iter().flatten());
+    roots.extend(model.floating_forward_dynamics());
     let ev = Evaluator::new(&model.graph, &roots);
     let gravity = Vector3::from_vec(numbers(&fixture["gravity"]));
     let states = fixture["states"].as_array().unwrap();
@@ -60,14 +58,14 @@ fn check(file: &str) {
         // Joint angles at their coordinates, six places on; the base has none.
         let mut angles = vec![0.0; nv];
         angles[6..].copy_from_slice(&q[7..]);
-        let env = Env { q: &angles, qd: &v, qdd: &a, gravity: g_base.as_slice(), ..Env::default() };
+        let tau_in = numbers(&s["tau_in"]);
+        let env = Env { q: &angles, qd: &v, qdd: &a, tau: &tau_in, gravity: g_base.as_slice(), ..Env::default() };
         let values = ev.eval(&model.graph, &env);
         let (tau, rest) = values.split_at(nv);
         let (nle, rest) = rest.split_at(nv);
-        let (gr, columns) = rest.split_at(nv);
-        // Column j of M is rnea(0, e_j) without gravity: M[i][j] = columns[j][i].
-        let m: Vec<f64> = (0..nv * nv).map(|k| columns[(k % nv) * nv + k / nv]).collect();
-        for (ours, key) in [(tau, "tau"), (nle, "nle"), (gr, "G"), (&m[..], "M")] {
+        let (gr, rest) = rest.split_at(nv);
+        let (m, qdd) = rest.split_at(nv * nv);
+        for (ours, key) in [(tau, "tau"), (nle, "nle"), (gr, "G"), (m, "M"), (qdd, "aba")] {
             let theirs = numbers(&s[key]);
             let e = dyngen_tests::rel_err(ours, &theirs, 1e-3);
             assert!(e < 1e-10, "{file}: {key} relative error {e:e}\nours {ours:?}\ntheirs {theirs:?}");

@@ -13,6 +13,10 @@
 //! by the usual outward pass. The first six entries of τ are the wrench the base needs,
 //! `[f, n]` about its origin in its own axes; the rest are the joint torques.
 //!
+//! The mass matrix is read off the pass column by column for now (CRBA comes with the
+//! emitted module), and the forward dynamics solves with it through the tree's factorisation:
+//! the six base coordinates are a chain at the root, so that L keeps the tree's pattern.
+//!
 //! Not yet emitted: the module's API (`q` with the base position and quaternion, `integrate`,
 //! the centroidal quantities, contact dynamics) builds on this.
 
@@ -20,7 +24,9 @@ use super::kinematics::{SSym, V3, add, cross};
 use super::newton_euler::{self, Motion};
 use super::spatial::{Force, add_from_child, along};
 use super::{Built, Description, Model, numeric_input, pseudo_inertia};
+use super::{Matrix, solve};
 use crate::Robot;
+use crate::robot::Topology;
 use crate::sym::{Graph, Id, Mode, Var};
 
 /// The base's coordinates: six velocities (linear, then angular).
@@ -98,5 +104,47 @@ impl Model {
         out[..3].copy_from_slice(&root.f);
         out[3..BASE_COORDINATES].copy_from_slice(&root.n);
         out
+    }
+
+    /// The coordinates' tree: the six base coordinates as a chain, each joint below its
+    /// parent's coordinate or the last base one (a dense pattern when mimic joints couple
+    /// coordinates).
+    pub fn floating_topology(&self) -> Topology {
+        let joints = &self.input.topology;
+        if self.input.coupling.len() + BASE_COORDINATES != self.dof {
+            return Topology::chain(self.dof);
+        }
+        let mut parents: Vec<Option<usize>> = (0..BASE_COORDINATES).map(|k| k.checked_sub(1)).collect();
+        parents.extend(
+            (0..joints.len()).map(|k| Some(joints.parent(k).map_or(BASE_COORDINATES - 1, |p| p + BASE_COORDINATES))),
+        );
+        Topology::new(parents)
+    }
+
+    /// M(q) of a floating model, from [`Model::floating_rnea`] with unit accelerations and no
+    /// velocity or gravity, its lower triangle the upper's mirror.
+    pub fn floating_mass_matrix(&mut self) -> Matrix {
+        let nv = self.dof;
+        let zeros = vec![self.graph.zero(); nv];
+        let columns: Vec<Vec<Id>> = (0..nv)
+            .map(|j| {
+                let unit: Vec<Id> =
+                    (0..nv).map(|k| if k == j { self.graph.one() } else { self.graph.zero() }).collect();
+                self.floating_rnea(&zeros, &unit, false)
+            })
+            .collect();
+        (0..nv).map(|i| (0..nv).map(|j| if i <= j { columns[j][i] } else { columns[i][j] }).collect()).collect()
+    }
+
+    /// The forward dynamics of a floating model, `qdd = M^-1 (tau - h)` for torque inputs
+    /// `Var::Tau` (the base's wrench first), with `h` the pass at zero acceleration.
+    pub fn floating_forward_dynamics(&mut self) -> Vec<Id> {
+        let nv = self.dof;
+        let qd: Vec<Id> = (0..nv).map(|j| self.graph.var(Var::Qd(j as u8))).collect();
+        let zeros = vec![self.graph.zero(); nv];
+        let h = self.floating_rnea(&qd, &zeros, true);
+        let m = self.floating_mass_matrix();
+        let topology = self.floating_topology();
+        solve::forward_dynamics(&mut self.graph, &topology, &m, &h)
     }
 }
