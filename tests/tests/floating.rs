@@ -1,6 +1,6 @@
 //! The floating base (#20), first part: the model's Newton-Euler pass in the base frame
 //! against Pinocchio 4.1's free flyer (`tests/fixtures/pinocchio_floating.json`, made by
-//! `make_pinocchio_floating.py`) on a 14-joint tree and on a single rigid body, at random
+//! `make_pinocchio_floating.py`) on a 14-joint tree, on the quadruped solo12 and on a single rigid body, at random
 //! states with random unit quaternions: tau (rnea), the nonlinear effects, gravity, M and the
 //! forward dynamics (aba), to 1e-10 relative. The orientation enters through gravity in the base frame alone, which
 //! the test computes from the quaternion.
@@ -76,6 +76,11 @@ fn check(file: &str) {
 #[test]
 fn floating_tree_matches_pinocchio() {
     check("tree14.urdf");
+}
+
+#[test]
+fn floating_solo12_matches_pinocchio() {
+    check("solo12.urdf");
 }
 
 #[test]
