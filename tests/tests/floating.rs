@@ -2,7 +2,7 @@
 //! against Pinocchio 4.1's free flyer (`tests/fixtures/pinocchio_floating.json`, made by
 //! `make_pinocchio_floating.py`) on a 14-joint tree, on the quadruped solo12 and on a single rigid body, at random
 //! states with random unit quaternions: tau (rnea), the nonlinear effects, gravity, M and the
-//! forward dynamics (aba), to 1e-10 relative. The orientation enters through gravity in the base frame alone, which
+//! forward dynamics (aba), the kinetic and potential energies, to 1e-10 relative. The orientation enters through gravity in the base frame alone, which
 //! the test computes from the quaternion.
 
 use dyngen::sym::{Env, Evaluator, Id};
@@ -46,6 +46,8 @@ fn check(file: &str) {
     roots.extend(model.floating_rnea(&zeros, &zeros, true));
     roots.extend(model.floating_mass_matrix().into_iter().flatten());
     roots.extend(model.floating_forward_dynamics());
+    roots.push(model.floating_kinetic_energy());
+    roots.push(model.floating_potential_energy());
     let ev = Evaluator::new(&model.graph, &roots);
     let gravity = Vector3::from_vec(numbers(&fixture["gravity"]));
     let states = fixture["states"].as_array().unwrap();
@@ -64,8 +66,15 @@ fn check(file: &str) {
         let (tau, rest) = values.split_at(nv);
         let (nle, rest) = rest.split_at(nv);
         let (gr, rest) = rest.split_at(nv);
-        let (m, qdd) = rest.split_at(nv * nv);
-        for (ours, key) in [(tau, "tau"), (nle, "nle"), (gr, "G"), (m, "M"), (qdd, "aba")] {
+        let (m, rest) = rest.split_at(nv * nv);
+        let (qdd, energies) = rest.split_at(nv);
+        // The potential with the base at the world's origin, plus -m_total g . x for its position.
+        let mass = s["mass"].as_f64().unwrap();
+        let at_x = -mass * gravity.dot(&Vector3::new(q[0], q[1], q[2]));
+        let (k, p) = ([energies[0]], [energies[1] + at_x]);
+        for (ours, key) in
+            [(tau, "tau"), (nle, "nle"), (gr, "G"), (m, "M"), (qdd, "aba"), (&k[..], "kinetic"), (&p[..], "potential")]
+        {
             let theirs = numbers(&s[key]);
             let e = dyngen_tests::rel_err(ours, &theirs, 1e-3);
             assert!(e < 1e-10, "{file}: {key} relative error {e:e}\nours {ours:?}\ntheirs {theirs:?}");

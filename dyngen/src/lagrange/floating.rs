@@ -147,4 +147,39 @@ impl Model {
         let topology = self.floating_topology();
         solve::forward_dynamics(&mut self.graph, &topology, &m, &h)
     }
+
+    /// The kinetic energy of a floating model, `v^T M v / 2` (base velocity first).
+    pub fn floating_kinetic_energy(&mut self) -> Id {
+        let nv = self.dof;
+        let qd: Vec<Id> = (0..nv).map(|j| self.graph.var(Var::Qd(j as u8))).collect();
+        let m = self.floating_mass_matrix();
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            let mut terms = Vec::new();
+            for i in 0..nv {
+                for j in i..nv {
+                    let t = g.product([m[i][j], qd[i], qd[j]]);
+                    terms.push((t, if i == j { 0.5 } else { 1.0 }));
+                }
+            }
+            g.linear(terms, 0.0)
+        })
+    }
+
+    /// The potential energy of a floating model with its base frame's origin at the world's:
+    /// `-sum_k m_k g_base . c_k`, the base body's included, over the base-frame gravity
+    /// `Var::Gravity` and the centres of mass in the base frame. The world's potential adds
+    /// `-m_total g . x` for the base at `x`.
+    pub fn floating_potential_energy(&mut self) -> Id {
+        let joints = self.potential_energy();
+        let base = self.input.floating.clone().expect("a floating model (Model::floating)").0;
+        let gravity = self.input.gravity;
+        self.graph.in_mode(Mode::CANONICAL, |g| {
+            let mut terms = vec![(joints, 1.0)];
+            for a in 0..3 {
+                let t = g.mul(base[a][3], gravity[a]);
+                terms.push((t, -1.0));
+            }
+            g.linear(terms, 0.0)
+        })
+    }
 }
