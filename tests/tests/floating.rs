@@ -1,9 +1,10 @@
-//! The floating base (#20), first part: the model's Newton-Euler pass in the base frame
-//! against Pinocchio 4.1's free flyer (`tests/fixtures/pinocchio_floating.json`, made by
-//! `make_pinocchio_floating.py`) on a 14-joint tree, on the quadruped solo12 and on a single rigid body, at random
-//! states with random unit quaternions: tau (rnea), the nonlinear effects, gravity, M and the
-//! forward dynamics (aba), the kinetic and potential energies, to 1e-10 relative. The orientation enters through gravity in the base frame alone, which
-//! the test computes from the quaternion.
+//! The floating base (#20), first part: the model in the base frame against Pinocchio 4.1's
+//! free flyer (`tests/fixtures/pinocchio_floating.json`, made by `make_pinocchio_floating.py`)
+//! on a 14-joint tree, on the quadruped solo12 and on a single rigid body, at random states with
+//! random unit quaternions: tau (rnea), the nonlinear effects, gravity, M (off the pass and by
+//! the composite-rigid-body recursion), K and P to 1e-10 relative, and the forward dynamics
+//! (aba) to 1e-9, the solve amplifying rounding by cond(M). The orientation enters through
+//! gravity in the base frame alone, which the test computes from the quaternion.
 
 use dyngen::sym::{Env, Evaluator, Id};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
@@ -45,6 +46,13 @@ fn check(file: &str) {
     roots.extend(model.floating_rnea(&qd, &zeros, true));
     roots.extend(model.floating_rnea(&zeros, &zeros, true));
     roots.extend(model.floating_mass_matrix().into_iter().flatten());
+    let crba = model.floating_mass_matrix_crba();
+    for i in 0..nv {
+        for j in 0..nv {
+            assert_eq!(crba[i][j], crba[j][i], "the CRBA's M is exactly symmetric");
+        }
+    }
+    roots.extend(crba.into_iter().flatten());
     roots.extend(model.floating_forward_dynamics());
     roots.push(model.floating_kinetic_energy());
     roots.push(model.floating_potential_energy());
@@ -67,17 +75,28 @@ fn check(file: &str) {
         let (nle, rest) = rest.split_at(nv);
         let (gr, rest) = rest.split_at(nv);
         let (m, rest) = rest.split_at(nv * nv);
+        let (m_crba, rest) = rest.split_at(nv * nv);
         let (qdd, energies) = rest.split_at(nv);
         // The potential with the base at the world's origin, plus -m_total g . x for its position.
         let mass = s["mass"].as_f64().unwrap();
         let at_x = -mass * gravity.dot(&Vector3::new(q[0], q[1], q[2]));
         let (k, p) = ([energies[0]], [energies[1] + at_x]);
-        for (ours, key) in
-            [(tau, "tau"), (nle, "nle"), (gr, "G"), (m, "M"), (qdd, "aba"), (&k[..], "kinetic"), (&p[..], "potential")]
-        {
+        for (ours, key) in [
+            (tau, "tau"),
+            (nle, "nle"),
+            (gr, "G"),
+            (m, "M"),
+            (m_crba, "M"),
+            (qdd, "aba"),
+            (&k[..], "kinetic"),
+            (&p[..], "potential"),
+        ] {
             let theirs = numbers(&s[key]);
             let e = dyngen_tests::rel_err(ours, &theirs, 1e-3);
-            assert!(e < 1e-10, "{file}: {key} relative error {e:e}\nours {ours:?}\ntheirs {theirs:?}");
+            // The solve amplifies M's rounding by its condition number (the tree's qdd reach
+            // 2000 at these states): 1e-9 for qdd, as for the derivatives of fixed bases.
+            let bound = if key == "aba" { 1e-9 } else { 1e-10 };
+            assert!(e < bound, "{file}: {key} relative error {e:e}\nours {ours:?}\ntheirs {theirs:?}");
         }
     }
 }

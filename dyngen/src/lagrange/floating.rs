@@ -13,16 +13,17 @@
 //! by the usual outward pass. The first six entries of τ are the wrench the base needs,
 //! `[f, n]` about its origin in its own axes; the rest are the joint torques.
 //!
-//! The mass matrix is read off the pass column by column for now (CRBA comes with the
-//! emitted module), and the forward dynamics solves with it through the tree's factorisation:
-//! the six base coordinates are a chain at the root, so that L keeps the tree's pattern.
+//! The mass matrix comes from the composite-rigid-body recursion, the base block the whole
+//! robot's composite inertia in the base frame (and, as a cross-check, off the pass column by
+//! column); the forward dynamics solves with it through the tree's factorisation: the six base
+//! coordinates are a chain at the root, so that L keeps the tree's pattern.
 //!
 //! Not yet emitted: the module's API (`q` with the base position and quaternion, `integrate`,
 //! the centroidal quantities, contact dynamics) builds on this.
 
 use super::kinematics::{SSym, V3, add, cross};
 use super::newton_euler::{self, Motion};
-use super::spatial::{Force, add_from_child, along};
+use super::spatial::{self, Force, add_from_child, along, force_to_parent, unit_momentum};
 use super::{Built, Description, Model, numeric_input, pseudo_inertia};
 use super::{Matrix, solve};
 use crate::Robot;
@@ -143,7 +144,7 @@ impl Model {
         let qd: Vec<Id> = (0..nv).map(|j| self.graph.var(Var::Qd(j as u8))).collect();
         let zeros = vec![self.graph.zero(); nv];
         let h = self.floating_rnea(&qd, &zeros, true);
-        let m = self.floating_mass_matrix();
+        let m = self.floating_mass_matrix_crba();
         let topology = self.floating_topology();
         solve::forward_dynamics(&mut self.graph, &topology, &m, &h)
     }
@@ -152,7 +153,7 @@ impl Model {
     pub fn floating_kinetic_energy(&mut self) -> Id {
         let nv = self.dof;
         let qd: Vec<Id> = (0..nv).map(|j| self.graph.var(Var::Qd(j as u8))).collect();
-        let m = self.floating_mass_matrix();
+        let m = self.floating_mass_matrix_crba();
         self.graph.in_mode(Mode::RECURSIVE, |g| {
             let mut terms = Vec::new();
             for i in 0..nv {
@@ -181,5 +182,88 @@ impl Model {
             }
             g.linear(terms, 0.0)
         })
+    }
+
+    /// M(q) of a floating model by the composite-rigid-body recursion: the joints' block as for
+    /// a fixed base; each joint's column of the base rows, its unit momentum carried down to
+    /// the base frame (`[f, n]`, the base's velocity pairing with it by power); the base block,
+    /// the momenta of the whole robot's composite inertia moving with each unit base velocity.
+    /// Exactly symmetric. Without rotor inertia, as Pinocchio's `crba`.
+    pub fn floating_mass_matrix_crba(&mut self) -> Matrix {
+        let base_pseudo = self.input.floating.clone().expect("a floating model (Model::floating)");
+        let f = self.frames();
+        let i = &self.input;
+        let (n, nv) = (i.kinds.len(), self.dof);
+        let d = self.graph.in_mode(Mode::RECURSIVE, |g| {
+            let composite = super::mass::composites(g, &i.topology, &f.steps, &i.pseudo);
+            let mut joints = vec![vec![g.zero(); n]; n];
+            let mut base_rows = vec![[g.zero(); BASE_COORDINATES]; n];
+            for k in 0..n {
+                let mut momentum = unit_momentum(g, i.kinds[k], &composite[k]);
+                joints[k][k] = along(i.kinds[k], &momentum);
+                let mut below = k;
+                for a in i.topology.ancestors(k) {
+                    momentum = force_to_parent(g, &f.steps[below], &momentum);
+                    let entry = along(i.kinds[a], &momentum);
+                    joints[a][k] = entry;
+                    joints[k][a] = entry;
+                    below = a;
+                }
+                // Across the root joint's step into the base frame.
+                let at_base = force_to_parent(g, &f.steps[below], &momentum);
+                base_rows[k] = [at_base.f[0], at_base.f[1], at_base.f[2], at_base.n[0], at_base.n[1], at_base.n[2]];
+            }
+            let mut whole = base_pseudo.clone();
+            for r in (0..n).filter(|&r| i.topology.parent(r).is_none()) {
+                let moved = super::kinematics::congruence(g, &f.steps[r], &composite[r]);
+                whole = whole.add(g, &moved);
+            }
+            let zero = g.zero();
+            let one = g.one();
+            let block: Vec<[Id; BASE_COORDINATES]> = (0..BASE_COORDINATES)
+                .map(|c| {
+                    let mut unit = spatial::Motion { w: [zero; 3], v: [zero; 3] };
+                    if c < 3 {
+                        unit.v[c] = one;
+                    } else {
+                        unit.w[c - 3] = one;
+                    }
+                    let m = spatial::momentum(g, &whole, &unit);
+                    [m.f[0], m.f[1], m.f[2], m.n[0], m.n[1], m.n[2]]
+                })
+                .collect();
+            let mut d = vec![vec![zero; nv]; nv];
+            for r in 0..BASE_COORDINATES {
+                for c in r..BASE_COORDINATES {
+                    // Column c's momentum, row r: the upper triangle, mirrored.
+                    d[r][c] = block[c][r];
+                    d[c][r] = block[c][r];
+                }
+            }
+            (d, joints, base_rows)
+        });
+        let (mut d, joints, base_rows) = d;
+        // The joints' coordinates: project the per-body block and the base rows.
+        let joints = self.project_matrix_from(joints, BASE_COORDINATES);
+        for (a, row) in joints.into_iter().enumerate() {
+            for (b, v) in row.into_iter().enumerate() {
+                d[BASE_COORDINATES + a][BASE_COORDINATES + b] = v;
+            }
+        }
+        for r in 0..BASE_COORDINATES {
+            let column: Vec<Id> = base_rows.iter().map(|row| row[r]).collect();
+            let projected = self.project(column);
+            for c in BASE_COORDINATES..nv {
+                d[r][c] = projected[c];
+                d[c][r] = projected[c];
+            }
+        }
+        d
+    }
+
+    /// `G^T a G` of a per-body matrix onto the joints' coordinates (those from `first` on).
+    fn project_matrix_from(&mut self, a: Matrix, first: usize) -> Matrix {
+        let full = self.project_matrix(a);
+        full.into_iter().skip(first).map(|row| row.into_iter().skip(first).collect()).collect()
     }
 }
