@@ -47,11 +47,8 @@ fn check(file: &str) {
     roots.extend(model.floating_rnea(&zeros, &zeros, true));
     roots.extend(model.floating_mass_matrix().into_iter().flatten());
     let crba = model.floating_mass_matrix_crba();
-    for i in 0..nv {
-        for j in 0..nv {
-            assert_eq!(crba[i][j], crba[j][i], "the CRBA's M is exactly symmetric");
-        }
-    }
+    let symmetric = (0..nv).all(|i| (0..nv).all(|j| crba[i][j] == crba[j][i]));
+    assert!(symmetric, "the CRBA's M is exactly symmetric");
     roots.extend(crba.into_iter().flatten());
     roots.extend(model.floating_forward_dynamics());
     roots.push(model.floating_kinetic_energy());
