@@ -885,10 +885,7 @@ impl Style {
             },
             Node::Coulomb(x, plus, minus) => {
                 let x = self.operand(g, *x, names);
-                let (gt, lt) = match self.format {
-                    Format::Text => (format!("[{x} > 0]"), format!("[{x} < 0]")),
-                    Format::Latex => (format!("[{x} > 0]"), format!("[{x} < 0]")),
-                };
+                let (gt, lt) = (format!("[{x} > 0]"), format!("[{x} < 0]"));
                 let parts: Vec<(bool, String)> = [(plus.get(), gt), (minus.get(), lt)]
                     .into_iter()
                     .filter(|(c, _)| *c != 0.0)

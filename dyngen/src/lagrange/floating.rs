@@ -23,7 +23,7 @@
 
 use super::kinematics::{SSym, V3, add, cross};
 use super::newton_euler::{self, Motion};
-use super::spatial::{self, Force, add_from_child, along, force_to_parent, unit_momentum};
+use super::spatial::{self, add_from_child, along, force_to_parent};
 use super::{Built, Description, Model, numeric_input, pseudo_inertia};
 use super::{Matrix, solve};
 use crate::Robot;
@@ -86,14 +86,7 @@ impl Model {
             let u = newton_euler::u_matrix(g, &w, &dw);
             let base = Motion { w, dw, a, u };
             let motions = newton_euler::motions_from(g, &i.kinds, &i.topology, &f.steps, &base, &rates, &accelerations);
-            let mut totals: Vec<Force> = (0..n).map(|k| newton_euler::wrench(g, &motions[k], &i.pseudo[k])).collect();
-            for k in (0..n).rev() {
-                let mut total = totals[k];
-                for &c in i.topology.children(k) {
-                    total = add_from_child(g, &total, &f.steps[c], &totals[c]);
-                }
-                totals[k] = total;
-            }
+            let totals = newton_euler::subtree_wrenches(g, &i.topology, &f.steps, &i.pseudo, &motions);
             let mut root = newton_euler::wrench(g, &base, &base_pseudo);
             for k in (0..n).filter(|&k| i.topology.parent(k).is_none()) {
                 root = add_from_child(g, &root, &f.steps[k], &totals[k]);
@@ -154,16 +147,7 @@ impl Model {
         let nv = self.dof;
         let qd: Vec<Id> = (0..nv).map(|j| self.graph.var(Var::Qd(j as u8))).collect();
         let m = self.floating_mass_matrix_crba();
-        self.graph.in_mode(Mode::RECURSIVE, |g| {
-            let mut terms = Vec::new();
-            for i in 0..nv {
-                for j in i..nv {
-                    let t = g.product([m[i][j], qd[i], qd[j]]);
-                    terms.push((t, if i == j { 0.5 } else { 1.0 }));
-                }
-            }
-            g.linear(terms, 0.0)
-        })
+        super::mass::kinetic_energy(&mut self.graph, &m, &qd)
     }
 
     /// The potential energy of a floating model with its base frame's origin at the world's:
@@ -196,23 +180,17 @@ impl Model {
         let (n, nv) = (i.kinds.len(), self.dof);
         let d = self.graph.in_mode(Mode::RECURSIVE, |g| {
             let composite = super::mass::composites(g, &i.topology, &f.steps, &i.pseudo);
-            let mut joints = vec![vec![g.zero(); n]; n];
-            let mut base_rows = vec![[g.zero(); BASE_COORDINATES]; n];
-            for k in 0..n {
-                let mut momentum = unit_momentum(g, i.kinds[k], &composite[k]);
-                joints[k][k] = along(i.kinds[k], &momentum);
-                let mut below = k;
-                for a in i.topology.ancestors(k) {
-                    momentum = force_to_parent(g, &f.steps[below], &momentum);
-                    let entry = along(i.kinds[a], &momentum);
-                    joints[a][k] = entry;
-                    joints[k][a] = entry;
-                    below = a;
-                }
-                // Across the root joint's step into the base frame.
-                let at_base = force_to_parent(g, &f.steps[below], &momentum);
-                base_rows[k] = [at_base.f[0], at_base.f[1], at_base.f[2], at_base.n[0], at_base.n[1], at_base.n[2]];
-            }
+            let no_rotors = vec![g.zero(); n];
+            let (joints, at_roots) =
+                super::mass::carried_momenta(g, &i.kinds, &i.topology, &f.steps, &composite, &no_rotors);
+            // Across each root joint's step into the base frame.
+            let base_rows: Vec<[Id; BASE_COORDINATES]> = at_roots
+                .iter()
+                .map(|(root, momentum)| {
+                    let at = force_to_parent(g, &f.steps[*root], momentum);
+                    [at.f[0], at.f[1], at.f[2], at.n[0], at.n[1], at.n[2]]
+                })
+                .collect();
             let mut whole = base_pseudo.clone();
             for r in (0..n).filter(|&r| i.topology.parent(r).is_none()) {
                 let moved = super::kinematics::congruence(g, &f.steps[r], &composite[r]);

@@ -104,25 +104,41 @@ pub fn mass_matrix_crba(
     rotor: &[Id],
 ) -> Matrix {
     g.in_mode(Mode::RECURSIVE, |g| {
-        let n = kinds.len();
         let composite = composites(g, topology, &frames.steps, pseudo);
-        let mut d = vec![vec![g.zero(); n]; n];
-        for k in 0..n {
-            let mut momentum = unit_momentum(g, kinds[k], &composite[k]);
-            let own = along(kinds[k], &momentum);
-            d[k][k] = g.add(own, rotor[k]);
-            // Carried towards the base: its component along each joint that supports k.
-            let mut below = k;
-            for i in topology.ancestors(k) {
-                momentum = force_to_parent(g, &frames.steps[below], &momentum);
-                let entry = along(kinds[i], &momentum);
-                d[i][k] = entry;
-                d[k][i] = entry;
-                below = i;
-            }
-        }
-        d
+        carried_momenta(g, kinds, topology, &frames.steps, &composite, rotor).0
     })
+}
+
+/// The CRBA's sweep over composites `composite`: D (with `rotor` on the diagonal), and for each
+/// joint k its unit momentum carried down to the frame of the root joint above it, with that
+/// root (what a floating base's rows take on across the root's step).
+pub(super) fn carried_momenta(
+    g: &mut Graph,
+    kinds: &[JointKind],
+    topology: &Topology,
+    steps: &[SMat],
+    composite: &[SSym],
+    rotor: &[Id],
+) -> (Matrix, Vec<(usize, spatial::Force)>) {
+    let n = kinds.len();
+    let mut d = vec![vec![g.zero(); n]; n];
+    let mut at_roots = Vec::with_capacity(n);
+    for k in 0..n {
+        let mut momentum = unit_momentum(g, kinds[k], &composite[k]);
+        let own = along(kinds[k], &momentum);
+        d[k][k] = g.add(own, rotor[k]);
+        // Carried towards the base: its component along each joint that supports k.
+        let mut below = k;
+        for i in topology.ancestors(k) {
+            momentum = force_to_parent(g, &steps[below], &momentum);
+            let entry = along(kinds[i], &momentum);
+            d[i][k] = entry;
+            d[k][i] = entry;
+            below = i;
+        }
+        at_roots.push((below, momentum));
+    }
+    (d, at_roots)
 }
 
 /// `K = sum_k (m_k v_k.v_k + 2 v_k.(w_k x h_k) + w_k.I_k w_k) / 2 + sum_i N_i^2 J_m,i qd_i^2 / 2`,

@@ -158,9 +158,21 @@ pub fn rnea(
     pseudo: &[SSym],
     motions: &[Motion],
 ) -> Vec<Id> {
-    let n = kinds.len();
+    let wrenches = subtree_wrenches(g, topology, steps, pseudo, motions);
+    (0..kinds.len()).map(|k| along(kinds[k], &wrenches[k])).collect()
+}
+
+/// The backward pass: each body's wrench plus what its children transmit, from the leaves,
+/// in `F_k` about its origin: what the joint above body k carries.
+pub fn subtree_wrenches(
+    g: &mut Graph,
+    topology: &Topology,
+    steps: &[SMat],
+    pseudo: &[SSym],
+    motions: &[Motion],
+) -> Vec<Force> {
+    let n = motions.len();
     let mut wrenches: Vec<Force> = (0..n).map(|k| wrench(g, &motions[k], &pseudo[k])).collect();
-    // From the leaves: each body's wrench plus what its children transmit.
     for k in (0..n).rev() {
         let mut total = wrenches[k];
         for &c in topology.children(k) {
@@ -168,5 +180,5 @@ pub fn rnea(
         }
         wrenches[k] = total;
     }
-    (0..n).map(|k| along(kinds[k], &wrenches[k])).collect()
+    wrenches
 }
