@@ -21,6 +21,7 @@ pub struct Builder {
     robots: Vec<(PathBuf, UrdfOptions)>,
     out_dir: Option<PathBuf>,
     options: Options,
+    floating_base: bool,
     emit_rerun: bool,
     emit_warnings: bool,
 }
@@ -40,6 +41,14 @@ impl Builder {
     /// Adds a URDF robot with the options that cut its chain: base, tip, gravity.
     pub fn robot_with(&mut self, path: impl AsRef<Path>, urdf: UrdfOptions) -> &mut Self {
         self.robots.push((path.as_ref().to_path_buf(), urdf));
+        self
+    }
+
+    /// Whether every robot's base floats (Pinocchio's free flyer; off by default): see
+    /// [`UrdfOptions::floating_base`]. A URDF hung from a `world` link by a `floating` joint
+    /// floats without it.
+    pub fn floating_base(&mut self, yes: bool) -> &mut Self {
+        self.floating_base = yes;
         self
     }
 
@@ -124,7 +133,8 @@ impl Builder {
             if self.emit_rerun {
                 println!("cargo:rerun-if-changed={}", path.display());
             }
-            let result = crate::load_with(path, &display, urdf).and_then(|robot| {
+            let urdf = UrdfOptions { floating_base: urdf.floating_base || self.floating_base, ..urdf.clone() };
+            let result = crate::load_with(path, &display, &urdf).and_then(|robot| {
                 if self.emit_rerun {
                     // The robot file is printed above; here the files it refers to.
                     for file in robot.files.iter().skip(1) {

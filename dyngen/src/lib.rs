@@ -55,14 +55,16 @@ pub fn parse_with(src: &str, display: &str, urdf: &UrdfOptions) -> Result<Robot,
 pub fn parse_in(src: &str, display: &str, dir: &Path, urdf: &UrdfOptions) -> Result<Robot, Error> {
     match Path::new(display).extension().and_then(|e| e.to_str()) {
         Some("toml") => {
-            if *urdf != UrdfOptions::default() {
+            // The one option both formats take.
+            if (UrdfOptions { floating_base: false, ..urdf.clone() }) != UrdfOptions::default() {
                 return Err(Diagnostic::file(
                     display,
                     "tip, base and gravity options apply to URDF files; a TOML file sets `gravity` itself",
                 )
                 .into());
             }
-            robot::parse_toml_in(src, display, dir)
+            let robot = robot::parse_toml_in(src, display, dir)?;
+            Ok(Robot { floating_base: robot.floating_base || urdf.floating_base, ..robot })
         }
         #[cfg(feature = "urdf")]
         Some("urdf") => robot::parse_urdf(src, display, urdf),
@@ -91,7 +93,24 @@ pub fn generate(robot: &Robot, options: &Options) -> Result<emit::Module, Error>
         }
         None => robot,
     };
-    let mut model = Model::new(robot);
+    if robot.floating_base {
+        // What a floating base's module does not have yet.
+        let refuse = |option: &'static str, what: &str| -> Error {
+            Diagnostic::file(
+                &robot.source,
+                format!("{what} are not written for a floating base yet: leave out `{option}` (the scalar module, f32 and no_std are)"),
+            )
+            .in_option(option)
+            .into()
+        };
+        if options.lanes.is_some() {
+            return Err(refuse("lanes", "batches"));
+        }
+        if options.nalgebra {
+            return Err(refuse("nalgebra", "the nalgebra wrappers"));
+        }
+    }
+    let mut model = Model::of(robot);
     let singular = model.check_regular()?;
     let mut module = emit::module(&mut model, options);
     module.warnings = robot.warnings.iter().cloned().chain(singular).collect();

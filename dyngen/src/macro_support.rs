@@ -71,6 +71,7 @@ impl Parse for Args {
                     crate::robot::check_smooth_coulomb(scale).map_err(|m| syn::Error::new_spanned(&e, m))?;
                     options.smooth_coulomb = Some(scale);
                 }
+                "floating_base" => urdf.floating_base = input.parse::<LitBool>()?.value,
                 "tip" => urdf.tip = Some(input.parse::<LitStr>()?.value()),
                 "mimic" => {
                     let v: LitStr = input.parse()?;
@@ -122,6 +123,7 @@ impl Parse for Args {
                         "scalar",
                         "lanes",
                         "smooth_coulomb",
+                        "floating_base",
                         "tip",
                         "base",
                         "frames",
@@ -136,7 +138,7 @@ impl Parse for Args {
                     return Err(syn::Error::new(
                         key.span(),
                         format!(
-                            "unknown option `{other}`{lead} options are `nalgebra = true|false`, `identification = true|false`, `derivatives = true|false`, `std = true|false`, `scalar = \"f64\"|\"f32\"`, `lanes = 4|8`, `smooth_coulomb = 0.01`, and for URDF files `tip = \"link\"`, `base = \"link\"`, `frames = [\"link\", ..]`, `mimic = \"independent\"`, `friction = false`, `gravity = [x, y, z]`, `snap_tolerance = 1e-9`, `physical_consistency = \"warn\"`"
+                            "unknown option `{other}`{lead} options are `nalgebra = true|false`, `identification = true|false`, `derivatives = true|false`, `std = true|false`, `scalar = \"f64\"|\"f32\"`, `lanes = 4|8`, `smooth_coulomb = 0.01`, `floating_base = true`, and for URDF files `tip = \"link\"`, `base = \"link\"`, `frames = [\"link\", ..]`, `mimic = \"independent\"`, `friction = false`, `gravity = [x, y, z]`, `snap_tolerance = 1e-9`, `physical_consistency = \"warn\"`"
                         ),
                     ));
                 }

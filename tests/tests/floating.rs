@@ -23,7 +23,8 @@ fn numbers(v: &serde_json::Value) -> Vec<f64> {
 
 fn floating(file: &str) -> dyngen::Robot {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots").join(file);
-    let options = dyngen::UrdfOptions { floating_base: true, ..Default::default() };
+    // Pinocchio's rnea and aba leave the URDF's <dynamics damping friction> out.
+    let options = dyngen::UrdfOptions { floating_base: true, joint_friction: false, ..Default::default() };
     dyngen::load_with(&path, file, &options).unwrap_or_else(|e| panic!("{e}"))
 }
 
@@ -111,4 +112,73 @@ fn floating_solo12_matches_pinocchio() {
 #[test]
 fn floating_single_body_matches_pinocchio() {
     check("single_body.urdf");
+}
+
+/// The emitted modules: q = [x, y, z, qx, qy, qz, qw, joints], v = [v, w, joints].
+mod solo {
+    dyngen_macros::dynamics!("robots/solo12.urdf", floating_base = true);
+}
+
+mod body {
+    dyngen_macros::dynamics!("robots/single_body.urdf", floating_base = true);
+}
+
+fn array<const N: usize>(v: &serde_json::Value) -> [f64; N] {
+    numbers(v).try_into().unwrap_or_else(|v: Vec<f64>| panic!("{} numbers, not {N}", v.len()))
+}
+
+fn close(what: &str, ours: &[f64], theirs: &[f64], bound: f64) {
+    let e = dyngen_tests::rel_err(ours, theirs, 1e-3);
+    assert!(e < bound, "{what}: relative error {e:e}\nours {ours:?}\ntheirs {theirs:?}");
+}
+
+/// The emitted functions of a floating module, against the fixture's values of `file`.
+macro_rules! check_emitted {
+    ($m:ident, $file:expr) => {{
+        let data = fixture();
+        let fixture = &data["robots"][$file];
+        assert_eq!($m::NQ, $m::NJ + 7);
+        assert_eq!($m::NV, $m::NJ + 6);
+        assert_eq!($m::DOF, $m::NV);
+        let names: Vec<&str> = fixture["joints"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
+        assert_eq!($m::JOINT_NAMES.as_slice(), names.as_slice());
+        let steps = numbers(&fixture["steps"]);
+        for s in fixture["states"].as_array().unwrap() {
+            let q: [f64; $m::NQ] = array(&s["q"]);
+            let (v, a, tau_in): ([f64; $m::NV], [f64; $m::NV], [f64; $m::NV]) =
+                (array(&s["v"]), array(&s["a"]), array(&s["tau_in"]));
+            close("tau", &$m::inverse_dynamics(&q, &v, &a), &numbers(&s["tau"]), 1e-10);
+            let (c, g) = ($m::coriolis(&q, &v), $m::gravity(&q));
+            let nle: Vec<f64> = c.iter().zip(&g).map(|(c, g)| c + g).collect();
+            close("nle", &nle, &numbers(&s["nle"]), 1e-10);
+            close("G", &g, &numbers(&s["G"]), 1e-10);
+            let m = $m::mass_matrix(&q);
+            close("M", m.as_flattened(), &numbers(&s["M"]), 1e-10);
+            close("aba", &$m::forward_dynamics(&q, &v, &tau_in), &numbers(&s["aba"]), 1e-9);
+            close("kinetic", &[$m::kinetic_energy(&q, &v)], &[s["kinetic"].as_f64().unwrap()], 1e-10);
+            close("potential", &[$m::potential_energy(&q)], &[s["potential"].as_f64().unwrap()], 1e-10);
+            for (k, &dt) in steps.iter().enumerate() {
+                let ours = $m::integrate(&q, &v, dt);
+                let mut theirs = numbers(&s["integrate"][k]);
+                // A quaternion and its negative are one rotation.
+                let dot: f64 = (3..7).map(|i| ours[i] * theirs[i]).sum();
+                if dot < 0.0 {
+                    theirs[3..7].iter_mut().for_each(|x| *x = -*x);
+                }
+                close(&format!("integrate, dt = {dt}"), &ours, &theirs, 1e-12);
+                let norm: f64 = (3..7).map(|i| ours[i] * ours[i]).sum();
+                assert!((norm - 1.0).abs() < 1e-14, "the quaternion stays unit: |q|^2 = {norm}");
+            }
+        }
+    }};
+}
+
+#[test]
+fn emitted_solo12_matches_pinocchio() {
+    check_emitted!(solo, "solo12.urdf");
+}
+
+#[test]
+fn emitted_single_body_matches_pinocchio() {
+    check_emitted!(body, "single_body.urdf");
 }

@@ -61,6 +61,11 @@ struct Chain {
     /// for a prismatic joint), in place of the sign form: for explicit integrators.
     #[arg(long, value_name = "S", allow_hyphen_values = true)]
     smooth_coulomb: Option<f64>,
+    /// The base floats (Pinocchio's free flyer): q = [x, y, z, qx, qy, qz, qw, joints], the
+    /// velocities [v, w, joints] in the base frame. A URDF hung from a `world` link by a
+    /// `floating` joint floats without it.
+    #[arg(long)]
+    floating_base: bool,
 }
 
 #[derive(Subcommand)]
@@ -247,7 +252,7 @@ fn load(file: &Path, chain: &Chain) -> Result<(Robot, f64), Failure> {
         frames: chain.frames.clone(),
         mimic_independent: chain.mimic_independent,
         joint_friction: !chain.no_friction,
-        floating_base: false,
+        floating_base: chain.floating_base,
     };
     let t0 = Instant::now();
     let dir = file.parent().unwrap_or(Path::new("."));
@@ -257,6 +262,17 @@ fn load(file: &Path, chain: &Chain) -> Result<(Robot, f64), Failure> {
         robot.smooth_coulomb = Some(scale);
     }
     Ok((robot, t0.elapsed().as_secs_f64() * 1e3))
+}
+
+/// A command that does not take a floating base yet says so.
+fn fixed_base(robot: &Robot, command: &str) -> Result<(), Failure> {
+    if robot.floating_base {
+        return Err(Failure::Usage(format!(
+            "`dyngen {command}` works on fixed bases so far, and `{}` floats (a floating joint from `world`, or --floating-base); `check` and `emit` take it",
+            robot.source
+        )));
+    }
+    Ok(())
 }
 
 /// The text for standard output: `text` itself, or nothing once it is written to `output`.
@@ -274,7 +290,7 @@ fn run(command: Command) -> Result<String, Failure> {
     match command {
         Command::Check { file, chain } => {
             let (mut robot, _) = load(&file, &chain)?;
-            let singular = Model::new(&robot).check_regular().map_err(Failure::Invalid)?;
+            let singular = Model::of(&robot).check_regular().map_err(Failure::Invalid)?;
             robot.warnings.extend(singular);
             Ok(summary(&robot))
         }
@@ -299,6 +315,7 @@ fn run(command: Command) -> Result<String, Failure> {
         }
         Command::Equations { file, format, term, precision, symbolic, pseudo_inertia, newton_euler, chain } => {
             let (robot, _) = load(&file, &chain)?;
+            fixed_base(&robot, "equations")?;
             let mut model = if symbolic {
                 if robot.convention.is_none() {
                     // A URDF, or a TOML file over one: numbers without names.
@@ -329,6 +346,7 @@ fn run(command: Command) -> Result<String, Failure> {
         }
         Command::Params { file, format, json, chain } => {
             let (robot, _) = load(&file, &chain)?;
+            fixed_base(&robot, "params")?;
             let mut model = Model::new(&robot);
             model.check_regular().map_err(Failure::Invalid)?;
             let format = match format {
@@ -339,6 +357,7 @@ fn run(command: Command) -> Result<String, Failure> {
         }
         Command::Stats { file, json, chain } => {
             let (robot, parse_ms) = load(&file, &chain)?;
+            fixed_base(&robot, "stats")?;
             let t0 = Instant::now();
             let mut model = Model::new(&robot);
             dyngen::emit::derive(&mut model, &Options::default());
@@ -551,6 +570,15 @@ fn summary(robot: &Robot) -> String {
     let coupled = if mimics > 0 { format!(" (and {mimics} mimic joints that follow them)") } else { String::new() };
     s +=
         &format!("robot `{}`: {} joints{coupled}, {conv}, gravity [{}]\n", robot.name, robot.dof(), gravity.join(", "));
+    if robot.floating_base {
+        let b = &robot.base_inertial;
+        s += &format!(
+            "floating base (free flyer): NQ = {}, NV = {}; base body {} kg\n",
+            robot.dof() + 7,
+            robot.dof() + 6,
+            text::number(b.mass, 6)
+        );
+    }
     // A tree's rows name the joint each hangs from; the columns fit the longest name.
     let width = robot.joints.iter().map(|j| j.name.len()).max().unwrap_or(0).max(12);
     let parent_of = |j: &dyngen::robot::Joint| -> String {

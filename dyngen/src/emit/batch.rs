@@ -30,7 +30,7 @@ pub(super) fn items(functions: &[Function], sizes: &Sizes, options: &Options, la
     let align = Literal::usize_unsuffixed(bytes);
     let lane_types = TypeNames::module(quote!(V), sizes);
     let inner = functions.iter().map(|f| function(f, &lane_types, sizes, |x| quote!(lift(#x))));
-    let support = integrators::support_items(&quote!(V));
+    let support = integrators::support_items(&lane_types);
     let public = TypeNames::module(quote!([#r; LANES]), sizes);
     let wrappers = functions.iter().map(|f| wrapper(f, &public));
     let (tanh, use_tanh) = if super::module::uses_tanh(functions) {

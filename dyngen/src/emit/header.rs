@@ -6,15 +6,45 @@ use quote::quote;
 use super::{Scalar, rust};
 use crate::lagrange::MotorConstants;
 
-/// `DOF` and `JOINT_NAMES`.
-pub fn constants(robot_name: &str, names: &[String]) -> TokenStream {
-    let dof = Literal::usize_unsuffixed(names.len());
-    let doc = format!(" Degrees of freedom of `{robot_name}`.");
+/// `DOF`, the coordinate counts `NJ`, `NQ` and `NV`, and `JOINT_NAMES`. On a floating base
+/// `q` has the base's position and quaternion before the joints (`NQ = 7 + NJ`), and the
+/// velocities its twist (`NV = 6 + NJ`); on a fixed base all four are the joint count.
+pub fn constants(robot_name: &str, names: &[String], floating: bool) -> TokenStream {
+    let nj = Literal::usize_unsuffixed(names.len());
+    let counts = if floating {
+        let (nq, nv) = (Literal::usize_unsuffixed(names.len() + 7), Literal::usize_unsuffixed(names.len() + 6));
+        let doc = format!(" Degrees of freedom of `{robot_name}` on its floating base: the velocity coordinates, `NV`.");
+        quote! {
+            #[doc = #doc]
+            pub const DOF: usize = NV;
+            /// The joints (`JOINT_NAMES`).
+            pub const NJ: usize = #nj;
+            /// The position coordinates: `q = [x, y, z, qx, qy, qz, qw, joints..]`, the base's
+            /// position in the world and the unit quaternion of its orientation (base to world),
+            /// then the joints.
+            pub const NQ: usize = #nq;
+            /// The velocity coordinates: `[v, w, joints..]`, the base's linear and angular
+            /// velocity in its own frame (Pinocchio's free flyer), then the joints'. Accelerations
+            /// and torques follow the same layout, the base's six the wrench `[f, n]` on it.
+            pub const NV: usize = #nv;
+        }
+    } else {
+        let doc = format!(" Degrees of freedom of `{robot_name}`.");
+        quote! {
+            #[doc = #doc]
+            pub const DOF: usize = #nj;
+            /// The joints: `DOF` on a fixed base.
+            pub const NJ: usize = DOF;
+            /// The position coordinates: `DOF` on a fixed base.
+            pub const NQ: usize = DOF;
+            /// The velocity coordinates: `DOF` on a fixed base.
+            pub const NV: usize = DOF;
+        }
+    };
     quote! {
-        #[doc = #doc]
-        pub const DOF: usize = #dof;
+        #counts
         /// The joint names, from base to tip.
-        pub const JOINT_NAMES: [&str; DOF] = [#(#names),*];
+        pub const JOINT_NAMES: [&str; NJ] = [#(#names),*];
     }
 }
 
@@ -43,13 +73,13 @@ pub fn limit_constants(
         /// gives none (a continuous joint, a TOML joint without `limits`). The functions do not
         /// enforce them.
         #[allow(clippy::approx_constant)]
-        pub const POSITION_LIMITS: [[#real; 2]; DOF] = [#(#position),*];
+        pub const POSITION_LIMITS: [[#real; 2]; NJ] = [#(#position),*];
         /// Each joint's velocity limit (rad/s or m/s), from a URDF's `<limit velocity>`;
         /// infinite where none (or 0) is given.
-        pub const VELOCITY_LIMITS: [#real; DOF] = [#(#velocity),*];
+        pub const VELOCITY_LIMITS: [#real; NJ] = [#(#velocity),*];
         /// Each joint's effort limit (N·m or N), from a URDF's `<limit effort>`; infinite where
         /// none (or 0) is given.
-        pub const EFFORT_LIMITS: [#real; DOF] = [#(#effort),*];
+        pub const EFFORT_LIMITS: [#real; NJ] = [#(#effort),*];
     }
 }
 
@@ -114,11 +144,11 @@ pub fn motor_constants(motors: &[MotorConstants], scalar: Scalar) -> TokenStream
     let damping = motors.iter().map(|m| rust::float_signed(m.damping, scalar));
     quote! {
         /// Joint-side DC-motor gain N K_T / R per joint (torque per volt).
-        pub const MOTOR_GAIN: [#real; DOF] = [#(#gain),*];
+        pub const MOTOR_GAIN: [#real; NJ] = [#(#gain),*];
         /// Back-EMF per joint velocity, N K_E (volt per rad/s or per m/s).
-        pub const MOTOR_EMF: [#real; DOF] = [#(#emf),*];
+        pub const MOTOR_EMF: [#real; NJ] = [#(#emf),*];
         /// Electrical damping N^2 K_T K_E / R per joint.
-        pub const MOTOR_DAMPING: [#real; DOF] = [#(#damping),*];
+        pub const MOTOR_DAMPING: [#real; NJ] = [#(#damping),*];
     }
 }
 

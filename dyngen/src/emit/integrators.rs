@@ -6,9 +6,14 @@
 use proc_macro2::TokenStream;
 use quote::quote;
 
+use super::outputs::TypeNames;
+
 /// Private helpers the integrators call.
-pub fn support_items(real: &TokenStream) -> TokenStream {
-    let r = real;
+pub fn support_items(types: &TypeNames) -> TokenStream {
+    if types.floating {
+        return floating_support_items(&types.real);
+    }
+    let r = &types.real;
     quote! {
         fn without_friction(qd: &[#r; DOF], tau: &[#r; DOF]) -> [#r; DOF] {
             let b = friction(qd);
@@ -31,26 +36,139 @@ pub fn support_items(real: &TokenStream) -> TokenStream {
     }
 }
 
-pub fn rk4_step(_: &TokenStream) -> TokenStream {
+/// The floating base's helpers: `without_friction`, the RK4 of the Lie group (Munthe-Kaas),
+/// and `dexp_inv`, which maps a velocity at `q exp(theta)` back to the tangent space at q.
+fn floating_support_items(r: &TokenStream) -> TokenStream {
+    quote! {
+        fn without_friction(qd: &[#r; DOF], tau: &[#r; DOF]) -> [#r; DOF] {
+            let b = friction(qd);
+            ::core::array::from_fn(|i| tau[i] + b[i])
+        }
+        /// The velocity `qd` at `integrate(q, theta, 1)` as the rate of `theta`: the inverse
+        /// of the exponential's differential, `qd + [theta, qd] / 2 + [theta, [theta, qd]] / 12`
+        /// on the base's twist (truncated where RK4's order needs no more), `qd` on the joints.
+        fn dexp_inv(theta: &[#r; DOF], qd: &[#r; DOF]) -> [#r; DOF] {
+            // The bracket of se(3) twists [v, w]: [w1 x v2 - w2 x v1, w1 x w2].
+            let bracket = |a: &[#r; 6], b: &[#r; 6]| -> [#r; 6] {
+                let cross = |x: [#r; 3], y: [#r; 3]| [x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]];
+                let (va, wa, vb, wb) = ([a[0], a[1], a[2]], [a[3], a[4], a[5]], [b[0], b[1], b[2]], [b[3], b[4], b[5]]);
+                let (l1, l2, w) = (cross(wa, vb), cross(wb, va), cross(wa, wb));
+                [l1[0] - l2[0], l1[1] - l2[1], l1[2] - l2[2], w[0], w[1], w[2]]
+            };
+            let t: [#r; 6] = ::core::array::from_fn(|i| theta[i]);
+            let v: [#r; 6] = ::core::array::from_fn(|i| qd[i]);
+            let once = bracket(&t, &v);
+            let twice = bracket(&t, &once);
+            ::core::array::from_fn(|i| if i < 6 { qd[i] + once[i] / 2.0 + twice[i] / 12.0 } else { qd[i] })
+        }
+        /// RK4 on the configuration group (Runge-Kutta-Munthe-Kaas): each stage's q is
+        /// `integrate(q, theta, 1)` for a tangent step theta, and the stages' velocities are
+        /// carried back to q's tangent space by `dexp_inv`: fourth order, with q's quaternion
+        /// unit at every stage.
+        fn rk4(q: &[#r; NQ], qd: &[#r; DOF], dt: #r, qdd: impl Fn(&[#r; NQ], &[#r; DOF]) -> [#r; DOF]) -> ([#r; NQ], [#r; DOF]) {
+            let step = |x: &[#r; DOF], d: &[#r; DOF], h: #r| -> [#r; DOF] { ::core::array::from_fn(|i| x[i] + h * d[i]) };
+            let scaled = |d: &[#r; DOF], h: #r| -> [#r; DOF] { ::core::array::from_fn(|i| h * d[i]) };
+            let a1 = qdd(q, qd);
+            let k1 = *qd;
+            let t2 = scaled(&k1, dt / 2.0);
+            let v2 = step(qd, &a1, dt / 2.0);
+            let a2 = qdd(&integrate(q, &t2, 1.0), &v2);
+            let k2 = dexp_inv(&t2, &v2);
+            let t3 = scaled(&k2, dt / 2.0);
+            let v3 = step(qd, &a2, dt / 2.0);
+            let a3 = qdd(&integrate(q, &t3, 1.0), &v3);
+            let k3 = dexp_inv(&t3, &v3);
+            let t4 = scaled(&k3, dt);
+            let v4 = step(qd, &a3, dt);
+            let a4 = qdd(&integrate(q, &t4, 1.0), &v4);
+            let k4 = dexp_inv(&t4, &v4);
+            let theta: [#r; DOF] = ::core::array::from_fn(|i| dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
+            (
+                integrate(q, &theta, 1.0),
+                ::core::array::from_fn(|i| qd[i] + dt / 6.0 * (a1[i] + 2.0 * a2[i] + 2.0 * a3[i] + a4[i])),
+            )
+        }
+    }
+}
+
+/// A floating base's q moved along qd for dt: the base's pose `(p, R)` goes to `(p + R V(w) v,
+/// R exp(w))` for the twist `(v, w) = qd[0..6] dt` in the base frame, with `V(w) = 1 + b [w]x
+/// + c [w]x^2`, `b = (1 - cos t) / t^2`, `c = (t - sin t) / t^3` and `t = |w|`; the quaternion
+/// is multiplied by `(sin(t/2) w / t, cos(t/2))` and renormalised to first order,
+/// `q (3 - |q|^2) / 2` (Pinocchio's `firstOrderNormalize`). Below `t^2 = 1e-2` the four
+/// coefficients are their Taylor series to `t^6` (truncation below 3e-15 relative), which
+/// avoids their cancellation near 0.
+pub fn integrate(types: &TypeNames) -> TokenStream {
+    let r = &types.real;
+    quote! {
+        let v = [qd[0] * dt, qd[1] * dt, qd[2] * dt];
+        let w = [qd[3] * dt, qd[4] * dt, qd[5] * dt];
+        let cross = |x: [#r; 3], y: [#r; 3]| [x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]];
+        let t2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+        // sin(t/2)/t, cos(t/2), (1 - cos t)/t^2, (t - sin t)/t^3.
+        let (sh, ch, b, c) = if t2 < 1e-2 {
+            (
+                0.5 - t2 * (1.0 / 48.0 - t2 * (1.0 / 3840.0 - t2 / 645120.0)),
+                1.0 - t2 * (1.0 / 8.0 - t2 * (1.0 / 384.0 - t2 / 46080.0)),
+                0.5 - t2 * (1.0 / 24.0 - t2 * (1.0 / 720.0 - t2 / 40320.0)),
+                1.0 / 6.0 - t2 * (1.0 / 120.0 - t2 * (1.0 / 5040.0 - t2 / 362880.0)),
+            )
+        } else {
+            let t = sqrt(t2);
+            let [(s, co)] = sin_cos([0.5 * t]);
+            (s / t, co, 2.0 * s * s / t2, (t - 2.0 * s * co) / (t2 * t))
+        };
+        let wv = cross(w, v);
+        let wwv = cross(w, wv);
+        let dp: [#r; 3] = ::core::array::from_fn(|i| v[i] + b * wv[i] + c * wwv[i]);
+        // R dp for the unit quaternion (u, s): dp + 2 s (u x dp) + 2 u x (u x dp).
+        let (u, s) = ([q[3], q[4], q[5]], q[6]);
+        let udp = cross(u, dp);
+        let uudp = cross(u, udp);
+        let (rx, ry, rz, rw) = (sh * w[0], sh * w[1], sh * w[2], ch);
+        let x = s * rx + rw * u[0] + (u[1] * rz - u[2] * ry);
+        let y = s * ry + rw * u[1] + (u[2] * rx - u[0] * rz);
+        let z = s * rz + rw * u[2] + (u[0] * ry - u[1] * rx);
+        let qw = s * rw - (u[0] * rx + u[1] * ry + u[2] * rz);
+        let k = (3.0 - (x * x + y * y + z * z + qw * qw)) / 2.0;
+        ::core::array::from_fn(|i| match i {
+            0..=2 => q[i] + dp[i] + 2.0 * (s * udp[i] + uudp[i]),
+            3 => k * x,
+            4 => k * y,
+            5 => k * z,
+            6 => k * qw,
+            _ => q[i] + dt * qd[i - 1],
+        })
+    }
+}
+
+pub fn rk4_step(_: &TypeNames) -> TokenStream {
     quote!(rk4(q, qd, dt, |q, qd| forward_dynamics(q, qd, tau)))
 }
 
-pub fn rk4_step_frictionless(_: &TokenStream) -> TokenStream {
+pub fn rk4_step_frictionless(_: &TypeNames) -> TokenStream {
     quote!(rk4(q, qd, dt, |q, qd| forward_dynamics(q, qd, &without_friction(qd, tau))))
 }
 
-pub fn semi_implicit_euler_step(r: &TokenStream) -> TokenStream {
+/// qd' = qd + dt qdd, then q' = q + dt qd' (on a floating base, [`integrate`]`(q, qd', dt)`).
+pub fn semi_implicit_euler_step(types: &TypeNames) -> TokenStream {
+    let r = &types.real;
+    let position = if types.floating {
+        quote!(integrate(q, &qd1, dt))
+    } else {
+        quote!(::core::array::from_fn(|i| q[i] + dt * qd1[i]))
+    };
     quote! {
         let qdd = forward_dynamics(q, qd, tau);
         let qd1: [#r; DOF] = ::core::array::from_fn(|i| qd[i] + dt * qdd[i]);
-        (::core::array::from_fn(|i| q[i] + dt * qd1[i]), qd1)
+        (#position, qd1)
     }
 }
 
 /// With qd' = qd + dt qdd and q' = q + dt qd': dqd'/dx = [dt a, I + dt b] and
 /// dq'/dx = [I + dt^2 a, dt (I + dt b)], where (a, b, m) are qdd's derivatives; the inputs give
 /// dqd'/dtau = dt m and dq'/dtau = dt^2 m.
-pub fn semi_implicit_euler_jacobians(_: &TokenStream) -> TokenStream {
+pub fn semi_implicit_euler_jacobians(_: &TypeNames) -> TokenStream {
     quote! {
         let (a, b, m) = forward_dynamics_derivatives(q, qd, tau);
         let delta = |i: usize, j: usize| if i == j { 1.0 } else { 0.0 };
@@ -73,20 +191,21 @@ pub fn semi_implicit_euler_jacobians(_: &TokenStream) -> TokenStream {
     }
 }
 
-pub fn semi_implicit_euler_step_frictionless(_: &TokenStream) -> TokenStream {
+pub fn semi_implicit_euler_step_frictionless(_: &TypeNames) -> TokenStream {
     quote!(semi_implicit_euler_step(q, qd, &without_friction(qd, tau), dt))
 }
 
 /// With the armature inductance neglected, at joint i: `(N K_T / R) V = tau + (N^2 K_T K_E / R) qd`,
 /// where `tau` is the full inverse dynamics (rotor inertia and friction included).
-pub fn motor_voltages(_: &TokenStream) -> TokenStream {
+pub fn motor_voltages(_: &TypeNames) -> TokenStream {
     quote! {
         let tau = inverse_dynamics(q, qd, qdd);
         ::core::array::from_fn(|i| tau[i] / MOTOR_GAIN[i] + MOTOR_EMF[i] * qd[i])
     }
 }
 
-pub fn forward_dynamics_voltage(r: &TokenStream) -> TokenStream {
+pub fn forward_dynamics_voltage(types: &TypeNames) -> TokenStream {
+    let r = &types.real;
     quote! {
         let tau: [#r; DOF] = ::core::array::from_fn(|i| MOTOR_GAIN[i] * volts[i] - MOTOR_DAMPING[i] * qd[i]);
         forward_dynamics(q, qd, &tau)
@@ -95,7 +214,7 @@ pub fn forward_dynamics_voltage(r: &TokenStream) -> TokenStream {
 
 /// The last body's (the last joint's, mimic joints included) ten parameters `[m, m c, I about the origin]` plus the payload's, by the
 /// parallel-axis theorem: `I_o += I_c + m (|c|^2 1 - c c^T)`.
-pub fn add_payload(_: &TokenStream) -> TokenStream {
+pub fn add_payload(_: &TypeNames) -> TokenStream {
     quote! {
         let (m, c, ic) = (mass, com, inertia_about_com);
         let cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];

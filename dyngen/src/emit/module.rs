@@ -44,8 +44,10 @@ pub fn present(model: &Model, options: &Options) -> Vec<&'static Output> {
     let motors = model.description.motors.is_some();
     let chain = model.topology().is_chain();
     let frames = !model.description.frame_names.is_empty();
+    let floating = model.is_floating();
     OUTPUTS
         .iter()
+        .filter(|o| o.floating || !floating)
         .filter(|o| match o.needs {
             Needs::Always => true,
             Needs::Motors => motors,
@@ -54,6 +56,7 @@ pub fn present(model: &Model, options: &Options) -> Vec<&'static Output> {
             Needs::Chain => chain,
             Needs::Frames => frames,
             Needs::Tip => chain && !frames,
+            Needs::Floating => floating,
         })
         .collect()
 }
@@ -79,16 +82,19 @@ pub(super) struct Function {
 pub fn module(model: &mut Model, options: &Options) -> Module {
     let desc = model.description.clone();
     let scalar = options.scalar;
-    let mut tokens = header::constants(&desc.name, &desc.joint_names);
+    let floating = model.is_floating();
+    let mut tokens = header::constants(&desc.name, &desc.joint_names, floating);
     tokens.extend(header::limit_constants(&desc.limits, &desc.velocity_limits, &desc.effort_limits, scalar));
-    let mut sizes = Sizes { dof: model.dof, params: desc.standard.len(), base: 0, frames: desc.frame_names.len() };
+    let nq = model.dof + usize::from(floating);
+    let mut sizes = Sizes { dof: model.dof, nq, params: desc.standard.len(), base: 0, frames: desc.frame_names.len() };
+    let positions = if floating { rust::Positions::Floating } else { rust::Positions::Joints };
     if !desc.frame_names.is_empty() {
         tokens.extend(header::frame_constants(&desc.frame_names));
     }
     if !desc.mimics.is_empty() {
         tokens.extend(header::mimic_constants(&desc.mimics));
     }
-    if options.identification {
+    if options.identification && !floating {
         let base = model.base_parameters();
         let base_names: Vec<String> = base.params.iter().map(|b| b.name.clone()).collect();
         tokens.extend(header::parameter_constants(&desc.standard, &base_names, scalar));
@@ -109,7 +115,7 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
                     Which::Baked => &model.graph,
                     Which::Runtime => &model.runtime().graph,
                 };
-                let (body, form) = cheapest(graph, forms, scalar);
+                let (body, form) = cheapest(graph, forms, scalar, positions);
                 debug_assert_eq!(body.results.len(), o.shape.len(&sizes), "{}", o.name);
                 stats.push(FnStats { name: o.name, form, ops: body.ops });
                 Some(body)
@@ -125,7 +131,10 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
     if uses_tanh(&functions) {
         tokens.extend(tanh_items(options));
     }
-    tokens.extend(integrators::support_items(&types.real));
+    if let Some(g) = desc.world_gravity {
+        tokens.extend(floating_items(g, options));
+    }
+    tokens.extend(integrators::support_items(&types));
     if options.nalgebra {
         tokens.extend(nalgebra::items(&outputs, &TypeNames::module(scalar.ty(), &sizes)));
     }
@@ -153,6 +162,8 @@ pub(super) fn function(
             let value = nest(o.shape, sizes, &mut results.into_iter());
             let stmts = &body.stmts;
             let ops = format!(" Cost: {}.", body.ops);
+            // A floating base's gravity in its own frame, from q's quaternion.
+            let prologue = body.reads_gravity.then(|| quote!(let gravity_base = gravity_in_base(q);));
             // Constants such as 0.7071067811865476 are exact values of snapped angles'
             // sines and cosines, not approximations of FRAC_1_SQRT_2 to be replaced.
             quote! {
@@ -162,6 +173,7 @@ pub(super) fn function(
                 #[must_use]
                 #[allow(clippy::approx_constant, clippy::type_complexity)]
                 pub fn #name(#params) -> #ret {
+                    #prologue
                     #(#stmts)*
                     #value
                 }
@@ -169,7 +181,7 @@ pub(super) fn function(
         }
         (None, Body::Rust(write)) => {
             let params = parameters(o.args, types, |_| false);
-            let body = write(&types.real);
+            let body = write(types);
             quote! {
                 #[doc = #doc]
                 #[must_use]
@@ -189,14 +201,19 @@ const CLOSE: f64 = 1.1;
 /// The body of the cheapest form. Forms are ranked by [`program::estimate`]; those within
 /// [`CLOSE`] of the best estimate are written and the fewest written operations win (the
 /// first form on a tie), so that a far costlier form is never written out.
-fn cheapest(g: &crate::sym::Graph, forms: Vec<Form>, scalar: Scalar) -> (rust::Body, &'static str) {
+fn cheapest(
+    g: &crate::sym::Graph,
+    forms: Vec<Form>,
+    scalar: Scalar,
+    positions: rust::Positions,
+) -> (rust::Body, &'static str) {
     let estimates: Vec<u64> = forms.iter().map(|f| program::estimate(g, &f.roots)).collect();
     let best = *estimates.iter().min().expect("every function has a form");
     forms
         .iter()
         .zip(&estimates)
         .filter(|(_, e)| (**e as f64) <= best as f64 * CLOSE)
-        .map(|(f, _)| (rust::body(g, &f.roots, scalar), f.name))
+        .map(|(f, _)| (rust::body(g, &f.roots, scalar, positions), f.name))
         .min_by_key(|(body, _)| body.ops.total())
         .expect("the best form passes")
 }
@@ -239,6 +256,76 @@ fn tanh_items(options: &Options) -> TokenStream {
     };
     if !options.std {
         tokens.extend(include_str!("kernel_tanh.rs").parse::<TokenStream>().expect("the core tanh is valid Rust"));
+    }
+    tokens
+}
+
+/// A floating base's helpers: `gravity_in_base`, the world's gravity in the base frame
+/// `R^T g` for the rotation R of q's unit quaternion (from a graph of its own, so that the
+/// world's zero components drop out), and the `sqrt` that `integrate` calls (std's, or
+/// without std Newton's iteration from the exponent's half).
+fn floating_items(world_gravity: [f64; 3], options: &Options) -> TokenStream {
+    use crate::sym::{Graph, Var};
+    let mut g = Graph::new(vec![0.0; 7]);
+    let [x, y, z, w] = [3u8, 4, 5, 6].map(|k| g.var(Var::Q(k)));
+    let two = |g: &mut Graph, a: (crate::sym::Id, crate::sym::Id), b: (crate::sym::Id, crate::sym::Id), sign: f64| {
+        let (p, r) = (g.mul(a.0, a.1), g.mul(b.0, b.1));
+        g.linear([(p, 2.0), (r, 2.0 * sign)], 0.0)
+    };
+    let one_less = |g: &mut Graph, a: crate::sym::Id, b: crate::sym::Id| {
+        let (p, r) = (g.mul(a, a), g.mul(b, b));
+        g.linear([(p, -2.0), (r, -2.0)], 1.0)
+    };
+    // R of the unit quaternion (x, y, z, w), row-major.
+    let r = [
+        [one_less(&mut g, y, z), two(&mut g, (x, y), (w, z), -1.0), two(&mut g, (x, z), (w, y), 1.0)],
+        [two(&mut g, (x, y), (w, z), 1.0), one_less(&mut g, x, z), two(&mut g, (y, z), (w, x), -1.0)],
+        [two(&mut g, (x, z), (w, y), -1.0), two(&mut g, (y, z), (w, x), 1.0), one_less(&mut g, x, y)],
+    ];
+    let roots: Vec<crate::sym::Id> =
+        (0..3).map(|i| g.linear((0..3).map(|k| (r[k][i], world_gravity[k])), 0.0)).collect();
+    let body = rust::body(&g, &roots, options.scalar, rust::Positions::Joints);
+    let (stmts, results) = (&body.stmts, &body.results);
+    let real = options.scalar.ty();
+    let doc = format!(
+        " Gravity in the base frame, `R^T g` for the world's `g = {world_gravity:?}` and the rotation R (base to world) of q's unit quaternion `q[3..7]`. Cost: {}.",
+        body.ops
+    );
+    let sqrt = match (options.scalar, options.std) {
+        (_, true) => quote!(x.sqrt()),
+        (Scalar::F64, false) => quote!(sqrt_f64(x)),
+        (Scalar::F32, false) => quote!(sqrt_f64(f64::from(x)) as f32),
+    };
+    let mut tokens = quote! {
+        #[doc = #doc]
+        #[inline(always)]
+        #[allow(clippy::approx_constant)]
+        fn gravity_in_base(q: &[#real; NQ]) -> [#real; 3] {
+            #(#stmts)*
+            [#(#results),*]
+        }
+        /// The square root, for `integrate`.
+        #[inline(always)]
+        fn sqrt(x: #real) -> #real {
+            #sqrt
+        }
+    };
+    if !options.std {
+        tokens.extend(quote! {
+            /// The square root without std, for the positive finite arguments `integrate` gives
+            /// it: a first guess from the exponent's half, then Newton's iteration, which
+            /// doubles the correct bits each step (6 steps from the guess's 3 bits).
+            fn sqrt_f64(x: f64) -> f64 {
+                if !(x > 0.0 && x < f64::INFINITY) {
+                    return if x == 0.0 || x == f64::INFINITY { x } else { f64::NAN };
+                }
+                let mut y = f64::from_bits((x.to_bits() >> 1) + 0x1FF8_0000_0000_0000);
+                for _ in 0..6 {
+                    y = 0.5 * (y + x / y);
+                }
+                y
+            }
+        });
     }
     tokens
 }

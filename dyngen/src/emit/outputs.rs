@@ -15,9 +15,11 @@ use crate::sym::Id;
 pub enum Arg {
     /// `p: &[f64; NPARAMS]`, the standard parameters (see [`crate::lagrange::regressor`]).
     P,
-    /// `q: &[f64; DOF]`, joint positions.
+    /// `q: &[f64; NQ]`, the positions: the joints' (`NQ = DOF`), or on a floating base the
+    /// base's position and unit quaternion `[x, y, z, qx, qy, qz, qw]` and then the joints'.
     Q,
-    /// `qd: &[f64; DOF]`, joint velocities.
+    /// `qd: &[f64; DOF]`, joint velocities (on a floating base, the base's `[v, w]` in its own
+    /// frame first).
     Qd,
     /// `qdd: &[f64; DOF]`, joint accelerations.
     Qdd,
@@ -73,7 +75,8 @@ impl Arg {
     pub fn ty(self) -> ArgType {
         match self {
             Arg::P => ArgType::Array(Dim::Params),
-            Arg::Q | Arg::Qd | Arg::Qdd | Arg::Tau | Arg::Volts => ArgType::Array(Dim::Dof),
+            Arg::Q => ArgType::Array(Dim::Nq),
+            Arg::Qd | Arg::Qdd | Arg::Tau | Arg::Volts => ArgType::Array(Dim::Dof),
             Arg::Dt | Arg::Mass => ArgType::Scalar,
             Arg::Com => ArgType::Array(Dim::Fixed(3)),
             Arg::InertiaAboutCom => ArgType::Matrix(Dim::Fixed(3), Dim::Fixed(3)),
@@ -86,8 +89,11 @@ impl Arg {
 /// A dimension of a result.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Dim {
-    /// The number of joints.
+    /// The number of velocity coordinates, `DOF = NV`: the joints', and a floating base's six.
     Dof,
+    /// The number of position coordinates, `NQ`: `DOF`, or `DOF + 1` on a floating base (its
+    /// orientation is a quaternion).
+    Nq,
     /// The number of standard parameters, `NPARAMS = 14 DOF`.
     Params,
     /// The number of base parameters, `NBASE`.
@@ -103,8 +109,10 @@ pub enum Dim {
 /// The sizes the dimensions stand for in one module.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Sizes {
-    /// Joints.
+    /// Velocity coordinates.
     pub dof: usize,
+    /// Position coordinates.
+    pub nq: usize,
     /// Standard parameters.
     pub params: usize,
     /// Base parameters.
@@ -118,6 +126,7 @@ impl Sizes {
     pub fn of(&self, d: Dim) -> usize {
         match d {
             Dim::Dof => self.dof,
+            Dim::Nq => self.nq,
             Dim::Params => self.params,
             Dim::Base => self.base,
             Dim::Frames => self.frames,
@@ -134,6 +143,8 @@ impl Sizes {
 pub struct TypeNames {
     /// For [`Dim::Dof`].
     pub dof: TokenStream,
+    /// For [`Dim::Nq`].
+    pub nq: TokenStream,
     /// For [`Dim::Params`].
     pub params: TokenStream,
     /// For [`Dim::Base`].
@@ -144,19 +155,25 @@ pub struct TypeNames {
     pub frames: TokenStream,
     /// The type of one entry.
     pub real: TokenStream,
+    /// Whether the base floats: the Rust-written functions then move q on its group
+    /// ([`integrators::integrate`]).
+    pub floating: bool,
 }
 
 impl TypeNames {
     /// The module's constants, with entries of type `real`; the state's size as a literal.
+    /// The positions are `DOF` long on a fixed base, `NQ` on a floating one.
     pub fn module(real: TokenStream, sizes: &Sizes) -> TypeNames {
         let state = proc_macro2::Literal::usize_unsuffixed(2 * sizes.dof);
         TypeNames {
             dof: quote!(DOF),
+            nq: if sizes.nq == sizes.dof { quote!(DOF) } else { quote!(NQ) },
             params: quote!(NPARAMS),
             base: quote!(NBASE),
             state: quote!(#state),
             frames: quote!(NFRAMES),
             real,
+            floating: sizes.nq != sizes.dof,
         }
     }
 
@@ -164,6 +181,7 @@ impl TypeNames {
     pub fn dim(&self, d: Dim) -> TokenStream {
         match d {
             Dim::Dof => self.dof.clone(),
+            Dim::Nq => self.nq.clone(),
             Dim::Params => self.params.clone(),
             Dim::Base => self.base.clone(),
             Dim::State => self.state.clone(),
@@ -235,8 +253,9 @@ pub enum Body {
     /// them equal), the cheapest is emitted. The roots are in the graph of the model that
     /// [`Output::model`] names.
     Graph(fn(&mut Model) -> Vec<Form>),
-    /// Rust over other outputs (the integrators and the motor functions), given the entry type.
-    Rust(fn(&TokenStream) -> TokenStream),
+    /// Rust over other outputs (the integrators and the motor functions), given the types
+    /// (the entry type, and whether the base floats).
+    Rust(fn(&TypeNames) -> TokenStream),
 }
 
 /// When a module has an output.
@@ -257,6 +276,8 @@ pub enum Needs {
     /// When the joints form one chain and the robot names no frames: the tip is then the one
     /// frame external wrenches act on.
     Tip,
+    /// When the base floats.
+    Floating,
 }
 
 /// One emitted function.
@@ -276,6 +297,9 @@ pub struct Output {
     pub needs: Needs,
     /// Which model's graph the forms are in.
     pub model: Which,
+    /// Whether a floating base's module has it ([`Model::floating`]): the others are
+    /// written for fixed bases only, so far.
+    pub floating: bool,
 }
 
 /// Which model an output's expressions belong to.
@@ -292,7 +316,7 @@ const Q_QD: &[Arg] = &[Arg::Q, Arg::Qd];
 const STEP: &[Arg] = &[Arg::Q, Arg::Qd, Arg::Tau, Arg::Dt];
 const VECTOR: Shape = Shape::Vector(Dim::Dof);
 const MATRIX: Shape = Shape::Matrix(Dim::Dof, Dim::Dof);
-const STATE: Shape = Shape::Tuple(&[VECTOR, VECTOR]);
+const STATE: Shape = Shape::Tuple(&[Shape::Vector(Dim::Nq), VECTOR]);
 
 /// The names of the two factored forms: LDL^T on a chain, LTDL (from the leaves) on a tree.
 fn factored(m: &Model) -> [&'static str; 2] {
@@ -317,10 +341,14 @@ pub const OUTPUTS: &[Output] = &[
         // The trace form shares the entries' common factors where axes are parallel or
         // perpendicular; the composite-rigid-body recursion is cheaper for general geometry.
         body: Body::Graph(|m| {
+            if m.is_floating() {
+                return vec![form("composite-rigid-body", flat(m.floating_mass_matrix_crba()))];
+            }
             vec![form("trace", flat(m.mass_matrix())), form("composite-rigid-body", flat(m.mass_matrix_crba()))]
         }),
         needs: Needs::Always,
         model: Which::Baked,
+        floating: true,
     },
     Output {
         name: "christoffel",
@@ -335,6 +363,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Always,
         model: Which::Baked,
+        floating: false,
     },
     Output {
         name: "coriolis_matrix",
@@ -350,15 +379,19 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Always,
         model: Which::Baked,
+        floating: false,
     },
     Output {
         name: "coriolis",
         doc: "C(q, qd) qd: the Coriolis and centrifugal torques.",
         args: Q_QD,
         shape: VECTOR,
-        body: Body::Graph(|m| vec![form("newton-euler", m.coriolis_rne())]),
+        body: Body::Graph(|m| {
+            vec![form("newton-euler", if m.is_floating() { m.floating_coriolis() } else { m.coriolis_rne() })]
+        }),
         needs: Needs::Always,
         model: Which::Baked,
+        floating: true,
     },
     Output {
         name: "gravity",
@@ -367,9 +400,15 @@ pub const OUTPUTS: &[Output] = &[
         shape: VECTOR,
         // The Newton-Euler pass is cheapest for general geometry (the Panda's), the
         // Lagrange-Euler sum for arms whose axes are parallel or perpendicular.
-        body: Body::Graph(|m| vec![form("newton-euler", m.gravity_rne()), form("lagrange", m.gravity())]),
+        body: Body::Graph(|m| {
+            if m.is_floating() {
+                return vec![form("newton-euler", m.floating_gravity())];
+            }
+            vec![form("newton-euler", m.gravity_rne()), form("lagrange", m.gravity())]
+        }),
         needs: Needs::Always,
         model: Which::Baked,
+        floating: true,
     },
     Output {
         name: "friction",
@@ -379,15 +418,19 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Graph(|m| vec![form("joints", m.friction())]),
         needs: Needs::Always,
         model: Which::Baked,
+        floating: true,
     },
     Output {
         name: "inverse_dynamics",
         doc: "tau = D(q) qdd + C(q, qd) qd + G(q) + b(qd).",
         args: &[Arg::Q, Arg::Qd, Arg::Qdd],
         shape: VECTOR,
-        body: Body::Graph(|m| vec![form("newton-euler", m.inverse_dynamics())]),
+        body: Body::Graph(|m| {
+            vec![form("newton-euler", if m.is_floating() { m.floating_inverse_dynamics() } else { m.inverse_dynamics() })]
+        }),
         needs: Needs::Always,
         model: Which::Baked,
+        floating: true,
     },
     Output {
         name: "forward_dynamics",
@@ -395,11 +438,15 @@ pub const OUTPUTS: &[Output] = &[
         args: &[Arg::Q, Arg::Qd, Arg::Tau],
         shape: VECTOR,
         body: Body::Graph(|m| {
+            if m.is_floating() {
+                return vec![form("ltdl of recursive D, the base a chain at the root", m.floating_forward_dynamics())];
+            }
             let [trace, recursive] = factored(m);
             vec![form(trace, m.forward_dynamics()), form(recursive, m.forward_dynamics_crba())]
         }),
         needs: Needs::Always,
         model: Which::Baked,
+        floating: true,
     },
     Output {
         name: "inverse_dynamics_external",
@@ -409,6 +456,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Graph(|m| vec![form("newton-euler", m.inverse_dynamics_external())]),
         needs: Needs::Tip,
         model: Which::Baked,
+        floating: false,
     },
     Output {
         name: "inverse_dynamics_external",
@@ -418,6 +466,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Graph(|m| vec![form("newton-euler", m.inverse_dynamics_external())]),
         needs: Needs::Frames,
         model: Which::Baked,
+        floating: false,
     },
     Output {
         name: "forward_dynamics_external",
@@ -430,6 +479,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Tip,
         model: Which::Baked,
+        floating: false,
     },
     Output {
         name: "forward_dynamics_external",
@@ -442,6 +492,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Frames,
         model: Which::Baked,
+        floating: false,
     },
     Output {
         name: "kinetic_energy",
@@ -449,19 +500,29 @@ pub const OUTPUTS: &[Output] = &[
         args: Q_QD,
         shape: Shape::Scalar,
         body: Body::Graph(|m| {
+            if m.is_floating() {
+                return vec![form("qd D qd", vec![m.floating_kinetic_energy()])];
+            }
             vec![form("qd D qd", vec![m.kinetic_energy()]), form("velocities", vec![m.kinetic_energy_rne()])]
         }),
         needs: Needs::Always,
         model: Which::Baked,
+        floating: true,
     },
     Output {
         name: "potential_energy",
         doc: "P = -sum_j m_j g^T T_j r_j: gravitational potential energy, zero at the base origin.",
         args: Q,
         shape: Shape::Scalar,
-        body: Body::Graph(|m| vec![form("frames", vec![m.potential_energy()])]),
+        body: Body::Graph(|m| {
+            if m.is_floating() {
+                return vec![form("frames", vec![m.floating_potential_energy_world()])];
+            }
+            vec![form("frames", vec![m.potential_energy()])]
+        }),
         needs: Needs::Always,
         model: Which::Baked,
+        floating: true,
     },
     Output {
         name: "end_effector_pose",
@@ -477,6 +538,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Chain,
         model: Which::Baked,
+        floating: false,
     },
     Output {
         name: "jacobian",
@@ -488,6 +550,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Chain,
         model: Which::Baked,
+        floating: false,
     },
     Output {
         name: "frame_poses",
@@ -500,6 +563,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Frames,
         model: Which::Baked,
+        floating: false,
     },
     Output {
         name: "frame_jacobians",
@@ -512,6 +576,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Frames,
         model: Which::Baked,
+        floating: false,
     },
     Output {
         name: "inverse_dynamics_derivatives",
@@ -531,6 +596,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Derivatives,
         model: Which::Baked,
+        floating: false,
     },
     Output {
         name: "forward_dynamics_derivatives",
@@ -556,6 +622,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Derivatives,
         model: Which::Baked,
+        floating: false,
     },
     Output {
         name: "mass_matrix_inverse",
@@ -570,6 +637,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Derivatives,
         model: Which::Baked,
+        floating: false,
     },
     Output {
         name: "regressor",
@@ -579,6 +647,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Graph(|m| vec![form("newton-euler wrenches", flat(m.regressor()))]),
         needs: Needs::Identification,
         model: Which::Baked,
+        floating: false,
     },
     Output {
         name: "base_regressor",
@@ -588,6 +657,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Graph(|m| vec![form("regressor columns", flat(m.base_regressor()))]),
         needs: Needs::Identification,
         model: Which::Baked,
+        floating: false,
     },
     Output {
         name: "base_parameters",
@@ -597,6 +667,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Graph(|m| vec![form("combinations", m.base_parameter_combinations())]),
         needs: Needs::Identification,
         model: Which::Runtime,
+        floating: false,
     },
     Output {
         name: "inverse_dynamics_with",
@@ -606,6 +677,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Graph(|m| vec![form("newton-euler", m.runtime().inverse_dynamics())]),
         needs: Needs::Identification,
         model: Which::Runtime,
+        floating: false,
     },
     Output {
         name: "mass_matrix_with",
@@ -615,6 +687,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Graph(|m| vec![form("composite-rigid-body", flat(m.runtime().mass_matrix_crba()))]),
         needs: Needs::Identification,
         model: Which::Runtime,
+        floating: false,
     },
     Output {
         name: "gravity_with",
@@ -627,6 +700,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Identification,
         model: Which::Runtime,
+        floating: false,
     },
     Output {
         name: "forward_dynamics_with",
@@ -636,6 +710,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Graph(|m| vec![form(factored(m)[1], m.runtime().forward_dynamics_crba())]),
         needs: Needs::Identification,
         model: Which::Runtime,
+        floating: false,
     },
     Output {
         name: "add_payload",
@@ -645,6 +720,17 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Rust(integrators::add_payload),
         needs: Needs::Identification,
         model: Which::Baked,
+        floating: false,
+    },
+    Output {
+        name: "integrate",
+        doc: "q moved along the velocity `qd` for a time `dt`, as Pinocchio's `integrate(q, qd dt)`: the base by the SE(3) exponential of its twist (v, w) dt in its own frame, its quaternion renormalised to first order (it stays unit), the joints by qd dt.",
+        args: &[Arg::Q, Arg::Qd, Arg::Dt],
+        shape: Shape::Vector(Dim::Nq),
+        body: Body::Rust(integrators::integrate),
+        needs: Needs::Floating,
+        model: Which::Baked,
+        floating: true,
     },
     Output {
         name: "rk4_step",
@@ -654,6 +740,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Rust(integrators::rk4_step),
         needs: Needs::Always,
         model: Which::Baked,
+        floating: true,
     },
     Output {
         name: "rk4_step_frictionless",
@@ -663,6 +750,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Rust(integrators::rk4_step_frictionless),
         needs: Needs::Always,
         model: Which::Baked,
+        floating: true,
     },
     Output {
         name: "semi_implicit_euler_step",
@@ -672,6 +760,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Rust(integrators::semi_implicit_euler_step),
         needs: Needs::Always,
         model: Which::Baked,
+        floating: true,
     },
     Output {
         name: "semi_implicit_euler_step_frictionless",
@@ -681,6 +770,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Rust(integrators::semi_implicit_euler_step_frictionless),
         needs: Needs::Always,
         model: Which::Baked,
+        floating: true,
     },
     Output {
         name: "semi_implicit_euler_jacobians",
@@ -690,6 +780,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Rust(integrators::semi_implicit_euler_jacobians),
         needs: Needs::Derivatives,
         model: Which::Baked,
+        floating: false,
     },
     Output {
         name: "motor_voltages",
@@ -699,6 +790,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Rust(integrators::motor_voltages),
         needs: Needs::Motors,
         model: Which::Baked,
+        floating: false,
     },
     Output {
         name: "forward_dynamics_voltage",
@@ -708,6 +800,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Rust(integrators::forward_dynamics_voltage),
         needs: Needs::Motors,
         model: Which::Baked,
+        floating: false,
     },
 ];
 
@@ -770,6 +863,7 @@ pub fn parameters(args: &[Arg], n: &TypeNames, unread: impl Fn(Arg) -> bool) -> 
 fn dim_text(d: Dim) -> String {
     match d {
         Dim::Dof => "DOF".to_string(),
+        Dim::Nq => "NQ".to_string(),
         Dim::Params => "NPARAMS".to_string(),
         Dim::Base => "NBASE".to_string(),
         Dim::Fixed(k) => k.to_string(),

@@ -21,6 +21,8 @@ pub struct Schedule {
     pub reads_params: bool,
     /// Whether any external wrench `w` is read.
     pub reads_wrenches: bool,
+    /// Whether it reads gravity in the base frame (a floating base's `Var::Gravity`).
+    pub reads_gravity: bool,
     /// Longest chain of operations from the inputs to each node, indexed by node id: about the
     /// latency of the batched sine and cosine for those atoms, one more per operation above.
     pub latency: Vec<u32>,
@@ -59,6 +61,7 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
     let mut reads = [0u64; 4];
     let mut reads_params = false;
     let mut reads_wrenches = false;
+    let mut reads_gravity = false;
     for &id in &order {
         match g.node(id) {
             Node::Const(_) => {}
@@ -83,7 +86,7 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
                 Var::Param(_) => reads_params = true,
                 Var::Wrench(..) => reads_wrenches = true,
                 // Computed from the orientation in the function's prologue.
-                Var::Gravity(_) => {}
+                Var::Gravity(_) => reads_gravity = true,
             },
             node => {
                 latency[id.index()] = 1 + children(node).map(|c| latency[c.index()]).max().unwrap_or(0);
@@ -101,7 +104,7 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
         }
     }
     atoms.sort_unstable();
-    Schedule { bound, is_bound, atoms, reads, reads_params, reads_wrenches, latency }
+    Schedule { bound, is_bound, atoms, reads, reads_params, reads_wrenches, reads_gravity, latency }
 }
 
 /// An estimate of the operations the code for `roots` takes, from the graph alone: one per

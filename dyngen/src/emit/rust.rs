@@ -18,13 +18,16 @@ pub struct Body {
     pub ops: Ops,
     /// Which of q, qd, qdd, tau, p and w the body reads.
     reads: [bool; 6],
+    /// Whether it reads gravity in the base frame, `gravity_base`, which a floating base's
+    /// function computes from q's quaternion before the body.
+    pub reads_gravity: bool,
 }
 
 impl Body {
     /// Whether the body reads an argument.
     pub fn reads(&self, arg: Arg) -> bool {
         match arg {
-            Arg::Q => self.reads[0],
+            Arg::Q => self.reads[0] || self.reads_gravity,
             Arg::Qd => self.reads[1],
             Arg::Qdd => self.reads[2],
             Arg::Tau => self.reads[3],
@@ -37,6 +40,8 @@ impl Body {
 
 struct Writer<'g> {
     g: &'g Graph,
+    /// Where the positions sit in `q`: see [`Positions`].
+    positions: Positions,
     /// The type literals are written in.
     scalar: Scalar,
     plan: Schedule,
@@ -55,11 +60,39 @@ const MAX_SUM_TERMS: usize = 24;
 /// The longest chain of dependent `fma` calls one sum is written as.
 const FMA_CHAIN: usize = 4;
 
+/// How the graph's positions `Var::Q(j)` map to `q`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Positions {
+    /// `q[j]`.
+    Joints,
+    /// A floating base's: `Var::Q(0..3)` are the base's position `q[0..3]`, the joints'
+    /// `Var::Q(6 + k)` are `q[7 + k]`, after the quaternion `q[3..7]`.
+    Floating,
+}
+
+impl Positions {
+    /// The index in `q` of coordinate j.
+    fn index(self, j: u8) -> usize {
+        match self {
+            Positions::Floating if j >= 6 => usize::from(j) + 1,
+            _ => usize::from(j),
+        }
+    }
+}
+
 /// Writes the body that evaluates `roots`, its literals in `scalar`.
-pub fn body(g: &Graph, roots: &[Id], scalar: Scalar) -> Body {
+pub fn body(g: &Graph, roots: &[Id], scalar: Scalar, positions: Positions) -> Body {
     let plan = schedule(g, roots);
-    let mut w =
-        Writer { g, scalar, names: vec![None; g.len()], ops: Ops::default(), plan, prelude: None, stmts: Vec::new() };
+    let mut w = Writer {
+        g,
+        positions,
+        scalar,
+        names: vec![None; g.len()],
+        ops: Ops::default(),
+        plan,
+        prelude: None,
+        stmts: Vec::new(),
+    };
     // Every sine and cosine in one batched call, which the compiler vectorises.
     let mut pairs = Vec::new();
     let mut args = Vec::new();
@@ -68,7 +101,7 @@ pub fn body(g: &Graph, roots: &[Id], scalar: Scalar) -> Body {
             |used: bool, prefix: &str| if used { format_ident!("{prefix}{}", j + 1) } else { format_ident!("_") };
         let (s, c) = (name(sin, "s"), name(cos, "c"));
         pairs.push(quote!((#s, #c)));
-        let idx = Literal::usize_unsuffixed(j as usize);
+        let idx = Literal::usize_unsuffixed(positions.index(j));
         let offset = g.angle_offset(j);
         args.push(if offset == 0.0 {
             quote!(q[#idx])
@@ -93,7 +126,7 @@ pub fn body(g: &Graph, roots: &[Id], scalar: Scalar) -> Body {
     stmts.extend(super::blocks::nest(std::mem::take(&mut w.stmts), &results));
     let [q, qd, qdd, tau] = w.plan.reads.map(|m| m != 0);
     let reads = [q, qd, qdd, tau, w.plan.reads_params, w.plan.reads_wrenches];
-    Body { stmts, results, ops: w.ops, reads }
+    Body { stmts, results, ops: w.ops, reads, reads_gravity: w.plan.reads_gravity }
 }
 
 /// The name of the temporary in a slot: `t1`, `t2`, ...
@@ -134,7 +167,7 @@ impl Writer<'_> {
         }
         match self.g.node(id) {
             Node::Const(c) => signed(c.get(), self.scalar),
-            Node::Var(v) => var(*v),
+            Node::Var(v) => var(*v, self.positions),
             _ => {
                 debug_assert!(!self.plan.is_bound[id.index()], "bound nodes are named before use");
                 self.expr(id)
@@ -471,9 +504,12 @@ fn signed(v: f64, scalar: Scalar) -> TokenStream {
     if v < 0.0 { quote!(-#lit) } else { lit }
 }
 
-fn var(v: Var) -> TokenStream {
+fn var(v: Var, positions: Positions) -> TokenStream {
     let (param, j) = match v {
-        Var::Q(j) => (Arg::Q, j),
+        Var::Q(j) => {
+            let idx = Literal::usize_unsuffixed(positions.index(j));
+            return quote!(q[#idx]);
+        }
         Var::Qd(j) => (Arg::Qd, j),
         Var::Qdd(j) => (Arg::Qdd, j),
         Var::Tau(j) => (Arg::Tau, j),
@@ -517,7 +553,7 @@ mod tests {
 
     /// The body of `roots` as a formatted function, for snapshots.
     fn written(g: &Graph, roots: &[Id]) -> String {
-        let b = body(g, roots, Scalar::F64);
+        let b = body(g, roots, Scalar::F64, Positions::Joints);
         let (stmts, results) = (&b.stmts, &b.results);
         let file: syn::File = syn::parse2(quote! {
             fn f(q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [f64; 2] {

@@ -13,7 +13,7 @@ use super::outputs::{Arg, Dim, OUTPUTS, TypeNames, parameters, rust_type};
 /// DOF type-check.
 pub fn stub(dof: Option<usize>, options: &Options) -> TokenStream {
     let names: Vec<String> = (1..=dof.unwrap_or(0)).map(|i| format!("q{i}")).collect();
-    let mut tokens = header::constants("(invalid robot file)", &names);
+    let mut tokens = header::constants("(invalid robot file)", &names, false);
     let n = names.len();
     tokens.extend(header::limit_constants(&vec![None; n], &vec![None; n], &vec![None; n], options.scalar));
     let standard: Vec<(String, f64)> =
@@ -44,13 +44,17 @@ fn functions(real: TokenStream) -> TokenStream {
     // The parameter counts are the stub's constants (14 DOF, and 0 base parameters): a const
     // generic that no argument fixes could not be inferred at the call.
     // The state's size is a second const generic `M`, for the functions whose results have it.
+    // The positions' length is one more const generic `Q`: a floating base's q is longer than
+    // its velocities.
     let n = TypeNames {
         dof: quote!(N),
+        nq: quote!(Q),
         params: quote!(NPARAMS),
         base: quote!(NBASE),
         state: quote!(M),
         frames: quote!(NFRAMES),
         real,
+        floating: false,
     };
     let mut tokens = TokenStream::new();
     let mut seen = std::collections::BTreeSet::new();
@@ -69,11 +73,16 @@ fn functions(real: TokenStream) -> TokenStream {
             params.extend(quote!(, _w: W));
         }
         let ret = rust_type(o.shape, &n);
-        let generics = match (o.shape.has(Dim::State), any_wrench) {
-            (true, _) => quote!(<const N: usize, const M: usize>),
-            (false, true) => quote!(<const N: usize, W>),
-            (false, false) => quote!(<const N: usize>),
-        };
+        let mut generics = vec![quote!(const N: usize)];
+        if o.args.contains(&Arg::Q) || o.shape.has(Dim::Nq) {
+            generics.push(quote!(const Q: usize));
+        }
+        if o.shape.has(Dim::State) {
+            generics.push(quote!(const M: usize));
+        } else if any_wrench {
+            generics.push(quote!(W));
+        }
+        let generics = quote!(<#(#generics),*>);
         tokens.extend(quote! {
             #[allow(clippy::all, missing_docs)]
             pub fn #name #generics(#params) -> #ret {

@@ -50,11 +50,17 @@ impl Model {
         Model {
             graph,
             dof: robot.dof() + BASE_COORDINATES,
-            description: Description::of(robot),
+            description: Description { world_gravity: Some(robot.gravity), ..Description::of(robot) },
             input,
             built: Built::default(),
             runtime: None,
         }
+    }
+
+    /// The model a robot is emitted from: [`Model::floating`] when its base floats
+    /// ([`Robot::floating_base`]), else [`Model::new`].
+    pub fn of(robot: &Robot) -> Model {
+        if robot.floating_base { Model::floating(robot) } else { Model::new(robot) }
     }
 
     /// Whether the base floats ([`Model::floating`]).
@@ -130,13 +136,64 @@ impl Model {
         (0..nv).map(|i| (0..nv).map(|j| if i <= j { columns[j][i] } else { columns[i][j] }).collect()).collect()
     }
 
+    /// The inverse dynamics of a floating model at `Var::Qd` and `Var::Qdd`: the pass with
+    /// gravity, plus the rotors' reflected inertia and the friction at the joints (whose
+    /// velocities are the joints' own: the base has neither). The base's rows are the wrench
+    /// it needs, `[f, n]` in its own frame.
+    pub fn floating_inverse_dynamics(&mut self) -> Vec<Id> {
+        let qdd = self.qdd();
+        self.floating_torques(&qdd)
+    }
+
+    /// `h = C v + g + b`, the inverse dynamics at zero acceleration.
+    pub fn floating_nonlinear(&mut self) -> Vec<Id> {
+        let zeros = vec![self.graph.zero(); self.dof];
+        self.floating_torques(&zeros)
+    }
+
+    /// The pass with gravity at the given accelerations, rotor inertia and friction added.
+    fn floating_torques(&mut self, qdd: &[Id]) -> Vec<Id> {
+        let qd = self.qd();
+        let pass = self.floating_rnea(&qd, qdd, true);
+        let extra = self.joint_extras(qdd);
+        let g = &mut self.graph;
+        pass.iter().zip(extra).map(|(&t, e)| g.add(t, e)).collect()
+    }
+
+    /// The rotors' `N^2 J_m qdd` and the friction `b(qd)` of each joint, projected onto the
+    /// coordinates (zero on the base's).
+    fn joint_extras(&mut self, qdd: &[Id]) -> Vec<Id> {
+        let b = self.friction_at_joints();
+        let (rotor, qdd) = (self.input.rotor.clone(), self.at_joints(qdd));
+        let per_joint = self.graph.in_mode(Mode::RECURSIVE, |g| {
+            (0..b.len())
+                .map(|k| {
+                    let spin = g.mul(qdd[k], rotor[k]);
+                    g.add(spin, b[k])
+                })
+                .collect()
+        });
+        self.project(per_joint)
+    }
+
+    /// `g(q)`: the pass with gravity alone, the base's rows the wrench that holds it.
+    pub fn floating_gravity(&mut self) -> Vec<Id> {
+        let zeros = vec![self.graph.zero(); self.dof];
+        self.floating_rnea(&zeros, &zeros, true)
+    }
+
+    /// `C(q, v) v`: the pass with the velocities alone.
+    pub fn floating_coriolis(&mut self) -> Vec<Id> {
+        let qd = self.qd();
+        let zeros = vec![self.graph.zero(); self.dof];
+        self.floating_rnea(&qd, &zeros, false)
+    }
+
     /// The forward dynamics of a floating model, `qdd = M^-1 (tau - h)` for torque inputs
-    /// `Var::Tau` (the base's wrench first), with `h` the pass at zero acceleration.
+    /// `Var::Tau` (the base's wrench first), with `h` the inverse dynamics at zero acceleration
+    /// (friction included) and M the composite-rigid-body one (rotors included).
     pub fn floating_forward_dynamics(&mut self) -> Vec<Id> {
-        let nv = self.dof;
-        let qd: Vec<Id> = (0..nv).map(|j| self.graph.var(Var::Qd(j as u8))).collect();
-        let zeros = vec![self.graph.zero(); nv];
-        let h = self.floating_rnea(&qd, &zeros, true);
+        let h = self.floating_nonlinear();
         let m = self.floating_mass_matrix_crba();
         let topology = self.floating_topology();
         solve::forward_dynamics(&mut self.graph, &topology, &m, &h)
@@ -144,8 +201,7 @@ impl Model {
 
     /// The kinetic energy of a floating model, `v^T M v / 2` (base velocity first).
     pub fn floating_kinetic_energy(&mut self) -> Id {
-        let nv = self.dof;
-        let qd: Vec<Id> = (0..nv).map(|j| self.graph.var(Var::Qd(j as u8))).collect();
+        let qd = self.qd();
         let m = self.floating_mass_matrix_crba();
         super::mass::kinetic_energy(&mut self.graph, &m, &qd)
     }
@@ -168,11 +224,34 @@ impl Model {
         })
     }
 
+    /// The potential energy in the world, `-sum_k m_k g . p_k` over the bodies' centres of
+    /// mass `p_k`: [`Model::floating_potential_energy`] plus `-m_total g . x` for the base's
+    /// position `x = Var::Q(0..3)` and the world's gravity `g` ([`Description::world_gravity`]).
+    pub fn floating_potential_energy_world(&mut self) -> Id {
+        let world_gravity = self.description.world_gravity.expect("a floating model (Model::floating)");
+        let relative = self.floating_potential_energy();
+        let pseudo = self.input.floating.clone().expect("a floating model (Model::floating)").0;
+        let masses: Vec<Id> = std::iter::once(pseudo[3][3]).chain(self.input.pseudo.iter().map(|p| p.0[3][3])).collect();
+        let x: Vec<Id> = (0..3).map(|k| self.graph.var(Var::Q(k as u8))).collect();
+        self.graph.in_mode(Mode::CANONICAL, |g| {
+            let total = g.sum(masses);
+            let mut terms = vec![(relative, 1.0)];
+            for (k, &gk) in world_gravity.iter().enumerate() {
+                if gk != 0.0 {
+                    let t = g.mul(total, x[k]);
+                    terms.push((t, -gk));
+                }
+            }
+            g.linear(terms, 0.0)
+        })
+    }
+
     /// M(q) of a floating model by the composite-rigid-body recursion: the joints' block as for
     /// a fixed base; each joint's column of the base rows, its unit momentum carried down to
     /// the base frame (`[f, n]`, the base's velocity pairing with it by power); the base block,
     /// the momenta of the whole robot's composite inertia moving with each unit base velocity.
-    /// Exactly symmetric. Without rotor inertia, as Pinocchio's `crba`.
+    /// Exactly symmetric. The rotors' reflected inertia on the joints' diagonal, as Pinocchio's
+    /// `armature` (none in a URDF).
     pub fn floating_mass_matrix_crba(&mut self) -> Matrix {
         let base_pseudo = self.input.floating.clone().expect("a floating model (Model::floating)");
         let f = self.frames();
@@ -180,9 +259,8 @@ impl Model {
         let (n, nv) = (i.kinds.len(), self.dof);
         let d = self.graph.in_mode(Mode::RECURSIVE, |g| {
             let composite = super::mass::composites(g, &i.topology, &f.steps, &i.pseudo);
-            let no_rotors = vec![g.zero(); n];
             let (joints, at_roots) =
-                super::mass::carried_momenta(g, &i.kinds, &i.topology, &f.steps, &composite, &no_rotors);
+                super::mass::carried_momenta(g, &i.kinds, &i.topology, &f.steps, &composite, &i.rotor);
             // Across each root joint's step into the base frame.
             let base_rows: Vec<[Id; BASE_COORDINATES]> = at_roots
                 .iter()

@@ -96,6 +96,9 @@ pub struct Description {
     /// The lengths whose name is not one DH entry's: a file parameter's (`hb`), or one that
     /// stands for several entries of equal value; each with the entries (`a3`, `d1`).
     pub length_legend: Vec<(String, f64, Vec<String>)>,
+    /// On a floating base ([`Model::floating`]), gravity in the world frame, which the emitted
+    /// code turns into the base frame's from q's quaternion; none for a fixed base.
+    pub world_gravity: Option<[f64; 3]>,
 }
 
 /// What the stages are built from, format-neutral, as graph expressions: constants for a
@@ -233,6 +236,7 @@ impl Description {
                 .filter(|l| l.stands_for.len() > 1 || l.stands_for[0] != l.name)
                 .map(|l| (l.name, l.value, l.stands_for))
                 .collect(),
+            world_gravity: None,
         }
     }
 }

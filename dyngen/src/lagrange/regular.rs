@@ -14,10 +14,19 @@ impl Model {
     pub fn check_regular(&mut self) -> Result<Vec<Diagnostic>, Error> {
         let n = self.dof;
         // The recursion's D: the same values as the trace form, and cheap to build for any chain.
-        let flat: Vec<Id> = self.mass_matrix_crba().iter().flatten().copied().collect();
+        let floating = self.is_floating();
+        let mass = if floating { self.floating_mass_matrix_crba() } else { self.mass_matrix_crba() };
+        let flat: Vec<Id> = mass.iter().flatten().copied().collect();
         let mut outputs = flat.clone();
-        outputs.extend(self.inverse_dynamics());
-        outputs.push(self.potential_energy());
+        if floating {
+            outputs.extend(self.floating_inverse_dynamics());
+            outputs.push(self.floating_potential_energy());
+        } else {
+            outputs.extend(self.inverse_dynamics());
+            outputs.push(self.potential_energy());
+        }
+        // A floating base's six coordinates come first: its pose does not enter M.
+        let first = if floating { super::floating::BASE_COORDINATES } else { 0 };
         let overflow = self.graph.reachable(&outputs).into_iter().any(|id| match self.graph.node(id) {
             Node::Const(c) => !c.get().is_finite(),
             Node::Add(ts, k) => !k.get().is_finite() || ts.iter().any(|(_, c)| !c.get().is_finite()),
@@ -38,14 +47,14 @@ impl Model {
         };
         let (mut warnings, mut singular_joints) = (Vec::new(), Vec::new());
         for _ in 0..8 {
-            let q: Vec<f64> = self
-                .description
+            let q: Vec<f64> = std::iter::repeat_n(0.0, first)
+                .chain(self.description
                 .limits
                 .iter()
                 .map(|l| match *l {
                     Some([lo, hi]) => uniform(lo, hi),
                     None => uniform(-std::f64::consts::PI, std::f64::consts::PI),
-                })
+                }))
                 .collect();
             let d = ev.eval(&self.graph, &Env::positions(&q));
             let scale = (0..n).map(|i| d[i * n + i].abs()).fold(0.0, f64::max);
@@ -61,14 +70,21 @@ impl Model {
                 pivots[j] = p;
                 if p.is_nan() || p <= 1e-12 * scale.max(f64::MIN_POSITIVE) {
                     let desc = &self.description;
+                    if j < first {
+                        let message = format!(
+                            "the floating base moves no mass or inertia along its coordinate {j} (v_x, v_y, v_z, w_x, w_y, w_z): M(q) is singular; the robot needs mass, and an inertia that is not flat"
+                        );
+                        return Err(Diagnostic::file(&desc.source, message).into());
+                    }
+                    let joint = j - first;
                     let singular = format!(
                         "joint `{}` moves no mass or rotor inertia that the joints before it do not already move: D(q) is singular (pivot {p:e} at q = {q:?})",
-                        desc.joint_names[j]
+                        desc.joint_names[joint]
                     );
                     let found = |severity, message| Diagnostic {
                         severity,
                         file: desc.source.clone(),
-                        location: desc.joint_locations[j],
+                        location: desc.joint_locations[joint],
                         message,
                         option: None,
                     };

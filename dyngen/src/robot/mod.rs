@@ -369,6 +369,11 @@ pub struct Robot {
     /// links welded to it (zero for a DH table). A fixed base ignores it; a floating base
     /// moves it ([`crate::Model::floating`]).
     pub base_inertial: Inertial,
+    /// Whether the base floats (Pinocchio's free flyer, [`crate::Model::floating`]): from the
+    /// `floating_base` option ([`UrdfOptions::floating_base`]), or a URDF whose root link hangs
+    /// from a `world` link by a `floating` joint. `q` then starts with the base's position and
+    /// unit quaternion in the world, and gravity is the world's.
+    pub floating_base: bool,
     /// Links welded to the chain at their joints' zero position, with how they were attached.
     pub welded: Vec<String>,
     /// Constants of the fixed transforms that were snapped to exact values.

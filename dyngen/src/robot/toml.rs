@@ -589,6 +589,7 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
         strict_consistency: strict,
         smooth_coulomb,
         base_inertial: Inertial::ZERO,
+        floating_base: false,
         welded: Vec::new(),
         snapped: Vec::new(),
         files: Vec::new(),

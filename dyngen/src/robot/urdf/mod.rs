@@ -121,6 +121,7 @@ pub fn parse_urdf(src: &str, file: &str, options: &UrdfOptions) -> Result<Robot,
         strict_consistency: options.strict_consistency,
         smooth_coulomb: None,
         base_inertial: chain.base_inertial,
+        floating_base: options.floating_base || tree.world.is_some(),
         welded: chain.welded,
         snapped: chain.snapped,
         files: Vec::new(),
@@ -144,6 +145,8 @@ struct Tree<'u> {
     parent_joint: Vec<Option<usize>>,
     children: Vec<Vec<usize>>,
     root: usize,
+    /// The `floating` joint from a `world` root link to the base, when the robot floats.
+    world: Option<usize>,
 }
 
 /// The chain cut out of the tree.
@@ -203,7 +206,8 @@ impl<'u> Tree<'u> {
             }
             parent_joint[c] = Some(ji);
             children[p].push(ji);
-            if matches!(j.kind, Kind::Floating | Kind::Planar) {
+            // A floating joint is the root's, from a `world` link, or nothing (checked below).
+            if j.kind == Kind::Planar {
                 cx.error(
                     j.kind_at,
                     format!(
@@ -243,7 +247,8 @@ impl<'u> Tree<'u> {
             }
         }
         let root = roots.first().copied().unwrap_or(0);
-        let tree = Tree { urdf, link_index, parent_joint, children, root };
+        let world = if failed || roots.len() != 1 { None } else { Self::world_joint(cx, urdf, &children, root) };
+        let tree = Tree { urdf, link_index, parent_joint, children, root, world };
         if cx.failed() {
             return tree;
         }
@@ -264,6 +269,46 @@ impl<'u> Tree<'u> {
             }
         }
         tree
+    }
+
+    /// The joint by which the robot floats: the one `floating` joint, hanging the base from a
+    /// root link without inertia (`world`) that has no other joint, with an identity origin
+    /// (the base's pose is then q's). Any other floating joint is an error.
+    fn world_joint(cx: &mut Collector<'_>, urdf: &Urdf, children: &[Vec<usize>], root: usize) -> Option<usize> {
+        let floating: Vec<usize> = (0..urdf.joints.len()).filter(|&j| urdf.joints[j].kind == Kind::Floating).collect();
+        let root_link = &urdf.links[root];
+        let mut found = None;
+        for &j in &floating {
+            let joint = &urdf.joints[j];
+            let fault = if joint.parent != root_link.name {
+                Some(format!(
+                    "joint `{}`: a floating joint must hang the robot from its root link (a `world` link), not from link `{}`",
+                    joint.name, joint.parent
+                ))
+            } else if children[root].len() != 1 {
+                Some(format!(
+                    "joint `{}`: a floating joint's parent link `{}` must have no other joint: it stands for the world",
+                    joint.name, joint.parent
+                ))
+            } else if root_link.inertial.as_ref().is_some_and(|i| i.mass != 0.0) {
+                Some(format!(
+                    "joint `{}`: its parent link `{}` has mass, but a floating joint's parent stands for the world",
+                    joint.name, joint.parent
+                ))
+            } else if joint.origin != IDENTITY {
+                Some(format!(
+                    "joint `{}`: a floating joint's origin must be the identity (the base's pose is q's position and quaternion); move the offset into the links",
+                    joint.name
+                ))
+            } else {
+                None
+            };
+            match fault {
+                Some(f) => cx.error(joint.kind_at, f),
+                None => found = Some(j),
+            }
+        }
+        found
     }
 
     fn child_of(&self, j: usize) -> usize {
@@ -383,9 +428,21 @@ impl<'u> Tree<'u> {
     /// base to it; without, every movable joint below the base, depth first with siblings
     /// sorted by joint name (Pinocchio's order, since urdfdom keeps child joints by name).
     fn path(&self, cx: &mut Collector<'_>, options: &UrdfOptions) -> Option<(usize, Vec<usize>)> {
-        let base = match &options.base {
-            Some(b) => self.find_link(cx, b, "base"),
-            None => Some(self.root),
+        let base = match (&options.base, self.world) {
+            (Some(b), None) => self.find_link(cx, b, "base"),
+            (Some(_), Some(j)) => {
+                let joint = &self.urdf.joints[j];
+                cx.option_error(
+                    "base",
+                    format!(
+                        "the robot floats (joint `{}` hangs link `{}` from `{}`): its base is that link, so `base` cannot be set",
+                        joint.name, joint.child, joint.parent
+                    ),
+                );
+                None
+            }
+            (None, Some(j)) => Some(self.child_of(j)),
+            (None, None) => Some(self.root),
         };
         // An unknown tip is an error; the chain is still read, to the link the hint offers or
         // else as the whole tree, so that the macro's stub has the DOF the code most likely
@@ -524,7 +581,7 @@ impl<'u> Tree<'u> {
             });
         }
         // A floating base may be a single rigid body; a fixed one needs a joint to move.
-        if joints.is_empty() && !options.floating_base {
+        if joints.is_empty() && !options.floating_base && self.world.is_none() {
             cx.file_error("the chain has no movable joint");
         }
         let base_parts: Vec<(Frame, Inertial)> =
@@ -717,9 +774,13 @@ mod tests {
         let zero_axis =
             [base.clone(), a.clone(), joint("j0", "revolute", "base", "a", "0 0 0", "0 0 0", "0 0 0")].join("\n");
         assert!(parse(&zero_axis, None).unwrap_err().to_string().contains("has no direction"));
-        let e =
-            parse(&format!("{base}\n{a}\n{}", joint("jf", "floating", "base", "a", "0 0 0", "0 0 0", "0 0 1")), None);
-        assert!(e.unwrap_err().to_string().contains("not supported"));
+        // A floating joint from a massless root: the robot floats, here a single body.
+        let free = parse(&format!("{base}\n{a}\n{}", joint("jf", "floating", "base", "a", "0 0 0", "0 0 0", "0 0 1")), None)
+            .expect("a floating body");
+        assert!(free.floating_base && free.joints.is_empty());
+        let below = [base.clone(), a.clone(), b.clone(), ja.clone(), joint("jf", "floating", "a", "b", "0 0 0", "0 0 0", "0 0 1")];
+        let e = parse(&below.join("\n"), None).unwrap_err().to_string();
+        assert!(e.contains("must hang the robot from its root link"), "{e}");
         let loc = parse(&missing, None).unwrap_err();
         assert!(loc.diagnostics[0].location.is_some(), "URDF errors point at the element");
     }
@@ -822,7 +883,8 @@ mod tests {
             "did you mean `origin`?",
         );
         one_fault(&ARM.replace("upper=\"2\"", "upper=\"-3\""), "<limit", "`upper` (-3) is below `lower` (-2)");
-        one_fault(&ARM.replace("\"revolute\"", "\"floating\""), "floating", "type floating is not supported");
+        one_fault(&ARM.replace("\"revolute\"", "\"floating\""), "floating", "a floating joint's origin must be the identity");
+        one_fault(&ARM.replace("\"revolute\"", "\"planar\""), "planar", "type planar is not supported");
         one_fault(
             &ARM.replace("<robot name=\"arm\">", "<robot name=\"arm\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">\n  <xacro:property name=\"l\" value=\"1\"/>"),
             "<xacro:property",
