@@ -217,7 +217,7 @@ pub fn expand_with(args: &Args, manifest_dir: &Path) -> TokenStream {
             // A stub with the chain's DOF when it could be read (generic otherwise), so that
             // the error above is the only one.
             let dof = e.dof.or_else(|| joints_of_dh_table(&full));
-            let stub = emit::stub(dof, &args.options);
+            let stub = emit::stub(dof, &args.options, args.urdf.floating_base);
             quote!(#error #stub)
         }
     }

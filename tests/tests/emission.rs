@@ -262,6 +262,10 @@ fn identification_can_be_left_out() {
     for item in dyngen::emit::OUTPUTS {
         let def = format!("pub fn {}(", item.name);
         let identification = matches!(item.needs, dyngen::emit::outputs::Needs::Identification);
+        if item.needs == dyngen::emit::outputs::Needs::Floating {
+            assert!(!full.contains(&def), "a fixed base has no {}", item.name);
+            continue;
+        }
         if item.needs == dyngen::emit::outputs::Needs::Frames {
             // A tree's own functions; the external-wrench ones have a chain's twin (tip wrench).
             let twin = dyngen::emit::OUTPUTS.iter().any(|o| o.name == item.name && o.needs != item.needs);
@@ -287,7 +291,8 @@ fn derivatives_can_be_left_out() {
     for item in dyngen::emit::OUTPUTS {
         let def = format!("pub fn {}(", item.name);
         let derivative = matches!(item.needs, dyngen::emit::outputs::Needs::Derivatives);
-        if matches!(item.needs, dyngen::emit::outputs::Needs::Motors | dyngen::emit::outputs::Needs::Frames) {
+        use dyngen::emit::outputs::Needs;
+        if matches!(item.needs, Needs::Motors | Needs::Frames | Needs::Floating) {
             continue;
         }
         assert!(full.contains(&def), "{} is in the full module", item.name);

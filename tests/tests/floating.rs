@@ -182,3 +182,94 @@ fn emitted_solo12_matches_pinocchio() {
 fn emitted_single_body_matches_pinocchio() {
     check_emitted!(body, "single_body.urdf");
 }
+
+/// The world's rotation of a unit quaternion `q[3..7]` (x, y, z, w), applied to `x`.
+fn rotate(q: &[f64], x: Vector3<f64>) -> Vector3<f64> {
+    UnitQuaternion::from_quaternion(Quaternion::new(q[6], q[3], q[4], q[5])) * x
+}
+
+/// A tumbling free body, RK4 at 1 ms for 2 s: the energy and the angular momentum about the
+/// centre of mass are conserved, the linear momentum grows by m g t, and the quaternion stays
+/// unit.
+#[test]
+fn a_tumbling_free_body_conserves_energy_and_momentum() {
+    let robot = floating("single_body.urdf");
+    let b = robot.base_inertial;
+    let (c, inertia) = (Vector3::from(b.com), nalgebra::Matrix3::from_fn(|i, j| b.inertia[i][j]));
+    let momenta = |q: &[f64; 7], v: &[f64; 6]| {
+        let (lin, w) = (Vector3::new(v[0], v[1], v[2]), Vector3::new(v[3], v[4], v[5]));
+        (rotate(q, b.mass * (lin + w.cross(&c))), rotate(q, inertia * w))
+    };
+    let q0: [f64; 7] = [0.1, -0.2, 0.3, 0.5, -0.5, 0.5, 0.5];
+    let mut state = (q0, [0.3, -0.1, 0.5, 2.0, -3.0, 1.5]);
+    let energy = |q: &[f64; 7], v: &[f64; 6]| body::kinetic_energy(q, v) + body::potential_energy(q);
+    let (e0, (p0, h0)) = (energy(&state.0, &state.1), momenta(&state.0, &state.1));
+    let (dt, steps) = (1e-3, 2000);
+    for _ in 0..steps {
+        state = body::rk4_step(&state.0, &state.1, &[0.0; 6], dt);
+    }
+    let (e, (p, h)) = (energy(&state.0, &state.1), momenta(&state.0, &state.1));
+    let t = dt * steps as f64;
+    assert!((e - e0).abs() < 1e-9 * e0.abs(), "energy {e0} -> {e}");
+    assert!((h - h0).norm() < 1e-9 * h0.norm(), "angular momentum about the CoM {h0} -> {h}");
+    let gravity = Vector3::new(0.0, 0.0, -9.81);
+    let expected = p0 + b.mass * gravity * t;
+    assert!((p - expected).norm() < 1e-9 * expected.norm(), "linear momentum {p} against {expected}");
+    let norm: f64 = state.0[3..7].iter().map(|x| x * x).sum();
+    assert!((norm - 1.0).abs() < 1e-13, "|quaternion|^2 = {norm}");
+}
+
+/// RK4 on the group is fourth order: halving the step divides the error after 0.5 s of
+/// tumbling by about 16 (a second-order scheme, such as stages without `dexp_inv`, gives 4).
+#[test]
+fn rk4_on_the_floating_base_is_fourth_order() {
+    let start = ([0.1, -0.2, 0.3, 0.5, -0.5, 0.5, 0.5], [0.3, -0.1, 0.5, 4.0, -6.0, 3.0]);
+    let run = |dt: f64| {
+        let mut state = start;
+        for _ in 0..(0.5 / dt).round() as usize {
+            state = body::rk4_step(&state.0, &state.1, &[0.0; 6], dt);
+        }
+        state
+    };
+    let reference = run(0.5 / 4096.0);
+    let error = |(q, v): ([f64; 7], [f64; 6])| {
+        let sign = if (3..7).map(|i| q[i] * reference.0[i]).sum::<f64>() < 0.0 { -1.0 } else { 1.0 };
+        let dq = (0..7).map(|i| if (3..7).contains(&i) { sign * q[i] } else { q[i] } - reference.0[i]);
+        let dv = (0..6).map(|i| v[i] - reference.1[i]);
+        dq.chain(dv).map(|d| d * d).sum::<f64>().sqrt()
+    };
+    let errors: Vec<f64> = [0.5 / 32.0, 0.5 / 64.0, 0.5 / 128.0].iter().map(|&dt| error(run(dt))).collect();
+    for pair in errors.windows(2) {
+        let ratio = pair[0] / pair[1];
+        assert!((13.0..19.0).contains(&ratio), "error ratio {ratio} for halved steps (errors {errors:?})");
+    }
+}
+
+/// solo12 falling freely with its legs swinging, RK4 at 1 ms for 0.5 s: the energy is conserved,
+/// and M is symmetric positive definite along the way.
+#[test]
+fn solo12_in_free_fall_conserves_energy() {
+    let mut q = [0.0; solo::NQ];
+    q[2] = 0.3;
+    q[6] = 1.0;
+    for (k, x) in q[7..].iter_mut().enumerate() {
+        *x = 0.3 * (k as f64 + 1.0).sin();
+    }
+    let mut v = [0.0; solo::NV];
+    for (k, x) in v.iter_mut().enumerate() {
+        *x = 1.5 * (2.0 * k as f64 + 0.5).cos();
+    }
+    let energy = |q: &[f64; solo::NQ], v: &[f64; solo::NV]| solo::kinetic_energy(q, v) + solo::potential_energy(q);
+    let e0 = energy(&q, &v);
+    for step in 0..500 {
+        (q, v) = solo::rk4_step(&q, &v, &[0.0; solo::NV], 1e-3);
+        if step % 100 == 0 {
+            let m = nalgebra::DMatrix::from_fn(solo::NV, solo::NV, |i, j| solo::mass_matrix(&q)[i][j]);
+            assert_eq!(m, m.transpose(), "M is symmetric");
+            assert!(m.cholesky().is_some(), "M is positive definite");
+        }
+    }
+    let e = energy(&q, &v);
+    assert!((e - e0).abs() < 1e-8 * e0.abs().max(1.0), "energy {e0} -> {e}");
+}
+

@@ -10,10 +10,12 @@ use super::outputs::{Arg, Dim, OUTPUTS, TypeNames, parameters, rust_type};
 /// Every function of the table and the constants, with `DOF` the chain's when it is known (0
 /// otherwise; `NBASE` is 0), over the options' scalar type, and the `batch` submodule when
 /// the options ask for one. The functions are generic over the joint count, so calls with any
-/// DOF type-check.
-pub fn stub(dof: Option<usize>, options: &Options) -> TokenStream {
+/// DOF type-check. On a floating base (`floating`, as the options ask) `q` has a length of its
+/// own, the const generic `Q`; on a fixed base it is `N` as the velocities', so that a call
+/// with q alone infers its result.
+pub fn stub(dof: Option<usize>, options: &Options, floating: bool) -> TokenStream {
     let names: Vec<String> = (1..=dof.unwrap_or(0)).map(|i| format!("q{i}")).collect();
-    let mut tokens = header::constants("(invalid robot file)", &names, false);
+    let mut tokens = header::constants("(invalid robot file)", &names, floating);
     let n = names.len();
     tokens.extend(header::limit_constants(&vec![None; n], &vec![None; n], &vec![None; n], options.scalar));
     let standard: Vec<(String, f64)> =
@@ -22,10 +24,10 @@ pub fn stub(dof: Option<usize>, options: &Options) -> TokenStream {
     tokens.extend(header::frame_constants(&[]));
     tokens.extend(header::mimic_constants(&[]));
     let real = options.scalar.ty();
-    tokens.extend(functions(real.clone()));
+    tokens.extend(functions(real.clone(), floating));
     if let Some(lanes) = options.lanes {
         let count = Literal::usize_unsuffixed(lanes.count());
-        let batch = functions(quote!([#real; LANES]));
+        let batch = functions(quote!([#real; LANES]), floating);
         tokens.extend(quote! {
             #[allow(missing_docs)]
             pub mod batch {
@@ -40,21 +42,20 @@ pub fn stub(dof: Option<usize>, options: &Options) -> TokenStream {
 }
 
 /// The table's functions with panicking bodies, over entries of type `real`.
-fn functions(real: TokenStream) -> TokenStream {
+fn functions(real: TokenStream, floating: bool) -> TokenStream {
     // The parameter counts are the stub's constants (14 DOF, and 0 base parameters): a const
     // generic that no argument fixes could not be inferred at the call.
     // The state's size is a second const generic `M`, for the functions whose results have it.
-    // The positions' length is one more const generic `Q`: a floating base's q is longer than
-    // its velocities.
+    // A floating base's positions have a length of their own, one more const generic `Q`.
     let n = TypeNames {
         dof: quote!(N),
-        nq: quote!(Q),
+        nq: if floating { quote!(Q) } else { quote!(N) },
         params: quote!(NPARAMS),
         base: quote!(NBASE),
         state: quote!(M),
         frames: quote!(NFRAMES),
         real,
-        floating: false,
+        floating,
     };
     let mut tokens = TokenStream::new();
     let mut seen = std::collections::BTreeSet::new();
@@ -74,7 +75,7 @@ fn functions(real: TokenStream) -> TokenStream {
         }
         let ret = rust_type(o.shape, &n);
         let mut generics = vec![quote!(const N: usize)];
-        if o.args.contains(&Arg::Q) || o.shape.has(Dim::Nq) {
+        if floating && (o.args.contains(&Arg::Q) || o.shape.has(Dim::Nq)) {
             generics.push(quote!(const Q: usize));
         }
         if o.shape.has(Dim::State) {
