@@ -109,6 +109,25 @@ fn smooth_coulomb_option() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("--smooth-coulomb: `smooth_coulomb` is the velocity scale"));
 }
 
+/// `--floating-base`: `check` reports the free flyer's sizes, a single rigid body included (no
+/// joint); `emit` writes the floating module; DH tables float as URDFs do; the commands that
+/// do not take a floating base yet say so.
+#[test]
+fn floating_base_option() {
+    let text = stdout(&["check", "tests/robots/single_body.urdf", "--floating-base"]);
+    assert!(text.contains("floating base (free flyer): NQ = 7, NV = 6; base body 2.5 kg"), "{text}");
+    let out = dyngen().args(["check", "tests/robots/single_body.urdf"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(1), "a fixed body with no joint is refused");
+    let emitted = stdout(&["emit", "robots/puma560.toml", "--floating-base"]);
+    assert!(emitted.contains("pub const NQ: usize = 13;") && emitted.contains("pub fn integrate("));
+    for command in ["stats", "params", "equations"] {
+        let out = dyngen().args([command, "tests/robots/solo12.urdf", "--floating-base"]).output().unwrap();
+        assert_eq!(out.status.code(), Some(2), "{command}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(&format!("`dyngen {command}` works on fixed bases so far")), "{err}");
+    }
+}
+
 /// `params` writes coefficients in the file's own parameter names, and says which DH entries a
 /// length stands for when several share its value: here `hb` is both d1 and a3.
 #[test]

@@ -328,3 +328,59 @@ fn the_readme_run_command_has_one_binary_to_run() {
         assert!(manifest.contains("default-run = \"generated-demo\""), "generated-demo needs default-run");
     }
 }
+
+/// A floating base, three ways: the Builder's `floating_base(true)`, the macro's
+/// `floating_base = true`, and a URDF whose root link hangs from a `world` link by a floating
+/// joint, which floats without the option: one module. Batches and the nalgebra wrappers are
+/// refused with an error about the option; so are the floating joints that cannot be the base's.
+#[test]
+fn the_floating_base_is_asked_for_or_found() {
+    let out = std::env::temp_dir().join(format!("dyngen-floating-test-{}", std::process::id()));
+    std::fs::create_dir_all(&out).unwrap();
+    let rel = "robots/solo12.urdf";
+    let mut b = dyngen::Builder::new();
+    b.robot(tests_dir().join(rel)).out_dir(&out).emit_rerun_if_changed(false).floating_base(true);
+    b.compile().unwrap();
+    let built = std::fs::read_to_string(out.join("solo12.rs")).unwrap();
+    let built = built.replacen(&tests_dir().join(rel).to_string_lossy().into_owned(), rel, 1);
+    std::fs::remove_dir_all(&out).ok();
+    let args: Args = syn::parse_str(&format!("\"{rel}\", floating_base = true")).unwrap();
+    let mut file: syn::File = syn::parse2(expand_with(&args, &tests_dir())).unwrap();
+    file.items.retain(|item| !matches!(item, syn::Item::Const(c) if c.ident == "_"));
+    assert_eq!(built, dyngen::emit::format_file(rel, &quote::quote!(#file)));
+    for item in ["pub const NQ: usize = 19;", "pub const NV: usize = 18;", "pub fn integrate(", "fn gravity_in_base("] {
+        assert!(built.contains(item), "{item}");
+    }
+    assert!(!built.contains("pub fn regressor("), "not written for a floating base yet");
+    // The same robot hung from a world link: found floating.
+    let src = std::fs::read_to_string(tests_dir().join(rel)).unwrap();
+    let world = r#"<link name="world"/>
+  <joint name="root_joint" type="floating"><parent link="world"/><child link="base_link"/></joint>
+  "#;
+    let hung = src.replacen("<link name=\"base_link\">", &format!("{world}<link name=\"base_link\">"), 1);
+    assert_ne!(hung, src, "the base link is `base_link`");
+    let found = dyngen::parse(&hung, rel).unwrap();
+    assert!(found.floating_base);
+    assert_eq!(dyngen::generate_file(&found, &dyngen::Options::default()).unwrap(), built);
+    let at = |text: &str, what: &str| text.find(what).unwrap_or_else(|| panic!("{what}"));
+    let moved = hung.replacen(
+        "<child link=\"base_link\"/></joint>",
+        "<child link=\"base_link\"/><origin xyz=\"0 0 1\"/></joint>",
+        1,
+    );
+    let e = dyngen::parse(&moved, rel).unwrap_err();
+    assert!(e.to_string().contains("a floating joint's origin must be the identity"), "{e}");
+    assert_eq!(e.diagnostics[0].location, Some(dyngen::error::line_col(&moved, at(&moved, "floating\">"))));
+    let e =
+        dyngen::parse_with(&hung, rel, &dyngen::UrdfOptions { base: Some("base_link".into()), ..Default::default() })
+            .unwrap_err();
+    assert!(e.to_string().contains("its base is that link, so `base` cannot be set"), "{e}");
+    for (options, option) in [
+        (dyngen::Options { lanes: dyngen::Lanes::new(4), ..Default::default() }, "lanes"),
+        (dyngen::Options { nalgebra: true, ..Default::default() }, "nalgebra"),
+    ] {
+        let e = dyngen::generate_file(&found, &options).unwrap_err();
+        assert_eq!(e.diagnostics[0].option, Some(option));
+        assert!(e.to_string().contains("not written for a floating base yet"), "{e}");
+    }
+}

@@ -13,7 +13,8 @@ pub fn constants(robot_name: &str, names: &[String], floating: bool) -> TokenStr
     let nj = Literal::usize_unsuffixed(names.len());
     let counts = if floating {
         let (nq, nv) = (Literal::usize_unsuffixed(names.len() + 7), Literal::usize_unsuffixed(names.len() + 6));
-        let doc = format!(" Degrees of freedom of `{robot_name}` on its floating base: the velocity coordinates, `NV`.");
+        let doc =
+            format!(" Degrees of freedom of `{robot_name}` on its floating base: the velocity coordinates, `NV`.");
         quote! {
             #[doc = #doc]
             pub const DOF: usize = NV;

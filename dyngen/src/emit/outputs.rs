@@ -426,7 +426,10 @@ pub const OUTPUTS: &[Output] = &[
         args: &[Arg::Q, Arg::Qd, Arg::Qdd],
         shape: VECTOR,
         body: Body::Graph(|m| {
-            vec![form("newton-euler", if m.is_floating() { m.floating_inverse_dynamics() } else { m.inverse_dynamics() })]
+            vec![form(
+                "newton-euler",
+                if m.is_floating() { m.floating_inverse_dynamics() } else { m.inverse_dynamics() },
+            )]
         }),
         needs: Needs::Always,
         model: Which::Baked,

@@ -231,7 +231,8 @@ impl Model {
         let world_gravity = self.description.world_gravity.expect("a floating model (Model::floating)");
         let relative = self.floating_potential_energy();
         let pseudo = self.input.floating.clone().expect("a floating model (Model::floating)").0;
-        let masses: Vec<Id> = std::iter::once(pseudo[3][3]).chain(self.input.pseudo.iter().map(|p| p.0[3][3])).collect();
+        let masses: Vec<Id> =
+            std::iter::once(pseudo[3][3]).chain(self.input.pseudo.iter().map(|p| p.0[3][3])).collect();
         let x: Vec<Id> = (0..3).map(|k| self.graph.var(Var::Q(k as u8))).collect();
         self.graph.in_mode(Mode::CANONICAL, |g| {
             let total = g.sum(masses);

@@ -48,10 +48,7 @@ impl Model {
         let (mut warnings, mut singular_joints) = (Vec::new(), Vec::new());
         for _ in 0..8 {
             let q: Vec<f64> = std::iter::repeat_n(0.0, first)
-                .chain(self.description
-                .limits
-                .iter()
-                .map(|l| match *l {
+                .chain(self.description.limits.iter().map(|l| match *l {
                     Some([lo, hi]) => uniform(lo, hi),
                     None => uniform(-std::f64::consts::PI, std::f64::consts::PI),
                 }))

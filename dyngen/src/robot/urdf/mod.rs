@@ -775,10 +775,17 @@ mod tests {
             [base.clone(), a.clone(), joint("j0", "revolute", "base", "a", "0 0 0", "0 0 0", "0 0 0")].join("\n");
         assert!(parse(&zero_axis, None).unwrap_err().to_string().contains("has no direction"));
         // A floating joint from a massless root: the robot floats, here a single body.
-        let free = parse(&format!("{base}\n{a}\n{}", joint("jf", "floating", "base", "a", "0 0 0", "0 0 0", "0 0 1")), None)
-            .expect("a floating body");
+        let free =
+            parse(&format!("{base}\n{a}\n{}", joint("jf", "floating", "base", "a", "0 0 0", "0 0 0", "0 0 1")), None)
+                .expect("a floating body");
         assert!(free.floating_base && free.joints.is_empty());
-        let below = [base.clone(), a.clone(), b.clone(), ja.clone(), joint("jf", "floating", "a", "b", "0 0 0", "0 0 0", "0 0 1")];
+        let below = [
+            base.clone(),
+            a.clone(),
+            b.clone(),
+            ja.clone(),
+            joint("jf", "floating", "a", "b", "0 0 0", "0 0 0", "0 0 1"),
+        ];
         let e = parse(&below.join("\n"), None).unwrap_err().to_string();
         assert!(e.contains("must hang the robot from its root link"), "{e}");
         let loc = parse(&missing, None).unwrap_err();
@@ -883,7 +890,11 @@ mod tests {
             "did you mean `origin`?",
         );
         one_fault(&ARM.replace("upper=\"2\"", "upper=\"-3\""), "<limit", "`upper` (-3) is below `lower` (-2)");
-        one_fault(&ARM.replace("\"revolute\"", "\"floating\""), "floating", "a floating joint's origin must be the identity");
+        one_fault(
+            &ARM.replace("\"revolute\"", "\"floating\""),
+            "floating",
+            "a floating joint's origin must be the identity",
+        );
         one_fault(&ARM.replace("\"revolute\"", "\"planar\""), "planar", "type planar is not supported");
         one_fault(
             &ARM.replace("<robot name=\"arm\">", "<robot name=\"arm\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">\n  <xacro:property name=\"l\" value=\"1\"/>"),
