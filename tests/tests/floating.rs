@@ -304,3 +304,38 @@ fn floating_targets_agree_with_f64() {
         close("f32 integrate", &f64s(&solo_f32::integrate(&q32, &v32, 0.7)), &stepped, 1e-5);
     }
 }
+
+/// The floating inverse dynamics adds the joints' friction to the pass (Pinocchio's rnea has
+/// none): with the tree's URDF damping and friction read, tau's joint rows gain
+/// `fv qd + fc sign(qd)`, and the base's rows nothing.
+#[test]
+fn floating_friction_acts_at_the_joints_only() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots/tree14.urdf");
+    let options = dyngen::UrdfOptions { floating_base: true, ..Default::default() };
+    let robot = dyngen::load_with(&path, "tree14.urdf", &options).unwrap();
+    assert!(robot.joints.iter().any(|j| j.friction.viscous != 0.0), "the tree has damping");
+    let mut model = dyngen::Model::floating(&robot);
+    let nv = model.dof;
+    let g = &mut model.graph;
+    let qd: Vec<Id> = (0..nv).map(|j| g.var(dyngen::sym::Var::Qd(j as u8))).collect();
+    let qdd: Vec<Id> = (0..nv).map(|j| g.var(dyngen::sym::Var::Qdd(j as u8))).collect();
+    let mut roots = model.floating_inverse_dynamics();
+    roots.extend(model.floating_rnea(&qd, &qdd, true));
+    let ev = Evaluator::new(&model.graph, &roots);
+    let angles: Vec<f64> = (0..nv).map(|k| 0.3 * (k as f64).sin()).collect();
+    let v: Vec<f64> = (0..nv).map(|k| 1.1 * (k as f64 + 0.4).cos()).collect();
+    let a: Vec<f64> = (0..nv).map(|k| 0.7 * (2.0 * k as f64).sin()).collect();
+    let env = Env { q: &angles, qd: &v, qdd: &a, gravity: &[0.1, -0.2, -9.7], ..Env::default() };
+    let values = ev.eval(&model.graph, &env);
+    let (full, pass) = values.split_at(nv);
+    for i in 0..nv {
+        let expected = match i.checked_sub(6) {
+            None => 0.0,
+            Some(k) => {
+                let f = robot.joints[k].friction;
+                f.viscous * v[i] + f.coulomb * v[i].signum()
+            }
+        };
+        assert!((full[i] - pass[i] - expected).abs() < 1e-12, "row {i}: {} against {expected}", full[i] - pass[i]);
+    }
+}

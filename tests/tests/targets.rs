@@ -20,7 +20,7 @@ fn table(identification: bool, motors: bool) -> BTreeSet<&'static str> {
             Needs::Identification => identification,
             Needs::Motors => motors,
             Needs::Derivatives | Needs::Chain | Needs::Tip => true,
-            Needs::Frames => false,
+            Needs::Frames | Needs::Floating => false,
         })
         .map(|o| o.name)
         .collect()

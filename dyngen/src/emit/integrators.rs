@@ -92,8 +92,8 @@ fn floating_support_items(r: &TokenStream) -> TokenStream {
 }
 
 /// A floating base's q moved along qd for dt: the base's pose `(p, R)` goes to `(p + R V(w) v,
-/// R exp(w))` for the twist `(v, w) = qd[0..6] dt` in the base frame, with `V(w) = 1 + b [w]x
-/// + c [w]x^2`, `b = (1 - cos t) / t^2`, `c = (t - sin t) / t^3` and `t = |w|`; the quaternion
+/// R exp(w))` for the twist `(v, w) = qd[0..6] dt` in the base frame, with
+/// `V(w) = 1 + b [w]x + c [w]x^2`, `b = (1 - cos t) / t^2`, `c = (t - sin t) / t^3` and `t = |w|`; the quaternion
 /// is multiplied by `(sin(t/2) w / t, cos(t/2))` and renormalised to first order,
 /// `q (3 - |q|^2) / 2` (Pinocchio's `firstOrderNormalize`). Below `t^2 = 1e-2` the four
 /// coefficients are their Taylor series to `t^6` (truncation below 3e-15 relative), which

@@ -514,7 +514,7 @@ pub const OUTPUTS: &[Output] = &[
     },
     Output {
         name: "potential_energy",
-        doc: "P = -sum_j m_j g^T T_j r_j: gravitational potential energy, zero at the base origin.",
+        doc: "P = -sum_j m_j g^T T_j r_j: gravitational potential energy, zero at the base origin (on a floating base, at the world's origin).",
         args: Q,
         shape: Shape::Scalar,
         body: Body::Graph(|m| {
