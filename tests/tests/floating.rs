@@ -116,7 +116,21 @@ fn floating_single_body_matches_pinocchio() {
 
 /// The emitted modules: q = [x, y, z, qx, qy, qz, qw, joints], v = [v, w, joints].
 mod solo {
-    dyngen_macros::dynamics!("robots/solo12.urdf", floating_base = true);
+    dyngen_macros::dynamics!(
+        "robots/solo12.urdf",
+        floating_base = true,
+        frames = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]
+    );
+}
+
+/// Pinocchio's rnea and aba leave the URDF's damping out.
+mod tree {
+    dyngen_macros::dynamics!(
+        "robots/tree14.urdf",
+        floating_base = true,
+        friction = false,
+        frames = ["l_finger_b", "r_wrist"]
+    );
 }
 
 mod body {
@@ -173,9 +187,40 @@ macro_rules! check_emitted {
     }};
 }
 
+/// The centroidal quantities and the frames, against the fixture's values of `file`.
+macro_rules! check_world {
+    ($m:ident, $file:expr) => {{
+        let data = fixture();
+        let fixture = &data["robots"][$file];
+        let frames: Vec<&str> = fixture["frames"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
+        assert_eq!($m::FRAMES.as_slice(), frames.as_slice());
+        for s in fixture["states"].as_array().unwrap() {
+            let q: [f64; $m::NQ] = array(&s["q"]);
+            let v: [f64; $m::NV] = array(&s["v"]);
+            close("com", &$m::center_of_mass(&q), &numbers(&s["com"]), 1e-10);
+            close("com_jacobian", $m::com_jacobian(&q).as_flattened(), &numbers(&s["com_jacobian"]), 1e-10);
+            let a_g = $m::centroidal_momentum_matrix(&q);
+            close("centroidal_map", a_g.as_flattened(), &numbers(&s["centroidal_map"]), 1e-10);
+            close("centroidal_drift", &$m::centroidal_momentum_drift(&q, &v), &numbers(&s["centroidal_drift"]), 1e-10);
+            let poses = $m::frame_poses(&q);
+            close("frame_poses", poses.as_flattened().as_flattened(), &numbers(&s["frame_poses"]), 1e-10);
+            let jacobians = $m::frame_jacobians(&q);
+            close("frame_jacobians", jacobians.as_flattened().as_flattened(), &numbers(&s["frame_jacobians"]), 1e-10);
+            close("frame_drifts", $m::frame_drifts(&q, &v).as_flattened(), &numbers(&s["frame_drifts"]), 1e-10);
+        }
+    }};
+}
+
 #[test]
 fn emitted_solo12_matches_pinocchio() {
     check_emitted!(solo, "solo12.urdf");
+    check_world!(solo, "solo12.urdf");
+}
+
+#[test]
+fn emitted_tree_matches_pinocchio() {
+    check_emitted!(tree, "tree14.urdf");
+    check_world!(tree, "tree14.urdf");
 }
 
 #[test]

@@ -163,7 +163,8 @@ pub(super) fn function(
             let stmts = &body.stmts;
             let ops = format!(" Cost: {}.", body.ops);
             // A floating base's gravity in its own frame, from q's quaternion.
-            let prologue = body.reads_gravity.then(|| quote!(let gravity_base = gravity_in_base(q);));
+            let gravity = body.reads_gravity.then(|| quote!(let gravity_base = gravity_in_base(q);));
+            let rotation = body.reads_rotation.then(|| quote!(let rotation = base_rotation(q);));
             // Constants such as 0.7071067811865476 are exact values of snapped angles'
             // sines and cosines, not approximations of FRAC_1_SQRT_2 to be replaced.
             quote! {
@@ -173,7 +174,8 @@ pub(super) fn function(
                 #[must_use]
                 #[allow(clippy::approx_constant, clippy::type_complexity)]
                 pub fn #name(#params) -> #ret {
-                    #prologue
+                    #gravity
+                    #rotation
                     #(#stmts)*
                     #value
                 }
@@ -286,6 +288,17 @@ fn floating_items(world_gravity: [f64; 3], options: &Options) -> TokenStream {
         (0..3).map(|i| g.linear((0..3).map(|k| (r[k][i], world_gravity[k])), 0.0)).collect();
     let body = rust::body(&g, &roots, options.scalar, rust::Positions::Joints);
     let (stmts, results) = (&body.stmts, &body.results);
+    let entries: Vec<crate::sym::Id> = r.iter().flatten().copied().collect();
+    let rotation = rust::body(&g, &entries, options.scalar, rust::Positions::Joints);
+    let (r_stmts, r) = (&rotation.stmts, &rotation.results);
+    let rows = [0, 1, 2].map(|i| {
+        let row = &r[3 * i..3 * i + 3];
+        quote!([#(#row),*])
+    });
+    let rotation_doc = format!(
+        " The base's orientation R (base to world) from q's unit quaternion `q[3..7]` = (x, y, z, w), `[row][col]`. Cost: {}.",
+        rotation.ops
+    );
     let real = options.scalar.ty();
     let doc = format!(
         " Gravity in the base frame, `R^T g` for the world's `g = {world_gravity:?}` and the rotation R (base to world) of q's unit quaternion `q[3..7]`. Cost: {}.",
@@ -303,6 +316,12 @@ fn floating_items(world_gravity: [f64; 3], options: &Options) -> TokenStream {
         fn gravity_in_base(q: &[#real; NQ]) -> [#real; 3] {
             #(#stmts)*
             [#(#results),*]
+        }
+        #[doc = #rotation_doc]
+        #[inline(always)]
+        fn base_rotation(q: &[#real; NQ]) -> [[#real; 3]; 3] {
+            #(#r_stmts)*
+            [#(#rows),*]
         }
         /// The square root, for `integrate`.
         #[inline(always)]

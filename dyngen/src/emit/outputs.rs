@@ -557,29 +557,89 @@ pub const OUTPUTS: &[Output] = &[
     },
     Output {
         name: "frame_poses",
-        doc: "The homogeneous transform of each frame of `FRAMES` in the base frame, `[frame][row][col]`: each the rotation in rows and columns 0..3, the position in column 3.",
+        doc: "The homogeneous transform of each frame of `FRAMES` in the base frame (on a floating base, in the world), `[frame][row][col]`: each the rotation in rows and columns 0..3, the position in column 3.",
         args: Q,
         shape: Shape::Array3(Dim::Frames, Dim::Fixed(4), Dim::Fixed(4)),
         body: Body::Graph(|m| {
+            if m.is_floating() {
+                let rows = |ts: Vec<[[Id; 4]; 4]>| ts.into_iter().flatten().flatten().collect();
+                return vec![form("frames", rows(m.floating_frame_poses()))];
+            }
             let rows = |ts: Vec<[[Id; 4]; 4]>| ts.into_iter().flatten().flatten().collect();
             vec![form("frames", rows(m.frame_poses())), form("recursive frames", rows(m.frame_poses_recursive()))]
         }),
         needs: Needs::Frames,
         model: Which::Baked,
-        floating: false,
+        floating: true,
     },
     Output {
         name: "frame_jacobians",
-        doc: "The geometric Jacobian of each frame of `FRAMES` at its origin, `[frame][row][joint]` with rows [vx, vy, vz, wx, wy, wz] in base-frame axes (Pinocchio's LOCAL_WORLD_ALIGNED); the columns of joints that do not move the frame are zero.",
+        doc: "The geometric Jacobian of each frame of `FRAMES` at its origin, `[frame][row][joint]` with rows [vx, vy, vz, wx, wy, wz] in base-frame axes (on a floating base, world axes, and the base's six columns first: Pinocchio's LOCAL_WORLD_ALIGNED); the columns of joints that do not move the frame are zero.",
         args: Q,
         shape: Shape::Array3(Dim::Frames, Dim::Fixed(6), Dim::Dof),
         body: Body::Graph(|m| {
+            if m.is_floating() {
+                let all = |js: Vec<Vec<Vec<Id>>>| js.into_iter().flatten().flatten().collect();
+                return vec![form("frames", all(m.floating_frame_jacobians()))];
+            }
             let all = |js: Vec<Vec<Vec<Id>>>| js.into_iter().flatten().flatten().collect();
             vec![form("frames", all(m.frame_jacobians())), form("recursive frames", all(m.frame_jacobians_recursive()))]
         }),
         needs: Needs::Frames,
         model: Which::Baked,
-        floating: false,
+        floating: true,
+    },
+    Output {
+        name: "frame_drifts",
+        doc: "Each frame's classical acceleration at zero acceleration, `[frame]` of [ax, ay, az, dwx, dwy, dwz] (J̇ qd, in the axes of `frame_jacobians`: Pinocchio's `getFrameClassicalAcceleration` in LOCAL_WORLD_ALIGNED at qdd = 0), so that the frame's acceleration is `frame_jacobians(q)[f] qdd + frame_drifts(q, qd)[f]`: what a contact constraint needs.",
+        args: Q_QD,
+        shape: Shape::Matrix(Dim::Frames, Dim::Fixed(6)),
+        body: Body::Graph(|m| vec![form("rates of the frames", flat(m.frame_drifts()))]),
+        needs: Needs::Frames,
+        model: Which::Baked,
+        floating: true,
+    },
+    Output {
+        name: "center_of_mass",
+        doc: "The whole robot's centre of mass in the world, the base body's included.",
+        args: Q,
+        shape: Shape::Vector(Dim::Fixed(3)),
+        body: Body::Graph(|m| vec![form("first moments", m.floating_center_of_mass())]),
+        needs: Needs::Floating,
+        model: Which::Baked,
+        floating: true,
+    },
+    Output {
+        name: "com_jacobian",
+        doc: "The Jacobian of the centre of mass, `[row][coordinate]` in world axes (Pinocchio's `jacobianCenterOfMass`).",
+        args: Q,
+        shape: Shape::Matrix(Dim::Fixed(3), Dim::Dof),
+        body: Body::Graph(|m| vec![form("first moments differentiated", flat(m.floating_com_jacobian()))]),
+        needs: Needs::Floating,
+        model: Which::Baked,
+        floating: true,
+    },
+    Output {
+        name: "centroidal_momentum_matrix",
+        doc: "Orin's centroidal momentum matrix A_G, `[row][coordinate]`: A_G qd is the momentum about the centre of mass in world axes, linear then angular (Pinocchio's `computeCentroidalMap`).",
+        args: Q,
+        shape: Shape::Matrix(Dim::Fixed(6), Dim::Dof),
+        body: Body::Graph(|m| {
+            vec![form("base rows of M at the centre of mass", flat(m.floating_centroidal_momentum_matrix()))]
+        }),
+        needs: Needs::Floating,
+        model: Which::Baked,
+        floating: true,
+    },
+    Output {
+        name: "centroidal_momentum_drift",
+        doc: "dA_G/dt qd: the rate of the centroidal momentum at zero acceleration, linear then angular (Pinocchio's `dhg` at a = 0).",
+        args: Q_QD,
+        shape: Shape::Vector(Dim::Fixed(6)),
+        body: Body::Graph(|m| vec![form("newton-euler at the centre of mass", m.floating_centroidal_momentum_drift())]),
+        needs: Needs::Floating,
+        model: Which::Baked,
+        floating: true,
     },
     Output {
         name: "inverse_dynamics_derivatives",

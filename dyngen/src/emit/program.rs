@@ -23,6 +23,8 @@ pub struct Schedule {
     pub reads_wrenches: bool,
     /// Whether it reads gravity in the base frame (a floating base's `Var::Gravity`).
     pub reads_gravity: bool,
+    /// Whether it reads the base's orientation (`Var::Rotation`).
+    pub reads_rotation: bool,
     /// Longest chain of operations from the inputs to each node, indexed by node id: about the
     /// latency of the batched sine and cosine for those atoms, one more per operation above.
     pub latency: Vec<u32>,
@@ -62,6 +64,7 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
     let mut reads_params = false;
     let mut reads_wrenches = false;
     let mut reads_gravity = false;
+    let mut reads_rotation = false;
     for &id in &order {
         match g.node(id) {
             Node::Const(_) => {}
@@ -87,6 +90,7 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
                 Var::Wrench(..) => reads_wrenches = true,
                 // Computed from the orientation in the function's prologue.
                 Var::Gravity(_) => reads_gravity = true,
+                Var::Rotation(_) => reads_rotation = true,
             },
             node => {
                 latency[id.index()] = 1 + children(node).map(|c| latency[c.index()]).max().unwrap_or(0);
@@ -104,7 +108,7 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
         }
     }
     atoms.sort_unstable();
-    Schedule { bound, is_bound, atoms, reads, reads_params, reads_wrenches, reads_gravity, latency }
+    Schedule { bound, is_bound, atoms, reads, reads_params, reads_wrenches, reads_gravity, reads_rotation, latency }
 }
 
 /// An estimate of the operations the code for `roots` takes, from the graph alone: one per

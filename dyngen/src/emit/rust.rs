@@ -21,13 +21,15 @@ pub struct Body {
     /// Whether it reads gravity in the base frame, `gravity_base`, which a floating base's
     /// function computes from q's quaternion before the body.
     pub reads_gravity: bool,
+    /// Whether it reads the base's orientation, `rotation` (`[[_; 3]; 3]`), likewise.
+    pub reads_rotation: bool,
 }
 
 impl Body {
     /// Whether the body reads an argument.
     pub fn reads(&self, arg: Arg) -> bool {
         match arg {
-            Arg::Q => self.reads[0] || self.reads_gravity,
+            Arg::Q => self.reads[0] || self.reads_gravity || self.reads_rotation,
             Arg::Qd => self.reads[1],
             Arg::Qdd => self.reads[2],
             Arg::Tau => self.reads[3],
@@ -126,7 +128,14 @@ pub fn body(g: &Graph, roots: &[Id], scalar: Scalar, positions: Positions) -> Bo
     stmts.extend(super::blocks::nest(std::mem::take(&mut w.stmts), &results));
     let [q, qd, qdd, tau] = w.plan.reads.map(|m| m != 0);
     let reads = [q, qd, qdd, tau, w.plan.reads_params, w.plan.reads_wrenches];
-    Body { stmts, results, ops: w.ops, reads, reads_gravity: w.plan.reads_gravity }
+    Body {
+        stmts,
+        results,
+        ops: w.ops,
+        reads,
+        reads_gravity: w.plan.reads_gravity,
+        reads_rotation: w.plan.reads_rotation,
+    }
 }
 
 /// The name of the temporary in a slot: `t1`, `t2`, ...
@@ -530,6 +539,11 @@ fn var(v: Var, positions: Positions) -> TokenStream {
         Var::Gravity(k) => {
             let k = Literal::usize_unsuffixed(usize::from(k));
             return quote!(gravity_base[#k]);
+        }
+        // The base's orientation, bound by a floating base's prologue.
+        Var::Rotation(k) => {
+            let (r, c) = (Literal::usize_unsuffixed(usize::from(k / 3)), Literal::usize_unsuffixed(usize::from(k % 3)));
+            return quote!(rotation[#r][#c]);
         }
         // An external wrench's component: `w[k]` at the tip, `w[f][k]` on frame f.
         Var::Wrench(f, k) => {

@@ -314,6 +314,11 @@ impl Style {
                 let axis = ["x", "y", "z"][usize::from(k)];
                 if text { format!("gb{axis}") } else { format!("g_{{b,{axis}}}") }
             }
+            // R12 for the base orientation's entry in row 1, column 2.
+            Atom::Rotation(k) => {
+                let (r, c) = (k / 3 + 1, k % 3 + 1);
+                if text { format!("R{r}{c}") } else { format!("R_{{{r}{c}}}") }
+            }
             // w3 for the tip wrench's third component; w2_3 for frame 2's.
             Atom::Wrench(f, k) => {
                 let name = if f == crate::sym::TIP { format!("w{}", k + 1) } else { format!("w{}_{}", f + 1, k + 1) };
@@ -827,6 +832,7 @@ impl Style {
                 Var::Param(k) => Atom::Param(k),
                 Var::Wrench(f, k) => Atom::Wrench(f, k),
                 Var::Gravity(k) => Atom::Gravity(k),
+                Var::Rotation(k) => Atom::Rotation(k),
             }),
             Node::Add(terms, k) => {
                 let mut parts: Vec<(bool, String)> = terms

@@ -318,6 +318,242 @@ impl Model {
         d
     }
 
+    /// The base's orientation R (base to world) as the inputs `Var::Rotation`, `[row][col]`.
+    fn rotation(&mut self) -> [[Id; 3]; 3] {
+        std::array::from_fn(|r| std::array::from_fn(|c| self.graph.var(Var::Rotation((3 * r + c) as u8))))
+    }
+
+    /// `R x`, in the graph's current mode.
+    fn to_world(g: &mut Graph, r: &[[Id; 3]; 3], x: &V3) -> V3 {
+        std::array::from_fn(|a| {
+            let terms: Vec<Id> = (0..3).map(|b| g.mul(r[a][b], x[b])).collect();
+            g.sum(terms)
+        })
+    }
+
+    /// The whole robot's centre of mass in the base frame, `sum_k m_k p_k / m`, the base
+    /// body's included, and the total mass m (a constant of a numeric model).
+    pub fn floating_com_in_base(&mut self) -> (V3, Id) {
+        let f = self.frames();
+        let base = self.input.floating.clone().expect("a floating model (Model::floating)").0;
+        let moments = self.input.moment.clone();
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            let mut first: Vec<V3> = vec![[base[0][3], base[1][3], base[2][3]]];
+            let mut masses = vec![base[3][3]];
+            for (k, moment) in moments.iter().enumerate() {
+                let p = super::kinematics::mul_vec(g, &f.base[k], moment);
+                first.push([p[0], p[1], p[2]]);
+                masses.push(moment[3]);
+            }
+            let total = g.sum(masses);
+            let inverse = g.inv(total);
+            let c = std::array::from_fn(|a| {
+                let sum = g.sum(first.iter().map(|p| p[a]));
+                g.mul(sum, inverse)
+            });
+            (c, total)
+        })
+    }
+
+    /// The centre of mass in the world, `x + R c_b`.
+    pub fn floating_center_of_mass(&mut self) -> Vec<Id> {
+        let (c, _) = self.floating_com_in_base();
+        let r = self.rotation();
+        let x: V3 = std::array::from_fn(|a| self.graph.var(Var::Q(a as u8)));
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            let rc = Self::to_world(g, &r, &c);
+            add(g, &x, &rc).to_vec()
+        })
+    }
+
+    /// The Jacobian of the centre of mass, `[row][coordinate]` in world axes: the CoM moves
+    /// with `R (v + w x c_b + dc_b/dq qd)`, so the base's columns are `R` and `-R [c_b]x`.
+    pub fn floating_com_jacobian(&mut self) -> Matrix {
+        let (c, _) = self.floating_com_in_base();
+        let nv = self.dof;
+        let joints: Vec<V3> =
+            (BASE_COORDINATES..nv).map(|j| std::array::from_fn(|a| self.graph.diff(c[a], j as u8))).collect();
+        let r = self.rotation();
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            let mut columns: Vec<V3> = Vec::with_capacity(nv);
+            for a in 0..3 {
+                columns.push([r[0][a], r[1][a], r[2][a]]);
+            }
+            for a in 0..3 {
+                // R (e_a x c_b).
+                let mut e = [g.zero(); 3];
+                e[a] = g.one();
+                let ec = cross(g, &e, &c);
+                columns.push(Self::to_world(g, &r, &ec));
+            }
+            for d in &joints {
+                columns.push(Self::to_world(g, &r, d));
+            }
+            (0..3).map(|row| columns.iter().map(|col| col[row]).collect()).collect()
+        })
+    }
+
+    /// Orin's centroidal momentum matrix A_G, `[row][coordinate]`: the momentum about the
+    /// centre of mass in world axes, linear first (Pinocchio's `computeCentroidalMap`). M's
+    /// six base rows are the momentum `[L, H_o]` about the base origin in base axes; then
+    /// `H_G = H_o - c_b x L`, and both turn to the world by R.
+    pub fn floating_centroidal_momentum_matrix(&mut self) -> Matrix {
+        let m = self.floating_mass_matrix_crba();
+        let (c, _) = self.floating_com_in_base();
+        let r = self.rotation();
+        let nv = self.dof;
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            let columns: Vec<[Id; 6]> = (0..nv)
+                .map(|j| {
+                    let (l, h): (V3, V3) = ([m[0][j], m[1][j], m[2][j]], [m[3][j], m[4][j], m[5][j]]);
+                    Self::centroidal(g, &r, &c, &l, &h)
+                })
+                .collect();
+            (0..6).map(|row| columns.iter().map(|col| col[row]).collect()).collect()
+        })
+    }
+
+    /// `[R l, R (h - c x l)]`: a wrench or momentum `[l, h]` about the base origin in base axes,
+    /// taken to the centre of mass `c` in world axes.
+    fn centroidal(g: &mut Graph, r: &[[Id; 3]; 3], c: &V3, l: &V3, h: &V3) -> [Id; 6] {
+        let cl = cross(g, c, l);
+        let hg: V3 = std::array::from_fn(|a| g.sub(h[a], cl[a]));
+        let (lw, hw) = (Self::to_world(g, r, l), Self::to_world(g, r, &hg));
+        [lw[0], lw[1], lw[2], hw[0], hw[1], hw[2]]
+    }
+
+    /// `dA_G/dt v`, the rate of the centroidal momentum at zero acceleration (Pinocchio's
+    /// `dhg` at a = 0): the wrench the pass needs at a = 0 without gravity is the momentum's
+    /// rate about the base origin, taken to the centre of mass as A_G's columns are.
+    pub fn floating_centroidal_momentum_drift(&mut self) -> Vec<Id> {
+        let qd = self.qd();
+        let zeros = vec![self.graph.zero(); self.dof];
+        let w = self.floating_rnea(&qd, &zeros, false);
+        let (c, _) = self.floating_com_in_base();
+        let r = self.rotation();
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            let (f, n): (V3, V3) = ([w[0], w[1], w[2]], [w[3], w[4], w[5]]);
+            Self::centroidal(g, &r, &c, &f, &n).to_vec()
+        })
+    }
+
+    /// Each named frame's pose in the world, `[frame]` of `[row][col]`: `[R R_f, x + R p_f]` for
+    /// the frame's pose `(R_f, p_f)` in the base frame.
+    pub fn floating_frame_poses(&mut self) -> Vec<super::kinematics::SMat> {
+        let poses = self.frame_poses();
+        let r = self.rotation();
+        let x: V3 = std::array::from_fn(|a| self.graph.var(Var::Q(a as u8)));
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            poses
+                .iter()
+                .map(|t| {
+                    let mut out = *t;
+                    for col in 0..4 {
+                        let v: V3 = [t[0][col], t[1][col], t[2][col]];
+                        let w = Self::to_world(g, &r, &v);
+                        for row in 0..3 {
+                            out[row][col] = if col == 3 { g.add(w[row], x[row]) } else { w[row] };
+                        }
+                    }
+                    out
+                })
+                .collect()
+        })
+    }
+
+    /// Each named frame's Jacobian at its origin, `[frame]` of `[row][coordinate]`, rows
+    /// `[v, w]` in world axes (Pinocchio's LOCAL_WORLD_ALIGNED): the frame's origin moves
+    /// with `R (v + w x p + J_v qd)` and turns with `R (w + J_w qd)`, for its origin p and its
+    /// Jacobian J in the base frame.
+    pub fn floating_frame_jacobians(&mut self) -> Vec<Matrix> {
+        let (poses, jacobians) = (self.frame_poses(), self.frame_jacobians());
+        let r = self.rotation();
+        let nv = self.dof;
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            poses
+                .iter()
+                .zip(&jacobians)
+                .map(|(t, j)| {
+                    let p: V3 = [t[0][3], t[1][3], t[2][3]];
+                    let (zero, one) = (g.zero(), g.one());
+                    let columns: Vec<[Id; 6]> = (0..nv)
+                        .map(|c| {
+                            let (lin, ang): (V3, V3) = match c {
+                                0..3 => {
+                                    let mut e = [zero; 3];
+                                    e[c] = one;
+                                    (e, [zero; 3])
+                                }
+                                3..BASE_COORDINATES => {
+                                    let mut e = [zero; 3];
+                                    e[c - 3] = one;
+                                    (cross(g, &e, &p), e)
+                                }
+                                _ => ([j[0][c], j[1][c], j[2][c]], [j[3][c], j[4][c], j[5][c]]),
+                            };
+                            let (l, a) = (Self::to_world(g, &r, &lin), Self::to_world(g, &r, &ang));
+                            [l[0], l[1], l[2], a[0], a[1], a[2]]
+                        })
+                        .collect();
+                    (0..6).map(|row| columns.iter().map(|col| col[row]).collect()).collect()
+                })
+                .collect()
+        })
+    }
+
+    /// Each named frame's classical acceleration at zero acceleration, `[frame]` of
+    /// `[a, dw]` (`J̇ qd`, Pinocchio's `getFrameClassicalAcceleration` in LOCAL_WORLD_ALIGNED
+    /// at a = 0): in base axes on a fixed base, `[p̈, ẇ_rel]`; on a floating base in world axes,
+    /// with `u = v + w x p + ṗ` the origin's velocity in base axes, `R (w x u + w x ṗ + p̈)` and
+    /// `R (w x w_rel + ẇ_rel)`. Here p is the frame's origin in the base frame, and ṗ, p̈, w_rel
+    /// and ẇ_rel its motion relative to the base at the joints' rates (the second rates at zero
+    /// joint acceleration).
+    pub fn frame_drifts(&mut self) -> Vec<Vec<Id>> {
+        let (poses, jacobians) = (self.frame_poses(), self.frame_jacobians());
+        let qd = self.qd();
+        let floating = self.is_floating();
+        let first = if floating { BASE_COORDINATES } else { 0 };
+        let r = if floating {
+            self.rotation()
+        } else {
+            let (zero, one) = (self.graph.zero(), self.graph.one());
+            std::array::from_fn(|a| std::array::from_fn(|b| if a == b { one } else { zero }))
+        };
+        let nv = self.dof;
+        let mut out = Vec::new();
+        for (t, j) in poses.iter().zip(&jacobians) {
+            let p: V3 = [t[0][3], t[1][3], t[2][3]];
+            // The relative motion: J qd over the joints' columns, then its rate.
+            let rel: [Id; 6] = self.graph.in_mode(Mode::RECURSIVE, |g| {
+                std::array::from_fn(|row| {
+                    let terms: Vec<Id> = (first..nv).map(|c| g.mul(j[row][c], qd[c])).collect();
+                    g.sum(terms)
+                })
+            });
+            let rates: [Id; 6] = std::array::from_fn(|row| self.graph.rate(rel[row]));
+            let drift = self.graph.in_mode(Mode::RECURSIVE, |g| {
+                let zero = g.zero();
+                let (v, w): (V3, V3) =
+                    if floating { ([qd[0], qd[1], qd[2]], [qd[3], qd[4], qd[5]]) } else { ([zero; 3], [zero; 3]) };
+                let (pd, w_rel): (V3, V3) = ([rel[0], rel[1], rel[2]], [rel[3], rel[4], rel[5]]);
+                let (pdd, dw_rel): (V3, V3) = ([rates[0], rates[1], rates[2]], [rates[3], rates[4], rates[5]]);
+                let wp = cross(g, &w, &p);
+                let vw = add(g, &v, &wp);
+                let u = add(g, &vw, &pd);
+                let wu = cross(g, &w, &u);
+                let wpd = cross(g, &w, &pd);
+                let both = add(g, &wu, &wpd);
+                let lin = add(g, &both, &pdd);
+                let ww = cross(g, &w, &w_rel);
+                let ang = add(g, &ww, &dw_rel);
+                let (l, a) = (Self::to_world(g, &r, &lin), Self::to_world(g, &r, &ang));
+                vec![l[0], l[1], l[2], a[0], a[1], a[2]]
+            });
+            out.push(drift);
+        }
+        out
+    }
+
     /// `G^T a G` of a per-body matrix onto the joints' coordinates (those from `first` on).
     fn project_matrix_from(&mut self, a: Matrix, first: usize) -> Matrix {
         let full = self.project_matrix(a);

@@ -19,6 +19,8 @@ pub struct Env<'a> {
     pub wrenches: &'a [f64],
     /// Gravity in the base frame, for a floating base.
     pub gravity: &'a [f64],
+    /// A floating base's orientation R, row-major (nine entries).
+    pub rotation: &'a [f64],
 }
 
 impl<'a> Env<'a> {
@@ -55,6 +57,7 @@ impl Evaluator {
                     Var::Tau(j) => get(env.tau, j),
                     Var::Param(k) => env.params.get(k as usize).copied().unwrap_or(0.0),
                     Var::Gravity(k) => env.gravity.get(usize::from(k)).copied().unwrap_or(0.0),
+                    Var::Rotation(k) => env.rotation.get(usize::from(k)).copied().unwrap_or(0.0),
                     Var::Wrench(f, k) => {
                         let at =
                             if f == crate::sym::TIP { usize::from(k) } else { 6 * usize::from(f) + usize::from(k) };

@@ -76,8 +76,11 @@ pub enum Var {
     /// tip's on a chain without named frames is `Wrench(TIP, k)`.
     Wrench(u8, u8),
     /// Component k of gravity in the base frame: a floating base's input, which the
-    /// orientation enters through alone.
+    /// orientation enters the dynamics through alone.
     Gravity(u8),
+    /// Entry `3 r + c` of a floating base's orientation R (base to world, row r, column c): an
+    /// input of what the world sees, the frames and the centroidal quantities.
+    Rotation(u8),
 }
 
 /// The frame index of the tip's external wrench ([`Var::Wrench`]).

@@ -38,6 +38,8 @@ pub enum Atom {
     Wrench(u8, u8),
     /// Gravity in the base frame ([`Var::Gravity`]).
     Gravity(u8),
+    /// An entry of a floating base's orientation ([`Var::Rotation`]).
+    Rotation(u8),
 }
 
 /// A monomial: atoms with powers, sorted.
@@ -215,6 +217,7 @@ pub fn expand(g: &Graph, roots: &[Id], cap: usize) -> Vec<Option<Poly>> {
                 Var::Param(k) => Atom::Param(k),
                 Var::Wrench(f, k) => Atom::Wrench(f, k),
                 Var::Gravity(k) => Atom::Gravity(k),
+                Var::Rotation(k) => Atom::Rotation(k),
             })),
             Node::Add(terms, k) => {
                 let parts: Option<Vec<(Poly, f64)>> =
