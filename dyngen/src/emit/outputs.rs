@@ -156,7 +156,7 @@ pub struct TypeNames {
     /// The type of one entry.
     pub real: TokenStream,
     /// Whether the base floats: the Rust-written functions then move q on its group
-    /// ([`integrators::integrate`]).
+    /// (`integrate`).
     pub floating: bool,
 }
 
