@@ -124,9 +124,14 @@ fn quarter_turns_leave_no_rounding_residue() {
 #[test]
 fn emitted_functions_state_their_cost_and_are_straight_line() {
     let text = dyngen::generate_file(&robot("puma560.toml"), &dyngen::Options::default()).unwrap();
-    // A chain has every computed function of the table but the frame functions of trees.
-    let frames = dyngen::emit::OUTPUTS.iter().filter(|o| o.needs == dyngen::emit::outputs::Needs::Frames).count();
-    let computed = dyngen::emit::function_names().count() - frames;
+    // A chain has every computed function of the table but the frame functions of trees and
+    // a floating base's own.
+    use dyngen::emit::outputs::{Body, Needs};
+    let others = dyngen::emit::OUTPUTS
+        .iter()
+        .filter(|o| matches!(o.body, Body::Graph(_)) && matches!(o.needs, Needs::Frames | Needs::Floating))
+        .count();
+    let computed = dyngen::emit::function_names().count() - others;
     assert_eq!(text.matches("/// Cost: ").count(), computed, "every function states its op count");
     for banned in ["Vec", "Box", "alloc", "unsafe"] {
         assert!(!text.contains(banned), "emitted code contains `{banned}`");
@@ -262,7 +267,7 @@ fn identification_can_be_left_out() {
     for item in dyngen::emit::OUTPUTS {
         let def = format!("pub fn {}(", item.name);
         let identification = matches!(item.needs, dyngen::emit::outputs::Needs::Identification);
-        if item.needs == dyngen::emit::outputs::Needs::Floating {
+        if matches!(item.needs, dyngen::emit::outputs::Needs::Floating | dyngen::emit::outputs::Needs::Contacts) {
             assert!(!full.contains(&def), "a fixed base has no {}", item.name);
             continue;
         }
@@ -290,9 +295,11 @@ fn derivatives_can_be_left_out() {
     let plain = dyngen::generate_file(&robot, &options).unwrap();
     for item in dyngen::emit::OUTPUTS {
         let def = format!("pub fn {}(", item.name);
-        let derivative = matches!(item.needs, dyngen::emit::outputs::Needs::Derivatives);
+        // M^-1 is a derivative's on a fixed base (a floating one with frames keeps it).
+        let derivative =
+            matches!(item.needs, dyngen::emit::outputs::Needs::Derivatives | dyngen::emit::outputs::Needs::Inverse);
         use dyngen::emit::outputs::Needs;
-        if matches!(item.needs, Needs::Motors | Needs::Frames | Needs::Floating) {
+        if matches!(item.needs, Needs::Motors | Needs::Frames | Needs::Floating | Needs::Contacts) {
             continue;
         }
         assert!(full.contains(&def), "{} is in the full module", item.name);

@@ -207,6 +207,17 @@ macro_rules! check_world {
             let jacobians = $m::frame_jacobians(&q);
             close("frame_jacobians", jacobians.as_flattened().as_flattened(), &numbers(&s["frame_jacobians"]), 1e-10);
             close("frame_drifts", $m::frame_drifts(&q, &v).as_flattened(), &numbers(&s["frame_drifts"]), 1e-10);
+            let tau: [f64; $m::NV] = array(&s["tau_in"]);
+            for case in s["contacts"].as_array().unwrap() {
+                let flags: Vec<bool> =
+                    case["contacts"].as_array().unwrap().iter().map(|b| b.as_bool().unwrap()).collect();
+                let flags: [bool; $m::NFRAMES] = flags.try_into().unwrap();
+                let (a, f) = $m::contact_dynamics(&q, &v, &tau, &flags);
+                // The solve amplifies rounding by the condition numbers of M and of the contact
+                // system, as for the forward dynamics.
+                close(&format!("contact qdd {flags:?}"), &a, &numbers(&case["a"]), 1e-9);
+                close(&format!("contact forces {flags:?}"), f.as_flattened(), &numbers(&case["forces"]), 1e-9);
+            }
         }
     }};
 }
@@ -383,4 +394,78 @@ fn floating_friction_acts_at_the_joints_only() {
         };
         assert!((full[i] - pass[i] - expected).abs() < 1e-12, "row {i}: {} against {expected}", full[i] - pass[i]);
     }
+}
+
+mod solo_redundant {
+    // Eight point contacts, the feet and the knees: 24 rows on 18 coordinates.
+    dyngen_macros::dynamics!(
+        "robots/solo12.urdf",
+        floating_base = true,
+        frames = [
+            "FL_FOOT",
+            "FR_FOOT",
+            "HL_FOOT",
+            "HR_FOOT",
+            "FL_LOWER_LEG",
+            "FR_LOWER_LEG",
+            "HL_LOWER_LEG",
+            "HR_LOWER_LEG"
+        ]
+    );
+}
+
+/// What contact_dynamics guarantees, on solo12 standing: M qdd + h = tau + sum J_i^T f_i, each
+/// active contact's acceleration J_i qdd + drift_i = 0, and zero force off contact; with the
+/// feet and knees all in contact (24 rows on 18 coordinates, a singular contact system) the
+/// robot is held still, qdd = 0, by forces that balance gravity.
+#[test]
+fn contact_dynamics_meets_its_constraints() {
+    let mut q = [0.0; solo::NQ];
+    (q[2], q[6]) = (0.3, 1.0);
+    let legs = [0.1, 0.8, -1.6, -0.1, 0.8, -1.6, 0.1, -0.8, 1.6, -0.1, -0.8, 1.6];
+    q[7..].copy_from_slice(&legs);
+    let v: [f64; solo::NV] = std::array::from_fn(|k| 0.4 * (k as f64 + 1.0).sin());
+    let tau: [f64; solo::NV] = std::array::from_fn(|k| if k < 6 { 0.0 } else { 0.5 * (k as f64).cos() });
+    let h: Vec<f64> = solo::coriolis(&q, &v).iter().zip(solo::gravity(&q)).map(|(c, g)| c + g).collect();
+    let (m, jacobians, drifts) = (solo::mass_matrix(&q), solo::frame_jacobians(&q), solo::frame_drifts(&q, &v));
+    for flags in [[true; 4], [true, false, true, false], [false; 4]] {
+        let (a, f) = solo::contact_dynamics(&q, &v, &tau, &flags);
+        for i in 0..solo::NV {
+            let lhs: f64 = (0..solo::NV).map(|j| m[i][j] * a[j]).sum::<f64>() + h[i];
+            let rhs = tau[i] + (0..4).map(|c| (0..3).map(|r| jacobians[c][r][i] * f[c][r]).sum::<f64>()).sum::<f64>();
+            assert!((lhs - rhs).abs() < 1e-9 * (1.0 + rhs.abs()), "{flags:?} row {i}: {lhs} against {rhs}");
+        }
+        for c in 0..4 {
+            for r in 0..3 {
+                let acc = (0..solo::NV).map(|j| jacobians[c][r][j] * a[j]).sum::<f64>() + drifts[c][r];
+                if flags[c] {
+                    assert!(acc.abs() < 1e-9, "{flags:?}: foot {c} accelerates at {acc}");
+                } else {
+                    assert_eq!(f[c][r], 0.0, "{flags:?}: no force off contact");
+                }
+            }
+        }
+        if flags == [false; 4] {
+            assert_eq!(a, solo::forward_dynamics(&q, &v, &tau), "no contact: the forward dynamics");
+        }
+    }
+    // Redundant: at rest, held by all eight points.
+    let (a, f) = solo_redundant::contact_dynamics(&q, &[0.0; solo::NV], &[0.0; solo::NV], &[true; 8]);
+    assert!(a.iter().all(|x| x.abs() < 1e-8), "held still: {a:?}");
+    assert!(f.as_flattened().iter().all(|x| x.is_finite()));
+    let weight: f64 = f.iter().map(|c| c[2]).sum();
+    let mass = solo_mass();
+    assert!(
+        (weight - mass * 9.81).abs() < 1e-8 * weight,
+        "the vertical forces carry m g: {weight} against {}",
+        mass * 9.81
+    );
+}
+
+/// solo12's total mass, from its centroidal momentum matrix: A_G's linear rows at the base's
+/// linear velocity are m times the orientation.
+fn solo_mass() -> f64 {
+    let mut q = [0.0; solo::NQ];
+    q[6] = 1.0;
+    solo::centroidal_momentum_matrix(&q)[0][0]
 }

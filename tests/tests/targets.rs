@@ -19,8 +19,8 @@ fn table(identification: bool, motors: bool) -> BTreeSet<&'static str> {
             Needs::Always => true,
             Needs::Identification => identification,
             Needs::Motors => motors,
-            Needs::Derivatives | Needs::Chain | Needs::Tip => true,
-            Needs::Frames | Needs::Floating => false,
+            Needs::Derivatives | Needs::Inverse | Needs::Chain | Needs::Tip => true,
+            Needs::Frames | Needs::Floating | Needs::Contacts => false,
         })
         .map(|o| o.name)
         .collect()

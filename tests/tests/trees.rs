@@ -624,3 +624,27 @@ fn coupled_model_is_the_independent_one_projected() {
         }
     }
 }
+
+/// `frame_drifts` is J̇ qd: the central difference of the frame Jacobians along qd, times qd,
+/// on the tree's frames; and the batch's lanes equal it.
+#[test]
+fn frame_drifts_are_the_jacobians_rate() {
+    const N: usize = testarm_tree::DOF;
+    let r = testarm_tree();
+    let mut rng = Rng::new(0x5d1f);
+    for _ in 0..20 {
+        let q: [f64; N] = rng.positions(&r).try_into().unwrap();
+        let qd: [f64; N] = rng.positions(&r).try_into().unwrap();
+        let h = 1e-5;
+        let at = |s: f64| testarm_tree::frame_jacobians(&std::array::from_fn(|k| q[k] + s * qd[k]));
+        let (ahead, behind) = (at(h), at(-h));
+        let drifts = testarm_tree::frame_drifts(&q, &qd);
+        for f in 0..testarm_tree::NFRAMES {
+            for row in 0..6 {
+                let rate: f64 = (0..N).map(|c| (ahead[f][row][c] - behind[f][row][c]) / (2.0 * h) * qd[c]).sum();
+                let d = drifts[f][row];
+                assert!((d - rate).abs() < 1e-6 * (1.0 + rate.abs()), "frame {f} row {row}: {d} against {rate}");
+            }
+        }
+    }
+}

@@ -191,6 +191,8 @@ fn wrapper(f: &Function, public: &TypeNames) -> TokenStream {
             ArgType::Scalar => quote!(V(#n)),
             ArgType::Array(_) => quote!(&#n.map(V)),
             ArgType::Matrix(..) => quote!(&#n.map(|row| row.map(V))),
+            // Flags are the same for every lane.
+            ArgType::Flags(_) => quote!(#n),
         }
     });
     let value = unlift(o.shape, quote!(lanes::#name(#(#args),*)));

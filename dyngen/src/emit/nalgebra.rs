@@ -57,6 +57,10 @@ pub fn items(outputs: &[&Output], types: &TypeNames) -> TokenStream {
                     let (rows, cols) = (types.dim(rows), types.dim(cols));
                     quote!(#n: &[[#r; #cols]; #rows])
                 }
+                ArgType::Flags(d) => {
+                    let d = types.dim(d);
+                    quote!(#n: &[bool; #d])
+                }
             }
         });
         let call_args = o.args.iter().map(|a| {
@@ -67,7 +71,7 @@ pub fn items(outputs: &[&Output], types: &TypeNames) -> TokenStream {
                 ArgType::Matrix(Dim::Fixed(3), Dim::Fixed(3)) => {
                     quote!(&::core::array::from_fn(|i| ::core::array::from_fn(|j| #n[(i, j)])))
                 }
-                ArgType::Matrix(..) => quote!(#n),
+                ArgType::Matrix(..) | ArgType::Flags(_) => quote!(#n),
             }
         });
         let (ret, value) = convert(o.shape, quote!(super::#name(#(#call_args),*)), types);

@@ -40,6 +40,8 @@ pub enum Arg {
     TipWrench,
     /// `w: &[[f64; 6]; NFRAMES]`, the external wrench on each frame, as [`Arg::TipWrench`].
     Wrenches,
+    /// `contacts: &[bool; NFRAMES]`, which frames touch the ground.
+    Contacts,
 }
 
 /// The type of an argument.
@@ -51,6 +53,8 @@ pub enum ArgType {
     Array(Dim),
     /// `&[[f64; c]; r]`, rows outer.
     Matrix(Dim, Dim),
+    /// `&[bool; n]`.
+    Flags(Dim),
 }
 
 impl Arg {
@@ -68,6 +72,7 @@ impl Arg {
             Arg::Com => "com",
             Arg::InertiaAboutCom => "inertia_about_com",
             Arg::TipWrench | Arg::Wrenches => "w",
+            Arg::Contacts => "contacts",
         }
     }
 
@@ -82,6 +87,7 @@ impl Arg {
             Arg::InertiaAboutCom => ArgType::Matrix(Dim::Fixed(3), Dim::Fixed(3)),
             Arg::TipWrench => ArgType::Array(Dim::Fixed(6)),
             Arg::Wrenches => ArgType::Matrix(Dim::Frames, Dim::Fixed(6)),
+            Arg::Contacts => ArgType::Flags(Dim::Frames),
         }
     }
 }
@@ -278,6 +284,11 @@ pub enum Needs {
     Tip,
     /// When the base floats.
     Floating,
+    /// With the derivatives, or on a floating base with frames (whose `contact_dynamics`
+    /// calls it).
+    Inverse,
+    /// On a floating base with frames: the contact points.
+    Contacts,
 }
 
 /// One emitted function.
@@ -642,6 +653,16 @@ pub const OUTPUTS: &[Output] = &[
         floating: true,
     },
     Output {
+        name: "contact_dynamics",
+        doc: "The forward dynamics with a rigid point contact at each frame whose flag is set: M qdd + h = tau + sum_i J_i^T f_i and J_i qdd + drift_i = 0 (J_i the linear rows of `frame_jacobians`, drift_i those of `frame_drifts`); returns qdd and each contact's force on the robot in world axes, zero where the flag is off. Solved through M^-1 (the tree's factorisation) and the small contact system `J M^-1 J^T f = -(J qdd_free + drift)` by LDL^T; redundant contacts (more rows than the coordinates they block, or dependent ones) make that system singular: a pivot below 1e-12 of its largest drops its direction, so qdd meets every contact and the forces are one of the many sets that do.",
+        args: &[Arg::Q, Arg::Qd, Arg::Tau, Arg::Contacts],
+        shape: Shape::Tuple(&[VECTOR, Shape::Matrix(Dim::Frames, Dim::Fixed(3))]),
+        body: Body::Rust(integrators::contact_dynamics),
+        needs: Needs::Contacts,
+        model: Which::Baked,
+        floating: true,
+    },
+    Output {
         name: "inverse_dynamics_derivatives",
         doc: "(dtau/dq, dtau/dqd), each `[i][j]` = d tau_i / d x_j, of [`inverse_dynamics`]. dtau/dqd includes the friction's diagonal: the viscous coefficients, and the slope of Coulomb friction's smooth form when it has one; the sign form is piecewise constant in qd, so its derivative is 0 away from qd = 0 (and is taken as 0 there).",
         args: &[Arg::Q, Arg::Qd, Arg::Qdd],
@@ -693,14 +714,20 @@ pub const OUTPUTS: &[Output] = &[
         args: Q,
         shape: MATRIX,
         body: Body::Graph(|m| {
+            if m.is_floating() {
+                return vec![form(
+                    "ltdl of recursive D, the base a chain at the root",
+                    flat(m.floating_mass_matrix_inverse()),
+                )];
+            }
             vec![
                 form(factored(m)[0], flat(m.mass_matrix_inverse())),
                 form(factored(m)[1], flat(m.mass_matrix_inverse_crba())),
             ]
         }),
-        needs: Needs::Derivatives,
+        needs: Needs::Inverse,
         model: Which::Baked,
-        floating: false,
+        floating: true,
     },
     Output {
         name: "regressor",
@@ -910,6 +937,10 @@ pub fn arg_type(a: Arg, n: &TypeNames) -> TokenStream {
             let (rows, cols) = (n.dim(rows), n.dim(cols));
             quote!(&[[#r; #cols]; #rows])
         }
+        ArgType::Flags(d) => {
+            let d = n.dim(d);
+            quote!(&[bool; #d])
+        }
     }
 }
 
@@ -956,6 +987,7 @@ impl Output {
                 ArgType::Scalar => format!("{}: f64", a.name()),
                 ArgType::Array(d) => format!("{}: &[f64; {}]", a.name(), dim_text(d)),
                 ArgType::Matrix(r, c) => format!("{}: &[[f64; {}]; {}]", a.name(), dim_text(c), dim_text(r)),
+                ArgType::Flags(d) => format!("{}: &[bool; {}]", a.name(), dim_text(d)),
             })
             .collect();
         format!("pub fn {}({}) -> {};", self.name, params.join(", "), type_text(self.shape))

@@ -66,7 +66,9 @@ fn functions(real: TokenStream, floating: bool) -> TokenStream {
             continue;
         }
         let name = format_ident!("{}", o.name);
-        let wrench = |a: &Arg| matches!(a, Arg::TipWrench | Arg::Wrenches);
+        // The per-frame arguments (wrenches, contact flags) take any type: a call written for
+        // a chain's tip or for any number of frames type-checks.
+        let wrench = |a: &Arg| matches!(a, Arg::TipWrench | Arg::Wrenches | Arg::Contacts);
         let plain: Vec<Arg> = o.args.iter().copied().filter(|a| !wrench(a)).collect();
         let mut params = parameters(&plain, &n, |_| true);
         let any_wrench = o.args.iter().any(wrench);

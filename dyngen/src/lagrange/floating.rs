@@ -199,6 +199,14 @@ impl Model {
         solve::forward_dynamics(&mut self.graph, &topology, &m, &h)
     }
 
+    /// `M^-1` of a floating model, through the same factorisation as the forward dynamics
+    /// (the base's coordinates a chain at the tree's root); exactly symmetric.
+    pub fn floating_mass_matrix_inverse(&mut self) -> Matrix {
+        let m = self.floating_mass_matrix_crba();
+        let topology = self.floating_topology();
+        solve::inverse(&mut self.graph, &topology, &m)
+    }
+
     /// The kinetic energy of a floating model, `v^T M v / 2` (base velocity first).
     pub fn floating_kinetic_energy(&mut self) -> Id {
         let qd = self.qd();
