@@ -168,6 +168,7 @@ impl<'a> Collector<'a> {
     }
 
     /// An error about the value of an option (`tip`, `base`, `frames`) given with the file.
+    #[cfg_attr(not(feature = "urdf"), allow(dead_code))]
     pub fn option_error(&mut self, option: &'static str, message: impl Into<String>) {
         self.errors.push(Diagnostic::file(self.file, message).in_option(option));
     }
