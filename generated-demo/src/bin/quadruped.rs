@@ -140,7 +140,10 @@ fn main() {
         slip
     );
     let svg = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/quadruped.svg");
-    match std::fs::create_dir_all(svg.parent().expect("a folder")).map_err(Into::into).and_then(|()| plot(&svg, &samples, mass)) {
+    match std::fs::create_dir_all(svg.parent().expect("a folder"))
+        .map_err(Into::into)
+        .and_then(|()| plot(&svg, &samples, mass))
+    {
         Ok(()) => println!("  plot: docs/quadruped.svg"),
         Err(e) => println!("  (no plot: {e})"),
     }
@@ -185,7 +188,10 @@ fn plot(path: &std::path::Path, samples: &[Sample], mass: f64) -> Result<(), Box
     let f_hi = samples.iter().map(|s| s.forces.iter().sum::<f64>()).fold(weight, f64::max);
     let f_lo = samples.iter().flat_map(|s| s.forces).fold(0.0, f64::min);
     let mut forces = ChartBuilder::on(&bottom)
-        .caption("vertical contact forces (N): each foot, and their sum (black) against m g (dashed)", ("sans-serif", 18))
+        .caption(
+            "vertical contact forces (N): each foot, and their sum (black) against m g (dashed)",
+            ("sans-serif", 18),
+        )
         .margin(10)
         .x_label_area_size(30)
         .y_label_area_size(60)
