@@ -499,11 +499,13 @@ fn dependency_sets_follow_the_rule_and_a_numerical_probe() {
     for (file, chain, macro_args) in ROBOTS {
         let json: serde_json::Value = serde_json::from_str(&run("stats", file, chain, &["--json"])).unwrap();
         let n = json["dof"].as_u64().unwrap() as usize;
-        // These robots are chains: every computed function but a tree's frame functions.
+        // These robots are chains: every computed function but a tree's frame functions and a
+        // floating base's own.
+        use dyngen::emit::outputs::Needs;
         let chain_functions: Vec<&str> = dyngen::emit::OUTPUTS
             .iter()
             .filter(|o| dyngen::emit::function_names().any(|f| f == o.name))
-            .filter(|o| o.needs != dyngen::emit::outputs::Needs::Frames)
+            .filter(|o| !matches!(o.needs, Needs::Frames | Needs::Floating | Needs::Contacts))
             .map(|o| o.name)
             .collect();
         assert_eq!(json["ops"].as_object().unwrap().len(), chain_functions.len(), "{file}");
