@@ -170,6 +170,17 @@ macro_rules! check_emitted {
             close("M", m.as_flattened(), &numbers(&s["M"]), 1e-10);
             close("aba", &$m::forward_dynamics(&q, &v, &tau_in), &numbers(&s["aba"]), 1e-9);
             close("kinetic", &[$m::kinetic_energy(&q, &v)], &[s["kinetic"].as_f64().unwrap()], 1e-10);
+            // The derivatives, q perturbed in its tangent space (Pinocchio's convention).
+            let (dq, dv) = $m::inverse_dynamics_derivatives(&q, &v, &a);
+            close("dtau_dq", dq.as_flattened(), &numbers(&s["dtau_dq"]), 1e-9);
+            close("dtau_dv", dv.as_flattened(), &numbers(&s["dtau_dv"]), 1e-9);
+            // The forward derivatives carry M^-1 twice: on the tree (qdd up to 2000 at these
+            // states) rounding reaches 2e-9.
+            let (dq, dv, minv) = $m::forward_dynamics_derivatives(&q, &v, &tau_in);
+            close("daba_dq", dq.as_flattened(), &numbers(&s["daba_dq"]), 5e-9);
+            close("daba_dv", dv.as_flattened(), &numbers(&s["daba_dv"]), 5e-9);
+            close("Minv", minv.as_flattened(), &numbers(&s["Minv"]), 1e-9);
+            close("mass_matrix_inverse", $m::mass_matrix_inverse(&q).as_flattened(), &numbers(&s["Minv"]), 1e-9);
             close("potential", &[$m::potential_energy(&q)], &[s["potential"].as_f64().unwrap()], 1e-10);
             for (k, &dt) in steps.iter().enumerate() {
                 let ours = $m::integrate(&q, &v, dt);

@@ -672,6 +672,12 @@ pub const OUTPUTS: &[Output] = &[
             let pair = |(a, b): (crate::lagrange::Matrix, crate::lagrange::Matrix)| {
                 flat(a).into_iter().chain(flat(b)).collect()
             };
+            if m.is_floating() {
+                return vec![form(
+                    "newton-euler differentiated, the base's turn through gravity",
+                    pair(m.floating_inverse_dynamics_derivatives()),
+                )];
+            }
             vec![
                 form("newton-euler differentiated", pair(m.inverse_dynamics_derivatives())),
                 form("dq differentiated, dqd = 2 C (spatial) + fv", pair(m.inverse_dynamics_derivatives_spatial())),
@@ -680,7 +686,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Derivatives,
         model: Which::Baked,
-        floating: false,
+        floating: true,
     },
     Output {
         name: "forward_dynamics_derivatives",
@@ -691,6 +697,12 @@ pub const OUTPUTS: &[Output] = &[
             let triple = |(a, b, c): (crate::lagrange::Matrix, crate::lagrange::Matrix, crate::lagrange::Matrix)| {
                 flat(a).into_iter().chain(flat(b)).chain(flat(c)).collect()
             };
+            if m.is_floating() {
+                return vec![form(
+                    "ltdl of recursive D, the base a chain at the root",
+                    triple(m.floating_forward_dynamics_derivatives()),
+                )];
+            }
             vec![
                 form(factored(m)[0], triple(m.forward_dynamics_derivatives())),
                 form(factored(m)[1], triple(m.forward_dynamics_derivatives_crba())),
@@ -706,7 +718,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Derivatives,
         model: Which::Baked,
-        floating: false,
+        floating: true,
     },
     Output {
         name: "mass_matrix_inverse",

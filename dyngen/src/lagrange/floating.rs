@@ -25,7 +25,7 @@ use super::kinematics::{SSym, V3, add, cross};
 use super::newton_euler::{self, Motion};
 use super::spatial::{self, add_from_child, along, force_to_parent};
 use super::{Built, Description, Model, numeric_input, pseudo_inertia};
-use super::{Matrix, solve};
+use super::{Matrix, derivatives, solve};
 use crate::Robot;
 use crate::robot::Topology;
 use crate::sym::{Graph, Id, Mode, Var};
@@ -205,6 +205,53 @@ impl Model {
         let m = self.floating_mass_matrix_crba();
         let topology = self.floating_topology();
         solve::inverse(&mut self.graph, &topology, &m)
+    }
+
+    /// `(dtau/dq, dtau/dv)` of a floating model, `[i][j]`, with q perturbed in its tangent
+    /// space as Pinocchio's `computeRNEADerivatives` does, `q ⊕ δ = integrate(q, δ)`: the
+    /// joints' columns and dtau/dv differentiate tau's graph. The base's position does not
+    /// enter tau, so its three columns are zero; its orientation enters only through gravity
+    /// in the base frame, `g_b = R^T g`, which a turn `δθ` of the base changes by `g_b x δθ`.
+    /// Gravity enters the pass as the base's acceleration `-g_b`, so `dtau/dg_b` is minus M's
+    /// linear base columns, and the turn's columns are `-M[.., 0..3] [g_b]x`.
+    pub fn floating_inverse_dynamics_derivatives(&mut self) -> (Matrix, Matrix) {
+        let tau = self.floating_inverse_dynamics();
+        let (mut dq, dqd) = derivatives::jacobians(&mut self.graph, &tau);
+        let m = self.floating_mass_matrix_crba();
+        let gravity = self.input.gravity;
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            for (i, row) in dq.iter_mut().enumerate() {
+                for a in 0..3 {
+                    // ([g_b]x)_{k a} = eps_{k b a} g_b: column a of the cross-product matrix.
+                    let terms: Vec<(Id, f64)> = (0..3)
+                        .filter_map(|k| {
+                            let (b, sign) = match (k, a) {
+                                (0, 1) => (2, -1.0),
+                                (0, 2) => (1, 1.0),
+                                (1, 0) => (2, 1.0),
+                                (1, 2) => (0, -1.0),
+                                (2, 0) => (1, -1.0),
+                                (2, 1) => (0, 1.0),
+                                _ => return None,
+                            };
+                            Some((g.mul(m[i][k], gravity[b]), -sign))
+                        })
+                        .collect();
+                    row[3 + a] = g.linear(terms, 0.0);
+                }
+            }
+        });
+        (dq, dqd)
+    }
+
+    /// `(dqdd/dq, dqdd/dv, dqdd/dtau = M^-1)` of a floating model at `qdd` = its forward
+    /// dynamics, in the tangent space as [`Model::floating_inverse_dynamics_derivatives`]
+    /// (Pinocchio's `computeABADerivatives`): `dqdd/dx = -M^-1 dtau/dx`.
+    pub fn floating_forward_dynamics_derivatives(&mut self) -> (Matrix, Matrix, Matrix) {
+        let qdd = self.floating_forward_dynamics();
+        let minv = self.floating_mass_matrix_inverse();
+        let (dq, dqd) = self.floating_inverse_dynamics_derivatives();
+        derivatives::forward(&mut self.graph, &qdd, &minv, &dq, &dqd)
     }
 
     /// The kinetic energy of a floating model, `v^T M v / 2` (base velocity first).
