@@ -170,6 +170,10 @@ macro_rules! check_emitted {
             close("M", m.as_flattened(), &numbers(&s["M"]), 1e-10);
             close("aba", &$m::forward_dynamics(&q, &v, &tau_in), &numbers(&s["aba"]), 1e-9);
             close("kinetic", &[$m::kinetic_energy(&q, &v)], &[s["kinetic"].as_f64().unwrap()], 1e-10);
+            let c = $m::coriolis_matrix(&q, &v);
+            close("coriolis_matrix", c.as_flattened(), &numbers(&s["coriolis_matrix"]), 1e-10);
+            let cv: Vec<f64> = c.iter().map(|row| row.iter().zip(&v).map(|(x, y)| x * y).sum()).collect();
+            close("C v", &cv, &$m::coriolis(&q, &v), 1e-10);
             // The derivatives, q perturbed in its tangent space (Pinocchio's convention).
             let (dq, dv) = $m::inverse_dynamics_derivatives(&q, &v, &a);
             close("dtau_dq", dq.as_flattened(), &numbers(&s["dtau_dq"]), 1e-9);
@@ -479,4 +483,28 @@ fn solo_mass() -> f64 {
     let mut q = [0.0; solo::NQ];
     q[6] = 1.0;
     solo::centroidal_momentum_matrix(&q)[0][0]
+}
+
+/// `Ṁ - 2 C` is skew-symmetric on the floating base: Ṁ by a central difference along the motion,
+/// q moved by `integrate`.
+#[test]
+fn mdot_minus_two_c_is_skew_on_the_floating_base() {
+    let data = fixture();
+    for s in data["robots"]["solo12.urdf"]["states"].as_array().unwrap() {
+        let q: [f64; solo::NQ] = array(&s["q"]);
+        let v: [f64; solo::NV] = array(&s["v"]);
+        let h = 1e-6;
+        let (ahead, behind) =
+            (solo::mass_matrix(&solo::integrate(&q, &v, h)), solo::mass_matrix(&solo::integrate(&q, &v, -h)));
+        let c = solo::coriolis_matrix(&q, &v);
+        let mut largest: f64 = 0.0;
+        for i in 0..solo::NV {
+            for j in 0..solo::NV {
+                let s_ij = (ahead[i][j] - behind[i][j]) / (2.0 * h) - 2.0 * c[i][j];
+                let s_ji = (ahead[j][i] - behind[j][i]) / (2.0 * h) - 2.0 * c[j][i];
+                largest = largest.max((s_ij + s_ji).abs());
+            }
+        }
+        assert!(largest < 1e-6, "Ṁ - 2C is skew: largest |S + S^T| {largest:e}");
+    }
 }

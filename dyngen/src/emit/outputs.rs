@@ -382,6 +382,9 @@ pub const OUTPUTS: &[Output] = &[
         args: Q_QD,
         shape: MATRIX,
         body: Body::Graph(|m| {
+            if m.is_floating() {
+                return vec![form("bodies' twists (Echeandia-Wensing)", flat(m.floating_coriolis_matrix()))];
+            }
             vec![
                 form("derivatives of D", flat(m.coriolis_matrix())),
                 form("spatial", flat(m.coriolis_matrix_spatial())),
@@ -390,7 +393,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Always,
         model: Which::Baked,
-        floating: false,
+        floating: true,
     },
     Output {
         name: "coriolis",

@@ -254,6 +254,93 @@ impl Model {
         derivatives::forward(&mut self.graph, &qdd, &minv, &dq, &dqd)
     }
 
+    /// C(q, v) of a floating model, `[i][j]`, with `C v` the Coriolis and centrifugal terms
+    /// and `Ṁ - 2 C` skew-symmetric (Echeandia and Wensing's form, as Pinocchio's
+    /// `computeCoriolisMatrix`): `C = sum_k J_k^T (I_k J̇_k + B'_k J_k)` over the bodies (the
+    /// base's included), with `J_k` the body's twist per coordinate in its own frame (which
+    /// depends on the joint angles alone, so `J̇_k` is its rate) and, in the body frame,
+    /// `B'(v) u = (I (v x u) + v x* (I u) + u x* (I v)) / 2`.
+    pub fn floating_coriolis_matrix(&mut self) -> Matrix {
+        let base_pseudo = self.input.floating.clone().expect("a floating model (Model::floating)");
+        let f = self.frames();
+        let qd = self.qd();
+        let i = &self.input;
+        let (n, nv) = (i.kinds.len(), self.dof);
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            let (zero, one) = (g.zero(), g.one());
+            let none = spatial::Motion { w: [zero; 3], v: [zero; 3] };
+            let base: Vec<spatial::Motion> = (0..nv)
+                .map(|c| {
+                    let mut u = none;
+                    match c {
+                        0..3 => u.v[c] = one,
+                        3..BASE_COORDINATES => u.w[c - 3] = one,
+                        _ => {}
+                    }
+                    u
+                })
+                .collect();
+            // Each body's twist per unit coordinate velocity, in its frame; the base's first.
+            let mut columns: Vec<Vec<spatial::Motion>> = vec![base];
+            for k in 0..n {
+                let parent = i.topology.parent(k).map_or(0, |p| p + 1);
+                let mut own: Vec<spatial::Motion> =
+                    (0..nv).map(|c| spatial::motion_to_child(g, &f.steps[k], &columns[parent][c])).collect();
+                let (c, multiplier) = i.coupling[k];
+                let axis = spatial::axis(g, i.kinds[k]);
+                let u = &mut own[c];
+                for a in 0..3 {
+                    u.w[a] = g.linear([(u.w[a], 1.0), (axis.w[a], multiplier)], 0.0);
+                    u.v[a] = g.linear([(u.v[a], 1.0), (axis.v[a], multiplier)], 0.0);
+                }
+                columns.push(own);
+            }
+            let pseudos: Vec<&SSym> = std::iter::once(&base_pseudo).chain(&i.pseudo).collect();
+            let mut c_matrix = vec![vec![zero; nv]; nv];
+            for (body, us) in columns.iter().enumerate() {
+                let inertia = pseudos[body];
+                let scale = |g: &mut Graph, m: &spatial::Motion, x: Id| spatial::Motion {
+                    w: m.w.map(|e| g.mul(e, x)),
+                    v: m.v.map(|e| g.mul(e, x)),
+                };
+                let mut v = none;
+                for (c, u) in us.iter().enumerate() {
+                    let part = scale(g, u, qd[c]);
+                    v = spatial::Motion { w: add(g, &v.w, &part.w), v: add(g, &v.v, &part.v) };
+                }
+                let iv = spatial::momentum(g, inertia, &v);
+                let forces: Vec<spatial::Force> = us
+                    .iter()
+                    .map(|u| {
+                        let rate = spatial::Motion { w: u.w.map(|e| g.rate(e)), v: u.v.map(|e| g.rate(e)) };
+                        let vu = spatial::cross_motion(g, &v, u);
+                        let a = spatial::momentum(g, inertia, &rate);
+                        let b = spatial::momentum(g, inertia, &vu);
+                        let iu = spatial::momentum(g, inertia, u);
+                        let c = spatial::cross_force(g, &v, &iu);
+                        let d = spatial::cross_force(g, u, &iv);
+                        let bc = spatial::add_forces(g, &b, &c);
+                        let half = spatial::add_forces(g, &bc, &d);
+                        spatial::Force {
+                            f: std::array::from_fn(|e| g.linear([(a.f[e], 1.0), (half.f[e], 0.5)], 0.0)),
+                            n: std::array::from_fn(|e| g.linear([(a.n[e], 1.0), (half.n[e], 0.5)], 0.0)),
+                        }
+                    })
+                    .collect();
+                for (r, ur) in us.iter().enumerate() {
+                    if *ur == none {
+                        continue;
+                    }
+                    for (col, force) in forces.iter().enumerate() {
+                        let p = spatial::power(g, ur, force);
+                        c_matrix[r][col] = g.add(c_matrix[r][col], p);
+                    }
+                }
+            }
+            c_matrix
+        })
+    }
+
     /// The kinetic energy of a floating model, `v^T M v / 2` (base velocity first).
     pub fn floating_kinetic_energy(&mut self) -> Id {
         let qd = self.qd();

@@ -86,6 +86,13 @@ pub fn cross_motion(g: &mut Graph, a: &Motion, b: &Motion) -> Motion {
     Motion { w, v: add(g, &x, &y) }
 }
 
+/// `m x* f` of a motion and a force: `(w x f, w x n + v x f)`.
+pub fn cross_force(g: &mut Graph, m: &Motion, x: &Force) -> Force {
+    let f = cross(g, &m.w, &x.f);
+    let (a, b) = (cross(g, &m.w, &x.n), cross(g, &m.v, &x.f));
+    Force { f, n: add(g, &a, &b) }
+}
+
 /// `m . f`: the power of a force along a motion.
 pub fn power(g: &mut Graph, m: &Motion, x: &Force) -> Id {
     let terms: Vec<Id> = (0..3).flat_map(|a| [(m.w[a], x.n[a]), (m.v[a], x.f[a])]).map(|(p, q)| g.mul(p, q)).collect();
