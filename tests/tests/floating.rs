@@ -195,6 +195,19 @@ macro_rules! check_emitted {
                     theirs[3..7].iter_mut().for_each(|x| *x = -*x);
                 }
                 close(&format!("integrate, dt = {dt}"), &ours, &theirs, 1e-12);
+                let (d0, d1) = $m::integrate_jacobians(&q, &v, dt);
+                close(
+                    &format!("dIntegrate/dq, dt = {dt}"),
+                    d0.as_flattened(),
+                    &numbers(&s["integrate_jacobians"][k][0]),
+                    1e-12,
+                );
+                close(
+                    &format!("dIntegrate/dv dt, dt = {dt}"),
+                    d1.as_flattened(),
+                    &numbers(&s["integrate_jacobians"][k][1]),
+                    1e-12,
+                );
                 let norm: f64 = (3..7).map(|i| ours[i] * ours[i]).sum();
                 assert!((norm - 1.0).abs() < 1e-14, "the quaternion stays unit: |q|^2 = {norm}");
             }
@@ -506,5 +519,65 @@ fn mdot_minus_two_c_is_skew_on_the_floating_base() {
             }
         }
         assert!(largest < 1e-6, "Ṁ - 2C is skew: largest |S + S^T| {largest:e}");
+    }
+}
+
+/// The local coordinates of `b` seen from `a` on the free flyer's group (SE(3) for the base,
+/// differences for the joints): `log(a^-1 b)`, the inverse of `integrate(a, ., 1)`.
+fn local(a: &[f64; solo::NQ], b: &[f64; solo::NQ]) -> [f64; solo::NV] {
+    let quat = |q: &[f64; solo::NQ]| UnitQuaternion::from_quaternion(Quaternion::new(q[6], q[3], q[4], q[5]));
+    let (ra, rb) = (quat(a), quat(b));
+    let phi = (ra.inverse() * rb).scaled_axis();
+    let dp = ra.inverse() * Vector3::new(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+    // V(phi)^-1 to second order in phi, which is O(h) here.
+    let rho = dp - 0.5 * phi.cross(&dp) + phi.cross(&phi.cross(&dp)) / 12.0;
+    let mut out = [0.0; solo::NV];
+    out[..3].copy_from_slice(rho.as_slice());
+    out[3..6].copy_from_slice(phi.as_slice());
+    for k in 6..solo::NV {
+        out[k] = b[k + 1] - a[k + 1];
+    }
+    out
+}
+
+/// `semi_implicit_euler_jacobians` on the floating base is the step's derivative in the
+/// tangent spaces: central differences of the step, q perturbed by `integrate` and the new q
+/// read in local coordinates.
+#[test]
+fn floating_euler_jacobians_are_the_steps_derivative() {
+    let data = fixture();
+    let s = &data["robots"]["solo12.urdf"]["states"][3];
+    let (q, v, tau): ([f64; solo::NQ], [f64; solo::NV], [f64; solo::NV]) =
+        (array(&s["q"]), array(&s["v"]), array(&s["tau_in"]));
+    let dt = 0.01;
+    let (a, b) = solo::semi_implicit_euler_jacobians(&q, &v, &tau, dt);
+    let (q0, v0) = solo::semi_implicit_euler_step(&q, &v, &tau, dt);
+    let h = 1e-6;
+    let n = solo::NV;
+    // Column c of the state (q's tangent, then v), then of tau.
+    for c in 0..3 * n {
+        let step = |sign: f64| {
+            let (mut q1, mut v1, mut t1) = (q, v, tau);
+            let mut e = [0.0; solo::NV];
+            e[c % n] = sign * h;
+            match c / n {
+                0 => q1 = solo::integrate(&q, &e, 1.0),
+                1 => v1[c - n] += sign * h,
+                _ => t1[c - 2 * n] += sign * h,
+            }
+            let (qn, vn) = solo::semi_implicit_euler_step(&q1, &v1, &t1, dt);
+            let mut x = [0.0; 2 * solo::NV];
+            x[..n].copy_from_slice(&local(&q0, &qn));
+            for k in 0..n {
+                x[n + k] = vn[k] - v0[k];
+            }
+            x
+        };
+        let (ahead, behind) = (step(1.0), step(-1.0));
+        for r in 0..2 * n {
+            let fd = (ahead[r] - behind[r]) / (2.0 * h);
+            let ours = if c < 2 * n { a[r][c] } else { b[r][c - 2 * n] };
+            assert!((ours - fd).abs() < 1e-6 * (1.0 + fd.abs()), "row {r} column {c}: {ours} against {fd}");
+        }
     }
 }

@@ -142,6 +142,94 @@ pub fn integrate(types: &TypeNames) -> TokenStream {
     }
 }
 
+/// The Jacobians of [`integrate`] in the tangent spaces, as Pinocchio's `dIntegrate`: with
+/// respect to q (ARG0), the base's block `Ad(exp(xi)^-1) = [[R^T, -R^T [p]x], [0, R^T]]` for
+/// the step `xi = (v, w) = qd[0..6] dt` and `(R, p) = exp(xi)`; with respect to qd (ARG1 times
+/// dt), the base's block `dt Jr(xi)`, SE(3)'s right Jacobian `[[Jr3(w), Q], [0, Jr3(w)]]`,
+/// `Jr3(w) = 1 - b [w]x + c [w]x^2` and Barfoot's `Q(-v, -w)` (its four coefficients by their
+/// Taylor series below `t^2 = 1e-2`, t = |w|). The joints' blocks are 1 and dt 1.
+pub fn integrate_jacobians(types: &TypeNames) -> TokenStream {
+    let r = &types.real;
+    quote! {
+        let _ = q;
+        type M3 = [[#r; 3]; 3];
+        let v = [qd[0] * dt, qd[1] * dt, qd[2] * dt];
+        let w = [qd[3] * dt, qd[4] * dt, qd[5] * dt];
+        let hat = |x: [#r; 3]| -> M3 { [[0.0, -x[2], x[1]], [x[2], 0.0, -x[0]], [-x[1], x[0], 0.0]] };
+        let mul = |a: &M3, b: &M3| -> M3 {
+            ::core::array::from_fn(|i| ::core::array::from_fn(|j| a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j]))
+        };
+        let lin = |terms: &[(#r, &M3)]| -> M3 {
+            ::core::array::from_fn(|i| ::core::array::from_fn(|j| terms.iter().fold(0.0, |s, (k, m)| s + *k * m[i][j])))
+        };
+        let eye: M3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        let t2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+        // sin t / t, (1 - cos t)/t^2, (t - sin t)/t^3, (t^2 + 2 cos t - 2)/(2 t^4),
+        // (2 t - 3 sin t + t cos t)/(2 t^5).
+        let (a, b, c, d, e) = if t2 < 1e-2 {
+            (
+                1.0 - t2 * (1.0 / 6.0 - t2 * (1.0 / 120.0 - t2 / 5040.0)),
+                0.5 - t2 * (1.0 / 24.0 - t2 * (1.0 / 720.0 - t2 / 40320.0)),
+                1.0 / 6.0 - t2 * (1.0 / 120.0 - t2 * (1.0 / 5040.0 - t2 / 362880.0)),
+                1.0 / 24.0 - t2 * (1.0 / 720.0 - t2 * (1.0 / 40320.0 - t2 / 3628800.0)),
+                1.0 / 120.0 - t2 * (1.0 / 2520.0 - t2 * (1.0 / 120960.0 - t2 / 5702400.0)),
+            )
+        } else {
+            let t = sqrt(t2);
+            let [(s, co)] = sin_cos([t]);
+            (
+                s / t,
+                (1.0 - co) / t2,
+                (t - s) / (t2 * t),
+                (t2 + 2.0 * co - 2.0) / (2.0 * t2 * t2),
+                (2.0 * t - 3.0 * s + t * co) / (2.0 * t2 * t2 * t),
+            )
+        };
+        let (wx, vx) = (hat(w), hat(v));
+        let wx2 = mul(&wx, &wx);
+        // exp(xi): R = 1 + a [w]x + b [w]x^2, p = V v with V = 1 + b [w]x + c [w]x^2.
+        let rot = lin(&[(1.0, &eye), (a, &wx), (b, &wx2)]);
+        let vmat = lin(&[(1.0, &eye), (b, &wx), (c, &wx2)]);
+        let p: [#r; 3] = ::core::array::from_fn(|i| vmat[i][0] * v[0] + vmat[i][1] * v[1] + vmat[i][2] * v[2]);
+        let rt: M3 = ::core::array::from_fn(|i| ::core::array::from_fn(|j| rot[j][i]));
+        let rt_px = mul(&rt, &hat(p));
+        // Jr3(w) and Q(-v, -w).
+        let jr = lin(&[(1.0, &eye), (-b, &wx), (c, &wx2)]);
+        let (wv, vw) = (mul(&wx, &vx), mul(&vx, &wx));
+        let wvw = mul(&wv, &wx);
+        let (wwv, vww) = (mul(&wx, &wv), mul(&vw, &wx));
+        let (wvww, wwvw) = (mul(&wvw, &wx), mul(&wx, &wvw));
+        let qm = lin(&[
+            (-0.5, &vx),
+            (c, &wv),
+            (c, &vw),
+            (-c, &wvw),
+            (-d, &wwv),
+            (-d, &vww),
+            (3.0 * d, &wvw),
+            (e, &wvww),
+            (e, &wwvw),
+        ]);
+        let mut dq = [[0.0 as #r; DOF]; DOF];
+        let mut dv = [[0.0 as #r; DOF]; DOF];
+        for i in 0..3 {
+            for j in 0..3 {
+                dq[i][j] = rt[i][j];
+                dq[i][j + 3] = -rt_px[i][j];
+                dq[i + 3][j + 3] = rt[i][j];
+                dv[i][j] = dt * jr[i][j];
+                dv[i][j + 3] = dt * qm[i][j];
+                dv[i + 3][j + 3] = dt * jr[i][j];
+            }
+        }
+        for k in 6..DOF {
+            dq[k][k] = 1.0;
+            dv[k][k] = dt;
+        }
+        (dq, dv)
+    }
+}
+
 pub fn rk4_step(_: &TypeNames) -> TokenStream {
     quote!(rk4(q, qd, dt, |q, qd| forward_dynamics(q, qd, tau)))
 }
@@ -168,7 +256,10 @@ pub fn semi_implicit_euler_step(types: &TypeNames) -> TokenStream {
 /// With qd' = qd + dt qdd and q' = q + dt qd': dqd'/dx = [dt a, I + dt b] and
 /// dq'/dx = [I + dt^2 a, dt (I + dt b)], where (a, b, m) are qdd's derivatives; the inputs give
 /// dqd'/dtau = dt m and dq'/dtau = dt^2 m.
-pub fn semi_implicit_euler_jacobians(_: &TypeNames) -> TokenStream {
+pub fn semi_implicit_euler_jacobians(types: &TypeNames) -> TokenStream {
+    if types.floating {
+        return floating_euler_jacobians(&types.real);
+    }
     quote! {
         let (a, b, m) = forward_dynamics_derivatives(q, qd, tau);
         let delta = |i: usize, j: usize| if i == j { 1.0 } else { 0.0 };
@@ -297,5 +388,41 @@ pub fn contact_dynamics(types: &TypeNames) -> TokenStream {
             if contacts[i] { [f[3 * i], f[3 * i + 1], f[3 * i + 2]] } else { [0.0; 3] }
         });
         (qdd, forces)
+    }
+}
+
+/// On a floating base, in the tangent spaces: with `qd' = qd + dt qdd` and
+/// `q' = integrate(q, qd', dt)`, whose Jacobians are `(D0, D1)` ([`integrate_jacobians`]):
+/// `dqd'/dx = [dt a, 1 + dt b]`, `dq'/dq = D0 + D1 dt a`, `dq'/dqd = D1 (1 + dt b)`, and
+/// `dqd'/dtau = dt m`, `dq'/dtau = D1 dt m`, for qdd's derivatives `(a, b, m)`.
+fn floating_euler_jacobians(r: &TokenStream) -> TokenStream {
+    quote! {
+        let (a, b, m) = forward_dynamics_derivatives(q, qd, tau);
+        let qdd = forward_dynamics(q, qd, tau);
+        let qd1: [#r; DOF] = ::core::array::from_fn(|i| qd[i] + dt * qdd[i]);
+        let (d0, d1) = integrate_jacobians(q, &qd1, dt);
+        let delta = |i: usize, j: usize| if i == j { 1.0 } else { 0.0 };
+        // dqd'/dx for a state column c (q's tangent first, then qd).
+        let velocity = |i: usize, c: usize| -> #r { if c < DOF { dt * a[i][c] } else { dt * b[i][c - DOF] + delta(i, c - DOF) } };
+        (
+            ::core::array::from_fn(|row| {
+                ::core::array::from_fn(|c| {
+                    if row >= DOF {
+                        return velocity(row - DOF, c);
+                    }
+                    let through = (0..DOF).fold(0.0, |s, k| s + d1[row][k] * velocity(k, c));
+                    if c < DOF { d0[row][c] + through } else { through }
+                })
+            }),
+            ::core::array::from_fn(|row| {
+                ::core::array::from_fn(|j| {
+                    if row >= DOF {
+                        dt * m[row - DOF][j]
+                    } else {
+                        (0..DOF).fold(0.0, |s, k| s + d1[row][k] * (dt * m[k][j]))
+                    }
+                })
+            }),
+        )
     }
 }

@@ -838,6 +838,16 @@ pub const OUTPUTS: &[Output] = &[
         floating: true,
     },
     Output {
+        name: "integrate_jacobians",
+        doc: "The Jacobians of [`integrate`]`(q, qd, dt)` in the tangent spaces (Pinocchio's `dIntegrate`): with respect to q (ARG0), and to qd (ARG1 times dt), each `[i][j]`.",
+        args: &[Arg::Q, Arg::Qd, Arg::Dt],
+        shape: Shape::Tuple(&[MATRIX, MATRIX]),
+        body: Body::Rust(integrators::integrate_jacobians),
+        needs: Needs::Floating,
+        model: Which::Baked,
+        floating: true,
+    },
+    Output {
         name: "rk4_step",
         doc: "One classical Runge-Kutta step of `dt` under the constant torque `tau`, friction included: returns the new `(q, qd)`.",
         args: STEP,
@@ -885,7 +895,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Rust(integrators::semi_implicit_euler_jacobians),
         needs: Needs::Derivatives,
         model: Which::Baked,
-        floating: false,
+        floating: true,
     },
     Output {
         name: "motor_voltages",
