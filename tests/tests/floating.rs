@@ -344,7 +344,12 @@ fn solo12_in_free_fall_conserves_energy() {
         *x = 1.5 * (2.0 * k as f64 + 0.5).cos();
     }
     let energy = |q: &[f64; solo::NQ], v: &[f64; solo::NV]| solo::kinetic_energy(q, v) + solo::potential_energy(q);
-    let e0 = energy(&q, &v);
+    // The centroidal momentum A_G v: angular conserved, linear growing by m g t.
+    let momentum = |q: &[f64; solo::NQ], v: &[f64; solo::NV]| -> [f64; 6] {
+        let a = solo::centroidal_momentum_matrix(q);
+        std::array::from_fn(|r| (0..solo::NV).map(|c| a[r][c] * v[c]).sum())
+    };
+    let (e0, h0) = (energy(&q, &v), momentum(&q, &v));
     for step in 0..500 {
         (q, v) = solo::rk4_step(&q, &v, &[0.0; solo::NV], 1e-3);
         if step % 100 == 0 {
@@ -355,6 +360,19 @@ fn solo12_in_free_fall_conserves_energy() {
     }
     let e = energy(&q, &v);
     assert!((e - e0).abs() < 1e-8 * e0.abs().max(1.0), "energy {e0} -> {e}");
+    let h = momentum(&q, &v);
+    let mass = solo_mass();
+    let scale = h0.iter().map(|x| x.abs()).fold(1.0, f64::max);
+    for k in 0..3 {
+        let expected = h0[k] + if k == 2 { -9.81 * mass * 0.5 } else { 0.0 };
+        assert!((h[k] - expected).abs() < 1e-8 * scale, "linear momentum {k}: {} against {expected}", h[k]);
+        assert!(
+            (h[3 + k] - h0[3 + k]).abs() < 1e-8 * scale,
+            "angular momentum about the CoM {k}: {} -> {}",
+            h0[3 + k],
+            h[3 + k]
+        );
+    }
 }
 
 mod solo_f32 {
