@@ -236,6 +236,23 @@ macro_rules! check_world {
             close("frame_jacobians", jacobians.as_flattened().as_flattened(), &numbers(&s["frame_jacobians"]), 1e-10);
             close("frame_drifts", $m::frame_drifts(&q, &v).as_flattened(), &numbers(&s["frame_drifts"]), 1e-10);
             let tau: [f64; $m::NV] = array(&s["tau_in"]);
+            let w: [[f64; 6]; $m::NFRAMES] = {
+                let flat = numbers(&s["wrenches"]);
+                std::array::from_fn(|f| std::array::from_fn(|k| flat[6 * f + k]))
+            };
+            let a: [f64; $m::NV] = array(&s["a"]);
+            close(
+                "rnea with fext",
+                &$m::inverse_dynamics_external(&q, &v, &a, &w),
+                &numbers(&s["rnea_external"]),
+                1e-10,
+            );
+            close(
+                "aba with fext",
+                &$m::forward_dynamics_external(&q, &v, &tau, &w),
+                &numbers(&s["aba_external"]),
+                1e-9,
+            );
             for case in s["contacts"].as_array().unwrap() {
                 let flags: Vec<bool> =
                     case["contacts"].as_array().unwrap().iter().map(|b| b.as_bool().unwrap()).collect();

@@ -477,13 +477,18 @@ pub const OUTPUTS: &[Output] = &[
     },
     Output {
         name: "inverse_dynamics_external",
-        doc: "tau = D(q) qdd + C(q, qd) qd + G(q) + b(qd) - sum_i J_i(q)^T w_i: the torques that produce `qdd` while the environment applies the wrench `w[i]` = [force, torque] on frame `FRAMES[i]`, in base-frame axes at its origin (Pinocchio's `rnea` with `fext`). With `w` = 0 it is [`inverse_dynamics`].",
+        doc: "tau = D(q) qdd + C(q, qd) qd + G(q) + b(qd) - sum_i J_i(q)^T w_i: the torques that produce `qdd` while the environment applies the wrench `w[i]` = [force, torque] on frame `FRAMES[i]`, in base-frame axes at its origin (Pinocchio's `rnea` with `fext`; on a floating base, world axes). With `w` = 0 it is [`inverse_dynamics`].",
         args: &[Arg::Q, Arg::Qd, Arg::Qdd, Arg::Wrenches],
         shape: VECTOR,
-        body: Body::Graph(|m| vec![form("newton-euler", m.inverse_dynamics_external())]),
+        body: Body::Graph(|m| {
+            if m.is_floating() {
+                return vec![form("newton-euler", m.floating_inverse_dynamics_external())];
+            }
+            vec![form("newton-euler", m.inverse_dynamics_external())]
+        }),
         needs: Needs::Frames,
         model: Which::Baked,
-        floating: false,
+        floating: true,
     },
     Output {
         name: "forward_dynamics_external",
@@ -504,12 +509,18 @@ pub const OUTPUTS: &[Output] = &[
         args: &[Arg::Q, Arg::Qd, Arg::Tau, Arg::Wrenches],
         shape: VECTOR,
         body: Body::Graph(|m| {
+            if m.is_floating() {
+                return vec![form(
+                    "ltdl of recursive D, the base a chain at the root",
+                    m.floating_forward_dynamics_external(),
+                )];
+            }
             let [trace, recursive] = factored(m);
             vec![form(trace, m.forward_dynamics_external()), form(recursive, m.forward_dynamics_external_crba())]
         }),
         needs: Needs::Frames,
         model: Which::Baked,
-        floating: false,
+        floating: true,
     },
     Output {
         name: "kinetic_energy",

@@ -341,6 +341,44 @@ impl Model {
         })
     }
 
+    /// `sum_i J_i^T w_i` for the wrenches `w_i = [f, n]` (`Var::Wrench(i, ..)`) on the named
+    /// frames, in world axes at each frame's origin (Pinocchio's `fext` in LOCAL_WORLD_ALIGNED).
+    fn floating_external_torques(&mut self) -> Vec<Id> {
+        let jacobians = self.floating_frame_jacobians();
+        let nv = self.dof;
+        let w: Vec<[Id; 6]> = (0..jacobians.len())
+            .map(|f| std::array::from_fn(|k| self.graph.var(Var::Wrench(f as u8, k as u8))))
+            .collect();
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            (0..nv)
+                .map(|c| {
+                    let terms: Vec<Id> = jacobians
+                        .iter()
+                        .zip(&w)
+                        .flat_map(|(j, w)| (0..6).map(move |r| (j[r][c], w[r])))
+                        .map(|(a, b)| g.mul(a, b))
+                        .collect();
+                    g.sum(terms)
+                })
+                .collect()
+        })
+    }
+
+    /// The floating inverse dynamics with wrenches from the environment on the frames:
+    /// `tau - sum_i J_i^T w_i`.
+    pub fn floating_inverse_dynamics_external(&mut self) -> Vec<Id> {
+        let (tau, ext) = (self.floating_inverse_dynamics(), self.floating_external_torques());
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            tau.iter().zip(&ext).map(|(&t, &e)| g.linear([(t, 1.0), (e, -1.0)], 0.0)).collect()
+        })
+    }
+
+    /// The floating forward dynamics at `tau + sum_i J_i^T w_i`.
+    pub fn floating_forward_dynamics_external(&mut self) -> Vec<Id> {
+        let (a, ext) = (self.floating_forward_dynamics(), self.floating_external_torques());
+        self.shifted_torques(&a, &ext)
+    }
+
     /// The kinetic energy of a floating model, `v^T M v / 2` (base velocity first).
     pub fn floating_kinetic_energy(&mut self) -> Id {
         let qd = self.qd();

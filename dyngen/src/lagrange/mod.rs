@@ -602,7 +602,7 @@ impl Model {
     }
 
     /// `roots` with each torque `tau_j` replaced by `tau_j + extra_j`.
-    fn shifted_torques(&mut self, roots: &[Id], extra: &[Id]) -> Vec<Id> {
+    pub(super) fn shifted_torques(&mut self, roots: &[Id], extra: &[Id]) -> Vec<Id> {
         self.graph.in_mode(Mode::RECURSIVE, |g| {
             let shifted: Vec<Id> = extra
                 .iter()
