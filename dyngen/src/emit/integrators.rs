@@ -222,9 +222,10 @@ pub fn integrate_jacobians(types: &TypeNames) -> TokenStream {
                 dv[i + 3][j + 3] = dt * jr[i][j];
             }
         }
-        for k in 6..DOF {
-            dq[k][k] = 1.0;
-            dv[k][k] = dt;
+        // The joints' blocks (an iterator: a range 6..DOF is empty for a single body).
+        for (k, (a, b)) in dq.iter_mut().zip(dv.iter_mut()).enumerate().skip(6) {
+            a[k] = 1.0;
+            b[k] = dt;
         }
         (dq, dv)
     }
