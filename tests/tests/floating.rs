@@ -411,35 +411,47 @@ fn solo12_in_free_fall_conserves_energy() {
     }
 }
 
-mod solo_f32 {
-    dyngen_macros::dynamics!("robots/solo12.urdf", floating_base = true, scalar = "f32");
+mod body_f32 {
+    dyngen_macros::dynamics!("robots/single_body.urdf", floating_base = true, scalar = "f32");
 }
 
-mod solo_core {
-    dyngen_macros::dynamics!("robots/solo12.urdf", floating_base = true, std = false);
+mod body_core {
+    dyngen_macros::dynamics!("robots/single_body.urdf", floating_base = true, std = false);
 }
 
-/// The floating base on the other targets: without std (core's sin/cos and square root) to
-/// 1e-12 of the std module, and in f32 to 1e-4, on the fixture's states and through integrate.
+/// The floating base on the other targets, on the single body (the joints' sines and cosines
+/// are the fixed bases' kernel, checked on those): without std (core's sin/cos and square
+/// root) to 1e-12 of the std module, and in f32 to 1e-4, on the fixture's states, through
+/// gravity in the base frame, the forward dynamics and integrate (both of its branches).
 #[test]
 fn floating_targets_agree_with_f64() {
     let data = fixture();
-    let fixture = &data["robots"]["solo12.urdf"];
+    let fixture = &data["robots"]["single_body.urdf"];
     let f32s = |x: &[f64]| -> Vec<f32> { x.iter().map(|&v| v as f32).collect() };
     let f64s = |x: &[f32]| -> Vec<f64> { x.iter().map(|&v| f64::from(v)).collect() };
     for s in fixture["states"].as_array().unwrap() {
-        let q: [f64; solo::NQ] = array(&s["q"]);
-        let (v, a): ([f64; solo::NV], [f64; solo::NV]) = (array(&s["v"]), array(&s["a"]));
-        let tau = solo::inverse_dynamics(&q, &v, &a);
-        let qdd = solo::forward_dynamics(&q, &v, &tau);
-        let stepped = solo::integrate(&q, &v, 0.7);
-        close("core tau", &solo_core::inverse_dynamics(&q, &v, &a), &tau, 1e-12);
-        close("core qdd", &solo_core::forward_dynamics(&q, &v, &tau), &qdd, 1e-12);
-        close("core integrate", &solo_core::integrate(&q, &v, 0.7), &stepped, 1e-14);
-        let (q32, v32, a32): ([f32; solo::NQ], [f32; solo::NV], [f32; solo::NV]) =
+        let q: [f64; body::NQ] = array(&s["q"]);
+        let (v, a): ([f64; body::NV], [f64; body::NV]) = (array(&s["v"]), array(&s["a"]));
+        let tau = body::inverse_dynamics(&q, &v, &a);
+        let qdd = body::forward_dynamics(&q, &v, &tau);
+        let (q32, v32, a32): ([f32; body::NQ], [f32; body::NV], [f32; body::NV]) =
             (f32s(&q).try_into().unwrap(), f32s(&v).try_into().unwrap(), f32s(&a).try_into().unwrap());
-        close("f32 tau", &f64s(&solo_f32::inverse_dynamics(&q32, &v32, &a32)), &tau, 1e-4);
-        close("f32 integrate", &f64s(&solo_f32::integrate(&q32, &v32, 0.7)), &stepped, 1e-5);
+        close("core tau", &body_core::inverse_dynamics(&q, &v, &a), &tau, 1e-12);
+        close("core qdd", &body_core::forward_dynamics(&q, &v, &tau), &qdd, 1e-12);
+        close("f32 tau", &f64s(&body_f32::inverse_dynamics(&q32, &v32, &a32)), &tau, 1e-4);
+        for dt in [0.01, 0.7] {
+            let stepped = body::integrate(&q, &v, dt);
+            close("core integrate", &body_core::integrate(&q, &v, dt), &stepped, 1e-14);
+            close("f32 integrate", &f64s(&body_f32::integrate(&q32, &v32, dt as f32)), &stepped, 1e-5);
+            let (d0, d1) = body::integrate_jacobians(&q, &v, dt);
+            let (c0, c1) = body_core::integrate_jacobians(&q, &v, dt);
+            close(
+                "core integrate_jacobians",
+                &[c0.as_flattened(), c1.as_flattened()].concat(),
+                &[d0.as_flattened(), d1.as_flattened()].concat(),
+                1e-14,
+            );
+        }
     }
 }
 

@@ -1,6 +1,7 @@
 //! Property tests of both parsers on generated and mutated robot files: whatever the input,
 //! parsing returns a robot or located errors and never panics, and a parsed small robot goes
-//! through the whole generator without a panic. 60,000 TOML and 40,000 URDF inputs per run.
+//! through the whole generator without a panic. 30,000 TOML and 20,000 URDF inputs per run
+//! (halved from 60,000 and 40,000 to keep CI under 30 minutes: the run took 260 s).
 //! Crashing inputs found are kept in `regressions()` below.
 
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -168,7 +169,7 @@ fn exercise(src: &str, name: &str) {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 60_000, failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 30_000, failure_persistence: None, ..ProptestConfig::default() })]
     #[test]
     fn mutated_toml_never_panics(base in 0..3usize, edits in prop::collection::vec(edit(), 1..6)) {
         static BASES: std::sync::OnceLock<[String; 3]> = std::sync::OnceLock::new();
@@ -178,7 +179,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 40_000, failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 20_000, failure_persistence: None, ..ProptestConfig::default() })]
     #[test]
     fn mutated_urdf_never_panics(edits in prop::collection::vec(edit(), 1..6)) {
         exercise(&apply(SMALL_URDF, &edits), "fuzz.urdf");
