@@ -10,7 +10,7 @@
 //! at rest, which carry m g, and writes docs/quadruped.svg: the base's height and roll, and the
 //! four vertical contact forces.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DMatrix, DVector, Quaternion, UnitQuaternion, Vector3};
 
 #[allow(dead_code)]
 mod solo {
@@ -59,10 +59,9 @@ fn compensation(q: &[f64; NQ]) -> ([f64; NV], DVector<f64>) {
     (tau, f)
 }
 
-/// The base's roll, from its quaternion.
-fn roll(q: &[f64; NQ]) -> f64 {
-    let (x, y, z, w) = (q[3], q[4], q[5], q[6]);
-    (2.0 * (w * x + y * z)).atan2(1.0 - 2.0 * (x * x + y * y))
+/// The base's orientation (base to world), from q's quaternion `[qx, qy, qz, qw]`.
+fn orientation(q: &[f64; NQ]) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_quaternion(Quaternion::new(q[6], q[3], q[4], q[5]))
 }
 
 struct Sample {
@@ -103,15 +102,15 @@ fn main() {
         }
         if (PUSH.0..PUSH.1).contains(&t) {
             // A sideways push on the base, world y, as the base's wrench in its own frame.
-            let rotation = base_rotation(&q);
-            for (k, tau_k) in tau.iter_mut().take(3).enumerate() {
-                *tau_k += rotation[1][k] * PUSH.2;
+            let push = orientation(&q).inverse() * Vector3::new(0.0, PUSH.2, 0.0);
+            for (tau_k, f) in tau.iter_mut().zip(push.iter()) {
+                *tau_k += f;
             }
         }
         let (a, f) = solo::contact_dynamics(&q, &v, &tau, &contacts);
         let forces: [f64; FEET] = std::array::from_fn(|i| f[i][2]);
         lowest = lowest.min(forces.iter().copied().fold(f64::MAX, f64::min));
-        samples.push(Sample { t, height: q[2], roll: roll(&q), forces });
+        samples.push(Sample { t, height: q[2], roll: orientation(&q).euler_angles().0, forces });
         for k in 0..NV {
             v[k] += DT * a[k];
         }
@@ -147,16 +146,6 @@ fn main() {
         Ok(()) => println!("  plot: docs/quadruped.svg"),
         Err(e) => println!("  (no plot: {e})"),
     }
-}
-
-/// The base's rotation from its quaternion (base to world), `[row][col]`.
-fn base_rotation(q: &[f64; NQ]) -> [[f64; 3]; 3] {
-    let (x, y, z, w) = (q[3], q[4], q[5], q[6]);
-    [
-        [1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y)],
-        [2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x)],
-        [2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y)],
-    ]
 }
 
 /// Base height and roll (top), the four vertical contact forces and their sum against m g
