@@ -219,8 +219,9 @@ fn symbolic_on_a_urdf_says_what_to_do() {
 #[test]
 fn emit_is_the_macro_expansion_and_deterministic() {
     for (file, chain, macro_args) in ROBOTS {
+        // The CLI's process and this one hash with different random keys: equal output is
+        // also the determinism check.
         let printed = run("emit", file, chain, &[]);
-        assert_eq!(printed, run("emit", file, chain, &[]), "{file}: deterministic");
         let args: dyngen::macro_support::Args = syn::parse_str(&format!("{file:?}{macro_args}")).unwrap();
         let tokens = dyngen::macro_support::expand_with(&args, &root());
         let mut parsed: syn::File = syn::parse2(tokens).unwrap();

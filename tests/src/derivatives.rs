@@ -1,5 +1,5 @@
-//! The derivatives' checks (`tests/tests/derivatives.rs`): central finite differences of the
-//! emitted functions themselves, on random states.
+//! The derivatives' checks (`tests/tests/robots/derivatives.rs`, `chains.rs`): central finite
+//! differences of the emitted functions themselves, on random states.
 
 /// Central differences of `f` at `x` along each coordinate: `[i][j] = d f_i / d x_j`.
 pub fn central<const N: usize, const M: usize>(

@@ -7,6 +7,7 @@
 // Index loops mirror the joint subscripts of the Newton-Euler recursion.
 #![allow(clippy::needless_range_loop)]
 
+pub mod chains;
 pub mod derivatives;
 pub mod synthetic;
 pub mod targets;

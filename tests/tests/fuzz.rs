@@ -142,19 +142,33 @@ const SMALL_URDF: &str = r#"<?xml version="1.0"?>
 </robot>
 "#;
 
+/// Whether this run has not yet generated a robot equal to `robot` (most valid mutants differ
+/// from their base only in text the model does not keep: a comment, a name, a blank line).
+fn first_time(robot: &dyngen::Robot) -> bool {
+    GENERATED.lock().unwrap().insert(format!("{robot:?}"))
+}
+
+/// The robots generated so far, as their debug text.
+static GENERATED: std::sync::Mutex<std::collections::BTreeSet<String>> =
+    std::sync::Mutex::new(std::collections::BTreeSet::new());
+
 /// Parses, and for a small valid robot also generates: none of it may panic.
 fn exercise(src: &str, name: &str) {
     static SEEN: AtomicUsize = AtomicUsize::new(0);
     static VALID: AtomicUsize = AtomicUsize::new(0);
     let seen = SEEN.fetch_add(1, Ordering::Relaxed) + 1;
     if seen.is_multiple_of(20_000) {
-        eprintln!("fuzz: {seen} inputs, {} parsed as valid robots", VALID.load(Ordering::Relaxed));
+        let generated = GENERATED.lock().unwrap().len();
+        eprintln!(
+            "fuzz: {seen} inputs, {} parsed as valid robots, {generated} generated",
+            VALID.load(Ordering::Relaxed)
+        );
     }
     match dyngen::parse(src, name) {
         Ok(robot) => {
             VALID.fetch_add(1, Ordering::Relaxed);
             assert!(robot.dof() >= 1);
-            if robot.dof() <= 2 {
+            if robot.dof() <= 2 && first_time(&robot) {
                 let _ = dyngen::generate(&robot, &dyngen::Options::default());
             }
         }

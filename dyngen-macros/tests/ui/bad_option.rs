@@ -1,0 +1,7 @@
+// trybuild compiles this in target/tests/trybuild/dyngen-macros, so the path climbs back
+// to the workspace (the default target folder is assumed).
+mod robot {
+    dyngen_macros::dynamics!("../../../../dyngen-macros/tests/ui/negative_mass.toml", nalgebr = true);
+}
+
+fn main() {}

@@ -1,6 +1,0 @@
-// A URDF cut short is an XML syntax error at the end of the file.
-mod arm {
-    dyngen_macros::dynamics!("../../../../tests/ui/urdf_truncated.urdf");
-}
-
-fn main() {}
