@@ -383,7 +383,7 @@ pub const OUTPUTS: &[Output] = &[
         shape: MATRIX,
         body: Body::Graph(|m| {
             if m.is_floating() {
-                return vec![form("bodies' twists (Echeandia-Wensing)", flat(m.floating_coriolis_matrix()))];
+                return vec![form("bodies' twists (Echeandia-Wensing)", flat(m.coriolis_matrix_twists()))];
             }
             vec![
                 form("derivatives of D", flat(m.coriolis_matrix())),

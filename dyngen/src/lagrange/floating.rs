@@ -254,14 +254,17 @@ impl Model {
         derivatives::forward(&mut self.graph, &qdd, &minv, &dq, &dqd)
     }
 
-    /// C(q, v) of a floating model, `[i][j]`, with `C v` the Coriolis and centrifugal terms
-    /// and `Ṁ - 2 C` skew-symmetric (Echeandia and Wensing's form, as Pinocchio's
-    /// `computeCoriolisMatrix`): `C = sum_k J_k^T (I_k J̇_k + B'_k J_k)` over the bodies (the
-    /// base's included), with `J_k` the body's twist per coordinate in its own frame (which
-    /// depends on the joint angles alone, so `J̇_k` is its rate) and, in the body frame,
-    /// `B'(v) u = (I (v x u) + v x* (I u) + u x* (I v)) / 2`.
-    pub fn floating_coriolis_matrix(&mut self) -> Matrix {
-        let base_pseudo = self.input.floating.clone().expect("a floating model (Model::floating)");
+    /// C(q, v), `[i][j]`, with `C v` the Coriolis and centrifugal terms and `Ṁ - 2 C`
+    /// skew-symmetric: the Christoffel-consistent C, in Echeandia and Wensing's form (as
+    /// Pinocchio's `computeCoriolisMatrix`), on a floating or a fixed base:
+    /// `C = sum_k J_k^T (I_k J̇_k + B'_k J_k)` over the bodies (a floating base's included),
+    /// with `J_k` the body's twist per coordinate in its own frame (which depends on the joint
+    /// angles alone, so `J̇_k` is its rate) and, in the body frame,
+    /// `B'(v) u = (I (v x u) + v x* (I u) + u x* (I v)) / 2`. The reflected rotor inertias are
+    /// constant in D, so they add nothing.
+    pub fn coriolis_matrix_twists(&mut self) -> Matrix {
+        let base_pseudo = self.input.floating.clone();
+        let floating = base_pseudo.is_some();
         let f = self.frames();
         let qd = self.qd();
         let i = &self.input;
@@ -269,10 +272,12 @@ impl Model {
         self.graph.in_mode(Mode::RECURSIVE, |g| {
             let (zero, one) = (g.zero(), g.one());
             let none = spatial::Motion { w: [zero; 3], v: [zero; 3] };
+            // A fixed base does not move: its twist is zero for every coordinate.
             let base: Vec<spatial::Motion> = (0..nv)
                 .map(|c| {
                     let mut u = none;
                     match c {
+                        _ if !floating => {}
                         0..3 => u.v[c] = one,
                         3..BASE_COORDINATES => u.w[c - 3] = one,
                         _ => {}
@@ -295,10 +300,12 @@ impl Model {
                 }
                 columns.push(own);
             }
-            let pseudos: Vec<&SSym> = std::iter::once(&base_pseudo).chain(&i.pseudo).collect();
+            let pseudos: Vec<Option<&SSym>> =
+                std::iter::once(base_pseudo.as_ref()).chain(i.pseudo.iter().map(Some)).collect();
             let mut c_matrix = vec![vec![zero; nv]; nv];
             for (body, us) in columns.iter().enumerate() {
-                let inertia = pseudos[body];
+                // A fixed base is not a body of the sum.
+                let Some(inertia) = pseudos[body] else { continue };
                 let scale = |g: &mut Graph, m: &spatial::Motion, x: Id| spatial::Motion {
                     w: m.w.map(|e| g.mul(e, x)),
                     v: m.v.map(|e| g.mul(e, x)),

@@ -80,7 +80,12 @@ fn the_pendulums_stages() {
         let g = 1.5 * 9.81 * 0.8 * q[0].cos();
         close(&v, &[g, g, 0.5 * 0.96 * qd[0] * qd[0], 0.5 * 0.96 * qd[0] * qd[0], 0.96 * qd[0]], "G, K, p");
         // One joint: no Coriolis terms in any form.
-        let c = [flat(m.coriolis_matrix()), flat(m.coriolis_matrix_spatial()), flat(m.coriolis_matrix_momentum())];
+        let c = [
+            flat(m.coriolis_matrix()),
+            flat(m.coriolis_matrix_spatial()),
+            flat(m.coriolis_matrix_momentum()),
+            flat(m.coriolis_matrix_twists()),
+        ];
         for form in c {
             close(&values(&m, &form, &q, &qd), &[0.0], "C");
         }
@@ -99,6 +104,7 @@ fn the_planar_arms_forms_agree() {
         ),
         ("C", flat(m.coriolis_matrix()), flat(m.coriolis_matrix_spatial())),
         ("C momentum", flat(m.coriolis_matrix()), flat(m.coriolis_matrix_momentum())),
+        ("C twists", flat(m.coriolis_matrix()), flat(m.coriolis_matrix_twists())),
         ("C qd", m.coriolis(), m.coriolis_rne()),
         ("G", m.gravity(), m.gravity_rne()),
         ("K", vec![m.kinetic_energy()], vec![m.kinetic_energy_rne()]),
