@@ -389,6 +389,7 @@ pub const OUTPUTS: &[Output] = &[
                 form("derivatives of D", flat(m.coriolis_matrix())),
                 form("spatial", flat(m.coriolis_matrix_spatial())),
                 form("momentum", flat(m.coriolis_matrix_momentum())),
+                form("composite (Echeandia-Wensing)", flat(m.coriolis_matrix_composite())),
             ]
         }),
         needs: Needs::Always,
@@ -696,6 +697,7 @@ pub const OUTPUTS: &[Output] = &[
                 form("newton-euler differentiated", pair(m.inverse_dynamics_derivatives())),
                 form("dq differentiated, dqd = 2 C (spatial) + fv", pair(m.inverse_dynamics_derivatives_spatial())),
                 form("dq differentiated, dqd = 2 C (momentum) + fv", pair(m.inverse_dynamics_derivatives_momentum())),
+                form("dq differentiated, dqd = 2 C (composite) + fv", pair(m.inverse_dynamics_derivatives_composite())),
             ]
         }),
         needs: Needs::Derivatives,

@@ -13,6 +13,7 @@
 
 pub mod base;
 mod christoffel;
+mod coriolis;
 mod derivatives;
 pub mod floating;
 mod frames;
@@ -841,6 +842,17 @@ stages! {
         christoffel::coriolis_matrix(&mut m.graph, &c, &qd)
     };
 
+    /// C(q, qd) from composite inertias, their rates and composite momenta (Echeandia and
+    /// Wensing's factorisation, carried up the tree in O(N^2)).
+    coriolis_matrix_composite -> Matrix,
+    |m| {
+        let (f, qd) = (m.frames(), m.qd());
+        let rates = m.at_joints(&qd);
+        let i = &m.input;
+        let c = coriolis::coriolis_matrix(&mut m.graph, &i.kinds, &i.topology, &f.steps, &i.pseudo, &rates);
+        m.project_matrix(c)
+    };
+
     /// The generalized momentum `p = D(q) qd`, by recursion.
     momentum -> Vec<Id>,
     |m| {
@@ -1026,6 +1038,13 @@ stages! {
         (0..m.dof).map(|r| projected.iter().map(|c| c[r]).collect()).collect()
     };
 
+    /// The same dtau/dq, with `dtau/dqd = 2 C + fv` on the composite form of C.
+    inverse_dynamics_derivatives_composite -> (Matrix, Matrix),
+    |m| {
+        let ((dq, _), c) = (m.inverse_dynamics_derivatives(), m.coriolis_matrix_composite());
+        (dq, m.velocity_jacobian(&c))
+    };
+
     /// The base parameters, found on the regressor.
     base_parameters -> Rc<base::BaseParameters>,
     |m| {
@@ -1109,12 +1128,12 @@ stages! {
     };
 
     /// The same on the composite-rigid-body D's factorisation, with `dtau/dqd = 2 C + fv`
-    /// from the spatial Coriolis matrix.
+    /// from the composite form of the Coriolis matrix.
     forward_dynamics_derivatives_crba_coriolis -> (Matrix, Matrix, Matrix),
     |m| {
         let (qdd, minv, (dq, _)) =
             (m.forward_dynamics_crba(), m.mass_matrix_inverse_crba(), m.inverse_dynamics_derivatives());
-        let c = m.coriolis_matrix_spatial();
+        let c = m.coriolis_matrix_composite();
         let dqd = m.velocity_jacobian(&c);
         derivatives::forward(&mut m.graph, &qdd, &minv, &dq, &dqd)
     };

@@ -54,22 +54,39 @@ pub fn momentum(
     g.in_mode(Mode::RECURSIVE, |g| {
         let n = kinds.len();
         let vel = velocities(g, kinds, topology, steps, qd);
+        let composite = composite_momenta(g, topology, steps, pseudo, &vel);
         let mut p = vec![g.zero(); n];
-        let mut composite: Vec<Option<Force>> = vec![None; n];
         for k in (0..n).rev() {
-            let mut total = spatial::momentum(g, &pseudo[k], &vel[k]);
-            for &c in topology.children(k) {
-                let outer = composite[c].expect("children come after their parent");
-                let moved = force_to_parent(g, &steps[c], &outer);
-                total = add_forces(g, &total, &moved);
-            }
-            let component = along(kinds[k], &total);
+            let component = along(kinds[k], &composite[k]);
             let spin = g.mul(qd[k], rotor[k]);
             p[k] = g.add(component, spin);
-            composite[k] = Some(total);
         }
         p
     })
+}
+
+/// Each subtree's momentum `h^C_k` in `F_k`: the bodies' momenta (with velocities `vel`)
+/// summed from the leaves.
+pub(super) fn composite_momenta(
+    g: &mut Graph,
+    topology: &Topology,
+    steps: &[SMat],
+    pseudo: &[SSym],
+    vel: &[Motion],
+) -> Vec<Force> {
+    let mut out: Vec<Force> = Vec::with_capacity(pseudo.len());
+    for k in (0..pseudo.len()).rev() {
+        let mut total = spatial::momentum(g, &pseudo[k], &vel[k]);
+        for &c in topology.children(k) {
+            // Children come after their parent: out holds them, last first.
+            let child = out[pseudo.len() - 1 - c];
+            let moved = force_to_parent(g, &steps[c], &child);
+            total = add_forces(g, &total, &moved);
+        }
+        out.push(total);
+    }
+    out.reverse();
+    out
 }
 
 /// `C = (Ddot + P - P^T) / 2` with `P_kj = dp_k/dq_j`, for the D and p of one model.

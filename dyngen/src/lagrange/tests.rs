@@ -85,6 +85,7 @@ fn the_pendulums_stages() {
             flat(m.coriolis_matrix_spatial()),
             flat(m.coriolis_matrix_momentum()),
             flat(m.coriolis_matrix_twists()),
+            flat(m.coriolis_matrix_composite()),
         ];
         for form in c {
             close(&values(&m, &form, &q, &qd), &[0.0], "C");
@@ -105,6 +106,7 @@ fn the_planar_arms_forms_agree() {
         ("C", flat(m.coriolis_matrix()), flat(m.coriolis_matrix_spatial())),
         ("C momentum", flat(m.coriolis_matrix()), flat(m.coriolis_matrix_momentum())),
         ("C twists", flat(m.coriolis_matrix()), flat(m.coriolis_matrix_twists())),
+        ("C composite", flat(m.coriolis_matrix()), flat(m.coriolis_matrix_composite())),
         ("C qd", m.coriolis(), m.coriolis_rne()),
         ("G", m.gravity(), m.gravity_rne()),
         ("K", vec![m.kinetic_energy()], vec![m.kinetic_energy_rne()]),
@@ -127,6 +129,88 @@ fn the_planar_arms_forms_agree() {
         let (d, p) = (flat(m.mass_matrix()), m.momentum());
         let (dv, pv) = (values(&m, &d, &q, &qd), values(&m, &p, &q, &qd));
         close(&pv, &[dv[0] * qd[0] + dv[1] * qd[1], dv[2] * qd[0] + dv[3] * qd[1]], "p = D qd");
+    }
+}
+
+/// A spatial tree: skewed axes, a prismatic joint, an offset branch (`gamma`, `b`) and a branch
+/// off a branch, with inertial frames off every axis.
+const BRANCHED: &str = r#"
+name = "branched"
+dh = "modified"
+[[joints]]
+name = "turn"
+type = "revolute"
+a = 0
+alpha = 0
+d = 0.2
+mass = 2.0
+com = [0.05, 0.02, 0.1]
+inertia = { xx = 0.02, yy = 0.03, zz = 0.025, xy = 0.002, yz = -0.001 }
+[[joints]]
+name = "shoulder"
+type = "revolute"
+a = 0.1
+alpha = "pi/2"
+d = 0.05
+theta = "15deg"
+mass = 1.2
+com = [0.2, 0.01, -0.03]
+inertia = { xx = 0.01, yy = 0.02, zz = 0.015, xz = 0.001 }
+[[joints]]
+name = "slide"
+type = "prismatic"
+a = 0.3
+alpha = "-pi/3"
+d = 0
+theta = "20deg"
+mass = 0.7
+com = [0.0, 0.05, 0.1]
+inertia = { xx = 0.004, yy = 0.005, zz = 0.003, xy = -0.0004 }
+[[joints]]
+name = "elbow"
+parent = "shoulder"
+type = "revolute"
+gamma = "30deg"
+b = 0.02
+a = 0.25
+alpha = "pi/4"
+d = 0.1
+mass = 0.5
+com = [0.1, -0.02, 0.01]
+inertia = { xx = 0.002, yy = 0.003, zz = 0.0025 }
+[[joints]]
+name = "wrist"
+parent = "turn"
+type = "revolute"
+a = 0.05
+alpha = "pi/3"
+d = -0.1
+mass = 0.4
+com = [0.01, 0.03, -0.02]
+inertia = { xx = 0.001, yy = 0.0012, zz = 0.0009, yz = 0.0001 }
+"#;
+
+#[test]
+fn the_coriolis_forms_agree_on_a_spatial_tree() {
+    let mut m = model(BRANCHED);
+    let reference = flat(m.coriolis_matrix());
+    let forms = [
+        ("spatial", flat(m.coriolis_matrix_spatial())),
+        ("momentum", flat(m.coriolis_matrix_momentum())),
+        ("twists", flat(m.coriolis_matrix_twists())),
+        ("composite", flat(m.coriolis_matrix_composite())),
+    ];
+    let states = [
+        ([0.3, -1.1, 0.2, 2.0, -0.4], [0.7, 2.0, -0.5, 1.1, -1.6]),
+        ([2.5, 0.4, -0.1, -1.2, 0.9], [-1.3, 0.2, 0.8, -0.6, 0.3]),
+    ];
+    for (q, qd) in states {
+        let want = values(&m, &reference, &q, &qd);
+        // Not a trivial check: the tree's C has nonzero entries off its diagonal.
+        assert!(want.iter().filter(|v| v.abs() > 1e-3).count() > 5, "{want:?}");
+        for (what, form) in &forms {
+            close(&values(&m, form, &q, &qd), &want, what);
+        }
     }
 }
 

@@ -1,0 +1,112 @@
+//! C(q, qd) in O(N^2) from composite quantities: Echeandia and Wensing's factorisation, with
+//! its composite B matrices written through the composite inertias' rates and the composite
+//! momenta, so that nothing wider than a pseudo-inertia or a force is carried up the tree.
+//!
+//! With `J_k` the twists per coordinate of body k and `B_k = (İ_k + h_k x̄) / 2`, where
+//! `İ_k = v_k x* I_k - I_k v_k x` is the rate of its inertia, `h_k = I_k v_k` its momentum and
+//! `h x̄` the map `u -> u x* h`, the Christoffel-consistent C is `sum_k J_k^T (I_k J̇_k + B_k J_k)`
+//! (its `Ḋ - 2C` is skew). A joint's axis `S_j` is a column of `J_k` for every k in j's subtree,
+//! with rate `Ṡ_j = v_j x S_j`, so the sum over bodies becomes, for i supporting j (i = j
+//! included), with the composites `I^C`, `İ^C` and `h^C` of j's subtree:
+//!
+//! ```text
+//! C_ij = S_i . U_j,                  U_j = I^C_j Ṡ_j + (İ^C_j S_j + S_j x* h^C_j) / 2,
+//! C_ji = Ṡ_i . (I^C_j S_j) + S_i . W_j,   W_j = (İ^C_j S_j - S_j x* h^C_j) / 2   (i ≠ j),
+//! ```
+//!
+//! using `S_j . (S_i x* h) = -S_i . (S_j x* h)` and the symmetry of `I^C` and `İ^C`. The three
+//! forces `U_j`, `W_j` and `I^C_j S_j` are carried towards the base as the composite-rigid-body
+//! recursion carries its one. A rate `İ` is the pseudo-inertia's `J̇ = V J + J V^T` with
+//! `V = [[w x, v], [0, 0]]` the body's twist, and composites like a pseudo-inertia.
+
+use super::Matrix;
+use super::kinematics::{SMat, SSym, V3, cross};
+use super::mass::composites;
+use super::momentum::{composite_momenta, velocities};
+use super::spatial::{
+    Force, Motion, along, axis, cross_force, cross_motion, force_to_parent, momentum, power, unit_momentum,
+};
+use crate::robot::{JointKind, Topology};
+use crate::sym::{Graph, Id, Mode};
+
+/// C(q, qd), `[i][j]`, of a fixed-base tree, over the joints' rates `qd`.
+pub fn coriolis_matrix(
+    g: &mut Graph,
+    kinds: &[JointKind],
+    topology: &Topology,
+    steps: &[SMat],
+    pseudo: &[SSym],
+    qd: &[Id],
+) -> Matrix {
+    g.in_mode(Mode::RECURSIVE, |g| {
+        let n = kinds.len();
+        let vel = velocities(g, kinds, topology, steps, qd);
+        let inertia = composites(g, topology, steps, pseudo);
+        // The halves of U and W come from half the inertias: constants, when they are.
+        let halves: Vec<SSym> = pseudo.iter().map(|j| SSym(j.0.map(|row| row.map(|e| g.scale(e, 0.5))))).collect();
+        let own_rates: Vec<SSym> = (0..n).map(|k| pseudo_rate(g, &halves[k], &vel[k])).collect();
+        let rate = composites(g, topology, steps, &own_rates);
+        let momenta = composite_momenta(g, topology, steps, &halves, &vel);
+        let rates_of_axes: Vec<Motion> = (0..n).map(|k| cross_motion(g, &vel[k], &axis(g, kinds[k]))).collect();
+        let mut c = vec![vec![g.zero(); n]; n];
+        for j in 0..n {
+            let s = axis(g, kinds[j]);
+            let a = momentum(g, &inertia[j], &rates_of_axes[j]);
+            // İ^C S / 2 and S x* h^C / 2.
+            let y = unit_momentum(g, kinds[j], &rate[j]);
+            let x = cross_force(g, &s, &momenta[j]);
+            let mut u = combine(g, &a, &y, &x, 1.0);
+            let zero = Force { f: [g.zero(); 3], n: [g.zero(); 3] };
+            let mut w = combine(g, &zero, &y, &x, -1.0);
+            let mut column = unit_momentum(g, kinds[j], &inertia[j]);
+            c[j][j] = along(kinds[j], &u);
+            let mut below = j;
+            for i in topology.ancestors(j) {
+                u = force_to_parent(g, &steps[below], &u);
+                w = force_to_parent(g, &steps[below], &w);
+                column = force_to_parent(g, &steps[below], &column);
+                c[i][j] = along(kinds[i], &u);
+                let spin = power(g, &rates_of_axes[i], &column);
+                let own = along(kinds[i], &w);
+                c[j][i] = g.add(spin, own);
+                below = i;
+            }
+        }
+        c
+    })
+}
+
+/// `a + y + sign x`, component by component.
+fn combine(g: &mut Graph, a: &Force, y: &Force, x: &Force, sign: f64) -> Force {
+    let mut part = |a: &V3, y: &V3, x: &V3| -> V3 {
+        std::array::from_fn(|r| g.linear([(a[r], 1.0), (y[r], 1.0), (x[r], sign)], 0.0))
+    };
+    Force { f: part(&a.f, &y.f, &x.f), n: part(&a.n, &y.n, &x.n) }
+}
+
+/// The rate of a body's pseudo-inertia seen from its own frame as the body moves with twist
+/// `(w, v)`: `J̇ = V J + J V^T`, `V = [[w x, v], [0, 0]]` (the mass's entry stays zero).
+fn pseudo_rate(g: &mut Graph, j: &SSym, twist: &Motion) -> SSym {
+    let j = &j.0;
+    let zero = g.zero();
+    // m = V J: its row 3 is zero, its column c is w x J[0..3][c] + v J[3][c].
+    let mut m = [[zero; 4]; 3];
+    for c in 0..4 {
+        let column: V3 = [j[0][c], j[1][c], j[2][c]];
+        let turned = cross(g, &twist.w, &column);
+        for r in 0..3 {
+            let moved = g.mul(twist.v[r], j[3][c]);
+            m[r][c] = g.add(turned[r], moved);
+        }
+    }
+    let mut out = [[zero; 4]; 4];
+    for r in 0..3 {
+        for c in r..3 {
+            out[r][c] = g.add(m[r][c], m[c][r]);
+            out[c][r] = out[r][c];
+        }
+        out[r][3] = m[r][3];
+        out[3][r] = m[r][3];
+    }
+    SSym(out)
+}
