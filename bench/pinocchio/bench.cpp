@@ -1,5 +1,6 @@
 // Pinocchio native and Pinocchio + CppADCodeGen timings on the models that dump_models.py
 // writes: median ns per call over the dumped random states. Built by run.sh.
+#include <cstdlib>
 #include <algorithm>
 #include <chrono>
 #include <fstream>
@@ -105,7 +106,8 @@ template <class F> static double time_ns(size_t states, F f) {
   return rounds[rounds.size() / 2];
 }
 
-// Compiles the generated code with -O3 and -march=native as separate flags.
+// Compiles the generated code with -O3 and -march=$MARCH (native by default, as run.sh sets it)
+// as separate flags.
 template <class Base> struct Native : Base {
   using Base::Base;
   void build() {
@@ -113,7 +115,8 @@ template <class Base> struct Native : Base {
     CppAD::cg::GccCompiler<double> compiler("/usr/bin/gcc");
     std::vector<std::string> flags = compiler.getCompileFlags();
     flags[0] = "-O3";
-    flags.push_back("-march=native");
+    const char * march = std::getenv("MARCH");
+    flags.push_back(std::string("-march=") + (march && *march ? march : "native"));
     compiler.setCompileFlags(flags);
     this->dynamicLibManager_ptr->createDynamicLibrary(compiler, false);
     this->loadLib(false);
