@@ -988,3 +988,43 @@ fn equations_and_params_on_trees() {
     let t = stdout(&["params", "robots/panda.urdf"]);
     assert!(t.starts_with("robots/panda.urdf: 126 standard parameters"), "{t}");
 }
+
+/// `stats` shares out the inverse dynamics' operations between the Newton-Euler stages: each
+/// stage of the pass does some of the work, and the shares add up to about what the emitted function
+/// counts (the graph's estimate, before fma fusion; the written count differs by the odd
+/// negation).
+#[test]
+fn stats_share_out_the_inverse_dynamics_by_stage() {
+    // With rotors or friction to add to the projections, or (the UR5's file) none.
+    for (file, motors) in
+        [("robots/puma560.toml", true), ("robots/ur5.urdf", false), ("tests/robots/tree14.urdf", true)]
+    {
+        let json: serde_json::Value = serde_json::from_str(&stdout(&["stats", file, "--json"])).unwrap();
+        let stages = json["inverse_dynamics_stages"].as_array().unwrap();
+        let names: Vec<&str> = stages.iter().map(|s| s["stage"].as_str().unwrap()).collect();
+        assert_eq!(
+            names,
+            ["kinematics", "velocities", "accelerations", "forces", "projections, rotors and friction"],
+            "{file}"
+        );
+        let shares: Vec<u64> = stages.iter().map(|s| s["operations"].as_u64().unwrap()).collect();
+        // Without rotors or friction, a projection only picks a wrench's component.
+        assert!(shares[..4].iter().all(|&n| n > 0), "{file}: {shares:?}");
+        assert_eq!(shares[4] > 0, motors, "{file}: {shares:?}");
+        let o = &json["ops"]["inverse_dynamics"];
+        assert_eq!(o["form"], "newton-euler", "{file}");
+        let written: u64 =
+            ["add", "sub", "mul", "div", "neg", "sin", "cos", "sqrt"].iter().map(|k| o[k].as_u64().unwrap()).sum();
+        let total: u64 = shares.iter().sum();
+        assert!(total.abs_diff(written) * 20 <= written, "{file}: stages {total} against {written} written");
+        let text = stdout(&["stats", file]);
+        assert!(
+            text.contains(&format!(
+                "inverse_dynamics by Newton-Euler stage (graph operations, before fma fusion): kinematics {}, ",
+                shares[0]
+            )),
+            "{text}"
+        );
+        assert!(text.contains(&format!("; total {total}\n")), "{text}");
+    }
+}

@@ -57,6 +57,9 @@ batch_robot!(stanford_lanes_equal_scalar, stanford4, "stanford.toml", motors: fa
 batch_robot!(ur5_lanes_equal_scalar, ur5_4, "ur5.urdf", motors: false, "../robots/ur5.urdf", lanes = 4);
 batch_robot!(panda_lanes_equal_scalar, panda4, "panda.urdf", motors: false, "../robots/panda.urdf", tip = "panda_hand", lanes = 4);
 batch_robot!(testarm_lanes_equal_scalar, testarm4, "testarm.urdf", motors: false, "../robots/testarm.urdf", tip = "link5", lanes = 4);
+// Eight f64 lanes: one AVX-512 vector, or without AVX-512 (this default build) the body twice
+// over four lanes, each lane in its place.
+batch_robot!(puma560_lanes8_equal_scalar, puma560_8, "puma560.toml", motors: true, "../robots/puma560.toml", lanes = 8);
 
 #[allow(deprecated)] // the file relaxes its consistency checks: known warnings
 mod puma560_f32 {

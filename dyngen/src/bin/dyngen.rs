@@ -368,6 +368,7 @@ fn run(command: Command) -> Result<String, Failure> {
             let t3 = Instant::now();
             let ms = |a: Instant, b: Instant| (b - a).as_secs_f64() * 1e3;
             let times = [("parse", parse_ms), ("model", ms(t0, t1)), ("emit", ms(t1, t2)), ("format", ms(t2, t3))];
+            let stages = dyngen::emit::inverse_dynamics_stages(&mut model);
             let deps = model.mass_matrix_dependencies(text::EXPANSION_CAP);
             let n = model.dof;
             // Branch-induced zeros: d_ij of joints on different branches (none on a chain).
@@ -407,6 +408,7 @@ fn run(command: Command) -> Result<String, Failure> {
                     "dof": n,
                     "parents": robot.joints.iter().map(|j| j.parent.map(|p| p + 1)).collect::<Vec<_>>(),
                     "mass_matrix_zeros": zeros,
+                    "inverse_dynamics_stages": stages.iter().map(|(name, n)| serde_json::json!({"stage": name, "operations": n})).collect::<Vec<_>>(),
                     "ops": ops,
                     "generation_ms": times,
                     "lines": text.lines().count(),
@@ -440,6 +442,14 @@ fn run(command: Command) -> Result<String, Failure> {
                         s.name, o.add, o.sub, o.mul, o.div, o.neg, o.sin, o.cos, o.sqrt, o.fma, s.form
                     );
                 }
+                out.push('\n');
+                let total: u64 = stages.iter().map(|(_, n)| n).sum();
+                let shares: Vec<String> = stages.iter().map(|(name, n)| format!("{name} {n}")).collect();
+                let _ = writeln!(
+                    out,
+                    "inverse_dynamics by Newton-Euler stage (graph operations, before fma fusion): {}; total {total}",
+                    shares.join(", ")
+                );
                 out.push('\n');
                 if topology.is_chain() {
                     let _ = writeln!(out, "mass matrix dependencies (d_ij = f(q_min(i,j)+1 .. q_N)):");

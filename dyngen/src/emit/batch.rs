@@ -2,20 +2,22 @@
 //! once, in structure-of-arrays layout (`q: &[[f64; LANES]; DOF]`, joint-major, lane-minor).
 //!
 //! The bodies are the scalar module's own statements, unchanged, evaluated over a private lane
-//! vector `V` (`[f64; LANES]`, aligned to its width) whose operators act lane by lane and take
+//! vector `V` (`[f64; WIDTH]`, aligned to its width) whose operators act lane by lane and take
 //! plain literals. Every lane thus performs the same IEEE operations in the same order as the
 //! scalar function on that lane's state, and gets the same bits; `fma` and the sines and
 //! cosines call the scalar kernel per lane. The code is straight-line over fixed-size arrays,
 //! which LLVM's SLP vectoriser turns into vector instructions with no dependency.
 //!
 //! The public functions convert the arrays to lane vectors and back (copies the optimiser
-//! folds) around a private submodule `lanes`, which holds the bodies over `V`.
+//! folds) around a private submodule `lanes`, which holds the bodies over `V`. A body computes
+//! over `WIDTH` lanes at once: all of them, except for eight f64 lanes on a target without
+//! AVX-512, where two AVX2 vectors per value would spill and the body runs twice over four.
 
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use super::module::{Function, function};
-use super::outputs::{ArgType, Shape, Sizes, TypeNames, parameters, rust_type};
+use super::outputs::{ArgType, Sizes, TypeNames, parameters, rust_type};
 use super::{Lanes, Options, Scalar, integrators};
 
 /// The `batch` submodule of a module whose functions are `functions`.
@@ -27,7 +29,32 @@ pub(super) fn items(functions: &[Function], sizes: &Sizes, options: &Options, la
             Scalar::F64 => 8,
             Scalar::F32 => 4,
         };
+    // Eight f64 lanes are one AVX-512 vector, but two AVX2 ones, and a body over two-register
+    // values spills: without AVX-512 the bodies run twice over four lanes.
+    let width = match (options.scalar, lanes) {
+        (Scalar::F64, Lanes::Eight) => quote! {
+            /// The lanes each body computes over at once: all eight with AVX-512, else four
+            /// (twice), which fit one AVX2 vector.
+            #[cfg(target_feature = "avx512f")]
+            const WIDTH: usize = 8;
+            /// The lanes each body computes over at once: all eight with AVX-512, else four
+            /// (twice), which fit one AVX2 vector.
+            #[cfg(not(target_feature = "avx512f"))]
+            const WIDTH: usize = 4;
+        },
+        _ => quote! {
+            /// The lanes each body computes over at once: all of them.
+            const WIDTH: usize = LANES;
+        },
+    };
     let align = Literal::usize_unsuffixed(bytes);
+    let repr = match (options.scalar, lanes) {
+        (Scalar::F64, Lanes::Eight) => quote! {
+            #[cfg_attr(target_feature = "avx512f", repr(C, align(64)))]
+            #[cfg_attr(not(target_feature = "avx512f"), repr(C, align(32)))]
+        },
+        _ => quote!(#[repr(C, align(#align))]),
+    };
     let lane_types = TypeNames::module(quote!(V), sizes);
     let inner = functions.iter().map(|f| function(f, &lane_types, sizes, |x| quote!(lift(#x))));
     let support = integrators::support_items(&lane_types);
@@ -67,17 +94,88 @@ pub(super) fn items(functions: &[Function], sizes: &Sizes, options: &Options, la
             /// The number of states each function takes at once.
             pub const LANES: usize = #count;
 
-            /// One entry over all lanes. Its operators act lane by lane and take plain literals
-            /// on either side, so that the scalar module's statements compile over it as they are.
+            #width
+
+            /// One entry over `WIDTH` lanes. Its operators act lane by lane and take plain
+            /// literals on either side, so that the scalar module's statements compile over it as
+            /// they are.
             #[derive(Clone, Copy)]
-            #[repr(C, align(#align))]
-            struct V([#r; LANES]);
+            #repr
+            struct V([#r; WIDTH]);
 
             impl From<#r> for V {
                 #[inline(always)]
                 fn from(x: #r) -> V {
-                    V([x; LANES])
+                    V([x; WIDTH])
                 }
+            }
+
+            impl V {
+                /// Lanes `chunk * WIDTH ..` of an argument.
+                #[inline(always)]
+                fn at(x: &[#r; LANES], chunk: usize) -> V {
+                    V(::core::array::from_fn(|l| x[chunk * WIDTH + l]))
+                }
+            }
+
+            /// A body's result over `WIDTH` lanes (a lane vector, or arrays and tuples of them),
+            /// written into its place in the result over all lanes.
+            trait Part {
+                type Whole: Copy;
+                const ZERO: Self::Whole;
+                fn put(&self, whole: &mut Self::Whole, at: usize);
+            }
+
+            impl Part for V {
+                type Whole = [#r; LANES];
+                const ZERO: [#r; LANES] = [0.0; LANES];
+                #[inline(always)]
+                fn put(&self, whole: &mut [#r; LANES], at: usize) {
+                    whole[at..at + WIDTH].copy_from_slice(&self.0);
+                }
+            }
+
+            impl<P: Part, const N: usize> Part for [P; N] {
+                type Whole = [P::Whole; N];
+                const ZERO: Self::Whole = [P::ZERO; N];
+                #[inline(always)]
+                fn put(&self, whole: &mut Self::Whole, at: usize) {
+                    for (p, w) in self.iter().zip(whole.iter_mut()) {
+                        p.put(w, at);
+                    }
+                }
+            }
+
+            impl<A: Part, B: Part> Part for (A, B) {
+                type Whole = (A::Whole, B::Whole);
+                const ZERO: Self::Whole = (A::ZERO, B::ZERO);
+                #[inline(always)]
+                fn put(&self, whole: &mut Self::Whole, at: usize) {
+                    self.0.put(&mut whole.0, at);
+                    self.1.put(&mut whole.1, at);
+                }
+            }
+
+            impl<A: Part, B: Part, C: Part> Part for (A, B, C) {
+                type Whole = (A::Whole, B::Whole, C::Whole);
+                const ZERO: Self::Whole = (A::ZERO, B::ZERO, C::ZERO);
+                #[inline(always)]
+                fn put(&self, whole: &mut Self::Whole, at: usize) {
+                    self.0.put(&mut whole.0, at);
+                    self.1.put(&mut whole.1, at);
+                    self.2.put(&mut whole.2, at);
+                }
+            }
+
+            /// The result over all lanes of a body run on each `WIDTH` of them in turn.
+            #[allow(dead_code)]
+            #[inline(always)]
+            fn gather<P: Part>(mut body: impl FnMut(usize) -> P) -> P::Whole {
+                let mut whole = P::ZERO;
+                for chunk in 0..LANES / WIDTH {
+                    body(chunk).put(&mut whole, chunk * WIDTH);
+                }
+                whole
             }
 
             macro_rules! lane_op {
@@ -147,12 +245,12 @@ pub(super) fn items(functions: &[Function], sizes: &Sizes, options: &Options, la
                 let mut out = [(zero, zero); M];
                 if x.iter().all(|v| v.0.iter().all(|a| a.abs() <= super::SIN_COS_FAST)) {
                     for (o, v) in out.iter_mut().zip(x) {
-                        for l in 0..LANES {
+                        for l in 0..WIDTH {
                             (o.0.0[l], o.1.0[l]) = super::sin_cos_reduced(v.0[l]);
                         }
                     }
                 } else {
-                    for l in 0..LANES {
+                    for l in 0..WIDTH {
                         let lane: [(#r, #r); M] = super::sin_cos(::core::array::from_fn(|j| x[j].0[l]));
                         for (o, (s, c)) in out.iter_mut().zip(lane) {
                             (o.0.0[l], o.1.0[l]) = (s, c);
@@ -167,7 +265,7 @@ pub(super) fn items(functions: &[Function], sizes: &Sizes, options: &Options, la
                 #[allow(unused_imports)]
                 use super::super::*;
                 #[allow(unused_imports)]
-                use super::{LANES, V, coulomb, fma, lift, sin_cos};
+                use super::{V, coulomb, fma, lift, sin_cos};
                 #use_tanh
                 #support
                 #(#inner)*
@@ -188,14 +286,14 @@ fn wrapper(f: &Function, public: &TypeNames) -> TokenStream {
     let args = o.args.iter().map(|a| {
         let n = format_ident!("{}", a.name());
         match a.ty() {
-            ArgType::Scalar => quote!(V(#n)),
-            ArgType::Array(_) => quote!(&#n.map(V)),
-            ArgType::Matrix(..) => quote!(&#n.map(|row| row.map(V))),
+            ArgType::Scalar => quote!(V::at(&#n, chunk)),
+            ArgType::Array(_) => quote!(&#n.map(|x| V::at(&x, chunk))),
+            ArgType::Matrix(..) => quote!(&#n.map(|row| row.map(|x| V::at(&x, chunk)))),
             // Flags are the same for every lane.
             ArgType::Flags(_) => quote!(#n),
         }
     });
-    let value = unlift(o.shape, quote!(lanes::#name(#(#args),*)));
+    let value = quote!(gather(|chunk| lanes::#name(#(#args),*)));
     let doc = format!(" [`super::{}`] over `LANES` states.", o.name);
     quote! {
         #[doc = #doc]
@@ -203,21 +301,6 @@ fn wrapper(f: &Function, public: &TypeNames) -> TokenStream {
         #[allow(clippy::type_complexity)]
         pub fn #name(#params) -> #ret {
             #value
-        }
-    }
-}
-
-/// The lane vectors of a result of `shape` back as arrays.
-fn unlift(shape: Shape, x: TokenStream) -> TokenStream {
-    match shape {
-        Shape::Scalar => quote!(#x.0),
-        Shape::Vector(_) => quote!(#x.map(|v| v.0)),
-        Shape::Matrix(..) => quote!(#x.map(|row| row.map(|v| v.0))),
-        Shape::Array3(..) => quote!(#x.map(|m| m.map(|row| row.map(|v| v.0)))),
-        Shape::Tuple(parts) => {
-            let names: Vec<_> = (0..parts.len()).map(|k| format_ident!("x{k}")).collect();
-            let values = parts.iter().zip(&names).map(|(p, n)| unlift(*p, quote!(#n)));
-            quote!({ let (#(#names),*) = #x; (#(#values),*) })
         }
     }
 }

@@ -25,6 +25,17 @@ pub use outputs::{OUTPUTS, function_names};
 pub use program::Ops;
 pub use stub::stub;
 
+/// The operations of `inverse_dynamics`' Newton-Euler form by stage, as the graph counts them
+/// (before products inside sums are fused into `fma`): each operation of τ counted once, in the
+/// first stage that needs it ([`crate::Model::inverse_dynamics_stages`] names them), and the
+/// projections on the joint axes with the rotors and friction last. The shares add up to the
+/// graph's estimate of the whole τ; `dyngen stats` prints them.
+pub fn inverse_dynamics_stages(model: &mut crate::Model) -> Vec<(&'static str, u64)> {
+    let tau = model.inverse_dynamics();
+    let stages = model.inverse_dynamics_stages();
+    program::estimate_by_stage(&model.graph, &tau, &stages, "projections, rotors and friction")
+}
+
 use proc_macro2::TokenStream;
 use quote::quote;
 

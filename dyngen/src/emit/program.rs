@@ -116,26 +116,47 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
 /// than +-1, one division per inverse, a sine and a cosine per joint angle. It ranks forms of
 /// one output without writing them; the written count can differ by the odd negation.
 pub fn estimate(g: &Graph, roots: &[Id]) -> u64 {
+    g.reachable(roots).into_iter().map(|id| node_cost(g, id)).sum()
+}
+
+/// The operations one node of the graph takes, as [`estimate`] counts them.
+fn node_cost(g: &Graph, id: Id) -> u64 {
     let scaled = |c: f64| u64::from(c.abs() != 1.0);
-    let mut total = 0u64;
-    for id in g.reachable(roots) {
-        total += match g.node(id) {
-            Node::Const(_) => 0,
-            Node::Var(Var::Sin(_) | Var::Cos(_)) => 1,
-            Node::Var(_) => 0,
-            Node::Add(terms, k) => {
-                let joins = terms.len() as u64 - 1 + u64::from(k.get() != 0.0);
-                joins + terms.iter().map(|(_, c)| scaled(c.get())).sum::<u64>()
-            }
-            Node::Mul(factors, k) => factors.iter().map(|(_, p)| u64::from(*p)).sum::<u64>() - 1 + scaled(k.get()),
-            Node::Inv(_) => 1,
-            Node::Coulomb(..) => 0,
-            // An exponential and a division: about as dear as a sine and a cosine.
-            Node::Tanh(_) => 2,
-            Node::Abs(_) => 1,
-        };
+    match g.node(id) {
+        Node::Const(_) => 0,
+        Node::Var(Var::Sin(_) | Var::Cos(_)) => 1,
+        Node::Var(_) => 0,
+        Node::Add(terms, k) => {
+            let joins = terms.len() as u64 - 1 + u64::from(k.get() != 0.0);
+            joins + terms.iter().map(|(_, c)| scaled(c.get())).sum::<u64>()
+        }
+        Node::Mul(factors, k) => factors.iter().map(|(_, p)| u64::from(*p)).sum::<u64>() - 1 + scaled(k.get()),
+        Node::Inv(_) => 1,
+        Node::Coulomb(..) => 0,
+        // An exponential and a division: about as dear as a sine and a cosine.
+        Node::Tanh(_) => 2,
+        Node::Abs(_) => 1,
     }
-    total
+}
+
+/// The operations of `roots` ([`estimate`]'s count) shared out between `stages`, each a name
+/// and the values that stage computes, in order: an operation belongs to the first stage
+/// whose values need it, and what none needs to `rest`. The shares add up to
+/// `estimate(g, roots)`.
+pub fn estimate_by_stage(
+    g: &Graph,
+    roots: &[Id],
+    stages: &[(&'static str, Vec<Id>)],
+    rest: &'static str,
+) -> Vec<(&'static str, u64)> {
+    let mut open: std::collections::BTreeSet<Id> = g.reachable(roots).into_iter().collect();
+    let mut out = Vec::with_capacity(stages.len() + 1);
+    for (name, values) in stages {
+        let share: u64 = g.reachable(values).into_iter().filter(|id| open.remove(id)).map(|id| node_cost(g, id)).sum();
+        out.push((*name, share));
+    }
+    out.push((rest, open.into_iter().map(|id| node_cost(g, id)).sum()));
+    out
 }
 
 /// Operation counts of emitted code.
@@ -206,6 +227,13 @@ mod tests {
         assert_eq!(plan.latency[r1.index()], SIN_COS_LATENCY + 2);
         // One join for the sum, one for each product; the sine once.
         assert_eq!(estimate(&g, &[r1, r2]), 3 + 1);
+        // By stage: the sum (and the sine under it) first, the products after; a stage whose
+        // values the first one already computed adds nothing.
+        let stages = [("sum", vec![sum]), ("again", vec![sum, s1])];
+        assert_eq!(estimate_by_stage(&g, &[r1, r2], &stages, "rest"), [("sum", 2), ("again", 0), ("rest", 2)]);
+        // Values the roots do not need are not counted.
+        let unused = g.in_mode(Mode::RECURSIVE, |g| g.mul(q2, qd1));
+        assert_eq!(estimate_by_stage(&g, &[r1], &[("unused", vec![unused])], "rest"), [("unused", 0), ("rest", 3)]);
     }
 
     #[test]

@@ -622,6 +622,35 @@ impl Model {
 
     /// A Newton-Euler pass (no rotor inertia, no friction) for the given velocity and
     /// acceleration expressions, with gravity or without.
+    /// What each stage of [`Model::inverse_dynamics`]'s Newton-Euler pass computes, in order:
+    /// the joints' transforms (sines and cosines included), the bodies' angular velocities,
+    /// their accelerations (angular, linear, and Khalil and Kleinfinger's U), and the wrenches
+    /// each joint carries. The rest of τ is the projection on the joint axes, with the rotors
+    /// and friction. The values are the nodes τ is built of, so that counting what each stage
+    /// adds (`emit::inverse_dynamics_stages`) shares out τ's operations.
+    pub fn inverse_dynamics_stages(&mut self) -> Vec<(&'static str, Vec<Id>)> {
+        let f = self.frames();
+        let (qd, qdd) = (self.qd(), self.qdd());
+        let (qd, qdd) = (self.at_joints(&qd), self.at_joints(&qdd));
+        let gravity = Some(self.input.gravity);
+        let i = &self.input;
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            let motions = newton_euler::motions(g, &i.kinds, &i.topology, &f.steps, gravity, &qd, &qdd);
+            let wrenches = newton_euler::subtree_wrenches(g, &i.topology, &f.steps, &i.pseudo, &motions);
+            let steps: Vec<Id> = f.steps.iter().flatten().flatten().copied().collect();
+            let velocities: Vec<Id> = motions.iter().flat_map(|m| m.w).collect();
+            let accelerations: Vec<Id> =
+                motions.iter().flat_map(|m| m.dw.into_iter().chain(m.a).chain(m.u.into_iter().flatten())).collect();
+            let forces: Vec<Id> = wrenches.iter().flat_map(|w| w.f.into_iter().chain(w.n)).collect();
+            vec![
+                ("kinematics", steps),
+                ("velocities", velocities),
+                ("accelerations", accelerations),
+                ("forces", forces),
+            ]
+        })
+    }
+
     fn rnea(&mut self, f: &Frames, gravity: Option<[Id; 3]>, qd: &[Id], qdd: &[Id]) -> Vec<Id> {
         let (qd, qdd) = (&self.at_joints(qd), &self.at_joints(qdd));
         let i = &self.input;
