@@ -296,6 +296,16 @@ impl Writer<'_> {
         plain.sort_by_key(|(_, c)| *c < 0.0);
         late.sort_by_key(|(t, _)| self.plan.latency[t.index()]);
         let mut acc: Option<TokenStream> = None;
+        let mut constant = constant;
+        // Every plain term negative and the constant positive: the constant opens the sum
+        // (`k - a`, not `-a + k`), which saves a negation and gives the same bits.
+        if constant > 0.0 && plain.first().is_some_and(|(_, c)| *c < 0.0) {
+            acc = Some(float(constant, self.scalar));
+            constant = 0.0;
+        }
+        // `-t` alone, then a positive product folded in: `fma(l, r, -t)` is `l r - t`, one
+        // multiplication and one subtraction (an fmsub), not a negation besides.
+        let negated_opening = acc.is_none() && constant == 0.0 && plain.len() == 1 && plain[0].1 < 0.0;
         for (written, (t, c)) in plain.into_iter().enumerate() {
             acc = Some(self.plain_term(acc, t, c));
             if long {
@@ -317,11 +327,17 @@ impl Writer<'_> {
             });
         }
         let products: Vec<(Vec<TokenStream>, bool)> = products.into_iter().map(|(_, p, n)| (p, n)).collect();
+        let absorbed = negated_opening && products.first().is_some_and(|(_, negative)| !negative);
         let sum = if products.is_empty() {
             acc.expect("a sum has two parts or more")
         } else {
             self.fold_products(acc, products, long)
         };
+        if absorbed {
+            self.ops.neg -= 1;
+            self.ops.add -= 1;
+            self.ops.sub += 1;
+        }
         late.into_iter().fold(sum, |acc, (t, c)| self.plain_term(Some(acc), t, c))
     }
 
@@ -605,6 +621,25 @@ mod tests {
         let (qd1, qd2) = (g.var(Var::Qd(0)), g.var(Var::Qd(1)));
         let (r1, r2) = g.in_mode(Mode::RECURSIVE, |g| (g.mul(shared, qd1), g.mul(shared, qd2)));
         insta::assert_snapshot!(written(&g, &[r1, r2]));
+    }
+
+    #[test]
+    fn negative_openings_cost_no_negation() {
+        // 0.5 - q1 - qd1: the constant opens the sum; qd1 qd2 - q1: the negated term is the
+        // fma's addend (an fmsub). Neither needs a negation of its own.
+        let mut g = Graph::new(vec![0.0; 2]);
+        let (q, qd1, qd2) = (g.var(Var::Q(0)), g.var(Var::Qd(0)), g.var(Var::Qd(1)));
+        let a = g.linear([(q, -1.0), (qd1, -1.0)], 0.5);
+        let p = g.product([qd1, qd2]);
+        let b = g.linear([(q, -1.0), (p, 1.0)], 0.0);
+        let w = body(&g, &[a, b], Scalar::F64, Positions::Joints);
+        let text = w.results.iter().map(|r| r.to_string()).collect::<Vec<_>>().join("; ");
+        assert!(text.contains("0.5 - q [0] - qd [0]"), "{text}");
+        assert!(text.contains("fma (qd [0] , qd [1] , - q [0])"), "{text}");
+        assert_eq!((w.ops.neg, w.ops.add, w.ops.sub, w.ops.mul, w.ops.fma), (0, 0, 3, 1, 1), "{text}");
+        // A negated product's addend keeps its negation: -(qd1 qd2) - q1.
+        let n = g.linear([(q, -1.0), (p, -1.0)], 0.0);
+        assert_eq!(body(&g, &[n], Scalar::F64, Positions::Joints).ops.neg, 1);
     }
 
     #[test]
