@@ -298,7 +298,8 @@ impl Writer<'_> {
         let mut acc: Option<TokenStream> = None;
         let mut constant = constant;
         // Every plain term negative and the constant positive: the constant opens the sum
-        // (`k - a`, not `-a + k`), which saves a negation and gives the same bits.
+        // (`k - a`, not `-a + k`): one negation fewer, the same bits for one term (the
+        // constant is added first rather than last when there are more).
         if constant > 0.0 && plain.first().is_some_and(|(_, c)| *c < 0.0) {
             acc = Some(float(constant, self.scalar));
             constant = 0.0;
