@@ -996,10 +996,9 @@ fn equations_and_params_on_trees() {
 #[test]
 fn stats_share_out_the_inverse_dynamics_by_stage() {
     // With rotors or friction to add to the projections (the PUMA), or none (the UR5's file and
-    // the two-finger tree). The text is checked once: it prints the same shares.
-    for (file, motors) in
-        [("robots/puma560.toml", true), ("robots/ur5.urdf", false), ("tests/robots/fingers.toml", false)]
-    {
+    // the two-finger tree). The text prints the same shares: it is checked on the first file.
+    let files = [("robots/puma560.toml", true), ("robots/ur5.urdf", false), ("tests/robots/fingers.toml", false)];
+    for (k, (file, motors)) in files.into_iter().enumerate() {
         let json: serde_json::Value = serde_json::from_str(&stdout(&["stats", file, "--json"])).unwrap();
         let stages = json["inverse_dynamics_stages"].as_array().unwrap();
         let names: Vec<&str> = stages.iter().map(|s| s["stage"].as_str().unwrap()).collect();
@@ -1018,7 +1017,7 @@ fn stats_share_out_the_inverse_dynamics_by_stage() {
             ["add", "sub", "mul", "div", "neg", "sin", "cos", "sqrt"].iter().map(|k| o[k].as_u64().unwrap()).sum();
         let total: u64 = shares.iter().sum();
         assert!(total.abs_diff(written) * 20 <= written, "{file}: stages {total} against {written} written");
-        if !motors {
+        if k > 0 {
             continue;
         }
         let text = stdout(&["stats", file]);

@@ -304,9 +304,13 @@ impl Writer<'_> {
             acc = Some(float(constant, self.scalar));
             constant = 0.0;
         }
-        // `-t` alone, then a positive product folded in: `fma(l, r, -t)` is `l r - t`, one
+        // `-t` alone, then a positive product folded in first: `fma(l, r, -t)` is `l r - t`, one
         // multiplication and one subtraction (an fmsub), not a negation besides.
-        let negated_opening = acc.is_none() && constant == 0.0 && plain.len() == 1 && plain[0].1 < 0.0;
+        let absorbed = acc.is_none()
+            && constant == 0.0
+            && plain.len() == 1
+            && plain[0].1 < 0.0
+            && products.first().is_some_and(|(_, _, negative)| !negative);
         for (written, (t, c)) in plain.into_iter().enumerate() {
             acc = Some(self.plain_term(acc, t, c));
             if long {
@@ -328,7 +332,6 @@ impl Writer<'_> {
             });
         }
         let products: Vec<(Vec<TokenStream>, bool)> = products.into_iter().map(|(_, p, n)| (p, n)).collect();
-        let absorbed = negated_opening && products.first().is_some_and(|(_, negative)| !negative);
         let sum = if products.is_empty() {
             acc.expect("a sum has two parts or more")
         } else {
