@@ -110,8 +110,9 @@ fn smooth_coulomb_option() {
 }
 
 /// `--floating-base`: `check` reports the free flyer's sizes, a single rigid body included (no
-/// joint); `emit` writes the floating module; DH tables float as URDFs do; the commands that
-/// do not take a floating base yet say so.
+/// joint); `emit` writes the floating module; DH tables float as URDFs do; `params` gives the
+/// base parameters with the base body's; the commands that do not take a floating base yet say
+/// so.
 #[test]
 fn floating_base_option() {
     let text = stdout(&["check", "tests/robots/single_body.urdf", "--floating-base"]);
@@ -120,7 +121,13 @@ fn floating_base_option() {
     assert_eq!(out.status.code(), Some(1), "a fixed body with no joint is refused");
     let emitted = stdout(&["emit", "robots/puma560.toml", "--floating-base"]);
     assert!(emitted.contains("pub const NQ: usize = 13;") && emitted.contains("pub fn integrate("));
-    for command in ["stats", "params", "equations"] {
+    // The base parameters of a free body: all ten of its own.
+    let params = stdout(&["params", "tests/robots/single_body.urdf", "--floating-base"]);
+    assert!(params.contains("10 standard parameters, 10 base parameters"), "{params}");
+    assert!(params.contains("m0") && params.contains("no effect on the torques: none"), "{params}");
+    let params = stdout(&["params", "tests/robots/solo12.urdf", "--floating-base"]);
+    assert!(params.contains("178 standard parameters, 142 base parameters"), "{params}");
+    for command in ["stats", "equations"] {
         let out = dyngen().args([command, "tests/robots/solo12.urdf", "--floating-base"]).output().unwrap();
         assert_eq!(out.status.code(), Some(2), "{command}");
         let err = String::from_utf8_lossy(&out.stderr);

@@ -355,10 +355,17 @@ fn the_floating_base_is_asked_for_or_found() {
     let mut file: syn::File = syn::parse2(expand_with(&args, &tests_dir())).unwrap();
     file.items.retain(|item| !matches!(item, syn::Item::Const(c) if c.ident == "_"));
     assert_eq!(built, dyngen::emit::format_file(rel, &quote::quote!(#file)));
-    for item in ["pub const NQ: usize = 19;", "pub const NV: usize = 18;", "pub fn integrate(", "fn gravity_in_base("] {
+    for item in [
+        "pub const NQ: usize = 19;",
+        "pub const NV: usize = 18;",
+        "pub fn integrate(",
+        "fn gravity_in_base(",
+        "pub const NPARAMS: usize = 178;",
+        "pub fn regressor(",
+        "pub fn inverse_dynamics_with(",
+    ] {
         assert!(built.contains(item), "{item}");
     }
-    assert!(!built.contains("pub fn regressor("), "not written for a floating base yet");
     // The same robot hung from a world link: found floating.
     let src = std::fs::read_to_string(tests_dir().join(rel)).unwrap();
     let world = r#"<link name="world"/>

@@ -303,6 +303,85 @@ fn emitted_single_body_matches_pinocchio() {
     check_emitted!(body, "single_body.urdf");
 }
 
+fn matrix_times(a: &[impl AsRef<[f64]>], x: &[f64]) -> Vec<f64> {
+    a.iter().map(|row| row.as_ref().iter().zip(x).map(|(a, b)| a * b).sum()).collect()
+}
+
+/// Identification on a floating base: the standard parameters against Pinocchio's dynamic
+/// parameters (the base body's ten first), the regressor's body columns against
+/// `computeJointTorqueRegressor`, and on each state `tau = Y pi`, `tau = Y_B base(pi)`, and the
+/// `_with` functions at the module's own parameters and at parameters with a payload on the
+/// last body, there against Pinocchio's regressor times the same parameters.
+macro_rules! check_identification {
+    ($m:ident, $file:expr) => {{
+        let data = fixture();
+        let fixture = &data["robots"][$file];
+        let bodies = 10 * ($m::NJ + 1);
+        assert_eq!($m::NPARAMS, bodies + 4 * $m::NJ);
+        assert_eq!(
+            &$m::PARAM_NAMES[..10],
+            &["m0", "mx0", "my0", "mz0", "Ixx0", "Ixy0", "Iyy0", "Ixz0", "Iyz0", "Izz0"]
+        );
+        close("PARAMS", &$m::PARAMS[..bodies], &numbers(&fixture["parameters"]), 1e-12);
+        let base = $m::base_parameters(&$m::PARAMS);
+        // A free body's wrench determines all its ten parameters; joints add groupings.
+        let grouped = $m::PARAMS.len() - base.len();
+        if $m::NJ == 0 {
+            assert_eq!(grouped, 0)
+        } else {
+            assert!(grouped > 0)
+        }
+        // A payload on the last body (the base itself without joints), in its link frame.
+        let com = [0.01, -0.02, 0.03];
+        let inertia = [[2e-3, 1e-4, -2e-4], [1e-4, 3e-3, 5e-5], [-2e-4, 5e-5, 1e-3]];
+        let heavier = $m::add_payload(&$m::PARAMS, 0.4, &com, &inertia);
+        let changed: Vec<usize> = (0..$m::NPARAMS).filter(|&k| heavier[k] != $m::PARAMS[k]).collect();
+        let last = 10 * $m::NJ;
+        assert!(changed.iter().all(|k| (last..last + 10).contains(k)) && changed.contains(&last), "{changed:?}");
+        for s in fixture["states"].as_array().unwrap() {
+            let q: [f64; $m::NQ] = array(&s["q"]);
+            let (v, a, tau_in): ([f64; $m::NV], [f64; $m::NV], [f64; $m::NV]) =
+                (array(&s["v"]), array(&s["a"]), array(&s["tau_in"]));
+            let y = $m::regressor(&q, &v, &a);
+            let ours: Vec<f64> = y.iter().flat_map(|row| row[..bodies].to_vec()).collect();
+            close("regressor", &ours, &numbers(&s["regressor"]), 1e-10);
+            let tau = $m::inverse_dynamics(&q, &v, &a);
+            close("Y pi", &matrix_times(&y, &$m::PARAMS), &tau, 1e-10);
+            close("Y_B base(pi)", &matrix_times(&$m::base_regressor(&q, &v, &a), &base), &tau, 1e-10);
+            close("inverse_dynamics_with", &$m::inverse_dynamics_with(&$m::PARAMS, &q, &v, &a), &tau, 1e-12);
+            let m = $m::mass_matrix(&q);
+            close("mass_matrix_with", $m::mass_matrix_with(&$m::PARAMS, &q).as_flattened(), m.as_flattened(), 1e-12);
+            close("gravity_with", &$m::gravity_with(&$m::PARAMS, &q), &$m::gravity(&q), 1e-12);
+            let fd = $m::forward_dynamics(&q, &v, &tau_in);
+            close("forward_dynamics_with", &$m::forward_dynamics_with(&$m::PARAMS, &q, &v, &tau_in), &fd, 1e-10);
+            // The payload, through Pinocchio's regressor (its friction columns are ours).
+            let pinocchio: Vec<Vec<f64>> = s["regressor"].as_array().unwrap().iter().map(numbers).collect();
+            let mut theirs = matrix_times(&pinocchio, &heavier[..bodies]);
+            for (t, row) in theirs.iter_mut().zip(&y) {
+                *t += row[bodies..].iter().zip(&heavier[bodies..]).map(|(a, b)| a * b).sum::<f64>();
+            }
+            close("inverse_dynamics_with a payload", &$m::inverse_dynamics_with(&heavier, &q, &v, &a), &theirs, 1e-10);
+            let base = $m::base_parameters(&heavier);
+            close("Y_B base(pi) with a payload", &matrix_times(&$m::base_regressor(&q, &v, &a), &base), &theirs, 1e-10);
+        }
+    }};
+}
+
+#[test]
+fn identification_on_solo12_matches_pinocchio() {
+    check_identification!(solo, "solo12.urdf");
+}
+
+#[test]
+fn identification_on_the_tree_matches_pinocchio() {
+    check_identification!(tree, "tree14.urdf");
+}
+
+#[test]
+fn identification_on_a_single_body_matches_pinocchio() {
+    check_identification!(body, "single_body.urdf");
+}
+
 /// The world's rotation of a unit quaternion `q[3..7]` (x, y, z, w), applied to `x`.
 fn rotate(q: &[f64], x: Vector3<f64>) -> Vector3<f64> {
     UnitQuaternion::from_quaternion(Quaternion::new(q[6], q[3], q[4], q[5])) * x

@@ -269,6 +269,17 @@ macro_rules! against_pinocchio {
                 let reg: Vec<f64> =
                     $m::regressor(&q, &v, &a).iter().flat_map(|row| row[..10 * bodies].to_vec()).collect();
                 close(&reg, "regressor", s, TOL);
+                // Every standard parameter enters the base parameters, the joints' friction
+                // and rotor terms of mimic joints included: tau = Y PARAMS = Y_B base(PARAMS).
+                let full = $m::inverse_dynamics(&q, &v, &a);
+                let dot = |y: &[f64], p: &[f64]| -> f64 { y.iter().zip(p).map(|(a, b)| a * b).sum() };
+                let beta = $m::base_parameters(&$m::PARAMS);
+                let y: Vec<f64> = $m::regressor(&q, &v, &a).iter().map(|row| dot(row, &$m::PARAMS)).collect();
+                let yb: Vec<f64> = $m::base_regressor(&q, &v, &a).iter().map(|row| dot(row, &beta)).collect();
+                for (ours, what) in [(&y, "Y PARAMS"), (&yb, "Y_B base(PARAMS)")] {
+                    let e = dyngen_tests::rel_err(ours, &full, FLOOR);
+                    assert!(e < TOL, "{what} of {}: relative error {e:e}", $file);
+                }
                 let (dq, dqd) = $m::inverse_dynamics_derivatives(&q, &v, &a);
                 close(&flat(&dq), "dtau_dq", s, 1e-9);
                 let viscous = |m: &[[f64; N]; N], sign: f64, minv: Option<&[f64]>| -> Vec<f64> {

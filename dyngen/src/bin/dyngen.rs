@@ -346,8 +346,7 @@ fn run(command: Command) -> Result<String, Failure> {
         }
         Command::Params { file, format, json, chain } => {
             let (robot, _) = load(&file, &chain)?;
-            fixed_base(&robot, "params")?;
-            let mut model = Model::new(&robot);
+            let mut model = Model::of(&robot);
             model.check_regular().map_err(Failure::Invalid)?;
             let format = match format {
                 FormatArg::Text => Format::Text,

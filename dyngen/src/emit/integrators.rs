@@ -306,7 +306,15 @@ pub fn forward_dynamics_voltage(types: &TypeNames) -> TokenStream {
 
 /// The last body's (the last joint's, mimic joints included) ten parameters `[m, m c, I about the origin]` plus the payload's, by the
 /// parallel-axis theorem: `I_o += I_c + m (|c|^2 1 - c c^T)`.
-pub fn add_payload(_: &TypeNames) -> TokenStream {
+pub fn add_payload(types: &TypeNames) -> TokenStream {
+    // Fourteen parameters per joint (its body's ten, then four of its own), after a floating
+    // base's ten: the last body's ten end where the joints' four per joint begin. A floating
+    // body without joints carries the payload itself.
+    let last = if types.floating {
+        quote!(let last = 10 * ((NPARAMS - 10) / 14);)
+    } else {
+        quote!(let last = 10 * (NPARAMS / 14 - 1);)
+    };
     quote! {
         let (m, c, ic) = (mass, com, inertia_about_com);
         let cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
@@ -314,8 +322,7 @@ pub fn add_payload(_: &TypeNames) -> TokenStream {
         // expression for every entry type.
         let io = |a: usize, b: usize| ic[a][b] + m * (cc * (if a == b { 1.0 } else { 0.0 }) - c[a] * c[b]);
         let add = [m, m * c[0], m * c[1], m * c[2], io(0, 0), io(0, 1), io(1, 1), io(0, 2), io(1, 2), io(2, 2)];
-        // Fourteen parameters per body: ten, then four of its joint's.
-        let last = 10 * (NPARAMS / 14 - 1);
+        #last
         ::core::array::from_fn(|k| if (last..last + 10).contains(&k) { p[k] + add[k - last] } else { p[k] })
     }
 }

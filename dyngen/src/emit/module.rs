@@ -96,7 +96,7 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
     if !desc.mimics.is_empty() {
         tokens.extend(header::mimic_constants(&desc.mimics));
     }
-    if options.identification && !floating {
+    if options.identification {
         let base = model.base_parameters();
         let base_names: Vec<String> = base.params.iter().map(|b| b.name.clone()).collect();
         tokens.extend(header::parameter_constants(&desc.standard, &base_names, scalar));

@@ -765,7 +765,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Graph(|m| vec![form("newton-euler wrenches", flat(m.regressor()))]),
         needs: Needs::Identification,
         model: Which::Baked,
-        floating: false,
+        floating: true,
     },
     Output {
         name: "base_regressor",
@@ -775,7 +775,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Graph(|m| vec![form("regressor columns", flat(m.base_regressor()))]),
         needs: Needs::Identification,
         model: Which::Baked,
-        floating: false,
+        floating: true,
     },
     Output {
         name: "base_parameters",
@@ -785,27 +785,39 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Graph(|m| vec![form("combinations", m.base_parameter_combinations())]),
         needs: Needs::Identification,
         model: Which::Runtime,
-        floating: false,
+        floating: true,
     },
     Output {
         name: "inverse_dynamics_with",
         doc: "[`inverse_dynamics`] with the standard parameters `p` read at run time (the kinematics stay baked in).",
         args: &[Arg::P, Arg::Q, Arg::Qd, Arg::Qdd],
         shape: VECTOR,
-        body: Body::Graph(|m| vec![form("newton-euler", m.runtime().inverse_dynamics())]),
+        body: Body::Graph(|m| {
+            let r = m.runtime();
+            vec![form(
+                "newton-euler",
+                if r.is_floating() { r.floating_inverse_dynamics() } else { r.inverse_dynamics() },
+            )]
+        }),
         needs: Needs::Identification,
         model: Which::Runtime,
-        floating: false,
+        floating: true,
     },
     Output {
         name: "mass_matrix_with",
         doc: "[`mass_matrix`] (`[i][j]`) with the standard parameters `p` read at run time.",
         args: &[Arg::P, Arg::Q],
         shape: MATRIX,
-        body: Body::Graph(|m| vec![form("composite-rigid-body", flat(m.runtime().mass_matrix_crba()))]),
+        body: Body::Graph(|m| {
+            let r = m.runtime();
+            vec![form(
+                "composite-rigid-body",
+                flat(if r.is_floating() { r.floating_mass_matrix_crba() } else { r.mass_matrix_crba() }),
+            )]
+        }),
         needs: Needs::Identification,
         model: Which::Runtime,
-        floating: false,
+        floating: true,
     },
     Output {
         name: "gravity_with",
@@ -814,31 +826,42 @@ pub const OUTPUTS: &[Output] = &[
         shape: VECTOR,
         body: Body::Graph(|m| {
             let r = m.runtime();
+            if r.is_floating() {
+                return vec![form("newton-euler", r.floating_gravity())];
+            }
             vec![form("newton-euler", r.gravity_rne()), form("lagrange", r.gravity())]
         }),
         needs: Needs::Identification,
         model: Which::Runtime,
-        floating: false,
+        floating: true,
     },
     Output {
         name: "forward_dynamics_with",
         doc: "[`forward_dynamics`] with the standard parameters `p` read at run time.",
         args: &[Arg::P, Arg::Q, Arg::Qd, Arg::Tau],
         shape: VECTOR,
-        body: Body::Graph(|m| vec![form(factored(m)[1], m.runtime().forward_dynamics_crba())]),
+        body: Body::Graph(|m| {
+            if m.is_floating() {
+                return vec![form(
+                    "ltdl of recursive D, the base a chain at the root",
+                    m.runtime().floating_forward_dynamics(),
+                )];
+            }
+            vec![form(factored(m)[1], m.runtime().forward_dynamics_crba())]
+        }),
         needs: Needs::Identification,
         model: Which::Runtime,
-        floating: false,
+        floating: true,
     },
     Output {
         name: "add_payload",
-        doc: "The standard parameters `p` with a rigid payload added to the last body: `mass`, its centre of mass `com` and its inertia tensor about that centre, both in the last body's link frame (the frame of its ten parameters).",
+        doc: "The standard parameters `p` with a rigid payload added to the last body: `mass`, its centre of mass `com` and its inertia tensor about that centre, both in the last body's link frame (the frame of its ten parameters). On a floating base without joints, the last body is the base.",
         args: &[Arg::P, Arg::Mass, Arg::Com, Arg::InertiaAboutCom],
         shape: Shape::Vector(Dim::Params),
         body: Body::Rust(integrators::add_payload),
         needs: Needs::Identification,
         model: Which::Baked,
-        floating: false,
+        floating: true,
     },
     Output {
         name: "integrate",

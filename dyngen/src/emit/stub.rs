@@ -18,8 +18,11 @@ pub fn stub(dof: Option<usize>, options: &Options, floating: bool) -> TokenStrea
     let mut tokens = header::constants("(invalid robot file)", &names, floating);
     let n = names.len();
     tokens.extend(header::limit_constants(&vec![None; n], &vec![None; n], &vec![None; n], options.scalar));
-    let standard: Vec<(String, f64)> =
-        crate::lagrange::regressor::names(names.len()).into_iter().map(|n| (n, 0.0)).collect();
+    let standard: Vec<(String, f64)> = crate::lagrange::regressor::Layout { floating, joints: names.len() }
+        .names()
+        .into_iter()
+        .map(|n| (n, 0.0))
+        .collect();
     tokens.extend(header::parameter_constants(&standard, &[], options.scalar));
     tokens.extend(header::frame_constants(&[]));
     tokens.extend(header::mimic_constants(&[]));

@@ -15,7 +15,7 @@
 //! exact value of the first such product within rounding of it (1, a2, a2^2, 2*a2*d3), and
 //! named by it.
 
-use super::regressor::{PER_BODY, PER_JOINT};
+use super::regressor::{Layout, PER_BODY, PER_JOINT};
 use crate::sym::{Env, Evaluator, Graph, Id};
 
 /// Random states stacked beyond the fewest that give as many rows as columns.
@@ -52,11 +52,12 @@ pub struct BaseParameters {
     pub unidentifiable: Vec<usize>,
 }
 
-/// The order in which columns are offered: see the module documentation.
-fn preference(dof: usize) -> Vec<usize> {
+/// The order in which columns are offered: see the module documentation (a floating base's
+/// body is the first body).
+fn preference(layout: Layout) -> Vec<usize> {
     const BODY: [usize; PER_BODY] = [4, 5, 7, 8, 9, 1, 2, 6, 3, 0];
-    let bodies = (0..dof).flat_map(|j| BODY.iter().map(move |k| PER_BODY * j + k));
-    let joints = (0..dof * PER_JOINT).map(|k| PER_BODY * dof + k);
+    let bodies = (0..layout.bodies()).flat_map(|j| BODY.iter().map(move |k| PER_BODY * j + k));
+    let joints = (0..layout.joints * PER_JOINT).map(|k| layout.joint(0) + k);
     bodies.chain(joints).collect()
 }
 
@@ -215,11 +216,20 @@ fn short(v: f64) -> String {
     }
 }
 
-/// The base parameters of the regressor `y` (`[joint][parameter]`), with the standard
-/// parameters' `names` and the chain's named `lengths` for the coefficients.
-pub fn base_parameters(graph: &Graph, y: &[Vec<Id>], names: &[String], lengths: &[(String, f64)]) -> BaseParameters {
+/// The base parameters of the regressor `y` (`[coordinate][parameter]`, its columns as
+/// `layout` places them), with the standard parameters' `names` and the chain's named
+/// `lengths` for the coefficients. On a floating base, gravity in the base frame is drawn at
+/// random too, as the base's orientation would turn it.
+pub fn base_parameters(
+    graph: &Graph,
+    y: &[Vec<Id>],
+    layout: Layout,
+    names: &[String],
+    lengths: &[(String, f64)],
+) -> BaseParameters {
     let dof = y.len();
     let np = names.len();
+    debug_assert_eq!(np, layout.count());
     let roots: Vec<Id> = y.iter().flatten().copied().collect();
     let eval = Evaluator::new(graph, &roots);
     // Twice as many rows as columns, and some.
@@ -230,7 +240,8 @@ pub fn base_parameters(graph: &Graph, y: &[Vec<Id>], names: &[String], lengths: 
     for _ in 0..states {
         let mut draw = |scale: f64| -> Vec<f64> { (0..dof).map(|_| scale * rng.next()).collect() };
         let (q, qd, qdd) = (draw(std::f64::consts::PI), draw(2.0), draw(4.0));
-        let v = eval.eval(graph, &Env { q: &q, qd: &qd, qdd: &qdd, ..Env::default() });
+        let gravity: Vec<f64> = if layout.floating { (0..3).map(|_| 9.81 * rng.next()).collect() } else { Vec::new() };
+        let v = eval.eval(graph, &Env { q: &q, qd: &qd, qdd: &qdd, gravity: &gravity, ..Env::default() });
         for i in 0..dof {
             for (k, col) in cols.iter_mut().enumerate() {
                 col.push(v[i * np + k]);
@@ -246,7 +257,7 @@ pub fn base_parameters(graph: &Graph, y: &[Vec<Id>], names: &[String], lengths: 
     let mut r: Vec<Vec<f64>> = Vec::new();
     let mut dependent: Vec<(usize, Vec<f64>)> = Vec::new();
     let mut unidentifiable = Vec::new();
-    for c in preference(dof) {
+    for c in preference(layout) {
         if norms[c] <= ZERO * largest {
             unidentifiable.push(c);
             continue;

@@ -23,8 +23,9 @@
 
 use super::kinematics::{SSym, V3, add, cross};
 use super::newton_euler::{self, Motion};
+use super::regressor::{self, Layout};
 use super::spatial::{self, add_from_child, along, force_to_parent};
-use super::{Built, Description, Model, numeric_input, pseudo_inertia};
+use super::{Built, Description, Model, numeric_input, pseudo_inertia, runtime_input, standard_parameters};
 use super::{Matrix, derivatives, solve};
 use crate::Robot;
 use crate::robot::Topology;
@@ -33,28 +34,57 @@ use crate::sym::{Graph, Id, Mode, Var};
 /// The base's coordinates: six velocities (linear, then angular).
 pub const BASE_COORDINATES: usize = 6;
 
+/// The base body's motion for the velocity and acceleration expressions `qd` and `qdd` (base
+/// first): `w = ω`, `dw = ω̇` and its origin's classical acceleration `v̇ + ω × v`, less gravity
+/// in the base frame when it is given.
+pub fn base_motion(g: &mut Graph, qd: &[Id], qdd: &[Id], gravity: Option<[Id; 3]>) -> Motion {
+    let v: V3 = [qd[0], qd[1], qd[2]];
+    let w: V3 = [qd[3], qd[4], qd[5]];
+    let dv: V3 = [qdd[0], qdd[1], qdd[2]];
+    let dw: V3 = [qdd[3], qdd[4], qdd[5]];
+    let wv = cross(g, &w, &v);
+    let mut a = add(g, &dv, &wv);
+    if let Some(gravity) = gravity {
+        a = std::array::from_fn(|k| g.sub(a[k], gravity[k]));
+    }
+    let u = newton_euler::u_matrix(g, &w, &dw);
+    Motion { w, dw, a, u }
+}
+
 impl Model {
     /// The robot on a floating base (see the [module](self)): `dof` is then `6 + DOF`, the
     /// base body is the URDF's root link with the links welded to it
     /// ([`Robot::base_inertial`]), and gravity is an input in the base frame.
     pub fn floating(robot: &Robot) -> Model {
+        let mut model = Model::floating_with(robot, false);
+        model.runtime = Some(Box::new(Model::floating_with(robot, true)));
+        model
+    }
+
+    /// [`Model::floating`] without its runtime model, with every inertial and actuator value a
+    /// number, or (`runtime`) its standard parameter's symbol, the base body's included.
+    fn floating_with(robot: &Robot, runtime: bool) -> Model {
+        let layout = Layout::new(robot, true);
         let mut offsets = vec![0.0; BASE_COORDINATES];
         offsets.extend(robot.independent().map(|j| j.angle_offset));
         let mut graph = Graph::new(offsets);
-        let mut input = numeric_input(&mut graph, robot);
+        let mut input =
+            if runtime { runtime_input(&mut graph, robot, layout) } else { numeric_input(&mut graph, robot) };
         // The joints' motions read their coordinates six places on.
         input.coupling = input.coupling.iter().map(|&(c, m)| (c + BASE_COORDINATES, m)).collect();
         input.gravity = std::array::from_fn(|k| graph.var(Var::Gravity(k as u8)));
         let b = robot.base_inertial;
-        input.floating = Some(SSym::constant(&mut graph, &pseudo_inertia(b.mass, &b.com, &b.inertia)));
-        Model {
-            graph,
-            dof: robot.dof() + BASE_COORDINATES,
-            description: Description { world_gravity: Some(robot.gravity), ..Description::of(robot) },
-            input,
-            built: Built::default(),
-            runtime: None,
-        }
+        input.floating = Some(if runtime {
+            regressor::symbolic_base(&mut graph)
+        } else {
+            SSym::constant(&mut graph, &pseudo_inertia(b.mass, &b.com, &b.inertia))
+        });
+        let description = Description {
+            world_gravity: Some(robot.gravity),
+            standard: standard_parameters(robot, layout),
+            ..Description::of(robot)
+        };
+        Model { graph, dof: robot.dof() + BASE_COORDINATES, description, input, built: Built::default(), runtime: None }
     }
 
     /// The model a robot is emitted from: [`Model::floating`] when its base floats
@@ -79,18 +109,7 @@ impl Model {
         let i = &self.input;
         let n = i.kinds.len();
         let (root, joints) = self.graph.in_mode(Mode::RECURSIVE, |g| {
-            let v: V3 = [qd[0], qd[1], qd[2]];
-            let w: V3 = [qd[3], qd[4], qd[5]];
-            let dv: V3 = [qdd[0], qdd[1], qdd[2]];
-            let dw: V3 = [qdd[3], qdd[4], qdd[5]];
-            // The classical acceleration of the base's origin, less gravity.
-            let wv = cross(g, &w, &v);
-            let mut a = add(g, &dv, &wv);
-            if gravity {
-                a = std::array::from_fn(|k| g.sub(a[k], i.gravity[k]));
-            }
-            let u = newton_euler::u_matrix(g, &w, &dw);
-            let base = Motion { w, dw, a, u };
+            let base = base_motion(g, qd, qdd, gravity.then_some(i.gravity));
             let motions = newton_euler::motions_from(g, &i.kinds, &i.topology, &f.steps, &base, &rates, &accelerations);
             let totals = newton_euler::subtree_wrenches(g, &i.topology, &f.steps, &i.pseudo, &motions);
             let mut root = newton_euler::wrench(g, &base, &base_pseudo);

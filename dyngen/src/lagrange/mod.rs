@@ -230,7 +230,7 @@ impl Description {
             motors,
             parameters: robot.parameters.iter().map(|p| (p.name.clone(), p.value)).collect(),
             symbolic: false,
-            standard: regressor::names(robot.joints.len()).into_iter().zip(regressor::values(robot)).collect(),
+            standard: standard_parameters(robot, regressor::Layout::new(robot, false)),
             lengths: lengths.iter().map(|l| (l.name.clone(), l.value)).collect(),
             length_legend: lengths
                 .into_iter()
@@ -240,6 +240,11 @@ impl Description {
             world_gravity: None,
         }
     }
+}
+
+/// The standard parameters' names and a robot's values in a layout.
+fn standard_parameters(robot: &Robot, layout: regressor::Layout) -> Vec<(String, f64)> {
+    layout.names().into_iter().zip(layout.values(robot)).collect()
 }
 
 /// One length the base parameters' coefficients are written in.
@@ -407,13 +412,13 @@ fn numeric_input(g: &mut Graph, robot: &Robot) -> Input {
 
 /// The input of the runtime-parameter model: the numeric input with every inertial and
 /// actuator value replaced by its standard parameter's symbol.
-fn runtime_input(g: &mut Graph, robot: &Robot) -> Input {
+fn runtime_input(g: &mut Graph, robot: &Robot, layout: regressor::Layout) -> Input {
     let mut input = numeric_input(g, robot);
     let n = robot.joints.len();
-    input.pseudo = regressor::symbolic_pseudo(g, robot);
+    input.pseudo = regressor::symbolic_pseudo(g, robot, layout);
     input.moment = input.pseudo.iter().map(|p| std::array::from_fn(|r| p.0[r][3])).collect();
     for i in 0..n {
-        let [ia, fv, plus, minus] = regressor::symbolic_joint(g, n, i);
+        let [ia, fv, plus, minus] = regressor::symbolic_joint(g, layout, i);
         input.rotor[i] = ia;
         input.viscous[i] = fv;
         input.coulomb[i] = [plus, minus];
@@ -429,7 +434,7 @@ impl Model {
         let input = numeric_input(&mut graph, robot);
         let description = Description::of(robot);
         let mut runtime_graph = Graph::new(robot.independent().map(|j| j.angle_offset).collect());
-        let runtime_input = runtime_input(&mut runtime_graph, robot);
+        let runtime_input = runtime_input(&mut runtime_graph, robot, regressor::Layout::new(robot, false));
         let runtime = Model {
             graph: runtime_graph,
             dof: robot.dof(),
@@ -499,6 +504,11 @@ impl Model {
 
     /// Whether some joint is a mimic joint: then the bodies outnumber the coordinates, and
     /// what the stages compute per body is projected onto the coordinates.
+    /// Where the standard parameters sit.
+    pub fn layout(&self) -> regressor::Layout {
+        regressor::Layout { floating: self.is_floating(), joints: self.input.kinds.len() }
+    }
+
     fn coupled(&self) -> bool {
         self.input.coupling.len() != self.dof
     }
@@ -1051,20 +1061,35 @@ stages! {
         gravity::potential_energy(&mut m.graph, &f, &i.moment, i.gravity)
     };
 
-    /// The regressor Y, `[joint][standard parameter]`, with `tau = Y pi`.
+    /// The regressor Y, `[coordinate][standard parameter]`, with `tau = Y pi`: on a floating
+    /// base its six rows are the base's wrench, and its first ten columns the base body's.
     regressor -> Matrix,
     |m| {
         let (f, qd, qdd) = (m.frames(), m.qd(), m.qdd());
-        let (qd, qdd) = (m.at_joints(&qd), m.at_joints(&qdd));
+        let (rates, accelerations) = (m.at_joints(&qd), m.at_joints(&qdd));
+        let layout = m.layout();
         let i = &m.input;
         let y = m.graph.in_mode(Mode::RECURSIVE, |g| {
+            let root = match &i.floating {
+                Some(_) => regressor::Root::Floating(floating::base_motion(g, &qd, &qdd, Some(i.gravity))),
+                None => regressor::Root::Fixed(i.gravity),
+            };
             let chain = regressor::Chain { kinds: &i.kinds, topology: &i.topology, steps: &f.steps, afters: &i.afters };
-            regressor::regressor(g, &chain, i.gravity, (&qd, &qdd), i.smooth_coulomb)
+            regressor::regressor(g, &chain, &root, layout, (&rates, &accelerations), i.smooth_coulomb)
         });
-        // Rows per joint, projected onto the coordinates column by column.
-        let columns: Vec<Vec<Id>> = (0..y.first().map_or(0, Vec::len)).map(|k| y.iter().map(|row| row[k]).collect()).collect();
-        let projected: Vec<Vec<Id>> = columns.into_iter().map(|c| m.project(c)).collect();
-        (0..m.dof).map(|r| projected.iter().map(|c| c[r]).collect()).collect()
+        // The joints' rows projected onto the coordinates column by column; a floating base's
+        // rows are its own.
+        let base_rows = y.len() - i.kinds.len();
+        let columns: Vec<Vec<Id>> = (0..layout.count())
+            .map(|k| {
+                let mut c = m.project(y[base_rows..].iter().map(|row| row[k]).collect());
+                for (r, row) in y[..base_rows].iter().enumerate() {
+                    c[r] = row[k];
+                }
+                c
+            })
+            .collect();
+        (0..m.dof).map(|r| columns.iter().map(|c| c[r]).collect()).collect()
     };
 
     /// The same dtau/dq, with `dtau/dqd = 2 C + fv` on the composite form of C.
@@ -1079,7 +1104,7 @@ stages! {
     |m| {
         let y = m.regressor();
         let names: Vec<String> = m.description.standard.iter().map(|(n, _)| n.clone()).collect();
-        Rc::new(base::base_parameters(&m.graph, &y, &names, &m.description.lengths))
+        Rc::new(base::base_parameters(&m.graph, &y, m.layout(), &names, &m.description.lengths))
     };
 
     /// The base regressor: the regressor's columns of the kept parameters.
