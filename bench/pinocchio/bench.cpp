@@ -17,6 +17,7 @@
 #include "pinocchio/algorithm/frames.hpp"
 #include "pinocchio/algorithm/jacobian.hpp"
 #include "pinocchio/algorithm/regressor.hpp"
+#include "pinocchio/algorithm/centroidal.hpp"
 #include "pinocchio/algorithm/rnea-derivatives.hpp"
 #include "pinocchio/algorithm/aba-derivatives.hpp"
 #include "pinocchio/algorithm/joint-configuration.hpp"
@@ -66,6 +67,7 @@ static std::vector<Robot> read(const char * path) {
       else if (kind == "PX") id = m.addJoint(parent, JointModelPX(), placement, name);
       else if (kind == "PY") id = m.addJoint(parent, JointModelPY(), placement, name);
       else if (kind == "PZ") id = m.addJoint(parent, JointModelPZ(), placement, name);
+      else if (kind == "FF") id = m.addJoint(parent, JointModelFreeFlyer(), placement, name);
       else id = m.addJoint(parent, JointModelRevoluteUnaligned(ax, ay, az), placement, name);
       m.appendBodyToJoint(id, inertia, SE3::Identity());
     } else if (tag == "tip") {
@@ -79,14 +81,15 @@ static std::vector<Robot> read(const char * path) {
       r.tip = r.model.addFrame(Frame("tip", parent, SE3(R, Eigen::Vector3d(v[9], v[10], v[11])), OP_FRAME));
     } else if (tag == "state") {
       Robot & r = robots.back();
-      const int n = r.model.nv;
-      std::vector<double> x(4 * n);
+      // q is NQ long (a free flyer's quaternion makes it one longer than v), then v, a, tau.
+      const int n = r.model.nv, nq = r.model.nq;
+      std::vector<double> x(nq + 3 * n);
       for (double & y : x) s >> y;
-      auto seg = [&](int k) { return Eigen::Map<Eigen::VectorXd>(x.data() + k * n, n); };
-      r.q.push_back(seg(0));
-      r.v.push_back(seg(1));
-      r.a.push_back(seg(2));
-      r.tau.push_back(seg(3));
+      auto seg = [&](int k) { return Eigen::Map<Eigen::VectorXd>(x.data() + nq + k * n, n); };
+      r.q.push_back(Eigen::Map<Eigen::VectorXd>(x.data(), nq));
+      r.v.push_back(seg(0));
+      r.a.push_back(seg(1));
+      r.tau.push_back(seg(2));
     }
   }
   return robots;
@@ -155,6 +158,9 @@ int main(int argc, char ** argv) {
         J.setZero();
         computeFrameJacobian(r.model, data, r.q[k], r.tip, LOCAL_WORLD_ALIGNED, J);
       }));
+    }
+    if (r.model.joints[1].shortname() == "JointModelFreeFlyer") {
+      out("centroidal_map_native", time_ns(n, [&](size_t k) { computeCentroidalMap(r.model, data, r.q[k]); }));
     }
     out("regressor_native", time_ns(n, [&](size_t k) { computeJointTorqueRegressor(r.model, data, r.q[k], r.v[k], r.a[k]); }));
     Data::MatrixXs dq(r.model.nv, r.model.nv), dv(r.model.nv, r.model.nv), da(r.model.nv, r.model.nv);

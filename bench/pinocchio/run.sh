@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # Side by side: Pinocchio (native C++ and CppADCodeGen) and dyngen's generated code, on the UR5
-# and the Panda (fingers locked), and on two fixed-base trees, the Allegro hand (16 joints) and
-# the Talos humanoid (talos_reduced, 32 joints); same machine, same run. Prints median ns per call
-# and ratios.
+# and the Panda (fingers locked), on two fixed-base trees, the Allegro hand (16 joints) and the
+# Talos humanoid (talos_reduced, 32 joints), and on two free flyers, the quadruped solo12 and the
+# Talos (solo12_floating, talos_floating); same machine, same run. Prints median ns per call and
+# ratios.
 #
 #   bench/pinocchio/run.sh            # the first run took 50 minutes on 2 cores, later ones 20:
 #                                     # Pinocchio's templates, then its code generation (minutes
 #                                     # per function on the Talos humanoid)
+#   ROBOTS="solo12_floating talos_floating" bench/pinocchio/run.sh
+#                                     # the named robots only (ur5 panda allegro talos
+#                                     # solo12_floating talos_floating)
 #   MARCH=x86-64-v3 bench/pinocchio/run.sh
 #                                     # both sides built for AVX2 and FMA without AVX-512 (g++
 #                                     # -march, gcc for the generated code, rustc -C target-cpu):
@@ -45,7 +49,10 @@ fi
 # The Talos URDF is under CC BY-NC-ND, so the project does not ship it: the tree bench's macro
 # reads this copy (generated-demo/benches/trees.rs).
 cp "$erd/talos_data/robots/talos_reduced.urdf" "$shared/talos_reduced.urdf"
-"$venv/bin/python" "$here/dump_models.py" "$root" "$erd" > "$build/models.txt"
+# shellcheck disable=SC2086 # ROBOTS is a list of names.
+"$venv/bin/python" "$here/dump_models.py" "$root" "$erd" ${ROBOTS:-} > "$build/models.txt"
+# The criterion groups of the chosen robots (all by default).
+groups="^($(echo "${ROBOTS:-ur5 panda allegro talos solo12_floating talos_floating}" | tr -s ' ' '|'))/"
 if [ ! -x "$build/bench" ] || [ "$here/bench.cpp" -nt "$build/bench" ]; then
   g++ -std=c++17 -O3 -march="$march" \
     -DBOOST_MPL_LIMIT_LIST_SIZE=30 -DBOOST_MPL_LIMIT_VECTOR_SIZE=30 -DBOOST_MPL_CFG_NO_PREPROCESSED_HEADERS \
@@ -56,8 +63,9 @@ if [ ! -x "$build/bench" ] || [ "$here/bench.cpp" -nt "$build/bench" ]; then
 fi
 # The generated libraries land in the working directory.
 (cd "$build" && ./bench models.txt) > "$build/pinocchio.txt" 2> "$build/pinocchio-codegen-times.txt"
-(cd "$root" && RUSTFLAGS="-C target-cpu=$march" CARGO_TARGET_DIR="$root/target/bench-$march" cargo bench -q -p generated-demo --bench dynamics -- 'ur5|panda' \
-  --warm-up-time 1 --measurement-time 3 2>/dev/null) > "$build/dyngen.txt"
-(cd "$root" && RUSTFLAGS="-C target-cpu=$march" CARGO_TARGET_DIR="$root/target/bench-$march" cargo bench -q -p generated-demo --features tree-bench --bench trees -- \
-  --warm-up-time 1 --measurement-time 3 2>/dev/null) >> "$build/dyngen.txt"
+: > "$build/dyngen.txt"
+for bench in dynamics trees floating; do
+  (cd "$root" && RUSTFLAGS="-C target-cpu=$march" CARGO_TARGET_DIR="$root/target/bench-$march" cargo bench -q -p generated-demo \
+    --features tree-bench --bench "$bench" -- "$groups" --warm-up-time 1 --measurement-time 3 2>/dev/null) >> "$build/dyngen.txt"
+done
 python3 "$here/table.py" "$build/pinocchio.txt" "$build/dyngen.txt"

@@ -16,6 +16,7 @@ ROWS = [
     ("forward_dynamics_derivatives", "aba_derivatives_native", "aba_derivatives_codegen"),
     ("mass_matrix_inverse", "minv_native", "minv_codegen"),
     ("base_regressor", "regressor_native", None),
+    ("centroidal_momentum_matrix", "centroidal_map_native", None),
 ]
 
 
@@ -43,7 +44,7 @@ def main(pin_path, ours_path):
     ours = criterion(ours_path)
     print("| robot | function | dyngen | Pinocchio native | ratio | Pinocchio codegen | ratio |")
     print("|---|---|---|---|---|---|---|")
-    for robot in ("ur5", "panda", "allegro", "talos"):
+    for robot in ("ur5", "panda", "allegro", "talos", "solo12_floating", "talos_floating"):
         for ours_fn, native, codegen in ROWS:
             if (robot, native) not in pin:
                 continue

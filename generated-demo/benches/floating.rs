@@ -58,6 +58,34 @@ macro_rules! bench_floating {
                 $m::forward_dynamics(black_box(&q), black_box(&v), black_box(&tau))
             })
         });
+        g.bench_function("coriolis_matrix", |b| {
+            b.iter(|| {
+                let (q, v, _) = pick();
+                $m::coriolis_matrix(black_box(&q), black_box(&v))
+            })
+        });
+        g.bench_function("mass_matrix_inverse", |b| b.iter(|| $m::mass_matrix_inverse(black_box(&pick().0))));
+        g.bench_function("inverse_dynamics_derivatives", |b| {
+            b.iter(|| {
+                let (q, v, a) = pick();
+                $m::inverse_dynamics_derivatives(black_box(&q), black_box(&v), black_box(&a))
+            })
+        });
+        g.bench_function("forward_dynamics_derivatives", |b| {
+            b.iter(|| {
+                let (q, v, tau) = pick();
+                $m::forward_dynamics_derivatives(black_box(&q), black_box(&v), black_box(&tau))
+            })
+        });
+        g.bench_function("centroidal_momentum_matrix", |b| {
+            b.iter(|| $m::centroidal_momentum_matrix(black_box(&pick().0)))
+        });
+        g.bench_function("regressor", |b| {
+            b.iter(|| {
+                let (q, v, a) = pick();
+                $m::regressor(black_box(&q), black_box(&v), black_box(&a))
+            })
+        });
         g.bench_function("integrate", |b| {
             b.iter(|| {
                 let (q, v, _) = pick();
