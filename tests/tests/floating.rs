@@ -726,3 +726,156 @@ fn floating_euler_jacobians_are_the_steps_derivative() {
         }
     }
 }
+
+/// example-robot-data's Talos humanoid (talos_reduced, 32 joints) on a free flyer against
+/// Pinocchio 4.1 (`tests/fixtures/pinocchio_talos_floating.json`, from
+/// `make_pinocchio_floating.py --talos`), with its two soles as the frames. Its URDF is under
+/// CC BY-NC-ND, so the project does not ship it: `.ci/run` takes it from example-robot-data's
+/// wheel on PyPI and runs this test with `DYNGEN_TALOS_URDF` set. Its module would take minutes
+/// to build in every test run, so this evaluates the model's expressions for every output of
+/// the table a floating module has, in each of its forms, at Pinocchio's states (the emitted code
+/// is compared with Pinocchio on solo12, ANYmal and the tree). The rigid contacts on both soles,
+/// and on the left alone, are solved from our M, h, sole Jacobians and drifts by the KKT system
+/// and compared with the fixture's (Pinocchio's M, h, J and drifts).
+#[test]
+#[ignore = "needs DYNGEN_TALOS_URDF, example-robot-data's talos_reduced.urdf; .ci/run sets it"]
+fn talos_on_a_free_flyer_matches_pinocchio() {
+    use dyngen::emit::outputs::{Body, OUTPUTS, Which};
+    use nalgebra::{DMatrix, DVector};
+    let path = std::env::var("DYNGEN_TALOS_URDF")
+        .expect("DYNGEN_TALOS_URDF: the path of example-robot-data's talos_data/robots/talos_reduced.urdf");
+    let frames = vec!["left_sole_link".to_string(), "right_sole_link".to_string()];
+    let options =
+        dyngen::UrdfOptions { floating_base: true, joint_friction: false, frames: Some(frames), ..Default::default() };
+    let robot = dyngen::load_with(std::path::Path::new(&path), "talos_reduced.urdf", &options).unwrap();
+    let fixture: serde_json::Value = {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/pinocchio_talos_floating.json");
+        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+    };
+    let data = &fixture["robots"]["talos_reduced.urdf"];
+    let names: Vec<&str> = data["joints"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
+    assert_eq!(robot.joints.iter().map(|j| j.name.as_str()).collect::<Vec<_>>(), names, "Pinocchio's joint order");
+    let mut model = dyngen::Model::of(&robot);
+    assert!(model.is_floating());
+    let nv = model.dof;
+    assert_eq!(nv, 38);
+    let standard: Vec<f64> = model.description.standard.iter().map(|(_, v)| *v).collect();
+    close("PARAMS", &standard[..10 * 33], &numbers(&data["parameters"]), 1e-12);
+    let gravity = Vector3::from_vec(numbers(&data["gravity"]));
+    let mut checked = Vec::new();
+    for s in data["states"].as_array().unwrap() {
+        let q = numbers(&s["q"]);
+        let (v, a, tau_in) = (numbers(&s["v"]), numbers(&s["a"]), numbers(&s["tau_in"]));
+        let rotation = UnitQuaternion::from_quaternion(Quaternion::new(q[6], q[3], q[4], q[5]));
+        let g_base = rotation.inverse() * gravity;
+        let r = rotation.to_rotation_matrix();
+        let r: Vec<f64> = (0..9).map(|k| r[(k / 3, k % 3)]).collect();
+        // The base's position at its coordinates, the joint angles six places on.
+        let mut at = vec![0.0; nv];
+        at[..3].copy_from_slice(&q[..3]);
+        at[6..].copy_from_slice(&q[7..]);
+        let wrenches = numbers(&s["wrenches"]);
+        let env = Env {
+            q: &at,
+            qd: &v,
+            qdd: &a,
+            tau: &tau_in,
+            gravity: g_base.as_slice(),
+            rotation: &r,
+            wrenches: &wrenches,
+            ..Env::default()
+        };
+        let key = |k: &str| numbers(&s[k]);
+        let cv: Vec<f64> = key("nle").iter().zip(key("G")).map(|(h, g)| h - g).collect();
+        let expected = |name: &str| -> Option<(Vec<f64>, f64)> {
+            Some(match name {
+                "mass_matrix" => (key("M"), 1e-10),
+                "gravity" => (key("G"), 1e-10),
+                "coriolis" => (cv.clone(), 1e-10),
+                "coriolis_matrix" => (key("coriolis_matrix"), 1e-10),
+                "inverse_dynamics" => (key("tau"), 1e-10),
+                "forward_dynamics" => (key("aba"), 1e-9),
+                "inverse_dynamics_external" => (key("rnea_external"), 1e-10),
+                "forward_dynamics_external" => (key("aba_external"), 1e-9),
+                "kinetic_energy" => (key("kinetic"), 1e-10),
+                "potential_energy" => (key("potential"), 1e-10),
+                "center_of_mass" => (key("com"), 1e-10),
+                "com_jacobian" => (key("com_jacobian"), 1e-10),
+                "centroidal_momentum_matrix" => (key("centroidal_map"), 1e-10),
+                "centroidal_momentum_drift" => (key("centroidal_drift"), 1e-10),
+                "frame_poses" => (key("frame_poses"), 1e-10),
+                "frame_jacobians" => (key("frame_jacobians"), 1e-10),
+                "frame_drifts" => (key("frame_drifts"), 1e-10),
+                "mass_matrix_inverse" => (key("Minv"), 1e-9),
+                "inverse_dynamics_derivatives" => ([key("dtau_dq"), key("dtau_dv")].concat(), 1e-9),
+                "forward_dynamics_derivatives" => ([key("daba_dq"), key("daba_dv"), key("Minv")].concat(), 5e-9),
+                _ => return None,
+            })
+        };
+        let mut values: std::collections::HashMap<&str, Vec<f64>> = Default::default();
+        for output in OUTPUTS.iter().filter(|o| o.floating) {
+            let (Body::Graph(forms), Which::Baked) = (output.body, output.model) else { continue };
+            if output.name == "regressor" {
+                // Ten columns per body of Pinocchio's (the base's first), then four actuator
+                // columns per joint of ours.
+                let theirs = key("regressor");
+                for form in forms(&mut model) {
+                    let y = Evaluator::new(&model.graph, &form.roots).eval(&model.graph, &env);
+                    let cols = y.len() / nv;
+                    let ours: Vec<f64> = y.chunks(cols).flat_map(|row| row[..10 * 33].to_vec()).collect();
+                    close(&format!("regressor ({})", form.name), &ours, &theirs, 1e-10);
+                    checked.push(format!("regressor ({})", form.name));
+                }
+                continue;
+            }
+            let Some((theirs, tol)) = expected(output.name) else { continue };
+            for form in forms(&mut model) {
+                let ours = Evaluator::new(&model.graph, &form.roots).eval(&model.graph, &env);
+                close(&format!("{} ({})", output.name, form.name), &ours, &theirs, tol);
+                checked.push(format!("{} ({})", output.name, form.name));
+                values.insert(output.name, ours);
+            }
+        }
+        // Rigid point contacts on the soles: M a + h = tau + J^T f, J a + drift = 0, from our
+        // values, against the fixture's solution from Pinocchio's.
+        let (m, jac, drift) = (&values["mass_matrix"], &values["frame_jacobians"], &values["frame_drifts"]);
+        let h: Vec<f64> = cv.iter().zip(&values["gravity"]).map(|(c, g)| c + g).collect();
+        close("C v + g", &h, &key("nle"), 1e-10);
+        for case in s["contacts"].as_array().unwrap() {
+            let flags: Vec<bool> = case["contacts"].as_array().unwrap().iter().map(|b| b.as_bool().unwrap()).collect();
+            let active: Vec<usize> = (0..flags.len()).filter(|&f| flags[f]).collect();
+            let k = 3 * active.len();
+            let mut kkt = DMatrix::<f64>::zeros(nv + k, nv + k);
+            let mut rhs = DVector::<f64>::zeros(nv + k);
+            for i in 0..nv {
+                for j in 0..nv {
+                    kkt[(i, j)] = m[i * nv + j];
+                }
+                rhs[i] = tau_in[i] - h[i];
+            }
+            for (c, &f) in active.iter().enumerate() {
+                for row in 0..3 {
+                    let r = nv + 3 * c + row;
+                    for j in 0..nv {
+                        let x = jac[(f * 6 + row) * nv + j];
+                        kkt[(r, j)] = x;
+                        kkt[(j, r)] = -x;
+                    }
+                    rhs[r] = -drift[f * 6 + row];
+                }
+            }
+            let x = kkt.lu().solve(&rhs).expect("the soles' contacts are independent");
+            close(&format!("contact qdd {flags:?}"), &x.as_slice()[..nv], &numbers(&case["a"]), 1e-9);
+            let mut forces = vec![0.0; 3 * flags.len()];
+            for (c, &f) in active.iter().enumerate() {
+                forces[3 * f..3 * f + 3].copy_from_slice(&x.as_slice()[nv + 3 * c..nv + 3 * c + 3]);
+            }
+            close(&format!("contact forces {flags:?}"), &forces, &numbers(&case["forces"]), 1e-9);
+            checked.push(format!("contacts {flags:?}"));
+        }
+    }
+    checked.sort();
+    checked.dedup();
+    assert!(checked.len() >= 23, "{checked:?}");
+    eprintln!("checked against Pinocchio: {}", checked.join(", "));
+}
