@@ -93,23 +93,6 @@ pub fn generate(robot: &Robot, options: &Options) -> Result<emit::Module, Error>
         }
         None => robot,
     };
-    if robot.floating_base {
-        // What a floating base's module does not have yet.
-        let refuse = |option: &'static str, what: &str| -> Error {
-            Diagnostic::file(
-                &robot.source,
-                format!("{what} are not written for a floating base yet: leave out `{option}` (the scalar module, f32 and no_std are)"),
-            )
-            .in_option(option)
-            .into()
-        };
-        if options.lanes.is_some() {
-            return Err(refuse("lanes", "batches"));
-        }
-        if options.nalgebra {
-            return Err(refuse("nalgebra", "the nalgebra wrappers"));
-        }
-    }
     let mut model = Model::of(robot);
     let singular = model.check_regular()?;
     let mut module = emit::module(&mut model, options);

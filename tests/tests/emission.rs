@@ -338,8 +338,8 @@ fn the_readme_run_command_has_one_binary_to_run() {
 
 /// A floating base, three ways: the Builder's `floating_base(true)`, the macro's
 /// `floating_base = true`, and a URDF whose root link hangs from a `world` link by a floating
-/// joint, which floats without the option: one module. Batches and the nalgebra wrappers are
-/// refused with an error about the option; so are the floating joints that cannot be the base's.
+/// joint, which floats without the option: one module, with batches and the nalgebra wrappers
+/// when asked for. The floating joints that cannot be the base's are refused.
 #[test]
 fn the_floating_base_is_asked_for_or_found() {
     let out = std::env::temp_dir().join(format!("dyngen-floating-test-{}", std::process::id()));
@@ -389,12 +389,8 @@ fn the_floating_base_is_asked_for_or_found() {
         dyngen::parse_with(&hung, rel, &dyngen::UrdfOptions { base: Some("base_link".into()), ..Default::default() })
             .unwrap_err();
     assert!(e.to_string().contains("its base is that link, so `base` cannot be set"), "{e}");
-    for (options, option) in [
-        (dyngen::Options { lanes: dyngen::Lanes::new(4), ..Default::default() }, "lanes"),
-        (dyngen::Options { nalgebra: true, ..Default::default() }, "nalgebra"),
-    ] {
-        let e = dyngen::generate_file(&found, &options).unwrap_err();
-        assert_eq!(e.diagnostics[0].option, Some(option));
-        assert!(e.to_string().contains("not written for a floating base yet"), "{e}");
-    }
+    // Batches and the nalgebra wrappers, as on a fixed base.
+    let options = dyngen::Options { lanes: dyngen::Lanes::new(4), nalgebra: true, ..Default::default() };
+    let text = dyngen::generate_file(&found, &options).unwrap();
+    assert!(text.contains("pub mod batch") && text.contains("pub mod na"));
 }

@@ -879,3 +879,141 @@ fn talos_on_a_free_flyer_matches_pinocchio() {
     assert!(checked.len() >= 23, "{checked:?}");
     eprintln!("checked against Pinocchio: {}", checked.join(", "));
 }
+
+/// solo12's module with a batch of four states and the nalgebra wrappers (the derivatives left
+/// out, to keep the build short; they are written as the other functions of the model are).
+mod solo_batch {
+    dyngen_macros::dynamics!(
+        "robots/solo12.urdf",
+        floating_base = true,
+        lanes = 4,
+        nalgebra = true,
+        derivatives = false,
+        frames = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]
+    );
+}
+
+/// A single body over eight lanes: without AVX-512 each body runs twice over four.
+mod body_batch {
+    dyngen_macros::dynamics!("robots/single_body.urdf", floating_base = true, lanes = 8);
+}
+
+/// Random floating states over `L` lanes: q with a unit quaternion, then v, a and tau.
+fn floating_lanes<const Q: usize, const V: usize, const L: usize>(
+    rng: &mut dyngen_tests::Rng,
+) -> ([[f64; Q]; L], [[f64; V]; L], [[f64; V]; L], [[f64; V]; L]) {
+    let q = std::array::from_fn(|_| {
+        let mut q: [f64; Q] = std::array::from_fn(|_| rng.uniform(-1.5, 1.5));
+        let n = q[3..7].iter().map(|x| x * x).sum::<f64>().sqrt();
+        q[3..7].iter_mut().for_each(|x| *x /= n);
+        q
+    });
+    let mut draw = |scale: f64| std::array::from_fn(|_| std::array::from_fn(|_| rng.uniform(-scale, scale)));
+    (q, draw(2.0), draw(3.0), draw(20.0))
+}
+
+/// Every function of a floating module's batch, lane against scalar, bit for bit: those of the
+/// model over the lanes, and those written in Rust (integrate, its Jacobians, the steps, the
+/// contacts) lane by lane through the scalar function. A large step in one lane takes
+/// `integrate` off its Taylor branch there only.
+macro_rules! check_floating_lanes {
+    ($m:ident, $checked:ident, $rng:ident) => {{
+        const L: usize = $m::batch::LANES;
+        let (q, v, a, tau) = floating_lanes::<{ $m::NQ }, { $m::NV }, L>(&mut $rng);
+        let mut dt: [f64; L] = std::array::from_fn(|l| 1e-3 * (1.0 + l as f64));
+        dt[L - 1] = 0.7;
+        dyngen_tests::lanes_agree!($m, $checked, mass_matrix(q));
+        dyngen_tests::lanes_agree!($m, $checked, gravity(q));
+        dyngen_tests::lanes_agree!($m, $checked, coriolis(q, v));
+        dyngen_tests::lanes_agree!($m, $checked, coriolis_matrix(q, v));
+        dyngen_tests::lanes_agree!($m, $checked, friction(v));
+        dyngen_tests::lanes_agree!($m, $checked, inverse_dynamics(q, v, a));
+        dyngen_tests::lanes_agree!($m, $checked, forward_dynamics(q, v, tau));
+        dyngen_tests::lanes_agree!($m, $checked, kinetic_energy(q, v));
+        dyngen_tests::lanes_agree!($m, $checked, potential_energy(q));
+        dyngen_tests::lanes_agree!($m, $checked, integrate(q, v; dt));
+        dyngen_tests::lanes_agree!($m, $checked, integrate_jacobians(q, v; dt));
+        dyngen_tests::lanes_agree!($m, $checked, rk4_step(q, v, tau; dt));
+        dyngen_tests::lanes_agree!($m, $checked, rk4_step_frictionless(q, v, tau; dt));
+        dyngen_tests::lanes_agree!($m, $checked, semi_implicit_euler_step(q, v, tau; dt));
+        dyngen_tests::lanes_agree!($m, $checked, semi_implicit_euler_step_frictionless(q, v, tau; dt));
+        dyngen_tests::lanes_agree!($m, $checked, center_of_mass(q));
+        dyngen_tests::lanes_agree!($m, $checked, com_jacobian(q));
+        dyngen_tests::lanes_agree!($m, $checked, centroidal_momentum_matrix(q));
+        dyngen_tests::lanes_agree!($m, $checked, centroidal_momentum_drift(q, v));
+        let p: [[f64; $m::NPARAMS]; L] =
+            std::array::from_fn(|_| $m::PARAMS.map(|x| x * (1.0 + 0.1 * $rng.uniform(-1.0, 1.0))));
+        dyngen_tests::lanes_agree!($m, $checked, regressor(q, v, a));
+        dyngen_tests::lanes_agree!($m, $checked, base_regressor(q, v, a));
+        dyngen_tests::lanes_agree!($m, $checked, base_parameters(p));
+        dyngen_tests::lanes_agree!($m, $checked, inverse_dynamics_with(p, q, v, a));
+        dyngen_tests::lanes_agree!($m, $checked, mass_matrix_with(p, q));
+        dyngen_tests::lanes_agree!($m, $checked, gravity_with(p, q));
+        dyngen_tests::lanes_agree!($m, $checked, forward_dynamics_with(p, q, v, tau));
+        (q, v, a, tau)
+    }};
+}
+
+#[test]
+fn floating_batches_equal_scalar() {
+    // The unoptimised batch functions keep their lane arrays on the stack.
+    std::thread::Builder::new().stack_size(256 << 20).spawn(floating_batches).unwrap().join().unwrap();
+}
+
+fn floating_batches() {
+    use dyngen_tests::targets::{assert_lanes_equal, flat, lanes};
+    let mut rng = dyngen_tests::Rng::new(0xf1a7);
+    let mut checked = std::collections::BTreeSet::new();
+    for _ in 0..3 {
+        let (q, v, a, tau) = check_floating_lanes!(solo_batch, checked, rng);
+        dyngen_tests::lanes_agree!(solo_batch, checked, mass_matrix_inverse(q));
+        dyngen_tests::lanes_agree!(solo_batch, checked, frame_poses(q));
+        dyngen_tests::lanes_agree!(solo_batch, checked, frame_jacobians(q));
+        dyngen_tests::lanes_agree!(solo_batch, checked, frame_drifts(q, v));
+        let w: [[[f64; 6]; solo_batch::NFRAMES]; 4] =
+            std::array::from_fn(|_| std::array::from_fn(|_| std::array::from_fn(|_| rng.uniform(-5.0, 5.0))));
+        // The wrenches in the batch's layout, `[frame][component][lane]`.
+        let wl: [[[f64; 4]; 6]; solo_batch::NFRAMES] =
+            std::array::from_fn(|f| std::array::from_fn(|k| std::array::from_fn(|l| w[l][f][k])));
+        let (ql, vl, al, tl) = (lanes(&q), lanes(&v), lanes(&a), lanes(&tau));
+        let batch = flat(&solo_batch::batch::inverse_dynamics_external(&ql, &vl, &al, &wl));
+        assert_lanes_equal("inverse_dynamics_external", 4, &batch, |l| {
+            flat(&solo_batch::inverse_dynamics_external(&q[l], &v[l], &a[l], &w[l]))
+        });
+        let batch = flat(&solo_batch::batch::forward_dynamics_external(&ql, &vl, &tl, &wl));
+        assert_lanes_equal("forward_dynamics_external", 4, &batch, |l| {
+            flat(&solo_batch::forward_dynamics_external(&q[l], &v[l], &tau[l], &w[l]))
+        });
+        checked.extend(["inverse_dynamics_external", "forward_dynamics_external"]);
+        // The contacts' flags are the same in every lane.
+        for flags in [[true; 4], [true, false, true, true]] {
+            let batch = flat(&solo_batch::batch::contact_dynamics(&lanes(&q), &lanes(&v), &lanes(&tau), &flags));
+            assert_lanes_equal("contact_dynamics", 4, &batch, |l| {
+                flat(&solo_batch::contact_dynamics(&q[l], &v[l], &tau[l], &flags))
+            });
+        }
+        checked.insert("contact_dynamics");
+        check_floating_lanes!(body_batch, checked, rng);
+    }
+    assert_eq!(checked.len(), 33, "{checked:?}");
+}
+
+/// The nalgebra wrappers of a floating module: q as an `NQ` vector, the rest over `NV`.
+#[test]
+fn floating_nalgebra_wrappers_are_the_functions() {
+    let mut rng = dyngen_tests::Rng::new(0x4a1);
+    let (q, v, a, tau) = floating_lanes::<{ solo_batch::NQ }, { solo_batch::NV }, 1>(&mut rng);
+    let (q, v, a, tau) = (q[0], v[0], a[0], tau[0]);
+    let (qn, vn) = (nalgebra::SVector::<f64, { solo_batch::NQ }>::from(q), solo_batch::na::Vector::from(v));
+    let (an, taun) = (solo_batch::na::Vector::from(a), solo_batch::na::Vector::from(tau));
+    let m = solo_batch::na::mass_matrix(&qn);
+    assert_eq!(m, solo_batch::na::Matrix::from_fn(|i, j| solo_batch::mass_matrix(&q)[i][j]));
+    assert_eq!(solo_batch::na::inverse_dynamics(&qn, &vn, &an).as_slice(), solo_batch::inverse_dynamics(&q, &v, &a));
+    assert_eq!(
+        solo_batch::na::forward_dynamics(&qn, &vn, &taun).as_slice(),
+        solo_batch::forward_dynamics(&q, &v, &tau)
+    );
+    assert_eq!(solo_batch::na::integrate(&qn, &vn, 0.01).as_slice(), solo_batch::integrate(&q, &v, 0.01));
+    let x = solo_batch::na::center_of_mass(&qn);
+    assert_eq!(x.as_slice(), solo_batch::center_of_mass(&q));
+}

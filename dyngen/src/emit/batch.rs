@@ -21,7 +21,13 @@ use super::outputs::{ArgType, Sizes, TypeNames, parameters, rust_type};
 use super::{Lanes, Options, Scalar, integrators};
 
 /// The `batch` submodule of a module whose functions are `functions`.
-pub(super) fn items(functions: &[Function], sizes: &Sizes, options: &Options, lanes: Lanes) -> TokenStream {
+pub(super) fn items(
+    functions: &[Function],
+    sizes: &Sizes,
+    options: &Options,
+    lanes: Lanes,
+    world_gravity: Option<[f64; 3]>,
+) -> TokenStream {
     let r = options.scalar.ty();
     let count = Literal::usize_unsuffixed(lanes.count());
     let bytes = lanes.count()
@@ -56,8 +62,25 @@ pub(super) fn items(functions: &[Function], sizes: &Sizes, options: &Options, la
         _ => quote!(#[repr(C, align(#align))]),
     };
     let lane_types = TypeNames::module(quote!(V), sizes);
-    let inner = functions.iter().map(|f| function(f, &lane_types, sizes, |x| quote!(lift(#x))));
-    let support = integrators::support_items(&lane_types);
+    // On a floating base, the functions written in Rust rather than from the model (integrate,
+    // its Jacobians, the steps, the contacts) branch on each state's values: each lane goes
+    // through the scalar function. The others run over the lanes, their orientation helpers too.
+    let floating = world_gravity.is_some();
+    let inner: Vec<TokenStream> = functions
+        .iter()
+        .map(|f| {
+            if floating && f.body.is_none() {
+                lanewise(f, &lane_types)
+            } else {
+                function(f, &lane_types, sizes, |x| quote!(lift(#x)))
+            }
+        })
+        .collect();
+    // The integrators' helpers serve the functions that run over the lanes (on a fixed base).
+    let support = if floating { TokenStream::new() } else { integrators::support_items(&lane_types) };
+    let orientation =
+        world_gravity.map(|g| super::module::orientation_items(g, options.scalar, &quote!(V), |x| quote!(lift(#x))));
+
     let public = TypeNames::module(quote!([#r; LANES]), sizes);
     let wrappers = functions.iter().map(|f| wrapper(f, &public));
     let (tanh, use_tanh) = if super::module::uses_tanh(functions) {
@@ -167,6 +190,58 @@ pub(super) fn items(functions: &[Function], sizes: &Sizes, options: &Options, la
                 }
             }
 
+            /// A value over `WIDTH` lanes (a lane vector, or arrays and tuples of them), read and
+            /// written one lane at a time: what a function that runs lane by lane takes and gives.
+            #[allow(dead_code)]
+            trait Lane: Copy {
+                type Scalar: Copy;
+                const ZERO: Self;
+                fn get(&self, l: usize) -> Self::Scalar;
+                fn set(&mut self, l: usize, x: Self::Scalar);
+            }
+
+            impl Lane for V {
+                type Scalar = #r;
+                const ZERO: V = V([0.0; WIDTH]);
+                #[inline(always)]
+                fn get(&self, l: usize) -> #r {
+                    self.0[l]
+                }
+                #[inline(always)]
+                fn set(&mut self, l: usize, x: #r) {
+                    self.0[l] = x;
+                }
+            }
+
+            impl<P: Lane, const N: usize> Lane for [P; N] {
+                type Scalar = [P::Scalar; N];
+                const ZERO: Self = [P::ZERO; N];
+                #[inline(always)]
+                fn get(&self, l: usize) -> Self::Scalar {
+                    ::core::array::from_fn(|k| self[k].get(l))
+                }
+                #[inline(always)]
+                fn set(&mut self, l: usize, x: Self::Scalar) {
+                    for (p, x) in self.iter_mut().zip(x) {
+                        p.set(l, x);
+                    }
+                }
+            }
+
+            impl<A: Lane, B: Lane> Lane for (A, B) {
+                type Scalar = (A::Scalar, B::Scalar);
+                const ZERO: Self = (A::ZERO, B::ZERO);
+                #[inline(always)]
+                fn get(&self, l: usize) -> Self::Scalar {
+                    (self.0.get(l), self.1.get(l))
+                }
+                #[inline(always)]
+                fn set(&mut self, l: usize, x: Self::Scalar) {
+                    self.0.set(l, x.0);
+                    self.1.set(l, x.1);
+                }
+            }
+
             /// The result over all lanes of a body run on each `WIDTH` of them in turn.
             #[allow(dead_code)]
             #[inline(always)]
@@ -266,12 +341,41 @@ pub(super) fn items(functions: &[Function], sizes: &Sizes, options: &Options, la
                 use super::super::*;
                 #[allow(unused_imports)]
                 use super::{V, coulomb, fma, lift, sin_cos};
+                #[allow(unused_imports)]
+                use super::Lane;
                 #use_tanh
                 #support
+                #orientation
                 #(#inner)*
             }
 
             #(#wrappers)*
+        }
+    }
+}
+
+/// A function over lane vectors that runs the scalar function on each lane in turn.
+fn lanewise(f: &Function, lane_types: &TypeNames) -> TokenStream {
+    let o = f.output;
+    let name = format_ident!("{}", o.name);
+    let params = parameters(o.args, lane_types, |_| false);
+    let ret = rust_type(o.shape, lane_types);
+    let args = o.args.iter().map(|a| {
+        let n = format_ident!("{}", a.name());
+        match a.ty() {
+            ArgType::Scalar => quote!(#n.get(l)),
+            ArgType::Array(_) | ArgType::Matrix(..) => quote!(&#n.get(l)),
+            ArgType::Flags(_) => quote!(#n),
+        }
+    });
+    quote! {
+        #[allow(clippy::type_complexity)]
+        pub fn #name(#params) -> #ret {
+            let mut out: #ret = Lane::ZERO;
+            for l in 0..super::WIDTH {
+                out.set(l, super::super::#name(#(#args),*));
+            }
+            out
         }
     }
 }

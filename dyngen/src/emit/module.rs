@@ -141,7 +141,7 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
         tokens.extend(nalgebra::items(&outputs, &TypeNames::module(scalar.ty(), &sizes)));
     }
     if let Some(lanes) = options.lanes {
-        tokens.extend(batch::items(&functions, &sizes, options, lanes));
+        tokens.extend(batch::items(&functions, &sizes, options, lanes, desc.world_gravity));
     }
     Module { tokens, stats, warnings: Vec::new() }
 }
@@ -265,10 +265,15 @@ fn tanh_items(options: &Options) -> TokenStream {
 }
 
 /// A floating base's helpers: `gravity_in_base`, the world's gravity in the base frame
-/// `R^T g` for the rotation R of q's unit quaternion (from a graph of its own, so that the
-/// world's zero components drop out), and the `sqrt` that `integrate` calls (std's, or
-/// without std Newton's iteration from the exponent's half).
-fn floating_items(world_gravity: [f64; 3], options: &Options) -> TokenStream {
+/// `R^T g` for the rotation R of q's unit quaternion, and `base_rotation` (each from a graph
+/// of its own, so that the world's zero components drop out), over the entry type `real` (a
+/// batch's lane vector too), each result passed through `result`.
+pub(super) fn orientation_items(
+    world_gravity: [f64; 3],
+    scalar: Scalar,
+    real: &TokenStream,
+    result: impl Fn(&TokenStream) -> TokenStream,
+) -> TokenStream {
     use crate::sym::{Graph, Var};
     let mut g = Graph::new(vec![0.0; 7]);
     let [x, y, z, w] = [3u8, 4, 5, 6].map(|k| g.var(Var::Q(k)));
@@ -288,11 +293,13 @@ fn floating_items(world_gravity: [f64; 3], options: &Options) -> TokenStream {
     ];
     let roots: Vec<crate::sym::Id> =
         (0..3).map(|i| g.linear((0..3).map(|k| (r[k][i], world_gravity[k])), 0.0)).collect();
-    let body = rust::body(&g, &roots, options.scalar, rust::Positions::Joints);
-    let (stmts, results) = (&body.stmts, &body.results);
+    let body = rust::body(&g, &roots, scalar, rust::Positions::Joints);
+    let stmts = &body.stmts;
+    let results: Vec<TokenStream> = body.results.iter().map(&result).collect();
     let entries: Vec<crate::sym::Id> = r.iter().flatten().copied().collect();
-    let rotation = rust::body(&g, &entries, options.scalar, rust::Positions::Joints);
-    let (r_stmts, r) = (&rotation.stmts, &rotation.results);
+    let rotation = rust::body(&g, &entries, scalar, rust::Positions::Joints);
+    let r_stmts = &rotation.stmts;
+    let r: Vec<TokenStream> = rotation.results.iter().map(&result).collect();
     let rows = [0, 1, 2].map(|i| {
         let row = &r[3 * i..3 * i + 3];
         quote!([#(#row),*])
@@ -301,36 +308,45 @@ fn floating_items(world_gravity: [f64; 3], options: &Options) -> TokenStream {
         " The base's orientation R (base to world) from q's unit quaternion `q[3..7]` = (x, y, z, w), `[row][col]`. Cost: {}.",
         rotation.ops
     );
-    let real = options.scalar.ty();
     let doc = format!(
         " Gravity in the base frame, `R^T g` for the world's `g = {world_gravity:?}` and the rotation R (base to world) of q's unit quaternion `q[3..7]`. Cost: {}.",
         body.ops
     );
-    let sqrt = match (options.scalar, options.std) {
-        (_, true) => quote!(x.sqrt()),
-        (Scalar::F64, false) => quote!(sqrt_f64(x)),
-        (Scalar::F32, false) => quote!(sqrt_f64(f64::from(x)) as f32),
-    };
-    let mut tokens = quote! {
+    quote! {
         #[doc = #doc]
         #[inline(always)]
-        #[allow(clippy::approx_constant)]
+        #[allow(clippy::approx_constant, dead_code)]
         fn gravity_in_base(q: &[#real; NQ]) -> [#real; 3] {
             #(#stmts)*
             [#(#results),*]
         }
         #[doc = #rotation_doc]
         #[inline(always)]
+        #[allow(dead_code)]
         fn base_rotation(q: &[#real; NQ]) -> [[#real; 3]; 3] {
             #(#r_stmts)*
             [#(#rows),*]
         }
+    }
+}
+
+/// A floating base's helpers: [`orientation_items`], and the `sqrt` that `integrate` calls
+/// (std's, or without std Newton's iteration from the exponent's half).
+fn floating_items(world_gravity: [f64; 3], options: &Options) -> TokenStream {
+    let real = options.scalar.ty();
+    let sqrt = match (options.scalar, options.std) {
+        (_, true) => quote!(x.sqrt()),
+        (Scalar::F64, false) => quote!(sqrt_f64(x)),
+        (Scalar::F32, false) => quote!(sqrt_f64(f64::from(x)) as f32),
+    };
+    let mut tokens = orientation_items(world_gravity, options.scalar, &real, |x| x.clone());
+    tokens.extend(quote! {
         /// The square root, for `integrate`.
         #[inline(always)]
         fn sqrt(x: #real) -> #real {
             #sqrt
         }
-    };
+    });
     if !options.std {
         tokens.extend(quote! {
             /// The square root without std, for the positive finite arguments `integrate` gives
