@@ -113,8 +113,15 @@ template <class F> static double time_ns(size_t states, F f) {
 // as separate flags.
 template <class Base> struct Native : Base {
   using Base::Base;
+  // With REUSE set, a library this directory already holds is loaded as it is (the same models
+  // and target: a quiet re-timing without the minutes of generation and gcc).
   void build() {
     this->initLib();
+    const char * reuse = std::getenv("REUSE");
+    if (reuse && *reuse && this->existLib()) {
+      this->loadLib(false);
+      return;
+    }
     CppAD::cg::GccCompiler<double> compiler("/usr/bin/gcc");
     std::vector<std::string> flags = compiler.getCompileFlags();
     flags[0] = "-O3";

@@ -1017,3 +1017,48 @@ fn floating_nalgebra_wrappers_are_the_functions() {
     let x = solo_batch::na::center_of_mass(&qn);
     assert_eq!(x.as_slice(), solo_batch::center_of_mass(&q));
 }
+
+/// solo12 without gravity (`gravity = [0, 0, 0]`).
+mod solo_weightless {
+    dyngen_macros::dynamics!(
+        "robots/solo12.urdf",
+        floating_base = true,
+        friction = false,
+        gravity = [0.0, 0.0, 0.0],
+        derivatives = false,
+        identification = false
+    );
+}
+
+/// Without gravity, solo12 swinging its legs in the air keeps its whole momentum: the centroidal
+/// momentum A_G v, linear and angular, and its kinetic energy stay what they were (RK4 at 1 ms
+/// for 0.5 s), while the base moves and turns.
+#[test]
+fn without_gravity_momentum_is_conserved() {
+    use solo_weightless as w;
+    let mut q = [0.0; w::NQ];
+    q[3..7].copy_from_slice(&[0.1, -0.3, 0.2, 0.9]);
+    let n = q[3..7].iter().map(|x| x * x).sum::<f64>().sqrt();
+    q[3..7].iter_mut().for_each(|x| *x /= n);
+    for (k, x) in q[7..].iter_mut().enumerate() {
+        *x = 0.4 * (k as f64 + 0.5).cos();
+    }
+    let mut v: [f64; w::NV] = std::array::from_fn(|k| 1.2 * (3.0 * k as f64 + 0.1).sin());
+    let momentum = |q: &[f64; w::NQ], v: &[f64; w::NV]| -> [f64; 6] {
+        let a = w::centroidal_momentum_matrix(q);
+        std::array::from_fn(|r| (0..w::NV).map(|c| a[r][c] * v[c]).sum())
+    };
+    let (e0, h0, q0) = (w::kinetic_energy(&q, &v), momentum(&q, &v), q);
+    assert_eq!(w::gravity(&q), [0.0; w::NV]);
+    for _ in 0..500 {
+        (q, v) = w::rk4_step(&q, &v, &[0.0; w::NV], 1e-3);
+    }
+    let (e, h) = (w::kinetic_energy(&q, &v), momentum(&q, &v));
+    assert!((e - e0).abs() < 1e-8 * e0, "kinetic energy {e0} -> {e}");
+    let scale = h0.iter().map(|x| x.abs()).fold(1e-3, f64::max);
+    for k in 0..6 {
+        assert!((h[k] - h0[k]).abs() < 1e-8 * scale, "momentum {k}: {} -> {}", h0[k], h[k]);
+    }
+    let moved = (0..3).map(|k| (q[k] - q0[k]).powi(2)).sum::<f64>().sqrt();
+    assert!(moved > 1e-3, "the base drifts with the momentum ({moved} m)");
+}
