@@ -605,10 +605,14 @@ impl Model {
     /// `H_G = H_o - c_b x L`, and both turn to the world by R.
     pub fn floating_centroidal_momentum_matrix(&mut self) -> Matrix {
         let m = self.floating_mass_matrix_crba();
-        let (c, _) = self.floating_com_in_base();
         let r = self.rotation();
         let nv = self.dof;
         self.graph.in_mode(Mode::RECURSIVE, |g| {
+            // The centre of mass from M's base block, the whole robot's composite inertia about
+            // the base origin: its linear-angular block is `-m [c]x`, so `m c` is
+            // `(M[1][5], M[2][3], M[0][4])`, and M[0][0] the total mass (a constant).
+            let inverse = g.inv(m[0][0]);
+            let c: V3 = [m[1][5], m[2][3], m[0][4]].map(|x| g.mul(x, inverse));
             let columns: Vec<[Id; 6]> = (0..nv)
                 .map(|j| {
                     let (l, h): (V3, V3) = ([m[0][j], m[1][j], m[2][j]], [m[3][j], m[4][j], m[5][j]]);
