@@ -383,7 +383,11 @@ pub const OUTPUTS: &[Output] = &[
         shape: MATRIX,
         body: Body::Graph(|m| {
             if m.is_floating() {
-                return vec![form("bodies' twists (Echeandia-Wensing)", flat(m.coriolis_matrix_twists()))];
+                let mut forms = vec![form("bodies' twists (Echeandia-Wensing)", flat(m.coriolis_matrix_twists()))];
+                if let Some(c) = m.floating_coriolis_matrix_composite() {
+                    forms.push(form("composite (Echeandia-Wensing)", flat(c)));
+                }
+                return forms;
             }
             vec![
                 form("derivatives of D", flat(m.coriolis_matrix())),

@@ -22,7 +22,7 @@
 use super::Matrix;
 use super::kinematics::{SMat, SSym, V3, cross};
 use super::mass::composites;
-use super::momentum::{composite_momenta, velocities};
+use super::momentum::{composite_momenta, velocities, velocities_from};
 use super::spatial::{
     Force, Motion, along, axis, cross_force, cross_motion, force_to_parent, momentum, power, unit_momentum,
 };
@@ -70,6 +70,103 @@ pub fn coriolis_matrix(
                 let own = along(kinds[i], &w);
                 c[j][i] = g.add(spin, own);
                 below = i;
+            }
+        }
+        c
+    })
+}
+
+/// C(q, v), `[i][j]`, of a tree on a floating base: the same factorisation with the base as a
+/// body of six axes at the root, its unit twists `E_r` (linear first) constant in its own
+/// frame, so that their rates are `v_b x E_r` for the base's twist `v_b = (v[3..6], v[0..3])`.
+/// `v` holds the base's six velocities, then the joints' rates; `base` is the base body's
+/// pseudo-inertia. Pairs of the base's own axes share its subtree (the whole robot):
+/// `C_rs = E_r . U_s`.
+pub fn floating_coriolis_matrix(
+    g: &mut Graph,
+    kinds: &[JointKind],
+    topology: &Topology,
+    steps: &[SMat],
+    pseudo: &[SSym],
+    base: &SSym,
+    v: &[Id],
+) -> Matrix {
+    const B: usize = 6;
+    g.in_mode(Mode::RECURSIVE, |g| {
+        let n = kinds.len();
+        let (zero, one) = (g.zero(), g.one());
+        let twist = Motion { w: [v[3], v[4], v[5]], v: [v[0], v[1], v[2]] };
+        let vel = velocities_from(g, kinds, topology, steps, twist, &v[B..]);
+        let inertia = composites(g, topology, steps, pseudo);
+        let halves: Vec<SSym> = pseudo.iter().map(|j| SSym(j.0.map(|row| row.map(|e| g.scale(e, 0.5))))).collect();
+        let own_rates: Vec<SSym> = (0..n).map(|k| pseudo_rate(g, &halves[k], &vel[k])).collect();
+        let rate = composites(g, topology, steps, &own_rates);
+        let momenta = composite_momenta(g, topology, steps, &halves, &vel);
+        let rates_of_axes: Vec<Motion> = (0..n).map(|k| cross_motion(g, &vel[k], &axis(g, kinds[k]))).collect();
+        // The base's composites: its own, and its children's carried to it.
+        let base_half = SSym(base.0.map(|row| row.map(|e| g.scale(e, 0.5))));
+        let (mut base_inertia, mut base_rate) = (base.clone(), pseudo_rate(g, &base_half, &twist));
+        let mut base_momentum = momentum(g, &base_half, &twist);
+        for k in (0..n).filter(|&k| topology.parent(k).is_none()) {
+            let moved = super::kinematics::congruence(g, &steps[k], &inertia[k]);
+            base_inertia = base_inertia.add(g, &moved);
+            let moved = super::kinematics::congruence(g, &steps[k], &rate[k]);
+            base_rate = base_rate.add(g, &moved);
+            let moved = force_to_parent(g, &steps[k], &momenta[k]);
+            base_momentum = super::spatial::add_forces(g, &base_momentum, &moved);
+        }
+        let units: Vec<Motion> = (0..B)
+            .map(|r| {
+                let mut e = Motion { w: [zero; 3], v: [zero; 3] };
+                if r < 3 {
+                    e.v[r] = one
+                } else {
+                    e.w[r - 3] = one
+                }
+                e
+            })
+            .collect();
+        let base_rates: Vec<Motion> = units.iter().map(|e| cross_motion(g, &twist, e)).collect();
+        let mut c = vec![vec![zero; B + n]; B + n];
+        for s in 0..B {
+            let a = momentum(g, &base_inertia, &base_rates[s]);
+            let y = momentum(g, &base_rate, &units[s]);
+            let x = cross_force(g, &units[s], &base_momentum);
+            let u = combine(g, &a, &y, &x, 1.0);
+            for r in 0..B {
+                c[r][s] = power(g, &units[r], &u);
+            }
+        }
+        for j in 0..n {
+            let s = axis(g, kinds[j]);
+            let a = momentum(g, &inertia[j], &rates_of_axes[j]);
+            let y = unit_momentum(g, kinds[j], &rate[j]);
+            let x = cross_force(g, &s, &momenta[j]);
+            let mut u = combine(g, &a, &y, &x, 1.0);
+            let none = Force { f: [zero; 3], n: [zero; 3] };
+            let mut w = combine(g, &none, &y, &x, -1.0);
+            let mut column = unit_momentum(g, kinds[j], &inertia[j]);
+            c[B + j][B + j] = along(kinds[j], &u);
+            let mut below = j;
+            for i in topology.ancestors(j) {
+                u = force_to_parent(g, &steps[below], &u);
+                w = force_to_parent(g, &steps[below], &w);
+                column = force_to_parent(g, &steps[below], &column);
+                c[B + i][B + j] = along(kinds[i], &u);
+                let spin = power(g, &rates_of_axes[i], &column);
+                let own = along(kinds[i], &w);
+                c[B + j][B + i] = g.add(spin, own);
+                below = i;
+            }
+            // On to the base, whose six axes support every joint.
+            u = force_to_parent(g, &steps[below], &u);
+            w = force_to_parent(g, &steps[below], &w);
+            column = force_to_parent(g, &steps[below], &column);
+            for r in 0..B {
+                c[r][B + j] = power(g, &units[r], &u);
+                let spin = power(g, &base_rates[r], &column);
+                let own = power(g, &units[r], &w);
+                c[B + j][r] = g.add(spin, own);
             }
         }
         c

@@ -273,6 +273,29 @@ impl Model {
         derivatives::forward(&mut self.graph, &qdd, &minv, &dq, &dqd)
     }
 
+    /// C(q, v) of a floating model from composites (`coriolis::floating_coriolis_matrix`,
+    /// the base a six-axis body at the root), the same C as [`Model::coriolis_matrix_twists`]
+    /// in O(N^2). `None` with mimic joints, whose coupling it does not carry.
+    pub fn floating_coriolis_matrix_composite(&mut self) -> Option<Matrix> {
+        let independent =
+            self.input.coupling.iter().enumerate().all(|(k, &(c, m))| c == k + BASE_COORDINATES && m == 1.0);
+        if !independent {
+            return None;
+        }
+        let base = self.input.floating.clone().expect("a floating model (Model::floating)");
+        let (f, qd) = (self.frames(), self.qd());
+        let i = &self.input;
+        Some(super::coriolis::floating_coriolis_matrix(
+            &mut self.graph,
+            &i.kinds,
+            &i.topology,
+            &f.steps,
+            &i.pseudo,
+            &base,
+            &qd,
+        ))
+    }
+
     /// C(q, v), `[i][j]`, with `C v` the Coriolis and centrifugal terms and `Ṁ - 2 C`
     /// skew-symmetric: the Christoffel-consistent C, in Echeandia and Wensing's form (as
     /// Pinocchio's `computeCoriolisMatrix`), on a floating or a fixed base:

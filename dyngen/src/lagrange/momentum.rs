@@ -27,9 +27,21 @@ pub(super) fn velocities(
 ) -> Vec<Motion> {
     let zero = g.zero();
     let at_rest = Motion { w: [zero; 3], v: [zero; 3] };
+    velocities_from(g, kinds, topology, steps, at_rest, qd)
+}
+
+/// [`velocities`] with the base moving with the twist `base` (a floating base's), in its frame.
+pub(super) fn velocities_from(
+    g: &mut Graph,
+    kinds: &[JointKind],
+    topology: &Topology,
+    steps: &[SMat],
+    base: Motion,
+    qd: &[Id],
+) -> Vec<Motion> {
     let mut out: Vec<Motion> = Vec::with_capacity(kinds.len());
     for k in 0..kinds.len() {
-        let from = topology.parent(k).map_or(at_rest, |p| out[p]);
+        let from = topology.parent(k).map_or(base, |p| out[p]);
         let mut m = motion_to_child(g, &steps[k], &from);
         match kinds[k] {
             JointKind::Revolute => m.w[2] = g.add(m.w[2], qd[k]),

@@ -214,6 +214,25 @@ fn the_coriolis_forms_agree_on_a_spatial_tree() {
     }
 }
 
+/// On a floating base the composite C (the base a six-axis body at the root) is the twists
+/// form's, on the same spatial tree with its base moving and turning.
+#[test]
+fn the_floating_coriolis_forms_agree_on_a_spatial_tree() {
+    let mut m = Model::floating(&crate::parse(BRANCHED, "robot.toml").unwrap());
+    assert_eq!(m.dof, 11);
+    let reference = flat(m.coriolis_matrix_twists());
+    let composite = flat(m.floating_coriolis_matrix_composite().expect("no mimic joints"));
+    for (k, q) in [[0.3, -1.1, 0.2, 2.0, -0.4], [2.5, 0.4, -0.1, -1.2, 0.9]].iter().enumerate() {
+        // The joint angles six places on; the base's velocities first.
+        let mut at = vec![0.0; 11];
+        at[6..].copy_from_slice(q);
+        let v: Vec<f64> = (0..11).map(|i| ((3 * i + k) as f64 * 0.7).sin() * 1.5).collect();
+        let want = values(&m, &reference, &at, &v);
+        assert!(want.iter().filter(|x| x.abs() > 1e-3).count() > 40, "{want:?}");
+        close(&values(&m, &composite, &at, &v), &want, "floating composite C");
+    }
+}
+
 #[test]
 fn the_planar_arms_closed_forms() {
     let mut m = model(PLANAR);
