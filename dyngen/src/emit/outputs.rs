@@ -692,10 +692,14 @@ pub const OUTPUTS: &[Output] = &[
                 flat(a).into_iter().chain(flat(b)).collect()
             };
             if m.is_floating() {
-                return vec![form(
+                let mut forms = vec![form(
                     "newton-euler differentiated, the base's turn through gravity",
                     pair(m.floating_inverse_dynamics_derivatives()),
                 )];
+                if let Some(d) = m.floating_inverse_dynamics_derivatives_composite() {
+                    forms.push(form("dq differentiated, dqd's joint columns = 2 C (composite) + fv", pair(d)));
+                }
+                return forms;
             }
             vec![
                 form("newton-euler differentiated", pair(m.inverse_dynamics_derivatives())),
@@ -718,10 +722,14 @@ pub const OUTPUTS: &[Output] = &[
                 flat(a).into_iter().chain(flat(b)).chain(flat(c)).collect()
             };
             if m.is_floating() {
-                return vec![form(
+                let mut forms = vec![form(
                     "ltdl of recursive D, the base a chain at the root",
                     triple(m.floating_forward_dynamics_derivatives()),
                 )];
+                if let Some(d) = m.floating_forward_dynamics_derivatives_composite() {
+                    forms.push(form("ltdl of recursive D, dtau/dqd's joint columns = 2 C + fv", triple(d)));
+                }
+                return forms;
             }
             vec![
                 form(factored(m)[0], triple(m.forward_dynamics_derivatives())),

@@ -235,7 +235,36 @@ impl Model {
     /// linear base columns, and the turn's columns are `-M[.., 0..3] [g_b]x`.
     pub fn floating_inverse_dynamics_derivatives(&mut self) -> (Matrix, Matrix) {
         let tau = self.floating_inverse_dynamics();
-        let (mut dq, dqd) = derivatives::jacobians(&mut self.graph, &tau);
+        let (dq, dqd) = derivatives::jacobians(&mut self.graph, &tau);
+        (self.floating_turn_columns(dq), dqd)
+    }
+
+    /// [`Model::floating_inverse_dynamics_derivatives`] with dtau/dv's joint columns
+    /// `2 C + fv` from the composite C ([`Model::floating_coriolis_matrix_composite`]): with a
+    /// Christoffel-consistent C, `d(C v)/dv = 2 C` wherever the base's velocities are not
+    /// differentiated (they are not rates of coordinates), which is in every row of the joints'
+    /// columns; the base's six columns are tau's graph differentiated. `None` with mimic joints.
+    pub fn floating_inverse_dynamics_derivatives_composite(&mut self) -> Option<(Matrix, Matrix)> {
+        let c = self.floating_coriolis_matrix_composite()?;
+        let tau = self.floating_inverse_dynamics();
+        let nv = self.dof;
+        let dq = self
+            .graph
+            .in_mode(Mode::RECURSIVE, |g| tau.iter().map(|&t| (0..nv).map(|j| g.diff(t, j as u8)).collect()).collect());
+        let mut dqd = self.velocity_jacobian(&c);
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            for (row, &t) in dqd.iter_mut().zip(&tau) {
+                for (j, x) in row.iter_mut().enumerate().take(BASE_COORDINATES) {
+                    *x = g.diff_qd(t, j as u8);
+                }
+            }
+        });
+        Some((self.floating_turn_columns(dq), dqd))
+    }
+
+    /// dtau/dq with the base's orientation columns (3..6) set to `-M[.., 0..3] [g_b]x`: see
+    /// [`Model::floating_inverse_dynamics_derivatives`].
+    fn floating_turn_columns(&mut self, mut dq: Matrix) -> Matrix {
         let m = self.floating_mass_matrix_crba();
         let gravity = self.input.gravity;
         self.graph.in_mode(Mode::RECURSIVE, |g| {
@@ -260,7 +289,7 @@ impl Model {
                 }
             }
         });
-        (dq, dqd)
+        dq
     }
 
     /// `(dqdd/dq, dqdd/dv, dqdd/dtau = M^-1)` of a floating model at `qdd` = its forward
@@ -271,6 +300,14 @@ impl Model {
         let minv = self.floating_mass_matrix_inverse();
         let (dq, dqd) = self.floating_inverse_dynamics_derivatives();
         derivatives::forward(&mut self.graph, &qdd, &minv, &dq, &dqd)
+    }
+
+    /// The same from [`Model::floating_inverse_dynamics_derivatives_composite`].
+    pub fn floating_forward_dynamics_derivatives_composite(&mut self) -> Option<(Matrix, Matrix, Matrix)> {
+        let (dq, dqd) = self.floating_inverse_dynamics_derivatives_composite()?;
+        let qdd = self.floating_forward_dynamics();
+        let minv = self.floating_mass_matrix_inverse();
+        Some(derivatives::forward(&mut self.graph, &qdd, &minv, &dq, &dqd))
     }
 
     /// C(q, v) of a floating model from composites (`coriolis::floating_coriolis_matrix`,
