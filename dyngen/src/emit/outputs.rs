@@ -729,6 +729,10 @@ pub const OUTPUTS: &[Output] = &[
                 if let Some(d) = m.floating_forward_dynamics_derivatives_composite() {
                     forms.push(form("ltdl of recursive D, dtau/dqd's joint columns = 2 C + fv", triple(d)));
                 }
+                forms.push(form(
+                    "ltdl of recursive D, each column of dtau/dx solved through it",
+                    triple(m.floating_forward_dynamics_derivatives_solved()),
+                ));
                 return forms;
             }
             vec![

@@ -302,6 +302,21 @@ impl Model {
         derivatives::forward(&mut self.graph, &qdd, &minv, &dq, &dqd)
     }
 
+    /// The same with each column of `-M^-1 dtau/dx` solved through the tree's factorisation
+    /// (the base a chain at the root) instead of multiplied by the dense `M^-1`, from the
+    /// composite form of dtau/dx where there is one.
+    pub fn floating_forward_dynamics_derivatives_solved(&mut self) -> (Matrix, Matrix, Matrix) {
+        let (dq, dqd) = match self.floating_inverse_dynamics_derivatives_composite() {
+            Some(d) => d,
+            None => self.floating_inverse_dynamics_derivatives(),
+        };
+        let qdd = self.floating_forward_dynamics();
+        let minv = self.floating_mass_matrix_inverse();
+        let m = self.floating_mass_matrix_crba();
+        let topology = self.floating_topology();
+        derivatives::forward_solved(&mut self.graph, &topology, &m, &qdd, &minv, &dq, &dqd)
+    }
+
     /// The same from [`Model::floating_inverse_dynamics_derivatives_composite`].
     pub fn floating_forward_dynamics_derivatives_composite(&mut self) -> Option<(Matrix, Matrix, Matrix)> {
         let (dq, dqd) = self.floating_inverse_dynamics_derivatives_composite()?;
