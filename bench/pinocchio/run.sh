@@ -11,6 +11,9 @@
 #   ROBOTS="solo12_floating talos_floating" bench/pinocchio/run.sh
 #                                     # the named robots only (ur5 panda allegro talos
 #                                     # solo12_floating talos_floating)
+#   (cd target/pinocchio-bench/native && REUSE=1 ./bench models.txt)
+#                                     # Pinocchio's side again, quietly, loading the generated
+#                                     # libraries the last run left instead of regenerating them
 #   MARCH=x86-64-v3 bench/pinocchio/run.sh
 #                                     # both sides built for AVX2 and FMA without AVX-512 (g++
 #                                     # -march, gcc for the generated code, rustc -C target-cpu):
