@@ -898,10 +898,13 @@ mod body_batch {
     dyngen_macros::dynamics!("robots/single_body.urdf", floating_base = true, lanes = 8);
 }
 
+/// `L` states of `N` entries each.
+type PerLane<const N: usize, const L: usize> = [[f64; N]; L];
+
 /// Random floating states over `L` lanes: q with a unit quaternion, then v, a and tau.
 fn floating_lanes<const Q: usize, const V: usize, const L: usize>(
     rng: &mut dyngen_tests::Rng,
-) -> ([[f64; Q]; L], [[f64; V]; L], [[f64; V]; L], [[f64; V]; L]) {
+) -> (PerLane<Q, L>, PerLane<V, L>, PerLane<V, L>, PerLane<V, L>) {
     let q = std::array::from_fn(|_| {
         let mut q: [f64; Q] = std::array::from_fn(|_| rng.uniform(-1.5, 1.5));
         let n = q[3..7].iter().map(|x| x * x).sum::<f64>().sqrt();
