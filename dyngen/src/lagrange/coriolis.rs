@@ -29,6 +29,77 @@ use super::spatial::{
 use crate::robot::{JointKind, Topology};
 use crate::sym::{Graph, Id, Mode};
 
+/// What the factorisation carries per joint: the composite inertias, half their rates and
+/// half the composite momenta of the subtrees, and the rates of the joints' axes.
+struct Composites {
+    inertia: Vec<SSym>,
+    rate: Vec<SSym>,
+    momenta: Vec<Force>,
+    rates_of_axes: Vec<Motion>,
+}
+
+impl Composites {
+    /// The composites of a tree whose bodies move with the twists `vel`.
+    fn of(
+        g: &mut Graph,
+        kinds: &[JointKind],
+        topology: &Topology,
+        steps: &[SMat],
+        pseudo: &[SSym],
+        vel: &[Motion],
+    ) -> Self {
+        let n = kinds.len();
+        let inertia = composites(g, topology, steps, pseudo);
+        // The halves of U and W come from half the inertias: constants, when they are.
+        let halves: Vec<SSym> = pseudo.iter().map(|j| half(g, j)).collect();
+        let own_rates: Vec<SSym> = (0..n).map(|k| pseudo_rate(g, &halves[k], &vel[k])).collect();
+        let rate = composites(g, topology, steps, &own_rates);
+        let momenta = composite_momenta(g, topology, steps, &halves, vel);
+        let rates_of_axes: Vec<Motion> = (0..n).map(|k| cross_motion(g, &vel[k], &axis(g, kinds[k]))).collect();
+        Composites { inertia, rate, momenta, rates_of_axes }
+    }
+
+    /// Joint j's entries with the joints supporting it, at `c[at + i][at + j]` and
+    /// `c[at + j][at + i]`, and its three forces `(U_j, W_j, I^C_j S_j)` carried to the frame
+    /// of its root joint, which is returned with them.
+    fn joint(
+        &self,
+        g: &mut Graph,
+        (kinds, topology, steps): (&[JointKind], &Topology, &[SMat]),
+        j: usize,
+        c: &mut Matrix,
+        at: usize,
+    ) -> (Force, Force, Force, usize) {
+        let s = axis(g, kinds[j]);
+        let a = momentum(g, &self.inertia[j], &self.rates_of_axes[j]);
+        // İ^C S / 2 and S x* h^C / 2.
+        let y = unit_momentum(g, kinds[j], &self.rate[j]);
+        let x = cross_force(g, &s, &self.momenta[j]);
+        let mut u = combine(g, &a, &y, &x, 1.0);
+        let zero = Force { f: [g.zero(); 3], n: [g.zero(); 3] };
+        let mut w = combine(g, &zero, &y, &x, -1.0);
+        let mut column = unit_momentum(g, kinds[j], &self.inertia[j]);
+        c[at + j][at + j] = along(kinds[j], &u);
+        let mut below = j;
+        for i in topology.ancestors(j) {
+            u = force_to_parent(g, &steps[below], &u);
+            w = force_to_parent(g, &steps[below], &w);
+            column = force_to_parent(g, &steps[below], &column);
+            c[at + i][at + j] = along(kinds[i], &u);
+            let spin = power(g, &self.rates_of_axes[i], &column);
+            let own = along(kinds[i], &w);
+            c[at + j][at + i] = g.add(spin, own);
+            below = i;
+        }
+        (u, w, column, below)
+    }
+}
+
+/// Half a pseudo-inertia.
+fn half(g: &mut Graph, j: &SSym) -> SSym {
+    SSym(j.0.map(|row| row.map(|e| g.scale(e, 0.5))))
+}
+
 /// C(q, qd), `[i][j]`, of a fixed-base tree, over the joints' rates `qd`.
 pub fn coriolis_matrix(
     g: &mut Graph,
@@ -41,36 +112,10 @@ pub fn coriolis_matrix(
     g.in_mode(Mode::RECURSIVE, |g| {
         let n = kinds.len();
         let vel = velocities(g, kinds, topology, steps, qd);
-        let inertia = composites(g, topology, steps, pseudo);
-        // The halves of U and W come from half the inertias: constants, when they are.
-        let halves: Vec<SSym> = pseudo.iter().map(|j| SSym(j.0.map(|row| row.map(|e| g.scale(e, 0.5))))).collect();
-        let own_rates: Vec<SSym> = (0..n).map(|k| pseudo_rate(g, &halves[k], &vel[k])).collect();
-        let rate = composites(g, topology, steps, &own_rates);
-        let momenta = composite_momenta(g, topology, steps, &halves, &vel);
-        let rates_of_axes: Vec<Motion> = (0..n).map(|k| cross_motion(g, &vel[k], &axis(g, kinds[k]))).collect();
+        let terms = Composites::of(g, kinds, topology, steps, pseudo, &vel);
         let mut c = vec![vec![g.zero(); n]; n];
         for j in 0..n {
-            let s = axis(g, kinds[j]);
-            let a = momentum(g, &inertia[j], &rates_of_axes[j]);
-            // İ^C S / 2 and S x* h^C / 2.
-            let y = unit_momentum(g, kinds[j], &rate[j]);
-            let x = cross_force(g, &s, &momenta[j]);
-            let mut u = combine(g, &a, &y, &x, 1.0);
-            let zero = Force { f: [g.zero(); 3], n: [g.zero(); 3] };
-            let mut w = combine(g, &zero, &y, &x, -1.0);
-            let mut column = unit_momentum(g, kinds[j], &inertia[j]);
-            c[j][j] = along(kinds[j], &u);
-            let mut below = j;
-            for i in topology.ancestors(j) {
-                u = force_to_parent(g, &steps[below], &u);
-                w = force_to_parent(g, &steps[below], &w);
-                column = force_to_parent(g, &steps[below], &column);
-                c[i][j] = along(kinds[i], &u);
-                let spin = power(g, &rates_of_axes[i], &column);
-                let own = along(kinds[i], &w);
-                c[j][i] = g.add(spin, own);
-                below = i;
-            }
+            terms.joint(g, (kinds, topology, steps), j, &mut c, 0);
         }
         c
     })
@@ -97,22 +142,17 @@ pub fn floating_coriolis_matrix(
         let (zero, one) = (g.zero(), g.one());
         let twist = Motion { w: [v[3], v[4], v[5]], v: [v[0], v[1], v[2]] };
         let vel = velocities_from(g, kinds, topology, steps, twist, &v[B..]);
-        let inertia = composites(g, topology, steps, pseudo);
-        let halves: Vec<SSym> = pseudo.iter().map(|j| SSym(j.0.map(|row| row.map(|e| g.scale(e, 0.5))))).collect();
-        let own_rates: Vec<SSym> = (0..n).map(|k| pseudo_rate(g, &halves[k], &vel[k])).collect();
-        let rate = composites(g, topology, steps, &own_rates);
-        let momenta = composite_momenta(g, topology, steps, &halves, &vel);
-        let rates_of_axes: Vec<Motion> = (0..n).map(|k| cross_motion(g, &vel[k], &axis(g, kinds[k]))).collect();
+        let terms = Composites::of(g, kinds, topology, steps, pseudo, &vel);
         // The base's composites: its own, and its children's carried to it.
-        let base_half = SSym(base.0.map(|row| row.map(|e| g.scale(e, 0.5))));
+        let base_half = half(g, base);
         let (mut base_inertia, mut base_rate) = (base.clone(), pseudo_rate(g, &base_half, &twist));
         let mut base_momentum = momentum(g, &base_half, &twist);
         for k in (0..n).filter(|&k| topology.parent(k).is_none()) {
-            let moved = super::kinematics::congruence(g, &steps[k], &inertia[k]);
+            let moved = super::kinematics::congruence(g, &steps[k], &terms.inertia[k]);
             base_inertia = base_inertia.add(g, &moved);
-            let moved = super::kinematics::congruence(g, &steps[k], &rate[k]);
+            let moved = super::kinematics::congruence(g, &steps[k], &terms.rate[k]);
             base_rate = base_rate.add(g, &moved);
-            let moved = force_to_parent(g, &steps[k], &momenta[k]);
+            let moved = force_to_parent(g, &steps[k], &terms.momenta[k]);
             base_momentum = super::spatial::add_forces(g, &base_momentum, &moved);
         }
         let units: Vec<Motion> = (0..B)
@@ -138,30 +178,11 @@ pub fn floating_coriolis_matrix(
             }
         }
         for j in 0..n {
-            let s = axis(g, kinds[j]);
-            let a = momentum(g, &inertia[j], &rates_of_axes[j]);
-            let y = unit_momentum(g, kinds[j], &rate[j]);
-            let x = cross_force(g, &s, &momenta[j]);
-            let mut u = combine(g, &a, &y, &x, 1.0);
-            let none = Force { f: [zero; 3], n: [zero; 3] };
-            let mut w = combine(g, &none, &y, &x, -1.0);
-            let mut column = unit_momentum(g, kinds[j], &inertia[j]);
-            c[B + j][B + j] = along(kinds[j], &u);
-            let mut below = j;
-            for i in topology.ancestors(j) {
-                u = force_to_parent(g, &steps[below], &u);
-                w = force_to_parent(g, &steps[below], &w);
-                column = force_to_parent(g, &steps[below], &column);
-                c[B + i][B + j] = along(kinds[i], &u);
-                let spin = power(g, &rates_of_axes[i], &column);
-                let own = along(kinds[i], &w);
-                c[B + j][B + i] = g.add(spin, own);
-                below = i;
-            }
+            let (u, w, column, root) = terms.joint(g, (kinds, topology, steps), j, &mut c, B);
             // On to the base, whose six axes support every joint.
-            u = force_to_parent(g, &steps[below], &u);
-            w = force_to_parent(g, &steps[below], &w);
-            column = force_to_parent(g, &steps[below], &column);
+            let u = force_to_parent(g, &steps[root], &u);
+            let w = force_to_parent(g, &steps[root], &w);
+            let column = force_to_parent(g, &steps[root], &column);
             for r in 0..B {
                 c[r][B + j] = power(g, &units[r], &u);
                 let spin = power(g, &base_rates[r], &column);
