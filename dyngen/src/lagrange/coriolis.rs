@@ -139,7 +139,7 @@ pub fn floating_coriolis_matrix(
     const B: usize = 6;
     g.in_mode(Mode::RECURSIVE, |g| {
         let n = kinds.len();
-        let (zero, one) = (g.zero(), g.one());
+        let zero = g.zero();
         let twist = Motion { w: [v[3], v[4], v[5]], v: [v[0], v[1], v[2]] };
         let vel = velocities_from(g, kinds, topology, steps, twist, &v[B..]);
         let terms = Composites::of(g, kinds, topology, steps, pseudo, &vel);
@@ -155,17 +155,7 @@ pub fn floating_coriolis_matrix(
             let moved = force_to_parent(g, &steps[k], &terms.momenta[k]);
             base_momentum = super::spatial::add_forces(g, &base_momentum, &moved);
         }
-        let units: Vec<Motion> = (0..B)
-            .map(|r| {
-                let mut e = Motion { w: [zero; 3], v: [zero; 3] };
-                if r < 3 {
-                    e.v[r] = one
-                } else {
-                    e.w[r - 3] = one
-                }
-                e
-            })
-            .collect();
+        let units = super::spatial::base_axes(g);
         let base_rates: Vec<Motion> = units.iter().map(|e| cross_motion(g, &twist, e)).collect();
         let mut c = vec![vec![zero; B + n]; B + n];
         for s in 0..B {

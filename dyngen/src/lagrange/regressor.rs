@@ -204,7 +204,7 @@ pub fn regressor(
 ) -> Vec<Vec<Id>> {
     let Chain { kinds, topology, steps, afters } = *chain;
     let n = kinds.len();
-    let (zero, one) = (g.zero(), g.one());
+    let zero = g.zero();
     let base_rows = if layout.floating { BASE_ROWS } else { 0 };
     let mut y = vec![vec![zero; layout.count()]; base_rows + n];
     let (motions, base_axes) = match root {
@@ -212,17 +212,7 @@ pub fn regressor(
         Root::Floating(base) => {
             let motions = newton_euler::motions_from(g, kinds, topology, steps, base, qd, qdd);
             // The base's unit twists, linear first, and its own body's columns.
-            let axes: Vec<(usize, Motion)> = (0..BASE_ROWS)
-                .map(|r| {
-                    let mut m = Motion { w: [zero; 3], v: [zero; 3] };
-                    if r < 3 {
-                        m.v[r] = one
-                    } else {
-                        m.w[r - 3] = one
-                    }
-                    (r, m)
-                })
-                .collect();
+            let axes: Vec<(usize, Motion)> = spatial::base_axes(g).into_iter().enumerate().collect();
             for k in 0..PER_BODY {
                 let pseudo = SSym::constant(g, &basis(k));
                 let w = newton_euler::wrench(g, base, &pseudo);

@@ -99,6 +99,21 @@ pub fn power(g: &mut Graph, m: &Motion, x: &Force) -> Id {
     g.sum(terms)
 }
 
+/// A floating base's six unit twists in its own frame, linear first (`v = e_r`, then
+/// `w = e_{r-3}`), as its velocities are ordered.
+pub fn base_axes(g: &Graph) -> [Motion; 6] {
+    let (zero, one) = (g.zero(), g.one());
+    std::array::from_fn(|r| {
+        let mut e = Motion { w: [zero; 3], v: [zero; 3] };
+        if r < 3 {
+            e.v[r] = one;
+        } else {
+            e.w[r - 3] = one;
+        }
+        e
+    })
+}
+
 /// Joint k's motion axis in its own frame: a unit rotation or translation along z.
 pub fn axis(g: &Graph, kind: JointKind) -> Motion {
     let (z, o) = (g.zero(), g.one());
