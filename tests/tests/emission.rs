@@ -346,24 +346,21 @@ fn the_floating_base_is_asked_for_or_found() {
     std::fs::create_dir_all(&out).unwrap();
     let rel = "robots/solo12.urdf";
     let mut b = dyngen::Builder::new();
+    // Without the identification and derivatives, which the other tests cover: the three
+    // generations below take a few seconds each in the unoptimised generator otherwise.
     b.robot(tests_dir().join(rel)).out_dir(&out).emit_rerun_if_changed(false).floating_base(true);
+    b.identification(false).derivatives(false);
     b.compile().unwrap();
     let built = std::fs::read_to_string(out.join("solo12.rs")).unwrap();
     let built = built.replacen(&tests_dir().join(rel).to_string_lossy().into_owned(), rel, 1);
     std::fs::remove_dir_all(&out).ok();
-    let args: Args = syn::parse_str(&format!("\"{rel}\", floating_base = true")).unwrap();
+    let args: Args =
+        syn::parse_str(&format!("\"{rel}\", floating_base = true, identification = false, derivatives = false"))
+            .unwrap();
     let mut file: syn::File = syn::parse2(expand_with(&args, &tests_dir())).unwrap();
     file.items.retain(|item| !matches!(item, syn::Item::Const(c) if c.ident == "_"));
     assert_eq!(built, dyngen::emit::format_file(rel, &quote::quote!(#file)));
-    for item in [
-        "pub const NQ: usize = 19;",
-        "pub const NV: usize = 18;",
-        "pub fn integrate(",
-        "fn gravity_in_base(",
-        "pub const NPARAMS: usize = 178;",
-        "pub fn regressor(",
-        "pub fn inverse_dynamics_with(",
-    ] {
+    for item in ["pub const NQ: usize = 19;", "pub const NV: usize = 18;", "pub fn integrate(", "fn gravity_in_base("] {
         assert!(built.contains(item), "{item}");
     }
     // The same robot hung from a world link: found floating.
@@ -375,7 +372,8 @@ fn the_floating_base_is_asked_for_or_found() {
     assert_ne!(hung, src, "the base link is `base_link`");
     let found = dyngen::parse(&hung, rel).unwrap();
     assert!(found.floating_base);
-    assert_eq!(dyngen::generate_file(&found, &dyngen::Options::default()).unwrap(), built);
+    let lean = dyngen::Options { identification: false, derivatives: false, ..Default::default() };
+    assert_eq!(dyngen::generate_file(&found, &lean).unwrap(), built);
     let at = |text: &str, what: &str| text.find(what).unwrap_or_else(|| panic!("{what}"));
     let moved = hung.replacen(
         "<child link=\"base_link\"/></joint>",
@@ -389,8 +387,15 @@ fn the_floating_base_is_asked_for_or_found() {
         dyngen::parse_with(&hung, rel, &dyngen::UrdfOptions { base: Some("base_link".into()), ..Default::default() })
             .unwrap_err();
     assert!(e.to_string().contains("its base is that link, so `base` cannot be set"), "{e}");
-    // Batches and the nalgebra wrappers, as on a fixed base.
+    // Batches and the nalgebra wrappers, as on a fixed base (on a single body: generating
+    // solo12 once more in the unoptimised generator would cost the suite seconds).
+    let floats = dyngen::UrdfOptions { floating_base: true, ..Default::default() };
+    let body = dyngen::load_with(&tests_dir().join("robots/single_body.urdf"), "single_body.urdf", &floats).unwrap();
     let options = dyngen::Options { lanes: dyngen::Lanes::new(4), nalgebra: true, ..Default::default() };
-    let text = dyngen::generate_file(&found, &options).unwrap();
+    let text = dyngen::generate_file(&body, &options).unwrap();
     assert!(text.contains("pub mod batch") && text.contains("pub mod na"));
+    // Identification too: the base body's ten parameters.
+    for item in ["pub const NPARAMS: usize = 10;", "pub fn regressor(", "pub fn inverse_dynamics_with("] {
+        assert!(text.contains(item), "{item}");
+    }
 }

@@ -144,6 +144,7 @@ mod anymal {
     dyngen_macros::dynamics!(
         "robots/anymal.urdf",
         floating_base = true,
+        identification = false,
         physical_consistency = "warn",
         frames = ["LF_FOOT", "RF_FOOT", "LH_FOOT", "RH_FOOT"]
     );
