@@ -881,8 +881,9 @@ fn talos_on_a_free_flyer_matches_pinocchio() {
     eprintln!("checked against Pinocchio: {}", checked.join(", "));
 }
 
-/// solo12's module with a batch of four states and the nalgebra wrappers (the derivatives left
-/// out, to keep the build short; they are written as the other functions of the model are).
+/// solo12's module with a batch of four states and the nalgebra wrappers (the derivatives and
+/// the identification left out, to keep the build short: they are written as the other
+/// functions of the model are, and the single body's batch has the identification).
 mod solo_batch {
     dyngen_macros::dynamics!(
         "robots/solo12.urdf",
@@ -890,6 +891,7 @@ mod solo_batch {
         lanes = 4,
         nalgebra = true,
         derivatives = false,
+        identification = false,
         frames = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]
     );
 }
@@ -945,16 +947,23 @@ macro_rules! check_floating_lanes {
         dyngen_tests::lanes_agree!($m, $checked, com_jacobian(q));
         dyngen_tests::lanes_agree!($m, $checked, centroidal_momentum_matrix(q));
         dyngen_tests::lanes_agree!($m, $checked, centroidal_momentum_drift(q, v));
+        (q, v, a, tau)
+    }};
+}
+
+/// The identification functions of a floating module's batch, lane against scalar.
+macro_rules! check_identification_lanes {
+    ($m:ident, $checked:ident, $rng:ident, ($q:ident, $v:ident, $a:ident, $tau:ident)) => {{
+        const L: usize = $m::batch::LANES;
         let p: [[f64; $m::NPARAMS]; L] =
             std::array::from_fn(|_| $m::PARAMS.map(|x| x * (1.0 + 0.1 * $rng.uniform(-1.0, 1.0))));
-        dyngen_tests::lanes_agree!($m, $checked, regressor(q, v, a));
-        dyngen_tests::lanes_agree!($m, $checked, base_regressor(q, v, a));
+        dyngen_tests::lanes_agree!($m, $checked, regressor($q, $v, $a));
+        dyngen_tests::lanes_agree!($m, $checked, base_regressor($q, $v, $a));
         dyngen_tests::lanes_agree!($m, $checked, base_parameters(p));
-        dyngen_tests::lanes_agree!($m, $checked, inverse_dynamics_with(p, q, v, a));
-        dyngen_tests::lanes_agree!($m, $checked, mass_matrix_with(p, q));
-        dyngen_tests::lanes_agree!($m, $checked, gravity_with(p, q));
-        dyngen_tests::lanes_agree!($m, $checked, forward_dynamics_with(p, q, v, tau));
-        (q, v, a, tau)
+        dyngen_tests::lanes_agree!($m, $checked, inverse_dynamics_with(p, $q, $v, $a));
+        dyngen_tests::lanes_agree!($m, $checked, mass_matrix_with(p, $q));
+        dyngen_tests::lanes_agree!($m, $checked, gravity_with(p, $q));
+        dyngen_tests::lanes_agree!($m, $checked, forward_dynamics_with(p, $q, $v, $tau));
     }};
 }
 
@@ -997,7 +1006,8 @@ fn floating_batches() {
             });
         }
         checked.insert("contact_dynamics");
-        check_floating_lanes!(body_batch, checked, rng);
+        let (q, v, a, tau) = check_floating_lanes!(body_batch, checked, rng);
+        check_identification_lanes!(body_batch, checked, rng, (q, v, a, tau));
     }
     assert_eq!(checked.len(), 33, "{checked:?}");
 }
