@@ -53,6 +53,13 @@ pub fn parse_with(src: &str, display: &str, urdf: &UrdfOptions) -> Result<Robot,
 
 /// [`parse_with`], resolving a TOML file's `urdf = "..."` reference against `dir`.
 pub fn parse_in(src: &str, display: &str, dir: &Path, urdf: &UrdfOptions) -> Result<Robot, Error> {
+    let robot = parse_format(src, display, dir, urdf)?;
+    robot::floating_size(&robot)?;
+    Ok(robot)
+}
+
+/// [`parse_in`] before the checks that need the whole robot.
+fn parse_format(src: &str, display: &str, dir: &Path, urdf: &UrdfOptions) -> Result<Robot, Error> {
     match Path::new(display).extension().and_then(|e| e.to_str()) {
         Some("toml") => {
             // The one option both formats take.

@@ -21,7 +21,7 @@ pub use toml::{parse_toml, parse_toml_in};
 pub use topology::{Ancestors, Topology};
 #[cfg(feature = "urdf")]
 pub use urdf::parse_urdf;
-pub use validate::{MAX_COM_DISTANCE, MAX_JOINTS};
+pub use validate::{MAX_COM_DISTANCE, MAX_FLOATING_JOINTS, MAX_JOINTS, floating_size};
 
 use crate::error::Diagnostic;
 

@@ -3,7 +3,7 @@
 
 use super::Inertial;
 use super::inertia::{is_positive_semidefinite, principal_moments, triangle_violation};
-use crate::error::Collector;
+use crate::error::{Collector, Diagnostic, Error};
 
 /// The most joints a robot may have: the expression graph keeps a joint set as a 128-bit mask
 /// ([`crate::sym::Mask`]).
@@ -54,6 +54,35 @@ pub(crate) fn inertial(cx: &mut Collector<'_>, label: &str, i: &Inertial, at: Pl
     } else if let Some(why) = triangle_violation(&moments) {
         cx.implausible(strict, at.inertia, format!("{label}: the inertia tensor is not physically consistent: {why}"));
     }
+}
+
+/// The most independent joints a floating base carries: its six velocities and theirs are
+/// coordinates, [`MAX_JOINTS`] of them at most (each an expression's dependency bit).
+pub const MAX_FLOATING_JOINTS: usize = MAX_JOINTS - 6;
+
+/// On a floating base, checks that the base's six coordinates and the independent joints fit
+/// in [`MAX_JOINTS`]. The fault is located at the first joint past the limit when the joints
+/// were read from the robot file itself (a TOML file over a URDF names the joint only).
+pub fn floating_size(robot: &super::Robot) -> Result<(), Error> {
+    if !robot.floating_base {
+        return Ok(());
+    }
+    let independent: Vec<&super::Joint> = robot.joints.iter().filter(|j| j.mimic.is_none()).collect();
+    let Some(first) = independent.get(MAX_FLOATING_JOINTS) else {
+        return Ok(());
+    };
+    let message = format!(
+        "the robot floats and has {} independent joints, and at most {MAX_FLOATING_JOINTS} are supported on a floating base (its six coordinates and the joints' make at most {MAX_JOINTS}); joint `{}` is the first past the limit",
+        independent.len(),
+        first.name
+    );
+    // At parse time `files` holds only what a TOML file refers to.
+    let over_urdf = robot.source.ends_with(".toml") && !robot.files.is_empty();
+    let mut d = Diagnostic::file(&robot.source, message);
+    if !over_urdf {
+        d.location = first.location;
+    }
+    Err(d.into())
 }
 
 /// Checks the number of movable joints; `at` is where the first joint past the limit sits.

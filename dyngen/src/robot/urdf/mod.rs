@@ -1047,4 +1047,40 @@ mod tests {
         let text = chain(129);
         one_fault(&text, "<joint name=\"j129\"", "the robot has 129 movable joints, and at most 128 are supported");
     }
+
+    /// A floating base's six coordinates count towards the limit: an expression's dependency
+    /// set is one bit per coordinate, so 123 joints on a free flyer once overflowed its mask
+    /// (a panic in debug builds, wrong dependencies in release).
+    #[test]
+    fn at_most_122_joints_on_a_floating_base() {
+        let chain = |n: usize| {
+            let mut s = String::from("<robot name=\"long\">\n<link name=\"l0\"/>\n");
+            for k in 1..=n {
+                s += &format!(
+                    "<link name=\"l{k}\"><inertial><mass value=\"1\"/><inertia ixx=\"0.1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"/></inertial></link>\n<joint name=\"j{k}\" type=\"revolute\"><parent link=\"l{}\"/><child link=\"l{k}\"/><axis xyz=\"0 0 1\"/></joint>\n",
+                    k - 1
+                );
+            }
+            s + "</robot>\n"
+        };
+        let floating = UrdfOptions { floating_base: true, ..UrdfOptions::default() };
+        assert_eq!(crate::parse_with(&chain(122), "long.urdf", &floating).unwrap().dof(), 122);
+        let text = chain(123);
+        // The same chain on a fixed base is in range.
+        assert_eq!(crate::parse_with(&text, "long.urdf", &UrdfOptions::default()).unwrap().dof(), 123);
+        let e = crate::parse_with(&text, "long.urdf", &floating).unwrap_err();
+        assert_eq!(e.diagnostics.len(), 1, "{e}");
+        let d = &e.diagnostics[0];
+        assert_eq!(d.location.map(|(l, c)| format!("{l}:{c}")), Some(at(&text, "<joint name=\"j123\"")), "{e}");
+        assert!(d.message.contains("123 independent joints, and at most 122 are supported on a floating base"), "{e}");
+        assert!(d.message.contains("joint `j123` is the first past the limit"), "{e}");
+        // Hung from a `world` link by a floating joint, without the option, likewise.
+        let world = text.replacen(
+            "<link name=\"l0\"/>",
+            "<link name=\"world\"/><link name=\"l0\"><inertial><mass value=\"1\"/><inertia ixx=\"0.1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"/></inertial></link><joint name=\"free\" type=\"floating\"><parent link=\"world\"/><child link=\"l0\"/></joint>",
+            1,
+        );
+        let e = crate::parse_with(&world, "long.urdf", &UrdfOptions::default()).unwrap_err();
+        assert!(e.diagnostics[0].message.contains("at most 122 are supported on a floating base"), "{e}");
+    }
 }
