@@ -111,8 +111,8 @@ fn smooth_coulomb_option() {
 
 /// `--floating-base`: `check` reports the free flyer's sizes, a single rigid body included (no
 /// joint); `emit` writes the floating module; DH tables float as URDFs do; `params` gives the
-/// base parameters with the base body's; the commands that do not take a floating base yet say
-/// so.
+/// base parameters with the base body's; `stats` counts the floating module (see
+/// `stats_on_a_floating_base`); `equations` says it does not take a floating base yet.
 #[test]
 fn floating_base_option() {
     let text = stdout(&["check", "tests/robots/single_body.urdf", "--floating-base"]);
@@ -127,12 +127,73 @@ fn floating_base_option() {
     assert!(params.contains("m0") && params.contains("no effect on the torques: none"), "{params}");
     let params = stdout(&["params", "tests/robots/solo12.urdf", "--floating-base"]);
     assert!(params.contains("178 standard parameters, 142 base parameters"), "{params}");
-    for command in ["stats", "equations"] {
-        let out = dyngen().args([command, "tests/robots/solo12.urdf", "--floating-base"]).output().unwrap();
-        assert_eq!(out.status.code(), Some(2), "{command}");
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert!(err.contains(&format!("`dyngen {command}` works on fixed bases so far")), "{err}");
+    let out = dyngen().args(["equations", "tests/robots/solo12.urdf", "--floating-base"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("`dyngen equations` works on fixed bases so far"), "{err}");
+    assert!(err.contains("`check`, `emit`, `params` and `stats` take it"), "{err}");
+}
+
+/// `stats --floating-base`: the floating module's functions counted, D's branch zeros (none in
+/// the base's rows) and its dependency sets over the joints, probed numerically on the floating
+/// model's D: moving joint k changes d_ij exactly when k is in the set, and the base's own
+/// coordinates change nothing (D is in the base frame, and reads no orientation).
+#[test]
+fn stats_on_a_floating_base() {
+    let json: serde_json::Value =
+        serde_json::from_str(&stdout(&["stats", "tests/robots/solo12.urdf", "--floating-base", "--json"])).unwrap();
+    assert_eq!(json["dof"], 18);
+    assert_eq!(json["floating_base"], true);
+    assert!(json["inverse_dynamics_stages"].is_null(), "the stage split is the fixed base's");
+    for f in ["mass_matrix", "inverse_dynamics", "forward_dynamics", "centroidal_momentum_matrix", "coriolis_matrix"] {
+        assert!(json["ops"][f]["mul"].as_u64().unwrap() > 0, "ops of {f}");
     }
+    assert!(json["ops"].get("christoffel").is_none(), "no Christoffel array on a floating base");
+    let robot = dyngen::load_with(
+        &root().join("tests/robots/solo12.urdf"),
+        "solo12.urdf",
+        &dyngen::UrdfOptions { floating_base: true, ..Default::default() },
+    )
+    .unwrap();
+    let t = robot.topology();
+    let nj = robot.dof();
+    // Four legs of three joints: pairs on different legs.
+    let expected = (0..nj).flat_map(|i| (i..nj).map(move |j| (i, j))).filter(|&(i, j)| !t.related(i, j)).count();
+    assert_eq!(expected, 54);
+    assert_eq!(json["mass_matrix_zeros"], expected);
+    let mut model = dyngen::Model::of(&robot);
+    let n = model.dof;
+    assert_eq!(n, 6 + nj);
+    let flat: Vec<dyngen::sym::Id> = model.floating_mass_matrix_crba().iter().flatten().copied().collect();
+    let ev = dyngen::sym::Evaluator::new(&model.graph, &flat);
+    // The graph's positions: the base's six, then the joints'.
+    let d_at = |q: &[f64]| ev.eval(&model.graph, &dyngen::sym::Env::positions(q));
+    for i in 0..n {
+        for j in i..n {
+            let set: Vec<usize> = json["mass_matrix_dependencies"][format!("{},{}", i + 1, j + 1)]
+                .as_array()
+                .unwrap_or_else(|| panic!("d{},{}", i + 1, j + 1))
+                .iter()
+                .map(|v| v.as_u64().unwrap() as usize)
+                .collect();
+            for k in 0..n {
+                let mut moved = false;
+                for trial in 0..4 {
+                    let q: Vec<f64> = (0..n).map(|x| 0.3 + 0.7 * (x as f64) - 0.4 * trial as f64).collect();
+                    let mut p = q.clone();
+                    p[k] += 0.9;
+                    let (a, b) = (d_at(&q)[i * n + j], d_at(&p)[i * n + j]);
+                    moved |= (a - b).abs() > 1e-12 * a.abs().max(1.0);
+                }
+                let expect = k >= 6 && set.contains(&(k - 5));
+                assert_eq!(moved, expect, "d{},{} and coordinate {}: {set:?}", i + 1, j + 1, k + 1);
+            }
+        }
+    }
+    let text = stdout(&["stats", "tests/robots/solo12.urdf", "--floating-base"]);
+    assert!(text.contains("12 joints on a floating base (NV = 18)"), "{text}");
+    assert!(text.contains("54 of 171 entries of the upper triangle are branch-induced zeros"), "{text}");
+    assert!(!text.contains("Newton-Euler stage"), "{text}");
 }
 
 /// `params` writes coefficients in the file's own parameter names, and says which DH entries a

@@ -268,7 +268,7 @@ fn load(file: &Path, chain: &Chain) -> Result<(Robot, f64), Failure> {
 fn fixed_base(robot: &Robot, command: &str) -> Result<(), Failure> {
     if robot.floating_base {
         return Err(Failure::Usage(format!(
-            "`dyngen {command}` works on fixed bases so far, and `{}` floats (a floating joint from `world`, or --floating-base); `check` and `emit` take it",
+            "`dyngen {command}` works on fixed bases so far, and `{}` floats (a floating joint from `world`, or --floating-base); `check`, `emit`, `params` and `stats` take it",
             robot.source
         )));
     }
@@ -356,9 +356,8 @@ fn run(command: Command) -> Result<String, Failure> {
         }
         Command::Stats { file, json, chain } => {
             let (robot, parse_ms) = load(&file, &chain)?;
-            fixed_base(&robot, "stats")?;
             let t0 = Instant::now();
-            let mut model = Model::new(&robot);
+            let mut model = Model::of(&robot);
             dyngen::emit::derive(&mut model, &Options::default());
             let t1 = Instant::now();
             let module = dyngen::emit::module(&mut model, &Options::default());
@@ -367,15 +366,20 @@ fn run(command: Command) -> Result<String, Failure> {
             let t3 = Instant::now();
             let ms = |a: Instant, b: Instant| (b - a).as_secs_f64() * 1e3;
             let times = [("parse", parse_ms), ("model", ms(t0, t1)), ("emit", ms(t1, t2)), ("format", ms(t2, t3))];
-            let stages = dyngen::emit::inverse_dynamics_stages(&mut model);
+            let floating = model.is_floating();
+            // The Newton-Euler pass split by stage is the fixed base's.
+            let stages = if floating { Vec::new() } else { dyngen::emit::inverse_dynamics_stages(&mut model) };
             let deps = model.mass_matrix_dependencies(text::EXPANSION_CAP);
+            // D's coordinates: on a floating base the base's six velocities, then the joints.
             let n = model.dof;
-            // Branch-induced zeros: d_ij of joints on different branches (none on a chain).
+            let base = n - robot.dof();
+            // Branch-induced zeros: d_ij of joints on different branches (none on a chain, and
+            // none in a floating base's rows, whose axes support every joint).
             let topology = robot.topology();
-            let zeros =
-                (0..n).flat_map(|i| (i..n).map(move |j| (i, j))).filter(|&(i, j)| !topology.related(i, j)).count();
+            let related = |i: usize, j: usize| i < base || j < base || topology.related(i - base, j - base);
+            let zeros = (0..n).flat_map(|i| (i..n).map(move |j| (i, j))).filter(|&(i, j)| !related(i, j)).count();
             let describe = |i: usize, j: usize, js: &[usize]| -> String {
-                if !topology.related(i, j) {
+                if !related(i, j) {
                     "zero (different branches)".into()
                 } else if js.is_empty() {
                     "constant".into()
@@ -384,7 +388,8 @@ fn run(command: Command) -> Result<String, Failure> {
                 }
             };
             let mut out = String::new();
-            let joints = |mask: u128| (0..n).filter(|k| mask & (1 << k) != 0).map(|k| k + 1).collect::<Vec<_>>();
+            let joints =
+                |mask: u128| (0..robot.dof()).filter(|k| mask & (1 << k) != 0).map(|k| k + 1).collect::<Vec<_>>();
             if json {
                 let ops: serde_json::Map<String, serde_json::Value> = module
                     .stats
@@ -403,11 +408,22 @@ fn run(command: Command) -> Result<String, Failure> {
                 }
                 let times: serde_json::Map<String, serde_json::Value> =
                     times.iter().map(|(k, v)| (k.to_string(), serde_json::json!(v))).collect();
+                let stages = if floating {
+                    serde_json::Value::Null
+                } else {
+                    serde_json::json!(
+                        stages
+                            .iter()
+                            .map(|(name, n)| serde_json::json!({"stage": name, "operations": n}))
+                            .collect::<Vec<_>>()
+                    )
+                };
                 let doc = serde_json::json!({
                     "dof": n,
+                    "floating_base": floating,
                     "parents": robot.joints.iter().map(|j| j.parent.map(|p| p + 1)).collect::<Vec<_>>(),
                     "mass_matrix_zeros": zeros,
-                    "inverse_dynamics_stages": stages.iter().map(|(name, n)| serde_json::json!({"stage": name, "operations": n})).collect::<Vec<_>>(),
+                    "inverse_dynamics_stages": stages,
                     "ops": ops,
                     "generation_ms": times,
                     "lines": text.lines().count(),
@@ -417,9 +433,10 @@ fn run(command: Command) -> Result<String, Failure> {
             } else {
                 let _ = writeln!(
                     out,
-                    "{}: {} joints, {} graph nodes, {} lines of code",
+                    "{}: {} joints{}, {} graph nodes, {} lines of code",
                     robot.source,
-                    n,
+                    robot.dof(),
+                    if floating { format!(" on a floating base (NV = {n})") } else { String::new() },
                     model.graph.len(),
                     text.lines().count()
                 );
@@ -442,15 +459,23 @@ fn run(command: Command) -> Result<String, Failure> {
                     );
                 }
                 out.push('\n');
-                let total: u64 = stages.iter().map(|(_, n)| n).sum();
-                let shares: Vec<String> = stages.iter().map(|(name, n)| format!("{name} {n}")).collect();
-                let _ = writeln!(
-                    out,
-                    "inverse_dynamics by Newton-Euler stage (graph operations, before fma fusion): {}; total {total}",
-                    shares.join(", ")
-                );
-                out.push('\n');
-                if topology.is_chain() {
+                if !floating {
+                    let total: u64 = stages.iter().map(|(_, n)| n).sum();
+                    let shares: Vec<String> = stages.iter().map(|(name, n)| format!("{name} {n}")).collect();
+                    let _ = writeln!(
+                        out,
+                        "inverse_dynamics by Newton-Euler stage (graph operations, before fma fusion): {}; total {total}",
+                        shares.join(", ")
+                    );
+                    out.push('\n');
+                }
+                if floating {
+                    let _ = writeln!(
+                        out,
+                        "mass matrix dependencies on a floating base: d_ij over the velocities (1 to 6 the base's [v, w], then the joints), in the base frame, so that no entry depends on the base's pose; qk is joint k of JOINT_NAMES; {zeros} of {} entries of the upper triangle are branch-induced zeros:",
+                        n * (n + 1) / 2
+                    );
+                } else if topology.is_chain() {
                     let _ = writeln!(out, "mass matrix dependencies (d_ij = f(q_min(i,j)+1 .. q_N)):");
                 } else {
                     let _ = writeln!(

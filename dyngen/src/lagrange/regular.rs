@@ -114,15 +114,30 @@ impl Model {
         Ok(warnings)
     }
 
-    /// For every d_ij, the joints it depends on (bit k for q_k). Exact where the entry's
+    /// For every d_ij, the joints it depends on (bit k for joint k). Exact where the entry's
     /// reduced polynomial form fits in `cap` terms; the graph's structural set otherwise.
+    /// On a floating base D is `NV x NV`, the base's six velocities first, and in the base
+    /// frame, so that no entry depends on the base's pose: the sets hold joints only.
     pub fn mass_matrix_dependencies(&mut self, cap: usize) -> Vec<Vec<crate::sym::Mask>> {
-        let d = self.mass_matrix();
+        let (d, shift) = if self.is_floating() {
+            (self.floating_mass_matrix_crba(), super::floating::BASE_COORDINATES)
+        } else {
+            (self.mass_matrix(), 0)
+        };
         let flat: Vec<Id> = d.iter().flatten().copied().collect();
         let polys = poly::expand(&self.graph, &flat, cap);
         let n = self.dof;
+        let of = |i: usize, j: usize| polys[i * n + j].as_ref().map_or(self.graph.deps(d[i][j]), |p| p.deps());
         (0..n)
-            .map(|i| (0..n).map(|j| polys[i * n + j].as_ref().map_or(self.graph.deps(d[i][j]), |p| p.deps())).collect())
+            .map(|i| {
+                (0..n)
+                    .map(|j| {
+                        let mask = of(i, j);
+                        debug_assert_eq!(mask & ((1 << shift) - 1), 0, "D is independent of the base's pose");
+                        mask >> shift
+                    })
+                    .collect()
+            })
             .collect()
     }
 }
