@@ -61,6 +61,11 @@ pub(super) fn items(
         },
         _ => quote!(#[repr(C, align(#align))]),
     };
+    // The lane vector's operators and helpers are `#[inline]`, not `#[inline(always)]`: an
+    // optimised build inlines them all the same (the Panda's batch module, native, release:
+    // the same calls and 151,160 against 151,280 lines of assembly), and a debug build no
+    // longer inlines each of tens of thousands of operator calls (that module's debug build:
+    // 15.6 -> 4.8 s, 1.0 -> 0.49 GB).
     let lane_types = TypeNames::module(quote!(V), sizes);
     // On a floating base, the functions written in Rust rather than from the model (integrate,
     // its Jacobians, the steps, the contacts) branch on each state's values: each lane goes
@@ -86,7 +91,7 @@ pub(super) fn items(
     let (tanh, use_tanh) = if super::module::uses_tanh(functions) {
         let item = quote! {
             /// The scalar kernel's `tanh`, lane by lane.
-            #[inline(always)]
+            #[inline]
             fn tanh(x: V) -> V {
                 V(x.0.map(super::tanh))
             }
@@ -127,7 +132,7 @@ pub(super) fn items(
             struct V([#r; WIDTH]);
 
             impl From<#r> for V {
-                #[inline(always)]
+                #[inline]
                 fn from(x: #r) -> V {
                     V([x; WIDTH])
                 }
@@ -135,7 +140,7 @@ pub(super) fn items(
 
             impl V {
                 /// Lanes `chunk * WIDTH ..` of an argument.
-                #[inline(always)]
+                #[inline]
                 fn at(x: &[#r; LANES], chunk: usize) -> V {
                     V(::core::array::from_fn(|l| x[chunk * WIDTH + l]))
                 }
@@ -152,7 +157,7 @@ pub(super) fn items(
             impl Part for V {
                 type Whole = [#r; LANES];
                 const ZERO: [#r; LANES] = [0.0; LANES];
-                #[inline(always)]
+                #[inline]
                 fn put(&self, whole: &mut [#r; LANES], at: usize) {
                     whole[at..at + WIDTH].copy_from_slice(&self.0);
                 }
@@ -161,7 +166,7 @@ pub(super) fn items(
             impl<P: Part, const N: usize> Part for [P; N] {
                 type Whole = [P::Whole; N];
                 const ZERO: Self::Whole = [P::ZERO; N];
-                #[inline(always)]
+                #[inline]
                 fn put(&self, whole: &mut Self::Whole, at: usize) {
                     for (p, w) in self.iter().zip(whole.iter_mut()) {
                         p.put(w, at);
@@ -172,7 +177,7 @@ pub(super) fn items(
             impl<A: Part, B: Part> Part for (A, B) {
                 type Whole = (A::Whole, B::Whole);
                 const ZERO: Self::Whole = (A::ZERO, B::ZERO);
-                #[inline(always)]
+                #[inline]
                 fn put(&self, whole: &mut Self::Whole, at: usize) {
                     self.0.put(&mut whole.0, at);
                     self.1.put(&mut whole.1, at);
@@ -182,7 +187,7 @@ pub(super) fn items(
             impl<A: Part, B: Part, C: Part> Part for (A, B, C) {
                 type Whole = (A::Whole, B::Whole, C::Whole);
                 const ZERO: Self::Whole = (A::ZERO, B::ZERO, C::ZERO);
-                #[inline(always)]
+                #[inline]
                 fn put(&self, whole: &mut Self::Whole, at: usize) {
                     self.0.put(&mut whole.0, at);
                     self.1.put(&mut whole.1, at);
@@ -203,11 +208,11 @@ pub(super) fn items(
             impl Lane for V {
                 type Scalar = #r;
                 const ZERO: V = V([0.0; WIDTH]);
-                #[inline(always)]
+                #[inline]
                 fn get(&self, l: usize) -> #r {
                     self.0[l]
                 }
-                #[inline(always)]
+                #[inline]
                 fn set(&mut self, l: usize, x: #r) {
                     self.0[l] = x;
                 }
@@ -216,11 +221,11 @@ pub(super) fn items(
             impl<P: Lane, const N: usize> Lane for [P; N] {
                 type Scalar = [P::Scalar; N];
                 const ZERO: Self = [P::ZERO; N];
-                #[inline(always)]
+                #[inline]
                 fn get(&self, l: usize) -> Self::Scalar {
                     ::core::array::from_fn(|k| self[k].get(l))
                 }
-                #[inline(always)]
+                #[inline]
                 fn set(&mut self, l: usize, x: Self::Scalar) {
                     for (p, x) in self.iter_mut().zip(x) {
                         p.set(l, x);
@@ -231,11 +236,11 @@ pub(super) fn items(
             impl<A: Lane, B: Lane> Lane for (A, B) {
                 type Scalar = (A::Scalar, B::Scalar);
                 const ZERO: Self = (A::ZERO, B::ZERO);
-                #[inline(always)]
+                #[inline]
                 fn get(&self, l: usize) -> Self::Scalar {
                     (self.0.get(l), self.1.get(l))
                 }
-                #[inline(always)]
+                #[inline]
                 fn set(&mut self, l: usize, x: Self::Scalar) {
                     self.0.set(l, x.0);
                     self.1.set(l, x.1);
@@ -244,7 +249,7 @@ pub(super) fn items(
 
             /// The result over all lanes of a body run on each `WIDTH` of them in turn.
             #[allow(dead_code)]
-            #[inline(always)]
+            #[inline]
             fn gather<P: Part>(mut body: impl FnMut(usize) -> P) -> P::Whole {
                 let mut whole = P::ZERO;
                 for chunk in 0..LANES / WIDTH {
@@ -257,7 +262,7 @@ pub(super) fn items(
                 ($op:ident, $f:ident, $sym:tt) => {
                     impl<R: Into<V>> ::core::ops::$op<R> for V {
                         type Output = V;
-                        #[inline(always)]
+                        #[inline]
                         fn $f(self, rhs: R) -> V {
                             let rhs = rhs.into();
                             V(::core::array::from_fn(|l| self.0[l] $sym rhs.0[l]))
@@ -265,7 +270,7 @@ pub(super) fn items(
                     }
                     impl ::core::ops::$op<V> for #r {
                         type Output = V;
-                        #[inline(always)]
+                        #[inline]
                         fn $f(self, rhs: V) -> V {
                             V::from(self) $sym rhs
                         }
@@ -279,7 +284,7 @@ pub(super) fn items(
 
             impl ::core::ops::Neg for V {
                 type Output = V;
-                #[inline(always)]
+                #[inline]
                 fn neg(self) -> V {
                     V(self.0.map(|x| -x))
                 }
@@ -287,14 +292,14 @@ pub(super) fn items(
 
             /// A value as a lane vector: literals are splatted.
             #[allow(dead_code)]
-            #[inline(always)]
+            #[inline]
             fn lift(x: impl Into<V>) -> V {
                 x.into()
             }
 
             /// The scalar kernel's `fma`, lane by lane.
             #[allow(dead_code)]
-            #[inline(always)]
+            #[inline]
             fn fma(a: impl Into<V>, b: impl Into<V>, c: impl Into<V>) -> V {
                 let (a, b, c) = (a.into(), b.into(), c.into());
                 V(::core::array::from_fn(|l| super::fma(a.0[l], b.0[l], c.0[l])))
@@ -302,7 +307,7 @@ pub(super) fn items(
 
             /// The scalar kernel's `coulomb`, lane by lane (a select).
             #[allow(dead_code)]
-            #[inline(always)]
+            #[inline]
             fn coulomb(x: V, plus: #r, minus: #r) -> V {
                 V(x.0.map(|v| super::coulomb(v, plus, minus)))
             }
