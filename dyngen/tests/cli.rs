@@ -170,23 +170,17 @@ fn stats_on_a_floating_base() {
     let d_at = |q: &[f64]| ev.eval(&model.graph, &dyngen::sym::Env::positions(q));
     for i in 0..n {
         for j in i..n {
-            let set: Vec<usize> = json["mass_matrix_dependencies"][format!("{},{}", i + 1, j + 1)]
-                .as_array()
-                .unwrap_or_else(|| panic!("d{},{}", i + 1, j + 1))
-                .iter()
-                .map(|v| v.as_u64().unwrap() as usize)
-                .collect();
+            let set = dependency_set(&json, i, j);
             for k in 0..n {
-                let mut moved = false;
-                for trial in 0..4 {
-                    let q: Vec<f64> = (0..n).map(|x| 0.3 + 0.7 * (x as f64) - 0.4 * trial as f64).collect();
-                    let mut p = q.clone();
-                    p[k] += 0.9;
-                    let (a, b) = (d_at(&q)[i * n + j], d_at(&p)[i * n + j]);
-                    moved |= (a - b).abs() > 1e-12 * a.abs().max(1.0);
-                }
                 let expect = k >= 6 && set.contains(&(k - 5));
-                assert_eq!(moved, expect, "d{},{} and coordinate {}: {set:?}", i + 1, j + 1, k + 1);
+                assert_eq!(
+                    moves(&d_at, n, (i, j), k),
+                    expect,
+                    "d{},{} and coordinate {}: {set:?}",
+                    i + 1,
+                    j + 1,
+                    k + 1
+                );
             }
         }
     }
@@ -563,6 +557,28 @@ fn latex_is_well_formed() {
     assert!(t.ends_with("d_{11} = 2.48667 + 1.2\\,c_{2}\n"), "{t}");
 }
 
+/// `stats --json`'s dependency set of d_ij (0-based `i`, `j`), as the 1-based joints it lists.
+fn dependency_set(json: &serde_json::Value, i: usize, j: usize) -> Vec<usize> {
+    json["mass_matrix_dependencies"][format!("{},{}", i + 1, j + 1)]
+        .as_array()
+        .unwrap_or_else(|| panic!("no set for d{},{}", i + 1, j + 1))
+        .iter()
+        .map(|v| v.as_u64().unwrap() as usize)
+        .collect()
+}
+
+/// Whether moving coordinate `k` changes entry `(i, j)` of the `n x n` matrix `d_at(q)`, at any
+/// of four states.
+fn moves(d_at: &impl Fn(&[f64]) -> Vec<f64>, n: usize, (i, j): (usize, usize), k: usize) -> bool {
+    (0..4).any(|trial| {
+        let q: Vec<f64> = (0..n).map(|x| 0.3 + 0.7 * (x as f64) - 0.4 * trial as f64).collect();
+        let mut p = q.clone();
+        p[k] += 0.9;
+        let (a, b) = (d_at(&q)[i * n + j], d_at(&p)[i * n + j]);
+        (a - b).abs() > 1e-12 * a.abs().max(1.0)
+    })
+}
+
 #[test]
 fn dependency_sets_follow_the_rule_and_a_numerical_probe() {
     for (file, chain, macro_args) in ROBOTS {
@@ -589,24 +605,12 @@ fn dependency_sets_follow_the_rule_and_a_numerical_probe() {
         let d_at = |q: &[f64]| ev.eval(&model.graph, &dyngen::sym::Env::positions(q));
         for i in 0..n {
             for j in i..n {
-                let set: Vec<usize> = json["mass_matrix_dependencies"][format!("{},{}", i + 1, j + 1)]
-                    .as_array()
-                    .unwrap()
-                    .iter()
-                    .map(|v| v.as_u64().unwrap() as usize)
-                    .collect();
+                let set = dependency_set(&json, i, j);
                 // The rule: only q_{min(i,j)+1} .. q_N, 1-based.
                 assert!(set.iter().all(|&k| k > i + 1), "{file}: d{}{} depends on {set:?}", i + 1, j + 1);
                 // The probe: moving q_k changes d_ij exactly when k is in the set.
                 for k in 0..n {
-                    let mut moved = false;
-                    for trial in 0..4 {
-                        let q: Vec<f64> = (0..n).map(|x| 0.3 + 0.7 * (x as f64) - 0.4 * trial as f64).collect();
-                        let mut p = q.clone();
-                        p[k] += 0.9;
-                        let (a, b) = (d_at(&q)[i * n + j], d_at(&p)[i * n + j]);
-                        moved |= (a - b).abs() > 1e-12 * a.abs().max(1.0);
-                    }
+                    let moved = moves(&d_at, n, (i, j), k);
                     assert_eq!(moved, set.contains(&(k + 1)), "{file}: d{}{} and q{}", i + 1, j + 1, k + 1);
                 }
             }

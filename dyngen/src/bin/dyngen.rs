@@ -368,7 +368,7 @@ fn run(command: Command) -> Result<String, Failure> {
             let times = [("parse", parse_ms), ("model", ms(t0, t1)), ("emit", ms(t1, t2)), ("format", ms(t2, t3))];
             let floating = model.is_floating();
             // The Newton-Euler pass split by stage is the fixed base's.
-            let stages = if floating { Vec::new() } else { dyngen::emit::inverse_dynamics_stages(&mut model) };
+            let stages = (!floating).then(|| dyngen::emit::inverse_dynamics_stages(&mut model));
             let deps = model.mass_matrix_dependencies(text::EXPANSION_CAP);
             // D's coordinates: on a floating base the base's six velocities, then the joints.
             let n = model.dof;
@@ -408,16 +408,12 @@ fn run(command: Command) -> Result<String, Failure> {
                 }
                 let times: serde_json::Map<String, serde_json::Value> =
                     times.iter().map(|(k, v)| (k.to_string(), serde_json::json!(v))).collect();
-                let stages = if floating {
-                    serde_json::Value::Null
-                } else {
-                    serde_json::json!(
-                        stages
-                            .iter()
-                            .map(|(name, n)| serde_json::json!({"stage": name, "operations": n}))
-                            .collect::<Vec<_>>()
-                    )
-                };
+                let stages = stages.as_ref().map(|stages| {
+                    stages
+                        .iter()
+                        .map(|(name, n)| serde_json::json!({"stage": name, "operations": n}))
+                        .collect::<Vec<_>>()
+                });
                 let doc = serde_json::json!({
                     "dof": n,
                     "floating_base": floating,
@@ -459,7 +455,7 @@ fn run(command: Command) -> Result<String, Failure> {
                     );
                 }
                 out.push('\n');
-                if !floating {
+                if let Some(stages) = &stages {
                     let total: u64 = stages.iter().map(|(_, n)| n).sum();
                     let shares: Vec<String> = stages.iter().map(|(name, n)| format!("{name} {n}")).collect();
                     let _ = writeln!(

@@ -1,10 +1,7 @@
 // The core-only half of the kernel (see kernel.rs), for `std = false`: no `f64::mul_add` and
 // no `f64::sin_cos`, which need std.
 
-// `#[inline]`, not `#[inline(always)]`: an optimised build inlines it anyway (one
-// instruction), and a debug build, which LLVM would otherwise inline into every one of tens
-// of thousands of calls with a debug-info scope each, compiles much faster without
-// (the 32-joint humanoid's module: LLVM 7.4 -> 4.9 s in a dev build).
+// `#[inline]`, not `#[inline(always)]`: see kernel_std.rs.
 /// `a * b + c`, unfused: core has no fused multiply-add. (LLVM does not contract it either:
 /// Rust does not allow contraction.) Results can differ from the std module's fused ones in
 /// the last bits, as any reordering of floating-point operations does.

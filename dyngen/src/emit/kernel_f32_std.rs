@@ -1,9 +1,6 @@
 // The std half of the f32 kernel (see kernel_f32.rs).
 
-// `#[inline]`, not `#[inline(always)]`: an optimised build inlines it anyway (one
-// instruction), and a debug build, which LLVM would otherwise inline into every one of tens
-// of thousands of calls with a debug-info scope each, compiles much faster without
-// (the 32-joint humanoid's module: LLVM 7.4 -> 4.9 s in a dev build).
+// `#[inline]`, not `#[inline(always)]`: see kernel_std.rs.
 /// `a * b + c`, fused into one rounding where the target has FMA, plain otherwise.
 #[allow(dead_code)]
 #[inline]

@@ -1031,18 +1031,20 @@ mod tests {
         );
     }
 
+    /// A URDF chain of `n` revolute joints `j1 .. jn`, each moving a 1 kg link.
+    fn chain(n: usize) -> String {
+        let mut s = String::from("<robot name=\"long\">\n<link name=\"l0\"/>\n");
+        for k in 1..=n {
+            s += &format!(
+                "<link name=\"l{k}\"><inertial><mass value=\"1\"/><inertia ixx=\"0.1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"/></inertial></link>\n<joint name=\"j{k}\" type=\"revolute\"><parent link=\"l{}\"/><child link=\"l{k}\"/><axis xyz=\"0 0 1\"/></joint>\n",
+                k - 1
+            );
+        }
+        s + "</robot>\n"
+    }
+
     #[test]
     fn at_most_128_joints() {
-        let chain = |n: usize| {
-            let mut s = String::from("<robot name=\"long\">\n<link name=\"l0\"/>\n");
-            for k in 1..=n {
-                s += &format!(
-                    "<link name=\"l{k}\"><inertial><mass value=\"1\"/><inertia ixx=\"0.1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"/></inertial></link>\n<joint name=\"j{k}\" type=\"revolute\"><parent link=\"l{}\"/><child link=\"l{k}\"/><axis xyz=\"0 0 1\"/></joint>\n",
-                    k - 1
-                );
-            }
-            s + "</robot>\n"
-        };
         assert_eq!(parse_urdf(&chain(128), "long.urdf", &UrdfOptions::default()).unwrap().dof(), 128);
         let text = chain(129);
         one_fault(&text, "<joint name=\"j129\"", "the robot has 129 movable joints, and at most 128 are supported");
@@ -1053,16 +1055,6 @@ mod tests {
     /// (a panic in debug builds, wrong dependencies in release).
     #[test]
     fn at_most_122_joints_on_a_floating_base() {
-        let chain = |n: usize| {
-            let mut s = String::from("<robot name=\"long\">\n<link name=\"l0\"/>\n");
-            for k in 1..=n {
-                s += &format!(
-                    "<link name=\"l{k}\"><inertial><mass value=\"1\"/><inertia ixx=\"0.1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"/></inertial></link>\n<joint name=\"j{k}\" type=\"revolute\"><parent link=\"l{}\"/><child link=\"l{k}\"/><axis xyz=\"0 0 1\"/></joint>\n",
-                    k - 1
-                );
-            }
-            s + "</robot>\n"
-        };
         let floating = UrdfOptions { floating_base: true, ..UrdfOptions::default() };
         assert_eq!(crate::parse_with(&chain(122), "long.urdf", &floating).unwrap().dof(), 122);
         let text = chain(123);
