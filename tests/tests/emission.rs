@@ -399,3 +399,70 @@ fn the_floating_base_is_asked_for_or_found() {
         assert!(text.contains(item), "{item}");
     }
 }
+
+/// A robot's numbers reach the functions only through the module's `constants` submodule:
+/// editing a mass leaves every function's tokens as they were (the scalar module's, a batch
+/// module's, an f32 module's), so that a debug build's incremental compilation reuses them and
+/// rebuilds `constants` (see the README's rebuild figures). What changes is that submodule and
+/// the parameter tables, and the constants keep their names.
+#[test]
+fn a_mass_edit_changes_the_constants_alone() {
+    use quote::ToTokens;
+    let robots = tests_dir().join("../robots");
+    let edits = [
+        ("panda.urdf", r#"<mass value="3.228604"/>"#, r#"<mass value="3.41"/>"#),
+        ("puma560.toml", "mass = 17.4", "mass = 17.9"),
+    ];
+    let options = [
+        dyngen::Options::default(),
+        dyngen::Options { lanes: dyngen::Lanes::new(4), scalar: dyngen::Scalar::F32, ..Default::default() },
+    ];
+    for (file, from, to) in edits {
+        let text = std::fs::read_to_string(robots.join(file)).unwrap();
+        assert_eq!(text.matches(from).count(), 1, "{file}: one place to edit");
+        let load = |text: &str| {
+            dyngen::parse_in(text, file, &robots, &dyngen_tests::options(file)).unwrap_or_else(|e| panic!("{e}"))
+        };
+        let (before, after) = (load(&text), load(&text.replacen(from, to, 1)));
+        for options in &options {
+            let items = |robot: &dyngen::Robot| -> Vec<(String, String)> {
+                let module = dyngen::generate(robot, options).unwrap();
+                let file: syn::File = syn::parse2(module.tokens).unwrap();
+                file.items
+                    .iter()
+                    .map(|item| {
+                        let name = match item {
+                            syn::Item::Fn(f) => format!("fn {}", f.sig.ident),
+                            syn::Item::Const(c) => format!("const {}", c.ident),
+                            syn::Item::Mod(m) => format!("mod {}", m.ident),
+                            other => format!(
+                                "item {}",
+                                other.to_token_stream().to_string().chars().take(60).collect::<String>()
+                            ),
+                        };
+                        (name, item.to_token_stream().to_string())
+                    })
+                    .collect()
+            };
+            let (a, b) = (items(&before), items(&after));
+            let names = |v: &[(String, String)]| v.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>();
+            assert_eq!(names(&a), names(&b), "{file}: the same items");
+            assert!(a.iter().filter(|(n, _)| n.starts_with("fn ")).count() > 20, "{file}: the functions are compared");
+            let changed: Vec<&str> = a.iter().zip(&b).filter(|(x, y)| x.1 != y.1).map(|(x, _)| x.0.as_str()).collect();
+            assert!(changed.contains(&"mod constants"), "{file}: the constants change: {changed:?}");
+            for name in &changed {
+                assert!(
+                    *name == "mod constants" || name.starts_with("const "),
+                    "{file}, {:?}: `{name}` changed with the mass",
+                    options.scalar.name()
+                );
+            }
+            // The constants' names are the same, their values not.
+            let constants = |v: &[(String, String)]| {
+                let text = &v.iter().find(|(n, _)| n == "mod constants").unwrap().1;
+                text.split(" : ").map(|s| s.rsplit(' ').next().unwrap().to_string()).collect::<Vec<_>>()
+            };
+            assert_eq!(constants(&a), constants(&b), "{file}");
+        }
+    }
+}

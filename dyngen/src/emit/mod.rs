@@ -7,6 +7,7 @@
 
 mod batch;
 mod blocks;
+mod constants;
 pub mod header;
 mod integrators;
 #[cfg(test)]

@@ -4,6 +4,7 @@
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
+use super::constants::Constants;
 use super::outputs::{Body, Form, Needs, OUTPUTS, Output, Shape, Sizes, TypeNames, Which, parameters, rust_type};
 use super::{FnStats, Module, Options, Scalar, batch, header, integrators, nalgebra, program, rust};
 use crate::lagrange::Model;
@@ -109,6 +110,7 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
     let mut stats = Vec::new();
     let outputs = present(model, options);
     let mut functions = Vec::new();
+    let mut constants = Constants::new(scalar);
     for &o in &outputs {
         let body = match o.body {
             Body::Graph(forms) => {
@@ -117,7 +119,8 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
                     Which::Baked => &model.graph,
                     Which::Runtime => &model.runtime().graph,
                 };
-                let (body, form) = cheapest(graph, forms, scalar, positions);
+                let (mut body, form) = cheapest(graph, forms, scalar, positions);
+                constants.tabulate(&mut body);
                 debug_assert_eq!(body.results.len(), o.shape.len(&sizes), "{}", o.name);
                 stats.push(FnStats { name: o.name, form, ops: body.ops });
                 Some(body)
@@ -129,6 +132,7 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
     for f in &functions {
         tokens.extend(function(f, &types, &sizes, |r| r));
     }
+    tokens.extend(constants.items());
     tokens.extend(kernel_items(options));
     if uses_tanh(&functions) {
         tokens.extend(tanh_items(options));
