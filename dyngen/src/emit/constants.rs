@@ -2,7 +2,8 @@
 //! read.
 //!
 //! A robot's masses, lengths and inertias, and every number the derivation folds from them,
-//! reach the bodies as `K<i>` rather than as literals. A function's tokens then do not depend
+//! reach the bodies as `K<i>` rather than as literals: the body writer asks [`Constants`] for
+//! each number. A function's tokens then do not depend
 //! on the parameters' values, only on the model's structure: after a mass is edited, a debug
 //! build's incremental compilation finds every function unchanged and rebuilds the table
 //! alone. (The fixed-base Talos: a rebuild of its module after such an edit, macro aside, takes
@@ -11,56 +12,51 @@
 
 use std::collections::HashMap;
 
-use proc_macro2::{Group, Literal, TokenStream, TokenTree};
+use proc_macro2::TokenStream;
 use quote::quote;
 
 use super::Scalar;
-use super::rust::Body;
 
 /// The constants met so far, each once, in the order of first use.
+#[derive(Clone)]
 pub(super) struct Constants {
     scalar: Scalar,
-    /// The position of each literal's text in `values`.
-    index: HashMap<String, usize>,
-    values: Vec<Literal>,
+    /// Whether numbers become constants at all; off, every number is a literal in place.
+    named: bool,
+    /// The position of each value (its bits in the scalar type) in `values`.
+    index: HashMap<u64, usize>,
+    values: Vec<f64>,
 }
 
 impl Constants {
+    /// A table for a module's functions.
     pub fn new(scalar: Scalar) -> Constants {
-        Constants { scalar, index: HashMap::new(), values: Vec::new() }
+        Constants { scalar, named: true, index: HashMap::new(), values: Vec::new() }
     }
 
-    /// Rewrites a written body's float literals into `K<i>`, all but the small exact ones.
-    pub fn tabulate(&mut self, body: &mut Body) {
-        for s in &mut body.stmts {
-            *s = self.rewrite(std::mem::take(s));
-        }
-        for r in &mut body.results {
-            *r = self.rewrite(std::mem::take(r));
-        }
+    /// No table: every number a literal (for helpers whose numbers are not the robot's).
+    pub fn in_place(scalar: Scalar) -> Constants {
+        Constants { named: false, ..Constants::new(scalar) }
     }
 
-    fn rewrite(&mut self, tokens: TokenStream) -> TokenStream {
-        let mut out = TokenStream::new();
-        for t in tokens {
-            match t {
-                TokenTree::Group(g) => {
-                    let mut inner = Group::new(g.delimiter(), self.rewrite(g.stream()));
-                    inner.set_span(g.span());
-                    out.extend([TokenTree::Group(inner)]);
-                }
-                TokenTree::Literal(lit) if tabulated(&lit) => {
-                    let next = self.values.len();
-                    let i = *self.index.entry(lit.to_string()).or_insert(next);
-                    if i == next {
-                        self.values.push(lit);
-                    }
-                    out.extend([TokenTree::Ident(name(i))]);
-                }
-                other => out.extend([other]),
-            }
+    /// A number of a body, not negative: `K<i>`, or a literal when it is 0.5, 1 or 2 (the
+    /// derivation's own numbers, kept for reading; a robot's 2 kg mass is one too, so an edit
+    /// to or from such a value changes the functions once), or not finite.
+    pub fn number(&mut self, v: f64) -> TokenStream {
+        if !self.named || matches!(v, 0.0 | 0.5 | 1.0 | 2.0) || !v.is_finite() {
+            return super::rust::float(v, self.scalar);
         }
-        out
+        let bits = match self.scalar {
+            Scalar::F64 => v.to_bits(),
+            Scalar::F32 => u64::from((v as f32).to_bits()),
+        };
+        let next = self.values.len();
+        let i = *self.index.entry(bits).or_insert(next);
+        if i == next {
+            self.values.push(v);
+        }
+        let name = name(i);
+        quote!(#name)
     }
 
     /// The table's items, none when it is empty.
@@ -70,7 +66,7 @@ impl Constants {
         }
         let ty = self.scalar.ty();
         let names: Vec<proc_macro2::Ident> = (0..self.values.len()).map(name).collect();
-        let values = &self.values;
+        let values = self.values.iter().map(|&v| super::rust::float(v, self.scalar));
         quote! {
             #[cfg(debug_assertions)]
             #[allow(unused_imports)]
@@ -103,32 +99,27 @@ fn name(i: usize) -> proc_macro2::Ident {
     quote::format_ident!("K{i}")
 }
 
-/// Whether a literal goes into the table: a float literal, unless 0.5, 1 or 2 (the
-/// derivation's own numbers, kept for reading; a robot's 2 kg mass is one too, so an edit to or
-/// from such a value changes the functions once).
-fn tabulated(lit: &Literal) -> bool {
-    let text = lit.to_string();
-    let float = text.starts_with(|c: char| c.is_ascii_digit()) && text.contains(['.', 'e', 'E']);
-    match text.parse::<f64>() {
-        Ok(v) if float => !matches!(v, 0.0 | 0.5 | 1.0 | 2.0),
-        _ => false,
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn literals_become_table_entries_each_once() {
+    fn numbers_become_named_constants_each_once() {
         let mut k = Constants::new(Scalar::F64);
-        let ts: TokenStream = "fma(0.25, q[3], 0.5 * (x - 0.25)) + 2.0 * 1e-7 + 1.5".parse().unwrap();
-        let out = k.rewrite(ts).to_string();
-        assert_eq!(out, "fma (K0 , q [3] , 0.5 * (x - K0)) + 2.0 * K1 + K2");
-        assert_eq!(k.values.len(), 3);
+        let written: Vec<String> =
+            [0.25, 0.5, 1e-7, 0.25, 2.0, 1.5, 1.0].iter().map(|&v| k.number(v).to_string()).collect();
+        assert_eq!(written, ["K0", "0.5", "K1", "K0", "2.0", "K2", "1.0"]);
         let items = k.items().to_string();
+        assert!(items.contains("pub const K0 : f64 = 0.25 ;"), "{items}");
         assert!(items.contains("pub const K1 : f64 = 1e-7 ;"), "{items}");
         assert!(items.contains("pub static K2 : f64 = super :: K2 ;"), "{items}");
+        // In place: literals, and no table.
+        let mut k = Constants::in_place(Scalar::F32);
+        assert_eq!(k.number(0.1).to_string(), "0.1");
+        assert!(k.items().is_empty());
+        // An f32 table keys on the f32 value: two f64s that round to one f32 are one constant.
+        let mut k = Constants::new(Scalar::F32);
+        assert_eq!([k.number(0.1), k.number(0.1 + 1e-12)].map(|t| t.to_string()), ["K0", "K0"]);
     }
 
     #[test]

@@ -119,8 +119,7 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
                     Which::Baked => &model.graph,
                     Which::Runtime => &model.runtime().graph,
                 };
-                let (mut body, form) = cheapest(graph, forms, scalar, positions);
-                constants.tabulate(&mut body);
+                let (body, form) = cheapest(graph, forms, positions, &mut constants);
                 debug_assert_eq!(body.results.len(), o.shape.len(&sizes), "{}", o.name);
                 stats.push(FnStats { name: o.name, form, ops: body.ops });
                 Some(body)
@@ -208,22 +207,28 @@ const CLOSE: f64 = 1.1;
 
 /// The body of the cheapest form. Forms are ranked by [`program::estimate`]; those within
 /// [`CLOSE`] of the best estimate are written and the fewest written operations win (the
-/// first form on a tie), so that a far costlier form is never written out.
+/// first form on a tie), so that a far costlier form is never written out. Only the winner's
+/// numbers join `constants`.
 fn cheapest(
     g: &crate::sym::Graph,
     forms: Vec<Form>,
-    scalar: Scalar,
     positions: rust::Positions,
+    constants: &mut Constants,
 ) -> (rust::Body, &'static str) {
     let estimates: Vec<u64> = forms.iter().map(|f| program::estimate(g, &f.roots)).collect();
     let best = *estimates.iter().min().expect("every function has a form");
-    forms
+    let (body, form, table) = forms
         .iter()
         .zip(&estimates)
         .filter(|(_, e)| (**e as f64) <= best as f64 * CLOSE)
-        .map(|(f, _)| (rust::body(g, &f.roots, scalar, positions), f.name))
-        .min_by_key(|(body, _)| body.ops.total())
-        .expect("the best form passes")
+        .map(|(f, _)| {
+            let mut table = constants.clone();
+            (rust::body(g, &f.roots, positions, &mut table), f.name, table)
+        })
+        .min_by_key(|(body, _, _)| body.ops.total())
+        .expect("the best form passes");
+    *constants = table;
+    (body, form)
 }
 
 /// The helpers the function bodies call: `fma`, `coulomb` and the batched `sin_cos` of
@@ -297,11 +302,12 @@ pub(super) fn orientation_items(
     ];
     let roots: Vec<crate::sym::Id> =
         (0..3).map(|i| g.linear((0..3).map(|k| (r[k][i], world_gravity[k])), 0.0)).collect();
-    let body = rust::body(&g, &roots, scalar, rust::Positions::Joints);
+    // The world's gravity and the quaternion's 2s: numbers in place, as no robot's edit moves them.
+    let body = rust::body(&g, &roots, rust::Positions::Joints, &mut Constants::in_place(scalar));
     let stmts = &body.stmts;
     let results: Vec<TokenStream> = body.results.iter().map(&result).collect();
     let entries: Vec<crate::sym::Id> = r.iter().flatten().copied().collect();
-    let rotation = rust::body(&g, &entries, scalar, rust::Positions::Joints);
+    let rotation = rust::body(&g, &entries, rust::Positions::Joints, &mut Constants::in_place(scalar));
     let r_stmts = &rotation.stmts;
     let r: Vec<TokenStream> = rotation.results.iter().map(&result).collect();
     let rows = [0, 1, 2].map(|i| {

@@ -4,6 +4,7 @@ use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use super::Scalar;
+use super::constants::Constants;
 use super::outputs::Arg;
 use super::program::{Ops, Schedule, schedule};
 use crate::sym::{Graph, Id, Node, Var};
@@ -42,10 +43,10 @@ impl Body {
 
 struct Writer<'g> {
     g: &'g Graph,
+    /// Where the numbers go: named constants, or literals in place.
+    constants: &'g mut Constants,
     /// Where the positions sit in `q`: see [`Positions`].
     positions: Positions,
-    /// The type literals are written in.
-    scalar: Scalar,
     plan: Schedule,
     names: Vec<Option<TokenStream>>,
     ops: Ops,
@@ -82,13 +83,13 @@ impl Positions {
     }
 }
 
-/// Writes the body that evaluates `roots`, its literals in `scalar`.
-pub fn body(g: &Graph, roots: &[Id], scalar: Scalar, positions: Positions) -> Body {
+/// Writes the body that evaluates `roots`, its numbers through `constants` (in its scalar type).
+pub fn body(g: &Graph, roots: &[Id], positions: Positions, constants: &mut Constants) -> Body {
     let plan = schedule(g, roots);
     let mut w = Writer {
         g,
+        constants,
         positions,
-        scalar,
         names: vec![None; g.len()],
         ops: Ops::default(),
         plan,
@@ -109,7 +110,7 @@ pub fn body(g: &Graph, roots: &[Id], scalar: Scalar, positions: Positions) -> Bo
             quote!(q[#idx])
         } else {
             w.ops.add += 1;
-            let lit = float(offset.abs(), scalar);
+            let lit = w.constants.number(offset.abs());
             if offset > 0.0 { quote!(q[#idx] + #lit) } else { quote!(q[#idx] - #lit) }
         });
         w.ops.sin += 1;
@@ -169,13 +170,24 @@ pub fn float(v: f64, scalar: Scalar) -> TokenStream {
 }
 
 impl Writer<'_> {
+    /// A number of the body, not negative.
+    fn float(&mut self, v: f64) -> TokenStream {
+        self.constants.number(v)
+    }
+
+    /// A number with its sign.
+    fn signed(&mut self, v: f64) -> TokenStream {
+        let n = self.float(v.abs());
+        if v < 0.0 { quote!(-#n) } else { n }
+    }
+
     /// A node as an operand: its name, an input, a literal, or its inline expression.
     fn operand(&mut self, id: Id) -> TokenStream {
         if let Some(name) = &self.names[id.index()] {
             return name.clone();
         }
         match self.g.node(id) {
-            Node::Const(c) => signed(c.get(), self.scalar),
+            Node::Const(c) => self.signed(c.get()),
             Node::Var(v) => var(*v, self.positions),
             _ => {
                 debug_assert!(!self.plan.is_bound[id.index()], "bound nodes are named before use");
@@ -230,7 +242,7 @@ impl Writer<'_> {
                 }
                 let mag = k.abs();
                 if mag != 1.0 || parts.is_empty() {
-                    parts.insert(0, float(mag, self.scalar));
+                    parts.insert(0, self.float(mag));
                 }
                 self.ops.mul += parts.len() as u32 - 1;
                 self.ops.div += divisors.len() as u32;
@@ -254,7 +266,7 @@ impl Writer<'_> {
             }
             Node::Coulomb(x, plus, minus) => {
                 let x = self.operand(x);
-                let (p, m) = (signed(plus.get(), self.scalar), signed(minus.get(), self.scalar));
+                let (p, m) = (self.signed(plus.get()), self.signed(minus.get()));
                 // The kernel's `coulomb`, a branch per level (a select per lane in a batch).
                 quote!(coulomb(#x, #p, #m))
             }
@@ -301,7 +313,7 @@ impl Writer<'_> {
         // (`k - a`, not `-a + k`): one negation fewer, the same bits for one term (the
         // constant is added first rather than last when there are more).
         if constant > 0.0 && plain.first().is_some_and(|(_, c)| *c < 0.0) {
-            acc = Some(float(constant, self.scalar));
+            acc = Some(self.float(constant));
             constant = 0.0;
         }
         // `-t` alone, then a positive product folded in first: `fma(l, r, -t)` is `l r - t`, one
@@ -318,9 +330,10 @@ impl Writer<'_> {
             }
         }
         if constant != 0.0 {
-            let lit = float(constant.abs(), self.scalar);
+            let lit = self.float(constant.abs());
             acc = Some(match acc {
-                None => signed(constant, self.scalar),
+                None if constant < 0.0 => quote!(-#lit),
+                None => lit,
                 Some(a) if constant > 0.0 => {
                     self.ops.add += 1;
                     quote!(#a + #lit)
@@ -467,7 +480,7 @@ impl Writer<'_> {
                 let has_inv =
                     fs.iter().any(|(f, _)| matches!(self.g.node(*f), Node::Inv(_)) && self.names[f.index()].is_none());
                 if has_inv {
-                    return if mag == 1.0 { None } else { Some(vec![float(mag, self.scalar), self.factor(t)]) };
+                    return if mag == 1.0 { None } else { Some(vec![self.float(mag), self.factor(t)]) };
                 }
                 Some(fs.clone())
             }
@@ -475,7 +488,7 @@ impl Writer<'_> {
         };
         let mut parts = Vec::new();
         if mag != 1.0 {
-            parts.push(float(mag, self.scalar));
+            parts.push(self.float(mag));
         }
         match inline_factors {
             Some(fs) => {
@@ -587,7 +600,7 @@ mod tests {
 
     /// The body of `roots` as a formatted function, for snapshots.
     fn written(g: &Graph, roots: &[Id]) -> String {
-        let b = body(g, roots, Scalar::F64, Positions::Joints);
+        let b = body(g, roots, Positions::Joints, &mut Constants::in_place(Scalar::F64));
         let (stmts, results) = (&b.stmts, &b.results);
         let file: syn::File = syn::parse2(quote! {
             fn f(q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [f64; 2] {
@@ -636,14 +649,14 @@ mod tests {
         let a = g.linear([(q, -1.0), (qd1, -1.0)], 0.5);
         let p = g.product([qd1, qd2]);
         let b = g.linear([(q, -1.0), (p, 1.0)], 0.0);
-        let w = body(&g, &[a, b], Scalar::F64, Positions::Joints);
+        let w = body(&g, &[a, b], Positions::Joints, &mut Constants::in_place(Scalar::F64));
         let text = w.results.iter().map(|r| r.to_string()).collect::<Vec<_>>().join("; ");
         assert!(text.contains("0.5 - q [0] - qd [0]"), "{text}");
         assert!(text.contains("fma (qd [0] , qd [1] , - q [0])"), "{text}");
         assert_eq!((w.ops.neg, w.ops.add, w.ops.sub, w.ops.mul, w.ops.fma), (0, 0, 3, 1, 1), "{text}");
         // A negated product's addend keeps its negation: -(qd1 qd2) - q1.
         let n = g.linear([(q, -1.0), (p, -1.0)], 0.0);
-        assert_eq!(body(&g, &[n], Scalar::F64, Positions::Joints).ops.neg, 1);
+        assert_eq!(body(&g, &[n], Positions::Joints, &mut Constants::in_place(Scalar::F64)).ops.neg, 1);
     }
 
     #[test]
