@@ -3,12 +3,11 @@
 //!
 //! A robot's masses, lengths and inertias, and every number the derivation folds from them,
 //! reach the bodies as `K<i>` rather than as literals: the body writer asks [`Constants`] for
-//! each number. A function's tokens then do not depend
-//! on the parameters' values, only on the model's structure: after a mass is edited, a debug
-//! build's incremental compilation finds every function unchanged and rebuilds the table
-//! alone. (The fixed-base Talos: a rebuild of its module after such an edit, macro aside, takes
-//! about 1.8 s this way, against 11 s with the literals in place; see the README.) The numbers
-//! 0.5, 1 and 2 stay in place, for reading.
+//! each number. A function's tokens then depend on the model's structure, not on the
+//! parameters' values: after a mass is edited, a debug build's incremental compilation finds
+//! every function unchanged and rebuilds the table alone (the fixed-base Talos's module: 1.8 s
+//! against 11 s with the literals in place, macro aside; see the README). The numbers 0.5, 1
+//! and 2 stay in place, for reading.
 
 use std::collections::HashMap;
 
