@@ -425,9 +425,11 @@ fn a_mass_edit_changes_the_constants_alone() {
         };
         let (before, after) = (load(&text), load(&text.replacen(from, to, 1)));
         for options in &options {
-            let items = |robot: &dyngen::Robot| -> Vec<(String, String)> {
-                let module = dyngen::generate(robot, options).unwrap();
-                let file: syn::File = syn::parse2(module.tokens).unwrap();
+            let parsed = |robot: &dyngen::Robot| -> syn::File {
+                syn::parse2(dyngen::generate(robot, options).unwrap().tokens).unwrap()
+            };
+            let (old, new) = (parsed(&before), parsed(&after));
+            let items = |file: &syn::File| -> Vec<(String, String)> {
                 file.items
                     .iter()
                     .map(|item| {
@@ -444,7 +446,7 @@ fn a_mass_edit_changes_the_constants_alone() {
                     })
                     .collect()
             };
-            let (a, b) = (items(&before), items(&after));
+            let (a, b) = (items(&old), items(&new));
             let names = |v: &[(String, String)]| v.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>();
             assert_eq!(names(&a), names(&b), "{file}: the same items");
             assert!(a.iter().filter(|(n, _)| n.starts_with("fn ")).count() > 20, "{file}: the functions are compared");
@@ -458,11 +460,19 @@ fn a_mass_edit_changes_the_constants_alone() {
                 );
             }
             // The constants' names are the same, their values not.
-            let constants = |v: &[(String, String)]| {
-                let text = &v.iter().find(|(n, _)| n == "mod constants").unwrap().1;
-                text.split(" : ").map(|s| s.rsplit(' ').next().unwrap().to_string()).collect::<Vec<_>>()
+            let constants = |file: &syn::File| -> Vec<String> {
+                let content = file.items.iter().find_map(|item| match item {
+                    syn::Item::Mod(m) if m.ident == "constants" => m.content.as_ref(),
+                    _ => None,
+                });
+                let items = &content.expect("a constants module").1;
+                items
+                    .iter()
+                    .filter_map(|i| if let syn::Item::Const(c) = i { Some(c.ident.to_string()) } else { None })
+                    .collect()
             };
-            assert_eq!(constants(&a), constants(&b), "{file}");
+            assert!(!constants(&old).is_empty(), "{file}");
+            assert_eq!(constants(&old), constants(&new), "{file}");
         }
     }
 }

@@ -110,7 +110,7 @@ pub fn body(g: &Graph, roots: &[Id], positions: Positions, constants: &mut Const
             quote!(q[#idx])
         } else {
             w.ops.add += 1;
-            let lit = w.constants.number(offset.abs());
+            let lit = w.float(offset.abs());
             if offset > 0.0 { quote!(q[#idx] + #lit) } else { quote!(q[#idx] - #lit) }
         });
         w.ops.sin += 1;
