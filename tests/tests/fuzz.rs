@@ -1,7 +1,8 @@
 //! Property tests of both parsers on generated and mutated robot files: whatever the input,
 //! parsing returns a robot or located errors and never panics, and a parsed small robot goes
 //! through the whole generator without a panic. 30,000 TOML and 20,000 URDF inputs per run
-//! (halved from 60,000 and 40,000 to keep CI under 30 minutes: the run took 260 s).
+//! (halved from 60,000 and 40,000 to keep CI under 30 minutes: the run took 260 s), each property
+//! as two tests of half the cases.
 //! Crashing inputs found are kept in `regressions()` below.
 
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -182,20 +183,38 @@ fn exercise(src: &str, name: &str) {
     }
 }
 
+// Each property runs as two tests of half the cases, with seeds of their own, so that the test
+// threads share the work out: the same number of inputs, drawn the same way.
+
+/// A mutant of one of three TOML robots.
+fn toml_case(base: usize, edits: &[Edit]) {
+    static BASES: std::sync::OnceLock<[String; 3]> = std::sync::OnceLock::new();
+    let bases = BASES.get_or_init(|| [file("pendulum.toml"), file("planar2.toml"), file("puma560.toml")]);
+    exercise(&apply(&bases[base], edits), "fuzz.toml");
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 30_000, failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 15_000, failure_persistence: None, ..ProptestConfig::default() })]
     #[test]
     fn mutated_toml_never_panics(base in 0..3usize, edits in prop::collection::vec(edit(), 1..6)) {
-        static BASES: std::sync::OnceLock<[String; 3]> = std::sync::OnceLock::new();
-        let bases = BASES.get_or_init(|| [file("pendulum.toml"), file("planar2.toml"), file("puma560.toml")]);
-        exercise(&apply(&bases[base], &edits), "fuzz.toml");
+        toml_case(base, &edits);
+    }
+
+    #[test]
+    fn mutated_toml_never_panics_second_half(base in 0..3usize, edits in prop::collection::vec(edit(), 1..6)) {
+        toml_case(base, &edits);
     }
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 20_000, failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 10_000, failure_persistence: None, ..ProptestConfig::default() })]
     #[test]
     fn mutated_urdf_never_panics(edits in prop::collection::vec(edit(), 1..6)) {
+        exercise(&apply(SMALL_URDF, &edits), "fuzz.urdf");
+    }
+
+    #[test]
+    fn mutated_urdf_never_panics_second_half(edits in prop::collection::vec(edit(), 1..6)) {
         exercise(&apply(SMALL_URDF, &edits), "fuzz.urdf");
     }
 }

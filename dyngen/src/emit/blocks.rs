@@ -175,9 +175,26 @@ mod tests {
             .unwrap_or(0)
     }
 
+    // Three tests, for the test threads to share out: the largest sizes take seconds each.
     #[test]
     fn nested_blocks_compute_what_the_flat_bindings_compute() {
-        for n in [1, 2, 255, 256, 257, 65535, 65537, 70000] {
+        nested_blocks_compute_the_flat_bindings(&[1, 2, 255, 256, 257, 65535]);
+    }
+
+    #[test]
+    fn nested_blocks_three_levels_deep_compute_what_the_flat_bindings_compute() {
+        nested_blocks_compute_the_flat_bindings(&[65537]);
+    }
+
+    #[test]
+    fn nested_blocks_beyond_a_full_level_compute_what_the_flat_bindings_compute() {
+        nested_blocks_compute_the_flat_bindings(&[70000]);
+    }
+
+    /// Nests `n` chained bindings for each `n` of `sizes`, and checks the nesting's depth and the
+    /// values it computes against the flat bindings'.
+    fn nested_blocks_compute_the_flat_bindings(sizes: &[usize]) {
+        for &n in sizes {
             // t_k = t_{k-1} + t_{k/2}: reads reach back both near and far.
             let mut flat = vec![1.0f64];
             let bindings: Vec<Binding> = (0..n)
