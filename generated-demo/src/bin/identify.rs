@@ -102,8 +102,9 @@ impl Fourier {
         (q, qd, qdd)
     }
 
-    fn samples(&self) -> Vec<([f64; N], [f64; N], [f64; N])> {
-        (0..(SECONDS * RATE) as usize).map(|k| self.at(k as f64 / RATE)).collect()
+    /// The trajectory sampled at `RATE / every` over its `SECONDS`.
+    fn samples(&self, every: usize) -> Vec<([f64; N], [f64; N], [f64; N])> {
+        (0..(SECONDS * RATE) as usize).step_by(every).map(|k| self.at(k as f64 / RATE)).collect()
     }
 }
 
@@ -168,17 +169,19 @@ struct Identification {
     predicted: DVector<f64>,
 }
 
-fn identify(noise: f64, seed: u64, candidates: usize) -> Identification {
+/// Identifies the base parameters from the best of `candidates` trajectories, each sampled at
+/// `RATE / every`.
+fn identify(noise: f64, seed: u64, candidates: usize, every: usize) -> Identification {
     let mut rng = Rng(seed);
     let best = (0..candidates)
         .map(|_| {
             let f = Fourier::random(&mut rng);
-            let c = condition(&stack(&f.samples()[..200]));
+            let c = condition(&stack(&f.samples(every)[..200 / every]));
             (c, f)
         })
         .min_by(|a, b| a.0.total_cmp(&b.0))
         .expect("candidates");
-    let samples = best.1.samples();
+    let samples = best.1.samples(every);
     let w = stack(&samples);
     let tau = measure(&samples, noise, &mut rng);
     let svd = w.clone().svd(true, true);
@@ -192,7 +195,7 @@ fn identify(noise: f64, seed: u64, candidates: usize) -> Identification {
     let deviation = DVector::from_fn(puma::NBASE, |k, _| {
         (sigma2 * (0..sv.len()).map(|j| (vt[(j, k)] / sv[j]).powi(2)).sum::<f64>()).sqrt()
     });
-    let validation = Fourier::random(&mut rng).samples();
+    let validation = Fourier::random(&mut rng).samples(every);
     let measured = measure(&validation, noise, &mut rng);
     let predicted = stack(&validation) * &estimate;
     Identification { condition: condition(&w), estimate, deviation, measured, predicted }
@@ -226,7 +229,7 @@ fn plot(path: &std::path::Path, id: &Identification) -> Result<(), Box<dyn std::
 }
 
 fn main() {
-    let id = identify(NOISE, 2026, CANDIDATES);
+    let id = identify(NOISE, 2026, CANDIDATES, 1);
     let truth = puma::base_parameters(&puma::PARAMS);
     println!("PUMA 560: {} standard parameters, {} base parameters", puma::NPARAMS, puma::NBASE);
     println!(
@@ -269,12 +272,17 @@ fn main() {
 mod tests {
     use super::*;
 
+    /// Every fourth sample (250 a trajectory, 25 Hz, 1500 rows for the base parameters): the
+    /// test takes 3 s instead of 13 s in a dev build, where nalgebra's SVD is unoptimised. The
+    /// demo itself takes every sample.
+    const EVERY: usize = 4;
+
     /// Without noise the estimate is the truth; with 1 % noise the prediction on an unseen
     /// trajectory is within a few percent.
     #[test]
     fn identification_recovers_the_base_parameters() {
         let truth = puma::base_parameters(&puma::PARAMS);
-        let exact = identify(0.0, 7, 2);
+        let exact = identify(0.0, 7, 2, EVERY);
         let scale = truth.iter().fold(0.0f64, |a, t| a.max(t.abs()));
         for k in 0..puma::NBASE {
             assert!(
@@ -285,7 +293,7 @@ mod tests {
                 truth[k]
             );
         }
-        let noisy = identify(NOISE, 7, 2);
+        let noisy = identify(NOISE, 7, 2, EVERY);
         let err = (&noisy.measured - &noisy.predicted).norm() / noisy.measured.norm();
         assert!(err < 0.03, "prediction error {err}");
     }
