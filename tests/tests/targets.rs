@@ -74,12 +74,6 @@ mod panda_f32 {
 
 /// The bound on f32 outputs: relative to each output's largest entry, over random states.
 const F32_BOUND: f64 = 1e-5;
-/// q̈'s: it solves D q̈ = τ - h, so D's conditioning multiplies the rounding of D's entries,
-/// and which states come out worst follows the rounding's pattern. The Panda's worst q̈ over
-/// these states: 6.2e-6 with the composites carried across each step multiplied out, 9.6e-6
-/// (1.1e-5 with FMA) carried in two factors, and 1.2e-5 in two factors without the double
-/// angle, at the same errors in D (3.1e-7 to 3.7e-7).
-const F32_BOUND_QDD: f64 = 2e-5;
 
 /// Asserts the f32 errors `[D, G, tau, qdd]` within [`F32_BOUND`], and prints them.
 fn assert_f32(name: &str, errors: [f64; 4]) {
@@ -88,8 +82,7 @@ fn assert_f32(name: &str, errors: [f64; 4]) {
         errors[0], errors[1], errors[2], errors[3]
     );
     for (output, e) in ["D", "G", "tau", "qdd"].iter().zip(errors) {
-        let bound = if *output == "qdd" { F32_BOUND_QDD } else { F32_BOUND };
-        assert!(e <= bound, "{name}: {output} in f32 is {e:e} from f64 (bound {bound:e})");
+        assert!(e <= F32_BOUND, "{name}: {output} in f32 is {e:e} from f64 (bound {F32_BOUND:e})");
         assert!(e > 0.0, "{name}: {output} was compared");
     }
 }
