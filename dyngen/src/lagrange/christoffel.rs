@@ -48,7 +48,7 @@ pub fn christoffel(g: &mut Graph, topology: Option<&Topology>, d: &Matrix) -> Te
 pub fn spatial(g: &mut Graph, kinds: &[JointKind], topology: &Topology, frames: &Frames, pseudo: &[SSym]) -> Tensor {
     g.in_mode(Mode::RECURSIVE, |g| {
         let n = kinds.len();
-        let composite = composites(g, topology, frames, pseudo, true);
+        let composite = composites(g, topology, &frames.steps, pseudo);
         // axis[a][c] = s_a in F_c, for c in a's subtree.
         let mut axis: Vec<Vec<Option<Motion>>> = vec![vec![None; n]; n];
         for a in 0..n {

@@ -20,7 +20,6 @@
 //! `V = [[w x, v], [0, 0]]` the body's twist, and composites like a pseudo-inertia.
 
 use super::Matrix;
-use super::frames::Frames;
 use super::kinematics::{SMat, SSym, V3, cross};
 use super::mass::composites;
 use super::momentum::{composite_momenta, velocities, velocities_from};
@@ -40,23 +39,21 @@ struct Composites {
 }
 
 impl Composites {
-    /// The composites of a tree whose bodies move with the twists `vel`, the rates carried
-    /// with congruences `factored` or not ([`Frames::inertia_to_parent`]: C uses only some
-    /// entries of the rates, and which form is cheaper depends on the robot).
+    /// The composites of a tree whose bodies move with the twists `vel`.
     fn of(
         g: &mut Graph,
-        (kinds, topology, frames): (&[JointKind], &Topology, &Frames),
+        kinds: &[JointKind],
+        topology: &Topology,
+        steps: &[SMat],
         pseudo: &[SSym],
         vel: &[Motion],
-        factored: bool,
     ) -> Self {
         let n = kinds.len();
-        let steps = &frames.steps;
-        let inertia = composites(g, topology, frames, pseudo, true);
+        let inertia = composites(g, topology, steps, pseudo);
         // The halves of U and W come from half the inertias: constants, when they are.
         let halves: Vec<SSym> = pseudo.iter().map(|j| half(g, j)).collect();
         let own_rates: Vec<SSym> = (0..n).map(|k| pseudo_rate(g, &halves[k], &vel[k])).collect();
-        let rate = composites(g, topology, frames, &own_rates, factored);
+        let rate = composites(g, topology, steps, &own_rates);
         let momenta = composite_momenta(g, topology, steps, &halves, vel);
         let rates_of_axes: Vec<Motion> = (0..n).map(|k| cross_motion(g, &vel[k], &axis(g, kinds[k]))).collect();
         Composites { inertia, rate, momenta, rates_of_axes }
@@ -108,33 +105,20 @@ pub fn coriolis_matrix(
     g: &mut Graph,
     kinds: &[JointKind],
     topology: &Topology,
-    frames: &Frames,
+    steps: &[SMat],
     pseudo: &[SSym],
     qd: &[Id],
 ) -> Matrix {
-    let steps = &frames.steps;
     g.in_mode(Mode::RECURSIVE, |g| {
         let n = kinds.len();
         let vel = velocities(g, kinds, topology, steps, qd);
-        cheaper(g, |g, factored| {
-            let terms = Composites::of(g, (kinds, topology, frames), pseudo, &vel, factored);
-            let mut c = vec![vec![g.zero(); n]; n];
-            for j in 0..n {
-                terms.joint(g, (kinds, topology, steps), j, &mut c, 0);
-            }
-            c
-        })
+        let terms = Composites::of(g, kinds, topology, steps, pseudo, &vel);
+        let mut c = vec![vec![g.zero(); n]; n];
+        for j in 0..n {
+            terms.joint(g, (kinds, topology, steps), j, &mut c, 0);
+        }
+        c
     })
-}
-
-/// Of C built with the composite rates' congruences whole and factored, the one with fewer
-/// operations ([`crate::sym::estimate`]; the whole form on a tie). Both are exact;
-/// the other's nodes stay in the graph unread.
-fn cheaper(g: &mut Graph, build: impl Fn(&mut Graph, bool) -> Matrix) -> Matrix {
-    let whole = build(g, false);
-    let factored = build(g, true);
-    let cost = |g: &Graph, c: &Matrix| crate::sym::estimate(g, &c.concat());
-    if cost(g, &factored) < cost(g, &whole) { factored } else { whole }
 }
 
 /// C(q, v), `[i][j]`, of a tree on a floating base: the same factorisation with the base as a
@@ -147,59 +131,56 @@ pub fn floating_coriolis_matrix(
     g: &mut Graph,
     kinds: &[JointKind],
     topology: &Topology,
-    frames: &Frames,
+    steps: &[SMat],
     pseudo: &[SSym],
     base: &SSym,
     v: &[Id],
 ) -> Matrix {
     const B: usize = 6;
-    let steps = &frames.steps;
     g.in_mode(Mode::RECURSIVE, |g| {
         let n = kinds.len();
         let zero = g.zero();
         let twist = Motion { w: [v[3], v[4], v[5]], v: [v[0], v[1], v[2]] };
         let vel = velocities_from(g, kinds, topology, steps, twist, &v[B..]);
-        cheaper(g, |g, factored| {
-            let terms = Composites::of(g, (kinds, topology, frames), pseudo, &vel, factored);
-            // The base's composites: its own, and its children's carried to it.
-            let base_half = half(g, base);
-            let (mut base_inertia, mut base_rate) = (base.clone(), pseudo_rate(g, &base_half, &twist));
-            let mut base_momentum = momentum(g, &base_half, &twist);
-            for k in (0..n).filter(|&k| topology.parent(k).is_none()) {
-                let moved = frames.inertia_to_parent(g, k, &terms.inertia[k], true);
-                base_inertia = base_inertia.add(g, &moved);
-                let moved = frames.inertia_to_parent(g, k, &terms.rate[k], factored);
-                base_rate = base_rate.add(g, &moved);
-                let moved = force_to_parent(g, &steps[k], &terms.momenta[k]);
-                base_momentum = super::spatial::add_forces(g, &base_momentum, &moved);
+        let terms = Composites::of(g, kinds, topology, steps, pseudo, &vel);
+        // The base's composites: its own, and its children's carried to it.
+        let base_half = half(g, base);
+        let (mut base_inertia, mut base_rate) = (base.clone(), pseudo_rate(g, &base_half, &twist));
+        let mut base_momentum = momentum(g, &base_half, &twist);
+        for k in (0..n).filter(|&k| topology.parent(k).is_none()) {
+            let moved = super::kinematics::congruence(g, &steps[k], &terms.inertia[k]);
+            base_inertia = base_inertia.add(g, &moved);
+            let moved = super::kinematics::congruence(g, &steps[k], &terms.rate[k]);
+            base_rate = base_rate.add(g, &moved);
+            let moved = force_to_parent(g, &steps[k], &terms.momenta[k]);
+            base_momentum = super::spatial::add_forces(g, &base_momentum, &moved);
+        }
+        let units = super::spatial::base_axes(g);
+        let base_rates: Vec<Motion> = units.iter().map(|e| cross_motion(g, &twist, e)).collect();
+        let mut c = vec![vec![zero; B + n]; B + n];
+        for s in 0..B {
+            let a = momentum(g, &base_inertia, &base_rates[s]);
+            let y = momentum(g, &base_rate, &units[s]);
+            let x = cross_force(g, &units[s], &base_momentum);
+            let u = combine(g, &a, &y, &x, 1.0);
+            for r in 0..B {
+                c[r][s] = power(g, &units[r], &u);
             }
-            let units = super::spatial::base_axes(g);
-            let base_rates: Vec<Motion> = units.iter().map(|e| cross_motion(g, &twist, e)).collect();
-            let mut c = vec![vec![zero; B + n]; B + n];
-            for s in 0..B {
-                let a = momentum(g, &base_inertia, &base_rates[s]);
-                let y = momentum(g, &base_rate, &units[s]);
-                let x = cross_force(g, &units[s], &base_momentum);
-                let u = combine(g, &a, &y, &x, 1.0);
-                for r in 0..B {
-                    c[r][s] = power(g, &units[r], &u);
-                }
+        }
+        for j in 0..n {
+            let (u, w, column, root) = terms.joint(g, (kinds, topology, steps), j, &mut c, B);
+            // On to the base, whose six axes support every joint.
+            let u = force_to_parent(g, &steps[root], &u);
+            let w = force_to_parent(g, &steps[root], &w);
+            let column = force_to_parent(g, &steps[root], &column);
+            for r in 0..B {
+                c[r][B + j] = power(g, &units[r], &u);
+                let spin = power(g, &base_rates[r], &column);
+                let own = power(g, &units[r], &w);
+                c[B + j][r] = g.add(spin, own);
             }
-            for j in 0..n {
-                let (u, w, column, root) = terms.joint(g, (kinds, topology, steps), j, &mut c, B);
-                // On to the base, whose six axes support every joint.
-                let u = force_to_parent(g, &steps[root], &u);
-                let w = force_to_parent(g, &steps[root], &w);
-                let column = force_to_parent(g, &steps[root], &column);
-                for r in 0..B {
-                    c[r][B + j] = power(g, &units[r], &u);
-                    let spin = power(g, &base_rates[r], &column);
-                    let own = power(g, &units[r], &w);
-                    c[B + j][r] = g.add(spin, own);
-                }
-            }
-            c
-        })
+        }
+        c
     })
 }
 

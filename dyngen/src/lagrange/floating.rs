@@ -341,7 +341,7 @@ impl Model {
             &mut self.graph,
             &i.kinds,
             &i.topology,
-            &f,
+            &f.steps,
             &i.pseudo,
             &base,
             &qd,
@@ -540,7 +540,7 @@ impl Model {
         let i = &self.input;
         let (n, nv) = (i.kinds.len(), self.dof);
         let d = self.graph.in_mode(Mode::RECURSIVE, |g| {
-            let composite = super::mass::composites(g, &i.topology, &f, &i.pseudo, true);
+            let composite = super::mass::composites(g, &i.topology, &f.steps, &i.pseudo);
             let (joints, at_roots) =
                 super::mass::carried_momenta(g, &i.kinds, &i.topology, &f.steps, &composite, &i.rotor);
             // Across each root joint's step into the base frame.
@@ -553,7 +553,7 @@ impl Model {
                 .collect();
             let mut whole = base_pseudo.clone();
             for r in (0..n).filter(|&r| i.topology.parent(r).is_none()) {
-                let moved = f.inertia_to_parent(g, r, &composite[r], true);
+                let moved = super::kinematics::congruence(g, &f.steps[r], &composite[r]);
                 whole = whole.add(g, &moved);
             }
             let zero = g.zero();

@@ -114,53 +114,6 @@ pub fn congruence(g: &mut Graph, a: &SMat, j: &SSym) -> SSym {
     SSym(out)
 }
 
-/// Whether a constant transform's rotation is a signed permutation: every row of it one
-/// entry ±1 and the rest exact zeros, as the links of axis-aligned descriptions are (the DH
-/// twists of ±90°, URDF rpy of quarter turns). Congruence by such a rotation only renames and
-/// negates entries.
-pub fn axis_aligned(g: &Graph, a: &SMat) -> bool {
-    let zero = g.zero();
-    a[..3].iter().all(|row| {
-        let nonzero: Vec<Id> = row[..3].iter().copied().filter(|&e| e != zero).collect();
-        nonzero.len() == 1 && g.as_const(nonzero[0]).is_some_and(|v| v.abs() == 1.0)
-    })
-}
-
-/// `Rz j Rz^T` for the rotation `Rz = [[c, -s], [s, c]]` about z of a revolute joint's motion,
-/// through the double angle: with `d = Σxx - Σyy`,
-/// `Σ'xx = Σyy + c² d - 2cs Σxy`, `Σ'yy = Σxx + Σyy - Σ'xx`, `Σ'xy = cs d + (2c² - 1) Σxy`
-/// (using `s² = 1 - c²`), and the z column and the first moment turned as vectors. Ten
-/// operations for the xy block where the product of matrices takes twenty-one.
-pub fn congruence_about_z(g: &mut Graph, (c, s): (Id, Id), j: &SSym) -> SSym {
-    let j = &j.0;
-    let cc = g.mul(c, c);
-    let cs = g.mul(c, s);
-    let c2 = g.linear([(cc, 2.0)], -1.0);
-    let d = g.sub(j[0][0], j[1][1]);
-    let dcc = g.mul(cc, d);
-    let csxy = g.mul(cs, j[0][1]);
-    let xx = g.linear([(j[1][1], 1.0), (dcc, 1.0), (csxy, -2.0)], 0.0);
-    let yy = g.linear([(j[0][0], 1.0), (j[1][1], 1.0), (xx, -1.0)], 0.0);
-    let csd = g.mul(cs, d);
-    let c2xy = g.mul(c2, j[0][1]);
-    let xy = g.add(csd, c2xy);
-    let mut out = j.to_owned();
-    out[0][0] = xx;
-    out[1][1] = yy;
-    out[0][1] = xy;
-    out[1][0] = xy;
-    // Columns 2 (Σxz, Σyz) and 3 (hx, hy) turn as vectors.
-    for col in [2, 3] {
-        let (x, y) = (j[0][col], j[1][col]);
-        let (cx, sy, sx, cy) = (g.mul(c, x), g.mul(s, y), g.mul(s, x), g.mul(c, y));
-        out[0][col] = g.sub(cx, sy);
-        out[1][col] = g.add(sx, cy);
-        out[col][0] = out[0][col];
-        out[col][1] = out[1][col];
-    }
-    SSym(out)
-}
-
 /// `X = A^T Q_i^T A`: joint i's derivative operator seen from the frame `A` leads to.
 pub fn q_in_frame(g: &mut Graph, kind: JointKind, a: &SMat) -> SMat {
     let zero = g.zero();

@@ -44,7 +44,7 @@ pub fn mass_matrix(
     g.in_mode(Mode::CANONICAL.expanding(D_EXPAND_LIMIT), |g| {
         let n = kinds.len();
         let zero = g.zero();
-        let composite = composites(g, topology, frames, pseudo, true);
+        let composite = composites(g, topology, &frames.steps, pseudo);
         let mut d = vec![vec![zero; n]; n];
         for k in 0..n {
             // d_ik = 0 exactly unless i supports k.
@@ -78,21 +78,14 @@ pub fn kinetic_energy(g: &mut Graph, d: &Matrix, qd: &[Id]) -> Id {
 }
 
 /// The composite pseudo-inertia of the links in k's subtree, in `F_k`, for every k, in the
-/// graph's mode, carried with the congruences `factored` or not
-/// ([`Frames::inertia_to_parent`]).
-pub(super) fn composites(
-    g: &mut Graph,
-    topology: &Topology,
-    frames: &Frames,
-    pseudo: &[SSym],
-    factored: bool,
-) -> Vec<SSym> {
+/// graph's mode.
+pub(super) fn composites(g: &mut Graph, topology: &Topology, steps: &[SMat], pseudo: &[SSym]) -> Vec<SSym> {
     let n = pseudo.len();
     let mut composite: Vec<SSym> = vec![SSym::zero(g); n];
     for k in (0..n).rev() {
         let mut total = pseudo[k].clone();
         for &c in topology.children(k) {
-            let moved = frames.inertia_to_parent(g, c, &composite[c], factored);
+            let moved = kinematics::congruence(g, &steps[c], &composite[c]);
             total = total.add(g, &moved);
         }
         composite[k] = total;
@@ -111,7 +104,7 @@ pub fn mass_matrix_crba(
     rotor: &[Id],
 ) -> Matrix {
     g.in_mode(Mode::RECURSIVE, |g| {
-        let composite = composites(g, topology, frames, pseudo, true);
+        let composite = composites(g, topology, &frames.steps, pseudo);
         carried_momenta(g, kinds, topology, &frames.steps, &composite, rotor).0
     })
 }

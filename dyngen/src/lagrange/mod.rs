@@ -888,7 +888,7 @@ stages! {
         let (f, qd) = (m.frames(), m.qd());
         let rates = m.at_joints(&qd);
         let i = &m.input;
-        let c = coriolis::coriolis_matrix(&mut m.graph, &i.kinds, &i.topology, &f, &i.pseudo, &rates);
+        let c = coriolis::coriolis_matrix(&mut m.graph, &i.kinds, &i.topology, &f.steps, &i.pseudo, &rates);
         m.project_matrix(c)
     };
 

@@ -603,34 +603,6 @@ impl Graph {
     }
 }
 
-/// An estimate of the operations the code for `roots` takes, from the graph alone: one per
-/// term joined into a sum, one per factor joined into a product, one per coefficient other
-/// than +-1, one division per inverse, a sine and a cosine per joint angle. It ranks forms of
-/// one output without writing them; the written count can differ by the odd negation.
-pub fn estimate(g: &Graph, roots: &[Id]) -> u64 {
-    g.reachable(roots).into_iter().map(|id| node_cost(g, id)).sum()
-}
-
-/// The operations one node of the graph takes, as [`estimate`] counts them.
-pub(crate) fn node_cost(g: &Graph, id: Id) -> u64 {
-    let scaled = |c: f64| u64::from(c.abs() != 1.0);
-    match g.node(id) {
-        Node::Const(_) => 0,
-        Node::Var(Var::Sin(_) | Var::Cos(_)) => 1,
-        Node::Var(_) => 0,
-        Node::Add(terms, k) => {
-            let joins = terms.len() as u64 - 1 + u64::from(k.get() != 0.0);
-            joins + terms.iter().map(|(_, c)| scaled(c.get())).sum::<u64>()
-        }
-        Node::Mul(factors, k) => factors.iter().map(|(_, p)| u64::from(*p)).sum::<u64>() - 1 + scaled(k.get()),
-        Node::Inv(_) => 1,
-        Node::Coulomb(..) => 0,
-        // An exponential and a division: about as dear as a sine and a cosine.
-        Node::Tanh(_) => 2,
-        Node::Abs(_) => 1,
-    }
-}
-
 /// The children of a node.
 pub fn children(node: &Node) -> impl Iterator<Item = Id> + '_ {
     let terms = match node {
