@@ -675,27 +675,110 @@ impl Model {
     }
 
     /// Orin's centroidal momentum matrix A_G, `[row][coordinate]`: the momentum about the
-    /// centre of mass in world axes, linear first (Pinocchio's `computeCentroidalMap`). M's
-    /// six base rows are the momentum `[L, H_o]` about the base origin in base axes; then
-    /// `H_G = H_o - c_b x L`, and both turn to the world by R.
+    /// centre of mass in world axes, linear first (Pinocchio's `computeCentroidalMap`).
+    ///
+    /// The composite-rigid-body pass's composites, without carrying each joint's momentum
+    /// down the tree as M does: joint k's column is its composite's unit momentum `[f, n]`
+    /// (about k's origin, in k's axes) turned to the world once, `[E_k f, E_k n + d_k x E_k f]`,
+    /// with `E_k` k's orientation in the world and `d_k` its origin's offset from the centre of
+    /// mass, both carried out from the base (`E = R`, `d = -R c`) one step per joint. The base's
+    /// columns are the whole robot's: `[m R, 0]` for its linear velocity and
+    /// `[-R [h]x, R I_G]` for its angular velocity, with `h = m c` and I_G the rotational
+    /// inertia about the centre of mass.
     pub fn floating_centroidal_momentum_matrix(&mut self) -> Matrix {
-        let m = self.floating_mass_matrix_crba();
+        let base_pseudo = self.input.floating.clone().expect("a floating model (Model::floating)");
+        let f = self.frames();
         let r = self.rotation();
-        let nv = self.dof;
-        self.graph.in_mode(Mode::RECURSIVE, |g| {
-            // The centre of mass from M's base block, the whole robot's composite inertia about
-            // the base origin: its linear-angular block is `-m [c]x`, so `m c` is
-            // `(M[1][5], M[2][3], M[0][4])`, and M[0][0] the total mass (a constant).
-            let inverse = g.inv(m[0][0]);
-            let c: V3 = [m[1][5], m[2][3], m[0][4]].map(|x| g.mul(x, inverse));
-            let columns: Vec<[Id; 6]> = (0..nv)
-                .map(|j| {
-                    let (l, h): (V3, V3) = ([m[0][j], m[1][j], m[2][j]], [m[3][j], m[4][j], m[5][j]]);
-                    Self::centroidal(g, &r, &c, &l, &h)
+        let i = &self.input;
+        let n = i.kinds.len();
+        let (base, joints) = self.graph.in_mode(Mode::RECURSIVE, |g| {
+            let composite = super::mass::composites(g, &i.topology, &f.steps, &i.pseudo);
+            let mut whole = base_pseudo.clone();
+            for root in (0..n).filter(|&k| i.topology.parent(k).is_none()) {
+                let moved = super::kinematics::congruence(g, &f.steps[root], &composite[root]);
+                whole = whole.add(g, &moved);
+            }
+            let j = &whole.0;
+            let (mass, h): (Id, V3) = (j[3][3], [j[0][3], j[1][3], j[2][3]]);
+            let inverse = g.inv(mass);
+            let c: V3 = h.map(|x| g.mul(x, inverse));
+            let zero = g.zero();
+            let mut base: Vec<[Id; 6]> = Vec::with_capacity(BASE_COORDINATES);
+            for a in 0..3 {
+                let l: V3 = std::array::from_fn(|row| g.mul(mass, r[row][a]));
+                base.push([l[0], l[1], l[2], zero, zero, zero]);
+            }
+            // Sigma about the centre of mass, `Sigma - h c^T`; I_G = tr(Sigma_G) 1 - Sigma_G.
+            let sigma: [V3; 3] = std::array::from_fn(|a| {
+                std::array::from_fn(|b| {
+                    let hc = g.mul(h[a], c[b]);
+                    g.sub(j[a][b], hc)
                 })
-                .collect();
-            (0..6).map(|row| columns.iter().map(|col| col[row]).collect()).collect()
-        })
+            });
+            let inertia: [V3; 3] = std::array::from_fn(|a| {
+                std::array::from_fn(|b| {
+                    if a == b {
+                        g.add(sigma[(a + 1) % 3][(a + 1) % 3], sigma[(a + 2) % 3][(a + 2) % 3])
+                    } else {
+                        g.neg(sigma[a.min(b)][a.max(b)])
+                    }
+                })
+            });
+            for a in 0..3 {
+                let mut e = [zero; 3];
+                e[a] = g.one();
+                let eh = cross(g, &e, &h);
+                let l = super::kinematics::mat_times(g, &r, &eh);
+                let column: V3 = std::array::from_fn(|row| inertia[row][a]);
+                let hg = super::kinematics::mat_times(g, &r, &column);
+                base.push([l[0], l[1], l[2], hg[0], hg[1], hg[2]]);
+            }
+            let rc = super::kinematics::mat_times(g, &r, &c);
+            let minus_rc: V3 = rc.map(|x| g.neg(x));
+            let mut orientation: Vec<[V3; 3]> = Vec::with_capacity(n);
+            let mut offset: Vec<V3> = Vec::with_capacity(n);
+            let mut joints: Vec<[Id; 6]> = Vec::with_capacity(n);
+            for k in 0..n {
+                let (ep, dp) = match i.topology.parent(k) {
+                    Some(p) => (orientation[p], offset[p]),
+                    None => (r, minus_rc),
+                };
+                let step = &f.steps[k];
+                let ek: [V3; 3] = std::array::from_fn(|row| {
+                    std::array::from_fn(|col| {
+                        let terms: Vec<Id> = (0..3)
+                            .filter(|&m| ep[row][m] != zero && step[m][col] != zero)
+                            .map(|m| g.mul(ep[row][m], step[m][col]))
+                            .collect();
+                        g.sum(terms)
+                    })
+                });
+                let moved = super::kinematics::mat_times(g, &ep, &spatial::origin(step));
+                let dk = add(g, &dp, &moved);
+                let unit = spatial::unit_momentum(g, i.kinds[k], &composite[k]);
+                let fw = super::kinematics::mat_times(g, &ek, &unit.f);
+                let nk = super::kinematics::mat_times(g, &ek, &unit.n);
+                let arm = cross(g, &dk, &fw);
+                let nw = add(g, &nk, &arm);
+                joints.push([fw[0], fw[1], fw[2], nw[0], nw[1], nw[2]]);
+                orientation.push(ek);
+                offset.push(dk);
+            }
+            (base, joints)
+        });
+        let nv = self.dof;
+        let mut out = vec![vec![self.graph.zero(); nv]; 6];
+        for (c, column) in base.iter().enumerate() {
+            for row in 0..6 {
+                out[row][c] = column[row];
+            }
+        }
+        for (row, line) in out.iter_mut().enumerate() {
+            let per_body: Vec<Id> = joints.iter().map(|column| column[row]).collect();
+            let projected = self.project(per_body);
+            line[BASE_COORDINATES..nv].copy_from_slice(&projected[BASE_COORDINATES..nv]);
+        }
+        out
     }
 
     /// `[R l, R (h - c x l)]`: a wrench or momentum `[l, h]` about the base origin in base axes,
