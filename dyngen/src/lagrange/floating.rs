@@ -679,12 +679,15 @@ impl Model {
     ///
     /// The composite-rigid-body pass's composites, without carrying each joint's momentum
     /// down the tree as M does: joint k's column is its composite's unit momentum `[f, n]`
-    /// (about k's origin, in k's axes) turned to the world once, `[E_k f, E_k n + d_k x E_k f]`,
-    /// with `E_k` k's orientation in the world and `d_k` its origin's offset from the centre of
-    /// mass, both carried out from the base (`E = R`, `d = -R c`) one step per joint. The base's
-    /// columns are the whole robot's: `[m R, 0]` for its linear velocity and
-    /// `[-R [h]x, R I_G]` for its angular velocity, with `h = m c` and I_G the rotational
-    /// inertia about the centre of mass.
+    /// (about k's origin, in k's axes) turned to the world once,
+    /// `[E_k f, E_k n + (p_k - R c) x E_k f]`, with `E_k` k's orientation in the world and `p_k`
+    /// its origin's offset from the base's in world axes, both carried out from the base
+    /// (`E = R`, `p = 0`) one step per joint. The centre of mass c is subtracted last, as its
+    /// own cross product: it needs the whole robot's composite, and with it inside `p_k` every
+    /// column waited for that (solo12's A_G took 304-330 ns where it takes 250-255, in 1376
+    /// operations where it takes 1532). The base's columns are the whole robot's: `[m R, 0]` for its
+    /// linear velocity and `[-R [h]x, R I_G]` for its angular velocity, with `h = m c` and I_G
+    /// the rotational inertia about the centre of mass.
     pub fn floating_centroidal_momentum_matrix(&mut self) -> Matrix {
         let base_pseudo = self.input.floating.clone().expect("a floating model (Model::floating)");
         let f = self.frames();
@@ -734,14 +737,13 @@ impl Model {
                 base.push([l[0], l[1], l[2], hg[0], hg[1], hg[2]]);
             }
             let rc = super::kinematics::mat_times(g, &r, &c);
-            let minus_rc: V3 = rc.map(|x| g.neg(x));
             let mut orientation: Vec<[V3; 3]> = Vec::with_capacity(n);
             let mut offset: Vec<V3> = Vec::with_capacity(n);
             let mut joints: Vec<[Id; 6]> = Vec::with_capacity(n);
             for k in 0..n {
                 let (ep, dp) = match i.topology.parent(k) {
                     Some(p) => (orientation[p], offset[p]),
-                    None => (r, minus_rc),
+                    None => (r, [zero; 3]),
                 };
                 let step = &f.steps[k];
                 let ek: [V3; 3] = std::array::from_fn(|row| {
@@ -758,8 +760,11 @@ impl Model {
                 let unit = spatial::unit_momentum(g, i.kinds[k], &composite[k]);
                 let fw = super::kinematics::mat_times(g, &ek, &unit.f);
                 let nk = super::kinematics::mat_times(g, &ek, &unit.n);
+                // About the base origin, then the centre of mass: `E_k n + p_k x f - R c x f`.
                 let arm = cross(g, &dk, &fw);
-                let nw = add(g, &nk, &arm);
+                let at_base = add(g, &nk, &arm);
+                let shift = cross(g, &rc, &fw);
+                let nw: V3 = std::array::from_fn(|a| g.sub(at_base[a], shift[a]));
                 joints.push([fw[0], fw[1], fw[2], nw[0], nw[1], nw[2]]);
                 orientation.push(ek);
                 offset.push(dk);
