@@ -655,7 +655,17 @@ pub const OUTPUTS: &[Output] = &[
         args: Q,
         shape: Shape::Matrix(Dim::Fixed(6), Dim::Dof),
         body: Body::Graph(|m| {
-            vec![form("base rows of M at the centre of mass", flat(m.floating_centroidal_momentum_matrix()))]
+            // Fewer operations either way, as the tree is deep or shallow: the composites turned
+            // to the world once per joint (the Talos's 4087 operations where M's rows take
+            // 5485), or M's base rows, each carried down through the joints below it (solo12's
+            // 1468 where the other takes 1532, and 226 ns where it takes 367).
+            vec![
+                form("composites turned to the world", flat(m.floating_centroidal_momentum_matrix())),
+                form(
+                    "base rows of M at the centre of mass",
+                    flat(m.floating_centroidal_momentum_matrix_from_mass_matrix()),
+                ),
+            ]
         }),
         needs: Needs::Floating,
         model: Which::Baked,

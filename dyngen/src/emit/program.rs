@@ -111,11 +111,32 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
     Schedule { bound, is_bound, atoms, reads, reads_params, reads_wrenches, reads_gravity, reads_rotation, latency }
 }
 
-/// An estimate of the operations the code for `roots` takes, from the graph alone
-/// ([`Graph::node_cost`] summed over what `roots` reach). It ranks forms of one output without
-/// writing them; the written count can differ by the odd negation.
+/// An estimate of the operations the code for `roots` takes, from the graph alone: one per
+/// term joined into a sum, one per factor joined into a product, one per coefficient other
+/// than +-1, one division per inverse, a sine and a cosine per joint angle. It ranks forms of
+/// one output without writing them; the written count can differ by the odd negation.
 pub fn estimate(g: &Graph, roots: &[Id]) -> u64 {
-    g.reachable(roots).into_iter().map(|id| g.node_cost(id)).sum()
+    g.reachable(roots).into_iter().map(|id| node_cost(g, id)).sum()
+}
+
+/// The operations one node of the graph takes, as [`estimate`] counts them.
+fn node_cost(g: &Graph, id: Id) -> u64 {
+    let scaled = |c: f64| u64::from(c.abs() != 1.0);
+    match g.node(id) {
+        Node::Const(_) => 0,
+        Node::Var(Var::Sin(_) | Var::Cos(_)) => 1,
+        Node::Var(_) => 0,
+        Node::Add(terms, k) => {
+            let joins = terms.len() as u64 - 1 + u64::from(k.get() != 0.0);
+            joins + terms.iter().map(|(_, c)| scaled(c.get())).sum::<u64>()
+        }
+        Node::Mul(factors, k) => factors.iter().map(|(_, p)| u64::from(*p)).sum::<u64>() - 1 + scaled(k.get()),
+        Node::Inv(_) => 1,
+        Node::Coulomb(..) => 0,
+        // An exponential and a division: about as dear as a sine and a cosine.
+        Node::Tanh(_) => 2,
+        Node::Abs(_) => 1,
+    }
 }
 
 /// The operations of `roots` ([`estimate`]'s count) shared out between `stages`, each a name
@@ -131,10 +152,10 @@ pub fn estimate_by_stage(
     let mut open: std::collections::BTreeSet<Id> = g.reachable(roots).into_iter().collect();
     let mut out = Vec::with_capacity(stages.len() + 1);
     for (name, values) in stages {
-        let share: u64 = g.reachable(values).into_iter().filter(|id| open.remove(id)).map(|id| g.node_cost(id)).sum();
+        let share: u64 = g.reachable(values).into_iter().filter(|id| open.remove(id)).map(|id| node_cost(g, id)).sum();
         out.push((*name, share));
     }
-    out.push((rest, open.into_iter().map(|id| g.node_cost(id)).sum()));
+    out.push((rest, open.into_iter().map(|id| node_cost(g, id)).sum()));
     out
 }
 

@@ -786,6 +786,28 @@ impl Model {
         out
     }
 
+    /// [`Model::floating_centroidal_momentum_matrix`] from M's base rows: M's six base rows are the momentum `[L, H_o]` about the base origin in base axes; then
+    /// `H_G = H_o - c_b x L`, and both turn to the world by R.
+    pub fn floating_centroidal_momentum_matrix_from_mass_matrix(&mut self) -> Matrix {
+        let m = self.floating_mass_matrix_crba();
+        let r = self.rotation();
+        let nv = self.dof;
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            // The centre of mass from M's base block, the whole robot's composite inertia about
+            // the base origin: its linear-angular block is `-m [c]x`, so `m c` is
+            // `(M[1][5], M[2][3], M[0][4])`, and M[0][0] the total mass (a constant).
+            let inverse = g.inv(m[0][0]);
+            let c: V3 = [m[1][5], m[2][3], m[0][4]].map(|x| g.mul(x, inverse));
+            let columns: Vec<[Id; 6]> = (0..nv)
+                .map(|j| {
+                    let (l, h): (V3, V3) = ([m[0][j], m[1][j], m[2][j]], [m[3][j], m[4][j], m[5][j]]);
+                    Self::centroidal(g, &r, &c, &l, &h)
+                })
+                .collect();
+            (0..6).map(|row| columns.iter().map(|col| col[row]).collect()).collect()
+        })
+    }
+
     /// `[R l, R (h - c x l)]`: a wrench or momentum `[l, h]` about the base origin in base axes,
     /// taken to the centre of mass `c` in world axes.
     fn centroidal(g: &mut Graph, r: &[[Id; 3]; 3], c: &V3, l: &V3, h: &V3) -> [Id; 6] {

@@ -131,53 +131,21 @@ pub fn motions_from(
 /// The force and moment about `F_k`'s origin that move a body with pseudo-inertia `pseudo`
 /// (in `F_k`) as `m` says: `f = m a + U h`, `n = I dw + w x I w + h x a`. Linear in the
 /// pseudo-inertia, which is what the regressor's columns are.
-///
-/// `I dw + w x I w` is written in whichever of two forms adds fewer operations to the graph
-/// (each builds on what is there; the other's nodes go unused): that, with `I = tr(Sigma) 1 -
-/// Sigma`; or the sum over the body's mass of `r x U r`, whose component a is
-/// `(U Sigma)[c][b] - (U Sigma)[b][c]` for (a, b, c) cyclic, from U's rows and Sigma's columns
-/// and U already built for the accelerations. The second is cheaper where Sigma is sparse and
-/// the body's motion general (the Panda's, a floating base's), the first where the rotational
-/// inertia is (a PUMA's diagonal one).
 pub fn wrench(g: &mut Graph, m: &Motion, pseudo: &SSym) -> Force {
     // The inertial data about F_k's origin.
     let j = &pseudo.0;
     let mass = j[3][3];
     let h: V3 = [j[0][3], j[1][3], j[2][3]];
+    let inertia = rotational_inertia(g, pseudo);
     let ma: V3 = std::array::from_fn(|i| g.mul(m.a[i], mass));
     let uh = mat_times(g, &m.u, &h);
     let force = add(g, &ma, &uh);
-    let (euler, second) = rotation_moments(g, m, pseudo);
-    let ha = cross(g, &h, &m.a);
-    // Compared whole, with what they are built of: each function is written on its own, so
-    // that a node another output made first is no cheaper here. A sum's terms merge into the
-    // sums they are added to.
-    let (euler, second) = (add(g, &euler, &ha), add(g, &second, &ha));
-    let cost = |g: &Graph, n: &V3| g.cost_since(&[force.as_slice(), n.as_slice()].concat(), 0);
-    let n = if cost(g, &second) < cost(g, &euler) { second } else { euler };
-    Force { f: force, n }
-}
-
-/// `I dw + w x I w` of a body moving as `m` says, in [`wrench`]'s two forms: with the
-/// rotational inertia, and from U and Sigma.
-fn rotation_moments(g: &mut Graph, m: &Motion, pseudo: &SSym) -> (V3, V3) {
-    let j = &pseudo.0;
-    let inertia = rotational_inertia(g, pseudo);
     let idw = mat_times(g, &inertia, &m.dw);
     let iw = mat_times(g, &inertia, &m.w);
     let wiw = cross(g, &m.w, &iw);
-    let euler = add(g, &idw, &wiw);
-    let zero = g.zero();
-    let product = |g: &mut Graph, r: usize, c: usize| -> Vec<Id> {
-        (0..3).filter(|&k| m.u[r][k] != zero && j[k][c] != zero).map(|k| g.mul(m.u[r][k], j[k][c])).collect()
-    };
-    let second: V3 = std::array::from_fn(|a| {
-        let (b, c) = ((a + 1) % 3, (a + 2) % 3);
-        let plus = product(g, c, b);
-        let minus = product(g, b, c);
-        g.linear(plus.into_iter().map(|x| (x, 1.0)).chain(minus.into_iter().map(|x| (x, -1.0))), 0.0)
-    });
-    (euler, second)
+    let ha = cross(g, &h, &m.a);
+    let moment = add(g, &idw, &wiw);
+    Force { f: force, n: add(g, &moment, &ha) }
 }
 
 /// The joint torques `tau = D qdd + C qd + G` (no friction, no rotor inertia) of bodies moving
@@ -213,53 +181,4 @@ pub fn subtree_wrenches(
         wrenches[k] = total;
     }
     wrenches
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::sym::{Env, Evaluator, Var};
-
-    /// Both forms of `I dw + w x I w`, on a body with every product of inertia and its centre
-    /// of mass off the origin, at general rates: the same numbers.
-    #[test]
-    fn the_two_rotation_moments_agree() {
-        let mut g = Graph::new(vec![0.0; 3]);
-        let w: V3 = std::array::from_fn(|a| g.var(Var::Qd(a as u8)));
-        let dw: V3 = std::array::from_fn(|a| g.var(Var::Qdd(a as u8)));
-        let zero = g.zero();
-        let u = u_matrix(&mut g, &w, &dw);
-        let motion = Motion { w, dw, a: [zero; 3], u };
-        // Sigma about the origin: a body's second moment about its centre plus m c c^T.
-        let (mass, c) = (2.5, [0.1, -0.2, 0.3]);
-        let about_centre = [[0.02, 0.003, -0.001], [0.003, 0.03, 0.002], [-0.001, 0.002, 0.025]];
-        let mut j = [[zero; 4]; 4];
-        for r in 0..3 {
-            for k in 0..3 {
-                j[r][k] = g.constant(about_centre[r][k] + mass * c[r] * c[k]);
-            }
-            j[r][3] = g.constant(mass * c[r]);
-            j[3][r] = j[r][3];
-        }
-        j[3][3] = g.constant(mass);
-        let (euler, second) = rotation_moments(&mut g, &motion, &SSym(j));
-        let roots: Vec<Id> = euler.iter().chain(&second).copied().collect();
-        for (qd, qdd) in [([0.7, -1.3, 0.4], [2.0, 0.5, -1.1]), ([-2.2, 0.1, 1.9], [-0.3, 1.7, 0.8])] {
-            let env = Env { qd: &qd, qdd: &qdd, ..Env::default() };
-            let v = Evaluator::new(&g, &roots).eval(&g, &env);
-            // The rotational inertia about the origin, I = tr(Sigma) 1 - Sigma, written out.
-            let sigma: Vec<Vec<f64>> =
-                (0..3).map(|r| (0..3).map(|k| about_centre[r][k] + mass * c[r] * c[k]).collect()).collect();
-            let trace = sigma[0][0] + sigma[1][1] + sigma[2][2];
-            let i = |r: usize, k: usize| if r == k { trace - sigma[r][k] } else { -sigma[r][k] };
-            let iw: Vec<f64> = (0..3).map(|r| (0..3).map(|k| i(r, k) * qd[k]).sum()).collect();
-            for a in 0..3 {
-                let (b, cc) = ((a + 1) % 3, (a + 2) % 3);
-                let idw: f64 = (0..3).map(|k| i(a, k) * qdd[k]).sum();
-                let expected = idw + qd[b] * iw[cc] - qd[cc] * iw[b];
-                assert!((v[a] - expected).abs() < 1e-12, "the inertia form, {a}: {} vs {expected}", v[a]);
-                assert!((v[3 + a] - expected).abs() < 1e-12, "the U Sigma form, {a}: {} vs {expected}", v[3 + a]);
-            }
-        }
-    }
 }

@@ -155,20 +155,14 @@ pub fn momentum(g: &mut Graph, j: &SSym, m: &Motion) -> Force {
     let mv: V3 = std::array::from_fn(|a| g.mul(mass, m.v[a]));
     let wh = cross(g, &m.w, &h);
     let f = add(g, &mv, &wh);
-    let hv = cross(g, &h, &m.v);
-    // `I w` as `tr(Sigma) w - Sigma w`, or with I's entries formed first: whichever the graph
-    // writes in fewer operations (the second where w is sparse, as a joint axis's rate is).
     let trace = g.sum([j[0][0], j[1][1], j[2][2]]);
     let sw = mat_times(g, &sigma, &m.w);
-    let traced: V3 = std::array::from_fn(|a| {
+    let iw: V3 = std::array::from_fn(|a| {
         let tw = g.mul(trace, m.w[a]);
         g.sub(tw, sw[a])
     });
-    let inertia = rotational_inertia(g, &SSym(*j));
-    let formed = mat_times(g, &inertia, &m.w);
-    let (traced, formed) = (add(g, &traced, &hv), add(g, &formed, &hv));
-    let n = if g.cost_since(&formed, 0) < g.cost_since(&traced, 0) { formed } else { traced };
-    Force { f, n }
+    let hv = cross(g, &h, &m.v);
+    Force { f, n: add(g, &iw, &hv) }
 }
 
 /// The rotational inertia about the origin, `I = tr(Sigma) 1 - Sigma`, from a pseudo-inertia.

@@ -589,45 +589,6 @@ impl Graph {
         }
     }
 
-    /// The operations one node's code takes, as forms are ranked: one per term joined into a
-    /// sum, one per factor joined into a product, one per coefficient other than +-1, one
-    /// division per inverse, a sine and a cosine per joint angle.
-    pub fn node_cost(&self, id: Id) -> u64 {
-        let scaled = |c: f64| u64::from(c.abs() != 1.0);
-        match self.node(id) {
-            Node::Const(_) => 0,
-            Node::Var(Var::Sin(_) | Var::Cos(_)) => 1,
-            Node::Var(_) => 0,
-            Node::Add(terms, k) => {
-                let joins = terms.len() as u64 - 1 + u64::from(k.get() != 0.0);
-                joins + terms.iter().map(|(_, c)| scaled(c.get())).sum::<u64>()
-            }
-            Node::Mul(factors, k) => factors.iter().map(|(_, p)| u64::from(*p)).sum::<u64>() - 1 + scaled(k.get()),
-            Node::Inv(_) => 1,
-            Node::Coulomb(..) => 0,
-            // An exponential and a division: about as dear as a sine and a cosine.
-            Node::Tanh(_) => 2,
-            Node::Abs(_) => 1,
-        }
-    }
-
-    /// What building `roots` added to the graph: [`Graph::node_cost`] summed over the nodes
-    /// they reach that are `mark` or newer, `mark` being [`Graph::len`] before they were built
-    /// (older nodes were there to share). Visits only those new nodes.
-    pub fn cost_since(&self, roots: &[Id], mark: usize) -> u64 {
-        let mut seen = std::collections::HashSet::new();
-        let mut stack: Vec<Id> = roots.iter().copied().filter(|id| id.index() >= mark).collect();
-        let mut cost = 0;
-        while let Some(id) = stack.pop() {
-            if !seen.insert(id) {
-                continue;
-            }
-            cost += self.node_cost(id);
-            stack.extend(children(self.node(id)).filter(|c| c.index() >= mark));
-        }
-        cost
-    }
-
     /// Every node reachable from `roots`, in ascending id order (children first).
     pub fn reachable(&self, roots: &[Id]) -> Vec<Id> {
         let mut seen = vec![false; self.nodes.len()];
