@@ -538,7 +538,7 @@ impl Model {
         let base_pseudo = self.input.floating.clone().expect("a floating model (Model::floating)");
         let f = self.frames();
         let i = &self.input;
-        let (n, nv) = (i.kinds.len(), self.dof);
+        let nv = self.dof;
         let d = self.graph.in_mode(Mode::RECURSIVE, |g| {
             let composite = super::mass::composites(g, &i.topology, &f.steps, &i.pseudo);
             let (joints, at_roots) =
@@ -551,11 +551,7 @@ impl Model {
                     [at.f[0], at.f[1], at.f[2], at.n[0], at.n[1], at.n[2]]
                 })
                 .collect();
-            let mut whole = base_pseudo.clone();
-            for r in (0..n).filter(|&r| i.topology.parent(r).is_none()) {
-                let moved = super::kinematics::congruence(g, &f.steps[r], &composite[r]);
-                whole = whole.add(g, &moved);
-            }
+            let whole = whole_robot(g, &i.topology, &f.steps, &composite, &base_pseudo);
             let zero = g.zero();
             let one = g.one();
             let block: Vec<[Id; BASE_COORDINATES]> = (0..BASE_COORDINATES)
@@ -685,9 +681,9 @@ impl Model {
     /// (`E = R`, `p = 0`) one step per joint. The centre of mass c is subtracted last, as its
     /// own cross product: it needs the whole robot's composite, and with it inside `p_k` every
     /// column waited for that (solo12's A_G took 304-330 ns where it takes 250-255, in 1376
-    /// operations where it takes 1532). The base's columns are the whole robot's: `[m R, 0]` for its
-    /// linear velocity and `[-R [h]x, R I_G]` for its angular velocity, with `h = m c` and I_G
-    /// the rotational inertia about the centre of mass.
+    /// operations where it takes 1532). The base's columns are the whole robot's: `[m R, 0]`
+    /// for its linear velocity and `[-R [h]x, R I_G]` for its angular velocity, with `h = m c`
+    /// and I_G the rotational inertia about the centre of mass.
     pub fn floating_centroidal_momentum_matrix(&mut self) -> Matrix {
         let base_pseudo = self.input.floating.clone().expect("a floating model (Model::floating)");
         let f = self.frames();
@@ -696,11 +692,7 @@ impl Model {
         let n = i.kinds.len();
         let (base, joints) = self.graph.in_mode(Mode::RECURSIVE, |g| {
             let composite = super::mass::composites(g, &i.topology, &f.steps, &i.pseudo);
-            let mut whole = base_pseudo.clone();
-            for root in (0..n).filter(|&k| i.topology.parent(k).is_none()) {
-                let moved = super::kinematics::congruence(g, &f.steps[root], &composite[root]);
-                whole = whole.add(g, &moved);
-            }
+            let whole = whole_robot(g, &i.topology, &f.steps, &composite, &base_pseudo);
             let j = &whole.0;
             let (mass, h): (Id, V3) = (j[3][3], [j[0][3], j[1][3], j[2][3]]);
             let inverse = g.inv(mass);
@@ -711,22 +703,16 @@ impl Model {
                 let l: V3 = std::array::from_fn(|row| g.mul(mass, r[row][a]));
                 base.push([l[0], l[1], l[2], zero, zero, zero]);
             }
-            // Sigma about the centre of mass, `Sigma - h c^T`; I_G = tr(Sigma_G) 1 - Sigma_G.
-            let sigma: [V3; 3] = std::array::from_fn(|a| {
-                std::array::from_fn(|b| {
+            // The whole robot about its centre of mass: Sigma less `h c^T`, mass and h unread.
+            let mut about_centre = whole.clone();
+            for a in 0..3 {
+                for b in a..3 {
                     let hc = g.mul(h[a], c[b]);
-                    g.sub(j[a][b], hc)
-                })
-            });
-            let inertia: [V3; 3] = std::array::from_fn(|a| {
-                std::array::from_fn(|b| {
-                    if a == b {
-                        g.add(sigma[(a + 1) % 3][(a + 1) % 3], sigma[(a + 2) % 3][(a + 2) % 3])
-                    } else {
-                        g.neg(sigma[a.min(b)][a.max(b)])
-                    }
-                })
-            });
+                    about_centre.0[a][b] = g.sub(j[a][b], hc);
+                    about_centre.0[b][a] = about_centre.0[a][b];
+                }
+            }
+            let inertia = spatial::rotational_inertia(g, &about_centre);
             for a in 0..3 {
                 let mut e = [zero; 3];
                 e[a] = g.one();
@@ -746,15 +732,11 @@ impl Model {
                     None => (r, [zero; 3]),
                 };
                 let step = &f.steps[k];
-                let ek: [V3; 3] = std::array::from_fn(|row| {
-                    std::array::from_fn(|col| {
-                        let terms: Vec<Id> = (0..3)
-                            .filter(|&m| ep[row][m] != zero && step[m][col] != zero)
-                            .map(|m| g.mul(ep[row][m], step[m][col]))
-                            .collect();
-                        g.sum(terms)
-                    })
+                // E_k = E_parent R_step, column by column.
+                let columns: [V3; 3] = std::array::from_fn(|col| {
+                    super::kinematics::mat_times(g, &ep, &[step[0][col], step[1][col], step[2][col]])
                 });
+                let ek: [V3; 3] = std::array::from_fn(|row| std::array::from_fn(|col| columns[col][row]));
                 let moved = super::kinematics::mat_times(g, &ep, &spatial::origin(step));
                 let dk = add(g, &dp, &moved);
                 let unit = spatial::unit_momentum(g, i.kinds[k], &composite[k]);
@@ -786,8 +768,10 @@ impl Model {
         out
     }
 
-    /// [`Model::floating_centroidal_momentum_matrix`] from M's base rows: M's six base rows are the momentum `[L, H_o]` about the base origin in base axes; then
-    /// `H_G = H_o - c_b x L`, and both turn to the world by R.
+    /// [`Model::floating_centroidal_momentum_matrix`] from M's base rows, the momentum `[L, H_o]`
+    /// about the base origin in base axes: `H_G = H_o - c_b x L`, and both turn to the world by
+    /// R. Fewer operations than the composites turned to the world where the legs are shallow
+    /// (solo12's).
     pub fn floating_centroidal_momentum_matrix_from_mass_matrix(&mut self) -> Matrix {
         let m = self.floating_mass_matrix_crba();
         let r = self.rotation();
@@ -954,4 +938,21 @@ impl Model {
         let full = self.project_matrix(a);
         full.into_iter().skip(first).map(|row| row.into_iter().skip(first).collect()).collect()
     }
+}
+
+/// The whole robot's pseudo-inertia about the base origin in base axes: the base body's own
+/// and each root joint's composite carried across its step.
+fn whole_robot(
+    g: &mut Graph,
+    topology: &Topology,
+    steps: &[super::kinematics::SMat],
+    composite: &[SSym],
+    base: &SSym,
+) -> SSym {
+    let mut whole = base.clone();
+    for root in (0..composite.len()).filter(|&k| topology.parent(k).is_none()) {
+        let moved = super::kinematics::congruence(g, &steps[root], &composite[root]);
+        whole = whole.add(g, &moved);
+    }
+    whole
 }
