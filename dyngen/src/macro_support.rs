@@ -6,7 +6,7 @@
 
 use std::path::{Path, PathBuf};
 
-use proc_macro2::{Group, Span, TokenStream, TokenTree};
+use proc_macro2::{Group, Ident, Literal, Punct, Span, TokenStream, TokenTree};
 use quote::quote;
 use syn::parse::{Parse, ParseStream};
 use syn::{LitBool, LitStr, Token};
@@ -163,7 +163,7 @@ pub fn expand_with(args: &Args, manifest_dir: &Path) -> TokenStream {
     let display = args.path.value();
     let full = manifest_dir.join(&display);
     let robot = crate::load_with(&full, &display, &args.urdf);
-    let result = robot.and_then(|robot| match crate::generate(&robot, &args.options) {
+    let result = robot.and_then(|robot| match in_fallback(|| crate::generate(&robot, &args.options)) {
         Ok(module) => Ok((robot, module)),
         Err(e) => Err(e.with_dof(robot.dof())),
     });
@@ -223,18 +223,58 @@ pub fn expand_with(args: &Args, manifest_dir: &Path) -> TokenStream {
     }
 }
 
-/// The tokens, every one (and every group's delimiters) with `span`.
+/// Runs `f` with proc-macro2's own token types rather than the compiler's.
+///
+/// Inside a proc macro, every token, and every stream that `quote!` builds and joins, is
+/// otherwise a call across the bridge into the compiler: the emitter builds millions of small
+/// streams for a large robot. `respan` turns the result into the compiler's tokens, one call per
+/// group.
+fn in_fallback<T>(f: impl FnOnce() -> T) -> T {
+    struct Restore;
+    impl Drop for Restore {
+        fn drop(&mut self) {
+            proc_macro2::fallback::unforce();
+        }
+    }
+    proc_macro2::fallback::force();
+    let _restore = Restore;
+    f()
+}
+
+/// The tokens, every one (and every group's delimiters) with `span`, rebuilt as the tokens of
+/// the running proc-macro2 (the compiler's inside a proc macro, whatever `tokens` were built as).
 fn respan(tokens: TokenStream, span: Span) -> TokenStream {
     tokens
         .into_iter()
-        .map(|mut t| {
-            if let TokenTree::Group(g) = &t {
-                let mut inner = Group::new(g.delimiter(), respan(g.stream(), span));
-                inner.set_span(span);
-                TokenTree::Group(inner)
-            } else {
-                t.set_span(span);
-                t
+        .map(|t| -> TokenTree {
+            match t {
+                TokenTree::Group(g) => {
+                    let mut inner = Group::new(g.delimiter(), respan(g.stream(), span));
+                    inner.set_span(span);
+                    inner.into()
+                }
+                TokenTree::Ident(i) => {
+                    let name = i.to_string();
+                    match name.strip_prefix("r#") {
+                        Some(raw) => Ident::new_raw(raw, span),
+                        None => Ident::new(&name, span),
+                    }
+                    .into()
+                }
+                TokenTree::Punct(p) => {
+                    let mut out = Punct::new(p.as_char(), p.spacing());
+                    out.set_span(span);
+                    out.into()
+                }
+                TokenTree::Literal(l) => {
+                    let text = l.to_string();
+                    let mut out = match text.parse::<usize>() {
+                        Ok(n) if n.to_string() == text => Literal::usize_unsuffixed(n),
+                        _ => text.parse().expect("a literal's text reads back as a literal"),
+                    };
+                    out.set_span(span);
+                    out.into()
+                }
             }
         })
         .collect()

@@ -476,3 +476,46 @@ fn a_mass_edit_changes_the_constants_alone() {
         }
     }
 }
+
+/// No two constants of a module are a rounding apart: a number the derivation reaches along two
+/// paths whose roundings differ in the last bits is one constant (`emit::constants`). Were they
+/// two, whether the paths round alike would depend on the values, and a mass edit that made
+/// them meet or part would renumber the constants after them, and with them change nearly every
+/// function's tokens (the floating Talos's `1/m` did, at one link mass in three). The robots
+/// are those whose modules held such pairs: a floating single body (11 pairs) and the synthetic
+/// tree (30).
+#[test]
+fn no_two_constants_are_a_rounding_apart() {
+    let dir = tests_dir().join("robots");
+    let floating = dyngen::UrdfOptions { floating_base: true, ..Default::default() };
+    let robots = [
+        dyngen::load_with(&dir.join("single_body.urdf"), "single_body.urdf", &floating).unwrap(),
+        dyngen::load_with(&dir.join("tree14.urdf"), "tree14.urdf", &dyngen_tests::options("tree14.urdf")).unwrap(),
+    ];
+    for robot in &robots {
+        let file: syn::File =
+            syn::parse2(dyngen::generate(robot, &dyngen::Options::default()).unwrap().tokens).unwrap();
+        let content = file.items.iter().find_map(|item| match item {
+            syn::Item::Mod(m) if m.ident == "constants" => m.content.as_ref(),
+            _ => None,
+        });
+        let mut values: Vec<(f64, String)> = content
+            .expect("a constants module")
+            .1
+            .iter()
+            .filter_map(|item| match item {
+                syn::Item::Const(c) => {
+                    let text = quote::ToTokens::to_token_stream(&c.expr).to_string().replace(' ', "");
+                    Some((text.parse::<f64>().unwrap_or_else(|e| panic!("{text}: {e}")), c.ident.to_string()))
+                }
+                _ => None,
+            })
+            .collect();
+        assert!(values.len() > 50, "{}: {} constants", robot.name, values.len());
+        values.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for pair in values.windows(2) {
+            let ((a, p), (b, q)) = (&pair[0], &pair[1]);
+            assert!((b - a).abs() > 1e-12 * a.abs().max(b.abs()), "{}: {p} = {a:?} and {q} = {b:?}", robot.name);
+        }
+    }
+}

@@ -8,8 +8,16 @@
 //! every function unchanged and rebuilds the table alone (the fixed-base Talos's module: 1.8 s
 //! against 11 s with the literals in place, macro aside; see the README). The numbers 0.5, 1
 //! and 2 stay in place, for reading.
+//!
+//! Numbers within [`SAME`] of each other, relatively, are one constant. The derivation reaches
+//! some numbers along several paths whose roundings differ in the last bits (the floating
+//! Talos's module held 0.043899975 as eight constants a few ulps apart, and the whole robot's
+//! `1/m` as one or two), and whether two such paths round alike depends on the values: with
+//! each distinct value its own constant, an edit that made two of them meet or part
+//! renumbered every constant after them, and so changed the tokens of nearly every function.
+//! The first number met stands for the others, which moves them by less than `SAME`.
 
-use std::collections::HashMap;
+use std::collections::{BTreeMap, HashMap};
 
 use proc_macro2::TokenStream;
 use quote::quote;
@@ -22,15 +30,25 @@ pub(super) struct Constants {
     scalar: Scalar,
     /// Whether numbers become constants at all; off, every number is a literal in place.
     named: bool,
-    /// The position of each value (its bits in the scalar type) in `values`.
+    /// The position of each value (its bits in the scalar type) in `values`, each number met
+    /// included (those that another stands for with theirs).
     index: HashMap<u64, usize>,
+    /// The values of `values` by their f64 bits (which order non-negative numbers as their
+    /// values do), for the search within [`SAME`].
+    near: BTreeMap<u64, usize>,
     values: Vec<f64>,
 }
+
+/// How close, relatively, two numbers are to be one constant: far above the last-bit
+/// differences of a number reached by different roundings (a few ulps, 1e-15), far below any
+/// difference between two of a robot's own numbers, and below what any output's accuracy is
+/// checked to (1e-10 against Pinocchio).
+pub(super) const SAME: f64 = 1e-12;
 
 impl Constants {
     /// A table for a module's functions.
     pub fn new(scalar: Scalar) -> Constants {
-        Constants { scalar, named: true, index: HashMap::new(), values: Vec::new() }
+        Constants { scalar, named: true, index: HashMap::new(), near: BTreeMap::new(), values: Vec::new() }
     }
 
     /// No table: every number a literal (for helpers whose numbers are not the robot's).
@@ -49,13 +67,30 @@ impl Constants {
             Scalar::F64 => v.to_bits(),
             Scalar::F32 => u64::from((v as f32).to_bits()),
         };
-        let next = self.values.len();
-        let i = *self.index.entry(bits).or_insert(next);
-        if i == next {
-            self.values.push(v);
-        }
+        let i = match self.index.get(&bits) {
+            Some(&i) => i,
+            None => {
+                let i = self.within_same(v).unwrap_or_else(|| {
+                    self.values.push(v);
+                    self.near.insert(v.to_bits(), self.values.len() - 1);
+                    self.values.len() - 1
+                });
+                self.index.insert(bits, i);
+                i
+            }
+        };
         let name = name(i);
         quote!(#name)
+    }
+
+    /// The constant nearest to `v` (not negative) within [`SAME`] of it, if any; the first one
+    /// met of two equally near.
+    fn within_same(&self, v: f64) -> Option<usize> {
+        let (low, high) = (v * (1.0 - SAME), v * (1.0 + SAME));
+        self.near
+            .range(low.to_bits()..=high.to_bits())
+            .map(|(_, &i)| i)
+            .min_by(|&a, &b| (self.values[a] - v).abs().total_cmp(&(self.values[b] - v).abs()).then(a.cmp(&b)))
     }
 
     /// The table's items, none when it is empty.
@@ -119,6 +154,29 @@ mod tests {
         // An f32 table keys on the f32 value: two f64s that round to one f32 are one constant.
         let mut k = Constants::new(Scalar::F32);
         assert_eq!([k.number(0.1), k.number(0.1 + 1e-12)].map(|t| t.to_string()), ["K0", "K0"]);
+    }
+
+    #[test]
+    fn numbers_a_rounding_apart_are_one_constant() {
+        let mut k = Constants::new(Scalar::F64);
+        // 0.1 + 0.2 + 0.3 summed in two orders: 0.6000000000000001 and 0.6.
+        let (a, b) = ((0.1 + 0.2) + 0.3, 0.1 + (0.2 + 0.3));
+        assert_ne!(a, b);
+        let c = 0.6 * (1.0 + 10.0 * SAME);
+        let written: Vec<String> = [a, b, c, 3.0, 3.0 + 1e-15, b].iter().map(|&v| k.number(v).to_string()).collect();
+        assert_eq!(written, ["K0", "K0", "K1", "K2", "K2", "K0"]);
+        // The first met stands for the others.
+        let items = k.items().to_string();
+        assert!(items.contains("pub const K0 : f64 = 0.6000000000000001 ;"), "{items}");
+        assert!(items.contains("pub const K1 : f64 = 0.600000000006 ;"), "{items}");
+        assert!(!items.contains("K3"), "{items}");
+        // Of two within reach, the nearer.
+        let mut k = Constants::new(Scalar::F64);
+        let written: Vec<String> = [1.5, 1.5 * (1.0 + 1.5 * SAME), 1.5 * (1.0 + 0.6 * SAME), 1.5 * (1.0 + 1.4 * SAME)]
+            .iter()
+            .map(|&v| k.number(v).to_string())
+            .collect();
+        assert_eq!(written, ["K0", "K1", "K0", "K1"]);
     }
 
     #[test]

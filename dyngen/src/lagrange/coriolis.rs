@@ -155,6 +155,7 @@ pub fn floating_coriolis_matrix(
             let moved = force_to_parent(g, &steps[k], &terms.momenta[k]);
             base_momentum = super::spatial::add_forces(g, &base_momentum, &moved);
         }
+        base_inertia.0[3][3] = super::mass::total_mass(g, base, pseudo);
         let units = super::spatial::base_axes(g);
         let base_rates: Vec<Motion> = units.iter().map(|e| cross_motion(g, &twist, e)).collect();
         let mut c = vec![vec![zero; B + n]; B + n];

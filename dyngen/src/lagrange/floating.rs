@@ -551,7 +551,7 @@ impl Model {
                     [at.f[0], at.f[1], at.f[2], at.n[0], at.n[1], at.n[2]]
                 })
                 .collect();
-            let whole = whole_robot(g, &i.topology, &f.steps, &composite, &base_pseudo);
+            let whole = whole_robot(g, &i.topology, &f.steps, &composite, &base_pseudo, &i.pseudo);
             let zero = g.zero();
             let one = g.one();
             let block: Vec<[Id; BASE_COORDINATES]> = (0..BASE_COORDINATES)
@@ -622,7 +622,7 @@ impl Model {
                 first.push([p[0], p[1], p[2]]);
                 masses.push(moment[3]);
             }
-            let total = g.sum(masses);
+            let total = super::mass::total_mass_of(g, masses);
             let inverse = g.inv(total);
             let c = std::array::from_fn(|a| {
                 let sum = g.sum(first.iter().map(|p| p[a]));
@@ -692,7 +692,7 @@ impl Model {
         let n = i.kinds.len();
         let (base, joints) = self.graph.in_mode(Mode::RECURSIVE, |g| {
             let composite = super::mass::composites(g, &i.topology, &f.steps, &i.pseudo);
-            let whole = whole_robot(g, &i.topology, &f.steps, &composite, &base_pseudo);
+            let whole = whole_robot(g, &i.topology, &f.steps, &composite, &base_pseudo, &i.pseudo);
             let j = &whole.0;
             let (mass, h): (Id, V3) = (j[3][3], [j[0][3], j[1][3], j[2][3]]);
             let inverse = g.inv(mass);
@@ -941,18 +941,21 @@ impl Model {
 }
 
 /// The whole robot's pseudo-inertia about the base origin in base axes: the base body's own
-/// and each root joint's composite carried across its step.
+/// and each root joint's composite carried across its step, with the mass of
+/// [`super::mass::total_mass`].
 fn whole_robot(
     g: &mut Graph,
     topology: &Topology,
     steps: &[super::kinematics::SMat],
     composite: &[SSym],
     base: &SSym,
+    pseudo: &[SSym],
 ) -> SSym {
     let mut whole = base.clone();
     for root in (0..composite.len()).filter(|&k| topology.parent(k).is_none()) {
         let moved = super::kinematics::congruence(g, &steps[root], &composite[root]);
         whole = whole.add(g, &moved);
     }
+    whole.0[3][3] = super::mass::total_mass(g, base, pseudo);
     whole
 }

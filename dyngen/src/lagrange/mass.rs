@@ -93,6 +93,21 @@ pub(super) fn composites(g: &mut Graph, topology: &Topology, steps: &[SMat], pse
     composite
 }
 
+/// The whole robot's mass: the base body's, then each link's in order, one sum for every output
+/// that reads it. Summed up the tree as the composites are, a numeric model's total came out a
+/// bit away from the centre of mass's for some masses (the floating Talos's with one link at
+/// 3.02437 kg, not at 3.02436): the module then held the mass, or `1/m`, as two constants where
+/// it had held one, and the renumbering changed the tokens of every function after them, so a
+/// mass edit rebuilt the whole module instead of its constants.
+pub(super) fn total_mass(g: &mut Graph, base: &SSym, pseudo: &[SSym]) -> Id {
+    total_mass_of(g, std::iter::once(base).chain(pseudo).map(|p| p.0[3][3]).collect())
+}
+
+/// [`total_mass`] from the masses, the base body's first.
+pub(super) fn total_mass_of(g: &mut Graph, masses: Vec<Id>) -> Id {
+    g.sum(masses)
+}
+
 /// D(q) by the composite-rigid-body recursion, with the rotors' `rotor[i]` on the diagonal.
 /// Built keeping sums and products as operands, so that each carried momentum is computed once.
 pub fn mass_matrix_crba(
