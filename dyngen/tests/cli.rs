@@ -589,7 +589,7 @@ fn dependency_sets_follow_the_rule_and_a_numerical_probe() {
         use dyngen::emit::outputs::Needs;
         let chain_functions: Vec<&str> = dyngen::emit::OUTPUTS
             .iter()
-            .filter(|o| dyngen::emit::function_names().any(|f| f == o.name))
+            .filter(|o| matches!(o.body, dyngen::emit::outputs::Body::Graph(_)) && o.bases.has(false))
             .filter(|o| !matches!(o.needs, Needs::Frames | Needs::Floating | Needs::Contacts))
             .map(|o| o.name)
             .collect();

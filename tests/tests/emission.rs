@@ -129,7 +129,10 @@ fn emitted_functions_state_their_cost_and_are_straight_line() {
     use dyngen::emit::outputs::{Body, Needs};
     let others = dyngen::emit::OUTPUTS
         .iter()
-        .filter(|o| matches!(o.body, Body::Graph(_)) && matches!(o.needs, Needs::Frames | Needs::Floating))
+        .filter(|o| {
+            matches!(o.body, Body::Graph(_))
+                && (matches!(o.needs, Needs::Frames | Needs::Floating) || !o.bases.has(false))
+        })
         .count();
     let computed = dyngen::emit::function_names().count() - others;
     assert_eq!(text.matches("/// Cost: ").count(), computed, "every function states its op count");
@@ -253,7 +256,10 @@ fn the_readme_lists_the_table_of_outputs() {
         .filter(|l| l.starts_with("pub fn "))
         .map(|l| l.split("//").next().unwrap().trim().to_string())
         .collect();
-    let table: Vec<String> = dyngen::emit::OUTPUTS.iter().map(|o| o.signature()).collect();
+    let mut table: Vec<String> = dyngen::emit::OUTPUTS.iter().map(|o| o.signature()).collect();
+    // An output written one way for fixed bases and another for floating ones is two entries
+    // of the table, side by side, and one function.
+    table.dedup();
     assert_eq!(listed, table, "README.md's API list and dyngen::emit::OUTPUTS differ");
 }
 
@@ -267,6 +273,12 @@ fn identification_can_be_left_out() {
     for item in dyngen::emit::OUTPUTS {
         let def = format!("pub fn {}(", item.name);
         let identification = matches!(item.needs, dyngen::emit::outputs::Needs::Identification);
+        if !item.bases.has(false) {
+            // A floating base's own, or its way of writing a function a fixed base also has.
+            let twin = dyngen::emit::OUTPUTS.iter().any(|o| o.name == item.name && o.bases.has(false));
+            assert!(twin || !full.contains(&def), "a fixed base has no {}", item.name);
+            continue;
+        }
         if matches!(item.needs, dyngen::emit::outputs::Needs::Floating | dyngen::emit::outputs::Needs::Contacts) {
             assert!(!full.contains(&def), "a fixed base has no {}", item.name);
             continue;
@@ -299,7 +311,9 @@ fn derivatives_can_be_left_out() {
         let derivative =
             matches!(item.needs, dyngen::emit::outputs::Needs::Derivatives | dyngen::emit::outputs::Needs::Inverse);
         use dyngen::emit::outputs::Needs;
-        if matches!(item.needs, Needs::Motors | Needs::Frames | Needs::Floating | Needs::Contacts) {
+        if matches!(item.needs, Needs::Motors | Needs::Frames | Needs::Floating | Needs::Contacts)
+            || !item.bases.has(false)
+        {
             continue;
         }
         assert!(full.contains(&def), "{} is in the full module", item.name);
@@ -511,7 +525,7 @@ fn no_two_constants_are_a_rounding_apart() {
                 _ => None,
             })
             .collect();
-        assert!(values.len() > 50, "{}: {} constants", robot.name, values.len());
+        assert!(values.len() > 40, "{}: {} constants", robot.name, values.len());
         values.sort_by(|a, b| a.0.total_cmp(&b.0));
         for pair in values.windows(2) {
             let ((a, p), (b, q)) = (&pair[0], &pair[1]);

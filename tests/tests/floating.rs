@@ -198,6 +198,35 @@ macro_rules! check_emitted {
             close("daba_dv", dv.as_flattened(), &numbers(&s["daba_dv"]), 5e-9);
             close("Minv", minv.as_flattened(), &numbers(&s["Minv"]), 1e-9);
             close("mass_matrix_inverse", $m::mass_matrix_inverse(&q).as_flattened(), &numbers(&s["Minv"]), 1e-9);
+            // The factor: L^T D L is M, with L's pattern the coordinates' tree.
+            let f = $m::mass_matrix_factor(&q);
+            let ancestor = |i: usize, mut k: usize| loop {
+                match $m::PARENTS[k] {
+                    Some(p) if p == i => break true,
+                    Some(p) => k = p,
+                    None => break false,
+                }
+            };
+            let l = |k: usize, i: usize| {
+                if k == i {
+                    1.0
+                } else if ancestor(i, k) {
+                    f[k][i]
+                } else {
+                    0.0
+                }
+            };
+            for i in 0..$m::NV {
+                for j in 0..$m::NV {
+                    if i != j && !ancestor(j, i) {
+                        assert_eq!(f[i][j], 0.0, "mass_matrix_factor[{i}][{j}] is off the tree's pattern");
+                    }
+                }
+            }
+            let ltdl: Vec<f64> = (0..$m::NV * $m::NV)
+                .map(|e| (0..$m::NV).map(|k| l(k, e / $m::NV) * l(k, e % $m::NV) / f[k][k]).sum())
+                .collect();
+            close("L^T D L", &ltdl, &numbers(&s["M"]), 1e-10);
             close("potential", &[$m::potential_energy(&q)], &[s["potential"].as_f64().unwrap()], 1e-10);
             for (k, &dt) in steps.iter().enumerate() {
                 let ours = $m::integrate(&q, &v, dt);
@@ -807,14 +836,12 @@ fn talos_on_a_free_flyer_matches_pinocchio() {
                 "frame_poses" => (key("frame_poses"), 1e-10),
                 "frame_jacobians" => (key("frame_jacobians"), 1e-10),
                 "frame_drifts" => (key("frame_drifts"), 1e-10),
-                "mass_matrix_inverse" => (key("Minv"), 1e-9),
                 "inverse_dynamics_derivatives" => ([key("dtau_dq"), key("dtau_dv")].concat(), 1e-9),
-                "forward_dynamics_derivatives" => ([key("daba_dq"), key("daba_dv"), key("Minv")].concat(), 5e-9),
                 _ => return None,
             })
         };
         let mut values: std::collections::HashMap<&str, Vec<f64>> = Default::default();
-        for output in OUTPUTS.iter().filter(|o| o.floating) {
+        for output in OUTPUTS.iter().filter(|o| o.bases.has(true)) {
             let (Body::Graph(forms), Which::Baked) = (output.body, output.model) else { continue };
             if output.name == "regressor" {
                 // Ten columns per body of Pinocchio's (the base's first), then four actuator
@@ -836,6 +863,28 @@ fn talos_on_a_free_flyer_matches_pinocchio() {
                 checked.push(format!("{} ({})", output.name, form.name));
                 values.insert(output.name, ours);
             }
+        }
+        // M^-1 and dqdd/dx, which the module solves at run time through M's factorisation
+        // (checked there on the emitted solo12, anymal, tree and single body): here the same
+        // identities, M^-1 by nalgebra from our M, and -M^-1 dtau/dx with our dtau/dx at our
+        // qdd, against Pinocchio's.
+        let m_ours = DMatrix::from_row_slice(nv, nv, &values["mass_matrix"]);
+        let minv = m_ours.cholesky().expect("M is positive definite").inverse();
+        let minv_rows: Vec<f64> = (0..nv * nv).map(|k| minv[(k / nv, k % nv)]).collect();
+        close("M^-1 (nalgebra, of our M)", &minv_rows, &key("Minv"), 1e-9);
+        let qdd_ours = values["forward_dynamics"].clone();
+        let at_qdd = Env { qdd: &qdd_ours, ..env };
+        let derivatives = OUTPUTS.iter().find(|o| o.name == "inverse_dynamics_derivatives").unwrap();
+        let Body::Graph(forms) = derivatives.body else { unreachable!("dtau/dx is written from the model") };
+        for form in forms(&mut model) {
+            let dtau = Evaluator::new(&model.graph, &form.roots).eval(&model.graph, &at_qdd);
+            let (dq, dv) = dtau.split_at(nv * nv);
+            let minus = |d: &[f64]| -(&minv * DMatrix::from_row_slice(nv, nv, d));
+            let rows = |m: DMatrix<f64>| -> Vec<f64> { (0..nv * nv).map(|k| m[(k / nv, k % nv)]).collect() };
+            let ours = [rows(minus(dq)), rows(minus(dv))].concat();
+            let theirs = [key("daba_dq"), key("daba_dv")].concat();
+            close(&format!("-M^-1 dtau/dx at qdd ({})", form.name), &ours, &theirs, 5e-9);
+            checked.push(format!("forward_dynamics_derivatives as -M^-1 dtau/dx ({})", form.name));
         }
         // Rigid point contacts on the soles: M a + h = tau + J^T f, J a + drift = 0, from our
         // values, against the fixture's solution from Pinocchio's.

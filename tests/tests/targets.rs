@@ -15,6 +15,7 @@ fn table(identification: bool, motors: bool) -> BTreeSet<&'static str> {
     use dyngen::emit::outputs::Needs;
     dyngen::emit::OUTPUTS
         .iter()
+        .filter(|o| o.bases.has(false))
         .filter(|o| match o.needs {
             Needs::Always => true,
             Needs::Identification => identification,

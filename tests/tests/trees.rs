@@ -423,7 +423,7 @@ fn talos_matches_pinocchio() {
                 _ => return None,
             })
         };
-        for output in OUTPUTS {
+        for output in OUTPUTS.iter().filter(|o| o.bases.has(false)) {
             let (Body::Graph(forms), Which::Baked) = (output.body, output.model) else { continue };
             if output.name == "regressor" {
                 // Ten columns per body of Pinocchio's, then ours has four actuator columns per joint.

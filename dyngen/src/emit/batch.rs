@@ -247,6 +247,21 @@ pub(super) fn items(
                 }
             }
 
+            impl<A: Lane, B: Lane, C: Lane> Lane for (A, B, C) {
+                type Scalar = (A::Scalar, B::Scalar, C::Scalar);
+                const ZERO: Self = (A::ZERO, B::ZERO, C::ZERO);
+                #[inline]
+                fn get(&self, l: usize) -> Self::Scalar {
+                    (self.0.get(l), self.1.get(l), self.2.get(l))
+                }
+                #[inline]
+                fn set(&mut self, l: usize, x: Self::Scalar) {
+                    self.0.set(l, x.0);
+                    self.1.set(l, x.1);
+                    self.2.set(l, x.2);
+                }
+            }
+
             /// The result over all lanes of a body run on each `WIDTH` of them in turn.
             #[allow(dead_code)]
             #[inline]

@@ -96,6 +96,27 @@ pub fn frame_constants(names: &[String]) -> TokenStream {
     }
 }
 
+/// `PARENTS`, a floating base's tree of velocity coordinates (Featherstone's lambda): the base's
+/// six a chain at the root, each joint's coordinate under its parent joint's, or under the
+/// base's last. M's entry `[i][j]` (i > j) is structurally zero unless `j` is among `i`'s
+/// ancestors; the factorisation of M at run time follows it.
+pub fn parent_constants(parents: &[Option<usize>]) -> TokenStream {
+    let entries = parents.iter().map(|p| match p {
+        Some(p) => {
+            let p = Literal::usize_unsuffixed(*p);
+            quote!(Some(#p))
+        }
+        None => quote!(None),
+    });
+    quote! {
+        /// Each velocity coordinate's parent in the tree the coordinates form (Featherstone's
+        /// lambda): the base's six a chain at the root, each joint under its parent joint, or
+        /// under the base's last coordinate. `mass_matrix(q)[i][j]` with `j < i` is zero unless
+        /// `j` is an ancestor of `i`.
+        pub const PARENTS: [Option<usize>; NV] = [#(#entries),*];
+    }
+}
+
 /// `NMIMIC` and `MIMIC_JOINTS`: the joints that follow others, `q = multiplier q_primary +
 /// offset`, which are not coordinates.
 pub fn mimic_constants(mimics: &[(String, String, f64, f64)]) -> TokenStream {

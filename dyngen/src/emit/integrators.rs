@@ -399,6 +399,93 @@ pub fn contact_dynamics(types: &TypeNames) -> TokenStream {
     }
 }
 
+/// The solve through a floating base's factored M (`mass_matrix_factor`): `fn solve(&f, &mut
+/// x)` turns `x` into `M^-1 x`, each row of `x` coordinate i of `W` right-hand sides, so that
+/// every entry of L is one operation over a row, for all the right-hand sides at once:
+/// `L^T z = x` from the leaves, `z` times `D^-1`, then `L x = z` from the root, along
+/// `PARENTS`. Then `let f = mass_matrix_factor(q);`.
+fn solve_items(r: &TokenStream) -> TokenStream {
+    quote! {
+        fn solve<const W: usize>(f: &[[#r; DOF]; DOF], x: &mut [[#r; W]; DOF]) {
+            for i in (1..DOF).rev() {
+                let row = x[i];
+                let mut j = PARENTS[i];
+                while let Some(p) = j {
+                    let l = f[i][p];
+                    for (t, s) in x[p].iter_mut().zip(&row) {
+                        *t -= l * *s;
+                    }
+                    j = PARENTS[p];
+                }
+            }
+            for (i, row) in x.iter_mut().enumerate() {
+                let d = f[i][i];
+                for t in row.iter_mut() {
+                    *t *= d;
+                }
+            }
+            for i in 1..DOF {
+                let mut row = x[i];
+                let mut j = PARENTS[i];
+                while let Some(p) = j {
+                    let l = f[i][p];
+                    for (t, s) in row.iter_mut().zip(&x[p]) {
+                        *t -= l * *s;
+                    }
+                    j = PARENTS[p];
+                }
+                x[i] = row;
+            }
+        }
+        let f = mass_matrix_factor(q);
+    }
+}
+
+/// On a floating base: `M^-1`, solved at run time ([`solve_items`]) from the identity, its lower
+/// triangle then the upper's mirror, so that it is exactly symmetric.
+pub fn floating_mass_matrix_inverse(types: &TypeNames) -> TokenStream {
+    let r = &types.real;
+    let factored = solve_items(r);
+    quote! {
+        #factored
+        let mut m: [[#r; DOF]; DOF] = ::core::array::from_fn(|i| ::core::array::from_fn(|j| if i == j { 1.0 } else { 0.0 }));
+        solve(&f, &mut m);
+        for i in 1..DOF {
+            for j in 0..i {
+                m[i][j] = m[j][i];
+            }
+        }
+        m
+    }
+}
+
+/// On a floating base: `(dqdd/dq, dqdd/dqd, M^-1) = M^-1 (-dtau/dq, -dtau/dqd, 1)` at
+/// `qdd = M^-1 (tau - inverse_dynamics(q, qd, 0))` (the forward dynamics, to rounding), with
+/// M factored once ([`solve_items`]) and each right-hand side matrix solved whole.
+pub fn floating_forward_dynamics_derivatives(types: &TypeNames) -> TokenStream {
+    let r = &types.real;
+    let factored = solve_items(r);
+    quote! {
+        #factored
+        let bias = inverse_dynamics(q, qd, &[0.0; DOF]);
+        let mut qdd: [[#r; 1]; DOF] = ::core::array::from_fn(|i| [tau[i] - bias[i]]);
+        solve(&f, &mut qdd);
+        let (dq, dqd) = inverse_dynamics_derivatives(q, qd, &qdd.map(|a| a[0]));
+        let mut a = dq.map(|row| row.map(|x| -x));
+        let mut b = dqd.map(|row| row.map(|x| -x));
+        let mut m: [[#r; DOF]; DOF] = ::core::array::from_fn(|i| ::core::array::from_fn(|j| if i == j { 1.0 } else { 0.0 }));
+        solve(&f, &mut a);
+        solve(&f, &mut b);
+        solve(&f, &mut m);
+        for i in 1..DOF {
+            for j in 0..i {
+                m[i][j] = m[j][i];
+            }
+        }
+        (a, b, m)
+    }
+}
+
 /// On a floating base, in the tangent spaces: with `qd' = qd + dt qdd` and
 /// `q' = integrate(q, qd', dt)`, whose Jacobians are `(D0, D1)` ([`integrate_jacobians`]):
 /// `dqd'/dx = [dt a, 1 + dt b]`, `dq'/dq = D0 + D1 dt a`, `dq'/dqd = D1 (1 + dt b)`, and

@@ -48,7 +48,7 @@ pub fn present(model: &Model, options: &Options) -> Vec<&'static Output> {
     let floating = model.is_floating();
     OUTPUTS
         .iter()
-        .filter(|o| o.floating || !floating)
+        .filter(|o| o.bases.has(floating))
         .filter(|o| match o.needs {
             Needs::Always => true,
             Needs::Motors => motors,
@@ -96,6 +96,9 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
     }
     if !desc.mimics.is_empty() {
         tokens.extend(header::mimic_constants(&desc.mimics));
+    }
+    if floating {
+        tokens.extend(header::parent_constants(model.floating_topology().parents()));
     }
     if options.identification {
         let base = model.base_parameters();

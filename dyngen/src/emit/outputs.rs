@@ -308,9 +308,30 @@ pub struct Output {
     pub needs: Needs,
     /// Which model's graph the forms are in.
     pub model: Which,
-    /// Whether a floating base's module has it ([`Model::floating`]): the others are
-    /// written for fixed bases only, so far.
-    pub floating: bool,
+    /// Which bases' modules have it ([`Model::floating`] for a floating base).
+    pub bases: Bases,
+}
+
+/// The modules an output is in, by their robot's base.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Bases {
+    /// Fixed bases only.
+    Fixed,
+    /// Floating bases only (where a fixed base has an entry of the same name written otherwise).
+    Floating,
+    /// Both.
+    Both,
+}
+
+impl Bases {
+    /// Whether a module whose base floats (or not) has the output.
+    pub fn has(self, floating: bool) -> bool {
+        match self {
+            Bases::Fixed => !floating,
+            Bases::Floating => floating,
+            Bases::Both => true,
+        }
+    }
 }
 
 /// Which model an output's expressions belong to.
@@ -359,7 +380,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Always,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "christoffel",
@@ -374,7 +395,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Always,
         model: Which::Baked,
-        floating: false,
+        bases: Bases::Fixed,
     },
     Output {
         name: "coriolis_matrix",
@@ -398,7 +419,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Always,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "coriolis",
@@ -410,7 +431,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Always,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "gravity",
@@ -427,7 +448,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Always,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "friction",
@@ -437,7 +458,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Graph(|m| vec![form("joints", m.friction())]),
         needs: Needs::Always,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "inverse_dynamics",
@@ -452,7 +473,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Always,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "forward_dynamics",
@@ -468,7 +489,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Always,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "inverse_dynamics_external",
@@ -478,7 +499,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Graph(|m| vec![form("newton-euler", m.inverse_dynamics_external())]),
         needs: Needs::Tip,
         model: Which::Baked,
-        floating: false,
+        bases: Bases::Fixed,
     },
     Output {
         name: "inverse_dynamics_external",
@@ -493,7 +514,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Frames,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "forward_dynamics_external",
@@ -506,7 +527,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Tip,
         model: Which::Baked,
-        floating: false,
+        bases: Bases::Fixed,
     },
     Output {
         name: "forward_dynamics_external",
@@ -525,7 +546,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Frames,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "kinetic_energy",
@@ -540,7 +561,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Always,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "potential_energy",
@@ -555,7 +576,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Always,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "end_effector_pose",
@@ -571,7 +592,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Chain,
         model: Which::Baked,
-        floating: false,
+        bases: Bases::Fixed,
     },
     Output {
         name: "jacobian",
@@ -583,7 +604,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Chain,
         model: Which::Baked,
-        floating: false,
+        bases: Bases::Fixed,
     },
     Output {
         name: "frame_poses",
@@ -600,7 +621,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Frames,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "frame_jacobians",
@@ -617,7 +638,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Frames,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "frame_drifts",
@@ -627,7 +648,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Graph(|m| vec![form("rates of the frames", flat(m.frame_drifts()))]),
         needs: Needs::Frames,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "center_of_mass",
@@ -637,7 +658,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Graph(|m| vec![form("first moments", m.floating_center_of_mass())]),
         needs: Needs::Floating,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "com_jacobian",
@@ -647,7 +668,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Graph(|m| vec![form("first moments differentiated", flat(m.floating_com_jacobian()))]),
         needs: Needs::Floating,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "centroidal_momentum_matrix",
@@ -669,7 +690,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Floating,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "centroidal_momentum_drift",
@@ -679,7 +700,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Graph(|m| vec![form("newton-euler at the centre of mass", m.floating_centroidal_momentum_drift())]),
         needs: Needs::Floating,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "contact_dynamics",
@@ -689,7 +710,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Rust(integrators::contact_dynamics),
         needs: Needs::Contacts,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "inverse_dynamics_derivatives",
@@ -720,7 +741,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Derivatives,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "forward_dynamics_derivatives",
@@ -731,20 +752,6 @@ pub const OUTPUTS: &[Output] = &[
             let triple = |(a, b, c): (crate::lagrange::Matrix, crate::lagrange::Matrix, crate::lagrange::Matrix)| {
                 flat(a).into_iter().chain(flat(b)).chain(flat(c)).collect()
             };
-            if m.is_floating() {
-                let mut forms = vec![form(
-                    "ltdl of recursive D, the base a chain at the root",
-                    triple(m.floating_forward_dynamics_derivatives()),
-                )];
-                if let Some(d) = m.floating_forward_dynamics_derivatives_composite() {
-                    forms.push(form("ltdl of recursive D, dtau/dqd's joint columns = 2 C + fv", triple(d)));
-                }
-                forms.push(form(
-                    "ltdl of recursive D, each column of dtau/dx solved through it",
-                    triple(m.floating_forward_dynamics_derivatives_solved()),
-                ));
-                return forms;
-            }
             vec![
                 form(factored(m)[0], triple(m.forward_dynamics_derivatives())),
                 form(factored(m)[1], triple(m.forward_dynamics_derivatives_crba())),
@@ -760,7 +767,32 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Derivatives,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Fixed,
+    },
+    // On a floating base M^-1 is dense (the base couples every joint), so the straight-line
+    // -M^-1 dtau/dx has no zeros to skip: it is solved at run time instead, each row of the
+    // right-hand sides a vector, through the tree-sparse factorisation of M.
+    Output {
+        name: "forward_dynamics_derivatives",
+        doc: "(dqdd/dq, dqdd/dqd, dqdd/dtau = D^-1), each `[i][j]` = d qdd_i / d x_j, at qdd = [`forward_dynamics`]`(q, qd, tau)`, in the tangent space as [`inverse_dynamics_derivatives`] (Pinocchio's `computeABADerivatives`): dqdd/dx = -D^-1 dtau/dx, solved at run time through the LTDL factorisation of [`mass_matrix`] along [`PARENTS`], every right-hand side at once. Friction as in [`inverse_dynamics_derivatives`].",
+        args: &[Arg::Q, Arg::Qd, Arg::Tau],
+        shape: Shape::Tuple(&[MATRIX, MATRIX, MATRIX]),
+        body: Body::Rust(integrators::floating_forward_dynamics_derivatives),
+        needs: Needs::Derivatives,
+        model: Which::Baked,
+        bases: Bases::Floating,
+    },
+    Output {
+        name: "mass_matrix_factor",
+        doc: "M(q) factored as L^T D L along [`PARENTS`] (Featherstone's LTDL, from the leaves; rotor inertia included), in one matrix: `[k][k]` = 1 / D_k, `[k][i]` = L_ki for i an ancestor of k (L's unit diagonal implied), every other entry 0. [`mass_matrix_inverse`] and [`forward_dynamics_derivatives`] solve through it at run time.",
+        args: Q,
+        shape: MATRIX,
+        body: Body::Graph(|m| {
+            vec![form("ltdl of recursive D, the base a chain at the root", flat(m.floating_mass_matrix_factor()))]
+        }),
+        needs: Needs::Inverse,
+        model: Which::Baked,
+        bases: Bases::Floating,
     },
     Output {
         name: "mass_matrix_inverse",
@@ -768,12 +800,6 @@ pub const OUTPUTS: &[Output] = &[
         args: Q,
         shape: MATRIX,
         body: Body::Graph(|m| {
-            if m.is_floating() {
-                return vec![form(
-                    "ltdl of recursive D, the base a chain at the root",
-                    flat(m.floating_mass_matrix_inverse()),
-                )];
-            }
             vec![
                 form(factored(m)[0], flat(m.mass_matrix_inverse())),
                 form(factored(m)[1], flat(m.mass_matrix_inverse_crba())),
@@ -781,7 +807,17 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Inverse,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Fixed,
+    },
+    Output {
+        name: "mass_matrix_inverse",
+        doc: "M(q)^-1, `[i][j]` (rotor inertia included), solved at run time through the LTDL factorisation of [`mass_matrix`] along [`PARENTS`]; exactly symmetric.",
+        args: Q,
+        shape: MATRIX,
+        body: Body::Rust(integrators::floating_mass_matrix_inverse),
+        needs: Needs::Inverse,
+        model: Which::Baked,
+        bases: Bases::Floating,
     },
     Output {
         name: "regressor",
@@ -791,7 +827,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Graph(|m| vec![form("newton-euler wrenches", flat(m.regressor()))]),
         needs: Needs::Identification,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "base_regressor",
@@ -801,7 +837,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Graph(|m| vec![form("regressor columns", flat(m.base_regressor()))]),
         needs: Needs::Identification,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "base_parameters",
@@ -811,7 +847,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Graph(|m| vec![form("combinations", m.base_parameter_combinations())]),
         needs: Needs::Identification,
         model: Which::Runtime,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "inverse_dynamics_with",
@@ -827,7 +863,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Identification,
         model: Which::Runtime,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "mass_matrix_with",
@@ -843,7 +879,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Identification,
         model: Which::Runtime,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "gravity_with",
@@ -859,7 +895,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Identification,
         model: Which::Runtime,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "forward_dynamics_with",
@@ -877,7 +913,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::Identification,
         model: Which::Runtime,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "add_payload",
@@ -887,7 +923,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Rust(integrators::add_payload),
         needs: Needs::Identification,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "integrate",
@@ -897,7 +933,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Rust(integrators::integrate),
         needs: Needs::Floating,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "integrate_jacobians",
@@ -907,7 +943,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Rust(integrators::integrate_jacobians),
         needs: Needs::Floating,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "rk4_step",
@@ -917,7 +953,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Rust(integrators::rk4_step),
         needs: Needs::Always,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "rk4_step_frictionless",
@@ -927,7 +963,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Rust(integrators::rk4_step_frictionless),
         needs: Needs::Always,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "semi_implicit_euler_step",
@@ -937,7 +973,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Rust(integrators::semi_implicit_euler_step),
         needs: Needs::Always,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "semi_implicit_euler_step_frictionless",
@@ -947,7 +983,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Rust(integrators::semi_implicit_euler_step_frictionless),
         needs: Needs::Always,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "semi_implicit_euler_jacobians",
@@ -957,7 +993,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Rust(integrators::semi_implicit_euler_jacobians),
         needs: Needs::Derivatives,
         model: Which::Baked,
-        floating: true,
+        bases: Bases::Both,
     },
     Output {
         name: "motor_voltages",
@@ -967,7 +1003,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Rust(integrators::motor_voltages),
         needs: Needs::Motors,
         model: Which::Baked,
-        floating: false,
+        bases: Bases::Fixed,
     },
     Output {
         name: "forward_dynamics_voltage",
@@ -977,7 +1013,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Rust(integrators::forward_dynamics_voltage),
         needs: Needs::Motors,
         model: Which::Baked,
-        floating: false,
+        bases: Bases::Fixed,
     },
 ];
 

@@ -1,12 +1,12 @@
 //! Derivatives for optimal control: the partial derivatives of the inverse dynamics, and of the
-//! forward dynamics through `dqdd/dx = -D^-1 dtau/dx` at `qdd = FD(q, qd, tau)`.
+//! forward dynamics through `dqdd/dx = -D^-1 dtau/dx` at `qdd = FD(q, qd, tau)` (on a fixed
+//! base: a floating base's is solved at run time, `emit::integrators`).
 //!
 //! Both come from the memoised differentiation of tau's own graph ([`Graph::diff`],
 //! [`Graph::diff_qd`]): each derivative reuses tau's subexpressions, and whatever does not
 //! depend on a joint is an exact zero found by the graph, never assumed.
 
 use super::Matrix;
-use crate::robot::Topology;
 use crate::sym::{Graph, Id, Mode, Var};
 
 /// `(dtau/dq, dtau/dqd)`, `[i][j] = d tau_i / d x_j`, of the expressions `tau` (which read
@@ -18,41 +18,6 @@ pub fn jacobians(g: &mut Graph, tau: &[Id]) -> (Matrix, Matrix) {
         let dqd = tau.iter().map(|&t| (0..n).map(|j| g.diff_qd(t, j as u8)).collect()).collect();
         (dq, dqd)
     })
-}
-
-/// [`forward`] with each column of `-D^-1 dtau/dx` solved through the factorisation of `d`
-/// (the tree's LTDL, or LDL^T on a chain) rather than multiplied by `D^-1`: on a tree, a solve
-/// costs the depths of its joints, not `n^2`.
-pub fn forward_solved(
-    g: &mut Graph,
-    topology: &Topology,
-    d: &Matrix,
-    qdd: &[Id],
-    minv: &Matrix,
-    dq: &Matrix,
-    dqd: &Matrix,
-) -> (Matrix, Matrix, Matrix) {
-    let n = qdd.len();
-    let flat: Vec<Id> = dq.iter().chain(dqd).flatten().copied().collect();
-    let at = g.in_mode(Mode::RECURSIVE, |g| {
-        g.substitute(&flat, |v| match v {
-            Var::Qdd(k) => Some(qdd[k as usize]),
-            _ => None,
-        })
-    });
-    let solved = |g: &mut Graph, m: &[Id]| -> Matrix {
-        let mut out = vec![vec![g.zero(); n]; n];
-        for j in 0..n {
-            let column: Vec<Id> = g.in_mode(Mode::RECURSIVE, |g| (0..n).map(|k| g.neg(m[k * n + j])).collect());
-            for (i, x) in super::solve::ldlt_solve(g, topology, d, &column).into_iter().enumerate() {
-                out[i][j] = x;
-            }
-        }
-        out
-    };
-    let a = solved(g, &at[..n * n]);
-    let b = solved(g, &at[n * n..]);
-    (a, b, minv.clone())
 }
 
 /// `(dqdd/dq, dqdd/dqd, dqdd/dtau)` from tau's derivatives `dq`, `dqd` (in the acceleration

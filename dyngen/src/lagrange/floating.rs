@@ -218,12 +218,14 @@ impl Model {
         solve::forward_dynamics(&mut self.graph, &topology, &m, &h)
     }
 
-    /// `M^-1` of a floating model, through the same factorisation as the forward dynamics
-    /// (the base's coordinates a chain at the tree's root); exactly symmetric.
-    pub fn floating_mass_matrix_inverse(&mut self) -> Matrix {
+    /// The LTDL factorisation of a floating model's M (the composite-rigid-body one, rotors
+    /// included), `M = L^T D L` along [`Model::floating_topology`] (the base's coordinates a
+    /// chain at the tree's root), as [`solve::ltdl_factor`] lays it out: `1 / d_k` on the
+    /// diagonal, `l_ki` below it at the ancestors, zeros elsewhere.
+    pub fn floating_mass_matrix_factor(&mut self) -> Matrix {
         let m = self.floating_mass_matrix_crba();
         let topology = self.floating_topology();
-        solve::inverse(&mut self.graph, &topology, &m)
+        solve::ltdl_factor(&mut self.graph, &topology, &m)
     }
 
     /// `(dtau/dq, dtau/dv)` of a floating model, `[i][j]`, with q perturbed in its tangent
@@ -290,39 +292,6 @@ impl Model {
             }
         });
         dq
-    }
-
-    /// `(dqdd/dq, dqdd/dv, dqdd/dtau = M^-1)` of a floating model at `qdd` = its forward
-    /// dynamics, in the tangent space as [`Model::floating_inverse_dynamics_derivatives`]
-    /// (Pinocchio's `computeABADerivatives`): `dqdd/dx = -M^-1 dtau/dx`.
-    pub fn floating_forward_dynamics_derivatives(&mut self) -> (Matrix, Matrix, Matrix) {
-        let qdd = self.floating_forward_dynamics();
-        let minv = self.floating_mass_matrix_inverse();
-        let (dq, dqd) = self.floating_inverse_dynamics_derivatives();
-        derivatives::forward(&mut self.graph, &qdd, &minv, &dq, &dqd)
-    }
-
-    /// The same with each column of `-M^-1 dtau/dx` solved through the tree's factorisation
-    /// (the base a chain at the root) instead of multiplied by the dense `M^-1`, from the
-    /// composite form of dtau/dx where there is one.
-    pub fn floating_forward_dynamics_derivatives_solved(&mut self) -> (Matrix, Matrix, Matrix) {
-        let (dq, dqd) = match self.floating_inverse_dynamics_derivatives_composite() {
-            Some(d) => d,
-            None => self.floating_inverse_dynamics_derivatives(),
-        };
-        let qdd = self.floating_forward_dynamics();
-        let minv = self.floating_mass_matrix_inverse();
-        let m = self.floating_mass_matrix_crba();
-        let topology = self.floating_topology();
-        derivatives::forward_solved(&mut self.graph, &topology, &m, &qdd, &minv, &dq, &dqd)
-    }
-
-    /// The same from [`Model::floating_inverse_dynamics_derivatives_composite`].
-    pub fn floating_forward_dynamics_derivatives_composite(&mut self) -> Option<(Matrix, Matrix, Matrix)> {
-        let (dq, dqd) = self.floating_inverse_dynamics_derivatives_composite()?;
-        let qdd = self.floating_forward_dynamics();
-        let minv = self.floating_mass_matrix_inverse();
-        Some(derivatives::forward(&mut self.graph, &qdd, &minv, &dq, &dqd))
     }
 
     /// C(q, v) of a floating model from composites (`coriolis::floating_coriolis_matrix`,

@@ -144,6 +144,26 @@ pub fn ldlt_solve(g: &mut Graph, topology: &Topology, a: &Matrix, b: &[Id]) -> V
     if topology.is_chain() { Ldlt::of(g, a).solve(g, b, 0) } else { Ltdl::of(g, a, topology).solve(g, b) }
 }
 
+/// The LTDL factorisation of a symmetric positive-definite `a` with the tree's pattern,
+/// `a = L^T D L` (Featherstone's, from the leaves), as one matrix: `[k][k]` is `1 / d_k`, `[k][i]`
+/// is `l_ki` for `i` a strict ancestor of `k`, every other entry zero. What a solve at run time
+/// reads (`emit::integrators`): multiplications by `1 / d_k`, no division.
+pub fn ltdl_factor(g: &mut Graph, topology: &Topology, a: &Matrix) -> Matrix {
+    let n = a.len();
+    let f = Ltdl::of(g, a, topology);
+    let zero = g.zero();
+    (0..n)
+        .map(|k| {
+            let mut row = vec![zero; n];
+            row[k] = f.inv_d[k];
+            for i in topology.ancestors(k) {
+                row[i] = f.l[k][i];
+            }
+            row
+        })
+        .collect()
+}
+
 /// `a^-1` of a symmetric positive-definite `a`: column `c` solves `a x = e_c` (on a chain
 /// only the entries at and below `c` are computed: the zeros of `e_c` make `z` sparse by
 /// themselves); the upper triangle mirrors the lower, so the result is exactly symmetric.
