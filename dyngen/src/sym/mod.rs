@@ -22,7 +22,7 @@ pub mod poly;
 pub use diff::Wrt;
 pub use eval::{Env, Evaluator};
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::{BTreeMap, BTreeSet, HashMap};
 
 /// A set of joints, bit j for joint j: [`crate::robot::MAX_JOINTS`] fits in it.
 pub type Mask = u128;
@@ -123,6 +123,10 @@ pub struct Graph {
     rate_memo: HashMap<Id, Id>,
     angle_offsets: Vec<f64>,
     mode: Mode,
+    /// Every coefficient value met, to the one that stands for it ([`Graph::canonical`]).
+    coefs: HashMap<u64, f64>,
+    /// The values that stand for others, by sign and magnitude.
+    representatives: BTreeSet<(bool, u64)>,
 }
 
 /// How the constructors canonicalise, for one construction ([`Graph::in_mode`]).
@@ -152,6 +156,10 @@ impl Mode {
 /// noise of an exact cancellation, and becomes 0.
 const CANCELLATION: f64 = 1e-13;
 
+/// Coefficients within this of each other, relative, are one value ([`Graph::canonical`]): as
+/// the emitted constants table's (`emit::constants`).
+pub const SAME: f64 = 1e-12;
+
 /// The default of [`Mode::expand_limit`]: distribution off. Measured on the six robots of
 /// `robots/`, distributing products of sums cost more operations than the identities it
 /// exposed saved (the Pythagorean rule still applies wherever products of atoms meet in a sum).
@@ -169,9 +177,16 @@ impl Graph {
             rate_memo: HashMap::new(),
             angle_offsets,
             mode: Mode::CANONICAL,
+            coefs: HashMap::new(),
+            representatives: BTreeSet::new(),
         };
         g.constant(0.0);
         g.constant(1.0);
+        // Simple values stand for their neighbours, whichever is met first.
+        for v in [1.0, 2.0, 0.5, 0.25, 4.0] {
+            g.canonical(v);
+            g.canonical(-v);
+        }
         g
     }
 
@@ -253,7 +268,43 @@ impl Graph {
 
     /// A constant.
     pub fn constant(&mut self, v: f64) -> Id {
+        let v = self.canonical(v);
         self.intern(Node::Const(Coef::new(v)))
+    }
+
+    /// The value that stands for `v` in the graph's nodes: the first value met within
+    /// [`SAME`] of it, relative (the nearest where there are two), else `v` itself. One
+    /// quantity reached by two computations differs by roundings that move with the robot's
+    /// numbers; kept apart, the two values would make two nodes at one value of a mass and one
+    /// node at another (where they happen to round alike), and the emitted functions would
+    /// change their statements, not only their constants, when a mass is edited.
+    pub fn canonical(&mut self, v: f64) -> f64 {
+        if v == 0.0 || !v.is_finite() {
+            return v;
+        }
+        if let Some(&r) = self.coefs.get(&v.to_bits()) {
+            return r;
+        }
+        let key = (v < 0.0, v.abs().to_bits());
+        let near = |k: Option<&(bool, u64)>| {
+            k.filter(|k| k.0 == key.0).map(|k| f64::from_bits(k.1)).filter(|r| (r - v.abs()).abs() <= SAME * v.abs())
+        };
+        let below = near(self.representatives.range(..key).next_back());
+        let above = near(self.representatives.range(key..).next());
+        let r = match (below, above) {
+            (Some(b), Some(a)) => Some(if v.abs() - b <= a - v.abs() { b } else { a }),
+            (b, a) => b.or(a),
+        };
+        let r = match r {
+            Some(r) if key.0 => -r,
+            Some(r) => r,
+            None => {
+                self.representatives.insert(key);
+                v
+            }
+        };
+        self.coefs.insert(v.to_bits(), r);
+        r
     }
 
     /// 0.
@@ -333,6 +384,10 @@ impl Graph {
         let mut terms: BTreeMap<Id, f64> = sums.into_iter().map(|(t, acc)| (t, snap(acc))).collect();
         terms.retain(|_, c| *c != 0.0);
         constant += self.pythagoras(&mut terms);
+        let constant = self.canonical(constant);
+        for c in terms.values_mut() {
+            *c = self.canonical(*c);
+        }
         match (terms.len(), constant) {
             (0, _) => self.constant(constant),
             (1, 0.0) => {
@@ -420,6 +475,7 @@ impl Graph {
 
     /// `coef * prod f^p` for factors that are neither constants nor products.
     fn monomial(&mut self, mut factors: Vec<(Id, u32)>, coef: f64) -> Id {
+        let coef = self.canonical(coef);
         factors.retain(|(_, p)| *p > 0);
         factors.sort();
         debug_assert!(factors.windows(2).all(|w| w[0].0 != w[1].0));
@@ -561,6 +617,7 @@ impl Graph {
         if plus == 0.0 && minus == 0.0 {
             return self.zero();
         }
+        let (plus, minus) = (self.canonical(plus), self.canonical(minus));
         self.intern(Node::Coulomb(x, Coef::new(plus), Coef::new(minus)))
     }
 
