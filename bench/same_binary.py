@@ -13,8 +13,10 @@ reverse order and times it again; a difference that holds in both orders is the 
     git worktree add /tmp/old HEAD~1 && (cd /tmp/old && \\
         CARGO_TARGET_DIR=$PWD/target/release-old cargo build --release -p dyngen)
     bench/same_binary.py robots/panda.urdf --tip panda_hand \\
-        --functions inverse_dynamics:3 coriolis_matrix:2 mass_matrix:1 \\
-        old=target/release-old/release/dyngen new=target/release/dyngen
+        old=target/release-old/release/dyngen new=target/release/dyngen \\
+        --functions inverse_dynamics:3 coriolis_matrix:2 mass_matrix:1
+
+(The versions come before `--functions`, which takes every word after it.)
 
 A function's arity counts its arguments: 1 is `(q)`, 2 `(q, qd)`, 3 `(q, qd, qdd)` (or tau). The
 modules leave out the identification items, and the derivatives unless a function asks for
