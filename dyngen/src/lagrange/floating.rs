@@ -220,7 +220,7 @@ impl Model {
 
     /// The LTDL factorisation of a floating model's M (the composite-rigid-body one, rotors
     /// included), `M = L^T D L` along [`Model::floating_topology`] (the base's coordinates a
-    /// chain at the tree's root), as [`solve::ltdl_factor`] lays it out: `1 / d_k` on the
+    /// chain at the tree's root), as `solve::ltdl_factor` lays it out: `1 / d_k` on the
     /// diagonal, `l_ki` below it at the ancestors, zeros elsewhere.
     pub fn floating_mass_matrix_factor(&mut self) -> Matrix {
         let m = self.floating_mass_matrix_crba();
