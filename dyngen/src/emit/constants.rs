@@ -9,20 +9,17 @@
 //! against 11 s with the literals in place, macro aside; see the README). The numbers 0.5, 1
 //! and 2 stay in place, for reading.
 //!
-//! Numbers within [`SAME`] of each other, relatively, are one constant. The derivation reaches
-//! some numbers along several paths whose roundings differ in the last bits (the floating
-//! Talos's module held 0.043899975 as eight constants a few ulps apart, and the whole robot's
-//! `1/m` as one or two), and whether two such paths round alike depends on the values: with
-//! each distinct value its own constant, an edit that made two of them meet or part
-//! renumbered every constant after them, and so changed the tokens of nearly every function.
-//! The first number met stands for the others, which moves them by less than `SAME`.
+//! Numbers within [`crate::sym::SAME`] of each other, relatively, are one constant ([`Nearest`]): the
+//! first met stands for the others, so that an edit of a mass cannot make two roundings of
+//! one number meet or part and renumber the constants after them.
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::HashMap;
 
 use proc_macro2::TokenStream;
 use quote::quote;
 
 use super::Scalar;
+use crate::sym::Nearest;
 
 /// The constants met so far, each once, in the order of first use.
 #[derive(Clone)]
@@ -30,25 +27,17 @@ pub(super) struct Constants {
     scalar: Scalar,
     /// Whether numbers become constants at all; off, every number is a literal in place.
     named: bool,
-    /// The position of each value (its bits in the scalar type) in `values`, each number met
-    /// included (those that another stands for with theirs).
+    /// The position of each value (its bits in the scalar type) in `values`.
     index: HashMap<u64, usize>,
-    /// The values of `values` by their f64 bits (which order non-negative numbers as their
-    /// values do), for the search within [`SAME`].
-    near: BTreeMap<u64, usize>,
+    /// The numbers met, each to the one that stands for it.
+    nearest: Nearest,
     values: Vec<f64>,
 }
-
-/// How close, relatively, two numbers are to be one constant: far above the last-bit
-/// differences of a number reached by different roundings (a few ulps, 1e-15), far below any
-/// difference between two of a robot's own numbers, and below what any output's accuracy is
-/// checked to (1e-10 against Pinocchio).
-pub(super) const SAME: f64 = 1e-12;
 
 impl Constants {
     /// A table for a module's functions.
     pub fn new(scalar: Scalar) -> Constants {
-        Constants { scalar, named: true, index: HashMap::new(), near: BTreeMap::new(), values: Vec::new() }
+        Constants { scalar, named: true, index: HashMap::new(), nearest: Nearest::default(), values: Vec::new() }
     }
 
     /// No table: every number a literal (for helpers whose numbers are not the robot's).
@@ -63,34 +52,18 @@ impl Constants {
         if !self.named || matches!(v, 0.0 | 0.5 | 1.0 | 2.0) || !v.is_finite() {
             return super::rust::float(v, self.scalar);
         }
+        let v = self.nearest.of(v);
         let bits = match self.scalar {
             Scalar::F64 => v.to_bits(),
             Scalar::F32 => u64::from((v as f32).to_bits()),
         };
-        let i = match self.index.get(&bits) {
-            Some(&i) => i,
-            None => {
-                let i = self.within_same(v).unwrap_or_else(|| {
-                    self.values.push(v);
-                    self.near.insert(v.to_bits(), self.values.len() - 1);
-                    self.values.len() - 1
-                });
-                self.index.insert(bits, i);
-                i
-            }
-        };
+        let next = self.values.len();
+        let i = *self.index.entry(bits).or_insert(next);
+        if i == next {
+            self.values.push(v);
+        }
         let name = name(i);
         quote!(#name)
-    }
-
-    /// The constant nearest to `v` (not negative) within [`SAME`] of it, if any; the first one
-    /// met of two equally near.
-    fn within_same(&self, v: f64) -> Option<usize> {
-        let (low, high) = (v * (1.0 - SAME), v * (1.0 + SAME));
-        self.near
-            .range(low.to_bits()..=high.to_bits())
-            .map(|(_, &i)| i)
-            .min_by(|&a, &b| (self.values[a] - v).abs().total_cmp(&(self.values[b] - v).abs()).then(a.cmp(&b)))
     }
 
     /// The table's items, none when it is empty.
@@ -136,6 +109,7 @@ fn name(i: usize) -> proc_macro2::Ident {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sym::SAME;
 
     #[test]
     fn numbers_become_named_constants_each_once() {

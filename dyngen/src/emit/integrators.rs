@@ -403,7 +403,7 @@ pub fn contact_dynamics(types: &TypeNames) -> TokenStream {
 /// x)` turns `x` into `M^-1 x`, each row of `x` coordinate i of `W` right-hand sides, so that
 /// every entry of L is one operation over a row, for all the right-hand sides at once:
 /// `L^T z = x` from the leaves, `z` times `D^-1`, then `L x = z` from the root, along
-/// `PARENTS`. Then `let f = mass_matrix_factor(q);`.
+/// `PARENTS`; `fn inverse(&f)`, M^-1 from it. Then `let f = mass_matrix_factor(q);`.
 fn solve_items(r: &TokenStream) -> TokenStream {
     quote! {
         fn solve<const W: usize>(f: &[[#r; DOF]; DOF], x: &mut [[#r; W]; DOF]) {
@@ -437,25 +437,32 @@ fn solve_items(r: &TokenStream) -> TokenStream {
                 x[i] = row;
             }
         }
+        // M^-1 from the identity, its lower triangle the upper's mirror: exactly symmetric.
+        fn inverse(f: &[[#r; DOF]; DOF]) -> [[#r; DOF]; DOF] {
+            let mut m = [[0.0 as #r; DOF]; DOF];
+            for (i, row) in m.iter_mut().enumerate() {
+                row[i] = 1.0;
+            }
+            solve(f, &mut m);
+            for i in 1..DOF {
+                for j in 0..i {
+                    m[i][j] = m[j][i];
+                }
+            }
+            m
+        }
         let f = mass_matrix_factor(q);
     }
 }
 
-/// On a floating base: `M^-1`, solved at run time ([`solve_items`]) from the identity, its lower
-/// triangle then the upper's mirror, so that it is exactly symmetric.
+/// On a floating base: `M^-1`, solved at run time ([`solve_items`]) from the identity, exactly
+/// symmetric.
 pub fn floating_mass_matrix_inverse(types: &TypeNames) -> TokenStream {
     let r = &types.real;
     let factored = solve_items(r);
     quote! {
         #factored
-        let mut m: [[#r; DOF]; DOF] = ::core::array::from_fn(|i| ::core::array::from_fn(|j| if i == j { 1.0 } else { 0.0 }));
-        solve(&f, &mut m);
-        for i in 1..DOF {
-            for j in 0..i {
-                m[i][j] = m[j][i];
-            }
-        }
-        m
+        inverse(&f)
     }
 }
 
@@ -473,16 +480,9 @@ pub fn floating_forward_dynamics_derivatives(types: &TypeNames) -> TokenStream {
         let (dq, dqd) = inverse_dynamics_derivatives(q, qd, &qdd.map(|a| a[0]));
         let mut a = dq.map(|row| row.map(|x| -x));
         let mut b = dqd.map(|row| row.map(|x| -x));
-        let mut m: [[#r; DOF]; DOF] = ::core::array::from_fn(|i| ::core::array::from_fn(|j| if i == j { 1.0 } else { 0.0 }));
         solve(&f, &mut a);
         solve(&f, &mut b);
-        solve(&f, &mut m);
-        for i in 1..DOF {
-            for j in 0..i {
-                m[i][j] = m[j][i];
-            }
-        }
-        (a, b, m)
+        (a, b, inverse(&f))
     }
 }
 

@@ -17,12 +17,14 @@
 
 mod diff;
 mod eval;
+pub mod nearest;
 pub mod poly;
 
 pub use diff::Wrt;
 pub use eval::{Env, Evaluator};
+pub use nearest::{Nearest, SAME};
 
-use std::collections::{BTreeMap, BTreeSet, HashMap};
+use std::collections::{BTreeMap, HashMap};
 
 /// A set of joints, bit j for joint j: [`crate::robot::MAX_JOINTS`] fits in it.
 pub type Mask = u128;
@@ -123,10 +125,8 @@ pub struct Graph {
     rate_memo: HashMap<Id, Id>,
     angle_offsets: Vec<f64>,
     mode: Mode,
-    /// Every coefficient value met, to the one that stands for it ([`Graph::canonical`]).
-    coefs: HashMap<u64, f64>,
-    /// The values that stand for others, by sign and magnitude.
-    representatives: BTreeSet<(bool, u64)>,
+    /// The coefficients met, each to the one that stands for it ([`Graph::canonical`]).
+    coefs: Nearest,
 }
 
 /// How the constructors canonicalise, for one construction ([`Graph::in_mode`]).
@@ -156,10 +156,6 @@ impl Mode {
 /// noise of an exact cancellation, and becomes 0.
 const CANCELLATION: f64 = 1e-13;
 
-/// Coefficients within this of each other, relative, are one value ([`Graph::canonical`]): as
-/// the emitted constants table's (`emit::constants`).
-pub const SAME: f64 = 1e-12;
-
 /// The default of [`Mode::expand_limit`]: distribution off. Measured on the six robots of
 /// `robots/`, distributing products of sums cost more operations than the identities it
 /// exposed saved (the Pythagorean rule still applies wherever products of atoms meet in a sum).
@@ -177,8 +173,7 @@ impl Graph {
             rate_memo: HashMap::new(),
             angle_offsets,
             mode: Mode::CANONICAL,
-            coefs: HashMap::new(),
-            representatives: BTreeSet::new(),
+            coefs: Nearest::default(),
         };
         g.constant(0.0);
         g.constant(1.0);
@@ -279,32 +274,7 @@ impl Graph {
     /// node at another (where they happen to round alike), and the emitted functions would
     /// change their statements, not only their constants, when a mass is edited.
     pub fn canonical(&mut self, v: f64) -> f64 {
-        if v == 0.0 || !v.is_finite() {
-            return v;
-        }
-        if let Some(&r) = self.coefs.get(&v.to_bits()) {
-            return r;
-        }
-        let key = (v < 0.0, v.abs().to_bits());
-        let near = |k: Option<&(bool, u64)>| {
-            k.filter(|k| k.0 == key.0).map(|k| f64::from_bits(k.1)).filter(|r| (r - v.abs()).abs() <= SAME * v.abs())
-        };
-        let below = near(self.representatives.range(..key).next_back());
-        let above = near(self.representatives.range(key..).next());
-        let r = match (below, above) {
-            (Some(b), Some(a)) => Some(if v.abs() - b <= a - v.abs() { b } else { a }),
-            (b, a) => b.or(a),
-        };
-        let r = match r {
-            Some(r) if key.0 => -r,
-            Some(r) => r,
-            None => {
-                self.representatives.insert(key);
-                v
-            }
-        };
-        self.coefs.insert(v.to_bits(), r);
-        r
+        self.coefs.of(v)
     }
 
     /// 0.
