@@ -17,7 +17,7 @@ use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use super::module::{Function, function};
-use super::outputs::{ArgType, Sizes, TypeNames, parameters, rust_type};
+use super::outputs::{ArgType, Dim, Shape, Sizes, TypeNames, parameters, rust_type};
 use super::{Lanes, Options, Scalar, integrators};
 
 /// The `batch` submodule of a module whose functions are `functions`.
@@ -66,6 +66,22 @@ pub(super) fn items(
     // the same calls and 151,160 against 151,280 lines of assembly), and a debug build no
     // longer inlines each of tens of thousands of operator calls (that module's debug build:
     // 15.6 -> 4.8 s, 1.0 -> 0.49 GB).
+    let split = matches!((options.scalar, lanes), (Scalar::F64, Lanes::Eight));
+    let cat = if split {
+        quote! {
+            /// An entry over eight lanes from the two halves the body computed.
+            #[cfg(not(target_feature = "avx512f"))]
+            #[allow(dead_code)]
+            #[inline]
+            fn cat(a: V, b: V) -> [f64; LANES] {
+                let [a0, a1, a2, a3] = a.0;
+                let [b0, b1, b2, b3] = b.0;
+                [a0, a1, a2, a3, b0, b1, b2, b3]
+            }
+        }
+    } else {
+        TokenStream::new()
+    };
     let lane_types = TypeNames::module(quote!(V), sizes);
     // On a floating base, the functions written in Rust rather than from the model (integrate,
     // its Jacobians, the steps, the contacts) branch on each state's values: each lane goes
@@ -87,7 +103,7 @@ pub(super) fn items(
         world_gravity.map(|g| super::module::orientation_items(g, options.scalar, &quote!(V), |x| quote!(lift(#x))));
 
     let public = TypeNames::module(quote!([#r; LANES]), sizes);
-    let wrappers = functions.iter().map(|f| wrapper(f, &public));
+    let wrappers = functions.iter().map(|f| wrapper(f, &public, sizes, split));
     let (tanh, use_tanh) = if super::module::uses_tanh(functions) {
         let item = quote! {
             /// The scalar kernel's `tanh`, lane by lane.
@@ -144,7 +160,21 @@ pub(super) fn items(
                 fn at(x: &[#r; LANES], chunk: usize) -> V {
                     V(::core::array::from_fn(|l| x[chunk * WIDTH + l]))
                 }
+
+                /// Lanes `chunk * WIDTH ..` of each entry of an argument (a loop, which
+                /// inlines, where `map` is a call that copies).
+                #[allow(dead_code)]
+                #[inline]
+                fn all<const N: usize>(x: &[[#r; LANES]; N], chunk: usize) -> [V; N] {
+                    let mut out = [V([0.0; WIDTH]); N];
+                    for (o, x) in out.iter_mut().zip(x) {
+                        *o = V::at(x, chunk);
+                    }
+                    out
+                }
             }
+
+            #cat
 
             /// A body's result over `WIDTH` lanes (a lane vector, or arrays and tuples of them),
             /// written into its place in the result over all lanes.
@@ -338,7 +368,15 @@ pub(super) fn items(
             fn sin_cos<const M: usize>(x: [V; M]) -> [(V, V); M] {
                 let zero = V::from(0.0);
                 let mut out = [(zero, zero); M];
-                if x.iter().all(|v| v.0.iter().all(|a| a.abs() <= super::SIN_COS_FAST)) {
+                // Every comparison, not the first that fails: a branch-free reduction that
+                // vectorises, where `all` branched once per angle and lane.
+                let mut fast = true;
+                for v in &x {
+                    for a in v.0 {
+                        fast &= a.abs() <= super::SIN_COS_FAST;
+                    }
+                }
+                if fast {
                     for (o, v) in out.iter_mut().zip(x) {
                         for l in 0..WIDTH {
                             (o.0.0[l], o.1.0[l]) = super::sin_cos_reduced(v.0[l]);
@@ -400,31 +438,101 @@ fn lanewise(f: &Function, lane_types: &TypeNames) -> TokenStream {
     }
 }
 
+/// Outputs with more entries than this are gathered into the result by a loop over the bodies
+/// (`gather`) even where the body runs twice; smaller ones are then written out entry by entry
+/// (see [`wrapper`]).
+const WRITTEN_OUT: usize = 256;
+
 /// The public batch function: the arguments as lane vectors, the inner function, the result
 /// back as arrays.
-fn wrapper(f: &Function, public: &TypeNames) -> TokenStream {
+///
+/// Where one body computes every lane, `gather` moves its result into place, and LLVM has the
+/// body write straight into the caller's return slot. Where it runs twice (eight f64 lanes
+/// without AVX-512), `gather` zeroes the whole result, copies each half into it and copies it
+/// out again: on the Panda's `batch::mass_matrix` those three 3 KB `memset` and `memcpy` calls
+/// took a third of the call. There the result is an array expression with one entry per `f64`
+/// (up to [`WRITTEN_OUT`] of them), the two halves' lane vectors joined (`cat`), which rustc
+/// builds in the return slot from the halves' results: 498 -> 387 ns per call on that
+/// function. The same written-out form where one body computes every lane was slower than
+/// `gather` (the Panda's `mass_matrix` over four lanes 157 -> 197 ns): it copies each entry
+/// where `gather` copies nothing.
+fn wrapper(f: &Function, public: &TypeNames, sizes: &Sizes, split: bool) -> TokenStream {
     let o = f.output;
     let name = format_ident!("{}", o.name);
     let params = parameters(o.args, public, |_| false);
     let ret = rust_type(o.shape, public);
-    let args = o.args.iter().map(|a| {
-        let n = format_ident!("{}", a.name());
-        match a.ty() {
-            ArgType::Scalar => quote!(V::at(&#n, chunk)),
-            ArgType::Array(_) => quote!(&#n.map(|x| V::at(&x, chunk))),
-            ArgType::Matrix(..) => quote!(&#n.map(|row| row.map(|x| V::at(&x, chunk)))),
-            // Flags are the same for every lane.
-            ArgType::Flags(_) => quote!(#n),
-        }
-    });
-    let value = quote!(gather(|chunk| lanes::#name(#(#args),*)));
+    let call = |chunk: TokenStream| {
+        let args = o.args.iter().map(|a| {
+            let n = format_ident!("{}", a.name());
+            match a.ty() {
+                ArgType::Scalar => quote!(V::at(&#n, #chunk)),
+                ArgType::Array(_) => quote!(&V::all(#n, #chunk)),
+                ArgType::Matrix(..) => quote!(&#n.map(|row| row.map(|x| V::at(&x, #chunk)))),
+                // Flags are the same for every lane.
+                ArgType::Flags(_) => quote!(#n),
+            }
+        });
+        quote!(lanes::#name(#(#args),*))
+    };
     let doc = format!(" [`super::{}`] over `LANES` states.", o.name);
-    quote! {
-        #[doc = #doc]
-        #[must_use]
-        #[allow(clippy::type_complexity)]
-        pub fn #name(#params) -> #ret {
-            #value
+    let item = |cfg: TokenStream, body: TokenStream| {
+        quote! {
+            #cfg
+            #[doc = #doc]
+            #[must_use]
+            #[allow(clippy::type_complexity)]
+            pub fn #name(#params) -> #ret {
+                #body
+            }
+        }
+    };
+    let gathered = {
+        let body = call(quote!(chunk));
+        quote!(gather(|chunk| #body))
+    };
+    if !split || o.shape.len(sizes) > WRITTEN_OUT {
+        return item(TokenStream::new(), gathered);
+    }
+    let (first, second) = (call(quote!(0)), call(quote!(1)));
+    let joined = written_out(o.shape, sizes, quote!(), &|at| quote!(cat(a #at, b #at)));
+    let mut items = item(quote!(#[cfg(target_feature = "avx512f")]), gathered);
+    items.extend(item(
+        quote!(#[cfg(not(target_feature = "avx512f"))]),
+        quote! {
+            let a = #first;
+            let b = #second;
+            #joined
+        },
+    ));
+    items
+}
+
+/// An expression of `shape` whose entry at each index path `at` (such as `[2][3]`, or `.1[0]`
+/// in a tuple) is `entry(at)`.
+fn written_out(
+    shape: Shape,
+    sizes: &Sizes,
+    at: TokenStream,
+    entry: &dyn Fn(&TokenStream) -> TokenStream,
+) -> TokenStream {
+    let along = |n: Dim, inner: &dyn Fn(TokenStream) -> TokenStream| {
+        let entries = (0..sizes.of(n)).map(|i| {
+            let i = Literal::usize_unsuffixed(i);
+            inner(quote!(#at[#i]))
+        });
+        quote!([#(#entries),*])
+    };
+    match shape {
+        Shape::Scalar => entry(&at),
+        Shape::Vector(n) => along(n, &|at| entry(&at)),
+        Shape::Matrix(r, c) => along(r, &|at| written_out(Shape::Vector(c), sizes, at, entry)),
+        Shape::Array3(p, r, c) => along(p, &|at| written_out(Shape::Matrix(r, c), sizes, at, entry)),
+        Shape::Tuple(parts) => {
+            let parts = parts.iter().enumerate().map(|(k, part)| {
+                let k = Literal::usize_unsuffixed(k);
+                written_out(*part, sizes, quote!(#at.#k), entry)
+            });
+            quote!((#(#parts),*))
         }
     }
 }

@@ -17,17 +17,14 @@
 #[allow(dead_code)]
 #[inline(never)]
 fn sin_cos<const M: usize>(x: [f64; M]) -> [(f64, f64); M] {
-    let mut out = [(0.0, 0.0); M];
-    if x.iter().all(|v| v.abs() <= SIN_COS_FAST) {
-        for (o, v) in out.iter_mut().zip(x) {
-            *o = sin_cos_reduced(v);
-        }
-    } else {
-        for (o, v) in out.iter_mut().zip(x) {
-            *o = sin_cos_beyond(v);
-        }
+    // Every comparison, not up to the first that fails: a reduction that vectorises, where
+    // `all` branched once per angle. And `map`, which writes the result in place, where a
+    // zeroed array filled in a loop was copied out (32 angles, AVX2: 135 -> 110 ns a call).
+    let mut fast = true;
+    for v in &x {
+        fast &= v.abs() <= SIN_COS_FAST;
     }
-    out
+    if fast { x.map(sin_cos_reduced) } else { x.map(sin_cos_beyond) }
 }
 
 /// The fast path's limit: [`sin_cos_reduced`] is exact enough up to here.

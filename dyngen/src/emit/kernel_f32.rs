@@ -13,17 +13,13 @@
 #[allow(dead_code)]
 #[inline(never)]
 fn sin_cos<const M: usize>(x: [f32; M]) -> [(f32, f32); M] {
-    let mut out = [(0.0, 0.0); M];
-    if x.iter().all(|v| v.abs() <= SIN_COS_FAST) {
-        for (o, v) in out.iter_mut().zip(x) {
-            *o = sin_cos_reduced(v);
-        }
-    } else {
-        for (o, v) in out.iter_mut().zip(x) {
-            *o = sin_cos_beyond(v);
-        }
+    // As in the f64 kernel: every comparison (a reduction that vectorises), and `map`, which
+    // writes the result in place.
+    let mut fast = true;
+    for v in &x {
+        fast &= v.abs() <= SIN_COS_FAST;
     }
-    out
+    if fast { x.map(sin_cos_reduced) } else { x.map(sin_cos_beyond) }
 }
 
 /// The fast path's limit: [`sin_cos_reduced`] is exact enough up to here.
