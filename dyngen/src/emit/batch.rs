@@ -82,6 +82,48 @@ pub(super) fn items(
     } else {
         TokenStream::new()
     };
+    // The fast path of the lanes' `sin_cos`. Over f32 lanes, `map` writes the result in
+    // place, where a zeroed array filled in a loop was copied out: the Panda's f32
+    // `batch::mass_matrix` over eight lanes 149 -> 116 ns a call, its τ 177 -> 152 ns (AVX2,
+    // one binary holding both). Over f64 lanes the same `map` was slower (the Panda's
+    // four-lane `mass_matrix` 129 -> 164 ns, eight lanes 274 -> 325 ns), so there the loop stays.
+    let slow_path = quote! {
+        for l in 0..WIDTH {
+            let lane: [(#r, #r); M] = super::sin_cos(::core::array::from_fn(|j| x[j].0[l]));
+            for (o, (s, c)) in out.iter_mut().zip(lane) {
+                (o.0.0[l], o.1.0[l]) = (s, c);
+            }
+        }
+    };
+    let by_fast_path = match options.scalar {
+        Scalar::F32 => quote! {
+            if fast {
+                return x.map(|v| {
+                    let (mut s, mut c) = (zero, zero);
+                    for l in 0..WIDTH {
+                        (s.0[l], c.0[l]) = super::sin_cos_reduced(v.0[l]);
+                    }
+                    (s, c)
+                });
+            }
+            let mut out = [(zero, zero); M];
+            #slow_path
+            out
+        },
+        Scalar::F64 => quote! {
+            let mut out = [(zero, zero); M];
+            if fast {
+                for (o, v) in out.iter_mut().zip(x) {
+                    for l in 0..WIDTH {
+                        (o.0.0[l], o.1.0[l]) = super::sin_cos_reduced(v.0[l]);
+                    }
+                }
+            } else {
+                #slow_path
+            }
+            out
+        },
+    };
     let lane_types = TypeNames::module(quote!(V), sizes);
     // On a floating base, the functions written in Rust rather than from the model (integrate,
     // its Jacobians, the steps, the contacts) branch on each state's values: each lane goes
@@ -367,7 +409,6 @@ pub(super) fn items(
             #[inline(never)]
             fn sin_cos<const M: usize>(x: [V; M]) -> [(V, V); M] {
                 let zero = V::from(0.0);
-                let mut out = [(zero, zero); M];
                 // Every comparison, not the first that fails: a branch-free reduction that
                 // vectorises, where `all` branched once per angle and lane.
                 let mut fast = true;
@@ -376,21 +417,7 @@ pub(super) fn items(
                         fast &= a.abs() <= super::SIN_COS_FAST;
                     }
                 }
-                if fast {
-                    for (o, v) in out.iter_mut().zip(x) {
-                        for l in 0..WIDTH {
-                            (o.0.0[l], o.1.0[l]) = super::sin_cos_reduced(v.0[l]);
-                        }
-                    }
-                } else {
-                    for l in 0..WIDTH {
-                        let lane: [(#r, #r); M] = super::sin_cos(::core::array::from_fn(|j| x[j].0[l]));
-                        for (o, (s, c)) in out.iter_mut().zip(lane) {
-                            (o.0.0[l], o.1.0[l]) = (s, c);
-                        }
-                    }
-                }
-                out
+                #by_fast_path
             }
 
             /// The module's functions over lane vectors.
