@@ -36,9 +36,10 @@ pub(super) fn items(
             Scalar::F32 => 4,
         };
     // Eight f64 lanes are one AVX-512 vector, but two AVX2 ones, and a body over two-register
-    // values spills: without AVX-512 the bodies run twice over four lanes.
-    let width = match (options.scalar, lanes) {
-        (Scalar::F64, Lanes::Eight) => quote! {
+    // values spills: without AVX-512 the bodies run twice over four lanes (`split`).
+    let split = matches!((options.scalar, lanes), (Scalar::F64, Lanes::Eight));
+    let width = if split {
+        quote! {
             /// The lanes each body computes over at once: all eight with AVX-512, else four
             /// (twice), which fit one AVX2 vector.
             #[cfg(target_feature = "avx512f")]
@@ -47,26 +48,27 @@ pub(super) fn items(
             /// (twice), which fit one AVX2 vector.
             #[cfg(not(target_feature = "avx512f"))]
             const WIDTH: usize = 4;
-        },
-        _ => quote! {
+        }
+    } else {
+        quote! {
             /// The lanes each body computes over at once: all of them.
             const WIDTH: usize = LANES;
-        },
+        }
     };
     let align = Literal::usize_unsuffixed(bytes);
-    let repr = match (options.scalar, lanes) {
-        (Scalar::F64, Lanes::Eight) => quote! {
+    let repr = if split {
+        quote! {
             #[cfg_attr(target_feature = "avx512f", repr(C, align(64)))]
             #[cfg_attr(not(target_feature = "avx512f"), repr(C, align(32)))]
-        },
-        _ => quote!(#[repr(C, align(#align))]),
+        }
+    } else {
+        quote!(#[repr(C, align(#align))])
     };
     // The lane vector's operators and helpers are `#[inline]`, not `#[inline(always)]`: an
     // optimised build inlines them all the same (the Panda's batch module, native, release:
     // the same calls and 151,160 against 151,280 lines of assembly), and a debug build no
     // longer inlines each of tens of thousands of operator calls (that module's debug build:
     // 15.6 -> 4.8 s, 1.0 -> 0.49 GB).
-    let split = matches!((options.scalar, lanes), (Scalar::F64, Lanes::Eight));
     let cat = if split {
         quote! {
             /// An entry over eight lanes from the two halves the body computed.
