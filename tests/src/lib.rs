@@ -601,14 +601,15 @@ pub fn with_payload(robot: &Robot, mass: f64, com: [f64; 3], inertia: [[f64; 3];
 /// - on robots with the same chain and random inertial and actuator data, `regressor * p`,
 ///   `base_regressor * base_parameters(p)` and `inverse_dynamics_with(p)` equal the reference
 ///   tau, and `mass_matrix_with`, `gravity_with`, `forward_dynamics_with` the reference's;
-/// - at `PARAMS` the three forms of tau equal `inverse_dynamics` to 1e-12 relative to the
-///   largest torque (or `$base_tol` for the base form, where given: its coefficients are
-///   computed in f64 from the stacked regressor, which long chains condition less well);
+/// - at `PARAMS` the three forms of tau equal `inverse_dynamics` to 1e-11 relative to the
+///   largest torque (the baked tau runs on grouped inertias, rounded apart from the standard
+///   parameters'; or `$base_tol` for the base form, where given: its coefficients are computed
+///   in f64 from the stacked regressor, which long chains condition less well);
 /// - `add_payload` against the reference with the payload merged into the last body.
 #[macro_export]
 macro_rules! check_identification {
     ($m:ident, $robot:expr, $states:expr) => {
-        $crate::check_identification!($m, $robot, $states, 1e-12)
+        $crate::check_identification!($m, $robot, $states, 1e-11)
     };
     ($m:ident, $robot:expr, $states:expr, $base_tol:expr) => {{
         const N: usize = $m::DOF;
@@ -676,8 +677,11 @@ macro_rules! check_identification {
             let with = $m::inverse_dynamics_with(&$m::PARAMS, &q, &qd, &qdd);
             for i in 0..N {
                 let (full, base) = (dot(&y[i], &$m::PARAMS), dot(&yb[i], &beta));
+                // The baked tau runs on the grouped inertias (dyngen's `lagrange/grouping.rs`),
+                // whose rounding differs from the standard parameters' by up to 7e-12 of the
+                // largest torque on the 12-joint chain.
                 for (what, v, tol) in
-                    [("Y PARAMS", full, 1e-12), ("Y_B beta", base, $base_tol), ("tau_with", with[i], 1e-12)]
+                    [("Y PARAMS", full, 1e-11), ("Y_B beta", base, $base_tol), ("tau_with", with[i], 1e-11)]
                 {
                     assert!((v - tau[i]).abs() <= tol * scale, "{what} at {q:?}, joint {i}: {v} vs {}", tau[i]);
                 }

@@ -378,10 +378,11 @@ macro_rules! check_identification {
             let tau = $m::inverse_dynamics(&q, &v, &a);
             close("Y pi", &matrix_times(&y, &$m::PARAMS), &tau, 1e-10);
             close("Y_B base(pi)", &matrix_times(&$m::base_regressor(&q, &v, &a), &base), &tau, 1e-10);
-            close("inverse_dynamics_with", &$m::inverse_dynamics_with(&$m::PARAMS, &q, &v, &a), &tau, 1e-12);
+            // The baked functions run on the grouped inertias: rounding apart (3e-12 on the tree).
+            close("inverse_dynamics_with", &$m::inverse_dynamics_with(&$m::PARAMS, &q, &v, &a), &tau, 1e-11);
             let m = $m::mass_matrix(&q);
-            close("mass_matrix_with", $m::mass_matrix_with(&$m::PARAMS, &q).as_flattened(), m.as_flattened(), 1e-12);
-            close("gravity_with", &$m::gravity_with(&$m::PARAMS, &q), &$m::gravity(&q), 1e-12);
+            close("mass_matrix_with", $m::mass_matrix_with(&$m::PARAMS, &q).as_flattened(), m.as_flattened(), 1e-11);
+            close("gravity_with", &$m::gravity_with(&$m::PARAMS, &q), &$m::gravity(&q), 1e-11);
             let fd = $m::forward_dynamics(&q, &v, &tau_in);
             close("forward_dynamics_with", &$m::forward_dynamics_with(&$m::PARAMS, &q, &v, &tau_in), &fd, 1e-10);
             // The payload, through Pinocchio's regressor (its friction columns are ours).

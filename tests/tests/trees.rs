@@ -368,7 +368,8 @@ fn talos_matches_pinocchio() {
     assert_eq!(robot.frames.iter().map(|f| f.name.as_str()).collect::<Vec<_>>(), frames, "the leaves' links");
     let n = robot.dof();
     assert_eq!(n, 32);
-    let mut model = dyngen::Model::new(&robot);
+    // The model the module is emitted from (its dynamics on grouped inertias).
+    let mut model = dyngen::Model::of(&robot);
     let eval = |model: &dyngen::Model, roots: &[dyngen::sym::Id], env: &Env<'_>| {
         Evaluator::new(&model.graph, roots).eval(&model.graph, env)
     };

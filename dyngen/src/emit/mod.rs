@@ -24,6 +24,8 @@ pub use header::format_file;
 pub use module::{derive, module, present};
 pub use outputs::{OUTPUTS, function_names};
 pub use program::Ops;
+#[cfg(test)]
+pub(crate) use program::estimate;
 pub use stub::stub;
 
 /// The operations of `inverse_dynamics`' Newton-Euler form by stage, as the graph counts them

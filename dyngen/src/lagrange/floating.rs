@@ -88,9 +88,12 @@ impl Model {
     }
 
     /// The model a robot is emitted from: [`Model::floating`] when its base floats
-    /// ([`Robot::floating_base`]), else [`Model::new`].
+    /// ([`Robot::floating_base`]), else [`Model::new`], its dynamics on the grouped inertias
+    /// ([`grouping`](super::grouping)).
     pub fn of(robot: &Robot) -> Model {
-        if robot.floating_base { Model::floating(robot) } else { Model::new(robot) }
+        let mut model = if robot.floating_base { Model::floating(robot) } else { Model::new(robot) };
+        model.group_inertias(robot);
+        model
     }
 
     /// Whether the base floats ([`Model::floating`]).

@@ -18,6 +18,7 @@ mod derivatives;
 pub mod floating;
 mod frames;
 mod gravity;
+mod grouping;
 mod inertia;
 mod kinematics;
 mod mass;
