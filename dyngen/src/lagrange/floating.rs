@@ -89,7 +89,7 @@ impl Model {
 
     /// The model a robot is emitted from: [`Model::floating`] when its base floats
     /// ([`Robot::floating_base`]), else [`Model::new`], its dynamics on the grouped inertias
-    /// ([`grouping`](super::grouping)).
+    /// (`lagrange/grouping.rs`).
     pub fn of(robot: &Robot) -> Model {
         let mut model = if robot.floating_base { Model::floating(robot) } else { Model::new(robot) };
         model.group_inertias(robot);
