@@ -12,12 +12,12 @@
 //! body, or on a fixed base into the ground, where it does nothing.
 //!
 //! The moved inertias are another set with the same Lagrangian, up to a constant on a fixed base
-//! (what the ground took): every product with the zeros drops out of the emitted code. This is
-//! the grouping that Khalil and Bennis's rules give a revolute body (`Iyy`, `mz` and `m` into its
-//! other parameters and its parent's; in the pseudo-inertia `Sigma_zz`, `h_z`, `m`), and a
-//! prismatic one (its rotational inertia), and with it Khalil and Kleinfinger's customised
-//! Newton-Euler algorithm runs on base parameters. Exact: each move is a congruence by a constant,
-//! rounded once, with no numeric identification.
+//! (what the ground took): every product with the zeros drops out of the emitted code. It takes
+//! out as many parameters per body as Khalil and Bennis's grouping rules do (three of a revolute
+//! body's, which they write as `Iyy`, `mz` and `m` in DH frames; six of a prismatic body's, its
+//! rotational inertia), which is what Khalil and Kleinfinger's customised Newton-Euler
+//! algorithm runs on. Exact: each move is a congruence by a constant, rounded once, with no
+//! numeric identification.
 //!
 //! So M, C v and the Christoffel C, g, h, q̈, the kinetic energy and the derivatives are the
 //! same on either set. On a floating base nothing went to the ground, so the whole robot's
