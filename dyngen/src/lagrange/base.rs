@@ -63,10 +63,10 @@ fn preference(layout: Layout) -> Vec<usize> {
 
 /// A deterministic generator of states (splitmix64), so that the same robot gives the same
 /// base parameters on every build.
-struct States(u64);
+pub(super) struct States(pub(super) u64);
 
 impl States {
-    fn next(&mut self) -> f64 {
+    pub(super) fn next(&mut self) -> f64 {
         self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = self.0;
         z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);

@@ -29,7 +29,7 @@
 
 use super::kinematics::SSym;
 use super::{Model, inertia};
-use crate::robot::{JointKind, Robot, frame_mul};
+use crate::robot::{JointKind, Robot};
 
 /// Pseudo-inertias `[[Sigma, h], [h^T, m]]`, 4 x 4.
 type Pseudo = [[f64; 4]; 4];
@@ -58,13 +58,7 @@ fn unmoved(kind: JointKind, j: &Pseudo) -> Pseudo {
 /// frame, with every joint's unmoved part carried in to its parent (see the [module](self)).
 pub fn grouped(robot: &Robot) -> (Vec<Pseudo>, Pseudo) {
     let joints = &robot.joints;
-    let mut pseudo: Vec<Pseudo> = joints
-        .iter()
-        .map(|j| {
-            let p = inertia::pseudo_inertia(j.inertial.mass, &j.inertial.com, &j.inertial.inertia);
-            inertia::transform_pseudo_inertia(&j.after, &p)
-        })
-        .collect();
+    let mut pseudo: Vec<Pseudo> = (0..joints.len()).map(|k| super::body_pseudo(robot, k)).collect();
     let b = &robot.base_inertial;
     let mut base = inertia::pseudo_inertia(b.mass, &b.com, &b.inertia);
     // Children come after their parents.
@@ -75,11 +69,11 @@ pub fn grouped(robot: &Robot) -> (Vec<Pseudo>, Pseudo) {
                 *x -= m;
             }
         }
-        let (to, step) = match joints[k].parent {
-            Some(p) => (&mut pseudo[p], frame_mul(&joints[p].after, &joints[k].before)),
-            None => (&mut base, joints[k].before),
+        let carried = inertia::transform_pseudo_inertia(&super::step(robot, k), &part);
+        let to = match joints[k].parent {
+            Some(p) => &mut pseudo[p],
+            None => &mut base,
         };
-        let carried = inertia::transform_pseudo_inertia(&step, &part);
         for (row, moved) in to.iter_mut().zip(carried) {
             for (x, m) in row.iter_mut().zip(moved) {
                 *x += m;
@@ -122,15 +116,6 @@ mod tests {
         if robot.floating_base { Model::floating(robot) } else { Model::new(robot) }
     }
 
-    /// Uniform in [-1, 1), from a splitmix64 state.
-    fn uniform(state: &mut u64) -> f64 {
-        *state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = *state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-    }
-
     /// Every form of every output emitted from the robot's own numbers, on the grouped inertias
     /// (`Model::of`) and on the standard ones, on random states: equal to rounding (a misplaced
     /// part is an error of order one: carried by the wrong transform, the UR5's M(0,0) is 2.48
@@ -141,14 +126,15 @@ mod tests {
         let robot = load(file, floating);
         let (mut grouped, mut standard) = (Model::of(&robot), standard(&robot));
         let options = crate::Options::default();
-        let mut seed = 0x6772_6F75_7065_6400;
+        let mut rng = super::super::base::States(0x6772_6F75_7065_6400);
         let nv = grouped.dof;
-        let draw =
-            |n: usize, scale: f64, seed: &mut u64| -> Vec<f64> { (0..n).map(|_| scale * uniform(seed)).collect() };
+        let draw = |n: usize, scale: f64, rng: &mut super::super::base::States| -> Vec<f64> {
+            (0..n).map(|_| scale * rng.next()).collect()
+        };
         let states: Vec<[Vec<f64>; 7]> = (0..3)
             .map(|_| {
                 // A unit quaternion's rotation, row-major.
-                let mut u = draw(4, 1.0, &mut seed);
+                let mut u = draw(4, 1.0, &mut rng);
                 let norm = u.iter().map(|x| x * x).sum::<f64>().sqrt();
                 u.iter_mut().for_each(|x| *x /= norm);
                 let (x, y, z, w) = (u[0], u[1], u[2], u[3]);
@@ -165,12 +151,12 @@ mod tests {
                 ];
                 let frames = 6 * robot.frames.len().max(1);
                 [
-                    draw(nv + 1, std::f64::consts::PI, &mut seed),
-                    draw(nv, 2.0, &mut seed),
-                    draw(nv, 4.0, &mut seed),
-                    draw(nv, 20.0, &mut seed),
-                    draw(frames, 5.0, &mut seed),
-                    draw(3, 9.81, &mut seed),
+                    draw(nv + 1, std::f64::consts::PI, &mut rng),
+                    draw(nv, 2.0, &mut rng),
+                    draw(nv, 4.0, &mut rng),
+                    draw(nv, 20.0, &mut rng),
+                    draw(frames, 5.0, &mut rng),
+                    draw(3, 9.81, &mut rng),
                     rotation,
                 ]
             })

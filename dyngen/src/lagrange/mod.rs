@@ -341,27 +341,30 @@ fn coulomb_friction(g: &mut Graph, qd: Id, [plus, minus]: [Id; 2], smooth: Optio
     }
 }
 
+/// `C_k`, the constant transform from the motion frame of joint k's parent to joint k's: its
+/// `P_k` on the base, else the parent's `S` then `P_k`.
+fn step(robot: &Robot, k: usize) -> crate::robot::Frame {
+    let joints = &robot.joints;
+    match joints[k].parent {
+        None => joints[k].before,
+        Some(p) => frame_mul(&joints[p].after, &joints[k].before),
+    }
+}
+
+/// The pseudo-inertia of joint k's body in its frame `F_k`.
+fn body_pseudo(robot: &Robot, k: usize) -> [[f64; 4]; 4] {
+    let j = &robot.joints[k];
+    let p = pseudo_inertia(j.inertial.mass, &j.inertial.com, &j.inertial.inertia);
+    inertia::transform_pseudo_inertia(&j.after, &p)
+}
+
 /// The input of a numeric model: the robot's numbers as constants.
 fn numeric_input(g: &mut Graph, robot: &Robot) -> Input {
     // Per joint of the tree, mimic joints included.
     let n = robot.joints.len();
     let joints = &robot.joints;
-    let links = (0..n)
-        .map(|k| {
-            let c = match joints[k].parent {
-                None => joints[k].before,
-                Some(p) => frame_mul(&joints[p].after, &joints[k].before),
-            };
-            kinematics::constant(g, &c)
-        })
-        .collect();
-    let pseudo = joints
-        .iter()
-        .map(|j| {
-            let p = pseudo_inertia(j.inertial.mass, &j.inertial.com, &j.inertial.inertia);
-            SSym::constant(g, &inertia::transform_pseudo_inertia(&j.after, &p))
-        })
-        .collect();
+    let links = (0..n).map(|k| kinematics::constant(g, &step(robot, k))).collect();
+    let pseudo = (0..n).map(|k| SSym::constant(g, &body_pseudo(robot, k))).collect();
     let link_pseudo = joints
         .iter()
         .map(|j| SSym::constant(g, &pseudo_inertia(j.inertial.mass, &j.inertial.com, &j.inertial.inertia)))
