@@ -38,6 +38,8 @@ struct Unit {
     end: usize,
     /// The slots it leaves bound, ascending.
     defines: Vec<usize>,
+    /// Whether it has statements other than bindings (results stored in place).
+    stores: bool,
     tokens: TokenStream,
 }
 
@@ -83,8 +85,9 @@ pub fn nest(bindings: Vec<Binding>, results: &[TokenStream]) -> Vec<TokenStream>
     let mut units: Vec<Unit> = bindings
         .into_iter()
         .map(|b| {
-            let (name, expr) = (temporary(b.slot), b.expr);
-            Unit { end: b.slot + 1, defines: vec![b.slot], tokens: quote!(let #name = #expr;) }
+            let (name, expr, after) = (temporary(b.slot), b.expr, b.after);
+            let stores = !after.is_empty();
+            Unit { end: b.slot + 1, defines: vec![b.slot], stores, tokens: quote!(let #name = #expr; #(#after)*) }
         })
         .collect();
     while units.len() > FANOUT {
@@ -96,15 +99,18 @@ pub fn nest(bindings: Vec<Binding>, results: &[TokenStream]) -> Vec<TokenStream>
             let defines: Vec<usize> =
                 chunk.iter().flat_map(|u| &u.defines).copied().filter(|&s| last_use[s] >= end).collect();
             let names: Vec<_> = defines.iter().map(|&s| temporary(s)).collect();
+            let stores = chunk.iter().any(|u| u.stores);
             let body = chunk.into_iter().map(|u| u.tokens);
             let tokens = match names.as_slice() {
+                // A block that only stores results.
+                [] if stores => quote!({ #(#body)* }),
                 // Every bound value is read somewhere; a block whose values all die inside it
-                // computes nothing anyone reads.
+                // and that stores nothing computes nothing anyone reads.
                 [] => TokenStream::new(),
                 [one] => quote!(let #one = { #(#body)* #one };),
                 _ => quote!(let (#(#names),*) = { #(#body)* (#(#names),*) };),
             };
-            grouped.push(Unit { end, defines, tokens });
+            grouped.push(Unit { end, defines, stores, tokens });
         }
         units = grouped;
     }
@@ -191,6 +197,26 @@ mod tests {
         nested_blocks_compute_the_flat_bindings(&[70000]);
     }
 
+    #[test]
+    fn blocks_that_only_store_results_are_kept() {
+        // Bindings that each store themselves and are read by nothing after: every block's
+        // values die inside it, and the stores are all that is left of them.
+        let n = 3 * FANOUT + 5;
+        let bindings: Vec<Binding> = (0..n)
+            .map(|k| {
+                let (t, i) = (temporary(k), proc_macro2::Literal::usize_unsuffixed(k));
+                Binding { slot: k, expr: quote!(1.0), after: vec![quote!(out[#i] = #t;)] }
+            })
+            .collect();
+        let code: TokenStream = nest(bindings, &[]).into_iter().collect();
+        let text = code.to_string();
+        for k in [0, FANOUT - 1, FANOUT, n - 1] {
+            assert!(text.contains(&format!("out [{k}] = t{} ;", k + 1)), "store {k} kept");
+        }
+        assert_eq!(text.matches("out [").count(), n);
+        syn::parse2::<syn::Block>(quote!({ let mut out = [0.0; #n]; #code out })).expect("valid Rust");
+    }
+
     /// Nests `n` chained bindings for each `n` of `sizes`, and checks the nesting's depth and the
     /// values it computes against the flat bindings'.
     fn nested_blocks_compute_the_flat_bindings(sizes: &[usize]) {
@@ -206,7 +232,7 @@ mod tests {
                         let (a, b) = (temporary(k - 1), temporary(k / 2));
                         quote!(#a + #b)
                     };
-                    Binding { slot: k, expr }
+                    Binding { slot: k, expr, after: Vec::new() }
                 })
                 .collect();
             let (last, first, mid) = (temporary(n - 1), temporary(0), temporary(n / 3));

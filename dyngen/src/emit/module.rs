@@ -5,7 +5,7 @@ use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
 use super::constants::Constants;
-use super::outputs::{Body, Form, Needs, OUTPUTS, Output, Shape, Sizes, TypeNames, Which, parameters, rust_type};
+use super::outputs::{Body, Dim, Form, Needs, OUTPUTS, Output, Shape, Sizes, TypeNames, Which, parameters, rust_type};
 use super::{FnStats, Module, Options, Scalar, batch, header, integrators, nalgebra, program, rust};
 use crate::lagrange::Model;
 
@@ -33,6 +33,100 @@ fn nest(shape: Shape, sizes: &Sizes, flat: &mut std::vec::IntoIter<TokenStream>)
         }
         Shape::Tuple(parts) => {
             let parts: Vec<TokenStream> = parts.iter().map(|p| nest(*p, sizes, flat)).collect();
+            quote!((#(#parts),*))
+        }
+    }
+}
+
+/// A body's statements and the function's tail. The results go into `out` as they are
+/// computed (see [`rust::Body::stmts_storing`]) where the output is an array or a tuple of
+/// them. Written as one array at the end instead, every result stays alive to the end (or,
+/// inline, every operand of it), and a long function spills them: in one program, the
+/// floating humanoid's `centroidal_momentum_matrix` took 872 ns that way and 715 in place,
+/// its `inverse_dynamics` 837 and 765 (AVX2, the same operations).
+///
+/// Still written at the end: a scalar; an output of inputs and numbers only; and one of which
+/// more than a quarter of the entries are zeros, which `out`'s zero fill would write once
+/// more (the humanoid's mass matrix, half zeros, took 957 ns at the end and 973 in place).
+fn in_place(
+    body: &rust::Body,
+    shape: Shape,
+    sizes: &Sizes,
+    result: &impl Fn(TokenStream) -> TokenStream,
+) -> (Vec<TokenStream>, TokenStream) {
+    let n = body.results.len();
+    let zero_count = (0..n).filter(|&k| body.is_zero(k)).count();
+    if matches!(shape, Shape::Scalar) || !(0..n).any(|k| body.is_bound(k)) || 4 * zero_count > n {
+        let results: Vec<TokenStream> = body.results.iter().cloned().map(result).collect();
+        return (body.stmts(), nest(shape, sizes, &mut results.into_iter()));
+    }
+    let places = places(shape, sizes);
+    debug_assert_eq!(places.len(), n);
+    let store = |k: usize| {
+        let (place, value) = (&places[k], result(body.results[k].clone()));
+        quote!(out #place = #value;)
+    };
+    let mut stmts = vec![{
+        let zero = zeros(shape, sizes, &result(quote!(0.0)));
+        quote!(let mut out = #zero;)
+    }];
+    stmts.extend(body.stmts_storing(store));
+    stmts.extend((0..n).filter(|&k| !body.is_bound(k) && !body.is_zero(k)).map(store));
+    (stmts, quote!(out))
+}
+
+/// The place of each entry of a shape, in [`nest`]'s order: `[i]`, `[i][j]`, `.0[i]`.
+fn places(shape: Shape, sizes: &Sizes) -> Vec<TokenStream> {
+    let index = |i: usize| {
+        let i = proc_macro2::Literal::usize_unsuffixed(i);
+        quote!([#i])
+    };
+    match shape {
+        Shape::Scalar => vec![TokenStream::new()],
+        Shape::Vector(d) => (0..sizes.of(d)).map(index).collect(),
+        Shape::Matrix(r, c) => (0..sizes.of(r))
+            .flat_map(|i| (0..sizes.of(c)).map(move |j| (i, j)))
+            .map(|(i, j)| {
+                let (i, j) = (index(i), index(j));
+                quote!(#i #j)
+            })
+            .collect(),
+        Shape::Array3(p, r, c) => (0..sizes.of(p))
+            .flat_map(|k| {
+                let plane = index(k);
+                places(Shape::Matrix(r, c), sizes).into_iter().map(move |rest| quote!(#plane #rest))
+            })
+            .collect(),
+        Shape::Tuple(parts) => parts
+            .iter()
+            .enumerate()
+            .flat_map(|(k, part)| {
+                let field = proc_macro2::Literal::usize_unsuffixed(k);
+                places(*part, sizes).into_iter().map(move |rest| quote!(.#field #rest))
+            })
+            .collect(),
+    }
+}
+
+/// A value of a shape with every entry `zero`.
+fn zeros(shape: Shape, sizes: &Sizes, zero: &TokenStream) -> TokenStream {
+    let len = |d: Dim| proc_macro2::Literal::usize_unsuffixed(sizes.of(d));
+    match shape {
+        Shape::Scalar => zero.clone(),
+        Shape::Vector(n) => {
+            let n = len(n);
+            quote!([#zero; #n])
+        }
+        Shape::Matrix(r, c) => {
+            let (r, c) = (len(r), len(c));
+            quote!([[#zero; #c]; #r])
+        }
+        Shape::Array3(p, r, c) => {
+            let (p, r, c) = (len(p), len(r), len(c));
+            quote!([[[#zero; #c]; #r]; #p])
+        }
+        Shape::Tuple(parts) => {
+            let parts = parts.iter().map(|p| zeros(*p, sizes, zero));
             quote!((#(#parts),*))
         }
     }
@@ -166,9 +260,7 @@ pub(super) fn function(
     match (&f.body, o.body) {
         (Some(body), _) => {
             let params = parameters(o.args, types, |a| !body.reads(a));
-            let results: Vec<TokenStream> = body.results.iter().cloned().map(result).collect();
-            let value = nest(o.shape, sizes, &mut results.into_iter());
-            let stmts = &body.stmts;
+            let (stmts, value) = in_place(body, o.shape, sizes, &result);
             let ops = format!(" Cost: {}.", body.ops);
             // A floating base's gravity in its own frame, from q's quaternion.
             let gravity = body.reads_gravity.then(|| quote!(let gravity_base = gravity_in_base(q);));
@@ -307,11 +399,11 @@ pub(super) fn orientation_items(
         (0..3).map(|i| g.linear((0..3).map(|k| (r[k][i], world_gravity[k])), 0.0)).collect();
     // The world's gravity and the quaternion's 2s: numbers in place, as no robot's edit moves them.
     let body = rust::body(&g, &roots, rust::Positions::Joints, &mut Constants::in_place(scalar));
-    let stmts = &body.stmts;
+    let stmts = &body.stmts();
     let results: Vec<TokenStream> = body.results.iter().map(&result).collect();
     let entries: Vec<crate::sym::Id> = r.iter().flatten().copied().collect();
     let rotation = rust::body(&g, &entries, rust::Positions::Joints, &mut Constants::in_place(scalar));
-    let r_stmts = &rotation.stmts;
+    let r_stmts = &rotation.stmts();
     let r: Vec<TokenStream> = rotation.results.iter().map(&result).collect();
     let rows = [0, 1, 2].map(|i| {
         let row = &r[3 * i..3 * i + 3];

@@ -4,6 +4,7 @@
 use crate::sym::{Graph, Id, Node, Var, children};
 
 /// A node shared by two or more parents, or nested deeper than this, gets its own `let`.
+/// So does every result, where it is computed: see [`schedule`].
 const MAX_INLINE_DEPTH: u32 = 10;
 
 /// The plan for one function body.
@@ -33,8 +34,20 @@ pub struct Schedule {
 /// The depth given to sine and cosine atoms in [`Schedule::latency`].
 const SIN_COS_LATENCY: u32 = 12;
 
+/// How a plan treats the roots.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Roots {
+    /// Each root is bound by a `let` of its own as soon as what it reads is computed, so that
+    /// the function can store it into its output there (`module::in_place`) rather than keep
+    /// it, or every operand of it, alive until one array at the end.
+    Bound,
+    /// A root read once is written where it is read (printed equations: `V1 = ..`, not
+    /// `V1 = t2`).
+    Inline,
+}
+
 /// Plans the evaluation of `roots`.
-pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
+pub fn schedule(g: &Graph, roots: &[Id], how: Roots) -> Schedule {
     let order = g.reachable(roots);
     let mut uses = vec![0u32; g.len()];
     for &id in &order {
@@ -52,8 +65,10 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
             }
         }
     }
+    let mut is_root = vec![false; g.len()];
     for r in roots {
         uses[r.index()] += 1;
+        is_root[r.index()] = how == Roots::Bound;
     }
     let mut is_bound = vec![false; g.len()];
     let mut depth = vec![0u32; g.len()];
@@ -98,7 +113,7 @@ pub fn schedule(g: &Graph, roots: &[Id]) -> Schedule {
                     .map(|c| if is_bound[c.index()] { 0 } else { depth[c.index()] })
                     .max()
                     .unwrap_or(0);
-                if uses[id.index()] > 1 || d > MAX_INLINE_DEPTH {
+                if uses[id.index()] > 1 || d > MAX_INLINE_DEPTH || is_root[id.index()] {
                     is_bound[id.index()] = true;
                     bound.push(id);
                 } else {
@@ -214,13 +229,19 @@ mod tests {
     #[test]
     fn shared_nodes_are_bound_and_inputs_recorded() {
         // r1 = (s1 + q2) qd1, r2 = (s1 + q2) qdd2: the sum is read twice, so it is bound; the
-        // products are read once and stay inline.
+        // products are results, bound after it in the order they are computed.
         let mut g = Graph::new(vec![0.0; 2]);
         let (s1, q2, qd1, qdd2) = (g.var(Var::Sin(0)), g.var(Var::Q(1)), g.var(Var::Qd(0)), g.var(Var::Qdd(1)));
         let sum = g.in_mode(Mode::RECURSIVE, |g| g.add(s1, q2));
         let (r1, r2) = g.in_mode(Mode::RECURSIVE, |g| (g.mul(sum, qd1), g.mul(sum, qdd2)));
-        let plan = schedule(&g, &[r1, r2]);
-        assert_eq!(plan.bound, vec![sum]);
+        let plan = schedule(&g, &[r1, r2], Roots::Bound);
+        assert_eq!(plan.bound, vec![sum, r1, r2]);
+        // A product read once inside another stays inline.
+        let inner = g.in_mode(Mode::RECURSIVE, |g| g.mul(q2, qd1));
+        let outer = g.in_mode(Mode::RECURSIVE, |g| g.add(inner, s1));
+        assert_eq!(schedule(&g, &[outer], Roots::Bound).bound, vec![outer]);
+        // Printed, a result read once is written in place.
+        assert_eq!(schedule(&g, &[r1, r2], Roots::Inline).bound, vec![sum]);
         assert_eq!(plan.atoms, vec![(0, true, false)], "the sine of joint 1 only");
         assert_eq!(plan.reads, [0b11, 0b01, 0b10, 0], "q1 (through s1) and q2; qd1; qdd2");
         assert_eq!(plan.latency[sum.index()], SIN_COS_LATENCY + 1);
@@ -249,7 +270,7 @@ mod tests {
                 g.mul(sum, q)
             });
         }
-        let plan = schedule(&g, &[e]);
+        let plan = schedule(&g, &[e], Roots::Inline);
         assert!(!plan.bound.is_empty(), "a {}-deep expression is written in parts", 4 * MAX_INLINE_DEPTH);
     }
 }

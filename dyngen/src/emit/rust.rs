@@ -6,15 +6,21 @@ use quote::{format_ident, quote};
 use super::Scalar;
 use super::constants::Constants;
 use super::outputs::Arg;
-use super::program::{Ops, Schedule, schedule};
+use super::program::{Ops, Roots, Schedule, schedule};
 use crate::sym::{Graph, Id, Node, Var};
 
 /// A function body: its statements, its result expressions and what it costs.
 pub struct Body {
-    /// `let` statements.
-    pub stmts: Vec<TokenStream>,
-    /// One expression per root.
+    /// The batched sine and cosine, when the body needs them.
+    prelude: Option<TokenStream>,
+    /// The bound values, in order.
+    bindings: Vec<Binding>,
+    /// One expression per root: the name it is bound to, or an input or a number in place.
     pub results: Vec<TokenStream>,
+    /// Per root, the slot of the binding that holds it, if one does.
+    slots: Vec<Option<usize>>,
+    /// Per root, whether it is the number 0.
+    zeros: Vec<bool>,
     /// Operation counts.
     pub ops: Ops,
     /// Which of q, qd, qdd, tau, p and w the body reads.
@@ -27,6 +33,40 @@ pub struct Body {
 }
 
 impl Body {
+    /// The statements that bind every result, for a tail that reads [`Body::results`].
+    pub fn stmts(&self) -> Vec<TokenStream> {
+        let mut stmts: Vec<TokenStream> = self.prelude.iter().cloned().collect();
+        stmts.extend(super::blocks::nest(self.bindings.clone(), &self.results));
+        stmts
+    }
+
+    /// The statements that bind every result, each bound result `k` handed to `store(k)` in
+    /// the statement right after its binding, and none kept for a tail: the results are
+    /// written where they are computed. A long function whose results are all read at its end
+    /// keeps every one of them (or, inline, every operand of them) alive to the end, and spills
+    /// them.
+    pub fn stmts_storing(&self, store: impl Fn(usize) -> TokenStream) -> Vec<TokenStream> {
+        let mut bindings = self.bindings.clone();
+        for (k, slot) in self.slots.iter().enumerate() {
+            if let Some(s) = slot {
+                bindings[*s].after.push(store(k));
+            }
+        }
+        let mut stmts: Vec<TokenStream> = self.prelude.iter().cloned().collect();
+        stmts.extend(super::blocks::nest(bindings, &[]));
+        stmts
+    }
+
+    /// Whether result `k` is held by a binding (else it is an input or a number in place).
+    pub fn is_bound(&self, k: usize) -> bool {
+        self.slots[k].is_some()
+    }
+
+    /// Whether result `k` is the number 0.
+    pub fn is_zero(&self, k: usize) -> bool {
+        self.zeros[k]
+    }
+
     /// Whether the body reads an argument.
     pub fn reads(&self, arg: Arg) -> bool {
         match arg {
@@ -49,6 +89,8 @@ struct Writer<'g> {
     positions: Positions,
     plan: Schedule,
     names: Vec<Option<TokenStream>>,
+    /// The slot each bound node's binding has, indexed by node id.
+    slots: Vec<Option<usize>>,
     ops: Ops,
     /// The sin/cos batch, when the body needs one.
     prelude: Option<TokenStream>,
@@ -85,12 +127,13 @@ impl Positions {
 
 /// Writes the body that evaluates `roots`, its numbers through `constants` (in its scalar type).
 pub fn body(g: &Graph, roots: &[Id], positions: Positions, constants: &mut Constants) -> Body {
-    let plan = schedule(g, roots);
+    let plan = schedule(g, roots, Roots::Bound);
     let mut w = Writer {
         g,
         constants,
         positions,
         names: vec![None; g.len()],
+        slots: vec![None; g.len()],
         ops: Ops::default(),
         plan,
         prelude: None,
@@ -121,17 +164,21 @@ pub fn body(g: &Graph, roots: &[Id], positions: Positions, constants: &mut Const
     }
     for &id in &w.plan.bound.clone() {
         let expr = w.expr(id);
-        let slot = w.bind(expr);
-        w.names[id.index()] = Some(slot);
+        let name = w.bind(expr);
+        w.names[id.index()] = Some(name);
+        w.slots[id.index()] = Some(w.stmts.len() - 1);
     }
     let results: Vec<TokenStream> = roots.iter().map(|&r| w.operand(r)).collect();
-    let mut stmts: Vec<TokenStream> = w.prelude.take().into_iter().collect();
-    stmts.extend(super::blocks::nest(std::mem::take(&mut w.stmts), &results));
+    let slots = roots.iter().map(|r| w.slots[r.index()]).collect();
+    let zeros = roots.iter().map(|&r| matches!(g.node(r), Node::Const(c) if c.get() == 0.0)).collect();
     let [q, qd, qdd, tau] = w.plan.reads.map(|m| m != 0);
     let reads = [q, qd, qdd, tau, w.plan.reads_params, w.plan.reads_wrenches];
     Body {
-        stmts,
+        prelude: w.prelude.take(),
+        bindings: std::mem::take(&mut w.stmts),
         results,
+        slots,
+        zeros,
         ops: w.ops,
         reads,
         reads_gravity: w.plan.reads_gravity,
@@ -144,10 +191,13 @@ pub(super) fn temporary(slot: usize) -> proc_macro2::Ident {
     format_ident!("t{}", slot + 1)
 }
 
-/// One bound value of a body: `let t<slot + 1> = expr;`.
+/// One bound value of a body: `let t<slot + 1> = expr;`, then the statements `after`.
+#[derive(Clone)]
 pub(super) struct Binding {
     pub slot: usize,
     pub expr: TokenStream,
+    /// Statements that read this value, written right after its binding (results stored).
+    pub after: Vec<TokenStream>,
 }
 
 /// A float literal: for f64, one that reads back to the same value (the shortest round-trip
@@ -458,7 +508,7 @@ impl Writer<'_> {
     /// Binds a value to the next temporary `t<n>` and returns its name.
     fn bind(&mut self, expr: TokenStream) -> TokenStream {
         let slot = self.stmts.len();
-        self.stmts.push(Binding { slot, expr });
+        self.stmts.push(Binding { slot, expr, after: Vec::new() });
         let name = temporary(slot);
         quote!(#name)
     }
@@ -601,7 +651,7 @@ mod tests {
     /// The body of `roots` as a formatted function, for snapshots.
     fn written(g: &Graph, roots: &[Id]) -> String {
         let b = body(g, roots, Positions::Joints, &mut Constants::in_place(Scalar::F64));
-        let (stmts, results) = (&b.stmts, &b.results);
+        let (stmts, results) = (&b.stmts(), &b.results);
         let file: syn::File = syn::parse2(quote! {
             fn f(q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [f64; 2] {
                 #(#stmts)*
@@ -650,7 +700,7 @@ mod tests {
         let p = g.product([qd1, qd2]);
         let b = g.linear([(q, -1.0), (p, 1.0)], 0.0);
         let w = body(&g, &[a, b], Positions::Joints, &mut Constants::in_place(Scalar::F64));
-        let text = w.results.iter().map(|r| r.to_string()).collect::<Vec<_>>().join("; ");
+        let text = w.stmts().iter().chain(&w.results).map(|r| r.to_string()).collect::<Vec<_>>().join("; ");
         assert!(text.contains("0.5 - q [0] - qd [0]"), "{text}");
         assert!(text.contains("fma (qd [0] , qd [1] , - q [0])"), "{text}");
         assert_eq!((w.ops.neg, w.ops.add, w.ops.sub, w.ops.mul, w.ops.fma), (0, 0, 3, 1, 1), "{text}");

@@ -13,7 +13,7 @@
 
 use std::collections::BTreeSet;
 
-use super::program::schedule;
+use super::program::{Roots, schedule};
 use crate::lagrange::Model;
 use crate::sym::poly::{self, Atom, Poly};
 use crate::sym::{Graph, Id, Mask, Node, Var};
@@ -697,7 +697,7 @@ fn write(g: &Graph, selected: &[Entry], all: &[Entry], style: &Style) -> String 
             atoms.extend(m.iter().map(|(a, _)| *a).filter(|a| matches!(a, Atom::Sin(_) | Atom::Cos(_))));
         }
     }
-    let plan = schedule(g, &fallback);
+    let plan = schedule(g, &fallback, Roots::Inline);
     for &(j, _, _) in &plan.atoms {
         atoms.insert(Atom::Sin(1 << j));
         atoms.insert(Atom::Cos(1 << j));
