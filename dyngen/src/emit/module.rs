@@ -38,16 +38,9 @@ fn nest(shape: Shape, sizes: &Sizes, flat: &mut std::vec::IntoIter<TokenStream>)
     }
 }
 
-/// A body's statements and the function's tail. The results go into `out` as they are
-/// computed (see [`rust::Body::stmts_storing`]) where the output is an array or a tuple of
-/// them. Written as one array at the end instead, every result stays alive to the end (or,
-/// inline, every operand of it), and a long function spills them: in one program, the
-/// floating humanoid's `centroidal_momentum_matrix` took 872 ns that way and 715 in place,
-/// its `inverse_dynamics` 837 and 765 (AVX2, the same operations).
-///
-/// Still written at the end: a scalar; an output of inputs and numbers only; and one of which
-/// more than a quarter of the entries are zeros, which `out`'s zero fill would write once
-/// more (the humanoid's mass matrix, half zeros, took 957 ns at the end and 973 in place).
+/// A body's statements and the function's tail: the results stored into `out` where they are
+/// computed, where [`rust::in_place`] says so and the output is not a scalar, else one value
+/// at the end.
 fn in_place(
     body: &rust::Body,
     shape: Shape,
@@ -55,8 +48,7 @@ fn in_place(
     result: &impl Fn(TokenStream) -> TokenStream,
 ) -> (Vec<TokenStream>, TokenStream) {
     let n = body.results.len();
-    let zero_count = (0..n).filter(|&k| body.is_zero(k)).count();
-    if matches!(shape, Shape::Scalar) || !(0..n).any(|k| body.is_bound(k)) || 4 * zero_count > n {
+    if matches!(shape, Shape::Scalar) || !body.in_place || !(0..n).any(|k| body.is_bound(k)) {
         let results: Vec<TokenStream> = body.results.iter().cloned().map(result).collect();
         return (body.stmts(), nest(shape, sizes, &mut results.into_iter()));
     }

@@ -21,6 +21,8 @@ pub struct Body {
     slots: Vec<Option<usize>>,
     /// Per root, whether it is the number 0.
     zeros: Vec<bool>,
+    /// Whether the results are to be stored where they are computed: see [`in_place`].
+    pub in_place: bool,
     /// Operation counts.
     pub ops: Ops,
     /// Which of q, qd, qdd, tau, p and w the body reads.
@@ -125,9 +127,31 @@ impl Positions {
     }
 }
 
+/// Whether a function's results go into its output where they are computed
+/// ([`Body::stmts_storing`]), each bound by a `let` of its own, rather than into one array at
+/// the end. Written at the end, every result stays alive to the end (or, inline, every operand
+/// of it), and a long function spills them: in one program, the floating humanoid's
+/// `centroidal_momentum_matrix` took 872 ns that way and 715 in place, its `inverse_dynamics`
+/// 837 and 765 (AVX2, the same operations).
+///
+/// Only for outputs of 2 to [`IN_PLACE_MAX`] entries, no more than a quarter of them zeros.
+/// The zero fill of `out` writes the zeros once more (the humanoid's mass matrix, 1444
+/// entries and half zeros, took 957 ns at the end and 973 in place). And a store per entry
+/// costs a debug build: with the 36-joint chain's Christoffel symbols in place (46,656
+/// entries, 44,555 stores) its module took 6.6 GB to compile with full debug info.
+pub fn in_place(g: &Graph, roots: &[Id]) -> bool {
+    let zeros = roots.iter().filter(|&&r| matches!(g.node(r), Node::Const(c) if c.get() == 0.0)).count();
+    (2..=IN_PLACE_MAX).contains(&roots.len()) && 4 * zeros <= roots.len()
+}
+
+/// The most entries an output stored in place has: see [`in_place`]. The largest measured to
+/// gain was the humanoid's A_G (228 entries); its mass matrix (1444) did not.
+pub const IN_PLACE_MAX: usize = 1024;
+
 /// Writes the body that evaluates `roots`, its numbers through `constants` (in its scalar type).
 pub fn body(g: &Graph, roots: &[Id], positions: Positions, constants: &mut Constants) -> Body {
-    let plan = schedule(g, roots, Roots::Bound);
+    let in_place = in_place(g, roots);
+    let plan = schedule(g, roots, if in_place { Roots::Bound } else { Roots::Inline });
     let mut w = Writer {
         g,
         constants,
@@ -179,6 +203,7 @@ pub fn body(g: &Graph, roots: &[Id], positions: Positions, constants: &mut Const
         results,
         slots,
         zeros,
+        in_place,
         ops: w.ops,
         reads,
         reads_gravity: w.plan.reads_gravity,
