@@ -39,16 +39,16 @@ fn nest(shape: Shape, sizes: &Sizes, flat: &mut std::vec::IntoIter<TokenStream>)
 }
 
 /// A body's statements and the function's tail: the results stored into `out` where they are
-/// computed, where [`rust::in_place`] says so and the output is not a scalar, else one value
-/// at the end.
-fn in_place(
+/// computed where the body says so ([`rust::Body::in_place`], never for a single result), else
+/// one value at the end.
+fn statements_and_tail(
     body: &rust::Body,
     shape: Shape,
     sizes: &Sizes,
     result: &impl Fn(TokenStream) -> TokenStream,
 ) -> (Vec<TokenStream>, TokenStream) {
     let n = body.results.len();
-    if matches!(shape, Shape::Scalar) || !body.in_place || !(0..n).any(|k| body.is_bound(k)) {
+    if !body.in_place || !(0..n).any(|k| body.is_bound(k)) {
         let results: Vec<TokenStream> = body.results.iter().cloned().map(result).collect();
         return (body.stmts(), nest(shape, sizes, &mut results.into_iter()));
     }
@@ -252,7 +252,7 @@ pub(super) fn function(
     match (&f.body, o.body) {
         (Some(body), _) => {
             let params = parameters(o.args, types, |a| !body.reads(a));
-            let (stmts, value) = in_place(body, o.shape, sizes, &result);
+            let (stmts, value) = statements_and_tail(body, o.shape, sizes, &result);
             let ops = format!(" Cost: {}.", body.ops);
             // A floating base's gravity in its own frame, from q's quaternion.
             let gravity = body.reads_gravity.then(|| quote!(let gravity_base = gravity_in_base(q);));

@@ -4,7 +4,7 @@
 use crate::sym::{Graph, Id, Node, Var, children};
 
 /// A node shared by two or more parents, or nested deeper than this, gets its own `let`.
-/// So does every result, where it is computed: see [`schedule`].
+/// So does every result under [`Roots::Bound`], where it is computed.
 const MAX_INLINE_DEPTH: u32 = 10;
 
 /// The plan for one function body.
@@ -38,7 +38,7 @@ const SIN_COS_LATENCY: u32 = 12;
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Roots {
     /// Each root is bound by a `let` of its own as soon as what it reads is computed, so that
-    /// the function can store it into its output there (`module::in_place`) rather than keep
+    /// the function can store it into its output there (`rust::in_place`) rather than keep
     /// it, or every operand of it, alive until one array at the end.
     Bound,
     /// A root read once is written where it is read (printed equations: `V1 = ..`, not

@@ -21,7 +21,7 @@ pub struct Body {
     slots: Vec<Option<usize>>,
     /// Per root, whether it is the number 0.
     zeros: Vec<bool>,
-    /// Whether the results are to be stored where they are computed: see [`in_place`].
+    /// Whether the results are to be stored where they are computed: see `in_place`.
     pub in_place: bool,
     /// Operation counts.
     pub ops: Ops,
@@ -139,18 +139,19 @@ impl Positions {
 /// entries and half zeros, took 957 ns at the end and 973 in place). And a store per entry
 /// costs a debug build: with the 36-joint chain's Christoffel symbols in place (46,656
 /// entries, 44,555 stores) its module took 6.6 GB to compile with full debug info.
-pub fn in_place(g: &Graph, roots: &[Id]) -> bool {
-    let zeros = roots.iter().filter(|&&r| matches!(g.node(r), Node::Const(c) if c.get() == 0.0)).count();
-    (2..=IN_PLACE_MAX).contains(&roots.len()) && 4 * zeros <= roots.len()
+fn in_place(zeros: &[bool]) -> bool {
+    let count = zeros.iter().filter(|&&z| z).count();
+    (2..=IN_PLACE_MAX).contains(&zeros.len()) && 4 * count <= zeros.len()
 }
 
-/// The most entries an output stored in place has: see [`in_place`]. The largest measured to
+/// The most entries an output stored in place has: see `in_place`. The largest measured to
 /// gain was the humanoid's A_G (228 entries); its mass matrix (1444) did not.
 pub const IN_PLACE_MAX: usize = 1024;
 
 /// Writes the body that evaluates `roots`, its numbers through `constants` (in its scalar type).
 pub fn body(g: &Graph, roots: &[Id], positions: Positions, constants: &mut Constants) -> Body {
-    let in_place = in_place(g, roots);
+    let zeros: Vec<bool> = roots.iter().map(|&r| matches!(g.node(r), Node::Const(c) if c.get() == 0.0)).collect();
+    let in_place = in_place(&zeros);
     let plan = schedule(g, roots, if in_place { Roots::Bound } else { Roots::Inline });
     let mut w = Writer {
         g,
@@ -194,7 +195,6 @@ pub fn body(g: &Graph, roots: &[Id], positions: Positions, constants: &mut Const
     }
     let results: Vec<TokenStream> = roots.iter().map(|&r| w.operand(r)).collect();
     let slots = roots.iter().map(|r| w.slots[r.index()]).collect();
-    let zeros = roots.iter().map(|&r| matches!(g.node(r), Node::Const(c) if c.get() == 0.0)).collect();
     let [q, qd, qdd, tau] = w.plan.reads.map(|m| m != 0);
     let reads = [q, qd, qdd, tau, w.plan.reads_params, w.plan.reads_wrenches];
     Body {
