@@ -383,8 +383,11 @@ macro_rules! check_identification {
             let m = $m::mass_matrix(&q);
             close("mass_matrix_with", $m::mass_matrix_with(&$m::PARAMS, &q).as_flattened(), m.as_flattened(), 1e-11);
             close("gravity_with", &$m::gravity_with(&$m::PARAMS, &q), &$m::gravity(&q), 1e-11);
-            let fd = $m::forward_dynamics(&q, &v, &tau_in);
-            close("forward_dynamics_with", &$m::forward_dynamics_with(&$m::PARAMS, &q, &v, &tau_in), &fd, 1e-10);
+            // Against Pinocchio's ABA, as `forward_dynamics` is checked: the two may be emitted
+            // by different algorithms (the cheaper of each), the articulated-body one and the
+            // LTDL of M, whose roundings differ by about 1e-10 on the tree.
+            let fd = $m::forward_dynamics_with(&$m::PARAMS, &q, &v, &tau_in);
+            close("forward_dynamics_with", &fd, &numbers(&s["aba"]), 1e-9);
             // The payload, through Pinocchio's regressor (its friction columns are ours).
             let pinocchio: Vec<Vec<f64>> = s["regressor"].as_array().unwrap().iter().map(numbers).collect();
             let mut theirs = matrix_times(&pinocchio, &heavier[..bodies]);

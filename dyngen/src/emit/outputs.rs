@@ -350,6 +350,17 @@ const VECTOR: Shape = Shape::Vector(Dim::Dof);
 const MATRIX: Shape = Shape::Matrix(Dim::Dof, Dim::Dof);
 const STATE: Shape = Shape::Tuple(&[Shape::Vector(Dim::Nq), VECTOR]);
 
+/// A floating model's forward dynamics: through the LTDL of the composite-rigid-body M, and
+/// (without mimic joints) by the articulated-body algorithm, which needs no M; the cheaper is
+/// emitted (the second on the Talos humanoid, the first on solo12).
+fn floating_forward_dynamics(m: &mut Model) -> Vec<Form> {
+    let mut forms = vec![form("ltdl of recursive D, the base a chain at the root", m.floating_forward_dynamics())];
+    if let Some(aba) = m.floating_forward_dynamics_aba() {
+        forms.push(form("articulated-body", aba));
+    }
+    forms
+}
+
 /// The names of the two factored forms: LDL^T on a chain, LTDL (from the leaves) on a tree.
 fn factored(m: &Model) -> [&'static str; 2] {
     if m.factored_from_leaves() {
@@ -482,7 +493,7 @@ pub const OUTPUTS: &[Output] = &[
         shape: VECTOR,
         body: Body::Graph(|m| {
             if m.is_floating() {
-                return vec![form("ltdl of recursive D, the base a chain at the root", m.floating_forward_dynamics())];
+                return floating_forward_dynamics(m);
             }
             let [trace, recursive] = factored(m);
             vec![form(trace, m.forward_dynamics()), form(recursive, m.forward_dynamics_crba())]
@@ -904,10 +915,7 @@ pub const OUTPUTS: &[Output] = &[
         shape: VECTOR,
         body: Body::Graph(|m| {
             if m.is_floating() {
-                return vec![form(
-                    "ltdl of recursive D, the base a chain at the root",
-                    m.runtime().floating_forward_dynamics(),
-                )];
+                return floating_forward_dynamics(m.runtime());
             }
             vec![form(factored(m)[1], m.runtime().forward_dynamics_crba())]
         }),

@@ -21,10 +21,11 @@
 //! Not yet emitted: the module's API (`q` with the base position and quaternion, `integrate`,
 //! the centroidal quantities, contact dynamics) builds on this.
 
+use super::articulated;
 use super::kinematics::{SSym, V3, add, cross};
 use super::newton_euler::{self, Motion};
 use super::regressor::{self, Layout};
-use super::spatial::{self, add_from_child, along, force_to_parent};
+use super::spatial::{self, Motion as Twist, add_from_child, along, cross_force, force_to_parent};
 use super::{Built, Description, Model, numeric_input, pseudo_inertia, runtime_input, standard_parameters};
 use super::{Matrix, derivatives, solve};
 use crate::Robot;
@@ -219,6 +220,65 @@ impl Model {
         let m = self.floating_mass_matrix_crba();
         let topology = self.floating_topology();
         solve::forward_dynamics(&mut self.graph, &topology, &m, &h)
+    }
+
+    /// [`Model::floating_forward_dynamics`] by the articulated-body algorithm
+    /// ([`articulated`]), without forming M: the root is the base body, whose articulated
+    /// inertia is solved for its acceleration. Gravity is carried as every body's acceleration
+    /// less `(0, g_base)`, which the base's linear acceleration gets back at the end. None with
+    /// mimic joints (a joint's rate is then not its own coordinate).
+    pub fn floating_forward_dynamics_aba(&mut self) -> Option<Vec<Id>> {
+        let bodies = self.input.kinds.len();
+        if bodies + BASE_COORDINATES != self.dof || self.input.coupling.iter().any(|&(_, m)| m != 1.0) {
+            return None;
+        }
+        let base_pseudo = self.input.floating.clone().expect("a floating model (Model::floating)");
+        let f = self.frames();
+        let qd = self.qd();
+        let rates = self.at_joints(&qd);
+        let friction = self.friction_at_joints();
+        let tau: Vec<Id> = (0..self.dof).map(|k| self.graph.var(Var::Tau(k as u8))).collect();
+        let i = &self.input;
+        let coordinates: Vec<usize> = i.coupling.iter().map(|&(c, _)| c).collect();
+        let qdd = self.graph.in_mode(Mode::RECURSIVE, |g| {
+            let root_velocity = Twist { w: [qd[3], qd[4], qd[5]], v: [qd[0], qd[1], qd[2]] };
+            let out = articulated::outward(g, &i.kinds, &i.topology, &f.steps, &i.pseudo, &root_velocity, &rates);
+            let torques: Vec<Id> = (0..bodies).map(|k| g.sub(tau[coordinates[k]], friction[k])).collect();
+            let base = articulated::Inertia::rigid(g, &base_pseudo);
+            let momentum = base.times(g, &root_velocity);
+            let base_bias = cross_force(g, &root_velocity, &momentum);
+            let inward =
+                articulated::inward(g, &i.kinds, &i.topology, &f.steps, &out, &i.rotor, &torques, (base, base_bias));
+            // The base: I^A a = tau_base - p^A, in the coordinates' order ([f, n] rows, [v, w]
+            // columns).
+            let (ia, pa) = (&inward.root_inertia, &inward.root_bias);
+            let m: Matrix = (0..BASE_COORDINATES)
+                .map(|r| {
+                    (0..BASE_COORDINATES)
+                        .map(|c| match (r < 3, c < 3) {
+                            (true, true) => ia.vv[r][c],
+                            (true, false) => ia.wv[c - 3][r],
+                            (false, true) => ia.wv[r - 3][c],
+                            (false, false) => ia.ww[r - 3][c - 3],
+                        })
+                        .collect()
+                })
+                .collect();
+            let rhs: Vec<Id> =
+                (0..BASE_COORDINATES).map(|r| g.sub(tau[r], if r < 3 { pa.f[r] } else { pa.n[r - 3] })).collect();
+            let x = solve::ldlt_solve(g, &Topology::chain(BASE_COORDINATES), &m, &rhs);
+            let root = Twist { w: [x[3], x[4], x[5]], v: [x[0], x[1], x[2]] };
+            let joints = articulated::accelerations(g, &i.kinds, &i.topology, &f.steps, &out, &inward, &root);
+            let mut qdd: Vec<Id> = (0..3).map(|a| g.add(x[a], i.gravity[a])).collect();
+            qdd.extend_from_slice(&x[3..]);
+            let mut all = vec![g.zero(); bodies + BASE_COORDINATES];
+            all[..BASE_COORDINATES].copy_from_slice(&qdd);
+            for (k, &c) in coordinates.iter().enumerate() {
+                all[c] = joints[k];
+            }
+            all
+        });
+        Some(qdd)
     }
 
     /// The LTDL factorisation of a floating model's M (the composite-rigid-body one, rotors

@@ -11,6 +11,7 @@
 //! [`Model`] builds a stage the first time an output needs it, so a build pays only for what
 //! it emits, and the tests' cross-checks ask for the forms they compare.
 
+mod articulated;
 pub mod base;
 mod christoffel;
 mod coriolis;

@@ -356,3 +356,43 @@ fn the_planar_arms_regressor_and_base_parameters() {
     ];
     assert_eq!(names, expected);
 }
+
+/// On a floating base the articulated-body algorithm gives the forward dynamics that the LTDL
+/// of M gives, and the inverse dynamics takes it back to the torques: on the spatial tree
+/// (unaligned axes, a prismatic joint, branches off branches) with rotors on a revolute and on
+/// the prismatic joint (the articulated inertia's axis entries are then not zero), the base
+/// moving and turning, and gravity in the base frame off its axes.
+#[test]
+fn the_floating_forward_dynamics_forms_agree_on_a_spatial_tree() {
+    let rotor = "actuator = { rotor_inertia = 2e-4, gear_ratio = 15, viscous = 1e-3, coulomb = [0.2, -0.1] }\n";
+    let src = BRANCHED
+        .replace("name = \"slide\"\n", &format!("name = \"slide\"\n{rotor}"))
+        .replace("name = \"elbow\"\n", &format!("name = \"elbow\"\n{rotor}"));
+    assert_eq!(src.matches("rotor_inertia").count(), 2);
+    let mut robot = crate::parse(&src, "robot.toml").unwrap();
+    // A base body of its own (the file has none): without it, turning the base about its z
+    // axis is turning the first joint, and M is singular.
+    robot.base_inertial = crate::robot::Inertial {
+        mass: 3.0,
+        com: [0.02, -0.01, 0.05],
+        inertia: [[0.04, 0.002, -0.001], [0.002, 0.05, 0.003], [-0.001, 0.003, 0.06]],
+    };
+    let mut m = Model::floating(&robot);
+    let ltdl = m.floating_forward_dynamics();
+    let aba = m.floating_forward_dynamics_aba().expect("no mimic joints");
+    let tau_of = m.floating_inverse_dynamics();
+    let gravity = [0.8, -1.5, -9.6];
+    for k in 0..3 {
+        let wave = |i: usize, scale: f64| ((5 * i + 3 * k) as f64 * 0.37 + k as f64).sin() * scale;
+        let q: Vec<f64> = (0..11).map(|i| if i < 6 { 0.0 } else { wave(i, 2.0) }).collect();
+        let qd: Vec<f64> = (0..11).map(|i| wave(i + 20, 1.5)).collect();
+        let tau: Vec<f64> = (0..11).map(|i| wave(i + 40, 3.0)).collect();
+        let env = Env { q: &q, qd: &qd, tau: &tau, gravity: &gravity, ..Env::default() };
+        let want = Evaluator::new(&m.graph, &ltdl).eval(&m.graph, &env);
+        let got = Evaluator::new(&m.graph, &aba).eval(&m.graph, &env);
+        assert!(want.iter().filter(|x| x.abs() > 1e-2).count() > 8, "{want:?}");
+        close(&got, &want, "articulated-body qdd");
+        let env = Env { q: &q, qd: &qd, qdd: &got, gravity: &gravity, ..Env::default() };
+        close(&Evaluator::new(&m.graph, &tau_of).eval(&m.graph, &env), &tau, "tau(qdd)");
+    }
+}
