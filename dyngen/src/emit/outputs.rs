@@ -496,7 +496,11 @@ pub const OUTPUTS: &[Output] = &[
                 return floating_forward_dynamics(m);
             }
             let [trace, recursive] = factored(m);
-            vec![form(trace, m.forward_dynamics()), form(recursive, m.forward_dynamics_crba())]
+            let mut forms = vec![form(trace, m.forward_dynamics()), form(recursive, m.forward_dynamics_crba())];
+            if let Some(aba) = m.forward_dynamics_aba() {
+                forms.push(form("articulated-body", aba));
+            }
+            forms
         }),
         needs: Needs::Always,
         model: Which::Baked,

@@ -18,10 +18,38 @@
 //! On a floating base the root is the base body itself: its articulated inertia (the whole
 //! robot's, 6x6) is solved for its acceleration by a dense LDL^T.
 
+use super::Model;
 use super::kinematics::{SMat, SSym, V3};
 use super::spatial::{Force, Motion, along, cross_force, cross_motion, motion_to_child, origin, rotational_inertia};
 use crate::robot::{JointKind, Topology};
-use crate::sym::{Graph, Id};
+use crate::sym::{Graph, Id, Mode, Var};
+
+impl Model {
+    /// The forward dynamics of a fixed base by the articulated-body algorithm, `qdd` for torque
+    /// inputs `Var::Tau`, friction and rotors included: the same as
+    /// [`Model::forward_dynamics_crba`], in O(N) without forming D. The base is at rest,
+    /// accelerating with -g. None with mimic joints (a joint's rate is then not its own
+    /// coordinate) and on a floating base ([`Model::floating_forward_dynamics_aba`]).
+    pub fn forward_dynamics_aba(&mut self) -> Option<Vec<Id>> {
+        if self.coupled() || self.is_floating() {
+            return None;
+        }
+        let f = self.frames();
+        let qd = self.qd();
+        let friction = self.friction_at_joints();
+        let tau: Vec<Id> = (0..self.dof).map(|k| self.graph.var(Var::Tau(k as u8))).collect();
+        let i = &self.input;
+        Some(self.graph.in_mode(Mode::RECURSIVE, |g| {
+            let zero = g.zero();
+            let rest = Motion { w: [zero; 3], v: [zero; 3] };
+            let out = outward(g, &i.kinds, &i.topology, &f.steps, &i.pseudo, &rest, &qd);
+            let torques: Vec<Id> = (0..qd.len()).map(|k| g.sub(tau[k], friction[k])).collect();
+            let inward = inward(g, &i.kinds, &i.topology, &f.steps, &out, &i.rotor, &torques, None);
+            let falling = Motion { w: [zero; 3], v: i.gravity.map(|x| g.neg(x)) };
+            accelerations(g, &i.kinds, &i.topology, &f.steps, &out, &inward, &falling)
+        }))
+    }
+}
 
 /// A 3x3 block of symbolic entries.
 type Block = [V3; 3];
@@ -202,14 +230,13 @@ pub struct Inward {
     pub projections: Vec<Projection>,
     /// `u_k = tau_k - s^T p^A_k`.
     pub u: Vec<Id>,
-    /// The articulated inertia the root carries.
-    pub root_inertia: Inertia,
-    /// The bias force the root carries.
-    pub root_bias: Force,
+    /// The articulated inertia and the bias force the root carries (a floating base's).
+    pub root: Option<(Inertia, Force)>,
 }
 
-/// The inward pass, the root starting from `root_inertia` and `root_bias` (zero for a fixed
-/// base), each joint driven by `torques[k]` (friction already taken off).
+/// The inward pass, each joint driven by `torques[k]` (friction already taken off). A
+/// floating base's body starts the root's articulated inertia and bias force (`root`); a
+/// fixed base carries none.
 #[allow(clippy::too_many_arguments)]
 pub fn inward(
     g: &mut Graph,
@@ -219,12 +246,11 @@ pub fn inward(
     outward: &Outward,
     rotor: &[Id],
     torques: &[Id],
-    root: (Inertia, Force),
+    mut root: Option<(Inertia, Force)>,
 ) -> Inward {
     let n = kinds.len();
     let mut ia = outward.inertia.clone();
     let mut pa = outward.bias.clone();
-    let (mut root_inertia, mut root_bias) = root;
     let mut projections: Vec<Option<Projection>> = (0..n).map(|_| None).collect();
     let mut u = vec![g.zero(); n];
     for k in (0..n).rev() {
@@ -235,21 +261,24 @@ pub fn inward(
         let scaled = g.mul(u[k], pr.inv_d);
         let uu = Force { f: pr.u.f.map(|x| g.mul(x, scaled)), n: pr.u.n.map(|x| g.mul(x, scaled)) };
         let carried = Force { f: sum3(g, [&pa[k].f, &ic.f, &uu.f]), n: sum3(g, [&pa[k].n, &ic.n, &uu.n]) };
+        let (inertia, bias) = match topology.parent(k) {
+            Some(p) => (&mut ia[p], &mut pa[p]),
+            None => match root.as_mut() {
+                Some((inertia, bias)) => (inertia, bias),
+                // A fixed base takes what its bodies carry.
+                None => {
+                    projections[k] = Some(pr);
+                    continue;
+                }
+            },
+        };
         let moved = pr.articulated.in_parent(g, &steps[k]);
-        match topology.parent(k) {
-            Some(p) => {
-                ia[p] = ia[p].add(g, &moved);
-                pa[p] = super::spatial::add_from_child(g, &pa[p], &steps[k], &carried);
-            }
-            None => {
-                root_inertia = root_inertia.add(g, &moved);
-                root_bias = super::spatial::add_from_child(g, &root_bias, &steps[k], &carried);
-            }
-        }
+        *inertia = inertia.add(g, &moved);
+        *bias = super::spatial::add_from_child(g, bias, &steps[k], &carried);
         projections[k] = Some(pr);
     }
     let projections = projections.into_iter().map(|p| p.expect("every body projected")).collect();
-    Inward { projections, u, root_inertia, root_bias }
+    Inward { projections, u, root }
 }
 
 /// The last outward pass from the root's acceleration (gravity taken off): each joint's qdd.

@@ -247,11 +247,11 @@ impl Model {
             let base = articulated::Inertia::rigid(g, &base_pseudo);
             let momentum = base.times(g, &root_velocity);
             let base_bias = cross_force(g, &root_velocity, &momentum);
-            let inward =
-                articulated::inward(g, &i.kinds, &i.topology, &f.steps, &out, &i.rotor, &torques, (base, base_bias));
+            let root = Some((base, base_bias));
+            let inward = articulated::inward(g, &i.kinds, &i.topology, &f.steps, &out, &i.rotor, &torques, root);
             // The base: I^A a = tau_base - p^A, in the coordinates' order ([f, n] rows, [v, w]
             // columns).
-            let (ia, pa) = (&inward.root_inertia, &inward.root_bias);
+            let (ia, pa) = inward.root.as_ref().expect("a floating base's root");
             let m: Matrix = (0..BASE_COORDINATES)
                 .map(|r| {
                     (0..BASE_COORDINATES)

@@ -396,3 +396,30 @@ fn the_floating_forward_dynamics_forms_agree_on_a_spatial_tree() {
         close(&Evaluator::new(&m.graph, &tau_of).eval(&m.graph, &env), &tau, "tau(qdd)");
     }
 }
+
+/// On a fixed base too: the articulated-body algorithm against the LDL^T of the recursive D,
+/// on the spatial tree with the rotors, and the inverse dynamics takes it back to the torques.
+#[test]
+fn the_fixed_forward_dynamics_forms_agree_on_a_spatial_tree() {
+    let rotor = "actuator = { rotor_inertia = 2e-4, gear_ratio = 15, viscous = 1e-3, coulomb = [0.2, -0.1] }\n";
+    let src = BRANCHED
+        .replace("name = \"slide\"\n", &format!("name = \"slide\"\n{rotor}"))
+        .replace("name = \"elbow\"\n", &format!("name = \"elbow\"\n{rotor}"));
+    let mut m = model(&src);
+    let crba = m.forward_dynamics_crba();
+    let aba = m.forward_dynamics_aba().expect("no mimic joints, a fixed base");
+    let tau_of = m.inverse_dynamics();
+    for k in 0..3 {
+        let wave = |i: usize, scale: f64| ((5 * i + 3 * k) as f64 * 0.37 + k as f64).sin() * scale;
+        let q: Vec<f64> = (0..5).map(|i| wave(i, 2.0)).collect();
+        let qd: Vec<f64> = (0..5).map(|i| wave(i + 20, 1.5)).collect();
+        let tau: Vec<f64> = (0..5).map(|i| wave(i + 40, 3.0)).collect();
+        let env = Env { q: &q, qd: &qd, tau: &tau, ..Env::default() };
+        let want = Evaluator::new(&m.graph, &crba).eval(&m.graph, &env);
+        let got = Evaluator::new(&m.graph, &aba).eval(&m.graph, &env);
+        assert!(want.iter().filter(|x| x.abs() > 1e-2).count() >= 4, "{want:?}");
+        close(&got, &want, "articulated-body qdd");
+        let env = Env { q: &q, qd: &qd, qdd: &got, ..Env::default() };
+        close(&Evaluator::new(&m.graph, &tau_of).eval(&m.graph, &env), &tau, "tau(qdd)");
+    }
+}
