@@ -54,8 +54,9 @@ fi
 cp "$erd/talos_data/robots/talos_reduced.urdf" "$shared/talos_reduced.urdf"
 # shellcheck disable=SC2086 # ROBOTS is a list of names.
 "$venv/bin/python" "$here/dump_models.py" "$root" "$erd" ${ROBOTS:-} > "$build/models.txt"
-# The criterion groups of the chosen robots (all by default).
-groups="^($(echo "${ROBOTS:-ur5 panda allegro talos solo12_floating talos_floating}" | tr -s ' ' '|'))/"
+# The criterion groups of the chosen robots (all by default), and the frictionless Talos beside
+# the floating one.
+groups="^($(echo "${ROBOTS:-ur5 panda allegro talos solo12_floating talos_floating}" | tr -s ' ' '|'))(_frictionless)?/"
 if [ ! -x "$build/bench" ] || [ "$here/bench.cpp" -nt "$build/bench" ]; then
   g++ -std=c++17 -O3 -march="$march" \
     -DBOOST_MPL_LIMIT_LIST_SIZE=30 -DBOOST_MPL_LIMIT_VECTOR_SIZE=30 -DBOOST_MPL_CFG_NO_PREPROCESSED_HEADERS \

@@ -44,16 +44,20 @@ def main(pin_path, ours_path):
     ours = criterion(ours_path)
     print("| robot | function | dyngen | Pinocchio native | ratio | Pinocchio codegen | ratio |")
     print("|---|---|---|---|---|---|---|")
-    for robot in ("ur5", "panda", "allegro", "talos", "solo12_floating", "talos_floating"):
+    # The floating Talos without friction (criterion's `talos_floating_frictionless`): against
+    # the same Pinocchio figures, whose rnea and aba leave friction out.
+    robots = [(r, r) for r in ("ur5", "panda", "allegro", "talos", "solo12_floating", "talos_floating")]
+    robots.append(("talos_floating", "talos_floating_frictionless"))
+    for robot, group in robots:
         for ours_fn, native, codegen in ROWS:
-            if (robot, native) not in pin:
+            if (robot, native) not in pin or (group, ours_fn) not in ours and group != robot:
                 continue
-            o = ours.get((robot, ours_fn))
+            o = ours.get((group, ours_fn))
             n = pin.get((robot, native))
             c = pin.get((robot, codegen)) if codegen else None
             cell = lambda v: f"{v:.0f} ns" if v else "-"
             ratio = lambda a, b: f"{a / b:.2f}x" if a and b else "-"
-            print(f"| {robot} | {ours_fn} | {cell(o)} | {cell(n)} | {ratio(o, n)} | {cell(c)} | {ratio(o, c)} |")
+            print(f"| {group} | {ours_fn} | {cell(o)} | {cell(n)} | {ratio(o, n)} | {cell(c)} | {ratio(o, c)} |")
 
 
 if __name__ == "__main__":

@@ -18,6 +18,20 @@ mod talos {
     dyngen_macros::dynamics!("../target/pinocchio-bench/talos_reduced.urdf", floating_base = true);
 }
 
+/// The same Talos without its joints' `<dynamics damping friction>`: Pinocchio's `rnea` and
+/// `aba` leave friction out, so that these are the like-for-like figures (`talos` computes
+/// b(qd) too, 32 joints of viscous and Coulomb friction).
+#[allow(dead_code)]
+mod talos_frictionless {
+    dyngen_macros::dynamics!(
+        "../target/pinocchio-bench/talos_reduced.urdf",
+        floating_base = true,
+        friction = false,
+        identification = false,
+        derivatives = false
+    );
+}
+
 /// The states with q's quaternion made unit (q is NQ long: the velocity draws, one longer).
 macro_rules! floating_states {
     ($m:ident) => {{
@@ -99,6 +113,26 @@ macro_rules! bench_floating {
 fn bench(c: &mut Criterion) {
     bench_floating!(c, solo, "solo12_floating");
     bench_floating!(c, talos, "talos_floating");
+    let s = floating_states!(talos_frictionless);
+    let mut g = c.benchmark_group("talos_floating_frictionless");
+    let mut i = 0;
+    let mut pick = move || {
+        i = (i + 1) % s.len();
+        s[i]
+    };
+    g.bench_function("inverse_dynamics", |b| {
+        b.iter(|| {
+            let (q, v, a) = pick();
+            talos_frictionless::inverse_dynamics(black_box(&q), black_box(&v), black_box(&a))
+        })
+    });
+    g.bench_function("forward_dynamics", |b| {
+        b.iter(|| {
+            let (q, v, tau) = pick();
+            talos_frictionless::forward_dynamics(black_box(&q), black_box(&v), black_box(&tau))
+        })
+    });
+    g.finish();
 }
 
 criterion_group!(benches, bench);

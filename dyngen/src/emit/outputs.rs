@@ -361,6 +361,28 @@ fn floating_forward_dynamics(m: &mut Model) -> Vec<Form> {
     forms
 }
 
+/// The forward dynamics under external wrenches: [`floating_forward_dynamics`]'s forms, or the
+/// fixed base's three, at the wrenches' torques added to tau.
+fn external_forward_dynamics(m: &mut Model) -> Vec<Form> {
+    let (mut forms, aba) = if m.is_floating() {
+        let ltdl = m.floating_forward_dynamics_external();
+        (
+            vec![form("ltdl of recursive D, the base a chain at the root", ltdl)],
+            m.floating_forward_dynamics_external_aba(),
+        )
+    } else {
+        let [trace, recursive] = factored(m);
+        (
+            vec![form(trace, m.forward_dynamics_external()), form(recursive, m.forward_dynamics_external_crba())],
+            m.forward_dynamics_external_aba(),
+        )
+    };
+    if let Some(aba) = aba {
+        forms.push(form("articulated-body", aba));
+    }
+    forms
+}
+
 /// The names of the two factored forms: LDL^T on a chain, LTDL (from the leaves) on a tree.
 fn factored(m: &Model) -> [&'static str; 2] {
     if m.factored_from_leaves() {
@@ -536,10 +558,7 @@ pub const OUTPUTS: &[Output] = &[
         doc: "qdd under the torques `tau` and the wrench `w` on the tip frame (as [`inverse_dynamics_external`]): [`forward_dynamics`] at tau + J(q)^T w.",
         args: &[Arg::Q, Arg::Qd, Arg::Tau, Arg::TipWrench],
         shape: VECTOR,
-        body: Body::Graph(|m| {
-            let [trace, recursive] = factored(m);
-            vec![form(trace, m.forward_dynamics_external()), form(recursive, m.forward_dynamics_external_crba())]
-        }),
+        body: Body::Graph(external_forward_dynamics),
         needs: Needs::Tip,
         model: Which::Baked,
         bases: Bases::Fixed,
@@ -549,16 +568,7 @@ pub const OUTPUTS: &[Output] = &[
         doc: "qdd under the torques `tau` and the wrenches `w` on the frames (as [`inverse_dynamics_external`]): [`forward_dynamics`] at tau + sum_i J_i(q)^T w_i.",
         args: &[Arg::Q, Arg::Qd, Arg::Tau, Arg::Wrenches],
         shape: VECTOR,
-        body: Body::Graph(|m| {
-            if m.is_floating() {
-                return vec![form(
-                    "ltdl of recursive D, the base a chain at the root",
-                    m.floating_forward_dynamics_external(),
-                )];
-            }
-            let [trace, recursive] = factored(m);
-            vec![form(trace, m.forward_dynamics_external()), form(recursive, m.forward_dynamics_external_crba())]
-        }),
+        body: Body::Graph(external_forward_dynamics),
         needs: Needs::Frames,
         model: Which::Baked,
         bases: Bases::Both,
@@ -921,7 +931,12 @@ pub const OUTPUTS: &[Output] = &[
             if m.is_floating() {
                 return floating_forward_dynamics(m.runtime());
             }
-            vec![form(factored(m)[1], m.runtime().forward_dynamics_crba())]
+            let name = factored(m)[1];
+            let mut forms = vec![form(name, m.runtime().forward_dynamics_crba())];
+            if let Some(aba) = m.runtime().forward_dynamics_aba() {
+                forms.push(form("articulated-body", aba));
+            }
+            forms
         }),
         needs: Needs::Identification,
         model: Which::Runtime,

@@ -49,6 +49,13 @@ impl Model {
             accelerations(g, &i.kinds, &i.topology, &f.steps, &out, &inward, &falling)
         }))
     }
+
+    /// [`Model::forward_dynamics_aba`] at `tau + J^T w`, the external wrenches' torques added.
+    pub fn forward_dynamics_external_aba(&mut self) -> Option<Vec<Id>> {
+        let a = self.forward_dynamics_aba()?;
+        let ext = self.external_torques();
+        Some(self.shifted_torques(&a, &ext))
+    }
 }
 
 /// A 3x3 block of symbolic entries.

@@ -512,6 +512,13 @@ impl Model {
         self.shifted_torques(&a, &ext)
     }
 
+    /// [`Model::floating_forward_dynamics_aba`] at `tau + sum_i J_i^T w_i`.
+    pub fn floating_forward_dynamics_external_aba(&mut self) -> Option<Vec<Id>> {
+        let a = self.floating_forward_dynamics_aba()?;
+        let ext = self.floating_external_torques();
+        Some(self.shifted_torques(&a, &ext))
+    }
+
     /// The kinetic energy of a floating model, `v^T M v / 2` (base velocity first).
     pub fn floating_kinetic_energy(&mut self) -> Id {
         let qd = self.qd();
