@@ -357,6 +357,16 @@ fn the_planar_arms_regressor_and_base_parameters() {
     assert_eq!(names, expected);
 }
 
+/// The spatial tree with motors on the prismatic joint and on a revolute one.
+fn branched_with_rotors() -> String {
+    let rotor = "actuator = { rotor_inertia = 2e-4, gear_ratio = 15, viscous = 1e-3, coulomb = [0.2, -0.1] }\n";
+    let src = BRANCHED
+        .replace("name = \"slide\"\n", &format!("name = \"slide\"\n{rotor}"))
+        .replace("name = \"elbow\"\n", &format!("name = \"elbow\"\n{rotor}"));
+    assert_eq!(src.matches("rotor_inertia").count(), 2);
+    src
+}
+
 /// On a floating base the articulated-body algorithm gives the forward dynamics that the LTDL
 /// of M gives, and the inverse dynamics takes it back to the torques: on the spatial tree
 /// (unaligned axes, a prismatic joint, branches off branches) with rotors on a revolute and on
@@ -364,11 +374,7 @@ fn the_planar_arms_regressor_and_base_parameters() {
 /// moving and turning, and gravity in the base frame off its axes.
 #[test]
 fn the_floating_forward_dynamics_forms_agree_on_a_spatial_tree() {
-    let rotor = "actuator = { rotor_inertia = 2e-4, gear_ratio = 15, viscous = 1e-3, coulomb = [0.2, -0.1] }\n";
-    let src = BRANCHED
-        .replace("name = \"slide\"\n", &format!("name = \"slide\"\n{rotor}"))
-        .replace("name = \"elbow\"\n", &format!("name = \"elbow\"\n{rotor}"));
-    assert_eq!(src.matches("rotor_inertia").count(), 2);
+    let src = branched_with_rotors();
     let mut robot = crate::parse(&src, "robot.toml").unwrap();
     // A base body of its own (the file has none): without it, turning the base about its z
     // axis is turning the first joint, and M is singular.
@@ -401,10 +407,7 @@ fn the_floating_forward_dynamics_forms_agree_on_a_spatial_tree() {
 /// on the spatial tree with the rotors, and the inverse dynamics takes it back to the torques.
 #[test]
 fn the_fixed_forward_dynamics_forms_agree_on_a_spatial_tree() {
-    let rotor = "actuator = { rotor_inertia = 2e-4, gear_ratio = 15, viscous = 1e-3, coulomb = [0.2, -0.1] }\n";
-    let src = BRANCHED
-        .replace("name = \"slide\"\n", &format!("name = \"slide\"\n{rotor}"))
-        .replace("name = \"elbow\"\n", &format!("name = \"elbow\"\n{rotor}"));
+    let src = branched_with_rotors();
     let mut m = model(&src);
     let crba = m.forward_dynamics_crba();
     let aba = m.forward_dynamics_aba().expect("no mimic joints, a fixed base");
