@@ -510,7 +510,7 @@ pub const OUTPUTS: &[Output] = &[
     },
     Output {
         name: "forward_dynamics",
-        doc: "qdd = D(q)^-1 (tau - C(q, qd) qd - G(q) - b(qd)), solved by an unrolled LDL^T of D.",
+        doc: "qdd = D(q)^-1 (tau - C(q, qd) qd - G(q) - b(qd)), solved by an unrolled LDL^T of D, or by the articulated-body algorithm (which never forms D) where that takes fewer operations; `dyngen stats` names the form.",
         args: &[Arg::Q, Arg::Qd, Arg::Tau],
         shape: VECTOR,
         body: Body::Graph(|m| {
