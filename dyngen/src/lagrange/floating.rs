@@ -223,7 +223,7 @@ impl Model {
     }
 
     /// [`Model::floating_forward_dynamics`] by the articulated-body algorithm
-    /// ([`articulated`]), without forming M: the root is the base body, whose articulated
+    /// (`lagrange/articulated.rs`), without forming M: the root is the base body, whose articulated
     /// inertia is solved for its acceleration. Gravity is carried as every body's acceleration
     /// less `(0, g_base)`, which the base's linear acceleration gets back at the end. None with
     /// mimic joints (a joint's rate is then not its own coordinate).
