@@ -354,17 +354,14 @@ const STATE: Shape = Shape::Tuple(&[Shape::Vector(Dim::Nq), VECTOR]);
 /// (without mimic joints) by the articulated-body algorithm, which needs no M; the cheaper is
 /// emitted (the second on the Talos humanoid, the first on solo12).
 fn floating_forward_dynamics(m: &mut Model) -> Vec<Form> {
-    let mut forms = vec![form("ltdl of recursive D, the base a chain at the root", m.floating_forward_dynamics())];
-    if let Some(aba) = m.floating_forward_dynamics_aba() {
-        forms.push(form("articulated-body", aba));
-    }
-    forms
+    let ltdl = vec![form("ltdl of recursive D, the base a chain at the root", m.floating_forward_dynamics())];
+    with_articulated_body(ltdl, m.floating_forward_dynamics_aba())
 }
 
 /// The forward dynamics under external wrenches: [`floating_forward_dynamics`]'s forms, or the
 /// fixed base's three, at the wrenches' torques added to tau.
 fn external_forward_dynamics(m: &mut Model) -> Vec<Form> {
-    let (mut forms, aba) = if m.is_floating() {
+    let (forms, aba) = if m.is_floating() {
         let ltdl = m.floating_forward_dynamics_external();
         (
             vec![form("ltdl of recursive D, the base a chain at the root", ltdl)],
@@ -377,9 +374,12 @@ fn external_forward_dynamics(m: &mut Model) -> Vec<Form> {
             m.forward_dynamics_external_aba(),
         )
     };
-    if let Some(aba) = aba {
-        forms.push(form("articulated-body", aba));
-    }
+    with_articulated_body(forms, aba)
+}
+
+/// `forms` and, where it can be built, the articulated-body one.
+fn with_articulated_body(mut forms: Vec<Form>, aba: Option<Vec<Id>>) -> Vec<Form> {
+    forms.extend(aba.map(|roots| form("articulated-body", roots)));
     forms
 }
 
@@ -518,11 +518,8 @@ pub const OUTPUTS: &[Output] = &[
                 return floating_forward_dynamics(m);
             }
             let [trace, recursive] = factored(m);
-            let mut forms = vec![form(trace, m.forward_dynamics()), form(recursive, m.forward_dynamics_crba())];
-            if let Some(aba) = m.forward_dynamics_aba() {
-                forms.push(form("articulated-body", aba));
-            }
-            forms
+            let factored = vec![form(trace, m.forward_dynamics()), form(recursive, m.forward_dynamics_crba())];
+            with_articulated_body(factored, m.forward_dynamics_aba())
         }),
         needs: Needs::Always,
         model: Which::Baked,
@@ -931,12 +928,8 @@ pub const OUTPUTS: &[Output] = &[
             if m.is_floating() {
                 return floating_forward_dynamics(m.runtime());
             }
-            let name = factored(m)[1];
-            let mut forms = vec![form(name, m.runtime().forward_dynamics_crba())];
-            if let Some(aba) = m.runtime().forward_dynamics_aba() {
-                forms.push(form("articulated-body", aba));
-            }
-            forms
+            let recursive = vec![form(factored(m)[1], m.runtime().forward_dynamics_crba())];
+            with_articulated_body(recursive, m.runtime().forward_dynamics_aba())
         }),
         needs: Needs::Identification,
         model: Which::Runtime,

@@ -258,33 +258,29 @@ pub fn inward(
     let n = kinds.len();
     let mut ia = outward.inertia.clone();
     let mut pa = outward.bias.clone();
-    let mut projections: Vec<Option<Projection>> = (0..n).map(|_| None).collect();
+    let mut projections = Vec::with_capacity(n);
     let mut u = vec![g.zero(); n];
     for k in (0..n).rev() {
         let pr = project(g, kinds[k], &ia[k], rotor[k]);
-        let sp = along(kinds[k], &pa[k]);
-        u[k] = g.sub(torques[k], sp);
-        let ic = pr.articulated.times(g, &outward.c[k]);
-        let scaled = g.mul(u[k], pr.inv_d);
-        let uu = Force { f: pr.u.f.map(|x| g.mul(x, scaled)), n: pr.u.n.map(|x| g.mul(x, scaled)) };
-        let carried = Force { f: sum3(g, [&pa[k].f, &ic.f, &uu.f]), n: sum3(g, [&pa[k].n, &ic.n, &uu.n]) };
-        let (inertia, bias) = match topology.parent(k) {
-            Some(p) => (&mut ia[p], &mut pa[p]),
-            None => match root.as_mut() {
-                Some((inertia, bias)) => (inertia, bias),
-                // A fixed base takes what its bodies carry.
-                None => {
-                    projections[k] = Some(pr);
-                    continue;
-                }
-            },
+        let own = pa[k];
+        u[k] = g.sub(torques[k], along(kinds[k], &own));
+        // What the body carries to its parent; a fixed base takes it without a trace.
+        let target = match topology.parent(k) {
+            Some(p) => Some((&mut ia[p], &mut pa[p])),
+            None => root.as_mut().map(|(inertia, bias)| (inertia, bias)),
         };
-        let moved = pr.articulated.in_parent(g, &steps[k]);
-        *inertia = inertia.add(g, &moved);
-        *bias = super::spatial::add_from_child(g, bias, &steps[k], &carried);
-        projections[k] = Some(pr);
+        if let Some((inertia, bias)) = target {
+            let ic = pr.articulated.times(g, &outward.c[k]);
+            let scaled = g.mul(u[k], pr.inv_d);
+            let uu = Force { f: pr.u.f.map(|x| g.mul(x, scaled)), n: pr.u.n.map(|x| g.mul(x, scaled)) };
+            let carried = Force { f: sum3(g, [&own.f, &ic.f, &uu.f]), n: sum3(g, [&own.n, &ic.n, &uu.n]) };
+            let moved = pr.articulated.in_parent(g, &steps[k]);
+            *inertia = inertia.add(g, &moved);
+            *bias = super::spatial::add_from_child(g, bias, &steps[k], &carried);
+        }
+        projections.push(pr);
     }
-    let projections = projections.into_iter().map(|p| p.expect("every body projected")).collect();
+    projections.reverse();
     Inward { projections, u, root }
 }
 

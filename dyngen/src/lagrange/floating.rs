@@ -269,10 +269,10 @@ impl Model {
             let x = solve::ldlt_solve(g, &Topology::chain(BASE_COORDINATES), &m, &rhs);
             let root = Twist { w: [x[3], x[4], x[5]], v: [x[0], x[1], x[2]] };
             let joints = articulated::accelerations(g, &i.kinds, &i.topology, &f.steps, &out, &inward, &root);
-            let mut qdd: Vec<Id> = (0..3).map(|a| g.add(x[a], i.gravity[a])).collect();
-            qdd.extend_from_slice(&x[3..]);
-            let mut all = vec![g.zero(); bodies + BASE_COORDINATES];
-            all[..BASE_COORDINATES].copy_from_slice(&qdd);
+            // The base's own acceleration gets gravity back.
+            let mut all: Vec<Id> = (0..3).map(|a| g.add(x[a], i.gravity[a])).collect();
+            all.extend_from_slice(&x[3..]);
+            all.resize(bodies + BASE_COORDINATES, g.zero());
             for (k, &c) in coordinates.iter().enumerate() {
                 all[c] = joints[k];
             }
