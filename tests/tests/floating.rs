@@ -23,14 +23,25 @@ fn numbers(v: &serde_json::Value) -> Vec<f64> {
 
 fn floating(file: &str) -> dyngen::Robot {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots").join(file);
+    if file.ends_with(".toml") {
+        // The file says that it floats, and what its base body is.
+        let robot = dyngen::load(&path, file).unwrap_or_else(|e| panic!("{e}"));
+        assert!(robot.floating_base, "{file} floats by its own `floating_base = true`");
+        return robot;
+    }
     // Pinocchio's rnea and aba leave the URDF's <dynamics damping friction> out.
     let options = dyngen::UrdfOptions { floating_base: true, joint_friction: false, ..Default::default() };
     dyngen::load_with(&path, file, &options).unwrap_or_else(|e| panic!("{e}"))
 }
 
 fn check(file: &str) {
+    check_as(file, file);
+}
+
+/// [`check`] of `file` against the fixture's values of `key`: the same robot in another file.
+fn check_as(file: &str, key: &str) {
     let data = fixture();
-    let fixture = &data["robots"][file];
+    let fixture = &data["robots"][key];
     let robot = floating(file);
     let names: Vec<&str> = fixture["joints"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
     let ours: Vec<&str> = robot.joints.iter().map(|j| j.name.as_str()).collect();
@@ -114,6 +125,48 @@ fn floating_single_body_matches_pinocchio() {
     check("single_body.urdf");
 }
 
+/// The two-armed satellite of a DH table with a `[base]` body and `parent = "base"`, against
+/// Pinocchio's model of its URDF twin (written from the rows by make_space_arm_urdf.py); and
+/// the twin itself.
+#[test]
+fn a_floating_dh_table_matches_pinocchio() {
+    check_as("space_arm.toml", "space_arm.urdf");
+    check("space_arm.urdf");
+}
+
+/// A TOML file over a URDF floats by its own `floating_base = true`, as by the option; and
+/// `floating_base = false` over a URDF hung from `world` by a floating joint is a located error.
+#[test]
+fn a_toml_file_over_a_urdf_floats_by_its_key() {
+    let robots = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots");
+    let read = |src: &str, dir: &std::path::Path| dyngen::parse_in(src, "solo.toml", dir, &Default::default());
+    let src = "name = \"solo\"\nurdf = \"solo12.urdf\"\nfloating_base = true\n";
+    let by_key = read(src, &robots).unwrap_or_else(|e| panic!("{e}"));
+    let by_option = floating("solo12.urdf");
+    assert!(by_key.floating_base);
+    assert_eq!(by_key.base_inertial, by_option.base_inertial);
+    assert_eq!(by_key.dof(), by_option.dof());
+    assert!(!read(&src.replace("true", "false"), &robots).unwrap().floating_base);
+    // single_body.urdf hung from `world` by a floating joint.
+    let dir = std::env::temp_dir().join(format!("dyngen-hung-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let body = std::fs::read_to_string(robots.join("single_body.urdf")).unwrap();
+    let (root, _) = body.split_once("<link name=\"").unwrap().1.split_once('"').unwrap();
+    let hung = body.replacen(
+        "</robot>",
+        &format!("  <link name=\"world\"/>\n  <joint name=\"free\" type=\"floating\">\n    <parent link=\"world\"/>\n    <child link=\"{root}\"/>\n  </joint>\n</robot>"),
+        1,
+    );
+    std::fs::write(dir.join("hung.urdf"), hung).unwrap();
+    let src = "name = \"body\"\nurdf = \"hung.urdf\"\n";
+    assert!(read(src, &dir).unwrap_or_else(|e| panic!("{e}")).floating_base, "hung from world, it floats");
+    let src = format!("{src}floating_base = false\n");
+    let e = read(&src, &dir).unwrap_err().to_string();
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert!(e.starts_with("solo.toml:3:17: error: `floating_base = false`, but the URDF"), "{e}");
+    assert!(e.contains("hangs its root link from `world` by a `floating` joint"), "{e}");
+}
+
 /// The emitted modules: q = [x, y, z, qx, qy, qz, qw, joints], v = [v, w, joints].
 mod solo {
     dyngen_macros::dynamics!(
@@ -135,6 +188,11 @@ mod tree {
 
 mod body {
     dyngen_macros::dynamics!("robots/single_body.urdf", floating_base = true);
+}
+
+/// Floating by its file's `floating_base = true`, without the option.
+mod space {
+    dyngen_macros::dynamics!("robots/space_arm.toml");
 }
 
 /// example-robot-data's ANYmal C: its camera links' inertias break the triangle inequality,
@@ -333,6 +391,12 @@ fn emitted_single_body_matches_pinocchio() {
     check_emitted!(body, "single_body.urdf");
 }
 
+#[test]
+fn emitted_dh_table_matches_pinocchio() {
+    check_emitted!(space, "space_arm.urdf");
+    check_world!(space, "space_arm.urdf");
+}
+
 fn matrix_times(a: &[impl AsRef<[f64]>], x: &[f64]) -> Vec<f64> {
     a.iter().map(|row| row.as_ref().iter().zip(x).map(|(a, b)| a * b).sum()).collect()
 }
@@ -414,6 +478,11 @@ fn identification_on_the_tree_matches_pinocchio() {
 #[test]
 fn identification_on_a_single_body_matches_pinocchio() {
     check_identification!(body, "single_body.urdf");
+}
+
+#[test]
+fn identification_on_a_dh_table_matches_pinocchio() {
+    check_identification!(space, "space_arm.urdf");
 }
 
 /// The world's rotation of a unit quaternion `q[3..7]` (x, y, z, w), applied to `x`.

@@ -517,7 +517,35 @@ fn toml_parent_errors_are_located() {
     assert!(e.contains("`gamma` belongs to modified DH"), "{e}");
     let typo = text.replacen("parent = \"palm\"", "parent = \"plam\"", 1);
     let e = error(&typo);
-    assert!(e.contains("joint 2: parent `plam` is not a joint of this file, did you mean `palm`?"), "{e}");
+    assert!(
+        e.contains(
+            "joint 2: parent `plam` is not a joint of this file, nor `base` (the base frame), did you mean `palm`?"
+        ),
+        "{e}"
+    );
+    // `base` is the base frame, misspelt or shadowed by a joint of that name.
+    let thumb = "name = \"thumb_base\"\nparent = \"palm\"";
+    assert!(text.contains(thumb));
+    let e = error(&text.replacen(thumb, "name = \"thumb_base\"\nparent = \"bsae\"", 1));
+    assert!(
+        e.contains(
+            "joint 4: parent `bsae` is not a joint of this file, nor `base` (the base frame), did you mean `base`?"
+        ),
+        "{e}"
+    );
+    let shadowed = text.replacen(thumb, "name = \"thumb_base\"\nparent = \"base\"", 1).replacen(
+        "name = \"palm\"",
+        "name = \"base\"",
+        1,
+    );
+    let e = error(&shadowed);
+    assert!(e.contains(&format!("fingers.toml:{}:10: error: joint 4: `parent = \"base\"` names the base frame, and joint 1 is named `base` too", line(&shadowed, "parent = \"base\""))), "{e}");
+    // From the base, the thumb is a limb of its own.
+    let limb =
+        dyngen::robot::parse_toml(&text.replacen(thumb, "name = \"thumb_base\"\nparent = \"base\"", 1), "fingers.toml")
+            .unwrap();
+    let k = limb.joints.iter().position(|j| j.name == "thumb_base").unwrap();
+    assert_eq!((limb.joints[k].parent, limb.joints[k + 1].parent), (None, Some(k)));
     let later = text.replacen("parent = \"palm\"", "parent = \"thumb_base\"", 1);
     let e = error(&later);
     assert!(e.contains("joint 2: parent `thumb_base` is joint 4, written after this one"), "{e}");

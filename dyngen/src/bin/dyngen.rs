@@ -656,7 +656,13 @@ fn summary(robot: &Robot) -> String {
         let parent = parent_of(j);
         s += &format!("  {:<3} {:<width$} {parent}{:<10} {:>9}  {:<22} {}\n", i + 1, j.name, kind, mass, limits, act);
     }
-    s += &format!("total mass: {} kg\n", text::number(total, 6));
+    if robot.floating_base {
+        // What floats is the base body with the links.
+        let whole = total + robot.base_inertial.mass;
+        s += &format!("total mass: {} kg, the base body's included\n", text::number(whole, 6));
+    } else {
+        s += &format!("total mass: {} kg\n", text::number(total, 6));
+    }
     if let Some(scale) = robot.smooth_coulomb {
         s += &format!("Coulomb friction: smooth, c tanh(qd / {})\n", text::number(scale, 6));
     }

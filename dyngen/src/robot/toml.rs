@@ -23,8 +23,26 @@ struct RawRobot {
     physical_consistency: Option<Spanned<String>>,
     /// The velocity scale of Coulomb friction's smooth form ([`Robot::smooth_coulomb`]).
     smooth_coulomb: Option<Val>,
-    joints: Spanned<Vec<RawJoint>>,
+    /// Whether the base floats ([`Robot::floating_base`]), as the option says it.
+    floating_base: Option<Spanned<bool>>,
+    /// The floating base's own body ([`Robot::base_inertial`]).
+    base: Option<Spanned<RawBase>>,
+    /// None, or empty, only for a floating body alone.
+    joints: Option<Spanned<Vec<RawJoint>>>,
 }
+
+/// `[base]`: the body of the base frame, which moves when the base floats.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields, expecting = "a table of the base body's `mass`, `com`, and `inertia` or `shape`")]
+struct RawBase {
+    mass: Val,
+    com: Spanned<Vec<Val>>,
+    inertia: Option<Spanned<RawInertia>>,
+    shape: Option<Spanned<RawShape>>,
+}
+
+/// The `parent` of a joint that hangs from the base frame, as the first row does.
+const BASE: &str = "base";
 
 /// A number, or an expression over the file's parameters (`"m2*l2^2/12"`).
 enum RawValue {
@@ -75,7 +93,8 @@ struct RawJoint {
     inertia: Option<Spanned<RawInertia>>,
     shape: Option<Spanned<RawShape>>,
     actuator: Option<Spanned<RawActuator>>,
-    /// The joint this one hangs from, by name (modified DH only); the previous one by default.
+    /// The joint this one hangs from, by name, or `"base"` (modified DH only); the previous
+    /// one by default.
     parent: Option<Spanned<String>>,
     /// Khalil and Kleinfinger's rotation about and offset along the parent's z before the row's
     /// `alpha` and `a`, for a joint that does not continue its parent's common normal.
@@ -359,6 +378,7 @@ struct RawUrdfRobot {
     snap_tolerance: Option<Spanned<f64>>,
     physical_consistency: Option<Spanned<String>>,
     smooth_coulomb: Option<Val>,
+    floating_base: Option<Spanned<bool>>,
     #[serde(default)]
     joints: Vec<RawUrdfJoint>,
 }
@@ -394,6 +414,7 @@ fn parse_urdf_based(src: &str, file: &str, dir: &std::path::Path) -> Result<Robo
         options.gravity = r.values::<3>(g, "`gravity`", "[x, y, z]").map(|q| q.value);
     }
     options.strict_consistency = r.cx.strictness(&raw.physical_consistency);
+    options.floating_base = raw.floating_base.as_ref().is_some_and(|f| *f.get_ref());
     let smooth_coulomb = r.smoothing(&raw.smooth_coulomb);
     if let Some(t) = &raw.snap_tolerance {
         options.snap_tolerance = r.cx.finite(t, "`snap_tolerance`");
@@ -426,6 +447,14 @@ fn parse_urdf_based(src: &str, file: &str, dir: &std::path::Path) -> Result<Robo
         }
     };
     robot.files.push(path);
+    if let Some(f) = raw.floating_base.as_ref().filter(|f| !*f.get_ref() && robot.floating_base) {
+        r.cx.at(
+            &f.span(),
+            format!(
+                "`floating_base = false`, but the URDF `{shown}` hangs its root link from `world` by a `floating` joint, so the robot floats: remove the key, or bolt the root down in the URDF"
+            ),
+        );
+    }
     let names: Vec<String> = robot.joints.iter().map(|j| j.name.clone()).collect();
     let mut seen = Vec::new();
     for entry in &raw.joints {
@@ -514,20 +543,32 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
     };
     let strict = r.cx.strictness(&raw.physical_consistency);
     let smooth_coulomb = r.smoothing(&raw.smooth_coulomb);
-    if raw.joints.get_ref().is_empty() {
-        r.cx.at(&raw.joints.span(), "the robot needs at least one `[[joints]]` entry");
+    let floating = raw.floating_base.as_ref().is_some_and(|f| *f.get_ref());
+    let raw_joints: &[RawJoint] = raw.joints.as_ref().map_or(&[], |j| j.get_ref());
+    if raw_joints.is_empty() && !floating {
+        // Where the empty list is written, else the top of the file.
+        let at = raw.joints.as_ref().map_or(0..0, Spanned::span);
+        r.cx.at(
+            &at,
+            "the robot needs at least one `[[joints]]` entry (a floating rigid body alone is `floating_base = true` with a `[base]` body)",
+        );
     }
-    validate::chain_length(r.cx, raw.joints.get_ref().len(), || {
-        raw.joints.get_ref().get(validate::MAX_JOINTS).map(|j| j.kind.span().start)
+    validate::chain_length(r.cx, raw_joints.len(), || {
+        raw_joints.get(validate::MAX_JOINTS).map(|j| j.kind.span().start)
+    });
+    let base_inertial = raw.base.as_ref().map_or(Inertial::ZERO, |b| {
+        let b = b.get_ref();
+        let fields = LinkFields { mass: &b.mass, com: &b.com, inertia: &b.inertia, shape: &b.shape };
+        link(&mut r, "`[base]`", strict, fields).inertial
     });
 
     let mut joints = Vec::new();
-    for (index, rj) in raw.joints.get_ref().iter().enumerate() {
+    for (index, rj) in raw_joints.iter().enumerate() {
         joints.push(joint(&mut r, convention, strict, index, rj));
     }
     // `parent = "<joint>"`: a tree, written in modified DH with parents before their children.
     let names: Vec<String> = joints.iter().map(|j| j.name.clone()).collect();
-    for (i, rj) in raw.joints.get_ref().iter().enumerate() {
+    for (i, rj) in raw_joints.iter().enumerate() {
         let Some(p) = &rj.parent else { continue };
         let label = format!("joint {}", i + 1);
         if convention == DhConvention::Standard {
@@ -535,6 +576,20 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
                 &p.span(),
                 format!("{label}: `parent` needs dh = \"modified\" (Khalil-Kleinfinger): each row is written from its parent's frame"),
             );
+        }
+        if p.get_ref() == BASE {
+            // The base frame, as for the first row: another limb of the base.
+            match names.iter().position(|n| n == BASE) {
+                Some(k) => r.cx.at(
+                    &p.span(),
+                    format!(
+                        "{label}: `parent = \"{BASE}\"` names the base frame, and joint {} is named `{BASE}` too: rename that joint",
+                        k + 1
+                    ),
+                ),
+                None => joints[i].parent = None,
+            }
+            continue;
         }
         match names.iter().position(|n| n == p.get_ref()) {
             Some(k) if k < i => joints[i].parent = Some(k),
@@ -548,9 +603,15 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
                 ),
             ),
             None => {
-                let known: Vec<&str> = names[..i].iter().map(String::as_str).collect();
+                let known: Vec<&str> = names[..i].iter().map(String::as_str).chain([BASE]).collect();
                 let hint = did_you_mean(p.get_ref(), &known);
-                r.cx.at(&p.span(), format!("{label}: parent `{}` is not a joint of this file{hint}", p.get_ref()));
+                r.cx.at(
+                    &p.span(),
+                    format!(
+                        "{label}: parent `{}` is not a joint of this file, nor `{BASE}` (the base frame){hint}",
+                        p.get_ref()
+                    ),
+                );
             }
         }
     }
@@ -566,7 +627,7 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
     };
     for (i, j) in joints.iter().enumerate() {
         if let Some(first) = joints[..i].iter().position(|k| k.name == j.name) {
-            let span = raw.joints.get_ref()[i].name.as_ref().map_or(raw.joints.get_ref()[i].kind.span(), |n| n.span());
+            let span = raw_joints[i].name.as_ref().map_or(raw_joints[i].kind.span(), |n| n.span());
             r.cx.at(&span, format!("joint name `{}` is used twice (joints {} and {})", j.name, first + 1, i + 1));
         }
     }
@@ -588,8 +649,8 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
         warnings: cx.warnings,
         strict_consistency: strict,
         smooth_coulomb,
-        base_inertial: Inertial::ZERO,
-        floating_base: false,
+        base_inertial,
+        floating_base: floating,
         welded: Vec::new(),
         snapped: Vec::new(),
         files: Vec::new(),
@@ -668,12 +729,72 @@ fn joint(r: &mut Reader<'_, '_>, convention: DhConvention, strict: bool, index: 
         }
     });
 
-    let mass = r.value(&rj.mass, &format!("{label}: `mass`"));
-    let com: [Quantity; 3] = r.values(&rj.com, &format!("{label}: `com`"), "[x, y, z]");
+    let link =
+        link(r, &label, strict, LinkFields { mass: &rj.mass, com: &rj.com, inertia: &rj.inertia, shape: &rj.shape });
+
+    let (actuator, motor_exprs) = rj
+        .actuator
+        .as_ref()
+        .map_or_else(|| (Actuator::default(), ActuatorExprs::default()), |a| actuator(r, &label, a.get_ref()));
+    let (before, angle_offset, after) = Joint::dh_frames(convention, kind, &dh);
+    let symbolic = Symbolic {
+        a: a.expr,
+        d: d.expr,
+        b: b.expr,
+        mass: link.mass.expr,
+        com: link.com.map(|c| c.expr),
+        inertia: link.inertia.map(|row| row.map(|c| c.expr)),
+        rotor_inertia: motor_exprs.rotor_inertia,
+        gear_ratio: motor_exprs.gear_ratio,
+        viscous: motor_exprs.viscous,
+        coulomb: motor_exprs.coulomb,
+        motor: motor_exprs.motor,
+    };
+    Joint {
+        name,
+        kind,
+        parent: index.checked_sub(1),
+        mimic: None,
+        before,
+        angle_offset,
+        after,
+        dh: Some(dh),
+        limits,
+        velocity_limit: None,
+        effort_limit: None,
+        inertial: link.inertial,
+        actuator,
+        friction: Default::default(),
+        location: Some(crate::error::line_col(r.cx.src, rj.kind.span().start)),
+        symbolic: Some(Box::new(symbolic)),
+    }
+}
+
+/// The inertial fields of a link as written: a joint's, or the floating base's `[base]`.
+struct LinkFields<'a> {
+    mass: &'a Val,
+    com: &'a Spanned<Vec<Val>>,
+    inertia: &'a Option<Spanned<RawInertia>>,
+    shape: &'a Option<Spanned<RawShape>>,
+}
+
+/// A link's inertial data as numbers, with the expressions they were written as.
+struct Link {
+    inertial: Inertial,
+    mass: Quantity,
+    com: [Quantity; 3],
+    inertia: [[Quantity; 3]; 3],
+}
+
+/// Reads a link's `mass`, `com`, and `inertia` or `shape`, and checks them as a body
+/// ([`validate::inertial`]); `label` begins each message.
+fn link(r: &mut Reader<'_, '_>, label: &str, strict: bool, f: LinkFields<'_>) -> Link {
+    let mass = r.value(f.mass, &format!("{label}: `mass`"));
+    let com: [Quantity; 3] = r.values(f.com, &format!("{label}: `com`"), "[x, y, z]");
     let zero = || std::array::from_fn(|_| std::array::from_fn(|_| Quantity::zero()));
-    let inertia: [[Quantity; 3]; 3] = match (&rj.inertia, &rj.shape) {
-        (Some(i), None) => inertia_tensor(r, &label, i),
-        (None, Some(s)) => shape(r, &label, s, &mass).unwrap_or_else(zero),
+    let inertia: [[Quantity; 3]; 3] = match (f.inertia, f.shape) {
+        (Some(i), None) => inertia_tensor(r, label, i),
+        (None, Some(s)) => shape(r, label, s, &mass).unwrap_or_else(zero),
         (Some(_), Some(s)) => {
             r.cx.at(&s.span(), format!("{label}: give either `inertia` or `shape`, not both"));
             zero()
@@ -681,7 +802,7 @@ fn joint(r: &mut Reader<'_, '_>, convention: DhConvention, strict: bool, index: 
         (None, None) if mass.value == 0.0 => zero(),
         (None, None) => {
             r.cx.at(
-                &rj.mass.span(),
+                &f.mass.span(),
                 format!("{label}: a link with mass needs `inertia` or `shape` (for a point mass write inertia = {{ xx = 0, yy = 0, zz = 0 }})"),
             );
             zero()
@@ -693,11 +814,11 @@ fn joint(r: &mut Reader<'_, '_>, convention: DhConvention, strict: bool, index: 
         inertia: inertia.clone().map(|row| row.map(|c| c.value)),
     };
     let places = Places {
-        mass: rj.mass.span().start,
-        com: rj.com.span().start,
-        inertia: rj.inertia.as_ref().map_or(rj.mass.span(), |i| i.span()).start,
+        mass: f.mass.span().start,
+        com: f.com.span().start,
+        inertia: f.inertia.as_ref().map_or(f.mass.span(), |i| i.span()).start,
     };
-    validate::inertial(r.cx, &label, &inertial, places, strict);
+    validate::inertial(r.cx, label, &inertial, places, strict);
     if mass.value < 0.0 {
         // A negative mass written through parameters: the fault is where they are defined.
         let mut used = Vec::new();
@@ -717,43 +838,7 @@ fn joint(r: &mut Reader<'_, '_>, convention: DhConvention, strict: bool, index: 
             e.message = format!("{} ({})", e.message, sources.join("; "));
         }
     }
-
-    let (actuator, motor_exprs) = rj
-        .actuator
-        .as_ref()
-        .map_or_else(|| (Actuator::default(), ActuatorExprs::default()), |a| actuator(r, &label, a.get_ref()));
-    let (before, angle_offset, after) = Joint::dh_frames(convention, kind, &dh);
-    let symbolic = Symbolic {
-        a: a.expr,
-        d: d.expr,
-        b: b.expr,
-        mass: mass.expr,
-        com: com.map(|c| c.expr),
-        inertia: inertia.map(|row| row.map(|c| c.expr)),
-        rotor_inertia: motor_exprs.rotor_inertia,
-        gear_ratio: motor_exprs.gear_ratio,
-        viscous: motor_exprs.viscous,
-        coulomb: motor_exprs.coulomb,
-        motor: motor_exprs.motor,
-    };
-    Joint {
-        name,
-        kind,
-        parent: index.checked_sub(1),
-        mimic: None,
-        before,
-        angle_offset,
-        after,
-        dh: Some(dh),
-        limits,
-        velocity_limit: None,
-        effort_limit: None,
-        inertial,
-        actuator,
-        friction: Default::default(),
-        location: Some(crate::error::line_col(r.cx.src, rj.kind.span().start)),
-        symbolic: Some(Box::new(symbolic)),
-    }
+    Link { inertial, mass, com, inertia }
 }
 
 fn inertia_tensor(r: &mut Reader<'_, '_>, label: &str, i: &Spanned<RawInertia>) -> [[Quantity; 3]; 3] {
@@ -1344,5 +1429,79 @@ shape = { type = "rod", axis = "x", length = "l1" }
         // An expression whose value is not a number.
         let src = LECTURE_ARM.replace("a = \"l1\"", "a = \"l1 / (l1 - 1)\"");
         assert!(parse_toml(&src, "arm.toml").unwrap_err().to_string().contains("not a finite number"));
+    }
+
+    /// PENDULUM floating, with `base` as its `[base]` table's body.
+    fn floating(base: &str) -> String {
+        PENDULUM
+            .replace("gravity = [0, -9.81, 0]", "gravity = [0, -9.81, 0]\nfloating_base = true")
+            .replace("[[joints]]", &format!("[base]\n{base}\n\n[[joints]]"))
+    }
+
+    #[test]
+    fn a_floating_base_and_its_body_are_read() {
+        let r = parse_toml(PENDULUM, "p.toml").unwrap();
+        assert!(!r.floating_base);
+        assert_eq!(r.base_inertial, Inertial::ZERO);
+        let src = floating("mass = 12.5\ncom = [0.1, 0, -0.2]\ninertia = { xx = 1, yy = 2, zz = 2.5, xy = -0.1 }");
+        let r = parse_toml(&src, "p.toml").unwrap();
+        assert!(r.floating_base);
+        assert_eq!(r.base_inertial.mass, 12.5);
+        assert_eq!(r.base_inertial.com, [0.1, 0.0, -0.2]);
+        assert_eq!(r.base_inertial.inertia, [[1.0, -0.1, 0.0], [-0.1, 2.0, 0.0], [0.0, 0.0, 2.5]]);
+        // A shape, and parameters, as for a link; `floating_base = false` is the default.
+        let src = floating("mass = \"mb\"\ncom = [0, 0, 0]\nshape = { type = \"box\", axis = \"x\", length = 0.6, width = 0.3, height = 0.2 }")
+            .replace("floating_base = true", "floating_base = false\n[parameters]\nmb = 6.0");
+        let r = parse_toml(&src, "p.toml").unwrap();
+        assert!(!r.floating_base);
+        assert_eq!(r.base_inertial.mass, 6.0);
+        assert!((r.base_inertial.inertia[0][0] - 6.0 * (0.09 + 0.04) / 12.0).abs() < 1e-15);
+        assert!((r.base_inertial.inertia[1][1] - 6.0 * (0.04 + 0.36) / 12.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn base_faults_are_located() {
+        let body = "mass = 12.5\ncom = [0.1, 0, -0.2]\ninertia = { xx = 1, yy = 2, zz = 2.5 }";
+        // A negative mass, at its value.
+        let src = floating(&body.replace("12.5", "-12.5"));
+        let e = parse_toml(&src, "p.toml").unwrap_err();
+        assert_eq!(e.diagnostics[0].location, Some(at(&src, "-12.5")), "{e}");
+        assert!(e.diagnostics[0].message.starts_with("`[base]`: `mass`"), "{e}");
+        // An inertia that breaks the triangle inequality.
+        let src = floating(&body.replace("xx = 1,", "xx = 5,"));
+        let e = parse_toml(&src, "p.toml").unwrap_err().to_string();
+        assert!(e.contains("`[base]`: the inertia tensor is not physically consistent"), "{e}");
+        // Both an inertia and a shape.
+        let src = floating(&format!("{body}\nshape = {{ type = \"rod\", axis = \"x\", length = 1 }}"));
+        let e = parse_toml(&src, "p.toml").unwrap_err();
+        assert_eq!(e.diagnostics[0].location, Some(at(&src, "{ type = \"rod\"")), "{e}");
+        assert!(e.to_string().contains("`[base]`: give either `inertia` or `shape`, not both"), "{e}");
+        // A misspelt key, with a hint.
+        let src = floating(&body.replace("com =", "cmo ="));
+        let e = parse_toml(&src, "p.toml").unwrap_err().to_string();
+        assert!(e.contains(&format!("p.toml:{}:1: error: unknown field `cmo`", at(&src, "cmo").0)), "{e}");
+        assert!(e.contains("did you mean `com`?"), "{e}");
+        // Not a table.
+        let src = PENDULUM.replace("gravity = [0, -9.81, 0]", "gravity = [0, -9.81, 0]\nbase = \"torso\"");
+        let e = parse_toml(&src, "p.toml").unwrap_err();
+        assert_eq!(e.diagnostics[0].location, Some(at(&src, "\"torso\"")), "{e}");
+        assert!(e.to_string().contains("expected a table of the base body's `mass`, `com`"), "{e}");
+        // `floating_base` is a boolean.
+        let src = PENDULUM.replace("gravity = [0, -9.81, 0]", "gravity = [0, -9.81, 0]\nfloating_base = \"yes\"");
+        let e = parse_toml(&src, "p.toml").unwrap_err();
+        assert_eq!(e.diagnostics[0].location, Some(at(&src, "\"yes\"")), "{e}");
+    }
+
+    #[test]
+    fn a_floating_body_needs_no_joints() {
+        let body = "mass = 2\ncom = [0, 0, 0]\ninertia = { xx = 1, yy = 1, zz = 1 }";
+        let alone = floating(body);
+        let alone = &alone[..alone.find("[[joints]]").unwrap()];
+        let r = parse_toml(alone, "p.toml").unwrap();
+        assert_eq!((r.dof(), r.floating_base, r.base_inertial.mass), (0, true, 2.0));
+        // Bolted down, it is no robot.
+        let e = err(&alone.replace("floating_base = true", ""));
+        assert!(e.starts_with("r.toml:1:1: error: the robot needs at least one `[[joints]]` entry"), "{e}");
+        assert!(e.contains("floating_base = true"), "{e}");
     }
 }
