@@ -45,8 +45,8 @@ impl Builder {
     }
 
     /// Whether every robot's base floats (Pinocchio's free flyer; off by default): see
-    /// [`UrdfOptions::floating_base`]. A URDF hung from a `world` link by a `floating` joint
-    /// floats without it.
+    /// [`UrdfOptions::floating_base`]. A URDF hung from a `world` link by a `floating` joint,
+    /// and a TOML file with `floating_base = true`, float without it.
     pub fn floating_base(&mut self, yes: bool) -> &mut Self {
         self.floating_base = yes;
         self

@@ -20,7 +20,7 @@ mod talos {
 
 /// The same Talos without its joints' `<dynamics damping friction>`: Pinocchio's `rnea` and
 /// `aba` leave friction out, so that these are the like-for-like figures (`talos` computes
-/// b(qd) too, 32 joints of viscous and Coulomb friction).
+/// b(qd) too: viscous and Coulomb friction on 20 of its 32 joints, the legs having none).
 #[allow(dead_code)]
 mod talos_frictionless {
     dyngen_macros::dynamics!(

@@ -63,7 +63,7 @@ struct Chain {
     smooth_coulomb: Option<f64>,
     /// The base floats (Pinocchio's free flyer): q = [x, y, z, qx, qy, qz, qw, joints], the
     /// velocities [v, w, joints] in the base frame. A URDF hung from a `world` link by a
-    /// `floating` joint floats without it.
+    /// `floating` joint, and a TOML file with `floating_base = true`, float without it.
     #[arg(long)]
     floating_base: bool,
 }

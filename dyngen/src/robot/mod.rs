@@ -57,7 +57,8 @@ pub struct UrdfOptions {
     /// off, b(qd) has only what a TOML file's actuators add.
     pub joint_friction: bool,
     /// Whether the base floats (Pinocchio's free flyer): a robot may then have no movable
-    /// joint at all, a single rigid body. Off by default.
+    /// joint at all, a single rigid body. Off by default. A TOML file floats by its own
+    /// `floating_base = true` too.
     pub floating_base: bool,
     /// The links whose frames `frame_poses` and `frame_jacobians` give, in this order, any
     /// link that moves (links welded by fixed joints included); by default a tree's leaves,
@@ -366,12 +367,13 @@ pub struct Robot {
     /// `smooth_coulomb` option ([`crate::Options::smooth_coulomb`]).
     pub smooth_coulomb: Option<f64>,
     /// The base body's inertial data in the base link's frame: a URDF's root link with the
-    /// links welded to it (zero for a DH table). A fixed base ignores it; a floating base
+    /// links welded to it, a DH table's `[base]` (zero without one). A fixed base ignores it; a floating base
     /// moves it ([`crate::Model::floating`]).
     pub base_inertial: Inertial,
     /// Whether the base floats (Pinocchio's free flyer, [`crate::Model::floating`]): from the
-    /// `floating_base` option ([`UrdfOptions::floating_base`]), or a URDF whose root link hangs
-    /// from a `world` link by a `floating` joint. `q` then starts with the base's position and
+    /// `floating_base` option ([`UrdfOptions::floating_base`]), a TOML file's own
+    /// `floating_base = true`, or a URDF whose root link hangs from a `world` link by a
+    /// `floating` joint. `q` then starts with the base's position and
     /// unit quaternion in the world, and gravity is the world's.
     pub floating_base: bool,
     /// Links welded to the chain at their joints' zero position, with how they were attached.
