@@ -217,7 +217,8 @@ pub fn expand_with(args: &Args, manifest_dir: &Path) -> TokenStream {
             // A stub with the chain's DOF when it could be read (generic otherwise), so that
             // the error above is the only one.
             let dof = e.dof.or_else(|| joints_of_dh_table(&full));
-            let stub = emit::stub(dof, &args.options, args.urdf.floating_base);
+            let floating = args.urdf.floating_base || floats_by_its_key(&full);
+            let stub = emit::stub(dof, &args.options, floating);
             quote!(#error #stub)
         }
     }
@@ -278,6 +279,17 @@ fn respan(tokens: TokenStream, span: Span) -> TokenStream {
             }
         })
         .collect()
+}
+
+/// Whether a TOML file says `floating_base = true` at its top, so that the stub has the
+/// floating layout: read as text, since the file has faults.
+fn floats_by_its_key(path: &Path) -> bool {
+    let Ok(text) = std::fs::read_to_string(path) else { return false };
+    path.extension().is_some_and(|e| e == "toml")
+        && text.lines().take_while(|l| !l.trim_start().starts_with('[')).any(|l| {
+            let l = l.split('#').next().unwrap_or("");
+            l.split_once('=').is_some_and(|(k, v)| k.trim() == "floating_base" && v.trim() == "true")
+        })
 }
 
 /// For a DH-table TOML file too broken to read, the number of its `[[joints]]` tables: what the

@@ -189,6 +189,13 @@ fn a_bad_file_is_a_located_compile_error_with_a_stub() {
     assert!(text.contains("pub fn inverse_dynamics"));
     assert!(text.contains("pub const DOF : usize = 2"), "{text}");
 
+    // A file that floats by its own key has a floating stub: NQ = 7 + NJ.
+    let space = std::fs::read_to_string(tests_dir().join("robots/space_arm.toml")).unwrap();
+    let (dir, name) = write_temp("space.toml", &space.replacen("type = \"prismatic\"", "type = \"prismatc\"", 1));
+    let text = expand_with(&args(&name), &dir).to_string();
+    assert!(text.contains("unknown joint type `prismatc`"), "{text}");
+    assert!(text.contains("pub const NQ : usize = 13") && text.contains("pub const NV : usize = 12"), "{text}");
+
     let missing = expand_with(&args("nowhere.toml"), &dir).to_string();
     assert!(missing.contains("cannot read robot file") && missing.contains("nowhere.toml"), "{missing}");
     std::fs::remove_dir_all(dir).ok();

@@ -268,7 +268,7 @@ fn load(file: &Path, chain: &Chain) -> Result<(Robot, f64), Failure> {
 fn fixed_base(robot: &Robot, command: &str) -> Result<(), Failure> {
     if robot.floating_base {
         return Err(Failure::Usage(format!(
-            "`dyngen {command}` works on fixed bases so far, and `{}` floats (a floating joint from `world`, or --floating-base); `check`, `emit`, `params` and `stats` take it",
+            "`dyngen {command}` works on fixed bases so far, and `{}` floats (a floating joint from `world`, a TOML file's `floating_base = true`, or --floating-base); `check`, `emit`, `params` and `stats` take it",
             robot.source
         )));
     }
