@@ -1154,7 +1154,14 @@ fn serde_error(e: &toml::de::Error, src: &str, file: &str) -> Error {
     if let Some(rest) = message.strip_prefix("unknown field `") {
         if let Some((field, expected)) = rest.split_once("`, expected") {
             let candidates: Vec<&str> = expected.split('`').skip(1).step_by(2).collect();
-            message.push_str(&did_you_mean(field, &candidates));
+            if TOP_LEVEL.contains(&field) && !candidates.iter().any(|c| *c == "dh" || *c == "urdf") {
+                // TOML puts a key after a [table] header into that table.
+                message.push_str(&format!(
+                    "; `{field}` is a key of the file's top level: write it above the first [table] or [[table]]"
+                ));
+            } else {
+                message.push_str(&did_you_mean(field, &candidates));
+            }
         }
     }
     let mut d = Diagnostic::at(file, src, offset, message);
@@ -1163,6 +1170,20 @@ fn serde_error(e: &toml::de::Error, src: &str, file: &str) -> Error {
     }
     Error::from(d)
 }
+
+/// The keys of a TOML robot file's top level, in either form.
+const TOP_LEVEL: &[&str] = &[
+    "name",
+    "dh",
+    "urdf",
+    "tip",
+    "base",
+    "gravity",
+    "physical_consistency",
+    "smooth_coulomb",
+    "snap_tolerance",
+    "floating_base",
+];
 
 /// ", did you mean `x`?" for the closest candidate within a small edit distance.
 pub(crate) fn did_you_mean(word: &str, candidates: &[&str]) -> String {
@@ -1490,6 +1511,21 @@ shape = { type = "rod", axis = "x", length = "l1" }
         let src = PENDULUM.replace("gravity = [0, -9.81, 0]", "gravity = [0, -9.81, 0]\nfloating_base = \"yes\"");
         let e = parse_toml(&src, "p.toml").unwrap_err();
         assert_eq!(e.diagnostics[0].location, Some(at(&src, "\"yes\"")), "{e}");
+    }
+
+    #[test]
+    fn a_top_level_key_under_a_table_says_so() {
+        let src = floating("mass = 2\ncom = [0, 0, 0]\ninertia = { xx = 1, yy = 1, zz = 1 }\nfloating_base = true")
+            .replacen("floating_base = true\n", "", 1);
+        let e = err(&src);
+        let line = src.lines().position(|l| l == "floating_base = true").unwrap() + 1;
+        assert!(e.starts_with(&format!("r.toml:{line}:1: error: unknown field `floating_base`")), "{e}");
+        assert!(
+            e.contains("`floating_base` is a key of the file's top level: write it above the first [table]"),
+            "{e}"
+        );
+        // A joint's own misspelt key keeps its hint.
+        assert!(err(&PENDULUM.replace("alpha = 0", "alhpa = 0")).contains("did you mean `alpha`?"));
     }
 
     #[test]
