@@ -147,6 +147,13 @@ fn a_toml_file_over_a_urdf_floats_by_its_key() {
     assert_eq!(by_key.base_inertial, by_option.base_inertial);
     assert_eq!(by_key.dof(), by_option.dof());
     assert!(!read(&src.replace("true", "false"), &robots).unwrap().floating_base);
+    // The base body is the URDF's: a [base] table is one fault, at its header.
+    let e = read(&format!("{src}\n[base]\nmass = 3\ncom = [0, 0, 0]\n"), &robots).unwrap_err();
+    assert_eq!(e.diagnostics.len(), 1, "{e}");
+    assert!(
+        e.to_string().starts_with("solo.toml:5:1: error: a TOML file over a URDF takes its base body from the URDF"),
+        "{e}"
+    );
     // single_body.urdf hung from `world` by a floating joint.
     let dir = std::env::temp_dir().join(format!("dyngen-hung-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();

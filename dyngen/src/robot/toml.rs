@@ -395,6 +395,13 @@ struct RawUrdfJoint {
 pub fn parse_toml_in(src: &str, file: &str, dir: &std::path::Path) -> Result<Robot, Error> {
     let table: toml::Table = toml::from_str(src).map_err(|e| serde_error(&e, src, file))?;
     if table.contains_key("urdf") {
+        if table.get("base").is_some_and(toml::Value::is_table) {
+            // Read on, the table's keys would each be a fault of the top level.
+            let header = src.lines().scan(0, |at, l| Some((std::mem::replace(at, *at + l.len() + 1), l)));
+            let at = header.filter(|(_, l)| l.trim_start().starts_with("[base")).map(|(at, _)| at).next();
+            let message = "a TOML file over a URDF takes its base body from the URDF (the root link, with the links welded to it): here `base = \"<link>\"` names the link the chain starts from, and a [base] table belongs to DH tables";
+            return Err(Diagnostic::at(file, src, at.unwrap_or(0), message).into());
+        }
         return parse_urdf_based(src, file, dir);
     }
     parse_toml(src, file)
