@@ -554,50 +554,61 @@ fn rk4_on_the_floating_base_is_fourth_order() {
     }
 }
 
-/// solo12 falling freely with its legs swinging, RK4 at 1 ms for 0.5 s: the energy is conserved,
-/// and M is symmetric positive definite along the way.
+/// A floating robot falling with its limbs swinging under RK4 (1 ms, 0.5 s): energy conserved,
+/// the centroidal momentum's angular part too and its linear part growing by m g t, M symmetric
+/// positive definite along the way.
+macro_rules! free_fall {
+    ($m:ident, $mass:expr) => {{
+        let mut q = [0.0; $m::NQ];
+        q[2] = 0.3;
+        q[6] = 1.0;
+        for (k, x) in q[7..].iter_mut().enumerate() {
+            *x = 0.3 * (k as f64 + 1.0).sin();
+        }
+        let mut v = [0.0; $m::NV];
+        for (k, x) in v.iter_mut().enumerate() {
+            *x = 1.5 * (2.0 * k as f64 + 0.5).cos();
+        }
+        let energy = |q: &[f64; $m::NQ], v: &[f64; $m::NV]| $m::kinetic_energy(q, v) + $m::potential_energy(q);
+        let momentum = |q: &[f64; $m::NQ], v: &[f64; $m::NV]| -> [f64; 6] {
+            let a = $m::centroidal_momentum_matrix(q);
+            std::array::from_fn(|r| (0..$m::NV).map(|c| a[r][c] * v[c]).sum())
+        };
+        let (e0, h0) = (energy(&q, &v), momentum(&q, &v));
+        for step in 0..500 {
+            (q, v) = $m::rk4_step(&q, &v, &[0.0; $m::NV], 1e-3);
+            if step % 100 == 0 {
+                let m = nalgebra::DMatrix::from_fn($m::NV, $m::NV, |i, j| $m::mass_matrix(&q)[i][j]);
+                assert_eq!(m, m.transpose(), "M is symmetric");
+                assert!(m.cholesky().is_some(), "M is positive definite");
+            }
+        }
+        let e = energy(&q, &v);
+        assert!((e - e0).abs() < 1e-8 * e0.abs().max(1.0), "energy {e0} -> {e}");
+        let h = momentum(&q, &v);
+        let scale = h0.iter().map(|x| x.abs()).fold(1.0, f64::max);
+        for k in 0..3 {
+            let expected = h0[k] + if k == 2 { -9.81 * $mass * 0.5 } else { 0.0 };
+            assert!((h[k] - expected).abs() < 1e-8 * scale, "linear momentum {k}: {} against {expected}", h[k]);
+            assert!(
+                (h[3 + k] - h0[3 + k]).abs() < 1e-8 * scale,
+                "angular momentum about the CoM {k}: {} -> {}",
+                h0[3 + k],
+                h[3 + k]
+            );
+        }
+    }};
+}
+
 #[test]
 fn solo12_in_free_fall_conserves_energy() {
-    let mut q = [0.0; solo::NQ];
-    q[2] = 0.3;
-    q[6] = 1.0;
-    for (k, x) in q[7..].iter_mut().enumerate() {
-        *x = 0.3 * (k as f64 + 1.0).sin();
-    }
-    let mut v = [0.0; solo::NV];
-    for (k, x) in v.iter_mut().enumerate() {
-        *x = 1.5 * (2.0 * k as f64 + 0.5).cos();
-    }
-    let energy = |q: &[f64; solo::NQ], v: &[f64; solo::NV]| solo::kinetic_energy(q, v) + solo::potential_energy(q);
-    // The centroidal momentum A_G v: angular conserved, linear growing by m g t.
-    let momentum = |q: &[f64; solo::NQ], v: &[f64; solo::NV]| -> [f64; 6] {
-        let a = solo::centroidal_momentum_matrix(q);
-        std::array::from_fn(|r| (0..solo::NV).map(|c| a[r][c] * v[c]).sum())
-    };
-    let (e0, h0) = (energy(&q, &v), momentum(&q, &v));
-    for step in 0..500 {
-        (q, v) = solo::rk4_step(&q, &v, &[0.0; solo::NV], 1e-3);
-        if step % 100 == 0 {
-            let m = nalgebra::DMatrix::from_fn(solo::NV, solo::NV, |i, j| solo::mass_matrix(&q)[i][j]);
-            assert_eq!(m, m.transpose(), "M is symmetric");
-            assert!(m.cholesky().is_some(), "M is positive definite");
-        }
-    }
-    let e = energy(&q, &v);
-    assert!((e - e0).abs() < 1e-8 * e0.abs().max(1.0), "energy {e0} -> {e}");
-    let h = momentum(&q, &v);
-    let mass = solo_mass();
-    let scale = h0.iter().map(|x| x.abs()).fold(1.0, f64::max);
-    for k in 0..3 {
-        let expected = h0[k] + if k == 2 { -9.81 * mass * 0.5 } else { 0.0 };
-        assert!((h[k] - expected).abs() < 1e-8 * scale, "linear momentum {k}: {} against {expected}", h[k]);
-        assert!(
-            (h[3 + k] - h0[3 + k]).abs() < 1e-8 * scale,
-            "angular momentum about the CoM {k}: {} -> {}",
-            h0[3 + k],
-            h[3 + k]
-        );
-    }
+    free_fall!(solo, solo_mass());
+}
+
+/// The satellite of the DH table: a heavy base body, a prismatic joint, a branch off an arm.
+#[test]
+fn the_space_arm_in_free_fall_conserves_energy() {
+    free_fall!(space, 120.0 + 4.0 + 3.0 + 1.5 + 0.8 + 2.5 + 1.0);
 }
 
 mod body_f32 {
