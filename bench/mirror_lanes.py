@@ -13,7 +13,8 @@ would pair on the expression graph itself, with portable fallbacks.
         --no-identification --no-derivatives -o /tmp/talos.rs
     bench/mirror_lanes.py /tmp/talos.rs --function inverse_dynamics
 
-Lanes: joint `..left..` with the joint whose name has `right` for `left` (JOINT_NAMES). A
+Lanes: joint `..left..` with the joint whose name has `right` for `left` (JOINT_NAMES; `--sides`
+names other pairs, `FL_=FR_,HL_=HR_` for a quadruped's front and hind legs). A
 statement pairs with another when both read the same operands up to the lanes (the other lane's
 joint inputs and sines, statements paired already) and differ at most in constants; statements
 of neither lane pair when they differ in constants only (a limb's attachment to the base). What
@@ -218,6 +219,7 @@ fn coulomb2(x: F2, p: F2, m: F2) -> F2 { f2(coulomb(x.lane0(), p.lane0(), m.lane
 """
 
 HARNESS = r"""
+#![allow(unused_variables)]
 use std::hint::black_box;
 use std::time::Instant;
 #[allow(dead_code, unused, clippy::all)]
@@ -272,17 +274,24 @@ def main():
     ap.add_argument("module", help="a module `dyngen emit` wrote (f64, the default scalar)")
     ap.add_argument("--function", default="inverse_dynamics")
     ap.add_argument("--rounds", type=int, default=5)
+    ap.add_argument(
+        "--sides",
+        default="left=right",
+        help="how the two sides' joint names differ, `A=B` pairs joint ..A.. with ..B.. "
+        "(several, comma-separated: `FL_=FR_,HL_=HR_` for a quadruped's legs)",
+    )
     args = ap.parse_args()
     src = open(args.module).read()
     listed = re.search(r"pub const JOINT_NAMES: \[&str; NJ\] = \[(.*?)\];", src, re.S).group(1)
     names = re.findall(r'"([^"]*)"', listed)
     floating = "pub const NQ" in src
     first = 6 if floating else 0
-    lanes = {
-        first + k: first + names.index(n.replace("left", "right"))
-        for k, n in enumerate(names)
-        if "left" in n and n.replace("left", "right") in names
-    }
+    lanes = {}
+    for side in args.sides.split(","):
+        one, other = side.split("=")
+        for k, n in enumerate(names):
+            if one in n and n.replace(one, other) in names:
+                lanes[first + k] = first + names.index(n.replace(one, other))
     start = src.index(f"pub fn {args.function}(")
     end = src.index("\n}\n", start) + 3
     text, paired, total = rewrite(src[start:end], lanes)
