@@ -14,13 +14,13 @@ would pair on the expression graph itself, with portable fallbacks.
     bench/mirror_lanes.py /tmp/talos.rs --function inverse_dynamics
 
 Lanes: joint `..left..` with the joint whose name has `right` for `left` (JOINT_NAMES; `--sides`
-names other pairs, `FL_=FR_,HL_=HR_` for a quadruped's front and hind legs). A
-statement pairs with another when both read the same operands up to the lanes (the other lane's
-joint inputs and sines, statements paired already) and differ at most in constants; statements
-of neither lane pair when they differ in constants only (a limb's attachment to the base). What
-the two lanes write differently stays scalar: a sum whose terms the simplifier signed or ordered
-otherwise, a mirrored joint axis (the grippers'), and whatever mixes the lanes (the base, the
-torso). The function must be one of straight-line `let tN = ..;` and `out[k] = tN;` statements
+names other pairs, `FL_=FR_,HL_=HR_` for a quadruped's front and hind legs). Two statements pair
+when their expression trees have one shape up to signs (negations, `+` against `-`) and read the
+same operands up to the lanes (the other lane's joint inputs and sines, statements paired
+already), constants free; a sign that differs is taken into a constant's lane, or is a flip of
+one lane (a xor). Statements of neither lane pair when they differ in constants only (a limb's
+attachment to the base). What stays scalar: sums whose terms the simplifier ordered otherwise,
+and whatever mixes the lanes (the base, the torso). The function must be one of straight-line `let tN = ..;` and `out[k] = tN;` statements
 after its `sin_cos` call, as the emitter writes f64 functions with results stored in place.
 """
 import argparse
@@ -35,18 +35,54 @@ TOKEN = re.compile(
 
 
 def tokens(expr):
-    """The expression's tokens, a unary minus before a constant part of it (lanes may differ in
-    a constant's sign)."""
+    """The expression's tokens."""
     out, i = [], 0
     while i < len(expr):
         m = TOKEN.match(expr, i)
         assert m, f"cannot read {expr[i:]!r}"
-        x, i = m.group(1), m.end()
-        if out and out[-1] == "-" and (len(out) == 1 or out[-2] in "(,+-*/") and is_const(x):
-            out[-1] = "-" + x
-        else:
-            out.append(x)
+        out.append(m.group(1))
+        i = m.end()
     return out
+
+
+def parse(toks):
+    """The tree of an expression's tokens: ("leaf", x), ("neg", e), ("bin", op, l, r) or
+    ("call", f, [args]); unary minus binds tighter than `*`, as in Rust."""
+    at = 0
+
+    def take():
+        nonlocal at
+        at += 1
+        return toks[at - 1]
+
+    def primary():
+        t = take()
+        if t == "-":
+            return ("neg", primary())
+        if t == "(":
+            e = binary(0)
+            assert take() == ")"
+            return e
+        if at < len(toks) and toks[at] == "(" and re.fullmatch(r"[a-z_]\w*", t):
+            take()
+            args = [binary(0)]
+            while take() == ",":
+                args.append(binary(0))
+            return ("call", t, args)
+        return ("leaf", t)
+
+    precedence = {"+": 1, "-": 1, "*": 2, "/": 2}
+
+    def binary(least):
+        left = primary()
+        while at < len(toks) and precedence.get(toks[at], 0) > least:
+            op = take()
+            left = ("bin", op, left, binary(precedence[op]))
+        return left
+
+    e = binary(0)
+    assert at == len(toks), toks[at:]
+    return e
 
 
 def is_temp(x):
@@ -54,11 +90,107 @@ def is_temp(x):
 
 
 def is_const(x):
-    return re.fullmatch(r"-?(K\d+|\d.*)", x) is not None
+    return re.fullmatch(r"K\d+|\d.*", x) is not None
 
 
 def is_atom(x):
     return re.fullmatch(r"qdd?\[\d+\]|tau\[\d+\]|[sc]\d+|gravity_base\[\d+\]", x) is not None
+
+
+def shape(e, name):
+    """The tree without signs: negations dropped, `-` as `+`, constants as C, names through `name`."""
+    k = e[0]
+    if k == 'leaf':
+        return 'C' if is_const(e[1]) else name(e[1])
+    if k == 'neg':
+        return shape(e[1], name)
+    if k == 'bin':
+        return ('+' if e[1] in '+-' else e[1], shape(e[2], name), shape(e[3], name))
+    return (e[1],) + tuple(shape(a, name) for a in e[2])
+
+
+def leaves(e, out):
+    if e[0] == 'leaf':
+        out.append(e[1])
+    elif e[0] == 'neg':
+        leaves(e[1], out)
+    elif e[0] == 'bin':
+        leaves(e[2], out); leaves(e[3], out)
+    else:
+        for a in e[2]:
+            leaves(a, out)
+    return out
+
+
+class Unpairable(Exception):
+    pass
+
+
+def flip(code, s):
+    """`code` with the lanes where s is -1 negated."""
+    if s == (1, 1):
+        return code
+    if s == (-1, -1):
+        return f"(-{code})"
+    return f"flip({code}, {str(s[0] < 0).lower()}, {str(s[1] < 0).lower()})"
+
+
+def const_leaf(e):
+    """A constant leaf, or the negation of one: its literal with the sign, else None."""
+    if e[0] == 'leaf' and is_const(e[1]):
+        return e[1]
+    if e[0] == 'neg' and e[1][0] == 'leaf' and is_const(e[1][1]):
+        return '-' + e[1][1]
+    return None
+
+
+def emit(a, b, pair):
+    """Two-lane code for the left lane's tree `a` and the right one's `b`, of one shape: (code,
+    signs), lane i of the code being signs[i] times lane i's value. Raises Unpairable where the
+    two differ otherwise than in signs, constants and lanes."""
+    x, y = const_leaf(a), const_leaf(b)
+    if x is not None and y is not None:
+        # A constant takes its sign into its lane.
+        return (f"F2::splat({x})" if x == y else f"f2({x}, {y})"), (1, 1)
+    if a[0] == "neg" or b[0] == "neg":
+        ia, sa = (a[1], -1) if a[0] == "neg" else (a, 1)
+        ib, sb = (b[1], -1) if b[0] == "neg" else (b, 1)
+        code, (u, v) = emit(ia, ib, pair)
+        return code, (u * sa, v * sb)
+    if a[0] == "leaf":
+        x, y = a[1], b[1]
+        if x in pair:
+            return "p" + x[1:], (1, 1)
+        if is_temp(x):
+            if x != y:
+                raise Unpairable
+            return f"F2::splat({x})", (1, 1)
+        return (f"F2::splat({x})" if x == y else f"f2({x}, {y})"), (1, 1)
+    if a[0] == "bin":
+        lc, ls = emit(a[2], b[2], pair)
+        rc, rs = emit(a[3], b[3], pair)
+        if a[1] in "*/":
+            if a[1] != b[1]:
+                raise Unpairable
+            return f"({lc} {a[1]} {rc})", (ls[0] * rs[0], ls[1] * rs[1])
+        # Lane i is ls_i L + o_i rs_i R = ls_i (L + t_i R).
+        o = (1 if a[1] == "+" else -1, 1 if b[1] == "+" else -1)
+        t = (o[0] * rs[0] * ls[0], o[1] * rs[1] * ls[1])
+        if t == (1, 1):
+            return f"({lc} + {rc})", ls
+        if t == (-1, -1):
+            return f"({lc} - {rc})", ls
+        return f"({lc} + {flip(rc, t)})", ls
+    if a[1] != b[1] or len(a[2]) != len(b[2]):
+        raise Unpairable
+    args = [emit(u, v, pair) for u, v in zip(a[2], b[2])]
+    if a[1] == "fma":
+        (ac, sa), (bc, sb), (cc, sc) = args
+        p = (sa[0] * sb[0], sa[1] * sb[1])
+        return f"fma2({ac}, {bc}, {flip(cc, (sc[0] * p[0], sc[1] * p[1]))})", p
+    if any(s != (1, 1) for _, s in args):
+        raise Unpairable
+    return f"{a[1]}2({', '.join(c for c, _ in args)})", (1, 1)
 
 
 def rewrite(fn, lanes):
@@ -68,17 +200,14 @@ def rewrite(fn, lanes):
     stmts = []
     for m in re.finditer(r"let (t\d+) = (.*?);|out\[(\d+)\] = (t\d+);", body, re.S):
         if m.group(1):
-            # One line, without the trailing commas of rustfmt's wrapped calls.
             stmts.append(("let", m.group(1), re.sub(r",\s*\)", ")", " ".join(m.group(2).split()))))
         else:
             stmts.append(("out", int(m.group(3)), m.group(4)))
     defs = {s[1]: s[2] for s in stmts if s[0] == "let"}
     pos = {s[1]: i for i, s in enumerate(stmts) if s[0] == "let"}
     order = [s[1] for s in stmts if s[0] == "let"]
-    toks = {t: tokens(e) for t, e in defs.items()}
-
-    # The right lane's inputs, each named by its left one: velocities, accelerations, torques
-    # and the sines and cosines (`s7` is coordinate 6's).
+    trees = {t: parse(tokens(e)) for t, e in defs.items()}
+    names = {t: leaves(trees[t], []) for t in order}
     right_atoms = {}
     for i, j in lanes.items():
         for pre in ("qd", "qdd", "tau"):
@@ -86,41 +215,33 @@ def rewrite(fn, lanes):
         for pre in ("s", "c"):
             right_atoms[f"{pre}{j + 1}"] = f"{pre}{i + 1}"
     left_atoms = set(right_atoms.values())
-    pair, partner = {}, {}  # left -> right, right -> left
+    pair, partner, code = {}, {}, {}
 
     def lanes_of(seed_l, seed_r):
-        """The statements that read the left lane, and those that read the right one."""
         left, right = set(seed_l), set(seed_r)
         for t in order:
-            if any(x in left_atoms or x in left for x in toks[t]):
+            if any(x in left_atoms or x in left for x in names[t]):
                 left.add(t)
-            if any(x in right_atoms or x in right for x in toks[t]):
+            if any(x in right_atoms or x in right for x in names[t]):
                 right.add(t)
         return left, right
 
-    def match(t, ts):
-        """Pairs `t` with the first pending statement of the same signature, or leaves it pending."""
-        other = pending.pop(("R" if ts[0] == "L" else "L", ts[1]), None)
-        if other is None:
-            pending.setdefault(ts, t)
-            return
-        a, b = (t, other) if ts[0] == "L" else (other, t)
-        pair[a], partner[b] = b, a
-
-    def abstract(t):
-        return tuple("C" if is_const(x) else x for x in toks[t])
+    def accept(a, b):
+        try:
+            c, s = emit(trees[a], trees[b], pair)
+        except Unpairable:
+            return False
+        pair[a], partner[b], code[a] = b, a, flip(c, s)
+        return True
 
     left, right = lanes_of((), ())
     pending = {}
     for t in order:
-        if t not in left and t not in right and any(is_const(x) for x in toks[t]):
-            # Of neither lane, differing in constants only: the first is the left one.
-            sig = abstract(t)
+        if t not in left and t not in right and any(is_const(x) for x in names[t]):
+            sig = shape(trees[t], lambda x: x)
             other = pending.pop(sig, None)
-            if other is None:
+            if other is None or not accept(other, t):
                 pending[sig] = t
-            else:
-                pair[other], partner[t] = t, other
     left, right = lanes_of(pair.keys(), partner.keys())
     while True:
         before = len(pair)
@@ -129,15 +250,20 @@ def rewrite(fn, lanes):
             if (t in left) == (t in right) or t in pair or t in partner:
                 continue
             if t in left:
-                match(t, ("L", abstract(t)))
+                key, want = ("L", shape(trees[t], lambda x: x)), "R"
             else:
-                sig = tuple("C" if is_const(x) else right_atoms.get(x, partner.get(x, x)) for x in toks[t])
-                match(t, ("R", sig))
+                key = ("R", shape(trees[t], lambda x: right_atoms.get(x, partner.get(x, x))))
+                want = "L"
+            other = pending.pop((want, key[1]), None)
+            if other is None:
+                pending.setdefault(key, t)
+                continue
+            a, b = (t, other) if key[0] == "L" else (other, t)
+            if not accept(a, b):
+                pending.setdefault(key, t)
         if len(pair) == before:
             break
 
-    # Units (a pair, or one statement) in a topological order, by their original places; each
-    # result stored right after the unit that computes it.
     unit_of, units = {}, []
     for t in order:
         if t in partner:
@@ -146,7 +272,7 @@ def rewrite(fn, lanes):
         for m in members:
             unit_of[m] = len(units)
         units.append(members)
-    deps = [{unit_of[x] for m in ms for x in toks[m] if x in unit_of and unit_of[x] != unit_of[m]} for ms in units]
+    deps = [{unit_of[x] for m in ms for x in names[m] if x in unit_of and unit_of[x] != unit_of[m]} for ms in units]
     users = [[] for _ in units]
     for u, d in enumerate(deps):
         for x in d:
@@ -167,19 +293,7 @@ def rewrite(fn, lanes):
             lines.append(f"    let {members[0]} = {defs[members[0]]};")
         else:
             a, b = members
-            out = []
-            for x, y in zip(toks[a], toks[b]):
-                if x in pair:
-                    out.append("p" + x[1:])
-                elif is_temp(x):
-                    out.append(f"F2::splat({x})")
-                elif is_const(x) or is_atom(x):
-                    out.append(f"F2::splat({x})" if x == y else f"f2({x}, {y})")
-                elif x in ("fma", "coulomb"):
-                    out.append(x + "2")
-                else:
-                    out.append(x)
-            lines.append(f"    let p{a[1:]} = {' '.join(out)};")
+            lines.append(f"    let p{a[1:]} = {code[a]};")
             lines.append(f"    let {a} = p{a[1:]}.lane0();")
             lines.append(f"    let {b} = p{a[1:]}.lane1();")
         for m in members:
@@ -212,6 +326,9 @@ impl core::ops::Sub for F2 { type Output = F2; #[inline(always)] fn sub(self, o:
 impl core::ops::Mul for F2 { type Output = F2; #[inline(always)] fn mul(self, o: F2) -> F2 { unsafe { F2(_mm_mul_pd(self.0, o.0)) } } }
 impl core::ops::Div for F2 { type Output = F2; #[inline(always)] fn div(self, o: F2) -> F2 { unsafe { F2(_mm_div_pd(self.0, o.0)) } } }
 impl core::ops::Neg for F2 { type Output = F2; #[inline(always)] fn neg(self) -> F2 { unsafe { F2(_mm_xor_pd(self.0, _mm_set1_pd(-0.0))) } } }
+/// `x` with the lanes whose flag is set negated.
+#[inline(always)]
+fn flip(x: F2, neg0: bool, neg1: bool) -> F2 { unsafe { F2(_mm_xor_pd(x.0, _mm_set_pd(if neg1 { -0.0 } else { 0.0 }, if neg0 { -0.0 } else { 0.0 }))) } }
 #[inline(always)]
 fn fma2(a: F2, b: F2, c: F2) -> F2 { unsafe { F2(_mm_fmadd_pd(a.0, b.0, c.0)) } }
 #[inline(always)]
