@@ -93,32 +93,26 @@ def is_const(x):
     return re.fullmatch(r"K\d+|\d.*", x) is not None
 
 
-def is_atom(x):
-    return re.fullmatch(r"qdd?\[\d+\]|tau\[\d+\]|[sc]\d+|gravity_base\[\d+\]", x) is not None
-
-
 def shape(e, name):
     """The tree without signs: negations dropped, `-` as `+`, constants as C, names through `name`."""
-    k = e[0]
-    if k == 'leaf':
-        return 'C' if is_const(e[1]) else name(e[1])
-    if k == 'neg':
+    if e[0] == "leaf":
+        return "C" if is_const(e[1]) else name(e[1])
+    if e[0] == "neg":
         return shape(e[1], name)
-    if k == 'bin':
-        return ('+' if e[1] in '+-' else e[1], shape(e[2], name), shape(e[3], name))
+    if e[0] == "bin":
+        return ("+" if e[1] in "+-" else e[1], shape(e[2], name), shape(e[3], name))
     return (e[1],) + tuple(shape(a, name) for a in e[2])
 
 
 def leaves(e, out):
-    if e[0] == 'leaf':
+    """The names and numbers of a tree, appended to `out`."""
+    if e[0] == "leaf":
         out.append(e[1])
-    elif e[0] == 'neg':
+    elif e[0] == "neg":
         leaves(e[1], out)
-    elif e[0] == 'bin':
-        leaves(e[2], out); leaves(e[3], out)
     else:
-        for a in e[2]:
-            leaves(a, out)
+        for child in (e[2:] if e[0] == "bin" else e[2]):
+            leaves(child, out)
     return out
 
 
@@ -137,10 +131,10 @@ def flip(code, s):
 
 def const_leaf(e):
     """A constant leaf, or the negation of one: its literal with the sign, else None."""
-    if e[0] == 'leaf' and is_const(e[1]):
+    if e[0] == "leaf" and is_const(e[1]):
         return e[1]
-    if e[0] == 'neg' and e[1][0] == 'leaf' and is_const(e[1][1]):
-        return '-' + e[1][1]
+    if e[0] == "neg" and e[1][0] == "leaf" and is_const(e[1][1]):
+        return "-" + e[1][1]
     return None
 
 
