@@ -374,15 +374,12 @@ fn branched_with_rotors() -> String {
 /// moving and turning, and gravity in the base frame off its axes.
 #[test]
 fn the_floating_forward_dynamics_forms_agree_on_a_spatial_tree() {
-    let src = branched_with_rotors();
-    let mut robot = crate::parse(&src, "robot.toml").unwrap();
-    // A base body of its own (the file has none): without it, turning the base about its z
-    // axis is turning the first joint, and M is singular.
-    robot.base_inertial = crate::robot::Inertial {
-        mass: 3.0,
-        com: [0.02, -0.01, 0.05],
-        inertia: [[0.04, 0.002, -0.001], [0.002, 0.05, 0.003], [-0.001, 0.003, 0.06]],
-    };
+    // A base body of its own: without it, turning the base about its z axis is turning the
+    // first joint, and M is singular.
+    let body = "[base]\nmass = 3.0\ncom = [0.02, -0.01, 0.05]\ninertia = { xx = 0.04, yy = 0.05, zz = 0.06, xy = 0.002, xz = -0.001, yz = 0.003 }\n\n[[joints]]";
+    let src = branched_with_rotors().replacen("[[joints]]", body, 1);
+    let robot = crate::parse(&src, "robot.toml").unwrap();
+    assert_eq!(robot.base_inertial.inertia[1][2], 0.003);
     let mut m = Model::floating(&robot);
     let ltdl = m.floating_forward_dynamics();
     let aba = m.floating_forward_dynamics_aba().expect("no mimic joints");

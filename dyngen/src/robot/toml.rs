@@ -390,21 +390,26 @@ struct RawUrdfJoint {
     actuator: Spanned<RawActuator>,
 }
 
+/// What tells the two TOML forms apart: a `urdf` reference, and what `base` is.
+#[derive(Deserialize)]
+struct Probe {
+    urdf: Option<toml::Value>,
+    base: Option<Spanned<toml::Value>>,
+}
+
 /// Reads a robot from TOML text. `file` names the source in diagnostics; a `urdf = "..."`
 /// reference is resolved against `dir`.
 pub fn parse_toml_in(src: &str, file: &str, dir: &std::path::Path) -> Result<Robot, Error> {
-    let table: toml::Table = toml::from_str(src).map_err(|e| serde_error(&e, src, file))?;
-    if table.contains_key("urdf") {
-        if table.get("base").is_some_and(toml::Value::is_table) {
-            // Read on, the table's keys would each be a fault of the top level.
-            let header = src.lines().scan(0, |at, l| Some((std::mem::replace(at, *at + l.len() + 1), l)));
-            let at = header.filter(|(_, l)| l.trim_start().starts_with("[base")).map(|(at, _)| at).next();
-            let message = "a TOML file over a URDF takes its base body from the URDF (the root link, with the links welded to it): here `base = \"<link>\"` names the link the chain starts from, and a [base] table belongs to DH tables";
-            return Err(Diagnostic::at(file, src, at.unwrap_or(0), message).into());
-        }
-        return parse_urdf_based(src, file, dir);
+    let probe: Probe = toml::from_str(src).map_err(|e| serde_error(&e, src, file))?;
+    if probe.urdf.is_none() {
+        return parse_toml(src, file);
     }
-    parse_toml(src, file)
+    if let Some(base) = probe.base.filter(|b| b.get_ref().is_table()) {
+        // Read on, the table's keys would each be a fault of the top level.
+        let message = "a TOML file over a URDF takes its base body from the URDF (the root link, with the links welded to it): here `base = \"<link>\"` names the link the chain starts from, and a [base] table belongs to DH tables";
+        return Err(Diagnostic::at(file, src, base.span().start, message).into());
+    }
+    parse_urdf_based(src, file, dir)
 }
 
 fn parse_urdf_based(src: &str, file: &str, dir: &std::path::Path) -> Result<Robot, Error> {
