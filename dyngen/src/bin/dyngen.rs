@@ -104,6 +104,10 @@ enum Command {
         /// Also emit a `batch` submodule over this many states at once (4 or 8).
         #[arg(long, value_parser = parse_lanes)]
         lanes: Option<Lanes>,
+        /// Compute every statement in scalars: no two-lane pairs over mirrored limbs, and no
+        /// `unsafe` (for crates under `#![forbid(unsafe_code)]`).
+        #[arg(long)]
+        no_mirror_lanes: bool,
         #[command(flatten)]
         chain: Chain,
     },
@@ -294,7 +298,18 @@ fn run(command: Command) -> Result<String, Failure> {
             robot.warnings.extend(singular);
             Ok(summary(&robot))
         }
-        Command::Emit { file, output, nalgebra, no_identification, no_derivatives, no_std, scalar, lanes, chain } => {
+        Command::Emit {
+            file,
+            output,
+            nalgebra,
+            no_identification,
+            no_derivatives,
+            no_std,
+            scalar,
+            lanes,
+            no_mirror_lanes,
+            chain,
+        } => {
             let (robot, _) = load(&file, &chain)?;
             let scalar = match scalar {
                 ScalarArg::F64 => Scalar::F64,
@@ -307,6 +322,7 @@ fn run(command: Command) -> Result<String, Failure> {
                 std: !no_std,
                 scalar,
                 lanes,
+                mirror_lanes: !no_mirror_lanes,
                 // Set on the robot by `load`.
                 smooth_coulomb: None,
             };

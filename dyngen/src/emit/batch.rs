@@ -137,7 +137,7 @@ pub(super) fn items(
             if floating && f.body.is_none() {
                 lanewise(f, &lane_types)
             } else {
-                function(f, &lane_types, sizes, |x| quote!(lift(#x)))
+                function(f, &lane_types, sizes, |x| quote!(lift(#x)), None).0
             }
         })
         .collect();

@@ -20,7 +20,7 @@
 //! bindings, which rustc and LLVM handle as cheaply as before (a work array, which also bounds
 //! the depth, measured 3 to 13 times slower to compile in release).
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeSet, HashMap};
 
 use proc_macro2::{TokenStream, TokenTree};
 use quote::quote;
@@ -32,27 +32,66 @@ use super::rust::{Binding, temporary};
 /// that crash.
 pub const FANOUT: usize = 256;
 
+/// A value a statement binds: a temporary `t<slot + 1>`, or the two-lane value `p<slot + 1>` of
+/// a pair of them (see `mirror`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub(super) enum Name {
+    Scalar(usize),
+    Lanes(usize),
+}
+
+impl Name {
+    pub fn ident(self) -> proc_macro2::Ident {
+        match self {
+            Name::Scalar(slot) => temporary(slot),
+            Name::Lanes(slot) => quote::format_ident!("p{}", slot + 1),
+        }
+    }
+}
+
+/// One statement of a body, or a few that go together: what it binds, and its tokens.
+pub(super) struct Stmt {
+    pub defines: Vec<Name>,
+    /// Whether it has statements other than bindings (results stored in place).
+    pub stores: bool,
+    pub tokens: TokenStream,
+}
+
+impl Stmt {
+    /// `let t<slot + 1> = expr;` and the statements after it.
+    pub fn binding(b: Binding) -> Stmt {
+        let (name, expr, after) = (temporary(b.slot), b.expr, b.after);
+        Stmt {
+            defines: vec![Name::Scalar(b.slot)],
+            stores: !after.is_empty(),
+            tokens: quote!(let #name = #expr; #(#after)*),
+        }
+    }
+}
+
 /// A run of statements that binds some values and leaves `defines` visible after it.
 struct Unit {
-    /// The first statement after it, as an index into the bindings.
+    /// The first statement after it, as an index into the statements.
     end: usize,
-    /// The slots it leaves bound, ascending.
-    defines: Vec<usize>,
+    /// The values it leaves bound, in order.
+    defines: Vec<Name>,
     /// Whether it has statements other than bindings (results stored in place).
     stores: bool,
     tokens: TokenStream,
 }
 
-/// The slots of the temporaries an expression reads.
-fn reads(ts: &TokenStream, out: &mut BTreeSet<usize>) {
+/// The values an expression reads: its temporaries and two-lane values.
+pub(super) fn reads(ts: &TokenStream, out: &mut BTreeSet<Name>) {
     for t in ts.clone() {
         match t {
             TokenTree::Ident(i) => {
                 let s = i.to_string();
-                if let Some(n) = s.strip_prefix('t').and_then(|d| d.parse::<usize>().ok()) {
-                    if n > 0 {
-                        out.insert(n - 1);
-                    }
+                let number =
+                    |prefix: char| s.strip_prefix(prefix).and_then(|d| d.parse::<usize>().ok()).filter(|&n| n > 0);
+                if let Some(n) = number('t') {
+                    out.insert(Name::Scalar(n - 1));
+                } else if let Some(n) = number('p') {
+                    out.insert(Name::Lanes(n - 1));
                 }
             }
             TokenTree::Group(g) => reads(&g.stream(), out),
@@ -64,31 +103,34 @@ fn reads(ts: &TokenStream, out: &mut BTreeSet<usize>) {
 /// The statements that bind `bindings` (in order, each reading only earlier ones), nested so
 /// that every value `results` read is bound at the top level.
 pub fn nest(bindings: Vec<Binding>, results: &[TokenStream]) -> Vec<TokenStream> {
-    let n = bindings.len();
-    // The last statement that reads each slot; n for the results.
-    let mut last_use = vec![0usize; n];
-    for (k, b) in bindings.iter().enumerate() {
-        debug_assert_eq!(b.slot, k, "bindings are numbered in order");
+    debug_assert!(bindings.iter().enumerate().all(|(k, b)| b.slot == k), "bindings are numbered in order");
+    nest_stmts(bindings.into_iter().map(Stmt::binding).collect(), results)
+}
+
+/// [`nest`] for statements that may bind several values each, in any order of slots.
+pub(super) fn nest_stmts(stmts: Vec<Stmt>, results: &[TokenStream]) -> Vec<TokenStream> {
+    let n = stmts.len();
+    // The last statement that reads each value; n for the results.
+    let mut last_use: HashMap<Name, usize> = HashMap::new();
+    for (k, s) in stmts.iter().enumerate() {
         let mut used = BTreeSet::new();
-        reads(&b.expr, &mut used);
-        for s in used {
-            last_use[s] = last_use[s].max(k);
+        reads(&s.tokens, &mut used);
+        for name in used {
+            let e = last_use.entry(name).or_insert(0);
+            *e = (*e).max(k);
         }
     }
     let mut used = BTreeSet::new();
     for r in results {
         reads(r, &mut used);
     }
-    for s in used {
-        last_use[s] = n;
+    for name in used {
+        last_use.insert(name, n);
     }
-    let mut units: Vec<Unit> = bindings
+    let mut units: Vec<Unit> = stmts
         .into_iter()
-        .map(|b| {
-            let (name, expr, after) = (temporary(b.slot), b.expr, b.after);
-            let stores = !after.is_empty();
-            Unit { end: b.slot + 1, defines: vec![b.slot], stores, tokens: quote!(let #name = #expr; #(#after)*) }
-        })
+        .enumerate()
+        .map(|(k, s)| Unit { end: k + 1, defines: s.defines, stores: s.stores, tokens: s.tokens })
         .collect();
     while units.len() > FANOUT {
         let mut grouped = Vec::with_capacity(units.len().div_ceil(FANOUT));
@@ -96,9 +138,13 @@ pub fn nest(bindings: Vec<Binding>, results: &[TokenStream]) -> Vec<TokenStream>
         while rest.peek().is_some() {
             let chunk: Vec<Unit> = rest.by_ref().take(FANOUT).collect();
             let end = chunk.last().expect("a chunk holds a unit").end;
-            let defines: Vec<usize> =
-                chunk.iter().flat_map(|u| &u.defines).copied().filter(|&s| last_use[s] >= end).collect();
-            let names: Vec<_> = defines.iter().map(|&s| temporary(s)).collect();
+            let defines: Vec<Name> = chunk
+                .iter()
+                .flat_map(|u| &u.defines)
+                .copied()
+                .filter(|s| last_use.get(s).is_some_and(|&l| l >= end))
+                .collect();
+            let names: Vec<_> = defines.iter().map(|s| s.ident()).collect();
             let stores = chunk.iter().any(|u| u.stores);
             let body = chunk.into_iter().map(|u| u.tokens);
             let tokens = match names.as_slice() {
@@ -120,7 +166,6 @@ pub fn nest(bindings: Vec<Binding>, results: &[TokenStream]) -> Vec<TokenStream>
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::collections::HashMap;
 
     /// A tiny interpreter of what `nest` writes: `let` of a name or a tuple, blocks with a tail,
     /// `a + b`, names and literals. A read of a name that is not in scope fails the test.

@@ -12,6 +12,7 @@ pub mod header;
 mod integrators;
 #[cfg(test)]
 mod kernel_tests;
+mod mirror;
 mod module;
 mod nalgebra;
 pub mod outputs;
@@ -62,6 +63,12 @@ pub struct Options {
     pub scalar: Scalar,
     /// Also emit a `batch` submodule whose functions take this many states at once.
     pub lanes: Option<Lanes>,
+    /// Compute the statements of mirrored limbs two at a time (on by default; f64 only): a
+    /// humanoid's left and right legs and arms, a quadruped's left and right legs. The
+    /// results are the scalar ones bit for bit (but for the sign of an exact zero). The module
+    /// then has `unsafe` blocks around SSE2, FMA or NEON intrinsics, which a crate under
+    /// `#![forbid(unsafe_code)]` refuses: turn this off there.
+    pub mirror_lanes: bool,
     /// Coulomb friction's smooth form, with this velocity scale (rad/s, m/s for a prismatic
     /// joint), in place of the file's choice ([`crate::Robot::smooth_coulomb`]): what explicit
     /// integrators want. None keeps the file's (the sign form unless it says otherwise).
@@ -77,6 +84,7 @@ impl Default for Options {
             std: true,
             scalar: Scalar::F64,
             lanes: None,
+            mirror_lanes: true,
             smooth_coulomb: None,
         }
     }
@@ -157,6 +165,8 @@ pub struct FnStats {
     pub form: &'static str,
     /// Its operation counts.
     pub ops: Ops,
+    /// How many of its bound values are computed in two-lane pairs ([`Options::mirror_lanes`]).
+    pub paired: usize,
 }
 
 /// The emitted module: items and statistics.

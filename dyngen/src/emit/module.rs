@@ -5,6 +5,7 @@ use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
 use super::constants::Constants;
+use super::mirror::Mirror;
 use super::outputs::{Body, Dim, Form, Needs, OUTPUTS, Output, Shape, Sizes, TypeNames, Which, parameters, rust_type};
 use super::{FnStats, Module, Options, Scalar, batch, header, integrators, nalgebra, program, rust};
 use crate::lagrange::Model;
@@ -46,11 +47,12 @@ fn statements_and_tail(
     shape: Shape,
     sizes: &Sizes,
     result: &impl Fn(TokenStream) -> TokenStream,
-) -> (Vec<TokenStream>, TokenStream) {
+    mirror: Option<&Mirror>,
+) -> (Vec<TokenStream>, TokenStream, usize) {
     let n = body.results.len();
     if !body.in_place || !(0..n).any(|k| body.is_bound(k)) {
         let results: Vec<TokenStream> = body.results.iter().cloned().map(result).collect();
-        return (body.stmts(), nest(shape, sizes, &mut results.into_iter()));
+        return (body.stmts(), nest(shape, sizes, &mut results.into_iter()), 0);
     }
     let places = places(shape, sizes);
     debug_assert_eq!(places.len(), n);
@@ -62,9 +64,10 @@ fn statements_and_tail(
         let zero = zeros(shape, sizes, &result(quote!(0.0)));
         quote!(let mut out = #zero;)
     }];
-    stmts.extend(body.stmts_storing(store));
+    let (bound, paired) = body.stmts_storing(store, mirror);
+    stmts.extend(bound);
     stmts.extend((0..n).filter(|&k| !body.is_bound(k) && !body.is_zero(k)).map(store));
-    (stmts, quote!(out))
+    (stmts, quote!(out), paired)
 }
 
 /// The place of each entry of a shape, in [`nest`]'s order: `[i]`, `[i][j]`, `.0[i]`.
@@ -210,18 +213,33 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
                 };
                 let (body, form) = cheapest(graph, forms, positions, &mut constants);
                 debug_assert_eq!(body.results.len(), o.shape.len(&sizes), "{}", o.name);
-                stats.push(FnStats { name: o.name, form, ops: body.ops });
+                stats.push(FnStats { name: o.name, form, ops: body.ops, paired: 0 });
                 Some(body)
             }
             Body::Rust(_) => None,
         };
         functions.push(Function { output: o, body });
     }
+    // Mirrored limbs two at a time, in the scalar f64 functions (a batch's are over vectors).
+    let mirror = if options.mirror_lanes && scalar == Scalar::F64 {
+        Mirror::new(&model.mirrored_coordinates(), positions)
+    } else {
+        None
+    };
+    let mut paired_any = false;
     for f in &functions {
-        tokens.extend(function(f, &types, &sizes, |r| r));
+        let (function, paired) = function(f, &types, &sizes, |r| r, mirror.as_ref());
+        tokens.extend(function);
+        if let Some(s) = stats.iter_mut().find(|s| s.name == f.output.name) {
+            s.paired = paired;
+        }
+        paired_any |= paired > 0;
     }
     tokens.extend(constants.items());
     tokens.extend(kernel_items(options));
+    if paired_any {
+        tokens.extend(lanes_items(options));
+    }
     if uses_tanh(&functions) {
         tokens.extend(tanh_items(options));
     }
@@ -244,7 +262,8 @@ pub(super) fn function(
     types: &TypeNames,
     sizes: &Sizes,
     result: impl Fn(TokenStream) -> TokenStream,
-) -> TokenStream {
+    mirror: Option<&Mirror>,
+) -> (TokenStream, usize) {
     let o = f.output;
     let name = format_ident!("{}", o.name);
     let ret = rust_type(o.shape, types);
@@ -252,14 +271,14 @@ pub(super) fn function(
     match (&f.body, o.body) {
         (Some(body), _) => {
             let params = parameters(o.args, types, |a| !body.reads(a));
-            let (stmts, value) = statements_and_tail(body, o.shape, sizes, &result);
+            let (stmts, value, paired) = statements_and_tail(body, o.shape, sizes, &result, mirror);
             let ops = format!(" Cost: {}.", body.ops);
             // A floating base's gravity in its own frame, from q's quaternion.
             let gravity = body.reads_gravity.then(|| quote!(let gravity_base = gravity_in_base(q);));
             let rotation = body.reads_rotation.then(|| quote!(let rotation = base_rotation(q);));
             // Constants such as 0.7071067811865476 are exact values of snapped angles'
             // sines and cosines, not approximations of FRAC_1_SQRT_2 to be replaced.
-            quote! {
+            let tokens = quote! {
                 #[doc = #doc]
                 #[doc = ""]
                 #[doc = #ops]
@@ -271,19 +290,21 @@ pub(super) fn function(
                     #(#stmts)*
                     #value
                 }
-            }
+            };
+            (tokens, paired)
         }
         (None, Body::Rust(write)) => {
             let params = parameters(o.args, types, |_| false);
             let body = write(types);
-            quote! {
+            let tokens = quote! {
                 #[doc = #doc]
                 #[must_use]
                 #[allow(clippy::type_complexity)]
                 pub fn #name(#params) -> #ret {
                     #body
                 }
-            }
+            };
+            (tokens, 0)
         }
         (None, Body::Graph(_)) => unreachable!("a function of the model is written before it is emitted"),
     }
@@ -329,6 +350,19 @@ fn kernel_items(options: &Options) -> TokenStream {
     };
     let mut tokens: TokenStream = shared.parse().expect("the kernels are valid Rust");
     tokens.extend(half.parse::<TokenStream>().expect("the kernels' halves are valid Rust"));
+    tokens
+}
+
+/// The two-lane type the paired statements of mirrored limbs compute in (`kernel_lanes.rs`),
+/// its `fma` fused exactly where the scalar one is.
+fn lanes_items(options: &Options) -> TokenStream {
+    let fused =
+        if options.std { quote!(cfg!(any(target_feature = "fma", target_arch = "aarch64"))) } else { quote!(false) };
+    let mut tokens = quote! {
+        /// Whether the two-lane `fma` is fused: where the module's scalar `fma` is.
+        const LANES_FUSED: bool = #fused;
+    };
+    tokens.extend(include_str!("kernel_lanes.rs").parse::<TokenStream>().expect("the two-lane kernel is valid Rust"));
     tokens
 }
 

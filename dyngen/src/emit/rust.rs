@@ -47,7 +47,14 @@ impl Body {
     /// written where they are computed. A long function whose results are all read at its end
     /// keeps every one of them (or, inline, every operand of them) alive to the end, and spills
     /// them.
-    pub fn stmts_storing(&self, store: impl Fn(usize) -> TokenStream) -> Vec<TokenStream> {
+    ///
+    /// With a `mirror`, the statements of mirrored limbs are paired into two-lane ones
+    /// (`mirror.rs`); the count of bindings paired comes with the statements.
+    pub(super) fn stmts_storing(
+        &self,
+        store: impl Fn(usize) -> TokenStream,
+        mirror: Option<&super::mirror::Mirror>,
+    ) -> (Vec<TokenStream>, usize) {
         let mut bindings = self.bindings.clone();
         for (k, slot) in self.slots.iter().enumerate() {
             if let Some(s) = slot {
@@ -55,8 +62,18 @@ impl Body {
             }
         }
         let mut stmts: Vec<TokenStream> = self.prelude.iter().cloned().collect();
-        stmts.extend(super::blocks::nest(bindings, &[]));
-        stmts
+        let paired = match mirror {
+            Some(m) => {
+                let (paired, count) = super::mirror::pair(bindings, m);
+                stmts.extend(super::blocks::nest_stmts(paired, &[]));
+                count
+            }
+            None => {
+                stmts.extend(super::blocks::nest(bindings, &[]));
+                0
+            }
+        };
+        (stmts, paired)
     }
 
     /// Whether result `k` is held by a binding (else it is an input or a number in place).
@@ -119,7 +136,7 @@ pub enum Positions {
 
 impl Positions {
     /// The index in `q` of coordinate j.
-    fn index(self, j: u8) -> usize {
+    pub(super) fn index(self, j: u8) -> usize {
         match self {
             Positions::Floating if j >= 6 => usize::from(j) + 1,
             _ => usize::from(j),

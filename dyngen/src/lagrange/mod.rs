@@ -487,6 +487,31 @@ impl Model {
         &self.input.topology
     }
 
+    /// The coordinates of mirrored limbs, paired ([`Topology::mirrored`] over joints of one
+    /// kind), as the graph numbers them (a floating base's joints after its six): the lanes the
+    /// emitter may compute two at a time. A mimic joint pairs through its coordinate; pairs
+    /// that would share a coordinate are dropped.
+    pub fn mirrored_coordinates(&self) -> Vec<(u8, u8)> {
+        let (kinds, coupling) = (&self.input.kinds, &self.input.coupling);
+        let mut pairs: Vec<(u8, u8)> = self
+            .input
+            .topology
+            .mirrored(|a, b| kinds[a] == kinds[b])
+            .into_iter()
+            .map(|(a, b)| (coupling[a].0 as u8, coupling[b].0 as u8))
+            .filter(|(a, b)| a != b)
+            .collect();
+        pairs.sort_unstable();
+        pairs.dedup();
+        let mut seen = std::collections::BTreeMap::new();
+        for &(a, b) in &pairs {
+            *seen.entry(a).or_insert(0) += 1;
+            *seen.entry(b).or_insert(0) += 1;
+        }
+        pairs.retain(|(a, b)| seen[a] == 1 && seen[b] == 1);
+        pairs
+    }
+
     fn qd(&mut self) -> Vec<Id> {
         (0..self.dof).map(|j| self.graph.var(Var::Qd(j as u8))).collect()
     }

@@ -122,6 +122,46 @@ impl Topology {
     pub fn leaves(&self) -> Vec<usize> {
         (0..self.len()).filter(|&k| self.children[k].is_empty()).collect()
     }
+
+    /// Joints paired across sibling subtrees of one shape: a humanoid's left leg with its right
+    /// one, a quadruped's front legs, then its hind legs. Subtrees hanging from one parent (or
+    /// from the base) whose joints have one shape, by `same` and child by child in order, are
+    /// taken two at a time in the order of their first joints, and their joints are paired in
+    /// that order; subtrees below a pair are not searched again. `(left, right)`, each joint
+    /// in at most one pair, the left one first of the two.
+    pub fn mirrored(&self, same: impl Fn(usize, usize) -> bool) -> Vec<(usize, usize)> {
+        let alike = |a: usize, b: usize| -> bool {
+            let (sa, sb) = (&self.subtree[a], &self.subtree[b]);
+            sa.len() == sb.len()
+                && sa.iter().zip(sb).all(|(&x, &y)| {
+                    same(x, y)
+                        && self.children[x].len() == self.children[y].len()
+                        && self.parent[x].map(|p| sa.binary_search(&p).ok())
+                            == self.parent[y].map(|p| sb.binary_search(&p).ok())
+                })
+        };
+        let mut pairs = Vec::new();
+        let mut stack: Vec<Vec<usize>> = vec![(0..self.len()).filter(|&k| self.parent[k].is_none()).collect()];
+        while let Some(siblings) = stack.pop() {
+            let mut taken = vec![false; siblings.len()];
+            for i in 0..siblings.len() {
+                if taken[i] {
+                    continue;
+                }
+                let partner = (i + 1..siblings.len()).find(|&j| !taken[j] && alike(siblings[i], siblings[j]));
+                match partner {
+                    Some(j) => {
+                        taken[j] = true;
+                        let (a, b) = (siblings[i], siblings[j]);
+                        pairs.extend(self.subtree[a].iter().copied().zip(self.subtree[b].iter().copied()));
+                    }
+                    None => stack.push(self.children[siblings[i]].to_vec()),
+                }
+            }
+        }
+        pairs.sort_unstable();
+        pairs
+    }
 }
 
 /// The iterator of [`Topology::ancestors`].
@@ -183,6 +223,26 @@ mod tests {
         assert!(t.moves(3, 3, 4) && t.moves(3, 3, 5) && !t.moves(3, 3, 3) && !t.moves(3, 3, 0));
         // Unrelated joints: an exact zero.
         assert!((0..6).all(|c| !t.moves(2, 4, c)));
+    }
+
+    #[test]
+    fn mirrored_subtrees_pair_joint_by_joint() {
+        // A humanoid: two legs of 2 on the base, a torso with two arms of 3 (a branch at the
+        // second joint) and a head of 1. Joints: 0-1 leg, 2-3 leg, 4 torso, 5-7 arm with 7 off
+        // 5, 8-10 arm likewise, 11 head.
+        let p = vec![None, Some(0), None, Some(2), None, Some(4), Some(5), Some(5), Some(4), Some(8), Some(8), Some(4)];
+        let t = Topology::new(p);
+        assert_eq!(t.mirrored(|_, _| true), vec![(0, 2), (1, 3), (5, 8), (6, 9), (7, 10)]);
+        // A prismatic joint on one side only: the legs no longer pair.
+        assert_eq!(t.mirrored(|a, b| (a == 1) == (b == 1)), vec![(5, 8), (6, 9), (7, 10)]);
+        // Subtrees of one size, but the branch at another joint: they do not pair; the two
+        // branches of the first do, with each other.
+        let q = Topology::new(vec![None, Some(0), Some(0), None, Some(3), Some(4)]);
+        assert_eq!(q.mirrored(|_, _| true), vec![(1, 2)]);
+        // A quadruped's four legs: the first two, then the last two.
+        let legs = Topology::new(vec![None, Some(0), None, Some(2), None, Some(4), None, Some(6)]);
+        assert_eq!(legs.mirrored(|_, _| true), vec![(0, 2), (1, 3), (4, 6), (5, 7)]);
+        assert!(Topology::chain(4).mirrored(|_, _| true).is_empty());
     }
 
     #[test]
