@@ -95,6 +95,13 @@ impl Builder {
         self
     }
 
+    /// Whether mirrored limbs' statements are computed two at a time (on by default): see
+    /// [`Options::mirror_lanes`]. Off, the module has no `unsafe`.
+    pub fn mirror_lanes(&mut self, yes: bool) -> &mut Self {
+        self.options.mirror_lanes = yes;
+        self
+    }
+
     /// Gives Coulomb friction its smooth form with this velocity scale, for every robot: see
     /// [`Options::smooth_coulomb`].
     pub fn smooth_coulomb(&mut self, scale: f64) -> &mut Self {

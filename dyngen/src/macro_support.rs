@@ -54,6 +54,7 @@ impl Parse for Args {
                 "identification" => options.identification = input.parse::<LitBool>()?.value,
                 "derivatives" => options.derivatives = input.parse::<LitBool>()?.value,
                 "std" => options.std = input.parse::<LitBool>()?.value,
+                "mirror_lanes" => options.mirror_lanes = input.parse::<LitBool>()?.value,
                 "scalar" => {
                     let v: LitStr = input.parse()?;
                     options.scalar = crate::Scalar::parse(&v.value())
@@ -122,6 +123,7 @@ impl Parse for Args {
                         "std",
                         "scalar",
                         "lanes",
+                        "mirror_lanes",
                         "smooth_coulomb",
                         "floating_base",
                         "tip",
@@ -138,7 +140,7 @@ impl Parse for Args {
                     return Err(syn::Error::new(
                         key.span(),
                         format!(
-                            "unknown option `{other}`{lead} options are `nalgebra = true|false`, `identification = true|false`, `derivatives = true|false`, `std = true|false`, `scalar = \"f64\"|\"f32\"`, `lanes = 4|8`, `smooth_coulomb = 0.01`, `floating_base = true`, and for URDF files `tip = \"link\"`, `base = \"link\"`, `frames = [\"link\", ..]`, `mimic = \"independent\"`, `friction = false`, `gravity = [x, y, z]`, `snap_tolerance = 1e-9`, `physical_consistency = \"warn\"`"
+                            "unknown option `{other}`{lead} options are `nalgebra = true|false`, `identification = true|false`, `derivatives = true|false`, `std = true|false`, `scalar = \"f64\"|\"f32\"`, `lanes = 4|8`, `mirror_lanes = true|false`, `smooth_coulomb = 0.01`, `floating_base = true`, and for URDF files `tip = \"link\"`, `base = \"link\"`, `frames = [\"link\", ..]`, `mimic = \"independent\"`, `friction = false`, `gravity = [x, y, z]`, `snap_tolerance = 1e-9`, `physical_consistency = \"warn\"`"
                         ),
                     ));
                 }

@@ -1216,3 +1216,121 @@ fn without_gravity_momentum_is_conserved() {
     let moved = (0..3).map(|k| (q[k] - q0[k]).powi(2)).sum::<f64>().sqrt();
     assert!(moved > 1e-3, "the base drifts with the momentum ({moved} m)");
 }
+
+/// The modules of `solo` and `tree` computed in scalars throughout, for the two-lane check.
+mod solo_scalar {
+    dyngen_macros::dynamics!(
+        "robots/solo12.urdf",
+        floating_base = true,
+        frames = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"],
+        mirror_lanes = false
+    );
+}
+
+mod tree_scalar {
+    dyngen_macros::dynamics!(
+        "robots/tree14.urdf",
+        floating_base = true,
+        friction = false,
+        frames = ["l_finger_b", "r_wrist"],
+        mirror_lanes = false
+    );
+}
+
+/// Every entry of a result, by its bits (an exact zero as +0: pairing may move a sign onto it).
+trait Bits {
+    fn bits(&self, out: &mut Vec<u64>);
+}
+
+impl Bits for f64 {
+    fn bits(&self, out: &mut Vec<u64>) {
+        out.push(if *self == 0.0 { 0 } else { self.to_bits() });
+    }
+}
+
+impl<T: Bits, const N: usize> Bits for [T; N] {
+    fn bits(&self, out: &mut Vec<u64>) {
+        self.iter().for_each(|x| x.bits(out));
+    }
+}
+
+impl<A: Bits, B: Bits> Bits for (A, B) {
+    fn bits(&self, out: &mut Vec<u64>) {
+        self.0.bits(out);
+        self.1.bits(out);
+    }
+}
+
+impl<A: Bits, B: Bits, C: Bits> Bits for (A, B, C) {
+    fn bits(&self, out: &mut Vec<u64>) {
+        self.0.bits(out);
+        self.1.bits(out);
+        self.2.bits(out);
+    }
+}
+
+fn bits(x: &impl Bits) -> Vec<u64> {
+    let mut out = Vec::new();
+    x.bits(&mut out);
+    out
+}
+
+/// One function of `$m` and of `$s` on the same arguments: the same bits.
+macro_rules! each {
+    ($m:ident, $s:ident, $file:expr, $f:ident($($x:expr),*)) => {
+        assert_eq!(bits(&$m::$f($($x),*)), bits(&$s::$f($($x),*)), "{}: {}", $file, stringify!($f));
+    };
+}
+
+/// The two-lane functions of module `$m` against the scalar ones of `$s` on the fixture's
+/// states of `$file`: the same bits, function by function.
+macro_rules! same_bits {
+    ($m:ident, $s:ident, $file:expr) => {{
+        let data = fixture();
+        for state in data["robots"][$file]["states"].as_array().unwrap() {
+            let q: [f64; $m::NQ] = array(&state["q"]);
+            let (v, a): ([f64; $m::NV], [f64; $m::NV]) = (array(&state["v"]), array(&state["a"]));
+            let tau = $m::inverse_dynamics(&q, &v, &a);
+            each!($m, $s, $file, inverse_dynamics(&q, &v, &a));
+            each!($m, $s, $file, coriolis(&q, &v));
+            each!($m, $s, $file, gravity(&q));
+            each!($m, $s, $file, mass_matrix(&q));
+            each!($m, $s, $file, coriolis_matrix(&q, &v));
+            each!($m, $s, $file, forward_dynamics(&q, &v, &tau));
+            each!($m, $s, $file, kinetic_energy(&q, &v));
+            each!($m, $s, $file, potential_energy(&q));
+            each!($m, $s, $file, frame_poses(&q));
+            each!($m, $s, $file, frame_jacobians(&q));
+            each!($m, $s, $file, frame_drifts(&q, &v));
+            each!($m, $s, $file, center_of_mass(&q));
+            each!($m, $s, $file, com_jacobian(&q));
+            each!($m, $s, $file, centroidal_momentum_matrix(&q));
+            each!($m, $s, $file, centroidal_momentum_drift(&q, &v));
+            each!($m, $s, $file, inverse_dynamics_derivatives(&q, &v, &a));
+            each!($m, $s, $file, forward_dynamics_derivatives(&q, &v, &tau));
+            each!($m, $s, $file, mass_matrix_inverse(&q));
+            each!($m, $s, $file, regressor(&q, &v, &a));
+        }
+    }};
+}
+
+/// Mirrored limbs computed two at a time (the default) give the scalar module's results bit
+/// for bit, on solo12 (left legs with right ones) and the 14-joint tree (its two arms); and the
+/// pairs are there: most of the inverse dynamics is paired, and nothing with the option off.
+#[test]
+fn mirrored_lanes_compute_the_scalar_bits() {
+    same_bits!(solo, solo_scalar, "solo12.urdf");
+    same_bits!(tree, tree_scalar, "tree14.urdf");
+    for file in ["solo12.urdf", "tree14.urdf"] {
+        let robot = floating(file);
+        let paired = |mirror_lanes: bool| {
+            let options = dyngen::Options { mirror_lanes, ..Default::default() };
+            let module = dyngen::generate(&robot, &options).unwrap();
+            let tau = module.stats.iter().find(|s| s.name == "inverse_dynamics").unwrap();
+            (tau.paired, module.tokens.to_string().contains("F64x2"))
+        };
+        let (on, off) = (paired(true), paired(false));
+        assert!(on.0 > 0 && on.1, "{file}: pairs in tau ({on:?})");
+        assert_eq!(off, (0, false), "{file}: none with mirror_lanes = false");
+    }
+}

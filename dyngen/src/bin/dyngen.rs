@@ -412,7 +412,7 @@ fn run(command: Command) -> Result<String, Failure> {
                     .iter()
                     .map(|s| {
                         let o = s.ops;
-                        let v = serde_json::json!({"add": o.add, "sub": o.sub, "mul": o.mul, "div": o.div, "neg": o.neg, "sin": o.sin, "cos": o.cos, "sqrt": o.sqrt, "fma": o.fma, "form": s.form});
+                        let v = serde_json::json!({"add": o.add, "sub": o.sub, "mul": o.mul, "div": o.div, "neg": o.neg, "sin": o.sin, "cos": o.cos, "sqrt": o.sqrt, "fma": o.fma, "paired": s.paired, "form": s.form});
                         (s.name.to_string(), v)
                     })
                     .collect();
@@ -459,15 +459,15 @@ fn run(command: Command) -> Result<String, Failure> {
                 let w = module.stats.iter().map(|s| s.name.len()).max().unwrap_or(0).max("function".len());
                 let _ = writeln!(
                     out,
-                    "{:<w$} {:>6} {:>6} {:>6} {:>5} {:>5} {:>4} {:>4} {:>5} {:>6}  form",
-                    "function", "add", "sub", "mul", "div", "neg", "sin", "cos", "sqrt", "fma"
+                    "{:<w$} {:>6} {:>6} {:>6} {:>5} {:>5} {:>4} {:>4} {:>5} {:>6} {:>6}  form",
+                    "function", "add", "sub", "mul", "div", "neg", "sin", "cos", "sqrt", "fma", "paired"
                 );
                 for s in &module.stats {
                     let o = s.ops;
                     let _ = writeln!(
                         out,
-                        "{:<w$} {:>6} {:>6} {:>6} {:>5} {:>5} {:>4} {:>4} {:>5} {:>6}  {}",
-                        s.name, o.add, o.sub, o.mul, o.div, o.neg, o.sin, o.cos, o.sqrt, o.fma, s.form
+                        "{:<w$} {:>6} {:>6} {:>6} {:>5} {:>5} {:>4} {:>4} {:>5} {:>6} {:>6}  {}",
+                        s.name, o.add, o.sub, o.mul, o.div, o.neg, o.sin, o.cos, o.sqrt, o.fma, s.paired, s.form
                     );
                 }
                 out.push('\n');
