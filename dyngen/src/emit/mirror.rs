@@ -567,3 +567,65 @@ fn reads_first(tokens: &TokenStream) -> Option<usize> {
         _ => None,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn binding(slot: usize, expr: TokenStream) -> Binding {
+        Binding { slot, expr, after: Vec::new() }
+    }
+
+    #[test]
+    fn expressions_parse_as_the_writer_writes_them() {
+        let text = |ts: TokenStream| {
+            let mut s = String::new();
+            shape(&parse(&ts).expect("parses"), &key, &mut s);
+            s
+        };
+        assert_eq!(text(quote!(fma(-K1, s38, K0 * c38))), "fma(C,s38,(C*c38),)");
+        assert_eq!(text(quote!(t3 - qd[7] * -t2)), "(t3+(qd[7]*t2))");
+        // A sign binds tighter than `*`, a method call tighter than a sign.
+        assert_eq!(text(quote!(-t1.abs() * 2.0)), "(.abs(t1,)*C)");
+        assert_eq!(text(quote!(1.0 / (t4 + t5))), "(C/(t4+t5))");
+        for unread in [quote!(f64::NAN * t1), quote!(t1 as f64), quote!(t1+), quote!(p3 + t1)] {
+            assert!(parse(&unread).is_none(), "{unread}");
+        }
+    }
+
+    #[test]
+    fn mirrored_statements_pair_up_to_signs_and_constants() {
+        // Joints 1 and 2 (coordinates 0 and 1) mirrored; coordinate 2 is neither.
+        let mirror = Mirror::new(&[(0, 1)], Positions::Joints).expect("a pair");
+        let bindings = vec![
+            binding(0, quote!(fma(K0, s1, qd[0]))),
+            binding(1, quote!(fma(K1, s2, -qd[1]))),
+            binding(2, quote!(t1 * c1)),
+            binding(3, quote!(-(t2 * c2))),
+            // Another shape: stays scalar.
+            binding(4, quote!(t1 + s3)),
+            // Mixes the two lanes: stays scalar, and reads t4 as a scalar.
+            binding(5, quote!(t3 + t4 + t5)),
+        ];
+        let (stmts, paired) = pair(bindings, &mirror);
+        assert_eq!(paired, 4);
+        let code: Vec<String> = stmts.iter().map(|s| s.tokens.to_string()).collect();
+        assert_eq!(code.len(), 4, "{code:#?}");
+        assert!(code[0].contains("F64x2 :: new (K0 , K1) . fma (F64x2 :: new (s1 , s2) , F64x2 :: new (qd [0] , qd [1]) . flip (false , true))"), "{}", code[0]);
+        assert!(
+            code[0].contains("let t1 = p1 . lane0 ()") && !code[0].contains("lane1"),
+            "t1 is read as a scalar, t2 is not: {}",
+            code[0]
+        );
+        // The second lane's sign goes into a flip of the product's result.
+        assert!(code[1].contains("(p1 * F64x2 :: new (c1 , c2)) . flip (false , true)"), "{}", code[1]);
+        assert!(code[1].contains("let t3 = p3 . lane0 () ; let t4 = p3 . lane1 ()"), "{}", code[1]);
+        assert_eq!(stmts[1].defines, vec![Name::Lanes(2), Name::Scalar(2), Name::Scalar(3)]);
+        assert!(code[2].starts_with("let t5 = t1 + s3"));
+        assert!(code[3].starts_with("let t6 = t3 + t4 + t5"));
+        // Nothing mirrored: the body as it was.
+        let alone = Mirror::new(&[(2, 3)], Positions::Joints).expect("a pair");
+        let (same, none) = pair(vec![binding(0, quote!(t1 * c1))], &alone);
+        assert_eq!((same.len(), none), (1, 0));
+    }
+}
