@@ -416,8 +416,11 @@ pub(super) fn pair(bindings: Vec<Binding>, mirror: &Mirror) -> (Vec<Stmt>, usize
             }
         }
     }
-    // Then the limbs' own statements, until no more pair.
+    // Then the limbs' own statements, until no more pair. A left statement's shape never
+    // changes; a right one's changes as the temporaries it reads find partners, so it is kept
+    // with the count of those it had.
     let (left, right) = sides(&pair, &partner);
+    let mut shapes: Vec<Option<(String, usize)>> = vec![None; n];
     loop {
         let before = pair.len();
         let mut pending: HashMap<(bool, String), usize> = HashMap::new();
@@ -426,16 +429,25 @@ pub(super) fn pair(bindings: Vec<Binding>, mirror: &Mirror) -> (Vec<Stmt>, usize
             if left[t] == right[t] || pair.contains_key(&t) || partner.contains_key(&t) {
                 continue;
             }
-            let mut sig = String::new();
-            if left[t] {
-                shape(tree, &plain, &mut sig);
+            let partnered = if left[t] {
+                0
             } else {
-                let mapped = |l: &Leaf| match l {
-                    Leaf::Temp(s) => partner.get(s).map_or_else(|| key(l), |p| format!("t{}", p + 1)),
-                    _ => mirror.right_to_left.get(&key(l)).cloned().unwrap_or_else(|| key(l)),
-                };
-                shape(tree, &mapped, &mut sig);
+                leaf_lists[t].iter().filter(|l| matches!(l, Leaf::Temp(s) if partner.contains_key(s))).count()
+            };
+            if shapes[t].as_ref().is_none_or(|(_, count)| *count != partnered) {
+                let mut sig = String::new();
+                if left[t] {
+                    shape(tree, &plain, &mut sig);
+                } else {
+                    let mapped = |l: &Leaf| match l {
+                        Leaf::Temp(s) => partner.get(s).map_or_else(|| key(l), |p| format!("t{}", p + 1)),
+                        _ => mirror.right_to_left.get(&key(l)).cloned().unwrap_or_else(|| key(l)),
+                    };
+                    shape(tree, &mapped, &mut sig);
+                }
+                shapes[t] = Some((sig, partnered));
             }
+            let sig = shapes[t].as_ref().map(|(s, _)| s.clone()).expect("just computed");
             let Some(other) = pending.remove(&(!left[t], sig.clone())) else {
                 pending.entry((left[t], sig)).or_insert(t);
                 continue;
