@@ -1237,42 +1237,9 @@ mod tree_scalar {
     );
 }
 
-/// Every entry of a result, by its bits (an exact zero as +0: pairing may move a sign onto it).
-trait Bits {
-    fn bits(&self, out: &mut Vec<u64>);
-}
-
-impl Bits for f64 {
-    fn bits(&self, out: &mut Vec<u64>) {
-        out.push(if *self == 0.0 { 0 } else { self.to_bits() });
-    }
-}
-
-impl<T: Bits, const N: usize> Bits for [T; N] {
-    fn bits(&self, out: &mut Vec<u64>) {
-        self.iter().for_each(|x| x.bits(out));
-    }
-}
-
-impl<A: Bits, B: Bits> Bits for (A, B) {
-    fn bits(&self, out: &mut Vec<u64>) {
-        self.0.bits(out);
-        self.1.bits(out);
-    }
-}
-
-impl<A: Bits, B: Bits, C: Bits> Bits for (A, B, C) {
-    fn bits(&self, out: &mut Vec<u64>) {
-        self.0.bits(out);
-        self.1.bits(out);
-        self.2.bits(out);
-    }
-}
-
-fn bits(x: &impl Bits) -> Vec<u64> {
-    let mut out = Vec::new();
-    x.bits(&mut out);
-    out
+/// Every entry of a result by its bits, an exact zero as +0 (pairing may move a sign onto it).
+fn bits(x: &impl dyngen_tests::targets::Flat) -> Vec<u64> {
+    dyngen_tests::targets::flat(x).iter().map(|v| if *v == 0.0 { 0 } else { v.to_bits() }).collect()
 }
 
 /// One function of `$m` and of `$s` on the same arguments: the same bits.

@@ -338,8 +338,8 @@ fn lanes(a: &Tree, b: &Tree, pair: &HashMap<usize, usize>) -> Option<(TokenStrea
 /// The body's bindings as statements, with mirrored ones paired into two-lane statements, and
 /// the number of bindings paired. Each pair is written where the later of its two was, once
 /// what it reads is bound; a scalar of a pair is taken out of its lanes only where something
-/// reads it as a scalar.
-pub(super) fn pair(bindings: Vec<Binding>, mirror: &Mirror) -> (Vec<Stmt>, usize) {
+/// reads it as a scalar, the `results` read after the statements among them.
+pub(super) fn pair(bindings: Vec<Binding>, mirror: &Mirror, results: &[TokenStream]) -> (Vec<Stmt>, usize) {
     let n = bindings.len();
     let trees: Vec<Option<Tree>> = bindings.iter().map(|b| parse(&b.expr)).collect();
     let leaf_lists: Vec<Vec<&Leaf>> = trees
@@ -533,6 +533,9 @@ pub(super) fn pair(bindings: Vec<Binding>, mirror: &Mirror) -> (Vec<Stmt>, usize
         }
     }
     let mut scalar_reads = BTreeSet::new();
+    for r in results {
+        reads(r, &mut scalar_reads);
+    }
     for (_, tokens, after) in &drafts {
         reads(tokens, &mut scalar_reads);
         for a in after {
@@ -619,7 +622,7 @@ mod tests {
             // Mixes the two lanes: stays scalar, and reads t4 as a scalar.
             binding(5, quote!(t3 + t4 + t5)),
         ];
-        let (stmts, paired) = pair(bindings, &mirror);
+        let (stmts, paired) = pair(bindings, &mirror, &[]);
         assert_eq!(paired, 4);
         let code: Vec<String> = stmts.iter().map(|s| s.tokens.to_string()).collect();
         assert_eq!(code.len(), 4, "{code:#?}");
@@ -637,7 +640,7 @@ mod tests {
         assert!(code[3].starts_with("let t6 = t3 + t4 + t5"));
         // Nothing mirrored: the body as it was.
         let alone = Mirror::new(&[(2, 3)], Positions::Joints).expect("a pair");
-        let (same, none) = pair(vec![binding(0, quote!(t1 * c1))], &alone);
+        let (same, none) = pair(vec![binding(0, quote!(t1 * c1))], &alone, &[]);
         assert_eq!((same.len(), none), (1, 0));
     }
 }

@@ -48,11 +48,13 @@ fn statements_and_tail(
     sizes: &Sizes,
     result: &impl Fn(TokenStream) -> TokenStream,
     mirror: Option<&Mirror>,
+    paired_at_the_end: bool,
 ) -> (Vec<TokenStream>, TokenStream, usize) {
     let n = body.results.len();
     if !body.in_place || !(0..n).any(|k| body.is_bound(k)) {
         let results: Vec<TokenStream> = body.results.iter().cloned().map(result).collect();
-        return (body.stmts(), nest(shape, sizes, &mut results.into_iter()), 0);
+        let (stmts, paired) = body.stmts_with(mirror.filter(|_| paired_at_the_end));
+        return (stmts, nest(shape, sizes, &mut results.into_iter()), paired);
     }
     let places = places(shape, sizes);
     debug_assert_eq!(places.len(), n);
@@ -271,7 +273,8 @@ pub(super) fn function(
     match (&f.body, o.body) {
         (Some(body), _) => {
             let params = parameters(o.args, types, |a| !body.reads(a));
-            let (stmts, value, paired) = statements_and_tail(body, o.shape, sizes, &result, mirror);
+            let at_the_end = PAIRED_AT_THE_END.contains(&o.name);
+            let (stmts, value, paired) = statements_and_tail(body, o.shape, sizes, &result, mirror, at_the_end);
             let ops = format!(" Cost: {}.", body.ops);
             // A floating base's gravity in its own frame, from q's quaternion.
             let gravity = body.reads_gravity.then(|| quote!(let gravity_base = gravity_in_base(q);));
@@ -309,6 +312,12 @@ pub(super) fn function(
         (None, Body::Graph(_)) => unreachable!("a function of the model is written before it is emitted"),
     }
 }
+
+/// The functions whose results are kept to the end (not stored in place) that are paired over
+/// mirrored limbs all the same: in one program on the floating Talos, ∂τ/∂x took −12% paired
+/// and the frames' Jacobians −20% (and ∂q̈/∂x, which calls ∂τ/∂x, −6%). The others measured
+/// slower paired: M +5%, the regressor +15%, and ∂q̈/∂x +71% with M's factor paired too.
+const PAIRED_AT_THE_END: &[&str] = &["inverse_dynamics_derivatives", "frame_jacobians"];
 
 /// How close two forms' estimates must be for both to be written and counted exactly.
 const CLOSE: f64 = 1.1;

@@ -37,9 +37,25 @@ pub struct Body {
 impl Body {
     /// The statements that bind every result, for a tail that reads [`Body::results`].
     pub fn stmts(&self) -> Vec<TokenStream> {
+        self.stmts_with(None).0
+    }
+
+    /// [`Body::stmts`], with the statements of mirrored limbs paired into two-lane ones under
+    /// a `mirror` (`mirror.rs`), and the count of bindings paired.
+    pub(super) fn stmts_with(&self, mirror: Option<&super::mirror::Mirror>) -> (Vec<TokenStream>, usize) {
         let mut stmts: Vec<TokenStream> = self.prelude.iter().cloned().collect();
-        stmts.extend(super::blocks::nest(self.bindings.clone(), &self.results));
-        stmts
+        let paired = match mirror {
+            Some(m) => {
+                let (paired, count) = super::mirror::pair(self.bindings.clone(), m, &self.results);
+                stmts.extend(super::blocks::nest_stmts(paired, &self.results));
+                count
+            }
+            None => {
+                stmts.extend(super::blocks::nest(self.bindings.clone(), &self.results));
+                0
+            }
+        };
+        (stmts, paired)
     }
 
     /// The statements that bind every result, each bound result `k` handed to `store(k)` in
@@ -64,7 +80,7 @@ impl Body {
         let mut stmts: Vec<TokenStream> = self.prelude.iter().cloned().collect();
         let paired = match mirror {
             Some(m) => {
-                let (paired, count) = super::mirror::pair(bindings, m);
+                let (paired, count) = super::mirror::pair(bindings, m, &[]);
                 stmts.extend(super::blocks::nest_stmts(paired, &[]));
                 count
             }
