@@ -517,14 +517,15 @@ pub(super) fn pair(bindings: Vec<Binding>, mirror: &Mirror, results: &[TokenStre
         return (bindings.into_iter().map(Stmt::binding).collect(), 0);
     }
     let mut bindings: Vec<Option<Binding>> = bindings.into_iter().map(Some).collect();
-    // The statements without the scalars taken out of the lanes, which wait for the reads.
+    // The statements without the scalars taken out of the lanes, which wait for the reads:
+    // each with its members (one binding, or a pair).
     let mut drafts: Vec<(Vec<usize>, TokenStream, Vec<TokenStream>)> = Vec::with_capacity(order.len());
     for u in order {
         let members = &units[u];
         let taken: Vec<Binding> = members.iter().map(|&m| bindings[m].take().expect("each binding once")).collect();
         if let [one] = taken.as_slice() {
             let (name, expr) = (super::rust::temporary(one.slot), &one.expr);
-            drafts.push((vec![], quote!(let #name = #expr;), one.after.clone()));
+            drafts.push((members.clone(), quote!(let #name = #expr;), one.after.clone()));
         } else {
             let p = Name::Lanes(members[0]).ident();
             let c = &code[&members[0]];
@@ -546,13 +547,9 @@ pub(super) fn pair(bindings: Vec<Binding>, mirror: &Mirror, results: &[TokenStre
     let stmts = drafts
         .into_iter()
         .map(|(members, tokens, after)| {
-            if members.is_empty() {
-                let slot = match reads_first(&tokens) {
-                    Some(s) => s,
-                    None => unreachable!("a binding names its temporary"),
-                };
+            if let [slot] = members.as_slice() {
                 return Stmt {
-                    defines: vec![Name::Scalar(slot)],
+                    defines: vec![Name::Scalar(*slot)],
                     stores: !after.is_empty(),
                     tokens: quote!(#tokens #(#after)*),
                 };
@@ -571,16 +568,6 @@ pub(super) fn pair(bindings: Vec<Binding>, mirror: &Mirror, results: &[TokenStre
         })
         .collect();
     (stmts, paired)
-}
-
-/// The slot of the temporary a `let t<k> = ..;` binds.
-fn reads_first(tokens: &TokenStream) -> Option<usize> {
-    let mut it = tokens.clone().into_iter();
-    let _let = it.next()?;
-    match it.next()? {
-        TokenTree::Ident(i) => i.to_string().strip_prefix('t')?.parse::<usize>().ok().map(|k| k - 1),
-        _ => None,
-    }
 }
 
 #[cfg(test)]
