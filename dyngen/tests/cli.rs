@@ -190,6 +190,39 @@ fn stats_on_a_floating_base() {
     assert!(!text.contains("Newton-Euler stage"), "{text}");
 }
 
+/// `stats --json` of every kind of robot beyond the serial chains (the robots and options of
+/// the tests' `every_kind_of_robot_snapshot`), without its timings: each function's operation
+/// counts, form and paired statements, D's zeros and dependency sets, pinned across refactors.
+#[test]
+fn stats_of_every_kind_of_robot_snapshot() {
+    let feet = ["--frames", "FL_FOOT,FR_FOOT,HL_FOOT,HR_FOOT"];
+    let anymal_feet = ["--frames", "LF_FOOT,RF_FOOT,LH_FOOT,RH_FOOT"];
+    let kinds: [(&str, &str, Vec<&str>); 8] = [
+        ("solo12_floating", "tests/robots/solo12.urdf", [&["--floating-base"][..], &feet].concat()),
+        (
+            "anymal_floating",
+            "tests/robots/anymal.urdf",
+            [&["--floating-base", "--relax-physical-consistency"][..], &anymal_feet].concat(),
+        ),
+        ("tree14", "tests/robots/tree14.urdf", vec![]),
+        (
+            "tree14_floating",
+            "tests/robots/tree14.urdf",
+            vec!["--floating-base", "--no-friction", "--frames", "l_finger_b,r_wrist"],
+        ),
+        ("space_arm", "tests/robots/space_arm.toml", vec![]),
+        ("single_body_floating", "tests/robots/single_body.urdf", vec!["--floating-base"]),
+        ("fingers", "tests/robots/fingers.toml", vec![]),
+        ("panda_tree", "robots/panda.urdf", vec![]),
+    ];
+    for (name, file, extra) in kinds {
+        let mut json: serde_json::Value = serde_json::from_str(&run("stats", file, &extra, &["--json"])).unwrap();
+        let timings = json.as_object_mut().unwrap().remove("generation_ms");
+        assert!(timings.is_some(), "{name}: stats reports its timings");
+        insta::assert_snapshot!(format!("stats_{name}"), serde_json::to_string_pretty(&json).unwrap());
+    }
+}
+
 /// `params` writes coefficients in the file's own parameter names, and says which DH entries a
 /// length stands for when several share its value: here `hb` is both d1 and a3.
 #[test]

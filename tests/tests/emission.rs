@@ -166,6 +166,45 @@ fn every_robot_snapshot() {
     }
 }
 
+/// The trees and floating bases, each as the tests that compare it with Pinocchio expand it
+/// (`trees.rs`, `floating.rs`): name, then the macro's arguments. The modules with mirrored
+/// limbs (solo12, ANYmal, tree14) are the paired ones, so these pin the two-lane pass too.
+const KINDS: [(&str, &str); 8] = [
+    (
+        "solo12_floating",
+        r#""robots/solo12.urdf", floating_base = true, frames = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]"#,
+    ),
+    (
+        "anymal_floating",
+        r#""robots/anymal.urdf", floating_base = true, identification = false, physical_consistency = "warn", frames = ["LF_FOOT", "RF_FOOT", "LH_FOOT", "RH_FOOT"]"#,
+    ),
+    ("tree14", r#""robots/tree14.urdf""#),
+    (
+        "tree14_floating",
+        r#""robots/tree14.urdf", floating_base = true, friction = false, frames = ["l_finger_b", "r_wrist"]"#,
+    ),
+    ("space_arm", r#""robots/space_arm.toml""#),
+    ("single_body_floating", r#""robots/single_body.urdf", floating_base = true"#),
+    ("fingers", r#""robots/fingers.toml""#),
+    ("panda_tree", r#""../robots/panda.urdf""#),
+];
+
+/// The emitted module of every kind of robot beyond the serial chains (a tree, mimic joints, a
+/// floating base from a URDF and from a DH table, a body alone, mirrored limbs two at a time):
+/// the proof that a refactor of the model keeps every module byte for byte.
+#[test]
+fn every_kind_of_robot_snapshot() {
+    for (name, arguments) in KINDS {
+        let args: Args = syn::parse_str(arguments).unwrap();
+        let mut file: syn::File = syn::parse2(expand_with(&args, &tests_dir())).unwrap();
+        // The macro's own consts (`include_bytes!`, the warnings) are not the module.
+        file.items.retain(|item| !matches!(item, syn::Item::Const(c) if c.ident == "_"));
+        let text = dyngen::emit::format_file(name, &quote::quote!(#file));
+        assert!(!text.contains("compile_error"), "{name} expands without errors");
+        insta::assert_snapshot!(format!("module_{name}"), text);
+    }
+}
+
 fn write_temp(name: &str, text: &str) -> (PathBuf, String) {
     let dir = std::env::temp_dir().join(format!("dyngen-bad-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
