@@ -24,7 +24,7 @@ use super::frames::Frames;
 use super::kinematics::SSym;
 use super::mass::composites;
 use super::spatial::{self, Force, Motion, cross_motion, force_to_parent, motion_to_child, power, unit_momentum};
-use super::{Matrix, Tensor};
+use super::types::{Matrix, Tensor};
 use crate::robot::JointKind;
 use crate::robot::Topology;
 use crate::sym::{Graph, Id, Mode};

@@ -19,13 +19,13 @@
 //! recursion carries its one. A rate `İ` is the pseudo-inertia's `J̇ = V J + J V^T` with
 //! `V = [[w x, v], [0, 0]]` the body's twist, and composites like a pseudo-inertia.
 
-use super::Matrix;
 use super::kinematics::{SMat, SSym, V3, cross};
 use super::mass::composites;
 use super::momentum::{composite_momenta, velocities, velocities_from};
 use super::spatial::{
     Force, Motion, along, axis, cross_force, cross_motion, force_to_parent, momentum, power, unit_momentum,
 };
+use super::types::Matrix;
 use crate::robot::{JointKind, Topology};
 use crate::sym::{Graph, Id, Mode};
 

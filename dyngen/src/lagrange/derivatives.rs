@@ -6,7 +6,7 @@
 //! [`Graph::diff_qd`]): each derivative reuses tau's subexpressions, and whatever does not
 //! depend on a joint is an exact zero found by the graph, never assumed.
 
-use super::Matrix;
+use super::types::Matrix;
 use crate::sym::{Graph, Id, Mode, Var};
 
 /// `(dtau/dq, dtau/dqd)`, `[i][j] = d tau_i / d x_j`, of the expressions `tau` (which read

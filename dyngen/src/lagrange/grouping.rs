@@ -58,7 +58,7 @@ fn unmoved(kind: JointKind, j: &Pseudo) -> Pseudo {
 /// frame, with every joint's unmoved part carried in to its parent (see the [module](self)).
 pub fn grouped(robot: &Robot) -> (Vec<Pseudo>, Pseudo) {
     let joints = &robot.joints;
-    let mut pseudo: Vec<Pseudo> = (0..joints.len()).map(|k| super::body_pseudo(robot, k)).collect();
+    let mut pseudo: Vec<Pseudo> = (0..joints.len()).map(|k| super::input::body_pseudo(robot, k)).collect();
     let b = &robot.base_inertial;
     let mut base = inertia::pseudo_inertia(b.mass, &b.com, &b.inertia);
     // Children come after their parents.
@@ -69,7 +69,7 @@ pub fn grouped(robot: &Robot) -> (Vec<Pseudo>, Pseudo) {
                 *x -= m;
             }
         }
-        let carried = inertia::transform_pseudo_inertia(&super::step(robot, k), &part);
+        let carried = inertia::transform_pseudo_inertia(&super::input::step(robot, k), &part);
         let to = match joints[k].parent {
             Some(p) => &mut pseudo[p],
             None => &mut base,

@@ -19,10 +19,10 @@
 //! vector between the entries of a column, and costs about 30 multiplications per entry where
 //! the geometry is general (the trace form's entries grow with the chain's length).
 
-use super::Matrix;
 use super::frames::Frames;
 use super::kinematics::{self, SMat, SSym, cross};
 use super::spatial::{self, along, force_to_parent, unit_momentum};
+use super::types::Matrix;
 use crate::robot::{JointKind, Topology};
 use crate::sym::{Graph, Id, Mode};
 
@@ -210,4 +210,24 @@ pub fn kinetic_energy_rne(
         }
         g.linear(terms, 0.0)
     })
+}
+
+/// The whole robot's pseudo-inertia about the base origin in base axes: the base body's own
+/// and each root joint's composite carried across its step, with the mass of
+/// [`total_mass`].
+pub(super) fn whole_robot(
+    g: &mut Graph,
+    topology: &Topology,
+    steps: &[SMat],
+    composite: &[SSym],
+    base: &SSym,
+    pseudo: &[SSym],
+) -> SSym {
+    let mut whole = base.clone();
+    for root in (0..composite.len()).filter(|&k| topology.parent(k).is_none()) {
+        let moved = kinematics::congruence(g, &steps[root], &composite[root]);
+        whole = whole.add(g, &moved);
+    }
+    whole.0[3][3] = total_mass(g, base, pseudo);
+    whole
 }

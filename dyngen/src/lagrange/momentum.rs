@@ -9,9 +9,9 @@
 //! `Ddot - 2C = P^T - P` is skew with `P = dp/dq`. `Ddot` is the rate of D's entries along qd,
 //! `P` the derivatives of the N momenta: O(N^2) operations where summing the symbols is O(N^3).
 
-use super::Matrix;
 use super::kinematics::{SMat, SSym};
 use super::spatial::{self, Force, Motion, add_forces, along, force_to_parent, motion_to_child};
+use super::types::Matrix;
 use crate::robot::JointKind;
 use crate::robot::Topology;
 use crate::sym::{Graph, Id, Mode};

@@ -41,7 +41,7 @@ pub(super) fn u_matrix(g: &mut Graph, w: &V3, dw: &V3) -> [V3; 3] {
 /// How body k moves, in `F_k`: angular velocity and acceleration, the acceleration of the
 /// frame's origin, and `U = [dw]x + [w]x[w]x`.
 #[derive(Clone, Copy, Debug)]
-pub struct Motion {
+pub struct BodyMotion {
     /// Angular velocity.
     pub w: V3,
     /// Angular acceleration.
@@ -52,7 +52,7 @@ pub struct Motion {
     pub u: [V3; 3],
 }
 
-/// The forward pass: every body's [`Motion`] for the given velocity and acceleration
+/// The forward pass: every body's [`BodyMotion`] for the given velocity and acceleration
 /// expressions, with gravity or without.
 pub fn motions(
     g: &mut Graph,
@@ -62,10 +62,10 @@ pub fn motions(
     gravity: Option<[Id; 3]>,
     qd: &[Id],
     qdd: &[Id],
-) -> Vec<Motion> {
+) -> Vec<BodyMotion> {
     let zero = g.zero();
     // The fixed base: at rest, accelerating with -g, and U = 0.
-    let base = Motion {
+    let base = BodyMotion {
         w: [zero; 3],
         dw: [zero; 3],
         a: match gravity {
@@ -84,15 +84,15 @@ pub fn motions_from(
     kinds: &[JointKind],
     topology: &Topology,
     steps: &[SMat],
-    base: &Motion,
+    base: &BodyMotion,
     qd: &[Id],
     qdd: &[Id],
-) -> Vec<Motion> {
+) -> Vec<BodyMotion> {
     let n = kinds.len();
     let base = *base;
-    let mut out: Vec<Motion> = Vec::with_capacity(n);
+    let mut out: Vec<BodyMotion> = Vec::with_capacity(n);
     for k in 0..n {
-        let Motion { w, dw, a, u } = topology.parent(k).map_or(base, |p| out[p]);
+        let BodyMotion { w, dw, a, u } = topology.parent(k).map_or(base, |p| out[p]);
         let t = &steps[k];
         let p = origin(t);
         // Acceleration of F_k's origin as a point of the parent body, a + U p, then in F_k.
@@ -123,7 +123,7 @@ pub fn motions_from(
             }
         };
         let u = u_matrix(g, &w_k, &dw_k);
-        out.push(Motion { w: w_k, dw: dw_k, a: a_k, u });
+        out.push(BodyMotion { w: w_k, dw: dw_k, a: a_k, u });
     }
     out
 }
@@ -131,7 +131,7 @@ pub fn motions_from(
 /// The force and moment about `F_k`'s origin that move a body with pseudo-inertia `pseudo`
 /// (in `F_k`) as `m` says: `f = m a + U h`, `n = I dw + w x I w + h x a`. Linear in the
 /// pseudo-inertia, which is what the regressor's columns are.
-pub fn wrench(g: &mut Graph, m: &Motion, pseudo: &SSym) -> Force {
+pub fn wrench(g: &mut Graph, m: &BodyMotion, pseudo: &SSym) -> Force {
     // The inertial data about F_k's origin.
     let j = &pseudo.0;
     let mass = j[3][3];
@@ -156,7 +156,7 @@ pub fn rnea(
     topology: &Topology,
     steps: &[SMat],
     pseudo: &[SSym],
-    motions: &[Motion],
+    motions: &[BodyMotion],
 ) -> Vec<Id> {
     let wrenches = subtree_wrenches(g, topology, steps, pseudo, motions);
     (0..kinds.len()).map(|k| along(kinds[k], &wrenches[k])).collect()
@@ -169,7 +169,7 @@ pub fn subtree_wrenches(
     topology: &Topology,
     steps: &[SMat],
     pseudo: &[SSym],
-    motions: &[Motion],
+    motions: &[BodyMotion],
 ) -> Vec<Force> {
     let n = motions.len();
     let mut wrenches: Vec<Force> = (0..n).map(|k| wrench(g, &motions[k], &pseudo[k])).collect();
@@ -181,4 +181,21 @@ pub fn subtree_wrenches(
         wrenches[k] = total;
     }
     wrenches
+}
+
+/// The base body's motion for the velocity and acceleration expressions `qd` and `qdd` (base
+/// first): `w = ω`, `dw = ω̇` and its origin's classical acceleration `v̇ + ω × v`, less gravity
+/// in the base frame when it is given.
+pub fn base_motion(g: &mut Graph, qd: &[Id], qdd: &[Id], gravity: Option<[Id; 3]>) -> BodyMotion {
+    let v: V3 = [qd[0], qd[1], qd[2]];
+    let w: V3 = [qd[3], qd[4], qd[5]];
+    let dv: V3 = [qdd[0], qdd[1], qdd[2]];
+    let dw: V3 = [qdd[3], qdd[4], qdd[5]];
+    let wv = cross(g, &w, &v);
+    let mut a = add(g, &dv, &wv);
+    if let Some(gravity) = gravity {
+        a = std::array::from_fn(|k| g.sub(a[k], gravity[k]));
+    }
+    let u = u_matrix(g, &w, &dw);
+    BodyMotion { w, dw, a, u }
 }

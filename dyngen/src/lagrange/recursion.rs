@@ -23,62 +23,10 @@
 //! listing reads as the recursion and evaluates line by line to [`Model::inverse_dynamics`].
 
 use super::Model;
-use super::kinematics::{SMat, V3, cross, mat_times, rotate};
-use crate::robot::{Frame, Inertial, JointKind};
+use super::kinematics::{V3, cross, mat_times, rotate};
+pub use super::types::BodyInertia;
+use crate::robot::JointKind;
 use crate::sym::{Graph, Id, Var};
-
-/// A body's mass, centre of mass and inertia about the centre of mass, in `F_k`.
-#[derive(Clone, Copy, Debug)]
-pub struct BodyInertia {
-    /// The mass m.
-    pub mass: Id,
-    /// The centre of mass c in `F_k`.
-    pub com: V3,
-    /// The inertia tensor about the centre of mass, in `F_k`'s axes.
-    pub inertia: [V3; 3],
-}
-
-impl BodyInertia {
-    /// From a link's inertial data in its link frame, `after` = `S_k` the link frame in `F_k`.
-    pub(super) fn numeric(g: &mut Graph, inertial: &Inertial, after: &Frame) -> BodyInertia {
-        let r = |a: usize, b: usize| after[a][b];
-        let com: [f64; 3] =
-            std::array::from_fn(|a| after[a][3] + (0..3).map(|b| r(a, b) * inertial.com[b]).sum::<f64>());
-        let inertia: [[f64; 3]; 3] = std::array::from_fn(|a| {
-            std::array::from_fn(|b| {
-                (0..3)
-                    .flat_map(|k| (0..3).map(move |l| (k, l)))
-                    .map(|(k, l)| r(a, k) * inertial.inertia[k][l] * r(b, l))
-                    .sum()
-            })
-        });
-        BodyInertia {
-            mass: g.constant(inertial.mass),
-            com: com.map(|v| g.constant(v)),
-            inertia: inertia.map(|row| row.map(|v| g.constant(v))),
-        }
-    }
-
-    /// From expressions: mass, centre of mass and inertia in the link frame, `after` = `S_k`.
-    pub(super) fn in_frame(g: &mut Graph, mass: Id, com: &V3, inertia: &[V3; 3], after: &SMat) -> BodyInertia {
-        let one = g.one();
-        let c = super::kinematics::mul_vec(g, after, &[com[0], com[1], com[2], one]);
-        // R I R^T, row by row.
-        let ri: [V3; 3] = std::array::from_fn(|a| {
-            std::array::from_fn(|l| {
-                let terms: Vec<Id> = (0..3).map(|k| g.mul(after[a][k], inertia[k][l])).collect();
-                g.sum(terms)
-            })
-        });
-        let rir: [V3; 3] = std::array::from_fn(|a| {
-            std::array::from_fn(|b| {
-                let terms: Vec<Id> = (0..3).map(|l| g.mul(ri[a][l], after[b][l])).collect();
-                g.sum(terms)
-            })
-        });
-        BodyInertia { mass, com: [c[0], c[1], c[2]], inertia: rir }
-    }
-}
 
 /// What a line of the recursion gives.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -187,7 +187,7 @@ pub enum Root {
     Fixed([Id; 3]),
     /// A floating base moving as this motion (gravity folded into its acceleration), whose
     /// body has parameters of its own.
-    Floating(newton_euler::Motion),
+    Floating(newton_euler::BodyMotion),
 }
 
 /// Y for a tree with the given constant transforms, in the graph's current mode: on a fixed
@@ -243,7 +243,7 @@ pub fn regressor(
         let (col, row) = (layout.joint(i), &mut y[base_rows + i]);
         row[col] = qdd[i];
         row[col + 1] = qd[i];
-        [row[col + 2], row[col + 3]] = super::coulomb_weights(g, qd[i], smooth_coulomb);
+        [row[col + 2], row[col + 3]] = super::friction::coulomb_weights(g, qd[i], smooth_coulomb);
     }
     y
 }

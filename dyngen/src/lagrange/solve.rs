@@ -3,7 +3,7 @@
 //! the leaves towards the root so that L keeps D's own pattern (`l_ki != 0` only for i
 //! supporting k): no fill-in between branches.
 
-use super::Matrix;
+use super::types::Matrix;
 use crate::robot::Topology;
 use crate::sym::{Graph, Id, Mode};
 

@@ -2,8 +2,8 @@
 //! symbols. The DH frames, the pseudo-inertias and the actuator terms are built as expressions
 //! of the parameters, in the same forms the numeric model computes with numbers.
 
-use super::Input;
 use super::kinematics::{self, SMat, SSym};
+use super::types::Input;
 use crate::robot::expr::Expr;
 use crate::robot::{Angle, DhConvention, JointKind, Robot, Symbolic, rot_x, rot_z};
 use crate::sym::{Graph, Id};
