@@ -1136,3 +1136,162 @@ fn stats_share_out_the_inverse_dynamics_by_stage() {
         assert!(text.contains(&format!("; total {total}\n")), "{text}");
     }
 }
+
+/// A fenced code block of the README or the guide: its file, its first line, its info string
+/// and its lines.
+struct Block {
+    file: String,
+    line: usize,
+    info: String,
+    body: Vec<String>,
+    /// The three lines before the fence, for what the prose says of the block.
+    before: String,
+}
+
+/// Every fenced block of `README.md` and `docs/guide/*.md`.
+fn doc_blocks() -> Vec<Block> {
+    let mut files = vec![root().join("README.md")];
+    let mut guide: Vec<PathBuf> = std::fs::read_dir(root().join("docs/guide"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "md"))
+        .collect();
+    guide.sort();
+    files.extend(guide);
+    let mut blocks = Vec::new();
+    for path in files {
+        let text = std::fs::read_to_string(&path).unwrap();
+        let lines: Vec<&str> = text.lines().collect();
+        let name = path.strip_prefix(root()).unwrap().display().to_string();
+        let mut k = 0;
+        while k < lines.len() {
+            if let Some(info) = lines[k].strip_prefix("```") {
+                let end = k + 1 + lines[k + 1..].iter().position(|l| l.starts_with("```")).expect("a closed fence");
+                let before = lines[k.saturating_sub(3)..k].join(" ");
+                let body = lines[k + 1..end].iter().map(|l| l.to_string()).collect();
+                blocks.push(Block { file: name.clone(), line: k + 1, info: info.to_string(), body, before });
+                k = end;
+            }
+            k += 1;
+        }
+    }
+    blocks
+}
+
+/// A TOML line without its comment, trimmed (no string in these files holds a `#`).
+fn toml_code(line: &str) -> &str {
+    line.split('#').next().unwrap().trim()
+}
+
+/// Every `sh` block's commands: `cargo run -p dyngen -- ARGS` runs as `dyngen ARGS` and must
+/// succeed (an `-o` file goes to a temporary folder); any other `cargo` line names packages and
+/// binaries of the workspace.
+#[test]
+fn guide_blocks_commands_run() {
+    let out = std::env::temp_dir().join(format!("dyngen-guide-{}", std::process::id()));
+    std::fs::create_dir_all(&out).unwrap();
+    let mut ran = 0;
+    for b in doc_blocks().iter().filter(|b| b.info == "sh") {
+        for line in b.body.iter().map(|l| l.split(" # ").next().unwrap().trim()).filter(|l| !l.is_empty()) {
+            let at = format!("{}:{}: `{line}`", b.file, b.line);
+            let words: Vec<&str> = line.split_whitespace().collect();
+            assert_eq!(words[0], "cargo", "{at}: a command of the guide is a cargo command");
+            if let Some(args) = line.strip_prefix("cargo run -p dyngen -- ") {
+                let mut args: Vec<String> = args.split_whitespace().map(String::from).collect();
+                if let Some(o) = args.iter().position(|a| a == "-o") {
+                    args[o + 1] = out.join(&args[o + 1]).display().to_string();
+                }
+                let result = dyngen().args(&args).output().unwrap();
+                assert!(result.status.success(), "{at}: {}", String::from_utf8_lossy(&result.stderr));
+                ran += 1;
+                continue;
+            }
+            let value = |flag: &str| words.iter().position(|w| *w == flag).map(|i| words[i + 1]);
+            if let Some(package) = value("-p") {
+                assert!(root().join(package).join("Cargo.toml").exists(), "{at}: no package `{package}`");
+                if let Some(bin) = value("--bin") {
+                    let file = root().join(package).join(format!("src/bin/{bin}.rs"));
+                    assert!(file.exists(), "{at}: no binary `{bin}` in {package}");
+                }
+            } else {
+                assert!(line == "cargo test --workspace", "{at}: not a command this test knows");
+            }
+        }
+    }
+    assert!(ran >= 6, "the guide's dyngen commands ran");
+    std::fs::remove_dir_all(&out).ok();
+}
+
+/// Every `toml` block: Cargo lines name this workspace's crates by their folders; a robot file
+/// loads (written beside a copy of `robots/`, for a TOML file over a URDF); an abridged one
+/// (its prose says "`PATH`, abridged") shows lines of PATH, which loads.
+#[test]
+fn guide_blocks_robot_files_load() {
+    let dir = std::env::temp_dir().join(format!("dyngen-guide-toml-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for entry in std::fs::read_dir(root().join("robots")).unwrap() {
+        let path = entry.unwrap().path();
+        std::fs::copy(&path, dir.join(path.file_name().unwrap())).unwrap();
+    }
+    let (mut robots, mut abridged, mut cargo) = (0, 0, 0);
+    for (k, b) in doc_blocks().iter().filter(|b| b.info == "toml").enumerate() {
+        let at = format!("{}:{}", b.file, b.line);
+        let text = b.body.join("\n") + "\n";
+        let value: toml::Table = toml::from_str(&text).unwrap_or_else(|e| panic!("{at}: not TOML: {e}"));
+        if value.contains_key("dependencies") || value.contains_key("build-dependencies") {
+            for (crate_name, spec) in value.values().filter_map(|t| t.as_table()).flatten() {
+                assert!(["dyngen", "dyngen-macros"].contains(&crate_name.as_str()), "{at}: {crate_name}");
+                if let Some(path) = spec.get("path").and_then(|p| p.as_str()) {
+                    assert!(path.ends_with(&format!("/{crate_name}")), "{at}: {crate_name} at {path}");
+                    assert!(root().join(crate_name).join("Cargo.toml").exists());
+                }
+            }
+            cargo += 1;
+        } else if b.before.contains(", abridged)") {
+            let start = b.before.rfind("(`").expect("the abridged file's path") + 2;
+            let path = &b.before[start..start + b.before[start..].find('`').unwrap()];
+            let full = std::fs::read_to_string(root().join(path)).unwrap_or_else(|e| panic!("{at}: {path}: {e}"));
+            let lines: std::collections::HashSet<&str> = full.lines().map(toml_code).collect();
+            for line in b.body.iter().map(|l| toml_code(l)).filter(|l| !l.is_empty()) {
+                assert!(lines.contains(line), "{at}: `{line}` is not a line of {path}");
+            }
+            dyngen::load(&root().join(path), path).unwrap_or_else(|e| panic!("{at}: {path}: {e}"));
+            abridged += 1;
+        } else {
+            let name = format!("block{k}.toml");
+            std::fs::write(dir.join(&name), &text).unwrap();
+            dyngen::load(&dir.join(&name), &name)
+                .unwrap_or_else(|e| panic!("{at}: the robot file does not load:\n{e}"));
+            robots += 1;
+        }
+    }
+    assert!(
+        robots >= 3 && abridged >= 2 && cargo >= 3,
+        "{robots} robot files, {abridged} abridged, {cargo} Cargo blocks"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// Every `rust` block is a doctest of the test crate (`tests/src/lib.rs` includes each file
+/// that has one), and the two that cannot run there are what they say: the API list
+/// (`the_guide_lists_the_table_of_outputs`) and the `include!` of a build script's output,
+/// which the demo crate has.
+#[test]
+fn guide_blocks_rust_are_doctests() {
+    let lib = std::fs::read_to_string(root().join("tests/src/lib.rs")).unwrap();
+    let demo = std::fs::read_to_string(root().join("generated-demo/src/main.rs")).unwrap();
+    for b in doc_blocks().iter().filter(|b| b.info.starts_with("rust")) {
+        let at = format!("{}:{}", b.file, b.line);
+        assert!(lib.contains(&format!("include_str!(\"../../{}\")", b.file)), "{at}: not a doctest");
+        if b.info == "rust,ignore" {
+            let api = b.body[0].starts_with("pub const DOF");
+            let include = b.body.iter().any(|l| l.trim() == "include!(concat!(env!(\"OUT_DIR\"), \"/stanford.rs\"));");
+            assert!(
+                api || (include && demo.contains("include!(concat!(env!(\"OUT_DIR\"), \"/stanford.rs\"))")),
+                "{at}"
+            );
+        } else {
+            assert!(["rust", "rust,no_run"].contains(&b.info.as_str()), "{at}: {}", b.info);
+        }
+    }
+}

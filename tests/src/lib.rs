@@ -12,6 +12,23 @@ pub mod derivatives;
 pub mod synthetic;
 pub mod targets;
 
+/// The Rust blocks of the README and the guide, compiled and run as this crate's doctests (the
+/// robot paths are the test crate's, `tests/robots/`).
+// The build.rs example is a build script, whose `fn main` is the point of it.
+#[allow(clippy::needless_doctest_main)]
+pub mod docs {
+    #[doc = include_str!("../../README.md")]
+    pub mod readme {}
+    #[doc = include_str!("../../docs/guide/using-it.md")]
+    pub mod using_it {}
+    #[doc = include_str!("../../docs/guide/derivatives.md")]
+    pub mod derivatives {}
+    #[doc = include_str!("../../docs/guide/floating-base.md")]
+    pub mod floating_base {}
+    #[doc = include_str!("../../docs/guide/targets.md")]
+    pub mod targets {}
+}
+
 pub use nalgebra;
 
 use dyngen::robot::{DhConvention, JointKind, Robot};

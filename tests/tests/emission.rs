@@ -288,13 +288,13 @@ fn the_stub_has_the_chains_dof_when_the_chain_was_read() {
     assert!(text.contains("tip link `gripper` does not exist") && text.contains("pub const DOF : usize = 8"), "{text}");
 }
 
-/// The README's list of the generated API is the table of outputs: every function the table
+/// The guide's list of the generated API is the table of outputs: every function the table
 /// has is listed with its exact signature, and nothing else is.
 #[test]
-fn the_readme_lists_the_table_of_outputs() {
-    let readme = std::fs::read_to_string(tests_dir().join("../README.md")).unwrap();
-    let start = readme.find("### The generated API").expect("the API section");
-    let block = &readme[start..];
+fn the_guide_lists_the_table_of_outputs() {
+    let guide = std::fs::read_to_string(tests_dir().join("../docs/guide/using-it.md")).unwrap();
+    let start = guide.find("## The generated API").expect("the API section");
+    let block = &guide[start..];
     let block = &block[block.find("```rust").unwrap() + 7..];
     let block = &block[..block.find("```").unwrap()];
     let listed: Vec<String> = block
@@ -306,7 +306,89 @@ fn the_readme_lists_the_table_of_outputs() {
     // An output written one way for fixed bases and another for floating ones is two entries
     // of the table, side by side, and one function.
     table.dedup();
-    assert_eq!(listed, table, "README.md's API list and dyngen::emit::OUTPUTS differ");
+    assert_eq!(listed, table, "docs/guide/using-it.md's API list and dyngen::emit::OUTPUTS differ");
+}
+
+/// The README's table of the generated functions, made from `dyngen::emit::OUTPUTS`: a row per
+/// function (entries of one name side by side are one row), with the modules that have it and
+/// the first sentence of its doc line.
+fn outputs_table() -> String {
+    use dyngen::emit::outputs::{Bases, Needs};
+    let when = |o: &dyngen::emit::outputs::Output| {
+        let base = match o.bases {
+            Bases::Fixed => "fixed base",
+            Bases::Floating => "floating base",
+            Bases::Both => "",
+        };
+        let needs = match o.needs {
+            Needs::Always => "",
+            Needs::Motors => "DC motors on every joint",
+            Needs::Identification => "identification on",
+            Needs::Derivatives => "derivatives on",
+            Needs::Chain => "a chain",
+            Needs::Frames => "named frames",
+            Needs::Tip => "a chain without named frames",
+            Needs::Floating => "floating base",
+            Needs::Inverse => "derivatives on, or contacts",
+            Needs::Contacts => "floating base with named frames",
+        };
+        let mut parts = Vec::new();
+        if !base.is_empty() && !needs.contains(base) {
+            parts.push(base);
+        }
+        if !needs.is_empty() {
+            parts.push(needs);
+        }
+        if parts.is_empty() { "always".to_string() } else { parts.join(", ") }
+    };
+    // The doc line's first sentence, its rustdoc links as plain code.
+    let first = |doc: &str| {
+        let end =
+            doc.match_indices(". ").map(|(i, _)| i).find(|&i| !doc[..i].ends_with('.')).map_or(doc.len(), |i| i + 1);
+        doc[..end].replace("[`", "`").replace("`]", "`").replace('|', "\\|").replace("``", "")
+    };
+    let mut rows: Vec<(&str, Vec<String>, String)> = Vec::new();
+    for (k, o) in dyngen::emit::OUTPUTS.iter().enumerate() {
+        if rows.last().is_some_and(|(name, _, _)| *name == o.name) {
+            continue;
+        }
+        let entries: Vec<&dyngen::emit::outputs::Output> =
+            dyngen::emit::OUTPUTS[k..].iter().take_while(|e| e.name == o.name).collect();
+        // A fixed base's entry and a floating one's with the same needs are one function of both.
+        let both =
+            entries.len() == 2 && entries.iter().all(|e| e.needs == o.needs) && entries[0].bases != entries[1].bases;
+        let whens: Vec<String> = if both {
+            vec![when(&dyngen::emit::outputs::Output { bases: Bases::Both, ..*o })]
+        } else {
+            let mut w: Vec<String> = entries.iter().map(|e| when(e)).collect();
+            w.dedup();
+            w
+        };
+        rows.push((o.name, whens, first(o.doc)));
+    }
+    let mut out = String::from("| function | in the module | what it gives |\n|---|---|---|\n");
+    for (name, whens, doc) in rows {
+        out.push_str(&format!("| `{name}` | {} | {doc} |\n", whens.join("; ")));
+    }
+    out
+}
+
+/// The README's table of generated functions is [`outputs_table`], between its two markers.
+/// `DYNGEN_WRITE_README=1` writes it there.
+#[test]
+fn the_readme_tables_the_outputs() {
+    let path = tests_dir().join("../README.md");
+    let readme = std::fs::read_to_string(&path).unwrap();
+    let (open, close) =
+        ("<!-- outputs: made from dyngen::emit::OUTPUTS by tests/tests/emission.rs -->\n", "<!-- end of outputs -->");
+    let start = readme.find(open).expect("the README marks its table of outputs") + open.len();
+    let end = start + readme[start..].find(close).expect("the table's end marker");
+    let table = outputs_table();
+    if std::env::var_os("DYNGEN_WRITE_README").is_some() {
+        std::fs::write(&path, format!("{}{table}{}", &readme[..start], &readme[end..])).unwrap();
+        return;
+    }
+    assert_eq!(&readme[start..end], table, "README.md's table of outputs is stale: run with DYNGEN_WRITE_README=1");
 }
 
 /// `identification = false` leaves out every identification item, and only those.

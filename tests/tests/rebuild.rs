@@ -134,7 +134,7 @@ fn editing_the_urdf_behind_a_toml_file_rebuilds_both_paths() {
     assert!((d11 - expect).abs() < 1e-12, "the build script did not rerun: {d11}");
 }
 
-/// The README's "Using it in your crate", tried as a new user would: a crate outside the
+/// The README's "In your crate", tried as a new user would: a crate outside the
 /// workspace with the README's own dependency lines (its `../dyngen/` clone standing for this
 /// workspace), by both routes, on a URDF robot. Both must pass
 /// `cargo clippy -- -D warnings -W clippy::pedantic`: the macro's module because lints do not
@@ -143,8 +143,8 @@ fn editing_the_urdf_behind_a_toml_file_rebuilds_both_paths() {
 fn readme_dependency_lines_build_lint_clean_outside_the_workspace() {
     let ws = workspace();
     let readme = std::fs::read_to_string(ws.join("README.md")).unwrap();
-    let section = &readme[readme.find("### Using it in your crate").expect("the README's section")..];
-    let section = &section[..4 + section[4..].find("\n### ").unwrap()];
+    let section = &readme[readme.find("## In your crate").expect("the README's section")..];
+    let section = &section[..3 + section[3..].find("\n## ").unwrap()];
     let blocks: Vec<&str> = section.split("```toml\n").skip(1).map(|b| &b[..b.find("```").unwrap()]).collect();
     let (macro_lines, builder_lines) = (blocks[0], blocks[1]);
     assert!(macro_lines.contains("[dependencies]") && macro_lines.contains("dyngen-macros"), "{macro_lines}");
