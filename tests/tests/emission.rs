@@ -661,3 +661,115 @@ fn no_two_constants_are_a_rounding_apart() {
         }
     }
 }
+
+/// A robot of [`every_robot_snapshot`] or [`every_kind_of_robot_snapshot`], loaded and
+/// modelled as the macro does it: its name, its model after `generate` has built every
+/// output (so that the graph's nodes are numbered as the emitted module's are), and the
+/// options.
+fn emitted_models() -> Vec<(String, dyngen::Model, dyngen::Options)> {
+    let mut out = Vec::new();
+    let serial = ALL_ROBOTS.map(|file| (file.replace('.', "_"), format!("{:?}", format!("../robots/{file}"))));
+    let kinds = KINDS.map(|(name, arguments)| (name.to_string(), arguments.to_string()));
+    for (name, arguments) in serial.into_iter().chain(kinds) {
+        let args: Args = syn::parse_str(&arguments).unwrap();
+        let display = args.path.value();
+        let mut robot = dyngen::load_with(&tests_dir().join(&display), &display, &args.urdf).unwrap();
+        if let Some(scale) = args.options.smooth_coulomb {
+            robot.smooth_coulomb = Some(scale);
+        }
+        // What `dyngen::generate` does, in its order.
+        let mut model = dyngen::Model::of(&robot);
+        model.check_regular().unwrap();
+        dyngen::emit::module(&mut model, &args.options);
+        out.push((name, model, args.options));
+    }
+    out
+}
+
+/// Deterministic values in [-1, 1).
+fn fixture(seed: u64, n: usize) -> Vec<f64> {
+    let mut state = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
+    (0..n)
+        .map(|_| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+        })
+        .collect()
+}
+
+/// Every form of every output of the model, evaluated at two fixture states, as the bits of
+/// its entries (hashed) and their largest magnitude: the model-level golden test of issue
+/// #42. A refactor that builds the graph in another order keeps these bits when it computes
+/// the same operations on the same operands in the same order; a change shows the output and
+/// the form it touched. The numbers themselves are checked against Pinocchio and the
+/// independent references elsewhere: this pins them, it does not vouch for them.
+#[test]
+fn every_output_evaluates_to_the_same_bits() {
+    use dyngen::emit::outputs::{Body, Which};
+    use dyngen::sym::{Env, Evaluator};
+    let mut lines = Vec::new();
+    for (name, mut model, options) in emitted_models() {
+        let params: Vec<f64> = model.description.standard.iter().map(|(_, v)| *v).collect();
+        // A unit quaternion's rotation, base to world, row-major.
+        let [x, y, z, w] = {
+            let v = fixture(7, 4);
+            let n = v.iter().map(|a| a * a).sum::<f64>().sqrt();
+            [v[0] / n, v[1] / n, v[2] / n, v[3] / n]
+        };
+        let rotation = [
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y - z * w),
+            2.0 * (x * z + y * w),
+            2.0 * (x * y + z * w),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z - x * w),
+            2.0 * (x * z - y * w),
+            2.0 * (y * z + x * w),
+            1.0 - 2.0 * (x * x + y * y),
+        ];
+        let gravity: Vec<f64> = (0..3).map(|r| -9.81 * rotation[6 + r]).collect();
+        let n = model.dof + 7;
+        let states: Vec<[Vec<f64>; 5]> = (0..2u64)
+            .map(|s| {
+                [
+                    fixture(10 * s + 1, n),
+                    fixture(10 * s + 2, n),
+                    fixture(10 * s + 3, n),
+                    fixture(10 * s + 4, n),
+                    fixture(10 * s + 5, 6 * 64),
+                ]
+            })
+            .collect();
+        for o in dyngen::emit::present(&model, &options) {
+            let Body::Graph(forms) = o.body else { continue };
+            for form in forms(&mut model) {
+                let graph = match o.model {
+                    Which::Baked => &model.graph,
+                    Which::Runtime => &model.runtime().graph,
+                };
+                let evaluator = Evaluator::new(graph, &form.roots);
+                let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+                let mut largest: f64 = 0.0;
+                for [q, qd, qdd, tau, wrenches] in &states {
+                    let env =
+                        Env { q, qd, qdd, tau, params: &params, wrenches, gravity: &gravity, rotation: &rotation };
+                    for v in evaluator.eval(graph, &env) {
+                        for byte in v.to_bits().to_le_bytes() {
+                            hash = (hash ^ u64::from(byte)).wrapping_mul(0x0100_0000_01b3);
+                        }
+                        largest = largest.max(v.abs());
+                    }
+                }
+                lines.push(format!(
+                    "{name} {} [{}]: {} entries, largest {largest:.6e}, bits {hash:016x}",
+                    o.name,
+                    form.name,
+                    form.roots.len()
+                ));
+            }
+        }
+    }
+    insta::assert_snapshot!("every_output_bits", lines.join("\n"));
+}
