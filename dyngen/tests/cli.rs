@@ -164,7 +164,7 @@ fn stats_on_a_floating_base() {
     let mut model = dyngen::Model::of(&robot);
     let n = model.dof;
     assert_eq!(n, 6 + nj);
-    let flat: Vec<dyngen::sym::Id> = model.floating_mass_matrix_crba().iter().flatten().copied().collect();
+    let flat: Vec<dyngen::sym::Id> = model.mass_matrix_crba().iter().flatten().copied().collect();
     let ev = dyngen::sym::Evaluator::new(&model.graph, &flat);
     // The graph's positions: the base's six, then the joints'.
     let d_at = |q: &[f64]| ev.eval(&model.graph, &dyngen::sym::Env::positions(q));

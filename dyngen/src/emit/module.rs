@@ -179,7 +179,7 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
     let floating = model.is_floating();
     let mut tokens = header::constants(&desc.name, &desc.joint_names, floating);
     tokens.extend(header::limit_constants(&desc.limits, &desc.velocity_limits, &desc.effort_limits, scalar));
-    let nq = model.dof + usize::from(floating);
+    let nq = model.nq();
     let mut sizes = Sizes { dof: model.dof, nq, params: desc.standard.len(), base: 0, frames: desc.frame_names.len() };
     let positions = if floating { rust::Positions::Floating } else { rust::Positions::Joints };
     if !desc.frame_names.is_empty() {
@@ -189,7 +189,7 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
         tokens.extend(header::mimic_constants(&desc.mimics));
     }
     if floating {
-        tokens.extend(header::parent_constants(model.floating_topology().parents()));
+        tokens.extend(header::parent_constants(model.coordinate_topology().parents()));
     }
     if options.identification {
         let base = model.base_parameters();

@@ -350,31 +350,41 @@ const VECTOR: Shape = Shape::Vector(Dim::Dof);
 const MATRIX: Shape = Shape::Matrix(Dim::Dof, Dim::Dof);
 const STATE: Shape = Shape::Tuple(&[Shape::Vector(Dim::Nq), VECTOR]);
 
-/// A floating model's forward dynamics: through the LTDL of the composite-rigid-body M, and
-/// (without mimic joints) by the articulated-body algorithm, which needs no M; the cheaper is
-/// emitted (the second on the Talos humanoid, the first on solo12).
-fn floating_forward_dynamics(m: &mut Model) -> Vec<Form> {
-    let ltdl = vec![form("ltdl of recursive D, the base a chain at the root", m.floating_forward_dynamics())];
-    with_articulated_body(ltdl, m.floating_forward_dynamics_aba())
+/// The forms an output has on one kind of root alone: `fixed` on a fixed base, `moving` on a
+/// moving root (a free flyer). The one place `emit/outputs.rs` asks which base the model has.
+fn by_root(
+    m: &mut Model,
+    fixed: impl FnOnce(&mut Model) -> Vec<Form>,
+    moving: impl FnOnce(&mut Model) -> Vec<Form>,
+) -> Vec<Form> {
+    if m.is_floating() { moving(m) } else { fixed(m) }
 }
 
-/// The forward dynamics under external wrenches: [`floating_forward_dynamics`]'s forms, or the
-/// fixed base's three, at the wrenches' torques added to tau.
+/// The forms an output has on a fixed base alone: the Lagrange-Euler trace forms, and those
+/// on the Christoffel symbols, the momentum, the recursive chain and the bodies' velocities,
+/// which are written for a root that does not move.
+fn on_a_fixed_base(m: &mut Model, forms: impl FnOnce(&mut Model) -> Vec<Form>) -> Vec<Form> {
+    by_root(m, forms, |_| Vec::new())
+}
+
+/// The forward dynamics: through the factored trace D (a fixed base's), through the factored
+/// recursive D (on a floating base, the base's coordinates a chain at the root), and (without
+/// mimic joints) by the articulated-body algorithm, which needs no D; the cheapest is emitted
+/// (the last on the Talos humanoid, the second on solo12).
+fn forward_dynamics(m: &mut Model) -> Vec<Form> {
+    let [trace, recursive] = factored(m);
+    let mut forms = on_a_fixed_base(m, |m| vec![form(trace, m.forward_dynamics())]);
+    forms.push(form(recursive, m.forward_dynamics_crba()));
+    with_articulated_body(forms, m.forward_dynamics_aba())
+}
+
+/// The forward dynamics under external wrenches: [`forward_dynamics`]'s forms at the wrenches'
+/// torques added to tau.
 fn external_forward_dynamics(m: &mut Model) -> Vec<Form> {
-    let (forms, aba) = if m.is_floating() {
-        let ltdl = m.floating_forward_dynamics_external();
-        (
-            vec![form("ltdl of recursive D, the base a chain at the root", ltdl)],
-            m.floating_forward_dynamics_external_aba(),
-        )
-    } else {
-        let [trace, recursive] = factored(m);
-        (
-            vec![form(trace, m.forward_dynamics_external()), form(recursive, m.forward_dynamics_external_crba())],
-            m.forward_dynamics_external_aba(),
-        )
-    };
-    with_articulated_body(forms, aba)
+    let [trace, recursive] = factored(m);
+    let mut forms = on_a_fixed_base(m, |m| vec![form(trace, m.forward_dynamics_external())]);
+    forms.push(form(recursive, m.forward_dynamics_external_crba()));
+    with_articulated_body(forms, m.forward_dynamics_external_aba())
 }
 
 /// `forms` and, where it can be built, the articulated-body one.
@@ -406,10 +416,9 @@ pub const OUTPUTS: &[Output] = &[
         // The trace form shares the entries' common factors where axes are parallel or
         // perpendicular; the composite-rigid-body recursion is cheaper for general geometry.
         body: Body::Graph(|m| {
-            if m.is_floating() {
-                return vec![form("composite-rigid-body", flat(m.floating_mass_matrix_crba()))];
-            }
-            vec![form("trace", flat(m.mass_matrix())), form("composite-rigid-body", flat(m.mass_matrix_crba()))]
+            let mut forms = on_a_fixed_base(m, |m| vec![form("trace", flat(m.mass_matrix()))]);
+            forms.push(form("composite-rigid-body", flat(m.mass_matrix_crba())));
+            forms
         }),
         needs: Needs::Always,
         model: Which::Baked,
@@ -436,19 +445,21 @@ pub const OUTPUTS: &[Output] = &[
         args: Q_QD,
         shape: MATRIX,
         body: Body::Graph(|m| {
-            if m.is_floating() {
-                let mut forms = vec![form("bodies' twists (Echeandia-Wensing)", flat(m.coriolis_matrix_twists()))];
-                if let Some(c) = m.floating_coriolis_matrix_composite() {
-                    forms.push(form("composite (Echeandia-Wensing)", flat(c)));
-                }
-                return forms;
-            }
-            vec![
-                form("derivatives of D", flat(m.coriolis_matrix())),
-                form("spatial", flat(m.coriolis_matrix_spatial())),
-                form("momentum", flat(m.coriolis_matrix_momentum())),
-                form("composite (Echeandia-Wensing)", flat(m.coriolis_matrix_composite())),
-            ]
+            // On a fixed base, the Christoffel symbols' forms; on a moving root, the bodies'
+            // twists (Pinocchio's form), which on a fixed base the tests compare alone.
+            let mut forms = by_root(
+                m,
+                |m| {
+                    vec![
+                        form("derivatives of D", flat(m.coriolis_matrix())),
+                        form("spatial", flat(m.coriolis_matrix_spatial())),
+                        form("momentum", flat(m.coriolis_matrix_momentum())),
+                    ]
+                },
+                |m| vec![form("bodies' twists (Echeandia-Wensing)", flat(m.coriolis_matrix_twists()))],
+            );
+            forms.extend(m.coriolis_matrix_composite().map(|c| form("composite (Echeandia-Wensing)", flat(c))));
+            forms
         }),
         needs: Needs::Always,
         model: Which::Baked,
@@ -459,9 +470,7 @@ pub const OUTPUTS: &[Output] = &[
         doc: "C(q, qd) qd: the Coriolis and centrifugal torques.",
         args: Q_QD,
         shape: VECTOR,
-        body: Body::Graph(|m| {
-            vec![form("newton-euler", if m.is_floating() { m.floating_coriolis() } else { m.coriolis_rne() })]
-        }),
+        body: Body::Graph(|m| vec![form("newton-euler", m.coriolis_rne())]),
         needs: Needs::Always,
         model: Which::Baked,
         bases: Bases::Both,
@@ -474,10 +483,9 @@ pub const OUTPUTS: &[Output] = &[
         // The Newton-Euler pass is cheapest for general geometry (the Panda's), the
         // Lagrange-Euler sum for arms whose axes are parallel or perpendicular.
         body: Body::Graph(|m| {
-            if m.is_floating() {
-                return vec![form("newton-euler", m.floating_gravity())];
-            }
-            vec![form("newton-euler", m.gravity_rne()), form("lagrange", m.gravity())]
+            let mut forms = vec![form("newton-euler", m.gravity_rne())];
+            forms.extend(on_a_fixed_base(m, |m| vec![form("lagrange", m.gravity())]));
+            forms
         }),
         needs: Needs::Always,
         model: Which::Baked,
@@ -498,12 +506,7 @@ pub const OUTPUTS: &[Output] = &[
         doc: "tau = D(q) qdd + C(q, qd) qd + G(q) + b(qd).",
         args: &[Arg::Q, Arg::Qd, Arg::Qdd],
         shape: VECTOR,
-        body: Body::Graph(|m| {
-            vec![form(
-                "newton-euler",
-                if m.is_floating() { m.floating_inverse_dynamics() } else { m.inverse_dynamics() },
-            )]
-        }),
+        body: Body::Graph(|m| vec![form("newton-euler", m.inverse_dynamics())]),
         needs: Needs::Always,
         model: Which::Baked,
         bases: Bases::Both,
@@ -513,14 +516,7 @@ pub const OUTPUTS: &[Output] = &[
         doc: "qdd = D(q)^-1 (tau - C(q, qd) qd - G(q) - b(qd)), solved by an unrolled LDL^T of D, or by the articulated-body algorithm (which never forms D) where that takes fewer operations; `dyngen stats` names the form.",
         args: &[Arg::Q, Arg::Qd, Arg::Tau],
         shape: VECTOR,
-        body: Body::Graph(|m| {
-            if m.is_floating() {
-                return floating_forward_dynamics(m);
-            }
-            let [trace, recursive] = factored(m);
-            let factored = vec![form(trace, m.forward_dynamics()), form(recursive, m.forward_dynamics_crba())];
-            with_articulated_body(factored, m.forward_dynamics_aba())
-        }),
+        body: Body::Graph(forward_dynamics),
         needs: Needs::Always,
         model: Which::Baked,
         bases: Bases::Both,
@@ -540,12 +536,7 @@ pub const OUTPUTS: &[Output] = &[
         doc: "tau = D(q) qdd + C(q, qd) qd + G(q) + b(qd) - sum_i J_i(q)^T w_i: the torques that produce `qdd` while the environment applies the wrench `w[i]` = [force, torque] on frame `FRAMES[i]`, in base-frame axes at its origin (Pinocchio's `rnea` with `fext`; on a floating base, world axes). With `w` = 0 it is [`inverse_dynamics`].",
         args: &[Arg::Q, Arg::Qd, Arg::Qdd, Arg::Wrenches],
         shape: VECTOR,
-        body: Body::Graph(|m| {
-            if m.is_floating() {
-                return vec![form("newton-euler", m.floating_inverse_dynamics_external())];
-            }
-            vec![form("newton-euler", m.inverse_dynamics_external())]
-        }),
+        body: Body::Graph(|m| vec![form("newton-euler", m.inverse_dynamics_external())]),
         needs: Needs::Frames,
         model: Which::Baked,
         bases: Bases::Both,
@@ -576,10 +567,9 @@ pub const OUTPUTS: &[Output] = &[
         args: Q_QD,
         shape: Shape::Scalar,
         body: Body::Graph(|m| {
-            if m.is_floating() {
-                return vec![form("qd D qd", vec![m.floating_kinetic_energy()])];
-            }
-            vec![form("qd D qd", vec![m.kinetic_energy()]), form("velocities", vec![m.kinetic_energy_rne()])]
+            let mut forms = vec![form("qd D qd", vec![m.kinetic_energy()])];
+            forms.extend(on_a_fixed_base(m, |m| vec![form("velocities", vec![m.kinetic_energy_rne()])]));
+            forms
         }),
         needs: Needs::Always,
         model: Which::Baked,
@@ -590,12 +580,7 @@ pub const OUTPUTS: &[Output] = &[
         doc: "P = -sum_j m_j g^T T_j r_j: gravitational potential energy, zero at the base origin (on a floating base, at the world's origin).",
         args: Q,
         shape: Shape::Scalar,
-        body: Body::Graph(|m| {
-            if m.is_floating() {
-                return vec![form("frames", vec![m.floating_potential_energy_world()])];
-            }
-            vec![form("frames", vec![m.potential_energy()])]
-        }),
+        body: Body::Graph(|m| vec![form("frames", vec![m.potential_energy_world()])]),
         needs: Needs::Always,
         model: Which::Baked,
         bases: Bases::Both,
@@ -634,12 +619,10 @@ pub const OUTPUTS: &[Output] = &[
         args: Q,
         shape: Shape::Array3(Dim::Frames, Dim::Fixed(4), Dim::Fixed(4)),
         body: Body::Graph(|m| {
-            if m.is_floating() {
-                let rows = |ts: Vec<[[Id; 4]; 4]>| ts.into_iter().flatten().flatten().collect();
-                return vec![form("frames", rows(m.floating_frame_poses()))];
-            }
             let rows = |ts: Vec<[[Id; 4]; 4]>| ts.into_iter().flatten().flatten().collect();
-            vec![form("frames", rows(m.frame_poses())), form("recursive frames", rows(m.frame_poses_recursive()))]
+            let mut forms = vec![form("frames", rows(m.world_frame_poses()))];
+            forms.extend(on_a_fixed_base(m, |m| vec![form("recursive frames", rows(m.frame_poses_recursive()))]));
+            forms
         }),
         needs: Needs::Frames,
         model: Which::Baked,
@@ -651,12 +634,10 @@ pub const OUTPUTS: &[Output] = &[
         args: Q,
         shape: Shape::Array3(Dim::Frames, Dim::Fixed(6), Dim::Dof),
         body: Body::Graph(|m| {
-            if m.is_floating() {
-                let all = |js: Vec<Vec<Vec<Id>>>| js.into_iter().flatten().flatten().collect();
-                return vec![form("frames", all(m.floating_frame_jacobians()))];
-            }
             let all = |js: Vec<Vec<Vec<Id>>>| js.into_iter().flatten().flatten().collect();
-            vec![form("frames", all(m.frame_jacobians())), form("recursive frames", all(m.frame_jacobians_recursive()))]
+            let mut forms = vec![form("frames", all(m.world_frame_jacobians()))];
+            forms.extend(on_a_fixed_base(m, |m| vec![form("recursive frames", all(m.frame_jacobians_recursive()))]));
+            forms
         }),
         needs: Needs::Frames,
         model: Which::Baked,
@@ -744,22 +725,19 @@ pub const OUTPUTS: &[Output] = &[
             let pair = |(a, b): (crate::lagrange::Matrix, crate::lagrange::Matrix)| {
                 flat(a).into_iter().chain(flat(b)).collect()
             };
-            if m.is_floating() {
-                let mut forms = vec![form(
-                    "newton-euler differentiated, the base's turn through gravity",
-                    pair(m.floating_inverse_dynamics_derivatives()),
-                )];
-                if let Some(d) = m.floating_inverse_dynamics_derivatives_composite() {
-                    forms.push(form("dq differentiated, dqd's joint columns = 2 C (composite) + fv", pair(d)));
-                }
-                return forms;
-            }
-            vec![
-                form("newton-euler differentiated", pair(m.inverse_dynamics_derivatives())),
-                form("dq differentiated, dqd = 2 C (spatial) + fv", pair(m.inverse_dynamics_derivatives_spatial())),
-                form("dq differentiated, dqd = 2 C (momentum) + fv", pair(m.inverse_dynamics_derivatives_momentum())),
-                form("dq differentiated, dqd = 2 C (composite) + fv", pair(m.inverse_dynamics_derivatives_composite())),
-            ]
+            let mut forms = vec![form("newton-euler differentiated", pair(m.inverse_dynamics_derivatives()))];
+            forms.extend(on_a_fixed_base(m, |m| {
+                vec![
+                    form("dq differentiated, dqd = 2 C (spatial) + fv", pair(m.inverse_dynamics_derivatives_spatial())),
+                    form(
+                        "dq differentiated, dqd = 2 C (momentum) + fv",
+                        pair(m.inverse_dynamics_derivatives_momentum()),
+                    ),
+                ]
+            }));
+            let composite = m.inverse_dynamics_derivatives_composite();
+            forms.extend(composite.map(|d| form("dq differentiated, dqd = 2 C (composite) + fv", pair(d))));
+            forms
         }),
         needs: Needs::Derivatives,
         model: Which::Baked,
@@ -777,15 +755,17 @@ pub const OUTPUTS: &[Output] = &[
             vec![
                 form(factored(m)[0], triple(m.forward_dynamics_derivatives())),
                 form(factored(m)[1], triple(m.forward_dynamics_derivatives_crba())),
-                form(
-                    if m.factored_from_leaves() {
-                        "ltdl of recursive D, dtau/dqd = 2 C + fv"
-                    } else {
-                        "ldlt of recursive D, dtau/dqd = 2 C + fv"
-                    },
-                    triple(m.forward_dynamics_derivatives_crba_coriolis()),
-                ),
             ]
+            .into_iter()
+            .chain(m.forward_dynamics_derivatives_crba_coriolis().map(|d| {
+                let name = if m.factored_from_leaves() {
+                    "ltdl of recursive D, dtau/dqd = 2 C + fv"
+                } else {
+                    "ldlt of recursive D, dtau/dqd = 2 C + fv"
+                };
+                form(name, triple(d))
+            }))
+            .collect()
         }),
         needs: Needs::Derivatives,
         model: Which::Baked,
@@ -809,9 +789,7 @@ pub const OUTPUTS: &[Output] = &[
         doc: "M(q) factored as L^T D L along [`PARENTS`] (Featherstone's LTDL, from the leaves; rotor inertia included), in one matrix: `[k][k]` = 1 / D_k, `[k][i]` = L_ki for i an ancestor of k (L's unit diagonal implied), every other entry 0. [`mass_matrix_inverse`] and [`forward_dynamics_derivatives`] solve through it at run time.",
         args: Q,
         shape: MATRIX,
-        body: Body::Graph(|m| {
-            vec![form("ltdl of recursive D, the base a chain at the root", flat(m.floating_mass_matrix_factor()))]
-        }),
+        body: Body::Graph(|m| vec![form("ltdl of recursive D", flat(m.mass_matrix_factor()))]),
         needs: Needs::Inverse,
         model: Which::Baked,
         bases: Bases::Floating,
@@ -878,10 +856,7 @@ pub const OUTPUTS: &[Output] = &[
         shape: VECTOR,
         body: Body::Graph(|m| {
             let r = m.runtime();
-            vec![form(
-                "newton-euler",
-                if r.is_floating() { r.floating_inverse_dynamics() } else { r.inverse_dynamics() },
-            )]
+            vec![form("newton-euler", r.inverse_dynamics())]
         }),
         needs: Needs::Identification,
         model: Which::Runtime,
@@ -894,10 +869,7 @@ pub const OUTPUTS: &[Output] = &[
         shape: MATRIX,
         body: Body::Graph(|m| {
             let r = m.runtime();
-            vec![form(
-                "composite-rigid-body",
-                flat(if r.is_floating() { r.floating_mass_matrix_crba() } else { r.mass_matrix_crba() }),
-            )]
+            vec![form("composite-rigid-body", flat(r.mass_matrix_crba()))]
         }),
         needs: Needs::Identification,
         model: Which::Runtime,
@@ -910,10 +882,9 @@ pub const OUTPUTS: &[Output] = &[
         shape: VECTOR,
         body: Body::Graph(|m| {
             let r = m.runtime();
-            if r.is_floating() {
-                return vec![form("newton-euler", r.floating_gravity())];
-            }
-            vec![form("newton-euler", r.gravity_rne()), form("lagrange", r.gravity())]
+            let mut forms = vec![form("newton-euler", r.gravity_rne())];
+            forms.extend(on_a_fixed_base(r, |r| vec![form("lagrange", r.gravity())]));
+            forms
         }),
         needs: Needs::Identification,
         model: Which::Runtime,
@@ -925,9 +896,6 @@ pub const OUTPUTS: &[Output] = &[
         args: &[Arg::P, Arg::Q, Arg::Qd, Arg::Tau],
         shape: VECTOR,
         body: Body::Graph(|m| {
-            if m.is_floating() {
-                return floating_forward_dynamics(m.runtime());
-            }
             let recursive = vec![form(factored(m)[1], m.runtime().forward_dynamics_crba())];
             with_articulated_body(recursive, m.runtime().forward_dynamics_aba())
         }),

@@ -25,28 +25,50 @@ use crate::robot::{JointKind, Topology};
 use crate::sym::{Graph, Id, Mode, Var};
 
 impl Model {
-    /// The forward dynamics of a fixed base by the articulated-body algorithm, `qdd` for torque
-    /// inputs `Var::Tau`, friction and rotors included: the same as
-    /// [`Model::forward_dynamics_crba`], in O(N) without forming D. The base is at rest,
-    /// accelerating with -g. None with mimic joints (a joint's rate is then not its own
-    /// coordinate) and on a floating base ([`Model::floating_forward_dynamics_aba`]).
+    /// The forward dynamics by the articulated-body algorithm, `qdd` for torque inputs
+    /// `Var::Tau` (a moving root's first), friction and rotors included: the same as
+    /// [`Model::forward_dynamics_crba`], in O(N) without forming D. A fixed base is at rest,
+    /// accelerating with -g; a moving root is the base body, whose articulated inertia is
+    /// solved for its acceleration (gravity carried as every body's acceleration less
+    /// `(0, g_base)`, which the base's linear acceleration gets back at the end). None with
+    /// mimic joints (a joint's rate is then not its own coordinate).
     pub fn forward_dynamics_aba(&mut self) -> Option<Vec<Id>> {
-        if self.coupled() || self.is_floating() {
+        if self.coupled() {
             return None;
         }
         let f = self.frames();
         let qd = self.qd();
+        let rates = self.at_joints(&qd);
         let friction = self.friction_at_joints();
         let tau: Vec<Id> = (0..self.dof).map(|k| self.graph.var(Var::Tau(k as u8))).collect();
-        let i = &self.input;
+        let (i, nv) = (&self.input, self.input.root.nv());
         Some(self.graph.in_mode(Mode::RECURSIVE, |g| {
-            let zero = g.zero();
-            let rest = Motion { w: [zero; 3], v: [zero; 3] };
-            let out = outward(g, &i.kinds, &i.topology, &f.steps, &i.pseudo, &rest, &qd);
-            let torques: Vec<Id> = (0..qd.len()).map(|k| g.sub(tau[k], friction[k])).collect();
-            let inward = inward(g, &i.kinds, &i.topology, &f.steps, &out, &i.rotor, &torques, None);
-            let falling = Motion { w: [zero; 3], v: i.gravity.map(|x| g.neg(x)) };
-            accelerations(g, &i.kinds, &i.topology, &f.steps, &out, &inward, &falling)
+            let root_velocity = i.root.velocity(g, &qd);
+            let out = outward(g, &i.kinds, &i.topology, &f.steps, &i.pseudo, &root_velocity, &rates);
+            let torques: Vec<Id> = (0..rates.len()).map(|k| g.sub(tau[nv + k], friction[k])).collect();
+            let root = i.root.body().map(|body| {
+                let base = Inertia::rigid(g, body);
+                let momentum = base.times(g, &root_velocity);
+                (base, cross_force(g, &root_velocity, &momentum))
+            });
+            let inward = inward(g, &i.kinds, &i.topology, &f.steps, &out, &i.rotor, &torques, root);
+            let Some((ia, pa)) = inward.root.as_ref() else {
+                let zero = g.zero();
+                let falling = Motion { w: [zero; 3], v: i.gravity.map(|x| g.neg(x)) };
+                return accelerations(g, &i.kinds, &i.topology, &f.steps, &out, &inward, &falling);
+            };
+            // The root: S^T I^A S a = tau_root - S^T p^A.
+            let m = i.root.articulated_block(ia);
+            let bias = i.root.rows(pa);
+            let rhs: Vec<Id> = (0..nv).map(|r| g.sub(tau[r], bias[r])).collect();
+            let x = super::solve::ldlt_solve(g, &Topology::chain(nv), &m, &rhs);
+            let root_acceleration = i.root.motion_of(g, &x);
+            let joints = accelerations(g, &i.kinds, &i.topology, &f.steps, &out, &inward, &root_acceleration);
+            // The base's own acceleration gets gravity back.
+            let mut all: Vec<Id> = (0..3).map(|a| g.add(x[a], i.gravity[a])).collect();
+            all.extend_from_slice(&x[3..]);
+            all.extend(joints);
+            all
         }))
     }
 

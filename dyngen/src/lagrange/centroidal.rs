@@ -1,9 +1,9 @@
 //! The centroidal quantities of a floating base: the centre of mass and its Jacobian, Orin's
 //! centroidal momentum matrix A_G and its drift.
 
-use super::floating::BASE_COORDINATES;
 use super::kinematics::{V3, add, cross};
 use super::mass::whole_robot;
+use super::root::FREE_FLYER_NV as BASE_COORDINATES;
 use super::types::Matrix;
 use super::{Model, spatial};
 use crate::sym::{Graph, Id, Mode, Var};
@@ -13,7 +13,7 @@ impl Model {
     /// body's included, and the total mass m (a constant of a numeric model).
     pub fn floating_com_in_base(&mut self) -> (V3, Id) {
         let f = self.frames();
-        let base = self.input.floating.clone().expect("a floating model (Model::floating)").0;
+        let base = self.base_body().0;
         let moments = self.input.moment.clone();
         self.graph.in_mode(Mode::RECURSIVE, |g| {
             let mut first: Vec<V3> = vec![[base[0][3], base[1][3], base[2][3]]];
@@ -86,7 +86,7 @@ impl Model {
     /// for its linear velocity and `[-R [h]x, R I_G]` for its angular velocity, with `h = m c`
     /// and I_G the rotational inertia about the centre of mass.
     pub fn floating_centroidal_momentum_matrix(&mut self) -> Matrix {
-        let base_pseudo = self.input.floating.clone().expect("a floating model (Model::floating)");
+        let base_pseudo = self.base_body();
         let f = self.frames();
         let r = self.rotation();
         let i = &self.input;
@@ -174,7 +174,7 @@ impl Model {
     /// R. Fewer operations than the composites turned to the world where the legs are shallow
     /// (solo12's).
     pub fn floating_centroidal_momentum_matrix_from_mass_matrix(&mut self) -> Matrix {
-        let m = self.floating_mass_matrix_crba();
+        let m = self.mass_matrix_crba();
         let r = self.rotation();
         let nv = self.dof;
         self.graph.in_mode(Mode::RECURSIVE, |g| {
@@ -208,7 +208,7 @@ impl Model {
     pub fn floating_centroidal_momentum_drift(&mut self) -> Vec<Id> {
         let qd = self.qd();
         let zeros = vec![self.graph.zero(); self.dof];
-        let w = self.floating_rnea(&qd, &zeros, false);
+        let w = self.rnea(&qd, &zeros, false);
         let (c, _) = self.floating_com_in_base();
         let r = self.rotation();
         self.graph.in_mode(Mode::RECURSIVE, |g| {

@@ -19,13 +19,14 @@
 //! recursion carries its one. A rate `İ` is the pseudo-inertia's `J̇ = V J + J V^T` with
 //! `V = [[w x, v], [0, 0]]` the body's twist, and composites like a pseudo-inertia.
 
+use super::kinematics::add;
 use super::kinematics::{SMat, SSym, V3, cross};
 use super::mass::composites;
 use super::momentum::{composite_momenta, velocities, velocities_from};
 use super::spatial::{
-    Force, Motion, along, axis, cross_force, cross_motion, force_to_parent, momentum, power, unit_momentum,
+    self, Force, Motion, along, axis, cross_force, cross_motion, force_to_parent, momentum, power, unit_momentum,
 };
-use super::types::Matrix;
+use super::types::{Input, Matrix};
 use crate::robot::{JointKind, Topology};
 use crate::sym::{Graph, Id, Mode};
 
@@ -127,11 +128,9 @@ pub fn coriolis_matrix(
 /// `v` holds the base's six velocities, then the joints' rates; `base` is the base body's
 /// pseudo-inertia. Pairs of the base's own axes share its subtree (the whole robot):
 /// `C_rs = E_r . U_s`.
-pub fn floating_coriolis_matrix(
+pub(super) fn floating_coriolis_matrix(
     g: &mut Graph,
-    kinds: &[JointKind],
-    topology: &Topology,
-    steps: &[SMat],
+    (kinds, topology, steps): (&[JointKind], &Topology, &[SMat]),
     pseudo: &[SSym],
     base: &SSym,
     v: &[Id],
@@ -182,6 +181,86 @@ pub fn floating_coriolis_matrix(
             }
         }
         c
+    })
+}
+
+/// C(q, v), `[i][j]`, with `C v` the Coriolis and centrifugal terms and `Ṁ - 2 C`
+/// skew-symmetric: the Christoffel-consistent C, in Echeandia and Wensing's form (as
+/// Pinocchio's `computeCoriolisMatrix`), on a floating or a fixed base:
+/// `C = sum_k J_k^T (I_k J̇_k + B'_k J_k)` over the bodies (a floating base's included),
+/// with `J_k` the body's twist per coordinate in its own frame (which depends on the joint
+/// angles alone, so `J̇_k` is its rate) and, in the body frame,
+/// `B'(v) u = (I (v x u) + v x* (I u) + u x* (I v)) / 2`. The reflected rotor inertias are
+/// constant in D, so they add nothing.
+pub(super) fn twists(g: &mut Graph, i: &Input, steps: &[SMat], qd: &[Id], nv: usize) -> Matrix {
+    let base_pseudo = i.root.body();
+    let n = i.kinds.len();
+    g.in_mode(Mode::RECURSIVE, |g| {
+        let zero = g.zero();
+        let none = spatial::Motion { w: [zero; 3], v: [zero; 3] };
+        // The base's twist per coordinate: the root's axes (none on a fixed base), zero for
+        // every joint's.
+        let axes = i.root.axes(g);
+        let base: Vec<spatial::Motion> = (0..nv).map(|c| axes.get(c).copied().unwrap_or(none)).collect();
+        // Each body's twist per unit coordinate velocity, in its frame; the base's first.
+        let mut columns: Vec<Vec<spatial::Motion>> = vec![base];
+        for k in 0..n {
+            let parent = i.topology.parent(k).map_or(0, |p| p + 1);
+            let mut own: Vec<spatial::Motion> =
+                (0..nv).map(|c| spatial::motion_to_child(g, &steps[k], &columns[parent][c])).collect();
+            let (c, multiplier) = i.coupling[k];
+            let axis = spatial::axis(g, i.kinds[k]);
+            let u = &mut own[c];
+            for a in 0..3 {
+                u.w[a] = g.linear([(u.w[a], 1.0), (axis.w[a], multiplier)], 0.0);
+                u.v[a] = g.linear([(u.v[a], 1.0), (axis.v[a], multiplier)], 0.0);
+            }
+            columns.push(own);
+        }
+        let pseudos: Vec<Option<&SSym>> = std::iter::once(base_pseudo).chain(i.pseudo.iter().map(Some)).collect();
+        let mut c_matrix = vec![vec![zero; nv]; nv];
+        for (body, us) in columns.iter().enumerate() {
+            // A fixed base is not a body of the sum.
+            let Some(inertia) = pseudos[body] else { continue };
+            let scale = |g: &mut Graph, m: &spatial::Motion, x: Id| spatial::Motion {
+                w: m.w.map(|e| g.mul(e, x)),
+                v: m.v.map(|e| g.mul(e, x)),
+            };
+            let mut v = none;
+            for (c, u) in us.iter().enumerate() {
+                let part = scale(g, u, qd[c]);
+                v = spatial::Motion { w: add(g, &v.w, &part.w), v: add(g, &v.v, &part.v) };
+            }
+            let iv = spatial::momentum(g, inertia, &v);
+            let forces: Vec<spatial::Force> = us
+                .iter()
+                .map(|u| {
+                    let rate = spatial::Motion { w: u.w.map(|e| g.rate(e)), v: u.v.map(|e| g.rate(e)) };
+                    let vu = spatial::cross_motion(g, &v, u);
+                    let a = spatial::momentum(g, inertia, &rate);
+                    let b = spatial::momentum(g, inertia, &vu);
+                    let iu = spatial::momentum(g, inertia, u);
+                    let c = spatial::cross_force(g, &v, &iu);
+                    let d = spatial::cross_force(g, u, &iv);
+                    let bc = spatial::add_forces(g, &b, &c);
+                    let half = spatial::add_forces(g, &bc, &d);
+                    spatial::Force {
+                        f: std::array::from_fn(|e| g.linear([(a.f[e], 1.0), (half.f[e], 0.5)], 0.0)),
+                        n: std::array::from_fn(|e| g.linear([(a.n[e], 1.0), (half.n[e], 0.5)], 0.0)),
+                    }
+                })
+                .collect();
+            for (r, ur) in us.iter().enumerate() {
+                if *ur == none {
+                    continue;
+                }
+                for (col, force) in forces.iter().enumerate() {
+                    let p = spatial::power(g, ur, force);
+                    c_matrix[r][col] = g.add(c_matrix[r][col], p);
+                }
+            }
+        }
+        c_matrix
     })
 }
 

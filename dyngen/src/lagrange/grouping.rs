@@ -91,8 +91,8 @@ impl Model {
         let (pseudo, base) = grouped(robot);
         let g = &mut self.graph;
         self.input.pseudo = pseudo.iter().map(|p| SSym::constant(g, p)).collect();
-        if self.input.floating.is_some() {
-            self.input.floating = Some(SSym::constant(g, &base));
+        if let super::root::Root::FreeFlyer { body } = &mut self.input.root {
+            *body = SSym::constant(g, &base);
             self.input.moment = self.input.pseudo.iter().map(|p| std::array::from_fn(|r| p.0[r][3])).collect();
         }
         self.built = Default::default();

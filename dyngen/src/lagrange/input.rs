@@ -176,7 +176,7 @@ pub(super) fn numeric_input(g: &mut Graph, robot: &Robot) -> Input {
         viscous: joints.iter().map(|j| g.constant(j.viscous())).collect(),
         coulomb: joints.iter().map(|j| j.coulomb().map(|c| g.constant(c))).collect(),
         voltage: None,
-        floating: None,
+        root: super::root::Root::Fixed,
         smooth_coulomb: robot.smooth_coulomb,
         gravity: robot.gravity.map(|v| g.constant(v)),
         tip,

@@ -21,6 +21,7 @@
 
 use super::frames::Frames;
 use super::kinematics::{self, SMat, SSym, cross};
+use super::root::Root;
 use super::spatial::{self, along, force_to_parent, unit_momentum};
 use super::types::Matrix;
 use crate::robot::{JointKind, Topology};
@@ -108,20 +109,41 @@ pub(super) fn total_mass_of(g: &mut Graph, masses: Vec<Id>) -> Id {
     g.sum(masses)
 }
 
-/// D(q) by the composite-rigid-body recursion, with the rotors' `rotor[i]` on the diagonal.
-/// Built keeping sums and products as operands, so that each carried momentum is computed once.
-pub fn mass_matrix_crba(
+/// D(q) by the composite-rigid-body recursion, with the rotors' `rotor[i]` on the diagonal:
+/// the joints' block (per body), and on a moving root its rows (see [`RootRows`]). Built
+/// keeping sums and products as operands, so that each carried momentum is computed once.
+pub(super) fn mass_matrix_crba(
     g: &mut Graph,
-    kinds: &[JointKind],
-    topology: &Topology,
-    frames: &Frames,
+    (kinds, topology, steps): (&[JointKind], &Topology, &[SMat]),
+    root: &Root,
     pseudo: &[SSym],
     rotor: &[Id],
-) -> Matrix {
+) -> (Matrix, Option<RootRows>) {
     g.in_mode(Mode::RECURSIVE, |g| {
-        let composite = composites(g, topology, &frames.steps, pseudo);
-        carried_momenta(g, kinds, topology, &frames.steps, &composite, rotor).0
+        let composite = composites(g, topology, steps, pseudo);
+        let (joints, at_roots) = carried_momenta(g, kinds, topology, steps, &composite, rotor);
+        let rows = root.body().map(|body| {
+            // Each joint's unit momentum across its root joint's step into the base frame, as
+            // the root's coordinates see it.
+            let joints: Vec<Vec<Id>> = at_roots
+                .iter()
+                .map(|(first, momentum)| root.rows(&force_to_parent(g, &steps[*first], momentum)))
+                .collect();
+            // The whole robot's composite inertia moving with each of the root's axes.
+            let whole = whole_robot(g, topology, steps, &composite, body, pseudo);
+            let block = root.axes(g).iter().map(|unit| root.rows(&spatial::momentum(g, &whole, unit))).collect();
+            RootRows { block, joints }
+        });
+        (joints, rows)
     })
+}
+
+/// A moving root's rows of D: its own block `block[c][r]` (column c, row r, the upper triangle
+/// read), and each body's column of them, `joints[k][r]`, to be projected onto the joints'
+/// coordinates.
+pub(super) struct RootRows {
+    pub(super) block: Matrix,
+    pub(super) joints: Matrix,
 }
 
 /// The CRBA's sweep over composites `composite`: D (with `rotor` on the diagonal), and for each

@@ -24,7 +24,6 @@ mod centroidal;
 mod christoffel;
 mod coriolis;
 mod derivatives;
-pub mod floating;
 mod frames;
 mod friction;
 mod gravity;
@@ -39,6 +38,7 @@ mod newton_euler;
 pub mod recursion;
 pub mod regressor;
 mod regular;
+mod root;
 mod solve;
 mod spatial;
 mod symbolic;
@@ -46,6 +46,7 @@ mod symbolic;
 mod tests;
 mod tip;
 mod types;
+mod world;
 
 pub use inertia::pseudo_inertia;
 pub use types::{Description, Matrix, MotorConstants, Tensor};
@@ -222,7 +223,9 @@ stages! {
         let jacobians: Vec<(u8, Matrix)> = if m.description.frame_names.is_empty() {
             vec![(crate::sym::TIP, m.jacobian_recursive())]
         } else {
-            let each = m.frame_jacobians_recursive();
+            // A fixed base's frame is the world's; a moving root's Jacobians are turned into the
+            // world's axes (Pinocchio's `fext` in LOCAL_WORLD_ALIGNED).
+            let each = if m.input.root.moves() { m.world_frame_jacobians() } else { m.frame_jacobians_recursive() };
             each.into_iter().enumerate().map(|(f, j)| (u8::try_from(f).expect("at most 254 frames"), j)).collect()
         };
         let dof = m.dof;
@@ -282,8 +285,10 @@ stages! {
     |m| {
         let f = m.frames();
         let i = &m.input;
-        let d = mass::mass_matrix_crba(&mut m.graph, &i.kinds, &i.topology, &f, &i.pseudo, &i.rotor);
-        m.project_matrix(d)
+        let tree = (&i.kinds[..], &i.topology, &f.steps[..]);
+        let (joints, root) = mass::mass_matrix_crba(&mut m.graph, tree, &i.root, &i.pseudo, &i.rotor);
+        let joints = m.project_matrix(joints);
+        m.with_root_rows(joints, root)
     };
 
     /// The Christoffel symbols `c_kij`, indexed `[k][i][j]`.
@@ -314,14 +319,30 @@ stages! {
     };
 
     /// C(q, qd) from composite inertias, their rates and composite momenta (Echeandia and
-    /// Wensing's factorisation, carried up the tree in O(N^2)).
-    coriolis_matrix_composite -> Matrix,
+    /// Wensing's factorisation, carried up the tree in O(N^2)); a moving root is a body of
+    /// its own axes at the root. `None` on a moving root with mimic joints, whose coupling the
+    /// root's rows do not carry.
+    coriolis_matrix_composite -> Option<Matrix>,
     |m| {
         let (f, qd) = (m.frames(), m.qd());
+        let i = &m.input;
+        let tree = (&i.kinds[..], &i.topology, &f.steps[..]);
+        if let Some(body) = i.root.body() {
+            return (!m.coupled()).then(|| coriolis::floating_coriolis_matrix(&mut m.graph, tree, &i.pseudo, body, &qd));
+        }
         let rates = m.at_joints(&qd);
         let i = &m.input;
         let c = coriolis::coriolis_matrix(&mut m.graph, &i.kinds, &i.topology, &f.steps, &i.pseudo, &rates);
-        m.project_matrix(c)
+        Some(m.project_matrix(c))
+    };
+
+    /// C(q, qd) from the bodies' twists per coordinate (Echeandia and Wensing's form, as
+    /// Pinocchio's `computeCoriolisMatrix`), on any root ([`coriolis::twists`]).
+    coriolis_matrix_twists -> Matrix,
+    |m| {
+        let (f, qd) = (m.frames(), m.qd());
+        let i = &m.input;
+        coriolis::twists(&mut m.graph, i, &f.steps, &qd, m.dof)
     };
 
     /// The generalized momentum `p = D(q) qd`, by recursion.
@@ -358,10 +379,9 @@ stages! {
     /// C(q, qd) qd from the Newton-Euler pass: the same values, fewer operations.
     coriolis_rne -> Vec<Id>,
     |m| {
-        let (f, qd) = (m.frames(), m.qd());
+        let qd = m.qd();
         let zeros = vec![m.graph.zero(); m.dof];
-        let rne = m.rnea(&f, None, &qd, &zeros);
-        m.project(rne)
+        m.rnea(&qd, &zeros, false)
     };
 
     /// G(q) in the Lagrange-Euler form (printed by the equations view).
@@ -376,11 +396,8 @@ stages! {
     /// G(q) from the Newton-Euler pass with qd = qdd = 0: the same values.
     gravity_rne -> Vec<Id>,
     |m| {
-        let f = m.frames();
         let zeros = vec![m.graph.zero(); m.dof];
-        let g = Some(m.input.gravity);
-        let rne = m.rnea(&f, g, &zeros, &zeros);
-        m.project(rne)
+        m.rnea(&zeros, &zeros, true)
     };
 
     /// b(qd): `(N^2 B_m + B_joint) qd_i + |N| c(sign qd_i) + c_joint sign qd_i`.
@@ -408,22 +425,12 @@ stages! {
     };
 
     /// `D qdd + C qd + G + b` through the Newton-Euler pass, rotor inertia and friction added
-    /// per joint.
+    /// per joint. On a floating base the root's rows are the wrench it needs, `[f, n]` in its
+    /// own frame.
     inverse_dynamics -> Vec<Id>,
     |m| {
-        let (f, qd, qdd, b) = (m.frames(), m.qd(), m.qdd(), m.friction_at_joints());
-        let g = Some(m.input.gravity);
-        let rne = m.rnea(&f, g, &qd, &qdd);
-        let (rotor, qdd) = (m.input.rotor.clone(), m.at_joints(&qdd));
-        let tau = m.graph.in_mode(Mode::RECURSIVE, |g| {
-            (0..rne.len())
-                .map(|i| {
-                    let spin = g.mul(qdd[i], rotor[i]);
-                    g.sum([rne[i], spin, b[i]])
-                })
-                .collect()
-        });
-        m.project(tau)
+        let (_, qd, qdd) = (m.frames(), m.qd(), m.qdd());
+        m.torques(&qd, &qdd)
     };
 
     /// The same from the Lagrange-Euler terms, `sum_k d_ik qdd_k + (C qd)_i + G_i + b_i`.
@@ -445,12 +452,9 @@ stages! {
     /// `h = C qd + G + b`, the torque at zero acceleration, through the Newton-Euler pass.
     nonlinear -> Vec<Id>,
     |m| {
-        let (f, qd, b) = (m.frames(), m.qd(), m.friction_at_joints());
+        let (_, qd) = (m.frames(), m.qd());
         let zeros = vec![m.graph.zero(); m.dof];
-        let g = Some(m.input.gravity);
-        let rne = m.rnea(&f, g, &qd, &zeros);
-        let h = m.graph.in_mode(Mode::RECURSIVE, |g| (0..rne.len()).map(|i| g.add(rne[i], b[i])).collect());
-        m.project(h)
+        m.torques(&qd, &zeros)
     };
 
     /// `qdd = D^-1 (tau - h)`, through an unrolled LDL^T of D.
@@ -478,19 +482,57 @@ stages! {
         mass::kinetic_energy_rne(&mut m.graph, &i.kinds, &i.topology, &f.steps, &i.pseudo, &i.rotor, &rates)
     };
 
-    /// `K = qd^T D qd / 2`, the rotors included.
+    /// `K = qd^T D qd / 2`, the rotors included: on the trace D, which is a fixed base's
+    /// alone; on a moving root, on the recursion's.
     kinetic_energy -> Id,
     |m| {
-        let (d, qd) = (m.mass_matrix(), m.qd());
+        let d = if m.input.root.moves() { m.mass_matrix_crba() } else { m.mass_matrix() };
+        let qd = m.qd();
         mass::kinetic_energy(&mut m.graph, &d, &qd)
     };
 
-    /// `P = -sum m_j g^T T_j r_j`, zero at the base origin.
+    /// `P = -sum m_j g^T T_j r_j` in the base frame, zero at its origin; a moving root's body
+    /// included, `-m_b g . c_b` (over the base-frame gravity `Var::Gravity`).
     potential_energy -> Id,
     |m| {
         let f = m.frames();
         let i = &m.input;
-        gravity::potential_energy(&mut m.graph, &f, &i.moment, i.gravity)
+        let joints = gravity::potential_energy(&mut m.graph, &f, &i.moment, i.gravity);
+        let Some(body) = i.root.body() else { return joints };
+        let gravity = i.gravity;
+        m.graph.in_mode(Mode::CANONICAL, |g| {
+            let mut terms = vec![(joints, 1.0)];
+            for a in 0..3 {
+                let t = g.mul(body.0[a][3], gravity[a]);
+                terms.push((t, -1.0));
+            }
+            g.linear(terms, 0.0)
+        })
+    };
+
+    /// The potential energy in the world, `-sum_k m_k g . p_k` over the bodies' centres of
+    /// mass `p_k`: [`Model::potential_energy`], plus on a moving root `-m_total g . x` for the
+    /// base's position x ([`root::Root::position`]) and the world's gravity g
+    /// ([`Description::world_gravity`]). A fixed base's frame is the world's.
+    potential_energy_world -> Id,
+    |m| {
+        let relative = m.potential_energy();
+        let (Some(x), Some(world_gravity)) = (m.input.root.position(&mut m.graph), m.description.world_gravity) else {
+            return relative;
+        };
+        let i = &m.input;
+        let masses: Vec<Id> = i.root.body().into_iter().chain(&i.pseudo).map(|p| p.0[3][3]).collect();
+        m.graph.in_mode(Mode::CANONICAL, |g| {
+            let total = g.sum(masses);
+            let mut terms = vec![(relative, 1.0)];
+            for (k, &gk) in world_gravity.iter().enumerate() {
+                if gk != 0.0 {
+                    let t = g.mul(total, x[k]);
+                    terms.push((t, -gk));
+                }
+            }
+            g.linear(terms, 0.0)
+        })
     };
 
     /// The regressor Y, `[coordinate][standard parameter]`, with `tau = Y pi`: on a floating
@@ -502,7 +544,7 @@ stages! {
         let layout = m.layout();
         let i = &m.input;
         let y = m.graph.in_mode(Mode::RECURSIVE, |g| {
-            let root = match &i.floating {
+            let root = match i.root.body() {
                 Some(_) => regressor::Root::Floating(newton_euler::base_motion(g, &qd, &qdd, Some(i.gravity))),
                 None => regressor::Root::Fixed(i.gravity),
             };
@@ -524,11 +566,19 @@ stages! {
         (0..m.dof).map(|r| columns.iter().map(|c| c[r]).collect()).collect()
     };
 
-    /// The same dtau/dq, with `dtau/dqd = 2 C + fv` on the composite form of C.
-    inverse_dynamics_derivatives_composite -> (Matrix, Matrix),
+    /// The same dtau/dq, with `dtau/dqd = 2 C + fv` on the composite form of C: with a
+    /// Christoffel-consistent C, `d(C v)/dv = 2 C` wherever v is the rate of a coordinate,
+    /// which a moving root's velocities are not: their columns are tau's graph differentiated.
+    /// `None` where the composite C is.
+    inverse_dynamics_derivatives_composite -> Option<(Matrix, Matrix)>,
     |m| {
-        let ((dq, _), c) = (m.inverse_dynamics_derivatives(), m.coriolis_matrix_composite());
-        (dq, m.velocity_jacobian(&c))
+        let ((dq, tau_dqd), c) = (m.inverse_dynamics_derivatives(), m.coriolis_matrix_composite()?);
+        let mut dqd = m.velocity_jacobian(&c);
+        let nv = m.root_nv();
+        for (row, exact) in dqd.iter_mut().zip(&tau_dqd) {
+            row[..nv].copy_from_slice(&exact[..nv]);
+        }
+        Some((dq, dqd))
     };
 
     /// The base parameters, found on the regressor.
@@ -547,10 +597,19 @@ stages! {
     };
 
     /// `(dtau/dq, dtau/dqd)` of the Newton-Euler tau, `[i][j]`: its own graph differentiated.
+    /// On a floating base q is perturbed in its tangent space, as Pinocchio's
+    /// `computeRNEADerivatives` does (`q ⊕ δ = integrate(q, δ)`): the base's position does not
+    /// enter tau, so its three columns are zero, and its orientation's come from gravity
+    /// ([`root::Root::orientation_columns`]).
     inverse_dynamics_derivatives -> (Matrix, Matrix),
     |m| {
         let tau = m.inverse_dynamics();
-        derivatives::jacobians(&mut m.graph, &tau)
+        let (mut dq, dqd) = derivatives::jacobians(&mut m.graph, &tau);
+        if m.input.root.moves() {
+            let (mass, gravity) = (m.mass_matrix_crba(), m.input.gravity);
+            m.input.root.orientation_columns(&mut m.graph, &mut dq, &mass, &gravity);
+        }
+        (dq, dqd)
     };
 
     /// The same dtau/dq, with `dtau/dqd = 2 C + fv` on the spatial Coriolis matrix.
@@ -615,12 +674,23 @@ stages! {
 
     /// The same on the composite-rigid-body D's factorisation, with `dtau/dqd = 2 C + fv`
     /// from the composite form of the Coriolis matrix.
-    forward_dynamics_derivatives_crba_coriolis -> (Matrix, Matrix, Matrix),
+    forward_dynamics_derivatives_crba_coriolis -> Option<(Matrix, Matrix, Matrix)>,
     |m| {
         let (qdd, minv, (dq, _)) =
             (m.forward_dynamics_crba(), m.mass_matrix_inverse_crba(), m.inverse_dynamics_derivatives());
-        let c = m.coriolis_matrix_composite();
+        let c = m.coriolis_matrix_composite()?;
         let dqd = m.velocity_jacobian(&c);
-        derivatives::forward(&mut m.graph, &qdd, &minv, &dq, &dqd)
+        Some(derivatives::forward(&mut m.graph, &qdd, &minv, &dq, &dqd))
+    };
+
+    /// The LTDL factorisation of D (the composite-rigid-body one, rotors included),
+    /// `D = L^T D L` along [`Model::coordinate_topology`] (a moving root's coordinates a chain
+    /// at the tree's root), as `solve::ltdl_factor` lays it out: `1 / d_k` on the diagonal,
+    /// `l_ki` below it at the ancestors, zeros elsewhere.
+    mass_matrix_factor -> Matrix,
+    |m| {
+        let d = m.mass_matrix_crba();
+        let t = m.solve_topology();
+        solve::ltdl_factor(&mut m.graph, &t, &d)
     };
 }

@@ -1,10 +1,11 @@
 //! The model's constructors and the helpers its stages share: the coordinates' rates, the
 //! projection of per-joint values onto the coordinates, the Newton-Euler pass.
 
-use super::frames::Frames;
-use super::input::{numeric_input, runtime_input};
+use super::input::{numeric_input, runtime_input, standard_parameters};
+use super::kinematics::SSym;
+use super::root::{FREE_FLYER_NV, Root};
 use super::types::{Description, Matrix, Tensor};
-use super::{Built, Model, newton_euler, regressor, symbolic};
+use super::{Built, Model, mass, newton_euler, pseudo_inertia, regressor, spatial, symbolic};
 use crate::robot::{Robot, Topology};
 use crate::sym::{Graph, Id, Mode, Var};
 
@@ -26,6 +27,72 @@ impl Model {
             runtime: None,
         };
         Model { graph, dof: robot.dof(), description, input, built: Built::default(), runtime: Some(Box::new(runtime)) }
+    }
+
+    /// The robot on a floating base, its root a free flyer ([`super::root`]): `dof` is then
+    /// `6 + DOF`, the base body is the URDF's root link with the links welded to it
+    /// ([`Robot::base_inertial`]), and gravity is an input in the base frame.
+    pub fn floating(robot: &Robot) -> Model {
+        let mut model = Model::floating_with(robot, false);
+        model.runtime = Some(Box::new(Model::floating_with(robot, true)));
+        model
+    }
+
+    /// [`Model::floating`] without its runtime model, with every inertial and actuator value a
+    /// number, or (`runtime`) its standard parameter's symbol, the base body's included.
+    fn floating_with(robot: &Robot, runtime: bool) -> Model {
+        let layout = regressor::Layout::new(robot, true);
+        let mut offsets = vec![0.0; FREE_FLYER_NV];
+        offsets.extend(robot.independent().map(|j| j.angle_offset));
+        let mut graph = Graph::new(offsets);
+        let mut input =
+            if runtime { runtime_input(&mut graph, robot, layout) } else { numeric_input(&mut graph, robot) };
+        // The joints' motions read their coordinates after the root's.
+        input.coupling = input.coupling.iter().map(|&(c, m)| (c + FREE_FLYER_NV, m)).collect();
+        input.gravity = std::array::from_fn(|k| graph.var(Var::Gravity(k as u8)));
+        let b = robot.base_inertial;
+        let body = if runtime {
+            regressor::symbolic_base(&mut graph)
+        } else {
+            SSym::constant(&mut graph, &pseudo_inertia(b.mass, &b.com, &b.inertia))
+        };
+        input.root = Root::FreeFlyer { body };
+        let description = Description {
+            world_gravity: Some(robot.gravity),
+            standard: standard_parameters(robot, layout),
+            ..Description::of(robot)
+        };
+        Model { graph, dof: robot.dof() + FREE_FLYER_NV, description, input, built: Built::default(), runtime: None }
+    }
+
+    /// The model a robot is emitted from: [`Model::floating`] when its base floats
+    /// ([`Robot::floating_base`]), else [`Model::new`], its dynamics on the grouped inertias
+    /// (`lagrange/grouping.rs`).
+    pub fn of(robot: &Robot) -> Model {
+        let mut model = if robot.floating_base { Model::floating(robot) } else { Model::new(robot) };
+        model.group_inertias(robot);
+        model
+    }
+
+    /// Whether the base floats: the root is a free flyer ([`Model::floating`]).
+    pub fn is_floating(&self) -> bool {
+        self.input.root.moves()
+    }
+
+    /// A floating base's body ([`Model::floating`]).
+    pub(super) fn base_body(&self) -> SSym {
+        self.input.root.body().cloned().expect("a floating model (Model::floating)")
+    }
+
+    /// The number of position coordinates: the joints', and the root's (a free flyer's seven,
+    /// its orientation a unit quaternion).
+    pub fn nq(&self) -> usize {
+        self.dof - self.root_nv() + self.input.root.nq()
+    }
+
+    /// The root's velocity coordinates, at the head of the coordinates.
+    pub(super) fn root_nv(&self) -> usize {
+        self.input.root.nv()
     }
 
     /// The model with the standard parameters as symbols, whose outputs the `*_with` functions
@@ -106,7 +173,21 @@ impl Model {
     /// The pattern D's factorisation may rely on: the tree's, or on coupled coordinates none
     /// (a dense LDL^T).
     pub(super) fn solve_topology(&self) -> Topology {
-        if self.coupled() { Topology::chain(self.dof) } else { self.input.topology.clone() }
+        if self.coupled() {
+            return Topology::chain(self.dof);
+        }
+        // The root's coordinates a chain at the root, each joint below its parent's
+        // coordinate or the root's last.
+        let (joints, nv) = (&self.input.topology, self.root_nv());
+        let mut parents: Vec<Option<usize>> = (0..nv).map(|k| k.checked_sub(1)).collect();
+        parents.extend((0..joints.len()).map(|k| joints.parent(k).map(|p| p + nv).or(nv.checked_sub(1))));
+        Topology::new(parents)
+    }
+
+    /// The coordinates' tree: [`Model::solve_topology`], the pattern D's factorisation keeps
+    /// (the `PARENTS` of a floating module).
+    pub fn coordinate_topology(&self) -> Topology {
+        self.solve_topology()
     }
 
     /// Whether some joint is a mimic joint: then the bodies outnumber the coordinates, and
@@ -117,13 +198,15 @@ impl Model {
     }
 
     pub(super) fn coupled(&self) -> bool {
-        self.input.coupling.len() != self.dof
+        let nv = self.root_nv();
+        self.input.coupling.len() + nv != self.dof
+            || self.input.coupling.iter().enumerate().any(|(k, &(c, m))| c != k + nv || m != 1.0)
     }
 
     /// The joints' rates from the coordinates' (`G v`, with G the coupling's matrix).
     pub(super) fn at_joints(&mut self, v: &[Id]) -> Vec<Id> {
         if !self.coupled() {
-            return v.to_vec();
+            return v[self.root_nv()..].to_vec();
         }
         let coupling = self.input.coupling.clone();
         coupling.iter().map(|&(c, k)| if k == 1.0 { v[c] } else { self.graph.scale(v[c], k) }).collect()
@@ -133,7 +216,9 @@ impl Model {
     /// primary's, times the multiplier (virtual work).
     pub(super) fn project(&mut self, f: Vec<Id>) -> Vec<Id> {
         if !self.coupled() {
-            return f;
+            let mut out = vec![self.graph.zero(); self.root_nv()];
+            out.extend(f);
+            return out;
         }
         let (n, coupling) = (self.dof, self.input.coupling.clone());
         self.graph.in_mode(Mode::RECURSIVE, |g| {
@@ -147,12 +232,13 @@ impl Model {
         })
     }
 
-    /// `G^T a G` of a per-joint matrix, exactly symmetric when `a` is: the lower triangle then
-    /// mirrors the upper.
+    /// `G^T a G` of a per-joint matrix onto the joints' coordinates (the root's left out),
+    /// exactly symmetric when `a` is: the lower triangle then mirrors the upper.
     pub(super) fn project_matrix(&mut self, a: Matrix) -> Matrix {
         if !self.coupled() {
             return a;
         }
+        let nv = self.root_nv();
         let rows: Vec<Vec<Id>> = (0..a.len()).map(|r| a.iter().map(|row| row[r]).collect()).collect();
         let cols: Vec<Vec<Id>> = rows.into_iter().map(|col| self.project(col)).collect();
         // cols[j][c] = (G^T a)[c][j]; project each row of that.
@@ -167,7 +253,36 @@ impl Model {
                 }
             }
         }
-        out
+        out.into_iter().skip(nv).map(|row| row.into_iter().skip(nv).collect()).collect()
+    }
+
+    /// The joints' block of a symmetric matrix over the coordinates, with a moving root's
+    /// rows and columns ([`mass::RootRows`]): the root's block mirrored from its upper
+    /// triangle, its rows against the joints projected onto their coordinates.
+    pub(super) fn with_root_rows(&mut self, joints: Matrix, root: Option<mass::RootRows>) -> Matrix {
+        let Some(root) = root else { return joints };
+        let (nv, n) = (self.root_nv(), self.dof);
+        let mut d = vec![vec![self.graph.zero(); n]; n];
+        for r in 0..nv {
+            for c in r..nv {
+                d[r][c] = root.block[c][r];
+                d[c][r] = root.block[c][r];
+            }
+        }
+        for (a, row) in joints.into_iter().enumerate() {
+            for (b, v) in row.into_iter().enumerate() {
+                d[nv + a][nv + b] = v;
+            }
+        }
+        for r in 0..nv {
+            let column: Vec<Id> = root.joints.iter().map(|row| row[r]).collect();
+            let projected = self.project(column);
+            for c in nv..n {
+                d[r][c] = projected[c];
+                d[c][r] = projected[c];
+            }
+        }
+        d
     }
 
     /// `J G`: a per-joint Jacobian's columns summed onto the coordinates.
@@ -268,12 +383,76 @@ impl Model {
         })
     }
 
-    pub(super) fn rnea(&mut self, f: &Frames, gravity: Option<[Id; 3]>, qd: &[Id], qdd: &[Id]) -> Vec<Id> {
-        let (qd, qdd) = (&self.at_joints(qd), &self.at_joints(qdd));
+    /// The Newton-Euler pass for the coordinates' velocity and acceleration expressions (the
+    /// root's first), with gravity or without, without rotor inertia or friction:
+    /// `D qdd + C qd + G`, its root rows the wrench the base needs (`[f, n]` in its own frame,
+    /// as Pinocchio's `rnea` with a free flyer gives it).
+    pub fn rnea(&mut self, qd: &[Id], qdd: &[Id], gravity: bool) -> Vec<Id> {
+        let (root, joints) = self.pass(qd, qdd, gravity);
+        self.coordinates(root, joints)
+    }
+
+    /// M(q) from [`Model::rnea`] with unit accelerations and no velocity or gravity, its lower
+    /// triangle the upper's mirror (no rotors): a cross-check of the recursions' D.
+    pub fn mass_matrix_rnea(&mut self) -> Matrix {
+        let nv = self.dof;
+        let zeros = vec![self.graph.zero(); nv];
+        let columns: Vec<Vec<Id>> = (0..nv)
+            .map(|j| {
+                let unit: Vec<Id> =
+                    (0..nv).map(|k| if k == j { self.graph.one() } else { self.graph.zero() }).collect();
+                self.rnea(&zeros, &unit, false)
+            })
+            .collect();
+        (0..nv).map(|i| (0..nv).map(|j| if i <= j { columns[j][i] } else { columns[i][j] }).collect()).collect()
+    }
+
+    /// [`Model::rnea`] before the projection: the root's rows, and each joint's torque.
+    pub(super) fn pass(&mut self, qd: &[Id], qdd: &[Id], gravity: bool) -> (Vec<Id>, Vec<Id>) {
+        let f = self.frames();
+        let (rates, accelerations) = (self.at_joints(qd), self.at_joints(qdd));
         let i = &self.input;
         self.graph.in_mode(Mode::RECURSIVE, |g| {
-            let motions = newton_euler::motions(g, &i.kinds, &i.topology, &f.steps, gravity, qd, qdd);
-            newton_euler::rnea(g, &i.kinds, &i.topology, &f.steps, &i.pseudo, &motions)
+            let base = i.root.motion(g, qd, qdd, gravity.then_some(i.gravity));
+            let motions = newton_euler::motions_from(g, &i.kinds, &i.topology, &f.steps, &base, &rates, &accelerations);
+            let totals = newton_euler::subtree_wrenches(g, &i.topology, &f.steps, &i.pseudo, &motions);
+            let root = match i.root.body() {
+                Some(body) => {
+                    let mut root = newton_euler::wrench(g, &base, body);
+                    for k in (0..i.kinds.len()).filter(|&k| i.topology.parent(k).is_none()) {
+                        root = spatial::add_from_child(g, &root, &f.steps[k], &totals[k]);
+                    }
+                    i.root.rows(&root)
+                }
+                None => Vec::new(),
+            };
+            let joints = (0..i.kinds.len()).map(|k| spatial::along(i.kinds[k], &totals[k])).collect();
+            (root, joints)
         })
+    }
+
+    /// The coordinates' values from the root's and the joints' (`G^T` of these).
+    pub(super) fn coordinates(&mut self, root: Vec<Id>, joints: Vec<Id>) -> Vec<Id> {
+        let mut out = self.project(joints);
+        out[..root.len()].copy_from_slice(&root);
+        out
+    }
+
+    /// The pass with gravity at the coordinates' accelerations `qdd`, the rotors' reflected
+    /// inertia and the friction added at each joint: the inverse dynamics, and at `qdd = 0`
+    /// the nonlinear effects. The root has neither rotor nor friction.
+    pub(super) fn torques(&mut self, qd: &[Id], qdd: &[Id]) -> Vec<Id> {
+        let b = self.friction_at_joints();
+        let (root, rne) = self.pass(qd, qdd, true);
+        let (rotor, qdd) = (self.input.rotor.clone(), self.at_joints(qdd));
+        let tau = self.graph.in_mode(Mode::RECURSIVE, |g| {
+            (0..rne.len())
+                .map(|i| {
+                    let spin = g.mul(qdd[i], rotor[i]);
+                    g.sum([rne[i], spin, b[i]])
+                })
+                .collect()
+        });
+        self.coordinates(root, tau)
     }
 }

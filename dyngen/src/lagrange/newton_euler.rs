@@ -19,7 +19,7 @@
 //! base moves with acceleration -g.
 
 use super::kinematics::{SMat, SSym, V3, add, cross, mat_times, rotate};
-use super::spatial::{Force, add_from_child, along, origin, rotational_inertia};
+use super::spatial::{Force, add_from_child, origin, rotational_inertia};
 use crate::robot::JointKind;
 use crate::robot::Topology;
 use crate::sym::{Graph, Id};
@@ -146,20 +146,6 @@ pub fn wrench(g: &mut Graph, m: &BodyMotion, pseudo: &SSym) -> Force {
     let ha = cross(g, &h, &m.a);
     let moment = add(g, &idw, &wiw);
     Force { f: force, n: add(g, &moment, &ha) }
-}
-
-/// The joint torques `tau = D qdd + C qd + G` (no friction, no rotor inertia) of bodies moving
-/// as [`motions`] says.
-pub fn rnea(
-    g: &mut Graph,
-    kinds: &[JointKind],
-    topology: &Topology,
-    steps: &[SMat],
-    pseudo: &[SSym],
-    motions: &[BodyMotion],
-) -> Vec<Id> {
-    let wrenches = subtree_wrenches(g, topology, steps, pseudo, motions);
-    (0..kinds.len()).map(|k| along(kinds[k], &wrenches[k])).collect()
 }
 
 /// The backward pass: each body's wrench plus what its children transmit, from the leaves,

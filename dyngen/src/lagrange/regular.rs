@@ -14,19 +14,13 @@ impl Model {
     pub fn check_regular(&mut self) -> Result<Vec<Diagnostic>, Error> {
         let n = self.dof;
         // The recursion's D: the same values as the trace form, and cheap to build for any chain.
-        let floating = self.is_floating();
-        let mass = if floating { self.floating_mass_matrix_crba() } else { self.mass_matrix_crba() };
+        let mass = self.mass_matrix_crba();
         let flat: Vec<Id> = mass.iter().flatten().copied().collect();
         let mut outputs = flat.clone();
-        if floating {
-            outputs.extend(self.floating_inverse_dynamics());
-            outputs.push(self.floating_potential_energy());
-        } else {
-            outputs.extend(self.inverse_dynamics());
-            outputs.push(self.potential_energy());
-        }
-        // A floating base's six coordinates come first: its pose does not enter M.
-        let first = if floating { super::floating::BASE_COORDINATES } else { 0 };
+        outputs.extend(self.inverse_dynamics());
+        outputs.push(self.potential_energy());
+        // A moving root's coordinates come first: its pose does not enter M.
+        let first = self.root_nv();
         let overflow = self.graph.reachable(&outputs).into_iter().any(|id| match self.graph.node(id) {
             Node::Const(c) => !c.get().is_finite(),
             Node::Add(ts, k) => !k.get().is_finite() || ts.iter().any(|(_, c)| !c.get().is_finite()),
@@ -119,11 +113,9 @@ impl Model {
     /// On a floating base D is `NV x NV`, the base's six velocities first, and in the base
     /// frame, so that no entry depends on the base's pose: the sets hold joints only.
     pub fn mass_matrix_dependencies(&mut self, cap: usize) -> Vec<Vec<crate::sym::Mask>> {
-        let (d, shift) = if self.is_floating() {
-            (self.floating_mass_matrix_crba(), super::floating::BASE_COORDINATES)
-        } else {
-            (self.mass_matrix(), 0)
-        };
+        // The trace D is a fixed base's; a moving root's D is the recursion's.
+        let (d, shift) =
+            if self.is_floating() { (self.mass_matrix_crba(), self.root_nv()) } else { (self.mass_matrix(), 0) };
         let flat: Vec<Id> = d.iter().flatten().copied().collect();
         let polys = poly::expand(&self.graph, &flat, cap);
         let n = self.dof;

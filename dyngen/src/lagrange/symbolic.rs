@@ -188,7 +188,7 @@ pub fn input(g: &mut Graph, robot: &Robot, params: &[Id]) -> Option<Input> {
         viscous,
         coulomb,
         voltage,
-        floating: None,
+        root: super::root::Root::Fixed,
         smooth_coulomb: robot.smooth_coulomb,
         gravity,
         tip,

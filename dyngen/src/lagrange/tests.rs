@@ -85,7 +85,7 @@ fn the_pendulums_stages() {
             flat(m.coriolis_matrix_spatial()),
             flat(m.coriolis_matrix_momentum()),
             flat(m.coriolis_matrix_twists()),
-            flat(m.coriolis_matrix_composite()),
+            flat(m.coriolis_matrix_composite().expect("no mimic joints")),
         ];
         for form in c {
             close(&values(&m, &form, &q, &qd), &[0.0], "C");
@@ -106,7 +106,7 @@ fn the_planar_arms_forms_agree() {
         ("C", flat(m.coriolis_matrix()), flat(m.coriolis_matrix_spatial())),
         ("C momentum", flat(m.coriolis_matrix()), flat(m.coriolis_matrix_momentum())),
         ("C twists", flat(m.coriolis_matrix()), flat(m.coriolis_matrix_twists())),
-        ("C composite", flat(m.coriolis_matrix()), flat(m.coriolis_matrix_composite())),
+        ("C composite", flat(m.coriolis_matrix()), flat(m.coriolis_matrix_composite().expect("no mimic joints"))),
         ("C qd", m.coriolis(), m.coriolis_rne()),
         ("G", m.gravity(), m.gravity_rne()),
         ("K", vec![m.kinetic_energy()], vec![m.kinetic_energy_rne()]),
@@ -198,7 +198,7 @@ fn the_coriolis_forms_agree_on_a_spatial_tree() {
         ("spatial", flat(m.coriolis_matrix_spatial())),
         ("momentum", flat(m.coriolis_matrix_momentum())),
         ("twists", flat(m.coriolis_matrix_twists())),
-        ("composite", flat(m.coriolis_matrix_composite())),
+        ("composite", flat(m.coriolis_matrix_composite().expect("no mimic joints"))),
     ];
     let states = [
         ([0.3, -1.1, 0.2, 2.0, -0.4], [0.7, 2.0, -0.5, 1.1, -1.6]),
@@ -221,7 +221,7 @@ fn the_floating_coriolis_forms_agree_on_a_spatial_tree() {
     let mut m = Model::floating(&crate::parse(BRANCHED, "robot.toml").unwrap());
     assert_eq!(m.dof, 11);
     let reference = flat(m.coriolis_matrix_twists());
-    let composite = flat(m.floating_coriolis_matrix_composite().expect("no mimic joints"));
+    let composite = flat(m.coriolis_matrix_composite().expect("no mimic joints"));
     for (k, q) in [[0.3, -1.1, 0.2, 2.0, -0.4], [2.5, 0.4, -0.1, -1.2, 0.9]].iter().enumerate() {
         // The joint angles six places on; the base's velocities first.
         let mut at = vec![0.0; 11];
@@ -381,9 +381,9 @@ fn the_floating_forward_dynamics_forms_agree_on_a_spatial_tree() {
     let robot = crate::parse(&src, "robot.toml").unwrap();
     assert_eq!(robot.base_inertial.inertia[1][2], 0.003);
     let mut m = Model::floating(&robot);
-    let ltdl = m.floating_forward_dynamics();
-    let aba = m.floating_forward_dynamics_aba().expect("no mimic joints");
-    let tau_of = m.floating_inverse_dynamics();
+    let ltdl = m.forward_dynamics_crba();
+    let aba = m.forward_dynamics_aba().expect("no mimic joints");
+    let tau_of = m.inverse_dynamics();
     let gravity = [0.8, -1.5, -9.6];
     for k in 0..3 {
         let wave = |i: usize, scale: f64| ((5 * i + 3 * k) as f64 * 0.37 + k as f64).sin() * scale;

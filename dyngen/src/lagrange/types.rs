@@ -2,6 +2,7 @@
 //! are built from ([`Input`]) and what the description carries beyond the dynamics.
 
 use super::kinematics::{SMat, SSym, V3};
+use super::root::Root;
 use crate::robot::{Frame, Inertial, JointKind, Topology};
 use crate::sym::{Graph, Id};
 
@@ -99,9 +100,9 @@ pub(super) struct Input {
     /// `[R / (N K_T), N K_E]` as expressions of the file's parameters: `V = R / (N K_T) tau +
     /// N K_E qd`. None otherwise (a numeric model's are [`Description::motors`]).
     pub(super) voltage: Option<Vec<[Id; 2]>>,
-    /// A floating base's body, its pseudo-inertia in the base frame ([`super::floating`]); none for a
-    /// fixed base.
-    pub(super) floating: Option<SSym>,
+    /// The tree's root joint: a fixed base, or a free flyer with the base body
+    /// ([`super::root`]).
+    pub(super) root: Root,
     /// The velocity scale of Coulomb friction's smooth form ([`crate::Robot::smooth_coulomb`]), or
     /// none for the sign form.
     pub(super) smooth_coulomb: Option<f64>,

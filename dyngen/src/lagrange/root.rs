@@ -1,0 +1,186 @@
+//! The tree's root joint: what joins the base body to the world, one joint model among the
+//! tree's (Pinocchio's `JointModelFreeFlyer`, spatial_v2's `floatingBaseJoint`).
+//!
+//! Every stage is written once over the tree and asks the root for its part: its coordinates
+//! (`nv` velocities at the head of the coordinates, `nq` positions), the base body's motion in
+//! its own frame for given coordinate rates, the base body (none for a fixed base), and the
+//! rows of the root's coordinates in a wrench. A fixed base has no coordinates: the world at
+//! rest, accelerating with -g. The free flyer has six velocities, `[v, w]` of the base frame in
+//! its own axes (linear first, as Pinocchio's), and seven positions (the base's origin and a
+//! unit quaternion); its orientation enters the dynamics only through gravity in the base
+//! frame, `Var::Gravity`.
+//!
+//! A new multi-DOF joint (the spherical joint next) is a new variant here, with its own `nq`,
+//! `nv`, motion and axes; the stages do not change.
+
+use super::articulated::Inertia;
+use super::kinematics::{SSym, V3};
+use super::newton_euler::{BodyMotion, base_motion};
+use super::spatial::{self, Force, Motion};
+use super::types::Matrix;
+use crate::sym::{Graph, Id, Mode, Var};
+
+/// The free flyer's velocity coordinates: six (linear, then angular).
+pub const FREE_FLYER_NV: usize = 6;
+
+/// The root joint.
+#[derive(Clone, Debug)]
+pub enum Root {
+    /// A fixed base: no coordinates.
+    Fixed,
+    /// Pinocchio's free flyer, six velocities and seven positions, carrying the base body:
+    /// its pseudo-inertia in the base frame (the root link with the links welded to it).
+    FreeFlyer {
+        /// The base body's pseudo-inertia.
+        body: SSym,
+    },
+}
+
+impl Root {
+    /// Its velocity coordinates, at the head of the model's.
+    pub fn nv(&self) -> usize {
+        match self {
+            Root::Fixed => 0,
+            Root::FreeFlyer { .. } => FREE_FLYER_NV,
+        }
+    }
+
+    /// Its position coordinates: the origin and a unit quaternion for the free flyer.
+    pub fn nq(&self) -> usize {
+        match self {
+            Root::Fixed => 0,
+            Root::FreeFlyer { .. } => FREE_FLYER_NV + 1,
+        }
+    }
+
+    /// Whether the base moves (a free flyer).
+    pub fn moves(&self) -> bool {
+        self.nv() > 0
+    }
+
+    /// The base body the root carries, when it carries one.
+    pub fn body(&self) -> Option<&SSym> {
+        match self {
+            Root::Fixed => None,
+            Root::FreeFlyer { body } => Some(body),
+        }
+    }
+
+    /// The base body's motion in its own frame for the coordinates' rates `qd` and `qdd` (the
+    /// root's first), gravity folded in as an acceleration `-g` when it is given: a fixed base
+    /// at rest, a free flyer with `w = ω`, `dw = ω̇` and `a = v̇ + ω × v - g`.
+    pub fn motion(&self, g: &mut Graph, qd: &[Id], qdd: &[Id], gravity: Option<[Id; 3]>) -> BodyMotion {
+        match self {
+            Root::Fixed => {
+                let zero = g.zero();
+                BodyMotion {
+                    w: [zero; 3],
+                    dw: [zero; 3],
+                    a: match gravity {
+                        Some(gr) => gr.map(|v| g.neg(v)),
+                        None => [zero; 3],
+                    },
+                    u: [[zero; 3]; 3],
+                }
+            }
+            Root::FreeFlyer { .. } => base_motion(g, qd, qdd, gravity),
+        }
+    }
+
+    /// The base body's twist for the coordinates' rates `qd`: zero on a fixed base.
+    pub fn velocity(&self, g: &Graph, qd: &[Id]) -> Motion {
+        match self {
+            Root::Fixed => Motion { w: [g.zero(); 3], v: [g.zero(); 3] },
+            Root::FreeFlyer { .. } => Motion { w: [qd[3], qd[4], qd[5]], v: [qd[0], qd[1], qd[2]] },
+        }
+    }
+
+    /// Its motion subspace: the base's twist per unit rate of each of its coordinates.
+    pub fn axes(&self, g: &Graph) -> Vec<Motion> {
+        match self {
+            Root::Fixed => Vec::new(),
+            Root::FreeFlyer { .. } => spatial::base_axes(g).to_vec(),
+        }
+    }
+
+    /// Its coordinates' share of a wrench on the base body: `S^T w`, which for the free
+    /// flyer's unit axes is the wrench itself, `[f, n]`.
+    pub fn rows(&self, w: &Force) -> Vec<Id> {
+        match self {
+            Root::Fixed => Vec::new(),
+            Root::FreeFlyer { .. } => w.f.into_iter().chain(w.n).collect(),
+        }
+    }
+
+    /// The base frame's orientation in the world, R (base to world, `[row][col]`), the inputs
+    /// `Var::Rotation` (what the emitted code computes from the quaternion); none on a fixed
+    /// base, whose frame is the world's.
+    pub fn orientation(&self, g: &mut Graph) -> Option<[[Id; 3]; 3]> {
+        self.moves().then(|| std::array::from_fn(|r| std::array::from_fn(|c| g.var(Var::Rotation((3 * r + c) as u8)))))
+    }
+
+    /// The base frame's origin in the world, the root's first three positions; none on a fixed
+    /// base.
+    pub fn position(&self, g: &mut Graph) -> Option<V3> {
+        self.moves().then(|| std::array::from_fn(|a| g.var(Var::Q(a as u8))))
+    }
+
+    /// The root's block of the articulated inertia `S^T I^A S`, `[row][column]`: for the free
+    /// flyer's unit axes, the entries of `I^A` in the coordinates' order (`[f, n]` rows, `[v, w]`
+    /// columns).
+    pub fn articulated_block(&self, ia: &Inertia) -> Matrix {
+        (0..self.nv())
+            .map(|r| {
+                (0..self.nv())
+                    .map(|c| match (r < 3, c < 3) {
+                        (true, true) => ia.vv[r][c],
+                        (true, false) => ia.wv[c - 3][r],
+                        (false, true) => ia.wv[r - 3][c],
+                        (false, false) => ia.ww[r - 3][c - 3],
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// The root's motion for its coordinates' values `x` (a rate or an acceleration): `S x`.
+    pub fn motion_of(&self, g: &Graph, x: &[Id]) -> Motion {
+        match self {
+            Root::Fixed => Motion { w: [g.zero(); 3], v: [g.zero(); 3] },
+            Root::FreeFlyer { .. } => Motion { w: [x[3], x[4], x[5]], v: [x[0], x[1], x[2]] },
+        }
+    }
+
+    /// dtau/dq's columns of the root's orientation, given the rest of dtau/dq (`dq`), M and
+    /// gravity in the base frame: the free flyer's orientation enters tau only through
+    /// `g_b = R^T g`, which a turn `δθ` of the base changes by `g_b x δθ`. Gravity enters the
+    /// pass as the base's acceleration `-g_b`, so `dtau/dg_b` is minus M's linear base columns,
+    /// and the turn's columns are `-M[.., 0..3] [g_b]x`. A fixed base has no such columns.
+    pub fn orientation_columns(&self, g: &mut Graph, dq: &mut Matrix, m: &Matrix, gravity: &[Id; 3]) {
+        if !self.moves() {
+            return;
+        }
+        g.in_mode(Mode::RECURSIVE, |g| {
+            for (i, row) in dq.iter_mut().enumerate() {
+                for a in 0..3 {
+                    // ([g_b]x)_{k a} = eps_{k b a} g_b: column a of the cross-product matrix.
+                    let terms: Vec<(Id, f64)> = (0..3)
+                        .filter_map(|k| {
+                            let (b, sign) = match (k, a) {
+                                (0, 1) => (2, -1.0),
+                                (0, 2) => (1, 1.0),
+                                (1, 0) => (2, 1.0),
+                                (1, 2) => (0, -1.0),
+                                (2, 0) => (1, -1.0),
+                                (2, 1) => (0, 1.0),
+                                _ => return None,
+                            };
+                            Some((g.mul(m[i][k], gravity[b]), -sign))
+                        })
+                        .collect();
+                    row[3 + a] = g.linear(terms, 0.0);
+                }
+            }
+        });
+    }
+}

@@ -1,0 +1,133 @@
+//! What the world sees of the tree: the named frames' poses, Jacobians and drifts in world
+//! axes. On a fixed base the world is the base frame; a moving root places the base frame in
+//! the world by its pose ([`Root::orientation`](super::root::Root::orientation)), the orientation R an input (`Var::Rotation`) and the
+//! origin the root's first positions.
+
+use super::Model;
+use super::kinematics::{SMat, V3, add, cross};
+use super::spatial;
+use super::types::Matrix;
+use crate::sym::{Graph, Id, Mode};
+
+impl Model {
+    /// The base's orientation R (base to world) as the inputs `Var::Rotation`, `[row][col]`: a
+    /// moving root's.
+    pub(super) fn rotation(&mut self) -> [[Id; 3]; 3] {
+        self.input.root.orientation(&mut self.graph).expect("a moving root has an orientation")
+    }
+
+    /// `R x`, in the graph's current mode.
+    pub(super) fn to_world(g: &mut Graph, r: &[[Id; 3]; 3], x: &V3) -> V3 {
+        std::array::from_fn(|a| {
+            let terms: Vec<Id> = (0..3).map(|b| g.mul(r[a][b], x[b])).collect();
+            g.sum(terms)
+        })
+    }
+
+    /// Each named frame's pose in the world, `[frame]` of `[row][col]`: `[R R_f, x + R p_f]` for
+    /// the frame's pose `(R_f, p_f)` in the base frame.
+    pub fn world_frame_poses(&mut self) -> Vec<SMat> {
+        let poses = self.frame_poses();
+        let Some(r) = self.input.root.orientation(&mut self.graph) else { return poses };
+        let x = self.input.root.position(&mut self.graph).expect("a moving root has a position");
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            poses
+                .iter()
+                .map(|t| {
+                    let mut out = *t;
+                    for col in 0..4 {
+                        let v: V3 = [t[0][col], t[1][col], t[2][col]];
+                        let w = Self::to_world(g, &r, &v);
+                        for row in 0..3 {
+                            out[row][col] = if col == 3 { g.add(w[row], x[row]) } else { w[row] };
+                        }
+                    }
+                    out
+                })
+                .collect()
+        })
+    }
+
+    /// Each named frame's Jacobian at its origin, `[frame]` of `[row][coordinate]`, rows
+    /// `[v, w]` in world axes (Pinocchio's LOCAL_WORLD_ALIGNED): the frame's origin moves
+    /// with `R (v + w x p + J_v qd)` and turns with `R (w + J_w qd)`, for its origin p and its
+    /// Jacobian J in the base frame.
+    pub fn world_frame_jacobians(&mut self) -> Vec<Matrix> {
+        let (poses, jacobians) = (self.frame_poses(), self.frame_jacobians());
+        let Some(r) = self.input.root.orientation(&mut self.graph) else { return jacobians };
+        let (nv, root) = (self.dof, &self.input.root);
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            poses
+                .iter()
+                .zip(&jacobians)
+                .map(|(t, j)| {
+                    let p: V3 = [t[0][3], t[1][3], t[2][3]];
+                    let axes = root.axes(g);
+                    let columns: Vec<[Id; 6]> = (0..nv)
+                        .map(|c| {
+                            // A root's axis moves the frame's origin by `v + w x p`.
+                            let (lin, ang): (V3, V3) = match axes.get(c) {
+                                Some(e) => {
+                                    let wp = cross(g, &e.w, &p);
+                                    (add(g, &e.v, &wp), e.w)
+                                }
+                                None => ([j[0][c], j[1][c], j[2][c]], [j[3][c], j[4][c], j[5][c]]),
+                            };
+                            let (l, a) = (Self::to_world(g, &r, &lin), Self::to_world(g, &r, &ang));
+                            [l[0], l[1], l[2], a[0], a[1], a[2]]
+                        })
+                        .collect();
+                    (0..6).map(|row| columns.iter().map(|col| col[row]).collect()).collect()
+                })
+                .collect()
+        })
+    }
+
+    /// Each named frame's classical acceleration at zero acceleration, `[frame]` of
+    /// `[a, dw]` (`J̇ qd`, Pinocchio's `getFrameClassicalAcceleration` in LOCAL_WORLD_ALIGNED
+    /// at a = 0): in base axes on a fixed base, `[p̈, ẇ_rel]`; on a floating base in world axes,
+    /// with `u = v + w x p + ṗ` the origin's velocity in base axes, `R (w x u + w x ṗ + p̈)` and
+    /// `R (w x w_rel + ẇ_rel)`. Here p is the frame's origin in the base frame, and ṗ, p̈, w_rel
+    /// and ẇ_rel its motion relative to the base at the joints' rates (the second rates at zero
+    /// joint acceleration).
+    pub fn frame_drifts(&mut self) -> Vec<Vec<Id>> {
+        let (poses, jacobians) = (self.frame_poses(), self.frame_jacobians());
+        let qd = self.qd();
+        let (first, root) = (self.root_nv(), self.input.root.clone());
+        let r = root.orientation(&mut self.graph).unwrap_or_else(|| {
+            let (zero, one) = (self.graph.zero(), self.graph.one());
+            std::array::from_fn(|a| std::array::from_fn(|b| if a == b { one } else { zero }))
+        });
+        let nv = self.dof;
+        let mut out = Vec::new();
+        for (t, j) in poses.iter().zip(&jacobians) {
+            let p: V3 = [t[0][3], t[1][3], t[2][3]];
+            // The relative motion: J qd over the joints' columns, then its rate.
+            let rel: [Id; 6] = self.graph.in_mode(Mode::RECURSIVE, |g| {
+                std::array::from_fn(|row| {
+                    let terms: Vec<Id> = (first..nv).map(|c| g.mul(j[row][c], qd[c])).collect();
+                    g.sum(terms)
+                })
+            });
+            let rates: [Id; 6] = std::array::from_fn(|row| self.graph.rate(rel[row]));
+            let drift = self.graph.in_mode(Mode::RECURSIVE, |g| {
+                let spatial::Motion { w, v } = root.velocity(g, &qd);
+                let (pd, w_rel): (V3, V3) = ([rel[0], rel[1], rel[2]], [rel[3], rel[4], rel[5]]);
+                let (pdd, dw_rel): (V3, V3) = ([rates[0], rates[1], rates[2]], [rates[3], rates[4], rates[5]]);
+                let wp = cross(g, &w, &p);
+                let vw = add(g, &v, &wp);
+                let u = add(g, &vw, &pd);
+                let wu = cross(g, &w, &u);
+                let wpd = cross(g, &w, &pd);
+                let both = add(g, &wu, &wpd);
+                let lin = add(g, &both, &pdd);
+                let ww = cross(g, &w, &w_rel);
+                let ang = add(g, &ww, &dw_rel);
+                let (l, a) = (Self::to_world(g, &r, &lin), Self::to_world(g, &r, &ang));
+                vec![l[0], l[1], l[2], a[0], a[1], a[2]]
+            });
+            out.push(drift);
+        }
+        out
+    }
+}
