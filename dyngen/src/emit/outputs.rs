@@ -371,16 +371,16 @@ fn on_a_fixed_base(m: &mut Model, forms: impl FnOnce(&mut Model) -> Vec<Form>) -
 /// recursive D (on a floating base, the base's coordinates a chain at the root), and (without
 /// mimic joints) by the articulated-body algorithm, which needs no D; the cheapest is emitted
 /// (the last on the Talos humanoid, the second on solo12).
-fn forward_dynamics(m: &mut Model) -> Vec<Form> {
+fn forward_dynamics_forms(m: &mut Model) -> Vec<Form> {
     let [trace, recursive] = factored(m);
     let mut forms = on_a_fixed_base(m, |m| vec![form(trace, m.forward_dynamics())]);
     forms.push(form(recursive, m.forward_dynamics_crba()));
     with_articulated_body(forms, m.forward_dynamics_aba())
 }
 
-/// The forward dynamics under external wrenches: [`forward_dynamics`]'s forms at the wrenches'
+/// The forward dynamics under external wrenches: [`forward_dynamics_forms`]'s forms at the wrenches'
 /// torques added to tau.
-fn external_forward_dynamics(m: &mut Model) -> Vec<Form> {
+fn external_forward_dynamics_forms(m: &mut Model) -> Vec<Form> {
     let [trace, recursive] = factored(m);
     let mut forms = on_a_fixed_base(m, |m| vec![form(trace, m.forward_dynamics_external())]);
     forms.push(form(recursive, m.forward_dynamics_external_crba()));
@@ -516,7 +516,7 @@ pub const OUTPUTS: &[Output] = &[
         doc: "qdd = D(q)^-1 (tau - C(q, qd) qd - G(q) - b(qd)), solved by an unrolled LDL^T of D, or by the articulated-body algorithm (which never forms D) where that takes fewer operations; `dyngen stats` names the form.",
         args: &[Arg::Q, Arg::Qd, Arg::Tau],
         shape: VECTOR,
-        body: Body::Graph(forward_dynamics),
+        body: Body::Graph(forward_dynamics_forms),
         needs: Needs::Always,
         model: Which::Baked,
         bases: Bases::Both,
@@ -546,7 +546,7 @@ pub const OUTPUTS: &[Output] = &[
         doc: "qdd under the torques `tau` and the wrench `w` on the tip frame (as [`inverse_dynamics_external`]): [`forward_dynamics`] at tau + J(q)^T w.",
         args: &[Arg::Q, Arg::Qd, Arg::Tau, Arg::TipWrench],
         shape: VECTOR,
-        body: Body::Graph(external_forward_dynamics),
+        body: Body::Graph(external_forward_dynamics_forms),
         needs: Needs::Tip,
         model: Which::Baked,
         bases: Bases::Fixed,
@@ -556,7 +556,7 @@ pub const OUTPUTS: &[Output] = &[
         doc: "qdd under the torques `tau` and the wrenches `w` on the frames (as [`inverse_dynamics_external`]): [`forward_dynamics`] at tau + sum_i J_i(q)^T w_i.",
         args: &[Arg::Q, Arg::Qd, Arg::Tau, Arg::Wrenches],
         shape: VECTOR,
-        body: Body::Graph(external_forward_dynamics),
+        body: Body::Graph(external_forward_dynamics_forms),
         needs: Needs::Frames,
         model: Which::Baked,
         bases: Bases::Both,

@@ -19,6 +19,7 @@
 //! robot's, 6x6) is solved for its acceleration by a dense LDL^T.
 
 use super::Model;
+use super::root::Root;
 use super::kinematics::{SMat, SSym, V3};
 use super::spatial::{Force, Motion, along, cross_force, cross_motion, motion_to_child, origin, rotational_inertia};
 use crate::robot::{JointKind, Topology};
@@ -58,7 +59,7 @@ impl Model {
                 return accelerations(g, &i.kinds, &i.topology, &f.steps, &out, &inward, &falling);
             };
             // The root: S^T I^A S a = tau_root - S^T p^A.
-            let m = i.root.articulated_block(ia);
+            let m = root_block(g, &i.root, ia);
             let bias = i.root.rows(pa);
             let rhs: Vec<Id> = (0..nv).map(|r| g.sub(tau[r], bias[r])).collect();
             let x = super::solve::ldlt_solve(g, &Topology::chain(nv), &m, &rhs);
@@ -78,6 +79,13 @@ impl Model {
         let ext = self.external_torques();
         Some(self.shifted_torques(&a, &ext))
     }
+}
+
+/// The root's block of its articulated inertia, `S^T I^A S` for its axes S, `[row][column]`.
+fn root_block(g: &mut Graph, root: &Root, ia: &Inertia) -> Vec<Vec<Id>> {
+    let axes = root.axes(g);
+    let columns: Vec<Vec<Id>> = axes.iter().map(|s| root.rows(&ia.times(g, s))).collect();
+    (0..axes.len()).map(|r| columns.iter().map(|c| c[r]).collect()).collect()
 }
 
 /// A 3x3 block of symbolic entries.

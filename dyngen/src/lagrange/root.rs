@@ -13,11 +13,9 @@
 //! A new multi-DOF joint (the spherical joint next) is a new variant here, with its own `nq`,
 //! `nv`, motion and axes; the stages do not change.
 
-use super::articulated::Inertia;
 use super::kinematics::{SSym, V3};
 use super::newton_euler::{BodyMotion, base_motion};
 use super::spatial::{self, Force, Motion};
-use super::types::Matrix;
 use crate::sym::{Graph, Id, Mode, Var};
 
 /// The free flyer's velocity coordinates: six (linear, then angular).
@@ -125,24 +123,6 @@ impl Root {
         self.moves().then(|| std::array::from_fn(|a| g.var(Var::Q(a as u8))))
     }
 
-    /// The root's block of the articulated inertia `S^T I^A S`, `[row][column]`: for the free
-    /// flyer's unit axes, the entries of `I^A` in the coordinates' order (`[f, n]` rows, `[v, w]`
-    /// columns).
-    pub fn articulated_block(&self, ia: &Inertia) -> Matrix {
-        (0..self.nv())
-            .map(|r| {
-                (0..self.nv())
-                    .map(|c| match (r < 3, c < 3) {
-                        (true, true) => ia.vv[r][c],
-                        (true, false) => ia.wv[c - 3][r],
-                        (false, true) => ia.wv[r - 3][c],
-                        (false, false) => ia.ww[r - 3][c - 3],
-                    })
-                    .collect()
-            })
-            .collect()
-    }
-
     /// The root's motion for its coordinates' values `x` (a rate or an acceleration): `S x`.
     pub fn motion_of(&self, g: &Graph, x: &[Id]) -> Motion {
         match self {
@@ -156,7 +136,7 @@ impl Root {
     /// `g_b = R^T g`, which a turn `δθ` of the base changes by `g_b x δθ`. Gravity enters the
     /// pass as the base's acceleration `-g_b`, so `dtau/dg_b` is minus M's linear base columns,
     /// and the turn's columns are `-M[.., 0..3] [g_b]x`. A fixed base has no such columns.
-    pub fn orientation_columns(&self, g: &mut Graph, dq: &mut Matrix, m: &Matrix, gravity: &[Id; 3]) {
+    pub fn orientation_columns(&self, g: &mut Graph, dq: &mut [Vec<Id>], m: &[Vec<Id>], gravity: &[Id; 3]) {
         if !self.moves() {
             return;
         }
