@@ -16,7 +16,7 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
-use super::module::{Function, function};
+use super::function::{Function, function, orientation_items, uses_tanh};
 use super::outputs::{ArgType, Dim, Shape, Sizes, TypeNames, parameters, rust_type};
 use super::{Lanes, Options, Scalar, integrators};
 
@@ -143,12 +143,11 @@ pub(super) fn items(
         .collect();
     // The integrators' helpers serve the functions that run over the lanes (on a fixed base).
     let support = if floating { TokenStream::new() } else { integrators::support_items(&lane_types) };
-    let orientation =
-        world_gravity.map(|g| super::module::orientation_items(g, options.scalar, &quote!(V), |x| quote!(lift(#x))));
+    let orientation = world_gravity.map(|g| orientation_items(g, options.scalar, &quote!(V), |x| quote!(lift(#x))));
 
     let public = TypeNames::module(quote!([#r; LANES]), sizes);
     let wrappers = functions.iter().map(|f| wrapper(f, &public, sizes, split));
-    let (tanh, use_tanh) = if super::module::uses_tanh(functions) {
+    let (tanh, use_tanh) = if uses_tanh(functions) {
         let item = quote! {
             /// The scalar kernel's `tanh`, lane by lane.
             #[inline]

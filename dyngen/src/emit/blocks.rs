@@ -25,7 +25,7 @@ use std::collections::{BTreeSet, HashMap};
 use proc_macro2::{TokenStream, TokenTree};
 use quote::quote;
 
-use super::rust::{Binding, temporary};
+use super::words::{Binding, temporary};
 
 /// The most statements or blocks one block holds. A function with up to this many bindings is
 /// written flat; 3 levels hold 16.7 million, at most 768 scopes deep, well below the ~2,500

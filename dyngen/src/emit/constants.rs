@@ -50,7 +50,7 @@ impl Constants {
     /// to or from such a value changes the functions once), or not finite.
     pub fn number(&mut self, v: f64) -> TokenStream {
         if !self.named || matches!(v, 0.0 | 0.5 | 1.0 | 2.0) || !v.is_finite() {
-            return super::rust::float(v, self.scalar);
+            return super::words::float(v, self.scalar);
         }
         let v = self.nearest.of(v);
         let bits = match self.scalar {
@@ -73,7 +73,7 @@ impl Constants {
         }
         let ty = self.scalar.ty();
         let names: Vec<proc_macro2::Ident> = (0..self.values.len()).map(name).collect();
-        let values = self.values.iter().map(|&v| super::rust::float(v, self.scalar));
+        let values = self.values.iter().map(|&v| super::words::float(v, self.scalar));
         quote! {
             #[cfg(debug_assertions)]
             #[allow(unused_imports)]

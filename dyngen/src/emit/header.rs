@@ -3,7 +3,7 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
-use super::{Scalar, rust};
+use super::{Scalar, words};
 use crate::lagrange::MotorConstants;
 
 /// `DOF`, the coordinate counts `NJ`, `NQ` and `NV`, and `JOINT_NAMES`. On a floating base
@@ -59,7 +59,7 @@ pub fn limit_constants(
 ) -> TokenStream {
     let real = scalar.ty();
     let value = |v: Option<f64>, infinite: TokenStream| match v {
-        Some(v) => rust::float_signed(v, scalar),
+        Some(v) => words::float_signed(v, scalar),
         None => quote!(#real::#infinite),
     };
     let position = position.iter().map(|l| {
@@ -122,7 +122,7 @@ pub fn parent_constants(parents: &[Option<usize>]) -> TokenStream {
 pub fn mimic_constants(mimics: &[(String, String, f64, f64)]) -> TokenStream {
     let n = Literal::usize_unsuffixed(mimics.len());
     let rows = mimics.iter().map(|(name, primary, m, o)| {
-        let (m, o) = (rust::float_signed(*m, Scalar::F64), rust::float_signed(*o, Scalar::F64));
+        let (m, o) = (words::float_signed(*m, Scalar::F64), words::float_signed(*o, Scalar::F64));
         quote!((#name, #primary, #m, #o))
     });
     quote! {
@@ -140,7 +140,7 @@ pub fn parameter_constants(standard: &[(String, f64)], base: &[String], scalar: 
     let real = scalar.ty();
     let (np, nb) = (Literal::usize_unsuffixed(standard.len()), Literal::usize_unsuffixed(base.len()));
     let names = standard.iter().map(|(n, _)| n);
-    let values = standard.iter().map(|(_, v)| rust::float_signed(*v, scalar));
+    let values = standard.iter().map(|(_, v)| words::float_signed(*v, scalar));
     quote! {
         /// The number of standard parameters: ten per body, then four per joint.
         pub const NPARAMS: usize = #np;
@@ -161,9 +161,9 @@ pub fn parameter_constants(standard: &[(String, f64)], base: &[String], scalar: 
 /// The DC-motor constants, per joint.
 pub fn motor_constants(motors: &[MotorConstants], scalar: Scalar) -> TokenStream {
     let real = scalar.ty();
-    let gain = motors.iter().map(|m| rust::float_signed(m.gain, scalar));
-    let emf = motors.iter().map(|m| rust::float_signed(m.emf, scalar));
-    let damping = motors.iter().map(|m| rust::float_signed(m.damping, scalar));
+    let gain = motors.iter().map(|m| words::float_signed(m.gain, scalar));
+    let emf = motors.iter().map(|m| words::float_signed(m.emf, scalar));
+    let damping = motors.iter().map(|m| words::float_signed(m.damping, scalar));
     quote! {
         /// Joint-side DC-motor gain N K_T / R per joint (torque per volt).
         pub const MOTOR_GAIN: [#real; NJ] = [#(#gain),*];

@@ -6,7 +6,7 @@
 use proc_macro2::TokenStream;
 use quote::quote;
 
-use super::outputs::TypeNames;
+use super::types::TypeNames;
 
 /// Private helpers the integrators call.
 pub fn support_items(types: &TypeNames) -> TokenStream {

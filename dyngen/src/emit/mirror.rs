@@ -24,7 +24,7 @@ use proc_macro2::{Delimiter, TokenStream, TokenTree};
 use quote::quote;
 
 use super::blocks::{Name, Stmt, reads};
-use super::rust::{Binding, Positions};
+use super::words::{Binding, Positions};
 
 /// Which inputs and atoms of one limb stand for which of its mirror's.
 pub(super) struct Mirror {
@@ -273,7 +273,7 @@ fn lanes(a: &Tree, b: &Tree, pair: &HashMap<usize, usize>) -> Option<(TokenStrea
         (Tree::Leaf(x), Tree::Leaf(y)) => {
             let scalar = |l: &Leaf| match l {
                 Leaf::Temp(s) => {
-                    let t = super::rust::temporary(*s);
+                    let t = super::words::temporary(*s);
                     quote!(#t)
                 }
                 Leaf::Const(_, ts) | Leaf::Atom(_, ts) => ts.clone(),
@@ -524,7 +524,7 @@ pub(super) fn pair(bindings: Vec<Binding>, mirror: &Mirror, results: &[TokenStre
         let members = &units[u];
         let taken: Vec<Binding> = members.iter().map(|&m| bindings[m].take().expect("each binding once")).collect();
         if let [one] = taken.as_slice() {
-            let (name, expr) = (super::rust::temporary(one.slot), &one.expr);
+            let (name, expr) = (super::words::temporary(one.slot), &one.expr);
             drafts.push((members.clone(), quote!(let #name = #expr;), one.after.clone()));
         } else {
             let p = Name::Lanes(members[0]).ident();
@@ -559,7 +559,7 @@ pub(super) fn pair(bindings: Vec<Binding>, mirror: &Mirror, results: &[TokenStre
             let mut out = tokens;
             for (lane, &m) in members.iter().enumerate() {
                 if scalar_reads.contains(&Name::Scalar(m)) {
-                    let t = super::rust::temporary(m);
+                    let t = super::words::temporary(m);
                     out.extend(if lane == 0 { quote!(let #t = #p.lane0();) } else { quote!(let #t = #p.lane1();) });
                     defines.push(Name::Scalar(m));
                 }

@@ -8,6 +8,7 @@
 mod batch;
 mod blocks;
 mod constants;
+mod function;
 pub mod header;
 mod integrators;
 #[cfg(test)]
@@ -20,6 +21,8 @@ mod program;
 mod rust;
 mod stub;
 pub mod text;
+mod types;
+mod words;
 
 pub use header::format_file;
 pub use module::{derive, module, present};

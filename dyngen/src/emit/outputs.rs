@@ -7,6 +7,7 @@ use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
 use super::integrators;
+pub use super::types::{Dim, Sizes, TypeNames};
 use crate::lagrange::Model;
 use crate::sym::Id;
 
@@ -88,114 +89,6 @@ impl Arg {
             Arg::TipWrench => ArgType::Array(Dim::Fixed(6)),
             Arg::Wrenches => ArgType::Matrix(Dim::Frames, Dim::Fixed(6)),
             Arg::Contacts => ArgType::Flags(Dim::Frames),
-        }
-    }
-}
-
-/// A dimension of a result.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Dim {
-    /// The number of velocity coordinates, `DOF = NV`: the joints', and a floating base's six.
-    Dof,
-    /// The number of position coordinates, `NQ`: `DOF`, or `DOF + 1` on a floating base (its
-    /// orientation is a quaternion).
-    Nq,
-    /// The number of standard parameters, `NPARAMS = 14 DOF`.
-    Params,
-    /// The number of base parameters, `NBASE`.
-    Base,
-    /// A fixed size, such as 4 for a homogeneous transform.
-    Fixed(usize),
-    /// The state `(q, qd)`: `2 DOF`, written as a literal.
-    State,
-    /// The number of named frames, `NFRAMES`.
-    Frames,
-}
-
-/// The sizes the dimensions stand for in one module.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Sizes {
-    /// Velocity coordinates.
-    pub dof: usize,
-    /// Position coordinates.
-    pub nq: usize,
-    /// Standard parameters.
-    pub params: usize,
-    /// Base parameters.
-    pub base: usize,
-    /// Named frames.
-    pub frames: usize,
-}
-
-impl Sizes {
-    /// The size of a dimension.
-    pub fn of(&self, d: Dim) -> usize {
-        match d {
-            Dim::Dof => self.dof,
-            Dim::Nq => self.nq,
-            Dim::Params => self.params,
-            Dim::Base => self.base,
-            Dim::Frames => self.frames,
-            Dim::Fixed(n) => n,
-            Dim::State => 2 * self.dof,
-        }
-    }
-}
-
-/// How types are written: the dimensions (`DOF`, `NPARAMS` and `NBASE` in a module; the error
-/// stub writes the const generic `N` for `DOF`) and the entries' type (`f64`, `f32`, or a
-/// batch's lane array).
-#[derive(Clone, Debug)]
-pub struct TypeNames {
-    /// For [`Dim::Dof`].
-    pub dof: TokenStream,
-    /// For [`Dim::Nq`].
-    pub nq: TokenStream,
-    /// For [`Dim::Params`].
-    pub params: TokenStream,
-    /// For [`Dim::Base`].
-    pub base: TokenStream,
-    /// For [`Dim::State`].
-    pub state: TokenStream,
-    /// For [`Dim::Frames`].
-    pub frames: TokenStream,
-    /// The type of one entry.
-    pub real: TokenStream,
-    /// Whether the base floats: the Rust-written functions then move q on its group
-    /// (`integrate`).
-    pub floating: bool,
-}
-
-impl TypeNames {
-    /// The module's constants, with entries of type `real`; the state's size as a literal.
-    /// The positions are `DOF` long on a fixed base, `NQ` on a floating one.
-    pub fn module(real: TokenStream, sizes: &Sizes) -> TypeNames {
-        let state = proc_macro2::Literal::usize_unsuffixed(2 * sizes.dof);
-        TypeNames {
-            dof: quote!(DOF),
-            nq: if sizes.nq == sizes.dof { quote!(DOF) } else { quote!(NQ) },
-            params: quote!(NPARAMS),
-            base: quote!(NBASE),
-            state: quote!(#state),
-            frames: quote!(NFRAMES),
-            real,
-            floating: sizes.nq != sizes.dof,
-        }
-    }
-
-    /// The dimension as a type-level length.
-    pub fn dim(&self, d: Dim) -> TokenStream {
-        match d {
-            Dim::Dof => self.dof.clone(),
-            Dim::Nq => self.nq.clone(),
-            Dim::Params => self.params.clone(),
-            Dim::Base => self.base.clone(),
-            Dim::State => self.state.clone(),
-            Dim::Frames => self.frames.clone(),
-            Dim::Fixed(k) => {
-                let k = proc_macro2::Literal::usize_unsuffixed(k);
-                quote!(#k)
-            }
         }
     }
 }

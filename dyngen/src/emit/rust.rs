@@ -3,10 +3,10 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
-use super::Scalar;
 use super::constants::Constants;
 use super::outputs::Arg;
 use super::program::{Ops, Roots, Schedule, schedule};
+use super::words::{Binding, Positions, temporary};
 use crate::sym::{Graph, Id, Node, Var};
 
 /// A function body: its statements, its result expressions and what it costs.
@@ -140,26 +140,6 @@ const MAX_SUM_TERMS: usize = 24;
 /// The longest chain of dependent `fma` calls one sum is written as.
 const FMA_CHAIN: usize = 4;
 
-/// How the graph's positions `Var::Q(j)` map to `q`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Positions {
-    /// `q[j]`.
-    Joints,
-    /// A floating base's: `Var::Q(0..3)` are the base's position `q[0..3]`, the joints'
-    /// `Var::Q(6 + k)` are `q[7 + k]`, after the quaternion `q[3..7]`.
-    Floating,
-}
-
-impl Positions {
-    /// The index in `q` of coordinate j.
-    pub(super) fn index(self, j: u8) -> usize {
-        match self {
-            Positions::Floating if j >= 6 => usize::from(j) + 1,
-            _ => usize::from(j),
-        }
-    }
-}
-
 /// Whether a function's results go into its output where they are computed
 /// ([`Body::stmts_storing`]), each bound by a `let` of its own, rather than into one array at
 /// the end. Written at the end, every result stays alive to the end (or, inline, every operand
@@ -241,39 +221,6 @@ pub fn body(g: &Graph, roots: &[Id], positions: Positions, constants: &mut Const
         reads,
         reads_gravity: w.plan.reads_gravity,
         reads_rotation: w.plan.reads_rotation,
-    }
-}
-
-/// The name of the temporary in a slot: `t1`, `t2`, ...
-pub(super) fn temporary(slot: usize) -> proc_macro2::Ident {
-    format_ident!("t{}", slot + 1)
-}
-
-/// One bound value of a body: `let t<slot + 1> = expr;`, then the statements `after`.
-#[derive(Clone)]
-pub(super) struct Binding {
-    pub slot: usize,
-    pub expr: TokenStream,
-    /// Statements that read this value, written right after its binding (results stored).
-    pub after: Vec<TokenStream>,
-}
-
-/// A float literal: for f64, one that reads back to the same value (the shortest round-trip
-/// form); for f32, the value rounded once to f32, in the shortest form that reads back to that.
-pub fn float(v: f64, scalar: Scalar) -> TokenStream {
-    let ty = scalar.ty();
-    let text = match scalar {
-        Scalar::F64 => format!("{v:?}"),
-        Scalar::F32 => format!("{:?}", v as f32),
-    };
-    match text.as_str() {
-        "NaN" => quote!(#ty::NAN),
-        "inf" => quote!(#ty::INFINITY),
-        "-inf" => quote!((-#ty::INFINITY)),
-        _ => {
-            let lit: Literal = text.parse().expect("float Debug output is a valid literal");
-            quote!(#lit)
-        }
     }
 }
 
@@ -644,16 +591,6 @@ fn bare(ts: TokenStream) -> TokenStream {
     }
 }
 
-/// A float literal with its sign, for constants in emitted tables.
-pub fn float_signed(v: f64, scalar: Scalar) -> TokenStream {
-    signed(v, scalar)
-}
-
-fn signed(v: f64, scalar: Scalar) -> TokenStream {
-    let lit = float(v.abs(), scalar);
-    if v < 0.0 { quote!(-#lit) } else { lit }
-}
-
 fn var(v: Var, positions: Positions) -> TokenStream {
     let (param, j) = match v {
         Var::Q(j) => {
@@ -704,6 +641,7 @@ fn var(v: Var, positions: Positions) -> TokenStream {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::emit::Scalar;
     use crate::sym::Mode;
 
     /// The body of `roots` as a formatted function, for snapshots.

@@ -19,8 +19,8 @@
 //! robot's, 6x6) is solved for its acceleration by a dense LDL^T.
 
 use super::Model;
-use super::root::Root;
 use super::kinematics::{SMat, SSym, V3};
+use super::root::Root;
 use super::spatial::{Force, Motion, along, cross_force, cross_motion, motion_to_child, origin, rotational_inertia};
 use crate::robot::{JointKind, Topology};
 use crate::sym::{Graph, Id, Mode, Var};
