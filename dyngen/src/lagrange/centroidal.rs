@@ -3,7 +3,7 @@
 
 use super::kinematics::{V3, add, cross};
 use super::mass::whole_robot;
-use super::root::FREE_FLYER_NV as BASE_COORDINATES;
+use super::root::FREE_FLYER_NV;
 use super::types::Matrix;
 use super::{Model, spatial};
 use crate::sym::{Graph, Id, Mode, Var};
@@ -50,7 +50,7 @@ impl Model {
         let (c, _) = self.floating_com_in_base();
         let nv = self.dof;
         let joints: Vec<V3> =
-            (BASE_COORDINATES..nv).map(|j| std::array::from_fn(|a| self.graph.diff(c[a], j as u8))).collect();
+            (FREE_FLYER_NV..nv).map(|j| std::array::from_fn(|a| self.graph.diff(c[a], j as u8))).collect();
         let r = self.rotation();
         self.graph.in_mode(Mode::RECURSIVE, |g| {
             let mut columns: Vec<V3> = Vec::with_capacity(nv);
@@ -99,7 +99,7 @@ impl Model {
             let inverse = g.inv(mass);
             let c: V3 = h.map(|x| g.mul(x, inverse));
             let zero = g.zero();
-            let mut base: Vec<[Id; 6]> = Vec::with_capacity(BASE_COORDINATES);
+            let mut base: Vec<[Id; 6]> = Vec::with_capacity(FREE_FLYER_NV);
             for a in 0..3 {
                 let l: V3 = std::array::from_fn(|row| g.mul(mass, r[row][a]));
                 base.push([l[0], l[1], l[2], zero, zero, zero]);
@@ -164,7 +164,7 @@ impl Model {
         for (row, line) in out.iter_mut().enumerate() {
             let per_body: Vec<Id> = joints.iter().map(|column| column[row]).collect();
             let projected = self.project(per_body);
-            line[BASE_COORDINATES..nv].copy_from_slice(&projected[BASE_COORDINATES..nv]);
+            line[FREE_FLYER_NV..nv].copy_from_slice(&projected[FREE_FLYER_NV..nv]);
         }
         out
     }

@@ -3,17 +3,19 @@
 //! With `A_i = P_i M_i(q_i) S_i`, let `F_i` be the frame right after joint i's motion
 //! (`frames`). The files, from the bottom up:
 //! - `types`: the model's types ([`Matrix`], [`Tensor`], the stages' `Input`, [`Description`]);
-//!   `input`: that input from a robot's description; `kinematics`, `spatial`, `inertia`,
-//!   `friction`: the vocabulary;
+//!   `root`: the tree's root joint, a fixed base or a free flyer, one joint model with its own
+//!   `nq` and `nv` that every stage asks for its part; `input`: the stages' input from a
+//!   robot's description; `kinematics`, `spatial`, `inertia`, `friction`: the vocabulary;
 //! - the stages, each a function of named inputs: `mass` (D through composite
 //!   pseudo-inertias, the lecture's trace form, and K on it), `christoffel` (the symbols
 //!   `c_kij` from dD/dq, then C and C qd), `gravity` (`G_i = -sum_p m_p g^T U_pi r_p` and P),
 //!   `newton_euler` (a symbolic recursive Newton-Euler pass, for tau, C qd, h and G), `solve`
 //!   (the forward dynamics by an unrolled LDL^T), and `coriolis`, `momentum`, `articulated`,
 //!   `regressor`, `base`, `derivatives`, `tip`;
-//! - this file: the [`Model`] and its table of stages; `model`: its constructors and the
-//!   helpers the stages share; `floating`, `centroidal`, `grouping`, `regular`, `recursion`,
-//!   `symbolic`: what is built on the model.
+//! - this file: the [`Model`] and its table of stages, each declared once for every root;
+//!   `model`: its constructors (a fixed base, [`Model::floating`]) and the helpers the stages
+//!   share (the Newton-Euler pass, [`Model::rnea`]); `world` (the frames in world axes),
+//!   `centroidal`, `grouping`, `regular`, `recursion`, `symbolic`: what is built on the model.
 //!
 //! [`Model`] builds a stage the first time an output needs it, so a build pays only for what
 //! it emits, and the tests' cross-checks ask for the forms they compare.
