@@ -339,7 +339,7 @@ stages! {
     };
 
     /// C(q, qd) from the bodies' twists per coordinate (Echeandia and Wensing's form, as
-    /// Pinocchio's `computeCoriolisMatrix`), on any root ([`coriolis::twists`]).
+    /// Pinocchio's `computeCoriolisMatrix`), on any root (`coriolis::twists`).
     coriolis_matrix_twists -> Matrix,
     |m| {
         let (f, qd) = (m.frames(), m.qd());
@@ -514,7 +514,7 @@ stages! {
 
     /// The potential energy in the world, `-sum_k m_k g . p_k` over the bodies' centres of
     /// mass `p_k`: [`Model::potential_energy`], plus on a moving root `-m_total g . x` for the
-    /// base's position x ([`root::Root::position`]) and the world's gravity g
+    /// base's position x (`Root::position`) and the world's gravity g
     /// ([`Description::world_gravity`]). A fixed base's frame is the world's.
     potential_energy_world -> Id,
     |m| {
@@ -602,7 +602,7 @@ stages! {
     /// On a floating base q is perturbed in its tangent space, as Pinocchio's
     /// `computeRNEADerivatives` does (`q ⊕ δ = integrate(q, δ)`): the base's position does not
     /// enter tau, so its three columns are zero, and its orientation's come from gravity
-    /// ([`root::Root::orientation_columns`]).
+    /// (`Root::orientation_columns`).
     inverse_dynamics_derivatives -> (Matrix, Matrix),
     |m| {
         let tau = m.inverse_dynamics();

@@ -29,7 +29,7 @@ impl Model {
         Model { graph, dof: robot.dof(), description, input, built: Built::default(), runtime: Some(Box::new(runtime)) }
     }
 
-    /// The robot on a floating base, its root a free flyer ([`super::root`]): `dof` is then
+    /// The robot on a floating base, its root a free flyer (`lagrange/root.rs`): `dof` is then
     /// `6 + DOF`, the base body is the URDF's root link with the links welded to it
     /// ([`Robot::base_inertial`]), and gravity is an input in the base frame.
     pub fn floating(robot: &Robot) -> Model {
@@ -184,7 +184,7 @@ impl Model {
         Topology::new(parents)
     }
 
-    /// The coordinates' tree: [`Model::solve_topology`], the pattern D's factorisation keeps
+    /// The coordinates' tree: the pattern D's factorisation keeps
     /// (the `PARENTS` of a floating module).
     pub fn coordinate_topology(&self) -> Topology {
         self.solve_topology()
