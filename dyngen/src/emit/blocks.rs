@@ -22,36 +22,23 @@
 
 use std::collections::{BTreeSet, HashMap};
 
-use proc_macro2::{TokenStream, TokenTree};
+use proc_macro2::TokenStream;
 use quote::quote;
 
-use super::words::{Binding, temporary};
+use super::expr::Binding;
+pub(super) use super::expr::Name;
+use super::words::temporary;
 
 /// The most statements or blocks one block holds. A function with up to this many bindings is
 /// written flat; 3 levels hold 16.7 million, at most 768 scopes deep, well below the ~2,500
 /// that crash.
 pub const FANOUT: usize = 256;
 
-/// A value a statement binds: a temporary `t<slot + 1>`, or the two-lane value `p<slot + 1>` of
-/// a pair of them (see `mirror`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub(super) enum Name {
-    Scalar(usize),
-    Lanes(usize),
-}
-
-impl Name {
-    pub fn ident(self) -> proc_macro2::Ident {
-        match self {
-            Name::Scalar(slot) => temporary(slot),
-            Name::Lanes(slot) => quote::format_ident!("p{}", slot + 1),
-        }
-    }
-}
-
-/// One statement of a body, or a few that go together: what it binds, and its tokens.
+/// One statement of a body, or a few that go together: what it binds, what it reads (from the
+/// expressions it was written from, not its text), and its tokens.
 pub(super) struct Stmt {
     pub defines: Vec<Name>,
+    pub reads: BTreeSet<Name>,
     /// Whether it has statements other than bindings (results stored in place).
     pub stores: bool,
     pub tokens: TokenStream,
@@ -60,9 +47,11 @@ pub(super) struct Stmt {
 impl Stmt {
     /// `let t<slot + 1> = expr;` and the statements after it.
     pub fn binding(b: Binding) -> Stmt {
+        let reads = b.reads();
         let (name, expr, after) = (temporary(b.slot), b.expr, b.after);
         Stmt {
             defines: vec![Name::Scalar(b.slot)],
+            reads,
             stores: !after.is_empty(),
             tokens: quote!(let #name = #expr; #(#after)*),
         }
@@ -80,51 +69,25 @@ struct Unit {
     tokens: TokenStream,
 }
 
-/// The values an expression reads: its temporaries and two-lane values.
-pub(super) fn reads(ts: &TokenStream, out: &mut BTreeSet<Name>) {
-    for t in ts.clone() {
-        match t {
-            TokenTree::Ident(i) => {
-                let s = i.to_string();
-                let number =
-                    |prefix: char| s.strip_prefix(prefix).and_then(|d| d.parse::<usize>().ok()).filter(|&n| n > 0);
-                if let Some(n) = number('t') {
-                    out.insert(Name::Scalar(n - 1));
-                } else if let Some(n) = number('p') {
-                    out.insert(Name::Lanes(n - 1));
-                }
-            }
-            TokenTree::Group(g) => reads(&g.stream(), out),
-            _ => {}
-        }
-    }
-}
-
 /// The statements that bind `bindings` (in order, each reading only earlier ones), nested so
-/// that every value `results` read is bound at the top level.
-pub fn nest(bindings: Vec<Binding>, results: &[TokenStream]) -> Vec<TokenStream> {
+/// that every value the results read (`results`) is bound at the top level.
+pub fn nest(bindings: Vec<Binding>, results: &BTreeSet<Name>) -> Vec<TokenStream> {
     debug_assert!(bindings.iter().enumerate().all(|(k, b)| b.slot == k), "bindings are numbered in order");
     nest_stmts(bindings.into_iter().map(Stmt::binding).collect(), results)
 }
 
 /// [`nest`] for statements that may bind several values each, in any order of slots.
-pub(super) fn nest_stmts(stmts: Vec<Stmt>, results: &[TokenStream]) -> Vec<TokenStream> {
+pub(super) fn nest_stmts(stmts: Vec<Stmt>, results: &BTreeSet<Name>) -> Vec<TokenStream> {
     let n = stmts.len();
     // The last statement that reads each value; n for the results.
     let mut last_use: HashMap<Name, usize> = HashMap::new();
     for (k, s) in stmts.iter().enumerate() {
-        let mut used = BTreeSet::new();
-        reads(&s.tokens, &mut used);
-        for name in used {
+        for &name in &s.reads {
             let e = last_use.entry(name).or_insert(0);
             *e = (*e).max(k);
         }
     }
-    let mut used = BTreeSet::new();
-    for r in results {
-        reads(r, &mut used);
-    }
-    for name in used {
+    for &name in results {
         last_use.insert(name, n);
     }
     let mut units: Vec<Unit> = stmts
@@ -166,6 +129,8 @@ pub(super) fn nest_stmts(stmts: Vec<Stmt>, results: &[TokenStream]) -> Vec<Token
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::emit::expr::Expr;
+    use proc_macro2::TokenTree;
 
     /// A tiny interpreter of what `nest` writes: `let` of a name or a tuple, blocks with a tail,
     /// `a + b`, names and literals. A read of a name that is not in scope fails the test.
@@ -250,10 +215,10 @@ mod tests {
         let bindings: Vec<Binding> = (0..n)
             .map(|k| {
                 let (t, i) = (temporary(k), proc_macro2::Literal::usize_unsuffixed(k));
-                Binding { slot: k, expr: quote!(1.0), after: vec![quote!(out[#i] = #t;)] }
+                Binding { slot: k, expr: Expr::constant(quote!(1.0)), after: vec![quote!(out[#i] = #t;)] }
             })
             .collect();
-        let code: TokenStream = nest(bindings, &[]).into_iter().collect();
+        let code: TokenStream = nest(bindings, &BTreeSet::new()).into_iter().collect();
         let text = code.to_string();
         for k in [0, FANOUT - 1, FANOUT, n - 1] {
             assert!(text.contains(&format!("out [{k}] = t{} ;", k + 1)), "store {k} kept");
@@ -271,18 +236,18 @@ mod tests {
             let bindings: Vec<Binding> = (0..n)
                 .map(|k| {
                     let expr = if k == 0 {
-                        quote!(1.0)
+                        Expr::constant(quote!(1.0))
                     } else {
                         flat.push(flat[k - 1] + flat[k / 2]);
-                        let (a, b) = (temporary(k - 1), temporary(k / 2));
-                        quote!(#a + #b)
+                        Expr::bin('+', Expr::temp(k - 1), Expr::temp(k / 2))
                     };
                     Binding { slot: k, expr, after: Vec::new() }
                 })
                 .collect();
             let (last, first, mid) = (temporary(n - 1), temporary(0), temporary(n / 3));
             let results = [quote!(#last), quote!(#first), quote!(#mid)];
-            let stmts = nest(bindings, &results);
+            let read = BTreeSet::from([Name::Scalar(n - 1), Name::Scalar(0), Name::Scalar(n / 3)]);
+            let stmts = nest(bindings, &read);
             assert!(stmts.len() <= FANOUT, "n = {n}");
             let code = quote!({ #(#stmts)* (#(#results),*) });
             let levels = if n <= FANOUT {

@@ -14,17 +14,19 @@
 //! attachments). What stays scalar: sums whose terms were ordered otherwise on the two sides,
 //! calls other than `fma`, and whatever mixes the limbs (the base, a torso).
 //!
-//! The pairs are found on the written tokens of the body, after scheduling: the statements as
-//! they will run, not the graph.
+//! The pairs are found on the body's written expressions (`expr.rs`), after scheduling: the
+//! statements as they will run, each the tree the writer built, with what it reads; nothing
+//! is read back from printed text.
 
 use std::cmp::Reverse;
 use std::collections::{BTreeSet, BinaryHeap, HashMap, HashSet};
 
-use proc_macro2::{Delimiter, TokenStream, TokenTree};
+use proc_macro2::TokenStream;
 use quote::quote;
 
-use super::blocks::{Name, Stmt, reads};
-use super::words::{Binding, Positions};
+use super::blocks::Stmt;
+use super::expr::{Binding, Expr, Leaf, Name};
+use super::words::Positions;
 
 /// Which inputs and atoms of one limb stand for which of its mirror's.
 pub(super) struct Mirror {
@@ -63,147 +65,21 @@ impl Mirror {
     }
 }
 
-/// A leaf of an expression, keyed by its text.
-#[derive(Clone, Debug)]
-enum Leaf {
-    /// A temporary `t<slot + 1>`.
-    Temp(usize),
-    /// A number: a literal, or a named constant `K<i>`.
-    Const(String, TokenStream),
-    /// An input or an atom: `qd[3]`, `s7`, `gravity_base[0]`.
-    Atom(String, TokenStream),
-}
-
-/// An expression as the body writer writes them.
-#[derive(Clone, Debug)]
-enum Tree {
-    Leaf(Leaf),
-    Neg(Box<Tree>),
-    Bin(char, Box<Tree>, Box<Tree>),
-    Call(String, Vec<Tree>),
-}
-
-/// Reads the tokens of one expression; None for anything the writer does not write in the
-/// bodies this pass pairs (the statement then stays as it is).
-fn parse(ts: &TokenStream) -> Option<Tree> {
-    let toks: Vec<TokenTree> = ts.clone().into_iter().collect();
-    let mut at = 0;
-    let tree = binary(&toks, &mut at, 0)?;
-    (at == toks.len()).then_some(tree)
-}
-
-fn punct(t: Option<&TokenTree>) -> Option<char> {
-    match t {
-        Some(TokenTree::Punct(p)) => Some(p.as_char()),
-        _ => None,
-    }
-}
-
-fn precedence(c: char) -> u8 {
-    match c {
-        '+' | '-' => 1,
-        '*' | '/' => 2,
-        _ => 0,
-    }
-}
-
-fn binary(toks: &[TokenTree], at: &mut usize, least: u8) -> Option<Tree> {
-    let mut left = primary(toks, at)?;
-    while let Some(op) = punct(toks.get(*at)).filter(|&c| precedence(c) > least) {
-        *at += 1;
-        let right = binary(toks, at, precedence(op))?;
-        left = Tree::Bin(op, Box::new(left), Box::new(right));
-    }
-    Some(left)
-}
-
-fn primary(toks: &[TokenTree], at: &mut usize) -> Option<Tree> {
-    let t = toks.get(*at)?.clone();
-    *at += 1;
-    let mut tree = match t {
-        TokenTree::Punct(p) if p.as_char() == '-' => return Some(Tree::Neg(Box::new(primary(toks, at)?))),
-        TokenTree::Group(g) if g.delimiter() == Delimiter::Parenthesis => parse(&g.stream())?,
-        TokenTree::Literal(l) => {
-            let text = l.to_string();
-            Tree::Leaf(Leaf::Const(text, quote!(#l)))
-        }
-        TokenTree::Ident(i) => {
-            let text = i.to_string();
-            match toks.get(*at) {
-                Some(TokenTree::Group(g)) if g.delimiter() == Delimiter::Parenthesis => {
-                    *at += 1;
-                    let mut args = Vec::new();
-                    let inner: Vec<TokenTree> = g.stream().into_iter().collect();
-                    for arg in inner.split(|t| punct(Some(t)) == Some(',')) {
-                        if !arg.is_empty() {
-                            args.push(parse(&arg.iter().cloned().collect())?);
-                        }
-                    }
-                    Tree::Call(text, args)
-                }
-                Some(TokenTree::Group(g)) if g.delimiter() == Delimiter::Bracket => {
-                    *at += 1;
-                    let key = format!("{text}[{}]", g.stream());
-                    Tree::Leaf(Leaf::Atom(key, quote!(#i #g)))
-                }
-                _ => {
-                    let number = |prefix: char| text.strip_prefix(prefix).and_then(|d| d.parse::<usize>().ok());
-                    if let Some(n) = number('t').filter(|&n| n > 0) {
-                        Tree::Leaf(Leaf::Temp(n - 1))
-                    } else if number('K').is_some() {
-                        Tree::Leaf(Leaf::Const(text, quote!(#i)))
-                    } else if number('p').is_some() {
-                        return None;
-                    } else {
-                        Tree::Leaf(Leaf::Atom(text, quote!(#i)))
-                    }
-                }
-            }
-        }
-        _ => return None,
-    };
-    // A method call, `x.abs()`, binds tighter than a sign.
-    while punct(toks.get(*at)) == Some('.') {
-        let (Some(TokenTree::Ident(m)), Some(TokenTree::Group(g))) = (toks.get(*at + 1), toks.get(*at + 2)) else {
-            return None;
-        };
-        if g.delimiter() != Delimiter::Parenthesis || !g.stream().is_empty() {
-            return None;
-        }
-        *at += 3;
-        tree = Tree::Call(format!(".{m}"), vec![tree]);
-    }
-    Some(tree)
-}
-
-/// The leaves a tree reads.
-fn leaves<'t>(t: &'t Tree, out: &mut Vec<&'t Leaf>) {
-    match t {
-        Tree::Leaf(l) => out.push(l),
-        Tree::Neg(e) => leaves(e, out),
-        Tree::Bin(_, a, b) => {
-            leaves(a, out);
-            leaves(b, out);
-        }
-        Tree::Call(_, args) => args.iter().for_each(|a| leaves(a, out)),
-    }
-}
-
 /// The tree without signs, as text: negations dropped, `-` as `+`, constants as `C`, each
-/// other leaf's key through `name`.
-fn shape(t: &Tree, name: &impl Fn(&Leaf) -> String, out: &mut String) {
+/// other leaf's key through `name`; parentheses are not part of the tree.
+fn shape(t: &Expr, name: &impl Fn(&Leaf) -> String, out: &mut String) {
     match t {
-        Tree::Leaf(Leaf::Const(..)) => out.push('C'),
-        Tree::Leaf(l) => out.push_str(&name(l)),
-        Tree::Neg(e) => shape(e, name, out),
-        Tree::Bin(op, a, b) => {
+        Expr::Leaf(Leaf::Const(..)) => out.push('C'),
+        Expr::Leaf(l) => out.push_str(&name(l)),
+        Expr::Neg(e) | Expr::Paren(e) => shape(e, name, out),
+        Expr::Bin(op, a, b) => {
             out.push('(');
             shape(a, name, out);
             out.push(if *op == '-' { '+' } else { *op });
             shape(b, name, out);
             out.push(')');
         }
-        Tree::Call(f, args) => {
+        Expr::Call(f, args) => {
             out.push_str(f);
             out.push('(');
             for a in args {
@@ -212,6 +88,13 @@ fn shape(t: &Tree, name: &impl Fn(&Leaf) -> String, out: &mut String) {
             }
             out.push(')');
         }
+        Expr::Method(x, m) => {
+            out.push('.');
+            out.push_str(m);
+            out.push('(');
+            shape(x, name, out);
+            out.push_str(",)");
+        }
     }
 }
 
@@ -219,6 +102,15 @@ fn key(l: &Leaf) -> String {
     match l {
         Leaf::Temp(s) => format!("t{}", s + 1),
         Leaf::Const(k, _) | Leaf::Atom(k, _) => k.clone(),
+        Leaf::Other(ts) => ts.to_string(),
+    }
+}
+
+/// The tree without its outer parentheses.
+fn inner(t: &Expr) -> &Expr {
+    match t {
+        Expr::Paren(x) => inner(x),
+        other => other,
     }
 }
 
@@ -238,11 +130,11 @@ fn flip(code: TokenStream, s: Signs) -> TokenStream {
 }
 
 /// A constant leaf, or the negation of one: its tokens, with the sign.
-fn constant(t: &Tree) -> Option<TokenStream> {
-    match t {
-        Tree::Leaf(Leaf::Const(_, ts)) => Some(ts.clone()),
-        Tree::Neg(e) => match &**e {
-            Tree::Leaf(Leaf::Const(_, ts)) => Some(quote!(-#ts)),
+fn constant(t: &Expr) -> Option<TokenStream> {
+    match inner(t) {
+        Expr::Leaf(Leaf::Const(_, ts)) => Some(ts.clone()),
+        Expr::Neg(e) => match inner(e) {
+            Expr::Leaf(Leaf::Const(_, ts)) => Some(quote!(-#ts)),
             _ => None,
         },
         _ => None,
@@ -252,39 +144,36 @@ fn constant(t: &Tree) -> Option<TokenStream> {
 /// Two-lane code for the left lane's tree `a` and the right one's `b`: (code, signs). None
 /// where the two differ otherwise than in signs, constants and lanes. `pair` holds the left
 /// temporaries paired so far, with their right partners.
-fn lanes(a: &Tree, b: &Tree, pair: &HashMap<usize, usize>) -> Option<(TokenStream, Signs)> {
+fn lanes(a: &Expr, b: &Expr, pair: &HashMap<usize, usize>, reads: &mut BTreeSet<Name>) -> Option<(TokenStream, Signs)> {
+    let (a, b) = (inner(a), inner(b));
     if let (Some(x), Some(y)) = (constant(a), constant(b)) {
         // A constant takes its sign into its lane.
         let code = if x.to_string() == y.to_string() { quote!(F64x2::splat(#x)) } else { quote!(F64x2::new(#x, #y)) };
         return Some((code, [1, 1]));
     }
-    if matches!(a, Tree::Neg(_)) || matches!(b, Tree::Neg(_)) {
-        let strip = |t: &Tree| -> (Tree, i8) {
+    if matches!(a, Expr::Neg(_)) || matches!(b, Expr::Neg(_)) {
+        let strip = |t: &Expr| -> (Expr, i8) {
             match t {
-                Tree::Neg(e) => ((**e).clone(), -1),
+                Expr::Neg(e) => ((**e).clone(), -1),
                 other => (other.clone(), 1),
             }
         };
         let ((ia, sa), (ib, sb)) = (strip(a), strip(b));
-        let (code, [u, v]) = lanes(&ia, &ib, pair)?;
+        let (code, [u, v]) = lanes(&ia, &ib, pair, reads)?;
         return Some((code, [u * sa, v * sb]));
     }
     match (a, b) {
-        (Tree::Leaf(x), Tree::Leaf(y)) => {
-            let scalar = |l: &Leaf| match l {
-                Leaf::Temp(s) => {
-                    let t = super::words::temporary(*s);
-                    quote!(#t)
-                }
-                Leaf::Const(_, ts) | Leaf::Atom(_, ts) => ts.clone(),
-            };
+        (Expr::Leaf(x), Expr::Leaf(y)) => {
+            let scalar = |l: &Leaf| quote!(#l);
             match (x, y) {
                 (Leaf::Temp(s), Leaf::Temp(r)) if pair.get(s) == Some(r) => {
+                    reads.insert(Name::Lanes(*s));
                     let p = Name::Lanes(*s).ident();
                     Some((quote!(#p), [1, 1]))
                 }
                 (Leaf::Temp(s), _) if pair.contains_key(s) => None,
                 (Leaf::Temp(s), Leaf::Temp(r)) if s == r => {
+                    reads.insert(Name::Scalar(*s));
                     let t = scalar(x);
                     Some((quote!(F64x2::splat(#t)), [1, 1]))
                 }
@@ -299,13 +188,13 @@ fn lanes(a: &Tree, b: &Tree, pair: &HashMap<usize, usize>) -> Option<(TokenStrea
                 }
             }
         }
-        (Tree::Bin(oa, la, ra), Tree::Bin(ob, lb, rb)) => {
+        (Expr::Bin(oa, la, ra), Expr::Bin(ob, lb, rb)) => {
             let products = |o: char| o == '*' || o == '/';
             if products(*oa) != products(*ob) || (products(*oa) && oa != ob) {
                 return None;
             }
-            let (lc, ls) = lanes(la, lb, pair)?;
-            let (rc, rs) = lanes(ra, rb, pair)?;
+            let (lc, ls) = lanes(la, lb, pair, reads)?;
+            let (rc, rs) = lanes(ra, rb, pair, reads)?;
             if products(*oa) {
                 let op = if *oa == '*' { quote!(*) } else { quote!(/) };
                 return Some((quote!((#lc #op #rc)), [ls[0] * rs[0], ls[1] * rs[1]]));
@@ -323,10 +212,10 @@ fn lanes(a: &Tree, b: &Tree, pair: &HashMap<usize, usize>) -> Option<(TokenStrea
             };
             Some((code, ls))
         }
-        (Tree::Call(fa, xa), Tree::Call(fb, xb)) if fa == "fma" && fb == "fma" && xa.len() == 3 && xb.len() == 3 => {
-            let (ac, sa) = lanes(&xa[0], &xb[0], pair)?;
-            let (bc, sb) = lanes(&xa[1], &xb[1], pair)?;
-            let (cc, sc) = lanes(&xa[2], &xb[2], pair)?;
+        (Expr::Call(fa, xa), Expr::Call(fb, xb)) if *fa == "fma" && *fb == "fma" && xa.len() == 3 && xb.len() == 3 => {
+            let (ac, sa) = lanes(&xa[0], &xb[0], pair, reads)?;
+            let (bc, sb) = lanes(&xa[1], &xb[1], pair, reads)?;
+            let (cc, sc) = lanes(&xa[2], &xb[2], pair, reads)?;
             let p = [sa[0] * sb[0], sa[1] * sb[1]];
             let c = flip(cc, [sc[0] * p[0], sc[1] * p[1]]);
             Some((quote!(#ac.fma(#bc, #c)), p))
@@ -339,19 +228,22 @@ fn lanes(a: &Tree, b: &Tree, pair: &HashMap<usize, usize>) -> Option<(TokenStrea
 /// the number of bindings paired. Each pair is written where the later of its two was, once
 /// what it reads is bound; a scalar of a pair is taken out of its lanes only where something
 /// reads it as a scalar, the `results` read after the statements among them.
-pub(super) fn pair(bindings: Vec<Binding>, mirror: &Mirror, results: &[TokenStream]) -> (Vec<Stmt>, usize) {
+pub(super) fn pair(bindings: Vec<Binding>, mirror: &Mirror, results: &BTreeSet<Name>) -> (Vec<Stmt>, usize) {
     let n = bindings.len();
-    let trees: Vec<Option<Tree>> = bindings.iter().map(|b| parse(&b.expr)).collect();
+    // A statement that reads an input of two indices is neither limb's, and is not paired.
+    let trees: Vec<Option<&Expr>> = bindings.iter().map(|b| b.expr.pairable().then_some(&b.expr)).collect();
     let leaf_lists: Vec<Vec<&Leaf>> = trees
         .iter()
         .map(|t| {
             let mut out = Vec::new();
             if let Some(t) = t {
-                leaves(t, &mut out);
+                t.leaves(&mut out);
             }
             out
         })
         .collect();
+    // What each pair's two-lane code reads.
+    let mut pair_reads: HashMap<usize, BTreeSet<Name>> = HashMap::new();
     let mut pair: HashMap<usize, usize> = HashMap::new();
     let mut partner: HashMap<usize, usize> = HashMap::new();
     let mut code: HashMap<usize, TokenStream> = HashMap::new();
@@ -375,7 +267,7 @@ pub(super) fn pair(bindings: Vec<Binding>, mirror: &Mirror, results: &[TokenStre
                         left[t] |= mirror.left.contains(k);
                         right[t] |= mirror.right_to_left.contains_key(k);
                     }
-                    Leaf::Const(..) => {}
+                    Leaf::Const(..) | Leaf::Other(_) => {}
                 }
             }
         }
@@ -385,14 +277,17 @@ pub(super) fn pair(bindings: Vec<Binding>, mirror: &Mirror, results: &[TokenStre
                   b: usize,
                   pair: &mut HashMap<usize, usize>,
                   partner: &mut HashMap<usize, usize>,
-                  code: &mut HashMap<usize, TokenStream>|
+                  code: &mut HashMap<usize, TokenStream>,
+                  pair_reads: &mut HashMap<usize, BTreeSet<Name>>|
      -> bool {
-        let (Some(x), Some(y)) = (&trees[a], &trees[b]) else { return false };
-        match lanes(x, y, pair) {
+        let (Some(x), Some(y)) = (trees[a], trees[b]) else { return false };
+        let mut reads = BTreeSet::new();
+        match lanes(x, y, pair, &mut reads) {
             Some((c, s)) => {
                 pair.insert(a, b);
                 partner.insert(b, a);
                 code.insert(a, flip(c, s));
+                pair_reads.insert(a, reads);
                 true
             }
             None => false,
@@ -403,14 +298,14 @@ pub(super) fn pair(bindings: Vec<Binding>, mirror: &Mirror, results: &[TokenStre
     let (left, right) = sides(&pair, &partner);
     let mut pending: HashMap<String, usize> = HashMap::new();
     for t in 0..n {
-        let Some(tree) = &trees[t] else { continue };
+        let Some(tree) = trees[t] else { continue };
         if left[t] || right[t] || !leaf_lists[t].iter().any(|l| matches!(l, Leaf::Const(..))) {
             continue;
         }
         let mut sig = String::new();
         shape(tree, &plain, &mut sig);
         match pending.remove(&sig) {
-            Some(other) if accept(other, t, &mut pair, &mut partner, &mut code) => {}
+            Some(other) if accept(other, t, &mut pair, &mut partner, &mut code, &mut pair_reads) => {}
             _ => {
                 pending.insert(sig, t);
             }
@@ -425,7 +320,7 @@ pub(super) fn pair(bindings: Vec<Binding>, mirror: &Mirror, results: &[TokenStre
         let before = pair.len();
         let mut pending: HashMap<(bool, String), usize> = HashMap::new();
         for t in 0..n {
-            let Some(tree) = &trees[t] else { continue };
+            let Some(tree) = trees[t] else { continue };
             if left[t] == right[t] || pair.contains_key(&t) || partner.contains_key(&t) {
                 continue;
             }
@@ -453,7 +348,7 @@ pub(super) fn pair(bindings: Vec<Binding>, mirror: &Mirror, results: &[TokenStre
                 continue;
             };
             let (a, b) = if left[t] { (t, other) } else { (other, t) };
-            if !accept(a, b, &mut pair, &mut partner, &mut code) {
+            if !accept(a, b, &mut pair, &mut partner, &mut code, &mut pair_reads) {
                 pending.entry((left[t], sig)).or_insert(t);
             }
         }
@@ -485,7 +380,7 @@ pub(super) fn pair(bindings: Vec<Binding>, mirror: &Mirror, results: &[TokenStre
     for (u, members) in units.iter().enumerate() {
         let mut read = BTreeSet::new();
         for &m in members {
-            reads(&bindings[m].expr, &mut read);
+            bindings[m].expr.reads(&mut read);
         }
         let deps: BTreeSet<usize> = read
             .into_iter()
@@ -518,38 +413,40 @@ pub(super) fn pair(bindings: Vec<Binding>, mirror: &Mirror, results: &[TokenStre
     }
     let mut bindings: Vec<Option<Binding>> = bindings.into_iter().map(Some).collect();
     // The statements without the scalars taken out of the lanes, which wait for the reads:
-    // each with its members (one binding, or a pair).
-    let mut drafts: Vec<(Vec<usize>, TokenStream, Vec<TokenStream>)> = Vec::with_capacity(order.len());
+    // each with its members (one binding, or a pair) and what it reads. A binding's `after`
+    // statements read its own scalar.
+    type Draft = (Vec<usize>, TokenStream, Vec<TokenStream>, BTreeSet<Name>);
+    let mut drafts: Vec<Draft> = Vec::with_capacity(order.len());
     for u in order {
         let members = &units[u];
         let taken: Vec<Binding> = members.iter().map(|&m| bindings[m].take().expect("each binding once")).collect();
+        let own: Vec<Name> = taken.iter().filter(|b| !b.after.is_empty()).map(|b| Name::Scalar(b.slot)).collect();
         if let [one] = taken.as_slice() {
             let (name, expr) = (super::words::temporary(one.slot), &one.expr);
-            drafts.push((members.clone(), quote!(let #name = #expr;), one.after.clone()));
+            let mut read = one.reads();
+            read.extend(own);
+            drafts.push((members.clone(), quote!(let #name = #expr;), one.after.clone(), read));
         } else {
             let p = Name::Lanes(members[0]).ident();
             let c = &code[&members[0]];
             let after: Vec<TokenStream> = taken.iter().flat_map(|b| b.after.iter().cloned()).collect();
-            drafts.push((members.clone(), quote!(let #p: F64x2 = #c;), after));
+            let mut read = pair_reads.remove(&members[0]).unwrap_or_default();
+            read.extend(own);
+            drafts.push((members.clone(), quote!(let #p: F64x2 = #c;), after, read));
         }
     }
-    let mut scalar_reads = BTreeSet::new();
-    for r in results {
-        reads(r, &mut scalar_reads);
-    }
-    for (_, tokens, after) in &drafts {
-        reads(tokens, &mut scalar_reads);
-        for a in after {
-            reads(a, &mut scalar_reads);
-        }
+    let mut scalar_reads = results.clone();
+    for (.., read) in &drafts {
+        scalar_reads.extend(read);
     }
     let paired = 2 * pair.len();
     let stmts = drafts
         .into_iter()
-        .map(|(members, tokens, after)| {
+        .map(|(members, tokens, after, reads)| {
             if let [slot] = members.as_slice() {
                 return Stmt {
                     defines: vec![Name::Scalar(*slot)],
+                    reads,
                     stores: !after.is_empty(),
                     tokens: quote!(#tokens #(#after)*),
                 };
@@ -564,7 +461,7 @@ pub(super) fn pair(bindings: Vec<Binding>, mirror: &Mirror, results: &[TokenStre
                     defines.push(Name::Scalar(m));
                 }
             }
-            Stmt { defines, stores: !after.is_empty(), tokens: quote!(#out #(#after)*) }
+            Stmt { defines, reads, stores: !after.is_empty(), tokens: quote!(#out #(#after)*) }
         })
         .collect();
     (stmts, paired)
@@ -574,42 +471,63 @@ pub(super) fn pair(bindings: Vec<Binding>, mirror: &Mirror, results: &[TokenStre
 mod tests {
     use super::*;
 
-    fn binding(slot: usize, expr: TokenStream) -> Binding {
+    fn binding(slot: usize, expr: Expr) -> Binding {
         Binding { slot, expr, after: Vec::new() }
     }
 
+    /// An input or an atom, keyed by its text.
+    fn atom(text: &str) -> Expr {
+        Expr::atom(text.to_string(), text.parse().expect("tokens"))
+    }
+
+    fn k(name: &str) -> Expr {
+        Expr::constant(name.parse().expect("tokens"))
+    }
+
+    fn fma(a: Expr, b: Expr, c: Expr) -> Expr {
+        Expr::Call("fma", vec![a, b, c])
+    }
+
     #[test]
-    fn expressions_parse_as_the_writer_writes_them() {
-        let text = |ts: TokenStream| {
+    fn shapes_drop_signs_parentheses_and_constants() {
+        let text = |e: Expr| {
             let mut s = String::new();
-            shape(&parse(&ts).expect("parses"), &key, &mut s);
+            shape(&e, &key, &mut s);
             s
         };
-        assert_eq!(text(quote!(fma(-K1, s38, K0 * c38))), "fma(C,s38,(C*c38),)");
-        assert_eq!(text(quote!(t3 - qd[7] * -t2)), "(t3+(qd[7]*t2))");
-        // A sign binds tighter than `*`, a method call tighter than a sign.
-        assert_eq!(text(quote!(-t1.abs() * 2.0)), "(.abs(t1,)*C)");
-        assert_eq!(text(quote!(1.0 / (t4 + t5))), "(C/(t4+t5))");
-        for unread in [quote!(f64::NAN * t1), quote!(t1 as f64), quote!(t1+), quote!(p3 + t1)] {
-            assert!(parse(&unread).is_none(), "{unread}");
-        }
+        assert_eq!(text(fma(k("K1").neg(), atom("s38"), Expr::bin('*', k("K0"), atom("c38")))), "fma(C,s38,(C*c38),)");
+        assert_eq!(
+            text(Expr::bin('-', Expr::temp(2), Expr::bin('*', atom("qd[7]"), Expr::temp(1).neg()))),
+            "(t3+(qd[7]*t2))"
+        );
+        // A sign goes on the first operand of a product, a method call binds tighter than it.
+        let abs = Expr::Method(Box::new(Expr::temp(0)), "abs");
+        assert_eq!(text(Expr::product(vec![abs, k("2.0")]).neg()), "(.abs(t1,)*C)");
+        let sum = Expr::paren(Expr::bin('+', Expr::temp(3), Expr::temp(4)));
+        assert_eq!(text(Expr::bin('/', k("1.0"), sum)), "(C/(t4+t5))");
+        // An input of two indices, or a number written as a path, is not paired.
+        let rotation = Expr::other(quote!(rotation[1][2]));
+        assert!(!Expr::bin('*', rotation, Expr::temp(0)).pairable());
+        assert!(!Expr::bin('*', k("f64::NAN"), Expr::temp(0)).pairable());
+        assert!(Expr::bin('*', atom("gravity_base[0]"), Expr::temp(0)).pairable());
     }
 
     #[test]
     fn mirrored_statements_pair_up_to_signs_and_constants() {
         // Joints 1 and 2 (coordinates 0 and 1) mirrored; coordinate 2 is neither.
         let mirror = Mirror::new(&[(0, 1)], Positions::Joints).expect("a pair");
+        let t = Expr::temp;
         let bindings = vec![
-            binding(0, quote!(fma(K0, s1, qd[0]))),
-            binding(1, quote!(fma(K1, s2, -qd[1]))),
-            binding(2, quote!(t1 * c1)),
-            binding(3, quote!(-(t2 * c2))),
+            binding(0, fma(k("K0"), atom("s1"), atom("qd[0]"))),
+            binding(1, fma(k("K1"), atom("s2"), atom("qd[1]").neg())),
+            binding(2, Expr::bin('*', t(0), atom("c1"))),
+            binding(3, Expr::paren(Expr::bin('*', t(1), atom("c2"))).neg()),
             // Another shape: stays scalar.
-            binding(4, quote!(t1 + s3)),
+            binding(4, Expr::bin('+', t(0), atom("s3"))),
             // Mixes the two lanes: stays scalar, and reads t4 as a scalar.
-            binding(5, quote!(t3 + t4 + t5)),
+            binding(5, Expr::bin('+', Expr::bin('+', t(2), t(3)), t(4))),
         ];
-        let (stmts, paired) = pair(bindings, &mirror, &[]);
+        let (stmts, paired) = pair(bindings, &mirror, &BTreeSet::new());
         assert_eq!(paired, 4);
         let code: Vec<String> = stmts.iter().map(|s| s.tokens.to_string()).collect();
         assert_eq!(code.len(), 4, "{code:#?}");
@@ -623,11 +541,14 @@ mod tests {
         assert!(code[1].contains("(p1 * F64x2 :: new (c1 , c2)) . flip (false , true)"), "{}", code[1]);
         assert!(code[1].contains("let t3 = p3 . lane0 () ; let t4 = p3 . lane1 ()"), "{}", code[1]);
         assert_eq!(stmts[1].defines, vec![Name::Lanes(2), Name::Scalar(2), Name::Scalar(3)]);
+        // What each statement reads comes from the trees: the pair reads the pair before it.
+        assert_eq!(stmts[1].reads, BTreeSet::from([Name::Lanes(0)]));
         assert!(code[2].starts_with("let t5 = t1 + s3"));
         assert!(code[3].starts_with("let t6 = t3 + t4 + t5"));
+        assert_eq!(stmts[3].reads, BTreeSet::from([Name::Scalar(2), Name::Scalar(3), Name::Scalar(4)]));
         // Nothing mirrored: the body as it was.
         let alone = Mirror::new(&[(2, 3)], Positions::Joints).expect("a pair");
-        let (same, none) = pair(vec![binding(0, quote!(t1 * c1))], &alone, &[]);
+        let (same, none) = pair(vec![binding(0, Expr::bin('*', t(0), atom("c1")))], &alone, &BTreeSet::new());
         assert_eq!((same.len(), none), (1, 0));
     }
 }

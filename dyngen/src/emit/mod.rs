@@ -8,6 +8,7 @@
 mod batch;
 mod blocks;
 mod constants;
+mod expr;
 mod function;
 pub mod header;
 mod integrators;

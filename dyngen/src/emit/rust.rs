@@ -1,12 +1,15 @@
 //! Rust emission: straight-line, allocation-free functions over fixed-size arrays.
 
+use std::collections::BTreeSet;
+
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use super::constants::Constants;
+use super::expr::{Binding, Expr, Name};
 use super::outputs::Arg;
 use super::program::{Ops, Roots, Schedule, schedule};
-use super::words::{Binding, Positions, temporary};
+use super::words::Positions;
 use crate::sym::{Graph, Id, Node, Var};
 
 /// A function body: its statements, its result expressions and what it costs.
@@ -17,6 +20,8 @@ pub struct Body {
     bindings: Vec<Binding>,
     /// One expression per root: the name it is bound to, or an input or a number in place.
     pub results: Vec<TokenStream>,
+    /// The values the results read.
+    result_reads: BTreeSet<Name>,
     /// Per root, the slot of the binding that holds it, if one does.
     slots: Vec<Option<usize>>,
     /// Per root, whether it is the number 0.
@@ -46,12 +51,12 @@ impl Body {
         let mut stmts: Vec<TokenStream> = self.prelude.iter().cloned().collect();
         let paired = match mirror {
             Some(m) => {
-                let (paired, count) = super::mirror::pair(self.bindings.clone(), m, &self.results);
-                stmts.extend(super::blocks::nest_stmts(paired, &self.results));
+                let (paired, count) = super::mirror::pair(self.bindings.clone(), m, &self.result_reads);
+                stmts.extend(super::blocks::nest_stmts(paired, &self.result_reads));
                 count
             }
             None => {
-                stmts.extend(super::blocks::nest(self.bindings.clone(), &self.results));
+                stmts.extend(super::blocks::nest(self.bindings.clone(), &self.result_reads));
                 0
             }
         };
@@ -80,12 +85,12 @@ impl Body {
         let mut stmts: Vec<TokenStream> = self.prelude.iter().cloned().collect();
         let paired = match mirror {
             Some(m) => {
-                let (paired, count) = super::mirror::pair(bindings, m, &[]);
-                stmts.extend(super::blocks::nest_stmts(paired, &[]));
+                let (paired, count) = super::mirror::pair(bindings, m, &BTreeSet::new());
+                stmts.extend(super::blocks::nest_stmts(paired, &BTreeSet::new()));
                 count
             }
             None => {
-                stmts.extend(super::blocks::nest(bindings, &[]));
+                stmts.extend(super::blocks::nest(bindings, &BTreeSet::new()));
                 0
             }
         };
@@ -123,7 +128,7 @@ struct Writer<'g> {
     /// Where the positions sit in `q`: see [`Positions`].
     positions: Positions,
     plan: Schedule,
-    names: Vec<Option<TokenStream>>,
+    names: Vec<Option<Expr>>,
     /// The slot each bound node's binding has, indexed by node id.
     slots: Vec<Option<usize>>,
     ops: Ops,
@@ -206,7 +211,12 @@ pub fn body(g: &Graph, roots: &[Id], positions: Positions, constants: &mut Const
         w.names[id.index()] = Some(name);
         w.slots[id.index()] = Some(w.stmts.len() - 1);
     }
-    let results: Vec<TokenStream> = roots.iter().map(|&r| w.operand(r)).collect();
+    let results: Vec<Expr> = roots.iter().map(|&r| w.operand(r)).collect();
+    let mut result_reads = BTreeSet::new();
+    for r in &results {
+        r.reads(&mut result_reads);
+    }
+    let results: Vec<TokenStream> = results.iter().map(|r| quote!(#r)).collect();
     let slots = roots.iter().map(|r| w.slots[r.index()]).collect();
     let [q, qd, qdd, tau] = w.plan.reads.map(|m| m != 0);
     let reads = [q, qd, qdd, tau, w.plan.reads_params, w.plan.reads_wrenches];
@@ -214,6 +224,7 @@ pub fn body(g: &Graph, roots: &[Id], positions: Positions, constants: &mut Const
         prelude: w.prelude.take(),
         bindings: std::mem::take(&mut w.stmts),
         results,
+        result_reads,
         slots,
         zeros,
         in_place,
@@ -226,18 +237,18 @@ pub fn body(g: &Graph, roots: &[Id], positions: Positions, constants: &mut Const
 
 impl Writer<'_> {
     /// A number of the body, not negative.
-    fn float(&mut self, v: f64) -> TokenStream {
-        self.constants.number(v)
+    fn float(&mut self, v: f64) -> Expr {
+        Expr::constant(self.constants.number(v))
     }
 
     /// A number with its sign.
-    fn signed(&mut self, v: f64) -> TokenStream {
+    fn signed(&mut self, v: f64) -> Expr {
         let n = self.float(v.abs());
-        if v < 0.0 { quote!(-#n) } else { n }
+        if v < 0.0 { n.neg() } else { n }
     }
 
     /// A node as an operand: its name, an input, a literal, or its inline expression.
-    fn operand(&mut self, id: Id) -> TokenStream {
+    fn operand(&mut self, id: Id) -> Expr {
         if let Some(name) = &self.names[id.index()] {
             return name.clone();
         }
@@ -252,19 +263,19 @@ impl Writer<'_> {
     }
 
     /// An operand placed next to `*`: sums get parentheses.
-    fn factor(&mut self, id: Id) -> TokenStream {
+    fn factor(&mut self, id: Id) -> Expr {
         let inner = self.operand(id);
         let named = self.names[id.index()].is_some();
         match self.g.node(id) {
             // A sum written as an `fma(..)` call needs none.
-            Node::Add(..) if !named && !has_top_level_sign(&inner) => inner,
-            Node::Add(..) | Node::Inv(_) | Node::Mul(..) if !named => quote!((#inner)),
-            Node::Const(c) if c.get() < 0.0 => quote!((#inner)),
+            Node::Add(..) if !named && !inner.has_top_level_sign() => inner,
+            Node::Add(..) | Node::Inv(_) | Node::Mul(..) if !named => Expr::paren(inner),
+            Node::Const(c) if c.get() < 0.0 => Expr::paren(inner),
             _ => inner,
         }
     }
 
-    fn expr(&mut self, id: Id) -> TokenStream {
+    fn expr(&mut self, id: Id) -> Expr {
         match self.g.node(id).clone() {
             Node::Const(_) | Node::Var(_) => self.operand(id),
             Node::Add(terms, k) => {
@@ -273,8 +284,8 @@ impl Writer<'_> {
             }
             Node::Mul(factors, k) => {
                 let k = k.get();
-                let mut parts: Vec<TokenStream> = Vec::new();
-                let mut divisors: Vec<TokenStream> = Vec::new();
+                let mut parts: Vec<Expr> = Vec::new();
+                let mut divisors: Vec<Expr> = Vec::new();
                 for (f, p) in factors.iter() {
                     let inline_inv = match self.g.node(*f) {
                         Node::Inv(x) if self.names[f.index()].is_none() => Some(*x),
@@ -301,15 +312,15 @@ impl Writer<'_> {
                 }
                 self.ops.mul += parts.len() as u32 - 1;
                 self.ops.div += divisors.len() as u32;
-                let mut out = product(parts);
+                let mut out = Expr::product(parts);
                 for d in divisors {
-                    out.extend(quote!(/ #d));
+                    out = Expr::bin('/', out, d);
                 }
                 if k < 0.0 {
                     if mag == 1.0 {
                         self.ops.neg += 1;
                     }
-                    quote!(-#out)
+                    out.neg()
                 } else {
                     out
                 }
@@ -317,23 +328,23 @@ impl Writer<'_> {
             Node::Inv(x) => {
                 self.ops.div += 1;
                 let d = self.factor(x);
-                quote!(1.0 / #d)
+                Expr::bin('/', Expr::constant(quote!(1.0)), d)
             }
             Node::Coulomb(x, plus, minus) => {
                 let x = self.operand(x);
                 let (p, m) = (self.signed(plus.get()), self.signed(minus.get()));
                 // The kernel's `coulomb`, a branch per level (a select per lane in a batch).
-                quote!(coulomb(#x, #p, #m))
+                Expr::Call("coulomb", vec![x, p, m])
             }
             Node::Abs(x) => {
                 let x = self.factor(x);
-                quote!(#x.abs())
+                Expr::Method(Box::new(x), "abs")
             }
             Node::Tanh(x) => {
                 self.ops.tanh += 1;
                 let x = self.operand(x);
                 // The kernel's `tanh`: std's, or a core-only one (`kernel_tanh.rs`).
-                quote!(tanh(#x))
+                Expr::Call("tanh", vec![x])
             }
         }
     }
@@ -343,9 +354,9 @@ impl Writer<'_> {
     /// does the multiply and the add in one instruction, shallowest first. Plain terms deeper
     /// than every product are added at the end. Long sums are split into running partial sums:
     /// rustc's recursion over a deeply nested expression can overflow its stack.
-    fn sum(&mut self, terms: &[(Id, f64)], constant: f64) -> TokenStream {
+    fn sum(&mut self, terms: &[(Id, f64)], constant: f64) -> Expr {
         let mut plain: Vec<(Id, f64)> = Vec::new();
-        let mut products: Vec<(u32, Vec<TokenStream>, bool)> = Vec::new();
+        let mut products: Vec<(u32, Vec<Expr>, bool)> = Vec::new();
         for &(t, c) in terms {
             match self.product_parts(t, c.abs()) {
                 Some(parts) => products.push((self.plan.latency[t.index()], parts, c < 0.0)),
@@ -362,7 +373,7 @@ impl Writer<'_> {
             .partition(|(t, _)| long || products.is_empty() || self.plan.latency[t.index()] <= deepest_product);
         plain.sort_by_key(|(_, c)| *c < 0.0);
         late.sort_by_key(|(t, _)| self.plan.latency[t.index()]);
-        let mut acc: Option<TokenStream> = None;
+        let mut acc: Option<Expr> = None;
         let mut constant = constant;
         // Every plain term negative and the constant positive: the constant opens the sum
         // (`k - a`, not `-a + k`): one negation fewer, the same bits for one term (the
@@ -387,19 +398,19 @@ impl Writer<'_> {
         if constant != 0.0 {
             let lit = self.float(constant.abs());
             acc = Some(match acc {
-                None if constant < 0.0 => quote!(-#lit),
+                None if constant < 0.0 => lit.neg(),
                 None => lit,
                 Some(a) if constant > 0.0 => {
                     self.ops.add += 1;
-                    quote!(#a + #lit)
+                    Expr::bin('+', a, lit)
                 }
                 Some(a) => {
                     self.ops.sub += 1;
-                    quote!(#a - #lit)
+                    Expr::bin('-', a, lit)
                 }
             });
         }
-        let products: Vec<(Vec<TokenStream>, bool)> = products.into_iter().map(|(_, p, n)| (p, n)).collect();
+        let products: Vec<(Vec<Expr>, bool)> = products.into_iter().map(|(_, p, n)| (p, n)).collect();
         let sum = if products.is_empty() {
             acc.expect("a sum has two parts or more")
         } else {
@@ -414,7 +425,7 @@ impl Writer<'_> {
     }
 
     /// `acc ± t` for a term with coefficient ±1, or `±t` when it opens the sum.
-    fn plain_term(&mut self, acc: Option<TokenStream>, t: Id, c: f64) -> TokenStream {
+    fn plain_term(&mut self, acc: Option<Expr>, t: Id, c: f64) -> Expr {
         let body = match self.g.node(t) {
             // A sum as a term (graphs built without flattening) keeps its parentheses, unless
             // it opens the sum with a plus sign.
@@ -425,29 +436,24 @@ impl Writer<'_> {
             (None, false) => body,
             (None, true) => {
                 self.ops.neg += 1;
-                quote!(-#body)
+                body.neg()
             }
             (Some(a), false) => {
                 self.ops.add += 1;
-                quote!(#a + #body)
+                Expr::bin('+', a, body)
             }
             (Some(a), true) => {
                 self.ops.sub += 1;
-                quote!(#a - #body)
+                Expr::bin('-', a, body)
             }
         }
     }
 
     /// Folds products into `acc` (see [`Writer::sum`]).
-    fn fold_products(
-        &mut self,
-        mut acc: Option<TokenStream>,
-        products: Vec<(Vec<TokenStream>, bool)>,
-        long: bool,
-    ) -> TokenStream {
+    fn fold_products(&mut self, mut acc: Option<Expr>, products: Vec<(Vec<Expr>, bool)>, long: bool) -> Expr {
         // Products are folded in chains of at most FMA_CHAIN, and the chains added pairwise:
         // one chain through a long sum would make its latency grow with every term.
-        let mut chains: Vec<TokenStream> = Vec::new();
+        let mut chains: Vec<Expr> = Vec::new();
         let mut rest = products.into_iter().peekable();
         while rest.peek().is_some() {
             let chunk: Vec<_> = rest.by_ref().take(FMA_CHAIN).collect();
@@ -466,7 +472,8 @@ impl Writer<'_> {
                 next.push(match it.next() {
                     Some(b) => {
                         self.ops.add += 1;
-                        if next.is_empty() && it.len() == 0 { quote!(#a + #b) } else { quote!((#a + #b)) }
+                        let both = Expr::bin('+', a, b);
+                        if next.is_empty() && it.len() == 0 { both } else { Expr::paren(both) }
                     }
                     None => a,
                 });
@@ -477,25 +484,25 @@ impl Writer<'_> {
     }
 
     /// `fma(l_n, r_n, .. fma(l_1, r_1, acc))`, starting from `l_1 * r_1` when there is no `acc`.
-    fn fma_chain(&mut self, mut acc: Option<TokenStream>, products: Vec<(Vec<TokenStream>, bool)>) -> TokenStream {
+    fn fma_chain(&mut self, mut acc: Option<Expr>, products: Vec<(Vec<Expr>, bool)>) -> Expr {
         for (mut parts, negative) in products {
             self.ops.mul += parts.len() as u32 - 1;
             if negative {
                 let first = parts.remove(0);
-                parts.insert(0, quote!(-#first));
+                parts.insert(0, first.neg());
             }
             let mut rhs = parts.pop().expect("a product has two parts or more");
             if acc.is_some() {
                 // Call arguments need no parentheses of their own.
-                rhs = bare(rhs);
+                rhs = rhs.bare();
                 if parts.len() == 1 && !negative {
                     let only = parts.remove(0);
-                    parts.push(bare(only));
+                    parts.push(only.bare());
                 }
             }
-            let lhs = product(parts);
+            let lhs = Expr::product(parts);
             acc = Some(match acc {
-                None => quote!(#lhs * #rhs),
+                None => Expr::bin('*', lhs, rhs),
                 Some(a) => {
                     if negative {
                         self.ops.sub += 1;
@@ -503,7 +510,7 @@ impl Writer<'_> {
                         self.ops.add += 1;
                     }
                     self.ops.fma += 1;
-                    quote!(fma(#lhs, #rhs, #a))
+                    Expr::Call("fma", vec![lhs, rhs, a])
                 }
             });
         }
@@ -511,15 +518,14 @@ impl Writer<'_> {
     }
 
     /// Binds a value to the next temporary `t<n>` and returns its name.
-    fn bind(&mut self, expr: TokenStream) -> TokenStream {
+    fn bind(&mut self, expr: Expr) -> Expr {
         let slot = self.stmts.len();
         self.stmts.push(Binding { slot, expr, after: Vec::new() });
-        let name = temporary(slot);
-        quote!(#name)
+        Expr::temp(slot)
     }
 
     /// Binds the running sum to a partial-sum variable every [`MAX_SUM_TERMS`] terms.
-    fn split_partial(&mut self, acc: &mut Option<TokenStream>, written: usize) {
+    fn split_partial(&mut self, acc: &mut Option<Expr>, written: usize) {
         if written % MAX_SUM_TERMS == 0 {
             if let Some(a) = acc.take() {
                 *acc = Some(self.bind(a));
@@ -529,7 +535,7 @@ impl Writer<'_> {
 
     /// The factors of `mag * t` when it is a product that can be fused into a sum: the
     /// literal (unless 1) and the operand, or the factors of an inline product.
-    fn product_parts(&mut self, t: Id, mag: f64) -> Option<Vec<TokenStream>> {
+    fn product_parts(&mut self, t: Id, mag: f64) -> Option<Vec<Expr>> {
         let inline_factors = match self.g.node(t) {
             Node::Mul(fs, _) if self.names[t.index()].is_none() => {
                 let has_inv =
@@ -548,9 +554,9 @@ impl Writer<'_> {
         match inline_factors {
             Some(fs) => {
                 for (f, p) in fs.iter() {
-                    let tokens = self.factor(*f);
+                    let operand = self.factor(*f);
                     for _ in 0..*p {
-                        parts.push(tokens.clone());
+                        parts.push(operand.clone());
                     }
                 }
             }
@@ -561,37 +567,18 @@ impl Writer<'_> {
     }
 }
 
-/// `a * b * ..`.
-fn product(parts: Vec<TokenStream>) -> TokenStream {
-    let mut out = TokenStream::new();
-    for (n, part) in parts.into_iter().enumerate() {
-        if n > 0 {
-            out.extend(quote!(*));
-        }
-        out.extend(part);
-    }
-    out
-}
-
-/// Whether an expression has a `+` or `-` outside any parentheses or call.
-fn has_top_level_sign(ts: &TokenStream) -> bool {
-    ts.clone()
-        .into_iter()
-        .any(|t| matches!(t, proc_macro2::TokenTree::Punct(p) if p.as_char() == '+' || p.as_char() == '-'))
-}
-
-/// An expression without its outer parentheses, if it is one parenthesised group.
-fn bare(ts: TokenStream) -> TokenStream {
-    let mut it = ts.clone().into_iter();
-    match (it.next(), it.next()) {
-        (Some(proc_macro2::TokenTree::Group(g)), None) if g.delimiter() == proc_macro2::Delimiter::Parenthesis => {
-            g.stream()
-        }
-        _ => ts,
+/// An input or an atom as an expression: one index or none is an atom keyed by its text; two
+/// indices (the base's orientation, a frame's wrench) are neither limb's.
+fn var(v: Var, positions: Positions) -> Expr {
+    let tokens = var_tokens(v, positions);
+    match v {
+        Var::Rotation(_) => Expr::other(tokens),
+        Var::Wrench(f, _) if f != crate::sym::TIP => Expr::other(tokens),
+        _ => Expr::atom(tokens.to_string().replace(' ', ""), tokens),
     }
 }
 
-fn var(v: Var, positions: Positions) -> TokenStream {
+fn var_tokens(v: Var, positions: Positions) -> TokenStream {
     let (param, j) = match v {
         Var::Q(j) => {
             let idx = Literal::usize_unsuffixed(positions.index(j));

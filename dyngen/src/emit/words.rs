@@ -1,6 +1,6 @@
 //! The words the written Rust is made of, at the bottom of `emit/`: how positions are read
-//! from `q`, the temporaries' names, one bound value, and float literals. `rust.rs` writes
-//! bodies with them; `blocks.rs`, `mirror.rs` and `constants.rs` rearrange and name what it
+//! from `q`, the temporaries' names and float literals. `rust.rs` writes bodies with them;
+//! `expr.rs`, `blocks.rs`, `mirror.rs` and `constants.rs` hold, nest, pair and name what it
 //! wrote.
 
 use proc_macro2::{Literal, TokenStream};
@@ -31,15 +31,6 @@ impl Positions {
 /// The name of the temporary in a slot: `t1`, `t2`, ...
 pub(super) fn temporary(slot: usize) -> proc_macro2::Ident {
     format_ident!("t{}", slot + 1)
-}
-
-/// One bound value of a body: `let t<slot + 1> = expr;`, then the statements `after`.
-#[derive(Clone)]
-pub(super) struct Binding {
-    pub slot: usize,
-    pub expr: TokenStream,
-    /// Statements that read this value, written right after its binding (results stored).
-    pub after: Vec<TokenStream>,
 }
 
 /// A float literal: for f64, one that reads back to the same value (the shortest round-trip
