@@ -13,6 +13,7 @@ use proc_macro2::TokenStream;
 use quote::{ToTokens, format_ident, quote};
 
 use super::words::temporary;
+use crate::sym::Var;
 
 /// A value a statement binds or reads: a temporary `t<slot + 1>`, or the two-lane value
 /// `p<slot + 1>` of a pair of them (see `mirror`).
@@ -57,9 +58,9 @@ pub(super) enum Leaf {
     Temp(usize),
     /// A number: a literal, or a named constant `K<i>`; its text is its key.
     Const(String, TokenStream),
-    /// An input or an atom of one index or none (`qd[3]`, `s7`, `gravity_base[0]`), keyed by
-    /// its text.
-    Atom(String, TokenStream),
+    /// An input or an atom of one index or none (`qd[3]`, `s7`, `gravity_base[0]`): the
+    /// graph's variable, and how it is written.
+    Input(Var, TokenStream),
     /// An input of two indices (`rotation[r][c]`, `w[f][k]`) or a number written as a path
     /// (`f64::NAN`): neither limb's, and a statement that reads one is not paired.
     Other(TokenStream),
@@ -96,9 +97,9 @@ impl Expr {
         }
     }
 
-    /// An input or an atom, `key` its text.
-    pub fn atom(key: String, tokens: TokenStream) -> Expr {
-        Expr::Leaf(Leaf::Atom(key, tokens))
+    /// An input or an atom: the graph's variable, written as `tokens`.
+    pub fn input(v: Var, tokens: TokenStream) -> Expr {
+        Expr::Leaf(Leaf::Input(v, tokens))
     }
 
     /// An input of two indices.
@@ -182,7 +183,7 @@ impl ToTokens for Leaf {
     fn to_tokens(&self, out: &mut TokenStream) {
         match self {
             Leaf::Temp(s) => temporary(*s).to_tokens(out),
-            Leaf::Const(_, ts) | Leaf::Atom(_, ts) | Leaf::Other(ts) => out.extend(ts.clone()),
+            Leaf::Const(_, ts) | Leaf::Input(_, ts) | Leaf::Other(ts) => out.extend(ts.clone()),
         }
     }
 }
@@ -246,7 +247,7 @@ mod tests {
     }
 
     fn atom(text: &str) -> Expr {
-        Expr::atom(text.to_string(), text.parse().expect("tokens"))
+        Expr::input(Var::Param(0), text.parse().expect("tokens"))
     }
 
     /// What the writer builds is what its printed tokens read as: the signs on the first

@@ -26,41 +26,32 @@ use quote::quote;
 
 use super::blocks::Stmt;
 use super::expr::{Binding, Expr, Leaf, Name};
-use super::words::Positions;
+use crate::sym::Var;
 
-/// Which inputs and atoms of one limb stand for which of its mirror's.
+/// Which inputs and atoms of one limb stand for which of its mirror's: a substitution on the
+/// graph's variables.
 pub(super) struct Mirror {
-    /// The right lane's leaf (`qd[18]`, `s19`) to the left lane's.
-    right_to_left: HashMap<String, String>,
-    /// The left lane's leaves.
-    left: HashSet<String>,
+    /// The right lane's variable (`Qd(18)`, `Sin(18)`) to the left lane's.
+    right_to_left: HashMap<Var, Var>,
+    /// The left lane's variables.
+    left: HashSet<Var>,
 }
 
 impl Mirror {
     /// The lanes of paired graph coordinates `(left, right)` ([`crate::lagrange::Model::mirrored_coordinates`]),
     /// or None when there are none.
-    pub fn new(pairs: &[(u8, u8)], positions: Positions) -> Option<Mirror> {
+    pub fn new(pairs: &[(u8, u8)]) -> Option<Mirror> {
         if pairs.is_empty() {
             return None;
         }
         let mut right_to_left = HashMap::new();
         for &(l, r) in pairs {
-            let leaves = |j: u8| {
-                let k = usize::from(j);
-                [
-                    format!("qd[{k}]"),
-                    format!("qdd[{k}]"),
-                    format!("tau[{k}]"),
-                    format!("q[{}]", positions.index(j)),
-                    format!("s{}", k + 1),
-                    format!("c{}", k + 1),
-                ]
-            };
-            for (a, b) in leaves(l).into_iter().zip(leaves(r)) {
+            let of = |j: u8| [Var::Qd(j), Var::Qdd(j), Var::Tau(j), Var::Q(j), Var::Sin(j), Var::Cos(j)];
+            for (a, b) in of(l).into_iter().zip(of(r)) {
                 right_to_left.insert(b, a);
             }
         }
-        let left = right_to_left.values().cloned().collect();
+        let left = right_to_left.values().copied().collect();
         Some(Mirror { right_to_left, left })
     }
 }
@@ -101,7 +92,8 @@ fn shape(t: &Expr, name: &impl Fn(&Leaf) -> String, out: &mut String) {
 fn key(l: &Leaf) -> String {
     match l {
         Leaf::Temp(s) => format!("t{}", s + 1),
-        Leaf::Const(k, _) | Leaf::Atom(k, _) => k.clone(),
+        Leaf::Const(k, _) => k.clone(),
+        Leaf::Input(v, _) => format!("{v:?}"),
         Leaf::Other(ts) => ts.to_string(),
     }
 }
@@ -263,9 +255,9 @@ pub(super) fn pair(bindings: Vec<Binding>, mirror: &Mirror, results: &BTreeSet<N
                         left[t] |= left[*s];
                         right[t] |= right[*s];
                     }
-                    Leaf::Atom(k, _) => {
-                        left[t] |= mirror.left.contains(k);
-                        right[t] |= mirror.right_to_left.contains_key(k);
+                    Leaf::Input(v, _) => {
+                        left[t] |= mirror.left.contains(v);
+                        right[t] |= mirror.right_to_left.contains_key(v);
                     }
                     Leaf::Const(..) | Leaf::Other(_) => {}
                 }
@@ -336,7 +328,8 @@ pub(super) fn pair(bindings: Vec<Binding>, mirror: &Mirror, results: &BTreeSet<N
                 } else {
                     let mapped = |l: &Leaf| match l {
                         Leaf::Temp(s) => partner.get(s).map_or_else(|| key(l), |p| format!("t{}", p + 1)),
-                        _ => mirror.right_to_left.get(&key(l)).cloned().unwrap_or_else(|| key(l)),
+                        Leaf::Input(v, _) => mirror.right_to_left.get(v).map_or_else(|| key(l), |m| format!("{m:?}")),
+                        _ => key(l),
                     };
                     shape(tree, &mapped, &mut sig);
                 }
@@ -475,9 +468,17 @@ mod tests {
         Binding { slot, expr, after: Vec::new() }
     }
 
-    /// An input or an atom, keyed by its text.
+    /// An input or an atom, written as the writer writes it (on a fixed base).
     fn atom(text: &str) -> Expr {
-        Expr::atom(text.to_string(), text.parse().expect("tokens"))
+        let index = |s: &str| s.trim_end_matches(']').parse::<u8>().expect("an index");
+        let v = match text.split_once('[') {
+            Some(("qd", k)) => Var::Qd(index(k)),
+            Some(("qdd", k)) => Var::Qdd(index(k)),
+            Some(("gravity_base", k)) => Var::Gravity(index(k)),
+            _ if text.starts_with('s') => Var::Sin(text[1..].parse::<u8>().expect("an index") - 1),
+            _ => Var::Cos(text[1..].parse::<u8>().expect("an index") - 1),
+        };
+        Expr::input(v, text.parse().expect("tokens"))
     }
 
     fn k(name: &str) -> Expr {
@@ -495,10 +496,13 @@ mod tests {
             shape(&e, &key, &mut s);
             s
         };
-        assert_eq!(text(fma(k("K1").neg(), atom("s38"), Expr::bin('*', k("K0"), atom("c38")))), "fma(C,s38,(C*c38),)");
+        assert_eq!(
+            text(fma(k("K1").neg(), atom("s38"), Expr::bin('*', k("K0"), atom("c38")))),
+            "fma(C,Sin(37),(C*Cos(37)),)"
+        );
         assert_eq!(
             text(Expr::bin('-', Expr::temp(2), Expr::bin('*', atom("qd[7]"), Expr::temp(1).neg()))),
-            "(t3+(qd[7]*t2))"
+            "(t3+(Qd(7)*t2))"
         );
         // A sign goes on the first operand of a product, a method call binds tighter than it.
         let abs = Expr::Method(Box::new(Expr::temp(0)), "abs");
@@ -515,7 +519,7 @@ mod tests {
     #[test]
     fn mirrored_statements_pair_up_to_signs_and_constants() {
         // Joints 1 and 2 (coordinates 0 and 1) mirrored; coordinate 2 is neither.
-        let mirror = Mirror::new(&[(0, 1)], Positions::Joints).expect("a pair");
+        let mirror = Mirror::new(&[(0, 1)]).expect("a pair");
         let t = Expr::temp;
         let bindings = vec![
             binding(0, fma(k("K0"), atom("s1"), atom("qd[0]"))),
@@ -547,7 +551,7 @@ mod tests {
         assert!(code[3].starts_with("let t6 = t3 + t4 + t5"));
         assert_eq!(stmts[3].reads, BTreeSet::from([Name::Scalar(2), Name::Scalar(3), Name::Scalar(4)]));
         // Nothing mirrored: the body as it was.
-        let alone = Mirror::new(&[(2, 3)], Positions::Joints).expect("a pair");
+        let alone = Mirror::new(&[(2, 3)]).expect("a pair");
         let (same, none) = pair(vec![binding(0, Expr::bin('*', t(0), atom("c1")))], &alone, &BTreeSet::new());
         assert_eq!((same.len(), none), (1, 0));
     }

@@ -99,11 +99,8 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
         functions.push(Function { output: o, body });
     }
     // Mirrored limbs two at a time, in the scalar f64 functions (a batch's are over vectors).
-    let mirror = if options.mirror_lanes && scalar == Scalar::F64 {
-        Mirror::new(&model.mirrored_coordinates(), positions)
-    } else {
-        None
-    };
+    let mirror =
+        if options.mirror_lanes && scalar == Scalar::F64 { Mirror::new(&model.mirrored_coordinates()) } else { None };
     let mut paired_any = false;
     for f in &functions {
         let (function, paired) = function(f, &types, &sizes, |r| r, mirror.as_ref());

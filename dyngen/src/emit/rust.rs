@@ -574,7 +574,7 @@ fn var(v: Var, positions: Positions) -> Expr {
     match v {
         Var::Rotation(_) => Expr::other(tokens),
         Var::Wrench(f, _) if f != crate::sym::TIP => Expr::other(tokens),
-        _ => Expr::atom(tokens.to_string().replace(' ', ""), tokens),
+        _ => Expr::input(v, tokens),
     }
 }
 
