@@ -384,6 +384,31 @@ pub const TOL: f64 = 1e-10;
 /// Norms below this count as this, so that exact zeros compare against rounding noise.
 pub const FLOOR: f64 = 1e-3;
 
+/// Asserts that `ours` is within relative error `bound` of `theirs` ([`rel_err`] with
+/// [`FLOOR`]): the one tolerance check of the comparisons with Pinocchio, the Robotics Toolbox
+/// and the references of this crate.
+#[track_caller]
+pub fn assert_close(what: &str, ours: &[f64], theirs: &[f64], bound: f64) {
+    let e = rel_err(ours, theirs, FLOOR);
+    assert!(e < bound, "{what}: relative error {e:e}\nours {ours:?}\ntheirs {theirs:?}");
+}
+
+/// A committed fixture of `tests/fixtures/` (Pinocchio's or the Robotics Toolbox's values, made
+/// by the `make_*.py` scripts beside it), read as JSON: the one fixture loader.
+pub fn fixture(name: &str) -> serde_json::Value {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures").join(name);
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// Every number of a fixture's value, nested arrays flattened in order.
+pub fn numbers(v: &serde_json::Value) -> Vec<f64> {
+    match v {
+        serde_json::Value::Array(items) => items.iter().flat_map(numbers).collect(),
+        x => vec![x.as_f64().unwrap_or_else(|| panic!("a number, not {x}"))],
+    }
+}
+
 /// Compares a generated module `$m` with the independent Newton-Euler reference of this crate
 /// for the robot `$robot`, on `$states` random states: D, G, C qd, b, tau, the forward
 /// dynamics and both energies, relative error below [`TOL`].

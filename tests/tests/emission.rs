@@ -686,17 +686,9 @@ fn emitted_models() -> Vec<(String, dyngen::Model, dyngen::Options)> {
     out
 }
 
-/// Deterministic values in [-1, 1).
+/// Deterministic values in [-1, 1), from the tests' one generator.
 fn fixture(seed: u64, n: usize) -> Vec<f64> {
-    let mut state = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
-    (0..n)
-        .map(|_| {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-        })
-        .collect()
+    dyngen_tests::Rng::new(seed).vec(n, -1.0, 1.0)
 }
 
 /// Every form of every output of the model, evaluated at two fixture states, as the bits of

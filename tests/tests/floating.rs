@@ -9,16 +9,10 @@
 use dyngen::sym::{Env, Evaluator, Id};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
-fn fixture() -> serde_json::Value {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/pinocchio_floating.json");
-    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
-}
+use dyngen_tests::{assert_close as close, numbers};
 
-fn numbers(v: &serde_json::Value) -> Vec<f64> {
-    match v {
-        serde_json::Value::Array(items) => items.iter().flat_map(numbers).collect(),
-        x => vec![x.as_f64().unwrap()],
-    }
+fn fixture() -> serde_json::Value {
+    dyngen_tests::fixture("pinocchio_floating.json")
 }
 
 fn floating(file: &str) -> dyngen::Robot {
@@ -217,11 +211,6 @@ mod anymal {
 
 fn array<const N: usize>(v: &serde_json::Value) -> [f64; N] {
     numbers(v).try_into().unwrap_or_else(|v: Vec<f64>| panic!("{} numbers, not {N}", v.len()))
-}
-
-fn close(what: &str, ours: &[f64], theirs: &[f64], bound: f64) {
-    let e = dyngen_tests::rel_err(ours, theirs, 1e-3);
-    assert!(e < bound, "{what}: relative error {e:e}\nours {ours:?}\ntheirs {theirs:?}");
 }
 
 /// The emitted functions of a floating module, against the fixture's values of `file`.
@@ -869,10 +858,7 @@ fn talos_on_a_free_flyer_matches_pinocchio() {
     let options =
         dyngen::UrdfOptions { floating_base: true, joint_friction: false, frames: Some(frames), ..Default::default() };
     let robot = dyngen::load_with(std::path::Path::new(&path), "talos_reduced.urdf", &options).unwrap();
-    let fixture: serde_json::Value = {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/pinocchio_talos_floating.json");
-        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
-    };
+    let fixture = dyngen_tests::fixture("pinocchio_talos_floating.json");
     let data = &fixture["robots"]["talos_reduced.urdf"];
     let names: Vec<&str> = data["joints"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
     assert_eq!(robot.joints.iter().map(|j| j.name.as_str()).collect::<Vec<_>>(), names, "Pinocchio's joint order");

@@ -208,16 +208,10 @@ fn load(file: &str) -> dyngen::Robot {
 }
 
 fn pinocchio_fixture() -> serde_json::Value {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/pinocchio_trees.json");
-    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+    dyngen_tests::fixture("pinocchio_trees.json")
 }
 
-fn numbers(v: &serde_json::Value) -> Vec<f64> {
-    match v {
-        serde_json::Value::Array(items) => items.iter().flat_map(numbers).collect(),
-        x => vec![x.as_f64().unwrap()],
-    }
-}
+use dyngen_tests::numbers;
 
 /// Pinocchio 4.1 on the same trees (`tests/fixtures/make_pinocchio_trees.py`): the joint order
 /// and parents, M, g, C qd, tau, qdd (ABA), K, P, the regressor's body columns, dtau/dx, dqdd/dx
@@ -241,9 +235,7 @@ macro_rules! against_pinocchio {
             let arr = |v: &serde_json::Value| -> [f64; N] { numbers(v).try_into().unwrap() };
             let flat = |m: &[[f64; N]; N]| -> Vec<f64> { m.iter().flatten().copied().collect() };
             let close = |ours: &[f64], key: &str, s: &serde_json::Value, tol: f64| {
-                let theirs = numbers(&s[key]);
-                let e = dyngen_tests::rel_err(ours, &theirs, FLOOR);
-                assert!(e < tol, "{key} of {}: relative error {e:e}", $file);
+                dyngen_tests::assert_close(&format!("{key} of {}", $file), ours, &numbers(&s[key]), tol);
             };
             // Each coordinate's viscous coefficient, mimic joints' included: b_i(2 e_i) - b_i(e_i).
             let fv: [f64; N] = std::array::from_fn(|i| {
@@ -353,10 +345,7 @@ fn talos_matches_pinocchio() {
     let path = std::env::var("DYNGEN_TALOS_URDF")
         .expect("DYNGEN_TALOS_URDF: the path of example-robot-data's talos_data/robots/talos_reduced.urdf");
     let robot = dyngen::load(std::path::Path::new(&path), "talos_reduced.urdf").unwrap();
-    let fixture: serde_json::Value = {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/pinocchio_talos.json");
-        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
-    };
+    let fixture = dyngen_tests::fixture("pinocchio_talos.json");
     let data = &fixture["robots"]["talos_reduced.urdf"];
     let names: Vec<&str> = robot.joints.iter().map(|j| j.name.as_str()).collect();
     let theirs: Vec<&str> = data["joints"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();

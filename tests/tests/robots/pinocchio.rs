@@ -13,13 +13,10 @@ const FLOOR: f64 = 1e-3;
 const DERIVATIVE_TOL: f64 = 1e-9;
 
 fn fixture() -> serde_json::Value {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/pinocchio.json");
-    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+    dyngen_tests::fixture("pinocchio.json")
 }
 
-fn vec(v: &serde_json::Value) -> Vec<f64> {
-    v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
-}
+use dyngen_tests::numbers as vec;
 
 macro_rules! against_pinocchio {
     ($test:ident, $m:ident, $file:expr) => {

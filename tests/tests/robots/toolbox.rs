@@ -6,16 +6,10 @@ use crate::robots::{puma560, stanford};
 use dyngen_tests::{FLOOR, TOL, rel_err};
 
 fn fixture() -> serde_json::Value {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/rtb.json");
-    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+    dyngen_tests::fixture("rtb.json")
 }
 
-fn flat(v: &serde_json::Value) -> Vec<f64> {
-    match v {
-        serde_json::Value::Array(a) => a.iter().flat_map(flat).collect(),
-        x => vec![x.as_f64().unwrap()],
-    }
-}
+use dyngen_tests::numbers as flat;
 
 macro_rules! against_toolbox {
     ($test:ident, $m:ident, $file:expr) => {
