@@ -164,3 +164,65 @@ impl Root {
         });
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sym::{Env, Evaluator};
+
+    fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+        [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    }
+
+    fn times(m: [[f64; 3]; 3], x: [f64; 3]) -> [f64; 3] {
+        std::array::from_fn(|r| (0..3).map(|c| m[r][c] * x[c]).sum())
+    }
+
+    #[test]
+    fn a_fixed_base_has_no_coordinates_and_falls_with_gravity() {
+        let mut g = Graph::new(Vec::new());
+        let gravity = [g.constant(0.5), g.constant(-1.0), g.constant(-9.81)];
+        let m = Root::Fixed.motion(&mut g, &[], &[], Some(gravity));
+        let value = |id: Id| g.as_const(id).expect("a number");
+        assert_eq!(m.a.map(value), [-0.5, 1.0, 9.81]);
+        assert_eq!(m.w.map(value), [0.0; 3]);
+        assert_eq!((Root::Fixed.nv(), Root::Fixed.nq(), Root::Fixed.moves()), (0, 0, false));
+        assert!(Root::Fixed.axes(&g).is_empty() && Root::Fixed.body().is_none());
+        assert!(Root::Fixed.orientation(&mut g).is_none() && Root::Fixed.position(&mut g).is_none());
+    }
+
+    /// One rigid body on a free flyer: the root's rows of the Newton-Euler pass are the wrench
+    /// that moves it, `f = m (a_c - g)` and `n = I_c ω̇ + ω × I_c ω + c × f` about the base
+    /// origin, with `a_c = v̇ + ω × v + ω̇ × c + ω × (ω × c)` the centre of mass's acceleration:
+    /// computed here apart from the graph.
+    #[test]
+    fn the_free_flyer_carries_the_rigid_bodys_newton_euler_equations() {
+        let src = "name = \"body\"\ndh = \"standard\"\ngravity = [0, 0, -9.81]\nfloating_base = true\n[base]\nmass = 2.5\ncom = [0.1, -0.2, 0.05]\ninertia = { xx = 0.3, yy = 0.4, zz = 0.5, xy = 0.01, xz = -0.02, yz = 0.03 }\n";
+        let robot = crate::parse(src, "body.toml").unwrap();
+        let mut model = crate::Model::floating(&robot);
+        assert_eq!((model.dof, model.nq()), (6, 7));
+        let qd: Vec<Id> = (0..6).map(|k| model.graph.var(Var::Qd(k))).collect();
+        let qdd: Vec<Id> = (0..6).map(|k| model.graph.var(Var::Qdd(k))).collect();
+        let tau = model.rnea(&qd, &qdd, true);
+        let (m, c) = (2.5, [0.1, -0.2, 0.05]);
+        let ic = [[0.3, 0.01, -0.02], [0.01, 0.4, 0.03], [-0.02, 0.03, 0.5]];
+        for k in 0..3 {
+            let wave = |i: usize| ((7 * i + 5 * k) as f64 * 0.41 + 0.3).sin();
+            let (v, w) = ([wave(0), wave(1), wave(2)], [wave(3), wave(4), wave(5)]);
+            let (dv, dw) = ([wave(6), wave(7), wave(8)], [wave(9), wave(10), wave(11)]);
+            let gravity = [wave(12), wave(13), -9.81];
+            let (rates, accelerations) = ([v, w].concat(), [dv, dw].concat());
+            let env = Env { qd: &rates, qdd: &accelerations, gravity: &gravity, ..Env::default() };
+            let ours = Evaluator::new(&model.graph, &tau).eval(&model.graph, &env);
+            let add = |a: [f64; 3], b: [f64; 3]| -> [f64; 3] { std::array::from_fn(|r| a[r] + b[r]) };
+            let a_origin = add(dv, cross(w, v));
+            let a_c = add(add(a_origin, cross(dw, c)), cross(w, cross(w, c)));
+            let f: [f64; 3] = std::array::from_fn(|r| m * (a_c[r] - gravity[r]));
+            let n = add(add(times(ic, dw), cross(w, times(ic, w))), cross(c, f));
+            let want = [f, n].concat();
+            for (x, y) in ours.iter().zip(&want) {
+                assert!((x - y).abs() < 1e-12 * y.abs().max(1.0), "{ours:?} vs {want:?}");
+            }
+        }
+    }
+}

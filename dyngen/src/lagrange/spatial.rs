@@ -174,3 +174,45 @@ pub fn rotational_inertia(g: &mut Graph, j: &SSym) -> [V3; 3] {
         })
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A step's two maps are each other's duals: the power of a motion and a force is the same
+    /// seen from either frame, `(X m) . f = m . (X^* f)`, and a motion carried to the child and a
+    /// force carried back keep their parts as the formulas say, for a step that turns about an
+    /// unaligned axis and moves its origin.
+    #[test]
+    fn motions_and_forces_cross_a_step_keeping_their_power() {
+        let mut g = Graph::new(Vec::new());
+        let (c, s) = (0.6f64.cos(), 0.6f64.sin());
+        let u = [0.48, 0.6, 0.64];
+        let skew = [[0.0, -u[2], u[1]], [u[2], 0.0, -u[0]], [-u[1], u[0], 0.0]];
+        let mut step = [[0.0; 4]; 4];
+        for r in 0..3 {
+            for col in 0..3 {
+                step[r][col] = c * f64::from(u8::from(r == col)) + s * skew[r][col] + (1.0 - c) * u[r] * u[col];
+            }
+        }
+        (step[0][3], step[1][3], step[2][3], step[3][3]) = (0.3, -0.1, 0.25, 1.0);
+        let step = super::super::kinematics::constant(&mut g, &step);
+        let numbers = |g: &mut Graph, v: [f64; 3]| v.map(|x| g.constant(x));
+        let m = Motion { w: numbers(&mut g, [0.4, -0.7, 1.1]), v: numbers(&mut g, [-0.2, 0.9, 0.5]) };
+        let f = Force { f: numbers(&mut g, [1.5, 0.3, -0.8]), n: numbers(&mut g, [-0.6, 0.2, 0.7]) };
+        let child = motion_to_child(&mut g, &step, &m);
+        let parent = force_to_parent(&mut g, &step, &f);
+        let (in_child, in_parent) = (power(&mut g, &child, &f), power(&mut g, &m, &parent));
+        let (a, b) = (g.as_const(in_child).unwrap(), g.as_const(in_parent).unwrap());
+        assert!((a - b).abs() < 1e-14 && a.abs() > 0.1, "{a} vs {b}");
+        // The linear part carried to the child is R^T (v + w x p).
+        let value = |id: Id| g.as_const(id).unwrap();
+        let (w, v, p) = ([0.4, -0.7, 1.1], [-0.2, 0.9, 0.5], [0.3, -0.1, 0.25]);
+        let at = [v[0] + w[1] * p[2] - w[2] * p[1], v[1] + w[2] * p[0] - w[0] * p[2], v[2] + w[0] * p[1] - w[1] * p[0]];
+        let rotation = |r: usize, col: usize| value(step[r][col]);
+        for k in 0..3 {
+            let want: f64 = (0..3).map(|r| rotation(r, k) * at[r]).sum();
+            assert!((value(child.v[k]) - want).abs() < 1e-14);
+        }
+    }
+}

@@ -134,7 +134,7 @@ fn the_planar_arms_forms_agree() {
 
 /// A spatial tree: skewed axes, a prismatic joint, an offset branch (`gamma`, `b`) and a branch
 /// off a branch, with inertial frames off every axis.
-const BRANCHED: &str = r#"
+pub(super) const BRANCHED: &str = r#"
 name = "branched"
 dh = "modified"
 [[joints]]

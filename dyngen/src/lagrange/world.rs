@@ -131,3 +131,81 @@ impl Model {
         out
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::tests::BRANCHED;
+    use crate::sym::{Env, Evaluator, Var};
+
+    /// The frames' drifts are `J̇ qd`: against the Jacobians differenced along the motion, on the
+    /// spatial tree (unaligned axes, a prismatic joint, branches off branches); and on a fixed
+    /// base the world's frames are the base frame's, the same expressions.
+    #[test]
+    fn the_drifts_are_the_jacobians_rates() {
+        let robot = crate::parse(BRANCHED, "robot.toml").unwrap();
+        let mut m = crate::Model::new(&robot);
+        assert!(!robot.frames.is_empty(), "a tree names its leaves");
+        assert_eq!(m.world_frame_poses(), m.frame_poses());
+        assert_eq!(m.world_frame_jacobians(), m.frame_jacobians());
+        let jacobians: Vec<_> = m.frame_jacobians().into_iter().flatten().flatten().collect();
+        let drifts: Vec<_> = m.frame_drifts().into_iter().flatten().collect();
+        let n = m.dof;
+        let q: Vec<f64> = (0..n).map(|i| (i as f64 * 0.9 + 0.2).sin()).collect();
+        let qd: Vec<f64> = (0..n).map(|i| (i as f64 * 1.7 + 0.5).cos()).collect();
+        let h = 1e-6;
+        let at = |s: f64| -> Vec<f64> {
+            let moved: Vec<f64> = q.iter().zip(&qd).map(|(a, b)| a + s * b).collect();
+            Evaluator::new(&m.graph, &jacobians).eval(&m.graph, &Env::positions(&moved))
+        };
+        let (ahead, behind) = (at(h), at(-h));
+        let rate: Vec<f64> = ahead.iter().zip(&behind).map(|(a, b)| (a - b) / (2.0 * h)).collect();
+        let ours = Evaluator::new(&m.graph, &drifts).eval(&m.graph, &Env { q: &q, qd: &qd, ..Env::default() });
+        for (f, drift) in ours.chunks(6).enumerate() {
+            for (row, &d) in drift.iter().enumerate() {
+                let j_dot_qd: f64 = (0..n).map(|c| rate[(f * 6 + row) * n + c] * qd[c]).sum();
+                assert!((d - j_dot_qd).abs() < 1e-7, "frame {f} row {row}: {d} vs {j_dot_qd}");
+            }
+        }
+    }
+
+    /// On a free flyer each frame's world pose is the base's pose times its pose in the base
+    /// frame, `[R R_f, x + R p_f]`.
+    #[test]
+    fn a_floating_frames_world_pose_is_the_bases_times_its_own() {
+        let body = "[base]\nmass = 3.0\ncom = [0, 0, 0]\ninertia = { xx = 0.04, yy = 0.05, zz = 0.06 }\n\n[[joints]]";
+        let src = BRANCHED.replacen("[[joints]]", body, 1).replacen(
+            "dh = \"modified\"",
+            "dh = \"modified\"\nfloating_base = true",
+            1,
+        );
+        let mut m = crate::Model::floating(&crate::parse(&src, "robot.toml").unwrap());
+        let world: Vec<_> = m.world_frame_poses().into_iter().flatten().flatten().collect();
+        let local: Vec<_> = m.frame_poses().into_iter().flatten().flatten().collect();
+        // A rotation about a unit axis, and a position.
+        let (c, s) = (0.7f64.cos(), 0.7f64.sin());
+        let u = [0.48, 0.6, 0.64];
+        let rotation: Vec<f64> = (0..9)
+            .map(|k| {
+                let (r, col) = (k / 3, k % 3);
+                let cross = [[0.0, -u[2], u[1]], [u[2], 0.0, -u[0]], [-u[1], u[0], 0.0]][r][col];
+                let identity = if r == col { 1.0 } else { 0.0 };
+                c * identity + s * cross + (1.0 - c) * u[r] * u[col]
+            })
+            .collect();
+        let mut q = vec![0.3, -1.2, 0.8, 0.0, 0.0, 0.0];
+        q.extend((6..m.dof).map(|i| (i as f64).sin()));
+        let env = Env { q: &q, rotation: &rotation, ..Env::default() };
+        let world = Evaluator::new(&m.graph, &world).eval(&m.graph, &env);
+        let local = Evaluator::new(&m.graph, &local).eval(&m.graph, &env);
+        assert_eq!(m.graph.var(Var::Q(0)), m.input.root.position(&mut m.graph).unwrap()[0]);
+        for (w, t) in world.chunks(16).zip(local.chunks(16)) {
+            for r in 0..3 {
+                for col in 0..4 {
+                    let turned: f64 = (0..3).map(|k| rotation[3 * r + k] * t[4 * k + col]).sum();
+                    let want = if col == 3 { turned + q[r] } else { turned };
+                    assert!((w[4 * r + col] - want).abs() < 1e-12, "{w:?} vs {t:?}");
+                }
+            }
+        }
+    }
+}
