@@ -9,6 +9,7 @@
 
 pub mod chains;
 pub mod derivatives;
+pub mod pinocchio;
 pub mod synthetic;
 pub mod targets;
 
@@ -399,6 +400,12 @@ pub fn fixture(name: &str) -> serde_json::Value {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures").join(name);
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// A fixture's value as an array of `N` numbers.
+#[track_caller]
+pub fn array<const N: usize>(v: &serde_json::Value) -> [f64; N] {
+    numbers(v).try_into().unwrap_or_else(|v: Vec<f64>| panic!("{} numbers, not {N}", v.len()))
 }
 
 /// Every number of a fixture's value, nested arrays flattened in order.

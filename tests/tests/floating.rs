@@ -9,7 +9,7 @@
 use dyngen::sym::{Env, Evaluator, Id};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
-use dyngen_tests::{assert_close as close, numbers};
+use dyngen_tests::{array, assert_close as close, numbers};
 
 fn fixture() -> serde_json::Value {
     dyngen_tests::fixture("pinocchio_floating.json")
@@ -209,159 +209,20 @@ mod anymal {
     );
 }
 
-fn array<const N: usize>(v: &serde_json::Value) -> [f64; N] {
-    numbers(v).try_into().unwrap_or_else(|v: Vec<f64>| panic!("{} numbers, not {N}", v.len()))
-}
-
-/// The emitted functions of a floating module, against the fixture's values of `file`.
+/// The emitted functions of a floating module against the fixture's values of `file`, through
+/// the one harness (`dyngen_tests::against_pinocchio!`): the dynamics, the derivatives, and what
+/// a free flyer alone has (C(q, v), the factor along `PARENTS`, `integrate` and its Jacobians).
 macro_rules! check_emitted {
-    ($m:ident, $file:expr) => {{
-        let data = fixture();
-        let fixture = &data["robots"][$file];
-        assert_eq!($m::NQ, $m::NJ + 7);
-        assert_eq!($m::NV, $m::NJ + 6);
-        assert_eq!($m::DOF, $m::NV);
-        let names: Vec<&str> = fixture["joints"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
-        assert_eq!($m::JOINT_NAMES.as_slice(), names.as_slice());
-        let steps = numbers(&fixture["steps"]);
-        for s in fixture["states"].as_array().unwrap() {
-            let q: [f64; $m::NQ] = array(&s["q"]);
-            let (v, a, tau_in): ([f64; $m::NV], [f64; $m::NV], [f64; $m::NV]) =
-                (array(&s["v"]), array(&s["a"]), array(&s["tau_in"]));
-            close("tau", &$m::inverse_dynamics(&q, &v, &a), &numbers(&s["tau"]), 1e-10);
-            let (c, g) = ($m::coriolis(&q, &v), $m::gravity(&q));
-            let nle: Vec<f64> = c.iter().zip(&g).map(|(c, g)| c + g).collect();
-            close("nle", &nle, &numbers(&s["nle"]), 1e-10);
-            close("G", &g, &numbers(&s["G"]), 1e-10);
-            let m = $m::mass_matrix(&q);
-            close("M", m.as_flattened(), &numbers(&s["M"]), 1e-10);
-            close("aba", &$m::forward_dynamics(&q, &v, &tau_in), &numbers(&s["aba"]), 1e-9);
-            close("kinetic", &[$m::kinetic_energy(&q, &v)], &[s["kinetic"].as_f64().unwrap()], 1e-10);
-            let c = $m::coriolis_matrix(&q, &v);
-            close("coriolis_matrix", c.as_flattened(), &numbers(&s["coriolis_matrix"]), 1e-10);
-            let cv: Vec<f64> = c.iter().map(|row| row.iter().zip(&v).map(|(x, y)| x * y).sum()).collect();
-            close("C v", &cv, &$m::coriolis(&q, &v), 1e-10);
-            // The derivatives, q perturbed in its tangent space (Pinocchio's convention).
-            let (dq, dv) = $m::inverse_dynamics_derivatives(&q, &v, &a);
-            close("dtau_dq", dq.as_flattened(), &numbers(&s["dtau_dq"]), 1e-9);
-            close("dtau_dv", dv.as_flattened(), &numbers(&s["dtau_dv"]), 1e-9);
-            // The forward derivatives carry M^-1 twice: on the tree (qdd up to 2000 at these
-            // states) rounding reaches 2e-9.
-            let (dq, dv, minv) = $m::forward_dynamics_derivatives(&q, &v, &tau_in);
-            close("daba_dq", dq.as_flattened(), &numbers(&s["daba_dq"]), 5e-9);
-            close("daba_dv", dv.as_flattened(), &numbers(&s["daba_dv"]), 5e-9);
-            close("Minv", minv.as_flattened(), &numbers(&s["Minv"]), 1e-9);
-            close("mass_matrix_inverse", $m::mass_matrix_inverse(&q).as_flattened(), &numbers(&s["Minv"]), 1e-9);
-            // The factor: L^T D L is M, with L's pattern the coordinates' tree.
-            let f = $m::mass_matrix_factor(&q);
-            let ancestor = |i: usize, mut k: usize| loop {
-                match $m::PARENTS[k] {
-                    Some(p) if p == i => break true,
-                    Some(p) => k = p,
-                    None => break false,
-                }
-            };
-            let l = |k: usize, i: usize| {
-                if k == i {
-                    1.0
-                } else if ancestor(i, k) {
-                    f[k][i]
-                } else {
-                    0.0
-                }
-            };
-            for i in 0..$m::NV {
-                for j in 0..$m::NV {
-                    if i != j && !ancestor(j, i) {
-                        assert_eq!(f[i][j], 0.0, "mass_matrix_factor[{i}][{j}] is off the tree's pattern");
-                    }
-                }
-            }
-            let ltdl: Vec<f64> = (0..$m::NV * $m::NV)
-                .map(|e| (0..$m::NV).map(|k| l(k, e / $m::NV) * l(k, e % $m::NV) / f[k][k]).sum())
-                .collect();
-            close("L^T D L", &ltdl, &numbers(&s["M"]), 1e-10);
-            close("potential", &[$m::potential_energy(&q)], &[s["potential"].as_f64().unwrap()], 1e-10);
-            for (k, &dt) in steps.iter().enumerate() {
-                let ours = $m::integrate(&q, &v, dt);
-                let mut theirs = numbers(&s["integrate"][k]);
-                // A quaternion and its negative are one rotation.
-                let dot: f64 = (3..7).map(|i| ours[i] * theirs[i]).sum();
-                if dot < 0.0 {
-                    theirs[3..7].iter_mut().for_each(|x| *x = -*x);
-                }
-                close(&format!("integrate, dt = {dt}"), &ours, &theirs, 1e-12);
-                let (d0, d1) = $m::integrate_jacobians(&q, &v, dt);
-                // Our coefficients and Pinocchio's round differently (1.3e-12 on ANYmal).
-                close(
-                    &format!("dIntegrate/dq, dt = {dt}"),
-                    d0.as_flattened(),
-                    &numbers(&s["integrate_jacobians"][k][0]),
-                    1e-11,
-                );
-                close(
-                    &format!("dIntegrate/dv dt, dt = {dt}"),
-                    d1.as_flattened(),
-                    &numbers(&s["integrate_jacobians"][k][1]),
-                    1e-11,
-                );
-                let norm: f64 = (3..7).map(|i| ours[i] * ours[i]).sum();
-                assert!((norm - 1.0).abs() < 1e-14, "the quaternion stays unit: |q|^2 = {norm}");
-            }
-        }
-    }};
+    ($m:ident, $file:expr) => {
+        dyngen_tests::against_pinocchio!($m, "pinocchio_floating.json", $file, [dynamics, derivatives, floating])
+    };
 }
 
-/// The centroidal quantities and the frames, against the fixture's values of `file`.
+/// The centroidal quantities, the frames, the external wrenches and the contacts, likewise.
 macro_rules! check_world {
-    ($m:ident, $file:expr) => {{
-        let data = fixture();
-        let fixture = &data["robots"][$file];
-        let frames: Vec<&str> = fixture["frames"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
-        assert_eq!($m::FRAMES.as_slice(), frames.as_slice());
-        for s in fixture["states"].as_array().unwrap() {
-            let q: [f64; $m::NQ] = array(&s["q"]);
-            let v: [f64; $m::NV] = array(&s["v"]);
-            close("com", &$m::center_of_mass(&q), &numbers(&s["com"]), 1e-10);
-            close("com_jacobian", $m::com_jacobian(&q).as_flattened(), &numbers(&s["com_jacobian"]), 1e-10);
-            let a_g = $m::centroidal_momentum_matrix(&q);
-            close("centroidal_map", a_g.as_flattened(), &numbers(&s["centroidal_map"]), 1e-10);
-            close("centroidal_drift", &$m::centroidal_momentum_drift(&q, &v), &numbers(&s["centroidal_drift"]), 1e-10);
-            let poses = $m::frame_poses(&q);
-            close("frame_poses", poses.as_flattened().as_flattened(), &numbers(&s["frame_poses"]), 1e-10);
-            let jacobians = $m::frame_jacobians(&q);
-            close("frame_jacobians", jacobians.as_flattened().as_flattened(), &numbers(&s["frame_jacobians"]), 1e-10);
-            close("frame_drifts", $m::frame_drifts(&q, &v).as_flattened(), &numbers(&s["frame_drifts"]), 1e-10);
-            let tau: [f64; $m::NV] = array(&s["tau_in"]);
-            let w: [[f64; 6]; $m::NFRAMES] = {
-                let flat = numbers(&s["wrenches"]);
-                std::array::from_fn(|f| std::array::from_fn(|k| flat[6 * f + k]))
-            };
-            let a: [f64; $m::NV] = array(&s["a"]);
-            close(
-                "rnea with fext",
-                &$m::inverse_dynamics_external(&q, &v, &a, &w),
-                &numbers(&s["rnea_external"]),
-                1e-10,
-            );
-            close(
-                "aba with fext",
-                &$m::forward_dynamics_external(&q, &v, &tau, &w),
-                &numbers(&s["aba_external"]),
-                1e-9,
-            );
-            for case in s["contacts"].as_array().unwrap() {
-                let flags: Vec<bool> =
-                    case["contacts"].as_array().unwrap().iter().map(|b| b.as_bool().unwrap()).collect();
-                let flags: [bool; $m::NFRAMES] = flags.try_into().unwrap();
-                let (a, f) = $m::contact_dynamics(&q, &v, &tau, &flags);
-                // The solve amplifies rounding by the condition numbers of M and of the contact
-                // system, as for the forward dynamics.
-                close(&format!("contact qdd {flags:?}"), &a, &numbers(&case["a"]), 1e-9);
-                close(&format!("contact forces {flags:?}"), f.as_flattened(), &numbers(&case["forces"]), 1e-9);
-            }
-        }
-    }};
+    ($m:ident, $file:expr) => {
+        dyngen_tests::against_pinocchio!($m, "pinocchio_floating.json", $file, [frames, wrenches, centroidal, contacts])
+    };
 }
 
 #[test]

@@ -213,54 +213,30 @@ fn pinocchio_fixture() -> serde_json::Value {
 
 use dyngen_tests::numbers;
 
-/// Pinocchio 4.1 on the same trees (`tests/fixtures/make_pinocchio_trees.py`): the joint order
-/// and parents, M, g, C qd, tau, qdd (ABA), K, P, the regressor's body columns, dtau/dx, dqdd/dx
-/// and M^-1, the leaves' frame poses and LOCAL_WORLD_ALIGNED Jacobians, to 1e-10 relative (the
-/// derivatives 1e-9, as for chains), and on the trees without mimic joints tau and qdd under an
-/// external wrench on every frame (`rnea`/`aba` with `fext`). Pinocchio has no friction: ours
-/// is compared less b(qd), as in tests/tests/pinocchio.rs.
+/// Pinocchio 4.1 on the same trees (`tests/fixtures/make_pinocchio_trees.py`), through the one
+/// harness (`dyngen_tests::against_pinocchio!`): M, g, C qd, tau, qdd (ABA), K, P, the
+/// regressor's body columns, dtau/dx, dqdd/dx and M^-1, the leaves' frame poses and
+/// LOCAL_WORLD_ALIGNED Jacobians, and on the trees without mimic joints tau and qdd under an
+/// external wrench on every frame. Then what Pinocchio does not give: every standard parameter
+/// enters the base parameters (`tau = Y PARAMS = Y_B base(PARAMS)`), and the parents are
+/// Pinocchio's.
 macro_rules! against_pinocchio {
     ($test:ident, $m:ident, $file:expr) => {
         #[test]
         fn $test() {
-            const N: usize = $m::DOF;
-            const TOL: f64 = 1e-10;
-            const FLOOR: f64 = 1e-3;
+            dyngen_tests::against_pinocchio!(
+                $m,
+                "pinocchio_trees.json",
+                $file,
+                [dynamics, regressor, derivatives, frames, wrenches]
+            );
             let data = pinocchio_fixture();
             let robot = &data["robots"][$file];
-            let names: Vec<&str> = robot["joints"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
-            assert_eq!(names, $m::JOINT_NAMES.to_vec(), "Pinocchio's joint order");
             let states = robot["states"].as_array().unwrap();
             assert!(states.len() >= 20);
-            let arr = |v: &serde_json::Value| -> [f64; N] { numbers(v).try_into().unwrap() };
-            let flat = |m: &[[f64; N]; N]| -> Vec<f64> { m.iter().flatten().copied().collect() };
-            let close = |ours: &[f64], key: &str, s: &serde_json::Value, tol: f64| {
-                dyngen_tests::assert_close(&format!("{key} of {}", $file), ours, &numbers(&s[key]), tol);
-            };
-            // Each coordinate's viscous coefficient, mimic joints' included: b_i(2 e_i) - b_i(e_i).
-            let fv: [f64; N] = std::array::from_fn(|i| {
-                let unit = |x: f64| -> [f64; N] { std::array::from_fn(|k| if k == i { x } else { 0.0 }) };
-                $m::friction(&unit(2.0))[i] - $m::friction(&unit(1.0))[i]
-            });
-            // Ten regressor columns per body: mimic joints are bodies too.
-            let bodies = $m::NPARAMS / 14;
-            let mut checked_wrenches = 0;
             for s in states {
-                let (q, v, a) = (arr(&s["q"]), arr(&s["v"]), arr(&s["a"]));
-                close(&flat(&$m::mass_matrix(&q)), "M", s, TOL);
-                close(&$m::gravity(&q), "G", s, TOL);
-                close(&$m::coriolis(&q, &v), "Cv", s, TOL);
-                let b = $m::friction(&v);
-                let tau: Vec<f64> = $m::inverse_dynamics(&q, &v, &a).iter().zip(&b).map(|(t, b)| t - b).collect();
-                close(&tau, "tau", s, TOL);
-                let tau_in = arr(&s["tau_in"]);
-                let with_b: [f64; N] = std::array::from_fn(|i| tau_in[i] + b[i]);
-                close(&$m::forward_dynamics(&q, &v, &with_b), "aba", s, TOL);
-                close(&[$m::kinetic_energy(&q, &v)], "kinetic", s, TOL);
-                close(&[$m::potential_energy(&q)], "potential", s, TOL);
-                let reg: Vec<f64> =
-                    $m::regressor(&q, &v, &a).iter().flat_map(|row| row[..10 * bodies].to_vec()).collect();
-                close(&reg, "regressor", s, TOL);
+                let (q, v, a): ([f64; $m::DOF], [f64; $m::DOF], [f64; $m::DOF]) =
+                    (dyngen_tests::array(&s["q"]), dyngen_tests::array(&s["v"]), dyngen_tests::array(&s["a"]));
                 // Every standard parameter enters the base parameters, the joints' friction
                 // and rotor terms of mimic joints included: tau = Y PARAMS = Y_B base(PARAMS).
                 let full = $m::inverse_dynamics(&q, &v, &a);
@@ -269,48 +245,14 @@ macro_rules! against_pinocchio {
                 let y: Vec<f64> = $m::regressor(&q, &v, &a).iter().map(|row| dot(row, &$m::PARAMS)).collect();
                 let yb: Vec<f64> = $m::base_regressor(&q, &v, &a).iter().map(|row| dot(row, &beta)).collect();
                 for (ours, what) in [(&y, "Y PARAMS"), (&yb, "Y_B base(PARAMS)")] {
-                    let e = dyngen_tests::rel_err(ours, &full, FLOOR);
-                    assert!(e < TOL, "{what} of {}: relative error {e:e}", $file);
-                }
-                let (dq, dqd) = $m::inverse_dynamics_derivatives(&q, &v, &a);
-                close(&flat(&dq), "dtau_dq", s, 1e-9);
-                let viscous = |m: &[[f64; N]; N], sign: f64, minv: Option<&[f64]>| -> Vec<f64> {
-                    // Pinocchio's dtau/dv plus diag(fv), or its dqdd/dv less M^-1 diag(fv).
-                    (0..N * N)
-                        .map(|k| {
-                            let (i, j) = (k / N, k % N);
-                            m[i][j] - sign * minv.map_or(if i == j { fv[j] } else { 0.0 }, |w| w[k] * fv[j])
-                        })
-                        .collect()
-                };
-                close(&viscous(&dqd, 1.0, None), "dtau_dv", s, 1e-9);
-                let minv = flat(&$m::mass_matrix_inverse(&q));
-                close(&minv, "Minv", s, 1e-9);
-                let (aq, aqd, _) = $m::forward_dynamics_derivatives(&q, &v, &with_b);
-                close(&flat(&aq), "daba_dq", s, 1e-9);
-                close(&viscous(&aqd, -1.0, Some(&minv)), "daba_dv", s, 1e-9);
-                let poses: Vec<f64> = $m::frame_poses(&q).iter().flatten().flatten().copied().collect();
-                close(&poses, "frame_poses", s, TOL);
-                let jacobians: Vec<f64> = $m::frame_jacobians(&q).iter().flatten().flatten().copied().collect();
-                close(&jacobians, "frame_jacobians", s, TOL);
-                // An external wrench on every frame: Pinocchio's rnea and aba with fext (the
-                // trees without mimic joints).
-                if !s["wrenches"].is_null() {
-                    let rows: Vec<[f64; 6]> =
-                        s["wrenches"].as_array().unwrap().iter().map(|w| numbers(w).try_into().unwrap()).collect();
-                    let w: [[f64; 6]; $m::NFRAMES] = rows.try_into().unwrap();
-                    let tau: Vec<f64> =
-                        $m::inverse_dynamics_external(&q, &v, &a, &w).iter().zip(&b).map(|(t, b)| t - b).collect();
-                    close(&tau, "tau_fext", s, TOL);
-                    close(&$m::forward_dynamics_external(&q, &v, &with_b, &w), "aba_fext", s, TOL);
-                    checked_wrenches += 1;
+                    dyngen_tests::assert_close(&format!("{what} of {}", $file), ours, &full, 1e-10);
                 }
             }
+            // The fixture has the external wrenches on every state of the trees without mimic
+            // joints, so that the harness compares them there.
             if !$file.contains("panda") && !$file.contains("baxter") {
-                assert_eq!(checked_wrenches, states.len(), "external wrenches on every state");
+                assert!(states.iter().all(|s| !s["wrenches"].is_null()), "external wrenches on every state");
             }
-            let frames: Vec<&str> = robot["frames"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
-            assert_eq!(frames, $m::FRAMES.to_vec(), "the leaves' links, in joint order");
             let parents: Vec<Option<usize>> = robot["parents"]
                 .as_array()
                 .unwrap()

@@ -5,118 +5,31 @@
 //! Relative error <= 1e-10. Pinocchio's tau has no friction, so ours is compared less b(qd).
 
 use crate::robots::{panda, testarm, ur5};
-use dyngen_tests::rel_err;
-
-const TOL: f64 = 1e-10;
-const FLOOR: f64 = 1e-3;
-/// The derivatives' bound (issue #13: 1e-9 relative).
-const DERIVATIVE_TOL: f64 = 1e-9;
+use dyngen_tests::numbers as vec;
 
 fn fixture() -> serde_json::Value {
     dyngen_tests::fixture("pinocchio.json")
 }
 
-use dyngen_tests::numbers as vec;
-
-macro_rules! against_pinocchio {
+/// The chains through the one harness (`dyngen_tests::against_pinocchio!`): the dynamics, the
+/// tip's pose, Jacobian and external wrench, the regressor, the payload and the derivatives.
+macro_rules! chain_against_pinocchio {
     ($test:ident, $m:ident, $file:expr) => {
         #[test]
         fn $test() {
-            const N: usize = $m::DOF;
-            let data = fixture();
-            let robot = &data["robots"][$file];
-            let names: Vec<&str> = robot["joints"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
-            assert_eq!(names, $m::JOINT_NAMES.to_vec(), "same joints in the same order");
-            let states = robot["states"].as_array().unwrap();
-            assert!(states.len() >= 20);
-            let arr = |v: &serde_json::Value| -> [f64; N] { vec(v).try_into().unwrap() };
-            let payload = &robot["payload"];
-            let com: [f64; 3] = vec(&payload["com"]).try_into().unwrap();
-            let rows: Vec<[f64; 3]> =
-                payload["inertia"].as_array().unwrap().iter().map(|r| vec(r).try_into().unwrap()).collect();
-            let inertia: [[f64; 3]; 3] = rows.try_into().unwrap();
-            let loaded = $m::add_payload(&$m::PARAMS, payload["mass"].as_f64().unwrap(), &com, &inertia);
-            for s in states {
-                let (q, v, a) = (arr(&s["q"]), arr(&s["v"]), arr(&s["a"]));
-                let m: Vec<f64> = s["M"].as_array().unwrap().iter().flat_map(vec).collect();
-                let ours: Vec<f64> = $m::mass_matrix(&q).iter().flatten().copied().collect();
-                assert!(rel_err(&ours, &m, FLOOR) < TOL, "M at {q:?}: {} {ours:?} {m:?}", rel_err(&ours, &m, FLOOR));
-                assert!(rel_err(&$m::gravity(&q), &vec(&s["G"]), FLOOR) < TOL, "G at {q:?}");
-                assert!(rel_err(&$m::coriolis(&q, &v), &vec(&s["Cv"]), FLOOR) < TOL, "C qd at {q:?}");
-                let b = $m::friction(&v);
-                let tau: Vec<f64> = $m::inverse_dynamics(&q, &v, &a).iter().zip(&b).map(|(t, b)| t - b).collect();
-                assert!(rel_err(&tau, &vec(&s["tau"]), FLOOR) < TOL, "tau at {q:?}");
-                // Pinocchio's aba has no friction: hand ours the torque plus b(qd).
-                let tau_in = arr(&s["tau_in"]);
-                let with_b: [f64; N] = std::array::from_fn(|i| tau_in[i] + b[i]);
-                assert!(rel_err(&$m::forward_dynamics(&q, &v, &with_b), &vec(&s["aba"]), FLOOR) < TOL, "qdd at {q:?}");
-                let k = s["kinetic"].as_f64().unwrap();
-                assert!(rel_err(&[$m::kinetic_energy(&q, &v)], &[k], FLOOR) < TOL, "K at {q:?}");
-                let p = s["potential"].as_f64().unwrap();
-                assert!(rel_err(&[$m::potential_energy(&q)], &[p], FLOOR) < TOL, "P at {q:?}");
-                // The tip frame (`tip` in the fixture) and its Jacobian, LOCAL_WORLD_ALIGNED.
-                let pose: Vec<f64> = s["pose"].as_array().unwrap().iter().flat_map(vec).collect();
-                let ours: Vec<f64> = $m::end_effector_pose(&q).iter().flatten().copied().collect();
-                assert!(rel_err(&ours, &pose, FLOOR) < TOL, "pose at {q:?}: {ours:?} vs {pose:?}");
-                let jac: Vec<f64> = s["jacobian"].as_array().unwrap().iter().flat_map(vec).collect();
-                let ours: Vec<f64> = $m::jacobian(&q).iter().flatten().copied().collect();
-                assert!(rel_err(&ours, &jac, FLOOR) < TOL, "jacobian at {q:?}: {ours:?} vs {jac:?}");
-                // The regressor's body columns are Pinocchio's, in its order.
-                let reg: Vec<f64> = s["regressor"].as_array().unwrap().iter().flat_map(vec).collect();
-                let ours: Vec<f64> = $m::regressor(&q, &v, &a).iter().flat_map(|row| row[..10 * N].to_vec()).collect();
-                assert!(rel_err(&ours, &reg, FLOOR) < TOL, "regressor at {q:?}: {}", rel_err(&ours, &reg, FLOOR));
-                // With the payload, at run time: tau (less friction) and M.
-                let b = $m::friction(&v);
-                let tau: Vec<f64> =
-                    $m::inverse_dynamics_with(&loaded, &q, &v, &a).iter().zip(&b).map(|(t, b)| t - b).collect();
-                assert!(rel_err(&tau, &vec(&s["tau_payload"]), FLOOR) < TOL, "tau with the payload at {q:?}");
-                let m: Vec<f64> = s["M_payload"].as_array().unwrap().iter().flat_map(vec).collect();
-                let ours: Vec<f64> = $m::mass_matrix_with(&loaded, &q).iter().flatten().copied().collect();
-                assert!(rel_err(&ours, &m, FLOOR) < TOL, "M with the payload at {q:?}");
-                // The derivatives. Pinocchio's have no friction: dtau/dqd gains the viscous
-                // diagonal fv (in PARAMS), and with tau_in + b(qd) handed to ours, dqdd/dqd is
-                // Pinocchio's less M^-1 diag(fv).
-                let mat = |key: &str| -> Vec<f64> { s[key].as_array().unwrap().iter().flat_map(vec).collect() };
-                let fv: [f64; N] = std::array::from_fn(|i| $m::PARAMS[10 * N + 4 * i + 1]);
-                let (dq, dqd) = $m::inverse_dynamics_derivatives(&q, &v, &a);
-                let flat = |m: &[[f64; N]; N]| -> Vec<f64> { m.iter().flatten().copied().collect() };
-                assert!(rel_err(&flat(&dq), &mat("dtau_dq"), FLOOR) < DERIVATIVE_TOL, "dtau/dq at {q:?}");
-                let theirs: Vec<f64> = mat("dtau_dv")
-                    .iter()
-                    .enumerate()
-                    .map(|(k, x)| if k / N == k % N { x + fv[k % N] } else { *x })
-                    .collect();
-                assert!(rel_err(&flat(&dqd), &theirs, FLOOR) < DERIVATIVE_TOL, "dtau/dqd at {q:?}");
-                let minv = mat("Minv");
-                assert!(rel_err(&flat(&$m::mass_matrix_inverse(&q)), &minv, FLOOR) < DERIVATIVE_TOL, "M^-1 at {q:?}");
-                let (aq, aqd, atau) = $m::forward_dynamics_derivatives(&q, &v, &with_b);
-                assert!(rel_err(&flat(&aq), &mat("daba_dq"), FLOOR) < DERIVATIVE_TOL, "dqdd/dq at {q:?}");
-                let theirs: Vec<f64> =
-                    mat("daba_dv").iter().enumerate().map(|(k, x)| x - minv[k] * fv[k % N]).collect();
-                assert!(rel_err(&flat(&aqd), &theirs, FLOOR) < DERIVATIVE_TOL, "dqdd/dqd at {q:?}");
-                assert!(rel_err(&flat(&atau), &minv, FLOOR) < DERIVATIVE_TOL, "dqdd/dtau at {q:?}");
-                // An external wrench on the tip: Pinocchio's rnea and aba with fext.
-                let w: [f64; 6] = vec(&s["wrench"]).try_into().unwrap();
-                let tau: Vec<f64> =
-                    $m::inverse_dynamics_external(&q, &v, &a, &w).iter().zip(&b).map(|(t, b)| t - b).collect();
-                assert!(rel_err(&tau, &vec(&s["tau_fext"]), FLOOR) < TOL, "tau with fext at {q:?}");
-                let qdd = $m::forward_dynamics_external(&q, &v, &with_b, &w);
-                assert!(rel_err(&qdd, &vec(&s["aba_fext"]), FLOOR) < TOL, "qdd with fext at {q:?}");
-                // And tau - J^T w from the module's own Jacobian; with w = 0 the plain functions.
-                let jac = $m::jacobian(&q);
-                let plain = $m::inverse_dynamics(&q, &v, &a);
-                let by_jacobian: Vec<f64> =
-                    (0..N).map(|j| plain[j] - (0..6).map(|r| jac[r][j] * w[r]).sum::<f64>()).collect();
-                assert!(rel_err(&$m::inverse_dynamics_external(&q, &v, &a, &w), &by_jacobian, FLOOR) < TOL);
-                assert_eq!($m::inverse_dynamics_external(&q, &v, &a, &[0.0; 6]), plain);
-            }
+            dyngen_tests::against_pinocchio!(
+                $m,
+                "pinocchio.json",
+                $file,
+                [dynamics, tip, regressor, payload, derivatives]
+            );
         }
     };
 }
 
-against_pinocchio!(ur5_matches_pinocchio, ur5, "ur5.urdf");
-against_pinocchio!(panda_matches_pinocchio, panda, "panda.urdf");
-against_pinocchio!(testarm_matches_pinocchio, testarm, "testarm.urdf");
+chain_against_pinocchio!(ur5_matches_pinocchio, ur5, "ur5.urdf");
+chain_against_pinocchio!(panda_matches_pinocchio, panda, "panda.urdf");
+chain_against_pinocchio!(testarm_matches_pinocchio, testarm, "testarm.urdf");
 
 mod ur5_motors {
     dyngen_macros::dynamics!("robots/ur5_motors.toml");
