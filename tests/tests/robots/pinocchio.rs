@@ -23,6 +23,7 @@ macro_rules! chain_against_pinocchio {
                 $file,
                 [dynamics, tip, regressor, payload, derivatives]
             );
+            assert!(fixture()["robots"][$file]["states"].as_array().unwrap().len() >= 20);
         }
     };
 }
