@@ -42,3 +42,44 @@ pub(super) fn coulomb_friction(g: &mut Graph, qd: Id, [plus, minus]: [Id; 2], sm
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sym::{Env, Evaluator, Var};
+
+    fn at(g: &Graph, roots: &[Id], qd: f64, params: &[f64]) -> Vec<f64> {
+        Evaluator::new(g, roots).eval(g, &Env { qd: &[qd], params, ..Env::default() })
+    }
+
+    /// The sign form is the Iverson brackets; the smooth form's weights tend to them past the
+    /// scale, vanish at rest, and give `c tanh(qd / s)` for symmetric levels; levels that are
+    /// parameters weigh the same way.
+    #[test]
+    fn coulomb_friction_opposes_the_motion_in_both_forms() {
+        let mut g = Graph::new(vec![0.0]);
+        let qd = g.var(Var::Qd(0));
+        let sign = coulomb_weights(&mut g, qd, None);
+        for (v, want) in [(0.3, [1.0, 0.0]), (-0.3, [0.0, 1.0]), (0.0, [0.0, 0.0])] {
+            assert_eq!(at(&g, &sign, v, &[]), want, "at qd = {v}");
+        }
+        let smooth = coulomb_weights(&mut g, qd, Some(0.01));
+        assert_eq!(at(&g, &smooth, 0.0, &[]), [0.0, 0.0]);
+        for (v, want) in [(0.5, [1.0, 0.0]), (-0.5, [0.0, 1.0])] {
+            let w = at(&g, &smooth, v, &[]);
+            assert!((w[0] - want[0]).abs() < 1e-12 && (w[1] - want[1]).abs() < 1e-12, "{w:?} at qd = {v}");
+        }
+        let (plus, minus) = (g.constant(0.2), g.constant(-0.1));
+        let sign_form = coulomb_friction(&mut g, qd, [plus, minus], None);
+        assert_eq!([0.4, -0.4, 0.0].map(|v| at(&g, &[sign_form], v, &[])[0]), [0.2, -0.1, 0.0]);
+        let neg = g.constant(-0.2);
+        let symmetric = coulomb_friction(&mut g, qd, [plus, neg], Some(0.05));
+        for v in [0.01, -0.03, 0.2] {
+            let want = 0.2 * (v / 0.05f64).tanh();
+            assert!((at(&g, &[symmetric], v, &[])[0] - want).abs() < 1e-15, "at qd = {v}");
+        }
+        let (p, n) = (g.var(Var::Param(0)), g.var(Var::Param(1)));
+        let symbolic = coulomb_friction(&mut g, qd, [p, n], None);
+        assert_eq!([0.4, -0.4].map(|v| at(&g, &[symbolic], v, &[0.3, -0.25])[0]), [0.3, -0.25]);
+    }
+}

@@ -42,3 +42,43 @@ pub fn transform_pseudo_inertia(s: &Frame, j: &[[f64; 4]; 4]) -> [[f64; 4]; 4] {
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The pseudo-inertia's rotational part about the origin, `tr(Sigma) 1 - Sigma`, is the
+    /// centre-of-mass inertia moved by the parallel-axis theorem; carried through a rigid
+    /// transform, the mass stays, the first moment is the moved centre of mass, and the inertia
+    /// turns with the frame.
+    #[test]
+    fn a_pseudo_inertia_holds_the_parallel_axis_theorem() {
+        let (m, c) = (2.5, [0.1, -0.2, 0.05]);
+        let ic = [[0.3, 0.01, -0.02], [0.01, 0.4, 0.03], [-0.02, 0.03, 0.5]];
+        let j = pseudo_inertia(m, &c, &ic);
+        let trace = j[0][0] + j[1][1] + j[2][2];
+        let c2: f64 = c.iter().map(|x| x * x).sum();
+        for a in 0..3 {
+            for b in 0..3 {
+                let delta = if a == b { 1.0 } else { 0.0 };
+                let about_origin = delta * trace - j[a][b];
+                let parallel = ic[a][b] + m * (c2 * delta - c[a] * c[b]);
+                assert!((about_origin - parallel).abs() < 1e-15, "[{a}][{b}]");
+            }
+            assert!((j[a][3] - m * c[a]).abs() < 1e-15 && j[3][a] == j[a][3]);
+        }
+        // A quarter turn about z and a shift.
+        let s = [[0.0, -1.0, 0.0, 0.4], [1.0, 0.0, 0.0, -0.3], [0.0, 0.0, 1.0, 0.2], [0.0, 0.0, 0.0, 1.0]];
+        let moved = transform_pseudo_inertia(&s, &j);
+        assert_eq!(moved[3][3], m);
+        let c_moved = [-c[1] + 0.4, c[0] - 0.3, c[2] + 0.2];
+        let ic_moved =
+            [[ic[1][1], -ic[1][0], -ic[1][2]], [-ic[0][1], ic[0][0], ic[0][2]], [-ic[2][1], ic[2][0], ic[2][2]]];
+        let want = pseudo_inertia(m, &c_moved, &ic_moved);
+        for a in 0..4 {
+            for b in 0..4 {
+                assert!((moved[a][b] - want[a][b]).abs() < 1e-14, "[{a}][{b}]: {} vs {}", moved[a][b], want[a][b]);
+            }
+        }
+    }
+}
