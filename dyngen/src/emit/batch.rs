@@ -17,8 +17,9 @@ use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use super::function::{Function, function, orientation_items, uses_tanh};
+use super::integrators::support_items;
+use super::options::{Lanes, Options, Scalar};
 use super::outputs::{ArgType, Dim, Shape, Sizes, TypeNames, parameters, rust_type};
-use super::{Lanes, Options, Scalar, integrators};
 
 /// The `batch` submodule of a module whose functions are `functions`.
 pub(super) fn items(
@@ -142,7 +143,7 @@ pub(super) fn items(
         })
         .collect();
     // The integrators' helpers serve the functions that run over the lanes (on a fixed base).
-    let support = if floating { TokenStream::new() } else { integrators::support_items(&lane_types) };
+    let support = if floating { TokenStream::new() } else { support_items(&lane_types) };
     let orientation = world_gravity.map(|g| orientation_items(g, options.scalar, &quote!(V), |x| quote!(lift(#x))));
 
     let public = TypeNames::module(quote!([#r; LANES]), sizes);

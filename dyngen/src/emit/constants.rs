@@ -18,7 +18,7 @@ use std::collections::HashMap;
 use proc_macro2::TokenStream;
 use quote::quote;
 
-use super::Scalar;
+use super::options::Scalar;
 use crate::sym::Nearest;
 
 /// The constants met so far, each once, in the order of first use.

@@ -8,9 +8,10 @@ use quote::{format_ident, quote};
 
 use super::constants::Constants;
 use super::mirror::Mirror;
+use super::options::Scalar;
 use super::outputs::{Body, Dim, Output, Shape, Sizes, TypeNames, parameters, rust_type};
+use super::rust;
 use super::words::Positions;
-use super::{Scalar, rust};
 
 /// Nests a flat list of results into array literals of the given shape.
 fn nest(shape: Shape, sizes: &Sizes, flat: &mut std::vec::IntoIter<TokenStream>) -> TokenStream {

@@ -3,7 +3,8 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
-use super::{Scalar, words};
+use super::options::Scalar;
+use super::words;
 use crate::lagrange::MotorConstants;
 
 /// `DOF`, the coordinate counts `NJ`, `NQ` and `NV`, and `JOINT_NAMES`. On a floating base

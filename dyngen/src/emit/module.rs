@@ -7,9 +7,11 @@ use quote::quote;
 use super::constants::Constants;
 use super::function::{Function, function, orientation_items, uses_tanh};
 use super::mirror::Mirror;
+use super::options::{Options, Scalar};
 use super::outputs::{Body, Form, Needs, OUTPUTS, Output, Sizes, TypeNames, Which};
+use super::program::Ops;
 use super::words::Positions;
-use super::{FnStats, Module, Options, Scalar, batch, header, integrators, nalgebra, program, rust};
+use super::{batch, header, integrators, nalgebra, program, rust};
 use crate::lagrange::Model;
 
 /// The outputs a module has: all of the table, the motor functions only with motors, the
@@ -244,4 +246,28 @@ fn floating_items(world_gravity: [f64; 3], options: &Options) -> TokenStream {
         });
     }
     tokens
+}
+
+/// One emitted function: its name and operation counts.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct FnStats {
+    /// The function's name.
+    pub name: &'static str,
+    /// The form it was written from (see [`super::outputs::Form`]).
+    pub form: &'static str,
+    /// Its operation counts.
+    pub ops: Ops,
+    /// How many of its bound values are computed in two-lane pairs ([`Options::mirror_lanes`]).
+    pub paired: usize,
+}
+
+/// The emitted module: items and statistics.
+pub struct Module {
+    /// The items, to be placed inside a `mod`.
+    pub tokens: TokenStream,
+    /// Per-function operation counts of the functions computed from the model.
+    pub stats: Vec<FnStats>,
+    /// The robot's warnings, from loading it and from checking its model (a singular D under
+    /// relaxed consistency), which the macro and the Builder pass on to the build.
+    pub warnings: Vec<crate::Diagnostic>,
 }

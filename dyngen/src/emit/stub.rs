@@ -3,8 +3,8 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
-use super::Options;
 use super::header;
+use super::options::Options;
 use super::outputs::{Arg, Dim, OUTPUTS, TypeNames, parameters, rust_type};
 
 /// Every function of the table and the constants, with `DOF` the chain's when it is known (0

@@ -6,7 +6,7 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
-use super::Scalar;
+use super::options::Scalar;
 
 /// How the graph's positions `Var::Q(j)` map to `q`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
