@@ -81,6 +81,39 @@ fn check_exit_codes() {
 }
 
 /// `check` shows a URDF joint's <dynamics> friction; `--no-friction` leaves it out of the model.
+/// Someone else's URDF is taken as it is: ANYmal C's cameras break the triangle inequality
+/// and the Allegro hand's fingers too, and both load with no flag, each fault a located
+/// warning; `--strict-physical-consistency` makes them errors, at the same places. (Of
+/// example-robot-data 6.0.0's 69 URDFs, 65 load this way, and the two joint-less bodies with
+/// `--floating-base`; `docs/guide/errors.md` lists the two refused.)
+#[test]
+fn real_urdf_files_load_as_they_are() {
+    for (file, extra, link) in [
+        ("tests/robots/anymal.urdf", &["--floating-base"][..], "depth_camera_front_camera"),
+        ("tests/robots/allegro_right_hand.urdf", &[][..], "link_3.0"),
+    ] {
+        let text = stdout(&[&["check", file][..], extra].concat());
+        let warning = format!("warning: link `{link}`: the inertia tensor is not physically consistent");
+        assert!(text.contains(&warning), "{file}: {text}");
+        let out =
+            dyngen().args([&["check", file, "--strict-physical-consistency"][..], extra].concat()).output().unwrap();
+        assert_eq!(out.status.code(), Some(1), "{file}: strict, its faults are errors");
+        let err = String::from_utf8_lossy(&out.stderr);
+        let error = format!("error: link `{link}`: the inertia tensor is not physically consistent");
+        assert!(err.contains(&error), "{file}: {err}");
+        // The same line and column either way.
+        let place = |t: &str, what: &str| {
+            t.lines().find(|l| l.contains(what)).and_then(|l| l.trim().split(": ").next().map(String::from))
+        };
+        assert_eq!(place(&text, &warning), place(&err, &error), "{file}");
+    }
+    let both = dyngen()
+        .args(["check", "tests/robots/solo12.urdf", "--relax-physical-consistency", "--strict-physical-consistency"])
+        .output()
+        .unwrap();
+    assert_eq!(both.status.code(), Some(2), "the two flags exclude each other");
+}
+
 #[test]
 fn check_shows_urdf_joint_friction() {
     let text = stdout(&["check", "robots/testarm.urdf", "--tip", "link5"]);

@@ -44,9 +44,13 @@ struct Chain {
     #[arg(long, value_parser = parse_gravity, allow_hyphen_values = true)]
     gravity: Option<[f64; 3]>,
     /// URDF only: report physically inconsistent inertias, and a singular D(q) (a joint that
-    /// moves no mass), as warnings instead of errors.
-    #[arg(long)]
+    /// moves no mass), as warnings: the default for a URDF, which is taken as it is.
+    #[arg(long, conflicts_with = "strict_physical_consistency")]
     relax_physical_consistency: bool,
+    /// URDF only: report physically inconsistent inertias, and a singular D(q), as errors
+    /// (the macro's `physical_consistency = "error"`).
+    #[arg(long)]
+    strict_physical_consistency: bool,
     /// URDF only: the links `frame_poses` and `frame_jacobians` give, `a,b,c` (a tree's leaves
     /// by default).
     #[arg(long, value_delimiter = ',')]
@@ -234,12 +238,13 @@ fn load(file: &Path, chain: &Chain) -> Result<(Robot, f64), Failure> {
             || chain.gravity.is_some()
             || chain.snap_tolerance != dyngen::robot::DEFAULT_SNAP_TOLERANCE
             || chain.relax_physical_consistency
+            || chain.strict_physical_consistency
             || chain.frames.is_some()
             || chain.mimic_independent
             || chain.no_friction)
     {
         return Err(Failure::Usage(
-            "--tip, --base, --gravity, --snap-tolerance, --relax-physical-consistency, --frames, --mimic-independent and --no-friction apply to URDF files only (a TOML file sets them itself)".into(),
+            "--tip, --base, --gravity, --snap-tolerance, --relax-physical-consistency, --strict-physical-consistency, --frames, --mimic-independent and --no-friction apply to URDF files only (a TOML file sets them itself)".into(),
         ));
     }
     if !(0.0..dyngen::robot::MAX_SNAP_TOLERANCE).contains(&chain.snap_tolerance) {
@@ -252,7 +257,7 @@ fn load(file: &Path, chain: &Chain) -> Result<(Robot, f64), Failure> {
         base: chain.base.clone(),
         gravity: chain.gravity.unwrap_or(defaults.gravity),
         snap_tolerance: chain.snap_tolerance,
-        strict_consistency: !chain.relax_physical_consistency,
+        strict_consistency: chain.strict_physical_consistency,
         frames: chain.frames.clone(),
         mimic_independent: chain.mimic_independent,
         joint_friction: !chain.no_friction,

@@ -180,6 +180,10 @@ pub fn is_positive_semidefinite(moments: &[f64; 3]) -> bool {
 /// The first triangle inequality the principal moments violate, as text.
 pub fn triangle_violation(moments: &[f64; 3]) -> Option<String> {
     let scale = moments.iter().fold(0.0_f64, |a, m| a.max(m.abs()));
+    // A tensor within rounding of zero (a massless link written as `1e-35`s) is no body's.
+    if scale <= ABS_TOL {
+        return None;
+    }
     let [a, b, c] = *moments;
     // Sorted ascending, so only the largest can exceed the sum of the other two.
     (c > a + b + REL_TOL * scale).then(|| {

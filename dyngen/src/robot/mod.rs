@@ -47,8 +47,10 @@ pub struct UrdfOptions {
     /// Entries of fixed transforms this close to 0, +-1, +-1/2, +-sqrt(2)/2 or +-sqrt(3)/2
     /// snap to them (URDF files often write pi/2 to 11 digits).
     pub snap_tolerance: f64,
-    /// Whether the physical-consistency checks (triangle inequality, a centre of mass far out)
-    /// are errors, or only warnings.
+    /// Whether the physical-consistency checks (triangle inequality, a centre of mass far out,
+    /// a slightly indefinite tensor, a joint that moves no mass) are errors, or only warnings
+    /// (the default: a URDF is someone else's file, to be taken as it is; a TOML file, the
+    /// user's own, keeps them as errors unless it relaxes them).
     pub strict_consistency: bool,
     /// Whether `<mimic>` joints are modelled as independent joints (Pinocchio's `mimic=False`)
     /// rather than coupled to their primaries.
@@ -73,7 +75,7 @@ impl Default for UrdfOptions {
             tip: None,
             gravity: DEFAULT_GRAVITY,
             snap_tolerance: DEFAULT_SNAP_TOLERANCE,
-            strict_consistency: true,
+            strict_consistency: false,
             mimic_independent: false,
             joint_friction: true,
             floating_base: false,

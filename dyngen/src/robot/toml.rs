@@ -830,7 +830,7 @@ fn link(r: &mut Reader<'_, '_>, label: &str, strict: bool, f: LinkFields<'_>) ->
         com: f.com.span().start,
         inertia: f.inertia.as_ref().map_or(f.mass.span(), |i| i.span()).start,
     };
-    validate::inertial(r.cx, label, &inertial, places, strict);
+    validate::inertial(r.cx, label, &inertial, places, strict, validate::Authored::Own);
     if mass.value < 0.0 {
         // A negative mass written through parameters: the fault is where they are defined.
         let mut used = Vec::new();
@@ -1291,6 +1291,13 @@ inertia = { xx = 0, yy = 0, zz = 0 }
         assert_eq!(r.warnings.len(), 1);
         let not_psd = PENDULUM.replace("xx = 0, yy = 0, zz = 0", "xx = 1, yy = 1, zz = 1, xy = 2");
         assert!(err(&not_psd).contains("not positive semi-definite"));
+        // A negative moment is no body's: in the user's own file it stays an error relaxed
+        // (the PUMA's massless first link written with xx = -0.5).
+        let negative = PENDULUM.replace("xx = 0, yy = 0, zz = 0", "xx = -0.5, yy = 0.1, zz = 0.1");
+        let relaxed = negative.replace("dh = \"standard\"", "dh = \"standard\"\nphysical_consistency = \"warn\"");
+        let e = err(&relaxed);
+        assert!(e.contains("is not positive semi-definite") && e.contains("which no body has"), "{e}");
+        assert!(!e.contains("set physical_consistency"), "relaxing does not accept it: {e}");
     }
 
     #[test]

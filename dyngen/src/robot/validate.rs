@@ -24,10 +24,22 @@ pub(crate) struct Places {
     pub inertia: usize,
 }
 
+/// Whose file the data comes from: the user's own (a TOML file), where a tensor that is
+/// indefinite beyond rounding is an error even with the checks relaxed, or someone else's (a
+/// URDF), taken as it is: relaxed, every fault of plausibility is a warning there, and the
+/// built model's D(q) is still checked for positive definiteness.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Authored {
+    Own,
+    Foreign,
+}
+
 /// Checks one link's inertial data (finite values assumed): the mass is not negative, and,
 /// unless `strict` is off, the tensor is positive semi-definite, its principal moments obey
-/// the triangle inequality and the centre of mass lies within [`MAX_COM_DISTANCE`].
-pub(crate) fn inertial(cx: &mut Collector<'_>, label: &str, i: &Inertial, at: Places, strict: bool) {
+/// the triangle inequality and the centre of mass lies within [`MAX_COM_DISTANCE`]. A tensor
+/// within rounding of zero is no fault; one indefinite beyond rounding in the user's own file
+/// is an error however the checks are set (no body has a negative moment).
+pub(crate) fn inertial(cx: &mut Collector<'_>, label: &str, i: &Inertial, at: Places, strict: bool, from: Authored) {
     if i.mass < 0.0 {
         cx.error(at.mass, format!("{label}: `mass` must not be negative, found {}", i.mass));
         return;
@@ -44,13 +56,16 @@ pub(crate) fn inertial(cx: &mut Collector<'_>, label: &str, i: &Inertial, at: Pl
     }
     let moments = principal_moments(&i.inertia);
     if !is_positive_semidefinite(&moments) {
-        // Relaxed, a slightly indefinite tensor (as some exported files have) is taken as
-        // written: D's positive definiteness is still checked on the built model.
-        cx.implausible(
-            strict,
-            at.inertia,
-            format!("{label}: the inertia tensor is not positive semi-definite (principal moments {moments:?})"),
-        );
+        // In someone else's file, relaxed, an indefinite tensor (as some exported files have,
+        // on placeholder links of a milligram) is taken as written: D's positive definiteness
+        // is still checked on the built model.
+        let message =
+            format!("{label}: the inertia tensor is not positive semi-definite (principal moments {moments:?})");
+        if from == Authored::Own {
+            cx.error(at.inertia, format!("{message}, which no body has"));
+        } else {
+            cx.implausible(strict, at.inertia, message);
+        }
     } else if let Some(why) = triangle_violation(&moments) {
         cx.implausible(strict, at.inertia, format!("{label}: the inertia tensor is not physically consistent: {why}"));
     }

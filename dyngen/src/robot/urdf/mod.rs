@@ -134,7 +134,7 @@ fn check_link(cx: &mut Collector<'_>, link: &read::Link, strict: bool) {
         // The tensor's moments do not depend on the axes it is written in.
         let com = [i.origin[0][3], i.origin[1][3], i.origin[2][3]];
         let data = Inertial { mass: i.mass, com, inertia: i.tensor };
-        validate::inertial(cx, &format!("link `{}`", link.name), &data, places, strict);
+        validate::inertial(cx, &format!("link `{}`", link.name), &data, places, strict, validate::Authored::Foreign);
     }
 }
 
@@ -733,19 +733,41 @@ mod tests {
     }
 
     #[test]
-    fn inconsistent_inertia_is_an_error_unless_relaxed() {
-        let inertia = "ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"5\"";
+    fn inconsistent_inertia_is_a_warning_unless_strict() {
+        // Someone else's file is taken as it is: the triangle inequality broken, or a tensor
+        // indefinite (a milligram placeholder link), is a warning; strict, an error.
+        let strict = UrdfOptions { strict_consistency: true, ..UrdfOptions::default() };
+        for (inertia, says) in [
+            ("ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"5\"", "is not physically consistent"),
+            (
+                "ixx=\"2e-8\" ixy=\"6e-8\" ixz=\"0\" iyy=\"3e-8\" iyz=\"0\" izz=\"4e-8\"",
+                "is not positive semi-definite",
+            ),
+        ] {
+            let body = [
+                link("base", 0.0, "0 0 0", "0 0 0", ZERO_I),
+                link("a", 1.0, "0 0 0", "0 0 0", inertia),
+                joint("j", "revolute", "base", "a", "0 0 0", "0 0 0", "0 0 1"),
+            ]
+            .join("\n");
+            let r = parse(&body, None).unwrap();
+            assert_eq!(r.warnings.len(), 1, "{:?}", r.warnings);
+            assert!(r.warnings[0].message.contains(says), "{:?}", r.warnings);
+            let e = parse_urdf(&urdf(&body), "t.urdf", &strict).unwrap_err().to_string();
+            assert!(e.contains(&format!("link `a`: the inertia tensor {says}")), "{e}");
+        }
+        // A tensor within rounding of zero is no fault at all (iCub's head: +-2.4e-35).
+        let noise = "ixx=\"2.4e-35\" ixy=\"0\" ixz=\"0\" iyy=\"-2.4e-35\" iyz=\"0\" izz=\"0\"";
         let body = [
             link("base", 0.0, "0 0 0", "0 0 0", ZERO_I),
-            link("a", 1.0, "0 0 0", "0 0 0", inertia),
+            link("a", 1.0, "0 0 0.1", "0 0 0", ZERO_I),
+            link("b", 0.0, "0 0 0", "0 0 0", noise),
             joint("j", "revolute", "base", "a", "0 0 0", "0 0 0", "0 0 1"),
+            joint("k", "fixed", "a", "b", "0 0 0", "0 0 0", "0 0 1"),
         ]
         .join("\n");
-        let e = parse(&body, None).unwrap_err().to_string();
-        assert!(e.contains("link `a`: the inertia tensor is not physically consistent"), "{e}");
-        let relaxed = UrdfOptions { strict_consistency: false, ..UrdfOptions::default() };
-        let r = parse_urdf(&urdf(&body), "t.urdf", &relaxed).unwrap();
-        assert_eq!(r.warnings.len(), 1);
+        let r = parse_urdf(&urdf(&body), "t.urdf", &strict).unwrap();
+        assert!(r.warnings.is_empty(), "{:?}", r.warnings);
     }
 
     #[test]
@@ -999,7 +1021,12 @@ mod tests {
         );
         one_fault(&ARM.replace("xyz=\"0 1 0\"", "xyz=\"0 0 0\""), "0 0 0\"/>\n    <limit", "has no direction");
         let heavy = ARM.replace("izz=\"0.01\"", "izz=\"0.5\"");
-        one_fault(&heavy, "<inertia ", "link `upper`: the inertia tensor is not physically consistent");
+        let strict = UrdfOptions { strict_consistency: true, ..UrdfOptions::default() };
+        let e = parse_urdf(&heavy, "arm.urdf", &strict).unwrap_err();
+        let d = &e.diagnostics[0];
+        assert_eq!(e.diagnostics.len(), 1, "{e}");
+        assert_eq!(d.location.map(|(l, c)| format!("{l}:{c}")), Some(at(&heavy, "<inertia ")), "{e}");
+        assert!(d.message.contains("link `upper`: the inertia tensor is not physically consistent"), "{e}");
         let negative = ARM.replace("value=\"2.0\"", "value=\"-2.0\"");
         one_fault(&negative, "-2.0", "link `upper`: `mass` must not be negative, found -2");
     }
