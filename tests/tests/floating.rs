@@ -1148,3 +1148,59 @@ fn mirrored_lanes_compute_the_scalar_bits() {
         assert_eq!(off, (0, false), "{file}: none with mirror_lanes = false");
     }
 }
+
+/// A frame on the base body (ANYmal C's IMU, welded to the base, a quarter turn about z and
+/// 0.25 m forward; the file's 1.57079632679 snaps to the quarter turn): on a floating base it
+/// moves with the base, its world pose `[R R_f, x + R
+/// p_f]`, its Jacobian `R [e_c; 0]` on the base's linear velocities and `R [e_c x p_f; e_c]` on
+/// its angular ones, zero on every joint. On a fixed base such a frame is refused: its pose
+/// would be constant and its Jacobian zero.
+#[test]
+fn a_frame_on_the_base_body_moves_with_the_base() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots/anymal.urdf");
+    let frames = Some(vec!["imu_link".to_string(), "LF_FOOT".to_string()]);
+    let options = dyngen::UrdfOptions { floating_base: true, frames: frames.clone(), ..Default::default() };
+    let robot = dyngen::load_with(&path, "anymal.urdf", &options).unwrap();
+    assert_eq!((robot.frames[0].joint, robot.frames[1].joint.is_some()), (None, true));
+    let mut model = dyngen::Model::of(&robot);
+    let poses: Vec<Id> = model.world_frame_poses()[0].iter().flatten().copied().collect();
+    let jacobian: Vec<Id> = model.world_frame_jacobians()[0].iter().flatten().copied().collect();
+    let nv = model.dof;
+    let rotation = UnitQuaternion::from_quaternion(Quaternion::new(0.8, 0.2, -0.4, 0.3));
+    let r = rotation.to_rotation_matrix();
+    let flat: Vec<f64> = (0..9).map(|k| r[(k / 3, k % 3)]).collect();
+    let mut q = vec![0.0; nv];
+    q[..3].copy_from_slice(&[0.7, -0.2, 0.5]);
+    for (k, x) in q.iter_mut().enumerate().skip(6) {
+        *x = (k as f64 * 0.7).sin();
+    }
+    let env = Env { q: &q, rotation: &flat, ..Env::default() };
+    let pose = Evaluator::new(&model.graph, &poses).eval(&model.graph, &env);
+    let jac = Evaluator::new(&model.graph, &jacobian).eval(&model.graph, &env);
+    let p = Vector3::new(0.2488, 0.00835, 0.04628);
+    let turned = r * nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), std::f64::consts::FRAC_PI_2);
+    let origin = Vector3::new(0.7, -0.2, 0.5) + r * p;
+    for a in 0..3 {
+        for b in 0..3 {
+            assert!((pose[4 * a + b] - turned[(a, b)]).abs() < 1e-12, "R R_f[{a}][{b}]: {pose:?} vs {turned}");
+        }
+        assert!((pose[4 * a + 3] - origin[a]).abs() < 1e-12, "x + R p_f: {pose:?}");
+    }
+    for c in 0..nv {
+        let column: Vec<f64> = (0..6).map(|row| jac[row * nv + c]).collect();
+        let want: Vec<f64> = match c {
+            0..3 => (r * Vector3::ith(c, 1.0)).iter().copied().chain([0.0; 3]).collect(),
+            3..6 => {
+                let e = Vector3::ith(c - 3, 1.0);
+                (r * e.cross(&p)).iter().chain((r * e).iter()).copied().collect()
+            }
+            _ => vec![0.0; 6],
+        };
+        for (x, y) in column.iter().zip(&want) {
+            assert!((x - y).abs() < 1e-12, "column {c}: {column:?} vs {want:?}");
+        }
+    }
+    let fixed = dyngen::UrdfOptions { frames, ..Default::default() };
+    let e = dyngen::load_with(&path, "anymal.urdf", &fixed).unwrap_err().to_string();
+    assert!(e.contains("frame link `imu_link` is fixed to the base: on a fixed base"), "{e}");
+}

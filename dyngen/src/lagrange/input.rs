@@ -161,7 +161,11 @@ pub(super) fn numeric_input(g: &mut Graph, robot: &Robot) -> Input {
     let frames = robot
         .frames
         .iter()
-        .map(|f| (f.joint, kinematics::constant(g, &frame_mul(&joints[f.joint].after, &f.offset))))
+        .map(|f| {
+            // A frame on the base body is written in the base link's frame already.
+            let offset = f.joint.map_or(f.offset, |j| frame_mul(&joints[j].after, &f.offset));
+            (f.joint, kinematics::constant(g, &offset))
+        })
         .collect();
     Input {
         kinds: joints.iter().map(|j| j.kind).collect(),

@@ -172,7 +172,7 @@ stages! {
     |m| {
         let f = m.frames();
         let named = m.input.frames.clone();
-        named.iter().map(|(k, offset)| kinematics::mul(&mut m.graph, &f.base[*k], offset)).collect()
+        named.iter().map(|(k, offset)| k.map_or(*offset, |k| kinematics::mul(&mut m.graph, &f.base[k], offset))).collect()
     };
 
     /// The same poses on [`Model::chain_recursive`].
@@ -180,7 +180,9 @@ stages! {
     |m| {
         let base = m.chain_recursive();
         let named = m.input.frames.clone();
-        m.graph.in_mode(Mode::RECURSIVE, |g| named.iter().map(|(k, offset)| kinematics::mul(g, &base[*k], offset)).collect())
+        m.graph.in_mode(Mode::RECURSIVE, |g| {
+            named.iter().map(|(k, offset)| k.map_or(*offset, |k| kinematics::mul(g, &base[k], offset))).collect()
+        })
     };
 
     /// Each named frame's geometric Jacobian, `[row][joint]` as [`Model::jacobian`]'s: the
@@ -193,7 +195,8 @@ stages! {
             .iter()
             .zip(&poses)
             .map(|((k, _), pose)| {
-                let support = m.input.topology.support(*k);
+                // A frame on the base body moves with no joint.
+                let support = k.map_or_else(Vec::new, |k| m.input.topology.support(k));
                 tip::jacobian(&mut m.graph, &m.input.kinds, &support, &f.base, pose)
             })
             .collect();
@@ -210,7 +213,10 @@ stages! {
             named
                 .iter()
                 .zip(&poses)
-                .map(|((k, _), pose)| tip::jacobian(g, kinds, &topology.support(*k), &base, pose))
+                .map(|((k, _), pose)| {
+                    let support = k.map_or_else(Vec::new, |k| topology.support(k));
+                    tip::jacobian(g, kinds, &support, &base, pose)
+                })
                 .collect()
         });
         each.into_iter().map(|j| m.project_columns(j)).collect()

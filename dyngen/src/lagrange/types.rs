@@ -110,7 +110,7 @@ pub(super) struct Input {
     /// The tip frame in `F_{N-1}`: the last joint's `S` and the robot's tip offset.
     pub(super) tip: SMat,
     /// The named frames: each one's joint, and the frame in that joint's `F_k`.
-    pub(super) frames: Vec<(usize, SMat)>,
+    pub(super) frames: Vec<(Option<usize>, SMat)>,
     /// Each joint's `S_k`, ending in the link frame the standard parameters are written in.
     pub(super) afters: Vec<crate::robot::Frame>,
 }

@@ -326,8 +326,9 @@ impl Joint {
 pub struct NamedFrame {
     /// The link's name.
     pub name: String,
-    /// The joint that moves it (its body).
-    pub joint: usize,
+    /// The joint that moves it (its body), or none for a link welded to a floating base's
+    /// body, which moves with the base.
+    pub joint: Option<usize>,
     /// The frame in that joint's link frame (the frame its `S` ends in).
     pub offset: Frame,
 }

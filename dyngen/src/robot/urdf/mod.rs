@@ -387,6 +387,7 @@ impl<'u> Tree<'u> {
         names: &[String],
         body_of: &[usize],
         in_body: &[Frame],
+        floating: bool,
     ) -> Vec<NamedFrame> {
         let mut out = Vec::new();
         for (k, name) in names.iter().enumerate() {
@@ -396,11 +397,13 @@ impl<'u> Tree<'u> {
             }
             let Some(l) = self.find_link(cx, name, "frame") else { continue };
             match body_of[l] {
+                // On a floating base the base body's links move with it: an IMU's frame.
+                0 if floating => out.push(NamedFrame { name: name.clone(), joint: None, offset: in_body[l] }),
                 0 => cx.option_error("frames", format!(
-                    "frame link `{name}` is fixed to the base: its pose is constant and its Jacobian zero; name a link that moves"
+                    "frame link `{name}` is fixed to the base: on a fixed base its pose is constant and its Jacobian zero; name a link that moves (or float the base)"
                 )),
                 usize::MAX => cx.option_error("frames", format!("frame link `{name}` does not hang below the base link")),
-                b => out.push(NamedFrame { name: name.clone(), joint: b - 1, offset: in_body[l] }),
+                b => out.push(NamedFrame { name: name.clone(), joint: Some(b - 1), offset: in_body[l] }),
             }
         }
         out
@@ -598,14 +601,14 @@ impl<'u> Tree<'u> {
         let has_child: Vec<bool> = (0..joints.len()).map(|k| joints.iter().any(|j| j.parent == Some(k))).collect();
         let is_chain = joints.iter().enumerate().all(|(k, j)| j.parent == k.checked_sub(1));
         let frames = if let Some(names) = &options.frames {
-            self.named_frames(cx, names, &body_of, &in_body)
+            self.named_frames(cx, names, &body_of, &in_body, options.floating_base || self.world.is_some())
         } else if is_chain {
             Vec::new()
         } else {
             path.iter()
                 .enumerate()
                 .filter(|&(k, _)| !has_child[k])
-                .map(|(k, &j)| NamedFrame { name: urdf.joints[j].child.clone(), joint: k, offset: IDENTITY })
+                .map(|(k, &j)| NamedFrame { name: urdf.joints[j].child.clone(), joint: Some(k), offset: IDENTITY })
                 .collect()
         };
         let coordinates = path.iter().filter(|&&j| options.mimic_independent || urdf.joints[j].mimic.is_none()).count();
