@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use proc_macro2::{Group, Ident, Literal, Punct, Span, TokenStream, TokenTree};
 use quote::quote;
 use syn::parse::{Parse, ParseStream};
-use syn::{LitBool, LitStr, Token};
+use syn::{LitStr, Token};
 
 use crate::emit::{self, Options};
 use crate::robot::UrdfOptions;
@@ -24,6 +24,9 @@ pub struct Args {
     pub urdf: UrdfOptions,
     /// Where each option's value is written, for errors about it.
     pub spans: Vec<(String, Span)>,
+    /// Every fault in the options (an unknown name, a bad value), each at its place: the
+    /// macro reports them all, with a stub after them.
+    pub errors: Option<syn::Error>,
 }
 
 fn number(e: &syn::Expr) -> syn::Result<f64> {
@@ -35,12 +38,152 @@ fn number(e: &syn::Expr) -> syn::Result<f64> {
     }
 }
 
+/// The options, each with the values it takes, as the error about an unknown one lists them.
+const OPTIONS: &[(&str, &str)] = &[
+    ("nalgebra", "true|false"),
+    ("identification", "true|false"),
+    ("derivatives", "true|false"),
+    ("std", "true|false"),
+    ("scalar", "\"f64\"|\"f32\""),
+    ("lanes", "4|8"),
+    ("mirror_lanes", "true|false"),
+    ("smooth_coulomb", "0.01"),
+    ("floating_base", "true"),
+    ("tip", "\"link\""),
+    ("base", "\"link\""),
+    ("frames", "[\"link\", ..]"),
+    ("mimic", "\"independent\""),
+    ("friction", "false"),
+    ("gravity", "[x, y, z]"),
+    ("snap_tolerance", "1e-9"),
+    ("physical_consistency", "\"error\"|\"warn\""),
+];
+
+/// The options that apply to URDF files only, from `tip` on in [`OPTIONS`].
+const FIRST_URDF_OPTION: usize = 9;
+
+fn boolean(e: &syn::Expr) -> syn::Result<bool> {
+    match e {
+        syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Bool(b), .. }) => Ok(b.value),
+        other => Err(syn::Error::new_spanned(other, "expected `true` or `false`")),
+    }
+}
+
+fn string(e: &syn::Expr) -> syn::Result<&LitStr> {
+    match e {
+        syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Str(s), .. }) => Ok(s),
+        other => Err(syn::Error::new_spanned(other, "expected a string literal")),
+    }
+}
+
+fn array<'e>(e: &'e syn::Expr, what: &str) -> syn::Result<Vec<&'e syn::Expr>> {
+    match e {
+        syn::Expr::Array(a) => Ok(a.elems.iter().collect()),
+        other => Err(syn::Error::new_spanned(other, format!("expected an array: {what}"))),
+    }
+}
+
+impl Args {
+    /// Sets one option from its value, or says what is wrong with it at its place.
+    fn set(&mut self, key: &syn::Ident, value: &syn::Expr) -> syn::Result<()> {
+        let (options, urdf) = (&mut self.options, &mut self.urdf);
+        match key.to_string().as_str() {
+            "nalgebra" => options.nalgebra = boolean(value)?,
+            "identification" => options.identification = boolean(value)?,
+            "derivatives" => options.derivatives = boolean(value)?,
+            "std" => options.std = boolean(value)?,
+            "mirror_lanes" => options.mirror_lanes = boolean(value)?,
+            "scalar" => {
+                let v = string(value)?;
+                options.scalar = crate::Scalar::parse(&v.value())
+                    .ok_or_else(|| syn::Error::new(v.span(), "scalar is \"f64\" or \"f32\""))?;
+            }
+            "lanes" => {
+                let n = match value {
+                    syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Int(i), .. }) => i.base10_parse::<u64>()?,
+                    other => return Err(syn::Error::new_spanned(other, "lanes is 4 or 8")),
+                };
+                options.lanes =
+                    Some(crate::Lanes::new(n).ok_or_else(|| syn::Error::new_spanned(value, "lanes is 4 or 8"))?);
+            }
+            "smooth_coulomb" => {
+                let scale = number(value)?;
+                crate::robot::check_smooth_coulomb(scale).map_err(|m| syn::Error::new_spanned(value, m))?;
+                options.smooth_coulomb = Some(scale);
+            }
+            "floating_base" => urdf.floating_base = boolean(value)?,
+            "tip" => urdf.tip = Some(string(value)?.value()),
+            "mimic" => {
+                let v = string(value)?;
+                urdf.mimic_independent = match v.value().as_str() {
+                    "coupled" => false,
+                    "independent" => true,
+                    _ => return Err(syn::Error::new(v.span(), "mimic is \"coupled\" or \"independent\"")),
+                };
+            }
+            "frames" => {
+                let names = array(value, "frames are link names: [\"left_hand\", ..]")?
+                    .into_iter()
+                    .map(|e| match e {
+                        syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Str(s), .. }) => Ok(s.value()),
+                        other => Err(syn::Error::new_spanned(other, "frames are link names: [\"left_hand\", ..]")),
+                    })
+                    .collect::<syn::Result<Vec<String>>>()?;
+                urdf.frames = Some(names);
+            }
+            "base" => urdf.base = Some(string(value)?.value()),
+            "friction" => urdf.joint_friction = boolean(value)?,
+            "physical_consistency" => {
+                let v = string(value)?;
+                urdf.strict_consistency = match v.value().as_str() {
+                    "error" => true,
+                    "warn" => false,
+                    _ => return Err(syn::Error::new(v.span(), "physical_consistency is \"error\" or \"warn\"")),
+                };
+            }
+            "snap_tolerance" => urdf.snap_tolerance = number(value)?,
+            "gravity" => {
+                let values = array(value, "gravity takes three numbers [x, y, z]")?
+                    .into_iter()
+                    .map(number)
+                    .collect::<syn::Result<Vec<f64>>>()?;
+                urdf.gravity = values
+                    .try_into()
+                    .map_err(|_| syn::Error::new_spanned(value, "gravity takes three numbers [x, y, z]"))?;
+            }
+            other => {
+                let names: Vec<&str> = OPTIONS.iter().map(|(n, _)| *n).collect();
+                let mut hint = crate::robot::did_you_mean(other, &names);
+                // A shortened or lengthened name (`floating` for `floating_base`).
+                if hint.is_empty() {
+                    if let Some(n) = names.iter().find(|n| n.starts_with(other) || other.starts_with(*n)) {
+                        hint = format!(", did you mean `{n}`?");
+                    }
+                }
+                let lead = if hint.is_empty() { ": the".to_string() } else { format!("{hint} The") };
+                let list = |range: std::ops::Range<usize>| -> String {
+                    OPTIONS[range].iter().map(|(n, v)| format!("`{n} = {v}`")).collect::<Vec<_>>().join(", ")
+                };
+                return Err(syn::Error::new(
+                    key.span(),
+                    format!(
+                        "unknown option `{other}`{lead} options are {}, and for URDF files {}",
+                        list(0..FIRST_URDF_OPTION),
+                        list(FIRST_URDF_OPTION..OPTIONS.len())
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
 impl Parse for Args {
+    /// The path, then every `key = value`: a syntax error stops the reading, and every option
+    /// that is unknown or has a bad value is reported, each at its place ([`Args::errors`]).
     fn parse(input: ParseStream<'_>) -> syn::Result<Self> {
         let path: LitStr = input.parse()?;
-        let mut options = Options::default();
-        let mut urdf = UrdfOptions::default();
-        let mut spans = Vec::new();
+        let mut pairs: Vec<(syn::Ident, syn::Expr)> = Vec::new();
         while !input.is_empty() {
             input.parse::<Token![,]>()?;
             if input.is_empty() {
@@ -48,105 +191,22 @@ impl Parse for Args {
             }
             let key: syn::Ident = input.parse()?;
             input.parse::<Token![=]>()?;
-            spans.push((key.to_string(), input.span()));
-            match key.to_string().as_str() {
-                "nalgebra" => options.nalgebra = input.parse::<LitBool>()?.value,
-                "identification" => options.identification = input.parse::<LitBool>()?.value,
-                "derivatives" => options.derivatives = input.parse::<LitBool>()?.value,
-                "std" => options.std = input.parse::<LitBool>()?.value,
-                "mirror_lanes" => options.mirror_lanes = input.parse::<LitBool>()?.value,
-                "scalar" => {
-                    let v: LitStr = input.parse()?;
-                    options.scalar = crate::Scalar::parse(&v.value())
-                        .ok_or_else(|| syn::Error::new(v.span(), "scalar is \"f64\" or \"f32\""))?;
-                }
-                "lanes" => {
-                    let v: syn::LitInt = input.parse()?;
-                    let n: u64 = v.base10_parse()?;
-                    options.lanes =
-                        Some(crate::Lanes::new(n).ok_or_else(|| syn::Error::new(v.span(), "lanes is 4 or 8"))?);
-                }
-                "smooth_coulomb" => {
-                    let e: syn::Expr = input.parse()?;
-                    let scale = number(&e)?;
-                    crate::robot::check_smooth_coulomb(scale).map_err(|m| syn::Error::new_spanned(&e, m))?;
-                    options.smooth_coulomb = Some(scale);
-                }
-                "floating_base" => urdf.floating_base = input.parse::<LitBool>()?.value,
-                "tip" => urdf.tip = Some(input.parse::<LitStr>()?.value()),
-                "mimic" => {
-                    let v: LitStr = input.parse()?;
-                    urdf.mimic_independent = match v.value().as_str() {
-                        "coupled" => false,
-                        "independent" => true,
-                        _ => return Err(syn::Error::new(v.span(), "mimic is \"coupled\" or \"independent\"")),
-                    };
-                }
-                "frames" => {
-                    let array: syn::ExprArray = input.parse()?;
-                    let names = array
-                        .elems
-                        .iter()
-                        .map(|e| match e {
-                            syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Str(s), .. }) => Ok(s.value()),
-                            other => Err(syn::Error::new_spanned(other, "frames are link names: [\"left_hand\", ..]")),
-                        })
-                        .collect::<syn::Result<Vec<String>>>()?;
-                    urdf.frames = Some(names);
-                }
-                "base" => urdf.base = Some(input.parse::<LitStr>()?.value()),
-                "friction" => urdf.joint_friction = input.parse::<LitBool>()?.value,
-                "physical_consistency" => {
-                    let v: LitStr = input.parse()?;
-                    urdf.strict_consistency = match v.value().as_str() {
-                        "error" => true,
-                        "warn" => false,
-                        _ => return Err(syn::Error::new(v.span(), "physical_consistency is \"error\" or \"warn\"")),
-                    };
-                }
-                "snap_tolerance" => {
-                    let e: syn::Expr = input.parse()?;
-                    urdf.snap_tolerance = number(&e)?;
-                }
-                "gravity" => {
-                    let array: syn::ExprArray = input.parse()?;
-                    let values = array.elems.iter().map(number).collect::<syn::Result<Vec<f64>>>()?;
-                    urdf.gravity = values
-                        .try_into()
-                        .map_err(|_| syn::Error::new_spanned(&array, "gravity takes three numbers [x, y, z]"))?;
-                }
-                other => {
-                    const OPTIONS: &[&str] = &[
-                        "nalgebra",
-                        "identification",
-                        "derivatives",
-                        "std",
-                        "scalar",
-                        "lanes",
-                        "mirror_lanes",
-                        "smooth_coulomb",
-                        "floating_base",
-                        "tip",
-                        "base",
-                        "frames",
-                        "mimic",
-                        "friction",
-                        "gravity",
-                        "snap_tolerance",
-                        "physical_consistency",
-                    ];
-                    let hint = crate::robot::did_you_mean(other, OPTIONS);
-                    let lead = if hint.is_empty() { ": the".to_string() } else { format!("{hint} The") };
-                    return Err(syn::Error::new(
-                        key.span(),
-                        format!(
-                            "unknown option `{other}`{lead} options are `nalgebra = true|false`, `identification = true|false`, `derivatives = true|false`, `std = true|false`, `scalar = \"f64\"|\"f32\"`, `lanes = 4|8`, `mirror_lanes = true|false`, `smooth_coulomb = 0.01`, `floating_base = true`, and for URDF files `tip = \"link\"`, `base = \"link\"`, `frames = [\"link\", ..]`, `mimic = \"independent\"`, `friction = false`, `gravity = [x, y, z]`, `snap_tolerance = 1e-9`, `physical_consistency = \"warn\"`"
-                        ),
-                    ));
+            let value: syn::Expr = input.parse()?;
+            pairs.push((key, value));
+        }
+        let mut args =
+            Args { path, options: Options::default(), urdf: UrdfOptions::default(), spans: Vec::new(), errors: None };
+        for (key, value) in &pairs {
+            let first = quote::ToTokens::to_token_stream(value).into_iter().next().map_or(key.span(), |t| t.span());
+            args.spans.push((key.to_string(), first));
+            if let Err(e) = args.set(key, value) {
+                match &mut args.errors {
+                    Some(all) => all.combine(e),
+                    None => args.errors = Some(e),
                 }
             }
         }
-        Ok(Args { path, options, urdf, spans })
+        Ok(args)
     }
 }
 
@@ -164,6 +224,16 @@ pub fn expand(input: TokenStream) -> TokenStream {
 pub fn expand_with(args: &Args, manifest_dir: &Path) -> TokenStream {
     let display = args.path.value();
     let full = manifest_dir.join(&display);
+    if let Some(e) = &args.errors {
+        // Every bad option, then a stub with the file's DOF where it can be read, so that the
+        // options' errors are the only ones.
+        let dof =
+            crate::load_with(&full, &display, &args.urdf).map(|r| r.dof()).ok().or_else(|| joints_of_dh_table(&full));
+        let floating = args.urdf.floating_base || floats_by_its_key(&full);
+        let stub = emit::stub(dof, &args.options, floating);
+        let error = e.to_compile_error();
+        return quote!(#error #stub);
+    }
     let robot = crate::load_with(&full, &display, &args.urdf);
     let result = robot.and_then(|robot| match in_fallback(|| crate::generate(&robot, &args.options)) {
         Ok(module) => Ok((robot, module)),

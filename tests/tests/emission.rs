@@ -242,10 +242,22 @@ fn a_bad_file_is_a_located_compile_error_with_a_stub() {
 
 #[test]
 fn macro_arguments_are_checked() {
-    let err = syn::parse_str::<Args>("\"a.toml\", nalgebr = true").err().unwrap().to_string();
-    assert!(err.contains("unknown option `nalgebr`"), "{err}");
-    let err = syn::parse_str::<Args>("\"a.toml\", smooth_coulomb = -0.1").err().unwrap().to_string();
-    assert!(err.contains("`smooth_coulomb` is the velocity scale") && err.contains("found -0.1"), "{err}");
+    // The faults in the options are collected, each at its place, for the macro to report.
+    let faults = |text: &str| -> Vec<String> {
+        syn::parse_str::<Args>(text)
+            .unwrap()
+            .errors
+            .map_or_else(Vec::new, |e| e.into_iter().map(|e| e.to_string()).collect())
+    };
+    let err = faults("\"a.toml\", nalgebr = true");
+    assert!(err.len() == 1 && err[0].contains("unknown option `nalgebr`"), "{err:?}");
+    let err = faults("\"a.toml\", smooth_coulomb = -0.1");
+    assert!(err[0].contains("`smooth_coulomb` is the velocity scale") && err[0].contains("found -0.1"), "{err:?}");
+    let err = faults("\"a.toml\", floating = true, lanes = 3, tip = 4");
+    assert_eq!(err.len(), 3, "{err:?}");
+    assert!(err[0].contains("did you mean `floating_base`?"), "{err:?}");
+    assert!(err[1].contains("lanes is 4 or 8") && err[2].contains("expected a string literal"), "{err:?}");
+    assert!(faults("\"a.toml\", nalgebra = true, lanes = 4").is_empty());
     assert_eq!(syn::parse_str::<Args>("\"a.toml\", smooth_coulomb = 0.05").unwrap().options.smooth_coulomb, Some(0.05));
     assert!(syn::parse_str::<Args>("\"a.toml\", nalgebra = true").unwrap().options.nalgebra);
     assert!(syn::parse_str::<Args>("a.toml").is_err());
