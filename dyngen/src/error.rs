@@ -25,6 +25,9 @@ pub struct Diagnostic {
     /// The option (of the macro, the Builder or the CLI) the fault is in, such as `tip`, when it
     /// is in one rather than in the file: the macro places the error there.
     pub option: Option<&'static str>,
+    /// Which entry of the option's list the fault is in (`frames[k]`), for the macro to place
+    /// the error at that entry.
+    pub item: Option<usize>,
 }
 
 impl Diagnostic {
@@ -36,6 +39,7 @@ impl Diagnostic {
             location: Some(line_col(src, offset)),
             message: message.into(),
             option: None,
+            item: None,
         }
     }
 
@@ -47,12 +51,20 @@ impl Diagnostic {
             location: None,
             message: message.into(),
             option: None,
+            item: None,
         }
     }
 
     /// The same diagnostic, about the value of the option `name`.
     pub fn in_option(mut self, name: &'static str) -> Self {
         self.option = Some(name);
+        self
+    }
+
+    /// The same diagnostic, about entry `k` of the list the option `name` gives.
+    pub fn in_option_item(mut self, name: &'static str, k: usize) -> Self {
+        self.option = Some(name);
+        self.item = Some(k);
         self
     }
 
@@ -171,6 +183,12 @@ impl<'a> Collector<'a> {
     #[cfg_attr(not(feature = "urdf"), allow(dead_code))]
     pub fn option_error(&mut self, option: &'static str, message: impl Into<String>) {
         self.errors.push(Diagnostic::file(self.file, message).in_option(option));
+    }
+
+    /// An error about entry `k` of an option's list (`frames`).
+    #[cfg_attr(not(feature = "urdf"), allow(dead_code))]
+    pub fn option_item_error(&mut self, option: &'static str, k: usize, message: impl Into<String>) {
+        self.errors.push(Diagnostic::file(self.file, message).in_option_item(option, k));
     }
 
     /// A finding that is an error unless the user relaxed physical consistency, and a warning

@@ -27,6 +27,9 @@ pub struct Args {
     /// Every fault in the options (an unknown name, a bad value), each at its place: the
     /// macro reports them all, with a stub after them.
     pub errors: Option<syn::Error>,
+    /// Where each entry of a list option is written (the `frames`' strings), for errors about
+    /// one of them.
+    pub item_spans: Vec<(String, Vec<Span>)>,
 }
 
 fn number(e: &syn::Expr) -> syn::Result<f64> {
@@ -86,7 +89,7 @@ fn array<'e>(e: &'e syn::Expr, what: &str) -> syn::Result<Vec<&'e syn::Expr>> {
 impl Args {
     /// Sets one option from its value, or says what is wrong with it at its place.
     fn set(&mut self, key: &syn::Ident, value: &syn::Expr) -> syn::Result<()> {
-        let (options, urdf) = (&mut self.options, &mut self.urdf);
+        let Args { options, urdf, .. } = self;
         match key.to_string().as_str() {
             "nalgebra" => options.nalgebra = boolean(value)?,
             "identification" => options.identification = boolean(value)?,
@@ -122,7 +125,13 @@ impl Args {
                 };
             }
             "frames" => {
-                let names = array(value, "frames are link names: [\"left_hand\", ..]")?
+                let entries = array(value, "frames are link names: [\"left_hand\", ..]")?;
+                let spans = entries
+                    .iter()
+                    .map(|e| quote::ToTokens::to_token_stream(e).into_iter().next().map_or(key.span(), |t| t.span()))
+                    .collect();
+                self.item_spans.push(("frames".to_string(), spans));
+                let names = entries
                     .into_iter()
                     .map(|e| match e {
                         syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Str(s), .. }) => Ok(s.value()),
@@ -194,8 +203,14 @@ impl Parse for Args {
             let value: syn::Expr = input.parse()?;
             pairs.push((key, value));
         }
-        let mut args =
-            Args { path, options: Options::default(), urdf: UrdfOptions::default(), spans: Vec::new(), errors: None };
+        let mut args = Args {
+            path,
+            options: Options::default(),
+            urdf: UrdfOptions::default(),
+            spans: Vec::new(),
+            errors: None,
+            item_spans: Vec::new(),
+        };
         for (key, value) in &pairs {
             let first = quote::ToTokens::to_token_stream(value).into_iter().next().map_or(key.span(), |t| t.span());
             args.spans.push((key.to_string(), first));
@@ -230,7 +245,7 @@ pub fn expand_with(args: &Args, manifest_dir: &Path) -> TokenStream {
         let dof =
             crate::load_with(&full, &display, &args.urdf).map(|r| r.dof()).ok().or_else(|| joints_of_dh_table(&full));
         let floating = args.urdf.floating_base || floats_by_its_key(&full);
-        let stub = emit::stub(dof, &args.options, floating);
+        let stub = emit::stub(dof, &args.options, floating, args.urdf.frames.as_deref().unwrap_or(&[]));
         let error = e.to_compile_error();
         return quote!(#error #stub);
     }
@@ -275,8 +290,12 @@ pub fn expand_with(args: &Args, manifest_dir: &Path) -> TokenStream {
         Err(e) => {
             // A fault in an option's value (an unknown `tip`) at that value; the file's at the
             // path literal, all of them in one message.
+            // A fault in one entry of a list (a frame's name) at that entry's string.
             let at_option = |d: &crate::Diagnostic| {
-                d.option.and_then(|o| args.spans.iter().find(|(k, _)| k == o)).map(|(_, span)| *span)
+                let entry = d.option.zip(d.item).and_then(|(o, k)| {
+                    args.item_spans.iter().find(|(name, _)| name == o).and_then(|(_, spans)| spans.get(k).copied())
+                });
+                entry.or_else(|| d.option.and_then(|o| args.spans.iter().find(|(k, _)| k == o)).map(|(_, span)| *span))
             };
             let (in_options, in_file): (Vec<_>, Vec<_>) = e.diagnostics.iter().partition(|d| at_option(d).is_some());
             let mut errors: Vec<syn::Error> =
@@ -290,7 +309,7 @@ pub fn expand_with(args: &Args, manifest_dir: &Path) -> TokenStream {
             // the error above is the only one.
             let dof = e.dof.or_else(|| joints_of_dh_table(&full));
             let floating = args.urdf.floating_base || floats_by_its_key(&full);
-            let stub = emit::stub(dof, &args.options, floating);
+            let stub = emit::stub(dof, &args.options, floating, args.urdf.frames.as_deref().unwrap_or(&[]));
             quote!(#error #stub)
         }
     }

@@ -12,8 +12,9 @@ use super::outputs::{Arg, Dim, OUTPUTS, TypeNames, parameters, rust_type};
 /// the options ask for one. The functions are generic over the joint count, so calls with any
 /// DOF type-check. On a floating base (`floating`, as the options ask) `q` has a length of its
 /// own, the const generic `Q`; on a fixed base it is `N` as the velocities', so that a call
-/// with q alone infers its result.
-pub fn stub(dof: Option<usize>, options: &Options, floating: bool) -> TokenStream {
+/// with q alone infers its result. `FRAMES` and `NFRAMES` are the frames the options name
+/// (none given, none).
+pub fn stub(dof: Option<usize>, options: &Options, floating: bool, frames: &[String]) -> TokenStream {
     let names: Vec<String> = (1..=dof.unwrap_or(0)).map(|i| format!("q{i}")).collect();
     let mut tokens = header::constants("(invalid robot file)", &names, floating);
     let n = names.len();
@@ -24,7 +25,7 @@ pub fn stub(dof: Option<usize>, options: &Options, floating: bool) -> TokenStrea
         .map(|n| (n, 0.0))
         .collect();
     tokens.extend(header::parameter_constants(&standard, &[], options.scalar));
-    tokens.extend(header::frame_constants(&[]));
+    tokens.extend(header::frame_constants(frames));
     tokens.extend(header::mimic_constants(&[]));
     let real = options.scalar.ty();
     tokens.extend(functions(real.clone(), floating));
@@ -79,7 +80,15 @@ fn functions(real: TokenStream, floating: bool) -> TokenStream {
             params.extend(quote!(, _w: W));
         }
         let ret = rust_type(o.shape, &n);
-        let mut generics = vec![quote!(const N: usize)];
+        // `N` only where an argument or the result has it: a const generic that nothing fixes
+        // could not be inferred at the call (a floating base's `frame_poses(q)`).
+        let velocities =
+            |a: &Arg| matches!(a, Arg::Qd | Arg::Qdd | Arg::Tau | Arg::Volts) || (*a == Arg::Q && !floating);
+        let has_n = o.shape.has(Dim::Dof)
+            || o.shape.has(Dim::State)
+            || (!floating && o.shape.has(Dim::Nq))
+            || plain.iter().any(velocities);
+        let mut generics = if has_n { vec![quote!(const N: usize)] } else { Vec::new() };
         if floating && (o.args.contains(&Arg::Q) || o.shape.has(Dim::Nq)) {
             generics.push(quote!(const Q: usize));
         }

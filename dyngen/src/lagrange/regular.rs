@@ -78,6 +78,7 @@ impl Model {
                         location: desc.joint_locations[joint],
                         message,
                         option: None,
+                        item: None,
                     };
                     if desc.strict_consistency {
                         let message = format!(

@@ -392,17 +392,19 @@ impl<'u> Tree<'u> {
         let mut out = Vec::new();
         for (k, name) in names.iter().enumerate() {
             if names[..k].contains(name) {
-                cx.option_error("frames", format!("frame `{name}` is named twice in `frames`"));
+                cx.option_item_error("frames", k, format!("frame `{name}` is named twice in `frames`"));
                 continue;
             }
-            let Some(l) = self.find_link(cx, name, "frame") else { continue };
+            let Some(l) = self.find_link(cx, name, "frame", Some(k)) else { continue };
             match body_of[l] {
                 // On a floating base the base body's links move with it: an IMU's frame.
                 0 if floating => out.push(NamedFrame { name: name.clone(), joint: None, offset: in_body[l] }),
-                0 => cx.option_error("frames", format!(
+                0 => cx.option_item_error("frames", k, format!(
                     "frame link `{name}` is fixed to the base: on a fixed base its pose is constant and its Jacobian zero; name a link that moves (or float the base)"
                 )),
-                usize::MAX => cx.option_error("frames", format!("frame link `{name}` does not hang below the base link")),
+                usize::MAX => {
+                    cx.option_item_error("frames", k, format!("frame link `{name}` does not hang below the base link"))
+                }
                 b => out.push(NamedFrame { name: name.clone(), joint: Some(b - 1), offset: in_body[l] }),
             }
         }
@@ -410,13 +412,17 @@ impl<'u> Tree<'u> {
     }
 
     /// The link an option (`tip`, `base`, `frames`) names, or an error about the option.
-    fn find_link(&self, cx: &mut Collector<'_>, name: &str, what: &'static str) -> Option<usize> {
+    fn find_link(&self, cx: &mut Collector<'_>, name: &str, what: &'static str, item: Option<usize>) -> Option<usize> {
         let found = self.link_index.get(name).copied();
         if found.is_none() {
             let names: Vec<&str> = self.link_index.keys().copied().collect();
             let hint = super::toml::did_you_mean(name, &names);
             let option = if what == "frame" { "frames" } else { what };
-            cx.option_error(option, format!("{what} link `{name}` does not exist{hint}"));
+            let message = format!("{what} link `{name}` does not exist{hint}");
+            match item {
+                Some(k) => cx.option_item_error(option, k, message),
+                None => cx.option_error(option, message),
+            }
         }
         found
     }
@@ -432,7 +438,7 @@ impl<'u> Tree<'u> {
     /// sorted by joint name (Pinocchio's order, since urdfdom keeps child joints by name).
     fn path(&self, cx: &mut Collector<'_>, options: &UrdfOptions) -> Option<(usize, Vec<usize>)> {
         let base = match (&options.base, self.world) {
-            (Some(b), None) => self.find_link(cx, b, "base"),
+            (Some(b), None) => self.find_link(cx, b, "base", None),
             (Some(_), Some(j)) => {
                 let joint = &self.urdf.joints[j];
                 cx.option_error(
@@ -450,7 +456,8 @@ impl<'u> Tree<'u> {
         // An unknown tip is an error; the chain is still read, to the link the hint offers or
         // else as the whole tree, so that the macro's stub has the DOF the code most likely
         // expects and the error is the only one.
-        let tip = options.tip.as_ref().and_then(|t| self.find_link(cx, t, "tip").or_else(|| self.closest_link(t)));
+        let tip =
+            options.tip.as_ref().and_then(|t| self.find_link(cx, t, "tip", None).or_else(|| self.closest_link(t)));
         let base = base?;
         let mut path = Vec::new();
         match tip {
