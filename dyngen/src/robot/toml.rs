@@ -639,8 +639,15 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
     };
     for (i, j) in joints.iter().enumerate() {
         if let Some(first) = joints[..i].iter().position(|k| k.name == j.name) {
-            let span = raw_joints[i].name.as_ref().map_or(raw_joints[i].kind.span(), |n| n.span());
-            r.cx.at(&span, format!("joint name `{}` is used twice (joints {} and {})", j.name, first + 1, i + 1));
+            let span = |k: usize| raw_joints[k].name.as_ref().map_or(raw_joints[k].kind.span(), |n| n.span());
+            let (l, c) = crate::error::line_col(r.cx.src, span(first).start);
+            let message = format!(
+                "joint name `{}` is used twice (joints {} and {}; the first at {l}:{c})",
+                j.name,
+                first + 1,
+                i + 1
+            );
+            r.cx.at(&span(i), message);
         }
     }
     let parameters = r.finish();
@@ -1234,6 +1241,20 @@ inertia = { xx = 0, yy = 0, zz = 0 }
 
     fn err(src: &str) -> String {
         parse_toml(src, "r.toml").unwrap_err().to_string()
+    }
+
+    #[test]
+    fn a_joint_name_used_twice_names_both_places() {
+        let one = PENDULUM.replace("[[joints]]", "[[joints]]\nname = \"elbow\"");
+        let two = format!("{one}\n{}", &one[one.find("[[joints]]").unwrap()..]);
+        let e = err(&two);
+        let (first, second) = (two.find("\"elbow\"").unwrap(), two.rfind("\"elbow\"").unwrap());
+        let (l1, c1) = crate::error::line_col(&two, first);
+        let (l2, c2) = crate::error::line_col(&two, second);
+        let says = format!(
+            "r.toml:{l2}:{c2}: error: joint name `elbow` is used twice (joints 1 and 2; the first at {l1}:{c1})"
+        );
+        assert!(e.contains(&says), "{e}");
     }
 
     #[test]

@@ -171,17 +171,26 @@ impl<'u> Tree<'u> {
     fn resolve(cx: &mut Collector<'_>, urdf: &'u Urdf) -> Tree<'u> {
         let n = urdf.links.len();
         let mut link_index: BTreeMap<&str, usize> = BTreeMap::new();
+        // The second definition is the error; the message names the first's place.
+        let line = |cx: &Collector<'_>, at: usize| {
+            let (l, c) = crate::error::line_col(cx.src, at);
+            format!("{l}:{c}")
+        };
         for (i, l) in urdf.links.iter().enumerate() {
-            if link_index.insert(l.name.as_str(), i).is_some() {
-                cx.error(l.at, format!("link `{}` is defined twice", l.name));
+            if let Some(first) = link_index.insert(l.name.as_str(), i) {
+                let at = line(cx, urdf.links[first].at);
+                cx.error(l.at, format!("link `{}` is defined twice (first at {at})", l.name));
+                link_index.insert(l.name.as_str(), first);
             }
         }
         let mut joint_names: BTreeMap<&str, usize> = BTreeMap::new();
         let mut parent_joint: Vec<Option<usize>> = vec![None; n];
         let mut children: Vec<Vec<usize>> = vec![Vec::new(); n];
         for (ji, j) in urdf.joints.iter().enumerate() {
-            if joint_names.insert(j.name.as_str(), ji).is_some() {
-                cx.error(j.at, format!("joint `{}` is defined twice", j.name));
+            if let Some(first) = joint_names.insert(j.name.as_str(), ji) {
+                let at = line(cx, urdf.joints[first].at);
+                cx.error(j.at, format!("joint `{}` is defined twice (first at {at})", j.name));
+                joint_names.insert(j.name.as_str(), first);
             }
             let names: Vec<&str> = link_index.keys().copied().collect();
             let find = |cx: &mut Collector<'_>, name: &str, at: usize| -> Option<usize> {
@@ -195,10 +204,11 @@ impl<'u> Tree<'u> {
             let (p, c) = (find(cx, &j.parent, j.parent_at), find(cx, &j.child, j.child_at));
             let (Some(p), Some(c)) = (p, c) else { continue };
             if let Some(other) = parent_joint[c] {
+                let at = line(cx, urdf.joints[other].child_at);
                 cx.error(
                     j.child_at,
                     format!(
-                        "joint `{}`: link `{}` already has parent joint `{}`: a link has one parent",
+                        "joint `{}`: link `{}` already has parent joint `{}` (at {at}): a link has one parent",
                         j.name, j.child, urdf.joints[other].name
                     ),
                 );
@@ -1023,6 +1033,39 @@ mod tests {
         let twice = ARM.replace("<link name=\"base\"/>", "<link name=\"base\"/>\n  <link name=\"upper\"/>");
         let f = faults(&twice);
         assert!(f[0].contains("link `upper` is defined twice"), "{f:?}");
+        // Both places: the second definition is the error, and it names the first's.
+        let first = twice.find("<link name=\"upper\"/>").unwrap();
+        let (l, c) = crate::error::line_col(&twice, first);
+        assert!(f[0].starts_with(&format!("{}: ", at(&twice, "<link name=\"upper\">"))), "{f:?}");
+        assert!(f[0].contains(&format!("(first at {l}:{c})")), "{f:?}");
+        // A joint defined twice, and a link given a second parent: both places named.
+        let joint = twice.replace("<link name=\"upper\"/>\n", "");
+        let shoulder = joint.find("<joint name=\"shoulder\"").unwrap();
+        let copy = &joint[shoulder..joint.find("</joint>").unwrap() + "</joint>".len()];
+        let again = joint.replace(
+            "</robot>",
+            &format!(
+                "{}\n</robot>",
+                copy.replace("<child link=\"upper\"/>", "<child link=\"base\"/>")
+                    .replace("<parent link=\"base\"/>", "<parent link=\"upper\"/>")
+            ),
+        );
+        let f = faults(&again);
+        let (l, c) = crate::error::line_col(&again, shoulder);
+        assert!(
+            f.iter()
+                .any(|f| f.contains("joint `shoulder` is defined twice") && f.contains(&format!("(first at {l}:{c})"))),
+            "{f:?}"
+        );
+        let two_parents =
+            joint.replace("</robot>", &format!("{}\n</robot>", copy.replace("name=\"shoulder\"", "name=\"elbow\"")));
+        let f = faults(&two_parents);
+        let child = two_parents.find("<child link=\"upper\"/>").unwrap() + "<child link=\"".len();
+        let (l, c) = crate::error::line_col(&two_parents, child);
+        assert!(
+            f.iter().any(|f| f.contains("already has parent joint `shoulder`") && f.contains(&format!("(at {l}:{c})"))),
+            "{f:?}"
+        );
         let mimic = ARM.replace("<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 1 0\"/>\n    <mimic joint=\"shoulderr\"/>");
         one_fault(
             &mimic,
