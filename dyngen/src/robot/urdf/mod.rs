@@ -437,6 +437,27 @@ impl<'u> Tree<'u> {
         found
     }
 
+    /// Floating a robot bolted to the world: a massless root link (`world`) with the robot
+    /// welded below it by a fixed joint floats as one base body, whose frame (q's base pose) is
+    /// the root link's, not the robot's first link's. Not wrong, but rarely meant: a warning at
+    /// that joint, naming the link whose frame `base` would float instead.
+    fn warn_of_a_floated_world(&self, cx: &mut Collector<'_>, options: &UrdfOptions) {
+        let root = &self.urdf.links[self.root];
+        let massless = root.inertial.as_ref().is_none_or(|i| i.mass == 0.0);
+        let [only] = self.children[self.root].as_slice() else { return };
+        let joint = &self.urdf.joints[*only];
+        if !options.floating_base || !massless || joint.kind != Kind::Fixed {
+            return;
+        }
+        cx.warn(
+            joint.at,
+            format!(
+                "the base floats as link `{}`, the massless root, with `{}` welded to it by the fixed joint `{}`: q's base pose is `{}`'s frame, not `{}`'s; `base = \"{}\"` floats `{}`'s own frame",
+                root.name, joint.child, joint.name, root.name, joint.child, joint.child, joint.child
+            ),
+        );
+    }
+
     /// The link a misspelt name most likely means, as the did-you-mean hint offers it.
     fn closest_link(&self, name: &str) -> Option<usize> {
         let names: Vec<&str> = self.link_index.keys().copied().collect();
@@ -461,7 +482,10 @@ impl<'u> Tree<'u> {
                 None
             }
             (None, Some(j)) => Some(self.child_of(j)),
-            (None, None) => Some(self.root),
+            (None, None) => {
+                self.warn_of_a_floated_world(cx, options);
+                Some(self.root)
+            }
         };
         // An unknown tip is an error; the chain is still read, to the link the hint offers or
         // else as the whole tree, so that the macro's stub has the DOF the code most likely
@@ -1133,6 +1157,25 @@ mod tests {
     /// A floating base's six coordinates count towards the limit: an expression's dependency
     /// set is one bit per coordinate, so 123 joints on a free flyer once overflowed its mask
     /// (a panic in debug builds, wrong dependencies in release).
+    /// Floating a robot bolted to `world` floats the world link's frame: a warning at the fixed
+    /// joint, none when `base` names the robot's own first link, and none on a fixed base.
+    #[test]
+    fn floating_a_robot_bolted_to_the_world_is_a_warning() {
+        let bolted = ARM.replace(
+            "<link name=\"base\"/>",
+            "<link name=\"world\"/>\n  <joint name=\"bolt\" type=\"fixed\">\n    <parent link=\"world\"/>\n    <child link=\"base\"/>\n    <origin xyz=\"0 0 0.5\"/>\n  </joint>\n  <link name=\"base\"/>",
+        );
+        let floating = UrdfOptions { floating_base: true, ..UrdfOptions::default() };
+        let r = parse_urdf(&bolted, "arm.urdf", &floating).unwrap();
+        assert_eq!(r.warnings.len(), 1, "{:?}", r.warnings);
+        let w = &r.warnings[0];
+        assert_eq!(w.location.map(|(l, c)| format!("{l}:{c}")), Some(at(&bolted, "<joint name=\"bolt\"")));
+        assert!(w.message.contains("floats as link `world`") && w.message.contains("`base = \"base\"`"), "{w}");
+        let own = UrdfOptions { base: Some("base".into()), ..floating };
+        assert!(parse_urdf(&bolted, "arm.urdf", &own).unwrap().warnings.is_empty());
+        assert!(parse_urdf(&bolted, "arm.urdf", &UrdfOptions::default()).unwrap().warnings.is_empty());
+    }
+
     #[test]
     fn at_most_122_joints_on_a_floating_base() {
         let floating = UrdfOptions { floating_base: true, ..UrdfOptions::default() };
