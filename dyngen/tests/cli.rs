@@ -114,6 +114,20 @@ fn real_urdf_files_load_as_they_are() {
     assert_eq!(both.status.code(), Some(2), "the two flags exclude each other");
 }
 
+/// A continuous joint is marked, and the one place where q does not line up with Pinocchio's
+/// is said.
+#[test]
+fn check_marks_continuous_joints() {
+    let text = stdout(&["check", "robots/testarm.urdf"]);
+    let row = text.lines().find(|l| l.contains(" j2 ")).expect("j2's row");
+    assert!(row.contains("continuous"), "{row}");
+    assert!(
+        text.contains("continuous joints: j2 (q holds each one's angle; Pinocchio's q holds (cos q, sin q)"),
+        "{text}"
+    );
+    assert!(!stdout(&["check", "robots/ur5.urdf"]).contains("continuous joints"));
+}
+
 #[test]
 fn check_shows_urdf_joint_friction() {
     let text = stdout(&["check", "robots/testarm.urdf", "--tip", "link5"]);

@@ -648,6 +648,7 @@ fn summary(robot: &Robot) -> String {
     for (i, j) in robot.joints.iter().enumerate() {
         total += j.inertial.mass;
         let kind = match j.kind {
+            JointKind::Revolute if j.continuous => "continuous",
             JointKind::Revolute => "revolute",
             JointKind::Prismatic => "prismatic",
         };
@@ -686,6 +687,14 @@ fn summary(robot: &Robot) -> String {
     }
     if let Some(scale) = robot.smooth_coulomb {
         s += &format!("Coulomb friction: smooth, c tanh(qd / {})\n", text::number(scale, 6));
+    }
+    let continuous: Vec<String> = robot.joints.iter().filter(|j| j.continuous).map(|j| j.name.clone()).collect();
+    if !continuous.is_empty() {
+        // The one place where q does not line up with Pinocchio's.
+        s += &format!(
+            "continuous joints: {} (q holds each one's angle; Pinocchio's q holds (cos q, sin q) in its place, one entry more each; v is the same)\n",
+            continuous.join(", ")
+        );
     }
     s += &list("welded", &robot.welded);
     s += &list("snapped constants", &robot.snapped);

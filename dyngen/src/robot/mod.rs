@@ -229,6 +229,9 @@ pub struct Joint {
     pub dh: Option<Dh>,
     /// Joint limits (rad or m), documentation only: the functions are pure.
     pub limits: Option<[f64; 2]>,
+    /// A URDF `continuous` joint: revolute without limits. Its q is the angle here, where
+    /// Pinocchio stores `(cos q, sin q)`, two entries.
+    pub continuous: bool,
     /// The velocity limit (rad/s or m/s), where given (a URDF's `<limit velocity>`).
     pub velocity_limit: Option<f64>,
     /// The effort limit (N·m or N), where given (a URDF's `<limit effort>`).

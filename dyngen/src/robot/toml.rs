@@ -779,6 +779,7 @@ fn joint(r: &mut Reader<'_, '_>, convention: DhConvention, strict: bool, index: 
         after,
         dh: Some(dh),
         limits,
+        continuous: false,
         velocity_limit: None,
         effort_limit: None,
         inertial: link.inertial,

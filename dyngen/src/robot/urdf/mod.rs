@@ -611,6 +611,7 @@ impl<'u> Tree<'u> {
                 after: transpose_rotation(&align),
                 dh: None,
                 limits: if joint.kind == Kind::Continuous { None } else { joint.limits },
+                continuous: joint.kind == Kind::Continuous,
                 velocity_limit: joint.velocity_limit,
                 effort_limit: joint.effort_limit,
                 inertial: combine(&parts),
