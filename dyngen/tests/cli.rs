@@ -114,6 +114,59 @@ fn real_urdf_files_load_as_they_are() {
     assert_eq!(both.status.code(), Some(2), "the two flags exclude each other");
 }
 
+/// example-robot-data 6.0.0's 69 URDF files, as a user takes them (no flag): 65 load, the two
+/// joint-less bodies load as floating bodies, and the two that are refused are refused with a
+/// location, as Pinocchio refuses them (`docs/guide/errors.md`, "Limits").
+#[test]
+#[ignore = "needs DYNGEN_ERD_URDFS, the URDF files of example-robot-data 6.0.0; .ci/run sets it"]
+fn example_robot_data_loads_as_it_is() {
+    let dir = PathBuf::from(
+        std::env::var("DYNGEN_ERD_URDFS").expect("DYNGEN_ERD_URDFS: a folder of example-robot-data's URDFs"),
+    );
+    fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
+        for entry in std::fs::read_dir(dir).unwrap().map(Result::unwrap) {
+            let path = entry.path();
+            if path.is_dir() {
+                walk(&path, out);
+            } else if path.extension().is_some_and(|e| e == "urdf") {
+                out.push(path);
+            }
+        }
+    }
+    let mut files = Vec::new();
+    walk(&dir, &mut files);
+    files.sort();
+    assert_eq!(files.len(), 69, "example-robot-data 6.0.0 has 69 URDF files");
+    let check = |file: &Path, extra: &[&str]| dyngen().arg("check").arg(file).args(extra).output().unwrap();
+    let mut refused = Vec::new();
+    for file in &files {
+        let out = check(file, &[]);
+        if !out.status.success() {
+            let name = file.file_name().unwrap().to_string_lossy().into_owned();
+            let err = String::from_utf8_lossy(&out.stderr).into_owned();
+            refused.push((name, err));
+        }
+    }
+    let names: Vec<&str> = refused.iter().map(|(n, _)| n.as_str()).collect();
+    assert_eq!(
+        names,
+        ["alex_psyonic_hands.urdf", "quadrotor_base.urdf", "iris_simple.urdf", "ur3.urdf"],
+        "{refused:#?}"
+    );
+    assert_eq!(files.len() - refused.len(), 65);
+    for (name, err) in &refused {
+        match name.as_str() {
+            "alex_psyonic_hands.urdf" => assert!(err.contains("mimics `index_q1`, which does not exist"), "{err}"),
+            "ur3.urdf" => assert!(err.contains(":6:1: error: <robot> needs a `name` attribute"), "{err}"),
+            _ => {
+                assert!(err.contains("the chain has no movable joint"), "{err}");
+                let body = files.iter().find(|f| f.file_name().unwrap().to_string_lossy() == name.as_str()).unwrap();
+                assert!(check(body, &["--floating-base"]).status.success(), "{name} floats as a single body");
+            }
+        }
+    }
+}
+
 /// A continuous joint is marked, and the one place where q does not line up with Pinocchio's
 /// is said.
 #[test]
