@@ -65,6 +65,12 @@ const OPTIONS: &[(&str, &str)] = &[
 /// The options that apply to URDF files only, from `tip` on in [`OPTIONS`].
 const FIRST_URDF_OPTION: usize = 9;
 
+/// Where an expression starts: its first token's span (an error there points at the value, as
+/// rustc points at one token), or `fallback` for an empty one.
+fn first_span(e: &syn::Expr, fallback: Span) -> Span {
+    quote::ToTokens::to_token_stream(e).into_iter().next().map_or(fallback, |t| t.span())
+}
+
 fn boolean(e: &syn::Expr) -> syn::Result<bool> {
     match e {
         syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Bool(b), .. }) => Ok(b.value),
@@ -126,10 +132,7 @@ impl Args {
             }
             "frames" => {
                 let entries = array(value, "frames are link names: [\"left_hand\", ..]")?;
-                let spans = entries
-                    .iter()
-                    .map(|e| quote::ToTokens::to_token_stream(e).into_iter().next().map_or(key.span(), |t| t.span()))
-                    .collect();
+                let spans = entries.iter().map(|e| first_span(e, key.span())).collect();
                 self.item_spans.push(("frames".to_string(), spans));
                 let names = entries
                     .into_iter()
@@ -212,8 +215,7 @@ impl Parse for Args {
             item_spans: Vec::new(),
         };
         for (key, value) in &pairs {
-            let first = quote::ToTokens::to_token_stream(value).into_iter().next().map_or(key.span(), |t| t.span());
-            args.spans.push((key.to_string(), first));
+            args.spans.push((key.to_string(), first_span(value, key.span())));
             if let Err(e) = args.set(key, value) {
                 match &mut args.errors {
                     Some(all) => all.combine(e),

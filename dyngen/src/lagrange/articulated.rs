@@ -44,7 +44,7 @@ impl Model {
         let tau: Vec<Id> = (0..self.dof).map(|k| self.graph.var(Var::Tau(k as u8))).collect();
         let (i, nv) = (&self.input, self.input.root.nv());
         Some(self.graph.in_mode(Mode::RECURSIVE, |g| {
-            let root_velocity = i.root.velocity(g, &qd);
+            let root_velocity = i.root.motion_of(g, &qd);
             let out = outward(g, &i.kinds, &i.topology, &f.steps, &i.pseudo, &root_velocity, &rates);
             let torques: Vec<Id> = (0..rates.len()).map(|k| g.sub(tau[nv + k], friction[k])).collect();
             let root = i.root.body().map(|body| {
@@ -65,9 +65,7 @@ impl Model {
             let x = super::solve::ldlt_solve(g, &Topology::chain(nv), &m, &rhs);
             let root_acceleration = i.root.motion_of(g, &x);
             let joints = accelerations(g, &i.kinds, &i.topology, &f.steps, &out, &inward, &root_acceleration);
-            // The base's own acceleration gets gravity back.
-            let mut all: Vec<Id> = (0..3).map(|a| g.add(x[a], i.gravity[a])).collect();
-            all.extend_from_slice(&x[3..]);
+            let mut all = i.root.with_gravity(g, &x, &i.gravity);
             all.extend(joints);
             all
         }))

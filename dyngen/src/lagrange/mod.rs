@@ -469,7 +469,7 @@ stages! {
     forward_dynamics -> Vec<Id>,
     |m| {
         let (d, h) = (m.mass_matrix(), m.nonlinear());
-        let t = m.solve_topology();
+        let t = m.coordinate_topology();
         solve::forward_dynamics(&mut m.graph, &t, &d, &h)
     };
 
@@ -477,7 +477,7 @@ stages! {
     forward_dynamics_crba -> Vec<Id>,
     |m| {
         let (d, h) = (m.mass_matrix_crba(), m.nonlinear());
-        let t = m.solve_topology();
+        let t = m.coordinate_topology();
         solve::forward_dynamics(&mut m.graph, &t, &d, &h)
     };
 
@@ -653,7 +653,7 @@ stages! {
     mass_matrix_inverse -> Matrix,
     |m| {
         let d = m.mass_matrix();
-        let t = m.solve_topology();
+        let t = m.coordinate_topology();
         solve::inverse(&mut m.graph, &t, &d)
     };
 
@@ -661,7 +661,7 @@ stages! {
     mass_matrix_inverse_crba -> Matrix,
     |m| {
         let d = m.mass_matrix_crba();
-        let t = m.solve_topology();
+        let t = m.coordinate_topology();
         solve::inverse(&mut m.graph, &t, &d)
     };
 
@@ -698,7 +698,7 @@ stages! {
     mass_matrix_factor -> Matrix,
     |m| {
         let d = m.mass_matrix_crba();
-        let t = m.solve_topology();
+        let t = m.coordinate_topology();
         solve::ltdl_factor(&mut m.graph, &t, &d)
     };
 }

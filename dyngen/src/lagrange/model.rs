@@ -167,12 +167,12 @@ impl Model {
     /// Whether D is factored from the leaves (LTDL, on a tree without mimic joints) rather than
     /// by LDL^T, for the forms' names.
     pub fn factored_from_leaves(&self) -> bool {
-        !self.solve_topology().is_chain()
+        !self.coordinate_topology().is_chain()
     }
 
     /// The pattern D's factorisation may rely on: the tree's, or on coupled coordinates none
     /// (a dense LDL^T).
-    pub(super) fn solve_topology(&self) -> Topology {
+    pub fn coordinate_topology(&self) -> Topology {
         if self.coupled() {
             return Topology::chain(self.dof);
         }
@@ -182,12 +182,6 @@ impl Model {
         let mut parents: Vec<Option<usize>> = (0..nv).map(|k| k.checked_sub(1)).collect();
         parents.extend((0..joints.len()).map(|k| joints.parent(k).map(|p| p + nv).or(nv.checked_sub(1))));
         Topology::new(parents)
-    }
-
-    /// The coordinates' tree: the pattern D's factorisation keeps
-    /// (the `PARENTS` of a floating module).
-    pub fn coordinate_topology(&self) -> Topology {
-        self.solve_topology()
     }
 
     /// Whether some joint is a mimic joint: then the bodies outnumber the coordinates, and

@@ -63,9 +63,14 @@ pub fn motions(
     qd: &[Id],
     qdd: &[Id],
 ) -> Vec<BodyMotion> {
+    let base = resting(g, gravity);
+    motions_from(g, kinds, topology, steps, &base, qd, qdd)
+}
+
+/// A fixed base's motion: at rest, accelerating with -g when gravity is given, and U = 0.
+pub fn resting(g: &mut Graph, gravity: Option<[Id; 3]>) -> BodyMotion {
     let zero = g.zero();
-    // The fixed base: at rest, accelerating with -g, and U = 0.
-    let base = BodyMotion {
+    BodyMotion {
         w: [zero; 3],
         dw: [zero; 3],
         a: match gravity {
@@ -73,8 +78,7 @@ pub fn motions(
             None => [zero; 3],
         },
         u: [[zero; 3]; 3],
-    };
-    motions_from(g, kinds, topology, steps, &base, qd, qdd)
+    }
 }
 
 /// [`motions`] with the base moving as `base` says (a floating base's own motion, gravity

@@ -14,7 +14,7 @@
 //! `nv`, motion and axes; the stages do not change.
 
 use super::kinematics::{SSym, V3};
-use super::newton_euler::{BodyMotion, base_motion};
+use super::newton_euler::{BodyMotion, base_motion, resting};
 use super::spatial::{self, Force, Motion};
 use crate::sym::{Graph, Id, Mode, Var};
 
@@ -69,27 +69,8 @@ impl Root {
     /// at rest, a free flyer with `w = ω`, `dw = ω̇` and `a = v̇ + ω × v - g`.
     pub fn motion(&self, g: &mut Graph, qd: &[Id], qdd: &[Id], gravity: Option<[Id; 3]>) -> BodyMotion {
         match self {
-            Root::Fixed => {
-                let zero = g.zero();
-                BodyMotion {
-                    w: [zero; 3],
-                    dw: [zero; 3],
-                    a: match gravity {
-                        Some(gr) => gr.map(|v| g.neg(v)),
-                        None => [zero; 3],
-                    },
-                    u: [[zero; 3]; 3],
-                }
-            }
+            Root::Fixed => resting(g, gravity),
             Root::FreeFlyer { .. } => base_motion(g, qd, qdd, gravity),
-        }
-    }
-
-    /// The base body's twist for the coordinates' rates `qd`: zero on a fixed base.
-    pub fn velocity(&self, g: &Graph, qd: &[Id]) -> Motion {
-        match self {
-            Root::Fixed => Motion { w: [g.zero(); 3], v: [g.zero(); 3] },
-            Root::FreeFlyer { .. } => Motion { w: [qd[3], qd[4], qd[5]], v: [qd[0], qd[1], qd[2]] },
         }
     }
 
@@ -123,11 +104,22 @@ impl Root {
         self.moves().then(|| std::array::from_fn(|a| g.var(Var::Q(a as u8))))
     }
 
-    /// The root's motion for its coordinates' values `x` (a rate or an acceleration): `S x`.
+    /// The root's motion for its coordinates' values `x` (the coordinates' rates, a twist, or
+    /// their accelerations), `S x`: zero on a fixed base.
     pub fn motion_of(&self, g: &Graph, x: &[Id]) -> Motion {
         match self {
             Root::Fixed => Motion { w: [g.zero(); 3], v: [g.zero(); 3] },
             Root::FreeFlyer { .. } => Motion { w: [x[3], x[4], x[5]], v: [x[0], x[1], x[2]] },
+        }
+    }
+
+    /// The root's coordinates' accelerations from `x`, its acceleration relative to gravity's
+    /// (the articulated-body algorithm carries every body's acceleration less `(0, g)`): the
+    /// free flyer's linear ones get gravity back.
+    pub fn with_gravity(&self, g: &mut Graph, x: &[Id], gravity: &[Id; 3]) -> Vec<Id> {
+        match self {
+            Root::Fixed => Vec::new(),
+            Root::FreeFlyer { .. } => (0..3).map(|a| g.add(x[a], gravity[a])).chain(x[3..].iter().copied()).collect(),
         }
     }
 

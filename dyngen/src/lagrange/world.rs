@@ -111,7 +111,7 @@ impl Model {
             });
             let rates: [Id; 6] = std::array::from_fn(|row| self.graph.rate(rel[row]));
             let drift = self.graph.in_mode(Mode::RECURSIVE, |g| {
-                let spatial::Motion { w, v } = root.velocity(g, &qd);
+                let spatial::Motion { w, v } = root.motion_of(g, &qd);
                 let (pd, w_rel): (V3, V3) = ([rel[0], rel[1], rel[2]], [rel[3], rel[4], rel[5]]);
                 let (pdd, dw_rel): (V3, V3) = ([rates[0], rates[1], rates[2]], [rates[3], rates[4], rates[5]]);
                 let wp = cross(g, &w, &p);
