@@ -717,22 +717,9 @@ fn every_output_evaluates_to_the_same_bits() {
     for (name, mut model, options) in emitted_models() {
         let params: Vec<f64> = model.description.standard.iter().map(|(_, v)| *v).collect();
         // A unit quaternion's rotation, base to world, row-major.
-        let [x, y, z, w] = {
-            let v = fixture(7, 4);
-            let n = v.iter().map(|a| a * a).sum::<f64>().sqrt();
-            [v[0] / n, v[1] / n, v[2] / n, v[3] / n]
-        };
-        let rotation = [
-            1.0 - 2.0 * (y * y + z * z),
-            2.0 * (x * y - z * w),
-            2.0 * (x * z + y * w),
-            2.0 * (x * y + z * w),
-            1.0 - 2.0 * (x * x + z * z),
-            2.0 * (y * z - x * w),
-            2.0 * (x * z - y * w),
-            2.0 * (y * z + x * w),
-            1.0 - 2.0 * (x * x + y * y),
-        ];
+        let v = fixture(7, 4);
+        let r = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(v[3], v[0], v[1], v[2]));
+        let rotation: Vec<f64> = (0..9).map(|k| r.to_rotation_matrix()[(k / 3, k % 3)]).collect();
         let gravity: Vec<f64> = (0..3).map(|r| -9.81 * rotation[6 + r]).collect();
         let n = model.dof + 7;
         let states: Vec<[Vec<f64>; 5]> = (0..2u64)
