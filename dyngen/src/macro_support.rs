@@ -153,7 +153,7 @@ impl Args {
                     _ => return Err(syn::Error::new(v.span(), "physical_consistency is \"error\" or \"warn\"")),
                 };
             }
-            "snap_tolerance" => urdf.snap_tolerance = number(value)?,
+            "snap_tolerance" => urdf.snap_tolerance = Some(number(value)?),
             "gravity" => {
                 let values = array(value, "gravity takes three numbers [x, y, z]")?
                     .into_iter()

@@ -13,7 +13,7 @@ mod puma {
 }
 #[allow(dead_code)]
 mod ur5 {
-    dyngen_macros::dynamics!("../robots/ur5.urdf");
+    dyngen_macros::dynamics!("../robots/ur5.urdf", snap_tolerance = 1e-9);
 }
 #[allow(dead_code)]
 mod panda {

@@ -8,14 +8,22 @@
 #[macro_export]
 macro_rules! chain_suite {
     ($path:tt, $file:expr) => {
+        // The chains write pi/2 to 11 digits, as exporters do: snapping it moves a result by
+        // 5e-12, which the default tolerance would warn of; the tolerance given is quiet.
         mod chain {
-            dyngen_macros::dynamics!($path);
+            dyngen_macros::dynamics!($path, snap_tolerance = 1e-9);
         }
 
         // The same chain with a batch module, as a user would build it (dev profile, full debug
         // info): its lane-vector code compiles and each lane equals the scalar function.
         mod chain_lanes {
-            dyngen_macros::dynamics!($path, lanes = 4, identification = false, derivatives = false);
+            dyngen_macros::dynamics!(
+                $path,
+                snap_tolerance = 1e-9,
+                lanes = 4,
+                identification = false,
+                derivatives = false
+            );
         }
 
         /// Runs `f` on a thread with a large stack: unoptimised, the long functions keep a stack

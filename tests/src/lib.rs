@@ -559,7 +559,7 @@ pub fn test_robot(file: &str) -> Robot {
     // inequality, and its thumb's 9e-10 rpy entries are kept as written.
     let options = match file {
         "allegro_right_hand.urdf" => {
-            dyngen::UrdfOptions { strict_consistency: false, snap_tolerance: 0.0, ..Default::default() }
+            dyngen::UrdfOptions { strict_consistency: false, snap_tolerance: Some(0.0), ..Default::default() }
         }
         _ => dyngen::UrdfOptions::default(),
     };

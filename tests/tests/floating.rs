@@ -181,6 +181,7 @@ mod solo {
 mod tree {
     dyngen_macros::dynamics!(
         "robots/tree14.urdf",
+        snap_tolerance = 1e-9,
         floating_base = true,
         friction = false,
         frames = ["l_finger_b", "r_wrist"]
@@ -1077,6 +1078,7 @@ mod solo_scalar {
 mod tree_scalar {
     dyngen_macros::dynamics!(
         "robots/tree14.urdf",
+        snap_tolerance = 1e-9,
         floating_base = true,
         friction = false,
         frames = ["l_finger_b", "r_wrist"],

@@ -9,7 +9,7 @@
 
 mod chain36 {
     // Without the derivatives: with them the module is 1.4 million lines (see the README).
-    dyngen_macros::dynamics!("robots/chain36.urdf", derivatives = false);
+    dyngen_macros::dynamics!("robots/chain36.urdf", snap_tolerance = 1e-9, derivatives = false);
 }
 
 #[test]

@@ -67,7 +67,7 @@ mod puma560_f32 {
     dyngen_macros::dynamics!("../robots/puma560.toml", scalar = "f32");
 }
 mod ur5_f32 {
-    dyngen_macros::dynamics!("../robots/ur5.urdf", scalar = "f32");
+    dyngen_macros::dynamics!("../robots/ur5.urdf", snap_tolerance = 1e-9, scalar = "f32");
 }
 mod panda_f32 {
     dyngen_macros::dynamics!("../robots/panda.urdf", tip = "panda_hand", scalar = "f32");
@@ -129,7 +129,7 @@ mod puma560_core_f32 {
     dyngen_macros::dynamics!("../robots/puma560.toml", std = false, scalar = "f32");
 }
 mod ur5_f32_8 {
-    dyngen_macros::dynamics!("../robots/ur5.urdf", scalar = "f32", lanes = 8);
+    dyngen_macros::dynamics!("../robots/ur5.urdf", snap_tolerance = 1e-9, scalar = "f32", lanes = 8);
 }
 // Written over several lines, as rustfmt formats a long invocation: CI's clippy run checks that
 // the expansion raises no lint there (the tokens carry the path literal's one-line span).

@@ -6,8 +6,10 @@
 use dyngen::robot::Topology;
 use dyngen_tests::{Rng, robot, test_robot};
 
+// tree14 and Baxter write pi/2 to 11 digits: the default tolerance would warn that snapping it
+// moves results by 5e-12 relative; a tolerance given is the user's, and quiet.
 mod tree14 {
-    dyngen_macros::dynamics!("robots/tree14.urdf");
+    dyngen_macros::dynamics!("robots/tree14.urdf", snap_tolerance = 1e-9);
 }
 mod testarm_tree {
     dyngen_macros::dynamics!("../robots/testarm.urdf", lanes = 4, nalgebra = true);
@@ -22,7 +24,7 @@ mod panda_tree {
     dyngen_macros::dynamics!("../robots/panda.urdf");
 }
 mod baxter {
-    dyngen_macros::dynamics!("robots/baxter.urdf");
+    dyngen_macros::dynamics!("robots/baxter.urdf", snap_tolerance = 1e-9);
 }
 
 // The Allegro hand from example-robot-data: four fingers on a palm. Four of its links break the
@@ -488,7 +490,12 @@ mod testarm_frames {
     dyngen_macros::dynamics!("../robots/testarm.urdf", tip = "link5", frames = ["link5", "link3"], derivatives = false);
 }
 mod tree14_frames {
-    dyngen_macros::dynamics!("robots/tree14.urdf", frames = ["l_arm3_bracket", "trunk2"], derivatives = false);
+    dyngen_macros::dynamics!(
+        "robots/tree14.urdf",
+        snap_tolerance = 1e-9,
+        frames = ["l_arm3_bracket", "trunk2"],
+        derivatives = false
+    );
 }
 
 /// `frames = [..]` names any link that moves: the chain's tip frame is its end-effector pose
@@ -618,4 +625,78 @@ fn frame_drifts_are_the_jacobians_rate() {
             }
         }
     }
+}
+
+/// Snapping on a hand written with near-exact constants (`tests/robots/snap_hand.urdf`): what
+/// it changes is listed, said once in the build when it is more than rounding, keeps every
+/// rotation a rotation, and moves τ by no more than the change it names. A near half turn
+/// (cos = −0.99999999997, a 7.35e-6 rad turn from π) is left as written, in `rpy` and in
+/// `quat_xyzw`: snapping its −1 alone, as the rule before did, moves τ by 5.6e-11.
+#[test]
+fn snapping_moves_results_by_no_more_than_it_says() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots/snap_hand.urdf");
+    let load = |tolerance: Option<f64>| {
+        let options = dyngen::UrdfOptions { snap_tolerance: tolerance, ..Default::default() };
+        dyngen::load_with(&path, "snap_hand.urdf", &options).unwrap()
+    };
+    let (default, given, exact) = (load(None), load(Some(1e-9)), load(Some(0.0)));
+    let expected = [
+        "joint `a_j2` origin: roll 1.57079632679 -> pi/2",
+        "joint `a_j3` origin: roll 1.5707963267948966 -> pi/2",
+        "joint `b_j2` origin: entry (2, 4) 1e-17 -> 0",
+        "joint `b_j3` axis: entry (2, 3) 1e-17 -> 0",
+        "joint `b_j3` axis: entry (3, 2) -1e-17 -> 0",
+    ];
+    assert_eq!(default.snapped, expected);
+    assert_eq!(given.snapped, expected);
+    assert!(exact.snapped.is_empty());
+    let warnings: Vec<String> = default.warnings.iter().map(ToString::to_string).collect();
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    assert!(
+        warnings[0].starts_with("snap_hand.urdf:25:3: warning: snapped 5 constants of fixed transforms")
+            && warnings[0].contains("the largest change is 4.9e-12 (joint `a_j2` origin: roll 1.57079632679 -> pi/2)")
+            && warnings[0].contains("snap_tolerance = 0 keeps the file's values"),
+        "{}",
+        warnings[0]
+    );
+    assert!(given.warnings.is_empty() && exact.warnings.is_empty());
+
+    // Every joint's fixed rotation is one to rounding, with exact zeros where pi/2 was meant.
+    let defect = |t: &[[f64; 4]; 4]| {
+        let mut worst = 0.0f64;
+        for a in 0..3 {
+            for b in 0..3 {
+                let dot: f64 = (0..3).map(|k| t[k][a] * t[k][b]).sum();
+                worst = worst.max((dot - f64::from(u8::from(a == b))).abs());
+            }
+        }
+        worst
+    };
+    for j in &default.joints {
+        assert!(defect(&j.before) <= 4.0 * f64::EPSILON, "{}: {:e}", j.name, defect(&j.before));
+    }
+    let a2 = default.joints.iter().find(|j| j.name == "a_j2").unwrap();
+    assert_eq!((a2.before[1][1], a2.before[2][2]), (0.0, 0.0));
+
+    // τ moves by less than the largest change (9.5e-13 here); the entrywise rule's −1 by 5.6e-11.
+    let mut entrywise = exact.clone();
+    for j in entrywise.joints.iter_mut().filter(|j| j.name.ends_with("_j1")) {
+        for v in j.before.iter_mut().take(3).flat_map(|row| row.iter_mut().take(3)) {
+            if (*v + 1.0).abs() < 1e-9 {
+                *v = -1.0;
+            }
+        }
+    }
+    let mut rng = Rng::new(45);
+    let (mut snapped, mut naive) = (0.0f64, 0.0f64);
+    for _ in 0..20 {
+        let n = default.dof();
+        let (q, qd, qdd) = (rng.vec(n, -1.0, 1.0), rng.vec(n, -2.0, 2.0), rng.vec(n, -5.0, 5.0));
+        let tau = |r: &dyngen::Robot| dyngen_tests::inverse_dynamics(r, &q, &qd, &qdd);
+        let reference = tau(&exact);
+        snapped = snapped.max(dyngen_tests::rel_err(tau(&default).as_slice(), reference.as_slice(), 1e-6));
+        naive = naive.max(dyngen_tests::rel_err(tau(&entrywise).as_slice(), reference.as_slice(), 1e-6));
+    }
+    assert!(snapped < 4.9e-12, "snapping moved tau by {snapped:e}, more than the 4.9e-12 it names");
+    assert!(naive > 3e-11, "the entrywise rule's -1 moved tau by only {naive:e}");
 }

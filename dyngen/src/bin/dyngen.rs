@@ -37,9 +37,11 @@ struct Chain {
     /// URDF only: the link the chain starts from (the root by default).
     #[arg(long)]
     base: Option<String>,
-    /// URDF only: fixed-transform entries this close to an exact value snap to it.
-    #[arg(long, default_value_t = dyngen::robot::DEFAULT_SNAP_TOLERANCE)]
-    snap_tolerance: f64,
+    /// URDF only: fixed-transform entries this close to an exact value snap to it (default
+    /// 1e-9, with a warning when a constant moves by more than 1e-12; a tolerance given here
+    /// is quiet).
+    #[arg(long)]
+    snap_tolerance: Option<f64>,
     /// URDF only: gravity in the base frame, `x,y,z` in m/s^2 (default 0,0,-9.81).
     #[arg(long, value_parser = parse_gravity, allow_hyphen_values = true)]
     gravity: Option<[f64; 3]>,
@@ -236,7 +238,7 @@ fn load(file: &Path, chain: &Chain) -> Result<(Robot, f64), Failure> {
         && (chain.tip.is_some()
             || chain.base.is_some()
             || chain.gravity.is_some()
-            || chain.snap_tolerance != dyngen::robot::DEFAULT_SNAP_TOLERANCE
+            || chain.snap_tolerance.is_some()
             || chain.relax_physical_consistency
             || chain.strict_physical_consistency
             || chain.frames.is_some()
@@ -247,7 +249,7 @@ fn load(file: &Path, chain: &Chain) -> Result<(Robot, f64), Failure> {
             "--tip, --base, --gravity, --snap-tolerance, --relax-physical-consistency, --strict-physical-consistency, --frames, --mimic-independent and --no-friction apply to URDF files only (a TOML file sets them itself)".into(),
         ));
     }
-    if !(0.0..dyngen::robot::MAX_SNAP_TOLERANCE).contains(&chain.snap_tolerance) {
+    if chain.snap_tolerance.is_some_and(|t| !(0.0..dyngen::robot::MAX_SNAP_TOLERANCE).contains(&t)) {
         let max = dyngen::robot::MAX_SNAP_TOLERANCE;
         return Err(Failure::Usage(format!("--snap-tolerance must be in [0, {max:e})")));
     }

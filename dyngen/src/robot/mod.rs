@@ -45,8 +45,11 @@ pub struct UrdfOptions {
     /// Gravity in the base frame.
     pub gravity: [f64; 3],
     /// Entries of fixed transforms this close to 0, +-1, +-1/2, +-sqrt(2)/2 or +-sqrt(3)/2
-    /// snap to them (URDF files often write pi/2 to 11 digits).
-    pub snap_tolerance: f64,
+    /// snap to them (URDF files often write pi/2 to 11 digits), a rotation only as a whole
+    /// (it stays a rotation). `None`, the default, is [`DEFAULT_SNAP_TOLERANCE`], and warns
+    /// when it moves a constant by more than rounding (1e-12); a tolerance the user gives is
+    /// theirs, and is quiet (`dyngen check` lists what it snapped either way).
+    pub snap_tolerance: Option<f64>,
     /// Whether the physical-consistency checks (triangle inequality, a centre of mass far out,
     /// a slightly indefinite tensor, a joint that moves no mass) are errors, or only warnings
     /// (the default: a URDF is someone else's file, to be taken as it is; a TOML file, the
@@ -74,7 +77,7 @@ impl Default for UrdfOptions {
             base: None,
             tip: None,
             gravity: DEFAULT_GRAVITY,
-            snap_tolerance: DEFAULT_SNAP_TOLERANCE,
+            snap_tolerance: None,
             strict_consistency: false,
             mimic_independent: false,
             joint_friction: true,

@@ -429,8 +429,9 @@ fn parse_urdf_based(src: &str, file: &str, dir: &std::path::Path) -> Result<Robo
     options.floating_base = raw.floating_base.as_ref().is_some_and(|f| *f.get_ref());
     let smooth_coulomb = r.smoothing(&raw.smooth_coulomb);
     if let Some(t) = &raw.snap_tolerance {
-        options.snap_tolerance = r.cx.finite(t, "`snap_tolerance`");
-        if !(0.0..super::MAX_SNAP_TOLERANCE).contains(&options.snap_tolerance) {
+        let tolerance = r.cx.finite(t, "`snap_tolerance`");
+        options.snap_tolerance = Some(tolerance);
+        if !(0.0..super::MAX_SNAP_TOLERANCE).contains(&tolerance) {
             r.cx.at(&t.span(), format!("`snap_tolerance` must be in [0, {:e})", super::MAX_SNAP_TOLERANCE));
         }
     }

@@ -30,7 +30,7 @@ mod robots {
         dyngen_macros::dynamics!("../robots/stanford.toml");
     }
     pub mod ur5 {
-        dyngen_macros::dynamics!("../robots/ur5.urdf");
+        dyngen_macros::dynamics!("../robots/ur5.urdf", snap_tolerance = 1e-9);
     }
     pub mod panda {
         dyngen_macros::dynamics!("../robots/panda.urdf", tip = "panda_hand");

@@ -27,19 +27,151 @@ const EXACT: [f64; 9] = [
     -0.866_025_403_784_438_6,
 ];
 
-/// Snaps near-exact entries of a transform, recording what changed.
-fn snap(mut t: Frame, tol: f64, what: &str, log: &mut Vec<String>) -> Frame {
-    for (i, row) in t.iter_mut().enumerate().take(3) {
-        for (j, v) in row.iter_mut().enumerate() {
-            // Rotation entries snap to exact trig values, translations only to 0.
-            let candidates: &[f64] = if j < 3 { &EXACT } else { &EXACT[..1] };
-            if let Some(&c) = candidates.iter().find(|&&c| (*v - c).abs() <= tol && *v != c) {
-                log.push(format!("{what}: entry ({}, {}) {:e} -> {c}", i + 1, j + 1, *v));
+/// One constant of a fixed transform that snapping changed.
+struct Snap {
+    /// What it belongs to and what changed: "joint `j` origin: roll 1.57079632679 -> pi/2",
+    /// "joint `j` axis: entry (1, 3) 1e-17 -> 0".
+    text: String,
+    /// How much the transform moved: the largest change of an entry (radians for a small turn,
+    /// metres for a translation).
+    change: f64,
+    /// Where the joint is, for the warning.
+    at: usize,
+}
+
+/// Snapped changes at most this large are rounding (a URDF's `${pi/2}` leaves 6e-17 where 0 is
+/// meant): they move no result by more than 1e-12 relative, and the build says nothing of them.
+pub(crate) const SNAP_SILENT: f64 = 1e-12;
+
+/// How far a rotation block is from orthonormal: the largest entry of `RᵀR − I`.
+fn orthonormality_defect(t: &Frame) -> f64 {
+    let mut worst = 0.0f64;
+    for i in 0..3 {
+        for j in 0..3 {
+            let dot: f64 = (0..3).map(|k| t[k][i] * t[k][j]).sum();
+            worst = worst.max((dot - if i == j { 1.0 } else { 0.0 }).abs());
+        }
+    }
+    worst
+}
+
+/// The exact (cos, sin) of the multiple of pi/6 or pi/4 within `tol` of `a`, with its name
+/// (`pi/2`, `-3*pi/4`), when there is one.
+fn exact_angle(a: f64, tol: f64) -> Option<((f64, f64), String)> {
+    let twelfths = (a / (std::f64::consts::PI / 12.0)).round();
+    if twelfths.abs() > 48.0 {
+        return None;
+    }
+    let k = twelfths as i64;
+    if k % 2 != 0 && k % 3 != 0 {
+        return None;
+    }
+    let exact = twelfths * (std::f64::consts::PI / 12.0);
+    if (a - exact).abs() > tol {
+        return None;
+    }
+    // Each of cos and sin is one of EXACT; the float ones are within an ulp or two of it.
+    let nearest = |v: f64| EXACT.iter().copied().min_by(|x, y| (v - x).abs().total_cmp(&(v - y).abs())).unwrap_or(v);
+    let (g, n) = (gcd(k.unsigned_abs(), 12), 12 / gcd(k.unsigned_abs(), 12));
+    let m = k / g as i64;
+    let name = match (m, n) {
+        (0, _) => "0".to_string(),
+        (1, 1) => "pi".into(),
+        (-1, 1) => "-pi".into(),
+        (m, 1) => format!("{m}*pi"),
+        (1, n) => format!("pi/{n}"),
+        (-1, n) => format!("-pi/{n}"),
+        (m, n) => format!("{m}*pi/{n}"),
+    };
+    Some(((nearest(exact.cos()), nearest(exact.sin())), name))
+}
+
+fn gcd(a: u64, b: u64) -> u64 {
+    if b == 0 { a.max(1) } else { gcd(b, a % b) }
+}
+
+/// Snaps near-exact constants of a transform within `tol`, recording what changed.
+///
+/// - An origin written as `rpy` snaps by its angles: each angle within `tol` of a multiple of
+///   pi/6 or pi/4 takes it, with its exact cosine and sine, and the rotation is built again, so
+///   that it stays a rotation with exact zeros.
+/// - A translation entry snaps to 0.
+/// - Any other rotation (a quaternion origin, an axis) snaps as a whole: every entry within
+///   `tol` of an exact trigonometric value takes it when the block stays as orthonormal as it
+///   was; otherwise only the entries near 0 do, when that keeps it so; otherwise none. Snapping
+///   an entry near ±1 alone would leave a rotation that is none: −0.99999999997 is a 7e-6 rad
+///   turn whose sines (±7e-6) are not near 0, and making it −1 moves the results by 1e-10.
+fn snap(t: Frame, rpy: Option<[f64; 3]>, tol: f64, what: &str, at: usize, log: &mut Vec<Snap>) -> Frame {
+    if tol <= 0.0 {
+        return t;
+    }
+    let mut t = t;
+    if let Some(angles) = rpy {
+        let mut cs = angles.map(|a| (a.cos(), a.sin()));
+        for (k, (&a, name)) in angles.iter().zip(["roll", "pitch", "yaw"]).enumerate() {
+            if let Some((exact, exact_name)) = exact_angle(a, tol).filter(|(e, _)| *e != cs[k]) {
+                let change = (exact.0 - cs[k].0).abs().max((exact.1 - cs[k].1).abs());
+                log.push(Snap { text: format!("{what}: {name} {a} -> {exact_name}"), change, at });
+                cs[k] = exact;
+            }
+        }
+        let rotation = read::rpy_rotation(cs);
+        for (row, r) in t.iter_mut().zip(rotation) {
+            row[..3].copy_from_slice(&r);
+        }
+    }
+    let near = |v: f64, candidates: &[f64]| candidates.iter().copied().find(|&c| (v - c).abs() <= tol && v != c);
+    let mut zeros = t;
+    for row in zeros.iter_mut().take(3) {
+        for v in row.iter_mut() {
+            if let Some(c) = near(*v, &EXACT[..1]) {
                 *v = c;
             }
         }
     }
-    t
+    let mut full = zeros;
+    for row in full.iter_mut().take(3) {
+        for v in row.iter_mut().take(3) {
+            if let Some(c) = near(*v, &EXACT) {
+                *v = c;
+            }
+        }
+    }
+    let allowed = orthonormality_defect(&t).max(4.0 * f64::EPSILON);
+    let mut translations = t;
+    for i in 0..3 {
+        translations[i][3] = zeros[i][3];
+    }
+    let snapped = [full, zeros, translations].into_iter().find(|s| orthonormality_defect(s) <= allowed).unwrap_or(t);
+    for i in 0..3 {
+        for j in 0..4 {
+            let (from, to) = (t[i][j], snapped[i][j]);
+            if from != to {
+                let text = format!("{what}: entry ({}, {}) {from:e} -> {to}", i + 1, j + 1);
+                log.push(Snap { text, change: (from - to).abs(), at });
+            }
+        }
+    }
+    snapped
+}
+
+/// The one warning snapping raises, when a change was more than rounding: how many constants,
+/// the largest change and where, and how to keep the file's values.
+fn warn_of_snapping(cx: &mut Collector<'_>, log: &[Snap], tol: f64) {
+    let Some(largest) = log.iter().max_by(|a, b| a.change.total_cmp(&b.change)) else { return };
+    if largest.change <= SNAP_SILENT {
+        return;
+    }
+    cx.warn(
+        largest.at,
+        format!(
+            "snapped {} constant{} of fixed transforms to exact values within the default snap_tolerance ({tol:e}); the largest change is {:.1e} ({}), and results move by about that much relative (radians for a turn, metres for a translation). `dyngen check` lists them all. snap_tolerance = 0 keeps the file's values; giving snap_tolerance yourself ({tol:e} is this one) accepts snapping quietly",
+            log.len(),
+            if log.len() == 1 { "" } else { "s" },
+            largest.change,
+            largest.text,
+        ),
+    );
 }
 
 /// A rotation that maps the z axis to the unit vector `u`.
@@ -103,6 +235,13 @@ pub fn parse_urdf(src: &str, file: &str, options: &UrdfOptions) -> Result<Robot,
     }
     if options.gravity.iter().any(|g| !g.is_finite()) {
         cx.file_error("gravity must be finite");
+    }
+    if let Some(t) = options.snap_tolerance.filter(|t| !(0.0..super::MAX_SNAP_TOLERANCE).contains(t)) {
+        let max = super::MAX_SNAP_TOLERANCE;
+        cx.option_error(
+            "snap_tolerance",
+            format!("snap_tolerance {t:e} is not in [0, {max:e}): larger would change geometry"),
+        );
     }
     if cx.failed() {
         return Err(cx.into_error().with_dof(chain.coordinates));
@@ -540,6 +679,7 @@ impl<'u> Tree<'u> {
         let mut in_body = vec![IDENTITY; n]; // link frame in its body's frame
         let mut welded = Vec::new();
         let mut snapped = Vec::new();
+        let tolerance = options.snap_tolerance.unwrap_or(super::DEFAULT_SNAP_TOLERANCE);
         body_of[*base] = 0;
         let mut stack = vec![*base];
         while let Some(l) = stack.pop() {
@@ -559,7 +699,7 @@ impl<'u> Tree<'u> {
                         ));
                     }
                     let what = format!("joint `{}` origin", joint.name);
-                    let origin = snap(joint.origin, options.snap_tolerance, &what, &mut snapped);
+                    let origin = snap(joint.origin, joint.rpy, tolerance, &what, joint.at, &mut snapped);
                     body_of[c] = body_of[l];
                     in_body[c] = frame_mul(&in_body[l], &origin);
                 }
@@ -586,9 +726,10 @@ impl<'u> Tree<'u> {
             let u = joint.axis;
             let norm = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt();
             let u = u.map(|v| v / norm);
-            let align = snap(z_to(u), options.snap_tolerance, &format!("joint `{}` axis", joint.name), &mut snapped);
+            let axis = format!("joint `{}` axis", joint.name);
+            let align = snap(z_to(u), None, tolerance, &axis, joint.at, &mut snapped);
             let what = format!("joint `{}` origin", joint.name);
-            let origin = snap(joint.origin, options.snap_tolerance, &what, &mut snapped);
+            let origin = snap(joint.origin, joint.rpy, tolerance, &what, joint.at, &mut snapped);
             let mut before = frame_mul(&frame_mul(&in_body[self.parent_of(j)], &origin), &align);
             // A mimic joint's offset is a constant motion about or along its axis: it goes
             // into P, so that M follows the primary's coordinate alone.
@@ -654,6 +795,10 @@ impl<'u> Tree<'u> {
                 .collect()
         };
         let coordinates = path.iter().filter(|&&j| options.mimic_independent || urdf.joints[j].mimic.is_none()).count();
+        if options.snap_tolerance.is_none() {
+            warn_of_snapping(cx, &snapped, tolerance);
+        }
+        let snapped = snapped.into_iter().map(|s| s.text).collect();
         Chain { joints, tip, frames, coordinates, base_inertial, welded, snapped }
     }
 }
@@ -697,7 +842,7 @@ mod tests {
         let t = pose([0.0, std::f64::consts::FRAC_PI_2, 0.0]);
         assert!((t[2][0] + 1.0).abs() < 1e-15);
         let mut log = Vec::new();
-        let s = snap(pose([0.0, UR5_HALF_PI, 0.0]), 1e-9, "j", &mut log);
+        let s = snap(pose([0.0, UR5_HALF_PI, 0.0]), None, 1e-9, "j", 0, &mut log);
         assert_eq!(s[0][0], 0.0);
         assert_eq!(s[0][2], 1.0);
         assert!(!log.is_empty());

@@ -83,6 +83,9 @@ pub(super) struct Joint {
     pub child_at: usize,
     /// The child link's frame in the parent link's frame at q = 0.
     pub origin: Frame,
+    /// The origin's roll, pitch and yaw when it is written as `rpy` (not `quat_xyzw`): snapping
+    /// works on the angles, so that the rotation stays one.
+    pub rpy: Option<[f64; 3]>,
     /// The axis in the joint frame, as written (not normalised), and where it is written.
     pub axis: [f64; 3],
     pub axis_at: usize,
@@ -314,30 +317,39 @@ impl Reader<'_, '_> {
 
     /// An `<origin>` as a transform; the identity when there is none.
     fn origin(&mut self, node: Option<Node<'_, '_>>, what: &str) -> Frame {
+        self.origin_and_angles(node, what).0
+    }
+
+    /// An `<origin>` as a transform, with its `rpy` angles when it is written with them (the
+    /// zero angles when there is no `<origin>` or no `rpy`).
+    fn origin_and_angles(&mut self, node: Option<Node<'_, '_>>, what: &str) -> (Frame, Option<[f64; 3]>) {
         let Some(node) = node else {
-            return super::super::IDENTITY;
+            return (super::super::IDENTITY, Some([0.0; 3]));
         };
         let what = format!("{what} <origin>");
         let quat = self.version >= (1, 1);
         self.attributes(node, if quat { &["xyz", "rpy", "quat_xyzw"] } else { &["xyz", "rpy"] });
         let xyz = self.vec3(node, "xyz", [0.0; 3], &what);
-        let rotation = match (node.attribute_node("quat_xyzw").filter(|_| quat), node.attribute_node("rpy")) {
+        let (rotation, angles) = match (node.attribute_node("quat_xyzw").filter(|_| quat), node.attribute_node("rpy")) {
             (Some(q), Some(_)) => {
                 self.cx.error(q.range().start, format!("{what} gives both `rpy` and `quat_xyzw`: give one"));
-                rpy_matrix([0.0; 3])
+                (rpy_matrix([0.0; 3]), None)
             }
             (Some(q), None) => {
                 let v = self.numbers(q.value(), q.range_value().start, 4, &format!("{what} `quat_xyzw`"));
-                v.map_or(rpy_matrix([0.0; 3]), |v| quat_matrix([v[0], v[1], v[2], v[3]]))
+                (v.map_or(rpy_matrix([0.0; 3]), |v| quat_matrix([v[0], v[1], v[2], v[3]])), None)
             }
-            (None, _) => rpy_matrix(self.vec3(node, "rpy", [0.0; 3], &what)),
+            (None, _) => {
+                let angles = self.vec3(node, "rpy", [0.0; 3], &what);
+                (rpy_matrix(angles), Some(angles))
+            }
         };
         let mut t = super::super::IDENTITY;
         for i in 0..3 {
             t[i][..3].copy_from_slice(&rotation[i]);
             t[i][3] = xyz[i];
         }
-        t
+        (t, angles)
     }
 
     fn link(&mut self, node: Node<'_, '_>) -> Link {
@@ -423,7 +435,7 @@ impl Reader<'_, '_> {
         let (parent, parent_at) = link_of(self, "parent");
         let (child, child_at) = link_of(self, "child");
         let origin_node = self.single(&children, "origin", &owner);
-        let origin = self.origin(origin_node, &owner);
+        let (origin, rpy) = self.origin_and_angles(origin_node, &owner);
         let (axis, axis_at) = match self.single(&children, "axis", &owner) {
             Some(a) => {
                 self.attributes(a, &["xyz"]);
@@ -466,6 +478,7 @@ impl Reader<'_, '_> {
             child,
             child_at,
             origin,
+            rpy,
             axis,
             axis_at,
             limits,
@@ -510,8 +523,12 @@ impl Reader<'_, '_> {
 }
 
 /// R = Rz(yaw) Ry(pitch) Rx(roll): URDF's fixed-axis roll, pitch, yaw.
-pub(super) fn rpy_matrix([r, p, y]: [f64; 3]) -> [[f64; 3]; 3] {
-    let (cr, sr, cp, sp, cy, sy) = (r.cos(), r.sin(), p.cos(), p.sin(), y.cos(), y.sin());
+pub(super) fn rpy_matrix(angles: [f64; 3]) -> [[f64; 3]; 3] {
+    rpy_rotation(angles.map(|a| (a.cos(), a.sin())))
+}
+
+/// The fixed-axis roll-pitch-yaw rotation `Rz(y) Ry(p) Rx(r)` from each angle's (cos, sin).
+pub(super) fn rpy_rotation([(cr, sr), (cp, sp), (cy, sy)]: [(f64, f64); 3]) -> [[f64; 3]; 3] {
     [
         [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
         [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
