@@ -153,7 +153,15 @@ impl Args {
                     _ => return Err(syn::Error::new(v.span(), "physical_consistency is \"error\" or \"warn\"")),
                 };
             }
-            "snap_tolerance" => urdf.snap_tolerance = Some(number(value)?),
+            "snap_tolerance" => {
+                let t = number(value)?;
+                let max = crate::robot::MAX_SNAP_TOLERANCE;
+                if !(0.0..max).contains(&t) {
+                    let message = format!("snap_tolerance is in [0, {max:e}): larger would change geometry");
+                    return Err(syn::Error::new_spanned(value, message));
+                }
+                urdf.snap_tolerance = Some(t);
+            }
             "gravity" => {
                 let values = array(value, "gravity takes three numbers [x, y, z]")?
                     .into_iter()
