@@ -181,6 +181,24 @@ fn check_marks_continuous_joints() {
     assert!(!stdout(&["check", "robots/ur5.urdf"]).contains("continuous joints"));
 }
 
+/// `check` lists a tree's frames and what moves each: by default each branch's deepest link
+/// (solo12's feet, welded below the lower legs), and a named link on the base body moves with it.
+#[test]
+fn check_lists_the_frames() {
+    let text = stdout(&["check", "tests/robots/solo12.urdf", "--floating-base"]);
+    assert!(text.contains("frames: 4 (FRAMES, for frame_poses and frame_jacobians; by default each branch's deepest link, welded links included"), "{text}");
+    for leg in ["FL", "FR", "HL", "HR"] {
+        assert!(text.contains(&format!("\n  {leg}_FOOT (moved by joint {leg}_KFE)\n")), "{text}");
+    }
+    let text = stdout(&["check", "tests/robots/anymal.urdf", "--floating-base", "--frames", "imu_link,LF_FOOT"]);
+    assert!(
+        text.contains("frames: 2 ")
+            && text.contains("\n  imu_link (moved by the base body)\n  LF_FOOT (moved by joint LF_KFE)\n"),
+        "{text}"
+    );
+    assert!(!stdout(&["check", "robots/ur5.urdf"]).contains("frames:"), "a chain has no frames by default");
+}
+
 #[test]
 fn check_shows_urdf_joint_friction() {
     let text = stdout(&["check", "robots/testarm.urdf", "--tip", "link5"]);

@@ -700,3 +700,40 @@ fn snapping_moves_results_by_no_more_than_it_says() {
     assert!(snapped < 4.9e-12, "snapping moved tau by {snapped:e}, more than the 4.9e-12 it names");
     assert!(naive > 3e-11, "the entrywise rule's -1 moved tau by only {naive:e}");
 }
+
+/// A tree's default frames are each branch's deepest link, welded links included: the feet of
+/// example-robot-data's solo12 and ANYmal (welded below the calves and shanks), the Allegro's
+/// fingertips, Baxter's finger tips and the screen on its head. Each is the same frame as the
+/// link named in `frames`: the same joint and the same offset from it.
+#[test]
+fn default_frames_are_the_deepest_welded_links() {
+    let load = |file: &str, frames: Option<Vec<String>>| {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots").join(file);
+        let options = dyngen::UrdfOptions { frames, floating_base: file != "baxter.urdf", ..Default::default() };
+        dyngen::load_with(&path, file, &options).unwrap()
+    };
+    let cases: [(&str, &[&str]); 4] = [
+        ("solo12.urdf", &["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]),
+        ("anymal.urdf", &["LF_FOOT", "LH_FOOT", "RF_FOOT", "RH_FOOT"]),
+        ("allegro_right_hand.urdf", &["link_3.0_tip", "link_15.0_tip", "link_7.0_tip", "link_11.0_tip"]),
+        (
+            "baxter.urdf",
+            &[
+                "display",
+                "l_gripper_l_finger_tip",
+                "l_gripper_r_finger_tip",
+                "r_gripper_l_finger_tip",
+                "r_gripper_r_finger_tip",
+            ],
+        ),
+    ];
+    for (file, expected) in cases {
+        let default = load(file, None);
+        let names: Vec<&str> = default.frames.iter().map(|f| f.name.as_str()).collect();
+        assert_eq!(names, expected, "{file}");
+        let named = load(file, Some(expected.iter().map(|n| n.to_string()).collect()));
+        assert_eq!(default.frames, named.frames, "{file}");
+        // Welded below: not at the moving link's own frame.
+        assert!(default.frames.iter().all(|f| f.offset != dyngen::robot::IDENTITY), "{file}");
+    }
+}

@@ -698,6 +698,17 @@ fn summary(robot: &Robot) -> String {
             continuous.join(", ")
         );
     }
+    if !robot.frames.is_empty() {
+        // What FRAMES holds, and what moves each: the default is each branch's deepest link.
+        s += &format!(
+            "frames: {} (FRAMES, for frame_poses and frame_jacobians; by default each branch's deepest link, welded links included, and `frames` names others)\n",
+            robot.frames.len()
+        );
+        for f in &robot.frames {
+            let on = f.joint.map_or_else(|| "the base body".to_string(), |k| format!("joint {}", robot.joints[k].name));
+            s += &format!("  {} (moved by {on})\n", f.name);
+        }
+    }
     s += &list("welded", &robot.welded);
     s += &list("snapped constants", &robot.snapped);
     if robot.warnings.is_empty() {

@@ -66,8 +66,8 @@ pub struct UrdfOptions {
     /// `floating_base = true` too.
     pub floating_base: bool,
     /// The links whose frames `frame_poses` and `frame_jacobians` give, in this order, any
-    /// link that moves (links welded by fixed joints included); by default a tree's leaves,
-    /// and none on a chain.
+    /// link that moves (links welded by fixed joints included); by default, on a tree, each
+    /// leaf joint's deepest welded link (a foot below the calf), and none on a chain.
     pub frames: Option<Vec<String>>,
 }
 
@@ -360,8 +360,9 @@ pub struct Robot {
     /// (the tip frame is `A_1 .. A_N`) and for a URDF chain without a tip (the child link of the
     /// last movable joint); for a URDF tip below it, the fixed offsets down to the tip link.
     pub tip: Frame,
-    /// The frames `frame_poses` and `frame_jacobians` give, in order: on a tree, the child link
-    /// of every joint with no joint below it; none on a chain.
+    /// The frames `frame_poses` and `frame_jacobians` give, in order: on a tree, by default,
+    /// for every joint with no joint below it the deepest link welded to its child link (the
+    /// child link when none is); none on a chain.
     pub frames: Vec<NamedFrame>,
     /// Warnings found while loading (relaxed checks, for example).
     pub warnings: Vec<Diagnostic>,

@@ -560,6 +560,26 @@ impl<'u> Tree<'u> {
         out
     }
 
+    /// The deepest link welded into the body of `link` (the link itself when nothing is welded
+    /// below it): the most joints down from it, the first in depth-first order (siblings by
+    /// joint name) among equals.
+    fn deepest_welded(&self, link: usize, body_of: &[usize]) -> usize {
+        let mut best = (0, link);
+        let mut stack = vec![(link, 0)];
+        while let Some((l, depth)) = stack.pop() {
+            if depth > best.0 {
+                best = (depth, l);
+            }
+            for &j in self.children[l].iter().rev() {
+                let c = self.child_of(j);
+                if body_of[c] == body_of[link] {
+                    stack.push((c, depth + 1));
+                }
+            }
+        }
+        best.1
+    }
+
     /// The link an option (`tip`, `base`, `frames`) names, or an error about the option.
     fn find_link(&self, cx: &mut Collector<'_>, name: &str, what: &'static str, item: Option<usize>) -> Option<usize> {
         let found = self.link_index.get(name).copied();
@@ -780,7 +800,8 @@ impl<'u> Tree<'u> {
             .and_then(|t| self.link_index.get(t.as_str()))
             .filter(|&&l| body_of[l] == joints.len())
             .map_or(IDENTITY, |&l| in_body[l]);
-        // A tree's frames: the child link of each joint with no joint below it, in joint order.
+        // A tree's frames: for each joint with no joint below it, in joint order, the deepest
+        // link welded to its child link (a foot below the calf, a fingertip), or the child link.
         let has_child: Vec<bool> = (0..joints.len()).map(|k| joints.iter().any(|j| j.parent == Some(k))).collect();
         let is_chain = joints.iter().enumerate().all(|(k, j)| j.parent == k.checked_sub(1));
         let frames = if let Some(names) = &options.frames {
@@ -791,7 +812,10 @@ impl<'u> Tree<'u> {
             path.iter()
                 .enumerate()
                 .filter(|&(k, _)| !has_child[k])
-                .map(|(k, &j)| NamedFrame { name: urdf.joints[j].child.clone(), joint: Some(k), offset: IDENTITY })
+                .map(|(k, &j)| {
+                    let l = self.deepest_welded(self.child_of(j), &body_of);
+                    NamedFrame { name: urdf.links[l].name.clone(), joint: Some(k), offset: in_body[l] }
+                })
                 .collect()
         };
         let coordinates = path.iter().filter(|&&j| options.mimic_independent || urdf.joints[j].mimic.is_none()).count();
