@@ -28,7 +28,7 @@ struct RawRobot {
     /// The floating base's own body ([`Robot::base_inertial`]).
     base: Option<Spanned<RawBase>>,
     /// None, or empty, only for a floating body alone.
-    joints: Option<Spanned<Vec<RawJoint>>>,
+    joints: Option<Spanned<Vec<Spanned<RawJoint>>>>,
 }
 
 /// `[base]`: the body of the base frame, which moves when the base floats.
@@ -80,16 +80,18 @@ type Val = Spanned<RawValue>;
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawJoint {
+    // The required keys are options here, so that a joint without one is reported with the
+    // faults after it ([`Required`]), not by serde, which would stop the reading there.
     #[serde(rename = "type")]
-    kind: Spanned<String>,
+    kind: Option<Spanned<String>>,
     name: Option<Spanned<String>>,
-    a: Val,
-    alpha: Spanned<RawAngle>,
-    d: Val,
+    a: Option<Val>,
+    alpha: Option<Spanned<RawAngle>>,
+    d: Option<Val>,
     theta: Option<Spanned<RawAngle>>,
     limits: Option<Spanned<Vec<RawAngle>>>,
-    mass: Val,
-    com: Spanned<Vec<Val>>,
+    mass: Option<Val>,
+    com: Option<Spanned<Vec<Val>>>,
     inertia: Option<Spanned<RawInertia>>,
     shape: Option<Spanned<RawShape>>,
     actuator: Option<Spanned<RawActuator>>,
@@ -557,7 +559,7 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
     let strict = r.cx.strictness(&raw.physical_consistency);
     let smooth_coulomb = r.smoothing(&raw.smooth_coulomb);
     let floating = raw.floating_base.as_ref().is_some_and(|f| *f.get_ref());
-    let raw_joints: &[RawJoint] = raw.joints.as_ref().map_or(&[], |j| j.get_ref());
+    let raw_joints: &[Spanned<RawJoint>] = raw.joints.as_ref().map_or(&[], |j| j.get_ref());
     if raw_joints.is_empty() && !floating {
         // Where the empty list is written, else the top of the file.
         let at = raw.joints.as_ref().map_or(0..0, Spanned::span);
@@ -566,9 +568,7 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
             "the robot needs at least one `[[joints]]` entry (a floating rigid body alone is `floating_base = true` with a `[base]` body)",
         );
     }
-    validate::chain_length(r.cx, raw_joints.len(), || {
-        raw_joints.get(validate::MAX_JOINTS).map(|j| j.kind.span().start)
-    });
+    validate::chain_length(r.cx, raw_joints.len(), || raw_joints.get(validate::MAX_JOINTS).map(|j| j.span().start));
     let base_inertial = raw.base.as_ref().map_or(Inertial::ZERO, |b| {
         let b = b.get_ref();
         let fields = LinkFields { mass: &b.mass, com: &b.com, inertia: &b.inertia, shape: &b.shape };
@@ -582,7 +582,7 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
     // `parent = "<joint>"`: a tree, written in modified DH with parents before their children.
     let names: Vec<String> = joints.iter().map(|j| j.name.clone()).collect();
     for (i, rj) in raw_joints.iter().enumerate() {
-        let Some(p) = &rj.parent else { continue };
+        let Some(p) = &rj.get_ref().parent else { continue };
         let label = format!("joint {}", i + 1);
         if convention == DhConvention::Standard {
             r.cx.at(
@@ -640,7 +640,7 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
     };
     for (i, j) in joints.iter().enumerate() {
         if let Some(first) = joints[..i].iter().position(|k| k.name == j.name) {
-            let span = |k: usize| raw_joints[k].name.as_ref().map_or(raw_joints[k].kind.span(), |n| n.span());
+            let span = |k: usize| raw_joints[k].get_ref().name.as_ref().map_or(raw_joints[k].span(), |n| n.span());
             let (l, c) = crate::error::line_col(r.cx.src, span(first).start);
             let message = format!(
                 "joint name `{}` is used twice (joints {} and {}; the first at {l}:{c})",
@@ -677,15 +677,98 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
     })
 }
 
-fn joint(r: &mut Reader<'_, '_>, convention: DhConvention, strict: bool, index: usize, rj: &RawJoint) -> Joint {
+/// A joint's required keys, each as written or, when it is missing (reported at the joint's
+/// `[[joints]]` table), a neutral value that raises no fault of its own: a revolute joint with
+/// zero lengths and no mass at the origin.
+struct Required<'a> {
+    kind: &'a Spanned<String>,
+    a: &'a Val,
+    alpha: &'a Spanned<RawAngle>,
+    d: &'a Val,
+    mass: &'a Val,
+    com: &'a Spanned<Vec<Val>>,
+}
+
+/// The neutral values of [`Required`], placed at the joint's table.
+struct Neutral {
+    kind: Spanned<String>,
+    zero: Val,
+    angle: Spanned<RawAngle>,
+    com: Spanned<Vec<Val>>,
+}
+
+impl Neutral {
+    fn at(span: Range<usize>) -> Neutral {
+        let zero = || Spanned::new(span.clone(), RawValue::Number(0.0));
+        Neutral {
+            kind: Spanned::new(span.clone(), "revolute".to_string()),
+            zero: zero(),
+            angle: Spanned::new(span.clone(), RawAngle::Number(0.0)),
+            com: Spanned::new(span.clone(), vec![zero(), zero(), zero()]),
+        }
+    }
+}
+
+impl<'a> Required<'a> {
+    /// Reports each missing key at the joint's table, unless a misspelling of it in the table
+    /// was reported already (`alhpa`: "did you mean `alpha`?").
+    fn of(r: &mut Reader<'_, '_>, label: &str, table: &'a Spanned<RawJoint>, neutral: &'a Neutral) -> Required<'a> {
+        let span = table.span();
+        // The table runs from its header to the next header.
+        let src = r.cx.src;
+        let end = src.get(span.end..).and_then(|rest| rest.find("\n[")).map_or(src.len(), |k| span.end + k);
+        let lines = crate::error::line_col(src, span.start).0..=crate::error::line_col(src, end).0;
+        let mut missing = |key: &str, present: bool| {
+            let misspelt = r.cx.errors.iter().any(|d| {
+                d.message.contains(&format!("did you mean `{key}`?"))
+                    && d.location.is_some_and(|(l, _)| lines.contains(&l))
+            });
+            if !present && !misspelt {
+                let what = match key {
+                    "type" => "\"revolute\" or \"prismatic\"",
+                    "com" => "the centre of mass [x, y, z]",
+                    "mass" => "the link's mass",
+                    _ => "a DH parameter",
+                };
+                r.cx.at(&span, format!("{label}: missing key `{key}` ({what})"));
+            }
+        };
+        let rj = table.get_ref();
+        missing("type", rj.kind.is_some());
+        missing("a", rj.a.is_some());
+        missing("alpha", rj.alpha.is_some());
+        missing("d", rj.d.is_some());
+        missing("mass", rj.mass.is_some());
+        missing("com", rj.com.is_some());
+        Required {
+            kind: rj.kind.as_ref().unwrap_or(&neutral.kind),
+            a: rj.a.as_ref().unwrap_or(&neutral.zero),
+            alpha: rj.alpha.as_ref().unwrap_or(&neutral.angle),
+            d: rj.d.as_ref().unwrap_or(&neutral.zero),
+            mass: rj.mass.as_ref().unwrap_or(&neutral.zero),
+            com: rj.com.as_ref().unwrap_or(&neutral.com),
+        }
+    }
+}
+
+fn joint(
+    r: &mut Reader<'_, '_>,
+    convention: DhConvention,
+    strict: bool,
+    index: usize,
+    table: &Spanned<RawJoint>,
+) -> Joint {
     let label = format!("joint {}", index + 1);
-    let kind = match rj.kind.get_ref().as_str() {
+    let neutral = Neutral::at(table.span());
+    let req = Required::of(r, &label, table, &neutral);
+    let rj = table.get_ref();
+    let kind = match req.kind.get_ref().as_str() {
         "revolute" => JointKind::Revolute,
         "prismatic" => JointKind::Prismatic,
         other => {
             let hint = did_you_mean(other, &["revolute", "prismatic"]);
             r.cx.at(
-                &rj.kind.span(),
+                &req.kind.span(),
                 format!("{label}: unknown joint type `{other}`: expected \"revolute\" or \"prismatic\"{hint}"),
             );
             JointKind::Revolute
@@ -699,9 +782,9 @@ fn joint(r: &mut Reader<'_, '_>, convention: DhConvention, strict: bool, index: 
         Some(n) => n.get_ref().clone(),
         None => format!("q{}", index + 1),
     };
-    let a = r.value(&rj.a, &format!("{label}: `a`"));
-    let d = r.value(&rj.d, &format!("{label}: `d`"));
-    let alpha = r.cx.angle(rj.alpha.get_ref(), &rj.alpha.span(), &format!("{label}: `alpha`"));
+    let a = r.value(req.a, &format!("{label}: `a`"));
+    let d = r.value(req.d, &format!("{label}: `d`"));
+    let alpha = r.cx.angle(req.alpha.get_ref(), &req.alpha.span(), &format!("{label}: `alpha`"));
     let theta =
         rj.theta.as_ref().map_or(Angle::ZERO, |t| r.cx.angle(t.get_ref(), &t.span(), &format!("{label}: `theta`")));
     let gamma =
@@ -750,7 +833,7 @@ fn joint(r: &mut Reader<'_, '_>, convention: DhConvention, strict: bool, index: 
     });
 
     let link =
-        link(r, &label, strict, LinkFields { mass: &rj.mass, com: &rj.com, inertia: &rj.inertia, shape: &rj.shape });
+        link(r, &label, strict, LinkFields { mass: req.mass, com: req.com, inertia: &rj.inertia, shape: &rj.shape });
 
     let (actuator, motor_exprs) = rj
         .actuator
@@ -786,7 +869,7 @@ fn joint(r: &mut Reader<'_, '_>, convention: DhConvention, strict: bool, index: 
         inertial: link.inertial,
         actuator,
         friction: Default::default(),
-        location: Some(crate::error::line_col(r.cx.src, rj.kind.span().start)),
+        location: Some(crate::error::line_col(r.cx.src, req.kind.span().start)),
         symbolic: Some(Box::new(symbolic)),
     }
 }
@@ -1371,13 +1454,45 @@ inertia = { xx = 0, yy = 0, zz = 0 }
         let e = parse_toml(&two, "p.toml").unwrap_err();
         let text = e.to_string();
         assert!(text.contains("unknown field `alhpa`") && text.contains("did you mean `alpha`?"), "{text}");
-        assert!(!text.contains("missing field"), "the typo's follow-on is not reported: {text}");
+        assert!(!text.contains("missing"), "the typo's follow-on is not reported: {text}");
         assert!(text.contains("joint 2: `mass` must not be negative"), "{text}");
         assert!(text.contains("cilinder"), "{text}");
         assert_eq!(e.diagnostics[0].location, Some(at(&two, "alhpa")));
-        // A key that is simply missing is still reported (and ends the reading there).
+        // A key that is simply missing is reported at its joint's table.
         let missing = PENDULUM.replace("alpha = 0\n", "");
-        assert!(parse_toml(&missing, "p.toml").unwrap_err().to_string().contains("missing field `alpha`"));
+        let e = parse_toml(&missing, "p.toml").unwrap_err();
+        assert!(e.to_string().contains("joint 1: missing key `alpha` (a DH parameter)"), "{e}");
+        assert_eq!(e.diagnostics[0].location, Some(at(&missing, "[[joints]]")));
+    }
+
+    /// A joint with a required key missing outright (no `type`, no `com`) is reported at its
+    /// `[[joints]]` table, and the reading goes on: a negative mass two joints later is reported
+    /// in the same run, and the neutral values put in (a revolute joint, zero lengths, no mass
+    /// at the origin) raise no fault of their own.
+    #[test]
+    fn a_missing_key_hides_no_later_fault() {
+        let joint = |kind: &str, mass: &str| {
+            format!(
+                "\n[[joints]]\n{kind}a = 0.5\nalpha = 0\nd = 0\nmass = {mass}\ncom = [0, 0, 0]\ninertia = {{ xx = 0, yy = 0, zz = 0 }}\n"
+            )
+        };
+        let src = format!(
+            "name = \"three\"\ndh = \"standard\"\n{}{}{}",
+            joint("", "1.0").replace("com = [0, 0, 0]\n", ""),
+            joint("type = \"revolute\"\n", "1.0"),
+            joint("type = \"prismatic\"\n", "-2.0")
+        );
+        let e = parse_toml(&src, "three.toml").unwrap_err();
+        let messages: Vec<&str> = e.diagnostics.iter().map(|d| d.message.as_str()).collect();
+        assert_eq!(
+            messages,
+            [
+                "joint 1: missing key `type` (\"revolute\" or \"prismatic\")",
+                "joint 1: missing key `com` (the centre of mass [x, y, z])",
+                "joint 3: `mass` must not be negative, found -2",
+            ]
+        );
+        assert_eq!(e.diagnostics[0].location, Some(at(&src, "[[joints]]")));
     }
 
     #[test]
