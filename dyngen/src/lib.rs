@@ -20,7 +20,7 @@ pub mod sym;
 pub use builder::{Builder, compile};
 pub use emit::{Lanes, Options, Scalar};
 pub use error::{Diagnostic, Error, Severity};
-pub use lagrange::Model;
+pub use lagrange::{MassEntry, Model};
 pub use robot::{Robot, UrdfOptions};
 
 use std::path::Path;

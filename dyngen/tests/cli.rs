@@ -677,6 +677,40 @@ fn printed_equations_evaluate_to_the_model() {
     }
 }
 
+/// A long entry prints as a short sum over named sub-terms, each defined before its use: the
+/// Allegro thumb's d13_13 (29 terms, 781 characters on one line before) as five lines of at
+/// most 8 terms, no line of D's longer than 220 characters, and every entry of D still
+/// evaluates to the model's.
+#[test]
+fn long_entries_print_as_named_sub_terms() {
+    let file = "tests/robots/allegro_right_hand.urdf";
+    let shown = stdout(&["equations", file]);
+    let lines: Vec<&str> = shown.lines().filter(|l| l.starts_with("d13_13")).collect();
+    let names: Vec<&str> = lines.iter().map(|l| l.split(" = ").next().unwrap()).collect();
+    assert_eq!(names, ["d13_13aaa", "d13_13aa", "d13_13a", "d13_13b", "d13_13"], "{shown}");
+    assert!(lines[4].ends_with(" + s14*d13_13a + s15*d13_13b"), "{}", lines[4]);
+    for line in shown.lines().filter(|l| l.starts_with('d')) {
+        assert!(line.len() <= 220, "{} characters: {line}", line.len());
+    }
+    let text = stdout(&["equations", file, "--precision", "17"]);
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(file);
+    let robot = dyngen::load(&path, file).unwrap();
+    let mut model = dyngen::Model::new(&robot);
+    let n = model.dof;
+    let roots: Vec<dyngen::sym::Id> = model.mass_matrix().iter().flatten().copied().collect();
+    let ev = dyngen::sym::Evaluator::new(&model.graph, &roots);
+    let q: Vec<f64> = (0..n).map(|k| 0.3 + 0.17 * k as f64).collect();
+    let zero = vec![0.0; n];
+    let printed = evaluate(&text, &q, &zero, &zero);
+    let v = ev.eval(&model.graph, &dyngen::sym::Env { q: &q, qd: &zero, qdd: &zero, ..Default::default() });
+    for i in 0..n {
+        for j in i..n {
+            let (got, want) = (printed.get(&format!("d{}_{}", i + 1, j + 1)).copied().unwrap_or(0.0), v[i * n + j]);
+            assert!((got - want).abs() <= 1e-12, "d{}_{}: printed {got}, model {want}", i + 1, j + 1);
+        }
+    }
+}
+
 #[test]
 fn latex_is_well_formed() {
     const KNOWN: [&str; 11] = ["cos", "sin", "dot", "ddot", "tau", ",", "times", "frac", "pi", "left", "right"];
@@ -1164,7 +1198,26 @@ fn stats_of_a_tree_count_its_zeros() {
     assert!(json["ops"].get("jacobian").is_none(), "no single tip on a tree");
     let text = stdout(&["stats", "tests/robots/tree14.urdf"]);
     assert!(text.contains(&format!("{zeros} of 105 entries of the upper triangle are branch-induced zeros")), "{text}");
-    assert!(text.contains("d1_3: zero (different branches)"), "{text}");
+    // The pattern as a picture: aux1's row (aux1 and aux2 on their own branch), one cell per
+    // column, and no line per branch-induced zero.
+    assert!(
+        text.contains(
+            "D pattern (x varies with q, c a nonzero constant, 0 a constant zero, . a zero of the topology):"
+        ),
+        "{text}"
+    );
+    let row = text.lines().find(|l| l.trim_start().starts_with("1 aux1")).expect("aux1's row");
+    let cells: Vec<&str> = row.split_whitespace().skip(2).collect();
+    assert_eq!(cells, ["c", "x", ".", ".", ".", ".", ".", ".", ".", ".", ".", ".", ".", "."], "{row}");
+    let pattern_zeros = text
+        .lines()
+        .filter(|l| l.contains(" aux") || l.contains(" trunk") || l.contains(" l_") || l.contains(" r_"))
+        .flat_map(|l| l.split_whitespace().skip(2))
+        .filter(|c| *c == ".")
+        .count();
+    assert_eq!(pattern_zeros, 2 * zeros as usize, "both triangles");
+    assert!(!text.contains("different branches)\n  d"), "{text}");
+    assert!(!text.contains("d1_3:"), "{text}");
     // The operation table stays aligned with long function names: every row's `add` column
     // ends where the header's does.
     let table: Vec<&str> =

@@ -503,8 +503,11 @@ fn run(command: Command) -> Result<String, Failure> {
                         n * (n + 1) / 2
                     );
                 }
+                // The pattern as a picture, then the dependency set of each entry that is not an
+                // exact zero of the topology.
+                out += &pattern_text(&robot, &model.mass_matrix_pattern(text::EXPANSION_CAP));
                 for i in 0..n {
-                    for j in i..n {
+                    for j in (i..n).filter(|&j| related(i, j)) {
                         let _ = writeln!(
                             out,
                             "  d{}{}{}: {}",
@@ -519,6 +522,34 @@ fn run(command: Command) -> Result<String, Failure> {
             Ok(out)
         }
     }
+}
+
+/// D's pattern as a text picture: a row per velocity (on a floating base the base's six,
+/// `vx` .. `wz`, then the joints by name), a column per velocity numbered from 1, `x` for an
+/// entry that varies with q, `c` a nonzero constant, `0` a constant zero and `.` a zero of the
+/// topology (different branches).
+fn pattern_text(robot: &Robot, pattern: &[Vec<dyngen::MassEntry>]) -> String {
+    let n = pattern.len();
+    let base = n - robot.dof();
+    let names: Vec<String> = ["vx", "vy", "vz", "wx", "wy", "wz"][..base]
+        .iter()
+        .map(|s| format!("base {s}"))
+        .chain(robot.joints.iter().map(|j| j.name.clone()))
+        .collect();
+    let w = names.iter().map(String::len).max().unwrap_or(0);
+    let cw = n.to_string().len();
+    let mut s = format!(
+        "D pattern (x varies with q, c a nonzero constant, 0 a constant zero, . a zero of the topology):\n  {:>cw$} {:<w$} ",
+        "", ""
+    );
+    let header: Vec<String> = (1..=n).map(|k| format!("{k:>cw$}")).collect();
+    s += &header.join(" ");
+    s += "\n";
+    for (i, row) in pattern.iter().enumerate() {
+        let cells: Vec<String> = row.iter().map(|e| format!("{:>cw$}", e.symbol())).collect();
+        s += &format!("  {:>cw$} {:<w$} {}\n", i + 1, names[i], cells.join(" "));
+    }
+    s
 }
 
 /// The `params` report.

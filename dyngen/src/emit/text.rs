@@ -30,6 +30,10 @@ pub enum Format {
 /// Expansions larger than this many terms fall back to temporaries.
 pub const EXPANSION_CAP: usize = 4000;
 
+/// An entry of more terms than this prints as a short sum over named sub-terms
+/// (`Style::split_poly`), not as one long line.
+pub const SUB_TERM_TERMS: usize = 8;
+
 /// What an entry is made of.
 #[derive(Clone, Debug)]
 enum Body {
@@ -454,6 +458,63 @@ impl Style {
         self.sum(terms)
     }
 
+    /// A polynomial of more than [`SUB_TERM_TERMS`] terms as a short sum over named sub-terms,
+    /// each pushed to `subs` as (name, body) after the sub-terms it uses: the atom (a sine, a
+    /// cosine, a rate, a parameter) in the most terms is factored out, `a*name`, and again on
+    /// what is left until it is short or no atom is in two terms. Each sub-term is split the
+    /// same way. A sub-term's name is its entry's with letters: `d13_13a`, then `d13_13ab` (in
+    /// LaTeX `d_{13,13}^{[a]}`, `d_{13,13}^{[ab]}`), an identifier no entry has.
+    fn split_poly(&self, p: &Poly, lhs: (&str, &str), path: &str, subs: &mut Vec<(String, String)>) -> String {
+        if p.terms.len() <= SUB_TERM_TERMS {
+            return self.poly(p);
+        }
+        let mut rest = p.clone();
+        let mut parts: Vec<(bool, String)> = Vec::new();
+        let mut k = 0;
+        while rest.terms.len() > SUB_TERM_TERMS {
+            let mut counts: std::collections::BTreeMap<Atom, usize> = std::collections::BTreeMap::new();
+            for m in rest.terms.keys() {
+                for (a, _) in m {
+                    *counts.entry(*a).or_default() += 1;
+                }
+            }
+            // The most frequent atom, the first in atom order among equals.
+            let Some((atom, count)) = counts.into_iter().fold(None, |best: Option<(Atom, usize)>, (a, c)| match best {
+                Some((_, b)) if b >= c => best,
+                _ => Some((a, c)),
+            }) else {
+                break;
+            };
+            if count < 2 {
+                break;
+            }
+            let mut factored = Poly::default();
+            rest.terms.retain(|m, c| {
+                let Some(at) = m.iter().position(|(a, _)| *a == atom) else { return true };
+                let mut m = m.clone();
+                if m[at].1 == 1 {
+                    m.remove(at);
+                } else {
+                    m[at].1 -= 1;
+                }
+                factored.terms.insert(m, *c);
+                false
+            });
+            let path = format!("{path}{}", letters(k));
+            k += 1;
+            let body = self.split_poly(&factored, lhs, &path, subs);
+            let name = match self.format {
+                Format::Text => format!("{}{path}", lhs.0),
+                Format::Latex => format!("{}^{{[{path}]}}", lhs.1),
+            };
+            subs.push((name.clone(), body));
+            parts.push((false, self.product(1.0, vec![self.atom(atom), name])));
+        }
+        let mut terms = if rest.terms.is_empty() { Vec::new() } else { vec![(false, self.poly(&rest))] };
+        terms.extend(parts);
+        self.sum(terms)
+    }
+
     fn entry_ref(&self, entries: &[Entry], name: &str) -> String {
         match self.format {
             Format::Text => name.to_string(),
@@ -731,8 +792,10 @@ fn write(g: &Graph, selected: &[Entry], all: &[Entry], style: &Style) -> String 
             let rc = rc.as_bytes();
             (link.to_string(), usize::from(rc[0] - b'1'), usize::from(rc[1] - b'1'))
         });
+        let mut subs = Vec::new();
         let rhs = match (&e.body, body) {
-            (_, Some(p)) => style.poly(p),
+            (_, Some(p)) if pseudo_entry.is_some() => style.poly(p),
+            (_, Some(p)) => style.split_poly(p, (&e.name, &e.latex), "", &mut subs),
             (&Body::Expr(id), None) => style.operand(g, id, &names),
             (Body::Refs(refs), None) => {
                 let terms = refs
@@ -759,9 +822,19 @@ fn write(g: &Graph, selected: &[Entry], all: &[Entry], style: &Style) -> String 
             }
             continue;
         }
+        // The sub-terms first, each after those it uses, as the temporaries are.
+        for (name, body) in subs {
+            out += &format!("{name} = {body}\n");
+        }
         out += &format!("{lhs} = {rhs}\n");
     }
     out
+}
+
+/// The k-th sub-term's letters (from 0): `a` .. `z`, then `ba`, `bb` ..
+fn letters(k: usize) -> String {
+    let letter = |i: usize| char::from(b'a' + (i % 26) as u8);
+    if k < 26 { letter(k).to_string() } else { format!("{}{}", letters(k / 26), letter(k)) }
 }
 
 impl Style {

@@ -51,6 +51,7 @@ mod types;
 mod world;
 
 pub use inertia::pseudo_inertia;
+pub use regular::MassEntry;
 pub use types::{Description, Matrix, MotorConstants, Tensor};
 
 use std::rc::Rc;

@@ -109,6 +109,29 @@ impl Model {
         Ok(warnings)
     }
 
+    /// D's pattern, entry by entry over the velocities (on a floating base the base's six
+    /// first): [`MassEntry::Branches`] where the coordinates are on different branches (an exact
+    /// zero of the topology), else whether the entry is a constant (zero or not) or varies with
+    /// q, read off [`Model::mass_matrix_dependencies`] with the same `cap`.
+    pub fn mass_matrix_pattern(&mut self, cap: usize) -> Vec<Vec<MassEntry>> {
+        let deps = self.mass_matrix_dependencies(cap);
+        let d = if self.is_floating() { self.mass_matrix_crba() } else { self.mass_matrix() };
+        let topology = self.coordinate_topology();
+        let n = self.dof;
+        (0..n)
+            .map(|i| {
+                (0..n)
+                    .map(|j| match self.graph.as_const(d[i][j]) {
+                        _ if !topology.related(i, j) => MassEntry::Branches,
+                        Some(c) if c == 0.0 => MassEntry::Zero,
+                        _ if deps[i][j] == 0 => MassEntry::Constant,
+                        _ => MassEntry::Varies(deps[i][j]),
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
     /// For every d_ij, the joints it depends on (bit k for joint k). Exact where the entry's
     /// reduced polynomial form fits in `cap` terms; the graph's structural set otherwise.
     /// On a floating base D is `NV x NV`, the base's six velocities first, and in the base
@@ -132,5 +155,32 @@ impl Model {
                     .collect()
             })
             .collect()
+    }
+}
+
+/// What an entry of D is ([`Model::mass_matrix_pattern`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MassEntry {
+    /// Zero because its two coordinates are on different branches of the tree.
+    Branches,
+    /// Zero, though its coordinates are related (a rotor-free joint pair whose axes are
+    /// orthogonal, for example).
+    Zero,
+    /// A nonzero constant.
+    Constant,
+    /// Varies with these joints' angles (bit k for joint k of `JOINT_NAMES`).
+    Varies(crate::sym::Mask),
+}
+
+impl MassEntry {
+    /// One character for a text picture: `x` varies, `c` a nonzero constant, `0` a constant
+    /// zero, `.` a zero of the topology.
+    pub fn symbol(self) -> char {
+        match self {
+            MassEntry::Branches => '.',
+            MassEntry::Zero => '0',
+            MassEntry::Constant => 'c',
+            MassEntry::Varies(_) => 'x',
+        }
     }
 }
