@@ -1466,3 +1466,131 @@ fn guide_blocks_rust_are_doctests() {
         }
     }
 }
+
+/// The robots the report is tried on: a DH chain, a fixed-base hand and a floating quadruped.
+const REPORTED: [&[&str]; 3] = [
+    &["robots/puma560.toml"],
+    &["tests/robots/allegro_right_hand.urdf"],
+    &["tests/robots/solo12.urdf", "--floating-base"],
+];
+
+/// `dyngen report`'s page for `args`.
+fn report(args: &[&str]) -> String {
+    let mut all = vec!["report"];
+    all.extend_from_slice(args);
+    stdout(&all)
+}
+
+/// The text a reader sees outside the equations: the page without its `<math>` elements and
+/// without tags.
+fn visible_outside_math(page: &str) -> String {
+    let mut out = String::new();
+    let mut rest = page;
+    while let Some(i) = rest.find("<math") {
+        out += &rest[..i];
+        rest = &rest[i + rest[i..].find("</math>").expect("a closed <math>") + "</math>".len()..];
+    }
+    out += rest;
+    let mut text = String::new();
+    let mut in_tag = false;
+    for c in out.chars() {
+        match c {
+            '<' => in_tag = true,
+            '>' => in_tag = false,
+            c if !in_tag => text.push(c),
+            _ => {}
+        }
+    }
+    text
+}
+
+/// The report is one page that fetches nothing and runs no script: the tree and D's pattern as
+/// SVG (every joint and frame named), the checks, the operation counts and the closed forms as
+/// MathML, no LaTeX left in the text, long entries in sub-terms; the same bytes every time.
+#[test]
+fn report_is_one_self_contained_page() {
+    for args in REPORTED {
+        let page = report(args);
+        let file = args[0];
+        assert!(page.starts_with("<!DOCTYPE html>") && page.ends_with("</html>\n"), "{file}");
+        assert_eq!(page.matches("<svg ").count(), 2, "{file}: the tree and the pattern");
+        assert!(!page.contains("<script") && !page.contains("src=") && !page.contains("href=\"http"), "{file}");
+        let robot = dyngen::load_with(
+            &root().join(file),
+            file,
+            &dyngen::UrdfOptions { floating_base: args.len() > 1, ..Default::default() },
+        )
+        .unwrap();
+        for j in &robot.joints {
+            assert!(page.contains(&format!(". {}</text>", j.name)), "{file}: joint {} in the tree", j.name);
+        }
+        for f in &robot.frames {
+            assert!(page.contains(&format!(">{}</text>", f.name)), "{file}: frame {}", f.name);
+        }
+        assert!(page.contains("<pre class=\"checks\">") && page.contains(": valid\n"), "{file}");
+        assert!(page.contains("<td><code>mass_matrix</code></td>"), "{file}");
+        let n = robot.dof() + if args.len() > 1 { 6 } else { 0 };
+        assert!(page.matches("<rect ").count() >= n * n, "{file}: the pattern's cells");
+        assert!(page.matches("<math").count() > 20, "{file}: typeset equations");
+        let text = visible_outside_math(&page);
+        for latex in ["\\frac", "\\cos", "\\sin", "_{", "^{", "\\,"] {
+            assert!(!text.contains(latex), "{file}: `{latex}` outside the equations");
+        }
+        assert_eq!(report(args), page, "{file}: the same bytes");
+    }
+    // The Allegro's long entries are in sub-terms (d_{1,1}^{[a]}), and a floating base's page
+    // says what it prints.
+    assert!(report(REPORTED[1]).contains("<mo>[</mo><mi>a</mi><mo>]</mo>"));
+    assert!(report(REPORTED[2]).contains("the joints' block of M(q), which is the fixed-base D of the same tree"));
+}
+
+/// The report in headless Chromium (Debian's `chromium`, which .ci/run installs), as a reader
+/// opens it: a probe script added to a copy of the page records any script error and what the
+/// browser laid out, and the test asserts that there is no error, that every `<math>` element
+/// is laid out with a size (typeset, not raw), and that no LaTeX is in the visible text. It also
+/// takes a screenshot of each page; with DYNGEN_BLESS=1 the Allegro's becomes the README's
+/// `docs/report.png`.
+#[test]
+#[ignore = "needs chromium; .ci/run installs it and runs this"]
+fn report_renders_in_chromium() {
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("report");
+    std::fs::create_dir_all(&dir).unwrap();
+    const PROBE: &str = "<script>\nconst errors = [];\nwindow.addEventListener('error', e => errors.push(String(e.message)));\nwindow.addEventListener('load', () => {\n  const maths = [...document.querySelectorAll('math')];\n  const laid = maths.filter(m => { const r = m.getBoundingClientRect(); return r.width > 0 && r.height > 0; }).length;\n  const text = document.body.innerText;\n  const raw = ['\\\\frac', '\\\\cos', '\\\\sin', '_{', '^{'].filter(t => text.includes(t));\n  const out = document.createElement('pre');\n  out.id = 'verdict';\n  out.textContent = JSON.stringify({errors, maths: maths.length, laid, raw});\n  document.body.appendChild(out);\n});\n</script>\n";
+    for (k, args) in REPORTED.iter().enumerate() {
+        let page = report(args);
+        let html = dir.join(format!("report{k}.html"));
+        // Every <details> open, so that every equation is laid out.
+        let probed = page.replace("<details>", "<details open>").replace("</body>", &format!("{PROBE}</body>"));
+        std::fs::write(&html, probed).unwrap();
+        let url = format!("file://{}", html.display());
+        let chromium = |extra: &[&str]| {
+            let mut cmd = Command::new("chromium");
+            cmd.args(["--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars"]).args(extra).arg(&url);
+            cmd.output().expect("chromium runs (apt-get install chromium)")
+        };
+        let out = chromium(&["--virtual-time-budget=10000", "--dump-dom"]);
+        let dom = String::from_utf8_lossy(&out.stdout);
+        let verdict = dom.split("<pre id=\"verdict\">").nth(1).and_then(|v| v.split("</pre>").next());
+        let verdict: serde_json::Value =
+            serde_json::from_str(&verdict.expect("the probe ran").replace("&quot;", "\"")).unwrap();
+        assert_eq!(verdict["errors"], serde_json::json!([]), "{args:?}: script errors");
+        assert_eq!(verdict["raw"], serde_json::json!([]), "{args:?}: LaTeX in the visible text");
+        let maths = verdict["maths"].as_u64().unwrap();
+        assert!(maths > 20 && verdict["laid"].as_u64() == Some(maths), "{args:?}: {verdict}");
+        // The screenshot, of the page as it is.
+        std::fs::write(&html, &page).unwrap();
+        let png = dir.join(format!("report{k}.png"));
+        let shot = format!("--screenshot={}", png.display());
+        let out = chromium(&["--window-size=1280,1800", &shot]);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let bytes = std::fs::read(&png).unwrap();
+        assert!(
+            bytes.starts_with(b"\x89PNG") && bytes.len() > 20_000,
+            "{args:?}: a screenshot of {} bytes",
+            bytes.len()
+        );
+        if k == 1 && std::env::var_os("DYNGEN_BLESS").is_some() {
+            std::fs::copy(&png, root().join("docs/report.png")).unwrap();
+        }
+    }
+}

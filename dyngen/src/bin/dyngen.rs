@@ -12,6 +12,9 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
+#[path = "dyngen/report.rs"]
+mod report;
+
 use clap::{Parser, Subcommand, ValueEnum};
 use dyngen::emit::text::{self, Format};
 use dyngen::robot::JointKind;
@@ -168,6 +171,17 @@ enum Command {
         #[command(flatten)]
         chain: Chain,
     },
+    /// One self-contained HTML page about the robot: the kinematic tree, D's pattern, the
+    /// checks, the operation counts and every closed form, typeset (MathML, no script).
+    Report {
+        /// The robot file (.toml or .urdf).
+        file: PathBuf,
+        /// Write to this file instead of standard output.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        #[command(flatten)]
+        chain: Chain,
+    },
 }
 
 /// `--scalar`.
@@ -299,6 +313,14 @@ fn write_out(output: Option<&Path>, text: String) -> Result<String, Failure> {
 /// Runs a command; the text it returns goes to standard output.
 fn run(command: Command) -> Result<String, Failure> {
     match command {
+        Command::Report { file, output, chain } => {
+            let (mut robot, _) = load(&file, &chain)?;
+            let mut model = Model::of(&robot);
+            let singular = model.check_regular().map_err(Failure::Invalid)?;
+            robot.warnings.extend(singular);
+            let page = report::page(&robot, &mut model, &summary(&robot)).map_err(Failure::Usage)?;
+            write_out(output.as_deref(), page)
+        }
         Command::Check { file, chain } => {
             let (mut robot, _) = load(&file, &chain)?;
             let singular = Model::of(&robot).check_regular().map_err(Failure::Invalid)?;

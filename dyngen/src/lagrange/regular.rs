@@ -123,7 +123,7 @@ impl Model {
                 (0..n)
                     .map(|j| match self.graph.as_const(d[i][j]) {
                         _ if !topology.related(i, j) => MassEntry::Branches,
-                        Some(c) if c == 0.0 => MassEntry::Zero,
+                        Some(0.0) => MassEntry::Zero,
                         _ if deps[i][j] == 0 => MassEntry::Constant,
                         _ => MassEntry::Varies(deps[i][j]),
                     })
