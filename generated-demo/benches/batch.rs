@@ -18,9 +18,9 @@ macro_rules! modules {
 }
 
 modules! {
-    ur5_4: ("../robots/ur5.urdf", identification = false, lanes = 4);
-    ur5_8: ("../robots/ur5.urdf", identification = false, lanes = 8);
-    ur5_f32: ("../robots/ur5.urdf", identification = false, scalar = "f32", lanes = 8);
+    ur5_4: ("../robots/ur5.urdf", snap_tolerance = 1e-9, identification = false, lanes = 4);
+    ur5_8: ("../robots/ur5.urdf", snap_tolerance = 1e-9, identification = false, lanes = 8);
+    ur5_f32: ("../robots/ur5.urdf", snap_tolerance = 1e-9, identification = false, scalar = "f32", lanes = 8);
     panda_4: ("../robots/panda.urdf", tip = "panda_hand", identification = false, lanes = 4);
     panda_8: ("../robots/panda.urdf", tip = "panda_hand", identification = false, lanes = 8);
     panda_f32: ("../robots/panda.urdf", tip = "panda_hand", identification = false, scalar = "f32", lanes = 8);

@@ -15,7 +15,7 @@ mod solo {
 }
 #[allow(dead_code)]
 mod talos {
-    dyngen_macros::dynamics!("../target/pinocchio-bench/talos_reduced.urdf", floating_base = true);
+    dyngen_macros::dynamics!("../target/pinocchio-bench/talos_reduced.urdf", snap_tolerance = 1e-9, floating_base = true);
 }
 
 /// The same Talos without its joints' `<dynamics damping friction>`: Pinocchio's `rnea` and
@@ -25,6 +25,7 @@ mod talos {
 mod talos_frictionless {
     dyngen_macros::dynamics!(
         "../target/pinocchio-bench/talos_reduced.urdf",
+        snap_tolerance = 1e-9,
         floating_base = true,
         friction = false,
         identification = false,

@@ -20,7 +20,8 @@ mod allegro {
 }
 #[allow(dead_code)]
 mod talos {
-    dyngen_macros::dynamics!("../target/pinocchio-bench/talos_reduced.urdf");
+    // The Talos writes pi/2 to 11 digits: snapped, as measured before snapping warned.
+    dyngen_macros::dynamics!("../target/pinocchio-bench/talos_reduced.urdf", snap_tolerance = 1e-9);
 }
 
 macro_rules! bench_tree {
