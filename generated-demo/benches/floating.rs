@@ -15,7 +15,11 @@ mod solo {
 }
 #[allow(dead_code)]
 mod talos {
-    dyngen_macros::dynamics!("../target/pinocchio-bench/talos_reduced.urdf", snap_tolerance = 1e-9, floating_base = true);
+    dyngen_macros::dynamics!(
+        "../target/pinocchio-bench/talos_reduced.urdf",
+        snap_tolerance = 1e-9,
+        floating_base = true
+    );
 }
 
 /// The same Talos without its joints' `<dynamics damping friction>`: Pinocchio's `rnea` and
