@@ -778,3 +778,56 @@ macro_rules! regressor_rank {
         (rank, gap)
     }};
 }
+
+/// `contact_dynamics` and `impulse_dynamics` of module `$m` against Pinocchio 4.1's
+/// `constraintDynamics` and `impulseDynamics` (`tests/fixtures/pinocchio_contacts.json`, made by
+/// `make_pinocchio_contacts.py`: CONTACT_3D in LOCAL_WORLD_ALIGNED at the fixture's frames, each
+/// active set of each state, restitution 0 and 0.5), to 1e-8 relative: the accelerations and
+/// forces, the velocities after the impact and the impulses.
+#[macro_export]
+macro_rules! contacts_against_pinocchio {
+    ($m:ident, $file:expr) => {{
+        let fixture = $crate::fixture("pinocchio_contacts.json");
+        let robot = &fixture["robots"][$file];
+        let frames: Vec<&str> = robot["frames"].as_array().unwrap().iter().map(|f| f.as_str().unwrap()).collect();
+        assert_eq!(frames, $m::FRAMES.to_vec(), "{}: the fixture's frames", $file);
+        let mut cases = 0;
+        for state in robot["states"].as_array().unwrap() {
+            let q: [f64; $m::NQ] = $crate::array(&state["q"]);
+            let v: [f64; $m::NV] = $crate::array(&state["v"]);
+            let tau: [f64; $m::NV] = $crate::array(&state["tau"]);
+            for case in state["cases"].as_array().unwrap() {
+                let flags: [bool; $m::NFRAMES] = std::array::from_fn(|k| case["contacts"][k].as_bool().unwrap());
+                let (a, f) = $m::contact_dynamics(&q, &v, &tau, &flags);
+                $crate::assert_close(
+                    &format!("{}: qdd, contacts {flags:?}", $file),
+                    &a,
+                    &$crate::numbers(&case["a"]),
+                    1e-8,
+                );
+                let theirs = $crate::numbers(&case["forces"]);
+                $crate::assert_close(
+                    &format!("{}: forces, contacts {flags:?}", $file),
+                    f.as_flattened(),
+                    &theirs,
+                    1e-8,
+                );
+                for impact in case["impulses"].as_array().unwrap() {
+                    let e = impact["restitution"].as_f64().unwrap();
+                    let (after, impulses) = $m::impulse_dynamics(&q, &v, &flags, e);
+                    let what = format!("{}: contacts {flags:?}, restitution {e}", $file);
+                    $crate::assert_close(
+                        &format!("{what}: qd after"),
+                        &after,
+                        &$crate::numbers(&impact["v_after"]),
+                        1e-8,
+                    );
+                    let theirs = $crate::numbers(&impact["impulses"]);
+                    $crate::assert_close(&format!("{what}: impulses"), impulses.as_flattened(), &theirs, 1e-8);
+                    cases += 1;
+                }
+            }
+        }
+        assert_eq!(cases, 16, "{}: 4 states, 2 contact sets, 2 restitutions", $file);
+    }};
+}

@@ -341,8 +341,8 @@ fn outputs_table() -> String {
             Needs::Frames => "named frames",
             Needs::Tip => "a chain without named frames",
             Needs::Floating => "floating base",
-            Needs::Inverse => "derivatives on, or contacts",
-            Needs::Contacts => "floating base with named frames",
+            Needs::Inverse => "derivatives on, or named frames",
+            Needs::Contacts => "named frames",
         };
         let mut parts = Vec::new();
         if !base.is_empty() && !needs.contains(base) {

@@ -607,6 +607,60 @@ fn contact_dynamics_meets_its_constraints() {
     );
 }
 
+/// solo12 on its four feet: `contact_dynamics` and `impulse_dynamics` against Pinocchio's
+/// `constraintDynamics` and `impulseDynamics`.
+#[test]
+fn solo12_contacts_match_pinocchio() {
+    dyngen_tests::contacts_against_pinocchio!(solo, "solo12.urdf");
+}
+
+/// What impulse_dynamics guarantees, on solo12 at random velocities: M (qd_after - qd) =
+/// sum J_i^T L_i, each active contact's velocity after the impact is -e times the one before
+/// (at rest for e = 0), zero impulse off contact; an elastic impact (e = 1) at a single
+/// contact keeps the kinetic energy; without contacts nothing changes.
+#[test]
+fn impulse_dynamics_meets_its_constraints() {
+    let mut q = [0.0; solo::NQ];
+    (q[2], q[6]) = (0.3, 1.0);
+    let legs = [0.1, 0.8, -1.6, -0.1, 0.8, -1.6, 0.1, -0.8, 1.6, -0.1, -0.8, 1.6];
+    q[7..].copy_from_slice(&legs);
+    let v: [f64; solo::NV] = std::array::from_fn(|k| 0.7 * (k as f64 + 1.0).sin() - 0.2);
+    let (m, jacobians) = (solo::mass_matrix(&q), solo::frame_jacobians(&q));
+    let foot_velocity =
+        |c: usize, r: usize, x: &[f64; solo::NV]| (0..solo::NV).map(|j| jacobians[c][r][j] * x[j]).sum::<f64>();
+    for flags in [[true; 4], [true, false, true, false], [false, true, false, false]] {
+        for e in [0.0, 0.5, 1.0] {
+            let (after, l) = solo::impulse_dynamics(&q, &v, &flags, e);
+            for i in 0..solo::NV {
+                let lhs: f64 = (0..solo::NV).map(|j| m[i][j] * (after[j] - v[j])).sum();
+                let rhs: f64 = (0..4).map(|c| (0..3).map(|r| jacobians[c][r][i] * l[c][r]).sum::<f64>()).sum();
+                assert!(
+                    (lhs - rhs).abs() < 1e-10 * (1.0 + rhs.abs()),
+                    "{flags:?}, e {e}, row {i}: {lhs} against {rhs}"
+                );
+            }
+            for (c, impulse) in l.iter().enumerate() {
+                for (r, component) in impulse.iter().enumerate() {
+                    if flags[c] {
+                        let (before, now) = (foot_velocity(c, r, &v), foot_velocity(c, r, &after));
+                        assert!(
+                            (now + e * before).abs() < 1e-10,
+                            "{flags:?}, e {e}: foot {c} at {now}, before {before}"
+                        );
+                    } else {
+                        assert_eq!(*component, 0.0, "{flags:?}: no impulse off contact");
+                    }
+                }
+            }
+            if e == 1.0 && flags.iter().filter(|f| **f).count() == 1 {
+                let (k0, k1) = (solo::kinetic_energy(&q, &v), solo::kinetic_energy(&q, &after));
+                assert!((k1 - k0).abs() < 1e-10 * k0, "an elastic impact keeps K: {k0} then {k1}");
+            }
+        }
+    }
+    assert_eq!(solo::impulse_dynamics(&q, &v, &[false; 4], 0.5).0, v, "no contact, no jump");
+}
+
 /// solo12's total mass, from its centroidal momentum matrix: A_G's linear rows at the base's
 /// linear velocity are m times the orientation.
 fn solo_mass() -> f64 {
@@ -994,10 +1048,17 @@ fn floating_batches() {
             });
         }
         checked.insert("contact_dynamics");
+        for (flags, e) in [([true; 4], 0.0), ([true, false, true, true], 0.5)] {
+            let batch = flat(&solo_batch::batch::impulse_dynamics(&lanes(&q), &lanes(&v), &flags, [e; 4]));
+            assert_lanes_equal("impulse_dynamics", 4, &batch, |l| {
+                flat(&solo_batch::impulse_dynamics(&q[l], &v[l], &flags, e))
+            });
+        }
+        checked.insert("impulse_dynamics");
         let (q, v, a, tau) = check_floating_lanes!(body_batch, checked, rng);
         check_identification_lanes!(body_batch, checked, rng, (q, v, a, tau));
     }
-    assert_eq!(checked.len(), 33, "{checked:?}");
+    assert_eq!(checked.len(), 34, "{checked:?}");
 }
 
 /// The nalgebra wrappers of a floating module: q as an `NQ` vector, the rest over `NV`.

@@ -737,3 +737,24 @@ fn default_frames_are_the_deepest_welded_links() {
         assert!(default.frames.iter().all(|f| f.offset != dyngen::robot::IDENTITY), "{file}");
     }
 }
+
+// The Allegro hand as Pinocchio's constraintDynamics sees it: no joint friction (its rnea and aba
+// leave <dynamics> out), the file's exact values, contacts at the four fingertips (the default
+// frames).
+#[allow(deprecated)] // the file relaxes its consistency checks: known warnings
+mod allegro_contacts {
+    dyngen_macros::dynamics!(
+        "robots/allegro_right_hand.urdf",
+        snap_tolerance = 0.0,
+        friction = false,
+        identification = false,
+        derivatives = false
+    );
+}
+
+/// A fixed-base hand holding an object at its fingertips: `contact_dynamics` and
+/// `impulse_dynamics` on a fixed base, against Pinocchio's.
+#[test]
+fn allegro_contacts_match_pinocchio() {
+    dyngen_tests::contacts_against_pinocchio!(allegro_contacts, "allegro_right_hand.urdf");
+}

@@ -24,7 +24,7 @@ use dyngen::{Lanes, Model, Options, Robot, Scalar};
 #[command(
     name = "dyngen",
     version,
-    about = "Closed-form Lagrange-Euler robot dynamics: check, emit, equations, params, stats"
+    about = "Closed-form Lagrange-Euler robot dynamics: check, emit, equations, params, stats, report"
 )]
 struct Cli {
     #[command(subcommand)]

@@ -130,12 +130,14 @@ pub(super) fn items(
     let lane_types = TypeNames::module(quote!(V), sizes);
     // On a floating base, the functions written in Rust rather than from the model (integrate,
     // its Jacobians, the steps, the contacts) branch on each state's values: each lane goes
-    // through the scalar function. The others run over the lanes, their orientation helpers too.
+    // through the scalar function; so do the contact functions on either base (their solve
+    // drops a vanishing pivot). The others run over the lanes, their orientation helpers too.
     let floating = world_gravity.is_some();
     let inner: Vec<TokenStream> = functions
         .iter()
         .map(|f| {
-            if floating && f.body.is_none() {
+            let contacts = f.output.args.contains(&super::outputs::Arg::Contacts);
+            if (floating || contacts) && f.body.is_none() {
                 lanewise(f, &lane_types)
             } else {
                 function(f, &lane_types, sizes, |x| quote!(lift(#x)), None).0

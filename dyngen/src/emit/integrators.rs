@@ -327,75 +327,111 @@ pub fn add_payload(types: &TypeNames) -> TokenStream {
     }
 }
 
-/// Forward dynamics with rigid point contacts: `qdd_free` from `forward_dynamics`, then
-/// `B = M^-1 J^T` over the active contacts' linear Jacobian rows, the contact system
-/// `K f = -(J qdd_free + drift)` with `K = J B`, factored by LDL^T (a pivot below 1e-12 of
-/// the largest diagonal entry drops its direction: a redundant contact), and `qdd = qdd_free
-/// + B f`. Inactive contacts have unit rows and a zero right-hand side, so their forces are 0.
-pub fn contact_dynamics(types: &TypeNames) -> TokenStream {
-    let r = &types.real;
+/// The contact system shared by [`contact_dynamics`] and [`impulse_dynamics`]: over the active
+/// contacts' linear Jacobian rows J, `B = M^-1 J^T` and the solution `x` of `J B x = rhs`
+/// (`rhs(m)` for row m = 3 i + c, frame i's component c), factored by LDL^T; a pivot below 1e-12
+/// of the largest diagonal entry drops its direction (a redundant contact). Inactive contacts
+/// have unit rows and a zero right-hand side, so their `x` is 0. Defines `contact_solve`, which
+/// returns `(B, x)`.
+fn contact_solve_item(r: &TokenStream) -> TokenStream {
     quote! {
         const N: usize = 3 * NFRAMES;
-        let free = forward_dynamics(q, qd, tau);
-        let minv = mass_matrix_inverse(q);
-        let jacobians = frame_jacobians(q);
-        let drifts = frame_drifts(q, qd);
-        let active = |m: usize| contacts[m / 3];
-        // Row m = 3 i + c of the contacts' Jacobian: frame i's linear row c.
-        let row = |m: usize| &jacobians[m / 3][m % 3];
-        let mut b = [[0.0 as #r; N]; DOF];
-        for m in (0..N).filter(|&m| active(m)) {
-            let j = row(m);
-            for (k, bk) in b.iter_mut().enumerate() {
-                bk[m] = (0..DOF).fold(0.0, |s, l| s + minv[k][l] * j[l]);
-            }
-        }
-        let mut system = [[0.0 as #r; N]; N];
-        let mut rhs = [0.0 as #r; N];
-        let mut scale: #r = 0.0;
-        for m in 0..N {
-            if !active(m) {
-                system[m][m] = 1.0;
-                continue;
-            }
-            let j = row(m);
-            rhs[m] = -((0..DOF).fold(0.0, |s, l| s + j[l] * free[l]) + drifts[m / 3][m % 3]);
-            for n in (0..N).filter(|&n| active(n)) {
-                system[m][n] = (0..DOF).fold(0.0, |s, l| s + j[l] * b[l][n]);
-            }
-            scale = if system[m][m] > scale { system[m][m] } else { scale };
-        }
-        // LDL^T, in place below the diagonal; a vanishing pivot's direction is dropped.
-        let mut d = [0.0 as #r; N];
-        for c in 0..N {
-            let pivot = system[c][c] - (0..c).fold(0.0, |s, k| s + system[c][k] * system[c][k] * d[k]);
-            if !(pivot > 1e-12 * scale) {
-                for i in c + 1..N {
-                    system[i][c] = 0.0;
+        #[allow(clippy::type_complexity)]
+        fn contact_solve(
+            minv: &[[#r; DOF]; DOF],
+            jacobians: &[[[#r; DOF]; 6]; NFRAMES],
+            contacts: &[bool; NFRAMES],
+            rhs: impl Fn(usize, &[#r; DOF]) -> #r,
+        ) -> ([[#r; N]; DOF], [#r; N]) {
+            let active = |m: usize| contacts[m / 3];
+            // Row m = 3 i + c of the contacts' Jacobian: frame i's linear row c.
+            let row = |m: usize| &jacobians[m / 3][m % 3];
+            let mut b = [[0.0 as #r; N]; DOF];
+            for m in (0..N).filter(|&m| active(m)) {
+                let j = row(m);
+                for (k, bk) in b.iter_mut().enumerate() {
+                    bk[m] = (0..DOF).fold(0.0, |s, l| s + minv[k][l] * j[l]);
                 }
-                continue;
             }
-            d[c] = pivot;
-            for i in c + 1..N {
-                let e = system[i][c] - (0..c).fold(0.0, |s, k| s + system[i][k] * system[c][k] * d[k]);
-                system[i][c] = e / pivot;
+            let mut system = [[0.0 as #r; N]; N];
+            let mut x = [0.0 as #r; N];
+            let mut scale: #r = 0.0;
+            for m in 0..N {
+                if !active(m) {
+                    system[m][m] = 1.0;
+                    continue;
+                }
+                let j = row(m);
+                x[m] = rhs(m, j);
+                for n in (0..N).filter(|&n| active(n)) {
+                    system[m][n] = (0..DOF).fold(0.0, |s, l| s + j[l] * b[l][n]);
+                }
+                scale = if system[m][m] > scale { system[m][m] } else { scale };
             }
+            // LDL^T, in place below the diagonal; a vanishing pivot's direction is dropped.
+            let mut d = [0.0 as #r; N];
+            for c in 0..N {
+                let pivot = system[c][c] - (0..c).fold(0.0, |s, k| s + system[c][k] * system[c][k] * d[k]);
+                if !(pivot > 1e-12 * scale) {
+                    for i in c + 1..N {
+                        system[i][c] = 0.0;
+                    }
+                    continue;
+                }
+                d[c] = pivot;
+                for i in c + 1..N {
+                    let e = system[i][c] - (0..c).fold(0.0, |s, k| s + system[i][k] * system[c][k] * d[k]);
+                    system[i][c] = e / pivot;
+                }
+            }
+            for i in 0..N {
+                x[i] -= (0..i).fold(0.0, |s, k| s + system[i][k] * x[k]);
+            }
+            for i in 0..N {
+                x[i] = if d[i] > 0.0 { x[i] / d[i] } else { 0.0 };
+            }
+            for i in (0..N).rev() {
+                x[i] -= (i + 1..N).fold(0.0, |s, k| s + system[k][i] * x[k]);
+            }
+            (b, x)
         }
-        let mut f = rhs;
-        for i in 0..N {
-            f[i] -= (0..i).fold(0.0, |s, k| s + system[i][k] * f[k]);
-        }
-        for i in 0..N {
-            f[i] = if d[i] > 0.0 { f[i] / d[i] } else { 0.0 };
-        }
-        for i in (0..N).rev() {
-            f[i] -= (i + 1..N).fold(0.0, |s, k| s + system[k][i] * f[k]);
-        }
+    }
+}
+
+/// Forward dynamics with rigid point contacts: `qdd_free` from `forward_dynamics`, then the
+/// contact system `J M^-1 J^T f = -(J qdd_free + drift)` ([`contact_solve_item`]) and
+/// `qdd = qdd_free + M^-1 J^T f`.
+pub fn contact_dynamics(types: &TypeNames) -> TokenStream {
+    let r = &types.real;
+    let solve = contact_solve_item(r);
+    quote! {
+        #solve
+        let free = forward_dynamics(q, qd, tau);
+        let drifts = frame_drifts(q, qd);
+        let rhs = |m: usize, j: &[#r; DOF]| -((0..DOF).fold(0.0, |s, l| s + j[l] * free[l]) + drifts[m / 3][m % 3]);
+        let (b, f) = contact_solve(&mass_matrix_inverse(q), &frame_jacobians(q), contacts, rhs);
         let qdd: [#r; DOF] = ::core::array::from_fn(|k| free[k] + (0..N).fold(0.0, |s, m| s + b[k][m] * f[m]));
         let forces: [[#r; 3]; NFRAMES] = ::core::array::from_fn(|i| {
             if contacts[i] { [f[3 * i], f[3 * i + 1], f[3 * i + 2]] } else { [0.0; 3] }
         });
         (qdd, forces)
+    }
+}
+
+/// An impact's velocity jump: the contact system `J M^-1 J^T L = -(1 + e) J qd`
+/// ([`contact_solve_item`]) and `qd_after = qd + M^-1 J^T L`, so that `J qd_after = -e J qd`.
+pub fn impulse_dynamics(types: &TypeNames) -> TokenStream {
+    let r = &types.real;
+    let solve = contact_solve_item(r);
+    quote! {
+        #solve
+        let rhs = |_: usize, j: &[#r; DOF]| -(1.0 + restitution) * (0..DOF).fold(0.0, |s, l| s + j[l] * qd[l]);
+        let (b, l) = contact_solve(&mass_matrix_inverse(q), &frame_jacobians(q), contacts, rhs);
+        let after: [#r; DOF] = ::core::array::from_fn(|k| qd[k] + (0..N).fold(0.0, |s, m| s + b[k][m] * l[m]));
+        let impulses: [[#r; 3]; NFRAMES] = ::core::array::from_fn(|i| {
+            if contacts[i] { [l[3 * i], l[3 * i + 1], l[3 * i + 2]] } else { [0.0; 3] }
+        });
+        (after, impulses)
     }
 }
 

@@ -34,8 +34,8 @@ pub fn present(model: &Model, options: &Options) -> Vec<&'static Output> {
             Needs::Frames => frames,
             Needs::Tip => chain && !frames,
             Needs::Floating => floating,
-            Needs::Inverse => options.derivatives || (floating && frames),
-            Needs::Contacts => floating && frames,
+            Needs::Inverse => options.derivatives || frames,
+            Needs::Contacts => frames,
         })
         .collect()
 }

@@ -43,6 +43,9 @@ pub enum Arg {
     Wrenches,
     /// `contacts: &[bool; NFRAMES]`, which frames touch the ground.
     Contacts,
+    /// `restitution: f64`, an impact's coefficient of restitution e (0 a plastic impact, 1 an
+    /// elastic one).
+    Restitution,
 }
 
 /// The type of an argument.
@@ -74,6 +77,7 @@ impl Arg {
             Arg::InertiaAboutCom => "inertia_about_com",
             Arg::TipWrench | Arg::Wrenches => "w",
             Arg::Contacts => "contacts",
+            Arg::Restitution => "restitution",
         }
     }
 
@@ -83,7 +87,7 @@ impl Arg {
             Arg::P => ArgType::Array(Dim::Params),
             Arg::Q => ArgType::Array(Dim::Nq),
             Arg::Qd | Arg::Qdd | Arg::Tau | Arg::Volts => ArgType::Array(Dim::Dof),
-            Arg::Dt | Arg::Mass => ArgType::Scalar,
+            Arg::Dt | Arg::Mass | Arg::Restitution => ArgType::Scalar,
             Arg::Com => ArgType::Array(Dim::Fixed(3)),
             Arg::InertiaAboutCom => ArgType::Matrix(Dim::Fixed(3), Dim::Fixed(3)),
             Arg::TipWrench => ArgType::Array(Dim::Fixed(6)),
@@ -180,7 +184,7 @@ pub enum Needs {
     /// With the derivatives, or on a floating base with frames (whose `contact_dynamics`
     /// calls it).
     Inverse,
-    /// On a floating base with frames: the contact points.
+    /// With frames, on either base: the contact points.
     Contacts,
 }
 
@@ -604,6 +608,16 @@ pub const OUTPUTS: &[Output] = &[
         args: &[Arg::Q, Arg::Qd, Arg::Tau, Arg::Contacts],
         shape: Shape::Tuple(&[VECTOR, Shape::Matrix(Dim::Frames, Dim::Fixed(3))]),
         body: Body::Rust(integrators::contact_dynamics),
+        needs: Needs::Contacts,
+        model: Which::Baked,
+        bases: Bases::Both,
+    },
+    Output {
+        name: "impulse_dynamics",
+        doc: "The velocity jump of an impact at each frame whose flag is set (Pinocchio's `impulseDynamics`): M (qd_after - qd) = sum_i J_i^T L_i and J_i qd_after = -restitution J_i qd (J_i the linear rows of `frame_jacobians`); returns qd_after and each contact's impulse on the robot in world axes, zero where the flag is off. With restitution 0 the contact points end at rest; with 1 a single contact keeps the kinetic energy. Solved through M^-1 and the small contact system `J M^-1 J^T L = -(1 + restitution) J qd` by LDL^T, redundant contacts handled as in [`contact_dynamics`].",
+        args: &[Arg::Q, Arg::Qd, Arg::Contacts, Arg::Restitution],
+        shape: Shape::Tuple(&[VECTOR, Shape::Matrix(Dim::Frames, Dim::Fixed(3))]),
+        body: Body::Rust(integrators::impulse_dynamics),
         needs: Needs::Contacts,
         model: Which::Baked,
         bases: Bases::Both,

@@ -116,7 +116,9 @@ impl Body {
             Arg::Tau => self.reads[3],
             Arg::P => self.reads[4],
             Arg::TipWrench | Arg::Wrenches => self.reads[5],
-            Arg::Volts | Arg::Dt | Arg::Mass | Arg::Com | Arg::InertiaAboutCom | Arg::Contacts => false,
+            Arg::Volts | Arg::Dt | Arg::Mass | Arg::Com | Arg::InertiaAboutCom | Arg::Contacts | Arg::Restitution => {
+                false
+            }
         }
     }
 }
