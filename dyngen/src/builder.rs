@@ -77,6 +77,13 @@ impl Builder {
         self
     }
 
+    /// Whether to emit the contact dynamics' derivatives (off by default): see
+    /// [`Options::contact_derivatives`].
+    pub fn contact_derivatives(&mut self, yes: bool) -> &mut Self {
+        self.options.contact_derivatives = yes;
+        self
+    }
+
     /// Whether the module may use std (on by default): see [`Options::std`].
     pub fn std(&mut self, yes: bool) -> &mut Self {
         self.options.std = yes;

@@ -46,6 +46,7 @@ const OPTIONS: &[(&str, &str)] = &[
     ("nalgebra", "true|false"),
     ("identification", "true|false"),
     ("derivatives", "true|false"),
+    ("contact_derivatives", "true|false"),
     ("std", "true|false"),
     ("scalar", "\"f64\"|\"f32\""),
     ("lanes", "4|8"),
@@ -63,7 +64,7 @@ const OPTIONS: &[(&str, &str)] = &[
 ];
 
 /// The options that apply to URDF files only, from `tip` on in [`OPTIONS`].
-const FIRST_URDF_OPTION: usize = 9;
+const FIRST_URDF_OPTION: usize = 10;
 
 /// Where an expression starts: its first token's span (an error there points at the value, as
 /// rustc points at one token), or `fallback` for an empty one.
@@ -100,6 +101,7 @@ impl Args {
             "nalgebra" => options.nalgebra = boolean(value)?,
             "identification" => options.identification = boolean(value)?,
             "derivatives" => options.derivatives = boolean(value)?,
+            "contact_derivatives" => options.contact_derivatives = boolean(value)?,
             "std" => options.std = boolean(value)?,
             "mirror_lanes" => options.mirror_lanes = boolean(value)?,
             "scalar" => {

@@ -831,3 +831,54 @@ macro_rules! contacts_against_pinocchio {
         assert_eq!(cases, 16, "{}: 4 states, 2 contact sets, 2 restitutions", $file);
     }};
 }
+
+/// `contact_dynamics_derivatives` of module `$m` (a fixed base) against Pinocchio 4.1's
+/// `computeConstraintDynamicsDerivatives` (the fixture's `derivatives`, which its script checks
+/// against Pinocchio's own central differences first), to 1e-8 relative: dqdd/dq, dqdd/dqd,
+/// dqdd/dtau, and the active frames' force rows of df/dq, df/dqd, df/dtau (Pinocchio stacks the
+/// active contacts' forces; the inactive frames' rows are zero here).
+#[macro_export]
+macro_rules! contact_derivatives_against_pinocchio {
+    ($m:ident, $file:expr) => {{
+        let fixture = $crate::fixture("pinocchio_contacts.json");
+        let robot = &fixture["robots"][$file];
+        let mut cases = 0;
+        for state in robot["states"].as_array().unwrap() {
+            let q: [f64; $m::NQ] = $crate::array(&state["q"]);
+            let v: [f64; $m::NV] = $crate::array(&state["v"]);
+            let tau: [f64; $m::NV] = $crate::array(&state["tau"]);
+            for case in state["cases"].as_array().unwrap() {
+                let flags: [bool; $m::NFRAMES] = std::array::from_fn(|k| case["contacts"][k].as_bool().unwrap());
+                let theirs = &case["derivatives"];
+                let (da_dq, da_dqd, da_dtau, df_dq, df_dqd, df_dtau) =
+                    $m::contact_dynamics_derivatives(&q, &v, &tau, &flags);
+                let what = |name: &str| format!("{}: {name}, contacts {flags:?}", $file);
+                for (name, ours, key) in [
+                    ("dqdd/dq", &da_dq, "ddq_dq"),
+                    ("dqdd/dqd", &da_dqd, "ddq_dv"),
+                    ("dqdd/dtau", &da_dtau, "ddq_dtau"),
+                ] {
+                    $crate::assert_close(&what(name), ours.as_flattened(), &$crate::numbers(&theirs[key]), 1e-8);
+                }
+                for (name, ours, key) in [
+                    ("df/dq", &df_dq, "dlambda_dq"),
+                    ("df/dqd", &df_dqd, "dlambda_dv"),
+                    ("df/dtau", &df_dtau, "dlambda_dtau"),
+                ] {
+                    let active: Vec<f64> =
+                        (0..$m::NFRAMES).filter(|&i| flags[i]).flat_map(|i| ours[i].as_flattened().to_vec()).collect();
+                    $crate::assert_close(&what(name), &active, &$crate::numbers(&theirs[key]), 1e-8);
+                    for i in (0..$m::NFRAMES).filter(|&i| !flags[i]) {
+                        assert!(
+                            ours[i].as_flattened().iter().all(|x| *x == 0.0),
+                            "{}: no force off contact",
+                            what(name)
+                        );
+                    }
+                }
+                cases += 1;
+            }
+        }
+        assert_eq!(cases, 8, "{}: 4 states, 2 contact sets", $file);
+    }};
+}

@@ -131,7 +131,7 @@ fn emitted_functions_state_their_cost_and_are_straight_line() {
         .iter()
         .filter(|o| {
             matches!(o.body, Body::Graph(_))
-                && (matches!(o.needs, Needs::Frames | Needs::Floating) || !o.bases.has(false))
+                && (matches!(o.needs, Needs::Frames | Needs::Floating | Needs::FrameDerivatives) || !o.bases.has(false))
         })
         .count();
     let computed = dyngen::emit::function_names().count() - others;
@@ -343,6 +343,7 @@ fn outputs_table() -> String {
             Needs::Floating => "floating base",
             Needs::Inverse => "derivatives on, or named frames",
             Needs::Contacts => "named frames",
+            Needs::FrameDerivatives => "named frames, contact_derivatives on",
         };
         let mut parts = Vec::new();
         if !base.is_empty() && !needs.contains(base) {
@@ -419,7 +420,12 @@ fn identification_can_be_left_out() {
             assert!(twin || !full.contains(&def), "a fixed base has no {}", item.name);
             continue;
         }
-        if matches!(item.needs, dyngen::emit::outputs::Needs::Floating | dyngen::emit::outputs::Needs::Contacts) {
+        if matches!(
+            item.needs,
+            dyngen::emit::outputs::Needs::Floating
+                | dyngen::emit::outputs::Needs::Contacts
+                | dyngen::emit::outputs::Needs::FrameDerivatives
+        ) {
             assert!(!full.contains(&def), "a fixed base has no {}", item.name);
             continue;
         }
@@ -451,8 +457,10 @@ fn derivatives_can_be_left_out() {
         let derivative =
             matches!(item.needs, dyngen::emit::outputs::Needs::Derivatives | dyngen::emit::outputs::Needs::Inverse);
         use dyngen::emit::outputs::Needs;
-        if matches!(item.needs, Needs::Motors | Needs::Frames | Needs::Floating | Needs::Contacts)
-            || !item.bases.has(false)
+        if matches!(
+            item.needs,
+            Needs::Motors | Needs::Frames | Needs::Floating | Needs::Contacts | Needs::FrameDerivatives
+        ) || !item.bases.has(false)
         {
             continue;
         }

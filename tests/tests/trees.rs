@@ -748,7 +748,7 @@ mod allegro_contacts {
         snap_tolerance = 0.0,
         friction = false,
         identification = false,
-        derivatives = false
+        contact_derivatives = true
     );
 }
 
@@ -757,4 +757,44 @@ mod allegro_contacts {
 #[test]
 fn allegro_contacts_match_pinocchio() {
     dyngen_tests::contacts_against_pinocchio!(allegro_contacts, "allegro_right_hand.urdf");
+    dyngen_tests::contact_derivatives_against_pinocchio!(allegro_contacts, "allegro_right_hand.urdf");
+}
+
+/// `contact_dynamics_derivatives` against central differences of the emitted `contact_dynamics`
+/// itself, to 1e-5 over each whole matrix (step 1e-4: the hand's contact system is
+/// ill-conditioned enough that smaller steps drown in rounding, as Pinocchio's own differences
+/// do, and larger ones in truncation; the agreement with Pinocchio's analytic derivatives is
+/// 1e-8), the fixed base's q being angles, every contact and two.
+#[test]
+fn contact_derivatives_are_those_of_contact_dynamics() {
+    const N: usize = allegro_contacts::DOF;
+    let mut rng = Rng::new(43);
+    for flags in [[true; 4], [true, false, false, true]] {
+        let (q, v, tau) = (rng.vec(N, -0.5, 0.5), rng.vec(N, 0.2, 1.0), rng.vec(N, -0.5, 0.5));
+        let (q, v, tau): ([f64; N], [f64; N], [f64; N]) =
+            (q.try_into().unwrap(), v.try_into().unwrap(), tau.try_into().unwrap());
+        let (da_dq, da_dqd, da_dtau, df_dq, df_dqd, df_dtau) =
+            allegro_contacts::contact_dynamics_derivatives(&q, &v, &tau, &flags);
+        let eps = 1e-4;
+        for (x, (da, df)) in [(&da_dq, &df_dq), (&da_dqd, &df_dqd), (&da_dtau, &df_dtau)].into_iter().enumerate() {
+            // Whole matrices, column by column: (ours, differences) for dqdd, then for df.
+            let (mut a, mut f) = ((Vec::new(), Vec::new()), (Vec::new(), Vec::new()));
+            for c in 0..N {
+                let at = |s: f64| {
+                    let (mut q, mut v, mut tau) = (q, v, tau);
+                    [&mut q, &mut v, &mut tau][x][c] += s;
+                    allegro_contacts::contact_dynamics(&q, &v, &tau, &flags)
+                };
+                let ((ap, fp), (am, fm)) = (at(eps), at(-eps));
+                a.0.extend((0..N).map(|i| da[i][c]));
+                a.1.extend((0..N).map(|i| (ap[i] - am[i]) / (2.0 * eps)));
+                for (i, r) in (0..4).flat_map(|i| (0..3).map(move |r| (i, r))) {
+                    f.0.push(df[i][r][c]);
+                    f.1.push((fp[i][r] - fm[i][r]) / (2.0 * eps));
+                }
+            }
+            dyngen_tests::assert_close(&format!("dqdd/d{}, {flags:?}", ["q", "qd", "tau"][x]), &a.0, &a.1, 1e-5);
+            dyngen_tests::assert_close(&format!("df/d{}, {flags:?}", ["q", "qd", "tau"][x]), &f.0, &f.1, 1e-5);
+        }
+    }
 }

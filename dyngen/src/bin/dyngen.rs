@@ -104,6 +104,10 @@ enum Command {
         /// mass_matrix_inverse, semi_implicit_euler_jacobians).
         #[arg(long)]
         no_derivatives: bool,
+        /// Also emit the contact dynamics' derivatives (contact_dynamics_derivatives, with
+        /// inverse_dynamics_external_derivatives and frame_acceleration_derivatives).
+        #[arg(long)]
+        contact_derivatives: bool,
         /// Use core only: for `#![no_std]` crates.
         #[arg(long)]
         no_std: bool,
@@ -333,6 +337,7 @@ fn run(command: Command) -> Result<String, Failure> {
             nalgebra,
             no_identification,
             no_derivatives,
+            contact_derivatives,
             no_std,
             scalar,
             lanes,
@@ -348,6 +353,7 @@ fn run(command: Command) -> Result<String, Failure> {
                 nalgebra,
                 identification: !no_identification,
                 derivatives: !no_derivatives,
+                contact_derivatives,
                 std: !no_std,
                 scalar,
                 lanes,

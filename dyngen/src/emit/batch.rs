@@ -271,6 +271,20 @@ pub(super) fn items(
                 }
             }
 
+            impl<A: Part, B: Part, C: Part, D: Part, E: Part, F: Part> Part for (A, B, C, D, E, F) {
+                type Whole = (A::Whole, B::Whole, C::Whole, D::Whole, E::Whole, F::Whole);
+                const ZERO: Self::Whole = (A::ZERO, B::ZERO, C::ZERO, D::ZERO, E::ZERO, F::ZERO);
+                #[inline]
+                fn put(&self, whole: &mut Self::Whole, at: usize) {
+                    self.0.put(&mut whole.0, at);
+                    self.1.put(&mut whole.1, at);
+                    self.2.put(&mut whole.2, at);
+                    self.3.put(&mut whole.3, at);
+                    self.4.put(&mut whole.4, at);
+                    self.5.put(&mut whole.5, at);
+                }
+            }
+
             /// A value over `WIDTH` lanes (a lane vector, or arrays and tuples of them), read and
             /// written one lane at a time: what a function that runs lane by lane takes and gives.
             #[allow(dead_code)]
@@ -335,6 +349,24 @@ pub(super) fn items(
                     self.0.set(l, x.0);
                     self.1.set(l, x.1);
                     self.2.set(l, x.2);
+                }
+            }
+
+            impl<A: Lane, B: Lane, C: Lane, D: Lane, E: Lane, F: Lane> Lane for (A, B, C, D, E, F) {
+                type Scalar = (A::Scalar, B::Scalar, C::Scalar, D::Scalar, E::Scalar, F::Scalar);
+                const ZERO: Self = (A::ZERO, B::ZERO, C::ZERO, D::ZERO, E::ZERO, F::ZERO);
+                #[inline]
+                fn get(&self, l: usize) -> Self::Scalar {
+                    (self.0.get(l), self.1.get(l), self.2.get(l), self.3.get(l), self.4.get(l), self.5.get(l))
+                }
+                #[inline]
+                fn set(&mut self, l: usize, x: Self::Scalar) {
+                    self.0.set(l, x.0);
+                    self.1.set(l, x.1);
+                    self.2.set(l, x.2);
+                    self.3.set(l, x.3);
+                    self.4.set(l, x.4);
+                    self.5.set(l, x.5);
                 }
             }
 

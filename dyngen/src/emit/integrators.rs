@@ -327,22 +327,22 @@ pub fn add_payload(types: &TypeNames) -> TokenStream {
     }
 }
 
-/// The contact system shared by [`contact_dynamics`] and [`impulse_dynamics`]: over the active
-/// contacts' linear Jacobian rows J, `B = M^-1 J^T` and the solution `x` of `J B x = rhs`
-/// (`rhs(m)` for row m = 3 i + c, frame i's component c), factored by LDL^T; a pivot below 1e-12
-/// of the largest diagonal entry drops its direction (a redundant contact). Inactive contacts
-/// have unit rows and a zero right-hand side, so their `x` is 0. Defines `contact_solve`, which
-/// returns `(B, x)`.
+/// The contact system shared by [`contact_dynamics`], [`impulse_dynamics`] and
+/// [`contact_dynamics_derivatives`]: over the active contacts' linear Jacobian rows J,
+/// `B = M^-1 J^T` and the LDL^T factors of `K = J B` (`contact_factor`); a pivot below 1e-12 of
+/// the largest diagonal entry drops its direction (a redundant contact). Inactive contacts have
+/// unit rows, and their right-hand sides are 0, so their solutions are 0. `contact_back` solves
+/// `K x = b` in place on the factors; `contact_solve` does both for one right-hand side
+/// `rhs(m, J_m)` (row m = 3 i + c, frame i's component c), returning `(B, x)`.
 fn contact_solve_item(r: &TokenStream) -> TokenStream {
     quote! {
         const N: usize = 3 * NFRAMES;
         #[allow(clippy::type_complexity)]
-        fn contact_solve(
+        fn contact_factor(
             minv: &[[#r; DOF]; DOF],
             jacobians: &[[[#r; DOF]; 6]; NFRAMES],
             contacts: &[bool; NFRAMES],
-            rhs: impl Fn(usize, &[#r; DOF]) -> #r,
-        ) -> ([[#r; N]; DOF], [#r; N]) {
+        ) -> ([[#r; N]; DOF], [[#r; N]; N], [#r; N]) {
             let active = |m: usize| contacts[m / 3];
             // Row m = 3 i + c of the contacts' Jacobian: frame i's linear row c.
             let row = |m: usize| &jacobians[m / 3][m % 3];
@@ -354,7 +354,6 @@ fn contact_solve_item(r: &TokenStream) -> TokenStream {
                 }
             }
             let mut system = [[0.0 as #r; N]; N];
-            let mut x = [0.0 as #r; N];
             let mut scale: #r = 0.0;
             for m in 0..N {
                 if !active(m) {
@@ -362,7 +361,6 @@ fn contact_solve_item(r: &TokenStream) -> TokenStream {
                     continue;
                 }
                 let j = row(m);
-                x[m] = rhs(m, j);
                 for n in (0..N).filter(|&n| active(n)) {
                     system[m][n] = (0..DOF).fold(0.0, |s, l| s + j[l] * b[l][n]);
                 }
@@ -384,6 +382,10 @@ fn contact_solve_item(r: &TokenStream) -> TokenStream {
                     system[i][c] = e / pivot;
                 }
             }
+            (b, system, d)
+        }
+        #[allow(dead_code)]
+        fn contact_back(system: &[[#r; N]; N], d: &[#r; N], x: &mut [#r; N]) {
             for i in 0..N {
                 x[i] -= (0..i).fold(0.0, |s, k| s + system[i][k] * x[k]);
             }
@@ -393,6 +395,17 @@ fn contact_solve_item(r: &TokenStream) -> TokenStream {
             for i in (0..N).rev() {
                 x[i] -= (i + 1..N).fold(0.0, |s, k| s + system[k][i] * x[k]);
             }
+        }
+        #[allow(dead_code, clippy::type_complexity)]
+        fn contact_solve(
+            minv: &[[#r; DOF]; DOF],
+            jacobians: &[[[#r; DOF]; 6]; NFRAMES],
+            contacts: &[bool; NFRAMES],
+            rhs: impl Fn(usize, &[#r; DOF]) -> #r,
+        ) -> ([[#r; N]; DOF], [#r; N]) {
+            let (b, system, d) = contact_factor(minv, jacobians, contacts);
+            let mut x: [#r; N] = ::core::array::from_fn(|m| if contacts[m / 3] { rhs(m, &jacobians[m / 3][m % 3]) } else { 0.0 });
+            contact_back(&system, &d, &mut x);
             (b, x)
         }
     }
@@ -432,6 +445,61 @@ pub fn impulse_dynamics(types: &TypeNames) -> TokenStream {
             if contacts[i] { [l[3 * i], l[3 * i + 1], l[3 * i + 2]] } else { [0.0; 3] }
         });
         (after, impulses)
+    }
+}
+
+/// The derivatives of the contact dynamics by the KKT identity: at `(qdd, f)` from
+/// `contact_dynamics`, for each column x of q, qd and tau, `r1 = dtau/dx - dphi/dx` (phi the
+/// inverse dynamics under the contact forces as wrenches, `inverse_dynamics_external_derivatives`)
+/// and `r2 = -dpsi/dx` over the active rows (psi the contacts' classical accelerations,
+/// `frame_acceleration_derivatives`); then `K df = r2 - J M^-1 r1` on the contact system's
+/// factors and `dqdd = M^-1 r1 + B df`, since `M dqdd - J^T df = r1` and `J dqdd = r2`.
+pub fn contact_dynamics_derivatives(types: &TypeNames) -> TokenStream {
+    let r = &types.real;
+    let solve = contact_solve_item(r);
+    quote! {
+        #solve
+        let (qdd, f) = contact_dynamics(q, qd, tau, contacts);
+        let w: [[#r; 6]; NFRAMES] = ::core::array::from_fn(|i| [f[i][0], f[i][1], f[i][2], 0.0, 0.0, 0.0]);
+        let (phi_q, phi_qd) = inverse_dynamics_external_derivatives(q, qd, &qdd, &w);
+        let (psi_q, psi_qd) = frame_acceleration_derivatives(q, qd, &qdd);
+        let (minv, jacobians) = (mass_matrix_inverse(q), frame_jacobians(q));
+        let (b, system, d) = contact_factor(&minv, &jacobians, contacts);
+        let mut dqdd = [[[0.0 as #r; DOF]; DOF]; 3];
+        let mut df = [[[[0.0 as #r; DOF]; 3]; NFRAMES]; 3];
+        for x in 0..3 {
+            for c in 0..DOF {
+                // r1 and r2 of column c of q (x = 0), qd (1) or tau (2).
+                let r1: [#r; DOF] = ::core::array::from_fn(|i| match x {
+                    0 => -phi_q[i][c],
+                    1 => -phi_qd[i][c],
+                    _ => if i == c { 1.0 } else { 0.0 },
+                });
+                let m1: [#r; DOF] = ::core::array::from_fn(|i| (0..DOF).fold(0.0, |s, l| s + minv[i][l] * r1[l]));
+                let mut y: [#r; N] = ::core::array::from_fn(|m| {
+                    if !contacts[m / 3] {
+                        return 0.0;
+                    }
+                    let r2 = match x {
+                        0 => -psi_q[m / 3][m % 3][c],
+                        1 => -psi_qd[m / 3][m % 3][c],
+                        _ => 0.0,
+                    };
+                    let j = &jacobians[m / 3][m % 3];
+                    r2 - (0..DOF).fold(0.0, |s, l| s + j[l] * m1[l])
+                });
+                contact_back(&system, &d, &mut y);
+                for i in 0..DOF {
+                    dqdd[x][i][c] = m1[i] + (0..N).fold(0.0, |s, m| s + b[i][m] * y[m]);
+                }
+                for m in 0..N {
+                    df[x][m / 3][m % 3][c] = y[m];
+                }
+            }
+        }
+        let [da_dq, da_dqd, da_dtau] = dqdd;
+        let [df_dq, df_dqd, df_dtau] = df;
+        (da_dq, da_dqd, da_dtau, df_dq, df_dqd, df_dtau)
     }
 }
 

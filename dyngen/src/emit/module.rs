@@ -36,6 +36,7 @@ pub fn present(model: &Model, options: &Options) -> Vec<&'static Output> {
             Needs::Floating => floating,
             Needs::Inverse => options.derivatives || frames,
             Needs::Contacts => frames,
+            Needs::FrameDerivatives => frames && options.contact_derivatives,
         })
         .collect()
 }

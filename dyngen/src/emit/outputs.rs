@@ -186,6 +186,8 @@ pub enum Needs {
     Inverse,
     /// With frames, on either base: the contact points.
     Contacts,
+    /// With frames and `contact_derivatives` on.
+    FrameDerivatives,
 }
 
 /// One emitted function.
@@ -242,6 +244,8 @@ pub enum Which {
 
 const Q: &[Arg] = &[Arg::Q];
 const Q_QD: &[Arg] = &[Arg::Q, Arg::Qd];
+/// `[[[f64; DOF]; 3]; NFRAMES]`: a derivative of each frame's three linear rows.
+const FRAME_ROWS: Shape = Shape::Array3(Dim::Frames, Dim::Fixed(3), Dim::Dof);
 const STEP: &[Arg] = &[Arg::Q, Arg::Qd, Arg::Tau, Arg::Dt];
 const VECTOR: Shape = Shape::Vector(Dim::Dof);
 const MATRIX: Shape = Shape::Matrix(Dim::Dof, Dim::Dof);
@@ -725,6 +729,42 @@ pub const OUTPUTS: &[Output] = &[
         needs: Needs::Inverse,
         model: Which::Baked,
         bases: Bases::Floating,
+    },
+    Output {
+        name: "inverse_dynamics_external_derivatives",
+        doc: "(dtau/dq, dtau/dqd), each `[i][j]`, of [`inverse_dynamics_external`] at the accelerations `qdd` and the wrenches `w` (Pinocchio's `computeRNEADerivatives` with `fext`, in LOCAL_WORLD_ALIGNED).",
+        args: &[Arg::Q, Arg::Qd, Arg::Qdd, Arg::Wrenches],
+        shape: Shape::Tuple(&[MATRIX, MATRIX]),
+        body: Body::Graph(|m| {
+            let (dq, dqd) = m.inverse_dynamics_external_derivatives();
+            vec![form("newton-euler differentiated", flat(dq).into_iter().chain(flat(dqd)).collect())]
+        }),
+        needs: Needs::FrameDerivatives,
+        model: Which::Baked,
+        bases: Bases::Fixed,
+    },
+    Output {
+        name: "frame_acceleration_derivatives",
+        doc: "(d/dq, d/dqd), `[frame][row][coordinate]`, of each frame's classical linear acceleration `frame_jacobians(q)[f][0..3] qdd + frame_drifts(q, qd)[f][0..3]` at the accelerations `qdd`: what the derivatives of a point contact need.",
+        args: &[Arg::Q, Arg::Qd, Arg::Qdd],
+        shape: Shape::Tuple(&[FRAME_ROWS, FRAME_ROWS]),
+        body: Body::Graph(|m| {
+            let (dq, dqd) = m.frame_acceleration_derivatives();
+            vec![form("frame accelerations differentiated", flat(dq).into_iter().chain(flat(dqd)).collect())]
+        }),
+        needs: Needs::FrameDerivatives,
+        model: Which::Baked,
+        bases: Bases::Fixed,
+    },
+    Output {
+        name: "contact_dynamics_derivatives",
+        doc: "(dqdd/dq, dqdd/dqd, dqdd/dtau, df/dq, df/dqd, df/dtau) of [`contact_dynamics`] (Pinocchio's `computeConstraintDynamicsDerivatives` for 3D contacts in LOCAL_WORLD_ALIGNED): the `dqdd` are `[i][j]`, the `df` `[frame][world-axis component][j]`, zero for the frames whose flag is off. By the KKT identity, not by differentiating a solver: at (qdd, f), M dqdd - J^T df = dtau/dx - d(inverse_dynamics_external)/dx and J dqdd = -d(J qdd + drift)/dx, solved through M^-1 and the contact system of [`contact_dynamics`] (redundant contacts as there).",
+        args: &[Arg::Q, Arg::Qd, Arg::Tau, Arg::Contacts],
+        shape: Shape::Tuple(&[MATRIX, MATRIX, MATRIX, FRAME_ROWS, FRAME_ROWS, FRAME_ROWS]),
+        body: Body::Rust(integrators::contact_dynamics_derivatives),
+        needs: Needs::FrameDerivatives,
+        model: Which::Baked,
+        bases: Bases::Fixed,
     },
     Output {
         name: "regressor",

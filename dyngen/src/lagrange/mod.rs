@@ -264,6 +264,39 @@ stages! {
         m.graph.in_mode(Mode::RECURSIVE, |g| tau.iter().zip(&ext).map(|(&t, &e)| g.linear([(t, 1.0), (e, -1.0)], 0.0)).collect())
     };
 
+    /// `(d/dq, d/dqd)` of [`Model::inverse_dynamics_external`], `[i][j]`, at the accelerations
+    /// and wrenches as inputs (on a fixed base).
+    inverse_dynamics_external_derivatives -> (Matrix, Matrix),
+    |m| {
+        let tau = m.inverse_dynamics_external();
+        derivatives::jacobians(&mut m.graph, &tau)
+    };
+
+    /// `(d/dq, d/dqd)` of each named frame's classical linear acceleration `J_i qdd +
+    /// drift_i` (the first three rows of [`Model::frame_jacobians`] and [`Model::frame_drifts`]),
+    /// at the accelerations as inputs: `[frame][row][coordinate]`, 3 rows per frame, flattened
+    /// frame by frame into `[3 i + row]` (on a fixed base).
+    frame_acceleration_derivatives -> (Matrix, Matrix),
+    |m| {
+        let (jacobians, drifts, qdd) = (m.frame_jacobians_recursive(), m.frame_drifts(), m.qdd());
+        let n = m.dof;
+        m.graph.in_mode(Mode::RECURSIVE, |g| {
+            let accelerations: Vec<Id> = jacobians
+                .iter()
+                .zip(&drifts)
+                .flat_map(|(j, drift)| (0..3).map(move |row| (j, drift, row)))
+                .map(|(j, drift, row)| {
+                    let mut terms: Vec<Id> = (0..n).map(|c| g.mul(j[row][c], qdd[c])).collect();
+                    terms.push(drift[row]);
+                    g.sum(terms)
+                })
+                .collect();
+            let dq = accelerations.iter().map(|&a| (0..n).map(|c| g.diff(a, c as u8)).collect()).collect();
+            let dqd = accelerations.iter().map(|&a| (0..n).map(|c| g.diff_qd(a, c as u8)).collect()).collect();
+            (dq, dqd)
+        })
+    };
+
     /// The forward dynamics under the torques and the external wrenches: `forward_dynamics` at
     /// `tau + sum_i J_i^T w_i`, from the LDL^T form.
     forward_dynamics_external -> Vec<Id>,
