@@ -100,12 +100,8 @@ pub fn generate(robot: &Robot, options: &Options) -> Result<emit::Module, Error>
         }
         None => robot,
     };
-    if options.contact_derivatives && robot.floating_base {
-        let message = "contact_derivatives is on fixed bases only so far: a floating base's contact derivatives are not emitted yet (contact_dynamics and impulse_dynamics are)";
-        return Err(Diagnostic::file(&robot.source, message).in_option("contact_derivatives").into());
-    }
     if options.contact_derivatives && robot.frames.is_empty() {
-        let message = "contact_derivatives needs contact frames: this robot has none (a chain has none unless `frames = [..]` names them)";
+        let message = "contact_derivatives needs contact frames: this robot has none (a chain has none, unless a URDF's `frames = [..]` names some)";
         return Err(Diagnostic::file(&robot.source, message).in_option("contact_derivatives").into());
     }
     let mut model = Model::of(robot);

@@ -832,7 +832,7 @@ macro_rules! contacts_against_pinocchio {
     }};
 }
 
-/// `contact_dynamics_derivatives` of module `$m` (a fixed base) against Pinocchio 4.1's
+/// `contact_dynamics_derivatives` of module `$m` against Pinocchio 4.1's
 /// `computeConstraintDynamicsDerivatives` (the fixture's `derivatives`, which its script checks
 /// against Pinocchio's own central differences first), to 1e-8 relative: dqdd/dq, dqdd/dqd,
 /// dqdd/dtau, and the active frames' force rows of df/dq, df/dqd, df/dtau (Pinocchio stacks the

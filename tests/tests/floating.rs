@@ -173,6 +173,7 @@ mod solo {
     dyngen_macros::dynamics!(
         "robots/solo12.urdf",
         floating_base = true,
+        contact_derivatives = true,
         frames = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]
     );
 }
@@ -612,6 +613,7 @@ fn contact_dynamics_meets_its_constraints() {
 #[test]
 fn solo12_contacts_match_pinocchio() {
     dyngen_tests::contacts_against_pinocchio!(solo, "solo12.urdf");
+    dyngen_tests::contact_derivatives_against_pinocchio!(solo, "solo12.urdf");
 }
 
 /// What impulse_dynamics guarantees, on solo12 at random velocities: M (qd_after - qd) =

@@ -17,8 +17,8 @@ pub struct Options {
     /// Emit the derivatives for optimal control (on by default): `inverse_dynamics_derivatives`,
     /// `forward_dynamics_derivatives`, `mass_matrix_inverse`, `semi_implicit_euler_jacobians`.
     pub derivatives: bool,
-    /// Emit the derivatives of the contact dynamics (off by default; a fixed base with frames
-    /// so far): `contact_dynamics_derivatives`, with the `inverse_dynamics_external_derivatives`
+    /// Emit the derivatives of the contact dynamics (off by default; on either base, with
+    /// frames): `contact_dynamics_derivatives`, with the `inverse_dynamics_external_derivatives`
     /// and `frame_acceleration_derivatives` it is built on. On a tree they add about two fifths
     /// to the module (the 14-joint test tree's 69,000 lines become 98,000), so a module has
     /// them only when asked.

@@ -732,7 +732,7 @@ pub const OUTPUTS: &[Output] = &[
     },
     Output {
         name: "inverse_dynamics_external_derivatives",
-        doc: "(dtau/dq, dtau/dqd), each `[i][j]`, of [`inverse_dynamics_external`] at the accelerations `qdd` and the wrenches `w` (Pinocchio's `computeRNEADerivatives` with `fext`, in LOCAL_WORLD_ALIGNED).",
+        doc: "(dtau/dq, dtau/dqd), each `[i][j]`, of [`inverse_dynamics_external`] at the accelerations `qdd` and the wrenches `w` (Pinocchio's `computeRNEADerivatives` with `fext`, in LOCAL_WORLD_ALIGNED); on a floating base the q-derivatives are in the tangent space, the wrenches fixed in world axes.",
         args: &[Arg::Q, Arg::Qd, Arg::Qdd, Arg::Wrenches],
         shape: Shape::Tuple(&[MATRIX, MATRIX]),
         body: Body::Graph(|m| {
@@ -741,7 +741,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::FrameDerivatives,
         model: Which::Baked,
-        bases: Bases::Fixed,
+        bases: Bases::Both,
     },
     Output {
         name: "frame_acceleration_derivatives",
@@ -754,7 +754,7 @@ pub const OUTPUTS: &[Output] = &[
         }),
         needs: Needs::FrameDerivatives,
         model: Which::Baked,
-        bases: Bases::Fixed,
+        bases: Bases::Both,
     },
     Output {
         name: "contact_dynamics_derivatives",
@@ -764,7 +764,7 @@ pub const OUTPUTS: &[Output] = &[
         body: Body::Rust(integrators::contact_dynamics_derivatives),
         needs: Needs::FrameDerivatives,
         model: Which::Baked,
-        bases: Bases::Fixed,
+        bases: Bases::Both,
     },
     Output {
         name: "regressor",

@@ -265,11 +265,44 @@ stages! {
     };
 
     /// `(d/dq, d/dqd)` of [`Model::inverse_dynamics_external`], `[i][j]`, at the accelerations
-    /// and wrenches as inputs (on a fixed base).
+    /// and wrenches as inputs. On a floating base q's derivatives are in the tangent space and
+    /// the wrenches stay fixed in world axes: a turn `R exp([e_a]x)` of the base moves the
+    /// torques through gravity (as [`Model::inverse_dynamics_derivatives`]'s) and through the
+    /// Jacobians' axes, `J_w^T (r_a x w)` per force and torque, with `r_a` column a of R.
     inverse_dynamics_external_derivatives -> (Matrix, Matrix),
     |m| {
         let tau = m.inverse_dynamics_external();
-        derivatives::jacobians(&mut m.graph, &tau)
+        let (mut dq, dqd) = derivatives::jacobians(&mut m.graph, &tau);
+        if let Some(r) = m.input.root.orientation(&mut m.graph) {
+            let (mass, gravity, jacobians) = (m.mass_matrix_crba(), m.input.gravity, m.world_frame_jacobians());
+            m.input.root.orientation_columns(&mut m.graph, &mut dq, &mass, &gravity);
+            let n = m.dof;
+            m.graph.in_mode(Mode::RECURSIVE, |g| {
+                for a in 0..3 {
+                    let axis: kinematics::V3 = [r[0][a], r[1][a], r[2][a]];
+                    let mut extra = vec![Vec::new(); n];
+                    for (f, j) in jacobians.iter().enumerate() {
+                        let f = u8::try_from(f).expect("at most 254 frames");
+                        let w: [Id; 6] = std::array::from_fn(|k| g.var(Var::Wrench(f, k as u8)));
+                        let (force, torque) = (kinematics::cross(g, &axis, &[w[0], w[1], w[2]]), kinematics::cross(g, &axis, &[w[3], w[4], w[5]]));
+                        let u = [force[0], force[1], force[2], torque[0], torque[1], torque[2]];
+                        for (i, terms) in extra.iter_mut().enumerate() {
+                            let zero = g.zero();
+                            for row in (0..6).filter(|&row| j[row][i] != zero) {
+                                terms.push(g.mul(j[row][i], u[row]));
+                            }
+                        }
+                    }
+                    for (row, terms) in dq.iter_mut().zip(extra) {
+                        let column = 3 + a;
+                        let mut all = terms;
+                        all.push(row[column]);
+                        row[column] = g.sum(all);
+                    }
+                }
+            });
+        }
+        (dq, dqd)
     };
 
     /// `(d/dq, d/dqd)` of each named frame's classical linear acceleration `J_i qdd +
@@ -278,7 +311,8 @@ stages! {
     /// frame by frame into `[3 i + row]` (on a fixed base).
     frame_acceleration_derivatives -> (Matrix, Matrix),
     |m| {
-        let (jacobians, drifts, qdd) = (m.frame_jacobians_recursive(), m.frame_drifts(), m.qdd());
+        let (jacobians, drifts, qdd) = (m.world_frame_jacobians(), m.frame_drifts(), m.qdd());
+        let r = m.input.root.orientation(&mut m.graph);
         let n = m.dof;
         m.graph.in_mode(Mode::RECURSIVE, |g| {
             let accelerations: Vec<Id> = jacobians
@@ -291,8 +325,22 @@ stages! {
                     g.sum(terms)
                 })
                 .collect();
-            let dq = accelerations.iter().map(|&a| (0..n).map(|c| g.diff(a, c as u8)).collect()).collect();
+            let mut dq: Matrix = accelerations.iter().map(|&a| (0..n).map(|c| g.diff(a, c as u8)).collect()).collect();
             let dqd = accelerations.iter().map(|&a| (0..n).map(|c| g.diff_qd(a, c as u8)).collect()).collect();
+            // On a floating base, a turn `R exp([e_a]x)` turns each world acceleration: its
+            // column 3 + a is `r_a x` the acceleration, r_a column a of R (the base's position
+            // moves none of them).
+            if let Some(r) = r {
+                for (f, rows) in dq.chunks_mut(3).enumerate() {
+                    let acc: kinematics::V3 = std::array::from_fn(|row| accelerations[3 * f + row]);
+                    for a in 0..3 {
+                        let turned = kinematics::cross(g, &[r[0][a], r[1][a], r[2][a]], &acc);
+                        for (row, x) in rows.iter_mut().zip(turned) {
+                            row[3 + a] = x;
+                        }
+                    }
+                }
+            }
             (dq, dqd)
         })
     };
