@@ -19,9 +19,9 @@ pub struct Options {
     pub derivatives: bool,
     /// Emit the derivatives of the contact dynamics (off by default; on either base, with
     /// frames): `contact_dynamics_derivatives`, with the `inverse_dynamics_external_derivatives`
-    /// and `frame_acceleration_derivatives` it is built on. On a tree they add about two fifths
-    /// to the module (the 14-joint test tree's 69,000 lines become 98,000), so a module has
-    /// them only when asked.
+    /// and `frame_acceleration_derivatives` it is built on. They add about a third to a tree's
+    /// module (the 14-joint test tree's 68,900 lines become 93,600, floating solo12's 40,100
+    /// become 54,800), so a module has them only when asked.
     pub contact_derivatives: bool,
     /// Use std (on by default). Off, the module uses core only: `fma` is a plain multiply-add
     /// and large angles are reduced without `f64::sin_cos` (see `kernel_core.rs`).
