@@ -836,7 +836,9 @@ macro_rules! contacts_against_pinocchio {
 /// `computeConstraintDynamicsDerivatives` (the fixture's `derivatives`, which its script checks
 /// against Pinocchio's own central differences first), to 1e-8 relative: dqdd/dq, dqdd/dqd,
 /// dqdd/dtau, and the active frames' force rows of df/dq, df/dqd, df/dtau (Pinocchio stacks the
-/// active contacts' forces; the inactive frames' rows are zero here).
+/// active contacts' forces; the inactive frames' rows are zero here); and
+/// `impulse_dynamics_derivatives` against `computeImpulseDynamicsDerivatives` at restitution 0
+/// and 0.5 the same way.
 #[macro_export]
 macro_rules! contact_derivatives_against_pinocchio {
     ($m:ident, $file:expr) => {{
@@ -874,6 +876,36 @@ macro_rules! contact_derivatives_against_pinocchio {
                             "{}: no force off contact",
                             what(name)
                         );
+                    }
+                }
+                for impact in case["impulses"].as_array().unwrap() {
+                    let e = impact["restitution"].as_f64().unwrap();
+                    let theirs = &impact["derivatives"];
+                    let (dv_dq, dv_dqd, dl_dq, dl_dqd) = $m::impulse_dynamics_derivatives(&q, &v, &flags, e);
+                    let what = |name: &str| format!("{}: {name}, contacts {flags:?}, restitution {e}", $file);
+                    $crate::assert_close(
+                        &what("dqd_after/dq"),
+                        dv_dq.as_flattened(),
+                        &$crate::numbers(&theirs["dv_dq"]),
+                        1e-8,
+                    );
+                    // Pinocchio's ddq_dv is the jump's derivative: dqd_after/dqd minus the identity.
+                    let jump: Vec<f64> = (0..$m::NV)
+                        .flat_map(|i| (0..$m::NV).map(move |j| (i, j)))
+                        .map(|(i, j)| dv_dqd[i][j] - if i == j { 1.0 } else { 0.0 })
+                        .collect();
+                    $crate::assert_close(
+                        &what("dqd_after/dqd - 1"),
+                        &jump,
+                        &$crate::numbers(&theirs["dv_dv_minus_identity"]),
+                        1e-8,
+                    );
+                    for (name, ours, key) in [("dL/dq", &dl_dq, "dimpulse_dq"), ("dL/dqd", &dl_dqd, "dimpulse_dv")] {
+                        let active: Vec<f64> = (0..$m::NFRAMES)
+                            .filter(|&i| flags[i])
+                            .flat_map(|i| ours[i].as_flattened().to_vec())
+                            .collect();
+                        $crate::assert_close(&what(name), &active, &$crate::numbers(&theirs[key]), 1e-8);
                     }
                 }
                 cases += 1;

@@ -503,6 +503,56 @@ pub fn contact_dynamics_derivatives(types: &TypeNames) -> TokenStream {
     }
 }
 
+/// The derivatives of an impact's jump by the KKT identity, as [`contact_dynamics_derivatives`]:
+/// at `(qd_after, L)` from `impulse_dynamics`, `u = qd_after - qd` and the constraint's target
+/// velocity `t = qd_after + e qd`. A q column has `r1 = -d(M u - J^T L)/dq`, the difference of
+/// `inverse_dynamics_external_derivatives` at (qd = 0, qdd = u, w = L) and at rest (which
+/// cancels gravity), and `r2 = -d(J t)/dq`, `frame_acceleration_derivatives` at (qd = 0,
+/// qdd = t) (the drift is 0 at rest). A qd column has `r1 = M e_c` and `r2 = -e J e_c`.
+pub fn impulse_dynamics_derivatives(types: &TypeNames) -> TokenStream {
+    let r = &types.real;
+    let solve = contact_solve_item(r);
+    quote! {
+        #solve
+        let (after, l) = impulse_dynamics(q, qd, contacts, restitution);
+        let rest = [0.0 as #r; DOF];
+        let u: [#r; DOF] = ::core::array::from_fn(|k| after[k] - qd[k]);
+        let target: [#r; DOF] = ::core::array::from_fn(|k| after[k] + restitution * qd[k]);
+        let w: [[#r; 6]; NFRAMES] = ::core::array::from_fn(|i| [l[i][0], l[i][1], l[i][2], 0.0, 0.0, 0.0]);
+        let (phi, _) = inverse_dynamics_external_derivatives(q, &rest, &u, &w);
+        let (phi_at_rest, _) = inverse_dynamics_external_derivatives(q, &rest, &rest, &[[0.0; 6]; NFRAMES]);
+        let (psi, _) = frame_acceleration_derivatives(q, &rest, &target);
+        let (minv, jacobians, m) = (mass_matrix_inverse(q), frame_jacobians(q), mass_matrix(q));
+        let (b, system, d) = contact_factor(&minv, &jacobians, contacts);
+        let mut dv = [[[0.0 as #r; DOF]; DOF]; 2];
+        let mut dl = [[[[0.0 as #r; DOF]; 3]; NFRAMES]; 2];
+        for x in 0..2 {
+            for c in 0..DOF {
+                let r1: [#r; DOF] = ::core::array::from_fn(|i| if x == 0 { phi_at_rest[i][c] - phi[i][c] } else { m[i][c] });
+                let m1: [#r; DOF] = ::core::array::from_fn(|i| (0..DOF).fold(0.0, |s, k| s + minv[i][k] * r1[k]));
+                let mut y: [#r; N] = ::core::array::from_fn(|n| {
+                    if !contacts[n / 3] {
+                        return 0.0;
+                    }
+                    let j = &jacobians[n / 3][n % 3];
+                    let r2 = if x == 0 { -psi[n / 3][n % 3][c] } else { -restitution * j[c] };
+                    r2 - (0..DOF).fold(0.0, |s, k| s + j[k] * m1[k])
+                });
+                contact_back(&system, &d, &mut y);
+                for i in 0..DOF {
+                    dv[x][i][c] = m1[i] + (0..N).fold(0.0, |s, n| s + b[i][n] * y[n]);
+                }
+                for n in 0..N {
+                    dl[x][n / 3][n % 3][c] = y[n];
+                }
+            }
+        }
+        let [dv_dq, dv_dqd] = dv;
+        let [dl_dq, dl_dqd] = dl;
+        (dv_dq, dv_dqd, dl_dq, dl_dqd)
+    }
+}
+
 /// The solve through a floating base's factored M (`mass_matrix_factor`): `fn solve(&f, &mut
 /// x)` turns `x` into `M^-1 x`, each row of `x` coordinate i of `W` right-hand sides, so that
 /// every entry of L is one operation over a row, for all the right-hand sides at once:

@@ -767,6 +767,16 @@ pub const OUTPUTS: &[Output] = &[
         bases: Bases::Both,
     },
     Output {
+        name: "impulse_dynamics_derivatives",
+        doc: "(dqd_after/dq, dqd_after/dqd, dL/dq, dL/dqd) of [`impulse_dynamics`] at the same restitution: the first two `[i][j]`, the impulses' `[frame][world-axis component][j]`, zero for the frames whose flag is off. Pinocchio's `computeImpulseDynamicsDerivatives` gives the same dq columns; its `ddq_dv` is the derivative of the jump qd_after - qd, which is dqd_after/dqd minus the identity. By the KKT identity: M dqd_after - J^T dL = -d(M u - J^T L)/dq at u = qd_after - qd (or M for dqd), and J dqd_after = -d(J (qd_after + e qd))/dq (or -e J).",
+        args: &[Arg::Q, Arg::Qd, Arg::Contacts, Arg::Restitution],
+        shape: Shape::Tuple(&[MATRIX, MATRIX, FRAME_ROWS, FRAME_ROWS]),
+        body: Body::Rust(integrators::impulse_dynamics_derivatives),
+        needs: Needs::FrameDerivatives,
+        model: Which::Baked,
+        bases: Bases::Both,
+    },
+    Output {
         name: "regressor",
         doc: "Y(q, qd, qdd), `[joint][parameter]`: tau = Y pi, linear in the standard parameters (`PARAM_NAMES`); `inverse_dynamics` is `regressor(..) * PARAMS`.",
         args: &[Arg::Q, Arg::Qd, Arg::Qdd],
