@@ -829,6 +829,23 @@ macro_rules! contacts_against_pinocchio {
             }
         }
         assert_eq!(cases, 16, "{}: 4 states, 2 contact sets, 2 restitutions", $file);
+        // Baumgarte's correction: every frame held near a reference, kp = 7, kd = 3.
+        for state in robot["states"].as_array().unwrap() {
+            let q: [f64; $m::NQ] = $crate::array(&state["q"]);
+            let v: [f64; $m::NV] = $crate::array(&state["v"]);
+            let tau: [f64; $m::NV] = $crate::array(&state["tau"]);
+            let held = &state["stabilised"];
+            let references: [[f64; 3]; $m::NFRAMES] = std::array::from_fn(|i| $crate::array(&held["references"][i]));
+            let (kp, kd) = (held["kp"].as_f64().unwrap(), held["kd"].as_f64().unwrap());
+            let (a, f) = $m::contact_dynamics_stabilised(&q, &v, &tau, &[true; $m::NFRAMES], &references, kp, kd);
+            $crate::assert_close(&format!("{}: stabilised qdd", $file), &a, &$crate::numbers(&held["a"]), 1e-8);
+            $crate::assert_close(
+                &format!("{}: stabilised forces", $file),
+                f.as_flattened(),
+                &$crate::numbers(&held["forces"]),
+                1e-8,
+            );
+        }
     }};
 }
 
@@ -912,5 +929,31 @@ macro_rules! contact_derivatives_against_pinocchio {
             }
         }
         assert_eq!(cases, 8, "{}: 4 states, 2 contact sets", $file);
+        for state in robot["states"].as_array().unwrap() {
+            let q: [f64; $m::NQ] = $crate::array(&state["q"]);
+            let v: [f64; $m::NV] = $crate::array(&state["v"]);
+            let tau: [f64; $m::NV] = $crate::array(&state["tau"]);
+            let held = &state["stabilised"];
+            let references: [[f64; 3]; $m::NFRAMES] = std::array::from_fn(|i| $crate::array(&held["references"][i]));
+            let (kp, kd) = (held["kp"].as_f64().unwrap(), held["kd"].as_f64().unwrap());
+            let theirs = &held["derivatives"];
+            let all = [true; $m::NFRAMES];
+            let (da_dq, da_dqd, da_dtau, df_dq, df_dqd, df_dtau) =
+                $m::contact_dynamics_stabilised_derivatives(&q, &v, &tau, &all, &references, kp, kd);
+            let what = |name: &str| format!("{}: stabilised {name}", $file);
+            for (name, ours, key) in
+                [("dqdd/dq", &da_dq, "ddq_dq"), ("dqdd/dqd", &da_dqd, "ddq_dv"), ("dqdd/dtau", &da_dtau, "ddq_dtau")]
+            {
+                $crate::assert_close(&what(name), ours.as_flattened(), &$crate::numbers(&theirs[key]), 1e-8);
+            }
+            for (name, ours, key) in [
+                ("df/dq", &df_dq, "dlambda_dq"),
+                ("df/dqd", &df_dqd, "dlambda_dv"),
+                ("df/dtau", &df_dtau, "dlambda_dtau"),
+            ] {
+                let flat: Vec<f64> = ours.iter().flat_map(|rows| rows.as_flattened().to_vec()).collect();
+                $crate::assert_close(&what(name), &flat, &$crate::numbers(&theirs[key]), 1e-8);
+            }
+        }
     }};
 }

@@ -1057,10 +1057,27 @@ fn floating_batches() {
             });
         }
         checked.insert("impulse_dynamics");
+        let references: [[f64; 3]; solo_batch::NFRAMES] = std::array::from_fn(|i| [0.1 * i as f64, -0.05, 0.01]);
+        let references_lanes: [[[f64; 4]; 3]; solo_batch::NFRAMES] =
+            std::array::from_fn(|i| std::array::from_fn(|c| [references[i][c]; 4]));
+        let flags = [true, true, false, true];
+        let batch = flat(&solo_batch::batch::contact_dynamics_stabilised(
+            &lanes(&q),
+            &lanes(&v),
+            &lanes(&tau),
+            &flags,
+            &references_lanes,
+            [7.0; 4],
+            [3.0; 4],
+        ));
+        assert_lanes_equal("contact_dynamics_stabilised", 4, &batch, |l| {
+            flat(&solo_batch::contact_dynamics_stabilised(&q[l], &v[l], &tau[l], &flags, &references, 7.0, 3.0))
+        });
+        checked.insert("contact_dynamics_stabilised");
         let (q, v, a, tau) = check_floating_lanes!(body_batch, checked, rng);
         check_identification_lanes!(body_batch, checked, rng, (q, v, a, tau));
     }
-    assert_eq!(checked.len(), 34, "{checked:?}");
+    assert_eq!(checked.len(), 35, "{checked:?}");
 }
 
 /// The nalgebra wrappers of a floating module: q as an `NQ` vector, the rest over `NV`.

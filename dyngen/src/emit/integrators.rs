@@ -415,14 +415,39 @@ fn contact_solve_item(r: &TokenStream) -> TokenStream {
 /// contact system `J M^-1 J^T f = -(J qdd_free + drift)` ([`contact_solve_item`]) and
 /// `qdd = qdd_free + M^-1 J^T f`.
 pub fn contact_dynamics(types: &TypeNames) -> TokenStream {
-    let r = &types.real;
+    contact_dynamics_body(&types.real, false)
+}
+
+/// [`contact_dynamics`] with Baumgarte's correction: the contacts' accelerations held at
+/// `-kp (p - reference) - kd J qd` rather than 0.
+pub fn contact_dynamics_stabilised(types: &TypeNames) -> TokenStream {
+    contact_dynamics_body(&types.real, true)
+}
+
+fn contact_dynamics_body(r: &TokenStream, stabilised: bool) -> TokenStream {
     let solve = contact_solve_item(r);
+    // The correction's part of row m's target acceleration, `kp e + kd v`.
+    let (poses, correction) = if stabilised {
+        (
+            quote!(let poses = frame_poses(q);),
+            quote!(
+                kp * (poses[m / 3][m % 3][3] - references[m / 3][m % 3])
+                    + kd * (0..DOF).fold(0.0, |s, l| s + j[l] * qd[l])
+            ),
+        )
+    } else {
+        (quote!(), quote!(0.0))
+    };
     quote! {
         #solve
         let free = forward_dynamics(q, qd, tau);
         let drifts = frame_drifts(q, qd);
-        let rhs = |m: usize, j: &[#r; DOF]| -((0..DOF).fold(0.0, |s, l| s + j[l] * free[l]) + drifts[m / 3][m % 3]);
-        let (b, f) = contact_solve(&mass_matrix_inverse(q), &frame_jacobians(q), contacts, rhs);
+        let jacobians = frame_jacobians(q);
+        #poses
+        let rhs = |m: usize, j: &[#r; DOF]| {
+            -((0..DOF).fold(0.0, |s, l| s + j[l] * free[l]) + drifts[m / 3][m % 3] + #correction)
+        };
+        let (b, f) = contact_solve(&mass_matrix_inverse(q), &jacobians, contacts, rhs);
         let qdd: [#r; DOF] = ::core::array::from_fn(|k| free[k] + (0..N).fold(0.0, |s, m| s + b[k][m] * f[m]));
         let forces: [[#r; 3]; NFRAMES] = ::core::array::from_fn(|i| {
             if contacts[i] { [f[3 * i], f[3 * i + 1], f[3 * i + 2]] } else { [0.0; 3] }
@@ -455,14 +480,39 @@ pub fn impulse_dynamics(types: &TypeNames) -> TokenStream {
 /// `frame_acceleration_derivatives`); then `K df = r2 - J M^-1 r1` on the contact system's
 /// factors and `dqdd = M^-1 r1 + B df`, since `M dqdd - J^T df = r1` and `J dqdd = r2`.
 pub fn contact_dynamics_derivatives(types: &TypeNames) -> TokenStream {
-    let r = &types.real;
+    contact_derivatives_body(&types.real, false)
+}
+
+/// The same for [`contact_dynamics_stabilised`]: the correction adds `-kp J` to a q column's
+/// `r2` (the contact point moves with J) and `-kd d(J qd)/dx` to the q and qd columns' (with
+/// `d(J qd)/dq` from `frame_acceleration_derivatives` at rest with qdd = qd, where the drift is
+/// 0, and `d(J qd)/dqd = J`).
+pub fn contact_dynamics_stabilised_derivatives(types: &TypeNames) -> TokenStream {
+    contact_derivatives_body(&types.real, true)
+}
+
+fn contact_derivatives_body(r: &TokenStream, stabilised: bool) -> TokenStream {
     let solve = contact_solve_item(r);
+    let (solved, velocity, correction) = if stabilised {
+        (
+            quote!(contact_dynamics_stabilised(q, qd, tau, contacts, references, kp, kd)),
+            quote!(let (dv_q, _) = frame_acceleration_derivatives(q, &[0.0; DOF], qd);),
+            quote!(match x {
+                0 => -kp * jacobians[m / 3][m % 3][c] - kd * dv_q[m / 3][m % 3][c],
+                1 => -kd * jacobians[m / 3][m % 3][c],
+                _ => 0.0,
+            }),
+        )
+    } else {
+        (quote!(contact_dynamics(q, qd, tau, contacts)), quote!(), quote!(0.0))
+    };
     quote! {
         #solve
-        let (qdd, f) = contact_dynamics(q, qd, tau, contacts);
+        let (qdd, f) = #solved;
         let w: [[#r; 6]; NFRAMES] = ::core::array::from_fn(|i| [f[i][0], f[i][1], f[i][2], 0.0, 0.0, 0.0]);
         let (phi_q, phi_qd) = inverse_dynamics_external_derivatives(q, qd, &qdd, &w);
         let (psi_q, psi_qd) = frame_acceleration_derivatives(q, qd, &qdd);
+        #velocity
         let (minv, jacobians) = (mass_matrix_inverse(q), frame_jacobians(q));
         let (b, system, d) = contact_factor(&minv, &jacobians, contacts);
         let mut dqdd = [[[0.0 as #r; DOF]; DOF]; 3];
@@ -484,7 +534,7 @@ pub fn contact_dynamics_derivatives(types: &TypeNames) -> TokenStream {
                         0 => -psi_q[m / 3][m % 3][c],
                         1 => -psi_qd[m / 3][m % 3][c],
                         _ => 0.0,
-                    };
+                    } + #correction;
                     let j = &jacobians[m / 3][m % 3];
                     r2 - (0..DOF).fold(0.0, |s, l| s + j[l] * m1[l])
                 });

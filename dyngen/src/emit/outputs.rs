@@ -46,6 +46,13 @@ pub enum Arg {
     /// `restitution: f64`, an impact's coefficient of restitution e (0 a plastic impact, 1 an
     /// elastic one).
     Restitution,
+    /// `references: &[[f64; 3]; NFRAMES]`, where each contact is to be held: a point in the
+    /// axes and origin of `frame_poses` (the world's on a floating base).
+    References,
+    /// `kp: f64`, a Baumgarte position gain (1/s^2).
+    Kp,
+    /// `kd: f64`, a Baumgarte velocity gain (1/s).
+    Kd,
 }
 
 /// The type of an argument.
@@ -78,6 +85,9 @@ impl Arg {
             Arg::TipWrench | Arg::Wrenches => "w",
             Arg::Contacts => "contacts",
             Arg::Restitution => "restitution",
+            Arg::References => "references",
+            Arg::Kp => "kp",
+            Arg::Kd => "kd",
         }
     }
 
@@ -87,12 +97,13 @@ impl Arg {
             Arg::P => ArgType::Array(Dim::Params),
             Arg::Q => ArgType::Array(Dim::Nq),
             Arg::Qd | Arg::Qdd | Arg::Tau | Arg::Volts => ArgType::Array(Dim::Dof),
-            Arg::Dt | Arg::Mass | Arg::Restitution => ArgType::Scalar,
+            Arg::Dt | Arg::Mass | Arg::Restitution | Arg::Kp | Arg::Kd => ArgType::Scalar,
             Arg::Com => ArgType::Array(Dim::Fixed(3)),
             Arg::InertiaAboutCom => ArgType::Matrix(Dim::Fixed(3), Dim::Fixed(3)),
             Arg::TipWrench => ArgType::Array(Dim::Fixed(6)),
             Arg::Wrenches => ArgType::Matrix(Dim::Frames, Dim::Fixed(6)),
             Arg::Contacts => ArgType::Flags(Dim::Frames),
+            Arg::References => ArgType::Matrix(Dim::Frames, Dim::Fixed(3)),
         }
     }
 }
@@ -617,6 +628,16 @@ pub const OUTPUTS: &[Output] = &[
         bases: Bases::Both,
     },
     Output {
+        name: "contact_dynamics_stabilised",
+        doc: "[`contact_dynamics`] with Baumgarte stabilisation (Pinocchio's `BaumgarteCorrectorParameters` (Kp, Kd) on CONTACT_3D in LOCAL_WORLD_ALIGNED, Crocoddyl's contact gains): each active contact's acceleration is held at `-kp (p_i - references[i]) - kd v_i` rather than 0, p_i the frame's origin (as `frame_poses` has it) and v_i its velocity (the linear rows of `frame_jacobians` times qd), so that a contact that drifted from its reference is brought back; with kp = kd = 0 it is `contact_dynamics`.",
+        args: &[Arg::Q, Arg::Qd, Arg::Tau, Arg::Contacts, Arg::References, Arg::Kp, Arg::Kd],
+        shape: Shape::Tuple(&[VECTOR, Shape::Matrix(Dim::Frames, Dim::Fixed(3))]),
+        body: Body::Rust(integrators::contact_dynamics_stabilised),
+        needs: Needs::Contacts,
+        model: Which::Baked,
+        bases: Bases::Both,
+    },
+    Output {
         name: "impulse_dynamics",
         doc: "The velocity jump of an impact at each frame whose flag is set (Pinocchio's `impulseDynamics`): M (qd_after - qd) = sum_i J_i^T L_i and J_i qd_after = -restitution J_i qd (J_i the linear rows of `frame_jacobians`); returns qd_after and each contact's impulse on the robot in world axes, zero where the flag is off. With restitution 0 the contact points end at rest; with 1 a single contact keeps the kinetic energy. Solved through M^-1 and the small contact system `J M^-1 J^T L = -(1 + restitution) J qd` by LDL^T, redundant contacts handled as in [`contact_dynamics`].",
         args: &[Arg::Q, Arg::Qd, Arg::Contacts, Arg::Restitution],
@@ -762,6 +783,16 @@ pub const OUTPUTS: &[Output] = &[
         args: &[Arg::Q, Arg::Qd, Arg::Tau, Arg::Contacts],
         shape: Shape::Tuple(&[MATRIX, MATRIX, MATRIX, FRAME_ROWS, FRAME_ROWS, FRAME_ROWS]),
         body: Body::Rust(integrators::contact_dynamics_derivatives),
+        needs: Needs::FrameDerivatives,
+        model: Which::Baked,
+        bases: Bases::Both,
+    },
+    Output {
+        name: "contact_dynamics_stabilised_derivatives",
+        doc: "The derivatives of [`contact_dynamics_stabilised`], shaped as [`contact_dynamics_derivatives`]': the gains enter the constraint's right-hand side, `-kp J` (the contact point moves with J) and `-kd d(J qd)/dx`.",
+        args: &[Arg::Q, Arg::Qd, Arg::Tau, Arg::Contacts, Arg::References, Arg::Kp, Arg::Kd],
+        shape: Shape::Tuple(&[MATRIX, MATRIX, MATRIX, FRAME_ROWS, FRAME_ROWS, FRAME_ROWS]),
+        body: Body::Rust(integrators::contact_dynamics_stabilised_derivatives),
         needs: Needs::FrameDerivatives,
         model: Which::Baked,
         bases: Bases::Both,

@@ -116,9 +116,16 @@ impl Body {
             Arg::Tau => self.reads[3],
             Arg::P => self.reads[4],
             Arg::TipWrench | Arg::Wrenches => self.reads[5],
-            Arg::Volts | Arg::Dt | Arg::Mass | Arg::Com | Arg::InertiaAboutCom | Arg::Contacts | Arg::Restitution => {
-                false
-            }
+            Arg::Volts
+            | Arg::Dt
+            | Arg::Mass
+            | Arg::Com
+            | Arg::InertiaAboutCom
+            | Arg::Contacts
+            | Arg::Restitution
+            | Arg::References
+            | Arg::Kp
+            | Arg::Kd => false,
         }
     }
 }

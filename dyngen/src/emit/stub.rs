@@ -72,13 +72,24 @@ fn functions(real: TokenStream, floating: bool) -> TokenStream {
         let name = format_ident!("{}", o.name);
         // The per-frame arguments (wrenches, contact flags) take any type: a call written for
         // a chain's tip or for any number of frames type-checks.
-        let wrench = |a: &Arg| matches!(a, Arg::TipWrench | Arg::Wrenches | Arg::Contacts);
+        // Each keeps its place among the arguments, with a type parameter of its own.
+        let wrench = |a: &Arg| matches!(a, Arg::TipWrench | Arg::Wrenches | Arg::Contacts | Arg::References);
         let plain: Vec<Arg> = o.args.iter().copied().filter(|a| !wrench(a)).collect();
-        let mut params = parameters(&plain, &n, |_| true);
-        let any_wrench = o.args.iter().any(wrench);
-        if any_wrench {
-            params.extend(quote!(, _w: W));
-        }
+        let mut any_types = Vec::new();
+        let params: Vec<TokenStream> = o
+            .args
+            .iter()
+            .map(|a| {
+                if wrench(a) {
+                    let (w, name) = (format_ident!("W{}", any_types.len()), format_ident!("_{}", a.name()));
+                    any_types.push(w.clone());
+                    quote!(#name: #w)
+                } else {
+                    parameters(&[*a], &n, |_| true)
+                }
+            })
+            .collect();
+        let params = quote!(#(#params),*);
         let ret = rust_type(o.shape, &n);
         // `N` only where an argument or the result has it: a const generic that nothing fixes
         // could not be inferred at the call (a floating base's `frame_poses(q)`).
@@ -94,9 +105,8 @@ fn functions(real: TokenStream, floating: bool) -> TokenStream {
         }
         if o.shape.has(Dim::State) {
             generics.push(quote!(const M: usize));
-        } else if any_wrench {
-            generics.push(quote!(W));
         }
+        generics.extend(any_types.iter().map(|w| quote!(#w)));
         let generics = quote!(<#(#generics),*>);
         tokens.extend(quote! {
             #[allow(clippy::all, missing_docs)]
