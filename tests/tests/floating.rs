@@ -616,6 +616,13 @@ fn solo12_contacts_match_pinocchio() {
     dyngen_tests::contact_derivatives_against_pinocchio!(solo, "solo12.urdf");
 }
 
+/// A second quadruped, example-robot-data's ANYmal C on its four feet: `contact_dynamics`,
+/// `contact_dynamics_stabilised` and `impulse_dynamics` against Pinocchio's.
+#[test]
+fn anymal_contacts_match_pinocchio() {
+    dyngen_tests::contacts_against_pinocchio!(anymal, "anymal.urdf");
+}
+
 /// What impulse_dynamics guarantees, on solo12 at random velocities: M (qd_after - qd) =
 /// sum J_i^T L_i, each active contact's velocity after the impact is -e times the one before
 /// (at rest for e = 0), zero impulse off contact; an elastic impact (e = 1) at a single
