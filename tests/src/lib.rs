@@ -779,6 +779,23 @@ macro_rules! regressor_rank {
     }};
 }
 
+/// A state of the contact fixture (`pinocchio_contacts.json`): `(q, v, tau)`.
+pub fn contact_state<const NQ: usize, const NV: usize>(state: &serde_json::Value) -> ([f64; NQ], [f64; NV], [f64; NV]) {
+    (array(&state["q"]), array(&state["v"]), array(&state["tau"]))
+}
+
+/// A state's Baumgarte case of the contact fixture: `(references, kp, kd)`.
+pub fn baumgarte<const F: usize>(held: &serde_json::Value) -> ([[f64; 3]; F], f64, f64) {
+    let references = std::array::from_fn(|i| array(&held["references"][i]));
+    (references, held["kp"].as_f64().unwrap(), held["kd"].as_f64().unwrap())
+}
+
+/// The active frames' rows of a per-frame derivative `[frame][component][coordinate]`,
+/// stacked as Pinocchio stacks its active contacts.
+pub fn active_rows<const D: usize, const F: usize>(ours: &[[[f64; D]; 3]; F], flags: &[bool; F]) -> Vec<f64> {
+    (0..F).filter(|&i| flags[i]).flat_map(|i| ours[i].as_flattened().to_vec()).collect()
+}
+
 /// `contact_dynamics` and `impulse_dynamics` of module `$m` against Pinocchio 4.1's
 /// `constraintDynamics` and `impulseDynamics` (`tests/fixtures/pinocchio_contacts.json`, made by
 /// `make_pinocchio_contacts.py`: CONTACT_3D in LOCAL_WORLD_ALIGNED at the fixture's frames, each
@@ -793,9 +810,7 @@ macro_rules! contacts_against_pinocchio {
         assert_eq!(frames, $m::FRAMES.to_vec(), "{}: the fixture's frames", $file);
         let mut cases = 0;
         for state in robot["states"].as_array().unwrap() {
-            let q: [f64; $m::NQ] = $crate::array(&state["q"]);
-            let v: [f64; $m::NV] = $crate::array(&state["v"]);
-            let tau: [f64; $m::NV] = $crate::array(&state["tau"]);
+            let (q, v, tau) = $crate::contact_state::<{ $m::NQ }, { $m::NV }>(state);
             for case in state["cases"].as_array().unwrap() {
                 let flags: [bool; $m::NFRAMES] = std::array::from_fn(|k| case["contacts"][k].as_bool().unwrap());
                 let (a, f) = $m::contact_dynamics(&q, &v, &tau, &flags);
@@ -827,16 +842,9 @@ macro_rules! contacts_against_pinocchio {
                     cases += 1;
                 }
             }
-        }
-        assert_eq!(cases, 16, "{}: 4 states, 2 contact sets, 2 restitutions", $file);
-        // Baumgarte's correction: every frame held near a reference, kp = 7, kd = 3.
-        for state in robot["states"].as_array().unwrap() {
-            let q: [f64; $m::NQ] = $crate::array(&state["q"]);
-            let v: [f64; $m::NV] = $crate::array(&state["v"]);
-            let tau: [f64; $m::NV] = $crate::array(&state["tau"]);
+            // Baumgarte's correction: every frame held near a reference, kp = 7, kd = 3.
             let held = &state["stabilised"];
-            let references: [[f64; 3]; $m::NFRAMES] = std::array::from_fn(|i| $crate::array(&held["references"][i]));
-            let (kp, kd) = (held["kp"].as_f64().unwrap(), held["kd"].as_f64().unwrap());
+            let (references, kp, kd) = $crate::baumgarte::<{ $m::NFRAMES }>(held);
             let (a, f) = $m::contact_dynamics_stabilised(&q, &v, &tau, &[true; $m::NFRAMES], &references, kp, kd);
             $crate::assert_close(&format!("{}: stabilised qdd", $file), &a, &$crate::numbers(&held["a"]), 1e-8);
             $crate::assert_close(
@@ -846,6 +854,7 @@ macro_rules! contacts_against_pinocchio {
                 1e-8,
             );
         }
+        assert_eq!(cases, 16, "{}: 4 states, 2 contact sets, 2 restitutions", $file);
     }};
 }
 
@@ -863,9 +872,7 @@ macro_rules! contact_derivatives_against_pinocchio {
         let robot = &fixture["robots"][$file];
         let mut cases = 0;
         for state in robot["states"].as_array().unwrap() {
-            let q: [f64; $m::NQ] = $crate::array(&state["q"]);
-            let v: [f64; $m::NV] = $crate::array(&state["v"]);
-            let tau: [f64; $m::NV] = $crate::array(&state["tau"]);
+            let (q, v, tau) = $crate::contact_state::<{ $m::NQ }, { $m::NV }>(state);
             for case in state["cases"].as_array().unwrap() {
                 let flags: [bool; $m::NFRAMES] = std::array::from_fn(|k| case["contacts"][k].as_bool().unwrap());
                 let theirs = &case["derivatives"];
@@ -884,9 +891,12 @@ macro_rules! contact_derivatives_against_pinocchio {
                     ("df/dqd", &df_dqd, "dlambda_dv"),
                     ("df/dtau", &df_dtau, "dlambda_dtau"),
                 ] {
-                    let active: Vec<f64> =
-                        (0..$m::NFRAMES).filter(|&i| flags[i]).flat_map(|i| ours[i].as_flattened().to_vec()).collect();
-                    $crate::assert_close(&what(name), &active, &$crate::numbers(&theirs[key]), 1e-8);
+                    $crate::assert_close(
+                        &what(name),
+                        &$crate::active_rows(ours, &flags),
+                        &$crate::numbers(&theirs[key]),
+                        1e-8,
+                    );
                     for i in (0..$m::NFRAMES).filter(|&i| !flags[i]) {
                         assert!(
                             ours[i].as_flattened().iter().all(|x| *x == 0.0),
@@ -918,24 +928,14 @@ macro_rules! contact_derivatives_against_pinocchio {
                         1e-8,
                     );
                     for (name, ours, key) in [("dL/dq", &dl_dq, "dimpulse_dq"), ("dL/dqd", &dl_dqd, "dimpulse_dv")] {
-                        let active: Vec<f64> = (0..$m::NFRAMES)
-                            .filter(|&i| flags[i])
-                            .flat_map(|i| ours[i].as_flattened().to_vec())
-                            .collect();
+                        let active = $crate::active_rows(ours, &flags);
                         $crate::assert_close(&what(name), &active, &$crate::numbers(&theirs[key]), 1e-8);
                     }
                 }
                 cases += 1;
             }
-        }
-        assert_eq!(cases, 8, "{}: 4 states, 2 contact sets", $file);
-        for state in robot["states"].as_array().unwrap() {
-            let q: [f64; $m::NQ] = $crate::array(&state["q"]);
-            let v: [f64; $m::NV] = $crate::array(&state["v"]);
-            let tau: [f64; $m::NV] = $crate::array(&state["tau"]);
             let held = &state["stabilised"];
-            let references: [[f64; 3]; $m::NFRAMES] = std::array::from_fn(|i| $crate::array(&held["references"][i]));
-            let (kp, kd) = (held["kp"].as_f64().unwrap(), held["kd"].as_f64().unwrap());
+            let (references, kp, kd) = $crate::baumgarte::<{ $m::NFRAMES }>(held);
             let theirs = &held["derivatives"];
             let all = [true; $m::NFRAMES];
             let (da_dq, da_dqd, da_dtau, df_dq, df_dqd, df_dtau) =
@@ -951,9 +951,14 @@ macro_rules! contact_derivatives_against_pinocchio {
                 ("df/dqd", &df_dqd, "dlambda_dv"),
                 ("df/dtau", &df_dtau, "dlambda_dtau"),
             ] {
-                let flat: Vec<f64> = ours.iter().flat_map(|rows| rows.as_flattened().to_vec()).collect();
-                $crate::assert_close(&what(name), &flat, &$crate::numbers(&theirs[key]), 1e-8);
+                $crate::assert_close(
+                    &what(name),
+                    &$crate::active_rows(ours, &all),
+                    &$crate::numbers(&theirs[key]),
+                    1e-8,
+                );
             }
         }
+        assert_eq!(cases, 8, "{}: 4 states, 2 contact sets", $file);
     }};
 }

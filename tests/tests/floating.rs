@@ -560,16 +560,21 @@ mod solo_redundant {
     );
 }
 
+/// solo12 standing: the base 0.3 m up, level, the legs bent.
+fn solo_standing() -> [f64; solo::NQ] {
+    let mut q = [0.0; solo::NQ];
+    (q[2], q[6]) = (0.3, 1.0);
+    q[7..].copy_from_slice(&[0.1, 0.8, -1.6, -0.1, 0.8, -1.6, 0.1, -0.8, 1.6, -0.1, -0.8, 1.6]);
+    q
+}
+
 /// What contact_dynamics guarantees, on solo12 standing: M qdd + h = tau + sum J_i^T f_i, each
 /// active contact's acceleration J_i qdd + drift_i = 0, and zero force off contact; with the
 /// feet and knees all in contact (24 rows on 18 coordinates, a singular contact system) the
 /// robot is held still, qdd = 0, by forces that balance gravity.
 #[test]
 fn contact_dynamics_meets_its_constraints() {
-    let mut q = [0.0; solo::NQ];
-    (q[2], q[6]) = (0.3, 1.0);
-    let legs = [0.1, 0.8, -1.6, -0.1, 0.8, -1.6, 0.1, -0.8, 1.6, -0.1, -0.8, 1.6];
-    q[7..].copy_from_slice(&legs);
+    let q = solo_standing();
     let v: [f64; solo::NV] = std::array::from_fn(|k| 0.4 * (k as f64 + 1.0).sin());
     let tau: [f64; solo::NV] = std::array::from_fn(|k| if k < 6 { 0.0 } else { 0.5 * (k as f64).cos() });
     let h: Vec<f64> = solo::coriolis(&q, &v).iter().zip(solo::gravity(&q)).map(|(c, g)| c + g).collect();
@@ -629,10 +634,7 @@ fn anymal_contacts_match_pinocchio() {
 /// contact keeps the kinetic energy; without contacts nothing changes.
 #[test]
 fn impulse_dynamics_meets_its_constraints() {
-    let mut q = [0.0; solo::NQ];
-    (q[2], q[6]) = (0.3, 1.0);
-    let legs = [0.1, 0.8, -1.6, -0.1, 0.8, -1.6, 0.1, -0.8, 1.6, -0.1, -0.8, 1.6];
-    q[7..].copy_from_slice(&legs);
+    let q = solo_standing();
     let v: [f64; solo::NV] = std::array::from_fn(|k| 0.7 * (k as f64 + 1.0).sin() - 0.2);
     let (m, jacobians) = (solo::mass_matrix(&q), solo::frame_jacobians(&q));
     let foot_velocity =

@@ -327,13 +327,12 @@ pub fn add_payload(types: &TypeNames) -> TokenStream {
     }
 }
 
-/// The contact system shared by [`contact_dynamics`], [`impulse_dynamics`] and
-/// [`contact_dynamics_derivatives`]: over the active contacts' linear Jacobian rows J,
-/// `B = M^-1 J^T` and the LDL^T factors of `K = J B` (`contact_factor`); a pivot below 1e-12 of
-/// the largest diagonal entry drops its direction (a redundant contact). Inactive contacts have
-/// unit rows, and their right-hand sides are 0, so their solutions are 0. `contact_back` solves
-/// `K x = b` in place on the factors; `contact_solve` does both for one right-hand side
-/// `rhs(m, J_m)` (row m = 3 i + c, frame i's component c), returning `(B, x)`.
+/// The contact system shared by every contact function: over the active contacts' linear
+/// Jacobian rows J, `B = M^-1 J^T` and the LDL^T factors of `K = J B` (`contact_factor`); a pivot
+/// below 1e-12 of the largest diagonal entry drops its direction (a redundant contact).
+/// Inactive contacts have unit rows, and their right-hand sides are 0, so their solutions are
+/// 0. `contact_back` solves `K x = b` in place on the factors (row m = 3 i + c of x is frame i's
+/// component c).
 fn contact_solve_item(r: &TokenStream) -> TokenStream {
     quote! {
         const N: usize = 3 * NFRAMES;
@@ -384,7 +383,6 @@ fn contact_solve_item(r: &TokenStream) -> TokenStream {
             }
             (b, system, d)
         }
-        #[allow(dead_code)]
         fn contact_back(system: &[[#r; N]; N], d: &[#r; N], x: &mut [#r; N]) {
             for i in 0..N {
                 x[i] -= (0..i).fold(0.0, |s, k| s + system[i][k] * x[k]);
@@ -396,37 +394,43 @@ fn contact_solve_item(r: &TokenStream) -> TokenStream {
                 x[i] -= (i + 1..N).fold(0.0, |s, k| s + system[k][i] * x[k]);
             }
         }
-        #[allow(dead_code, clippy::type_complexity)]
-        fn contact_solve(
+    }
+}
+
+/// One column of a derivative by the KKT identity, for the derivative functions: the
+/// solution of `M dx - J^T dy = r1`, `J dx = r2` on the contact system's factors, `dy` from
+/// `K dy = r2 - J M^-1 r1` and `dx = M^-1 r1 + B dy`; `r2(m)` is row m's, read on the active rows.
+fn contact_column_item(r: &TokenStream) -> TokenStream {
+    quote! {
+        #[allow(clippy::type_complexity)]
+        fn contact_column(
             minv: &[[#r; DOF]; DOF],
             jacobians: &[[[#r; DOF]; 6]; NFRAMES],
             contacts: &[bool; NFRAMES],
-            rhs: impl Fn(usize, &[#r; DOF]) -> #r,
-        ) -> ([[#r; N]; DOF], [#r; N]) {
-            let (b, system, d) = contact_factor(minv, jacobians, contacts);
-            let mut x: [#r; N] = ::core::array::from_fn(|m| if contacts[m / 3] { rhs(m, &jacobians[m / 3][m % 3]) } else { 0.0 });
-            contact_back(&system, &d, &mut x);
-            (b, x)
+            (b, system, d): (&[[#r; N]; DOF], &[[#r; N]; N], &[#r; N]),
+            r1: &[#r; DOF],
+            r2: impl Fn(usize) -> #r,
+        ) -> ([#r; DOF], [#r; N]) {
+            let m1: [#r; DOF] = ::core::array::from_fn(|i| (0..DOF).fold(0.0, |s, l| s + minv[i][l] * r1[l]));
+            let mut y: [#r; N] = ::core::array::from_fn(|m| {
+                if !contacts[m / 3] {
+                    return 0.0;
+                }
+                let j = &jacobians[m / 3][m % 3];
+                r2(m) - (0..DOF).fold(0.0, |s, l| s + j[l] * m1[l])
+            });
+            contact_back(system, d, &mut y);
+            (::core::array::from_fn(|i| m1[i] + (0..N).fold(0.0, |s, m| s + b[i][m] * y[m])), y)
         }
     }
 }
 
-/// Forward dynamics with rigid point contacts: `qdd_free` from `forward_dynamics`, then the
-/// contact system `J M^-1 J^T f = -(J qdd_free + drift)` ([`contact_solve_item`]) and
-/// `qdd = qdd_free + M^-1 J^T f`.
-pub fn contact_dynamics(types: &TypeNames) -> TokenStream {
-    contact_dynamics_body(&types.real, false)
-}
-
-/// [`contact_dynamics`] with Baumgarte's correction: the contacts' accelerations held at
-/// `-kp (p - reference) - kd J qd` rather than 0.
-pub fn contact_dynamics_stabilised(types: &TypeNames) -> TokenStream {
-    contact_dynamics_body(&types.real, true)
-}
-
-fn contact_dynamics_body(r: &TokenStream, stabilised: bool) -> TokenStream {
-    let solve = contact_solve_item(r);
-    // The correction's part of row m's target acceleration, `kp e + kd v`.
+/// The statements that solve the contact dynamics (stabilised or not), for it and for its
+/// derivatives: `free = forward_dynamics`, `minv`, `jacobians`, the contact system's factors
+/// `(b, system, d)`, the forces `f` over the N rows from `K f = -(J qdd_free + drift +
+/// correction)`, and `qdd = qdd_free + B f`. Baumgarte's correction is `kp (p - reference) + kd
+/// J qd`, 0 without it.
+fn contact_solution(r: &TokenStream, stabilised: bool) -> TokenStream {
     let (poses, correction) = if stabilised {
         (
             quote!(let poses = frame_poses(q);),
@@ -439,46 +443,91 @@ fn contact_dynamics_body(r: &TokenStream, stabilised: bool) -> TokenStream {
         (quote!(), quote!(0.0))
     };
     quote! {
-        #solve
         let free = forward_dynamics(q, qd, tau);
         let drifts = frame_drifts(q, qd);
-        let jacobians = frame_jacobians(q);
+        let (minv, jacobians) = (mass_matrix_inverse(q), frame_jacobians(q));
         #poses
-        let rhs = |m: usize, j: &[#r; DOF]| {
+        let (b, system, d) = contact_factor(&minv, &jacobians, contacts);
+        let mut f: [#r; N] = ::core::array::from_fn(|m| {
+            if !contacts[m / 3] {
+                return 0.0;
+            }
+            let j = &jacobians[m / 3][m % 3];
             -((0..DOF).fold(0.0, |s, l| s + j[l] * free[l]) + drifts[m / 3][m % 3] + #correction)
-        };
-        let (b, f) = contact_solve(&mass_matrix_inverse(q), &jacobians, contacts, rhs);
-        let qdd: [#r; DOF] = ::core::array::from_fn(|k| free[k] + (0..N).fold(0.0, |s, m| s + b[k][m] * f[m]));
-        let forces: [[#r; 3]; NFRAMES] = ::core::array::from_fn(|i| {
-            if contacts[i] { [f[3 * i], f[3 * i + 1], f[3 * i + 2]] } else { [0.0; 3] }
         });
-        (qdd, forces)
+        contact_back(&system, &d, &mut f);
+        let qdd: [#r; DOF] = ::core::array::from_fn(|k| free[k] + (0..N).fold(0.0, |s, m| s + b[k][m] * f[m]));
     }
 }
 
-/// An impact's velocity jump: the contact system `J M^-1 J^T L = -(1 + e) J qd`
-/// ([`contact_solve_item`]) and `qd_after = qd + M^-1 J^T L`, so that `J qd_after = -e J qd`.
-pub fn impulse_dynamics(types: &TypeNames) -> TokenStream {
-    let r = &types.real;
-    let solve = contact_solve_item(r);
+/// The statements that solve an impact: the factors as in [`contact_solution`], the impulses
+/// `l` over the N rows from `K l = -(1 + e) J qd`, and `after = qd + B l`, so that
+/// `J after = -e J qd`.
+fn impulse_solution(r: &TokenStream) -> TokenStream {
+    quote! {
+        let (minv, jacobians) = (mass_matrix_inverse(q), frame_jacobians(q));
+        let (b, system, d) = contact_factor(&minv, &jacobians, contacts);
+        let mut l: [#r; N] = ::core::array::from_fn(|m| {
+            if !contacts[m / 3] {
+                return 0.0;
+            }
+            let j = &jacobians[m / 3][m % 3];
+            -(1.0 + restitution) * (0..DOF).fold(0.0, |s, k| s + j[k] * qd[k])
+        });
+        contact_back(&system, &d, &mut l);
+        let after: [#r; DOF] = ::core::array::from_fn(|k| qd[k] + (0..N).fold(0.0, |s, m| s + b[k][m] * l[m]));
+    }
+}
+
+/// The N rows of a per-contact result `x` as `[frame][component]`, zero off contact.
+fn per_frame(r: &TokenStream, x: &TokenStream) -> TokenStream {
+    quote! {
+        {
+            let per_frame: [[#r; 3]; NFRAMES] = ::core::array::from_fn(|i| {
+                if contacts[i] { [#x[3 * i], #x[3 * i + 1], #x[3 * i + 2]] } else { [0.0; 3] }
+            });
+            per_frame
+        }
+    }
+}
+
+/// Forward dynamics with rigid point contacts ([`contact_solution`]): `(qdd, forces)`.
+pub fn contact_dynamics(types: &TypeNames) -> TokenStream {
+    contact_dynamics_body(&types.real, false)
+}
+
+/// [`contact_dynamics`] with Baumgarte's correction: the contacts' accelerations held at
+/// `-kp (p - reference) - kd J qd` rather than 0.
+pub fn contact_dynamics_stabilised(types: &TypeNames) -> TokenStream {
+    contact_dynamics_body(&types.real, true)
+}
+
+fn contact_dynamics_body(r: &TokenStream, stabilised: bool) -> TokenStream {
+    let (solve, solution, forces) = (contact_solve_item(r), contact_solution(r, stabilised), per_frame(r, &quote!(f)));
     quote! {
         #solve
-        let rhs = |_: usize, j: &[#r; DOF]| -(1.0 + restitution) * (0..DOF).fold(0.0, |s, l| s + j[l] * qd[l]);
-        let (b, l) = contact_solve(&mass_matrix_inverse(q), &frame_jacobians(q), contacts, rhs);
-        let after: [#r; DOF] = ::core::array::from_fn(|k| qd[k] + (0..N).fold(0.0, |s, m| s + b[k][m] * l[m]));
-        let impulses: [[#r; 3]; NFRAMES] = ::core::array::from_fn(|i| {
-            if contacts[i] { [l[3 * i], l[3 * i + 1], l[3 * i + 2]] } else { [0.0; 3] }
-        });
-        (after, impulses)
+        #solution
+        (qdd, #forces)
     }
 }
 
-/// The derivatives of the contact dynamics by the KKT identity: at `(qdd, f)` from
-/// `contact_dynamics`, for each column x of q, qd and tau, `r1 = dtau/dx - dphi/dx` (phi the
-/// inverse dynamics under the contact forces as wrenches, `inverse_dynamics_external_derivatives`)
-/// and `r2 = -dpsi/dx` over the active rows (psi the contacts' classical accelerations,
-/// `frame_acceleration_derivatives`); then `K df = r2 - J M^-1 r1` on the contact system's
-/// factors and `dqdd = M^-1 r1 + B df`, since `M dqdd - J^T df = r1` and `J dqdd = r2`.
+/// An impact's velocity jump ([`impulse_solution`]): `(qd_after, impulses)`.
+pub fn impulse_dynamics(types: &TypeNames) -> TokenStream {
+    let r = &types.real;
+    let (solve, solution, impulses) = (contact_solve_item(r), impulse_solution(r), per_frame(r, &quote!(l)));
+    quote! {
+        #solve
+        #solution
+        (after, #impulses)
+    }
+}
+
+/// The derivatives of the contact dynamics by the KKT identity: at `(qdd, f)` of
+/// [`contact_solution`] (solved once, its factors reused), for each column x of q, qd and tau,
+/// `r1 = dtau/dx - dphi/dx` (phi the inverse dynamics under the contact forces as wrenches,
+/// `inverse_dynamics_external_derivatives`) and `r2 = -dpsi/dx` over the active rows (psi the
+/// contacts' classical accelerations, `frame_acceleration_derivatives`), then `contact_column`:
+/// `M dqdd - J^T df = r1` and `J dqdd = r2`.
 pub fn contact_dynamics_derivatives(types: &TypeNames) -> TokenStream {
     contact_derivatives_body(&types.real, false)
 }
@@ -492,10 +541,9 @@ pub fn contact_dynamics_stabilised_derivatives(types: &TypeNames) -> TokenStream
 }
 
 fn contact_derivatives_body(r: &TokenStream, stabilised: bool) -> TokenStream {
-    let solve = contact_solve_item(r);
-    let (solved, velocity, correction) = if stabilised {
+    let (solve, column, solution) = (contact_solve_item(r), contact_column_item(r), contact_solution(r, stabilised));
+    let (velocity, correction) = if stabilised {
         (
-            quote!(contact_dynamics_stabilised(q, qd, tau, contacts, references, kp, kd)),
             quote!(let (dv_q, _) = frame_acceleration_derivatives(q, &[0.0; DOF], qd);),
             quote!(match x {
                 0 => -kp * jacobians[m / 3][m % 3][c] - kd * dv_q[m / 3][m % 3][c],
@@ -504,17 +552,16 @@ fn contact_derivatives_body(r: &TokenStream, stabilised: bool) -> TokenStream {
             }),
         )
     } else {
-        (quote!(contact_dynamics(q, qd, tau, contacts)), quote!(), quote!(0.0))
+        (quote!(), quote!(0.0))
     };
     quote! {
         #solve
-        let (qdd, f) = #solved;
-        let w: [[#r; 6]; NFRAMES] = ::core::array::from_fn(|i| [f[i][0], f[i][1], f[i][2], 0.0, 0.0, 0.0]);
+        #column
+        #solution
+        let w: [[#r; 6]; NFRAMES] = ::core::array::from_fn(|i| [f[3 * i], f[3 * i + 1], f[3 * i + 2], 0.0, 0.0, 0.0]);
         let (phi_q, phi_qd) = inverse_dynamics_external_derivatives(q, qd, &qdd, &w);
         let (psi_q, psi_qd) = frame_acceleration_derivatives(q, qd, &qdd);
         #velocity
-        let (minv, jacobians) = (mass_matrix_inverse(q), frame_jacobians(q));
-        let (b, system, d) = contact_factor(&minv, &jacobians, contacts);
         let mut dqdd = [[[0.0 as #r; DOF]; DOF]; 3];
         let mut df = [[[[0.0 as #r; DOF]; 3]; NFRAMES]; 3];
         for x in 0..3 {
@@ -525,25 +572,19 @@ fn contact_derivatives_body(r: &TokenStream, stabilised: bool) -> TokenStream {
                     1 => -phi_qd[i][c],
                     _ => if i == c { 1.0 } else { 0.0 },
                 });
-                let m1: [#r; DOF] = ::core::array::from_fn(|i| (0..DOF).fold(0.0, |s, l| s + minv[i][l] * r1[l]));
-                let mut y: [#r; N] = ::core::array::from_fn(|m| {
-                    if !contacts[m / 3] {
-                        return 0.0;
-                    }
-                    let r2 = match x {
+                let r2 = |m: usize| {
+                    (match x {
                         0 => -psi_q[m / 3][m % 3][c],
                         1 => -psi_qd[m / 3][m % 3][c],
                         _ => 0.0,
-                    } + #correction;
-                    let j = &jacobians[m / 3][m % 3];
-                    r2 - (0..DOF).fold(0.0, |s, l| s + j[l] * m1[l])
-                });
-                contact_back(&system, &d, &mut y);
+                    }) + #correction
+                };
+                let (dx, dy) = contact_column(&minv, &jacobians, contacts, (&b, &system, &d), &r1, r2);
                 for i in 0..DOF {
-                    dqdd[x][i][c] = m1[i] + (0..N).fold(0.0, |s, m| s + b[i][m] * y[m]);
+                    dqdd[x][i][c] = dx[i];
                 }
                 for m in 0..N {
-                    df[x][m / 3][m % 3][c] = y[m];
+                    df[x][m / 3][m % 3][c] = dy[m];
                 }
             }
         }
@@ -554,46 +595,39 @@ fn contact_derivatives_body(r: &TokenStream, stabilised: bool) -> TokenStream {
 }
 
 /// The derivatives of an impact's jump by the KKT identity, as [`contact_dynamics_derivatives`]:
-/// at `(qd_after, L)` from `impulse_dynamics`, `u = qd_after - qd` and the constraint's target
-/// velocity `t = qd_after + e qd`. A q column has `r1 = -d(M u - J^T L)/dq`, the difference of
-/// `inverse_dynamics_external_derivatives` at (qd = 0, qdd = u, w = L) and at rest (which
-/// cancels gravity), and `r2 = -d(J t)/dq`, `frame_acceleration_derivatives` at (qd = 0,
-/// qdd = t) (the drift is 0 at rest). A qd column has `r1 = M e_c` and `r2 = -e J e_c`.
+/// at `(qd_after, L)` of [`impulse_solution`] (solved once, its factors reused), `u = qd_after -
+/// qd` and the constraint's target velocity `t = qd_after + e qd`. A q column has `r1 = -d(M u -
+/// J^T L)/dq`, the difference of `inverse_dynamics_external_derivatives` at (qd = 0, qdd = u,
+/// w = L) and at rest (which cancels gravity), and `r2 = -d(J t)/dq`,
+/// `frame_acceleration_derivatives` at (qd = 0, qdd = t) (the drift is 0 at rest). A qd column
+/// has `r1 = M e_c` and `r2 = -e J e_c`.
 pub fn impulse_dynamics_derivatives(types: &TypeNames) -> TokenStream {
     let r = &types.real;
-    let solve = contact_solve_item(r);
+    let (solve, column, solution) = (contact_solve_item(r), contact_column_item(r), impulse_solution(r));
     quote! {
         #solve
-        let (after, l) = impulse_dynamics(q, qd, contacts, restitution);
+        #column
+        #solution
         let rest = [0.0 as #r; DOF];
         let u: [#r; DOF] = ::core::array::from_fn(|k| after[k] - qd[k]);
         let target: [#r; DOF] = ::core::array::from_fn(|k| after[k] + restitution * qd[k]);
-        let w: [[#r; 6]; NFRAMES] = ::core::array::from_fn(|i| [l[i][0], l[i][1], l[i][2], 0.0, 0.0, 0.0]);
+        let w: [[#r; 6]; NFRAMES] = ::core::array::from_fn(|i| [l[3 * i], l[3 * i + 1], l[3 * i + 2], 0.0, 0.0, 0.0]);
         let (phi, _) = inverse_dynamics_external_derivatives(q, &rest, &u, &w);
         let (phi_at_rest, _) = inverse_dynamics_external_derivatives(q, &rest, &rest, &[[0.0; 6]; NFRAMES]);
         let (psi, _) = frame_acceleration_derivatives(q, &rest, &target);
-        let (minv, jacobians, m) = (mass_matrix_inverse(q), frame_jacobians(q), mass_matrix(q));
-        let (b, system, d) = contact_factor(&minv, &jacobians, contacts);
+        let m = mass_matrix(q);
         let mut dv = [[[0.0 as #r; DOF]; DOF]; 2];
         let mut dl = [[[[0.0 as #r; DOF]; 3]; NFRAMES]; 2];
         for x in 0..2 {
             for c in 0..DOF {
                 let r1: [#r; DOF] = ::core::array::from_fn(|i| if x == 0 { phi_at_rest[i][c] - phi[i][c] } else { m[i][c] });
-                let m1: [#r; DOF] = ::core::array::from_fn(|i| (0..DOF).fold(0.0, |s, k| s + minv[i][k] * r1[k]));
-                let mut y: [#r; N] = ::core::array::from_fn(|n| {
-                    if !contacts[n / 3] {
-                        return 0.0;
-                    }
-                    let j = &jacobians[n / 3][n % 3];
-                    let r2 = if x == 0 { -psi[n / 3][n % 3][c] } else { -restitution * j[c] };
-                    r2 - (0..DOF).fold(0.0, |s, k| s + j[k] * m1[k])
-                });
-                contact_back(&system, &d, &mut y);
+                let r2 = |n: usize| if x == 0 { -psi[n / 3][n % 3][c] } else { -restitution * jacobians[n / 3][n % 3][c] };
+                let (dx, dy) = contact_column(&minv, &jacobians, contacts, (&b, &system, &d), &r1, r2);
                 for i in 0..DOF {
-                    dv[x][i][c] = m1[i] + (0..N).fold(0.0, |s, n| s + b[i][n] * y[n]);
+                    dv[x][i][c] = dx[i];
                 }
                 for n in 0..N {
-                    dl[x][n / 3][n % 3][c] = y[n];
+                    dl[x][n / 3][n % 3][c] = dy[n];
                 }
             }
         }

@@ -51,8 +51,7 @@ mod types;
 mod world;
 
 pub use inertia::pseudo_inertia;
-pub use regular::MassEntry;
-pub use types::{Description, Matrix, MotorConstants, Tensor};
+pub use types::{Description, MassEntry, Matrix, MotorConstants, Tensor};
 
 use std::rc::Rc;
 

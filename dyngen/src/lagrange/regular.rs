@@ -1,6 +1,7 @@
 //! Checks of a built model: D must be regular, and its constants finite.
 
 use super::Model;
+use super::types::MassEntry;
 use crate::error::{Diagnostic, Error, Severity};
 use crate::sym::{Env, Evaluator, Id, Node, poly};
 
@@ -155,32 +156,5 @@ impl Model {
                     .collect()
             })
             .collect()
-    }
-}
-
-/// What an entry of D is ([`Model::mass_matrix_pattern`]).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum MassEntry {
-    /// Zero because its two coordinates are on different branches of the tree.
-    Branches,
-    /// Zero, though its coordinates are related (a rotor-free joint pair whose axes are
-    /// orthogonal, for example).
-    Zero,
-    /// A nonzero constant.
-    Constant,
-    /// Varies with these joints' angles (bit k for joint k of `JOINT_NAMES`).
-    Varies(crate::sym::Mask),
-}
-
-impl MassEntry {
-    /// One character for a text picture: `x` varies, `c` a nonzero constant, `0` a constant
-    /// zero, `.` a zero of the topology.
-    pub fn symbol(self) -> char {
-        match self {
-            MassEntry::Branches => '.',
-            MassEntry::Zero => '0',
-            MassEntry::Constant => 'c',
-            MassEntry::Varies(_) => 'x',
-        }
     }
 }

@@ -167,3 +167,30 @@ impl BodyInertia {
         BodyInertia { mass, com: [c[0], c[1], c[2]], inertia: rir }
     }
 }
+
+/// What an entry of D is ([`super::Model::mass_matrix_pattern`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MassEntry {
+    /// Zero because its two coordinates are on different branches of the tree.
+    Branches,
+    /// Zero, though its coordinates are related (a rotor-free joint pair whose axes are
+    /// orthogonal, for example).
+    Zero,
+    /// A nonzero constant.
+    Constant,
+    /// Varies with these joints' angles (bit k for joint k of `JOINT_NAMES`).
+    Varies(crate::sym::Mask),
+}
+
+impl MassEntry {
+    /// One character for a text picture: `x` varies, `c` a nonzero constant, `0` a constant
+    /// zero, `.` a zero of the topology.
+    pub fn symbol(self) -> char {
+        match self {
+            MassEntry::Branches => '.',
+            MassEntry::Zero => '0',
+            MassEntry::Constant => 'c',
+            MassEntry::Varies(_) => 'x',
+        }
+    }
+}
