@@ -22,6 +22,7 @@ pub struct Builder {
     out_dir: Option<PathBuf>,
     options: Options,
     floating_base: bool,
+    surface_contacts: Vec<String>,
     emit_rerun: bool,
     emit_warnings: bool,
 }
@@ -49,6 +50,14 @@ impl Builder {
     /// and a TOML file with `floating_base = true`, float without it.
     pub fn floating_base(&mut self, yes: bool) -> &mut Self {
         self.floating_base = yes;
+        self
+    }
+
+    /// Frames whose contacts are surfaces' (Pinocchio's CONTACT_6D), for every robot, besides
+    /// those its [`UrdfOptions::surface_contacts`] names: see there. Each must be one of the
+    /// robot's frames.
+    pub fn surface_contacts<S: Into<String>>(&mut self, names: impl IntoIterator<Item = S>) -> &mut Self {
+        self.surface_contacts.extend(names.into_iter().map(Into::into));
         self
     }
 
@@ -147,7 +156,13 @@ impl Builder {
             if self.emit_rerun {
                 println!("cargo:rerun-if-changed={}", path.display());
             }
-            let urdf = UrdfOptions { floating_base: urdf.floating_base || self.floating_base, ..urdf.clone() };
+            let mut surfaces = urdf.surface_contacts.clone();
+            surfaces.extend(self.surface_contacts.iter().filter(|n| !urdf.surface_contacts.contains(n)).cloned());
+            let urdf = UrdfOptions {
+                floating_base: urdf.floating_base || self.floating_base,
+                surface_contacts: surfaces,
+                ..urdf.clone()
+            };
             let result = crate::load_with(path, &display, &urdf).and_then(|robot| {
                 if self.emit_rerun {
                     // The robot file is printed above; here the files it refers to.

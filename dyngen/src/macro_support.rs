@@ -56,6 +56,7 @@ const OPTIONS: &[(&str, &str)] = &[
     ("tip", "\"link\""),
     ("base", "\"link\""),
     ("frames", "[\"link\", ..]"),
+    ("surface_contacts", "[\"link\", ..]"),
     ("mimic", "\"independent\""),
     ("friction", "false"),
     ("gravity", "[x, y, z]"),
@@ -93,10 +94,29 @@ fn array<'e>(e: &'e syn::Expr, what: &str) -> syn::Result<Vec<&'e syn::Expr>> {
     }
 }
 
+/// A list option's strings, each entry's place kept in `item_spans` for errors about it.
+fn names(
+    item_spans: &mut Vec<(String, Vec<Span>)>,
+    key: &syn::Ident,
+    value: &syn::Expr,
+    what: &str,
+) -> syn::Result<Vec<String>> {
+    let entries = array(value, what)?;
+    let spans = entries.iter().map(|e| first_span(e, key.span())).collect();
+    item_spans.push((key.to_string(), spans));
+    entries
+        .into_iter()
+        .map(|e| match e {
+            syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Str(s), .. }) => Ok(s.value()),
+            other => Err(syn::Error::new_spanned(other, what)),
+        })
+        .collect()
+}
+
 impl Args {
     /// Sets one option from its value, or says what is wrong with it at its place.
     fn set(&mut self, key: &syn::Ident, value: &syn::Expr) -> syn::Result<()> {
-        let Args { options, urdf, .. } = self;
+        let Args { options, urdf, item_spans, .. } = self;
         match key.to_string().as_str() {
             "nalgebra" => options.nalgebra = boolean(value)?,
             "identification" => options.identification = boolean(value)?,
@@ -133,17 +153,11 @@ impl Args {
                 };
             }
             "frames" => {
-                let entries = array(value, "frames are link names: [\"left_hand\", ..]")?;
-                let spans = entries.iter().map(|e| first_span(e, key.span())).collect();
-                self.item_spans.push(("frames".to_string(), spans));
-                let names = entries
-                    .into_iter()
-                    .map(|e| match e {
-                        syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Str(s), .. }) => Ok(s.value()),
-                        other => Err(syn::Error::new_spanned(other, "frames are link names: [\"left_hand\", ..]")),
-                    })
-                    .collect::<syn::Result<Vec<String>>>()?;
-                urdf.frames = Some(names);
+                urdf.frames = Some(names(item_spans, key, value, "frames are link names: [\"left_hand\", ..]")?)
+            }
+            "surface_contacts" => {
+                urdf.surface_contacts =
+                    names(item_spans, key, value, "surface_contacts are frames' link names: [\"left_sole_link\", ..]")?
             }
             "base" => urdf.base = Some(string(value)?.value()),
             "friction" => urdf.joint_friction = boolean(value)?,
@@ -257,7 +271,13 @@ pub fn expand_with(args: &Args, manifest_dir: &Path) -> TokenStream {
         let dof =
             crate::load_with(&full, &display, &args.urdf).map(|r| r.dof()).ok().or_else(|| joints_of_dh_table(&full));
         let floating = args.urdf.floating_base || floats_by_its_key(&full);
-        let stub = emit::stub(dof, &args.options, floating, args.urdf.frames.as_deref().unwrap_or(&[]));
+        let stub = emit::stub(
+            dof,
+            &args.options,
+            floating,
+            args.urdf.frames.as_deref().unwrap_or(&[]),
+            &args.urdf.surface_contacts,
+        );
         let error = e.to_compile_error();
         return quote!(#error #stub);
     }
@@ -321,7 +341,13 @@ pub fn expand_with(args: &Args, manifest_dir: &Path) -> TokenStream {
             // the error above is the only one.
             let dof = e.dof.or_else(|| joints_of_dh_table(&full));
             let floating = args.urdf.floating_base || floats_by_its_key(&full);
-            let stub = emit::stub(dof, &args.options, floating, args.urdf.frames.as_deref().unwrap_or(&[]));
+            let stub = emit::stub(
+                dof,
+                &args.options,
+                floating,
+                args.urdf.frames.as_deref().unwrap_or(&[]),
+                &args.urdf.surface_contacts,
+            );
             quote!(#error #stub)
         }
     }

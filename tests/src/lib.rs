@@ -790,10 +790,17 @@ pub fn baumgarte<const F: usize>(held: &serde_json::Value) -> ([[f64; 3]; F], f6
     (references, held["kp"].as_f64().unwrap(), held["kd"].as_f64().unwrap())
 }
 
-/// The active frames' rows of a per-frame derivative `[frame][component][coordinate]`,
-/// stacked as Pinocchio stacks its active contacts.
-pub fn active_rows<const D: usize, const F: usize>(ours: &[[[f64; D]; 3]; F], flags: &[bool; F]) -> Vec<f64> {
-    (0..F).filter(|&i| flags[i]).flat_map(|i| ours[i].as_flattened().to_vec()).collect()
+/// The active frames' rows of a per-frame derivative `[frame][row][coordinate]`, stacked as
+/// Pinocchio stacks its active contacts: a point's three linear rows, a surface's six.
+pub fn active_rows<const D: usize, const R: usize, const F: usize>(
+    ours: &[[[f64; D]; R]; F],
+    flags: &[bool; F],
+    surfaces: &[bool; F],
+) -> Vec<f64> {
+    (0..F)
+        .filter(|&i| flags[i])
+        .flat_map(|i| ours[i][..if surfaces[i] { R } else { 3 }].as_flattened().to_vec())
+        .collect()
 }
 
 /// `contact_dynamics` and `impulse_dynamics` of module `$m` against Pinocchio 4.1's
@@ -808,6 +815,9 @@ macro_rules! contacts_against_pinocchio {
         let robot = &fixture["robots"][$file];
         let frames: Vec<&str> = robot["frames"].as_array().unwrap().iter().map(|f| f.as_str().unwrap()).collect();
         assert_eq!(frames, $m::FRAMES.to_vec(), "{}: the fixture's frames", $file);
+        let surfaces = robot["surfaces"].as_array().unwrap();
+        let surface: Vec<bool> = frames.iter().map(|f| surfaces.iter().any(|s| s == f)).collect();
+        assert_eq!(surface, $m::SURFACE_CONTACTS.to_vec(), "{}: the fixture's surfaces", $file);
         let mut cases = 0;
         for state in robot["states"].as_array().unwrap() {
             let (q, v, tau) = $crate::contact_state::<{ $m::NQ }, { $m::NV }>(state);
@@ -893,7 +903,7 @@ macro_rules! contact_derivatives_against_pinocchio {
                 ] {
                     $crate::assert_close(
                         &what(name),
-                        &$crate::active_rows(ours, &flags),
+                        &$crate::active_rows(ours, &flags, &$m::SURFACE_CONTACTS),
                         &$crate::numbers(&theirs[key]),
                         1e-8,
                     );
@@ -928,11 +938,18 @@ macro_rules! contact_derivatives_against_pinocchio {
                         1e-8,
                     );
                     for (name, ours, key) in [("dL/dq", &dl_dq, "dimpulse_dq"), ("dL/dqd", &dl_dqd, "dimpulse_dv")] {
-                        let active = $crate::active_rows(ours, &flags);
+                        let active = $crate::active_rows(ours, &flags, &$m::SURFACE_CONTACTS);
                         $crate::assert_close(&what(name), &active, &$crate::numbers(&theirs[key]), 1e-8);
                     }
                 }
                 cases += 1;
+            }
+            // Pinocchio's CONTACT_6D corrector draws a surface back to the reference's
+            // orientation, which dyngen's does not: with surfaces, the stabilised derivatives
+            // are checked against central differences instead.
+            if $m::SURFACE_CONTACTS.contains(&true) {
+                assert!(state["stabilised"].get("derivatives").is_none());
+                continue;
             }
             let held = &state["stabilised"];
             let (references, kp, kd) = $crate::baumgarte::<{ $m::NFRAMES }>(held);
@@ -953,7 +970,7 @@ macro_rules! contact_derivatives_against_pinocchio {
             ] {
                 $crate::assert_close(
                     &what(name),
-                    &$crate::active_rows(ours, &all),
+                    &$crate::active_rows(ours, &all, &$m::SURFACE_CONTACTS),
                     &$crate::numbers(&theirs[key]),
                     1e-8,
                 );

@@ -178,6 +178,19 @@ mod solo {
     );
 }
 
+/// solo12 with a foot held as a surface (CONTACT_6D) and three as points: 15 contact rows on
+/// its 18 coordinates.
+mod solo_surfaces {
+    dyngen_macros::dynamics!(
+        "robots/solo12.urdf",
+        floating_base = true,
+        contact_derivatives = true,
+        identification = false,
+        frames = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"],
+        surface_contacts = ["FL_FOOT"]
+    );
+}
+
 /// Pinocchio's rnea and aba leave the URDF's damping out.
 mod tree {
     dyngen_macros::dynamics!(
@@ -619,6 +632,142 @@ fn contact_dynamics_meets_its_constraints() {
 fn solo12_contacts_match_pinocchio() {
     dyngen_tests::contacts_against_pinocchio!(solo, "solo12.urdf");
     dyngen_tests::contact_derivatives_against_pinocchio!(solo, "solo12.urdf");
+}
+
+/// solo12 with a surface foot (CONTACT_6D in LOCAL_WORLD_ALIGNED: the frame's spatial
+/// acceleration held at 0, force and torque) and three point feet, against Pinocchio: every
+/// contact function and its derivatives (where Pinocchio's analytic ones are off its own
+/// differences, the fixture holds the differences).
+#[test]
+fn solo12_surface_contacts_match_pinocchio() {
+    assert_eq!(solo_surfaces::CONTACT_ROWS, 6);
+    assert_eq!(solo_surfaces::SURFACE_CONTACTS, [true, false, false, false]);
+    dyngen_tests::contacts_against_pinocchio!(solo_surfaces, "solo12.urdf (surfaces)");
+    dyngen_tests::contact_derivatives_against_pinocchio!(solo_surfaces, "solo12.urdf (surfaces)");
+}
+
+/// What a surface contact guarantees, on solo12 standing with its FL_FOOT a surface: the
+/// surface's spatial acceleration is zero (`p'' - w x p' = 0` and `w' = 0`, all six rows) and
+/// a point's classical one; M qdd + h = tau + sum J_i^T [f_i; t_i], the torque a surface's own
+/// and a point's zero; at rest with every foot held and the torques that cancel gravity at the
+/// joints, the vertical forces carry m g; an impact with e = 0 leaves the surface's whole
+/// twist at rest, and an elastic one (e = 1) on the surface alone keeps the kinetic energy.
+#[test]
+fn surface_contacts_hold_the_whole_motion() {
+    use solo_surfaces as s;
+    let q = solo_standing();
+    let v: [f64; s::NV] = std::array::from_fn(|k| 0.4 * (k as f64 + 1.0).sin());
+    let tau: [f64; s::NV] = std::array::from_fn(|k| if k < 6 { 0.0 } else { 0.5 * (k as f64).cos() });
+    let (jacobians, drifts) = (s::frame_jacobians(&q), s::frame_drifts(&q, &v));
+    let twist = |c: usize, x: &[f64; s::NV]| -> [f64; 6] {
+        std::array::from_fn(|r| (0..s::NV).map(|j| jacobians[c][r][j] * x[j]).sum::<f64>())
+    };
+    for flags in [[true; 4], [true, false, true, false], [true, false, false, false]] {
+        let (a, f) = s::contact_dynamics(&q, &v, &tau, &flags);
+        let w: [[f64; 6]; 4] = std::array::from_fn(|c| f[c]);
+        let balance = s::inverse_dynamics_external(&q, &v, &a, &w);
+        dyngen_tests::assert_close(&format!("{flags:?}: M qdd + h - J^T f = tau"), &balance, &tau, 1e-9);
+        let (t, vel) = (twist(0, &a), twist(0, &v));
+        let (w0, p0) = ([vel[3], vel[4], vel[5]], [vel[0], vel[1], vel[2]]);
+        let spin = [w0[1] * p0[2] - w0[2] * p0[1], w0[2] * p0[0] - w0[0] * p0[2], w0[0] * p0[1] - w0[1] * p0[0]];
+        for r in 0..6 {
+            let spatial = t[r] + drifts[0][r] - if r < 3 { spin[r] } else { 0.0 };
+            assert!(spatial.abs() < 1e-9, "{flags:?}: the surface's row {r} accelerates at {spatial}");
+        }
+        for c in 1..4 {
+            assert_eq!(&f[c][3..], &[0.0; 3], "a point has no torque");
+            let t = twist(c, &a);
+            for r in 0..3 {
+                let acc = t[r] + drifts[c][r];
+                assert!(!flags[c] || acc.abs() < 1e-9, "{flags:?}: foot {c} accelerates at {acc}");
+                assert!(flags[c] || f[c][r] == 0.0, "{flags:?}: no force off contact");
+            }
+        }
+        for e in [0.0, 1.0] {
+            let (after, _) = s::impulse_dynamics(&q, &v, &flags, e);
+            let (before, now) = (twist(0, &v), twist(0, &after));
+            for r in 0..6 {
+                assert!((now[r] + e * before[r]).abs() < 1e-10, "{flags:?}, e {e}: surface row {r} at {}", now[r]);
+            }
+            if e == 1.0 && flags == [true, false, false, false] {
+                let (k0, k1) = (s::kinetic_energy(&q, &v), s::kinetic_energy(&q, &after));
+                assert!((k1 - k0).abs() < 1e-10 * k0, "an elastic impact keeps K: {k0} then {k1}");
+            }
+        }
+    }
+    // At rest on all four feet: the forces carry the weight and accelerate the centre of mass,
+    // sum f = m (a_com - g), a_com = J_com qdd at rest.
+    let g = s::gravity(&q);
+    let tau: [f64; s::NV] = std::array::from_fn(|k| if k < 6 { 0.0 } else { g[k] });
+    let (a, f) = s::contact_dynamics(&q, &[0.0; s::NV], &tau, &[true; 4]);
+    let (mass, com) = (solo_mass(), s::com_jacobian(&q));
+    for r in 0..3 {
+        let total: f64 = f.iter().map(|c| c[r]).sum();
+        let a_com: f64 = (0..s::NV).map(|j| com[r][j] * a[j]).sum();
+        let expected = mass * (a_com + if r == 2 { 9.81 } else { 0.0 });
+        assert!((total - expected).abs() < 1e-8 * mass * 9.81, "axis {r}: the forces sum to {total}, not {expected}");
+    }
+}
+
+/// Every contact derivative of the surface module against central differences of its own
+/// functions (q moved by `integrate`, step 1e-5), to 1e-6 over each whole matrix: the
+/// contact dynamics, the stabilised contact dynamics (whose surface orientation Pinocchio's
+/// corrector treats otherwise, so differences are its reference here) and the impact.
+#[test]
+fn surface_contact_derivatives_are_those_of_the_functions() {
+    use solo_surfaces as s;
+    let q = solo_standing();
+    let v: [f64; s::NV] = std::array::from_fn(|k| 0.6 * (k as f64 + 0.5).cos());
+    let tau: [f64; s::NV] = std::array::from_fn(|k| if k < 6 { 0.0 } else { 0.3 * (k as f64).sin() });
+    let flags = [true, false, true, true];
+    let poses = s::frame_poses(&q);
+    let references: [[f64; 3]; 4] =
+        std::array::from_fn(|i| std::array::from_fn(|r| poses[i][r][3] + 0.01 * (r as f64 - 1.0)));
+    let (kp, kd) = (7.0, 3.0);
+    let flat =
+        |(a, f): ([f64; s::NV], [[f64; 6]; 4])| -> Vec<f64> { a.iter().chain(f.as_flattened()).copied().collect() };
+    let eps = 1e-5;
+    // Column c of d/dq (x = 0), d/dqd (1) or d/dtau (2) of `at`, by central differences.
+    let column = |at: &dyn Fn(&[f64; s::NQ], &[f64; s::NV], &[f64; s::NV]) -> Vec<f64>, x: usize, c: usize| {
+        let step = |h: f64| {
+            let (mut dq, mut v, mut tau) = ([0.0; s::NV], v, tau);
+            [&mut dq, &mut v, &mut tau][x][c] += h;
+            at(&s::integrate(&q, &dq, 1.0), &v, &tau)
+        };
+        let (ahead, behind) = (step(eps), step(-eps));
+        ahead.iter().zip(behind).map(|(a, b)| (a - b) / (2.0 * eps)).collect::<Vec<f64>>()
+    };
+    let compare = |name: &str,
+                   at: &dyn Fn(&[f64; s::NQ], &[f64; s::NV], &[f64; s::NV]) -> Vec<f64>,
+                   ours: &[Vec<f64>]| {
+        for (x, derivative) in ours.iter().enumerate() {
+            let mut differences = vec![0.0; derivative.len()];
+            let rows = derivative.len() / s::NV;
+            for c in 0..s::NV {
+                for (r, d) in column(at, x, c).into_iter().enumerate() {
+                    differences[r * s::NV + c] = d;
+                }
+            }
+            assert_eq!(rows * s::NV, derivative.len());
+            dyngen_tests::assert_close(&format!("{name} d/d{}", ["q", "qd", "tau"][x]), derivative, &differences, 1e-6);
+        }
+    };
+    // [dqdd; df] stacked as the function's results are, row by row.
+    let stack = |da: &[[f64; s::NV]; s::NV], df: &[[[f64; s::NV]; 6]; 4]| -> Vec<f64> {
+        da.as_flattened().iter().chain(df.as_flattened().as_flattened()).copied().collect()
+    };
+    let (a_q, a_v, a_t, f_q, f_v, f_t) = s::contact_dynamics_derivatives(&q, &v, &tau, &flags);
+    let plain = |q: &[f64; s::NQ], v: &[f64; s::NV], t: &[f64; s::NV]| flat(s::contact_dynamics(q, v, t, &flags));
+    compare("contact_dynamics", &plain, &[stack(&a_q, &f_q), stack(&a_v, &f_v), stack(&a_t, &f_t)]);
+    let (a_q, a_v, a_t, f_q, f_v, f_t) =
+        s::contact_dynamics_stabilised_derivatives(&q, &v, &tau, &flags, &references, kp, kd);
+    let held = |q: &[f64; s::NQ], v: &[f64; s::NV], t: &[f64; s::NV]| {
+        flat(s::contact_dynamics_stabilised(q, v, t, &flags, &references, kp, kd))
+    };
+    compare("contact_dynamics_stabilised", &held, &[stack(&a_q, &f_q), stack(&a_v, &f_v), stack(&a_t, &f_t)]);
+    let (v_q, v_v, l_q, l_v) = s::impulse_dynamics_derivatives(&q, &v, &flags, 0.5);
+    let jump = |q: &[f64; s::NQ], v: &[f64; s::NV], _: &[f64; s::NV]| flat(s::impulse_dynamics(q, v, &flags, 0.5));
+    compare("impulse_dynamics", &jump, &[stack(&v_q, &l_q), stack(&v_v, &l_v)]);
 }
 
 /// A second quadruped, example-robot-data's ANYmal C on its four feet: `contact_dynamics`,

@@ -60,6 +60,10 @@ struct Chain {
     /// by default).
     #[arg(long, value_delimiter = ',')]
     frames: Option<Vec<String>>,
+    /// URDF only: the frames whose contacts are surfaces' (Pinocchio's CONTACT_6D: the frame's
+    /// whole motion held), `a,b`, each one of the frames; the others are points.
+    #[arg(long, value_delimiter = ',')]
+    surface_contacts: Vec<String>,
     /// URDF only: model `<mimic>` joints as independent joints instead of coupling them.
     #[arg(long)]
     mimic_independent: bool,
@@ -260,11 +264,12 @@ fn load(file: &Path, chain: &Chain) -> Result<(Robot, f64), Failure> {
             || chain.relax_physical_consistency
             || chain.strict_physical_consistency
             || chain.frames.is_some()
+            || !chain.surface_contacts.is_empty()
             || chain.mimic_independent
             || chain.no_friction)
     {
         return Err(Failure::Usage(
-            "--tip, --base, --gravity, --snap-tolerance, --relax-physical-consistency, --strict-physical-consistency, --frames, --mimic-independent and --no-friction apply to URDF files only (a TOML file sets them itself)".into(),
+            "--tip, --base, --gravity, --snap-tolerance, --relax-physical-consistency, --strict-physical-consistency, --frames, --surface-contacts, --mimic-independent and --no-friction apply to URDF files only (a TOML file sets them itself)".into(),
         ));
     }
     if chain.snap_tolerance.is_some_and(|t| !(0.0..dyngen::robot::MAX_SNAP_TOLERANCE).contains(&t)) {
@@ -279,6 +284,7 @@ fn load(file: &Path, chain: &Chain) -> Result<(Robot, f64), Failure> {
         snap_tolerance: chain.snap_tolerance,
         strict_consistency: chain.strict_physical_consistency,
         frames: chain.frames.clone(),
+        surface_contacts: chain.surface_contacts.clone(),
         mimic_independent: chain.mimic_independent,
         joint_friction: !chain.no_friction,
         floating_base: chain.floating_base,
@@ -765,7 +771,8 @@ fn summary(robot: &Robot) -> String {
         );
         for f in &robot.frames {
             let on = f.joint.map_or_else(|| "the base body".to_string(), |k| format!("joint {}", robot.joints[k].name));
-            s += &format!("  {} (moved by {on})\n", f.name);
+            let contact = if f.surface { ", a surface contact" } else { "" };
+            s += &format!("  {} (moved by {on}{contact})\n", f.name);
         }
     }
     s += &list("welded", &robot.welded);

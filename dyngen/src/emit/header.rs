@@ -86,15 +86,28 @@ pub fn limit_constants(
 }
 
 /// `NFRAMES` and `FRAMES`: the frames `frame_poses` and `frame_jacobians` give.
-pub fn frame_constants(names: &[String]) -> TokenStream {
+pub fn frame_constants(names: &[String], surfaces: &[bool]) -> TokenStream {
     let n = Literal::usize_unsuffixed(names.len());
+    let rows = Literal::usize_unsuffixed(contact_rows(surfaces));
     quote! {
         /// The number of named frames.
         pub const NFRAMES: usize = #n;
         /// The named frames (links of the robot file), in the order `frame_poses` and
         /// `frame_jacobians` give them.
         pub const FRAMES: [&str; NFRAMES] = [#(#names),*];
+        /// Which frames hold a surface contact (the option `surface_contacts`): a contact there
+        /// holds the frame's whole motion (Pinocchio's CONTACT_6D in LOCAL_WORLD_ALIGNED), a
+        /// point's holds its origin (CONTACT_3D).
+        pub const SURFACE_CONTACTS: [bool; NFRAMES] = [#(#surfaces),*];
+        /// The rows of each contact's force in the contact functions: 3 (world-axis force), or
+        /// 6 (force, then torque about the frame's origin) when any frame holds a surface.
+        pub const CONTACT_ROWS: usize = #rows;
     }
+}
+
+/// A contact's rows: 6 when any frame holds a surface, 3 otherwise.
+pub fn contact_rows(surfaces: &[bool]) -> usize {
+    if surfaces.contains(&true) { 6 } else { 3 }
 }
 
 /// `PARENTS`, a floating base's tree of velocity coordinates (Featherstone's lambda): the base's

@@ -327,24 +327,33 @@ pub fn add_payload(types: &TypeNames) -> TokenStream {
     }
 }
 
-/// The contact system shared by every contact function: over the active contacts' linear
-/// Jacobian rows J, `B = M^-1 J^T` and the LDL^T factors of `K = J B` (`contact_factor`); a pivot
+/// The contact system shared by every contact function: over the active contacts' Jacobian
+/// rows J (row m = CONTACT_ROWS i + c is frame i's row c: the linear three of a point, all six
+/// of a surface), `B = M^-1 J^T` and the LDL^T factors of `K = J B` (`contact_factor`); a pivot
 /// below 1e-12 of the largest diagonal entry drops its direction (a redundant contact).
-/// Inactive contacts have unit rows, and their right-hand sides are 0, so their solutions are
-/// 0. `contact_back` solves `K x = b` in place on the factors (row m = 3 i + c of x is frame i's
-/// component c).
-fn contact_solve_item(r: &TokenStream) -> TokenStream {
+/// Inactive rows (a frame off contact, a point's angular rows) are unit rows, and their
+/// right-hand sides are 0, so their solutions are 0. `contact_back` solves `K x = b` in place
+/// on the factors. `held(contacts, m)` says whether row m is active.
+fn contact_solve_item(types: &TypeNames) -> TokenStream {
+    let r = &types.real;
+    let held = if types.surfaces {
+        quote!(contacts[m / CONTACT_ROWS] && (m % CONTACT_ROWS < 3 || SURFACE_CONTACTS[m / CONTACT_ROWS]))
+    } else {
+        quote!(contacts[m / CONTACT_ROWS])
+    };
     quote! {
-        const N: usize = 3 * NFRAMES;
+        const N: usize = CONTACT_ROWS * NFRAMES;
+        fn held(contacts: &[bool; NFRAMES], m: usize) -> bool {
+            #held
+        }
         #[allow(clippy::type_complexity)]
         fn contact_factor(
             minv: &[[#r; DOF]; DOF],
             jacobians: &[[[#r; DOF]; 6]; NFRAMES],
             contacts: &[bool; NFRAMES],
         ) -> ([[#r; N]; DOF], [[#r; N]; N], [#r; N]) {
-            let active = |m: usize| contacts[m / 3];
-            // Row m = 3 i + c of the contacts' Jacobian: frame i's linear row c.
-            let row = |m: usize| &jacobians[m / 3][m % 3];
+            let active = |m: usize| held(contacts, m);
+            let row = |m: usize| &jacobians[m / CONTACT_ROWS][m % CONTACT_ROWS];
             let mut b = [[0.0 as #r; N]; DOF];
             for m in (0..N).filter(|&m| active(m)) {
                 let j = row(m);
@@ -413,10 +422,10 @@ fn contact_column_item(r: &TokenStream) -> TokenStream {
         ) -> ([#r; DOF], [#r; N]) {
             let m1: [#r; DOF] = ::core::array::from_fn(|i| (0..DOF).fold(0.0, |s, l| s + minv[i][l] * r1[l]));
             let mut y: [#r; N] = ::core::array::from_fn(|m| {
-                if !contacts[m / 3] {
+                if !held(contacts, m) {
                     return 0.0;
                 }
-                let j = &jacobians[m / 3][m % 3];
+                let j = &jacobians[m / CONTACT_ROWS][m % CONTACT_ROWS];
                 r2(m) - (0..DOF).fold(0.0, |s, l| s + j[l] * m1[l])
             });
             contact_back(system, d, &mut y);
@@ -425,35 +434,66 @@ fn contact_column_item(r: &TokenStream) -> TokenStream {
     }
 }
 
+/// A surface's linear rows hold its spatial acceleration `p'' - w x p'`: the classical
+/// acceleration less `w x v` for the twist `(v, w) = J qd`. With surfaces, `twists` (each
+/// surface's `J qd`, zero for points) and `spin(i, c)`, row c of frame i's `w x v` (0 on a
+/// point's rows and on angular rows); without, nothing.
+fn spin_items(types: &TypeNames) -> TokenStream {
+    let r = &types.real;
+    if !types.surfaces {
+        return quote!();
+    }
+    quote! {
+        let twists: [[#r; 6]; NFRAMES] = ::core::array::from_fn(|i| {
+            if !SURFACE_CONTACTS[i] {
+                return [0.0; 6];
+            }
+            ::core::array::from_fn(|k| (0..DOF).fold(0.0, |s, l| s + jacobians[i][k][l] * qd[l]))
+        });
+        let cross = |x: [#r; 3], y: [#r; 3]| [x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]];
+        let spin = |i: usize, c: usize| -> #r {
+            if !SURFACE_CONTACTS[i] || c >= 3 {
+                return 0.0;
+            }
+            let t = &twists[i];
+            cross([t[3], t[4], t[5]], [t[0], t[1], t[2]])[c]
+        };
+    }
+}
+
 /// The statements that solve the contact dynamics (stabilised or not), for it and for its
 /// derivatives: `free = forward_dynamics`, `minv`, `jacobians`, the contact system's factors
-/// `(b, system, d)`, the forces `f` over the N rows from `K f = -(J qdd_free + drift +
+/// `(b, system, d)`, the forces `f` over the N rows from `K f = -(J qdd_free + drift - spin +
 /// correction)`, and `qdd = qdd_free + B f`. Baumgarte's correction is `kp (p - reference) + kd
-/// J qd`, 0 without it.
-fn contact_solution(r: &TokenStream, stabilised: bool) -> TokenStream {
+/// J qd` on a linear row and `kd J qd` on an angular one, 0 without it.
+fn contact_solution(types: &TypeNames, stabilised: bool) -> TokenStream {
+    let r = &types.real;
     let (poses, correction) = if stabilised {
         (
             quote!(let poses = frame_poses(q);),
             quote!(
-                kp * (poses[m / 3][m % 3][3] - references[m / 3][m % 3])
+                (if c < 3 { kp * (poses[i][c][3] - references[i][c]) } else { 0.0 })
                     + kd * (0..DOF).fold(0.0, |s, l| s + j[l] * qd[l])
             ),
         )
     } else {
         (quote!(), quote!(0.0))
     };
+    let (spin, spun) = (spin_items(types), if types.surfaces { quote!(-spin(i, c)) } else { quote!() });
     quote! {
         let free = forward_dynamics(q, qd, tau);
         let drifts = frame_drifts(q, qd);
         let (minv, jacobians) = (mass_matrix_inverse(q), frame_jacobians(q));
         #poses
+        #spin
         let (b, system, d) = contact_factor(&minv, &jacobians, contacts);
         let mut f: [#r; N] = ::core::array::from_fn(|m| {
-            if !contacts[m / 3] {
+            if !held(contacts, m) {
                 return 0.0;
             }
-            let j = &jacobians[m / 3][m % 3];
-            -((0..DOF).fold(0.0, |s, l| s + j[l] * free[l]) + drifts[m / 3][m % 3] + #correction)
+            let (i, c) = (m / CONTACT_ROWS, m % CONTACT_ROWS);
+            let j = &jacobians[i][c];
+            -((0..DOF).fold(0.0, |s, l| s + j[l] * free[l]) + drifts[i][c] #spun + #correction)
         });
         contact_back(&system, &d, &mut f);
         let qdd: [#r; DOF] = ::core::array::from_fn(|k| free[k] + (0..N).fold(0.0, |s, m| s + b[k][m] * f[m]));
@@ -468,10 +508,10 @@ fn impulse_solution(r: &TokenStream) -> TokenStream {
         let (minv, jacobians) = (mass_matrix_inverse(q), frame_jacobians(q));
         let (b, system, d) = contact_factor(&minv, &jacobians, contacts);
         let mut l: [#r; N] = ::core::array::from_fn(|m| {
-            if !contacts[m / 3] {
+            if !held(contacts, m) {
                 return 0.0;
             }
-            let j = &jacobians[m / 3][m % 3];
+            let j = &jacobians[m / CONTACT_ROWS][m % CONTACT_ROWS];
             -(1.0 + restitution) * (0..DOF).fold(0.0, |s, k| s + j[k] * qd[k])
         });
         contact_back(&system, &d, &mut l);
@@ -479,31 +519,33 @@ fn impulse_solution(r: &TokenStream) -> TokenStream {
     }
 }
 
-/// The N rows of a per-contact result `x` as `[frame][component]`, zero off contact.
+/// The N rows of a per-contact result `x` as `[frame][row]`, zero off contact.
 fn per_frame(r: &TokenStream, x: &TokenStream) -> TokenStream {
     quote! {
         {
-            let per_frame: [[#r; 3]; NFRAMES] = ::core::array::from_fn(|i| {
-                if contacts[i] { [#x[3 * i], #x[3 * i + 1], #x[3 * i + 2]] } else { [0.0; 3] }
+            let per_frame: [[#r; CONTACT_ROWS]; NFRAMES] = ::core::array::from_fn(|i| {
+                if contacts[i] { ::core::array::from_fn(|c| #x[CONTACT_ROWS * i + c]) } else { [0.0; CONTACT_ROWS] }
             });
             per_frame
         }
     }
 }
 
-/// Forward dynamics with rigid point contacts ([`contact_solution`]): `(qdd, forces)`.
+/// Forward dynamics with rigid contacts ([`contact_solution`]): `(qdd, forces)`.
 pub fn contact_dynamics(types: &TypeNames) -> TokenStream {
-    contact_dynamics_body(&types.real, false)
+    contact_dynamics_body(types, false)
 }
 
 /// [`contact_dynamics`] with Baumgarte's correction: the contacts' accelerations held at
 /// `-kp (p - reference) - kd J qd` rather than 0.
 pub fn contact_dynamics_stabilised(types: &TypeNames) -> TokenStream {
-    contact_dynamics_body(&types.real, true)
+    contact_dynamics_body(types, true)
 }
 
-fn contact_dynamics_body(r: &TokenStream, stabilised: bool) -> TokenStream {
-    let (solve, solution, forces) = (contact_solve_item(r), contact_solution(r, stabilised), per_frame(r, &quote!(f)));
+fn contact_dynamics_body(types: &TypeNames, stabilised: bool) -> TokenStream {
+    let r = &types.real;
+    let (solve, solution, forces) =
+        (contact_solve_item(types), contact_solution(types, stabilised), per_frame(r, &quote!(f)));
     quote! {
         #solve
         #solution
@@ -514,7 +556,7 @@ fn contact_dynamics_body(r: &TokenStream, stabilised: bool) -> TokenStream {
 /// An impact's velocity jump ([`impulse_solution`]): `(qd_after, impulses)`.
 pub fn impulse_dynamics(types: &TypeNames) -> TokenStream {
     let r = &types.real;
-    let (solve, solution, impulses) = (contact_solve_item(r), impulse_solution(r), per_frame(r, &quote!(l)));
+    let (solve, solution, impulses) = (contact_solve_item(types), impulse_solution(r), per_frame(r, &quote!(l)));
     quote! {
         #solve
         #solution
@@ -526,65 +568,94 @@ pub fn impulse_dynamics(types: &TypeNames) -> TokenStream {
 /// [`contact_solution`] (solved once, its factors reused), for each column x of q, qd and tau,
 /// `r1 = dtau/dx - dphi/dx` (phi the inverse dynamics under the contact forces as wrenches,
 /// `inverse_dynamics_external_derivatives`) and `r2 = -dpsi/dx` over the active rows (psi the
-/// contacts' classical accelerations, `frame_acceleration_derivatives`), then `contact_column`:
-/// `M dqdd - J^T df = r1` and `J dqdd = r2`.
+/// contacts' accelerations: `frame_acceleration_derivatives`, less a surface's `d(w x v)/dx`),
+/// then `contact_column`: `M dqdd - J^T df = r1` and `J dqdd = r2`.
 pub fn contact_dynamics_derivatives(types: &TypeNames) -> TokenStream {
-    contact_derivatives_body(&types.real, false)
+    contact_derivatives_body(types, false)
 }
 
 /// The same for [`contact_dynamics_stabilised`]: the correction adds `-kp J` to a q column's
-/// `r2` (the contact point moves with J) and `-kd d(J qd)/dx` to the q and qd columns' (with
-/// `d(J qd)/dq` from `frame_acceleration_derivatives` at rest with qdd = qd, where the drift is
-/// 0, and `d(J qd)/dqd = J`).
+/// linear `r2` (the contact point moves with J) and `-kd d(J qd)/dx` to the q and qd columns'
+/// (with `d(J qd)/dq` from `frame_acceleration_derivatives` at rest with qdd = qd, where the
+/// drift is 0, and `d(J qd)/dqd = J`).
 pub fn contact_dynamics_stabilised_derivatives(types: &TypeNames) -> TokenStream {
-    contact_derivatives_body(&types.real, true)
+    contact_derivatives_body(types, true)
 }
 
-fn contact_derivatives_body(r: &TokenStream, stabilised: bool) -> TokenStream {
-    let (solve, column, solution) = (contact_solve_item(r), contact_column_item(r), contact_solution(r, stabilised));
-    let (velocity, correction) = if stabilised {
-        (
-            quote!(let (dv_q, _) = frame_acceleration_derivatives(q, &[0.0; DOF], qd);),
-            quote!(match x {
-                0 => -kp * jacobians[m / 3][m % 3][c] - kd * dv_q[m / 3][m % 3][c],
-                1 => -kd * jacobians[m / 3][m % 3][c],
-                _ => 0.0,
-            }),
-        )
+fn contact_derivatives_body(types: &TypeNames, stabilised: bool) -> TokenStream {
+    let r = &types.real;
+    let (solve, column, solution) =
+        (contact_solve_item(types), contact_column_item(r), contact_solution(types, stabilised));
+    // d(J qd)/dq, for the velocity gain and a surface's spin.
+    let velocity = if stabilised || types.surfaces {
+        quote!(let (dv_q, _) = frame_acceleration_derivatives(q, &[0.0; DOF], qd);)
     } else {
-        (quote!(), quote!(0.0))
+        quote!()
+    };
+    let correction = if stabilised {
+        quote!(match x {
+            0 => (if c < 3 { -kp * jacobians[i][c][col] } else { 0.0 }) - kd * dv_q[i][c][col],
+            1 => -kd * jacobians[i][c][col],
+            _ => 0.0,
+        })
+    } else {
+        quote!(0.0)
+    };
+    // d(w x v)/dx = dw x v + w x dv on a surface's linear rows.
+    let (spin, spun) = if types.surfaces {
+        let spin = quote! {
+            let dspin = |x: usize, i: usize, c: usize, col: usize| -> #r {
+                if x == 2 || !SURFACE_CONTACTS[i] || c >= 3 {
+                    return 0.0;
+                }
+                let dt: [#r; 6] =
+                    ::core::array::from_fn(|k| if x == 0 { dv_q[i][k][col] } else { jacobians[i][k][col] });
+                let t = &twists[i];
+                let (a, b) = (
+                    cross([dt[3], dt[4], dt[5]], [t[0], t[1], t[2]]),
+                    cross([t[3], t[4], t[5]], [dt[0], dt[1], dt[2]]),
+                );
+                a[c] + b[c]
+            };
+        };
+        (spin, quote!(+ dspin(x, i, c, col)))
+    } else {
+        (quote!(), quote!())
     };
     quote! {
         #solve
         #column
         #solution
-        let w: [[#r; 6]; NFRAMES] = ::core::array::from_fn(|i| [f[3 * i], f[3 * i + 1], f[3 * i + 2], 0.0, 0.0, 0.0]);
+        let w: [[#r; 6]; NFRAMES] =
+            ::core::array::from_fn(|i| ::core::array::from_fn(|k| if k < CONTACT_ROWS { f[CONTACT_ROWS * i + k] } else { 0.0 }));
         let (phi_q, phi_qd) = inverse_dynamics_external_derivatives(q, qd, &qdd, &w);
         let (psi_q, psi_qd) = frame_acceleration_derivatives(q, qd, &qdd);
         #velocity
+        #spin
         let mut dqdd = [[[0.0 as #r; DOF]; DOF]; 3];
-        let mut df = [[[[0.0 as #r; DOF]; 3]; NFRAMES]; 3];
+        let mut df = [[[[0.0 as #r; DOF]; CONTACT_ROWS]; NFRAMES]; 3];
         for x in 0..3 {
-            for c in 0..DOF {
-                // r1 and r2 of column c of q (x = 0), qd (1) or tau (2).
+            for col in 0..DOF {
+                // r1 and r2 of column col of q (x = 0), qd (1) or tau (2).
                 let r1: [#r; DOF] = ::core::array::from_fn(|i| match x {
-                    0 => -phi_q[i][c],
-                    1 => -phi_qd[i][c],
-                    _ => if i == c { 1.0 } else { 0.0 },
+                    0 => -phi_q[i][col],
+                    1 => -phi_qd[i][col],
+                    _ => if i == col { 1.0 } else { 0.0 },
                 });
                 let r2 = |m: usize| {
+                    let (i, c) = (m / CONTACT_ROWS, m % CONTACT_ROWS);
                     (match x {
-                        0 => -psi_q[m / 3][m % 3][c],
-                        1 => -psi_qd[m / 3][m % 3][c],
+                        0 => -psi_q[i][c][col],
+                        1 => -psi_qd[i][c][col],
                         _ => 0.0,
-                    }) + #correction
+                    }) #spun + #correction
                 };
                 let (dx, dy) = contact_column(&minv, &jacobians, contacts, (&b, &system, &d), &r1, r2);
                 for i in 0..DOF {
-                    dqdd[x][i][c] = dx[i];
+                    dqdd[x][i][col] = dx[i];
                 }
                 for m in 0..N {
-                    df[x][m / 3][m % 3][c] = dy[m];
+                    df[x][m / CONTACT_ROWS][m % CONTACT_ROWS][col] = dy[m];
                 }
             }
         }
@@ -603,7 +674,7 @@ fn contact_derivatives_body(r: &TokenStream, stabilised: bool) -> TokenStream {
 /// has `r1 = M e_c` and `r2 = -e J e_c`.
 pub fn impulse_dynamics_derivatives(types: &TypeNames) -> TokenStream {
     let r = &types.real;
-    let (solve, column, solution) = (contact_solve_item(r), contact_column_item(r), impulse_solution(r));
+    let (solve, column, solution) = (contact_solve_item(types), contact_column_item(r), impulse_solution(r));
     quote! {
         #solve
         #column
@@ -611,23 +682,27 @@ pub fn impulse_dynamics_derivatives(types: &TypeNames) -> TokenStream {
         let rest = [0.0 as #r; DOF];
         let u: [#r; DOF] = ::core::array::from_fn(|k| after[k] - qd[k]);
         let target: [#r; DOF] = ::core::array::from_fn(|k| after[k] + restitution * qd[k]);
-        let w: [[#r; 6]; NFRAMES] = ::core::array::from_fn(|i| [l[3 * i], l[3 * i + 1], l[3 * i + 2], 0.0, 0.0, 0.0]);
+        let w: [[#r; 6]; NFRAMES] =
+            ::core::array::from_fn(|i| ::core::array::from_fn(|k| if k < CONTACT_ROWS { l[CONTACT_ROWS * i + k] } else { 0.0 }));
         let (phi, _) = inverse_dynamics_external_derivatives(q, &rest, &u, &w);
         let (phi_at_rest, _) = inverse_dynamics_external_derivatives(q, &rest, &rest, &[[0.0; 6]; NFRAMES]);
         let (psi, _) = frame_acceleration_derivatives(q, &rest, &target);
         let m = mass_matrix(q);
         let mut dv = [[[0.0 as #r; DOF]; DOF]; 2];
-        let mut dl = [[[[0.0 as #r; DOF]; 3]; NFRAMES]; 2];
+        let mut dl = [[[[0.0 as #r; DOF]; CONTACT_ROWS]; NFRAMES]; 2];
         for x in 0..2 {
             for c in 0..DOF {
                 let r1: [#r; DOF] = ::core::array::from_fn(|i| if x == 0 { phi_at_rest[i][c] - phi[i][c] } else { m[i][c] });
-                let r2 = |n: usize| if x == 0 { -psi[n / 3][n % 3][c] } else { -restitution * jacobians[n / 3][n % 3][c] };
+                let r2 = |n: usize| {
+                    let (i, row) = (n / CONTACT_ROWS, n % CONTACT_ROWS);
+                    if x == 0 { -psi[i][row][c] } else { -restitution * jacobians[i][row][c] }
+                };
                 let (dx, dy) = contact_column(&minv, &jacobians, contacts, (&b, &system, &d), &r1, r2);
                 for i in 0..DOF {
                     dv[x][i][c] = dx[i];
                 }
                 for n in 0..N {
-                    dl[x][n / 3][n % 3][c] = dy[n];
+                    dl[x][n / CONTACT_ROWS][n % CONTACT_ROWS][c] = dy[n];
                 }
             }
         }

@@ -59,10 +59,17 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
     let mut tokens = header::constants(&desc.name, &desc.joint_names, floating);
     tokens.extend(header::limit_constants(&desc.limits, &desc.velocity_limits, &desc.effort_limits, scalar));
     let nq = model.nq();
-    let mut sizes = Sizes { dof: model.dof, nq, params: desc.standard.len(), base: 0, frames: desc.frame_names.len() };
+    let mut sizes = Sizes {
+        dof: model.dof,
+        nq,
+        params: desc.standard.len(),
+        base: 0,
+        frames: desc.frame_names.len(),
+        contact_rows: header::contact_rows(&desc.surfaces),
+    };
     let positions = if floating { Positions::Floating } else { Positions::Joints };
     if !desc.frame_names.is_empty() {
-        tokens.extend(header::frame_constants(&desc.frame_names));
+        tokens.extend(header::frame_constants(&desc.frame_names, &desc.surfaces));
     }
     if !desc.mimics.is_empty() {
         tokens.extend(header::mimic_constants(&desc.mimics));

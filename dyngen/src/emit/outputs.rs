@@ -255,8 +255,11 @@ pub enum Which {
 
 const Q: &[Arg] = &[Arg::Q];
 const Q_QD: &[Arg] = &[Arg::Q, Arg::Qd];
-/// `[[[f64; DOF]; 3]; NFRAMES]`: a derivative of each frame's three linear rows.
-const FRAME_ROWS: Shape = Shape::Array3(Dim::Frames, Dim::Fixed(3), Dim::Dof);
+/// `[[[f64; DOF]; CONTACT_ROWS]; NFRAMES]`: a derivative of each frame's contact rows (its
+/// three linear ones, or its six with surface contacts).
+const FRAME_ROWS: Shape = Shape::Array3(Dim::Frames, Dim::ContactRows, Dim::Dof);
+/// `[[f64; CONTACT_ROWS]; NFRAMES]`: each contact's force (and torque, with surface contacts).
+const CONTACT_FORCES: Shape = Shape::Matrix(Dim::Frames, Dim::ContactRows);
 const STEP: &[Arg] = &[Arg::Q, Arg::Qd, Arg::Tau, Arg::Dt];
 const VECTOR: Shape = Shape::Vector(Dim::Dof);
 const MATRIX: Shape = Shape::Matrix(Dim::Dof, Dim::Dof);
@@ -619,9 +622,9 @@ pub const OUTPUTS: &[Output] = &[
     },
     Output {
         name: "contact_dynamics",
-        doc: "The forward dynamics with a rigid point contact at each frame whose flag is set: M qdd + h = tau + sum_i J_i^T f_i and J_i qdd + drift_i = 0 (J_i the linear rows of `frame_jacobians`, drift_i those of `frame_drifts`); returns qdd and each contact's force on the robot in world axes, zero where the flag is off. Solved through M^-1 (the tree's factorisation) and the small contact system `J M^-1 J^T f = -(J qdd_free + drift)` by LDL^T; redundant contacts (more rows than the coordinates they block, or dependent ones) make that system singular: a pivot below 1e-12 of its largest drops its direction, so qdd meets every contact and the forces are one of the many sets that do.",
+        doc: "The forward dynamics with a rigid contact at each frame whose flag is set: M qdd + h = tau + sum_i J_i^T f_i and J_i qdd + drift_i = 0, J_i the rows of `frame_jacobians` the contact holds and drift_i those of `frame_drifts` (a point, CONTACT_3D: the three linear rows, the origin's classical acceleration held at 0; a surface of `SURFACE_CONTACTS`, CONTACT_6D: all six, the frame's spatial acceleration held at 0, p'' - w x p' = 0 and w' = 0, as Pinocchio holds it in LOCAL_WORLD_ALIGNED); returns qdd and each contact's force on the robot in world axes, `CONTACT_ROWS` per frame (with surfaces, force then torque about the frame's origin, a point's torque 0), zero where the flag is off. Solved through M^-1 (the tree's factorisation) and the small contact system `J M^-1 J^T f = -(J qdd_free + drift)` by LDL^T; redundant contacts (more rows than the coordinates they block, or dependent ones) make that system singular: a pivot below 1e-12 of its largest drops its direction, so qdd meets every contact and the forces are one of the many sets that do.",
         args: &[Arg::Q, Arg::Qd, Arg::Tau, Arg::Contacts],
-        shape: Shape::Tuple(&[VECTOR, Shape::Matrix(Dim::Frames, Dim::Fixed(3))]),
+        shape: Shape::Tuple(&[VECTOR, CONTACT_FORCES]),
         body: Body::Rust(integrators::contact_dynamics),
         needs: Needs::Contacts,
         model: Which::Baked,
@@ -629,9 +632,9 @@ pub const OUTPUTS: &[Output] = &[
     },
     Output {
         name: "contact_dynamics_stabilised",
-        doc: "[`contact_dynamics`] with Baumgarte stabilisation (Pinocchio's `BaumgarteCorrectorParameters` (Kp, Kd) on CONTACT_3D in LOCAL_WORLD_ALIGNED, Crocoddyl's contact gains): each active contact's acceleration is held at `-kp (p_i - references[i]) - kd v_i` rather than 0, p_i the frame's origin (as `frame_poses` has it) and v_i its velocity (the linear rows of `frame_jacobians` times qd), so that a contact that drifted from its reference is brought back; with kp = kd = 0 it is `contact_dynamics`.",
+        doc: "[`contact_dynamics`] with Baumgarte stabilisation (Pinocchio's `BaumgarteCorrectorParameters` (Kp, Kd) in LOCAL_WORLD_ALIGNED, Crocoddyl's contact gains): each active contact's linear acceleration is held at `-kp (p_i - references[i]) - kd v_i` rather than 0, p_i the frame's origin (as `frame_poses` has it) and v_i its velocity (the linear rows of `frame_jacobians` times qd), so that a contact that drifted from its reference is brought back; a surface's angular acceleration is held at `-kd w_i`, its turn damped but not drawn back to an orientation (Pinocchio's CONTACT_6D with the reference turned as the frame is). With kp = kd = 0 it is `contact_dynamics`.",
         args: &[Arg::Q, Arg::Qd, Arg::Tau, Arg::Contacts, Arg::References, Arg::Kp, Arg::Kd],
-        shape: Shape::Tuple(&[VECTOR, Shape::Matrix(Dim::Frames, Dim::Fixed(3))]),
+        shape: Shape::Tuple(&[VECTOR, CONTACT_FORCES]),
         body: Body::Rust(integrators::contact_dynamics_stabilised),
         needs: Needs::Contacts,
         model: Which::Baked,
@@ -639,9 +642,9 @@ pub const OUTPUTS: &[Output] = &[
     },
     Output {
         name: "impulse_dynamics",
-        doc: "The velocity jump of an impact at each frame whose flag is set (Pinocchio's `impulseDynamics`): M (qd_after - qd) = sum_i J_i^T L_i and J_i qd_after = -restitution J_i qd (J_i the linear rows of `frame_jacobians`); returns qd_after and each contact's impulse on the robot in world axes, zero where the flag is off. With restitution 0 the contact points end at rest; with 1 a single contact keeps the kinetic energy. Solved through M^-1 and the small contact system `J M^-1 J^T L = -(1 + restitution) J qd` by LDL^T, redundant contacts handled as in [`contact_dynamics`].",
+        doc: "The velocity jump of an impact at each frame whose flag is set (Pinocchio's `impulseDynamics`): M (qd_after - qd) = sum_i J_i^T L_i and J_i qd_after = -restitution J_i qd (J_i the rows of `frame_jacobians` the contact holds, as in [`contact_dynamics`]: a point's linear three, a surface's six); returns qd_after and each contact's impulse on the robot in world axes, `CONTACT_ROWS` per frame as the forces of [`contact_dynamics`], zero where the flag is off. With restitution 0 the contacts end at rest; with 1 a single contact keeps the kinetic energy. Solved through M^-1 and the small contact system `J M^-1 J^T L = -(1 + restitution) J qd` by LDL^T, redundant contacts handled as in [`contact_dynamics`].",
         args: &[Arg::Q, Arg::Qd, Arg::Contacts, Arg::Restitution],
-        shape: Shape::Tuple(&[VECTOR, Shape::Matrix(Dim::Frames, Dim::Fixed(3))]),
+        shape: Shape::Tuple(&[VECTOR, CONTACT_FORCES]),
         body: Body::Rust(integrators::impulse_dynamics),
         needs: Needs::Contacts,
         model: Which::Baked,
@@ -766,7 +769,7 @@ pub const OUTPUTS: &[Output] = &[
     },
     Output {
         name: "frame_acceleration_derivatives",
-        doc: "(d/dq, d/dqd), `[frame][row][coordinate]`, of each frame's classical linear acceleration `frame_jacobians(q)[f][0..3] qdd + frame_drifts(q, qd)[f][0..3]` at the accelerations `qdd`: what the derivatives of a point contact need.",
+        doc: "(d/dq, d/dqd), `[frame][row][coordinate]`, of each frame's classical acceleration `frame_jacobians(q)[f] qdd + frame_drifts(q, qd)[f]` at the accelerations `qdd`, its first `CONTACT_ROWS` rows (the linear three, or all six with surface contacts): what the derivatives of a contact need.",
         args: &[Arg::Q, Arg::Qd, Arg::Qdd],
         shape: Shape::Tuple(&[FRAME_ROWS, FRAME_ROWS]),
         body: Body::Graph(|m| {
@@ -779,7 +782,7 @@ pub const OUTPUTS: &[Output] = &[
     },
     Output {
         name: "contact_dynamics_derivatives",
-        doc: "(dqdd/dq, dqdd/dqd, dqdd/dtau, df/dq, df/dqd, df/dtau) of [`contact_dynamics`] (Pinocchio's `computeConstraintDynamicsDerivatives` for 3D contacts in LOCAL_WORLD_ALIGNED): the `dqdd` are `[i][j]`, the `df` `[frame][world-axis component][j]`, zero for the frames whose flag is off. By the KKT identity, not by differentiating a solver: at (qdd, f), M dqdd - J^T df = dtau/dx - d(inverse_dynamics_external)/dx and J dqdd = -d(J qdd + drift)/dx, solved through M^-1 and the contact system of [`contact_dynamics`] (redundant contacts as there).",
+        doc: "(dqdd/dq, dqdd/dqd, dqdd/dtau, df/dq, df/dqd, df/dtau) of [`contact_dynamics`] (Pinocchio's `computeConstraintDynamicsDerivatives` for 3D and 6D contacts in LOCAL_WORLD_ALIGNED): the `dqdd` are `[i][j]`, the `df` `[frame][row][j]` over the `CONTACT_ROWS` rows of the forces, zero for the frames whose flag is off. By the KKT identity, not by differentiating a solver: at (qdd, f), M dqdd - J^T df = dtau/dx - d(inverse_dynamics_external)/dx and J dqdd = -d(J qdd + drift)/dx (the spatial acceleration's on a surface), solved through M^-1 and the contact system of [`contact_dynamics`] (redundant contacts as there).",
         args: &[Arg::Q, Arg::Qd, Arg::Tau, Arg::Contacts],
         shape: Shape::Tuple(&[MATRIX, MATRIX, MATRIX, FRAME_ROWS, FRAME_ROWS, FRAME_ROWS]),
         body: Body::Rust(integrators::contact_dynamics_derivatives),
@@ -799,7 +802,7 @@ pub const OUTPUTS: &[Output] = &[
     },
     Output {
         name: "impulse_dynamics_derivatives",
-        doc: "(dqd_after/dq, dqd_after/dqd, dL/dq, dL/dqd) of [`impulse_dynamics`] at the same restitution: the first two `[i][j]`, the impulses' `[frame][world-axis component][j]`, zero for the frames whose flag is off. Pinocchio's `computeImpulseDynamicsDerivatives` gives the same dq columns; its `ddq_dv` is the derivative of the jump qd_after - qd, which is dqd_after/dqd minus the identity. By the KKT identity: M dqd_after - J^T dL = -d(M u - J^T L)/dq at u = qd_after - qd (or M for dqd), and J dqd_after = -d(J (qd_after + e qd))/dq (or -e J).",
+        doc: "(dqd_after/dq, dqd_after/dqd, dL/dq, dL/dqd) of [`impulse_dynamics`] at the same restitution: the first two `[i][j]`, the impulses' `[frame][row][j]` as [`contact_dynamics_derivatives`]', zero for the frames whose flag is off. Pinocchio's `computeImpulseDynamicsDerivatives` gives the same dq columns; its `ddq_dv` is the derivative of the jump qd_after - qd, which is dqd_after/dqd minus the identity. By the KKT identity: M dqd_after - J^T dL = -d(M u - J^T L)/dq at u = qd_after - qd (or M for dqd), and J dqd_after = -d(J (qd_after + e qd))/dq (or -e J).",
         args: &[Arg::Q, Arg::Qd, Arg::Contacts, Arg::Restitution],
         shape: Shape::Tuple(&[MATRIX, MATRIX, FRAME_ROWS, FRAME_ROWS]),
         body: Body::Rust(integrators::impulse_dynamics_derivatives),
@@ -1062,6 +1065,7 @@ fn dim_text(d: Dim) -> String {
         Dim::Fixed(k) => k.to_string(),
         Dim::State => "2 * DOF".to_string(),
         Dim::Frames => "NFRAMES".to_string(),
+        Dim::ContactRows => "CONTACT_ROWS".to_string(),
     }
 }
 

@@ -13,8 +13,14 @@ use super::outputs::{Arg, Dim, OUTPUTS, TypeNames, parameters, rust_type};
 /// DOF type-check. On a floating base (`floating`, as the options ask) `q` has a length of its
 /// own, the const generic `Q`; on a fixed base it is `N` as the velocities', so that a call
 /// with q alone infers its result. `FRAMES` and `NFRAMES` are the frames the options name
-/// (none given, none).
-pub fn stub(dof: Option<usize>, options: &Options, floating: bool, frames: &[String]) -> TokenStream {
+/// (none given, none), `SURFACE_CONTACTS` those of `surfaces` among them.
+pub fn stub(
+    dof: Option<usize>,
+    options: &Options,
+    floating: bool,
+    frames: &[String],
+    surfaces: &[String],
+) -> TokenStream {
     let names: Vec<String> = (1..=dof.unwrap_or(0)).map(|i| format!("q{i}")).collect();
     let mut tokens = header::constants("(invalid robot file)", &names, floating);
     let n = names.len();
@@ -25,7 +31,8 @@ pub fn stub(dof: Option<usize>, options: &Options, floating: bool, frames: &[Str
         .map(|n| (n, 0.0))
         .collect();
     tokens.extend(header::parameter_constants(&standard, &[], options.scalar));
-    tokens.extend(header::frame_constants(frames));
+    let surface: Vec<bool> = frames.iter().map(|f| surfaces.contains(f)).collect();
+    tokens.extend(header::frame_constants(frames, &surface));
     tokens.extend(header::mimic_constants(&[]));
     let real = options.scalar.ty();
     tokens.extend(functions(real.clone(), floating));
@@ -58,8 +65,10 @@ fn functions(real: TokenStream, floating: bool) -> TokenStream {
         base: quote!(NBASE),
         state: quote!(M),
         frames: quote!(NFRAMES),
+        contact_rows: quote!(CONTACT_ROWS),
         real,
         floating,
+        surfaces: false,
     };
     let mut tokens = TokenStream::new();
     let mut seen = std::collections::BTreeSet::new();

@@ -23,6 +23,9 @@ pub enum Dim {
     State,
     /// The number of named frames, `NFRAMES`.
     Frames,
+    /// The rows of a contact, `CONTACT_ROWS`: 3 (a point's force), or 6 (force and torque)
+    /// when any frame holds a surface contact.
+    ContactRows,
 }
 
 /// The sizes the dimensions stand for in one module.
@@ -38,6 +41,8 @@ pub struct Sizes {
     pub base: usize,
     /// Named frames.
     pub frames: usize,
+    /// The rows of a contact: 3, or 6 with surface contacts.
+    pub contact_rows: usize,
 }
 
 impl Sizes {
@@ -49,6 +54,7 @@ impl Sizes {
             Dim::Params => self.params,
             Dim::Base => self.base,
             Dim::Frames => self.frames,
+            Dim::ContactRows => self.contact_rows,
             Dim::Fixed(n) => n,
             Dim::State => 2 * self.dof,
         }
@@ -72,11 +78,16 @@ pub struct TypeNames {
     pub state: TokenStream,
     /// For [`Dim::Frames`].
     pub frames: TokenStream,
+    /// For [`Dim::ContactRows`].
+    pub contact_rows: TokenStream,
     /// The type of one entry.
     pub real: TokenStream,
     /// Whether the base floats: the Rust-written functions then move q on its group
     /// (`integrate`).
     pub floating: bool,
+    /// Whether a frame holds a surface contact (`CONTACT_ROWS` is 6): the contact functions
+    /// then hold the surfaces' angular rows and spatial accelerations.
+    pub surfaces: bool,
 }
 
 impl TypeNames {
@@ -91,8 +102,10 @@ impl TypeNames {
             base: quote!(NBASE),
             state: quote!(#state),
             frames: quote!(NFRAMES),
+            contact_rows: quote!(CONTACT_ROWS),
             real,
             floating: sizes.nq != sizes.dof,
+            surfaces: sizes.contact_rows == 6,
         }
     }
 
@@ -105,6 +118,7 @@ impl TypeNames {
             Dim::Base => self.base.clone(),
             Dim::State => self.state.clone(),
             Dim::Frames => self.frames.clone(),
+            Dim::ContactRows => self.contact_rows.clone(),
             Dim::Fixed(k) => {
                 let k = proc_macro2::Literal::usize_unsuffixed(k);
                 quote!(#k)

@@ -28,6 +28,7 @@ impl Description {
             source: robot.source.clone(),
             joint_names: robot.independent().map(|j| j.name.clone()).collect(),
             frame_names: robot.frames.iter().map(|f| f.name.clone()).collect(),
+            surfaces: robot.frames.iter().map(|f| f.surface).collect(),
             mimics: robot
                 .joints
                 .iter()

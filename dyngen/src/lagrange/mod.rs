@@ -304,20 +304,21 @@ stages! {
         (dq, dqd)
     };
 
-    /// `(d/dq, d/dqd)` of each named frame's classical linear acceleration `J_i qdd +
-    /// drift_i` (the first three rows of [`Model::frame_jacobians`] and [`Model::frame_drifts`]),
-    /// at the accelerations as inputs: `[frame][row][coordinate]`, 3 rows per frame, flattened
-    /// frame by frame into `[3 i + row]` (on a fixed base).
+    /// `(d/dq, d/dqd)` of each named frame's classical acceleration `J_i qdd + drift_i` (the
+    /// rows of [`Model::frame_jacobians`] and [`Model::frame_drifts`]) at the accelerations as
+    /// inputs: `[frame][row][coordinate]`, the first 3 rows per frame (the linear ones), or all
+    /// 6 when a frame holds a surface contact ([`Description::surfaces`]), flattened frame by
+    /// frame into `[rows i + row]` (on a fixed base).
     frame_acceleration_derivatives -> (Matrix, Matrix),
     |m| {
         let (jacobians, drifts, qdd) = (m.world_frame_jacobians(), m.frame_drifts(), m.qdd());
         let r = m.input.root.orientation(&mut m.graph);
-        let n = m.dof;
+        let (n, rows) = (m.dof, if m.description.surfaces.contains(&true) { 6 } else { 3 });
         m.graph.in_mode(Mode::RECURSIVE, |g| {
             let accelerations: Vec<Id> = jacobians
                 .iter()
                 .zip(&drifts)
-                .flat_map(|(j, drift)| (0..3).map(move |row| (j, drift, row)))
+                .flat_map(|(j, drift)| (0..rows).map(move |row| (j, drift, row)))
                 .map(|(j, drift, row)| {
                     let mut terms: Vec<Id> = (0..n).map(|c| g.mul(j[row][c], qdd[c])).collect();
                     terms.push(drift[row]);
@@ -326,15 +327,15 @@ stages! {
                 .collect();
             let mut dq: Matrix = accelerations.iter().map(|&a| (0..n).map(|c| g.diff(a, c as u8)).collect()).collect();
             let dqd = accelerations.iter().map(|&a| (0..n).map(|c| g.diff_qd(a, c as u8)).collect()).collect();
-            // On a floating base, a turn `R exp([e_a]x)` turns each world acceleration: its
-            // column 3 + a is `r_a x` the acceleration, r_a column a of R (the base's position
-            // moves none of them).
+            // On a floating base, a turn `R exp([e_a]x)` turns each world vector of the
+            // acceleration (the linear three, the angular three): its column 3 + a is `r_a x`
+            // the vector, r_a column a of R (the base's position moves none of them).
             if let Some(r) = r {
-                for (f, rows) in dq.chunks_mut(3).enumerate() {
-                    let acc: kinematics::V3 = std::array::from_fn(|row| accelerations[3 * f + row]);
+                for (k, vector) in dq.chunks_mut(3).enumerate() {
+                    let acc: kinematics::V3 = std::array::from_fn(|row| accelerations[3 * k + row]);
                     for a in 0..3 {
                         let turned = kinematics::cross(g, &[r[0][a], r[1][a], r[2][a]], &acc);
-                        for (row, x) in rows.iter_mut().zip(turned) {
+                        for (row, x) in vector.iter_mut().zip(turned) {
                             row[3 + a] = x;
                         }
                     }

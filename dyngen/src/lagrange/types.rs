@@ -34,6 +34,8 @@ pub struct Description {
     pub joint_names: Vec<String>,
     /// The named frames' names (`FRAMES`), in the order `frame_poses` gives them.
     pub frame_names: Vec<String>,
+    /// Which of them hold surface contacts (CONTACT_6D), `SURFACE_CONTACTS`.
+    pub surfaces: Vec<bool>,
     /// The mimic joints (`MIMIC_JOINTS`): name, primary, multiplier, offset.
     pub mimics: Vec<(String, String, f64, f64)>,
     /// Where each joint is written in its file, for messages.

@@ -69,6 +69,9 @@ pub struct UrdfOptions {
     /// link that moves (links welded by fixed joints included); by default, on a tree, each
     /// leaf joint's deepest welded link (a foot below the calf), and none on a chain.
     pub frames: Option<Vec<String>>,
+    /// The frames whose contacts hold the whole motion (Pinocchio's CONTACT_6D: a sole, a
+    /// palm), each one of the frames; the others are points (CONTACT_3D). Empty by default.
+    pub surface_contacts: Vec<String>,
 }
 
 impl Default for UrdfOptions {
@@ -83,6 +86,7 @@ impl Default for UrdfOptions {
             joint_friction: true,
             floating_base: false,
             frames: None,
+            surface_contacts: Vec::new(),
         }
     }
 }
@@ -337,6 +341,9 @@ pub struct NamedFrame {
     pub joint: Option<usize>,
     /// The frame in that joint's link frame (the frame its `S` ends in).
     pub offset: Frame,
+    /// Whether its contact is a surface's, holding the frame's whole motion (Pinocchio's
+    /// CONTACT_6D), rather than a point's ([`UrdfOptions::surface_contacts`]).
+    pub surface: bool,
 }
 
 /// A validated robot: a chain, or a tree of joints each hanging from its `parent`.

@@ -635,7 +635,12 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
     } else {
         (0..joints.len())
             .filter(|&k| !joints.iter().any(|j| j.parent == Some(k)))
-            .map(|k| super::NamedFrame { name: joints[k].name.clone(), joint: Some(k), offset: super::IDENTITY })
+            .map(|k| super::NamedFrame {
+                name: joints[k].name.clone(),
+                joint: Some(k),
+                offset: super::IDENTITY,
+                surface: false,
+            })
             .collect()
     };
     for (i, j) in joints.iter().enumerate() {

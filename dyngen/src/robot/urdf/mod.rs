@@ -267,6 +267,29 @@ pub fn parse_urdf(src: &str, file: &str, options: &UrdfOptions) -> Result<Robot,
     })
 }
 
+/// Marks the frames `surface_contacts` names as surfaces; a name that is not a frame, or is
+/// named twice, is an error at its place in the option.
+fn mark_surfaces(cx: &mut Collector<'_>, frames: &mut [NamedFrame], names: &[String]) {
+    for (k, name) in names.iter().enumerate() {
+        if names[..k].contains(name) {
+            cx.option_item_error("surface_contacts", k, format!("frame `{name}` is named twice in `surface_contacts`"));
+            continue;
+        }
+        match frames.iter_mut().find(|f| &f.name == name) {
+            Some(f) => f.surface = true,
+            None => {
+                let known: Vec<&str> = frames.iter().map(|f| f.name.as_str()).collect();
+                let list = if known.is_empty() { "none".to_string() } else { known.join(", ") };
+                cx.option_item_error(
+                    "surface_contacts",
+                    k,
+                    format!("surface contact `{name}` is not one of the frames (FRAMES: {list}): a surface contact is a frame's, so name the link in `frames` too"),
+                );
+            }
+        }
+    }
+}
+
 fn check_link(cx: &mut Collector<'_>, link: &read::Link, strict: bool) {
     if let Some(i) = &link.inertial {
         let places = Places { mass: i.mass_at, com: i.origin_at, inertia: i.inertia_at };
@@ -547,14 +570,14 @@ impl<'u> Tree<'u> {
             let Some(l) = self.find_link(cx, name, "frame", Some(k)) else { continue };
             match body_of[l] {
                 // On a floating base the base body's links move with it: an IMU's frame.
-                0 if floating => out.push(NamedFrame { name: name.clone(), joint: None, offset: in_body[l] }),
+                0 if floating => out.push(NamedFrame { name: name.clone(), joint: None, offset: in_body[l], surface: false }),
                 0 => cx.option_item_error("frames", k, format!(
                     "frame link `{name}` is fixed to the base: on a fixed base its pose is constant and its Jacobian zero; name a link that moves (or float the base)"
                 )),
                 usize::MAX => {
                     cx.option_item_error("frames", k, format!("frame link `{name}` does not hang below the base link"))
                 }
-                b => out.push(NamedFrame { name: name.clone(), joint: Some(b - 1), offset: in_body[l] }),
+                b => out.push(NamedFrame { name: name.clone(), joint: Some(b - 1), offset: in_body[l], surface: false }),
             }
         }
         out
@@ -804,7 +827,7 @@ impl<'u> Tree<'u> {
         // link welded to its child link (a foot below the calf, a fingertip), or the child link.
         let has_child: Vec<bool> = (0..joints.len()).map(|k| joints.iter().any(|j| j.parent == Some(k))).collect();
         let is_chain = joints.iter().enumerate().all(|(k, j)| j.parent == k.checked_sub(1));
-        let frames = if let Some(names) = &options.frames {
+        let mut frames = if let Some(names) = &options.frames {
             self.named_frames(cx, names, &body_of, &in_body, options.floating_base || self.world.is_some())
         } else if is_chain {
             Vec::new()
@@ -814,10 +837,11 @@ impl<'u> Tree<'u> {
                 .filter(|&(k, _)| !has_child[k])
                 .map(|(k, &j)| {
                     let l = self.deepest_welded(self.child_of(j), &body_of);
-                    NamedFrame { name: urdf.links[l].name.clone(), joint: Some(k), offset: in_body[l] }
+                    NamedFrame { name: urdf.links[l].name.clone(), joint: Some(k), offset: in_body[l], surface: false }
                 })
                 .collect()
         };
+        mark_surfaces(cx, &mut frames, &options.surface_contacts);
         let coordinates = path.iter().filter(|&&j| options.mimic_independent || urdf.joints[j].mimic.is_none()).count();
         if options.snap_tolerance.is_none() {
             warn_of_snapping(cx, &snapped, tolerance);
