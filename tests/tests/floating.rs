@@ -922,7 +922,9 @@ fn floating_euler_jacobians_are_the_steps_derivative() {
 /// the table a floating module has, in each of its forms, at Pinocchio's states (the emitted code
 /// is compared with Pinocchio on solo12, ANYmal and the tree). The rigid contacts on both soles,
 /// and on the left alone, are solved from our M, h, sole Jacobians and drifts by the KKT system
-/// and compared with the fixture's (Pinocchio's M, h, J and drifts).
+/// and compared with the fixture's (Pinocchio's M, h, J and drifts); and the soles held as
+/// surfaces (CONTACT_6D), forces and impacts, against Pinocchio's constraintDynamics and
+/// impulseDynamics.
 #[test]
 #[ignore = "needs DYNGEN_TALOS_URDF, example-robot-data's talos_reduced.urdf; .ci/run sets it"]
 fn talos_on_a_free_flyer_matches_pinocchio() {
@@ -1075,6 +1077,59 @@ fn talos_on_a_free_flyer_matches_pinocchio() {
             }
             close(&format!("contact forces {flags:?}"), &forces, &numbers(&case["forces"]), 1e-9);
             checked.push(format!("contacts {flags:?}"));
+        }
+        // The soles held as surfaces (CONTACT_6D in LOCAL_WORLD_ALIGNED, Pinocchio's
+        // constraintDynamics and impulseDynamics): all six rows of each sole, its spatial
+        // acceleration zero (the classical linear rows less w x v, (v, w) = J qd), from our values
+        // by the KKT system, as the emitted functions hold a surface (checked on solo12).
+        for case in s["surface_contacts"].as_array().unwrap() {
+            let flags: Vec<bool> = case["contacts"].as_array().unwrap().iter().map(|b| b.as_bool().unwrap()).collect();
+            let active: Vec<usize> = (0..flags.len()).filter(|&f| flags[f]).collect();
+            let k = 6 * active.len();
+            let row = |f: usize, r: usize| -> Vec<f64> { (0..nv).map(|j| jac[(f * 6 + r) * nv + j]).collect() };
+            let dot = |a: &[f64], b: &[f64]| -> f64 { a.iter().zip(b).map(|(x, y)| x * y).sum() };
+            let mut kkt = DMatrix::<f64>::zeros(nv + k, nv + k);
+            for i in 0..nv {
+                for j in 0..nv {
+                    kkt[(i, j)] = m[i * nv + j];
+                }
+            }
+            let (mut held, mut impact) = (DVector::<f64>::zeros(nv + k), DVector::<f64>::zeros(nv + k));
+            let e = case["restitution"].as_f64().unwrap();
+            for i in 0..nv {
+                held[i] = tau_in[i] - h[i];
+                impact[i] = (0..nv).map(|j| m[i * nv + j] * v[j]).sum();
+            }
+            for (c, &f) in active.iter().enumerate() {
+                let twist: Vec<f64> = (0..6).map(|r| dot(&row(f, r), &v)).collect();
+                let spin = [
+                    twist[4] * twist[2] - twist[5] * twist[1],
+                    twist[5] * twist[0] - twist[3] * twist[2],
+                    twist[3] * twist[1] - twist[4] * twist[0],
+                ];
+                for r in 0..6 {
+                    let at = nv + 6 * c + r;
+                    for (j, x) in row(f, r).into_iter().enumerate() {
+                        kkt[(at, j)] = x;
+                        kkt[(j, at)] = -x;
+                    }
+                    held[at] = -(drift[f * 6 + r] - if r < 3 { spin[r] } else { 0.0 });
+                    impact[at] = -e * twist[r];
+                }
+            }
+            let lu = kkt.lu();
+            for (what, rhs, key, per) in
+                [("surface contacts", &held, "a", "forces"), ("surface impact", &impact, "v_after", "impulses")]
+            {
+                let x = lu.solve(rhs).expect("the soles' surfaces are independent");
+                close(&format!("{what} {flags:?}: qdd or qd after"), &x.as_slice()[..nv], &numbers(&case[key]), 1e-9);
+                let mut per_frame = vec![0.0; 6 * flags.len()];
+                for (c, &f) in active.iter().enumerate() {
+                    per_frame[6 * f..6 * f + 6].copy_from_slice(&x.as_slice()[nv + 6 * c..nv + 6 * c + 6]);
+                }
+                close(&format!("{what} {flags:?}: {per}"), &per_frame, &numbers(&case[per]), 1e-9);
+                checked.push(format!("{what} {flags:?}"));
+            }
         }
     }
     checked.sort();
