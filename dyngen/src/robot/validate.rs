@@ -31,6 +31,8 @@ pub(crate) struct Places {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Authored {
     Own,
+    // Only the URDF reader's: a build without it (a build script's dyngen) has no other.
+    #[cfg_attr(not(feature = "urdf"), allow(dead_code))]
     Foreign,
 }
 
