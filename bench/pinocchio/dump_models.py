@@ -37,40 +37,45 @@ def main(root, erd, only):
         model = pin.buildModelFromUrdf(path, pin.JointModelFreeFlyer()) if floating else pin.buildModelFromUrdf(path)
         if locked:
             model = pin.buildReducedModel(model, [model.getJointId(j) for j in locked], pin.neutral(model))
-        print(f"robot {name} {model.njoints - 1}")
-        for i in range(1, model.njoints):
-            j = model.joints[i]
-            short = j.shortname()
-            kinds = {"JointModelRX": "RX", "JointModelRY": "RY", "JointModelRZ": "RZ",
-                     "JointModelPX": "PX", "JointModelPY": "PY", "JointModelPZ": "PZ"}
-            if short in kinds:
-                kind = kinds[short] + " 0 0 0"
-            elif short == "JointModelFreeFlyer":
-                kind = "FF 0 0 0"
-            elif short == "JointModelRevoluteUnaligned":
-                kind = "RU " + " ".join(repr(float(x)) for x in j.extract().axis)
-            else:
-                raise SystemExit(f"unsupported joint {short}")
-            placement = model.jointPlacements[i]
-            inertia = model.inertias[i]
-            values = list(placement.rotation.flatten()) + list(placement.translation)
-            values += [inertia.mass] + list(inertia.lever)
-            I = inertia.inertia
-            values += [I[0, 0], I[0, 1], I[1, 1], I[0, 2], I[1, 2], I[2, 2]]
-            print(f"joint {kind} {model.parents[i] } " + " ".join(repr(float(v)) for v in values))
-        if name in TIPS:
-            tip = model.frames[model.getFrameId(TIPS[name])]
-            values = list(tip.placement.rotation.flatten()) + list(tip.placement.translation)
-            print(f"tip {tip.parentJoint} " + " ".join(repr(float(v)) for v in values))
-        lo, hi = np.maximum(model.lowerPositionLimit, -np.pi), np.minimum(model.upperPositionLimit, np.pi)
-        for _ in range(64):
-            q = rng.uniform(lo, hi)
-            if floating:
-                q[:3] = rng.uniform(-1, 1, 3)
-                quat = rng.normal(size=4)
-                q[3:7] = quat / np.linalg.norm(quat)
-            v, a, tau = rng.uniform(-2, 2, model.nv), rng.uniform(-3, 3, model.nv), rng.uniform(-20, 20, model.nv)
-            print("state " + " ".join(repr(float(x)) for x in np.concatenate([q, v, a, tau])))
+        dump(name, model, rng)
+
+def dump(name, model, rng):
+    """Prints one robot: its joints, its tip (if it has one), and 64 random states."""
+    floating = name.endswith("_floating")
+    print(f"robot {name} {model.njoints - 1}")
+    for i in range(1, model.njoints):
+        j = model.joints[i]
+        short = j.shortname()
+        kinds = {"JointModelRX": "RX", "JointModelRY": "RY", "JointModelRZ": "RZ",
+                 "JointModelPX": "PX", "JointModelPY": "PY", "JointModelPZ": "PZ"}
+        if short in kinds:
+            kind = kinds[short] + " 0 0 0"
+        elif short == "JointModelFreeFlyer":
+            kind = "FF 0 0 0"
+        elif short == "JointModelRevoluteUnaligned":
+            kind = "RU " + " ".join(repr(float(x)) for x in j.extract().axis)
+        else:
+            raise SystemExit(f"unsupported joint {short}")
+        placement = model.jointPlacements[i]
+        inertia = model.inertias[i]
+        values = list(placement.rotation.flatten()) + list(placement.translation)
+        values += [inertia.mass] + list(inertia.lever)
+        I = inertia.inertia
+        values += [I[0, 0], I[0, 1], I[1, 1], I[0, 2], I[1, 2], I[2, 2]]
+        print(f"joint {kind} {model.parents[i] } " + " ".join(repr(float(v)) for v in values))
+    if name in TIPS:
+        tip = model.frames[model.getFrameId(TIPS[name])]
+        values = list(tip.placement.rotation.flatten()) + list(tip.placement.translation)
+        print(f"tip {tip.parentJoint} " + " ".join(repr(float(v)) for v in values))
+    lo, hi = np.maximum(model.lowerPositionLimit, -np.pi), np.minimum(model.upperPositionLimit, np.pi)
+    for _ in range(64):
+        q = rng.uniform(lo, hi)
+        if floating:
+            q[:3] = rng.uniform(-1, 1, 3)
+            quat = rng.normal(size=4)
+            q[3:7] = quat / np.linalg.norm(quat)
+        v, a, tau = rng.uniform(-2, 2, model.nv), rng.uniform(-3, 3, model.nv), rng.uniform(-20, 20, model.nv)
+        print("state " + " ".join(repr(float(x)) for x in np.concatenate([q, v, a, tau])))
 
 
 if __name__ == "__main__":

@@ -17,6 +17,11 @@ ROWS = [
     ("mass_matrix_inverse", "minv_native", "minv_codegen"),
     ("base_regressor", "regressor_native", None),
     ("centroidal_momentum_matrix", "centroidal_map_native", None),
+    # contacts.sh's (contacts.cpp): Pinocchio's code generation has none of them.
+    ("contact_dynamics", "contact_dynamics_native", None),
+    ("impulse_dynamics", "impulse_dynamics_native", None),
+    ("contact_dynamics_derivatives", "contact_dynamics_derivatives_native", None),
+    ("impulse_dynamics_derivatives", "impulse_dynamics_derivatives_native", None),
 ]
 
 
