@@ -81,6 +81,32 @@ macro_rules! bench_contacts {
                 $m::impulse_dynamics_derivatives(black_box(&q), black_box(&v), black_box(&all), black_box(0.5))
             })
         });
+        // The pieces they are built on, to read the figures by.
+        g.bench_function("mass_matrix_inverse", |b| b.iter(|| $m::mass_matrix_inverse(black_box(&pick().0))));
+        g.bench_function("forward_dynamics", |b| {
+            b.iter(|| {
+                let (q, v, tau) = pick();
+                $m::forward_dynamics(black_box(&q), black_box(&v), black_box(&tau))
+            })
+        });
+        let wrenches = [[1.0; 6]; $m::NFRAMES];
+        g.bench_function("inverse_dynamics_external_derivatives", |b| {
+            b.iter(|| {
+                let (q, v, a) = pick();
+                $m::inverse_dynamics_external_derivatives(
+                    black_box(&q),
+                    black_box(&v),
+                    black_box(&a),
+                    black_box(&wrenches),
+                )
+            })
+        });
+        g.bench_function("frame_acceleration_derivatives", |b| {
+            b.iter(|| {
+                let (q, v, a) = pick();
+                $m::frame_acceleration_derivatives(black_box(&q), black_box(&v), black_box(&a))
+            })
+        });
         g.finish();
     }};
 }

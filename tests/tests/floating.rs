@@ -716,6 +716,8 @@ fn surface_contacts_hold_the_whole_motion() {
 #[test]
 fn surface_contact_derivatives_are_those_of_the_functions() {
     use solo_surfaces as s;
+    // A function of the state, its results flattened.
+    type Flat<'a> = dyn Fn(&[f64; s::NQ], &[f64; s::NV], &[f64; s::NV]) -> Vec<f64> + 'a;
     let q = solo_standing();
     let v: [f64; s::NV] = std::array::from_fn(|k| 0.6 * (k as f64 + 0.5).cos());
     let tau: [f64; s::NV] = std::array::from_fn(|k| if k < 6 { 0.0 } else { 0.3 * (k as f64).sin() });
@@ -728,7 +730,7 @@ fn surface_contact_derivatives_are_those_of_the_functions() {
         |(a, f): ([f64; s::NV], [[f64; 6]; 4])| -> Vec<f64> { a.iter().chain(f.as_flattened()).copied().collect() };
     let eps = 1e-5;
     // Column c of d/dq (x = 0), d/dqd (1) or d/dtau (2) of `at`, by central differences.
-    let column = |at: &dyn Fn(&[f64; s::NQ], &[f64; s::NV], &[f64; s::NV]) -> Vec<f64>, x: usize, c: usize| {
+    let column = |at: &Flat<'_>, x: usize, c: usize| {
         let step = |h: f64| {
             let (mut dq, mut v, mut tau) = ([0.0; s::NV], v, tau);
             [&mut dq, &mut v, &mut tau][x][c] += h;
@@ -737,9 +739,7 @@ fn surface_contact_derivatives_are_those_of_the_functions() {
         let (ahead, behind) = (step(eps), step(-eps));
         ahead.iter().zip(behind).map(|(a, b)| (a - b) / (2.0 * eps)).collect::<Vec<f64>>()
     };
-    let compare = |name: &str,
-                   at: &dyn Fn(&[f64; s::NQ], &[f64; s::NV], &[f64; s::NV]) -> Vec<f64>,
-                   ours: &[Vec<f64>]| {
+    let compare = |name: &str, at: &Flat<'_>, ours: &[Vec<f64>]| {
         for (x, derivative) in ours.iter().enumerate() {
             let mut differences = vec![0.0; derivative.len()];
             let rows = derivative.len() / s::NV;

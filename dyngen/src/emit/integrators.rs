@@ -341,36 +341,74 @@ fn contact_solve_item(types: &TypeNames) -> TokenStream {
     } else {
         quote!(contacts[m / CONTACT_ROWS])
     };
+    let inverse = if types.floating {
+        let fns = solve_fns(r);
+        quote! {
+            #fns
+            /// `x` turned into `M^-1 x` through M's factor along `PARENTS`.
+            fn inverse_times<const W: usize>(factor: &[[#r; DOF]; DOF], x: &mut [[#r; W]; DOF]) {
+                solve(factor, x);
+            }
+        }
+    } else {
+        quote! {
+            /// `x` turned into `M^-1 x`, a row of `M^-1 x` a sum of multiples of x's rows.
+            fn inverse_times<const W: usize>(minv: &[[#r; DOF]; DOF], x: &mut [[#r; W]; DOF]) {
+                let y = *x;
+                for (row, m) in x.iter_mut().zip(minv) {
+                    *row = [0.0; W];
+                    for (a, yl) in m.iter().zip(&y) {
+                        if *a != 0.0 {
+                            for (t, s) in row.iter_mut().zip(yl) {
+                                *t += a * s;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    };
     quote! {
+        #inverse
         const N: usize = CONTACT_ROWS * NFRAMES;
         fn held(contacts: &[bool; NFRAMES], m: usize) -> bool {
             #held
         }
         #[allow(clippy::type_complexity)]
         fn contact_factor(
-            minv: &[[#r; DOF]; DOF],
+            inverse: &[[#r; DOF]; DOF],
             jacobians: &[[[#r; DOF]; 6]; NFRAMES],
             contacts: &[bool; NFRAMES],
-        ) -> ([[#r; N]; DOF], [[#r; N]; N], [#r; N]) {
-            let active = |m: usize| held(contacts, m);
-            let row = |m: usize| &jacobians[m / CONTACT_ROWS][m % CONTACT_ROWS];
-            let mut b = [[0.0 as #r; N]; DOF];
-            for m in (0..N).filter(|&m| active(m)) {
-                let j = row(m);
-                for (k, bk) in b.iter_mut().enumerate() {
-                    bk[m] = (0..DOF).fold(0.0, |s, l| s + minv[k][l] * j[l]);
+        ) -> ([[#r; N]; DOF], [[#r; N]; DOF], [[#r; N]; N], [#r; N]) {
+            // J^T over the active rows, `jt[l][m]` (0 on the others), and which of its rows are
+            // not all zero (a coordinate that moves some contact).
+            let mut jt = [[0.0 as #r; N]; DOF];
+            for m in (0..N).filter(|&m| held(contacts, m)) {
+                let j = &jacobians[m / CONTACT_ROWS][m % CONTACT_ROWS];
+                for l in 0..DOF {
+                    jt[l][m] = j[l];
                 }
             }
+            let moves: [bool; DOF] = ::core::array::from_fn(|l| jt[l].iter().any(|x| *x != 0.0));
+            // B = M^-1 J^T, then K = J B a row at a time (a multiple of a row of B added in),
+            // which vectorises over the contact rows.
+            let mut b = jt;
+            inverse_times(inverse, &mut b);
             let mut system = [[0.0 as #r; N]; N];
+            for l in (0..DOF).filter(|&l| moves[l]) {
+                for m in 0..N {
+                    let a = jt[l][m];
+                    if a != 0.0 {
+                        for n in 0..N {
+                            system[m][n] += a * b[l][n];
+                        }
+                    }
+                }
+            }
             let mut scale: #r = 0.0;
             for m in 0..N {
-                if !active(m) {
+                if !held(contacts, m) {
                     system[m][m] = 1.0;
-                    continue;
-                }
-                let j = row(m);
-                for n in (0..N).filter(|&n| active(n)) {
-                    system[m][n] = (0..DOF).fold(0.0, |s, l| s + j[l] * b[l][n]);
                 }
                 scale = if system[m][m] > scale { system[m][m] } else { scale };
             }
@@ -390,7 +428,7 @@ fn contact_solve_item(types: &TypeNames) -> TokenStream {
                     system[i][c] = e / pivot;
                 }
             }
-            (b, system, d)
+            (jt, b, system, d)
         }
         fn contact_back(system: &[[#r; N]; N], d: &[#r; N], x: &mut [#r; N]) {
             for i in 0..N {
@@ -406,30 +444,73 @@ fn contact_solve_item(types: &TypeNames) -> TokenStream {
     }
 }
 
-/// One column of a derivative by the KKT identity, for the derivative functions: the
-/// solution of `M dx - J^T dy = r1`, `J dx = r2` on the contact system's factors, `dy` from
-/// `K dy = r2 - J M^-1 r1` and `dx = M^-1 r1 + B dy`; `r2(m)` is row m's, read on the active rows.
+/// The columns of a derivative by the KKT identity, for the derivative functions, all at once:
+/// the solution of `M dx - J^T dy = r1`, `J dx = r2` on the contact system's factors, from
+/// `m1 = M^-1 r1` (`[coordinate][column]`) and `r2` (`[contact row][column]`, read on the active
+/// rows): `dy` from `K dy = r2 - J m1` and `dx = m1 + B dy`. Every step adds multiples of whole
+/// rows, which vectorises over the columns.
 fn contact_column_item(r: &TokenStream) -> TokenStream {
     quote! {
         #[allow(clippy::type_complexity)]
-        fn contact_column(
-            minv: &[[#r; DOF]; DOF],
-            jacobians: &[[[#r; DOF]; 6]; NFRAMES],
+        fn contact_columns(
+            (jt, b, system, d): (&[[#r; N]; DOF], &[[#r; N]; DOF], &[[#r; N]; N], &[#r; N]),
             contacts: &[bool; NFRAMES],
-            (b, system, d): (&[[#r; N]; DOF], &[[#r; N]; N], &[#r; N]),
-            r1: &[#r; DOF],
-            r2: impl Fn(usize) -> #r,
-        ) -> ([#r; DOF], [#r; N]) {
-            let m1: [#r; DOF] = ::core::array::from_fn(|i| (0..DOF).fold(0.0, |s, l| s + minv[i][l] * r1[l]));
-            let mut y: [#r; N] = ::core::array::from_fn(|m| {
-                if !held(contacts, m) {
-                    return 0.0;
+            m1: &[[#r; DOF]; DOF],
+            r2: &[[#r; DOF]; N],
+        ) -> ([[#r; DOF]; DOF], [[#r; DOF]; N]) {
+            let mut y = [[0.0 as #r; DOF]; N];
+            for m in (0..N).filter(|&m| held(contacts, m)) {
+                y[m] = r2[m];
+            }
+            for l in 0..DOF {
+                for m in 0..N {
+                    let a = jt[l][m];
+                    if a != 0.0 {
+                        for c in 0..DOF {
+                            y[m][c] -= a * m1[l][c];
+                        }
+                    }
                 }
-                let j = &jacobians[m / CONTACT_ROWS][m % CONTACT_ROWS];
-                r2(m) - (0..DOF).fold(0.0, |s, l| s + j[l] * m1[l])
-            });
-            contact_back(system, d, &mut y);
-            (::core::array::from_fn(|i| m1[i] + (0..N).fold(0.0, |s, m| s + b[i][m] * y[m])), y)
+            }
+            // K y = rhs on the factors, a row of y at a time.
+            for i in 0..N {
+                for k in 0..i {
+                    let a = system[i][k];
+                    if a != 0.0 {
+                        for c in 0..DOF {
+                            y[i][c] -= a * y[k][c];
+                        }
+                    }
+                }
+            }
+            for i in 0..N {
+                let inv = if d[i] > 0.0 { 1.0 / d[i] } else { 0.0 };
+                for c in 0..DOF {
+                    y[i][c] = if d[i] > 0.0 { y[i][c] * inv } else { 0.0 };
+                }
+            }
+            for i in (0..N).rev() {
+                for k in i + 1..N {
+                    let a = system[k][i];
+                    if a != 0.0 {
+                        for c in 0..DOF {
+                            y[i][c] -= a * y[k][c];
+                        }
+                    }
+                }
+            }
+            let mut dx = *m1;
+            for i in 0..DOF {
+                for m in 0..N {
+                    let a = b[i][m];
+                    if a != 0.0 {
+                        for c in 0..DOF {
+                            dx[i][c] += a * y[m][c];
+                        }
+                    }
+                }
+            }
+            (dx, y)
         }
     }
 }
@@ -462,7 +543,7 @@ fn spin_items(types: &TypeNames) -> TokenStream {
 }
 
 /// The statements that solve the contact dynamics (stabilised or not), for it and for its
-/// derivatives: `free = forward_dynamics`, `minv`, `jacobians`, the contact system's factors
+/// derivatives: `free = forward_dynamics`, `inverse` ([`inverse_of`]), `jacobians`, the contact system's factors
 /// `(b, system, d)`, the forces `f` over the N rows from `K f = -(J qdd_free + drift - spin +
 /// correction)`, and `qdd = qdd_free + B f`. Baumgarte's correction is `kp (p - reference) + kd
 /// J qd` on a linear row and `kd J qd` on an angular one, 0 without it.
@@ -480,13 +561,14 @@ fn contact_solution(types: &TypeNames, stabilised: bool) -> TokenStream {
         (quote!(), quote!(0.0))
     };
     let (spin, spun) = (spin_items(types), if types.surfaces { quote!(-spin(i, c)) } else { quote!() });
+    let inverse = inverse_of(types);
     quote! {
         let free = forward_dynamics(q, qd, tau);
         let drifts = frame_drifts(q, qd);
-        let (minv, jacobians) = (mass_matrix_inverse(q), frame_jacobians(q));
+        let (inverse, jacobians) = (#inverse, frame_jacobians(q));
         #poses
         #spin
-        let (b, system, d) = contact_factor(&minv, &jacobians, contacts);
+        let (jt, b, system, d) = contact_factor(&inverse, &jacobians, contacts);
         let mut f: [#r; N] = ::core::array::from_fn(|m| {
             if !held(contacts, m) {
                 return 0.0;
@@ -500,13 +582,20 @@ fn contact_solution(types: &TypeNames, stabilised: bool) -> TokenStream {
     }
 }
 
+/// What the contact functions apply M^-1 with (`inverse_times`): a floating base's factor
+/// along `PARENTS`, whose solve skips the tree's zeros, or a fixed base's M^-1.
+fn inverse_of(types: &TypeNames) -> TokenStream {
+    if types.floating { quote!(mass_matrix_factor(q)) } else { quote!(mass_matrix_inverse(q)) }
+}
+
 /// The statements that solve an impact: the factors as in [`contact_solution`], the impulses
 /// `l` over the N rows from `K l = -(1 + e) J qd`, and `after = qd + B l`, so that
 /// `J after = -e J qd`.
-fn impulse_solution(r: &TokenStream) -> TokenStream {
+fn impulse_solution(types: &TypeNames) -> TokenStream {
+    let (r, inverse) = (&types.real, inverse_of(types));
     quote! {
-        let (minv, jacobians) = (mass_matrix_inverse(q), frame_jacobians(q));
-        let (b, system, d) = contact_factor(&minv, &jacobians, contacts);
+        let (inverse, jacobians) = (#inverse, frame_jacobians(q));
+        let (jt, b, system, d) = contact_factor(&inverse, &jacobians, contacts);
         let mut l: [#r; N] = ::core::array::from_fn(|m| {
             if !held(contacts, m) {
                 return 0.0;
@@ -556,7 +645,7 @@ fn contact_dynamics_body(types: &TypeNames, stabilised: bool) -> TokenStream {
 /// An impact's velocity jump ([`impulse_solution`]): `(qd_after, impulses)`.
 pub fn impulse_dynamics(types: &TypeNames) -> TokenStream {
     let r = &types.real;
-    let (solve, solution, impulses) = (contact_solve_item(types), impulse_solution(r), per_frame(r, &quote!(l)));
+    let (solve, solution, impulses) = (contact_solve_item(types), impulse_solution(types), per_frame(r, &quote!(l)));
     quote! {
         #solve
         #solution
@@ -635,28 +724,30 @@ fn contact_derivatives_body(types: &TypeNames, stabilised: bool) -> TokenStream 
         let mut dqdd = [[[0.0 as #r; DOF]; DOF]; 3];
         let mut df = [[[[0.0 as #r; DOF]; CONTACT_ROWS]; NFRAMES]; 3];
         for x in 0..3 {
-            for col in 0..DOF {
-                // r1 and r2 of column col of q (x = 0), qd (1) or tau (2).
-                let r1: [#r; DOF] = ::core::array::from_fn(|i| match x {
+            // M^-1 r1 and r2 of every column of q (x = 0), qd (1) or tau (2): r1 is -dphi/dx
+            // (the identity for tau).
+            let mut m1: [[#r; DOF]; DOF] = ::core::array::from_fn(|i| {
+                ::core::array::from_fn(|col| match x {
                     0 => -phi_q[i][col],
                     1 => -phi_qd[i][col],
                     _ => if i == col { 1.0 } else { 0.0 },
-                });
-                let r2 = |m: usize| {
-                    let (i, c) = (m / CONTACT_ROWS, m % CONTACT_ROWS);
+                })
+            });
+            inverse_times(&inverse, &mut m1);
+            let r2: [[#r; DOF]; N] = ::core::array::from_fn(|m| {
+                let (i, c) = (m / CONTACT_ROWS, m % CONTACT_ROWS);
+                ::core::array::from_fn(|col| {
                     (match x {
                         0 => -psi_q[i][c][col],
                         1 => -psi_qd[i][c][col],
                         _ => 0.0,
                     }) #spun + #correction
-                };
-                let (dx, dy) = contact_column(&minv, &jacobians, contacts, (&b, &system, &d), &r1, r2);
-                for i in 0..DOF {
-                    dqdd[x][i][col] = dx[i];
-                }
-                for m in 0..N {
-                    df[x][m / CONTACT_ROWS][m % CONTACT_ROWS][col] = dy[m];
-                }
+                })
+            });
+            let (dx, dy) = contact_columns((&jt, &b, &system, &d), contacts, &m1, &r2);
+            dqdd[x] = dx;
+            for m in 0..N {
+                df[x][m / CONTACT_ROWS][m % CONTACT_ROWS] = dy[m];
             }
         }
         let [da_dq, da_dqd, da_dtau] = dqdd;
@@ -671,10 +762,10 @@ fn contact_derivatives_body(types: &TypeNames, stabilised: bool) -> TokenStream 
 /// J^T L)/dq`, the difference of `inverse_dynamics_external_derivatives` at (qd = 0, qdd = u,
 /// w = L) and at rest (which cancels gravity), and `r2 = -d(J t)/dq`,
 /// `frame_acceleration_derivatives` at (qd = 0, qdd = t) (the drift is 0 at rest). A qd column
-/// has `r1 = M e_c` and `r2 = -e J e_c`.
+/// has `r1 = M e_c` (so `M^-1 r1 = e_c`) and `r2 = -e J e_c`.
 pub fn impulse_dynamics_derivatives(types: &TypeNames) -> TokenStream {
     let r = &types.real;
-    let (solve, column, solution) = (contact_solve_item(types), contact_column_item(r), impulse_solution(r));
+    let (solve, column, solution) = (contact_solve_item(types), contact_column_item(r), impulse_solution(types));
     quote! {
         #solve
         #column
@@ -687,23 +778,24 @@ pub fn impulse_dynamics_derivatives(types: &TypeNames) -> TokenStream {
         let (phi, _) = inverse_dynamics_external_derivatives(q, &rest, &u, &w);
         let (phi_at_rest, _) = inverse_dynamics_external_derivatives(q, &rest, &rest, &[[0.0; 6]; NFRAMES]);
         let (psi, _) = frame_acceleration_derivatives(q, &rest, &target);
-        let m = mass_matrix(q);
         let mut dv = [[[0.0 as #r; DOF]; DOF]; 2];
         let mut dl = [[[[0.0 as #r; DOF]; CONTACT_ROWS]; NFRAMES]; 2];
         for x in 0..2 {
-            for c in 0..DOF {
-                let r1: [#r; DOF] = ::core::array::from_fn(|i| if x == 0 { phi_at_rest[i][c] - phi[i][c] } else { m[i][c] });
-                let r2 = |n: usize| {
-                    let (i, row) = (n / CONTACT_ROWS, n % CONTACT_ROWS);
-                    if x == 0 { -psi[i][row][c] } else { -restitution * jacobians[i][row][c] }
-                };
-                let (dx, dy) = contact_column(&minv, &jacobians, contacts, (&b, &system, &d), &r1, r2);
-                for i in 0..DOF {
-                    dv[x][i][c] = dx[i];
-                }
-                for n in 0..N {
-                    dl[x][n / CONTACT_ROWS][n % CONTACT_ROWS][c] = dy[n];
-                }
+            // M^-1 r1: of -d(M u - J^T L)/dq for q, and the identity (M^-1 M) for qd.
+            let mut m1: [[#r; DOF]; DOF] = ::core::array::from_fn(|i| {
+                ::core::array::from_fn(|c| if x == 0 { phi_at_rest[i][c] - phi[i][c] } else if i == c { 1.0 } else { 0.0 })
+            });
+            if x == 0 {
+                inverse_times(&inverse, &mut m1);
+            }
+            let r2: [[#r; DOF]; N] = ::core::array::from_fn(|n| {
+                let (i, row) = (n / CONTACT_ROWS, n % CONTACT_ROWS);
+                ::core::array::from_fn(|c| if x == 0 { -psi[i][row][c] } else { -restitution * jacobians[i][row][c] })
+            });
+            let (dx, dy) = contact_columns((&jt, &b, &system, &d), contacts, &m1, &r2);
+            dv[x] = dx;
+            for n in 0..N {
+                dl[x][n / CONTACT_ROWS][n % CONTACT_ROWS] = dy[n];
             }
         }
         let [dv_dq, dv_dqd] = dv;
@@ -718,6 +810,15 @@ pub fn impulse_dynamics_derivatives(types: &TypeNames) -> TokenStream {
 /// `L^T z = x` from the leaves, `z` times `D^-1`, then `L x = z` from the root, along
 /// `PARENTS`; `fn inverse(&f)`, M^-1 from it. Then `let f = mass_matrix_factor(q);`.
 fn solve_items(r: &TokenStream) -> TokenStream {
+    let fns = solve_fns(r);
+    quote! {
+        #fns
+        let f = mass_matrix_factor(q);
+    }
+}
+
+/// [`solve_items`]' two functions, `solve` and `inverse`, without the factor.
+fn solve_fns(r: &TokenStream) -> TokenStream {
     quote! {
         fn solve<const W: usize>(f: &[[#r; DOF]; DOF], x: &mut [[#r; W]; DOF]) {
             for i in (1..DOF).rev() {
@@ -764,7 +865,6 @@ fn solve_items(r: &TokenStream) -> TokenStream {
             }
             m
         }
-        let f = mass_matrix_factor(q);
     }
 }
 
