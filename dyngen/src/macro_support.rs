@@ -270,14 +270,7 @@ pub fn expand_with(args: &Args, manifest_dir: &Path) -> TokenStream {
         // options' errors are the only ones.
         let dof =
             crate::load_with(&full, &display, &args.urdf).map(|r| r.dof()).ok().or_else(|| joints_of_dh_table(&full));
-        let floating = args.urdf.floating_base || floats_by_its_key(&full);
-        let stub = emit::stub(
-            dof,
-            &args.options,
-            floating,
-            args.urdf.frames.as_deref().unwrap_or(&[]),
-            &args.urdf.surface_contacts,
-        );
+        let stub = stub_of(args, dof, &full);
         let error = e.to_compile_error();
         return quote!(#error #stub);
     }
@@ -340,14 +333,7 @@ pub fn expand_with(args: &Args, manifest_dir: &Path) -> TokenStream {
             // A stub with the chain's DOF when it could be read (generic otherwise), so that
             // the error above is the only one.
             let dof = e.dof.or_else(|| joints_of_dh_table(&full));
-            let floating = args.urdf.floating_base || floats_by_its_key(&full);
-            let stub = emit::stub(
-                dof,
-                &args.options,
-                floating,
-                args.urdf.frames.as_deref().unwrap_or(&[]),
-                &args.urdf.surface_contacts,
-            );
+            let stub = stub_of(args, dof, &full);
             quote!(#error #stub)
         }
     }
@@ -408,6 +394,14 @@ fn respan(tokens: TokenStream, span: Span) -> TokenStream {
             }
         })
         .collect()
+}
+
+/// The stub that follows the errors: `dof` when it is known, the layout the options (or a TOML
+/// file's own key) float, and the frames and surfaces the options name.
+fn stub_of(args: &Args, dof: Option<usize>, full: &Path) -> TokenStream {
+    let floating = args.urdf.floating_base || floats_by_its_key(full);
+    let frames = args.urdf.frames.as_deref().unwrap_or(&[]);
+    emit::stub(dof, &args.options, floating, frames, &args.urdf.surface_contacts)
 }
 
 /// Whether a TOML file says `floating_base = true` at its top, so that the stub has the

@@ -770,6 +770,53 @@ fn surface_contact_derivatives_are_those_of_the_functions() {
     compare("impulse_dynamics", &jump, &[stack(&v_q, &l_q), stack(&v_v, &l_v)]);
 }
 
+/// The contact functions as a microcontroller gets them: solo12 with a surface foot, core only
+/// (`std = false`), in f32, with the contact derivatives.
+mod solo_surfaces_core_f32 {
+    dyngen_macros::dynamics!(
+        "robots/solo12.urdf",
+        floating_base = true,
+        contact_derivatives = true,
+        identification = false,
+        std = false,
+        scalar = "f32",
+        frames = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"],
+        surface_contacts = ["FL_FOOT"]
+    );
+}
+
+/// The core-only f32 contact functions against the f64 module's, at the contact fixture's
+/// states, every foot held: qdd and the forces, the impact, and the contact derivatives, to
+/// 2e-3 of each result's largest entry (single precision through a contact system whose
+/// condition number reaches 1e4 here).
+#[test]
+fn core_f32_contacts_agree_with_f64() {
+    use solo_surfaces_core_f32 as s32;
+    let fixture = dyngen_tests::fixture("pinocchio_contacts.json");
+    let to32 = |x: &[f64]| -> Vec<f32> { x.iter().map(|v| *v as f32).collect() };
+    let to64 = |x: &[f32]| -> Vec<f64> { x.iter().map(|v| f64::from(*v)).collect() };
+    let all = [true; 4];
+    for state in fixture["robots"]["solo12.urdf (surfaces)"]["states"].as_array().unwrap() {
+        let (q, v, tau) = dyngen_tests::contact_state::<{ solo_surfaces::NQ }, { solo_surfaces::NV }>(state);
+        let (q32, v32, t32): ([f32; s32::NQ], [f32; s32::NV], [f32; s32::NV]) =
+            (to32(&q).try_into().unwrap(), to32(&v).try_into().unwrap(), to32(&tau).try_into().unwrap());
+        let (a, f) = solo_surfaces::contact_dynamics(&q, &v, &tau, &all);
+        let (a32, f32_) = s32::contact_dynamics(&q32, &v32, &t32, &all);
+        dyngen_tests::assert_close("f32 qdd", &to64(&a32), &a, 2e-3);
+        dyngen_tests::assert_close("f32 forces", &to64(f32_.as_flattened()), f.as_flattened(), 2e-3);
+        let (after, l) = solo_surfaces::impulse_dynamics(&q, &v, &all, 0.5);
+        let (after32, l32) = s32::impulse_dynamics(&q32, &v32, &all, 0.5);
+        dyngen_tests::assert_close("f32 qd after", &to64(&after32), &after, 2e-3);
+        dyngen_tests::assert_close("f32 impulses", &to64(l32.as_flattened()), l.as_flattened(), 2e-3);
+        let d64 = solo_surfaces::contact_dynamics_derivatives(&q, &v, &tau, &all);
+        let d32 = s32::contact_dynamics_derivatives(&q32, &v32, &t32, &all);
+        dyngen_tests::assert_close("f32 dqdd/dq", &to64(d32.0.as_flattened()), d64.0.as_flattened(), 2e-3);
+        dyngen_tests::assert_close("f32 dqdd/dtau", &to64(d32.2.as_flattened()), d64.2.as_flattened(), 2e-3);
+        let (df64, df32) = (d64.3.as_flattened().as_flattened().to_vec(), to64(d32.3.as_flattened().as_flattened()));
+        dyngen_tests::assert_close("f32 df/dq", &df32, &df64, 2e-3);
+    }
+}
+
 /// A second quadruped, example-robot-data's ANYmal C on its four feet: `contact_dynamics`,
 /// `contact_dynamics_stabilised` and `impulse_dynamics` against Pinocchio's.
 #[test]

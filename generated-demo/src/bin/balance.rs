@@ -22,25 +22,13 @@
 //! both. The contacts are bilateral: a negative vertical force is a foot that would have
 //! lifted, which the model does not follow, and the printout says so.
 
-use nalgebra::{DMatrix, DVector, Quaternion, UnitQuaternion, Vector3};
+use nalgebra::{DMatrix, DVector, Vector3};
 
-#[allow(dead_code)]
-mod solo {
-    dyngen_macros::dynamics!(
-        "../tests/robots/solo12.urdf",
-        floating_base = true,
-        contact_derivatives = true,
-        identification = false,
-        frames = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]
-    );
-}
+#[path = "standing/mod.rs"]
+mod standing;
+use standing::{FEET, NQ, NV, POSTURE, orientation, solo, standing};
 
-const NQ: usize = solo::NQ;
-const NV: usize = solo::NV;
 const NJ: usize = solo::NJ;
-const FEET: usize = solo::NFRAMES;
-
-const POSTURE: [f64; NJ] = [0.1, 0.8, -1.6, -0.1, 0.8, -1.6, 0.1, -0.8, 1.6, -0.1, -0.8, 1.6];
 const DT: f64 = 1e-3;
 const SECONDS: f64 = 3.0;
 /// The push: from, to (s), and the default sideways force (N, world y), which the first
@@ -51,31 +39,9 @@ const HOLD: (f64, f64) = (400.0, 40.0);
 /// The quadruped demo's joint PD gains.
 const PD: (f64, f64) = (4.0, 0.15);
 
-/// q at the posture, the base level and as high as makes the feet touch z = 0.
-fn standing() -> [f64; NQ] {
-    let mut q = [0.0; NQ];
-    q[6] = 1.0;
-    q[7..].copy_from_slice(&POSTURE);
-    let feet = solo::frame_poses(&q);
-    q[2] = -feet.iter().map(|t| t[2][3]).sum::<f64>() / FEET as f64;
-    q
-}
-
-/// The joint torques that hold the posture against gravity with the feet carrying the base:
-/// `J_b^T f = g_b` for the feet's forces f (least norm), then `tau_j = g_j - J_j^T f`.
+/// The joint torques that hold the posture against gravity ([`standing::compensation`]).
 fn compensation(q: &[f64; NQ]) -> [f64; NV] {
-    let g = solo::gravity(q);
-    let jacobians = solo::frame_jacobians(q);
-    let jt = DMatrix::from_fn(NV, 3 * FEET, |i, m| jacobians[m / 3][m % 3][i]);
-    let base = jt.rows(0, 6).into_owned();
-    let f = base.pseudo_inverse(1e-12).expect("the feet carry the base") * DVector::from_row_slice(&g[..6]);
-    let joints = DVector::from_row_slice(&g) - &jt * &f;
-    std::array::from_fn(|k| if k < 6 { 0.0 } else { joints[k] })
-}
-
-/// The base's orientation (base to world), from q's quaternion `[qx, qy, qz, qw]`.
-fn orientation(q: &[f64; NQ]) -> UnitQuaternion<f64> {
-    UnitQuaternion::from_quaternion(Quaternion::new(q[6], q[3], q[4], q[5]))
+    standing::compensation(q).0
 }
 
 /// q's offset from q0 in the tangent space at q0 (first order on the base's position, as the

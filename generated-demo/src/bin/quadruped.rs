@@ -10,59 +10,16 @@
 //! at rest, which carry m g, and writes docs/quadruped.svg: the base's height and roll, and the
 //! four vertical contact forces.
 
-use nalgebra::{DMatrix, DVector, Quaternion, UnitQuaternion, Vector3};
+use nalgebra::Vector3;
 
-#[allow(dead_code)]
-mod solo {
-    dyngen_macros::dynamics!(
-        "../tests/robots/solo12.urdf",
-        floating_base = true,
-        frames = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]
-    );
-}
+#[path = "standing/mod.rs"]
+mod standing;
+use standing::{FEET, NQ, NV, POSTURE, compensation, orientation, solo, standing};
 
-const NQ: usize = solo::NQ;
-const NV: usize = solo::NV;
-const FEET: usize = solo::NFRAMES;
-
-/// The standing posture: hips and knees bent, front knees back, hind knees forward.
-const POSTURE: [f64; solo::NJ] = [0.1, 0.8, -1.6, -0.1, 0.8, -1.6, 0.1, -0.8, 1.6, -0.1, -0.8, 1.6];
 const KP: f64 = 4.0;
 const KD: f64 = 0.15;
 const DT: f64 = 1e-3;
 const PUSH: (f64, f64, f64) = (0.5, 0.7, 5.0);
-
-/// q at the posture, the base level and as high as makes the feet touch z = 0.
-fn standing() -> [f64; NQ] {
-    let mut q = [0.0; NQ];
-    q[6] = 1.0;
-    q[7..].copy_from_slice(&POSTURE);
-    let feet = solo::frame_poses(&q);
-    q[2] = -feet.iter().map(|t| t[2][3]).sum::<f64>() / FEET as f64;
-    q
-}
-
-/// The joint torques that hold the posture against gravity with the feet carrying the base:
-/// `J_b^T f = g_b` for the feet's forces f (least norm), then `tau_j = g_j - J_j^T f`.
-fn compensation(q: &[f64; NQ]) -> ([f64; NV], DVector<f64>) {
-    let g = solo::gravity(q);
-    let jacobians = solo::frame_jacobians(q);
-    // J^T: NV x 3 FEET, the linear rows of each foot's Jacobian as columns.
-    let jt = DMatrix::from_fn(NV, 3 * FEET, |i, m| jacobians[m / 3][m % 3][i]);
-    let base = jt.rows(0, 6).into_owned();
-    let f = base.pseudo_inverse(1e-12).expect("the feet carry the base") * DVector::from_row_slice(&g[..6]);
-    let joints = DVector::from_row_slice(&g) - &jt * &f;
-    let mut tau = [0.0; NV];
-    for k in 6..NV {
-        tau[k] = joints[k];
-    }
-    (tau, f)
-}
-
-/// The base's orientation (base to world), from q's quaternion `[qx, qy, qz, qw]`.
-fn orientation(q: &[f64; NQ]) -> UnitQuaternion<f64> {
-    UnitQuaternion::from_quaternion(Quaternion::new(q[6], q[3], q[4], q[5]))
-}
 
 struct Sample {
     t: f64,
