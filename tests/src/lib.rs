@@ -803,6 +803,36 @@ pub fn active_rows<const D: usize, const R: usize, const F: usize>(
         .collect()
 }
 
+/// The six derivatives of a contact function, `(dqdd/dq, dqdd/dqd, dqdd/dtau, df/dq, df/dqd,
+/// df/dtau)`.
+pub type ContactDerivatives<const D: usize, const R: usize, const F: usize> =
+    ([[f64; D]; D], [[f64; D]; D], [[f64; D]; D], [[[f64; D]; R]; F], [[[f64; D]; R]; F], [[[f64; D]; R]; F]);
+
+/// A contact function's derivatives against Pinocchio's `computeConstraintDynamicsDerivatives`
+/// (the fixture's `theirs`), each to 1e-8 relative: dqdd whole, and the active frames' force
+/// rows as Pinocchio stacks them ([`active_rows`]); the frames off contact have zero rows.
+pub fn check_contact_derivatives<const D: usize, const R: usize, const F: usize>(
+    what: &dyn Fn(&str) -> String,
+    (da_dq, da_dqd, da_dtau, df_dq, df_dqd, df_dtau): &ContactDerivatives<D, R, F>,
+    theirs: &serde_json::Value,
+    flags: &[bool; F],
+    surfaces: &[bool; F],
+) {
+    for (name, ours, key) in
+        [("dqdd/dq", da_dq, "ddq_dq"), ("dqdd/dqd", da_dqd, "ddq_dv"), ("dqdd/dtau", da_dtau, "ddq_dtau")]
+    {
+        assert_close(&what(name), ours.as_flattened(), &numbers(&theirs[key]), 1e-8);
+    }
+    for (name, ours, key) in
+        [("df/dq", df_dq, "dlambda_dq"), ("df/dqd", df_dqd, "dlambda_dv"), ("df/dtau", df_dtau, "dlambda_dtau")]
+    {
+        assert_close(&what(name), &active_rows(ours, flags, surfaces), &numbers(&theirs[key]), 1e-8);
+        for i in (0..F).filter(|&i| !flags[i]) {
+            assert!(ours[i].as_flattened().iter().all(|x| *x == 0.0), "{}: no force off contact", what(name));
+        }
+    }
+}
+
 /// `contact_dynamics` and `impulse_dynamics` of module `$m` against Pinocchio 4.1's
 /// `constraintDynamics` and `impulseDynamics` (`tests/fixtures/pinocchio_contacts.json`, made by
 /// `make_pinocchio_contacts.py`: CONTACT_3D in LOCAL_WORLD_ALIGNED at the fixture's frames, each
@@ -886,35 +916,9 @@ macro_rules! contact_derivatives_against_pinocchio {
             for case in state["cases"].as_array().unwrap() {
                 let flags: [bool; $m::NFRAMES] = std::array::from_fn(|k| case["contacts"][k].as_bool().unwrap());
                 let theirs = &case["derivatives"];
-                let (da_dq, da_dqd, da_dtau, df_dq, df_dqd, df_dtau) =
-                    $m::contact_dynamics_derivatives(&q, &v, &tau, &flags);
+                let ours = $m::contact_dynamics_derivatives(&q, &v, &tau, &flags);
                 let what = |name: &str| format!("{}: {name}, contacts {flags:?}", $file);
-                for (name, ours, key) in [
-                    ("dqdd/dq", &da_dq, "ddq_dq"),
-                    ("dqdd/dqd", &da_dqd, "ddq_dv"),
-                    ("dqdd/dtau", &da_dtau, "ddq_dtau"),
-                ] {
-                    $crate::assert_close(&what(name), ours.as_flattened(), &$crate::numbers(&theirs[key]), 1e-8);
-                }
-                for (name, ours, key) in [
-                    ("df/dq", &df_dq, "dlambda_dq"),
-                    ("df/dqd", &df_dqd, "dlambda_dv"),
-                    ("df/dtau", &df_dtau, "dlambda_dtau"),
-                ] {
-                    $crate::assert_close(
-                        &what(name),
-                        &$crate::active_rows(ours, &flags, &$m::SURFACE_CONTACTS),
-                        &$crate::numbers(&theirs[key]),
-                        1e-8,
-                    );
-                    for i in (0..$m::NFRAMES).filter(|&i| !flags[i]) {
-                        assert!(
-                            ours[i].as_flattened().iter().all(|x| *x == 0.0),
-                            "{}: no force off contact",
-                            what(name)
-                        );
-                    }
-                }
+                $crate::check_contact_derivatives(&what, &ours, theirs, &flags, &$m::SURFACE_CONTACTS);
                 for impact in case["impulses"].as_array().unwrap() {
                     let e = impact["restitution"].as_f64().unwrap();
                     let theirs = &impact["derivatives"];
@@ -955,26 +959,9 @@ macro_rules! contact_derivatives_against_pinocchio {
             let (references, kp, kd) = $crate::baumgarte::<{ $m::NFRAMES }>(held);
             let theirs = &held["derivatives"];
             let all = [true; $m::NFRAMES];
-            let (da_dq, da_dqd, da_dtau, df_dq, df_dqd, df_dtau) =
-                $m::contact_dynamics_stabilised_derivatives(&q, &v, &tau, &all, &references, kp, kd);
+            let ours = $m::contact_dynamics_stabilised_derivatives(&q, &v, &tau, &all, &references, kp, kd);
             let what = |name: &str| format!("{}: stabilised {name}", $file);
-            for (name, ours, key) in
-                [("dqdd/dq", &da_dq, "ddq_dq"), ("dqdd/dqd", &da_dqd, "ddq_dv"), ("dqdd/dtau", &da_dtau, "ddq_dtau")]
-            {
-                $crate::assert_close(&what(name), ours.as_flattened(), &$crate::numbers(&theirs[key]), 1e-8);
-            }
-            for (name, ours, key) in [
-                ("df/dq", &df_dq, "dlambda_dq"),
-                ("df/dqd", &df_dqd, "dlambda_dv"),
-                ("df/dtau", &df_dtau, "dlambda_dtau"),
-            ] {
-                $crate::assert_close(
-                    &what(name),
-                    &$crate::active_rows(ours, &all, &$m::SURFACE_CONTACTS),
-                    &$crate::numbers(&theirs[key]),
-                    1e-8,
-                );
-            }
+            $crate::check_contact_derivatives(&what, &ours, theirs, &all, &$m::SURFACE_CONTACTS);
         }
         assert_eq!(cases, 8, "{}: 4 states, 2 contact sets", $file);
     }};

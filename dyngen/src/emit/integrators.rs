@@ -333,7 +333,7 @@ pub fn add_payload(types: &TypeNames) -> TokenStream {
 /// below 1e-12 of the largest diagonal entry drops its direction (a redundant contact).
 /// Inactive rows (a frame off contact, a point's angular rows) are unit rows, and their
 /// right-hand sides are 0, so their solutions are 0. `contact_back` solves `K x = b` in place
-/// on the factors. `held(contacts, m)` says whether row m is active.
+/// on the factors, for any number of right-hand sides. `held(contacts, m)` says whether row m is active.
 fn contact_solve_item(types: &TypeNames) -> TokenStream {
     let r = &types.real;
     let held = if types.surfaces {
@@ -380,8 +380,7 @@ fn contact_solve_item(types: &TypeNames) -> TokenStream {
             jacobians: &[[[#r; DOF]; 6]; NFRAMES],
             contacts: &[bool; NFRAMES],
         ) -> ([[#r; N]; DOF], [[#r; N]; DOF], [[#r; N]; N], [#r; N]) {
-            // J^T over the active rows, `jt[l][m]` (0 on the others), and which of its rows are
-            // not all zero (a coordinate that moves some contact).
+            // J^T over the active rows, `jt[l][m]` (0 on the others).
             let mut jt = [[0.0 as #r; N]; DOF];
             for m in (0..N).filter(|&m| held(contacts, m)) {
                 let j = &jacobians[m / CONTACT_ROWS][m % CONTACT_ROWS];
@@ -389,13 +388,12 @@ fn contact_solve_item(types: &TypeNames) -> TokenStream {
                     jt[l][m] = j[l];
                 }
             }
-            let moves: [bool; DOF] = ::core::array::from_fn(|l| jt[l].iter().any(|x| *x != 0.0));
             // B = M^-1 J^T, then K = J B a row at a time (a multiple of a row of B added in),
             // which vectorises over the contact rows.
             let mut b = jt;
             inverse_times(inverse, &mut b);
             let mut system = [[0.0 as #r; N]; N];
-            for l in (0..DOF).filter(|&l| moves[l]) {
+            for l in 0..DOF {
                 for m in 0..N {
                     let a = jt[l][m];
                     if a != 0.0 {
@@ -405,12 +403,14 @@ fn contact_solve_item(types: &TypeNames) -> TokenStream {
                     }
                 }
             }
+            // The pivots' scale is the active rows' largest diagonal entry; the others are unit rows.
             let mut scale: #r = 0.0;
             for m in 0..N {
-                if !held(contacts, m) {
+                if held(contacts, m) {
+                    scale = if system[m][m] > scale { system[m][m] } else { scale };
+                } else {
                     system[m][m] = 1.0;
                 }
-                scale = if system[m][m] > scale { system[m][m] } else { scale };
             }
             // LDL^T, in place below the diagonal; a vanishing pivot's direction is dropped.
             let mut d = [0.0 as #r; N];
@@ -430,15 +430,34 @@ fn contact_solve_item(types: &TypeNames) -> TokenStream {
             }
             (jt, b, system, d)
         }
-        fn contact_back(system: &[[#r; N]; N], d: &[#r; N], x: &mut [#r; N]) {
+        /// `K x = b` in place on the factors, for W right-hand sides at once (`x[m]` is row m of
+        /// each), a row of x at a time; a dropped direction's row is 0.
+        fn contact_back<const W: usize>(system: &[[#r; N]; N], d: &[#r; N], x: &mut [[#r; W]; N]) {
             for i in 0..N {
-                x[i] -= (0..i).fold(0.0, |s, k| s + system[i][k] * x[k]);
+                for k in 0..i {
+                    let a = system[i][k];
+                    if a != 0.0 {
+                        for c in 0..W {
+                            x[i][c] -= a * x[k][c];
+                        }
+                    }
+                }
             }
             for i in 0..N {
-                x[i] = if d[i] > 0.0 { x[i] / d[i] } else { 0.0 };
+                let inv = if d[i] > 0.0 { 1.0 / d[i] } else { 0.0 };
+                for c in 0..W {
+                    x[i][c] *= inv;
+                }
             }
             for i in (0..N).rev() {
-                x[i] -= (i + 1..N).fold(0.0, |s, k| s + system[k][i] * x[k]);
+                for k in i + 1..N {
+                    let a = system[k][i];
+                    if a != 0.0 {
+                        for c in 0..W {
+                            x[i][c] -= a * x[k][c];
+                        }
+                    }
+                }
             }
         }
     }
@@ -472,33 +491,7 @@ fn contact_column_item(r: &TokenStream) -> TokenStream {
                     }
                 }
             }
-            // K y = rhs on the factors, a row of y at a time.
-            for i in 0..N {
-                for k in 0..i {
-                    let a = system[i][k];
-                    if a != 0.0 {
-                        for c in 0..DOF {
-                            y[i][c] -= a * y[k][c];
-                        }
-                    }
-                }
-            }
-            for i in 0..N {
-                let inv = if d[i] > 0.0 { 1.0 / d[i] } else { 0.0 };
-                for c in 0..DOF {
-                    y[i][c] = if d[i] > 0.0 { y[i][c] * inv } else { 0.0 };
-                }
-            }
-            for i in (0..N).rev() {
-                for k in i + 1..N {
-                    let a = system[k][i];
-                    if a != 0.0 {
-                        for c in 0..DOF {
-                            y[i][c] -= a * y[k][c];
-                        }
-                    }
-                }
-            }
+            contact_back(system, d, &mut y);
             let mut dx = *m1;
             for i in 0..DOF {
                 for m in 0..N {
@@ -569,15 +562,16 @@ fn contact_solution(types: &TypeNames, stabilised: bool) -> TokenStream {
         #poses
         #spin
         let (jt, b, system, d) = contact_factor(&inverse, &jacobians, contacts);
-        let mut f: [#r; N] = ::core::array::from_fn(|m| {
+        let mut f: [[#r; 1]; N] = ::core::array::from_fn(|m| {
             if !held(contacts, m) {
-                return 0.0;
+                return [0.0];
             }
             let (i, c) = (m / CONTACT_ROWS, m % CONTACT_ROWS);
             let j = &jacobians[i][c];
-            -((0..DOF).fold(0.0, |s, l| s + j[l] * free[l]) + drifts[i][c] #spun + #correction)
+            [-((0..DOF).fold(0.0, |s, l| s + j[l] * free[l]) + drifts[i][c] #spun + #correction)]
         });
         contact_back(&system, &d, &mut f);
+        let f: [#r; N] = f.map(|x| x[0]);
         let qdd: [#r; DOF] = ::core::array::from_fn(|k| free[k] + (0..N).fold(0.0, |s, m| s + b[k][m] * f[m]));
     }
 }
@@ -596,14 +590,15 @@ fn impulse_solution(types: &TypeNames) -> TokenStream {
     quote! {
         let (inverse, jacobians) = (#inverse, frame_jacobians(q));
         let (jt, b, system, d) = contact_factor(&inverse, &jacobians, contacts);
-        let mut l: [#r; N] = ::core::array::from_fn(|m| {
+        let mut l: [[#r; 1]; N] = ::core::array::from_fn(|m| {
             if !held(contacts, m) {
-                return 0.0;
+                return [0.0];
             }
             let j = &jacobians[m / CONTACT_ROWS][m % CONTACT_ROWS];
-            -(1.0 + restitution) * (0..DOF).fold(0.0, |s, k| s + j[k] * qd[k])
+            [-(1.0 + restitution) * (0..DOF).fold(0.0, |s, k| s + j[k] * qd[k])]
         });
         contact_back(&system, &d, &mut l);
+        let l: [#r; N] = l.map(|x| x[0]);
         let after: [#r; DOF] = ::core::array::from_fn(|k| qd[k] + (0..N).fold(0.0, |s, m| s + b[k][m] * l[m]));
     }
 }
