@@ -966,3 +966,62 @@ macro_rules! contact_derivatives_against_pinocchio {
         assert_eq!(cases, 8, "{}: 4 states, 2 contact sets", $file);
     }};
 }
+
+/// The frame derivatives that the contact derivatives are built on, on module `$m` at
+/// `($q, $qd)` with accelerations `$u` and wrenches `$w`, `$moved(q, c, h)` being q moved by h
+/// along tangent coordinate c: `frame_velocity_derivatives` against central differences of
+/// `frame_jacobians(q) qd` and `impulse_torque_derivatives` against central differences of
+/// `mass_matrix(q) u - sum_i J_i^T w_i` (step 1e-5, to 1e-6 over each whole matrix); and each
+/// against the output it specialises, to 1e-10: `frame_acceleration_derivatives` at rest with
+/// qdd = qd (the drift is then 0), and `inverse_dynamics_external_derivatives` at rest less the
+/// same at rest without accelerations or wrenches (gravity's part).
+#[macro_export]
+macro_rules! check_frame_derivatives {
+    ($m:ident, $q:expr, $qd:expr, $u:expr, $w:expr, $moved:expr) => {{
+        use $m as m;
+        let (q, qd, u, w): ([f64; m::NQ], [f64; m::DOF], [f64; m::DOF], [[f64; 6]; m::NFRAMES]) = ($q, $qd, $u, $w);
+        let moved = $moved;
+        let eps = 1e-5;
+        let twists = |q: &[f64; m::NQ]| -> Vec<f64> {
+            let j = m::frame_jacobians(q);
+            (0..m::NFRAMES)
+                .flat_map(|i| (0..m::CONTACT_ROWS).map(move |r| (i, r)))
+                .map(|(i, r)| (0..m::DOF).map(|k| j[i][r][k] * qd[k]).sum())
+                .collect()
+        };
+        let balance = |q: &[f64; m::NQ]| -> Vec<f64> {
+            let (d, j) = (m::mass_matrix(q), m::frame_jacobians(q));
+            (0..m::DOF)
+                .map(|k| {
+                    let inertial: f64 = (0..m::DOF).map(|l| d[k][l] * u[l]).sum();
+                    let external: f64 =
+                        (0..m::NFRAMES).map(|i| (0..6).map(|r| j[i][r][k] * w[i][r]).sum::<f64>()).sum();
+                    inertial - external
+                })
+                .collect()
+        };
+        // d/dq of `at`, `[row][column]` flattened, by central differences.
+        let differences = |at: &dyn Fn(&[f64; m::NQ]) -> Vec<f64>| -> Vec<f64> {
+            let columns: Vec<Vec<f64>> = (0..m::DOF)
+                .map(|c| {
+                    let (ahead, behind): (Vec<f64>, Vec<f64>) = (at(&moved(&q, c, eps)), at(&moved(&q, c, -eps)));
+                    ahead.iter().zip(&behind).map(|(a, b)| (a - b) / (2.0 * eps)).collect()
+                })
+                .collect();
+            (0..columns[0].len()).flat_map(|r| columns.iter().map(move |col| col[r])).collect()
+        };
+        let velocity = m::frame_velocity_derivatives(&q, &qd);
+        let velocity = velocity.as_flattened().as_flattened();
+        $crate::assert_close("frame_velocity_derivatives", velocity, &differences(&twists), 1e-6);
+        let (at_rest, _) = m::frame_acceleration_derivatives(&q, &[0.0; m::DOF], &qd);
+        $crate::assert_close("frame_velocity_derivatives", velocity, at_rest.as_flattened().as_flattened(), 1e-10);
+        let impulse = m::impulse_torque_derivatives(&q, &u, &w);
+        let impulse = impulse.as_flattened();
+        $crate::assert_close("impulse_torque_derivatives", impulse, &differences(&balance), 1e-6);
+        let rest = [0.0; m::DOF];
+        let (with, _) = m::inverse_dynamics_external_derivatives(&q, &rest, &u, &w);
+        let (gravity, _) = m::inverse_dynamics_external_derivatives(&q, &rest, &rest, &[[0.0; 6]; m::NFRAMES]);
+        let less: Vec<f64> = with.as_flattened().iter().zip(gravity.as_flattened()).map(|(a, b)| a - b).collect();
+        $crate::assert_close("impulse_torque_derivatives", impulse, &less, 1e-10);
+    }};
+}

@@ -770,6 +770,24 @@ fn surface_contact_derivatives_are_those_of_the_functions() {
     compare("impulse_dynamics", &jump, &[stack(&v_q, &l_q), stack(&v_v, &l_v)]);
 }
 
+/// The frame derivatives under the contact derivatives, on solo12 with points and with a
+/// surface, q moved by `integrate` ([`dyngen_tests::check_frame_derivatives`]).
+#[test]
+fn frame_derivatives_are_those_of_the_frames() {
+    let v: [f64; solo::NV] = std::array::from_fn(|k| 0.6 * (k as f64 + 0.5).cos());
+    let u: [f64; solo::NV] = std::array::from_fn(|k| 0.4 * (1.7 * k as f64).sin());
+    let w: [[f64; 6]; 4] = std::array::from_fn(|i| std::array::from_fn(|r| ((3 * i + r) as f64).cos()));
+    let moved = |q: &[f64; solo::NQ], c: usize, h: f64| {
+        let mut dq = [0.0; solo::NV];
+        dq[c] = h;
+        solo::integrate(q, &dq, 1.0)
+    };
+    let mut q = solo_standing();
+    q[7..].iter_mut().enumerate().for_each(|(k, x)| *x += 0.2 * (k as f64).sin());
+    dyngen_tests::check_frame_derivatives!(solo, q, v, u, w, moved);
+    dyngen_tests::check_frame_derivatives!(solo_surfaces, q, v, u, w, moved);
+}
+
 /// The contact functions as a microcontroller gets them: solo12 with a surface foot, core only
 /// (`std = false`), in f32, with the contact derivatives.
 mod solo_surfaces_core_f32 {

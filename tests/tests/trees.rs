@@ -760,6 +760,23 @@ fn allegro_contacts_match_pinocchio() {
     dyngen_tests::contact_derivatives_against_pinocchio!(allegro_contacts, "allegro_right_hand.urdf");
 }
 
+/// The frame derivatives under the contact derivatives on a fixed base, the Allegro hand's four
+/// fingertips ([`dyngen_tests::check_frame_derivatives`]).
+#[test]
+fn frame_derivatives_are_those_of_the_fingertips() {
+    const N: usize = allegro_contacts::DOF;
+    let mut rng = Rng::new(44);
+    let mut state = || -> [f64; N] { rng.vec(N, -0.5, 0.5).try_into().unwrap() };
+    let (q, v, u) = (state(), state(), state());
+    let w: [[f64; 6]; 4] = std::array::from_fn(|i| std::array::from_fn(|r| ((3 * i + r) as f64).cos()));
+    let moved = |q: &[f64; N], c: usize, h: f64| {
+        let mut q = *q;
+        q[c] += h;
+        q
+    };
+    dyngen_tests::check_frame_derivatives!(allegro_contacts, q, v, u, w, moved);
+}
+
 /// `contact_dynamics_derivatives` against central differences of the emitted `contact_dynamics`
 /// itself, to 1e-5 over each whole matrix (step 1e-4: the hand's contact system is
 /// ill-conditioned enough that smaller steps drown in rounding, as Pinocchio's own differences

@@ -108,8 +108,9 @@ enum Command {
         /// mass_matrix_inverse, semi_implicit_euler_jacobians).
         #[arg(long)]
         no_derivatives: bool,
-        /// Also emit the contact dynamics' derivatives (contact_dynamics_derivatives, with
-        /// inverse_dynamics_external_derivatives and frame_acceleration_derivatives).
+        /// Also emit the contact dynamics' derivatives (contact_dynamics_derivatives, its
+        /// stabilised form and impulse_dynamics_derivatives, with the frame and inverse dynamics
+        /// derivatives they are built on).
         #[arg(long)]
         contact_derivatives: bool,
         /// Use core only: for `#![no_std]` crates.

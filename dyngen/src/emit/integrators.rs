@@ -660,8 +660,7 @@ pub fn contact_dynamics_derivatives(types: &TypeNames) -> TokenStream {
 
 /// The same for [`contact_dynamics_stabilised`]: the correction adds `-kp J` to a q column's
 /// linear `r2` (the contact point moves with J) and `-kd d(J qd)/dx` to the q and qd columns'
-/// (with `d(J qd)/dq` from `frame_acceleration_derivatives` at rest with qdd = qd, where the
-/// drift is 0, and `d(J qd)/dqd = J`).
+/// (with `d(J qd)/dq` from `frame_velocity_derivatives` and `d(J qd)/dqd = J`).
 pub fn contact_dynamics_stabilised_derivatives(types: &TypeNames) -> TokenStream {
     contact_derivatives_body(types, true)
 }
@@ -671,11 +670,8 @@ fn contact_derivatives_body(types: &TypeNames, stabilised: bool) -> TokenStream 
     let (solve, column, solution) =
         (contact_solve_item(types), contact_column_item(r), contact_solution(types, stabilised));
     // d(J qd)/dq, for the velocity gain and a surface's spin.
-    let velocity = if stabilised || types.surfaces {
-        quote!(let (dv_q, _) = frame_acceleration_derivatives(q, &[0.0; DOF], qd);)
-    } else {
-        quote!()
-    };
+    let velocity =
+        if stabilised || types.surfaces { quote!(let dv_q = frame_velocity_derivatives(q, qd);) } else { quote!() };
     let correction = if stabilised {
         quote!(match x {
             0 => (if c < 3 { -kp * jacobians[i][c][col] } else { 0.0 }) - kd * dv_q[i][c][col],
@@ -754,9 +750,8 @@ fn contact_derivatives_body(types: &TypeNames, stabilised: bool) -> TokenStream 
 /// The derivatives of an impact's jump by the KKT identity, as [`contact_dynamics_derivatives`]:
 /// at `(qd_after, L)` of [`impulse_solution`] (solved once, its factors reused), `u = qd_after -
 /// qd` and the constraint's target velocity `t = qd_after + e qd`. A q column has `r1 = -d(M u -
-/// J^T L)/dq`, the difference of `inverse_dynamics_external_derivatives` at (qd = 0, qdd = u,
-/// w = L) and at rest (which cancels gravity), and `r2 = -d(J t)/dq`,
-/// `frame_acceleration_derivatives` at (qd = 0, qdd = t) (the drift is 0 at rest). A qd column
+/// J^T L)/dq`, `impulse_torque_derivatives` at (u, L), and `r2 = -d(J t)/dq`,
+/// `frame_velocity_derivatives` at t. A qd column
 /// has `r1 = M e_c` (so `M^-1 r1 = e_c`) and `r2 = -e J e_c`.
 pub fn impulse_dynamics_derivatives(types: &TypeNames) -> TokenStream {
     let r = &types.real;
@@ -765,20 +760,18 @@ pub fn impulse_dynamics_derivatives(types: &TypeNames) -> TokenStream {
         #solve
         #column
         #solution
-        let rest = [0.0 as #r; DOF];
         let u: [#r; DOF] = ::core::array::from_fn(|k| after[k] - qd[k]);
         let target: [#r; DOF] = ::core::array::from_fn(|k| after[k] + restitution * qd[k]);
         let w: [[#r; 6]; NFRAMES] =
             ::core::array::from_fn(|i| ::core::array::from_fn(|k| if k < CONTACT_ROWS { l[CONTACT_ROWS * i + k] } else { 0.0 }));
-        let (phi, _) = inverse_dynamics_external_derivatives(q, &rest, &u, &w);
-        let (phi_at_rest, _) = inverse_dynamics_external_derivatives(q, &rest, &rest, &[[0.0; 6]; NFRAMES]);
-        let (psi, _) = frame_acceleration_derivatives(q, &rest, &target);
+        let phi = impulse_torque_derivatives(q, &u, &w);
+        let psi = frame_velocity_derivatives(q, &target);
         let mut dv = [[[0.0 as #r; DOF]; DOF]; 2];
         let mut dl = [[[[0.0 as #r; DOF]; CONTACT_ROWS]; NFRAMES]; 2];
         for x in 0..2 {
             // M^-1 r1: of -d(M u - J^T L)/dq for q, and the identity (M^-1 M) for qd.
             let mut m1: [[#r; DOF]; DOF] = ::core::array::from_fn(|i| {
-                ::core::array::from_fn(|c| if x == 0 { phi_at_rest[i][c] - phi[i][c] } else if i == c { 1.0 } else { 0.0 })
+                ::core::array::from_fn(|c| if x == 0 { -phi[i][c] } else if i == c { 1.0 } else { 0.0 })
             });
             if x == 0 {
                 inverse_times(&inverse, &mut m1);

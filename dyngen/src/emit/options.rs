@@ -18,10 +18,12 @@ pub struct Options {
     /// `forward_dynamics_derivatives`, `mass_matrix_inverse`, `semi_implicit_euler_jacobians`.
     pub derivatives: bool,
     /// Emit the derivatives of the contact dynamics (off by default; on either base, with
-    /// frames): `contact_dynamics_derivatives`, with the `inverse_dynamics_external_derivatives`
-    /// and `frame_acceleration_derivatives` it is built on. They add about a third to a tree's
-    /// module (the 14-joint test tree's 68,900 lines become 93,600, floating solo12's 40,100
-    /// become 54,800), so a module has them only when asked.
+    /// frames): `contact_dynamics_derivatives`, its stabilised form and
+    /// `impulse_dynamics_derivatives`, with the `inverse_dynamics_external_derivatives`,
+    /// `frame_acceleration_derivatives`, `frame_velocity_derivatives` and
+    /// `impulse_torque_derivatives` they are built on. They add about half to a tree's module
+    /// (the 14-joint test tree's 69,200 lines become 103,600, floating solo12's 40,500 become
+    /// 61,900), so a module has them only when asked.
     pub contact_derivatives: bool,
     /// Use std (on by default). Off, the module uses core only: `fma` is a plain multiply-add
     /// and large angles are reduced without `f64::sin_cos` (see `kernel_core.rs`).

@@ -759,9 +759,19 @@ pub const OUTPUTS: &[Output] = &[
         doc: "(dtau/dq, dtau/dqd), each `[i][j]`, of [`inverse_dynamics_external`] at the accelerations `qdd` and the wrenches `w` (Pinocchio's `computeRNEADerivatives` with `fext`, in LOCAL_WORLD_ALIGNED); on a floating base the q-derivatives are in the tangent space, the wrenches fixed in world axes.",
         args: &[Arg::Q, Arg::Qd, Arg::Qdd, Arg::Wrenches],
         shape: Shape::Tuple(&[MATRIX, MATRIX]),
+        // The wrenches do not enter dtau/dqd, which is then inverse_dynamics_derivatives' own,
+        // 2 C + fv where the composite C is cheaper than the pass differentiated.
         body: Body::Graph(|m| {
             let (dq, dqd) = m.inverse_dynamics_external_derivatives();
-            vec![form("newton-euler differentiated", flat(dq).into_iter().chain(flat(dqd)).collect())]
+            let mut forms =
+                vec![form("newton-euler differentiated", flat(dq.clone()).into_iter().chain(flat(dqd)).collect())];
+            if let Some((_, dqd)) = m.inverse_dynamics_derivatives_composite() {
+                forms.push(form(
+                    "dq differentiated, dqd = 2 C (composite) + fv",
+                    flat(dq).into_iter().chain(flat(dqd)).collect(),
+                ));
+            }
+            forms
         }),
         needs: Needs::FrameDerivatives,
         model: Which::Baked,
@@ -776,6 +786,26 @@ pub const OUTPUTS: &[Output] = &[
             let (dq, dqd) = m.frame_acceleration_derivatives();
             vec![form("frame accelerations differentiated", flat(dq).into_iter().chain(flat(dqd)).collect())]
         }),
+        needs: Needs::FrameDerivatives,
+        model: Which::Baked,
+        bases: Bases::Both,
+    },
+    Output {
+        name: "frame_velocity_derivatives",
+        doc: "d/dq, `[frame][row][coordinate]`, of each frame's twist `frame_jacobians(q)[f] qd` (world axes, at the frame's origin: LOCAL_WORLD_ALIGNED), its first `CONTACT_ROWS` rows as [`frame_acceleration_derivatives`]'; its d/dqd is the Jacobian itself. What a contact's velocity gain, a surface's spin and an impact's target velocity are differentiated with.",
+        args: &[Arg::Q, Arg::Qd],
+        shape: FRAME_ROWS,
+        body: Body::Graph(|m| vec![form("frame twists differentiated", flat(m.frame_velocity_derivatives()))]),
+        needs: Needs::FrameDerivatives,
+        model: Which::Baked,
+        bases: Bases::Both,
+    },
+    Output {
+        name: "impulse_torque_derivatives",
+        doc: "d/dq, `[i][j]`, of `M(q) qdd - sum_i J_i(q)^T w_i`: [`inverse_dynamics_external_derivatives`]' d/dq at rest and without gravity, built without their terms (in the tangent space, the wrenches fixed in world axes). With a velocity jump for qdd and impulses for w, the q-derivative of an impact's momentum balance, as [`impulse_dynamics_derivatives`] uses it.",
+        args: &[Arg::Q, Arg::Qdd, Arg::Wrenches],
+        shape: MATRIX,
+        body: Body::Graph(|m| vec![form("newton-euler at rest differentiated", flat(m.impulse_torque_derivatives()))]),
         needs: Needs::FrameDerivatives,
         model: Which::Baked,
         bases: Bases::Both,

@@ -271,37 +271,27 @@ stages! {
     inverse_dynamics_external_derivatives -> (Matrix, Matrix),
     |m| {
         let tau = m.inverse_dynamics_external();
-        let (mut dq, dqd) = derivatives::jacobians(&mut m.graph, &tau);
-        if let Some(r) = m.input.root.orientation(&mut m.graph) {
-            let (mass, gravity, jacobians) = (m.mass_matrix_crba(), m.input.gravity, m.world_frame_jacobians());
-            m.input.root.orientation_columns(&mut m.graph, &mut dq, &mass, &gravity);
-            let n = m.dof;
-            m.graph.in_mode(Mode::RECURSIVE, |g| {
-                for a in 0..3 {
-                    let axis: kinematics::V3 = [r[0][a], r[1][a], r[2][a]];
-                    let mut extra = vec![Vec::new(); n];
-                    for (f, j) in jacobians.iter().enumerate() {
-                        let f = u8::try_from(f).expect("at most 254 frames");
-                        let w: [Id; 6] = std::array::from_fn(|k| g.var(Var::Wrench(f, k as u8)));
-                        let (force, torque) = (kinematics::cross(g, &axis, &[w[0], w[1], w[2]]), kinematics::cross(g, &axis, &[w[3], w[4], w[5]]));
-                        let u = [force[0], force[1], force[2], torque[0], torque[1], torque[2]];
-                        for (i, terms) in extra.iter_mut().enumerate() {
-                            let zero = g.zero();
-                            for row in (0..6).filter(|&row| j[row][i] != zero) {
-                                terms.push(g.mul(j[row][i], u[row]));
-                            }
-                        }
-                    }
-                    for (row, terms) in dq.iter_mut().zip(extra) {
-                        let column = 3 + a;
-                        let mut all = terms;
-                        all.push(row[column]);
-                        row[column] = g.sum(all);
-                    }
-                }
-            });
-        }
-        (dq, dqd)
+        let (dq, dqd) = derivatives::jacobians(&mut m.graph, &tau);
+        (m.external_orientation_columns(dq, true), dqd)
+    };
+
+    /// d/dq, `[i][j]`, of `M(q) qdd - sum_i J_i(q)^T w_i`: [`Model::inverse_dynamics_external`]
+    /// at rest and without gravity, the accelerations and wrenches as inputs (in the tangent
+    /// space on a floating base, the wrenches fixed in world axes). With a velocity jump for
+    /// qdd and impulses for w, it is the q-derivative of the momentum balance of an impact,
+    /// what Pinocchio's impulse derivatives ask `computeRNEADerivatives` for at v = 0 with
+    /// gravity off; built on its own, it has none of the velocity's and gravity's terms.
+    impulse_torque_derivatives -> Matrix,
+    |m| {
+        let (zeros, qdd) = (vec![m.graph.zero(); m.dof], m.qdd());
+        let (inertial, ext) = (m.rnea(&zeros, &qdd, false), m.external_torques());
+        let tau: Vec<Id> = m.graph.in_mode(Mode::RECURSIVE, |g| {
+            inertial.iter().zip(&ext).map(|(&t, &e)| g.linear([(t, 1.0), (e, -1.0)], 0.0)).collect()
+        });
+        let dq = m.graph.in_mode(Mode::RECURSIVE, |g| {
+            tau.iter().map(|&t| (0..tau.len()).map(|j| g.diff(t, j as u8)).collect()).collect()
+        });
+        m.external_orientation_columns(dq, false)
     };
 
     /// `(d/dq, d/dqd)` of each named frame's classical acceleration `J_i qdd + drift_i` (the
@@ -312,10 +302,9 @@ stages! {
     frame_acceleration_derivatives -> (Matrix, Matrix),
     |m| {
         let (jacobians, drifts, qdd) = (m.world_frame_jacobians(), m.frame_drifts(), m.qdd());
-        let r = m.input.root.orientation(&mut m.graph);
-        let (n, rows) = (m.dof, if m.description.surfaces.contains(&true) { 6 } else { 3 });
-        m.graph.in_mode(Mode::RECURSIVE, |g| {
-            let accelerations: Vec<Id> = jacobians
+        let (n, rows) = (m.dof, m.frame_rows());
+        let accelerations: Vec<Id> = m.graph.in_mode(Mode::RECURSIVE, |g| {
+            jacobians
                 .iter()
                 .zip(&drifts)
                 .flat_map(|(j, drift)| (0..rows).map(move |row| (j, drift, row)))
@@ -324,25 +313,34 @@ stages! {
                     terms.push(drift[row]);
                     g.sum(terms)
                 })
-                .collect();
-            let mut dq: Matrix = accelerations.iter().map(|&a| (0..n).map(|c| g.diff(a, c as u8)).collect()).collect();
-            let dqd = accelerations.iter().map(|&a| (0..n).map(|c| g.diff_qd(a, c as u8)).collect()).collect();
-            // On a floating base, a turn `R exp([e_a]x)` turns each world vector of the
-            // acceleration (the linear three, the angular three): its column 3 + a is `r_a x`
-            // the vector, r_a column a of R (the base's position moves none of them).
-            if let Some(r) = r {
-                for (k, vector) in dq.chunks_mut(3).enumerate() {
-                    let acc: kinematics::V3 = std::array::from_fn(|row| accelerations[3 * k + row]);
-                    for a in 0..3 {
-                        let turned = kinematics::cross(g, &[r[0][a], r[1][a], r[2][a]], &acc);
-                        for (row, x) in vector.iter_mut().zip(turned) {
-                            row[3 + a] = x;
-                        }
-                    }
-                }
-            }
-            (dq, dqd)
-        })
+                .collect()
+        });
+        let dqd = m.graph.in_mode(Mode::RECURSIVE, |g| {
+            accelerations.iter().map(|&a| (0..n).map(|c| g.diff_qd(a, c as u8)).collect()).collect()
+        });
+        (m.world_vectors_dq(&accelerations), dqd)
+    };
+
+    /// d/dq of each named frame's twist `J_i(q) qd` ([`Model::frame_jacobians`] in world axes
+    /// at its origin) at the velocities as inputs, rows as [`Model::frame_acceleration_derivatives`]'
+    /// (its d/dqd is J itself). What a contact's velocity gain and a surface's spin need, and
+    /// an impact's target velocity: with qd = 0 in `frame_acceleration_derivatives` the drift
+    /// is 0 but still computed, here it is not there at all.
+    frame_velocity_derivatives -> Matrix,
+    |m| {
+        let (jacobians, qd) = (m.world_frame_jacobians(), m.qd());
+        let (n, rows) = (m.dof, m.frame_rows());
+        let twists: Vec<Id> = m.graph.in_mode(Mode::RECURSIVE, |g| {
+            jacobians
+                .iter()
+                .flat_map(|j| (0..rows).map(move |row| (j, row)))
+                .map(|(j, row)| {
+                    let terms: Vec<Id> = (0..n).map(|c| g.mul(j[row][c], qd[c])).collect();
+                    g.sum(terms)
+                })
+                .collect()
+        });
+        m.world_vectors_dq(&twists)
     };
 
     /// The forward dynamics under the torques and the external wrenches: `forward_dynamics` at

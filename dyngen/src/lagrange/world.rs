@@ -7,7 +7,7 @@ use super::Model;
 use super::kinematics::{SMat, V3, add, cross};
 use super::spatial;
 use super::types::Matrix;
-use crate::sym::{Graph, Id, Mode};
+use crate::sym::{Graph, Id, Mode, Var};
 
 impl Model {
     /// The base's orientation R (base to world) as the inputs `Var::Rotation`, `[row][col]`: a
@@ -129,6 +129,73 @@ impl Model {
             out.push(drift);
         }
         out
+    }
+
+    /// The rows per named frame of the frame derivatives: the linear three, or all six when a
+    /// frame holds a surface contact ([`super::Description::surfaces`]).
+    pub(super) fn frame_rows(&self) -> usize {
+        if self.description.surfaces.contains(&true) { 6 } else { 3 }
+    }
+
+    /// d/dq, `[row][coordinate]`, of world vectors given three rows at a time (each frame's
+    /// linear, then angular, rows of [`Model::frame_rows`]). On a floating base, a turn
+    /// `R exp([e_a]x)` of the base turns each world vector: its column 3 + a is `r_a x` the
+    /// vector, r_a column a of R (the base's position moves none of them).
+    pub(super) fn world_vectors_dq(&mut self, vectors: &[Id]) -> Matrix {
+        let (n, r) = (self.dof, self.input.root.orientation(&mut self.graph));
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            let mut dq: Matrix = vectors.iter().map(|&a| (0..n).map(|c| g.diff(a, c as u8)).collect()).collect();
+            if let Some(r) = r {
+                for (k, rows) in dq.chunks_mut(3).enumerate() {
+                    let vector: V3 = std::array::from_fn(|row| vectors[3 * k + row]);
+                    for a in 0..3 {
+                        let turned = cross(g, &[r[0][a], r[1][a], r[2][a]], &vector);
+                        for (row, x) in rows.iter_mut().zip(turned) {
+                            row[3 + a] = x;
+                        }
+                    }
+                }
+            }
+            dq
+        })
+    }
+
+    /// The orientation's columns of `dq`, the q-derivatives of torques under wrenches fixed in
+    /// world axes (`Var::Wrench`), on a floating base (a fixed base's `dq` is returned as it
+    /// is): a turn `R exp([e_a]x)` of the base moves the torques through gravity, when the
+    /// torques hold it ([`super::root::Root::orientation_columns`]), and through the
+    /// Jacobians' axes, `J_w^T (r_a x w)` per force and torque, with `r_a` column a of R.
+    pub(super) fn external_orientation_columns(&mut self, mut dq: Matrix, gravity: bool) -> Matrix {
+        let Some(r) = self.input.root.orientation(&mut self.graph) else { return dq };
+        let (mass, jacobians) = (self.mass_matrix_crba(), self.world_frame_jacobians());
+        let zero = self.graph.zero();
+        let g_b = if gravity { self.input.gravity } else { [zero; 3] };
+        self.input.root.orientation_columns(&mut self.graph, &mut dq, &mass, &g_b);
+        let n = self.dof;
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            for a in 0..3 {
+                let axis: V3 = [r[0][a], r[1][a], r[2][a]];
+                let mut extra = vec![Vec::new(); n];
+                for (f, j) in jacobians.iter().enumerate() {
+                    let f = u8::try_from(f).expect("at most 254 frames");
+                    let w: [Id; 6] = std::array::from_fn(|k| g.var(Var::Wrench(f, k as u8)));
+                    let (force, torque) = (cross(g, &axis, &[w[0], w[1], w[2]]), cross(g, &axis, &[w[3], w[4], w[5]]));
+                    let u = [force[0], force[1], force[2], torque[0], torque[1], torque[2]];
+                    for (i, terms) in extra.iter_mut().enumerate() {
+                        for row in (0..6).filter(|&row| j[row][i] != zero) {
+                            terms.push(g.mul(j[row][i], u[row]));
+                        }
+                    }
+                }
+                for (row, terms) in dq.iter_mut().zip(extra) {
+                    let column = 3 + a;
+                    let mut all = terms;
+                    all.push(row[column]);
+                    row[column] = g.sum(all);
+                }
+            }
+        });
+        dq
     }
 }
 
