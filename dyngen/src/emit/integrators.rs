@@ -464,46 +464,43 @@ fn contact_solve_item(types: &TypeNames) -> TokenStream {
 }
 
 /// The columns of a derivative by the KKT identity, for the derivative functions, all at once:
-/// the solution of `M dx - J^T dy = r1`, `J dx = r2` on the contact system's factors, from
-/// `m1 = M^-1 r1` (`[coordinate][column]`) and `r2` (`[contact row][column]`, read on the active
-/// rows): `dy` from `K dy = r2 - J m1` and `dx = m1 + B dy`. Every step adds multiples of whole
-/// rows, which vectorises over the columns.
+/// the solution of `M dx - J^T dy = r1`, `J dx = r2` on the contact system's factors, in place:
+/// `x` holds `M^-1 r1` (`[coordinate][column]`) and becomes dx, `y` holds `r2` (`[contact
+/// row][column]`, read on the active rows) and becomes dy: `dy` from `K dy = r2 - J M^-1 r1`
+/// and `dx = M^-1 r1 + B dy`. Every step adds multiples of whole rows, which vectorises over
+/// the W columns.
 fn contact_column_item(r: &TokenStream) -> TokenStream {
     quote! {
-        #[allow(clippy::type_complexity)]
-        fn contact_columns(
+        fn contact_columns<const W: usize>(
             (jt, b, system, d): (&[[#r; N]; DOF], &[[#r; N]; DOF], &[[#r; N]; N], &[#r; N]),
             contacts: &[bool; NFRAMES],
-            m1: &[[#r; DOF]; DOF],
-            r2: &[[#r; DOF]; N],
-        ) -> ([[#r; DOF]; DOF], [[#r; DOF]; N]) {
-            let mut y = [[0.0 as #r; DOF]; N];
-            for m in (0..N).filter(|&m| held(contacts, m)) {
-                y[m] = r2[m];
+            x: &mut [[#r; W]; DOF],
+            y: &mut [[#r; W]; N],
+        ) {
+            for m in (0..N).filter(|&m| !held(contacts, m)) {
+                y[m] = [0.0; W];
             }
             for l in 0..DOF {
                 for m in 0..N {
                     let a = jt[l][m];
                     if a != 0.0 {
-                        for c in 0..DOF {
-                            y[m][c] -= a * m1[l][c];
+                        for (t, s) in y[m].iter_mut().zip(&x[l]) {
+                            *t -= a * *s;
                         }
                     }
                 }
             }
-            contact_back(system, d, &mut y);
-            let mut dx = *m1;
+            contact_back(system, d, y);
             for i in 0..DOF {
                 for m in 0..N {
                     let a = b[i][m];
                     if a != 0.0 {
-                        for c in 0..DOF {
-                            dx[i][c] += a * y[m][c];
+                        for (t, s) in x[i].iter_mut().zip(&y[m]) {
+                            *t += a * *s;
                         }
                     }
                 }
             }
-            (dx, y)
         }
     }
 }
@@ -672,35 +669,43 @@ fn contact_derivatives_body(types: &TypeNames, stabilised: bool) -> TokenStream 
     // d(J qd)/dq, for the velocity gain and a surface's spin.
     let velocity =
         if stabilised || types.surfaces { quote!(let dv_q = frame_velocity_derivatives(q, qd);) } else { quote!() };
+    // The gains' terms of r2: -kp J on a linear row's q columns, -kd d(J qd)/dx.
     let correction = if stabilised {
-        quote!(match x {
-            0 => (if c < 3 { -kp * jacobians[i][c][col] } else { 0.0 }) - kd * dv_q[i][c][col],
-            1 => -kd * jacobians[i][c][col],
-            _ => 0.0,
-        })
-    } else {
-        quote!(0.0)
-    };
-    // d(w x v)/dx = dw x v + w x dv on a surface's linear rows.
-    let (spin, spun) = if types.surfaces {
-        let spin = quote! {
-            let dspin = |x: usize, i: usize, c: usize, col: usize| -> #r {
-                if x == 2 || !SURFACE_CONTACTS[i] || c >= 3 {
-                    return 0.0;
+        quote! {
+            for (m, row) in rows.iter_mut().enumerate() {
+                let (i, c) = (m / CONTACT_ROWS, m % CONTACT_ROWS);
+                let (j, v) = (&jacobians[i][c], &dv_q[i][c]);
+                let p = if c < 3 { kp } else { 0.0 };
+                for col in 0..DOF {
+                    row[col] -= p * j[col] + kd * v[col];
+                    row[DOF + col] -= kd * j[col];
                 }
-                let dt: [#r; 6] =
-                    ::core::array::from_fn(|k| if x == 0 { dv_q[i][k][col] } else { jacobians[i][k][col] });
-                let t = &twists[i];
-                let (a, b) = (
-                    cross([dt[3], dt[4], dt[5]], [t[0], t[1], t[2]]),
-                    cross([t[3], t[4], t[5]], [dt[0], dt[1], dt[2]]),
-                );
-                a[c] + b[c]
-            };
-        };
-        (spin, quote!(+ dspin(x, i, c, col)))
+            }
+        }
     } else {
-        (quote!(), quote!())
+        quote!()
+    };
+    // d(w x v)/dx = dw x v + w x dv on a surface's linear rows, for the twist t = (v, w) and
+    // its derivative dt (d(J qd)/dq for q, J for qd): row c gains dw[p] v[n] - dw[n] v[p] +
+    // w[p] dv[n] - w[n] dv[p], (p, n) the axes after c; four multiples of rows.
+    let spin = if types.surfaces {
+        quote! {
+            for i in (0..NFRAMES).filter(|&i| SURFACE_CONTACTS[i]) {
+                let t = &twists[i];
+                for c in 0..3 {
+                    let (p, n) = ((c + 1) % 3, (c + 2) % 3);
+                    let row = &mut rows[CONTACT_ROWS * i + c];
+                    for (x, dt) in [&dv_q[i], &jacobians[i]].into_iter().enumerate() {
+                        for col in 0..DOF {
+                            row[x * DOF + col] +=
+                                dt[3 + p][col] * t[n] - dt[3 + n][col] * t[p] + t[3 + p] * dt[n][col] - t[3 + n] * dt[p][col];
+                        }
+                    }
+                }
+            }
+        }
+    } else {
+        quote!()
     };
     quote! {
         #solve
@@ -711,36 +716,36 @@ fn contact_derivatives_body(types: &TypeNames, stabilised: bool) -> TokenStream 
         let (phi_q, phi_qd) = inverse_dynamics_external_derivatives(q, qd, &qdd, &w);
         let (psi_q, psi_qd) = frame_acceleration_derivatives(q, qd, &qdd);
         #velocity
-        #spin
-        let mut dqdd = [[[0.0 as #r; DOF]; DOF]; 3];
-        let mut df = [[[[0.0 as #r; DOF]; CONTACT_ROWS]; NFRAMES]; 3];
-        for x in 0..3 {
-            // M^-1 r1 and r2 of every column of q (x = 0), qd (1) or tau (2): r1 is -dphi/dx
-            // (the identity for tau).
-            let mut m1: [[#r; DOF]; DOF] = ::core::array::from_fn(|i| {
-                ::core::array::from_fn(|col| match x {
-                    0 => -phi_q[i][col],
-                    1 => -phi_qd[i][col],
-                    _ => if i == col { 1.0 } else { 0.0 },
-                })
-            });
-            inverse_times(&inverse, &mut m1);
-            let r2: [[#r; DOF]; N] = ::core::array::from_fn(|m| {
-                let (i, c) = (m / CONTACT_ROWS, m % CONTACT_ROWS);
-                ::core::array::from_fn(|col| {
-                    (match x {
-                        0 => -psi_q[i][c][col],
-                        1 => -psi_qd[i][c][col],
-                        _ => 0.0,
-                    }) #spun + #correction
-                })
-            });
-            let (dx, dy) = contact_columns((&jt, &b, &system, &d), contacts, &m1, &r2);
-            dqdd[x] = dx;
-            for m in 0..N {
-                df[x][m / CONTACT_ROWS][m % CONTACT_ROWS] = dy[m];
+        // The columns of q (x = 0), qd (1) and tau (2) side by side, column c of x at x DOF + c:
+        // M^-1 r1, r1 being -dphi/dx (the identity for tau), and r2 = -dpsi/dx with the gains'
+        // and a surface's spin's terms; whole rows at a time.
+        let mut columns = [[0.0 as #r; 3 * DOF]; DOF];
+        for (i, row) in columns.iter_mut().enumerate() {
+            for col in 0..DOF {
+                row[col] = -phi_q[i][col];
+                row[DOF + col] = -phi_qd[i][col];
+            }
+            row[2 * DOF + i] = 1.0;
+        }
+        inverse_times(&inverse, &mut columns);
+        let mut rows = [[0.0 as #r; 3 * DOF]; N];
+        for (m, row) in rows.iter_mut().enumerate() {
+            let (i, c) = (m / CONTACT_ROWS, m % CONTACT_ROWS);
+            for col in 0..DOF {
+                row[col] = -psi_q[i][c][col];
+                row[DOF + col] = -psi_qd[i][c][col];
             }
         }
+        #correction
+        #spin
+        contact_columns((&jt, &b, &system, &d), contacts, &mut columns, &mut rows);
+        let dqdd: [[[#r; DOF]; DOF]; 3] =
+            ::core::array::from_fn(|x| ::core::array::from_fn(|i| ::core::array::from_fn(|col| columns[i][x * DOF + col])));
+        let df: [[[[#r; DOF]; CONTACT_ROWS]; NFRAMES]; 3] = ::core::array::from_fn(|x| {
+            ::core::array::from_fn(|i| {
+                ::core::array::from_fn(|c| ::core::array::from_fn(|col| rows[CONTACT_ROWS * i + c][x * DOF + col]))
+            })
+        });
         let [da_dq, da_dqd, da_dtau] = dqdd;
         let [df_dq, df_dqd, df_dtau] = df;
         (da_dq, da_dqd, da_dtau, df_dq, df_dqd, df_dtau)
@@ -766,28 +771,20 @@ pub fn impulse_dynamics_derivatives(types: &TypeNames) -> TokenStream {
             ::core::array::from_fn(|i| ::core::array::from_fn(|k| if k < CONTACT_ROWS { l[CONTACT_ROWS * i + k] } else { 0.0 }));
         let phi = impulse_torque_derivatives(q, &u, &w);
         let psi = frame_velocity_derivatives(q, &target);
-        let mut dv = [[[0.0 as #r; DOF]; DOF]; 2];
-        let mut dl = [[[[0.0 as #r; DOF]; CONTACT_ROWS]; NFRAMES]; 2];
-        for x in 0..2 {
-            // M^-1 r1: of -d(M u - J^T L)/dq for q, and the identity (M^-1 M) for qd.
-            let mut m1: [[#r; DOF]; DOF] = ::core::array::from_fn(|i| {
-                ::core::array::from_fn(|c| if x == 0 { -phi[i][c] } else if i == c { 1.0 } else { 0.0 })
-            });
-            if x == 0 {
-                inverse_times(&inverse, &mut m1);
-            }
-            let r2: [[#r; DOF]; N] = ::core::array::from_fn(|n| {
-                let (i, row) = (n / CONTACT_ROWS, n % CONTACT_ROWS);
-                ::core::array::from_fn(|c| if x == 0 { -psi[i][row][c] } else { -restitution * jacobians[i][row][c] })
-            });
-            let (dx, dy) = contact_columns((&jt, &b, &system, &d), contacts, &m1, &r2);
-            dv[x] = dx;
-            for n in 0..N {
-                dl[x][n / CONTACT_ROWS][n % CONTACT_ROWS] = dy[n];
-            }
-        }
-        let [dv_dq, dv_dqd] = dv;
-        let [dl_dq, dl_dqd] = dl;
+        // The q columns: M^-1 r1 of -d(M u - J^T L)/dq, and r2.
+        let mut x: [[#r; DOF]; DOF] = phi.map(|row| row.map(|v| -v));
+        inverse_times(&inverse, &mut x);
+        let mut y: [[#r; DOF]; N] = ::core::array::from_fn(|n| psi[n / CONTACT_ROWS][n % CONTACT_ROWS].map(|v| -v));
+        contact_columns((&jt, &b, &system, &d), contacts, &mut x, &mut y);
+        // The qd columns: M^-1 r1 is the identity (M^-1 M), and r2 = -e J.
+        let mut xd: [[#r; DOF]; DOF] = ::core::array::from_fn(|i| ::core::array::from_fn(|c| if i == c { 1.0 } else { 0.0 }));
+        let mut yd: [[#r; DOF]; N] =
+            ::core::array::from_fn(|n| jacobians[n / CONTACT_ROWS][n % CONTACT_ROWS].map(|v| -restitution * v));
+        contact_columns((&jt, &b, &system, &d), contacts, &mut xd, &mut yd);
+        let per_frame = |y: &[[#r; DOF]; N]| -> [[[#r; DOF]; CONTACT_ROWS]; NFRAMES] {
+            ::core::array::from_fn(|i| ::core::array::from_fn(|c| y[CONTACT_ROWS * i + c]))
+        };
+        let (dv_dq, dv_dqd, dl_dq, dl_dqd) = (x, xd, per_frame(&y), per_frame(&yd));
         (dv_dq, dv_dqd, dl_dq, dl_dqd)
     }
 }
