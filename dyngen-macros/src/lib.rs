@@ -10,12 +10,17 @@
 //! ```
 //! The path is relative to the calling crate's manifest folder, and the crate is rebuilt when
 //! the file changes. Add `nalgebra = true` for the nalgebra-typed `na` submodule. A bad file
-//! is a compile error at the path literal that names FILE:LINE:COL.
+//! is a compile error at the path literal that names FILE:LINE:COL. The expansion is cached in
+//! the target folder, keyed by the arguments, every file the robot was read from and this
+//! build of dyngen: an edit elsewhere in the crate does not run the generator again
+//! (`dyngen::macro_support::cache`).
 
 use proc_macro::TokenStream;
 
 /// Expands to the dynamics module items of the robot file named by the string literal.
 #[proc_macro]
 pub fn dynamics(input: TokenStream) -> TokenStream {
-    dyngen::macro_support::expand(input.into()).into()
+    // A cached expansion is read back by the compiler's lexer directly.
+    let lex = |text: &str| text.parse::<TokenStream>().ok().map(Into::into);
+    dyngen::macro_support::expand_lexing(input.into(), lex).into()
 }

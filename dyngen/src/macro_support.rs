@@ -14,6 +14,8 @@ use syn::{LitStr, Token};
 use crate::emit::{self, Options};
 use crate::robot::UrdfOptions;
 
+pub mod cache;
+
 /// The macro's arguments.
 pub struct Args {
     /// The robot file as written.
@@ -251,18 +253,75 @@ impl Parse for Args {
     }
 }
 
-/// Expands the macro: parse the arguments, generate, or report errors at the literal.
+/// Expands the macro: parse the arguments, then serve the cached expansion ([`cache`]) or
+/// generate (and cache it), or report errors at the literal.
 pub fn expand(input: TokenStream) -> TokenStream {
+    expand_lexing(input, |text| text.parse().ok())
+}
+
+/// [`expand`], with `lex` reading a cached expansion's text back into tokens: the macro passes
+/// the compiler's own lexer (`proc_macro::TokenStream::from_str`), which skips the check that
+/// proc-macro2's parsing makes first with a lexer of its own, the larger part of a hit's time.
+pub fn expand_lexing(input: TokenStream, lex: impl FnOnce(&str) -> Option<TokenStream>) -> TokenStream {
+    let written = input.to_string();
     let args: Args = match syn::parse2(input) {
         Ok(a) => a,
         Err(e) => return e.into_compile_error(),
     };
     let manifest = std::env::var_os("CARGO_MANIFEST_DIR").map(PathBuf::from).unwrap_or_default();
-    expand_with(&args, &manifest)
+    let cache = args.errors.is_none().then(|| cache::Cache::for_macro(&written, &manifest)).flatten();
+    if let Some(entry) = cache.as_ref().and_then(cache::Cache::lookup) {
+        if let Some(tokens) = lex(&entry.tokens) {
+            return finish(&args, tokens, &entry.files, &entry.warnings);
+        }
+    }
+    expand_cached(&args, &manifest, cache.as_ref())
 }
 
-/// Expands with an explicit manifest folder.
+/// Expands with an explicit manifest folder, without the cache.
 pub fn expand_with(args: &Args, manifest_dir: &Path) -> TokenStream {
+    expand_cached(args, manifest_dir, None)
+}
+
+/// The module's tokens at the path literal's place, after the tracked files and before the
+/// warnings: the expansion, generated or cached.
+fn finish(args: &Args, tokens: TokenStream, files: &[PathBuf], warnings: &[String]) -> TokenStream {
+    // Every token at the path literal's place (with the call site's resolution): a span over
+    // several lines, which a formatted invocation has, makes clippy's line-based lints
+    // (`possible_missing_comma`) misfire on every `[a - b, ..]`.
+    let tokens = respan(tokens, Span::call_site().located_at(args.path.span()));
+    // Makes cargo rebuild the calling crate when any file the robot was read from changes
+    // (`proc_macro::tracked` is unstable; askama does the same).
+    let tracked = files.iter().map(|f| f.to_string_lossy().into_owned());
+    // Each warning about the robot reaches the build as a deprecation warning at the path
+    // literal (the one kind of warning a macro can raise on stable Rust).
+    let warnings = warnings.iter().enumerate().map(|(k, w)| {
+        proc_macro_warning::FormattedWarning::new_deprecated(
+            format!("dyngen_warning_{k}"),
+            format!(
+                "{w}\n(a warning of dyngen's about the robot file; `#[allow(deprecated)]` on the module silences it)"
+            ),
+            args.path.span(),
+        )
+    });
+    // Placed in a block whose clippy lints are off (the warning's carrier is a unit `let`),
+    // rustc's own lints on, so that the deprecation shows.
+    let warnings: Vec<_> = warnings.collect();
+    let warnings = (!warnings.is_empty()).then(|| {
+        quote! {
+            #[allow(clippy::all, clippy::pedantic, clippy::nursery, clippy::restriction)]
+            const _: () = { #(#warnings)* };
+        }
+    });
+    quote! {
+        #(const _: &[u8] = include_bytes!(#tracked);)*
+        #tokens
+        #warnings
+    }
+}
+
+/// [`expand_with`], storing a generated expansion in `cache` when there is one.
+fn expand_cached(args: &Args, manifest_dir: &Path, cache: Option<&cache::Cache>) -> TokenStream {
     let display = args.path.value();
     let full = manifest_dir.join(&display);
     if let Some(e) = &args.errors {
@@ -281,36 +340,12 @@ pub fn expand_with(args: &Args, manifest_dir: &Path) -> TokenStream {
     });
     match result {
         Ok((robot, module)) => {
-            // Every token at the path literal's place (with the call site's resolution): a
-            // span over several lines, which a formatted invocation has, makes clippy's
-            // line-based lints (`possible_missing_comma`) misfire on every `[a - b, ..]`.
-            let tokens = respan(module.tokens, Span::call_site().located_at(args.path.span()));
-            // Makes cargo rebuild the calling crate when any file the robot was read from
-            // changes (`proc_macro::tracked` is unstable; askama does the same).
-            let tracked = robot.files.iter().map(|f| f.to_string_lossy().into_owned());
-            // Each warning about the robot reaches the build as a deprecation warning at the
-            // path literal (the one kind of warning a macro can raise on stable Rust).
-            let warnings = module.warnings.iter().enumerate().map(|(k, w)| {
-                proc_macro_warning::FormattedWarning::new_deprecated(
-                    format!("dyngen_warning_{k}"),
-                    format!("{w}\n(a warning of dyngen's about the robot file; `#[allow(deprecated)]` on the module silences it)"),
-                    args.path.span(),
-                )
-            });
-            // Placed in a block whose clippy lints are off (the warning's carrier is a unit `let`),
-            // rustc's own lints on, so that the deprecation shows.
-            let warnings: Vec<_> = warnings.collect();
-            let warnings = (!warnings.is_empty()).then(|| {
-                quote! {
-                    #[allow(clippy::all, clippy::pedantic, clippy::nursery, clippy::restriction)]
-                    const _: () = { #(#warnings)* };
-                }
-            });
-            quote! {
-                #(const _: &[u8] = include_bytes!(#tracked);)*
-                #tokens
-                #warnings
+            let warnings: Vec<String> = module.warnings.iter().map(ToString::to_string).collect();
+            if let Some(cache) = cache {
+                let text = in_fallback(|| module.tokens.to_string());
+                cache.store(&cache::Entry { tokens: text, warnings: warnings.clone(), files: robot.files.clone() });
             }
+            finish(args, module.tokens, &robot.files, &warnings)
         }
         Err(e) => {
             // A fault in an option's value (an unknown `tip`) at that value; the file's at the

@@ -124,6 +124,32 @@ fn editing_the_urdf_behind_a_toml_file_rebuilds_both_paths() {
         assert!((d11 - expect).abs() < 1e-12, "{package}: {d11}");
     }
 
+    // An edit elsewhere in the crate: the macro's expansion comes from its cache, unwritten
+    // (the same entry, the same time), with the same module.
+    let entries = || -> Vec<(PathBuf, std::time::SystemTime)> {
+        let build = shared_target().join("debug").join("build");
+        let mut all: Vec<_> = std::fs::read_dir(build)
+            .unwrap()
+            .flatten()
+            .filter(|d| d.file_name().to_string_lossy().starts_with("dyngen-"))
+            .filter_map(|d| std::fs::read_dir(d.path().join("out").join("macro-cache")).ok())
+            .flatten()
+            .flatten()
+            // by_macro's, whose key names its folder (the user-crate test shares the folder).
+            .filter(|e| std::fs::read_to_string(e.path()).is_ok_and(|t| t.contains("by_macro")))
+            .map(|e| (e.path(), e.metadata().unwrap().modified().unwrap()))
+            .collect();
+        all.sort();
+        all
+    };
+    let cached = entries();
+    assert_eq!(cached.len(), 1, "by_macro's expansion cached: {cached:?}");
+    std::thread::sleep(std::time::Duration::from_millis(50));
+    write("by_macro/src/main.rs", &format!("{BY_MACRO}// An edit elsewhere.\n"));
+    let d11 = run(&dir, "by_macro");
+    assert!((d11 - expect).abs() < 1e-12, "by_macro from the cache: {d11}");
+    assert_eq!(entries(), cached, "the cached expansion was served, not written again");
+
     // Only the URDF changes: 3 kg instead of 2 adds 0.04 to D11 on both paths.
     std::thread::sleep(std::time::Duration::from_millis(50));
     write("robots/arm.urdf", &URDF.replace("value=\"2.0\"", "value=\"3.0\""));
@@ -197,4 +223,10 @@ fn readme_dependency_lines_build_lint_clean_outside_the_workspace() {
     assert!(stderr.contains(&format!("warning: user_builder@0.1.0: {located}")), "{stderr}");
     assert!(stderr.contains("use of deprecated constant") && stderr.matches(&located).count() == 2, "{stderr}");
     assert!(stderr.contains("user_macro/src/main.rs:2:30"), "the macro's warning is at the path literal: {stderr}");
+    // Rebuilt for an edit elsewhere, the macro's module comes from its cache, the warning with it.
+    write("user_macro/src/main.rs", &(main("dyngen_macros::dynamics!(\"../robots/warned.toml\");") + "// An edit.\n"));
+    let out = cargo(&dir, &["build", "--offline", "-p", "user_macro"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert!(stderr.contains(&located) && stderr.contains("user_macro/src/main.rs:2:30"), "from the cache: {stderr}");
 }
