@@ -582,8 +582,8 @@ fn solo_standing() -> [f64; solo::NQ] {
 }
 
 /// What contact_dynamics guarantees, on solo12 standing: M qdd + h = tau + sum J_i^T f_i, each
-/// active contact's acceleration J_i qdd + drift_i = 0, and zero force off contact; with the
-/// feet and knees all in contact (24 rows on 18 coordinates, a singular contact system) the
+/// active contact's acceleration J_i qdd + drift_i = 0, and zero force off contact; without
+/// contacts, the forward dynamics; with the feet and knees all in contact (24 rows on 18 coordinates, a singular contact system) the
 /// robot is held still, qdd = 0, by forces that balance gravity.
 #[test]
 fn contact_dynamics_meets_its_constraints() {
@@ -610,7 +610,8 @@ fn contact_dynamics_meets_its_constraints() {
             }
         }
         if flags == [false; 4] {
-            assert_eq!(a, solo::forward_dynamics(&q, &v, &tau), "no contact: the forward dynamics");
+            // The forward dynamics, here through M's factor (M^-1 (tau - h)), to rounding.
+            dyngen_tests::assert_close("no contact", &a, &solo::forward_dynamics(&q, &v, &tau), 1e-12);
         }
     }
     // Redundant: at rest, held by all eight points.

@@ -533,7 +533,8 @@ fn spin_items(types: &TypeNames) -> TokenStream {
 }
 
 /// The statements that solve the contact dynamics (stabilised or not), for it and for its
-/// derivatives: `free = forward_dynamics`, `inverse` ([`inverse_of`]), `jacobians`, the contact system's factors
+/// derivatives: the free accelerations `free` (`forward_dynamics`, or on a floating base
+/// `M^-1 (tau - h)` through the factor), `inverse` ([`inverse_of`]), `jacobians`, the contact system's factors
 /// `(b, system, d)`, the forces `f` over the N rows from `K f = -(J qdd_free + drift - spin +
 /// correction)`, and `qdd = qdd_free + B f`. Baumgarte's correction is `kp (p - reference) + kd
 /// J qd` on a linear row and `kd J qd` on an angular one, 0 without it.
@@ -552,10 +553,26 @@ fn contact_solution(types: &TypeNames, stabilised: bool) -> TokenStream {
     };
     let (spin, spun) = (spin_items(types), if types.surfaces { quote!(-spin(i, c)) } else { quote!() });
     let inverse = inverse_of(types);
+    // On a floating base the free accelerations come through the factor the contacts need
+    // anyway, M^-1 (tau - h) with h the inverse dynamics at rest: a Newton-Euler pass and a
+    // solve, where the articulated-body pass is twice the operations and code that competes
+    // with the derivatives' for the cache.
+    let free = if types.floating {
+        quote! {
+            let free: [#r; DOF] = {
+                let h = inverse_dynamics(q, qd, &[0.0; DOF]);
+                let mut x: [[#r; 1]; DOF] = ::core::array::from_fn(|i| [tau[i] - h[i]]);
+                inverse_times(&inverse, &mut x);
+                x.map(|x| x[0])
+            };
+        }
+    } else {
+        quote!(let free = forward_dynamics(q, qd, tau);)
+    };
     quote! {
-        let free = forward_dynamics(q, qd, tau);
         let drifts = frame_drifts(q, qd);
         let (inverse, jacobians) = (#inverse, frame_jacobians(q));
+        #free
         #poses
         #spin
         let (jt, b, system, d) = contact_factor(&inverse, &jacobians, contacts);
