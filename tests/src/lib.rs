@@ -1025,3 +1025,64 @@ macro_rules! check_frame_derivatives {
         $crate::assert_close("impulse_torque_derivatives", impulse, &less, 1e-10);
     }};
 }
+
+/// Every contact derivative of module `$m` (a floating base, q moved by `integrate`, step 1e-5)
+/// against central differences of its own functions, to 1e-6 over each whole matrix, at
+/// `($q, $v, $tau)` with the contact flags `$flags`: the contact dynamics, the stabilised
+/// contact dynamics (references 1 cm off the frames' origins, kp 7, kd 3; its surfaces'
+/// orientation Pinocchio's corrector treats otherwise, so differences are its reference) and
+/// the impact at restitution 0.5.
+#[macro_export]
+macro_rules! contact_derivatives_against_differences {
+    ($m:ident, $q:expr, $v:expr, $tau:expr, $flags:expr) => {{
+        use $m as m;
+        type Flat<'a> = dyn Fn(&[f64; m::NQ], &[f64; m::NV], &[f64; m::NV]) -> Vec<f64> + 'a;
+        let (q, v, tau, flags): ([f64; m::NQ], [f64; m::NV], [f64; m::NV], [bool; m::NFRAMES]) = ($q, $v, $tau, $flags);
+        let poses = m::frame_poses(&q);
+        let references: [[f64; 3]; m::NFRAMES] =
+            std::array::from_fn(|i| std::array::from_fn(|r| poses[i][r][3] + 0.01 * (r as f64 - 1.0)));
+        let (kp, kd) = (7.0, 3.0);
+        let flat = |(a, f): ([f64; m::NV], [[f64; m::CONTACT_ROWS]; m::NFRAMES])| -> Vec<f64> {
+            a.iter().chain(f.as_flattened()).copied().collect()
+        };
+        let eps = 1e-5;
+        // Column c of d/dq (x = 0), d/dqd (1) or d/dtau (2) of `at`, by central differences.
+        let column = |at: &Flat<'_>, x: usize, c: usize| {
+            let step = |h: f64| {
+                let (mut dq, mut v, mut tau) = ([0.0; m::NV], v, tau);
+                [&mut dq, &mut v, &mut tau][x][c] += h;
+                at(&m::integrate(&q, &dq, 1.0), &v, &tau)
+            };
+            let (ahead, behind) = (step(eps), step(-eps));
+            ahead.iter().zip(behind).map(|(a, b)| (a - b) / (2.0 * eps)).collect::<Vec<f64>>()
+        };
+        let compare = |name: &str, at: &Flat<'_>, ours: &[Vec<f64>]| {
+            for (x, derivative) in ours.iter().enumerate() {
+                let mut differences = vec![0.0; derivative.len()];
+                assert_eq!(derivative.len() % m::NV, 0);
+                for c in 0..m::NV {
+                    for (r, d) in column(at, x, c).into_iter().enumerate() {
+                        differences[r * m::NV + c] = d;
+                    }
+                }
+                $crate::assert_close(&format!("{name} d/d{}", ["q", "qd", "tau"][x]), derivative, &differences, 1e-6);
+            }
+        };
+        // [dqdd; df] stacked as the function's results are, row by row.
+        let stack = |da: &[[f64; m::NV]; m::NV], df: &[[[f64; m::NV]; m::CONTACT_ROWS]; m::NFRAMES]| -> Vec<f64> {
+            da.as_flattened().iter().chain(df.as_flattened().as_flattened()).copied().collect()
+        };
+        let (a_q, a_v, a_t, f_q, f_v, f_t) = m::contact_dynamics_derivatives(&q, &v, &tau, &flags);
+        let plain = |q: &[f64; m::NQ], v: &[f64; m::NV], t: &[f64; m::NV]| flat(m::contact_dynamics(q, v, t, &flags));
+        compare("contact_dynamics", &plain, &[stack(&a_q, &f_q), stack(&a_v, &f_v), stack(&a_t, &f_t)]);
+        let (a_q, a_v, a_t, f_q, f_v, f_t) =
+            m::contact_dynamics_stabilised_derivatives(&q, &v, &tau, &flags, &references, kp, kd);
+        let held = |q: &[f64; m::NQ], v: &[f64; m::NV], t: &[f64; m::NV]| {
+            flat(m::contact_dynamics_stabilised(q, v, t, &flags, &references, kp, kd))
+        };
+        compare("contact_dynamics_stabilised", &held, &[stack(&a_q, &f_q), stack(&a_v, &f_v), stack(&a_t, &f_t)]);
+        let (v_q, v_v, l_q, l_v) = m::impulse_dynamics_derivatives(&q, &v, &flags, 0.5);
+        let jump = |q: &[f64; m::NQ], v: &[f64; m::NV], _: &[f64; m::NV]| flat(m::impulse_dynamics(q, v, &flags, 0.5));
+        compare("impulse_dynamics", &jump, &[stack(&v_q, &l_q), stack(&v_v, &l_v)]);
+    }};
+}

@@ -711,64 +711,14 @@ fn surface_contacts_hold_the_whole_motion() {
 }
 
 /// Every contact derivative of the surface module against central differences of its own
-/// functions (q moved by `integrate`, step 1e-5), to 1e-6 over each whole matrix: the
-/// contact dynamics, the stabilised contact dynamics (whose surface orientation Pinocchio's
-/// corrector treats otherwise, so differences are its reference here) and the impact.
+/// functions ([`dyngen_tests::contact_derivatives_against_differences`]), one foot off contact.
 #[test]
 fn surface_contact_derivatives_are_those_of_the_functions() {
     use solo_surfaces as s;
-    // A function of the state, its results flattened.
-    type Flat<'a> = dyn Fn(&[f64; s::NQ], &[f64; s::NV], &[f64; s::NV]) -> Vec<f64> + 'a;
     let q = solo_standing();
     let v: [f64; s::NV] = std::array::from_fn(|k| 0.6 * (k as f64 + 0.5).cos());
     let tau: [f64; s::NV] = std::array::from_fn(|k| if k < 6 { 0.0 } else { 0.3 * (k as f64).sin() });
-    let flags = [true, false, true, true];
-    let poses = s::frame_poses(&q);
-    let references: [[f64; 3]; 4] =
-        std::array::from_fn(|i| std::array::from_fn(|r| poses[i][r][3] + 0.01 * (r as f64 - 1.0)));
-    let (kp, kd) = (7.0, 3.0);
-    let flat =
-        |(a, f): ([f64; s::NV], [[f64; 6]; 4])| -> Vec<f64> { a.iter().chain(f.as_flattened()).copied().collect() };
-    let eps = 1e-5;
-    // Column c of d/dq (x = 0), d/dqd (1) or d/dtau (2) of `at`, by central differences.
-    let column = |at: &Flat<'_>, x: usize, c: usize| {
-        let step = |h: f64| {
-            let (mut dq, mut v, mut tau) = ([0.0; s::NV], v, tau);
-            [&mut dq, &mut v, &mut tau][x][c] += h;
-            at(&s::integrate(&q, &dq, 1.0), &v, &tau)
-        };
-        let (ahead, behind) = (step(eps), step(-eps));
-        ahead.iter().zip(behind).map(|(a, b)| (a - b) / (2.0 * eps)).collect::<Vec<f64>>()
-    };
-    let compare = |name: &str, at: &Flat<'_>, ours: &[Vec<f64>]| {
-        for (x, derivative) in ours.iter().enumerate() {
-            let mut differences = vec![0.0; derivative.len()];
-            let rows = derivative.len() / s::NV;
-            for c in 0..s::NV {
-                for (r, d) in column(at, x, c).into_iter().enumerate() {
-                    differences[r * s::NV + c] = d;
-                }
-            }
-            assert_eq!(rows * s::NV, derivative.len());
-            dyngen_tests::assert_close(&format!("{name} d/d{}", ["q", "qd", "tau"][x]), derivative, &differences, 1e-6);
-        }
-    };
-    // [dqdd; df] stacked as the function's results are, row by row.
-    let stack = |da: &[[f64; s::NV]; s::NV], df: &[[[f64; s::NV]; 6]; 4]| -> Vec<f64> {
-        da.as_flattened().iter().chain(df.as_flattened().as_flattened()).copied().collect()
-    };
-    let (a_q, a_v, a_t, f_q, f_v, f_t) = s::contact_dynamics_derivatives(&q, &v, &tau, &flags);
-    let plain = |q: &[f64; s::NQ], v: &[f64; s::NV], t: &[f64; s::NV]| flat(s::contact_dynamics(q, v, t, &flags));
-    compare("contact_dynamics", &plain, &[stack(&a_q, &f_q), stack(&a_v, &f_v), stack(&a_t, &f_t)]);
-    let (a_q, a_v, a_t, f_q, f_v, f_t) =
-        s::contact_dynamics_stabilised_derivatives(&q, &v, &tau, &flags, &references, kp, kd);
-    let held = |q: &[f64; s::NQ], v: &[f64; s::NV], t: &[f64; s::NV]| {
-        flat(s::contact_dynamics_stabilised(q, v, t, &flags, &references, kp, kd))
-    };
-    compare("contact_dynamics_stabilised", &held, &[stack(&a_q, &f_q), stack(&a_v, &f_v), stack(&a_t, &f_t)]);
-    let (v_q, v_v, l_q, l_v) = s::impulse_dynamics_derivatives(&q, &v, &flags, 0.5);
-    let jump = |q: &[f64; s::NQ], v: &[f64; s::NV], _: &[f64; s::NV]| flat(s::impulse_dynamics(q, v, &flags, 0.5));
-    compare("impulse_dynamics", &jump, &[stack(&v_q, &l_q), stack(&v_v, &l_v)]);
+    dyngen_tests::contact_derivatives_against_differences!(solo_surfaces, q, v, tau, [true, false, true, true]);
 }
 
 /// The frame derivatives under the contact derivatives, on solo12 with points and with a

@@ -61,52 +61,12 @@ fn talos_surface_contacts_match_pinocchio() {
     assert_eq!(cases, 4, "2 states, 2 contact sets");
 }
 
-/// Every contact derivative of the module against central differences of its functions (q
-/// moved by `integrate`, step 1e-5), to 1e-6 over each whole matrix, on both soles at the
-/// fixture's first state: the contact dynamics, the stabilised contact dynamics, the impact.
+/// Every contact derivative of the module against central differences of its functions
+/// ([`dyngen_tests::contact_derivatives_against_differences`]) on both soles at the fixture's
+/// first state.
 #[test]
 fn talos_contact_derivatives_are_those_of_the_functions() {
     let s = &states()[0];
     let (q, v, tau): (Q, V, V) = (array(&s["q"]), array(&s["v"]), array(&s["tau_in"]));
-    let flags = [true, true];
-    let poses = talos::frame_poses(&q);
-    let references: [[f64; 3]; 2] =
-        std::array::from_fn(|i| std::array::from_fn(|r| poses[i][r][3] + 0.01 * (r as f64 - 1.0)));
-    let (kp, kd) = (7.0, 3.0);
-    type Flat<'a> = dyn Fn(&Q, &V, &V) -> Vec<f64> + 'a;
-    let flat = |(a, f): (V, [[f64; 6]; 2])| -> Vec<f64> { a.iter().chain(f.as_flattened()).copied().collect() };
-    let eps = 1e-5;
-    let column = |at: &Flat<'_>, x: usize, c: usize| {
-        let step = |h: f64| {
-            let (mut dq, mut v, mut tau) = ([0.0; talos::NV], v, tau);
-            [&mut dq, &mut v, &mut tau][x][c] += h;
-            at(&talos::integrate(&q, &dq, 1.0), &v, &tau)
-        };
-        let (ahead, behind) = (step(eps), step(-eps));
-        ahead.iter().zip(behind).map(|(a, b)| (a - b) / (2.0 * eps)).collect::<Vec<f64>>()
-    };
-    let compare = |name: &str, at: &Flat<'_>, ours: &[Vec<f64>]| {
-        for (x, derivative) in ours.iter().enumerate() {
-            let mut differences = vec![0.0; derivative.len()];
-            for c in 0..talos::NV {
-                for (r, d) in column(at, x, c).into_iter().enumerate() {
-                    differences[r * talos::NV + c] = d;
-                }
-            }
-            assert_close(&format!("{name} d/d{}", ["q", "qd", "tau"][x]), derivative, &differences, 1e-6);
-        }
-    };
-    let stack = |da: &[[f64; talos::NV]; talos::NV], df: &[[[f64; talos::NV]; 6]; 2]| -> Vec<f64> {
-        da.as_flattened().iter().chain(df.as_flattened().as_flattened()).copied().collect()
-    };
-    let (a_q, a_v, a_t, f_q, f_v, f_t) = talos::contact_dynamics_derivatives(&q, &v, &tau, &flags);
-    let plain = |q: &Q, v: &V, t: &V| flat(talos::contact_dynamics(q, v, t, &flags));
-    compare("contact_dynamics", &plain, &[stack(&a_q, &f_q), stack(&a_v, &f_v), stack(&a_t, &f_t)]);
-    let (a_q, a_v, a_t, f_q, f_v, f_t) =
-        talos::contact_dynamics_stabilised_derivatives(&q, &v, &tau, &flags, &references, kp, kd);
-    let held = |q: &Q, v: &V, t: &V| flat(talos::contact_dynamics_stabilised(q, v, t, &flags, &references, kp, kd));
-    compare("contact_dynamics_stabilised", &held, &[stack(&a_q, &f_q), stack(&a_v, &f_v), stack(&a_t, &f_t)]);
-    let (v_q, v_v, l_q, l_v) = talos::impulse_dynamics_derivatives(&q, &v, &flags, 0.5);
-    let jump = |q: &Q, v: &V, _: &V| flat(talos::impulse_dynamics(q, v, &flags, 0.5));
-    compare("impulse_dynamics", &jump, &[stack(&v_q, &l_q), stack(&v_v, &l_v)]);
+    dyngen_tests::contact_derivatives_against_differences!(talos, q, v, tau, [true, true]);
 }
