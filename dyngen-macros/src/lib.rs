@@ -22,5 +22,5 @@ use proc_macro::TokenStream;
 pub fn dynamics(input: TokenStream) -> TokenStream {
     // A cached expansion is read back by the compiler's lexer directly.
     let lex = |text: &str| text.parse::<TokenStream>().ok().map(Into::into);
-    dyngen::macro_support::expand_lexing(input.into(), lex).into()
+    dyngen::macro_support::expand(input.into(), lex).into()
 }

@@ -254,15 +254,11 @@ impl Parse for Args {
 }
 
 /// Expands the macro: parse the arguments, then serve the cached expansion ([`cache`]) or
-/// generate (and cache it), or report errors at the literal.
-pub fn expand(input: TokenStream) -> TokenStream {
-    expand_lexing(input, |text| text.parse().ok())
-}
-
-/// [`expand`], with `lex` reading a cached expansion's text back into tokens: the macro passes
-/// the compiler's own lexer (`proc_macro::TokenStream::from_str`), which skips the check that
-/// proc-macro2's parsing makes first with a lexer of its own, the larger part of a hit's time.
-pub fn expand_lexing(input: TokenStream, lex: impl FnOnce(&str) -> Option<TokenStream>) -> TokenStream {
+/// generate (and cache it), or report errors at the literal. `lex` reads a cached expansion's
+/// text back into tokens: the macro passes the compiler's own lexer
+/// (`proc_macro::TokenStream::from_str`), which skips the check that proc-macro2's parsing
+/// makes first with a lexer of its own, the larger part of a hit's time.
+pub fn expand(input: TokenStream, lex: impl FnOnce(&str) -> Option<TokenStream>) -> TokenStream {
     let written = input.to_string();
     let args: Args = match syn::parse2(input) {
         Ok(a) => a,

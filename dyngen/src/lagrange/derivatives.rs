@@ -13,11 +13,16 @@ use crate::sym::{Graph, Id, Mode, Var};
 /// q, qd and the accelerations as inputs).
 pub fn jacobians(g: &mut Graph, tau: &[Id]) -> (Matrix, Matrix) {
     let n = tau.len();
-    g.in_mode(Mode::RECURSIVE, |g| {
-        let dq = tau.iter().map(|&t| (0..n).map(|j| g.diff(t, j as u8)).collect()).collect();
-        let dqd = tau.iter().map(|&t| (0..n).map(|j| g.diff_qd(t, j as u8)).collect()).collect();
-        (dq, dqd)
-    })
+    let dq = q_jacobian(g, tau, n);
+    let dqd =
+        g.in_mode(Mode::RECURSIVE, |g| tau.iter().map(|&t| (0..n).map(|j| g.diff_qd(t, j as u8)).collect()).collect());
+    (dq, dqd)
+}
+
+/// d/dq, `[i][j] = d e_i / d q_j` over the first `n` coordinates, of the expressions `e` (the
+/// velocities and accelerations in them held fixed).
+pub fn q_jacobian(g: &mut Graph, e: &[Id], n: usize) -> Matrix {
+    g.in_mode(Mode::RECURSIVE, |g| e.iter().map(|&t| (0..n).map(|j| g.diff(t, j as u8)).collect()).collect())
 }
 
 /// `(dqdd/dq, dqdd/dqd, dqdd/dtau)` from tau's derivatives `dq`, `dqd` (in the acceleration

@@ -288,9 +288,7 @@ stages! {
         let tau: Vec<Id> = m.graph.in_mode(Mode::RECURSIVE, |g| {
             inertial.iter().zip(&ext).map(|(&t, &e)| g.linear([(t, 1.0), (e, -1.0)], 0.0)).collect()
         });
-        let dq = m.graph.in_mode(Mode::RECURSIVE, |g| {
-            tau.iter().map(|&t| (0..tau.len()).map(|j| g.diff(t, j as u8)).collect()).collect()
-        });
+        let dq = derivatives::q_jacobian(&mut m.graph, &tau, m.dof);
         m.external_orientation_columns(dq, false)
     };
 
@@ -301,20 +299,8 @@ stages! {
     /// frame into `[rows i + row]` (on a fixed base).
     frame_acceleration_derivatives -> (Matrix, Matrix),
     |m| {
-        let (jacobians, drifts, qdd) = (m.world_frame_jacobians(), m.frame_drifts(), m.qdd());
-        let (n, rows) = (m.dof, m.frame_rows());
-        let accelerations: Vec<Id> = m.graph.in_mode(Mode::RECURSIVE, |g| {
-            jacobians
-                .iter()
-                .zip(&drifts)
-                .flat_map(|(j, drift)| (0..rows).map(move |row| (j, drift, row)))
-                .map(|(j, drift, row)| {
-                    let mut terms: Vec<Id> = (0..n).map(|c| g.mul(j[row][c], qdd[c])).collect();
-                    terms.push(drift[row]);
-                    g.sum(terms)
-                })
-                .collect()
-        });
+        let (drifts, qdd, n) = (m.frame_drifts(), m.qdd(), m.dof);
+        let accelerations = m.frame_rows_times(&qdd, Some(&drifts));
         let dqd = m.graph.in_mode(Mode::RECURSIVE, |g| {
             accelerations.iter().map(|&a| (0..n).map(|c| g.diff_qd(a, c as u8)).collect()).collect()
         });
@@ -328,18 +314,8 @@ stages! {
     /// is 0 but still computed, here it is not there at all.
     frame_velocity_derivatives -> Matrix,
     |m| {
-        let (jacobians, qd) = (m.world_frame_jacobians(), m.qd());
-        let (n, rows) = (m.dof, m.frame_rows());
-        let twists: Vec<Id> = m.graph.in_mode(Mode::RECURSIVE, |g| {
-            jacobians
-                .iter()
-                .flat_map(|j| (0..rows).map(move |row| (j, row)))
-                .map(|(j, row)| {
-                    let terms: Vec<Id> = (0..n).map(|c| g.mul(j[row][c], qd[c])).collect();
-                    g.sum(terms)
-                })
-                .collect()
-        });
+        let qd = m.qd();
+        let twists = m.frame_rows_times(&qd, None);
         m.world_vectors_dq(&twists)
     };
 

@@ -137,14 +137,32 @@ impl Model {
         if self.description.surfaces.contains(&true) { 6 } else { 3 }
     }
 
+    /// Each named frame's first [`Model::frame_rows`] rows of its Jacobian in world axes times
+    /// `x`, plus the same rows of `drifts` when they are given, frame after frame: the twists
+    /// `J qd`, or the classical accelerations `J qdd + drift`.
+    pub(super) fn frame_rows_times(&mut self, x: &[Id], drifts: Option<&[Vec<Id>]>) -> Vec<Id> {
+        let (jacobians, rows) = (self.world_frame_jacobians(), self.frame_rows());
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            let mut out = Vec::with_capacity(jacobians.len() * rows);
+            for (f, j) in jacobians.iter().enumerate() {
+                for row in 0..rows {
+                    let mut terms: Vec<Id> = x.iter().enumerate().map(|(c, &v)| g.mul(j[row][c], v)).collect();
+                    terms.extend(drifts.map(|d| d[f][row]));
+                    out.push(g.sum(terms));
+                }
+            }
+            out
+        })
+    }
+
     /// d/dq, `[row][coordinate]`, of world vectors given three rows at a time (each frame's
     /// linear, then angular, rows of [`Model::frame_rows`]). On a floating base, a turn
     /// `R exp([e_a]x)` of the base turns each world vector: its column 3 + a is `r_a x` the
     /// vector, r_a column a of R (the base's position moves none of them).
     pub(super) fn world_vectors_dq(&mut self, vectors: &[Id]) -> Matrix {
         let (n, r) = (self.dof, self.input.root.orientation(&mut self.graph));
+        let mut dq = super::derivatives::q_jacobian(&mut self.graph, vectors, n);
         self.graph.in_mode(Mode::RECURSIVE, |g| {
-            let mut dq: Matrix = vectors.iter().map(|&a| (0..n).map(|c| g.diff(a, c as u8)).collect()).collect();
             if let Some(r) = r {
                 for (k, rows) in dq.chunks_mut(3).enumerate() {
                     let vector: V3 = std::array::from_fn(|row| vectors[3 * k + row]);
