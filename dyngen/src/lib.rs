@@ -81,7 +81,17 @@ fn parse_format(src: &str, display: &str, dir: &Path, urdf: &UrdfOptions) -> Res
             "URDF support is off: enable the `urdf` feature of dyngen (or dyngen-macros)",
         )
         .into()),
-        _ => Err(Diagnostic::file(display, "unknown robot file type: expected `.toml` or `.urdf`").into()),
+        #[cfg(feature = "urdf")]
+        Some("xml") => robot::parse_mjcf(src, display, dir, urdf),
+        #[cfg(not(feature = "urdf"))]
+        Some("xml") => Err(Diagnostic::file(
+            display,
+            "MJCF support is off: enable the `urdf` feature of dyngen (or dyngen-macros), which reads URDF and MJCF",
+        )
+        .into()),
+        _ => {
+            Err(Diagnostic::file(display, "unknown robot file type: expected `.toml`, `.urdf` or `.xml` (MJCF)").into())
+        }
     }
 }
 

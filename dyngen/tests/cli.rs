@@ -775,7 +775,12 @@ fn dependency_sets_follow_the_rule_and_a_numerical_probe() {
         let chain_functions: Vec<&str> = dyngen::emit::OUTPUTS
             .iter()
             .filter(|o| matches!(o.body, dyngen::emit::outputs::Body::Graph(_)) && o.bases.has(false))
-            .filter(|o| !matches!(o.needs, Needs::Frames | Needs::Floating | Needs::Contacts | Needs::FrameDerivatives))
+            .filter(|o| {
+                !matches!(
+                    o.needs,
+                    Needs::Frames | Needs::Floating | Needs::Contacts | Needs::FrameDerivatives | Needs::Springs
+                )
+            })
             .map(|o| o.name)
             .collect();
         assert_eq!(json["ops"].as_object().unwrap().len(), chain_functions.len(), "{file}");

@@ -131,7 +131,8 @@ fn emitted_functions_state_their_cost_and_are_straight_line() {
         .iter()
         .filter(|o| {
             matches!(o.body, Body::Graph(_))
-                && (matches!(o.needs, Needs::Frames | Needs::Floating | Needs::FrameDerivatives) || !o.bases.has(false))
+                && (matches!(o.needs, Needs::Frames | Needs::Floating | Needs::FrameDerivatives | Needs::Springs)
+                    || !o.bases.has(false))
         })
         .count();
     let computed = dyngen::emit::function_names().count() - others;
@@ -335,6 +336,7 @@ fn outputs_table() -> String {
         let needs = match o.needs {
             Needs::Always => "",
             Needs::Motors => "DC motors on every joint",
+            Needs::Springs => "a joint with a spring",
             Needs::Identification => "identification on",
             Needs::Derivatives => "derivatives on",
             Needs::Chain => "a chain",
@@ -414,6 +416,10 @@ fn identification_can_be_left_out() {
     for item in dyngen::emit::OUTPUTS {
         let def = format!("pub fn {}(", item.name);
         let identification = matches!(item.needs, dyngen::emit::outputs::Needs::Identification);
+        if item.needs == dyngen::emit::outputs::Needs::Springs {
+            assert!(!full.contains(&def), "the PUMA has no springs, so no {}", item.name);
+            continue;
+        }
         if !item.bases.has(false) {
             // A floating base's own, or its way of writing a function a fixed base also has.
             let twin = dyngen::emit::OUTPUTS.iter().any(|o| o.name == item.name && o.bases.has(false));
@@ -459,7 +465,12 @@ fn derivatives_can_be_left_out() {
         use dyngen::emit::outputs::Needs;
         if matches!(
             item.needs,
-            Needs::Motors | Needs::Frames | Needs::Floating | Needs::Contacts | Needs::FrameDerivatives
+            Needs::Motors
+                | Needs::Frames
+                | Needs::Floating
+                | Needs::Contacts
+                | Needs::FrameDerivatives
+                | Needs::Springs
         ) || !item.bases.has(false)
         {
             continue;

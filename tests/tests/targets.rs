@@ -21,7 +21,7 @@ fn table(identification: bool, motors: bool) -> BTreeSet<&'static str> {
             Needs::Identification => identification,
             Needs::Motors => motors,
             Needs::Derivatives | Needs::Inverse | Needs::Chain | Needs::Tip => true,
-            Needs::Frames | Needs::Floating | Needs::Contacts | Needs::FrameDerivatives => false,
+            Needs::Frames | Needs::Floating | Needs::Contacts | Needs::FrameDerivatives | Needs::Springs => false,
         })
         .map(|o| o.name)
         .collect()

@@ -681,6 +681,8 @@ fn summary(robot: &Robot) -> String {
     let conv = match robot.convention {
         Some(dyngen::robot::DhConvention::Standard) => "standard DH",
         Some(dyngen::robot::DhConvention::Modified) => "modified DH",
+        None if robot.source.ends_with(".xml") && tree => "MJCF tree",
+        None if robot.source.ends_with(".xml") => "MJCF chain",
         None if tree => "URDF tree",
         None => "URDF chain",
     };
@@ -767,8 +769,13 @@ fn summary(robot: &Robot) -> String {
     if !robot.frames.is_empty() {
         // What FRAMES holds, and what moves each: the default is each branch's deepest link.
         s += &format!(
-            "frames: {} (FRAMES, for frame_poses and frame_jacobians; by default each branch's deepest link, welded links included, and `frames` names others)\n",
-            robot.frames.len()
+            "frames: {} (FRAMES, for frame_poses and frame_jacobians; by default {}, and `frames` names others)\n",
+            robot.frames.len(),
+            if robot.source.ends_with(".xml") {
+                "each leaf body's named sites, or the leaf body itself"
+            } else {
+                "each branch's deepest link, welded links included"
+            }
         );
         for f in &robot.frames {
             let on = f.joint.map_or_else(|| "the base body".to_string(), |k| format!("joint {}", robot.joints[k].name));
@@ -778,6 +785,7 @@ fn summary(robot: &Robot) -> String {
     }
     s += &list("welded", &robot.welded);
     s += &list("snapped constants", &robot.snapped);
+    s += &list("notes", &robot.notes);
     if robot.warnings.is_empty() {
         s += "warnings: none\n";
     } else {

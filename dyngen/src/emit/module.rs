@@ -28,6 +28,7 @@ pub fn present(model: &Model, options: &Options) -> Vec<&'static Output> {
         .filter(|o| match o.needs {
             Needs::Always => true,
             Needs::Motors => motors,
+            Needs::Springs => model.description.springs,
             Needs::Identification => options.identification,
             Needs::Derivatives => options.derivatives,
             Needs::Chain => chain,

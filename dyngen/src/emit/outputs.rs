@@ -179,6 +179,8 @@ pub enum Needs {
     Always,
     /// When every joint has DC-motor constants.
     Motors,
+    /// When a joint has a spring.
+    Springs,
     /// Unless identification is switched off ([`super::Options::identification`]).
     Identification,
     /// Unless the derivatives are switched off ([`super::Options::derivatives`]).
@@ -413,6 +415,16 @@ pub const OUTPUTS: &[Output] = &[
         shape: VECTOR,
         body: Body::Graph(|m| vec![form("joints", m.friction())]),
         needs: Needs::Always,
+        model: Which::Baked,
+        bases: Bases::Both,
+    },
+    Output {
+        name: "spring",
+        doc: "s(q) = k (q - q_ref): the joints' springs (MJCF's `stiffness` and `springref`, a TOML joint's `spring`), zero at a joint without one; part of [`inverse_dynamics`], and their energy of [`potential_energy`]; not part of [`gravity`] or [`friction`].",
+        args: Q,
+        shape: VECTOR,
+        body: Body::Graph(|m| vec![form("joints", m.spring())]),
+        needs: Needs::Springs,
         model: Which::Baked,
         bases: Bases::Both,
     },

@@ -40,7 +40,7 @@ impl Model {
         let f = self.frames();
         let qd = self.qd();
         let rates = self.at_joints(&qd);
-        let friction = self.friction_at_joints();
+        let friction = self.passive_at_joints();
         let tau: Vec<Id> = (0..self.dof).map(|k| self.graph.var(Var::Tau(k as u8))).collect();
         let (i, nv) = (&self.input, self.input.root.nv());
         Some(self.graph.in_mode(Mode::RECURSIVE, |g| {

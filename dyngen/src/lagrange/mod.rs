@@ -488,6 +488,43 @@ stages! {
         })
     };
 
+    /// s(q): the joints' springs, `k (q - q_ref)`, zero at a joint without one.
+    spring -> Vec<Id>,
+    |m| {
+        let s = m.springs_at_joints();
+        m.project(s)
+    };
+
+    /// The spring at each joint, over its own coordinate (a spring never sits on a mimic
+    /// joint: the readers refuse it).
+    springs_at_joints -> Vec<Id>,
+    |m| {
+        let (nv, coupled) = (m.root_nv(), m.coupled());
+        let (springs, coupling) = (m.input.springs.clone(), m.input.coupling.clone());
+        m.graph.in_mode(Mode::RECURSIVE, |g| {
+            springs
+                .iter()
+                .enumerate()
+                .map(|(k, s)| match *s {
+                    None => g.zero(),
+                    Some((stiffness, reference)) => {
+                        let c = if coupled { coupling[k].0 } else { nv + k };
+                        let q = g.var(Var::Q(c as u8));
+                        let stretch = g.sub(q, reference);
+                        g.mul(stiffness, stretch)
+                    }
+                })
+                .collect()
+        })
+    };
+
+    /// What acts at each joint besides the bodies' inertia and gravity: friction and springs.
+    passive_at_joints -> Vec<Id>,
+    |m| {
+        let (b, s) = (m.friction_at_joints(), m.springs_at_joints());
+        m.graph.in_mode(Mode::RECURSIVE, |g| b.iter().zip(&s).map(|(&b, &s)| g.add(b, s)).collect())
+    };
+
     /// `D qdd + C qd + G + b` through the Newton-Euler pass, rotor inertia and friction added
     /// per joint. On a floating base the root's rows are the wrench it needs, `[f, n]` in its
     /// own frame.
@@ -561,7 +598,10 @@ stages! {
     |m| {
         let f = m.frames();
         let i = &m.input;
-        let joints = gravity::potential_energy(&mut m.graph, &f, &i.moment, i.gravity);
+        let gravitational = gravity::potential_energy(&mut m.graph, &f, &i.moment, i.gravity);
+        let springs = m.spring_energy();
+        let joints = m.graph.add(gravitational, springs);
+        let i = &m.input;
         let Some(body) = i.root.body() else { return joints };
         let gravity = i.gravity;
         m.graph.in_mode(Mode::CANONICAL, |g| {
@@ -571,6 +611,28 @@ stages! {
                 terms.push((t, -1.0));
             }
             g.linear(terms, 0.0)
+        })
+    };
+
+    /// The springs' energy, `sum k (q - q_ref)^2 / 2`.
+    spring_energy -> Id,
+    |m| {
+        let (nv, coupled) = (m.root_nv(), m.coupled());
+        let (springs, coupling) = (m.input.springs.clone(), m.input.coupling.clone());
+        m.graph.in_mode(Mode::RECURSIVE, |g| {
+            let terms: Vec<Id> = springs
+                .iter()
+                .enumerate()
+                .filter_map(|(k, s)| {
+                    let (stiffness, reference) = (*s)?;
+                    let c = if coupled { coupling[k].0 } else { nv + k };
+                    let q = g.var(Var::Q(c as u8));
+                    let stretch = g.sub(q, reference);
+                    let e = g.product([stiffness, stretch, stretch]);
+                    Some(g.scale(e, 0.5))
+                })
+                .collect();
+            g.sum(terms)
         })
     };
 

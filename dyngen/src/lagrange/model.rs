@@ -436,7 +436,7 @@ impl Model {
     /// inertia and the friction added at each joint: the inverse dynamics, and at `qdd = 0`
     /// the nonlinear effects. The root has neither rotor nor friction.
     pub(super) fn torques(&mut self, qd: &[Id], qdd: &[Id]) -> Vec<Id> {
-        let b = self.friction_at_joints();
+        let b = self.passive_at_joints();
         let (root, rne) = self.pass(qd, qdd, true);
         let (rotor, qdd) = (self.input.rotor.clone(), self.at_joints(qdd));
         let tau = self.graph.in_mode(Mode::RECURSIVE, |g| {

@@ -105,7 +105,7 @@ impl Model {
             return Err("--newton-euler prints robots without <mimic> joints: a mimic joint's body moves with another joint's coordinate".into());
         }
         let f = self.frames();
-        let friction = self.friction_at_joints();
+        let friction = self.passive_at_joints();
         let (kinds, topology) = (self.input.kinds.clone(), self.input.topology.clone());
         let (bodies, rotor, gravity) = (self.input.bodies.clone(), self.input.rotor.clone(), self.input.gravity);
         let n = kinds.len();

@@ -187,6 +187,11 @@ pub fn input(g: &mut Graph, robot: &Robot, params: &[Id]) -> Option<Input> {
         rotor,
         viscous,
         coulomb,
+        springs: robot
+            .joints
+            .iter()
+            .map(|j| j.spring.map(|s| (g.constant(s.stiffness), g.constant(s.reference))))
+            .collect(),
         voltage,
         root: super::root::Root::Fixed,
         smooth_coulomb: robot.smooth_coulomb,

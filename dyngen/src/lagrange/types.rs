@@ -50,6 +50,8 @@ pub struct Description {
     pub effort_limits: Vec<Option<f64>>,
     /// The DC motors, when every joint has one.
     pub motors: Option<Vec<MotorConstants>>,
+    /// Whether a joint has a spring (the `spring` function is emitted then).
+    pub springs: bool,
     /// The robot file's parameters, names and values; a symbolic model's `Var::Param(k)` is
     /// the k-th.
     pub parameters: Vec<(String, f64)>,
@@ -98,6 +100,8 @@ pub(super) struct Input {
     pub(super) viscous: Vec<Id>,
     /// Coulomb levels for qd > 0 and qd < 0, joint-side.
     pub(super) coulomb: Vec<[Id; 2]>,
+    /// Each joint's spring, `(stiffness, reference)`, where it has one.
+    pub(super) springs: Vec<Option<(Id, Id)>>,
     /// In a symbolic model whose every joint has DC-motor constants, each joint's
     /// `[R / (N K_T), N K_E]` as expressions of the file's parameters: `V = R / (N K_T) tau +
     /// N K_E qd`. None otherwise (a numeric model's are [`Description::motors`]).

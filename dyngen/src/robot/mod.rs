@@ -8,6 +8,8 @@
 mod angle;
 pub mod expr;
 mod inertia;
+#[cfg(feature = "urdf")]
+mod mjcf;
 mod toml;
 mod topology;
 #[cfg(feature = "urdf")]
@@ -16,6 +18,8 @@ mod validate;
 
 pub use angle::Angle;
 pub use inertia::{Axis, Shape, combine};
+#[cfg(feature = "urdf")]
+pub use mjcf::parse_mjcf;
 pub(crate) use toml::did_you_mean;
 pub use toml::{parse_toml, parse_toml_in};
 pub use topology::{Ancestors, Topology};
@@ -249,6 +253,9 @@ pub struct Joint {
     pub actuator: Actuator,
     /// Joint-side friction, such as URDF's `<dynamics damping friction>`.
     pub friction: JointFriction,
+    /// A spring at the joint (MJCF's `stiffness` and `springref`, a TOML joint's `spring`):
+    /// `tau` gains `k (q - q_ref)`, the potential energy `k (q - q_ref)^2 / 2`.
+    pub spring: Option<Spring>,
     /// Line and column of the joint in its file, for messages about it.
     pub location: Option<(usize, usize)>,
     /// What a DH file writes for the joint, as expressions (none for a URDF joint).
@@ -303,6 +310,16 @@ pub struct Symbolic {
     pub coulomb: [expr::Expr; 2],
     /// The DC motor's resistance, torque constant and back-EMF constant, when it has them.
     pub motor: Option<[expr::Expr; 3]>,
+}
+
+/// A linear spring at a joint: the torque (or force) `stiffness (q - reference)` that the
+/// joint needs to hold against it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Spring {
+    /// N·m/rad, or N/m for a prismatic joint; not negative.
+    pub stiffness: f64,
+    /// The coordinate at which the spring is relaxed (rad or m).
+    pub reference: f64,
 }
 
 /// Friction acting directly at a joint (not through the gear).
@@ -401,6 +418,10 @@ pub struct Robot {
     /// loaded from one, and the URDF a TOML file refers to. Generated code must be rebuilt
     /// when any of them changes.
     pub files: Vec<std::path::PathBuf>,
+    /// What reading the file noted, for `dyngen check` to list: what it has that does not enter
+    /// the equations of motion and was passed over (an MJCF's contacts, actuators, sensors), and
+    /// the names given to what it leaves unnamed.
+    pub notes: Vec<String>,
 }
 
 impl Robot {

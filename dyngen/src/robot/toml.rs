@@ -679,6 +679,7 @@ pub fn parse_toml(src: &str, file: &str) -> Result<Robot, Error> {
         welded: Vec::new(),
         snapped: Vec::new(),
         files: Vec::new(),
+        notes: Vec::new(),
     })
 }
 
@@ -874,6 +875,7 @@ fn joint(
         inertial: link.inertial,
         actuator,
         friction: Default::default(),
+        spring: None,
         location: Some(crate::error::line_col(r.cx.src, req.kind.span().start)),
         symbolic: Some(Box::new(symbolic)),
     }

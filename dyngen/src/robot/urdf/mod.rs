@@ -4,13 +4,14 @@
 //! In named steps: [`read`] the XML into located elements, resolve the tree, find the path
 //! from base to tip, gather the links into one body per movable joint, and check.
 
-mod read;
+pub(crate) mod read;
 
 use std::collections::BTreeMap;
 
 use super::validate::{self, Places};
 use super::{
-    Frame, IDENTITY, Inertial, Joint, JointFriction, JointKind, NamedFrame, Robot, UrdfOptions, combine, frame_mul,
+    Actuator, Frame, IDENTITY, Inertial, Joint, JointFriction, JointKind, NamedFrame, Robot, UrdfOptions, combine,
+    frame_mul,
 };
 use crate::error::{Collector, Error};
 use read::{Kind, Urdf};
@@ -222,7 +223,13 @@ pub fn parse_urdf(src: &str, file: &str, options: &UrdfOptions) -> Result<Robot,
         Some(u) if !cx.failed() => u,
         _ => return Err(cx.into_error()),
     };
-    let tree = Tree::resolve(&mut cx, &urdf);
+    build(cx, &urdf, file, options)
+}
+
+/// The robot of a document read into URDF's elements (a URDF's, or an MJCF's turned into
+/// them, `crate::robot::mjcf`), its faults collected in `cx`.
+pub(crate) fn build(mut cx: Collector<'_>, urdf: &Urdf, file: &str, options: &UrdfOptions) -> Result<Robot, Error> {
+    let tree = Tree::resolve(&mut cx, urdf);
     if cx.failed() {
         return Err(cx.into_error());
     }
@@ -264,6 +271,7 @@ pub fn parse_urdf(src: &str, file: &str, options: &UrdfOptions) -> Result<Robot,
         welded: chain.welded,
         snapped: chain.snapped,
         files: Vec::new(),
+        notes: Vec::new(),
     })
 }
 
@@ -694,7 +702,9 @@ impl<'u> Tree<'u> {
                 // Joints in preorder: each one, then everything below it, then its next sibling.
                 let sorted = |l: usize| {
                     let mut below = self.children[l].clone();
-                    below.sort_by(|&a, &b| self.urdf.joints[a].name.cmp(&self.urdf.joints[b].name));
+                    if !self.urdf.document_order {
+                        below.sort_by(|&a, &b| self.urdf.joints[a].name.cmp(&self.urdf.joints[b].name));
+                    }
                     below
                 };
                 let mut stack: Vec<usize> = sorted(base).into_iter().rev().collect();
@@ -766,6 +776,9 @@ impl<'u> Tree<'u> {
                     format!("joint `{}`: <dynamics> damping and friction must not be negative", joint.name),
                 );
             }
+            if mimic.is_some() && joint.spring.is_some() {
+                cx.error(joint.at, format!("joint `{}`: a spring on a coupled joint is not modelled", joint.name));
+            }
             let u = joint.axis;
             let norm = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt();
             let u = u.map(|v| v / norm);
@@ -799,13 +812,14 @@ impl<'u> Tree<'u> {
                 velocity_limit: joint.velocity_limit,
                 effort_limit: joint.effort_limit,
                 inertial: combine(&parts),
-                actuator: Default::default(),
+                actuator: Actuator { rotor_inertia: joint.armature, ..Actuator::default() },
                 friction: if options.joint_friction {
                     JointFriction { viscous: joint.damping, coulomb: joint.friction }
                 } else {
                     JointFriction::default()
                 },
                 location: Some(crate::error::line_col(cx.src, joint.at)),
+                spring: joint.spring.map(|(stiffness, reference)| super::Spring { stiffness, reference }),
                 symbolic: None,
             });
         }

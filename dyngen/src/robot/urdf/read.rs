@@ -17,14 +17,17 @@ use super::super::toml::did_you_mean;
 use crate::error::Collector;
 
 /// A URDF document: its links and joints in file order.
-pub(super) struct Urdf {
+pub(crate) struct Urdf {
     pub name: String,
+    /// Whether the joints are numbered in document order (MJCF's, MuJoCo's dof order) rather
+    /// than depth first with siblings by name (a URDF's, Pinocchio's order).
+    pub document_order: bool,
     pub links: Vec<Link>,
     pub joints: Vec<Joint>,
 }
 
 /// A `<link>`.
-pub(super) struct Link {
+pub(crate) struct Link {
     pub name: String,
     /// The element's offset.
     pub at: usize,
@@ -33,7 +36,7 @@ pub(super) struct Link {
 
 /// A link's `<inertial>`: the inertial frame in the link frame, the mass, and the tensor about
 /// the centre of mass in the inertial frame's axes (tensor elements, as URDF writes them).
-pub(super) struct Inertial {
+pub(crate) struct Inertial {
     pub origin: Frame,
     pub mass: f64,
     pub tensor: [[f64; 3]; 3],
@@ -45,7 +48,7 @@ pub(super) struct Inertial {
 
 /// A joint type.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(super) enum Kind {
+pub(crate) enum Kind {
     Revolute,
     Continuous,
     Prismatic,
@@ -71,7 +74,7 @@ impl Kind {
 }
 
 /// A `<joint>`.
-pub(super) struct Joint {
+pub(crate) struct Joint {
     pub name: String,
     pub at: usize,
     pub kind: Kind,
@@ -101,10 +104,14 @@ pub(super) struct Joint {
     /// `<mimic joint multiplier offset>`: `q = multiplier q_joint + offset`, and where the
     /// `joint` attribute's value is.
     pub mimic: Option<MimicSpec>,
+    /// Rotor inertia on the joint's diagonal of M (MJCF's `armature`; 0 in a URDF).
+    pub armature: f64,
+    /// A spring's stiffness and reference (MJCF's `stiffness` and `springref`; none in a URDF).
+    pub spring: Option<(f64, f64)>,
 }
 
 /// What a `<mimic>` element says.
-pub(super) struct MimicSpec {
+pub(crate) struct MimicSpec {
     pub joint: String,
     pub joint_at: usize,
     pub multiplier: f64,
@@ -131,7 +138,7 @@ struct Reader<'c, 'a> {
 
 /// Reads a URDF, recording every fault in `cx`. Returns `None` when the XML itself cannot be
 /// read; otherwise the elements read, faults or not.
-pub(super) fn read(cx: &mut Collector<'_>, src: &str) -> Option<Urdf> {
+pub(crate) fn read(cx: &mut Collector<'_>, src: &str) -> Option<Urdf> {
     let options = roxmltree::ParsingOptions { allow_dtd: true, ..Default::default() };
     let doc = match Document::parse_with_options(src, options) {
         Ok(d) => d,
@@ -157,11 +164,11 @@ pub(super) fn read(cx: &mut Collector<'_>, src: &str) -> Option<Urdf> {
             _ => joints.extend(r.joint(node)),
         }
     }
-    Some(Urdf { name, links, joints })
+    Some(Urdf { name, document_order: false, links, joints })
 }
 
 /// An XML syntax error at its position, which for a file that ends too early is its end.
-fn syntax_error(cx: &mut Collector<'_>, src: &str, e: &roxmltree::Error) {
+pub(crate) fn syntax_error(cx: &mut Collector<'_>, src: &str, e: &roxmltree::Error) {
     let message = e.to_string();
     // roxmltree writes " at LINE:COL" into its messages; the diagnostic says where itself.
     let message = match message.rfind(" at ") {
@@ -488,6 +495,8 @@ impl Reader<'_, '_> {
             friction,
             dynamics_at,
             mimic,
+            armature: 0.0,
+            spring: None,
         })
     }
 
@@ -523,12 +532,12 @@ impl Reader<'_, '_> {
 }
 
 /// R = Rz(yaw) Ry(pitch) Rx(roll): URDF's fixed-axis roll, pitch, yaw.
-pub(super) fn rpy_matrix(angles: [f64; 3]) -> [[f64; 3]; 3] {
+pub(crate) fn rpy_matrix(angles: [f64; 3]) -> [[f64; 3]; 3] {
     rpy_rotation(angles.map(|a| (a.cos(), a.sin())))
 }
 
 /// The fixed-axis roll-pitch-yaw rotation `Rz(y) Ry(p) Rx(r)` from each angle's (cos, sin).
-pub(super) fn rpy_rotation([(cr, sr), (cp, sp), (cy, sy)]: [(f64, f64); 3]) -> [[f64; 3]; 3] {
+pub(crate) fn rpy_rotation([(cr, sr), (cp, sp), (cy, sy)]: [(f64, f64); 3]) -> [[f64; 3]; 3] {
     [
         [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
         [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
