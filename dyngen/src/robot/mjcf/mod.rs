@@ -824,6 +824,7 @@ impl<'a> Reader<'a> {
             };
             let name = match j.node.attribute("name") {
                 Some(n) => n.to_string(),
+                None if kind == "free" => format!("{body_name}_free"),
                 None => {
                     let given = format!("{body_name}_joint{k}");
                     self.notes.insert(format!("joint {} of body `{body_name}` has no name: called `{given}`", k + 1));
@@ -872,10 +873,11 @@ impl<'a> Reader<'a> {
                     if stiffness < 0.0 {
                         self.error(j.doc, j.at(), format!("joint `{name}`: `stiffness` {stiffness} is negative"));
                     }
-                    if self.attr(*j, &c, "range").is_some() {
-                        self.notes.insert(
-                            "joint ranges: limits do not enter the equations of motion (the functions are pure)".into(),
-                        );
+                    // A range is documentation (`JOINT_LIMITS`): the functions are pure.
+                    let limited = self.word(*j, &c, "limited", &["auto", "true", "false"]) != "false";
+                    let range = self.numbers(*j, &c, "range", 2, false).filter(|_| limited);
+                    if range.is_some() {
+                        self.notes.insert("joint ranges: limits do not enter the equations of motion".into());
                     }
                     let pos = self.vec3(*j, &c, "pos", [0.0; 3]);
                     let axis = self.vec3(*j, &c, "axis", [0.0, 0.0, 1.0]);
@@ -902,6 +904,7 @@ impl<'a> Reader<'a> {
                         }
                     }
                     u.dynamics_at = jat;
+                    u.limits = range.map(|(r, _, _)| [r[0] * scale, r[1] * scale]).filter(|[lo, hi]| lo < hi);
                     if stiffness != 0.0 {
                         u.spring = Some((stiffness, self.number(*j, &c, "springref", 0.0) * scale));
                     }
