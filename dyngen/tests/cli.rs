@@ -167,6 +167,78 @@ fn example_robot_data_loads_as_it_is() {
     }
 }
 
+/// dm_control 1.0.54's 65 MJCF files, as a user takes them (no flag): none panics, every
+/// refusal says where (FILE:LINE:COL), files that hold no robot (a scene, assets, defaults) among
+/// them, and the suite's models without ball joints, mesh inertia,
+/// passive tendons or loop-closing equalities load. Prints the corpus table of the README.
+#[test]
+#[ignore = "needs DYNGEN_DM_CONTROL, the MJCF files of dm_control 1.0.54; .ci/run sets it"]
+fn dm_control_models_load_or_say_where() {
+    let dir = PathBuf::from(std::env::var("DYNGEN_DM_CONTROL").expect("DYNGEN_DM_CONTROL: dm_control's MJCF files"));
+    fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
+        for entry in std::fs::read_dir(dir).unwrap().map(Result::unwrap) {
+            let path = entry.path();
+            if path.is_dir() {
+                walk(&path, out);
+            } else if path.extension().is_some_and(|e| e == "xml") {
+                out.push(path);
+            }
+        }
+    }
+    let mut files = Vec::new();
+    walk(&dir, &mut files);
+    files.sort();
+    assert_eq!(files.len(), 65, "dm_control 1.0.54 has 65 .xml files");
+    let (mut accepted, mut located, mut no_robot) = (Vec::new(), Vec::new(), Vec::new());
+    for file in &files {
+        let out = dyngen().arg("check").arg(file).output().unwrap();
+        let name = file.strip_prefix(&dir).unwrap().to_string_lossy().into_owned();
+        let err = String::from_utf8_lossy(&out.stderr).into_owned();
+        assert!(!err.contains("panicked") && out.status.code() != Some(101), "{name} panics: {err}");
+        if out.status.success() {
+            accepted.push(name);
+            continue;
+        }
+        let first = err.lines().find(|l| l.contains("error")).unwrap_or_default().to_string();
+        let at = first.split(": error").next().unwrap_or_default();
+        let has_place = at.rsplit(':').take(2).all(|n| n.parse::<usize>().is_ok());
+        assert!(has_place, "{name}: a refusal without a place: {first}");
+        if first.contains("nothing moves") {
+            no_robot.push(name);
+        } else {
+            located.push((name, first));
+        }
+    }
+    for model in [
+        "acrobot",
+        "ball_in_cup",
+        "cartpole",
+        "cheetah",
+        "finger",
+        "hopper",
+        "humanoid",
+        "humanoid_CMU",
+        "pendulum",
+        "point_mass",
+        "reacher",
+        "swimmer",
+        "walker",
+    ] {
+        let file = format!("dm_control/suite/{model}.xml");
+        assert!(accepted.contains(&file), "{file} loads: {located:#?}");
+    }
+    println!(
+        "dm_control 1.0.54: {} files, {} accepted, {} refused at a place, {} without a robot",
+        files.len(),
+        accepted.len(),
+        located.len(),
+        no_robot.len()
+    );
+    for (name, why) in &located {
+        println!("  {name}: {}", why.split("error: ").nth(1).unwrap_or_default());
+    }
+}
+
 /// A continuous joint is marked, and the one place where q does not line up with Pinocchio's
 /// is said.
 #[test]

@@ -67,6 +67,15 @@ pub fn parse_mjcf(src: &str, file: &str, dir: &Path, options: &UrdfOptions) -> R
     if cx.failed() {
         return Err(cx.into_error());
     }
+    if !read.floating && !options.floating_base && !read.joints.iter().any(|j| j.kind.movable()) {
+        let what = if read.world_at.is_some() {
+            "no body of <worldbody> has a hinge, slide or free joint"
+        } else {
+            "the file has no <worldbody>"
+        };
+        cx.error(read.world_at.unwrap_or(0), format!("{what}: nothing moves (a file of defaults, assets or a scene holds no robot; a single free body needs a <freejoint>)"));
+        return Err(cx.into_error());
+    }
     let mut options = options.clone();
     options.floating_base |= read.floating;
     if options.gravity == DEFAULT_GRAVITY {
@@ -235,6 +244,8 @@ struct Read {
     body_links: BTreeMap<String, String>,
     site_links: BTreeMap<String, String>,
     notes: Vec<String>,
+    /// The first <worldbody>'s offset in the main file.
+    world_at: Option<usize>,
 }
 
 struct Reader<'a> {
@@ -256,6 +267,8 @@ struct Reader<'a> {
     /// Per body link: its named sites' links, and whether a joint moves it.
     leaves: Vec<(String, Vec<String>, bool)>,
     floating: Option<usize>,
+    /// Every free joint: its index in `joints`, and its file and offset.
+    free_bodies: Vec<(usize, usize, usize)>,
     bodies: usize,
     notes: BTreeSet<String>,
 }
@@ -301,6 +314,7 @@ impl<'a> Reader<'a> {
             site_links: BTreeMap::new(),
             leaves: Vec::new(),
             floating: None,
+            free_bodies: Vec::new(),
             bodies: 0,
             notes: BTreeSet::new(),
         }
@@ -374,6 +388,7 @@ impl<'a> Reader<'a> {
             self.equality(n);
         }
         self.masses();
+        self.choose_the_robot();
         if self.floating.is_some() {
             self.float_the_free_body();
         }
@@ -394,6 +409,7 @@ impl<'a> Reader<'a> {
             body_links: std::mem::take(&mut self.body_links),
             site_links: std::mem::take(&mut self.site_links),
             notes: std::mem::take(&mut self.notes).into_iter().collect(),
+            world_at: top.iter().find(|n| n.tag() == "worldbody").map(|n| self.main_at(*n, n.at())),
         })
     }
 
@@ -591,7 +607,9 @@ impl<'a> Reader<'a> {
                 return;
             }
         };
-        if self.classes.contains_key(&name) {
+        // Several top-level <default>s (one per included file, often) all add to `main`.
+        let more_of_main = parent.is_none() && name == "main";
+        if self.classes.contains_key(&name) && !more_of_main {
             self.error(n.doc, n.at(), format!("default class `{name}` is defined twice"));
             return;
         }
@@ -600,7 +618,16 @@ impl<'a> Reader<'a> {
         for k in self.kids(n) {
             if k.tag() == "default" { nested.push(k) } else { elements.push(k) }
         }
-        self.classes.insert(name.clone(), Class { parent, elements });
+        match self.classes.get_mut(&name) {
+            // The later definition wins, as it would written later in one <default>.
+            Some(main) => {
+                elements.extend(std::mem::take(&mut main.elements));
+                main.elements = elements;
+            }
+            None => {
+                self.classes.insert(name.clone(), Class { parent, elements });
+            }
+        }
         for k in nested {
             self.default_class(k, Some(name.clone()));
         }
@@ -651,8 +678,13 @@ impl<'a> Reader<'a> {
                 continue;
             }
             if e.tag() != "joint" {
+                let what = if matches!(e.tag(), "connect" | "weld") {
+                    "closes a loop between bodies"
+                } else {
+                    "is a constraint"
+                };
                 let message = format!(
-                    "<equality><{}>: a constraint between bodies closes a loop, which dyngen does not model (only a <joint> coupling, as a mimic joint)",
+                    "<equality><{}> {what}, which dyngen does not model (only a linear <joint> coupling is, as a mimic joint)",
                     e.tag()
                 );
                 self.error(e.doc, e.at(), message);
@@ -802,7 +834,12 @@ impl<'a> Reader<'a> {
         let body_name = n.node.attribute("name").map_or_else(|| format!("body{}", self.bodies), str::to_string);
         let link = self.fresh(body_name.clone());
         self.body_links.insert(body_name.clone(), link.clone());
-        for (name, what) in [("gravcomp", "gravity compensation"), ("mocap", "a mocap body")] {
+        if n.node.attribute("mocap") == Some("true") {
+            // Moved by the user, not by joints or forces: welded to the world for these
+            // equations, and with it out of a floating robot's model.
+            self.notes.insert(format!("mocap body `{body_name}`: fixed to the world in these equations"));
+        }
+        for (name, what) in [("gravcomp", "gravity compensation")] {
             if let Some(a) = n.node.attribute_node(name).filter(|a| !matches!(a.value(), "0" | "false")) {
                 self.error(n.doc, a.range_value().start, format!("body `{body_name}`: {what} is not modelled"));
             }
@@ -844,14 +881,8 @@ impl<'a> Reader<'a> {
                             j.at(),
                             format!("body `{body_name}`: a free joint must be the only joint of a body of <worldbody>"),
                         );
-                    } else if self.floating.is_some() {
-                        self.error(
-                            j.doc,
-                            j.at(),
-                            format!("body `{body_name}`: a second free joint; dyngen models one floating base"),
-                        );
                     } else {
-                        self.floating = Some(self.joints.len());
+                        self.free_bodies.push((self.joints.len(), j.doc, j.at()));
                         // The body's written pose is q's initial value, not part of the model.
                         origin = IDENTITY;
                         self.joints.push(joint(name, Kind::Floating, parent, &link, IDENTITY, jat));
@@ -1135,22 +1166,50 @@ impl<'a> Reader<'a> {
         }
     }
 
+    /// The free body that floats: the one with joints below it. Free bodies without (a ball,
+    /// a box to push) move on their own in these equations, which no contact couples: they are
+    /// passed over; two free bodies with joints are two robots, an error.
+    fn choose_the_robot(&mut self) {
+        let below = |joints: &[UrdfJoint], root: &str| {
+            let mut inside = BTreeSet::from([root.to_string()]);
+            let mut count = 0;
+            for j in joints {
+                // Joints come parents first: a subtree is gathered in one pass.
+                if inside.contains(&j.parent) {
+                    inside.insert(j.child.clone());
+                    count += usize::from(j.kind.movable());
+                }
+            }
+            count
+        };
+        let free = std::mem::take(&mut self.free_bodies);
+        let counts: Vec<usize> = free.iter().map(|&(k, _, _)| below(&self.joints, &self.joints[k].child)).collect();
+        let robots: Vec<usize> = (0..free.len()).filter(|&i| counts[i] > 0).collect();
+        if let [_, second, ..] = robots.as_slice() {
+            let (k, doc, at) = free[*second];
+            let message = format!(
+                "body `{}`: a second free body with joints below it; dyngen models one robot",
+                self.joints[k].child
+            );
+            self.error(doc, at, message);
+            return;
+        }
+        let chosen = robots.first().copied().or((!free.is_empty()).then_some(0));
+        self.floating = chosen.map(|i| free[i].0);
+        for (i, &(k, _, _)) in free.iter().enumerate() {
+            if Some(i) != chosen {
+                let body = self.joints[k].child.clone();
+                self.notes.insert(format!("free body `{body}`: an object apart from the robot, passed over"));
+                self.joints[k].kind = Kind::Fixed;
+            }
+        }
+    }
+
     /// With a free body, the world's other bodies stay put and out of the model: those welded
     /// to the world are passed over, and any other joint on the world is an error (two robots).
     fn float_the_free_body(&mut self) {
         let free = self.floating.unwrap_or(0);
         let base = self.joints[free].child.clone();
-        let mut keep = BTreeSet::from(["world".to_string(), base.clone()]);
-        let mut changed = true;
-        while changed {
-            changed = false;
-            for j in &self.joints {
-                if keep.contains(&j.parent) && !keep.contains(&j.child) && j.parent != "world" {
-                    keep.insert(j.child.clone());
-                    changed = true;
-                }
-            }
-        }
         let mut dropped = Vec::new();
         for (k, j) in self.joints.iter().enumerate() {
             if j.parent == "world" && k != free {
@@ -1195,7 +1254,6 @@ impl<'a> Reader<'a> {
         }
         self.site_links.retain(|_, s| !s.is_empty());
         self.body_links.retain(|_, b| !gone.contains(b));
-        let _ = keep;
     }
 }
 

@@ -70,13 +70,14 @@ fn radians_and_degrees_give_the_same_robot() {
     assert!(d.notes.iter().any(|n| n.contains("no name")), "{:?}", d.notes);
 }
 
-/// A free joint floats the base without the option; the bodies welded to the world beside it
-/// stay out of the model.
+/// A free joint floats the base without the option; the bodies welded to the world beside it,
+/// and a free body with no joint below it (a ball), stay out of the model.
 #[test]
 fn a_free_joint_floats_the_base() {
     let r = read(
         r#"<worldbody>
   <body name="table"><geom type="box" size="1 1 0.1"/></body>
+  <body name="ball" pos="2 0 1"><freejoint/><geom size="0.1"/></body>
   <body name="torso" pos="0 0 1"><freejoint/><geom size="0.2"/>
     <body name="leg"><joint axis="0 1 0"/><geom size="0.1" pos="0 0 -0.3"/></body>
   </body>
@@ -85,6 +86,7 @@ fn a_free_joint_floats_the_base() {
     .unwrap();
     assert!(r.floating_base);
     assert_eq!(r.joints.len(), 1);
+    assert!(r.notes.iter().any(|n| n.contains("free body `ball`: an object apart")), "{:?}", r.notes);
     assert_eq!(r.frames.iter().map(|f| f.name.as_str()).collect::<Vec<_>>(), ["leg"]);
     assert!((r.base_inertial.mass - 1000.0 * 4.0 / 3.0 * std::f64::consts::PI * 0.008).abs() < 1e-9);
 }
@@ -154,7 +156,7 @@ fn faults_are_located_and_say_what_is_wrong() {
         ),
         (
             "<equality><connect body1=\"a\" anchor=\"0 0 0\"/></equality>",
-            "2:11: error: <equality><connect>: a constraint between bodies closes a loop",
+            "2:11: error: <equality><connect> closes a loop between bodies",
         ),
         (
             "<tendon><fixed stiffness=\"3\"><joint joint=\"j\" coef=\"1\"/></fixed></tendon>",
