@@ -28,6 +28,8 @@ pub mod docs {
     pub mod floating_base {}
     #[doc = include_str!("../../docs/guide/targets.md")]
     pub mod targets {}
+    #[doc = include_str!("../../docs/guide/mjcf.md")]
+    pub mod mjcf {}
 }
 
 pub use nalgebra;

@@ -34,40 +34,40 @@ struct Cli {
 /// Where a URDF chain starts and ends (URDF files only).
 #[derive(clap::Args)]
 struct Chain {
-    /// URDF only: the link the chain ends at.
+    /// URDF and MJCF only: the link the chain ends at.
     #[arg(long)]
     tip: Option<String>,
-    /// URDF only: the link the chain starts from (the root by default).
+    /// URDF and MJCF only: the link the chain starts from (the root by default).
     #[arg(long)]
     base: Option<String>,
-    /// URDF only: fixed-transform entries this close to an exact value snap to it (default
+    /// URDF and MJCF only: fixed-transform entries this close to an exact value snap to it (default
     /// 1e-9, with a warning when a constant moves by more than 1e-12; a tolerance given here
     /// is quiet).
     #[arg(long)]
     snap_tolerance: Option<f64>,
-    /// URDF only: gravity in the base frame, `x,y,z` in m/s^2 (default 0,0,-9.81).
+    /// URDF and MJCF only: gravity in the base frame, `x,y,z` in m/s^2 (default 0,0,-9.81).
     #[arg(long, value_parser = parse_gravity, allow_hyphen_values = true)]
     gravity: Option<[f64; 3]>,
-    /// URDF only: report physically inconsistent inertias, and a singular D(q) (a joint that
+    /// URDF and MJCF only: report physically inconsistent inertias, and a singular D(q) (a joint that
     /// moves no mass), as warnings: the default for a URDF, which is taken as it is.
     #[arg(long, conflicts_with = "strict_physical_consistency")]
     relax_physical_consistency: bool,
-    /// URDF only: report physically inconsistent inertias, and a singular D(q), as errors
+    /// URDF and MJCF only: report physically inconsistent inertias, and a singular D(q), as errors
     /// (the macro's `physical_consistency = "error"`).
     #[arg(long)]
     strict_physical_consistency: bool,
-    /// URDF only: the links `frame_poses` and `frame_jacobians` give, `a,b,c` (a tree's leaves
+    /// URDF and MJCF only: the links `frame_poses` and `frame_jacobians` give, `a,b,c` (a tree's leaves
     /// by default).
     #[arg(long, value_delimiter = ',')]
     frames: Option<Vec<String>>,
-    /// URDF only: the frames whose contacts are surfaces' (Pinocchio's CONTACT_6D: the frame's
+    /// URDF and MJCF only: the frames whose contacts are surfaces' (Pinocchio's CONTACT_6D: the frame's
     /// whole motion held), `a,b`, each one of the frames; the others are points.
     #[arg(long, value_delimiter = ',')]
     surface_contacts: Vec<String>,
-    /// URDF only: model `<mimic>` joints as independent joints instead of coupling them.
+    /// URDF and MJCF only: model `<mimic>` joints as independent joints instead of coupling them.
     #[arg(long)]
     mimic_independent: bool,
-    /// URDF only: leave the joints' `<dynamics damping friction>` out of the model.
+    /// URDF and MJCF only: leave the joints' `<dynamics damping friction>` out of the model.
     #[arg(long)]
     no_friction: bool,
     /// Coulomb friction's smooth form, c tanh(qd / S), with the velocity scale S in rad/s (m/s
@@ -85,14 +85,14 @@ struct Chain {
 enum Command {
     /// Validate a robot file and print a summary.
     Check {
-        /// The robot file (.toml or .urdf).
+        /// The robot file (.toml, .urdf, or .xml for MJCF).
         file: PathBuf,
         #[command(flatten)]
         chain: Chain,
     },
     /// Print the generated module, byte for byte what the macro and dyngen::Builder produce.
     Emit {
-        /// The robot file (.toml or .urdf).
+        /// The robot file (.toml, .urdf, or .xml for MJCF).
         file: PathBuf,
         /// Write to this file instead of standard output.
         #[arg(short, long)]
@@ -131,7 +131,7 @@ enum Command {
     },
     /// Print the closed forms, indexed from 1: d_ij, c_kij, C_kj, h_i, G_i, b_i, tau_i, K, P, V_i.
     Equations {
-        /// The robot file (.toml or .urdf).
+        /// The robot file (.toml, .urdf, or .xml for MJCF).
         file: PathBuf,
         /// Output format.
         #[arg(long, value_enum, default_value_t = FormatArg::Text)]
@@ -159,7 +159,7 @@ enum Command {
     /// The standard inertial and actuator parameters with their values, then the base
     /// parameters: the combinations the joint torques determine, as identification estimates them.
     Params {
-        /// The robot file (.toml or .urdf).
+        /// The robot file (.toml, .urdf, or .xml for MJCF).
         file: PathBuf,
         /// Output format.
         #[arg(long, value_enum, default_value_t = FormatArg::Text)]
@@ -172,7 +172,7 @@ enum Command {
     },
     /// Operation counts per function, generation time per stage, and the joints each d_ij depends on.
     Stats {
-        /// The robot file (.toml or .urdf).
+        /// The robot file (.toml, .urdf, or .xml for MJCF).
         file: PathBuf,
         /// Print JSON instead of a table.
         #[arg(long)]
@@ -183,7 +183,7 @@ enum Command {
     /// One self-contained HTML page about the robot: the kinematic tree, D's pattern, the
     /// checks, the operation counts and every closed form, typeset (MathML, no script).
     Report {
-        /// The robot file (.toml or .urdf).
+        /// The robot file (.toml, .urdf, or .xml for MJCF).
         file: PathBuf,
         /// Write to this file instead of standard output.
         #[arg(short, long)]
