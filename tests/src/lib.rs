@@ -126,7 +126,7 @@ pub fn link_frames(robot: &Robot, q: &[f64]) -> Vec<Matrix4<f64>> {
 pub struct Terms {
     /// Gravity.
     pub gravity: bool,
-    /// Friction b(qd).
+    /// Friction b(qd), and the joints' springs with it.
     pub friction: bool,
 }
 
@@ -228,9 +228,15 @@ pub fn rne_external(
         }
     }
     if terms.friction {
-        tau += friction(robot, qd);
+        tau += friction(robot, qd) + spring(robot, q);
     }
     tau
+}
+
+/// The joints' springs, `k (q - q_ref)` (zero where a joint has none): with friction, the
+/// passive terms [`Terms::friction`] adds.
+pub fn spring(robot: &Robot, q: &[f64]) -> DVector<f64> {
+    DVector::from_fn(robot.dof(), |i, _| robot.joints[i].spring.map_or(0.0, |s| s.stiffness * (q[i] - s.reference)))
 }
 
 const BARE: Terms = Terms { gravity: false, friction: false };
@@ -308,15 +314,18 @@ pub fn kinetic_energy(robot: &Robot, q: &[f64], qd: &[f64]) -> f64 {
     energy
 }
 
-/// Potential energy -sum m g^T c, zero at the base origin.
+/// Potential energy -sum m g^T c, zero at the base origin, and the springs'
+/// `k (q - q_ref)^2 / 2`.
 pub fn potential_energy(robot: &Robot, q: &[f64]) -> f64 {
     let k = kinematics(robot, q);
     let g = Vector3::from(robot.gravity);
     (0..robot.dof())
         .map(|i| {
-            let link = &robot.joints[i].inertial;
+            let j = &robot.joints[i];
+            let link = &j.inertial;
             let c = k.frames[i].transform_point(&nalgebra::Point3::from(Vector3::from(link.com))).coords;
-            -link.mass * g.dot(&c)
+            let stretch = j.spring.map_or(0.0, |s| s.stiffness * (q[i] - s.reference).powi(2) / 2.0);
+            -link.mass * g.dot(&c) + stretch
         })
         .sum()
 }

@@ -420,7 +420,7 @@ pub const OUTPUTS: &[Output] = &[
     },
     Output {
         name: "spring",
-        doc: "s(q) = k (q - q_ref): the joints' springs (MJCF's `stiffness` and `springref`, a TOML joint's `spring`), zero at a joint without one; part of [`inverse_dynamics`], and their energy of [`potential_energy`]; not part of [`gravity`] or [`friction`].",
+        doc: "s(q) = k (q - q_ref): the joints' springs (MJCF's `stiffness` and `springref`, a TOML joint's `spring`), zero at a joint without one; part of [`inverse_dynamics`], and their energy of [`potential_energy`]; not part of [`gravity`] or [`friction`], nor of the regressor's parameters (`inverse_dynamics` is `regressor(..) * PARAMS + spring(q)`).",
         args: Q,
         shape: VECTOR,
         body: Body::Graph(|m| vec![form("joints", m.spring())]),

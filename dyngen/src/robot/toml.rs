@@ -95,6 +95,8 @@ struct RawJoint {
     inertia: Option<Spanned<RawInertia>>,
     shape: Option<Spanned<RawShape>>,
     actuator: Option<Spanned<RawActuator>>,
+    /// A spring at the joint: `{ stiffness = k, reference = q_ref }`.
+    spring: Option<Spanned<RawSpring>>,
     /// The joint this one hangs from, by name, or `"base"` (modified DH only); the previous
     /// one by default.
     parent: Option<Spanned<String>>,
@@ -132,6 +134,16 @@ struct RawShape {
     width: Option<Val>,
     height: Option<Val>,
     radius: Option<Val>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSpring {
+    /// N·m/rad (or N/m), not negative.
+    stiffness: Val,
+    /// The relaxed coordinate: an angle (rad, or "30deg") for a revolute joint, metres for a
+    /// prismatic one; 0 by default.
+    reference: Option<Spanned<RawAngle>>,
 }
 
 #[derive(Deserialize)]
@@ -840,6 +852,24 @@ fn joint(
 
     let link =
         link(r, &label, strict, LinkFields { mass: req.mass, com: req.com, inertia: &rj.inertia, shape: &rj.shape });
+    let spring = rj.spring.as_ref().map(|s| {
+        let s = s.get_ref();
+        let k = r.value(&s.stiffness, &format!("{label}: spring `stiffness`")).value;
+        if k < 0.0 {
+            r.cx.at(&s.stiffness.span(), format!("{label}: spring `stiffness` must not be negative, found {k}"));
+        }
+        let reference = s.reference.as_ref().map_or(0.0, |v| match (kind, v.get_ref()) {
+            (JointKind::Prismatic, RawAngle::Text(_)) => {
+                r.cx.at(
+                    &v.span(),
+                    format!("{label}: a prismatic joint's spring `reference` is a length in metres, not an angle"),
+                );
+                0.0
+            }
+            (_, raw) => r.cx.angle(raw, &v.span(), &format!("{label}: spring `reference`")).radians,
+        });
+        super::Spring { stiffness: k, reference }
+    });
 
     let (actuator, motor_exprs) = rj
         .actuator
@@ -875,7 +905,7 @@ fn joint(
         inertial: link.inertial,
         actuator,
         friction: Default::default(),
-        spring: None,
+        spring,
         location: Some(crate::error::line_col(r.cx.src, req.kind.span().start)),
         symbolic: Some(Box::new(symbolic)),
     }

@@ -41,4 +41,7 @@ mod robots {
     pub mod motor_pendulum {
         dyngen_macros::dynamics!("robots/motor_pendulum.toml");
     }
+    pub mod sprung {
+        dyngen_macros::dynamics!("robots/sprung.toml");
+    }
 }

@@ -3,7 +3,7 @@
 //! energy conserved without friction, and the same robot in standard and modified DH giving
 //! the same dynamics.
 
-use crate::robots::{panda, planar2, puma560, stanford, testarm, ur5};
+use crate::robots::{panda, planar2, puma560, sprung, stanford, testarm, ur5};
 use dyngen_tests::{Rng, rel_err, robot};
 
 macro_rules! properties {
@@ -21,6 +21,7 @@ properties!(planar2_properties, planar2, "planar2.toml");
 properties!(ur5_properties, ur5, "ur5.urdf");
 properties!(panda_properties, panda, "panda.urdf");
 properties!(testarm_properties, testarm, "testarm.urdf");
+properties!(sprung_properties, sprung, "../tests/robots/sprung.toml");
 
 /// The same robot in Craig's modified DH: row i takes alpha_{i-1}, a_{i-1} from the
 /// standard row before it, and each link's inertial data moves by Tx(a_i) Rx(alpha_i).

@@ -1,7 +1,7 @@
 //! Every robot in robots/: the generated functions against the independent Newton-Euler
 //! reference of the test crate, on random states. Relative error <= 1e-10.
 
-use crate::robots::{panda, pendulum, planar2, puma560, stanford, testarm, ur5};
+use crate::robots::{panda, pendulum, planar2, puma560, sprung, stanford, testarm, ur5};
 use dyngen_tests::{FLOOR, Rng, TOL, rel_err, robot};
 
 const STATES: usize = 100;
@@ -60,6 +60,8 @@ check!(stanford_matches_newton_euler, stanford, "stanford.toml");
 check!(ur5_matches_newton_euler, ur5, "ur5.urdf");
 check!(panda_matches_newton_euler, panda, "panda.urdf");
 check!(testarm_matches_newton_euler, testarm, "testarm.urdf");
+// Springs at a revolute, a prismatic and a revolute joint (tests/robots/sprung.toml).
+check!(sprung_matches_newton_euler, sprung, "../tests/robots/sprung.toml");
 
 /// The symbolic model itself, evaluated in the graph, for every file found in robots/:
 /// catches a robot file that has no compiled module yet.

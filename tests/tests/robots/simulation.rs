@@ -3,7 +3,7 @@
 //! functions against each other and against the 1-DOF closed form; Coulomb friction's smooth
 //! form against its closed form and the reference, and against the sign form's chatter.
 
-use crate::robots::{motor_pendulum, planar2, puma560 as puma};
+use crate::robots::{motor_pendulum, planar2, puma560 as puma, sprung};
 use dyngen_tests::Rng;
 
 mod wrist_sign {
@@ -36,6 +36,35 @@ fn run<const N: usize>(
         worst = worst.max((energy(&q, &qd) - e0).abs());
     }
     (q, qd, worst)
+}
+
+/// Springs store energy: without friction, RK4 keeps the kinetic energy plus gravity's and the
+/// springs' (`potential_energy`); the springs alone would swing the arm from rest at its
+/// reference, and gravity alone too, so the test fails if either term is missing from it.
+#[test]
+fn frictionless_rk4_conserves_energy_with_springs() {
+    let energy = |q: &[f64; 3], qd: &[f64; 3]| sprung::kinetic_energy(q, qd) + sprung::potential_energy(q);
+    let pose = [1.0, -0.1, 2.0];
+    let (q, _, drift) = run(sprung::rk4_step_frictionless, pose, 4000, 5e-4, energy);
+    let moved: f64 = q.iter().zip(&pose).map(|(a, b)| (a - b).abs()).sum();
+    assert!(moved > 0.1, "the arm swings: {q:?}");
+    let scale = sprung::potential_energy(&pose).abs().max(1.0);
+    assert!(drift < 1e-7 * scale, "energy drift {drift:e} of {scale}");
+    // The spring's share: k (q - q_ref)^2 / 2 at each joint, beside gravity's.
+    let at_ref = [20f64.to_radians(), 0.05, 0.0];
+    let s = sprung::spring(&pose);
+    let want = [12.0 * (pose[0] - at_ref[0]), 150.0 * (pose[1] - at_ref[1]), 0.8 * pose[2]];
+    for k in 0..3 {
+        assert!((s[k] - want[k]).abs() < 1e-12, "spring {k}: {} against {}", s[k], want[k]);
+    }
+    // The regressor holds the inertial and friction parameters; the springs come on top.
+    let (qd, qdd) = ([0.3, -0.2, 0.5], [1.0, 0.4, -2.0]);
+    let y = sprung::regressor(&pose, &qd, &qdd);
+    let tau = sprung::inverse_dynamics(&pose, &qd, &qdd);
+    for k in 0..3 {
+        let linear: f64 = y[k].iter().zip(&sprung::PARAMS).map(|(a, b)| a * b).sum();
+        assert!((linear + s[k] - tau[k]).abs() < 1e-9 * tau[k].abs().max(1.0), "joint {k}");
+    }
 }
 
 fn puma_energy(q: &[f64; 6], qd: &[f64; 6]) -> f64 {
