@@ -30,6 +30,7 @@ module!(walker, "robots/dm_control/walker.xml");
 module!(features, "robots/mjcf/features.xml");
 module!(free_tree, "robots/mjcf/free_tree.xml");
 module!(go2, "robots/menagerie/unitree_go2/go2.xml");
+module!(h1, "robots/menagerie/unitree_h1/h1.xml");
 
 /// The module `$m` against MuJoCo's values for `$file`, at every state of the fixture.
 macro_rules! against_mujoco {
@@ -93,3 +94,4 @@ against_mujoco!(walker_matches_mujoco, walker, "dm_control/walker.xml");
 against_mujoco!(features_match_mujoco, features, "mjcf/features.xml");
 against_mujoco!(free_tree_matches_mujoco, free_tree, "mjcf/free_tree.xml");
 against_mujoco!(go2_matches_mujoco, go2, "menagerie/unitree_go2/go2.xml");
+against_mujoco!(h1_matches_mujoco, h1, "menagerie/unitree_h1/h1.xml");
