@@ -31,6 +31,7 @@ module!(features, "robots/mjcf/features.xml");
 module!(free_tree, "robots/mjcf/free_tree.xml");
 module!(go2, "robots/menagerie/unitree_go2/go2.xml");
 module!(h1, "robots/menagerie/unitree_h1/h1.xml");
+module!(panda, "robots/menagerie/franka_emika_panda/panda.xml");
 
 /// The module `$m` against MuJoCo's values for `$file`, at every state of the fixture.
 macro_rules! against_mujoco {
@@ -61,8 +62,12 @@ macro_rules! against_mujoco {
                 assert_close(&at("qdd"), &$m::forward_dynamics(&q, &v, &with_coulomb), &numbers(&s["qdd"]), 1e-8);
                 let kinetic = $m::kinetic_energy(&q, &v);
                 assert_close(&at("kinetic energy"), &[kinetic], &[s["kinetic"].as_f64().unwrap()], 1e-9);
-                if let Some(p) = s["potential"].as_f64() {
-                    assert_close(&at("potential energy"), &[$m::potential_energy(&q)], &[p], 1e-9);
+                // Up to a constant: MuJoCo's counts the bodies welded to the world, dyngen's
+                // the moving ones (zero at the base's origin).
+                if let (Some(p), Some(p0)) = (s["potential"].as_f64(), states[0]["potential"].as_f64()) {
+                    let q0: [f64; $m::NQ] = array(&states[0]["q"]);
+                    let ours = $m::potential_energy(&q) - $m::potential_energy(&q0);
+                    assert_close(&at("potential energy"), &[ours], &[p - p0], 1e-9);
                 }
                 let (poses, jacobians) = ($m::frame_poses(&q), $m::frame_jacobians(&q));
                 assert!(!$m::FRAMES.is_empty(), "{}: frames by default", $file);
@@ -95,3 +100,5 @@ against_mujoco!(features_match_mujoco, features, "mjcf/features.xml");
 against_mujoco!(free_tree_matches_mujoco, free_tree, "mjcf/free_tree.xml");
 against_mujoco!(go2_matches_mujoco, go2, "menagerie/unitree_go2/go2.xml");
 against_mujoco!(h1_matches_mujoco, h1, "menagerie/unitree_h1/h1.xml");
+// The fingers' <equality><joint> as a mimic coupling: MuJoCo's values mapped through it.
+against_mujoco!(panda_matches_mujoco, panda, "menagerie/franka_emika_panda/panda.xml");
