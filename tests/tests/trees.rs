@@ -27,6 +27,14 @@ mod baxter {
     dyngen_macros::dynamics!("robots/baxter.urdf", snap_tolerance = 1e-9);
 }
 
+/// Coupled joints with multipliers 1.6, 0.8 and -0.7 (offsets too): their own sin(m q) and
+/// cos(m q), over lanes and in f32 without std as well.
+mod coupled_hand {
+    dyngen_macros::dynamics!("robots/coupled_hand.urdf", lanes = 4);
+}
+mod coupled_hand_f32 {
+    dyngen_macros::dynamics!("robots/coupled_hand.urdf", scalar = "f32", std = false);
+}
 // The Allegro hand from example-robot-data: four fingers on a palm. Four of its links break the
 // triangle inequality (Pinocchio does not check), hence "warn"; its thumb's rpy writes zeros as
 // 9e-10, which the default tolerance snaps (moving the thumb tip by 1e-10 m), hence 0 for the
@@ -191,6 +199,38 @@ fn testarm_tree_targets() {
     assert_eq!(checked.len(), 6);
 }
 
+/// The coupled joints' `sin(m q)` over lanes equals the scalar functions bit for bit, and in
+/// f32 without std agrees with f64.
+#[test]
+fn coupled_hand_targets() {
+    const N: usize = coupled_hand::DOF;
+    const L: usize = coupled_hand::batch::LANES;
+    let r = load("coupled_hand.urdf");
+    let mut rng = Rng::new(0xc0b1);
+    let mut checked = std::collections::BTreeSet::new();
+    for _ in 0..5 {
+        let mut state = || -> [[f64; N]; L] { std::array::from_fn(|_| rng.positions(&r).try_into().unwrap()) };
+        let (q, qd, qdd) = (state(), state(), state());
+        dyngen_tests::lanes_agree!(coupled_hand, checked, mass_matrix(q));
+        dyngen_tests::lanes_agree!(coupled_hand, checked, inverse_dynamics(q, qd, qdd));
+        dyngen_tests::lanes_agree!(coupled_hand, checked, frame_jacobians(q));
+        let q32: [f32; N] = q[0].map(|v| v as f32);
+        let (t32, t64) = (
+            coupled_hand_f32::inverse_dynamics(&q32, &qd[0].map(|v| v as f32), &qdd[0].map(|v| v as f32)),
+            coupled_hand::inverse_dynamics(
+                &q32.map(f64::from),
+                &qd[0].map(|v| f64::from(v as f32)),
+                &qdd[0].map(|v| f64::from(v as f32)),
+            ),
+        );
+        let scale = t64.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        for i in 0..N {
+            assert!((f64::from(t32[i]) - t64[i]).abs() < 1e-4 * scale, "f32 tau[{i}]: {} against {}", t32[i], t64[i]);
+        }
+    }
+    assert_eq!(checked.len(), 3);
+}
+
 /// The test arm's chain (tip = link5) is the tree with the side finger welded: its functions
 /// are unchanged, and its tip outputs exist only on the chain.
 #[test]
@@ -252,7 +292,7 @@ macro_rules! against_pinocchio {
             }
             // The fixture has the external wrenches on every state of the trees without mimic
             // joints, so that the harness compares them there.
-            if !$file.contains("panda") && !$file.contains("baxter") {
+            if !["panda.urdf", "baxter.urdf", "coupled_hand.urdf"].contains(&$file) {
                 assert!(states.iter().all(|s| !s["wrenches"].is_null()), "external wrenches on every state");
             }
             let parents: Vec<Option<usize>> = robot["parents"]
@@ -272,6 +312,7 @@ against_pinocchio!(testarm_tree_matches_pinocchio, testarm_tree, "testarm.urdf")
 against_pinocchio!(allegro_matches_pinocchio, allegro, "allegro_right_hand.urdf");
 against_pinocchio!(panda_tree_matches_pinocchio, panda_tree, "panda.urdf");
 against_pinocchio!(baxter_matches_pinocchio, baxter, "baxter.urdf");
+against_pinocchio!(coupled_hand_matches_pinocchio, coupled_hand, "coupled_hand.urdf");
 
 /// The fixed-base Talos humanoid (talos_reduced from example-robot-data: 32 joints, two legs, two
 /// arms with grippers, a torso and a head) against Pinocchio 4.1

@@ -16,7 +16,7 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
-use super::function::{Function, function, orientation_items, uses_tanh};
+use super::function::{Function, function, orientation_items, uses_tanh, uses_trig};
 use super::integrators::support_items;
 use super::options::{Lanes, Options, Scalar};
 use super::outputs::{ArgType, Dim, Shape, Sizes, TypeNames, parameters, rust_type};
@@ -162,6 +162,27 @@ pub(super) fn items(
             item,
             quote!(
                 use super::tanh;
+            ),
+        )
+    } else {
+        (TokenStream::new(), TokenStream::new())
+    };
+    let (trig, use_trig) = if uses_trig(functions) {
+        let item = quote! {
+            /// The scalar kernel's `sin_of` and `cos_of`, lane by lane.
+            #[inline]
+            fn sin_of(x: V) -> V {
+                V(x.0.map(super::sin_of))
+            }
+            #[inline]
+            fn cos_of(x: V) -> V {
+                V(x.0.map(super::cos_of))
+            }
+        };
+        (
+            item,
+            quote!(
+                use super::{cos_of, sin_of};
             ),
         )
     } else {
@@ -436,6 +457,7 @@ pub(super) fn items(
             }
 
             #tanh
+            #trig
 
             /// The scalar kernel's `sin_cos` of every lane's angles. When every angle of every
             /// lane is within the fast path, each goes through the inlined reduction, which
@@ -465,6 +487,7 @@ pub(super) fn items(
                 #[allow(unused_imports)]
                 use super::Lane;
                 #use_tanh
+                #use_trig
                 #support
                 #orientation
                 #(#inner)*

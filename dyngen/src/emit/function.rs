@@ -206,6 +206,12 @@ pub(super) fn uses_tanh(functions: &[Function]) -> bool {
     functions.iter().any(|f| f.body.as_ref().is_some_and(|b| b.ops.tanh > 0))
 }
 
+/// Whether any function calls the kernel's `sin_of` or `cos_of` (a coupled joint's `sin(m q)`
+/// for a multiplier other than 1 or -1).
+pub(super) fn uses_trig(functions: &[Function]) -> bool {
+    functions.iter().any(|f| f.body.as_ref().is_some_and(|b| b.ops.trig > 0))
+}
+
 /// A floating base's helpers: `gravity_in_base`, the world's gravity in the base frame
 /// `R^T g` for the rotation R of q's unit quaternion, and `base_rotation` (each from a graph
 /// of its own, so that the world's zero components drop out), over the entry type `real` (a

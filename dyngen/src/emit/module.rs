@@ -5,7 +5,7 @@ use proc_macro2::TokenStream;
 use quote::quote;
 
 use super::constants::Constants;
-use super::function::{Function, function, orientation_items, uses_tanh};
+use super::function::{Function, function, orientation_items, uses_tanh, uses_trig};
 use super::mirror::Mirror;
 use super::options::{Options, Scalar};
 use super::outputs::{Body, Form, Needs, OUTPUTS, Output, Sizes, TypeNames, Which};
@@ -129,6 +129,9 @@ pub fn module(model: &mut Model, options: &Options) -> Module {
     if uses_tanh(&functions) {
         tokens.extend(tanh_items(options));
     }
+    if uses_trig(&functions) {
+        tokens.extend(trig_items(options));
+    }
     if let Some(g) = desc.world_gravity {
         tokens.extend(floating_items(g, options));
     }
@@ -196,6 +199,24 @@ fn lanes_items(options: &Options) -> TokenStream {
     };
     tokens.extend(include_str!("kernel_lanes.rs").parse::<TokenStream>().expect("the two-lane kernel is valid Rust"));
     tokens
+}
+
+/// The sine and cosine of one angle, through the kernel's `sin_cos` (for a coupled joint's
+/// `sin(m q)`: the coordinates' own come from one `sin_cos` call at a function's start).
+fn trig_items(options: &Options) -> TokenStream {
+    let r = options.scalar.ty();
+    quote! {
+        /// `sin x`, for a coupled joint's angle.
+        #[inline(always)]
+        fn sin_of(x: #r) -> #r {
+            sin_cos([x])[0].0
+        }
+        /// `cos x`, for a coupled joint's angle.
+        #[inline(always)]
+        fn cos_of(x: #r) -> #r {
+            sin_cos([x])[0].1
+        }
+    }
 }
 
 /// The kernel's `tanh`: std's, or without std the core-only one of `kernel_tanh.rs` (computed

@@ -151,6 +151,7 @@ fn node_cost(g: &Graph, id: Id) -> u64 {
         // An exponential and a division: about as dear as a sine and a cosine.
         Node::Tanh(_) => 2,
         Node::Abs(_) => 1,
+        Node::Sin(_) | Node::Cos(_) => 1,
     }
 }
 
@@ -195,6 +196,9 @@ pub struct Ops {
     pub sqrt: u32,
     /// Hyperbolic tangents (Coulomb friction's smooth form).
     pub tanh: u32,
+    /// Sines and cosines of expressions rather than of a coordinate (a coupled joint's
+    /// `sin(m q)`), each also counted in `sin` or `cos`.
+    pub trig: u32,
     /// Multiply-adds emitted as `fma(a, b, c)`: each is also counted as one `mul` and one
     /// `add` or `sub`, so the other counts stay the literature's.
     pub fma: u32,

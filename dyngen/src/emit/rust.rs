@@ -349,6 +349,18 @@ impl Writer<'_> {
                 let x = self.factor(x);
                 Expr::Method(Box::new(x), "abs")
             }
+            Node::Sin(x) | Node::Cos(x) => {
+                let sine = matches!(self.g.node(id), Node::Sin(_));
+                if sine {
+                    self.ops.sin += 1;
+                } else {
+                    self.ops.cos += 1;
+                }
+                self.ops.trig += 1;
+                let x = self.operand(x);
+                // The kernel's `sin_cos` of one angle (`trig_items`).
+                Expr::Call(if sine { "sin_of" } else { "cos_of" }, vec![x])
+            }
             Node::Tanh(x) => {
                 self.ops.tanh += 1;
                 let x = self.operand(x);

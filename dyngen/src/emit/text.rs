@@ -976,6 +976,14 @@ impl Style {
                 Format::Text => format!("abs({})", self.operand(g, *x, names)),
                 Format::Latex => format!("\\left|{}\\right|", self.operand(g, *x, names)),
             },
+            Node::Sin(x) => match self.format {
+                Format::Text => format!("sin({})", self.operand(g, *x, names)),
+                Format::Latex => format!("\\sin\\left({}\\right)", self.operand(g, *x, names)),
+            },
+            Node::Cos(x) => match self.format {
+                Format::Text => format!("cos({})", self.operand(g, *x, names)),
+                Format::Latex => format!("\\cos\\left({}\\right)", self.operand(g, *x, names)),
+            },
             Node::Tanh(x) => match self.format {
                 Format::Text => format!("tanh({})", self.operand(g, *x, names)),
                 Format::Latex => format!("\\tanh\\left({}\\right)", self.operand(g, *x, names)),

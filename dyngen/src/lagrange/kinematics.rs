@@ -13,11 +13,19 @@ pub fn constant(g: &mut Graph, f: &Frame) -> SMat {
 }
 
 /// The motion of a joint moving with coordinate j times `multiplier` (1 but for a mimic
-/// joint): Rz(±(q_j + offset)) through j's sin/cos atoms (a revolute multiplier is ±1), or
-/// Tz(multiplier q_j).
+/// joint): Rz(±(q_j + offset)) through j's sin/cos atoms for a multiplier of 1 or -1,
+/// Rz(multiplier q_j) through `sin` and `cos` of the scaled coordinate for any other (a hand's
+/// coupled finger joint), or Tz(multiplier q_j).
 pub fn motion(g: &mut Graph, kind: JointKind, j: u8, multiplier: f64) -> SMat {
     let (z, o) = (g.zero(), g.one());
     match kind {
+        JointKind::Revolute if multiplier.abs() != 1.0 => {
+            let q = g.var(Var::Q(j));
+            let angle = g.scale(q, multiplier);
+            let (c, s) = (g.cos(angle), g.sin(angle));
+            let ms = g.neg(s);
+            [[c, ms, z, z], [s, c, z, z], [z, z, o, z], [z, z, z, o]]
+        }
         JointKind::Revolute => {
             let c = g.var(Var::Cos(j));
             let s = g.var(Var::Sin(j));

@@ -268,7 +268,8 @@ pub struct Joint {
 pub struct Mimic {
     /// The index of the joint it follows, itself not a mimic joint.
     pub primary: usize,
-    /// `dq / dq_primary`: any value for a prismatic joint, 1 or -1 for a revolute one.
+    /// `dq / dq_primary`: any value but 0 (a revolute joint with one other than 1 or -1 turns by
+    /// `sin(m q)` and `cos(m q)` of its own, rather than its primary's atoms).
     pub multiplier: f64,
     /// The offset the file gives, for `MIMIC_JOINTS` (the model has it in `before`).
     pub offset: f64,

@@ -96,6 +96,8 @@ impl Graph {
                 Node::Coulomb(x, plus, minus) => self.coulomb(new[&x], plus.get(), minus.get()),
                 Node::Tanh(x) => self.tanh(new[&x]),
                 Node::Abs(x) => self.abs(new[&x]),
+                Node::Sin(x) => self.sin(new[&x]),
+                Node::Cos(x) => self.cos(new[&x]),
             };
             new.insert(id, rebuilt);
         }
@@ -184,6 +186,10 @@ impl Graph {
                 let dx = self.rate_of(x);
                 self.abs_chain(x, dx)
             }
+            Node::Sin(x) | Node::Cos(x) => {
+                let dx = self.rate_of(x);
+                self.trig_chain(id, x, dx)
+            }
         }
     }
 
@@ -238,6 +244,10 @@ impl Graph {
                 let dx = self.d_of(x, wrt);
                 self.abs_chain(x, dx)
             }
+            Node::Sin(x) | Node::Cos(x) => {
+                let dx = self.d_of(x, wrt);
+                self.trig_chain(id, x, dx)
+            }
         }
     }
 
@@ -248,6 +258,21 @@ impl Graph {
     }
 
     /// `(1 - t^2) dx`, the derivative of `t = tanh x`.
+    /// `cos x dx` for `id = sin x`, `-sin x dx` for `id = cos x`.
+    fn trig_chain(&mut self, id: Id, x: Id, dx: Id) -> Id {
+        match self.node(id) {
+            Node::Sin(_) => {
+                let c = self.cos(x);
+                self.mul(c, dx)
+            }
+            _ => {
+                let s = self.sin(x);
+                let slope = self.neg(s);
+                self.mul(slope, dx)
+            }
+        }
+    }
+
     fn tanh_chain(&mut self, t: Id, dx: Id) -> Id {
         let sq = self.product([t, t]);
         let slope = self.linear([(sq, -1.0)], 1.0);

@@ -73,6 +73,8 @@ impl Evaluator {
                 Node::Inv(x) => 1.0 / values[x.index()],
                 Node::Tanh(x) => values[x.index()].tanh(),
                 Node::Abs(x) => values[x.index()].abs(),
+                Node::Sin(x) => values[x.index()].sin(),
+                Node::Cos(x) => values[x.index()].cos(),
                 Node::Coulomb(x, plus, minus) => {
                     let x = values[x.index()];
                     if x > 0.0 {

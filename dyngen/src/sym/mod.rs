@@ -110,6 +110,11 @@ pub enum Node {
     Tanh(Id),
     /// `|x|`, kept opaque: the size of a gear ratio given as a symbol.
     Abs(Id),
+    /// `sin x` of an expression, kept opaque: a coupled joint's `sin(m q)` for a multiplier other
+    /// than 1 or -1 (a coordinate's own sine is the atom `Var::Sin`).
+    Sin(Id),
+    /// `cos x` of an expression, as [`Node::Sin`].
+    Cos(Id),
 }
 
 /// The arena. See the module documentation.
@@ -246,7 +251,9 @@ impl Graph {
             Node::Var(_) => 0,
             Node::Add(terms, _) => terms.iter().fold(0, |m, (t, _)| m | self.deps[t.index()]),
             Node::Mul(factors, _) => factors.iter().fold(0, |m, (f, _)| m | self.deps[f.index()]),
-            Node::Inv(x) | Node::Coulomb(x, ..) | Node::Tanh(x) | Node::Abs(x) => self.deps[x.index()],
+            Node::Inv(x) | Node::Coulomb(x, ..) | Node::Tanh(x) | Node::Abs(x) | Node::Sin(x) | Node::Cos(x) => {
+                self.deps[x.index()]
+            }
         };
         let velocity_deps = match &node {
             Node::Var(Var::Qd(j)) => 1 << j,
@@ -591,6 +598,28 @@ impl Graph {
         self.intern(Node::Coulomb(x, Coef::new(plus), Coef::new(minus)))
     }
 
+    /// `sin x` (a constant folds).
+    pub fn sin(&mut self, x: Id) -> Id {
+        match self.node(x) {
+            Node::Const(v) => {
+                let v = v.get().sin();
+                self.constant(v)
+            }
+            _ => self.intern(Node::Sin(x)),
+        }
+    }
+
+    /// `cos x` (a constant folds).
+    pub fn cos(&mut self, x: Id) -> Id {
+        match self.node(x) {
+            Node::Const(v) => {
+                let v = v.get().cos();
+                self.constant(v)
+            }
+            _ => self.intern(Node::Cos(x)),
+        }
+    }
+
     /// `tanh x`.
     pub fn tanh(&mut self, x: Id) -> Id {
         match self.node(x) {
@@ -641,7 +670,7 @@ pub fn children(node: &Node) -> impl Iterator<Item = Id> + '_ {
         _ => &[],
     };
     let single = match node {
-        Node::Inv(x) | Node::Coulomb(x, ..) | Node::Tanh(x) | Node::Abs(x) => Some(*x),
+        Node::Inv(x) | Node::Coulomb(x, ..) | Node::Tanh(x) | Node::Abs(x) | Node::Sin(x) | Node::Cos(x) => Some(*x),
         _ => None,
     };
     terms.iter().map(|(t, _)| *t).chain(factors.iter().map(|(f, _)| *f)).chain(single)

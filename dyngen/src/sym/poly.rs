@@ -256,7 +256,7 @@ pub fn expand(g: &Graph, roots: &[Id], cap: usize) -> Vec<Option<Poly>> {
                 Node::Var(Var::Param(k)) => Some(Poly::atom(Atom::AbsParam(*k))),
                 _ => None,
             },
-            Node::Inv(_) | Node::Tanh(_) => None,
+            Node::Inv(_) | Node::Tanh(_) | Node::Sin(_) | Node::Cos(_) => None,
         };
         memo[id.index()] = Some(p.filter(|p| p.terms.len() <= cap));
     }

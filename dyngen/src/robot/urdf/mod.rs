@@ -505,8 +505,8 @@ impl<'u> Tree<'u> {
 
     /// The coupling of a modelled `<mimic>` joint, or an error where it cannot be modelled:
     /// its joint must exist, be modelled, be of the same type and not mimic another itself; a
-    /// revolute joint must follow with multiplier 1 or -1 (`sin(m q + o)` for other m would need
-    /// trigonometric atoms of its own).
+    /// multiplier must not be 0 (any other is modelled: a revolute joint with one other than
+    /// 1 or -1 turns by `sin(m q)` and `cos(m q)` of its own).
     fn mimic(
         &self,
         cx: &mut Collector<'_>,
@@ -546,17 +546,17 @@ impl<'u> Tree<'u> {
             cx.error(spec.joint_at, f);
             return None;
         }
-        if joint.kind != Kind::Prismatic && (spec.multiplier.abs() - 1.0).abs() > 1e-12 {
+        if spec.multiplier == 0.0 {
             cx.error(
                 spec.multiplier_at,
-                format!(
-                    "{who} with multiplier {}: revolute mimic joints are modelled with multiplier 1 or -1 (sin(m q + o) for other m needs atoms dyngen does not have yet)",
-                    spec.multiplier
-                ),
+                format!("{who} with multiplier 0: the joint never moves; make it a fixed joint"),
             );
             return None;
         }
-        let multiplier = if joint.kind == Kind::Prismatic { spec.multiplier } else { spec.multiplier.signum() };
+        // A revolute multiplier within rounding of 1 or -1 is that: the joint then turns with
+        // its primary's sine and cosine, where another multiplier takes sin(m q) of its own.
+        let unit = joint.kind != Kind::Prismatic && (spec.multiplier.abs() - 1.0).abs() <= 1e-12;
+        let multiplier = if unit { spec.multiplier.signum() } else { spec.multiplier };
         Some(super::Mimic { primary: modelled[p]?, multiplier, offset: spec.offset })
     }
 
@@ -1233,10 +1233,14 @@ mod tests {
         assert!((0..3).all(|i| (pb[i][3] - pa[i][3] - 0.01 * pa[i][2]).abs() < 1e-15));
         let revolute =
             arm(&finger("fa", "revolute", ""), &finger("fb", "revolute", "<mimic joint=\"fa\" multiplier=\"0.5\"/>"));
-        one_fault(
-            &revolute,
-            "0.5\"",
-            "with multiplier 0.5: revolute mimic joints are modelled with multiplier 1 or -1",
+        let coupled = parse_urdf(&revolute, "arm.urdf", &UrdfOptions::default()).unwrap();
+        assert_eq!(coupled.joints[2].mimic.map(|m| m.multiplier), Some(0.5));
+        let still =
+            arm(&finger("fa", "revolute", ""), &finger("fb", "revolute", "<mimic joint=\"fa\" multiplier=\"0\"/>"));
+        let f = faults(&still);
+        assert!(
+            f.len() == 1 && f[0].contains("with multiplier 0: the joint never moves; make it a fixed joint"),
+            "{f:?}"
         );
         let mixed = arm(&finger("fa", "revolute", ""), &finger("fb", "prismatic", "<mimic joint=\"fa\"/>"));
         one_fault(&mixed, "fa\"/>", "a prismatic joint cannot follow a revolute one");
