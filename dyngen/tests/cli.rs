@@ -114,6 +114,24 @@ fn real_urdf_files_load_as_they_are() {
     assert_eq!(both.status.code(), Some(2), "the two flags exclude each other");
 }
 
+/// Every file under `dir` (its subfolders too) whose extension is `ext`, sorted.
+fn files_under(dir: &Path, ext: &str) -> Vec<PathBuf> {
+    fn walk(dir: &Path, ext: &str, out: &mut Vec<PathBuf>) {
+        for entry in std::fs::read_dir(dir).unwrap().map(Result::unwrap) {
+            let path = entry.path();
+            if path.is_dir() {
+                walk(&path, ext, out);
+            } else if path.extension().is_some_and(|e| e == ext) {
+                out.push(path);
+            }
+        }
+    }
+    let mut files = Vec::new();
+    walk(dir, ext, &mut files);
+    files.sort();
+    files
+}
+
 /// example-robot-data 6.0.0's 69 URDF files, as a user takes them (no flag): 65 load, the two
 /// joint-less bodies load as floating bodies, and the two that are refused are refused with a
 /// location, as Pinocchio refuses them (`docs/guide/errors.md`, "Limits").
@@ -123,19 +141,7 @@ fn example_robot_data_loads_as_it_is() {
     let dir = PathBuf::from(
         std::env::var("DYNGEN_ERD_URDFS").expect("DYNGEN_ERD_URDFS: a folder of example-robot-data's URDFs"),
     );
-    fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
-        for entry in std::fs::read_dir(dir).unwrap().map(Result::unwrap) {
-            let path = entry.path();
-            if path.is_dir() {
-                walk(&path, out);
-            } else if path.extension().is_some_and(|e| e == "urdf") {
-                out.push(path);
-            }
-        }
-    }
-    let mut files = Vec::new();
-    walk(&dir, &mut files);
-    files.sort();
+    let files = files_under(&dir, "urdf");
     assert_eq!(files.len(), 69, "example-robot-data 6.0.0 has 69 URDF files");
     let check = |file: &Path, extra: &[&str]| dyngen().arg("check").arg(file).args(extra).output().unwrap();
     let mut refused = Vec::new();
@@ -175,19 +181,7 @@ fn example_robot_data_loads_as_it_is() {
 #[ignore = "needs DYNGEN_DM_CONTROL, the MJCF files of dm_control 1.0.54; .ci/run sets it"]
 fn dm_control_models_load_or_say_where() {
     let dir = PathBuf::from(std::env::var("DYNGEN_DM_CONTROL").expect("DYNGEN_DM_CONTROL: dm_control's MJCF files"));
-    fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
-        for entry in std::fs::read_dir(dir).unwrap().map(Result::unwrap) {
-            let path = entry.path();
-            if path.is_dir() {
-                walk(&path, out);
-            } else if path.extension().is_some_and(|e| e == "xml") {
-                out.push(path);
-            }
-        }
-    }
-    let mut files = Vec::new();
-    walk(&dir, &mut files);
-    files.sort();
+    let files = files_under(&dir, "xml");
     assert_eq!(files.len(), 65, "dm_control 1.0.54 has 65 .xml files");
     let (mut accepted, mut located, mut no_robot) = (Vec::new(), Vec::new(), Vec::new());
     for file in &files {

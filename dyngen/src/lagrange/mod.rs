@@ -57,7 +57,7 @@ use std::rc::Rc;
 
 use crate::sym::{Graph, Id, Mode, Var};
 use frames::Frames;
-use friction::coulomb_friction;
+use friction::{coulomb_friction, spring_stretches};
 use kinematics::SMat;
 use types::Input;
 
@@ -499,22 +499,9 @@ stages! {
     /// joint: the readers refuse it).
     springs_at_joints -> Vec<Id>,
     |m| {
-        let (nv, coupled) = (m.root_nv(), m.coupled());
-        let (springs, coupling) = (m.input.springs.clone(), m.input.coupling.clone());
+        let stretches = spring_stretches(m);
         m.graph.in_mode(Mode::RECURSIVE, |g| {
-            springs
-                .iter()
-                .enumerate()
-                .map(|(k, s)| match *s {
-                    None => g.zero(),
-                    Some((stiffness, reference)) => {
-                        let c = if coupled { coupling[k].0 } else { nv + k };
-                        let q = g.var(Var::Q(c as u8));
-                        let stretch = g.sub(q, reference);
-                        g.mul(stiffness, stretch)
-                    }
-                })
-                .collect()
+            stretches.iter().map(|s| s.map_or(g.zero(), |(stiffness, stretch)| g.mul(stiffness, stretch))).collect()
         })
     };
 
@@ -617,19 +604,14 @@ stages! {
     /// The springs' energy, `sum k (q - q_ref)^2 / 2`.
     spring_energy -> Id,
     |m| {
-        let (nv, coupled) = (m.root_nv(), m.coupled());
-        let (springs, coupling) = (m.input.springs.clone(), m.input.coupling.clone());
+        let stretches = spring_stretches(m);
         m.graph.in_mode(Mode::RECURSIVE, |g| {
-            let terms: Vec<Id> = springs
+            let terms: Vec<Id> = stretches
                 .iter()
-                .enumerate()
-                .filter_map(|(k, s)| {
-                    let (stiffness, reference) = (*s)?;
-                    let c = if coupled { coupling[k].0 } else { nv + k };
-                    let q = g.var(Var::Q(c as u8));
-                    let stretch = g.sub(q, reference);
+                .flatten()
+                .map(|&(stiffness, stretch)| {
                     let e = g.product([stiffness, stretch, stretch]);
-                    Some(g.scale(e, 0.5))
+                    g.scale(e, 0.5)
                 })
                 .collect();
             g.sum(terms)
