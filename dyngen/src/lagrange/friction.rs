@@ -1,27 +1,6 @@
-//! What acts at a joint besides the bodies: friction, viscous and Coulomb's in its sign form or
-//! its smooth one, and springs.
+//! Friction at a joint: viscous, and Coulomb's in its sign form or its smooth one.
 
-use super::Model;
-use crate::sym::{Graph, Id, Mode, Var};
-
-/// Each joint's spring as `(stiffness, q - q_ref)` over its own coordinate, where it has one (a
-/// spring never sits on a mimic joint: the readers refuse it).
-pub(super) fn spring_stretches(m: &mut Model) -> Vec<Option<(Id, Id)>> {
-    let (nv, coupled) = (m.root_nv(), m.coupled());
-    let (springs, coupling) = (m.input.springs.clone(), m.input.coupling.clone());
-    m.graph.in_mode(Mode::RECURSIVE, |g| {
-        springs
-            .iter()
-            .enumerate()
-            .map(|(k, s)| {
-                let (stiffness, reference) = (*s)?;
-                let c = if coupled { coupling[k].0 } else { nv + k };
-                let q = g.var(Var::Q(c as u8));
-                Some((stiffness, g.sub(q, reference)))
-            })
-            .collect()
-    })
-}
+use crate::sym::{Graph, Id};
 
 /// What multiplies the Coulomb levels c+ and c- at velocity `qd`: the Iverson brackets
 /// [qd > 0] and [qd < 0] of the sign form, or with a smoothing scale s the weights

@@ -57,7 +57,7 @@ use std::rc::Rc;
 
 use crate::sym::{Graph, Id, Mode, Var};
 use frames::Frames;
-use friction::{coulomb_friction, spring_stretches};
+use friction::coulomb_friction;
 use kinematics::SMat;
 use types::Input;
 
@@ -499,7 +499,7 @@ stages! {
     /// joint: the readers refuse it).
     springs_at_joints -> Vec<Id>,
     |m| {
-        let stretches = spring_stretches(m);
+        let stretches = m.spring_stretches();
         m.graph.in_mode(Mode::RECURSIVE, |g| {
             stretches.iter().map(|s| s.map_or(g.zero(), |(stiffness, stretch)| g.mul(stiffness, stretch))).collect()
         })
@@ -604,7 +604,7 @@ stages! {
     /// The springs' energy, `sum k (q - q_ref)^2 / 2`.
     spring_energy -> Id,
     |m| {
-        let stretches = spring_stretches(m);
+        let stretches = m.spring_stretches();
         m.graph.in_mode(Mode::RECURSIVE, |g| {
             let terms: Vec<Id> = stretches
                 .iter()

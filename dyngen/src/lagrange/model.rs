@@ -206,6 +206,25 @@ impl Model {
         coupling.iter().map(|&(c, k)| if k == 1.0 { v[c] } else { self.graph.scale(v[c], k) }).collect()
     }
 
+    /// Each joint's spring as `(stiffness, q - q_ref)` over its own coordinate, where it has one
+    /// (a spring never sits on a mimic joint: the readers refuse it).
+    pub(super) fn spring_stretches(&mut self) -> Vec<Option<(Id, Id)>> {
+        let (nv, coupled) = (self.root_nv(), self.coupled());
+        let (springs, coupling) = (self.input.springs.clone(), self.input.coupling.clone());
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            springs
+                .iter()
+                .enumerate()
+                .map(|(k, s)| {
+                    let (stiffness, reference) = (*s)?;
+                    let c = if coupled { coupling[k].0 } else { nv + k };
+                    let q = g.var(Var::Q(c as u8));
+                    Some((stiffness, g.sub(q, reference)))
+                })
+                .collect()
+        })
+    }
+
     /// The coordinates' share of per-joint forces (`G^T f`): each mimic joint's adds to its
     /// primary's, times the multiplier (virtual work).
     pub(super) fn project(&mut self, f: Vec<Id>) -> Vec<Id> {
