@@ -29,6 +29,7 @@ module!(reacher, "robots/dm_control/reacher.xml");
 module!(walker, "robots/dm_control/walker.xml");
 module!(features, "robots/mjcf/features.xml");
 module!(free_tree, "robots/mjcf/free_tree.xml");
+module!(bounds, "robots/mjcf/bounds.xml");
 module!(go2, "robots/menagerie/unitree_go2/go2.xml");
 module!(h1, "robots/menagerie/unitree_h1/h1.xml");
 module!(panda, "robots/menagerie/franka_emika_panda/panda.xml");
@@ -98,6 +99,7 @@ against_mujoco!(reacher_matches_mujoco, reacher, "dm_control/reacher.xml");
 against_mujoco!(walker_matches_mujoco, walker, "dm_control/walker.xml");
 against_mujoco!(features_match_mujoco, features, "mjcf/features.xml");
 against_mujoco!(free_tree_matches_mujoco, free_tree, "mjcf/free_tree.xml");
+against_mujoco!(bounds_match_mujoco, bounds, "mjcf/bounds.xml");
 against_mujoco!(go2_matches_mujoco, go2, "menagerie/unitree_go2/go2.xml");
 against_mujoco!(h1_matches_mujoco, h1, "menagerie/unitree_h1/h1.xml");
 // The fingers' <equality><joint> as a mimic coupling: MuJoCo's values mapped through it.

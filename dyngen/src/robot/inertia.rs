@@ -90,7 +90,16 @@ impl Shape {
 /// repeated moments (a rod, a cylinder). Small enough to keep a linear-algebra crate out of
 /// the generator's build.
 pub fn principal_moments(a: &[[f64; 3]; 3]) -> [f64; 3] {
+    let mut ev = principal_axes(a).0;
+    ev.sort_by(f64::total_cmp);
+    ev
+}
+
+/// The eigenvalues of a symmetric 3x3 matrix and its eigenvectors (the columns of the second),
+/// `a = V diag(λ) V^T`, by the cyclic Jacobi rotations of [`principal_moments`], unsorted.
+pub fn principal_axes(a: &[[f64; 3]; 3]) -> ([f64; 3], [[f64; 3]; 3]) {
     let mut m = *a;
+    let mut v = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
     let scale: f64 = m.iter().flatten().map(|v| v * v).sum::<f64>().sqrt();
     for _sweep in 0..64 {
         let off = m[0][1] * m[0][1] + m[0][2] * m[0][2] + m[1][2] * m[1][2];
@@ -121,11 +130,10 @@ pub fn principal_moments(a: &[[f64; 3]; 3]) -> [f64; 3] {
                 }
             }
             m = next;
+            v = std::array::from_fn(|r| std::array::from_fn(|k| (0..3).map(|x| v[r][x] * j[x][k]).sum()));
         }
     }
-    let mut ev = [m[0][0], m[1][1], m[2][2]];
-    ev.sort_by(f64::total_cmp);
-    ev
+    ([m[0][0], m[1][1], m[2][2]], v)
 }
 
 /// The inertial data of bodies welded together, in a common frame: `parts` holds each body's

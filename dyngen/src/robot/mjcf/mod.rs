@@ -230,6 +230,7 @@ struct Compiler {
     group_range: [i64; 2],
     total_mass: Option<f64>,
     bound_mass: f64,
+    bound_inertia: f64,
 }
 
 /// What the reader gives the tree code, and what it keeps for the frames and for `check`.
@@ -264,6 +265,8 @@ struct Reader<'a> {
     joint_index: BTreeMap<String, (usize, f64)>,
     body_links: BTreeMap<String, String>,
     site_links: BTreeMap<String, String>,
+    /// Each body link's written pose in its parent's frame.
+    body_poses: BTreeMap<String, Frame>,
     /// Per body link: its named sites' links, and whether a joint moves it.
     leaves: Vec<(String, Vec<String>, bool)>,
     floating: Option<usize>,
@@ -305,6 +308,7 @@ impl<'a> Reader<'a> {
                 group_range: [0, 5],
                 total_mass: None,
                 bound_mass: 0.0,
+                bound_inertia: 0.0,
             },
             links: Vec::new(),
             joints: Vec::new(),
@@ -312,6 +316,7 @@ impl<'a> Reader<'a> {
             joint_index: BTreeMap::new(),
             body_links: BTreeMap::new(),
             site_links: BTreeMap::new(),
+            body_poses: BTreeMap::new(),
             leaves: Vec::new(),
             floating: None,
             free_bodies: Vec::new(),
@@ -583,8 +588,8 @@ impl<'a> Reader<'a> {
             self.compiler.total_mass = (v[0] > 0.0).then_some(v[0]);
         }
         self.compiler.bound_mass = self.number(n, c, "boundmass", self.compiler.bound_mass);
+        self.compiler.bound_inertia = self.number(n, c, "boundinertia", self.compiler.bound_inertia);
         let refused = [
-            ("boundinertia", "0", "a lower bound on the principal moments"),
             ("balanceinertia", "false", "inertias rebalanced to satisfy the triangle inequality"),
             ("coordinate", "local", "global coordinates (removed from MuJoCo)"),
             ("alignfree", "false", "free bodies' frames moved to their inertial frames"),
@@ -845,6 +850,7 @@ impl<'a> Reader<'a> {
             }
         }
         let pose = frame_mul(&frame, &self.pose(n, &class));
+        self.body_poses.insert(link.clone(), pose);
         let children_class = n.node.attribute("childclass").map_or(class.clone(), |c| self.class_of_name(n, c));
         // The joints, in order.
         let kids = self.kids(n);
@@ -1146,12 +1152,35 @@ impl<'a> Reader<'a> {
         Some((pose, primitive.inertial(density)))
     }
 
-    /// `boundmass`, then `settotalmass`, over every body but the world.
+    /// `boundmass` and `boundinertia`, then `settotalmass`, over every body but the world, as
+    /// MuJoCo's compiler applies them: a body's mass raised to the bound, its principal moments
+    /// each raised to theirs (a body without inertia gets both, at its origin).
     fn masses(&mut self) {
-        let bound = self.compiler.bound_mass;
-        if bound > 0.0 {
-            for l in self.links.iter_mut().filter_map(|l| l.inertial.as_mut()) {
-                l.mass = l.mass.max(bound);
+        let (bound, moment) = (self.compiler.bound_mass, self.compiler.bound_inertia);
+        let bodies: BTreeSet<&String> = self.body_links.values().filter(|l| *l != "world").collect();
+        for link in self.links.iter_mut().filter(|l| bodies.contains(&l.name)) {
+            if bound <= 0.0 && moment <= 0.0 {
+                break;
+            }
+            let at = link.at;
+            // A body with no inertia gets its bounds in a frame whose numbers are the body's own
+            // pose in its parent, as MuJoCo's compiler places it (`body_ipos` = `body_pos`).
+            let origin = self.body_poses.get(&link.name).copied().unwrap_or(IDENTITY);
+            let i = link.inertial.get_or_insert(LinkInertial {
+                origin,
+                mass: 0.0,
+                tensor: [[0.0; 3]; 3],
+                origin_at: at,
+                mass_at: at,
+                inertia_at: at,
+            });
+            i.mass = i.mass.max(bound);
+            if moment > 0.0 {
+                let (values, axes) = super::principal_axes(&i.tensor);
+                let raised = values.map(|v| v.max(moment));
+                i.tensor = std::array::from_fn(|r| {
+                    std::array::from_fn(|c| (0..3).map(|k| axes[r][k] * raised[k] * axes[c][k]).sum())
+                });
             }
         }
         if let Some(total) = self.compiler.total_mass {
