@@ -18,6 +18,7 @@
 //! does not model are refused, each with its place: loop-closing equalities, tendons with
 //! passive properties, joint springs, ball joints, inertia from meshes.
 
+mod attributes;
 mod shapes;
 #[cfg(test)]
 mod tests;
@@ -544,6 +545,17 @@ impl<'a> Reader<'a> {
         r
     }
 
+    /// Attributes one or two edits from one the reader reads, and not in MuJoCo's schema of the
+    /// element: typos that would read as their default.
+    fn check_attributes(&mut self, n: N<'a>) {
+        for a in n.node.attributes() {
+            if let Some(hint) = attributes::misspelt(n.tag(), a.name()) {
+                let message = format!("unknown attribute `{}` of <{}>{hint}", a.name(), n.tag());
+                self.error(n.doc, a.range().start, message);
+            }
+        }
+    }
+
     /// The class an element takes: its own `class`, else the one its body passes down.
     fn class_of(&mut self, n: N<'a>, inherited: &str) -> String {
         match n.node.attribute_node("class") {
@@ -562,6 +574,7 @@ impl<'a> Reader<'a> {
     // ---- sections ----
 
     fn compiler_settings(&mut self, n: N<'a>) {
+        self.check_attributes(n);
         let c = "main";
         if n.node.attribute("angle").is_some() {
             self.compiler.angle = if self.word(n, c, "angle", &["degree", "radian"]) == "radian" {
@@ -621,7 +634,12 @@ impl<'a> Reader<'a> {
         let mut elements = Vec::new();
         let mut nested = Vec::new();
         for k in self.kids(n) {
-            if k.tag() == "default" { nested.push(k) } else { elements.push(k) }
+            if k.tag() == "default" {
+                nested.push(k)
+            } else {
+                self.check_attributes(k);
+                elements.push(k)
+            }
         }
         match self.classes.get_mut(&name) {
             // The later definition wins, as it would written later in one <default>.
@@ -639,6 +657,7 @@ impl<'a> Reader<'a> {
     }
 
     fn option(&mut self, n: N<'a>, gravity: &mut [f64; 3]) {
+        self.check_attributes(n);
         *gravity = self.vec3(n, "main", "gravity", *gravity);
         for k in self.kids(n) {
             if k.tag() != "flag" {
@@ -786,6 +805,7 @@ impl<'a> Reader<'a> {
                     self.body(k, class, link, frame, world);
                 }
                 "site" => {
+                    self.check_attributes(k);
                     let c = self.class_of(k, class);
                     let pose = frame_mul(&frame, &self.pose(k, &c));
                     if let Some(name) = k.node.attribute("name") {
@@ -798,6 +818,7 @@ impl<'a> Reader<'a> {
                     }
                 }
                 "frame" => {
+                    self.check_attributes(k);
                     let c = self.class_of(k, class);
                     let c = k.node.attribute("childclass").map_or(c, |name| self.class_of_name(k, name));
                     let pose = frame_mul(&frame, &self.pose(k, &c));
@@ -834,6 +855,7 @@ impl<'a> Reader<'a> {
 
     fn body(&mut self, n: N<'a>, inherited: &str, parent: &str, frame: Frame, on_world: bool) {
         self.bodies += 1;
+        self.check_attributes(n);
         let class = self.class_of(n, inherited);
         let at = self.main_at(n, n.at());
         let body_name = n.node.attribute("name").map_or_else(|| format!("body{}", self.bodies), str::to_string);
@@ -854,6 +876,9 @@ impl<'a> Reader<'a> {
         let children_class = n.node.attribute("childclass").map_or(class.clone(), |c| self.class_of_name(n, c));
         // The joints, in order.
         let kids = self.kids(n);
+        for k in kids.iter().filter(|k| matches!(k.tag(), "joint" | "freejoint" | "geom" | "inertial")) {
+            self.check_attributes(*k);
+        }
         let mut above = parent.to_string();
         let mut origin = pose;
         let mut moves = false;

@@ -169,6 +169,14 @@ fn faults_are_located_and_say_what_is_wrong() {
             "gives `fullinertia` and `euler`",
         ),
         ("<include file=\"missing.xml\"/>", "2:16: error: cannot read included file"),
+        (
+            "<worldbody><body><joint dampnig=\"2\"/></body></worldbody>",
+            "2:25: error: unknown attribute `dampnig` of <joint>, did you mean `damping`?",
+        ),
+        (
+            "<default><geom desnity=\"5\"/></default>",
+            "2:16: error: unknown attribute `desnity` of <geom>, did you mean `density`?",
+        ),
         ("<worldbody><body><joint/></body>", "XML syntax"),
     ];
     for (body, want) in cases {
