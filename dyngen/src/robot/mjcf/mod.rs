@@ -232,6 +232,7 @@ struct Compiler {
     total_mass: Option<f64>,
     bound_mass: f64,
     bound_inertia: f64,
+    balance_inertia: bool,
 }
 
 /// What the reader gives the tree code, and what it keeps for the frames and for `check`.
@@ -310,6 +311,7 @@ impl<'a> Reader<'a> {
                 total_mass: None,
                 bound_mass: 0.0,
                 bound_inertia: 0.0,
+                balance_inertia: false,
             },
             links: Vec::new(),
             joints: Vec::new(),
@@ -602,8 +604,10 @@ impl<'a> Reader<'a> {
         }
         self.compiler.bound_mass = self.number(n, c, "boundmass", self.compiler.bound_mass);
         self.compiler.bound_inertia = self.number(n, c, "boundinertia", self.compiler.bound_inertia);
+        if n.node.attribute("balanceinertia").is_some() {
+            self.compiler.balance_inertia = self.word(n, c, "balanceinertia", &["false", "true"]) == "true";
+        }
         let refused = [
-            ("balanceinertia", "false", "inertias rebalanced to satisfy the triangle inequality"),
             ("coordinate", "local", "global coordinates (removed from MuJoCo)"),
             ("alignfree", "false", "free bodies' frames moved to their inertial frames"),
         ];
@@ -1177,9 +1181,10 @@ impl<'a> Reader<'a> {
         Some((pose, primitive.inertial(density)))
     }
 
-    /// `boundmass` and `boundinertia`, then `settotalmass`, over every body but the world, as
-    /// MuJoCo's compiler applies them: a body's mass raised to the bound, its principal moments
-    /// each raised to theirs (a body without inertia gets both, at its origin).
+    /// `boundmass` and `boundinertia`, `balanceinertia`, then `settotalmass`, over every body but
+    /// the world, in the order MuJoCo's compiler takes them: a body's mass raised to the bound,
+    /// its principal moments each raised to theirs (a body without inertia gets both), moments
+    /// that break the triangle inequality all set to their mean, the masses scaled to the total.
     fn masses(&mut self) {
         let (bound, moment) = (self.compiler.bound_mass, self.compiler.bound_inertia);
         let bodies: BTreeSet<&String> = self.body_links.values().filter(|l| *l != "world").collect();
@@ -1206,6 +1211,16 @@ impl<'a> Reader<'a> {
                 i.tensor = std::array::from_fn(|r| {
                     std::array::from_fn(|c| (0..3).map(|k| axes[r][k] * raised[k] * axes[c][k]).sum())
                 });
+            }
+        }
+        if self.compiler.balance_inertia {
+            for i in self.links.iter_mut().filter_map(|l| l.inertial.as_mut()) {
+                let (values, _) = super::principal_axes(&i.tensor);
+                let [a, b, c] = values;
+                if a + b < c || a + c < b || b + c < a {
+                    let mean = (a + b + c) / 3.0;
+                    i.tensor = [[mean, 0.0, 0.0], [0.0, mean, 0.0], [0.0, 0.0, mean]];
+                }
             }
         }
         if let Some(total) = self.compiler.total_mass {
