@@ -272,6 +272,9 @@ struct Reader<'a> {
     /// Per body link: its named sites' links, and whether a joint moves it.
     leaves: Vec<(String, Vec<String>, bool)>,
     floating: Option<usize>,
+    /// `<flag passive="disable">`: no damping, no springs (frictionloss, a constraint in MuJoCo,
+    /// stays).
+    passive_off: bool,
     /// Every free joint: its index in `joints`, and its file and offset.
     free_bodies: Vec<(usize, usize, usize)>,
     bodies: usize,
@@ -322,6 +325,7 @@ impl<'a> Reader<'a> {
             body_poses: BTreeMap::new(),
             leaves: Vec::new(),
             floating: None,
+            passive_off: false,
             free_bodies: Vec::new(),
             bodies: 0,
             notes: BTreeSet::new(),
@@ -671,7 +675,11 @@ impl<'a> Reader<'a> {
                 *gravity = [0.0; 3];
             }
             if k.node.attribute("passive") == Some("disable") {
-                self.error(k.doc, k.at(), "<flag passive=\"disable\">: MuJoCo then drops the joints' damping, which dyngen would keep; remove the flag or the damping");
+                self.passive_off = true;
+                self.notes.insert(
+                    "<flag passive=\"disable\">: the joints' damping and springs left out, as MuJoCo leaves them"
+                        .into(),
+                );
             }
         }
         for (name, what) in [("density", "the medium's density"), ("viscosity", "the medium's viscosity")] {
@@ -973,6 +981,9 @@ impl<'a> Reader<'a> {
                     u.limits = range.map(|(r, _, _)| [r[0] * scale, r[1] * scale]).filter(|[lo, hi]| lo < hi);
                     if stiffness != 0.0 {
                         u.spring = Some((stiffness, self.number(*j, &c, "springref", 0.0) * scale));
+                    }
+                    if self.passive_off {
+                        (u.damping, u.spring) = (0.0, None);
                     }
                     if self.joint_index.insert(name.clone(), (self.joints.len(), reference)).is_some() {
                         self.error(j.doc, j.at(), format!("joint `{name}` is defined twice"));

@@ -91,6 +91,16 @@ fn a_free_joint_floats_the_base() {
     assert!((r.base_inertial.mass - 1000.0 * 4.0 / 3.0 * std::f64::consts::PI * 0.008).abs() < 1e-9);
 }
 
+/// `<flag passive="disable">` leaves out damping and springs, as MuJoCo does, and says so.
+#[test]
+fn disabled_passive_forces_leave_out_damping_and_springs() {
+    let r = read(&format!("<option><flag passive=\"disable\"/></option>\n{ARM}")).unwrap();
+    let elbow = &r.joints[1];
+    assert_eq!((elbow.friction.viscous, elbow.spring), (0.0, None));
+    assert_eq!(elbow.actuator.rotor_inertia, 0.01, "armature is inertia, not a passive force");
+    assert!(r.notes.iter().any(|n| n.contains("passive")), "{:?}", r.notes);
+}
+
 /// Nested defaults, `childclass` and `class`: the nearest definition wins.
 #[test]
 fn default_classes_nest() {
