@@ -96,7 +96,7 @@ pub fn principal_moments(a: &[[f64; 3]; 3]) -> [f64; 3] {
 }
 
 /// The eigenvalues of a symmetric 3x3 matrix and its eigenvectors (the columns of the second),
-/// `a = V diag(λ) V^T`, by the cyclic Jacobi rotations of [`principal_moments`], unsorted.
+/// `a = V diag(λ) V^T`, by the cyclic Jacobi rotations of `principal_moments`, unsorted.
 pub fn principal_axes(a: &[[f64; 3]; 3]) -> ([f64; 3], [[f64; 3]; 3]) {
     let mut m = *a;
     let mut v = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];

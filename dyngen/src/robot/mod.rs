@@ -17,7 +17,7 @@ mod urdf;
 mod validate;
 
 pub use angle::Angle;
-pub use inertia::{Axis, Shape, combine, principal_axes};
+pub use inertia::{Axis, Shape, combine};
 #[cfg(feature = "urdf")]
 pub use mjcf::parse_mjcf;
 pub(crate) use toml::did_you_mean;

@@ -1217,7 +1217,7 @@ impl<'a> Reader<'a> {
             });
             i.mass = i.mass.max(bound);
             if moment > 0.0 {
-                let (values, axes) = super::principal_axes(&i.tensor);
+                let (values, axes) = super::inertia::principal_axes(&i.tensor);
                 let raised = values.map(|v| v.max(moment));
                 i.tensor = std::array::from_fn(|r| {
                     std::array::from_fn(|c| (0..3).map(|k| axes[r][k] * raised[k] * axes[c][k]).sum())
@@ -1226,7 +1226,7 @@ impl<'a> Reader<'a> {
         }
         if self.compiler.balance_inertia {
             for i in self.links.iter_mut().filter_map(|l| l.inertial.as_mut()) {
-                let (values, _) = super::principal_axes(&i.tensor);
+                let (values, _) = super::inertia::principal_axes(&i.tensor);
                 let [a, b, c] = values;
                 if a + b < c || a + c < b || b + c < a {
                     let mean = (a + b + c) / 3.0;
