@@ -1,8 +1,9 @@
 // trybuild compiles this in target/tests/trybuild/dyngen-macros, so the path climbs back
 // to the workspace (the default target folder is assumed).
 mod gripper {
-    // A revolute mimic joint with multiplier 0.5 is not modelled: the error is at the
-    // multiplier, and the stub has the one coordinate, so the call below raises no follow-on.
+    // A mimic joint with multiplier 0 never moves (any other multiplier is modelled): the error
+    // is at the multiplier, and the stub has the one coordinate, so the call below raises no
+    // follow-on.
     dyngen_macros::dynamics!("../../../../dyngen-macros/tests/ui/urdf_mimic_multiplier.urdf");
 }
 

@@ -8,6 +8,6 @@
   </joint>
   <joint name="right_joint" type="revolute">
     <parent link="base"/><child link="right"/><axis xyz="0 0 1"/>
-    <mimic joint="left_joint" multiplier="0.5"/>
+    <mimic joint="left_joint" multiplier="0"/>
   </joint>
 </robot>
