@@ -170,7 +170,7 @@ fn every_robot_snapshot() {
 /// The trees and floating bases, each as the tests that compare it with Pinocchio expand it
 /// (`trees.rs`, `floating.rs`): name, then the macro's arguments. The modules with mirrored
 /// limbs (solo12, ANYmal, tree14) are the paired ones, so these pin the two-lane pass too.
-const KINDS: [(&str, &str); 8] = [
+const KINDS: [(&str, &str); 11] = [
     (
         "solo12_floating",
         r#""robots/solo12.urdf", floating_base = true, frames = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]"#,
@@ -188,10 +188,17 @@ const KINDS: [(&str, &str); 8] = [
     ("single_body_floating", r#""robots/single_body.urdf", floating_base = true"#),
     ("fingers", r#""robots/fingers.toml""#),
     ("panda_tree", r#""../robots/panda.urdf""#),
+    // Coupled joints with multipliers other than 1 or -1: their own sin(m q) (`sin_of`).
+    ("coupled_hand", r#""robots/coupled_hand.urdf""#),
+    // Springs at the joints of a DH table (`spring`).
+    ("sprung", r#""robots/sprung.toml""#),
+    // An MJCF file: a free joint, several joints in one body, springs, inertia from geoms.
+    ("mjcf_free_tree", r#""robots/mjcf/free_tree.xml""#),
 ];
 
 /// The emitted module of every kind of robot beyond the serial chains (a tree, mimic joints, a
-/// floating base from a URDF and from a DH table, a body alone, mirrored limbs two at a time):
+/// floating base from a URDF and from a DH table, a body alone, mirrored limbs two at a time,
+/// coupled joints, springs, an MJCF file):
 /// the proof that a refactor of the model keeps every module byte for byte.
 #[test]
 fn every_kind_of_robot_snapshot() {
