@@ -672,7 +672,10 @@ pub const OUTPUTS: &[Output] = &[
             let pair = |(a, b): (crate::lagrange::Matrix, crate::lagrange::Matrix)| {
                 flat(a).into_iter().chain(flat(b)).collect()
             };
-            let mut forms = vec![form("newton-euler differentiated", pair(m.inverse_dynamics_derivatives()))];
+            let mut forms = vec![
+                form("newton-euler differentiated", pair(m.inverse_dynamics_derivatives())),
+                form("carpentier-mansard identities", pair(m.inverse_dynamics_derivatives_analytic())),
+            ];
             forms.extend(on_a_fixed_base(m, |m| {
                 vec![
                     form("dq differentiated, dqd = 2 C (spatial) + fv", pair(m.inverse_dynamics_derivatives_spatial())),

@@ -20,6 +20,7 @@
 //! [`Model`] builds a stage the first time an output needs it, so a build pays only for what
 //! it emits, and the tests' cross-checks ask for the forms they compare.
 
+mod analytic;
 mod articulated;
 pub mod base;
 mod centroidal;
@@ -719,6 +720,13 @@ stages! {
         }
         (dq, dqd)
     };
+
+    /// The same `(dtau/dq, dtau/dqd)` by Carpentier and Mansard's identities over the tree, in
+    /// the base frame (`lagrange/analytic.rs`): two six-term dot products per entry of joints
+    /// on one path, where differentiating the pass carries each coordinate's change through
+    /// every body below it and back.
+    inverse_dynamics_derivatives_analytic -> (Matrix, Matrix),
+    |m| m.derivatives_by_identities();
 
     /// The same dtau/dq, with `dtau/dqd = 2 C + fv` on the spatial Coriolis matrix.
     inverse_dynamics_derivatives_spatial -> (Matrix, Matrix),

@@ -423,3 +423,51 @@ fn the_fixed_forward_dynamics_forms_agree_on_a_spatial_tree() {
         close(&Evaluator::new(&m.graph, &tau_of).eval(&m.graph, &env), &tau, "tau(qdd)");
     }
 }
+
+/// The derivatives by Carpentier and Mansard's identities (`lagrange/analytic.rs`) are the
+/// differentiated pass's, to rounding: on the spatial tree with rotors and friction (unaligned
+/// axes, a prismatic joint, branches off branches), fixed and on a free flyer with gravity off
+/// its axes; on a hand whose mimic joints follow with multipliers other than 1; and on a TOML
+/// arm with springs.
+#[test]
+fn the_derivatives_by_identities_are_the_differentiated_pass() {
+    let body = "[base]\nmass = 3.0\ncom = [0.02, -0.01, 0.05]\ninertia = { xx = 0.04, yy = 0.05, zz = 0.06, xy = 0.002, xz = -0.001, yz = 0.003 }\n\n[[joints]]";
+    let tree = crate::parse(&branched_with_rotors().replacen("[[joints]]", body, 1), "robot.toml").unwrap();
+    let file = |name: &str| {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/robots").join(name);
+        crate::load(&path, name).unwrap()
+    };
+    let models = [
+        ("tree", Model::new(&tree)),
+        ("floating tree", Model::floating(&tree)),
+        ("coupled hand", Model::new(&file("coupled_hand.urdf"))),
+        ("sprung arm", Model::new(&file("sprung.toml"))),
+        ("floating solo12", Model::floating(&file("solo12.urdf"))),
+    ];
+    let gravity = [0.8, -1.5, -9.6];
+    for (what, mut m) in models {
+        let (dq, dqd) = m.inverse_dynamics_derivatives();
+        let (want, got) = ([flat(dq), flat(dqd)].concat(), {
+            let (a, b) = m.inverse_dynamics_derivatives_analytic();
+            [flat(a), flat(b)].concat()
+        });
+        let n = m.dof;
+        let floating = m.is_floating();
+        for k in 0..3 {
+            let wave = |i: usize, scale: f64| ((5 * i + 3 * k) as f64 * 0.37 + k as f64).sin() * scale;
+            let q: Vec<f64> = (0..n).map(|i| if floating && i < 6 { 0.0 } else { wave(i, 2.0) }).collect();
+            let qd: Vec<f64> = (0..n).map(|i| wave(i + 20, 1.5)).collect();
+            let qdd: Vec<f64> = (0..n).map(|i| wave(i + 40, 3.0)).collect();
+            let env = Env { q: &q, qd: &qd, qdd: &qdd, gravity: &gravity, ..Env::default() };
+            let want = Evaluator::new(&m.graph, &want).eval(&m.graph, &env);
+            let got = Evaluator::new(&m.graph, &got).eval(&m.graph, &env);
+            let scale = want.iter().fold(0.0f64, |s, x| s.max(x.abs()));
+            assert!(want.iter().filter(|x| x.abs() > 1e-3 * scale).count() >= n, "{what}: {want:?}");
+            for (e, (x, y)) in got.iter().zip(&want).enumerate() {
+                let (i, j) = ((e % (n * n)) / n, e % n);
+                let part = if e < n * n { "dq" } else { "dqd" };
+                assert!((x - y).abs() <= 1e-11 * scale, "{what} {part}[{i}][{j}]: {x} vs {y}");
+            }
+        }
+    }
+}

@@ -1,0 +1,285 @@
+//! The inverse dynamics' derivatives by Carpentier and Mansard's identities ("Analytical
+//! derivatives of rigid body dynamics algorithms", RSS 2018; Pinocchio's
+//! `computeRNEADerivatives`), written out over the tree instead of differentiating τ's graph.
+//!
+//! Everything is in the base frame at this instant, about its origin (on a floating base a
+//! frame that coincides with the base's now and stays still). A joint's rate turns or slides
+//! everything below it about its axis `S_j`, so every quantity of a body below j changes with
+//! q_j as `S_j ×` it, and what is left over comes from the velocities and accelerations that
+//! j's motion does not carry. With `v_λ`, `a_λ` the motion of j's parent body (gravity as
+//! the world's acceleration `-g`), the per-joint vectors are
+//!
+//! ```text
+//! dV_j = v_λ × S_j                   (dv_k/dq_j, less S_j × v_k, for every k below j)
+//! dA_j = a_λ × S_j + v_λ × dV_j      (da_k/dq_j, less the same turn and D's share)
+//! ```
+//!
+//! and, with `I_x`, `D_x`, `F_x` the composite inertia, momentum variation and force of the
+//! subtree of body x (`D u = Σ_k v_k ×* I_k u - I_k (v_k × u) + u ×* I_k v_k`, which is
+//! `I_x' u + u ×* H_x` with `I_x'` the composite inertia's rate and `H_x` its momentum),
+//!
+//! ```text
+//! dτ_i/dq_j  = S_i · (I_i dA_j + D_i dV_j)                 i at or below j
+//!            = S_i · (S_j ×* F_j + I_j dA_j + D_j dV_j)    i above j
+//! dτ_i/dqd_j = S_i · (I_i dW_j + D_i S_j)                  i at or below j
+//!            = S_i · (I_j dW_j + D_j S_j)                  i above j
+//! ```
+//!
+//! with `dW_j = 2 dV_j` for a joint (its axis fixed in its parent) and `v_b × S_j` for the free
+//! flyer's axes, which turn with the base's own velocity `v_b`.
+//!
+//! and zero for joints on different branches. `S_i · I_i x = (I_i S_i) · x` and
+//! `S_i · D_i x = (D_i^T S_i) · x`, with `D_i^T S_i = I_i' S_i - S_i ×* H_i`, turn the first
+//! rows into two six-term dot products per entry, those two vectors computed once per joint. The free flyer is one joint
+//! of six unit axes hung from the world at rest; its turns move the robot against gravity,
+//! which gives the orientation's columns. Friction and springs, which act per joint on its own
+//! coordinate, are differentiated in the graph; a mimic joint's entries are summed onto its
+//! coordinate times the multipliers.
+
+use super::Model;
+use super::derivatives;
+use super::kinematics::{SSym, cross};
+use super::spatial::{Force, Motion, add_forces, cross_force, cross_motion, momentum, power};
+use super::types::Matrix;
+use crate::robot::JointKind;
+use crate::sym::{Graph, Id, Mode};
+
+/// A body of the tree in the base frame: the root's (`None`) or a joint's.
+type Body = Option<usize>;
+
+/// What a subtree sums: its inertia and that inertia's rate (pseudo-inertias), its momentum
+/// and the force it needs.
+#[derive(Clone)]
+struct Composite {
+    inertia: SSym,
+    rate: SSym,
+    momentum: Force,
+    force: Force,
+}
+
+/// One velocity coordinate of the tree, a joint's or one of the root's: its axis, the body it
+/// moves (the root's, `None`, for the free flyer's six) and its parent body's velocity and
+/// acceleration.
+struct Axis {
+    s: Motion,
+    body: Body,
+    parent_v: Motion,
+    parent_a: Motion,
+}
+
+fn add_motions(g: &mut Graph, a: &Motion, b: &Motion) -> Motion {
+    Motion { w: std::array::from_fn(|k| g.add(a.w[k], b.w[k])), v: std::array::from_fn(|k| g.add(a.v[k], b.v[k])) }
+}
+
+fn scaled(g: &mut Graph, m: &Motion, x: Id) -> Motion {
+    Motion { w: m.w.map(|a| g.mul(a, x)), v: m.v.map(|a| g.mul(a, x)) }
+}
+
+fn sum_forces(g: &mut Graph, parts: &[(&Force, f64)]) -> Force {
+    let f = std::array::from_fn(|k| g.linear(parts.iter().map(|(x, c)| (x.f[k], *c)), 0.0));
+    let n = std::array::from_fn(|k| g.linear(parts.iter().map(|(x, c)| (x.n[k], *c)), 0.0));
+    Force { f, n }
+}
+
+/// The rate of a pseudo-inertia `J` moving with the twist `v = (w, v_O)`: each point moves
+/// as `w × r + v_O`, so `J' = X J + J X^T` with `X = [[w×, v_O], [0, 0]]`. As a spatial
+/// inertia it is `v ×* I - I v×`, symmetric, and its mass entry is zero.
+fn rate(g: &mut Graph, j: &SSym, v: &Motion) -> SSym {
+    let j = &j.0;
+    // (X J) column c, its first three rows: w × J[..3][c] + v_O J[3][c].
+    let xj: [[Id; 3]; 4] = std::array::from_fn(|c| {
+        let column = [j[0][c], j[1][c], j[2][c]];
+        let turn = cross(g, &v.w, &column);
+        std::array::from_fn(|r| {
+            let shift = g.mul(v.v[r], j[3][c]);
+            g.add(turn[r], shift)
+        })
+    });
+    let zero = g.zero();
+    let mut out = [[zero; 4]; 4];
+    for r in 0..3 {
+        for c in r..3 {
+            out[r][c] = g.add(xj[c][r], xj[r][c]);
+            out[c][r] = out[r][c];
+        }
+        out[r][3] = xj[3][r];
+        out[3][r] = out[r][3];
+    }
+    SSym(out)
+}
+
+fn add_composite(g: &mut Graph, a: &Composite, b: &Composite) -> Composite {
+    Composite {
+        inertia: a.inertia.add(g, &b.inertia),
+        rate: a.rate.add(g, &b.rate),
+        momentum: add_forces(g, &a.momentum, &b.momentum),
+        force: add_forces(g, &a.force, &b.force),
+    }
+}
+
+impl Model {
+    /// `(dtau/dq, dtau/dqd)` of [`Model::inverse_dynamics`] by the identities above
+    /// ([`Model::inverse_dynamics_derivatives_analytic`]).
+    pub(super) fn derivatives_by_identities(&mut self) -> (Matrix, Matrix) {
+        let chain = self.chain_recursive();
+        let (qd, qdd) = (self.qd(), self.qdd());
+        let (rates, accelerations) = (self.at_joints(&qd), self.at_joints(&qdd));
+        let passive = self.passive_at_joints();
+        let passive = self.project(passive);
+        let (passive_dq, passive_dqd) = derivatives::jacobians(&mut self.graph, &passive);
+        let (n, nv, coupling) = (self.dof, self.root_nv(), self.input.coupling.clone());
+        let i = &self.input;
+        let (rigid_dq, rigid_dqd) = self.graph.in_mode(Mode::RECURSIVE, |g| {
+            let zero = g.zero();
+            let rest = Motion { w: [zero; 3], v: [zero; 3] };
+            let world = Motion { w: [zero; 3], v: i.gravity.map(|x| g.neg(x)) };
+            // The bodies' motions, inertias and forces in the base frame.
+            let own = |g: &mut Graph, inertia: SSym, v: Motion, a: Motion| {
+                let h = momentum(g, &inertia, &v);
+                let ia = momentum(g, &inertia, &a);
+                let vh = cross_force(g, &v, &h);
+                let force = add_forces(g, &ia, &vh);
+                let rate = rate(g, &inertia, &v);
+                Composite { inertia, rate, momentum: h, force }
+            };
+            let mut axes: Vec<Axis> = Vec::new();
+            let (mut root_v, mut root_a) = (rest, world);
+            let mut root = None;
+            if let Some(body) = i.root.body() {
+                root_v = i.root.motion_of(g, &qd);
+                let acc = i.root.motion_of(g, &qdd);
+                root_a = add_motions(g, &acc, &world);
+                root = Some(own(g, body.clone(), root_v, root_a));
+                for s in i.root.axes(g) {
+                    axes.push(Axis { s, body: None, parent_v: rest, parent_a: world });
+                }
+            }
+            let joints = i.kinds.len();
+            let (mut v, mut a): (Vec<Motion>, Vec<Motion>) = (Vec::with_capacity(joints), Vec::with_capacity(joints));
+            let mut bodies: Vec<Composite> = Vec::with_capacity(joints);
+            for k in 0..joints {
+                let t = &chain[k];
+                let z = [t[0][2], t[1][2], t[2][2]];
+                let s = match i.kinds[k] {
+                    JointKind::Revolute => Motion { w: z, v: cross(g, &[t[0][3], t[1][3], t[2][3]], &z) },
+                    JointKind::Prismatic => Motion { w: [zero; 3], v: z },
+                };
+                let (parent_v, parent_a) = match i.topology.parent(k) {
+                    Some(p) => (v[p], a[p]),
+                    None => (root_v, root_a),
+                };
+                let sv = scaled(g, &s, rates[k]);
+                let vk = add_motions(g, &parent_v, &sv);
+                let sa = scaled(g, &s, accelerations[k]);
+                let turn = cross_motion(g, &vk, &sv);
+                let ak = add_motions(g, &parent_a, &sa);
+                let ak = add_motions(g, &ak, &turn);
+                let inertia = super::kinematics::congruence(g, t, &i.pseudo[k]);
+                bodies.push(own(g, inertia, vk, ak));
+                v.push(vk);
+                a.push(ak);
+                axes.push(Axis { s, body: Some(k), parent_v, parent_a });
+            }
+            // The subtrees' sums, children before parents; the root's is the whole tree's.
+            for k in (0..joints).rev() {
+                for &c in i.topology.children(k) {
+                    bodies[k] = add_composite(g, &bodies[k], &bodies[c]);
+                }
+            }
+            if let Some(mut r) = root {
+                for k in (0..joints).filter(|&k| i.topology.parent(k).is_none()) {
+                    r = add_composite(g, &r, &bodies[k]);
+                }
+                root = Some(r);
+            }
+            let composite = |body: Body| -> &Composite {
+                match body {
+                    Some(k) => &bodies[k],
+                    None => root.as_ref().expect("a root axis has the root's body"),
+                }
+            };
+            // Per axis: dV, dA, dW, I_x S, D_x^T S, and the columns above it. D is the
+            // composite inertia's rate and its momentum's cross term, D u = I' u + u ×* H, so
+            // that D^T S = I' S - S ×* H.
+            struct Columns {
+                dv: Motion,
+                da: Motion,
+                dw: Motion,
+                alpha: Force,
+                beta: Force,
+                phi: Force,
+                psi: Force,
+            }
+            let columns: Vec<Columns> = axes
+                .iter()
+                .map(|x| {
+                    let c = composite(x.body);
+                    let dv = cross_motion(g, &x.parent_v, &x.s);
+                    let turn = cross_motion(g, &x.parent_a, &x.s);
+                    let carried = cross_motion(g, &x.parent_v, &dv);
+                    let da = add_motions(g, &turn, &carried);
+                    // da/dqd_j's share that D does not carry, v_λ × S_j + v_j × S_j: both are
+                    // dV_j for a joint, whose axis is fixed in its parent; the free flyer's axes
+                    // turn with the base, at rest in the world, as v_b × S_j.
+                    let dw = match x.body {
+                        Some(_) => Motion { w: dv.w.map(|a| g.scale(a, 2.0)), v: dv.v.map(|a| g.scale(a, 2.0)) },
+                        None => cross_motion(g, &root_v, &x.s),
+                    };
+                    let alpha = momentum(g, &c.inertia, &x.s);
+                    let (rs, sh) = (momentum(g, &c.rate, &x.s), cross_force(g, &x.s, &c.momentum));
+                    let beta = sum_forces(g, &[(&rs, 1.0), (&sh, -1.0)]);
+                    let sf = cross_force(g, &x.s, &c.force);
+                    let ida = momentum(g, &c.inertia, &da);
+                    let rdv = momentum(g, &c.rate, &dv);
+                    let dvh = cross_force(g, &dv, &c.momentum);
+                    let phi = sum_forces(g, &[(&sf, 1.0), (&ida, 1.0), (&rdv, 1.0), (&dvh, 1.0)]);
+                    let idw = momentum(g, &c.inertia, &dw);
+                    let psi = sum_forces(g, &[(&idw, 1.0), (&rs, 1.0), (&sh, 1.0)]);
+                    Columns { dv, da, dw, alpha, beta, phi, psi }
+                })
+                .collect();
+            let below = |x: Body, y: Body| match (x, y) {
+                (_, None) => true,
+                (None, Some(_)) => false,
+                (Some(a), Some(b)) => i.topology.is_ancestor(b, a),
+            };
+            let count = axes.len();
+            let mut dq = vec![vec![zero; count]; count];
+            let mut dqd = vec![vec![zero; count]; count];
+            for (r, x) in axes.iter().enumerate() {
+                for (c, y) in axes.iter().enumerate() {
+                    let (ci, cj) = (&columns[r], &columns[c]);
+                    if below(x.body, y.body) {
+                        let (p, q) = (power(g, &cj.da, &ci.alpha), power(g, &cj.dv, &ci.beta));
+                        dq[r][c] = g.add(p, q);
+                        let (p, q) = (power(g, &cj.dw, &ci.alpha), power(g, &y.s, &ci.beta));
+                        dqd[r][c] = g.add(p, q);
+                    } else if below(y.body, x.body) {
+                        dq[r][c] = power(g, &x.s, &cj.phi);
+                        dqd[r][c] = power(g, &x.s, &cj.psi);
+                    }
+                }
+            }
+            // Onto the coordinates: a joint's entries times its multiplier, summed.
+            let index: Vec<(usize, f64)> = (0..nv).map(|c| (c, 1.0)).chain(coupling.iter().copied()).collect();
+            let project = |g: &mut Graph, m: &Matrix| -> Matrix {
+                let mut terms = vec![vec![Vec::new(); n]; n];
+                for (r, &(cr, mr)) in index.iter().enumerate() {
+                    for (c, &(cc, mc)) in index.iter().enumerate() {
+                        if m[r][c] != zero {
+                            terms[cr][cc].push((m[r][c], mr * mc));
+                        }
+                    }
+                }
+                terms.into_iter().map(|row| row.into_iter().map(|t| g.linear(t, 0.0)).collect()).collect()
+            };
+            (project(g, &dq), project(g, &dqd))
+        });
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            let sum = |g: &mut Graph, a: &Matrix, b: &Matrix| -> Matrix {
+                a.iter().zip(b).map(|(x, y)| x.iter().zip(y).map(|(&x, &y)| g.add(x, y)).collect()).collect()
+            };
+            (sum(g, &rigid_dq, &passive_dq), sum(g, &rigid_dqd, &passive_dqd))
+        })
+    }
+}
