@@ -702,9 +702,15 @@ pub const OUTPUTS: &[Output] = &[
             let triple = |(a, b, c): (crate::lagrange::Matrix, crate::lagrange::Matrix, crate::lagrange::Matrix)| {
                 flat(a).into_iter().chain(flat(b)).chain(flat(c)).collect()
             };
+            let identities = if m.factored_from_leaves() {
+                "ltdl of recursive D, dtau by identities"
+            } else {
+                "ldlt of recursive D, dtau by identities"
+            };
             vec![
                 form(factored(m)[0], triple(m.forward_dynamics_derivatives())),
                 form(factored(m)[1], triple(m.forward_dynamics_derivatives_crba())),
+                form(identities, triple(m.forward_dynamics_derivatives_analytic())),
             ]
             .into_iter()
             .chain(m.forward_dynamics_derivatives_crba_coriolis().map(|d| {
@@ -780,6 +786,11 @@ pub const OUTPUTS: &[Output] = &[
             let (dq, dqd) = m.inverse_dynamics_external_derivatives();
             let mut forms =
                 vec![form("newton-euler differentiated", flat(dq.clone()).into_iter().chain(flat(dqd)).collect())];
+            let (a, b) = m.inverse_dynamics_external_derivatives_analytic();
+            forms.push(form(
+                "carpentier-mansard identities, wrenches differentiated",
+                flat(a).into_iter().chain(flat(b)).collect(),
+            ));
             if let Some((_, dqd)) = m.inverse_dynamics_derivatives_composite() {
                 forms.push(form(
                     "dq differentiated, dqd = 2 C (composite) + fv",
@@ -820,7 +831,12 @@ pub const OUTPUTS: &[Output] = &[
         doc: "d/dq, `[i][j]`, of `M(q) qdd - sum_i J_i(q)^T w_i`: [`inverse_dynamics_external_derivatives`]' d/dq at rest and without gravity, built without their terms (in the tangent space, the wrenches fixed in world axes). With a velocity jump for qdd and impulses for w, the q-derivative of an impact's momentum balance, as [`impulse_dynamics_derivatives`] uses it.",
         args: &[Arg::Q, Arg::Qdd, Arg::Wrenches],
         shape: MATRIX,
-        body: Body::Graph(|m| vec![form("newton-euler at rest differentiated", flat(m.impulse_torque_derivatives()))]),
+        body: Body::Graph(|m| {
+            vec![
+                form("newton-euler at rest differentiated", flat(m.impulse_torque_derivatives())),
+                form("carpentier-mansard identities at rest", flat(m.impulse_torque_derivatives_analytic())),
+            ]
+        }),
         needs: Needs::FrameDerivatives,
         model: Which::Baked,
         bases: Bases::Both,

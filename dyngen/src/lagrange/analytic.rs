@@ -118,21 +118,33 @@ fn add_composite(g: &mut Graph, a: &Composite, b: &Composite) -> Composite {
 }
 
 impl Model {
-    /// `(dtau/dq, dtau/dqd)` of [`Model::inverse_dynamics`] by the identities above
+    /// `(dtau/dq, dtau/dqd)` by the identities above of the Newton-Euler pass at the rates
+    /// `qd` and accelerations `qdd` (expressions), with gravity or without, and with the
+    /// friction and springs or without: [`Model::inverse_dynamics`]'s with every one
     /// ([`Model::inverse_dynamics_derivatives_analytic`]).
-    pub(super) fn derivatives_by_identities(&mut self) -> (Matrix, Matrix) {
+    pub(super) fn derivatives_by_identities(
+        &mut self,
+        qd: &[Id],
+        qdd: &[Id],
+        gravity: bool,
+        passive: bool,
+    ) -> (Matrix, Matrix) {
         let chain = self.chain_recursive();
-        let (qd, qdd) = (self.qd(), self.qdd());
-        let (rates, accelerations) = (self.at_joints(&qd), self.at_joints(&qdd));
-        let passive = self.passive_at_joints();
-        let passive = self.project(passive);
-        let (passive_dq, passive_dqd) = derivatives::jacobians(&mut self.graph, &passive);
+        let (rates, accelerations) = (self.at_joints(qd), self.at_joints(qdd));
+        let (passive_dq, passive_dqd) = if passive {
+            let b = self.passive_at_joints();
+            let b = self.project(b);
+            derivatives::jacobians(&mut self.graph, &b)
+        } else {
+            let zeros = vec![vec![self.graph.zero(); self.dof]; self.dof];
+            (zeros.clone(), zeros)
+        };
         let (n, nv, coupling) = (self.dof, self.root_nv(), self.input.coupling.clone());
         let i = &self.input;
         let (rigid_dq, rigid_dqd) = self.graph.in_mode(Mode::RECURSIVE, |g| {
             let zero = g.zero();
             let rest = Motion { w: [zero; 3], v: [zero; 3] };
-            let world = Motion { w: [zero; 3], v: i.gravity.map(|x| g.neg(x)) };
+            let world = Motion { w: [zero; 3], v: i.gravity.map(|x| if gravity { g.neg(x) } else { zero }) };
             // The bodies' motions, inertias and forces in the base frame.
             let own = |g: &mut Graph, inertia: SSym, v: Motion, a: Motion| {
                 let h = momentum(g, &inertia, &v);
@@ -146,8 +158,8 @@ impl Model {
             let (mut root_v, mut root_a) = (rest, world);
             let mut root = None;
             if let Some(body) = i.root.body() {
-                root_v = i.root.motion_of(g, &qd);
-                let acc = i.root.motion_of(g, &qdd);
+                root_v = i.root.motion_of(g, qd);
+                let acc = i.root.motion_of(g, qdd);
                 root_a = add_motions(g, &acc, &world);
                 root = Some(own(g, body.clone(), root_v, root_a));
                 for s in i.root.axes(g) {

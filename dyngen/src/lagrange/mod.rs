@@ -276,6 +276,21 @@ stages! {
         (m.external_orientation_columns(dq, true), dqd)
     };
 
+    /// The same derivatives with tau's by Carpentier and Mansard's identities
+    /// ([`Model::inverse_dynamics_derivatives_analytic`]) and only the wrenches' torques
+    /// differentiated in the graph, their orientation columns added.
+    inverse_dynamics_external_derivatives_analytic -> (Matrix, Matrix),
+    |m| {
+        let ((dq, dqd), ext) = (m.inverse_dynamics_derivatives_analytic(), m.external_torques());
+        let minus: Vec<Id> = ext.iter().map(|&e| m.graph.neg(e)).collect();
+        let wrenches = derivatives::q_jacobian(&mut m.graph, &minus, m.dof);
+        let wrenches = m.external_orientation_columns(wrenches, false);
+        let dq = m.graph.in_mode(Mode::RECURSIVE, |g| {
+            dq.iter().zip(&wrenches).map(|(a, b)| a.iter().zip(b).map(|(&x, &y)| g.add(x, y)).collect()).collect()
+        });
+        (dq, dqd)
+    };
+
     /// d/dq, `[i][j]`, of `M(q) qdd - sum_i J_i(q)^T w_i`: [`Model::inverse_dynamics_external`]
     /// at rest and without gravity, the accelerations and wrenches as inputs (in the tangent
     /// space on a floating base, the wrenches fixed in world axes). With a velocity jump for
@@ -291,6 +306,21 @@ stages! {
         });
         let dq = derivatives::q_jacobian(&mut m.graph, &tau, m.dof);
         m.external_orientation_columns(dq, false)
+    };
+
+    /// The same d/dq by Carpentier and Mansard's identities at rest without gravity
+    /// ([`Model::inverse_dynamics_derivatives_analytic`]'s, where the velocities' terms
+    /// vanish), the wrenches' torques differentiated in the graph.
+    impulse_torque_derivatives_analytic -> Matrix,
+    |m| {
+        let (zeros, qdd, ext) = (vec![m.graph.zero(); m.dof], m.qdd(), m.external_torques());
+        let (dq, _) = m.derivatives_by_identities(&zeros, &qdd, false, false);
+        let minus: Vec<Id> = ext.iter().map(|&e| m.graph.neg(e)).collect();
+        let wrenches = derivatives::q_jacobian(&mut m.graph, &minus, m.dof);
+        let wrenches = m.external_orientation_columns(wrenches, false);
+        m.graph.in_mode(Mode::RECURSIVE, |g| {
+            dq.iter().zip(&wrenches).map(|(a, b)| a.iter().zip(b).map(|(&x, &y)| g.add(x, y)).collect()).collect()
+        })
     };
 
     /// `(d/dq, d/dqd)` of each named frame's classical acceleration `J_i qdd + drift_i` (the
@@ -726,7 +756,10 @@ stages! {
     /// on one path, where differentiating the pass carries each coordinate's change through
     /// every body below it and back.
     inverse_dynamics_derivatives_analytic -> (Matrix, Matrix),
-    |m| m.derivatives_by_identities();
+    |m| {
+        let (qd, qdd) = (m.qd(), m.qdd());
+        m.derivatives_by_identities(&qd, &qdd, true, true)
+    };
 
     /// The same dtau/dq, with `dtau/dqd = 2 C + fv` on the spatial Coriolis matrix.
     inverse_dynamics_derivatives_spatial -> (Matrix, Matrix),
@@ -785,6 +818,15 @@ stages! {
     |m| {
         let (qdd, minv, (dq, dqd)) =
             (m.forward_dynamics_crba(), m.mass_matrix_inverse_crba(), m.inverse_dynamics_derivatives());
+        derivatives::forward(&mut m.graph, &qdd, &minv, &dq, &dqd)
+    };
+
+    /// The same on the composite-rigid-body D's factorisation, with tau's derivatives by
+    /// Carpentier and Mansard's identities ([`Model::inverse_dynamics_derivatives_analytic`]).
+    forward_dynamics_derivatives_analytic -> (Matrix, Matrix, Matrix),
+    |m| {
+        let (qdd, minv, (dq, dqd)) =
+            (m.forward_dynamics_crba(), m.mass_matrix_inverse_crba(), m.inverse_dynamics_derivatives_analytic());
         derivatives::forward(&mut m.graph, &qdd, &minv, &dq, &dqd)
     };
 

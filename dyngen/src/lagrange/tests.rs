@@ -428,7 +428,8 @@ fn the_fixed_forward_dynamics_forms_agree_on_a_spatial_tree() {
 /// differentiated pass's, to rounding: on the spatial tree with rotors and friction (unaligned
 /// axes, a prismatic joint, branches off branches), fixed and on a free flyer with gravity off
 /// its axes; on a hand whose mimic joints follow with multipliers other than 1; and on a TOML
-/// arm with springs.
+/// arm with springs. So are the forms with the frames' wrenches (the wrenches' torques
+/// differentiated in the graph) and at rest without gravity (an impact's).
 #[test]
 fn the_derivatives_by_identities_are_the_differentiated_pass() {
     let body = "[base]\nmass = 3.0\ncom = [0.02, -0.01, 0.05]\ninertia = { xx = 0.04, yy = 0.05, zz = 0.06, xy = 0.002, xz = -0.001, yz = 0.003 }\n\n[[joints]]";
@@ -446,11 +447,13 @@ fn the_derivatives_by_identities_are_the_differentiated_pass() {
     ];
     let gravity = [0.8, -1.5, -9.6];
     for (what, mut m) in models {
+        // tau's, then with the frames' wrenches, then at rest without gravity (the impact's).
         let (dq, dqd) = m.inverse_dynamics_derivatives();
-        let (want, got) = ([flat(dq), flat(dqd)].concat(), {
-            let (a, b) = m.inverse_dynamics_derivatives_analytic();
-            [flat(a), flat(b)].concat()
-        });
+        let (eq, eqd) = m.inverse_dynamics_external_derivatives();
+        let want = [flat(dq), flat(dqd), flat(eq), flat(eqd), flat(m.impulse_torque_derivatives())].concat();
+        let (dq, dqd) = m.inverse_dynamics_derivatives_analytic();
+        let (eq, eqd) = m.inverse_dynamics_external_derivatives_analytic();
+        let got = [flat(dq), flat(dqd), flat(eq), flat(eqd), flat(m.impulse_torque_derivatives_analytic())].concat();
         let n = m.dof;
         let floating = m.is_floating();
         for k in 0..3 {
@@ -458,14 +461,32 @@ fn the_derivatives_by_identities_are_the_differentiated_pass() {
             let q: Vec<f64> = (0..n).map(|i| if floating && i < 6 { 0.0 } else { wave(i, 2.0) }).collect();
             let qd: Vec<f64> = (0..n).map(|i| wave(i + 20, 1.5)).collect();
             let qdd: Vec<f64> = (0..n).map(|i| wave(i + 40, 3.0)).collect();
-            let env = Env { q: &q, qd: &qd, qdd: &qdd, gravity: &gravity, ..Env::default() };
+            let wrenches: Vec<f64> = (0..6 * m.description.frame_names.len()).map(|i| wave(i + 60, 4.0)).collect();
+            // A turn about (2, -1, 2)/3 by 0.7 rad: the base's orientation on a floating base.
+            let (c, s, u) = (0.7f64.cos(), 0.7f64.sin(), [2.0 / 3.0, -1.0 / 3.0, 2.0 / 3.0]);
+            let rotation: Vec<f64> = (0..9)
+                .map(|e| {
+                    let (r, k) = (e / 3, e % 3);
+                    let skew = [[0.0, -u[2], u[1]], [u[2], 0.0, -u[0]], [-u[1], u[0], 0.0]][r][k];
+                    c * f64::from(u8::from(r == k)) + s * skew + (1.0 - c) * u[r] * u[k]
+                })
+                .collect();
+            let env = Env {
+                q: &q,
+                qd: &qd,
+                qdd: &qdd,
+                gravity: &gravity,
+                wrenches: &wrenches,
+                rotation: &rotation,
+                ..Env::default()
+            };
             let want = Evaluator::new(&m.graph, &want).eval(&m.graph, &env);
             let got = Evaluator::new(&m.graph, &got).eval(&m.graph, &env);
             let scale = want.iter().fold(0.0f64, |s, x| s.max(x.abs()));
             assert!(want.iter().filter(|x| x.abs() > 1e-3 * scale).count() >= n, "{what}: {want:?}");
             for (e, (x, y)) in got.iter().zip(&want).enumerate() {
                 let (i, j) = ((e % (n * n)) / n, e % n);
-                let part = if e < n * n { "dq" } else { "dqd" };
+                let part = ["dq", "dqd", "external dq", "external dqd", "impulse dq"][e / (n * n)];
                 assert!((x - y).abs() <= 1e-11 * scale, "{what} {part}[{i}][{j}]: {x} vs {y}");
             }
         }
