@@ -810,7 +810,11 @@ pub const OUTPUTS: &[Output] = &[
         shape: Shape::Tuple(&[FRAME_ROWS, FRAME_ROWS]),
         body: Body::Graph(|m| {
             let (dq, dqd) = m.frame_acceleration_derivatives();
-            vec![form("frame accelerations differentiated", flat(dq).into_iter().chain(flat(dqd)).collect())]
+            let (a, b) = m.frame_acceleration_derivatives_analytic();
+            vec![
+                form("frame accelerations differentiated", flat(dq).into_iter().chain(flat(dqd)).collect()),
+                form("turns of the axes above", flat(a).into_iter().chain(flat(b)).collect()),
+            ]
         }),
         needs: Needs::FrameDerivatives,
         model: Which::Baked,
@@ -821,7 +825,12 @@ pub const OUTPUTS: &[Output] = &[
         doc: "d/dq, `[frame][row][coordinate]`, of each frame's twist `frame_jacobians(q)[f] qd` (world axes, at the frame's origin: LOCAL_WORLD_ALIGNED), its first `CONTACT_ROWS` rows as [`frame_acceleration_derivatives`]'; its d/dqd is the Jacobian itself. What a contact's velocity gain, a surface's spin and an impact's target velocity are differentiated with.",
         args: &[Arg::Q, Arg::Qd],
         shape: FRAME_ROWS,
-        body: Body::Graph(|m| vec![form("frame twists differentiated", flat(m.frame_velocity_derivatives()))]),
+        body: Body::Graph(|m| {
+            vec![
+                form("frame twists differentiated", flat(m.frame_velocity_derivatives())),
+                form("turns of the axes above", flat(m.frame_velocity_derivatives_analytic())),
+            ]
+        }),
         needs: Needs::FrameDerivatives,
         model: Which::Baked,
         bases: Bases::Both,

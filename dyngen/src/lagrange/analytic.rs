@@ -38,9 +38,9 @@
 
 use super::Model;
 use super::derivatives;
-use super::kinematics::{SSym, cross};
+use super::kinematics::{self, SMat, SSym, V3, cross};
 use super::spatial::{Force, Motion, add_forces, cross_force, cross_motion, momentum, power};
-use super::types::Matrix;
+use super::types::{Input, Matrix};
 use crate::robot::JointKind;
 use crate::sym::{Graph, Id, Mode};
 
@@ -117,6 +117,93 @@ fn add_composite(g: &mut Graph, a: &Composite, b: &Composite) -> Composite {
     }
 }
 
+/// The tree's motion in the base frame: every axis, and each joint's body's velocity and
+/// acceleration (the world's acceleration `world` carried in), the root body's apart.
+struct Tree {
+    axes: Vec<Axis>,
+    v: Vec<Motion>,
+    a: Vec<Motion>,
+    root_v: Motion,
+    root_a: Motion,
+}
+
+/// [`Tree`] at the coordinates' rates and accelerations `qd`, `qdd` (the joints' `rates` and
+/// `accelerations`, multipliers applied), from the base-to-joint transforms `chain`: a
+/// joint's axis is its frame's z, `(z, p × z)` for a turn about it through the origin p and
+/// `(0, z)` for a slide; `v_k = v_λ + S_k qd_k`, `a_k = a_λ + S_k qdd_k + v_k × S_k qd_k`.
+#[allow(clippy::too_many_arguments)]
+fn tree(
+    g: &mut Graph,
+    i: &Input,
+    chain: &[SMat],
+    qd: &[Id],
+    qdd: &[Id],
+    rates: &[Id],
+    accelerations: &[Id],
+    world: Motion,
+) -> Tree {
+    let zero = g.zero();
+    let rest = Motion { w: [zero; 3], v: [zero; 3] };
+    let mut axes: Vec<Axis> = Vec::new();
+    let (mut root_v, mut root_a) = (rest, world);
+    if i.root.body().is_some() {
+        root_v = i.root.motion_of(g, qd);
+        let acc = i.root.motion_of(g, qdd);
+        root_a = add_motions(g, &acc, &world);
+        for s in i.root.axes(g) {
+            axes.push(Axis { s, body: None, parent_v: rest, parent_a: world });
+        }
+    }
+    let joints = i.kinds.len();
+    let (mut v, mut a): (Vec<Motion>, Vec<Motion>) = (Vec::with_capacity(joints), Vec::with_capacity(joints));
+    for k in 0..joints {
+        let t = &chain[k];
+        let z = [t[0][2], t[1][2], t[2][2]];
+        let s = match i.kinds[k] {
+            JointKind::Revolute => Motion { w: z, v: cross(g, &[t[0][3], t[1][3], t[2][3]], &z) },
+            JointKind::Prismatic => Motion { w: [zero; 3], v: z },
+        };
+        let (parent_v, parent_a) = match i.topology.parent(k) {
+            Some(p) => (v[p], a[p]),
+            None => (root_v, root_a),
+        };
+        let sv = scaled(g, &s, rates[k]);
+        let vk = add_motions(g, &parent_v, &sv);
+        let sa = scaled(g, &s, accelerations[k]);
+        let turn = cross_motion(g, &vk, &sv);
+        let ak = add_motions(g, &parent_a, &sa);
+        v.push(vk);
+        a.push(add_motions(g, &ak, &turn));
+        axes.push(Axis { s, body: Some(k), parent_v, parent_a });
+    }
+    Tree { axes, v, a, root_v, root_a }
+}
+
+/// Whether body x is body y or below it (every body is below the root's).
+fn below(i: &Input, x: Body, y: Body) -> bool {
+    match (x, y) {
+        (_, None) => true,
+        (None, Some(_)) => false,
+        (Some(a), Some(b)) => i.topology.is_ancestor(b, a),
+    }
+}
+
+/// `m` onto the coordinates: a joint's columns (and rows, when `rows`) times its multiplier,
+/// summed onto its coordinate; `index[k]` is axis k's coordinate and multiplier.
+fn onto_coordinates(g: &mut Graph, m: &Matrix, index: &[(usize, f64)], n: usize, rows: bool) -> Matrix {
+    let zero = g.zero();
+    let height = if rows { n } else { m.len() };
+    let mut terms = vec![vec![Vec::new(); n]; height];
+    for (r, row) in m.iter().enumerate() {
+        let (cr, mr) = if rows { index[r] } else { (r, 1.0) };
+        for (c, &x) in row.iter().enumerate().filter(|(_, x)| **x != zero) {
+            let (cc, mc) = index[c];
+            terms[cr][cc].push((x, mr * mc));
+        }
+    }
+    terms.into_iter().map(|row| row.into_iter().map(|t| g.linear(t, 0.0)).collect()).collect()
+}
+
 impl Model {
     /// `(dtau/dq, dtau/dqd)` by the identities above of the Newton-Euler pass at the rates
     /// `qd` and accelerations `qdd` (expressions), with gravity or without, and with the
@@ -143,7 +230,6 @@ impl Model {
         let i = &self.input;
         let (rigid_dq, rigid_dqd) = self.graph.in_mode(Mode::RECURSIVE, |g| {
             let zero = g.zero();
-            let rest = Motion { w: [zero; 3], v: [zero; 3] };
             let world = Motion { w: [zero; 3], v: i.gravity.map(|x| if gravity { g.neg(x) } else { zero }) };
             // The bodies' motions, inertias and forces in the base frame.
             let own = |g: &mut Graph, inertia: SSym, v: Motion, a: Motion| {
@@ -154,56 +240,27 @@ impl Model {
                 let rate = rate(g, &inertia, &v);
                 Composite { inertia, rate, momentum: h, force }
             };
-            let mut axes: Vec<Axis> = Vec::new();
-            let (mut root_v, mut root_a) = (rest, world);
-            let mut root = None;
-            if let Some(body) = i.root.body() {
-                root_v = i.root.motion_of(g, qd);
-                let acc = i.root.motion_of(g, qdd);
-                root_a = add_motions(g, &acc, &world);
-                root = Some(own(g, body.clone(), root_v, root_a));
-                for s in i.root.axes(g) {
-                    axes.push(Axis { s, body: None, parent_v: rest, parent_a: world });
-                }
-            }
+            let Tree { axes, v, a, root_v, root_a } = tree(g, i, &chain, qd, qdd, &rates, &accelerations, world);
+            let root = i.root.body().map(|body| own(g, body.clone(), root_v, root_a));
+            let mut bodies: Vec<Composite> = (0..i.kinds.len())
+                .map(|k| {
+                    let inertia = super::kinematics::congruence(g, &chain[k], &i.pseudo[k]);
+                    own(g, inertia, v[k], a[k])
+                })
+                .collect();
             let joints = i.kinds.len();
-            let (mut v, mut a): (Vec<Motion>, Vec<Motion>) = (Vec::with_capacity(joints), Vec::with_capacity(joints));
-            let mut bodies: Vec<Composite> = Vec::with_capacity(joints);
-            for k in 0..joints {
-                let t = &chain[k];
-                let z = [t[0][2], t[1][2], t[2][2]];
-                let s = match i.kinds[k] {
-                    JointKind::Revolute => Motion { w: z, v: cross(g, &[t[0][3], t[1][3], t[2][3]], &z) },
-                    JointKind::Prismatic => Motion { w: [zero; 3], v: z },
-                };
-                let (parent_v, parent_a) = match i.topology.parent(k) {
-                    Some(p) => (v[p], a[p]),
-                    None => (root_v, root_a),
-                };
-                let sv = scaled(g, &s, rates[k]);
-                let vk = add_motions(g, &parent_v, &sv);
-                let sa = scaled(g, &s, accelerations[k]);
-                let turn = cross_motion(g, &vk, &sv);
-                let ak = add_motions(g, &parent_a, &sa);
-                let ak = add_motions(g, &ak, &turn);
-                let inertia = super::kinematics::congruence(g, t, &i.pseudo[k]);
-                bodies.push(own(g, inertia, vk, ak));
-                v.push(vk);
-                a.push(ak);
-                axes.push(Axis { s, body: Some(k), parent_v, parent_a });
-            }
             // The subtrees' sums, children before parents; the root's is the whole tree's.
             for k in (0..joints).rev() {
                 for &c in i.topology.children(k) {
                     bodies[k] = add_composite(g, &bodies[k], &bodies[c]);
                 }
             }
-            if let Some(mut r) = root {
+            let root = root.map(|mut r| {
                 for k in (0..joints).filter(|&k| i.topology.parent(k).is_none()) {
                     r = add_composite(g, &r, &bodies[k]);
                 }
-                root = Some(r);
-            }
+                r
+            });
             let composite = |body: Body| -> &Composite {
                 match body {
                     Some(k) => &bodies[k],
@@ -250,23 +307,18 @@ impl Model {
                     Columns { dv, da, dw, alpha, beta, phi, psi }
                 })
                 .collect();
-            let below = |x: Body, y: Body| match (x, y) {
-                (_, None) => true,
-                (None, Some(_)) => false,
-                (Some(a), Some(b)) => i.topology.is_ancestor(b, a),
-            };
             let count = axes.len();
             let mut dq = vec![vec![zero; count]; count];
             let mut dqd = vec![vec![zero; count]; count];
             for (r, x) in axes.iter().enumerate() {
                 for (c, y) in axes.iter().enumerate() {
                     let (ci, cj) = (&columns[r], &columns[c]);
-                    if below(x.body, y.body) {
+                    if below(i, x.body, y.body) {
                         let (p, q) = (power(g, &cj.da, &ci.alpha), power(g, &cj.dv, &ci.beta));
                         dq[r][c] = g.add(p, q);
                         let (p, q) = (power(g, &cj.dw, &ci.alpha), power(g, &y.s, &ci.beta));
                         dqd[r][c] = g.add(p, q);
-                    } else if below(y.body, x.body) {
+                    } else if below(i, y.body, x.body) {
                         dq[r][c] = power(g, &x.s, &cj.phi);
                         dqd[r][c] = power(g, &x.s, &cj.psi);
                     }
@@ -274,24 +326,114 @@ impl Model {
             }
             // Onto the coordinates: a joint's entries times its multiplier, summed.
             let index: Vec<(usize, f64)> = (0..nv).map(|c| (c, 1.0)).chain(coupling.iter().copied()).collect();
-            let project = |g: &mut Graph, m: &Matrix| -> Matrix {
-                let mut terms = vec![vec![Vec::new(); n]; n];
-                for (r, &(cr, mr)) in index.iter().enumerate() {
-                    for (c, &(cc, mc)) in index.iter().enumerate() {
-                        if m[r][c] != zero {
-                            terms[cr][cc].push((m[r][c], mr * mc));
-                        }
-                    }
-                }
-                terms.into_iter().map(|row| row.into_iter().map(|t| g.linear(t, 0.0)).collect()).collect()
-            };
-            (project(g, &dq), project(g, &dqd))
+            (onto_coordinates(g, &dq, &index, n, true), onto_coordinates(g, &dqd, &index, n, true))
         });
         self.graph.in_mode(Mode::RECURSIVE, |g| {
             let sum = |g: &mut Graph, a: &Matrix, b: &Matrix| -> Matrix {
                 a.iter().zip(b).map(|(x, y)| x.iter().zip(y).map(|(&x, &y)| g.add(x, y)).collect()).collect()
             };
             (sum(g, &rigid_dq, &passive_dq), sum(g, &rigid_dqd, &passive_dqd))
+        })
+    }
+    /// Each named frame's rows of d/dq and d/dqd of its classical acceleration `[a_p; ẇ]` in
+    /// world axes (`acceleration`; [`Model::frame_acceleration_derivatives`]'), or d/dq of its
+    /// twist `[v_p; w]` ([`Model::frame_velocity_derivatives`]'), by the same turns: with
+    /// `(w, v)` and `(ẇ, a)` the body's twist and spatial acceleration in the base frame and p
+    /// the frame's origin, `v_p = v + w × p`, `a_p = a + ẇ × p + w × v_p`, and for an axis
+    /// S_j above the body `dv = S_j × (v - v_λ)`, `da = S_j × (a - a_λ) + dV_j × (v - v_λ)`,
+    /// `dp = S_j.v + S_j.w × p`; for its rate `dv = S_j`, `da = S_j × v + dW_j`, `dp = 0`. A
+    /// floating base's turns are axes like the joints', its orientation R applied last.
+    pub(super) fn frame_derivatives_by_identities(&mut self, acceleration: bool) -> (Matrix, Matrix) {
+        let (chain, poses) = (self.chain_recursive(), self.frame_poses_recursive());
+        let (qd, qdd) = (self.qd(), self.qdd());
+        let (rates, accelerations) = (self.at_joints(&qd), self.at_joints(&qdd));
+        let (rows, r) = (self.frame_rows(), self.input.root.orientation(&mut self.graph));
+        let (n, nv, coupling) = (self.dof, self.root_nv(), self.input.coupling.clone());
+        let i = &self.input;
+        self.graph.in_mode(Mode::RECURSIVE, |g| {
+            let zero = g.zero();
+            let rest = Motion { w: [zero; 3], v: [zero; 3] };
+            let Tree { axes, v, a, root_v, root_a } = tree(g, i, &chain, &qd, &qdd, &rates, &accelerations, rest);
+            let index: Vec<(usize, f64)> = (0..nv).map(|c| (c, 1.0)).chain(coupling.iter().copied()).collect();
+            let world = |g: &mut Graph, x: [Id; 6]| -> Vec<Id> {
+                let (lin, ang) = ([x[0], x[1], x[2]], [x[3], x[4], x[5]]);
+                let (lin, ang) = match &r {
+                    Some(r) => (Model::to_world(g, r, &lin), Model::to_world(g, r, &ang)),
+                    None => (lin, ang),
+                };
+                lin.into_iter().chain(ang).take(rows).collect()
+            };
+            let (mut dq, mut dqd): (Matrix, Matrix) = (Vec::new(), Vec::new());
+            for (f, (joint, _)) in i.frames.iter().enumerate() {
+                let (vb, ab) = match *joint {
+                    Some(k) => (v[k], a[k]),
+                    None => (root_v, root_a),
+                };
+                let t = &poses[f];
+                let p = [t[0][3], t[1][3], t[2][3]];
+                let wp = cross(g, &vb.w, &p);
+                let vp = kinematics::add(g, &vb.v, &wp);
+                // The point's velocity and acceleration moved by (dv, da, dp).
+                let moved = |g: &mut Graph, dv: &Motion, da: &Motion, dp: Option<V3>| -> [Id; 6] {
+                    let mut lin = vec![dv.v, cross(g, &dv.w, &p)];
+                    if let Some(dp) = dp {
+                        lin.push(cross(g, &vb.w, &dp));
+                    }
+                    let dvp: V3 = std::array::from_fn(|k| g.sum(lin.iter().map(|x| x[k])));
+                    if !acceleration {
+                        return [dvp[0], dvp[1], dvp[2], dv.w[0], dv.w[1], dv.w[2]];
+                    }
+                    let mut terms = vec![da.v, cross(g, &da.w, &p), cross(g, &dv.w, &vp), cross(g, &vb.w, &dvp)];
+                    if let Some(dp) = dp {
+                        terms.push(cross(g, &ab.w, &dp));
+                    }
+                    let dap: V3 = std::array::from_fn(|k| g.sum(terms.iter().map(|x| x[k])));
+                    [dap[0], dap[1], dap[2], da.w[0], da.w[1], da.w[2]]
+                };
+                let (mut q_cols, mut qd_cols) = (Vec::new(), Vec::new());
+                for x in &axes {
+                    if !below(i, *joint, x.body) {
+                        q_cols.push(vec![zero; rows]);
+                        qd_cols.push(vec![zero; rows]);
+                        continue;
+                    }
+                    let rel_v = Motion {
+                        w: std::array::from_fn(|k| g.sub(vb.w[k], x.parent_v.w[k])),
+                        v: std::array::from_fn(|k| g.sub(vb.v[k], x.parent_v.v[k])),
+                    };
+                    let rel_a = Motion {
+                        w: std::array::from_fn(|k| g.sub(ab.w[k], x.parent_a.w[k])),
+                        v: std::array::from_fn(|k| g.sub(ab.v[k], x.parent_a.v[k])),
+                    };
+                    let dv = cross_motion(g, &x.s, &rel_v);
+                    let big_dv = cross_motion(g, &x.parent_v, &x.s);
+                    let (turn, carried) = (cross_motion(g, &x.s, &rel_a), cross_motion(g, &big_dv, &rel_v));
+                    let da = add_motions(g, &turn, &carried);
+                    let sp = cross(g, &x.s.w, &p);
+                    let dp = kinematics::add(g, &x.s.v, &sp);
+                    let column = moved(g, &dv, &da, Some(dp));
+                    q_cols.push(world(g, column));
+                    if acceleration {
+                        let dw = match x.body {
+                            Some(_) => {
+                                Motion { w: big_dv.w.map(|c| g.scale(c, 2.0)), v: big_dv.v.map(|c| g.scale(c, 2.0)) }
+                            }
+                            None => cross_motion(g, &root_v, &x.s),
+                        };
+                        let sv = cross_motion(g, &x.s, &vb);
+                        let da = add_motions(g, &sv, &dw);
+                        let column = moved(g, &x.s, &da, None);
+                        qd_cols.push(world(g, column));
+                    }
+                }
+                for row in 0..rows {
+                    dq.push(q_cols.iter().map(|c| c[row]).collect());
+                    if acceleration {
+                        dqd.push(qd_cols.iter().map(|c| c[row]).collect());
+                    }
+                }
+            }
+            (onto_coordinates(g, &dq, &index, n, false), onto_coordinates(g, &dqd, &index, n, false))
         })
     }
 }

@@ -350,6 +350,16 @@ stages! {
         m.world_vectors_dq(&twists)
     };
 
+    /// The same as [`Model::frame_acceleration_derivatives`] by the turns of the axes above
+    /// each frame (`lagrange/analytic.rs`), without differentiating the Jacobians and drifts.
+    frame_acceleration_derivatives_analytic -> (Matrix, Matrix),
+    |m| m.frame_derivatives_by_identities(true);
+
+    /// The same as [`Model::frame_velocity_derivatives`] by the turns of the axes above each
+    /// frame.
+    frame_velocity_derivatives_analytic -> Matrix,
+    |m| m.frame_derivatives_by_identities(false).0;
+
     /// The forward dynamics under the torques and the external wrenches: `forward_dynamics` at
     /// `tau + sum_i J_i^T w_i`, from the LDL^T form.
     forward_dynamics_external -> Vec<Id>,

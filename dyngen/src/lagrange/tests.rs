@@ -438,22 +438,32 @@ fn the_derivatives_by_identities_are_the_differentiated_pass() {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/robots").join(name);
         crate::load(&path, name).unwrap()
     };
+    // A surface contact's frame has six rows: the angular acceleration's derivatives too.
+    let options = crate::UrdfOptions { surface_contacts: vec!["FL_FOOT".into()], ..Default::default() };
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/robots/solo12.urdf");
+    let surface = crate::load_with(&path, "solo12.urdf", &options).unwrap();
     let models = [
         ("tree", Model::new(&tree)),
         ("floating tree", Model::floating(&tree)),
         ("coupled hand", Model::new(&file("coupled_hand.urdf"))),
         ("sprung arm", Model::new(&file("sprung.toml"))),
         ("floating solo12", Model::floating(&file("solo12.urdf"))),
+        ("solo12 on a surface foot", Model::floating(&surface)),
     ];
     let gravity = [0.8, -1.5, -9.6];
     for (what, mut m) in models {
         // tau's, then with the frames' wrenches, then at rest without gravity (the impact's).
         let (dq, dqd) = m.inverse_dynamics_derivatives();
         let (eq, eqd) = m.inverse_dynamics_external_derivatives();
+        let (fq, fqd) = m.frame_acceleration_derivatives();
+        let frames = [flat(fq), flat(fqd), flat(m.frame_velocity_derivatives())].concat();
         let want = [flat(dq), flat(dqd), flat(eq), flat(eqd), flat(m.impulse_torque_derivatives())].concat();
         let (dq, dqd) = m.inverse_dynamics_derivatives_analytic();
         let (eq, eqd) = m.inverse_dynamics_external_derivatives_analytic();
         let got = [flat(dq), flat(dqd), flat(eq), flat(eqd), flat(m.impulse_torque_derivatives_analytic())].concat();
+        let (fq, fqd) = m.frame_acceleration_derivatives_analytic();
+        let frames_got = [flat(fq), flat(fqd), flat(m.frame_velocity_derivatives_analytic())].concat();
+        assert!(!frames.is_empty() || what == "sprung arm", "{what} names frames");
         let n = m.dof;
         let floating = m.is_floating();
         for k in 0..3 {
@@ -482,6 +492,15 @@ fn the_derivatives_by_identities_are_the_differentiated_pass() {
             };
             let want = Evaluator::new(&m.graph, &want).eval(&m.graph, &env);
             let got = Evaluator::new(&m.graph, &got).eval(&m.graph, &env);
+            // The frames' accelerations and twists moved by the axes' turns.
+            let (frames_want, frames_got) = (
+                Evaluator::new(&m.graph, &frames).eval(&m.graph, &env),
+                Evaluator::new(&m.graph, &frames_got).eval(&m.graph, &env),
+            );
+            let frame_scale = frames_want.iter().fold(0.0f64, |s, x| s.max(x.abs()));
+            for (e, (x, y)) in frames_got.iter().zip(&frames_want).enumerate() {
+                assert!((x - y).abs() <= 1e-11 * frame_scale, "{what} frame entry {e}: {x} vs {y}");
+            }
             let scale = want.iter().fold(0.0f64, |s, x| s.max(x.abs()));
             assert!(want.iter().filter(|x| x.abs() > 1e-3 * scale).count() >= n, "{what}: {want:?}");
             for (e, (x, y)) in got.iter().zip(&want).enumerate() {
