@@ -35,6 +35,11 @@
 //! which gives the orientation's columns. Friction and springs, which act per joint on its own
 //! coordinate, are differentiated in the graph; a mimic joint's entries are summed onto its
 //! coordinate times the multipliers.
+//!
+//! A wrench `(f, n)` fixed in world axes at a frame's origin p adds `-S_i · (f, n + p × f)` to
+//! each axis above the frame. Turning with S_j turns the wrench's point, not the wrench: at or
+//! below j the axes turn along and `S_i · (ω_j × f, ω_j × n + p × (ω_j × f))` remains; above
+//! j, `-S_i · (0, dp_j × f)` with `dp_j = S_j.v + S_j.w × p` the point's motion.
 
 use super::Model;
 use super::derivatives;
@@ -42,7 +47,7 @@ use super::kinematics::{self, SMat, SSym, V3, cross};
 use super::spatial::{Force, Motion, add_forces, cross_force, cross_motion, momentum, power};
 use super::types::{Input, Matrix};
 use crate::robot::JointKind;
-use crate::sym::{Graph, Id, Mode};
+use crate::sym::{Graph, Id, Mode, Var};
 
 /// A body of the tree in the base frame: the root's (`None`) or a joint's.
 type Body = Option<usize>;
@@ -215,8 +220,11 @@ impl Model {
         qdd: &[Id],
         gravity: bool,
         passive: bool,
+        wrenches: bool,
     ) -> (Matrix, Matrix) {
         let chain = self.chain_recursive();
+        let poses = wrenches.then(|| self.frame_poses_recursive());
+        let r = self.input.root.orientation(&mut self.graph);
         let (rates, accelerations) = (self.at_joints(qd), self.at_joints(qdd));
         let (passive_dq, passive_dqd) = if passive {
             let b = self.passive_at_joints();
@@ -321,6 +329,44 @@ impl Model {
                     } else if below(i, y.body, x.body) {
                         dq[r][c] = power(g, &x.s, &cj.phi);
                         dqd[r][c] = power(g, &x.s, &cj.psi);
+                    }
+                }
+            }
+            // The frames' wrenches, fixed in world axes at the frames' origins: each adds
+            // -S_i . (f, n + p × f) to the torques of the axes i above its frame.
+            if let Some(poses) = &poses {
+                for (f, (t, (body, _))) in poses.iter().zip(&i.frames).enumerate() {
+                    let p = [t[0][3], t[1][3], t[2][3]];
+                    let w: [Id; 6] = std::array::from_fn(|k| g.var(Var::Wrench(f as u8, k as u8)));
+                    let (mut force, mut torque) = ([w[0], w[1], w[2]], [w[3], w[4], w[5]]);
+                    if let Some(r) = &r {
+                        // From world axes to the base's: R^T.
+                        let back: [V3; 3] = std::array::from_fn(|a| std::array::from_fn(|b| r[b][a]));
+                        force = kinematics::mat_times(g, &back, &force);
+                        torque = kinematics::mat_times(g, &back, &torque);
+                    }
+                    let support: Vec<usize> = (0..count).filter(|&k| below(i, *body, axes[k].body)).collect();
+                    for &c in &support {
+                        let y = &axes[c];
+                        // Turning with S_j turns the wrench and moves its point by dp:
+                        // at or below j the axes turn along, and S_i . G_j remains; above j,
+                        // -S_i . (0, dp × f).
+                        let (wf, wn) = (cross(g, &y.s.w, &force), cross(g, &y.s.w, &torque));
+                        let pwf = cross(g, &p, &wf);
+                        let turned = Force { f: wf, n: kinematics::add(g, &wn, &pwf) };
+                        let sp = cross(g, &y.s.w, &p);
+                        let dp = kinematics::add(g, &y.s.v, &sp);
+                        let moment = Force { f: [zero; 3], n: cross(g, &dp, &force) };
+                        for &row in &support {
+                            let x = &axes[row];
+                            let term = if below(i, x.body, y.body) {
+                                power(g, &x.s, &turned)
+                            } else {
+                                let m = power(g, &x.s, &moment);
+                                g.neg(m)
+                            };
+                            dq[row][c] = g.add(dq[row][c], term);
+                        }
                     }
                 }
             }

@@ -276,11 +276,17 @@ stages! {
         (m.external_orientation_columns(dq, true), dqd)
     };
 
-    /// The same derivatives with tau's by Carpentier and Mansard's identities
-    /// ([`Model::inverse_dynamics_derivatives_analytic`]) and only the wrenches' torques
-    /// differentiated in the graph, their orientation columns added.
+    /// The same derivatives by Carpentier and Mansard's identities
+    /// ([`Model::inverse_dynamics_derivatives_analytic`]), the frames' wrenches turned and moved
+    /// with the axes above them; a chain's tip wrench (no named frames) differentiated in the
+    /// graph, its orientation columns added.
     inverse_dynamics_external_derivatives_analytic -> (Matrix, Matrix),
     |m| {
+        if !m.description.frame_names.is_empty() {
+            let (qd, qdd) = (m.qd(), m.qdd());
+            return m.derivatives_by_identities(&qd, &qdd, true, true, true);
+        }
+        // A chain's tip wrench: its torques differentiated in the graph.
         let ((dq, dqd), ext) = (m.inverse_dynamics_derivatives_analytic(), m.external_torques());
         let minus: Vec<Id> = ext.iter().map(|&e| m.graph.neg(e)).collect();
         let wrenches = derivatives::q_jacobian(&mut m.graph, &minus, m.dof);
@@ -310,11 +316,14 @@ stages! {
 
     /// The same d/dq by Carpentier and Mansard's identities at rest without gravity
     /// ([`Model::inverse_dynamics_derivatives_analytic`]'s, where the velocities' terms
-    /// vanish), the wrenches' torques differentiated in the graph.
+    /// vanish), the wrenches as in [`Model::inverse_dynamics_external_derivatives_analytic`].
     impulse_torque_derivatives_analytic -> Matrix,
     |m| {
         let (zeros, qdd, ext) = (vec![m.graph.zero(); m.dof], m.qdd(), m.external_torques());
-        let (dq, _) = m.derivatives_by_identities(&zeros, &qdd, false, false);
+        if !m.description.frame_names.is_empty() {
+            return m.derivatives_by_identities(&zeros, &qdd, false, false, true).0;
+        }
+        let (dq, _) = m.derivatives_by_identities(&zeros, &qdd, false, false, false);
         let minus: Vec<Id> = ext.iter().map(|&e| m.graph.neg(e)).collect();
         let wrenches = derivatives::q_jacobian(&mut m.graph, &minus, m.dof);
         let wrenches = m.external_orientation_columns(wrenches, false);
@@ -768,7 +777,7 @@ stages! {
     inverse_dynamics_derivatives_analytic -> (Matrix, Matrix),
     |m| {
         let (qd, qdd) = (m.qd(), m.qdd());
-        m.derivatives_by_identities(&qd, &qdd, true, true)
+        m.derivatives_by_identities(&qd, &qdd, true, true, false)
     };
 
     /// The same dtau/dq, with `dtau/dqd = 2 C + fv` on the spatial Coriolis matrix.
