@@ -2,10 +2,15 @@
 // active: constraintDynamics, impulseDynamics (restitution 0.5), and each followed by its
 // derivatives (computeConstraintDynamicsDerivatives, computeImpulseDynamicsDerivatives), as
 // dyngen's derivative functions solve the contacts too. Median ns per call over the states.
-// Pinocchio's code generation cannot produce these (pinocchio#2121). Built by contacts.sh.
+// Pinocchio's code generation cannot produce these (pinocchio#2121). Beside them, the
+// unconstrained derivatives they are built on (computeRNEADerivatives, computeABADerivatives),
+// the forward dynamics and M^-1, native. Built by contacts.sh.
 #include <iostream>
 
+#include "pinocchio/algorithm/aba-derivatives.hpp"
+#include "pinocchio/algorithm/aba.hpp"
 #include "pinocchio/algorithm/constrained-dynamics.hpp"
+#include "pinocchio/algorithm/rnea-derivatives.hpp"
 #include "pinocchio/algorithm/constrained-dynamics-derivatives.hpp"
 #include "pinocchio/algorithm/impulse-dynamics.hpp"
 #include "pinocchio/algorithm/impulse-dynamics-derivatives.hpp"
@@ -48,6 +53,16 @@ int main(int argc, char ** argv) {
       impulseDynamics(r.model, data, r.q[k], r.v[k], models, datas, 0.5, settings);
       computeImpulseDynamicsDerivatives(r.model, data, models, datas, 0.5, settings, ddq_dq, ddq_dv, dl_dq, dl_dv);
     }));
+    Eigen::MatrixXd dq(nv, nv), dv(nv, nv), da(nv, nv);
+    Eigen::VectorXd a = Eigen::VectorXd::Zero(nv);
+    out("rnea_derivatives_native", time_ns(n, [&](size_t k) {
+      computeRNEADerivatives(r.model, data, r.q[k], r.v[k], a, dq, dv, da);
+    }));
+    out("aba_derivatives_native", time_ns(n, [&](size_t k) {
+      computeABADerivatives(r.model, data, r.q[k], r.v[k], r.tau[k], dq, dv, da);
+    }));
+    out("aba_native", time_ns(n, [&](size_t k) { aba(r.model, data, r.q[k], r.v[k], r.tau[k]); }));
+    out("minv_native", time_ns(n, [&](size_t k) { computeMinverse(r.model, data, r.q[k]); }));
   }
   return 0;
 }

@@ -101,6 +101,20 @@ macro_rules! bench_contacts {
                 )
             })
         });
+        // The unconstrained derivatives (Pinocchio's computeRNEADerivatives at zero
+        // acceleration, computeABADerivatives).
+        g.bench_function("inverse_dynamics_derivatives", |b| {
+            b.iter(|| {
+                let (q, v, _) = pick();
+                $m::inverse_dynamics_derivatives(black_box(&q), black_box(&v), black_box(&[0.0; $m::NV]))
+            })
+        });
+        g.bench_function("forward_dynamics_derivatives", |b| {
+            b.iter(|| {
+                let (q, v, tau) = pick();
+                $m::forward_dynamics_derivatives(black_box(&q), black_box(&v), black_box(&tau))
+            })
+        });
         g.bench_function("frame_acceleration_derivatives", |b| {
             b.iter(|| {
                 let (q, v, a) = pick();

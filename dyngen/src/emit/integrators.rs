@@ -893,11 +893,24 @@ pub fn floating_forward_dynamics_derivatives(types: &TypeNames) -> TokenStream {
         let mut qdd: [[#r; 1]; DOF] = ::core::array::from_fn(|i| [tau[i] - bias[i]]);
         solve(&f, &mut qdd);
         let (dq, dqd) = inverse_dynamics_derivatives(q, qd, &qdd.map(|a| a[0]));
-        let mut a = dq.map(|row| row.map(|x| -x));
-        let mut b = dqd.map(|row| row.map(|x| -x));
-        solve(&f, &mut a);
-        solve(&f, &mut b);
-        (a, b, inverse(&f))
+        // -dtau/dq, -dtau/dqd and the identity side by side, solved in one pass.
+        let mut x = [[0.0 as #r; 3 * DOF]; DOF];
+        for (i, row) in x.iter_mut().enumerate() {
+            for j in 0..DOF {
+                row[j] = -dq[i][j];
+                row[DOF + j] = -dqd[i][j];
+            }
+            row[2 * DOF + i] = 1.0;
+        }
+        solve(&f, &mut x);
+        let block = |k: usize| -> [[#r; DOF]; DOF] { ::core::array::from_fn(|i| ::core::array::from_fn(|j| x[i][k * DOF + j])) };
+        let mut m = block(2);
+        for i in 1..DOF {
+            for j in 0..i {
+                m[i][j] = m[j][i];
+            }
+        }
+        (block(0), block(1), m)
     }
 }
 
