@@ -209,6 +209,13 @@ fn onto_coordinates(g: &mut Graph, m: &Matrix, index: &[(usize, f64)], n: usize,
     terms.into_iter().map(|row| row.into_iter().map(|t| g.linear(t, 0.0)).collect()).collect()
 }
 
+/// `a + b`, entry by entry, each sum one operand.
+fn add_matrices(g: &mut Graph, a: &Matrix, b: &Matrix) -> Matrix {
+    g.in_mode(Mode::RECURSIVE, |g| {
+        a.iter().zip(b).map(|(x, y)| x.iter().zip(y).map(|(&x, &y)| g.add(x, y)).collect()).collect()
+    })
+}
+
 impl Model {
     /// `(dtau/dq, dtau/dqd)` by the identities above of the Newton-Euler pass at the rates
     /// `qd` and accelerations `qdd` (expressions), with gravity or without, and with the
@@ -226,14 +233,11 @@ impl Model {
         let poses = wrenches.then(|| self.frame_poses_recursive());
         let r = self.input.root.orientation(&mut self.graph);
         let (rates, accelerations) = (self.at_joints(qd), self.at_joints(qdd));
-        let (passive_dq, passive_dqd) = if passive {
+        let passive = passive.then(|| {
             let b = self.passive_at_joints();
             let b = self.project(b);
             derivatives::jacobians(&mut self.graph, &b)
-        } else {
-            let zeros = vec![vec![self.graph.zero(); self.dof]; self.dof];
-            (zeros.clone(), zeros)
-        };
+        });
         let (n, nv, coupling) = (self.dof, self.root_nv(), self.input.coupling.clone());
         let i = &self.input;
         let (rigid_dq, rigid_dqd) = self.graph.in_mode(Mode::RECURSIVE, |g| {
@@ -374,12 +378,23 @@ impl Model {
             let index: Vec<(usize, f64)> = (0..nv).map(|c| (c, 1.0)).chain(coupling.iter().copied()).collect();
             (onto_coordinates(g, &dq, &index, n, true), onto_coordinates(g, &dqd, &index, n, true))
         });
-        self.graph.in_mode(Mode::RECURSIVE, |g| {
-            let sum = |g: &mut Graph, a: &Matrix, b: &Matrix| -> Matrix {
-                a.iter().zip(b).map(|(x, y)| x.iter().zip(y).map(|(&x, &y)| g.add(x, y)).collect()).collect()
-            };
-            (sum(g, &rigid_dq, &passive_dq), sum(g, &rigid_dqd, &passive_dqd))
-        })
+        match passive {
+            Some((dq, dqd)) => {
+                (add_matrices(&mut self.graph, &rigid_dq, &dq), add_matrices(&mut self.graph, &rigid_dqd, &dqd))
+            }
+            None => (rigid_dq, rigid_dqd),
+        }
+    }
+
+    /// `dq` plus the q-derivatives of a chain's tip wrench torques (`-J^T w` of
+    /// [`Model::external_torques`] without named frames), differentiated in the graph with
+    /// their orientation columns: the wrench the identities do not carry.
+    pub(super) fn with_tip_wrench(&mut self, dq: Matrix) -> Matrix {
+        let ext = self.external_torques();
+        let minus: Vec<Id> = ext.iter().map(|&e| self.graph.neg(e)).collect();
+        let wrenches = derivatives::q_jacobian(&mut self.graph, &minus, self.dof);
+        let wrenches = self.external_orientation_columns(wrenches, false);
+        add_matrices(&mut self.graph, &dq, &wrenches)
     }
     /// Each named frame's rows of d/dq and d/dqd of its classical acceleration `[a_p; ẇ]` in
     /// world axes (`acceleration`; [`Model::frame_acceleration_derivatives`]'), or d/dq of its

@@ -286,15 +286,8 @@ stages! {
             let (qd, qdd) = (m.qd(), m.qdd());
             return m.derivatives_by_identities(&qd, &qdd, true, true, true);
         }
-        // A chain's tip wrench: its torques differentiated in the graph.
-        let ((dq, dqd), ext) = (m.inverse_dynamics_derivatives_analytic(), m.external_torques());
-        let minus: Vec<Id> = ext.iter().map(|&e| m.graph.neg(e)).collect();
-        let wrenches = derivatives::q_jacobian(&mut m.graph, &minus, m.dof);
-        let wrenches = m.external_orientation_columns(wrenches, false);
-        let dq = m.graph.in_mode(Mode::RECURSIVE, |g| {
-            dq.iter().zip(&wrenches).map(|(a, b)| a.iter().zip(b).map(|(&x, &y)| g.add(x, y)).collect()).collect()
-        });
-        (dq, dqd)
+        let (dq, dqd) = m.inverse_dynamics_derivatives_analytic();
+        (m.with_tip_wrench(dq), dqd)
     };
 
     /// d/dq, `[i][j]`, of `M(q) qdd - sum_i J_i(q)^T w_i`: [`Model::inverse_dynamics_external`]
@@ -319,17 +312,10 @@ stages! {
     /// vanish), the wrenches as in [`Model::inverse_dynamics_external_derivatives_analytic`].
     impulse_torque_derivatives_analytic -> Matrix,
     |m| {
-        let (zeros, qdd, ext) = (vec![m.graph.zero(); m.dof], m.qdd(), m.external_torques());
-        if !m.description.frame_names.is_empty() {
-            return m.derivatives_by_identities(&zeros, &qdd, false, false, true).0;
-        }
-        let (dq, _) = m.derivatives_by_identities(&zeros, &qdd, false, false, false);
-        let minus: Vec<Id> = ext.iter().map(|&e| m.graph.neg(e)).collect();
-        let wrenches = derivatives::q_jacobian(&mut m.graph, &minus, m.dof);
-        let wrenches = m.external_orientation_columns(wrenches, false);
-        m.graph.in_mode(Mode::RECURSIVE, |g| {
-            dq.iter().zip(&wrenches).map(|(a, b)| a.iter().zip(b).map(|(&x, &y)| g.add(x, y)).collect()).collect()
-        })
+        let (zeros, qdd) = (vec![m.graph.zero(); m.dof], m.qdd());
+        let named = !m.description.frame_names.is_empty();
+        let (dq, _) = m.derivatives_by_identities(&zeros, &qdd, false, false, named);
+        if named { dq } else { m.with_tip_wrench(dq) }
     };
 
     /// `(d/dq, d/dqd)` of each named frame's classical acceleration `J_i qdd + drift_i` (the
