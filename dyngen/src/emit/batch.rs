@@ -16,7 +16,7 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
-use super::function::{Function, function, orientation_items, uses_tanh, uses_trig};
+use super::function::{Function, function, function_into, orientation_items, uses_tanh, uses_trig, zeros};
 use super::integrators::support_items;
 use super::options::{Lanes, Options, Scalar};
 use super::outputs::{ArgType, Dim, Shape, Sizes, TypeNames, parameters, rust_type};
@@ -31,11 +31,6 @@ pub(super) fn items(
 ) -> TokenStream {
     let r = options.scalar.ty();
     let count = Literal::usize_unsuffixed(lanes.count());
-    let bytes = lanes.count()
-        * match options.scalar {
-            Scalar::F64 => 8,
-            Scalar::F32 => 4,
-        };
     // Eight f64 lanes are one AVX-512 vector, but two AVX2 ones, and a body over two-register
     // values spills: without AVX-512 the bodies run twice over four lanes (`split`).
     let split = matches!((options.scalar, lanes), (Scalar::F64, Lanes::Eight));
@@ -56,15 +51,7 @@ pub(super) fn items(
             const WIDTH: usize = LANES;
         }
     };
-    let align = Literal::usize_unsuffixed(bytes);
-    let repr = if split {
-        quote! {
-            #[cfg_attr(target_feature = "avx512f", repr(C, align(64)))]
-            #[cfg_attr(not(target_feature = "avx512f"), repr(C, align(32)))]
-        }
-    } else {
-        quote!(#[repr(C, align(#align))])
-    };
+    let vector = lane_vector(options, lanes, split, options.mirror_lanes);
     // The lane vector's operators and helpers are `#[inline]`, not `#[inline(always)]`: an
     // optimised build inlines them all the same (the Panda's batch module, native, release:
     // the same calls and 151,160 against 151,280 lines of assembly), and a debug build no
@@ -77,8 +64,8 @@ pub(super) fn items(
             #[allow(dead_code)]
             #[inline]
             fn cat(a: V, b: V) -> [f64; LANES] {
-                let [a0, a1, a2, a3] = a.0;
-                let [b0, b1, b2, b3] = b.0;
+                let [a0, a1, a2, a3] = a.lanes();
+                let [b0, b1, b2, b3] = b.lanes();
                 [a0, a1, a2, a3, b0, b1, b2, b3]
             }
         }
@@ -91,22 +78,27 @@ pub(super) fn items(
     // one binary holding both). Over f64 lanes the same `map` was slower (the Panda's
     // four-lane `mass_matrix` 129 -> 164 ns, eight lanes 274 -> 325 ns), so there the loop stays.
     let slow_path = quote! {
+        let x: [[#r; WIDTH]; M] = ::core::array::from_fn(|j| x[j].lanes());
+        let (mut s, mut c) = ([[0.0; WIDTH]; M], [[0.0; WIDTH]; M]);
         for l in 0..WIDTH {
-            let lane: [(#r, #r); M] = super::sin_cos(::core::array::from_fn(|j| x[j].0[l]));
-            for (o, (s, c)) in out.iter_mut().zip(lane) {
-                (o.0.0[l], o.1.0[l]) = (s, c);
+            let lane: [(#r, #r); M] = super::sin_cos(::core::array::from_fn(|j| x[j][l]));
+            for (j, (sj, cj)) in lane.into_iter().enumerate() {
+                (s[j][l], c[j][l]) = (sj, cj);
             }
+        }
+        for (o, (s, c)) in out.iter_mut().zip(s.into_iter().zip(c)) {
+            *o = (V::of(s), V::of(c));
         }
     };
     let by_fast_path = match options.scalar {
         Scalar::F32 => quote! {
             if fast {
                 return x.map(|v| {
-                    let (mut s, mut c) = (zero, zero);
+                    let (v, mut s, mut c) = (v.lanes(), [0.0; WIDTH], [0.0; WIDTH]);
                     for l in 0..WIDTH {
-                        (s.0[l], c.0[l]) = super::sin_cos_reduced(v.0[l]);
+                        (s[l], c[l]) = super::sin_cos_reduced(v[l]);
                     }
-                    (s, c)
+                    (V::of(s), V::of(c))
                 });
             }
             let mut out = [(zero, zero); M];
@@ -117,9 +109,11 @@ pub(super) fn items(
             let mut out = [(zero, zero); M];
             if fast {
                 for (o, v) in out.iter_mut().zip(x) {
+                    let (v, mut s, mut c) = (v.lanes(), [0.0; WIDTH], [0.0; WIDTH]);
                     for l in 0..WIDTH {
-                        (o.0.0[l], o.1.0[l]) = super::sin_cos_reduced(v.0[l]);
+                        (s[l], c[l]) = super::sin_cos_reduced(v[l]);
                     }
+                    *o = (V::of(s), V::of(c));
                 }
             } else {
                 #slow_path
@@ -128,6 +122,7 @@ pub(super) fn items(
         },
     };
     let lane_types = TypeNames::module(quote!(V), sizes);
+    let public = TypeNames::module(quote!([#r; LANES]), sizes);
     // On a floating base, the functions written in Rust rather than from the model (integrate,
     // its Jacobians, the steps, the contacts) branch on each state's values: each lane goes
     // through the scalar function; so do the contact functions on either base (their solve
@@ -137,10 +132,14 @@ pub(super) fn items(
         .iter()
         .map(|f| {
             let contacts = f.output.args.contains(&super::outputs::Arg::Contacts);
-            if (floating || contacts) && f.body.is_none() {
-                lanewise(f, &lane_types)
-            } else {
-                function(f, &lane_types, sizes, |x| quote!(lift(#x)), None).0
+            match &f.body {
+                None if floating || contacts => lanewise(f, &lane_types),
+                None => function(f, &lane_types, sizes, |x| quote!(lift(#x)), None).0,
+                Some(body) => {
+                    let mut items = function_into(f, body, &lane_types, &public, sizes, |x| quote!(lift(#x)));
+                    items.extend(by_value(f, &lane_types));
+                    items
+                }
             }
         })
         .collect();
@@ -148,14 +147,13 @@ pub(super) fn items(
     let support = if floating { TokenStream::new() } else { support_items(&lane_types) };
     let orientation = world_gravity.map(|g| orientation_items(g, options.scalar, &quote!(V), |x| quote!(lift(#x))));
 
-    let public = TypeNames::module(quote!([#r; LANES]), sizes);
     let wrappers = functions.iter().map(|f| wrapper(f, &public, sizes, split));
     let (tanh, use_tanh) = if uses_tanh(functions) {
         let item = quote! {
             /// The scalar kernel's `tanh`, lane by lane.
             #[inline]
             fn tanh(x: V) -> V {
-                V(x.0.map(super::tanh))
+                V::of(x.lanes().map(super::tanh))
             }
         };
         (
@@ -172,11 +170,11 @@ pub(super) fn items(
             /// The scalar kernel's `sin_of` and `cos_of`, lane by lane.
             #[inline]
             fn sin_of(x: V) -> V {
-                V(x.0.map(super::sin_of))
+                V::of(x.lanes().map(super::sin_of))
             }
             #[inline]
             fn cos_of(x: V) -> V {
-                V(x.0.map(super::cos_of))
+                V::of(x.lanes().map(super::cos_of))
             }
         };
         (
@@ -207,25 +205,13 @@ pub(super) fn items(
 
             #width
 
-            /// One entry over `WIDTH` lanes. Its operators act lane by lane and take plain
-            /// literals on either side, so that the scalar module's statements compile over it as
-            /// they are.
-            #[derive(Clone, Copy)]
-            #repr
-            struct V([#r; WIDTH]);
-
-            impl From<#r> for V {
-                #[inline]
-                fn from(x: #r) -> V {
-                    V([x; WIDTH])
-                }
-            }
+            #vector
 
             impl V {
                 /// Lanes `chunk * WIDTH ..` of an argument.
                 #[inline]
                 fn at(x: &[#r; LANES], chunk: usize) -> V {
-                    V(::core::array::from_fn(|l| x[chunk * WIDTH + l]))
+                    V::of(::core::array::from_fn(|l| x[chunk * WIDTH + l]))
                 }
 
                 /// Lanes `chunk * WIDTH ..` of each entry of an argument (a loop, which
@@ -233,7 +219,7 @@ pub(super) fn items(
                 #[allow(dead_code)]
                 #[inline]
                 fn all<const N: usize>(x: &[[#r; LANES]; N], chunk: usize) -> [V; N] {
-                    let mut out = [V([0.0; WIDTH]); N];
+                    let mut out = [V::ZERO; N];
                     for (o, x) in out.iter_mut().zip(x) {
                         *o = V::at(x, chunk);
                     }
@@ -245,10 +231,12 @@ pub(super) fn items(
 
             /// A body's result over `WIDTH` lanes (a lane vector, or arrays and tuples of them),
             /// written into its place in the result over all lanes.
-            trait Part {
+            /// (And read back from it: `take`.)
+            trait Part: Sized {
                 type Whole: Copy;
                 const ZERO: Self::Whole;
                 fn put(&self, whole: &mut Self::Whole, at: usize);
+                fn take(whole: &Self::Whole, at: usize) -> Self;
             }
 
             impl Part for V {
@@ -256,7 +244,11 @@ pub(super) fn items(
                 const ZERO: [#r; LANES] = [0.0; LANES];
                 #[inline]
                 fn put(&self, whole: &mut [#r; LANES], at: usize) {
-                    whole[at..at + WIDTH].copy_from_slice(&self.0);
+                    whole[at..at + WIDTH].copy_from_slice(&self.lanes());
+                }
+                #[inline]
+                fn take(whole: &[#r; LANES], at: usize) -> V {
+                    V::at(whole, at / WIDTH)
                 }
             }
 
@@ -269,6 +261,10 @@ pub(super) fn items(
                         p.put(w, at);
                     }
                 }
+                #[inline]
+                fn take(whole: &Self::Whole, at: usize) -> Self {
+                    ::core::array::from_fn(|k| P::take(&whole[k], at))
+                }
             }
 
             impl<A: Part, B: Part> Part for (A, B) {
@@ -278,6 +274,10 @@ pub(super) fn items(
                 fn put(&self, whole: &mut Self::Whole, at: usize) {
                     self.0.put(&mut whole.0, at);
                     self.1.put(&mut whole.1, at);
+                }
+                #[inline]
+                fn take(whole: &Self::Whole, at: usize) -> Self {
+                    (A::take(&whole.0, at), B::take(&whole.1, at))
                 }
             }
 
@@ -289,6 +289,10 @@ pub(super) fn items(
                     self.0.put(&mut whole.0, at);
                     self.1.put(&mut whole.1, at);
                     self.2.put(&mut whole.2, at);
+                }
+                #[inline]
+                fn take(whole: &Self::Whole, at: usize) -> Self {
+                    (A::take(&whole.0, at), B::take(&whole.1, at), C::take(&whole.2, at))
                 }
             }
 
@@ -304,6 +308,30 @@ pub(super) fn items(
                     self.4.put(&mut whole.4, at);
                     self.5.put(&mut whole.5, at);
                 }
+                #[inline]
+                fn take(whole: &Self::Whole, at: usize) -> Self {
+                    (
+                        A::take(&whole.0, at),
+                        B::take(&whole.1, at),
+                        C::take(&whole.2, at),
+                        D::take(&whole.3, at),
+                        E::take(&whole.4, at),
+                        F::take(&whole.5, at),
+                    )
+                }
+            }
+
+            /// An entry of a batch function's result, into which a body over `WIDTH` lanes stores
+            /// its lane vector at `chunk` (lanes `chunk * WIDTH ..`).
+            trait Slot {
+                fn store(&mut self, v: V, chunk: usize);
+            }
+
+            impl Slot for [#r; LANES] {
+                #[inline]
+                fn store(&mut self, v: V, chunk: usize) {
+                    self[chunk * WIDTH..chunk * WIDTH + WIDTH].copy_from_slice(&v.lanes());
+                }
             }
 
             /// A value over `WIDTH` lanes (a lane vector, or arrays and tuples of them), read and
@@ -318,14 +346,16 @@ pub(super) fn items(
 
             impl Lane for V {
                 type Scalar = #r;
-                const ZERO: V = V([0.0; WIDTH]);
+                const ZERO: V = V::ZERO;
                 #[inline]
                 fn get(&self, l: usize) -> #r {
-                    self.0[l]
+                    self.lanes()[l]
                 }
                 #[inline]
                 fn set(&mut self, l: usize, x: #r) {
-                    self.0[l] = x;
+                    let mut lanes = self.lanes();
+                    lanes[l] = x;
+                    *self = V::of(lanes);
                 }
             }
 
@@ -402,38 +432,6 @@ pub(super) fn items(
                 whole
             }
 
-            macro_rules! lane_op {
-                ($op:ident, $f:ident, $sym:tt) => {
-                    impl<R: Into<V>> ::core::ops::$op<R> for V {
-                        type Output = V;
-                        #[inline]
-                        fn $f(self, rhs: R) -> V {
-                            let rhs = rhs.into();
-                            V(::core::array::from_fn(|l| self.0[l] $sym rhs.0[l]))
-                        }
-                    }
-                    impl ::core::ops::$op<V> for #r {
-                        type Output = V;
-                        #[inline]
-                        fn $f(self, rhs: V) -> V {
-                            V::from(self) $sym rhs
-                        }
-                    }
-                };
-            }
-            lane_op!(Add, add, +);
-            lane_op!(Sub, sub, -);
-            lane_op!(Mul, mul, *);
-            lane_op!(Div, div, /);
-
-            impl ::core::ops::Neg for V {
-                type Output = V;
-                #[inline]
-                fn neg(self) -> V {
-                    V(self.0.map(|x| -x))
-                }
-            }
-
             /// A value as a lane vector: literals are splatted.
             #[allow(dead_code)]
             #[inline]
@@ -441,19 +439,11 @@ pub(super) fn items(
                 x.into()
             }
 
-            /// The scalar kernel's `fma`, lane by lane.
-            #[allow(dead_code)]
-            #[inline]
-            fn fma(a: impl Into<V>, b: impl Into<V>, c: impl Into<V>) -> V {
-                let (a, b, c) = (a.into(), b.into(), c.into());
-                V(::core::array::from_fn(|l| super::fma(a.0[l], b.0[l], c.0[l])))
-            }
-
             /// The scalar kernel's `coulomb`, lane by lane (a select).
             #[allow(dead_code)]
             #[inline]
             fn coulomb(x: V, plus: #r, minus: #r) -> V {
-                V(x.0.map(|v| super::coulomb(v, plus, minus)))
+                V::of(x.lanes().map(|v| super::coulomb(v, plus, minus)))
             }
 
             #tanh
@@ -471,7 +461,7 @@ pub(super) fn items(
                 // vectorises, where `all` branched once per angle and lane.
                 let mut fast = true;
                 for v in &x {
-                    for a in v.0 {
+                    for a in v.lanes() {
                         fast &= a.abs() <= super::SIN_COS_FAST;
                     }
                 }
@@ -485,7 +475,7 @@ pub(super) fn items(
                 #[allow(unused_imports)]
                 use super::{V, coulomb, fma, lift, sin_cos};
                 #[allow(unused_imports)]
-                use super::Lane;
+                use super::{LANES, Lane, Part, Slot};
                 #use_tanh
                 #use_trig
                 #support
@@ -524,6 +514,24 @@ fn lanewise(f: &Function, lane_types: &TypeNames) -> TokenStream {
     }
 }
 
+/// A model function over lane vectors by value, for the Rust-written functions that call it
+/// (the integrators): its `_into` form's result at lanes `0..WIDTH`, read back.
+fn by_value(f: &Function, lane_types: &TypeNames) -> TokenStream {
+    let o = f.output;
+    let (name, into) = (format_ident!("{}", o.name), format_ident!("{}_into", o.name));
+    let params = parameters(o.args, lane_types, |_| false);
+    let ret = rust_type(o.shape, lane_types);
+    let args = o.args.iter().map(|a| format_ident!("{}", a.name()));
+    quote! {
+        #[allow(dead_code, clippy::type_complexity)]
+        pub fn #name(#params) -> #ret {
+            let mut whole = <#ret as Part>::ZERO;
+            #into(&mut whole, 0, #(#args),*);
+            Part::take(&whole, 0)
+        }
+    }
+}
+
 /// Outputs with more entries than this are gathered into the result by a loop over the bodies
 /// (`gather`) even where the body runs twice; smaller ones are then written out entry by entry
 /// (see [`wrapper`]).
@@ -547,20 +555,44 @@ fn wrapper(f: &Function, public: &TypeNames, sizes: &Sizes, split: bool) -> Toke
     let name = format_ident!("{}", o.name);
     let params = parameters(o.args, public, |_| false);
     let ret = rust_type(o.shape, public);
+    let args = |chunk: TokenStream| -> Vec<TokenStream> {
+        o.args
+            .iter()
+            .map(|a| {
+                let n = format_ident!("{}", a.name());
+                match a.ty() {
+                    ArgType::Scalar => quote!(V::at(&#n, #chunk)),
+                    ArgType::Array(_) => quote!(&V::all(#n, #chunk)),
+                    ArgType::Matrix(..) => quote!(&#n.map(|row| row.map(|x| V::at(&x, #chunk)))),
+                    // Flags are the same for every lane.
+                    ArgType::Flags(_) => quote!(#n),
+                }
+            })
+            .collect()
+    };
     let call = |chunk: TokenStream| {
-        let args = o.args.iter().map(|a| {
-            let n = format_ident!("{}", a.name());
-            match a.ty() {
-                ArgType::Scalar => quote!(V::at(&#n, #chunk)),
-                ArgType::Array(_) => quote!(&V::all(#n, #chunk)),
-                ArgType::Matrix(..) => quote!(&#n.map(|row| row.map(|x| V::at(&x, #chunk)))),
-                // Flags are the same for every lane.
-                ArgType::Flags(_) => quote!(#n),
-            }
-        });
+        let args = args(chunk);
         quote!(lanes::#name(#(#args),*))
     };
     let doc = format!(" [`super::{}`] over `LANES` states.", o.name);
+    // A function of the model stores into the result where its body computes each entry.
+    if f.body.is_some() {
+        let into = format_ident!("{}_into", o.name);
+        let args = args(quote!(chunk));
+        let zero = zeros(o.shape, sizes, &quote!([0.0; LANES]));
+        return quote! {
+            #[doc = #doc]
+            #[must_use]
+            #[allow(clippy::type_complexity)]
+            pub fn #name(#params) -> #ret {
+                let mut out: #ret = #zero;
+                for chunk in 0..LANES / WIDTH {
+                    lanes::#into(&mut out, chunk, #(#args),*);
+                }
+                out
+            }
+        };
+    }
     let item = |cfg: TokenStream, body: TokenStream| {
         quote! {
             #cfg
@@ -621,4 +653,283 @@ fn written_out(
             quote!((#(#parts),*))
         }
     }
+}
+
+/// One native vector type the lane vector `V` is on a target: where `cfg` holds, `V` wraps
+/// `ty` (`core::arch::x86_64`), whose intrinsics are `{prefix}{op}_{suffix}`.
+struct Native {
+    cfg: TokenStream,
+    ty: TokenStream,
+    prefix: &'static str,
+    suffix: &'static str,
+}
+
+/// The native vector types of a batch over these lanes, each under its target feature (which
+/// also decides `WIDTH`).
+fn natives(scalar: Scalar, lanes: Lanes) -> Vec<Native> {
+    let native = |cfg: TokenStream, ty: &str, prefix, suffix| {
+        let ty = format_ident!("{}", ty);
+        Native { cfg, ty: quote!(::core::arch::x86_64::#ty), prefix, suffix }
+    };
+    match (scalar, lanes) {
+        (Scalar::F64, Lanes::Four) => {
+            vec![native(quote!(all(target_arch = "x86_64", target_feature = "avx")), "__m256d", "_mm256_", "pd")]
+        }
+        (Scalar::F64, Lanes::Eight) => vec![
+            native(quote!(all(target_arch = "x86_64", target_feature = "avx512f")), "__m512d", "_mm512_", "pd"),
+            native(
+                quote!(all(target_arch = "x86_64", not(target_feature = "avx512f"), target_feature = "avx")),
+                "__m256d",
+                "_mm256_",
+                "pd",
+            ),
+        ],
+        (Scalar::F32, Lanes::Four) => {
+            vec![native(quote!(all(target_arch = "x86_64", target_feature = "sse")), "__m128", "_mm_", "ps")]
+        }
+        (Scalar::F32, Lanes::Eight) => {
+            vec![native(quote!(all(target_arch = "x86_64", target_feature = "avx")), "__m256", "_mm256_", "ps")]
+        }
+    }
+}
+
+/// The lane vector `V` over `WIDTH` lanes and its operators.
+///
+/// With `native` (the module may hold `unsafe`), on x86-64 with AVX (SSE for four f32
+/// lanes, AVX-512 for eight f64 lanes computed at once) `V` is one vector register and each
+/// operator one intrinsic: every statement of a body is then a vector instruction whatever
+/// the body's size, where over an array LLVM's SLP vectoriser had to find the vectors again
+/// and gave up on the largest bodies (the regressor, the derivatives). Elsewhere, and
+/// without `native`, `V` is an array whose operators act lane by lane. Both compute each
+/// lane's IEEE operations as the scalar function does: the same bits, `fma` fused exactly where
+/// the scalar kernel's is (with the `fma` target feature, in a std module).
+fn lane_vector(options: &Options, lanes: Lanes, split: bool, native: bool) -> TokenStream {
+    let r = options.scalar.ty();
+    let bytes = lanes.count()
+        * match options.scalar {
+            Scalar::F64 => 8,
+            Scalar::F32 => 4,
+        };
+    let natives = if native { natives(options.scalar, lanes) } else { Vec::new() };
+    let cfgs: Vec<&TokenStream> = natives.iter().map(|n| &n.cfg).collect();
+    let array_cfg = if cfgs.is_empty() { TokenStream::new() } else { quote!(#[cfg(not(any(#(#cfgs),*)))]) };
+    let align = Literal::usize_unsuffixed(bytes);
+    let repr = if split {
+        quote! {
+            #[cfg_attr(target_feature = "avx512f", repr(C, align(64)))]
+            #[cfg_attr(not(target_feature = "avx512f"), repr(C, align(32)))]
+        }
+    } else {
+        quote!(#[repr(C, align(#align))])
+    };
+    let doc = quote! {
+        /// One entry over `WIDTH` lanes. Its operators act lane by lane and take plain
+        /// literals on either side, so that the scalar module's statements compile over it as
+        /// they are.
+    };
+    let mut items = quote! {
+        #array_cfg
+        #doc
+        #[derive(Clone, Copy)]
+        #repr
+        struct V([#r; WIDTH]);
+
+        #array_cfg
+        impl V {
+            /// Every lane `x`.
+            #[inline]
+            fn splat(x: #r) -> V {
+                V([x; WIDTH])
+            }
+            /// The lanes as an array.
+            #[inline]
+            fn lanes(self) -> [#r; WIDTH] {
+                self.0
+            }
+            /// A vector of the array's lanes.
+            #[inline]
+            fn of(x: [#r; WIDTH]) -> V {
+                V(x)
+            }
+            /// Zero on every lane.
+            const ZERO: V = V([0.0; WIDTH]);
+        }
+
+        #array_cfg
+        macro_rules! lane_op {
+            ($op:ident, $f:ident, $sym:tt) => {
+                impl<R: Into<V>> ::core::ops::$op<R> for V {
+                    type Output = V;
+                    #[inline]
+                    fn $f(self, rhs: R) -> V {
+                        let rhs = rhs.into();
+                        V(::core::array::from_fn(|l| self.0[l] $sym rhs.0[l]))
+                    }
+                }
+            };
+        }
+
+        #array_cfg
+        impl ::core::ops::Neg for V {
+            type Output = V;
+            #[inline]
+            fn neg(self) -> V {
+                V(self.0.map(|x| -x))
+            }
+        }
+
+        /// The scalar kernel's `fma`, lane by lane.
+        #array_cfg
+        #[allow(dead_code)]
+        #[inline]
+        fn fma(a: impl Into<V>, b: impl Into<V>, c: impl Into<V>) -> V {
+            let (a, b, c) = (a.into(), b.into(), c.into());
+            V(::core::array::from_fn(|l| super::fma(a.0[l], b.0[l], c.0[l])))
+        }
+    };
+    for n in &natives {
+        let Native { cfg, ty, prefix, suffix } = n;
+        let op = |name: &str| format_ident!("{}{}_{}", prefix, name, suffix);
+        let (add, sub, mul, div, set1, fmadd) = (op("add"), op("sub"), op("mul"), op("div"), op("set1"), op("fmadd"));
+        // AVX-512F has no floating-point xor (that is AVX-512DQ): the sign flips go through
+        // the integer one.
+        let xor = if *prefix == "_mm512_" {
+            quote! {{
+                use ::core::arch::x86_64::{_mm512_castpd_si512, _mm512_castsi512_pd, _mm512_xor_si512};
+                let sign = _mm512_castpd_si512(::core::arch::x86_64::#set1(-0.0));
+                _mm512_castsi512_pd(_mm512_xor_si512(_mm512_castpd_si512(self.0), sign))
+            }}
+        } else {
+            let xor = op("xor");
+            quote!(::core::arch::x86_64::#xor(self.0, ::core::arch::x86_64::#set1(-0.0)))
+        };
+        // The scalar kernel's `fma` is `mul_add` with the `fma` feature in a std module, and a
+        // product then a sum otherwise.
+        let fused = if options.std {
+            quote! {
+                #[cfg(target_feature = "fma")]
+                {
+                    unsafe { V(::core::arch::x86_64::#fmadd(a.0, b.0, c.0)) }
+                }
+                #[cfg(not(target_feature = "fma"))]
+                {
+                    a * b + c
+                }
+            }
+        } else {
+            quote!(a * b + c)
+        };
+        items.extend(quote! {
+            #[cfg(#cfg)]
+            #doc
+            #[derive(Clone, Copy)]
+            struct V(#ty);
+
+            // SAFETY, for every `unsafe` block of `V`'s items: the intrinsics are those of the
+            // target feature the type's `cfg` requires, enabled for the whole build; none
+            // touches memory, and the transmutes are between a vector and an array of its size.
+            #[cfg(#cfg)]
+            #[allow(unsafe_code)]
+            impl V {
+                /// Every lane `x`.
+                #[inline]
+                fn splat(x: #r) -> V {
+                    unsafe { V(::core::arch::x86_64::#set1(x)) }
+                }
+                /// The lanes as an array.
+                #[inline]
+                fn lanes(self) -> [#r; WIDTH] {
+                    unsafe { ::core::mem::transmute::<#ty, [#r; WIDTH]>(self.0) }
+                }
+                /// A vector of the array's lanes.
+                #[inline]
+                fn of(x: [#r; WIDTH]) -> V {
+                    unsafe { V(::core::mem::transmute::<[#r; WIDTH], #ty>(x)) }
+                }
+                /// Zero on every lane.
+                const ZERO: V = unsafe { V(::core::mem::transmute::<[#r; WIDTH], #ty>([0.0; WIDTH])) };
+            }
+
+            #[cfg(#cfg)]
+            macro_rules! lane_op {
+                ($op:ident, $f:ident, $intrinsic:ident) => {
+                    impl<R: Into<V>> ::core::ops::$op<R> for V {
+                        type Output = V;
+                        #[inline]
+                        #[allow(unsafe_code)]
+                        fn $f(self, rhs: R) -> V {
+                            unsafe { V(::core::arch::x86_64::$intrinsic(self.0, rhs.into().0)) }
+                        }
+                    }
+                };
+            }
+
+            #[cfg(#cfg)]
+            impl ::core::ops::Neg for V {
+                type Output = V;
+                /// The sign bit flipped, as the scalar negation does.
+                #[inline]
+                #[allow(unsafe_code)]
+                fn neg(self) -> V {
+                    unsafe { V(#xor) }
+                }
+            }
+
+            /// The scalar kernel's `fma`, lane by lane.
+            #[cfg(#cfg)]
+            #[allow(dead_code, unsafe_code)]
+            #[inline]
+            fn fma(a: impl Into<V>, b: impl Into<V>, c: impl Into<V>) -> V {
+                let (a, b, c): (V, V, V) = (a.into(), b.into(), c.into());
+                #fused
+            }
+        });
+        // The operators by intrinsic name, under this type's cfg.
+        items.extend(quote! {
+            #[cfg(#cfg)]
+            lane_op!(Add, add, #add);
+            #[cfg(#cfg)]
+            lane_op!(Sub, sub, #sub);
+            #[cfg(#cfg)]
+            lane_op!(Mul, mul, #mul);
+            #[cfg(#cfg)]
+            lane_op!(Div, div, #div);
+        });
+    }
+    let array_ops = quote! {
+        #array_cfg
+        lane_op!(Add, add, +);
+        #array_cfg
+        lane_op!(Sub, sub, -);
+        #array_cfg
+        lane_op!(Mul, mul, *);
+        #array_cfg
+        lane_op!(Div, div, /);
+    };
+    items.extend(array_ops);
+    items.extend(quote! {
+        impl From<#r> for V {
+            #[inline]
+            fn from(x: #r) -> V {
+                V::splat(x)
+            }
+        }
+
+        macro_rules! scalar_op {
+            ($op:ident, $f:ident) => {
+                impl ::core::ops::$op<V> for #r {
+                    type Output = V;
+                    #[inline]
+                    fn $f(self, rhs: V) -> V {
+                        ::core::ops::$op::$f(V::splat(self), rhs)
+                    }
+                }
+            };
+        }
+        scalar_op!(Add, add);
+        scalar_op!(Sub, sub);
+        scalar_op!(Mul, mul);
+        scalar_op!(Div, div);
+    });
+    items
 }

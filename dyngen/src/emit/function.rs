@@ -109,7 +109,7 @@ fn places(shape: Shape, sizes: &Sizes) -> Vec<TokenStream> {
 }
 
 /// A value of a shape with every entry `zero`.
-fn zeros(shape: Shape, sizes: &Sizes, zero: &TokenStream) -> TokenStream {
+pub(super) fn zeros(shape: Shape, sizes: &Sizes, zero: &TokenStream) -> TokenStream {
     let len = |d: Dim| proc_macro2::Literal::usize_unsuffixed(sizes.of(d));
     match shape {
         Shape::Scalar => zero.clone(),
@@ -191,6 +191,45 @@ pub(super) fn function(
             (tokens, 0)
         }
         (None, Body::Graph(_)) => unreachable!("a function of the model is written before it is emitted"),
+    }
+}
+
+/// A function of the model written to store its results into `out` (of `slots`' entry type,
+/// which is `Slot`) at lanes `chunk`, rather than to return them: a batch body over lane vectors
+/// (`types`) whose public function hands it the caller's result, so that no result is built
+/// and then copied into place. Each result goes through `result`, then
+/// `out<place>.store(value, chunk)` right after its binding where the body stores in place,
+/// else after the statements; zero results are not stored (`out` comes zeroed).
+pub(super) fn function_into(
+    f: &Function,
+    body: &rust::Body,
+    types: &TypeNames,
+    slots: &TypeNames,
+    sizes: &Sizes,
+    result: impl Fn(TokenStream) -> TokenStream,
+) -> TokenStream {
+    let o = f.output;
+    let name = format_ident!("{}_into", o.name);
+    let out = rust_type(o.shape, slots);
+    let params = parameters(o.args, types, |a| !body.reads(a));
+    let places = places(o.shape, sizes);
+    let store = |k: usize| {
+        let (place, value) = (&places[k], result(body.results[k].clone()));
+        quote!(out #place.store(#value, chunk);)
+    };
+    let n = body.results.len();
+    let mut stmts = if body.in_place { body.stmts_storing(store, None).0 } else { body.stmts_with(None).0 };
+    let stored_already = |k: usize| body.in_place && body.is_bound(k);
+    stmts.extend((0..n).filter(|&k| !stored_already(k) && !body.is_zero(k)).map(store));
+    let gravity = body.reads_gravity.then(|| quote!(let gravity_base = gravity_in_base(q);));
+    let rotation = body.reads_rotation.then(|| quote!(let rotation = base_rotation(q);));
+    quote! {
+        #[allow(clippy::approx_constant, clippy::type_complexity, clippy::too_many_arguments)]
+        pub fn #name(out: &mut #out, chunk: usize, #params) {
+            #gravity
+            #rotation
+            #(#stmts)*
+        }
     }
 }
 
