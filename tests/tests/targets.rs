@@ -34,8 +34,9 @@ fn big_stack(f: impl FnOnce() + Send + 'static) {
 }
 
 macro_rules! batch_robot {
-    ($test:ident, $m:ident, $file:expr, motors: $motors:tt, $($option:tt)*) => {
+    ($(#[$attr:meta])* $test:ident, $m:ident, $file:expr, motors: $motors:tt, $($option:tt)*) => {
         #[allow(deprecated)] // the PUMA and Stanford files relax their consistency checks
+        $(#[$attr])*
         mod $m {
             dyngen_macros::dynamics!($($option)*);
         }
@@ -61,6 +62,10 @@ batch_robot!(testarm_lanes_equal_scalar, testarm4, "testarm.urdf", motors: false
 // Eight f64 lanes: one AVX-512 vector, or without AVX-512 (this default build) the body twice
 // over four lanes, each lane in its place.
 batch_robot!(puma560_lanes8_equal_scalar, puma560_8, "puma560.toml", motors: true, "../robots/puma560.toml", lanes = 8);
+// Without `unsafe` (`mirror_lanes = false`): the lane vector stays an array whatever the
+// target, and the bodies store into a zeroed result through references; `forbid` fails the
+// build on any `unsafe`, or any `allow(unsafe_code)`, in the module.
+batch_robot!(#[forbid(unsafe_code)] stanford_safe_lanes8_equal_scalar, stanford_safe8, "stanford.toml", motors: false, "../robots/stanford.toml", lanes = 8, mirror_lanes = false);
 
 #[allow(deprecated)] // the file relaxes its consistency checks: known warnings
 mod puma560_f32 {

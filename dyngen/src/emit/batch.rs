@@ -51,7 +51,12 @@ pub(super) fn items(
             const WIDTH: usize = LANES;
         }
     };
-    let vector = lane_vector(options, lanes, split, options.mirror_lanes);
+    // Whether the module may hold `unsafe` (`mirror_lanes = false` promises none): then the
+    // lane vector is a register where the target has one, and the bodies write each result
+    // into the caller's uninitialised one, where a zeroed result cost the Panda's four-lane
+    // `batch::regressor` half its time (22 KB of `memset` per call, rewritten).
+    let raw = options.mirror_lanes;
+    let vector = lane_vector(options, lanes, split, raw);
     // The lane vector's operators and helpers are `#[inline]`, not `#[inline(always)]`: an
     // optimised build inlines them all the same (the Panda's batch module, native, release:
     // the same calls and 151,160 against 151,280 lines of assembly), and a debug build no
@@ -136,8 +141,8 @@ pub(super) fn items(
                 None if floating || contacts => lanewise(f, &lane_types),
                 None => function(f, &lane_types, sizes, |x| quote!(lift(#x)), None).0,
                 Some(body) => {
-                    let mut items = function_into(f, body, &lane_types, &public, sizes, |x| quote!(lift(#x)));
-                    items.extend(by_value(f, &lane_types));
+                    let mut items = function_into(f, body, &lane_types, &public, sizes, |x| quote!(lift(#x)), raw);
+                    items.extend(by_value(f, &lane_types, raw));
                     items
                 }
             }
@@ -147,7 +152,7 @@ pub(super) fn items(
     let support = if floating { TokenStream::new() } else { support_items(&lane_types) };
     let orientation = world_gravity.map(|g| orientation_items(g, options.scalar, &quote!(V), |x| quote!(lift(#x))));
 
-    let wrappers = functions.iter().map(|f| wrapper(f, &public, sizes, split));
+    let wrappers = functions.iter().map(|f| wrapper(f, &public, sizes, split, raw));
     let (tanh, use_tanh) = if uses_tanh(functions) {
         let item = quote! {
             /// The scalar kernel's `tanh`, lane by lane.
@@ -185,6 +190,38 @@ pub(super) fn items(
         )
     } else {
         (TokenStream::new(), TokenStream::new())
+    };
+    let slot = if raw {
+        quote! {
+            trait Slot {
+                /// # Safety
+                /// `at` points to an entry of a result, which may be uninitialised, and
+                /// `chunk` is below `LANES / WIDTH`.
+                unsafe fn store(at: *mut Self, v: V, chunk: usize);
+            }
+
+            #[allow(unsafe_code)]
+            impl Slot for [#r; LANES] {
+                #[inline]
+                unsafe fn store(at: *mut [#r; LANES], v: V, chunk: usize) {
+                    // SAFETY: the caller's; lanes `chunk * WIDTH ..` of the entry are within it.
+                    unsafe { at.cast::<[#r; WIDTH]>().add(chunk).write(v.lanes()) }
+                }
+            }
+        }
+    } else {
+        quote! {
+            trait Slot {
+                fn store(&mut self, v: V, chunk: usize);
+            }
+
+            impl Slot for [#r; LANES] {
+                #[inline]
+                fn store(&mut self, v: V, chunk: usize) {
+                    self[chunk * WIDTH..chunk * WIDTH + WIDTH].copy_from_slice(&v.lanes());
+                }
+            }
+        }
     };
     let doc = format!(
         " The module's functions over {n} states at once: each argument and result one dimension \
@@ -323,16 +360,7 @@ pub(super) fn items(
 
             /// An entry of a batch function's result, into which a body over `WIDTH` lanes stores
             /// its lane vector at `chunk` (lanes `chunk * WIDTH ..`).
-            trait Slot {
-                fn store(&mut self, v: V, chunk: usize);
-            }
-
-            impl Slot for [#r; LANES] {
-                #[inline]
-                fn store(&mut self, v: V, chunk: usize) {
-                    self[chunk * WIDTH..chunk * WIDTH + WIDTH].copy_from_slice(&v.lanes());
-                }
-            }
+            #slot
 
             /// A value over `WIDTH` lanes (a lane vector, or arrays and tuples of them), read and
             /// written one lane at a time: what a function that runs lane by lane takes and gives.
@@ -516,17 +544,24 @@ fn lanewise(f: &Function, lane_types: &TypeNames) -> TokenStream {
 
 /// A model function over lane vectors by value, for the Rust-written functions that call it
 /// (the integrators): its `_into` form's result at lanes `0..WIDTH`, read back.
-fn by_value(f: &Function, lane_types: &TypeNames) -> TokenStream {
+fn by_value(f: &Function, lane_types: &TypeNames, raw: bool) -> TokenStream {
     let o = f.output;
     let (name, into) = (format_ident!("{}", o.name), format_ident!("{}_into", o.name));
     let params = parameters(o.args, lane_types, |_| false);
     let ret = rust_type(o.shape, lane_types);
     let args = o.args.iter().map(|a| format_ident!("{}", a.name()));
+    let (call, lint) = if raw {
+        // SAFETY: `whole` is a whole result, and chunk 0 is in every batch.
+        (quote!(unsafe { #into(&raw mut whole, 0, #(#args),*) };), quote!(#[allow(unsafe_code)]))
+    } else {
+        (quote!(#into(&mut whole, 0, #(#args),*);), TokenStream::new())
+    };
     quote! {
+        #lint
         #[allow(dead_code, clippy::type_complexity)]
         pub fn #name(#params) -> #ret {
             let mut whole = <#ret as Part>::ZERO;
-            #into(&mut whole, 0, #(#args),*);
+            #call
             Part::take(&whole, 0)
         }
     }
@@ -550,7 +585,7 @@ const WRITTEN_OUT: usize = 256;
 /// function. The same written-out form where one body computes every lane was slower than
 /// `gather` (the Panda's `mass_matrix` over four lanes 157 -> 197 ns): it copies each entry
 /// where `gather` copies nothing.
-fn wrapper(f: &Function, public: &TypeNames, sizes: &Sizes, split: bool) -> TokenStream {
+fn wrapper(f: &Function, public: &TypeNames, sizes: &Sizes, split: bool, raw: bool) -> TokenStream {
     let o = f.output;
     let name = format_ident!("{}", o.name);
     let params = parameters(o.args, public, |_| false);
@@ -579,6 +614,22 @@ fn wrapper(f: &Function, public: &TypeNames, sizes: &Sizes, split: bool) -> Toke
     if f.body.is_some() {
         let into = format_ident!("{}_into", o.name);
         let args = args(quote!(chunk));
+        if raw {
+            return quote! {
+                #[doc = #doc]
+                #[must_use]
+                #[allow(unsafe_code, clippy::type_complexity)]
+                pub fn #name(#params) -> #ret {
+                    let mut out = ::core::mem::MaybeUninit::<#ret>::uninit();
+                    for chunk in 0..LANES / WIDTH {
+                        // SAFETY: `out` is this call's own, and `chunk` below LANES / WIDTH.
+                        unsafe { lanes::#into(out.as_mut_ptr(), chunk, #(#args),*) };
+                    }
+                    // SAFETY: each chunk's body wrote every entry's lanes of that chunk.
+                    unsafe { out.assume_init() }
+                }
+            };
+        }
         let zero = zeros(o.shape, sizes, &quote!([0.0; LANES]));
         return quote! {
             #[doc = #doc]

@@ -197,9 +197,13 @@ pub(super) fn function(
 /// A function of the model written to store its results into `out` (of `slots`' entry type,
 /// which is `Slot`) at lanes `chunk`, rather than to return them: a batch body over lane vectors
 /// (`types`) whose public function hands it the caller's result, so that no result is built
-/// and then copied into place. Each result goes through `result`, then
-/// `out<place>.store(value, chunk)` right after its binding where the body stores in place,
-/// else after the statements; zero results are not stored (`out` comes zeroed).
+/// and then copied into place. Each result goes through `result`, then into its place right
+/// after its binding where the body stores in place, else after the statements.
+///
+/// With `raw`, `out` is a raw pointer to the result, which may be uninitialised, and every
+/// entry is written, zeros included (an `unsafe fn`: the caller passes a valid pointer, and
+/// `Slot::store` writes through it); without, `out` is a reference to a zeroed result and the
+/// zeros are not written again.
 pub(super) fn function_into(
     f: &Function,
     body: &rust::Body,
@@ -207,6 +211,7 @@ pub(super) fn function_into(
     slots: &TypeNames,
     sizes: &Sizes,
     result: impl Fn(TokenStream) -> TokenStream,
+    raw: bool,
 ) -> TokenStream {
     let o = f.output;
     let name = format_ident!("{}_into", o.name);
@@ -215,20 +220,45 @@ pub(super) fn function_into(
     let places = places(o.shape, sizes);
     let store = |k: usize| {
         let (place, value) = (&places[k], result(body.results[k].clone()));
-        quote!(out #place.store(#value, chunk);)
+        if raw {
+            quote!(Slot::store(&raw mut (*out) #place, #value, chunk);)
+        } else {
+            quote!(out #place.store(#value, chunk);)
+        }
     };
     let n = body.results.len();
     let mut stmts = if body.in_place { body.stmts_storing(store, None).0 } else { body.stmts_with(None).0 };
     let stored_already = |k: usize| body.in_place && body.is_bound(k);
-    stmts.extend((0..n).filter(|&k| !stored_already(k) && !body.is_zero(k)).map(store));
+    stmts.extend((0..n).filter(|&k| !stored_already(k) && (raw || !body.is_zero(k))).map(store));
     let gravity = body.reads_gravity.then(|| quote!(let gravity_base = gravity_in_base(q);));
     let rotation = body.reads_rotation.then(|| quote!(let rotation = base_rotation(q);));
-    quote! {
-        #[allow(clippy::approx_constant, clippy::type_complexity, clippy::too_many_arguments)]
-        pub fn #name(out: &mut #out, chunk: usize, #params) {
-            #gravity
-            #rotation
-            #(#stmts)*
+    let lints = quote!(#[allow(clippy::approx_constant, clippy::type_complexity, clippy::too_many_arguments)]);
+    if raw {
+        quote! {
+            /// # Safety
+            /// `out` points to a result, initialised or not, that nothing else reads or writes
+            /// during the call; `chunk` is below `LANES / WIDTH`. Every entry's lanes of this
+            /// chunk are written.
+            #lints
+            #[allow(unsafe_code)]
+            pub unsafe fn #name(out: *mut #out, chunk: usize, #params) {
+                debug_assert!(chunk < LANES / super::WIDTH);
+                // SAFETY: the caller's (see above); the places are in bounds (constant indices).
+                unsafe {
+                    #gravity
+                    #rotation
+                    #(#stmts)*
+                }
+            }
+        }
+    } else {
+        quote! {
+            #lints
+            pub fn #name(out: &mut #out, chunk: usize, #params) {
+                #gravity
+                #rotation
+                #(#stmts)*
+            }
         }
     }
 }
