@@ -36,7 +36,9 @@ pub struct Options {
     /// humanoid's left and right legs and arms, a quadruped's left and right legs. The
     /// results are the scalar ones bit for bit (but for the sign of an exact zero). The module
     /// then has `unsafe` blocks around SSE2, FMA or NEON intrinsics, which a crate under
-    /// `#![forbid(unsafe_code)]` refuses: turn this off there.
+    /// `#![forbid(unsafe_code)]` refuses: turn this off there. It also decides a `batch`
+    /// module's `unsafe`: on, its lane vector is a vector register where the target has one
+    /// and its results are written uninitialised; off, arrays and zeroed results.
     pub mirror_lanes: bool,
     /// Coulomb friction's smooth form, with this velocity scale (rad/s, m/s for a prismatic
     /// joint), in place of the file's choice ([`crate::Robot::smooth_coulomb`]): what explicit
