@@ -575,16 +575,22 @@ const WRITTEN_OUT: usize = 256;
 /// The public batch function: the arguments as lane vectors, the inner function, the result
 /// back as arrays.
 ///
-/// Where one body computes every lane, `gather` moves its result into place, and LLVM has the
-/// body write straight into the caller's return slot. Where it runs twice (eight f64 lanes
-/// without AVX-512), `gather` zeroes the whole result, copies each half into it and copies it
-/// out again: on the Panda's `batch::mass_matrix` those three 3 KB `memset` and `memcpy` calls
-/// took a third of the call. There the result is an array expression with one entry per `f64`
-/// (up to [`WRITTEN_OUT`] of them), the two halves' lane vectors joined (`cat`), which rustc
-/// builds in the return slot from the halves' results: 498 -> 387 ns per call on that
-/// function. The same written-out form where one body computes every lane was slower than
-/// `gather` (the Panda's `mass_matrix` over four lanes 157 -> 197 ns): it copies each entry
-/// where `gather` copies nothing.
+/// A function of the model has its body write into the result (`lanes::NAME_into`, one call
+/// per chunk of `WIDTH` lanes); where the body runs twice (eight f64 lanes without AVX-512),
+/// the chunks are filled by one call of a function that is not inlined there (`fill`), so that
+/// the result is built in the caller's return slot rather than on the stack and copied out.
+///
+/// A function written in Rust (its lanes computed by `lanes::NAME`, by value): where one body
+/// computes every lane, `gather` moves its result into place, and LLVM has the body write
+/// straight into the caller's return slot. Where it runs twice, `gather` zeroes the whole
+/// result, copies each half into it and copies it out again: on the Panda's
+/// `batch::mass_matrix`, before its body wrote in place, those three 3 KB `memset` and
+/// `memcpy` calls took a third of the call. There the result is an array expression with one
+/// entry per `f64` (up to [`WRITTEN_OUT`] of them), the two halves' lane vectors joined
+/// (`cat`), which rustc builds in the return slot from the halves' results (498 -> 387 ns per
+/// call on that function then). The same written-out form where one body computes every lane
+/// was slower than `gather` (the Panda's `mass_matrix` over four lanes 157 -> 197 ns): it
+/// copies each entry where `gather` copies nothing.
 fn wrapper(f: &Function, public: &TypeNames, sizes: &Sizes, split: bool, raw: bool) -> TokenStream {
     let o = f.output;
     let name = format_ident!("{}", o.name);
@@ -614,7 +620,14 @@ fn wrapper(f: &Function, public: &TypeNames, sizes: &Sizes, split: bool, raw: bo
     if f.body.is_some() {
         let into = format_ident!("{}_into", o.name);
         let args = args(quote!(chunk));
-        if raw {
+        let names: Vec<_> = o.args.iter().map(|a| format_ident!("{}", a.name())).collect();
+        // Where the bodies run twice (eight f64 lanes without AVX-512), the two calls that
+        // fill one result kept LLVM from building it in the caller's return slot: it was
+        // built on the stack and copied out (13.8 KB a call for the UR5's Christoffel
+        // symbols, 1.6x the four-lane time per state). One call of `fill`, which loops over
+        // the chunks and is not inlined there, writes straight into it.
+        let fill_attr = quote!(#[cfg_attr(not(target_feature = "avx512f"), inline(never))]);
+        if raw && !split {
             return quote! {
                 #[doc = #doc]
                 #[must_use]
@@ -631,15 +644,59 @@ fn wrapper(f: &Function, public: &TypeNames, sizes: &Sizes, split: bool, raw: bo
             };
         }
         let zero = zeros(o.shape, sizes, &quote!([0.0; LANES]));
+        if !split {
+            return quote! {
+                #[doc = #doc]
+                #[must_use]
+                #[allow(clippy::type_complexity)]
+                pub fn #name(#params) -> #ret {
+                    let mut out: #ret = #zero;
+                    for chunk in 0..LANES / WIDTH {
+                        lanes::#into(&mut out, chunk, #(#args),*);
+                    }
+                    out
+                }
+            };
+        }
+        if raw {
+            return quote! {
+                #[doc = #doc]
+                #[must_use]
+                #[allow(unsafe_code, clippy::type_complexity)]
+                pub fn #name(#params) -> #ret {
+                    /// Each chunk's body in turn, writing into `out`.
+                    ///
+                    /// # Safety
+                    /// `out` points to a result that nothing else reads or writes meanwhile.
+                    #fill_attr
+                    unsafe fn fill(out: *mut #ret, #params) {
+                        for chunk in 0..LANES / WIDTH {
+                            // SAFETY: as `fill`'s, and `chunk` below LANES / WIDTH.
+                            unsafe { lanes::#into(out, chunk, #(#args),*) };
+                        }
+                    }
+                    let mut out = ::core::mem::MaybeUninit::<#ret>::uninit();
+                    // SAFETY: `out` is this call's own.
+                    unsafe { fill(out.as_mut_ptr(), #(#names),*) };
+                    // SAFETY: each chunk's body wrote every entry's lanes of that chunk.
+                    unsafe { out.assume_init() }
+                }
+            };
+        }
         return quote! {
             #[doc = #doc]
             #[must_use]
             #[allow(clippy::type_complexity)]
             pub fn #name(#params) -> #ret {
-                let mut out: #ret = #zero;
-                for chunk in 0..LANES / WIDTH {
-                    lanes::#into(&mut out, chunk, #(#args),*);
+                /// Each chunk's body in turn, writing into `out`.
+                #fill_attr
+                fn fill(out: &mut #ret, #params) {
+                    for chunk in 0..LANES / WIDTH {
+                        lanes::#into(out, chunk, #(#args),*);
+                    }
                 }
+                let mut out: #ret = #zero;
+                fill(&mut out, #(#names),*);
                 out
             }
         };
