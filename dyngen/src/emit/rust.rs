@@ -1,6 +1,6 @@
 //! Rust emission: straight-line, allocation-free functions over fixed-size arrays.
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
@@ -378,7 +378,38 @@ impl Writer<'_> {
     fn sum(&mut self, terms: &[(Id, f64)], constant: f64) -> Expr {
         let mut plain: Vec<(Id, f64)> = Vec::new();
         let mut products: Vec<(u32, Vec<Expr>, bool)> = Vec::new();
+        // Terms whose coefficients share a magnitude other than 1 are one product: `k a + k b`
+        // is `k (a + b)`, one multiplication fewer (and the inner sum a value of the body's
+        // where the graph has it).
+        let mut shared: BTreeMap<u64, Vec<(Id, f64)>> = BTreeMap::new();
         for &(t, c) in terms {
+            if c.abs() != 1.0 {
+                shared.entry(c.abs().to_bits()).or_default().push((t, c));
+            }
+        }
+        shared.retain(|_, group| group.len() > 1);
+        let factored: BTreeSet<Id> = shared.values().flatten().map(|(t, _)| *t).collect();
+        for (bits, group) in shared {
+            let mag = f64::from_bits(bits);
+            // The inner sum's signs: the product is negative when every term is.
+            let negative = group.iter().all(|(_, c)| *c < 0.0);
+            let inner: Vec<(Id, f64)> =
+                group.iter().map(|&(t, c)| (t, if (c < 0.0) != negative { -1.0 } else { 1.0 })).collect();
+            let latency = group.iter().map(|(t, _)| self.plan.latency[t.index()]).max().unwrap_or(0);
+            let found = self.g.find_sum(&inner).and_then(|id| self.names[id.index()].clone());
+            let operand = match found {
+                Some(name) => name,
+                None => {
+                    let e = self.sum(&inner, 0.0);
+                    if e.has_top_level_sign() { Expr::paren(e) } else { e }
+                }
+            };
+            products.push((latency, vec![self.float(mag), operand], negative));
+        }
+        for &(t, c) in terms {
+            if factored.contains(&t) {
+                continue;
+            }
             match self.product_parts(t, c.abs()) {
                 Some(parts) => products.push((self.plan.latency[t.index()], parts, c < 0.0)),
                 None => plain.push((t, c)),

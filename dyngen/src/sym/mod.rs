@@ -440,6 +440,14 @@ impl Graph {
         }
     }
 
+    /// The node of the sum `sum c_k x_k` (no constant, coefficients exact), if the graph holds
+    /// one: terms as [`Graph::linear`] keeps them, none a constant, a sum or a scaled product.
+    pub fn find_sum(&self, terms: &[(Id, f64)]) -> Option<Id> {
+        let mut terms: Vec<(Id, Coef)> = terms.iter().map(|&(t, c)| (t, Coef::new(c))).collect();
+        terms.sort_by_key(|(t, _)| *t);
+        self.memo.get(&Node::Add(terms.into_boxed_slice(), Coef::new(0.0))).copied()
+    }
+
     fn lookup_monomial(&self, mut factors: Vec<(Id, u32)>) -> Option<Id> {
         factors.retain(|(_, p)| *p > 0);
         factors.sort();
