@@ -903,14 +903,19 @@ pub fn floating_forward_dynamics_derivatives(types: &TypeNames) -> TokenStream {
             row[2 * DOF + i] = 1.0;
         }
         solve(&f, &mut x);
-        let block = |k: usize| -> [[#r; DOF]; DOF] { ::core::array::from_fn(|i| ::core::array::from_fn(|j| x[i][k * DOF + j])) };
-        let mut m = block(2);
+        // The three blocks copied out by rows (nested `from_fn` closures were calls here).
+        let mut out = ([[0.0 as #r; DOF]; DOF], [[0.0 as #r; DOF]; DOF], [[0.0 as #r; DOF]; DOF]);
+        for (i, row) in x.iter().enumerate() {
+            out.0[i].copy_from_slice(&row[..DOF]);
+            out.1[i].copy_from_slice(&row[DOF..2 * DOF]);
+            out.2[i].copy_from_slice(&row[2 * DOF..]);
+        }
         for i in 1..DOF {
             for j in 0..i {
-                m[i][j] = m[j][i];
+                out.2[i][j] = out.2[j][i];
             }
         }
-        (block(0), block(1), m)
+        out
     }
 }
 
