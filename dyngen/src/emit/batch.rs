@@ -621,43 +621,16 @@ fn wrapper(f: &Function, public: &TypeNames, sizes: &Sizes, split: bool, raw: bo
         let into = format_ident!("{}_into", o.name);
         let args = args(quote!(chunk));
         let names: Vec<_> = o.args.iter().map(|a| format_ident!("{}", a.name())).collect();
-        // Where the bodies run twice (eight f64 lanes without AVX-512), the two calls that
-        // fill one result kept LLVM from building it in the caller's return slot: it was
-        // built on the stack and copied out (13.8 KB a call for the UR5's Christoffel
-        // symbols, 1.6x the four-lane time per state). One call of `fill`, which loops over
-        // the chunks and is not inlined there, writes straight into it.
-        let fill_attr = quote!(#[cfg_attr(not(target_feature = "avx512f"), inline(never))]);
-        if raw && !split {
-            return quote! {
-                #[doc = #doc]
-                #[must_use]
-                #[allow(unsafe_code, clippy::type_complexity)]
-                pub fn #name(#params) -> #ret {
-                    let mut out = ::core::mem::MaybeUninit::<#ret>::uninit();
-                    for chunk in 0..LANES / WIDTH {
-                        // SAFETY: `out` is this call's own, and `chunk` below LANES / WIDTH.
-                        unsafe { lanes::#into(out.as_mut_ptr(), chunk, #(#args),*) };
-                    }
-                    // SAFETY: each chunk's body wrote every entry's lanes of that chunk.
-                    unsafe { out.assume_init() }
-                }
-            };
-        }
-        let zero = zeros(o.shape, sizes, &quote!([0.0; LANES]));
-        if !split {
-            return quote! {
-                #[doc = #doc]
-                #[must_use]
-                #[allow(clippy::type_complexity)]
-                pub fn #name(#params) -> #ret {
-                    let mut out: #ret = #zero;
-                    for chunk in 0..LANES / WIDTH {
-                        lanes::#into(&mut out, chunk, #(#args),*);
-                    }
-                    out
-                }
-            };
-        }
+        // The chunks are filled by one call of `fill`. Where the bodies run twice (eight f64
+        // lanes without AVX-512), two calls in the public function kept LLVM from building the
+        // result in the caller's return slot: it was built on the stack and copied out (13.8 KB
+        // a call for the UR5's Christoffel symbols, 1.6x the four-lane time per state), so
+        // there `fill` is not inlined; where one body computes every lane, it is.
+        let fill_attr = if split {
+            quote!(#[cfg_attr(not(target_feature = "avx512f"), inline(never))])
+        } else {
+            quote!(#[inline(always)])
+        };
         if raw {
             return quote! {
                 #[doc = #doc]
@@ -683,6 +656,7 @@ fn wrapper(f: &Function, public: &TypeNames, sizes: &Sizes, split: bool, raw: bo
                 }
             };
         }
+        let zero = zeros(o.shape, sizes, &quote!([0.0; LANES]));
         return quote! {
             #[doc = #doc]
             #[must_use]

@@ -709,6 +709,26 @@ mod tests {
         insta::assert_snapshot!(written(&g, &[e, zero]));
     }
 
+    /// `k a + k b` is written `k (a + b)`: one multiplication where the distributed sum takes
+    /// two, and none more where `a + b` is already a value of the body.
+    #[test]
+    fn shared_coefficients_are_multiplied_once() {
+        let mut g = Graph::new(vec![0.0; 2]);
+        let (a, b, c) = (g.var(Var::Qd(0)), g.var(Var::Qd(1)), g.var(Var::Qdd(0)));
+        let spread = g.in_mode(Mode::RECURSIVE, |g| g.linear([(a, 2.5), (b, -2.5), (c, 1.0)], 0.0));
+        let ops = body(&g, &[spread, g.zero()], Positions::Joints, &mut Constants::in_place(Scalar::F64)).ops;
+        assert_eq!((ops.mul, ops.add + ops.sub), (1, 2), "{ops}");
+        // With a - b a value of its own written before the sum (bound: two products read it,
+        // and the sum reads one of them), the factored sum reads it: three multiplications,
+        // the subtraction that binds it and one addition. (A value the body writes only later
+        // is not waited for: the inner sum is then written out.)
+        let diff = g.in_mode(Mode::RECURSIVE, |g| g.sub(a, b));
+        let (x, y) = g.in_mode(Mode::RECURSIVE, |g| (g.mul(diff, c), g.mul(diff, a)));
+        let after = g.in_mode(Mode::RECURSIVE, |g| g.linear([(a, 2.5), (b, -2.5), (x, 1.0)], 0.0));
+        let ops = body(&g, &[after, y], Positions::Joints, &mut Constants::in_place(Scalar::F64)).ops;
+        assert_eq!((ops.mul, ops.add + ops.sub), (3, 2), "{ops}\n{}", written(&g, &[after, y]));
+    }
+
     #[test]
     fn shared_values_are_bound_once_and_angles_batched() {
         // (s1 c2 + c1 s2) appears in both results: one `let`; the sines and cosines of both
